@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(AirMotorWorkbench VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Identification, simulation and PI control of a pneumatic air motor")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AIRMOTOR_BUILD_TESTS "Build the Qt Test suites" ON)
+option(AIRMOTOR_BUILD_BENCH "Build the benchmarks in tests/bench (target 'bench')" ON)
+option(AIRMOTOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(AIRMOTOR_CCACHE ccache)
+if(AIRMOTOR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${AIRMOTOR_CCACHE}")
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
+find_package(QCustomPlotQt6 REQUIRED)
+
+# Warnings and sanitizers apply to our targets only (not to imported ones).
+add_library(airmotor_warnings INTERFACE)
+target_compile_options(airmotor_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(AIRMOTOR_SANITIZE)
+  target_compile_options(airmotor_warnings INTERFACE -fsanitize=address,undefined
+                                                     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(airmotor_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(CMAKE_AUTOMOC OFF)
+
+# Dependency direction: app -> widgets -> io -> core. Each library exposes only its own
+# include root, so an include against the arrow is a build error.
+add_subdirectory(core)
+add_subdirectory(core/io)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(AIRMOTOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+# The workbench's window and actions live in a library so tests/app can drive them; the
+# executables are thin.
+add_library(airmotor_workbench_lib STATIC
+  workbench/main_window.h workbench/main_window.cpp
+  workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
+  workbench/settings.h
+)
+set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
+target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets)
+
+add_executable(airmotor-workbench workbench/main.cpp)
+target_link_libraries(airmotor-workbench PRIVATE airmotor_workbench_lib airmotor_warnings)
+
+add_library(airmotor_cli_lib STATIC
+  cli/args.h cli/args.cpp
+  cli/commands.h
+  cli/excite_command.cpp
+)
+target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io)
+
+add_executable(airmotor cli/main.cpp)
+target_link_libraries(airmotor PRIVATE airmotor_cli_lib airmotor_warnings)

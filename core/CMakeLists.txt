@@ -1,0 +1,16 @@
+# airmotor_core: the engine. C++20, Eigen and the standard library only -- no Qt on its
+# include path, so a Qt include here is a build error.
+add_library(airmotor_core STATIC
+  common/result.h
+  common/random.h
+  signal/time_series.h signal/time_series.cpp
+  signal/excitation.h signal/excitation.cpp
+  signal/normalisation.h signal/normalisation.cpp
+  signal/filters.h signal/filters.cpp
+  signal/resample.h signal/resample.cpp
+  signal/split.h signal/split.cpp
+)
+target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airmotor_core PUBLIC Eigen3::Eigen airmotor_warnings)
+target_compile_features(airmotor_core PUBLIC cxx_std_20)
+set_target_properties(airmotor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,32 @@
+# One Qt Test executable per unit, registered with CTest. GUI tests run offscreen.
+set(AIRMOTOR_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(airmotor_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test airmotor_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    AIRMOTOR_SHARED_DATA="${AIRMOTOR_SHARED_DATA}"
+    AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}"
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(widgets)
+add_subdirectory(app)
+add_subdirectory(cli)
+if(AIRMOTOR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Formatting is part of the test run: clang-format must not want to change any file.
+find_program(AIRMOTOR_CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME clang_format
+         COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${AIRMOTOR_CLANG_FORMAT}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(clang_format PROPERTIES LABELS "style")

@@ -1,0 +1,1 @@
+airmotor_add_test(test_main_window SOURCES test_main_window.cpp LIBS airmotor_workbench_lib LABEL app)

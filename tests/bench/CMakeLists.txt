@@ -1,0 +1,15 @@
+# Benchmarks: opt-in, each prints one JSON line per case. `cmake --build --preset release
+# --target bench` builds and runs them all; they are also CTest tests labelled "bench", which the
+# default test run excludes (ctest -L bench runs them).
+set(AIRMOTOR_BENCHES bench_csv)
+
+add_executable(bench_csv bench_csv.cpp)
+target_link_libraries(bench_csv PRIVATE airmotor_io airmotor_warnings)
+
+add_custom_target(bench)
+foreach(b IN LISTS AIRMOTOR_BENCHES)
+  add_test(NAME ${b} COMMAND ${b})
+  set_tests_properties(${b} PROPERTIES LABELS "bench" TIMEOUT 900)
+  add_custom_command(TARGET bench POST_BUILD COMMAND ${b} USES_TERMINAL)
+  add_dependencies(bench ${b})
+endforeach()

@@ -1,0 +1,2 @@
+airmotor_add_test(test_time_series_plot SOURCES test_time_series_plot.cpp LIBS airmotor_widgets LABEL widgets)
+airmotor_add_test(test_excitation_designer SOURCES test_excitation_designer.cpp LIBS airmotor_widgets LABEL widgets)

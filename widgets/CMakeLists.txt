@@ -1,0 +1,13 @@
+# airmotor_widgets: reusable widgets on QCustomPlot. Knows core and io types, not the app:
+# only this folder is on its include path ("plot/time_series_plot.h").
+add_library(airmotor_widgets STATIC
+  plot/time_series_plot.h plot/time_series_plot.cpp
+  plot/plot_export.h plot/plot_export.cpp
+  excitation/excitation_designer.h excitation/excitation_designer.cpp
+)
+set_target_properties(airmotor_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(airmotor_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airmotor_widgets PUBLIC airmotor_io Qt6::Widgets Qt6::Svg Qt6::PrintSupport
+                                              QCustomPlotQt6::QCustomPlotQt6)
+# qcustomplot.h is shared by Debian's Qt 5 and Qt 6 builds; this selects the Qt 6 one's ABI.
+target_compile_definitions(airmotor_widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
