@@ -17,7 +17,7 @@ if(AIRMOTOR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Gui Widgets Svg PrintSupport Test)
 find_package(QCustomPlotQt6 REQUIRED)
 
 # Warnings and sanitizers apply to our targets only (not to imported ones).

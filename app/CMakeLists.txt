@@ -7,10 +7,11 @@ add_library(airmotor_workbench_lib STATIC
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets)
+target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets Qt6::Concurrent)
 
 add_executable(airmotor-workbench workbench/main.cpp)
 target_link_libraries(airmotor-workbench PRIVATE airmotor_workbench_lib airmotor_warnings)
+target_compile_definitions(airmotor-workbench PRIVATE AIRMOTOR_VERSION="${PROJECT_VERSION}")
 
 add_library(airmotor_cli_lib STATIC
   cli/args.h cli/args.cpp

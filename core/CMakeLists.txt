@@ -5,6 +5,7 @@ add_library(airmotor_core STATIC
   common/random.h
   signal/time_series.h signal/time_series.cpp
   signal/excitation.h signal/excitation.cpp
+  signal/excitation_spec.h signal/excitation_spec.cpp
   signal/normalisation.h signal/normalisation.cpp
   signal/filters.h signal/filters.cpp
   signal/resample.h signal/resample.cpp

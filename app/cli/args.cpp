@@ -1,0 +1,79 @@
+#include "cli/args.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace airmotor::cli {
+
+Result<Args> Args::parse(const std::vector<std::string>& arguments, const OptionSpec& spec) {
+  Args args;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string& a = arguments[i];
+    if (a.rfind("--", 0) != 0 || a.size() == 2)
+      return Error{"unexpected argument '" + a + "' (options start with --)"};
+    std::string name = a.substr(2);
+    std::optional<std::string> inlineValue;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      inlineValue = name.substr(eq + 1);
+      name.resize(eq);
+    }
+    if (spec.flags.count(name)) {
+      if (inlineValue) return Error{"--" + name + " takes no value"};
+      args.flags_.insert(name);
+      continue;
+    }
+    if (!spec.values.count(name)) return Error{"unknown option --" + name};
+    if (args.values_.count(name)) return Error{"--" + name + " is given twice"};
+    if (!inlineValue) {
+      if (i + 1 >= arguments.size()) return Error{"--" + name + " needs a value"};
+      inlineValue = arguments[++i];
+    }
+    args.values_[name] = *inlineValue;
+  }
+  return args;
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+Result<double> Args::number(const std::string& name, double fallback) const {
+  const std::optional<std::string> v = value(name);
+  if (!v) return fallback;
+  double x = 0;
+  const char* end = v->data() + v->size();
+  const auto [ptr, ec] = std::from_chars(v->data(), end, x);
+  if (ec != std::errc() || ptr != end || !std::isfinite(x))
+    return Error{"--" + name + ": expected a number, got '" + *v + "'"};
+  return x;
+}
+
+Result<long long> Args::integer(const std::string& name, long long fallback, long long min,
+                                long long max) const {
+  const std::optional<std::string> v = value(name);
+  if (!v) return fallback;
+  long long x = 0;
+  const char* end = v->data() + v->size();
+  const auto [ptr, ec] = std::from_chars(v->data(), end, x);
+  if (ec != std::errc() || ptr != end || x < min || x > max) {
+    return Error{"--" + name + ": expected a whole number from " + std::to_string(min) + " to " +
+                 std::to_string(max) + ", got '" + *v + "'"};
+  }
+  return x;
+}
+
+Result<std::string> Args::text(const std::string& name, const std::string& fallback) const {
+  const std::optional<std::string> v = value(name);
+  if (!v) return fallback;
+  if (v->empty()) return Error{"--" + name + ": the value is empty"};
+  return *v;
+}
+
+Result<std::string> Args::required(const std::string& name) const {
+  if (!has(name)) return Error{"--" + name + " is required"};
+  return text(name, {});
+}
+
+}  // namespace airmotor::cli

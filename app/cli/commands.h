@@ -1,0 +1,18 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace airmotor::cli {
+
+/// Exit codes of every command (DESIGN.md section 6).
+enum ExitCode : int { kSuccess = 0, kFailure = 1, kUsage = 2 };
+
+/// `airmotor excite`: writes an excitation signal as CSV. `arguments` are those after the
+/// command name. Results go to `out` (one JSON object with --json), errors to `err` as one line.
+int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+/// The usage text of `airmotor excite`.
+std::string exciteUsage();
+
+}  // namespace airmotor::cli

@@ -1,0 +1,39 @@
+// airmotor: the command line of the workbench (DESIGN.md section 6).
+#include <QCoreApplication>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+
+namespace {
+
+const char* kUsage =
+    R"(usage: airmotor COMMAND [OPTIONS]   (airmotor COMMAND --help for its options)
+
+Commands:
+  excite    write an excitation signal (PRBS, APRBS, step, multisine) as CSV
+
+Every command accepts --json (one JSON object on stdout). Exit codes: 0 success, 1 failure at
+run time (bad file, numerical failure), 2 usage error (unknown option, bad value).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << kUsage;
+    return airmotor::cli::kUsage;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return airmotor::cli::kSuccess;
+  }
+  if (command == "excite") return airmotor::cli::runExcite(args, std::cout, std::cerr);
+  std::cerr << "airmotor: unknown command '" << command << "' (airmotor --help lists them)\n";
+  return airmotor::cli::kUsage;
+}

@@ -1,0 +1,252 @@
+#include "workbench/main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "excitation/excitation_designer.h"
+#include "plot/plot_export.h"
+#include "plot/time_series_plot.h"
+#include "workbench/csv_import_dialog.h"
+#include "workbench/settings.h"
+
+namespace airmotor {
+namespace {
+
+const Preference<QByteArray> kGeometry{QStringLiteral("MainWindow/geometry")};
+const Preference<QByteArray> kState{QStringLiteral("MainWindow/state")};
+const Preference<QString> kDataDir{QStringLiteral("MainWindow/dataDirectory")};
+// Bumped when the set of docks changes, so an old saved layout is not applied to new docks.
+constexpr int kStateVersion = 1;
+
+struct DockSpec {
+  const char* objectName;
+  const char* title;
+  const char* purpose;
+};
+
+// The five workflow docks; each says what will live there until its issue lands.
+const DockSpec kDocks[] = {
+    {"AcquisitionDock", QT_TRANSLATE_NOOP("MainWindow", "Acquisition"),
+     QT_TRANSLATE_NOOP(
+         "MainWindow",
+         "Run an excitation on the simulated air motor or a rig and record u and y.")},
+    {"TrainingDock", QT_TRANSLATE_NOOP("MainWindow", "Training"),
+     QT_TRANSLATE_NOOP("MainWindow",
+                       "Fit NARX MLP, Elman and ARX models to the data and watch training live.")},
+    {"ValidationDock", QT_TRANSLATE_NOOP("MainWindow", "Validation"),
+     QT_TRANSLATE_NOOP(
+         "MainWindow",
+         "One-step-ahead and free-run prediction, error metrics, correlation tests.")},
+    {"AnfisDock", QT_TRANSLATE_NOOP("MainWindow", "ANFIS"),
+     QT_TRANSLATE_NOOP("MainWindow",
+                       "First-order TSK ANFIS models and a membership-function editor.")},
+    {"ControlDock", QT_TRANSLATE_NOOP("MainWindow", "Control"),
+     QT_TRANSLATE_NOOP("MainWindow",
+                       "PI control with saturation and anti-windup around a plant or a model.")},
+};
+
+QString describe(const TimeSeries& s) {
+  auto names = [](const std::vector<Channel>& channels) {
+    QStringList list;
+    for (const Channel& c : channels)
+      list << channelLabel(c);
+    return list.isEmpty() ? QObject::tr("none") : list.join(QStringLiteral(", "));
+  };
+  return MainWindow::tr("%1 samples, Ts %2 s, %3 s long; inputs: %4; outputs: %5")
+      .arg(s.size())
+      .arg(s.ts())
+      .arg(double(s.size()) * s.ts())
+      .arg(names(s.inputs()), names(s.outputs()));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      centre_(new QStackedWidget),
+      plot_(new TimeSeriesPlot),
+      dataInfo_(new QLabel) {
+  setWindowTitle(tr("Air Motor Workbench"));
+  setObjectName(QStringLiteral("MainWindow"));
+  auto* welcome =
+      new QLabel(tr("<h2>Air Motor Workbench</h2>"
+                    "<p>Open a data set with <b>File &gt; Open data</b> (CSV), or "
+                    "design an excitation with <b>Tools &gt; Excitation designer</b>."
+                    "</p>"));
+  welcome->setAlignment(Qt::AlignCenter);
+  centre_->addWidget(welcome);
+  centre_->addWidget(plot_);
+  setCentralWidget(centre_);
+  statusBar()->addWidget(dataInfo_, 1);
+  dataInfo_->setText(tr("No data set"));
+
+  createDocks();
+  createMenus();
+  connect(&loader_, &QFutureWatcher<Result<TimeSeries>>::finished, this, &MainWindow::finishLoad);
+  restoreWindowState();
+}
+
+MainWindow::~MainWindow() {
+  loader_.waitForFinished();
+}
+
+void MainWindow::createDocks() {
+  for (const DockSpec& spec : kDocks) {
+    auto* dock = new QDockWidget(tr(spec.title), this);
+    dock->setObjectName(QString::fromLatin1(spec.objectName));
+    auto* label = new QLabel(tr(spec.purpose));
+    label->setWordWrap(true);
+    label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    label->setMargin(8);
+    dock->setWidget(label);
+    docks_ << dock;
+  }
+  addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
+  addDockWidget(Qt::RightDockWidgetArea, docks_[1]);
+  tabifyDockWidget(docks_[1], docks_[2]);
+  tabifyDockWidget(docks_[2], docks_[3]);
+  addDockWidget(Qt::BottomDockWidgetArea, docks_[4]);
+  docks_[1]->raise();
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open data (CSV)..."), QKeySequence::Open, this,
+                  &MainWindow::openDataInteractively);
+  QMenu* exportMenu = file->addMenu(tr("&Export plot"));
+  for (const char* suffix : {"png", "pdf", "svg"}) {
+    const QString s = QString::fromLatin1(suffix);
+    exportMenu->addAction(tr("As %1...").arg(s.toUpper()), this, [this, s] { exportPlot(s); });
+  }
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* dock : docks_)
+    view->addAction(dock->toggleViewAction());
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Excitation designer..."), this, &MainWindow::showExcitationDesigner);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About"), this, [this] {
+    QMessageBox::about(this, tr("About Air Motor Workbench"),
+                       tr("<p><b>Air Motor Workbench</b> %1</p><p>Identification, simulation and "
+                          "PI control of a pneumatic vane air motor.</p>")
+                           .arg(QCoreApplication::applicationVersion()));
+  });
+}
+
+QDockWidget* MainWindow::dock(const QString& objectName) const {
+  for (QDockWidget* d : docks_)
+    if (d->objectName() == objectName) return d;
+  return nullptr;
+}
+
+void MainWindow::openDataInteractively() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open data"), kDataDir.get(),
+                                                    tr("CSV data (*.csv *.txt);;All files (*)"));
+  if (path.isEmpty()) return;
+  kDataDir.set(QFileInfo(path).absolutePath());
+  openDataFile(path);
+}
+
+void MainWindow::openDataFile(const QString& path) {
+  Result<CsvHeader> header = readCsvHeader(path);
+  if (!header) {
+    emit loadFailed(QString::fromStdString(header.message()));
+    QMessageBox::warning(this, tr("Cannot open data"), QString::fromStdString(header.message()));
+    return;
+  }
+  CsvImportDialog dialog(path, *header, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  loadData(path, dialog.options());
+}
+
+void MainWindow::loadData(const QString& path, const CsvReadOptions& options) {
+  if (loader_.isRunning()) loader_.waitForFinished();
+  loadingPath_ = path;
+  dataInfo_->setText(tr("Reading %1...").arg(QDir::toNativeSeparators(path)));
+  loader_.setFuture(QtConcurrent::run([path, options] { return readCsv(path, options); }));
+}
+
+void MainWindow::finishLoad() {
+  Result<TimeSeries> result = loader_.result();
+  if (!result) {
+    const QString message = QString::fromStdString(result.message());
+    dataInfo_->setText(tr("Could not read %1").arg(QFileInfo(loadingPath_).fileName()));
+    emit loadFailed(message);
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open data"), message,
+                                QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    return;
+  }
+  data_ = std::move(result).value();
+  const QString name = QFileInfo(loadingPath_).fileName();
+  plot_->setSeries(data_, name);
+  centre_->setCurrentWidget(plot_);
+  dataInfo_->setText(QStringLiteral("%1: %2").arg(name, describe(data_)));
+  setWindowTitle(tr("%1 - Air Motor Workbench").arg(name));
+  emit dataLoaded(loadingPath_);
+}
+
+ExcitationDesigner* MainWindow::excitationDesigner() {
+  if (!designer_) {
+    designerDialog_ = new QDialog(this);
+    designerDialog_->setWindowTitle(tr("Excitation designer"));
+    designer_ = new ExcitationDesigner;
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, designerDialog_, &QDialog::hide);
+    auto* layout = new QVBoxLayout(designerDialog_);
+    layout->addWidget(designer_);
+    layout->addWidget(buttons);
+    designerDialog_->resize(1000, 560);
+  }
+  return designer_;
+}
+
+void MainWindow::showExcitationDesigner() {
+  excitationDesigner();
+  designerDialog_->show();
+  designerDialog_->raise();
+}
+
+void MainWindow::exportPlot(const QString& suffix) {
+  if (data_.empty()) {
+    QMessageBox::information(this, tr("Export plot"), tr("Open a data set first."));
+    return;
+  }
+  exportPlotInteractively(plot_->customPlot(), suffix, this);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveWindowState();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::saveWindowState() const {
+  kGeometry.set(saveGeometry());
+  kState.set(saveState(kStateVersion));
+}
+
+void MainWindow::restoreWindowState() {
+  const QByteArray geometry = kGeometry.get();
+  if (geometry.isEmpty() || !restoreGeometry(geometry)) resize(1400, 860);
+  restoreState(kState.get(), kStateVersion);
+}
+
+}  // namespace airmotor

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+
+#include "common/result.h"
+#include "io/csv.h"
+#include "signal/time_series.h"
+
+class QDockWidget;
+class QLabel;
+class QStackedWidget;
+
+namespace airmotor {
+
+class ExcitationDesigner;
+class TimeSeriesPlot;
+
+/// The workbench's main window: the data plot in the centre, one dock per workflow step
+/// (Acquisition, Training, Validation, ANFIS, Control), File > Open data, Tools > Excitation
+/// designer. Dock layout and window geometry are restored from the previous run.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Shows the import dialog for `path` (columns guessed) and, when accepted, loads the file off
+  /// the GUI thread; dataLoaded or loadFailed follows.
+  void openDataFile(const QString& path);
+  /// Loads `path` with these options off the GUI thread, without a dialog.
+  void loadData(const QString& path, const CsvReadOptions& options);
+
+  /// The data set on display (empty before the first load).
+  const TimeSeries& data() const { return data_; }
+  TimeSeriesPlot* dataPlot() const { return plot_; }
+  QDockWidget* dock(const QString& objectName) const;
+  /// The excitation designer window (created on first use).
+  ExcitationDesigner* excitationDesigner();
+
+ signals:
+  void dataLoaded(const QString& path);
+  void loadFailed(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void createMenus();
+  void createDocks();
+  void openDataInteractively();
+  void showExcitationDesigner();
+  void exportPlot(const QString& suffix);
+  void finishLoad();
+  void saveWindowState() const;
+  void restoreWindowState();
+
+  QStackedWidget* centre_;
+  TimeSeriesPlot* plot_;
+  QLabel* dataInfo_;
+  QDialog* designerDialog_ = nullptr;
+  ExcitationDesigner* designer_ = nullptr;
+  QList<QDockWidget*> docks_;
+  TimeSeries data_;
+  QString loadingPath_;
+  QFutureWatcher<Result<TimeSeries>> loader_;
+};
+
+}  // namespace airmotor

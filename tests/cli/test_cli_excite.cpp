@@ -1,0 +1,137 @@
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "io/csv.h"
+
+using namespace airmotor;
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  QByteArray out;
+  QByteArray err;
+};
+
+Run airmotor(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(AIRMOTOR_CLI), args);
+  if (!p.waitForFinished(60000)) return {};
+  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+TimeSeries readInput(const QString& path) {
+  CsvReadOptions options;
+  options.outputColumns.clear();
+  Result<TimeSeries> s = readCsv(path, options);
+  if (!s) qFatal("%s", s.message().c_str());
+  return *s;
+}
+
+}  // namespace
+
+class TestCliExcite : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void helpListsExcite() {
+    Run r = airmotor({"--help"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.contains("excite"));
+    Run e = airmotor({"excite", "--help"});
+    QCOMPARE(e.exitCode, 0);
+    QVERIFY(e.out.contains("--signal prbs|aprbs|step|multisine"));
+  }
+
+  // The study's PRBS: -850 / -650 DAC counts at 55 ms; one full period of a 10-bit register.
+  void studyPrbsWithJson() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("prbs.csv");
+    Run r = airmotor({"excite", "--signal", "prbs", "--samples", "1023", "--ts", "0.055", "--min",
+                      "-850", "--max", "-650", "--register", "10", "--seed", "7", "--json", "--out",
+                      out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.err.isEmpty());
+    QJsonParseError error;
+    const QJsonObject json = QJsonDocument::fromJson(r.out, &error).object();
+    QCOMPARE(error.error, QJsonParseError::NoError);
+    QCOMPARE(json["signal"].toString(), QStringLiteral("prbs"));
+    QCOMPARE(json["samples"].toInt(), 1023);
+    QCOMPARE(json["ts"].toDouble(), 0.055);
+    QCOMPARE(json["register_length"].toInt(), 10);
+    QCOMPARE(json["period_samples"].toInt(), 1023);
+    QCOMPARE(json["out"].toString(), out);
+    const TimeSeries s = readInput(out);
+    QCOMPARE(s.size(), Eigen::Index(1023));
+    QCOMPARE(s.ts(), 0.055);
+    int highs = 0;
+    for (Eigen::Index k = 0; k < s.size(); ++k) {
+      QVERIFY(s.u()[k] == -850.0 || s.u()[k] == -650.0);
+      highs += s.u()[k] == -650.0;
+    }
+    QCOMPARE(highs, 512);  // a maximum-length sequence has 2^(n-1) ones per period
+  }
+
+  void sameSeedSameFile() {
+    QTemporaryDir dir;
+    QStringList args{"excite", "--signal",   "aprbs", "--samples", "500", "--ts",
+                     "0.55",   "--min",      "-5",    "--max",     "5",   "--hold-min",
+                     "1",      "--hold-max", "5",     "--seed",    "42",  "--out"};
+    QCOMPARE(airmotor(args + QStringList{dir.filePath("a.csv")}).exitCode, 0);
+    QCOMPARE(airmotor(args + QStringList{dir.filePath("b.csv")}).exitCode, 0);
+    QVERIFY(readInput(dir.filePath("a.csv")).u() == readInput(dir.filePath("b.csv")).u());
+    const TimeSeries s = readInput(dir.filePath("a.csv"));
+    QVERIFY(s.u().minCoeff() >= -5 && s.u().maxCoeff() <= 5);
+  }
+
+  void usageErrorsExitTwoAndNameTheOption_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("unknown option") << QStringList{"--signal", "prbs", "--bogus", "1"} << "--bogus";
+    QTest::newRow("bad number") << QStringList{"--signal", "prbs", "--samples", "abc"}
+                                << "--samples";
+    QTest::newRow("negative samples")
+        << QStringList{"--signal", "prbs", "--samples", "-3"} << "--samples";
+    QTest::newRow("bad signal") << QStringList{"--signal", "chirp"} << "--signal";
+    QTest::newRow("no signal") << QStringList{} << "--signal";
+    QTest::newRow("missing value") << QStringList{"--signal", "prbs", "--ts"} << "--ts";
+    QTest::newRow("zero ts") << QStringList{"--signal", "aprbs", "--ts", "0"} << "--ts";
+    QTest::newRow("register too long")
+        << QStringList{"--signal", "prbs", "--register", "40"} << "--register";
+    QTest::newRow("no out") << QStringList{"--signal", "prbs"} << "--out";
+    QTest::newRow("stray argument") << QStringList{"--signal", "prbs", "extra"} << "extra";
+  }
+  void usageErrorsExitTwoAndNameTheOption() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, named);
+    QTemporaryDir dir;
+    const QString out = dir.filePath("x.csv");
+    QStringList full = QStringList{"excite"} + args;
+    if (named != "--out") full << "--out" << out;
+    Run r = airmotor(full);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(named.toUtf8()), r.err.constData());
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY(r.out.isEmpty());
+    QVERIFY(!QFile::exists(out));
+  }
+
+  void unknownCommandIsAUsageError() {
+    Run r = airmotor({"frobnicate"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains("frobnicate"));
+  }
+
+  void unwritableOutputIsAFailure() {
+    Run r = airmotor({"excite", "--signal", "step", "--out", "/nonexistent-dir/x.csv"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("/nonexistent-dir/x.csv"), r.err.constData());
+  }
+};
+
+QTEST_MAIN(TestCliExcite)
+#include "test_cli_excite.moc"

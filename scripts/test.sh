@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds a preset (release by default) and runs every test with CTest
+# (GUI tests offscreen). Benchmarks are not run here: cmake --build --preset release --target bench
+#   scripts/test.sh [--preset release|debug|asan]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset=release
+[ "${1:-}" = "--preset" ] && preset=${2:?--preset needs a value}
+bash scripts/setup.sh --preset "$preset"
+export QT_QPA_PLATFORM=offscreen
+ctest --preset "$preset" -j "$(nproc)"
