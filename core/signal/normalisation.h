@@ -10,8 +10,11 @@ namespace airmotor {
 
 /// Min-max scaling of one channel to [yMin, yMax] (default [-1, 1]), as MATLAB's mapminmax:
 ///   y = (yMax - yMin) * (x - xMin) / (xMax - xMin) + yMin,
-/// and its exact inverse. A constant channel (xMax == xMin) gets gain 1, as mapminmax does, so
-/// it maps to yMin and back without dividing by zero.
+/// and its inverse (exact to a few ulps; xMin <-> yMin and xMax <-> yMax exactly). yMin < yMax is
+/// required (programmer error otherwise). A constant channel (xMax == xMin, or a range so small
+/// that the gain would exceed 1e14) gets gain 1 and offset yMin, as mapminmax does since Neural
+/// Network Toolbox 7 (+mapminmax/create.m: gain(fix) = 1, xoffset(fix) = ymin), so it passes
+/// through unchanged (y = x) in both directions, without dividing by zero.
 struct MinMaxScaling {
   double xMin = -1.0;
   double xMax = 1.0;
@@ -20,6 +23,7 @@ struct MinMaxScaling {
 
   /// Parameters fitted to the values x (which must not be empty).
   static MinMaxScaling fit(const Eigen::VectorXd& x, double yMin = -1.0, double yMax = 1.0);
+  /// (yMax - yMin) / (xMax - xMin), or 1 for a constant channel.
   double gain() const;
   double apply(double x) const;
   double invert(double y) const;

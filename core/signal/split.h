@@ -11,8 +11,9 @@ struct DataSplit {
   TimeSeries test;
 };
 
-/// The first floor(fraction * N) samples for estimation, the rest for test. Fails unless
-/// 0 < fraction < 1 and both parts have at least one sample.
+/// The first floor(fraction * N) samples for estimation (the floor forgiving a relative 1e-9, so
+/// that 0.29 of 100 samples is 29), the rest for test. Fails unless 0 < fraction < 1 and both
+/// parts have at least one sample.
 Result<DataSplit> splitByFraction(const TimeSeries& series, double fraction);
 
 /// Estimation and test from two records (a second file). Fails, naming the difference, unless

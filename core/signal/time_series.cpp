@@ -12,20 +12,29 @@ Status checkChannels(const std::vector<Channel>& inputs, const std::vector<Chann
   std::set<std::string> names;
   Eigen::Index n = -1;
   for (const auto* group : {&inputs, &outputs}) {
-    for (const Channel& c : *group) {
-      if (c.name.empty()) return Error{"a channel has an empty name"};
-      if (!names.insert(c.name).second) return Error{"channel name '" + c.name + "' is used twice"};
+    const char* kind = group == &inputs ? "input" : "output";
+    for (std::size_t i = 0; i < group->size(); ++i) {
+      const Channel& c = (*group)[i];
+      if (c.name.empty()) {
+        std::ostringstream msg;
+        msg << "The " << kind << " channel at position " << i + 1 << " has an empty name.";
+        return Error{msg.str()};
+      }
+      if (!names.insert(c.name).second) {
+        return Error{"The channel name '" + c.name + "' is used twice."};
+      }
       if (n >= 0 && c.values.size() != n) {
         std::ostringstream msg;
-        msg << "channel '" << c.name << "' has " << c.values.size() << " samples, expected " << n;
+        msg << "The channel '" << c.name << "' has " << c.values.size() << " samples, expected "
+            << n << " as in the channels before it.";
         return Error{msg.str()};
       }
       n = c.values.size();
       for (Eigen::Index k = 0; k < c.values.size(); ++k) {
         if (!std::isfinite(c.values[k])) {
           std::ostringstream msg;
-          msg << "channel '" << c.name << "' sample " << k << " is not finite (" << c.values[k]
-              << ")";
+          msg << "The channel '" << c.name << "' sample " << k << " is not finite (" << c.values[k]
+              << ").";
           return Error{msg.str()};
         }
       }
@@ -40,10 +49,14 @@ Result<TimeSeries> TimeSeries::create(double ts, std::vector<Channel> inputs,
                                       std::vector<Channel> outputs, double t0) {
   if (!std::isfinite(ts) || ts <= 0.0) {
     std::ostringstream msg;
-    msg << "sample time must be a positive number of seconds, got " << ts;
+    msg << "The sample time must be a positive number of seconds, got " << ts << '.';
     return Error{msg.str()};
   }
-  if (!std::isfinite(t0)) return Error{"start time is not finite"};
+  if (!std::isfinite(t0)) {
+    std::ostringstream msg;
+    msg << "The start time is not finite: t0 = " << t0 << '.';
+    return Error{msg.str()};
+  }
   if (Status s = checkChannels(inputs, outputs); !s) return Error{s.message()};
   TimeSeries series;
   series.ts_ = ts;
@@ -58,7 +71,8 @@ Result<TimeSeries> TimeSeries::create(double ts, std::vector<Channel> inputs,
 
 Eigen::VectorXd TimeSeries::timeVector() const {
   Eigen::VectorXd t(size_);
-  for (Eigen::Index k = 0; k < size_; ++k) t[k] = time(k);
+  for (Eigen::Index k = 0; k < size_; ++k)
+    t[k] = time(k);
   return t;
 }
 
@@ -69,8 +83,12 @@ static Eigen::MatrixXd toMatrix(const std::vector<Channel>& channels, Eigen::Ind
   return m;
 }
 
-Eigen::MatrixXd TimeSeries::inputMatrix() const { return toMatrix(inputs_, size_); }
-Eigen::MatrixXd TimeSeries::outputMatrix() const { return toMatrix(outputs_, size_); }
+Eigen::MatrixXd TimeSeries::inputMatrix() const {
+  return toMatrix(inputs_, size_);
+}
+Eigen::MatrixXd TimeSeries::outputMatrix() const {
+  return toMatrix(outputs_, size_);
+}
 
 const Channel* TimeSeries::find(const std::string& name) const {
   for (const auto* group : {&inputs_, &outputs_})
@@ -111,7 +129,8 @@ TimeSeries TimeSeries::slice(Eigen::Index begin, Eigen::Index count) const {
   copy.t0_ = time(begin);
   copy.size_ = count;
   for (auto* group : {&copy.inputs_, &copy.outputs_})
-    for (Channel& c : *group) c.values = c.values.segment(begin, count).eval();
+    for (Channel& c : *group)
+      c.values = c.values.segment(begin, count).eval();
   return copy;
 }
 

@@ -61,8 +61,9 @@ class TimeSeries {
   const std::map<std::string, std::string>& metadata() const { return metadata_; }
   TimeSeries withMetadata(const std::string& key, const std::string& value) const;
 
-  /// A copy with one more input / output channel; fails when its length differs from size()
-  /// or its name is taken, or a value is not finite.
+  /// A copy with one more input / output channel; fails when its length differs from the other
+  /// channels' (any length is fine for the first channel), its name is taken, or a value is not
+  /// finite.
   Result<TimeSeries> withInput(Channel channel) const;
   Result<TimeSeries> withOutput(Channel channel) const;
   /// A copy whose channels are replaced (same checks as create(); ts, t0, metadata kept).
