@@ -18,12 +18,14 @@ struct CsvReadOptions {
   std::string timeColumn;
   std::vector<std::string> inputColumns = {"u"};
   std::vector<std::string> outputColumns = {"y"};
-  /// Sample time in s when there is no time column and no '# ts=' line; 0 = not given.
+  /// Sample time in s; 0 = not given. Without a time column it is the sample time (it wins over
+  /// a '# ts=' line); with one it must agree with the column's step within jitterTolerance (then
+  /// it is used as it is), and with `resample` it is the step of the grid.
   double ts = 0.0;
   /// Largest accepted deviation of a time step from the sample time, as a fraction of it.
   double jitterTolerance = 0.01;
-  /// Irregular time column: interpolate linearly onto a regular grid (at `ts` if given, else the
-  /// median step) instead of failing.
+  /// Irregular time column: interpolate linearly onto a regular grid (at `ts` if given, else a
+  /// '# ts=' line's, else the median step) instead of failing. Time must still increase.
   bool resample = false;
 };
 
@@ -35,9 +37,11 @@ struct CsvHeader {
   int headerLine = 1;  ///< 1-based line number of the header row
 };
 
-/// Best guesses of time, input and output columns for a header whose names are not t, u, y:
-/// exact names first (t/time, u, y), then prefixes ("t_s", "u_V", "y_V"), else the first,
-/// second and last columns.
+/// Best guesses of time, input and output columns for a header whose names are not t, u, y
+/// (case-insensitive): exact names first (t/time, u, y), then prefixes ("t_s", "time_ms", "u_V",
+/// "y_V"), then names containing "input" / "output"; else the input is the first and the output
+/// the last column left, index columns (k, n, i, idx, index, sample) skipped. The time column is
+/// only guessed by name: none found leaves timeColumn empty.
 CsvReadOptions guessColumns(const CsvHeader& header);
 
 /// Unit of a column: its '# unit.NAME=' metadata, else a known unit suffix of the name after
@@ -55,9 +59,11 @@ Result<CsvHeader> parseCsvHeader(std::string_view text, const std::string& fileN
 Result<TimeSeries> readCsv(const QString& path, const CsvReadOptions& options = {});
 Result<CsvHeader> readCsvHeader(const QString& path);
 
-/// Writes `# ts=`, `# t0=`, `# unit.COL=`, the series' metadata as `# key=value`, then the header
+/// Writes `# ts=`, `# t0=` (when not 0), `# unit.COL=` (non-empty units), the series' metadata as
+/// `# key=value` (except keys ts, t0 and unit.*; line breaks become spaces), then the header
 /// t,<inputs>,<outputs> and one row per sample with shortest round-trip numbers, atomically
-/// (write to a temporary file, then rename): on failure the old file is untouched.
+/// (write to a temporary file, then rename): on failure the old file is untouched and the Error
+/// names the path. readCsv gives back the same bits.
 Status writeCsv(const QString& path, const TimeSeries& series);
 /// The text writeCsv writes.
 std::string formatCsv(const TimeSeries& series);
