@@ -25,7 +25,10 @@ Result<Args> Args::parse(const std::vector<std::string>& arguments, const Option
     if (!spec.values.count(name)) return Error{"unknown option --" + name};
     if (args.values_.count(name)) return Error{"--" + name + " is given twice"};
     if (!inlineValue) {
-      if (i + 1 >= arguments.size()) return Error{"--" + name + " needs a value"};
+      // A value never starts with "--" (negative numbers have one dash), so "--ts --out f"
+      // reports the missing value of --ts rather than taking "--out" for it.
+      if (i + 1 >= arguments.size() || arguments[i + 1].rfind("--", 0) == 0)
+        return Error{"--" + name + " needs a value"};
       inlineValue = arguments[++i];
     }
     args.values_[name] = *inlineValue;

@@ -17,7 +17,7 @@ struct Run {
   QByteArray err;
 };
 
-Run airmotor(const QStringList& args) {
+Run runCli(const QStringList& args) {
   QProcess p;
   p.start(QStringLiteral(AIRMOTOR_CLI), args);
   if (!p.waitForFinished(60000)) return {};
@@ -39,10 +39,10 @@ class TestCliExcite : public QObject {
 
  private slots:
   void helpListsExcite() {
-    Run r = airmotor({"--help"});
+    Run r = runCli({"--help"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains("excite"));
-    Run e = airmotor({"excite", "--help"});
+    Run e = runCli({"excite", "--help"});
     QCOMPARE(e.exitCode, 0);
     QVERIFY(e.out.contains("--signal prbs|aprbs|step|multisine"));
   }
@@ -51,9 +51,9 @@ class TestCliExcite : public QObject {
   void studyPrbsWithJson() {
     QTemporaryDir dir;
     const QString out = dir.filePath("prbs.csv");
-    Run r = airmotor({"excite", "--signal", "prbs", "--samples", "1023", "--ts", "0.055", "--min",
-                      "-850", "--max", "-650", "--register", "10", "--seed", "7", "--json", "--out",
-                      out});
+    Run r =
+        runCli({"excite", "--signal", "prbs", "--samples", "1023", "--ts", "0.055", "--min", "-850",
+                "--max", "-650", "--register", "10", "--seed", "7", "--json", "--out", out});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.err.isEmpty());
     QJsonParseError error;
@@ -81,8 +81,8 @@ class TestCliExcite : public QObject {
     QStringList args{"excite", "--signal",   "aprbs", "--samples", "500", "--ts",
                      "0.55",   "--min",      "-5",    "--max",     "5",   "--hold-min",
                      "1",      "--hold-max", "5",     "--seed",    "42",  "--out"};
-    QCOMPARE(airmotor(args + QStringList{dir.filePath("a.csv")}).exitCode, 0);
-    QCOMPARE(airmotor(args + QStringList{dir.filePath("b.csv")}).exitCode, 0);
+    QCOMPARE(runCli(args + QStringList{dir.filePath("a.csv")}).exitCode, 0);
+    QCOMPARE(runCli(args + QStringList{dir.filePath("b.csv")}).exitCode, 0);
     QVERIFY(readInput(dir.filePath("a.csv")).u() == readInput(dir.filePath("b.csv")).u());
     const TimeSeries s = readInput(dir.filePath("a.csv"));
     QVERIFY(s.u().minCoeff() >= -5 && s.u().maxCoeff() <= 5);
@@ -112,7 +112,7 @@ class TestCliExcite : public QObject {
     const QString out = dir.filePath("x.csv");
     QStringList full = QStringList{"excite"} + args;
     if (named != "--out") full << "--out" << out;
-    Run r = airmotor(full);
+    Run r = runCli(full);
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains(named.toUtf8()), r.err.constData());
     QCOMPARE(r.err.count('\n'), 1);
@@ -121,13 +121,13 @@ class TestCliExcite : public QObject {
   }
 
   void unknownCommandIsAUsageError() {
-    Run r = airmotor({"frobnicate"});
+    Run r = runCli({"frobnicate"});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains("frobnicate"));
   }
 
   void unwritableOutputIsAFailure() {
-    Run r = airmotor({"excite", "--signal", "step", "--out", "/nonexistent-dir/x.csv"});
+    Run r = runCli({"excite", "--signal", "step", "--out", "/nonexistent-dir/x.csv"});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("/nonexistent-dir/x.csv"), r.err.constData());
   }
