@@ -1,5 +1,7 @@
 // airmotor-workbench: the desktop workbench. All the work is in airmotor_workbench_lib.
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
 #include <cstdio>
 #include <cstdlib>
 
@@ -32,7 +34,50 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("workbench"));
   QApplication::setApplicationDisplayName(QStringLiteral("Air Motor Workbench"));
   QApplication::setApplicationVersion(QStringLiteral(AIRMOTOR_VERSION));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QStringLiteral("Identification, simulation and PI control of a pneumatic air motor."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("file"),
+                               QStringLiteral("A CSV data set to open (the import dialog opens "
+                                              "unless --u, --y or --t choose the columns)."));
+  const QCommandLineOption inputs(QStringLiteral("u"),
+                                  QStringLiteral("Input columns, comma-separated."),
+                                  QStringLiteral("COLS"));
+  const QCommandLineOption outputs(QStringLiteral("y"),
+                                   QStringLiteral("Output columns, comma-separated."),
+                                   QStringLiteral("COLS"));
+  const QCommandLineOption time(QStringLiteral("t"), QStringLiteral("Time column."),
+                                QStringLiteral("COL"));
+  const QCommandLineOption designer(QStringLiteral("excitation-designer"),
+                                    QStringLiteral("Open the excitation designer at start."));
+  parser.addOptions({inputs, outputs, time, designer});
+  parser.process(app);
+
   airmotor::MainWindow window;
   window.show();
+  if (!parser.positionalArguments().isEmpty()) {
+    const QString path = parser.positionalArguments().first();
+    if (parser.isSet(inputs) || parser.isSet(outputs) || parser.isSet(time)) {
+      airmotor::CsvReadOptions options;
+      const auto names = [&parser](const QCommandLineOption& o, const char* fallback) {
+        std::vector<std::string> list;
+        const QString v = parser.isSet(o) ? parser.value(o) : QString::fromLatin1(fallback);
+        for (const QString& name : v.split(QLatin1Char(','), Qt::SkipEmptyParts))
+          list.push_back(name.trimmed().toStdString());
+        return list;
+      };
+      options.inputColumns = names(inputs, "u");
+      options.outputColumns = names(outputs, "y");
+      options.timeColumn = parser.value(time).toStdString();
+      window.loadData(path, options);
+    } else {
+      QTimer::singleShot(0, &window, [&window, path] { window.openDataFile(path); });
+    }
+  }
+  if (parser.isSet(designer))
+    QTimer::singleShot(0, &window, [&window] { window.showExcitationDesigner(); });
   return app.exec();
 }

@@ -38,6 +38,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* dock(const QString& objectName) const;
   /// The excitation designer window (created on first use).
   ExcitationDesigner* excitationDesigner();
+  /// Shows the excitation designer window (Tools > Excitation designer).
+  void showExcitationDesigner();
 
  signals:
   void dataLoaded(const QString& path);
@@ -50,7 +52,6 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void createDocks();
   void openDataInteractively();
-  void showExcitationDesigner();
   void exportPlot(const QString& suffix);
   void finishLoad();
   void saveWindowState() const;
