@@ -23,3 +23,9 @@ target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io)
 
 add_executable(airmotor cli/main.cpp)
 target_link_libraries(airmotor PRIVATE airmotor_cli_lib airmotor_warnings)
+
+# Icons and other files shipped inside the executable (resources/).
+qt_add_resources(airmotor-workbench "icons"
+  PREFIX "/"
+  BASE "${PROJECT_SOURCE_DIR}/resources"
+  FILES "${PROJECT_SOURCE_DIR}/resources/icons/airmotor.svg")

@@ -1,6 +1,7 @@
 // airmotor-workbench: the desktop workbench. All the work is in airmotor_workbench_lib.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("workbench"));
   QApplication::setApplicationDisplayName(QStringLiteral("Air Motor Workbench"));
   QApplication::setApplicationVersion(QStringLiteral(AIRMOTOR_VERSION));
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/airmotor.svg")));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

@@ -1,6 +1,14 @@
 # airmotor_io: file formats and devices. Core plus QtCore; no widgets.
 add_library(airmotor_io STATIC
-  csv.h csv.cpp
+  # CSV data files: the public API is csv.h; csv_text.h and the other csv_*.h are internal.
+  csv.h
+  csv_text.h csv_text.cpp
+  csv_head.h csv_head.cpp
+  csv_columns.h csv_columns.cpp
+  csv_rows.h csv_rows.cpp
+  csv_timing.h csv_timing.cpp
+  csv_read.cpp
+  csv_write.cpp
 )
 # Headers are included as "io/csv.h".
 target_include_directories(airmotor_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
