@@ -1,5 +1,11 @@
 # One Qt Test executable per unit, registered with CTest. GUI tests run offscreen.
-set(AIRMOTOR_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+# The shared, measured data sets live next to the repository and are read in place.
+set(AIRMOTOR_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared data sets (cascaded-tanks/, silverbox/, ...)")
+if(NOT EXISTS "${AIRMOTOR_SHARED_DATA}/cascaded-tanks/estimation.csv")
+  message(WARNING "AIRMOTOR_SHARED_DATA=${AIRMOTOR_SHARED_DATA} does not hold the shared data "
+                  "sets; the tests that read them will fail. Set it with -DAIRMOTOR_SHARED_DATA=...")
+endif()
 
 function(airmotor_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
