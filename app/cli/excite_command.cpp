@@ -1,6 +1,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <cctype>
+#include <string>
+#include <utility>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -34,6 +37,37 @@ Writes an excitation signal as CSV with the columns t,COL (default t,u).
   --json        print one JSON object describing the signal written
 )";
 }
+
+namespace {
+
+// The generators' validation messages start with the options field at fault; the command line
+// user knows it by its option name, so the message is prefixed with that option.
+std::string withOptionName(const std::string& message) {
+  static const std::pair<const char*, const char*> kFields[] = {{"samples", "--samples"},
+                                                                {"ts", "--ts"},
+                                                                {"registerLength", "--register"},
+                                                                {"clockPeriod", "--clock"},
+                                                                {"low", "--min"},
+                                                                {"high", "--max"},
+                                                                {"initial", "--min"},
+                                                                {"final", "--max"},
+                                                                {"min", "--min"},
+                                                                {"max", "--max"},
+                                                                {"holdMin", "--hold-min"},
+                                                                {"holdMax", "--hold-max"},
+                                                                {"stepTime", "--step-time"},
+                                                                {"fMin", "--fmin"},
+                                                                {"fMax", "--fmax"},
+                                                                {"no harmonic", "--fmin/--fmax"}};
+  for (const auto& [field, option] : kFields) {
+    const std::size_t n = std::char_traits<char>::length(field);
+    if (message.compare(0, n, field) == 0 && (message.size() == n || !std::isalnum(message[n])))
+      return std::string(option) + ": " + message;
+  }
+  return message;
+}
+
+}  // namespace
 
 int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   const OptionSpec spec{{"signal", "samples", "ts", "min", "max", "hold-min", "hold-max", "seed",
@@ -94,7 +128,7 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
   if (!unit) return usageError(unit.message());
 
   Result<TimeSeries> series = generateExcitation(s, *name, *unit);
-  if (!series) return usageError(series.message());
+  if (!series) return usageError(withOptionName(series.message()));
   std::string command = "airmotor excite";
   for (const std::string& a : arguments)
     command += ' ' + a;

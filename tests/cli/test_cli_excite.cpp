@@ -102,6 +102,12 @@ class TestCliExcite : public QObject {
     QTest::newRow("zero ts") << QStringList{"--signal", "aprbs", "--ts", "0"} << "--ts";
     QTest::newRow("register too long")
         << QStringList{"--signal", "prbs", "--register", "40"} << "--register";
+    QTest::newRow("band above the record's harmonics")
+        << QStringList{"--signal", "multisine", "--samples", "100", "--fmin", "30"} << "--fmin";
+    QTest::newRow("levels reversed")
+        << QStringList{"--signal", "aprbs", "--min", "5", "--max", "1"} << "--min";
+    QTest::newRow("holds reversed")
+        << QStringList{"--signal", "aprbs", "--hold-min", "5", "--hold-max", "1"} << "--hold-min";
     QTest::newRow("no out") << QStringList{"--signal", "prbs"} << "--out";
     QTest::newRow("stray argument") << QStringList{"--signal", "prbs", "extra"} << "extra";
   }
