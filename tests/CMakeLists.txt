@@ -12,7 +12,7 @@ function(airmotor_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test airmotor_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     AIRMOTOR_SHARED_DATA="${AIRMOTOR_SHARED_DATA}"
     AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -12,6 +12,11 @@
 
 #include "common/random.h"
 #include "signal/filters.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
+using airmotor::test::kEps;
+using airmotor::test::vec;
 
 using airmotor::backDifference;
 using airmotor::detrend;
@@ -20,24 +25,7 @@ using airmotor::lowPass;
 using airmotor::movingAverage;
 using airmotor::Random;
 
-Q_DECLARE_METATYPE(Eigen::VectorXd)
-
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values)
-    v(k++) = x;
-  return v;
-}
-
-bool isSentence(const std::string& message) {
-  return message.size() > 1 && std::isupper(static_cast<unsigned char>(message.front())) &&
-         message.back() == '.';
-}
 
 double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff();

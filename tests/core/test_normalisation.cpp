@@ -8,6 +8,11 @@
 
 #include "common/random.h"
 #include "signal/normalisation.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
+using airmotor::test::kEps;
+using airmotor::test::vec;
 
 using airmotor::Channel;
 using airmotor::MinMaxScaling;
@@ -15,30 +20,13 @@ using airmotor::Normalisation;
 using airmotor::Random;
 using airmotor::TimeSeries;
 
-Q_DECLARE_METATYPE(Eigen::VectorXd)
-
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values)
-    v(k++) = x;
-  return v;
-}
 
 Eigen::VectorXd randomVector(Random& random, Eigen::Index n, double lo, double hi) {
   Eigen::VectorXd v(n);
   for (Eigen::Index k = 0; k < n; ++k)
     v(k) = random.uniform(lo, hi);
   return v;
-}
-
-bool isSentence(const std::string& message) {
-  return message.size() > 1 && std::isupper(static_cast<unsigned char>(message.front())) &&
-         message.back() == '.';
 }
 
 TimeSeries makeSeries(Random& random, Eigen::Index n) {
@@ -305,10 +293,11 @@ void TestNormalisation::normalisationRejectsChannelCounts() {
   Random random(24);
   const Normalisation n = Normalisation::fit(makeSeries(random, 10));
   std::vector<Channel> in, out;
+  // Names built with append(): GCC 12 warns falsely (-Wrestrict) on "u" + std::to_string(i).
   for (int i = 0; i < inputs; ++i)
-    in.push_back({"u" + std::to_string(i), "", randomVector(random, 10, 0, 1)});
+    in.push_back({std::string("u").append(std::to_string(i)), "", randomVector(random, 10, 0, 1)});
   for (int i = 0; i < outputs; ++i)
-    out.push_back({"y" + std::to_string(i), "", randomVector(random, 10, 0, 1)});
+    out.push_back({std::string("y").append(std::to_string(i)), "", randomVector(random, 10, 0, 1)});
   auto other = TimeSeries::create(0.055, in, out);
   QVERIFY(other.ok());
   for (const auto& result : {n.apply(*other), n.invert(*other)}) {

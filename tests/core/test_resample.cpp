@@ -9,6 +9,11 @@
 
 #include "common/random.h"
 #include "signal/resample.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
+using airmotor::test::kEps;
+using airmotor::test::vec;
 
 using airmotor::Channel;
 using airmotor::interpolateOnGrid;
@@ -17,24 +22,7 @@ using airmotor::resample;
 using airmotor::selectTimeRange;
 using airmotor::TimeSeries;
 
-Q_DECLARE_METATYPE(Eigen::VectorXd)
-
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values)
-    v(k++) = x;
-  return v;
-}
-
-bool isSentence(const std::string& message) {
-  return message.size() > 1 && std::isupper(static_cast<unsigned char>(message.front())) &&
-         message.back() == '.';
-}
 
 // A series of n samples from t0 at ts: input u = 2 + 3 t, output y = sample index.
 TimeSeries rampSeries(Eigen::Index n, double ts, double t0) {

@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "signal/split.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
 
 using airmotor::Channel;
 using airmotor::DataSplit;
@@ -17,11 +20,6 @@ using airmotor::TimeSeries;
 Q_DECLARE_METATYPE(std::vector<std::string>)
 
 namespace {
-
-bool isSentence(const std::string& message) {
-  return message.size() > 1 && std::isupper(static_cast<unsigned char>(message.front())) &&
-         message.back() == '.';
-}
 
 Eigen::VectorXd ramp(Eigen::Index n, double start) {
   return Eigen::VectorXd::LinSpaced(n, start, start + static_cast<double>(n - 1));

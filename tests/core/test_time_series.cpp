@@ -7,6 +7,10 @@
 #include <vector>
 
 #include "signal/time_series.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
+using airmotor::test::vec;
 
 using airmotor::Channel;
 using airmotor::TimeSeries;
@@ -17,19 +21,6 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-bool isSentence(const std::string& message) {
-  return message.size() > 1 && std::isupper(static_cast<unsigned char>(message.front())) &&
-         message.back() == '.';
-}
-
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values)
-    v(k++) = x;
-  return v;
-}
 
 // Two inputs and one output of five samples, from t0 = 2 s at 0.5 s.
 TimeSeries makeSeries() {

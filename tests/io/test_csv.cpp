@@ -9,6 +9,9 @@
 #include <random>
 
 #include "io/csv.h"
+#include "test_support.h"
+
+using airmotor::test::vec;
 
 using namespace airmotor;
 
@@ -39,14 +42,6 @@ bool near(double a, double b, double relTol) {
 bool equals(const Eigen::VectorXd& v, std::initializer_list<double> expected) {
   return v.size() == static_cast<Eigen::Index>(expected.size()) &&
          std::equal(expected.begin(), expected.end(), v.data());
-}
-
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values)
-    v[k++] = x;
-  return v;
 }
 
 // One bad file: what the message must name. line 0 = no line applies; column "" = none.
