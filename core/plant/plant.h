@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "common/result.h"
+
+namespace airmotor {
+
+/// Name, unit and range of a plant's input or output ("u", "counts", -2048, 2047).
+struct SignalInfo {
+  std::string name;
+  std::string unit;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// A sampled single-input single-output plant: the simulator, an identified model wrapped as a
+/// plant, or a hardware backend wrapped for the real-time runner.
+///
+/// Timing convention (DESIGN.md section 6): at sample k the caller reads y(k) with measure(),
+/// computes u(k) and calls step(u(k)), which holds u(k) for one sample time and returns y(k+1).
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  /// Short description for logs and file metadata ("sim:low air motor").
+  virtual std::string name() const = 0;
+  /// Sample time in s.
+  virtual double ts() const = 0;
+  /// Changes the sample time; fails (naming the value) when the plant cannot run at it.
+  virtual Status setTs(double ts) = 0;
+  /// The input: name, unit and the actuator's limits. step() clamps its argument to them.
+  virtual SignalInfo input() const = 0;
+  /// The measured output: name, unit and the sensor's range.
+  virtual SignalInfo output() const = 0;
+  /// The input value that leaves the actuator safe (valves closed / vented, no drive).
+  virtual double safeInput() const = 0;
+
+  /// Back to the initial state (at rest); `seed` seeds every random effect (noise, supply
+  /// fluctuation), so two runs from the same seed and inputs give the same outputs.
+  virtual void reset(std::uint64_t seed) = 0;
+  /// The current measurement y(k), in output units.
+  virtual double measure() const = 0;
+  /// Holds u (clamped to input().min..max) for one sample time; returns y(k+1).
+  virtual double step(double u) = 0;
+};
+
+}  // namespace airmotor
