@@ -16,6 +16,7 @@ target_compile_definitions(airmotor-workbench PRIVATE AIRMOTOR_VERSION="${PROJEC
 add_library(airmotor_cli_lib STATIC
   cli/args.h cli/args.cpp
   cli/commands.h
+  cli/signal_options.h cli/signal_options.cpp
   cli/excite_command.cpp
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/signal_options.h"
 #include "io/csv.h"
 #include "signal/excitation.h"
 #include "signal/excitation_spec.h"
@@ -20,59 +21,18 @@ std::string exciteUsage() {
                       [--name COL] [--unit UNIT] [--json] --out FILE.csv
 
 Writes an excitation signal as CSV with the columns t,COL (default t,u).
-  --signal      prbs: maximum-length LFSR sequence switching between --min and --max
-                aprbs: random steps, levels uniform in [--min, --max], held --hold-min to
-                       --hold-max seconds
-                step: --min until --step-time (default a tenth of the record), then --max
-                multisine: random-phase sines at the record's harmonics in [--fmin, --fmax],
-                       scaled to span [--min, --max]
-  --samples N   number of samples (default 1000)
+)" + signalOptionsUsage() +
+         R"(  --samples N   number of samples (default 1000)
   --ts S        sample time in seconds (default 0.055)
-  --min, --max  levels in the plant's input units (default -1 and 1)
-  --hold-min, --hold-max   APRBS hold times in seconds (default 1 and 5)
-  --seed K      seed of the random choices and of the PRBS start state (default 1)
-  --register N  PRBS register length 2..32 (default: shortest whose period covers the record)
-  --clock N     PRBS samples per bit (default 1)
-  --fmin, --fmax  multisine band in Hz (default: 1/(N ts) to a quarter of 1/ts)
+  --min, --max  default -1 and 1
+  --name COL, --unit UNIT   the column's name (default u) and unit
   --json        print one JSON object describing the signal written
 )";
 }
 
-namespace {
-
-// The generators' validation messages start with the options field at fault; the command line
-// user knows it by its option name, so the message is prefixed with that option.
-std::string withOptionName(const std::string& message) {
-  static const std::pair<const char*, const char*> kFields[] = {{"samples", "--samples"},
-                                                                {"ts", "--ts"},
-                                                                {"registerLength", "--register"},
-                                                                {"clockPeriod", "--clock"},
-                                                                {"low", "--min"},
-                                                                {"high", "--max"},
-                                                                {"initial", "--min"},
-                                                                {"final", "--max"},
-                                                                {"min", "--min"},
-                                                                {"max", "--max"},
-                                                                {"holdMin", "--hold-min"},
-                                                                {"holdMax", "--hold-max"},
-                                                                {"stepTime", "--step-time"},
-                                                                {"fMin", "--fmin"},
-                                                                {"fMax", "--fmax"},
-                                                                {"no harmonic", "--fmin/--fmax"}};
-  for (const auto& [field, option] : kFields) {
-    const std::size_t n = std::char_traits<char>::length(field);
-    if (message.compare(0, n, field) == 0 && (message.size() == n || !std::isalnum(message[n])))
-      return std::string(option) + ": " + message;
-  }
-  return message;
-}
-
-}  // namespace
-
 int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  const OptionSpec spec{{"signal", "samples", "ts", "min", "max", "hold-min", "hold-max", "seed",
-                         "register", "clock", "step-time", "fmin", "fmax", "name", "unit", "out"},
-                        {"json", "help"}};
+  OptionSpec spec{{"samples", "ts", "name", "unit", "out"}, {"json", "help"}};
+  spec.values.insert(signalOptionNames().begin(), signalOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor excite: " << message << '\n';
     return kUsage;
@@ -85,41 +45,15 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
     return kSuccess;
   }
 
-  Result<std::string> signal = args.required("signal");
-  if (!signal) return usageError(signal.message());
-  const std::optional<SignalKind> kind = parseSignalKind(*signal);
-  if (!kind)
-    return usageError("--signal: expected prbs, aprbs, step or multisine, got '" + *signal + "'");
-
   ExcitationSpec s;
-  s.kind = *kind;
-  // Each option is checked in turn; the first bad one is reported.
-  const auto num = [&args](const char* name, double& target) -> Status {
-    Result<double> v = args.number(name, target);
-    if (!v) return v.error();
-    target = *v;
-    return {};
-  };
-  const auto whole = [&args](const char* name, auto& target, long long min,
-                             long long max) -> Status {
-    Result<long long> v = args.integer(name, static_cast<long long>(target), min, max);
-    if (!v) return v.error();
-    target = static_cast<std::remove_reference_t<decltype(target)>>(*v);
-    return {};
-  };
-  for (Status st :
-       {whole("samples", s.samples, 1, 1'000'000'000), num("ts", s.ts), num("min", s.min),
-        num("max", s.max), num("hold-min", s.holdMin), num("hold-max", s.holdMax),
-        num("step-time", s.stepTime), whole("register", s.registerLength, 2, 32),
-        whole("clock", s.clockPeriod, 1, 1'000'000), num("fmin", s.fMin), num("fmax", s.fMax)}) {
-    if (!st) return usageError(st.message());
-  }
-  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
-  if (!seed) return usageError(seed.message());
-  s.seed = static_cast<std::uint64_t>(*seed);
+  if (Status st = readSignalOptions(args, s); !st) return usageError(st.message());
+  Result<long long> samples = args.integer("samples", s.samples, 1, 1'000'000'000);
+  if (!samples) return usageError(samples.message());
+  s.samples = *samples;
+  Result<double> ts = args.number("ts", s.ts);
+  if (!ts) return usageError(ts.message());
+  s.ts = *ts;
   if (s.ts <= 0) return usageError("--ts: expected a positive number of seconds");
-  if (args.has("step-time") && s.stepTime < 0)
-    return usageError("--step-time: expected a time >= 0 s");
   Result<std::string> path = args.required("out");
   if (!path) return usageError(path.message());
   Result<std::string> name = args.text("name", "u");
@@ -127,8 +61,8 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
   Result<std::string> unit = args.text("unit", "");
   if (!unit) return usageError(unit.message());
 
-  Result<TimeSeries> series = generateExcitation(s, *name, *unit);
-  if (!series) return usageError(withOptionName(series.message()));
+  Result<TimeSeries> series = generateSignal(s, *name, *unit);
+  if (!series) return usageError(series.message());
   std::string command = "airmotor excite";
   for (const std::string& a : arguments)
     command += ' ' + a;
@@ -142,7 +76,7 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
   const Eigen::VectorXd& u = written.u();
   if (args.flag("json")) {
     QJsonObject o{{"command", "excite"},
-                  {"signal", QString::fromStdString(*signal)},
+                  {"signal", QString::fromUtf8(signalKindName(s.kind).data())},
                   {"samples", double(written.size())},
                   {"ts", written.ts()},
                   {"duration", duration},
@@ -162,8 +96,8 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
     }
     out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
-    out << "wrote " << written.size() << " samples (" << duration << " s) of " << *signal << " to "
-        << *path << '\n';
+    out << "wrote " << written.size() << " samples (" << duration << " s) of "
+        << signalKindName(s.kind) << " to " << *path << '\n';
   }
   return kSuccess;
 }

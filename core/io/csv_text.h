@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "signal/time_series.h"
 
 namespace airmotor::csv_detail {
 
@@ -97,5 +98,10 @@ std::string columnRef(const std::vector<std::string>& columns, int index);
 
 /// "PATH: cannot ACTION: WHY" for a file operation that failed, WHY being Qt's errorString().
 Error fileError(const QString& path, std::string_view action, const QString& why);
+
+/// Appends the head of a data file for `series` -- '# ts=', '# t0=', '# unit.COL=' and metadata
+/// lines, then the header row (time column, inputs, outputs) -- as writeCsv writes it; the
+/// series' samples are not used (csv_write.cpp).
+void appendCsvHead(std::string& out, const TimeSeries& series);
 
 }  // namespace airmotor::csv_detail

@@ -40,17 +40,17 @@ std::string headerName(const std::string& raw) {
   return out + "\"";
 }
 
-// Produces the file text in pieces: `flush(buffer)` is called whenever the buffer passes
-// `chunk` bytes and once at the end; it returns false to stop.
-bool produceCsv(const TimeSeries& series, std::size_t chunk,
-                const std::function<bool(std::string&)>& flush) {
+}  // namespace
+
+namespace csv_detail {
+
+void appendCsvHead(std::string& out, const TimeSeries& series) {
   std::vector<const Channel*> channels;
   for (const Channel& c : series.inputs())
     channels.push_back(&c);
   for (const Channel& c : series.outputs())
     channels.push_back(&c);
 
-  std::string out;
   out += "# ts=";
   appendNumber(out, series.ts());
   out += '\n';
@@ -79,7 +79,24 @@ bool produceCsv(const TimeSeries& series, std::size_t chunk,
     out += headerName(c->name);
   }
   out += '\n';
+}
 
+}  // namespace csv_detail
+
+namespace {
+
+// Produces the file text in pieces: `flush(buffer)` is called whenever the buffer passes
+// `chunk` bytes and once at the end; it returns false to stop.
+bool produceCsv(const TimeSeries& series, std::size_t chunk,
+                const std::function<bool(std::string&)>& flush) {
+  std::vector<const Channel*> channels;
+  for (const Channel& c : series.inputs())
+    channels.push_back(&c);
+  for (const Channel& c : series.outputs())
+    channels.push_back(&c);
+
+  std::string out;
+  csv_detail::appendCsvHead(out, series);
   for (Eigen::Index k = 0; k < series.size(); ++k) {
     appendNumber(out, series.time(k));
     for (const Channel* c : channels) {

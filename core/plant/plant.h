@@ -44,6 +44,9 @@ class Plant {
   virtual double measure() const = 0;
   /// Holds u (clamped to input().min..max) for one sample time; returns y(k+1).
   virtual double step(double u) = 0;
+  /// Puts the actuator at safeInput() now, without advancing time (hardware writes it at once).
+  /// Called on stop, error and disconnect; a simulator has nothing to do.
+  virtual void makeSafe() {}
 };
 
 }  // namespace airmotor

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <stop_token>
+#include <string>
+
+#include "common/result.h"
+#include "plant/plant.h"
+
+namespace airmotor {
+
+/// One sample of a running loop: at time t (s from the start) the plant measured y, and u was
+/// applied until the next sample. u_unsat is what the input source asked for before the limit.
+struct LoopSample {
+  Eigen::Index k = 0;
+  double t = 0.0;
+  double y = 0.0;
+  double u = 0.0;
+  double uUnsat = 0.0;
+};
+
+/// Gives u(k) from the sample index, its time and the measurement y(k): an excitation (which
+/// ignores y) or a controller.
+using InputSource = std::function<double(Eigen::Index k, double t, double y)>;
+
+struct SampleLoopOptions {
+  Eigen::Index samples = 0;  ///< how many samples to run (>= 1)
+  /// Pace the loop to the plant's sample time on std::chrono::steady_clock (absolute deadlines),
+  /// as a real rig needs; false runs as fast as the plant computes.
+  bool realtime = false;
+  /// Called with every sample as soon as it exists (to write it to disk at once); returning a
+  /// failed Status ends the run with that error.
+  std::function<Status(const LoopSample&)> sink;
+  /// Called at most every progressInterval seconds of wall time, with the samples done.
+  std::function<void(Eigen::Index done, Eigen::Index total)> progress;
+  double progressInterval = 0.05;
+
+  std::string validate() const;
+};
+
+enum class LoopEnd { Completed, Cancelled, Failed };
+
+/// What a run did. In realtime runs `overruns` counts samples whose work ended after the next
+/// deadline and `maxLatency` is the worst lateness of a wake-up in s.
+struct SampleLoopSummary {
+  LoopEnd end = LoopEnd::Completed;
+  std::string message;  ///< why it failed or was cancelled; empty when completed
+  Eigen::Index samples = 0;
+  Eigen::Index overruns = 0;
+  double maxLatency = 0.0;
+  double wallSeconds = 0.0;
+};
+
+/// Runs the sampled loop: at each k, y(k) = plant.measure(), u(k) = source(k, t, y(k)) clamped
+/// to the plant's input limits -- the one place where the limits are enforced, whatever the
+/// source -- then sink(sample), then plant.step(u(k)). A stop request ends the run after the
+/// current sample (Cancelled). A source or plant that throws, a non-finite u or y, or a failing
+/// sink ends it Failed. However it ends, plant.makeSafe() is called last.
+SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
+                                const SampleLoopOptions& options, std::stop_token stop = {});
+
+/// An InputSource that plays a precomputed signal (holding its last value past the end).
+InputSource playSignal(Eigen::VectorXd signal);
+
+}  // namespace airmotor
