@@ -4,6 +4,7 @@ add_library(airmotor_workbench_lib STATIC
   workbench/main_window.h workbench/main_window.cpp
   workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
   workbench/settings.h
+  workbench/loop_job.h workbench/loop_job.cpp
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

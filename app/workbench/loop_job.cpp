@@ -1,0 +1,109 @@
+#include "workbench/loop_job.h"
+
+#include "io/csv_stream.h"
+
+namespace airmotor {
+
+LoopJob::LoopJob(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<TimeSeries>();
+  qRegisterMetaType<SampleLoopSummary>();
+  connect(&timer_, &QTimer::timeout, this, &LoopJob::poll);
+}
+
+LoopJob::~LoopJob() {
+  if (thread_.joinable()) {
+    thread_.request_stop();
+    thread_.join();
+  }
+}
+
+Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLoopOptions options,
+                      const QString& recordPath, double updateHz) {
+  if (running_) return Error{"a run is already in progress"};
+  if (thread_.joinable()) thread_.join();
+  input_ = plant->input();
+  output_ = plant->output();
+  ts_ = plant->ts();
+  plantName_ = plant->name();
+  Result<TimeSeries> layout = TimeSeries::create(ts_, {{"u", input_.unit, Eigen::VectorXd(0)}},
+                                                 {{"y", output_.unit, Eigen::VectorXd(0)}});
+  if (!layout) return layout.error();
+  Result<std::unique_ptr<CsvStreamWriter>> writer =
+      CsvStreamWriter::open(recordPath, layout->withMetadata("source", plantName_));
+  if (!writer) return writer.error();
+  writer_ = std::move(writer).value();
+  plant_ = std::move(plant);
+  recordPath_ = recordPath;
+  total_ = options.samples;
+  {
+    std::lock_guard lock(mutex_);
+    samples_.clear();
+    samples_.reserve(static_cast<std::size_t>(total_));
+    done_ = false;
+  }
+  // The sink runs on the loop's thread: the sample goes to disk first, then to the GUI's buffer.
+  options.sink = [this](const LoopSample& s) -> Status {
+    const double row[] = {s.u, s.y};
+    if (Status st = writer_->append(s.t, row); !st) return st;
+    std::lock_guard lock(mutex_);
+    samples_.push_back(s);
+    return {};
+  };
+  running_ = true;
+  thread_ = std::jthread([this, source = std::move(source), options](std::stop_token stop) {
+    SampleLoopSummary summary = runSampleLoop(*plant_, source, options, stop);
+    if (Status st = writer_->close(); !st && summary.end == LoopEnd::Completed) {
+      summary.end = LoopEnd::Failed;
+      summary.message = st.message();
+    }
+    std::lock_guard lock(mutex_);
+    summary_ = summary;
+    done_ = true;
+  });
+  timer_.start(static_cast<int>(1000.0 / updateHz));
+  return {};
+}
+
+void LoopJob::stop() {
+  if (running_) thread_.request_stop();
+}
+
+Eigen::Index LoopJob::samplesDone() const {
+  std::lock_guard lock(mutex_);
+  return static_cast<Eigen::Index>(samples_.size());
+}
+
+TimeSeries LoopJob::recordSoFar() const {
+  std::lock_guard lock(mutex_);
+  const auto n = static_cast<Eigen::Index>(samples_.size());
+  Eigen::VectorXd u(n), y(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    u[k] = samples_[static_cast<std::size_t>(k)].u;
+    y[k] = samples_[static_cast<std::size_t>(k)].y;
+  }
+  Result<TimeSeries> record = TimeSeries::create(ts_, {{"u", input_.unit, std::move(u)}},
+                                                 {{"y", output_.unit, std::move(y)}});
+  if (!record) return {};
+  return record->withMetadata("source", plantName_);
+}
+
+void LoopJob::poll() {
+  bool done = false;
+  {
+    std::lock_guard lock(mutex_);
+    done = done_;
+  }
+  emit updated(samplesDone(), total_);
+  if (done) complete();
+}
+
+void LoopJob::complete() {
+  timer_.stop();
+  thread_.join();
+  running_ = false;
+  plant_.reset();
+  writer_.reset();
+  emit finished(recordSoFar(), summary_);
+}
+
+}  // namespace airmotor

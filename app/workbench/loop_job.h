@@ -1,0 +1,74 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "plant/sample_loop.h"
+#include "signal/time_series.h"
+
+namespace airmotor {
+
+class CsvStreamWriter;
+
+/// Runs a sampled loop (plant + input source) on a thread of its own, off the GUI thread, and
+/// reports to the GUI at a bounded rate: `updated` at most `updateHz` times a second while it
+/// runs, then `finished` once. Every sample is also written to `recordPath` as it arrives
+/// (CsvStreamWriter), so a crash of the workbench loses at most the last tenth of a second.
+/// The record has the columns t, u, y in the plant's units.
+class LoopJob : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit LoopJob(QObject* parent = nullptr);
+  /// Stops a running loop and waits for its thread.
+  ~LoopJob() override;
+
+  /// Starts the loop; fails (message naming the file) when the record file cannot be created or
+  /// a loop is already running. The job owns the plant until it finishes.
+  Status start(std::unique_ptr<Plant> plant, InputSource source, SampleLoopOptions options,
+               const QString& recordPath, double updateHz = 20.0);
+  /// Asks the loop to stop after the current sample; `finished` follows.
+  void stop();
+  bool isRunning() const { return running_; }
+
+  /// The samples recorded so far (t, u, y), safe to call at any time from the GUI thread.
+  TimeSeries recordSoFar() const;
+  Eigen::Index samplesDone() const;
+  Eigen::Index samplesTotal() const { return total_; }
+  const QString& recordPath() const { return recordPath_; }
+
+ signals:
+  /// New samples are available (bounded rate).
+  void updated(Eigen::Index done, Eigen::Index total);
+  /// The loop ended; `record` holds every sample, `summary` how it ended.
+  void finished(const airmotor::TimeSeries& record, const airmotor::SampleLoopSummary& summary);
+
+ private:
+  void poll();
+  void complete();
+
+  mutable std::mutex mutex_;
+  std::vector<LoopSample> samples_;  // guarded by mutex_
+  SampleLoopSummary summary_;        // written by the thread before done_ is set
+  bool done_ = false;                // guarded by mutex_
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<CsvStreamWriter> writer_;
+  SignalInfo input_, output_;
+  double ts_ = 1.0;
+  std::string plantName_;
+  Eigen::Index total_ = 0;
+  QString recordPath_;
+  QTimer timer_;
+  std::jthread thread_;
+  bool running_ = false;
+};
+
+}  // namespace airmotor
+
+Q_DECLARE_METATYPE(airmotor::TimeSeries)
+Q_DECLARE_METATYPE(airmotor::SampleLoopSummary)
