@@ -10,6 +10,12 @@ add_library(airmotor_core STATIC
   signal/filters.h signal/filters.cpp
   signal/resample.h signal/resample.cpp
   signal/split.h signal/split.cpp
+  plant/pneumatics.h plant/pneumatics.cpp
+  plant/friction.h plant/friction.cpp
+  plant/air_motor.h plant/air_motor.cpp
+  plant/plant.h
+  plant/sample_loop.h plant/sample_loop.cpp
+  plant/static_map.h plant/static_map.cpp
 )
 target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_core PUBLIC Eigen3::Eigen airmotor_warnings)

@@ -5,3 +5,4 @@ airmotor_add_test(test_filters SOURCES test_filters.cpp LIBS airmotor_core LABEL
 airmotor_add_test(test_resample SOURCES test_resample.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_split SOURCES test_split.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_sample_loop SOURCES test_sample_loop.cpp LIBS airmotor_core LABEL core)
+airmotor_add_test(test_static_map SOURCES test_static_map.cpp LIBS airmotor_core LABEL core)
