@@ -71,6 +71,22 @@ class TestTimeSeriesPlot : public QObject {
     QCOMPARE(plot.panelCount(), 0);
   }
 
+  // A live record grows: the same graphs get the new data, the time axis spans the whole run.
+  void updatesALiveRecordInPlace() {
+    TimeSeriesPlot plot;
+    plot.updateSeries(twoInputsOneOutput(10), "live", 30.0);
+    QCPGraph* speed = plot.graph("speed");
+    QVERIFY(speed);
+    plot.updateSeries(twoInputsOneOutput(50), "live", 30.0);
+    QCOMPARE(plot.graph("speed"), speed);
+    QCOMPARE(speed->data()->size(), 50);
+    QCOMPARE(plot.customPlot()->axisRect(1)->axis(QCPAxis::atBottom)->range().upper, 30.0);
+    TimeSeries other = TimeSeries::create(0.1, {{"v", "", Eigen::VectorXd::Ones(3)}}, {}).value();
+    plot.updateSeries(other);
+    QCOMPARE(plot.graphCount(), 1);
+    QCOMPARE(plot.graph("v")->data()->size(), 3);
+  }
+
   void exportsPngPdfSvg() {
     QTemporaryDir dir;
     TimeSeriesPlot plot;

@@ -123,6 +123,34 @@ void TimeSeriesPlot::setSeries(const TimeSeries& series, const QString& title) {
   resetView();
 }
 
+bool TimeSeriesPlot::showsChannelsOf(const TimeSeries& series) const {
+  const std::size_t n = series.inputs().size() + series.outputs().size();
+  if (static_cast<std::size_t>(plot_->graphCount()) != n) return false;
+  for (const auto* group : {&series.inputs(), &series.outputs()})
+    for (const Channel& c : *group)
+      if (!graph(QString::fromStdString(c.name))) return false;
+  return true;
+}
+
+void TimeSeriesPlot::updateSeries(const TimeSeries& series, const QString& title, double timeSpan) {
+  if (!showsChannelsOf(series)) setSeries(series, title);
+  const Eigen::VectorXd time = series.timeVector();
+  const QVector<double> keys(time.data(), time.data() + time.size());
+  for (const auto* group : {&series.inputs(), &series.outputs()}) {
+    for (const Channel& c : *group) {
+      graph(QString::fromStdString(c.name))
+          ->setData(keys, QVector<double>(c.values.data(), c.values.data() + c.values.size()),
+                    true);
+    }
+  }
+  resetView();
+  if (timeSpan > 0.0) {
+    for (QCPAxisRect* rect : plot_->axisRects())
+      rect->axis(QCPAxis::atBottom)->setRange(series.t0(), series.t0() + timeSpan);
+    plot_->replot();
+  }
+}
+
 void TimeSeriesPlot::resetView() {
   plot_->rescaleAxes();
   // A little head room so that traces at the limits (PRBS levels) are not drawn on the frame.

@@ -26,6 +26,11 @@ class TimeSeriesPlot : public QWidget {
   /// Replaces what is shown by the channels of `series`; `title` (e.g. the file name) is drawn
   /// above the panels when not empty.
   void setSeries(const TimeSeries& series, const QString& title = {});
+  /// Replaces the data of the graphs in place when `series` has the same channels as what is
+  /// shown (a live record growing), else does setSeries(series, title). The time axis then spans
+  /// [0, timeSpan] when timeSpan > 0 (the run's planned duration), else the data; value axes
+  /// follow the data.
+  void updateSeries(const TimeSeries& series, const QString& title = {}, double timeSpan = 0.0);
   /// Removes every panel and graph.
   void clear();
 
@@ -47,6 +52,7 @@ class TimeSeriesPlot : public QWidget {
   QCPAxisRect* addPanel(const std::vector<Channel>& channels, const QString& role,
                         const Eigen::VectorXd& time, int& colorIndex);
   void showContextMenu(const QPoint& pos);
+  bool showsChannelsOf(const TimeSeries& series) const;
 
   QCustomPlot* plot_;
 };
