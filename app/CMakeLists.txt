@@ -5,6 +5,7 @@ add_library(airmotor_workbench_lib STATIC
   workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
   workbench/settings.h
   workbench/loop_job.h workbench/loop_job.cpp
+  docks/acquisition_dock.h docks/acquisition_dock.cpp
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -19,6 +20,7 @@ add_library(airmotor_cli_lib STATIC
   cli/commands.h
   cli/signal_options.h cli/signal_options.cpp
   cli/excite_command.cpp
+  cli/acquire_command.cpp
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io)

@@ -15,4 +15,8 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
 /// The usage text of `airmotor excite`.
 std::string exciteUsage();
 
+/// `airmotor acquire`: runs an excitation through a plant, recording t,u,y as it goes.
+int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+std::string acquireUsage();
+
 }  // namespace airmotor::cli

@@ -13,6 +13,7 @@ const char* kUsage =
 
 Commands:
   excite    write an excitation signal (PRBS, APRBS, step, multisine) as CSV
+  acquire   run an excitation through the simulated air motor and record t,u,y
 
 Every command accepts --json (one JSON object on stdout). Exit codes: 0 success, 1 failure at
 run time (bad file, numerical failure), 2 usage error (unknown option, bad value).
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     return airmotor::cli::kSuccess;
   }
   if (command == "excite") return airmotor::cli::runExcite(args, std::cout, std::cerr);
+  if (command == "acquire") return airmotor::cli::runAcquire(args, std::cout, std::cerr);
   std::cerr << "airmotor: unknown command '" << command << "' (airmotor --help lists them)\n";
   return airmotor::cli::kUsage;
 }

@@ -69,6 +69,3 @@ class LoopJob : public QObject {
 };
 
 }  // namespace airmotor
-
-Q_DECLARE_METATYPE(airmotor::TimeSeries)
-Q_DECLARE_METATYPE(airmotor::SampleLoopSummary)

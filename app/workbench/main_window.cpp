@@ -16,6 +16,9 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <cstring>
+
+#include "docks/acquisition_dock.h"
 #include "excitation/excitation_designer.h"
 #include "plot/plot_export.h"
 #include "plot/time_series_plot.h"
@@ -107,13 +110,29 @@ void MainWindow::createDocks() {
   for (const DockSpec& spec : kDocks) {
     auto* dock = new QDockWidget(tr(spec.title), this);
     dock->setObjectName(QString::fromLatin1(spec.objectName));
-    auto* label = new QLabel(tr(spec.purpose));
-    label->setWordWrap(true);
-    label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-    label->setMargin(8);
-    dock->setWidget(label);
+    if (std::strcmp(spec.objectName, "AcquisitionDock") == 0) {
+      acquisition_ = new AcquisitionDock;
+      acquisition_->setToolTip(tr(spec.purpose));
+      dock->setWidget(acquisition_);
+    } else {
+      auto* label = new QLabel(tr(spec.purpose));
+      label->setWordWrap(true);
+      label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+      label->setMargin(8);
+      dock->setWidget(label);
+    }
     docks_ << dock;
   }
+  connect(acquisition_, &AcquisitionDock::liveRecord, this,
+          [this](const TimeSeries& record, double duration) {
+            plot_->updateSeries(record, tr("Acquisition (running)"), duration);
+            centre_->setCurrentWidget(plot_);
+          });
+  connect(acquisition_, &AcquisitionDock::recordFinished, this,
+          [this](const TimeSeries& record, const QString& path, const QString& message) {
+            if (!record.empty()) showDataSet(record, QFileInfo(path).fileName());
+            statusBar()->showMessage(message, 15000);
+          });
   addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
   addDockWidget(Qt::RightDockWidgetArea, docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);
@@ -126,6 +145,9 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open data (CSV)..."), QKeySequence::Open, this,
                   &MainWindow::openDataInteractively);
+  saveData_ = file->addAction(tr("&Save data as CSV..."), QKeySequence::Save, this,
+                              &MainWindow::saveDataInteractively);
+  saveData_->setEnabled(false);
   QMenu* exportMenu = file->addMenu(tr("&Export plot"));
   for (const char* suffix : {"png", "pdf", "svg"}) {
     const QString s = QString::fromLatin1(suffix);
@@ -195,13 +217,29 @@ void MainWindow::finishLoad() {
     box->open();
     return;
   }
-  data_ = std::move(result).value();
-  const QString name = QFileInfo(loadingPath_).fileName();
+  showDataSet(std::move(result).value(), QFileInfo(loadingPath_).fileName());
+  emit dataLoaded(loadingPath_);
+}
+
+void MainWindow::showDataSet(TimeSeries data, const QString& name) {
+  data_ = std::move(data);
+  dataName_ = name;
   plot_->setSeries(data_, name);
   centre_->setCurrentWidget(plot_);
   dataInfo_->setText(QStringLiteral("%1: %2").arg(name, describe(data_)));
   setWindowTitle(tr("%1 - Air Motor Workbench").arg(name));
-  emit dataLoaded(loadingPath_);
+  saveData_->setEnabled(true);
+}
+
+void MainWindow::saveDataInteractively() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save data"), QDir(kDataDir.get()).filePath(dataName_), tr("CSV data (*.csv)"));
+  if (path.isEmpty()) return;
+  if (Status s = writeCsv(path, data_); !s) {
+    QMessageBox::warning(this, tr("Save failed"), QString::fromStdString(s.message()));
+    return;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 10000);
 }
 
 ExcitationDesigner* MainWindow::excitationDesigner() {

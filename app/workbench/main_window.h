@@ -13,6 +13,7 @@ class QStackedWidget;
 
 namespace airmotor {
 
+class AcquisitionDock;
 class ExcitationDesigner;
 class TimeSeriesPlot;
 
@@ -32,12 +33,15 @@ class MainWindow : public QMainWindow {
   /// Loads `path` with these options off the GUI thread, without a dialog.
   void loadData(const QString& path, const CsvReadOptions& options);
 
+  /// Shows `data` as the current data set (plot, status bar, File > Save data).
+  void showDataSet(TimeSeries data, const QString& name);
   /// The data set on display (empty before the first load).
   const TimeSeries& data() const { return data_; }
   TimeSeriesPlot* dataPlot() const { return plot_; }
   QDockWidget* dock(const QString& objectName) const;
   /// The excitation designer window (created on first use).
   ExcitationDesigner* excitationDesigner();
+  AcquisitionDock* acquisitionDock() const { return acquisition_; }
   /// Shows the excitation designer window (Tools > Excitation designer).
   void showExcitationDesigner();
 
@@ -54,6 +58,7 @@ class MainWindow : public QMainWindow {
   void openDataInteractively();
   void exportPlot(const QString& suffix);
   void finishLoad();
+  void saveDataInteractively();
   void saveWindowState() const;
   void restoreWindowState();
 
@@ -63,7 +68,10 @@ class MainWindow : public QMainWindow {
   QDialog* designerDialog_ = nullptr;
   ExcitationDesigner* designer_ = nullptr;
   QList<QDockWidget*> docks_;
+  AcquisitionDock* acquisition_ = nullptr;
+  QAction* saveData_ = nullptr;
   TimeSeries data_;
+  QString dataName_;
   QString loadingPath_;
   QFutureWatcher<Result<TimeSeries>> loader_;
 };

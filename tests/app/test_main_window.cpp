@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <QtTest>
 
+#include "docks/acquisition_dock.h"
 #include "plot/time_series_plot.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
@@ -43,8 +44,9 @@ class TestMainWindow : public QObject {
 
   void hasTheFiveWorkflowDocks() {
     MainWindow window;
-    for (const char* name :
-         {"AcquisitionDock", "TrainingDock", "ValidationDock", "AnfisDock", "ControlDock"}) {
+    QVERIFY(window.dock("AcquisitionDock"));
+    QCOMPARE(window.dock("AcquisitionDock")->widget(), window.acquisitionDock());
+    for (const char* name : {"TrainingDock", "ValidationDock", "AnfisDock", "ControlDock"}) {
       QDockWidget* dock = window.dock(name);
       QVERIFY2(dock, name);
       auto* label = qobject_cast<QLabel*>(dock->widget());
@@ -98,14 +100,14 @@ class TestMainWindow : public QObject {
     {
       MainWindow window;
       window.show();
-      window.resize(1111, 777);
+      window.resize(1511, 911);
       window.dock("ControlDock")->hide();
       window.close();  // saves the state
     }
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QCOMPARE(window.size(), QSize(1111, 777));
+    QCOMPARE(window.size(), QSize(1511, 911));
     QVERIFY(window.dock("ControlDock")->isHidden());
     QVERIFY(!window.dock("TrainingDock")->isHidden());
   }

@@ -1,0 +1,205 @@
+// `airmotor acquire`: runs an excitation through a plant and records t,u,y as it goes.
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <thread>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/signal_options.h"
+#include "io/csv.h"
+#include "io/csv_stream.h"
+#include "io/plant_spec.h"
+#include "plant/sample_loop.h"
+
+namespace airmotor::cli {
+
+std::string acquireUsage() {
+  return R"(usage: airmotor acquire --plant sim[:PRESET] (--signal ... | --input FILE.csv [--u COL])
+                        [--ts S] --duration S [--realtime] [--seed K] [--json] --out FILE.csv
+
+Runs an excitation through the plant and records the columns t,u,y (u in the plant's input
+units, DAC counts for the simulator; y its measured output, rev/min), writing every sample to
+--out as it arrives: after a failure or Ctrl-C the file holds every sample recorded before it.
+  --plant       sim = sim:low, sim:medium, sim:high (the simulated air motor at a preset), or
+                sim:FILE.json (a preset file)
+  --input FILE  play the column --u (default u) of a CSV file instead of generating a signal
+  --ts S        sample time (default: the preset's)
+  --duration S  how long to record; floor(S / ts) samples
+  --realtime    pace the loop to the sample time, as a real rig runs (default: as fast as
+                the plant computes)
+  --seed K      seeds the plant's noise and the signal (default 1)
+)" + signalOptionsUsage() +
+         R"(  --min, --max  default: the preset's excitation levels
+  --json        print {"samples", "duration", "dropped", "overruns", "out", ...}
+)";
+}
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void onInterrupt(int) {
+  interrupted = true;
+}
+
+}  // namespace
+
+int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  OptionSpec spec{{"plant", "backend", "replay", "input", "u", "t", "ts", "duration", "out"},
+                  {"json", "help", "realtime"}};
+  spec.values.insert(signalOptionNames().begin(), signalOptionNames().end());
+  const auto usageError = [&err](const std::string& message) {
+    err << "airmotor acquire: " << message << '\n';
+    return kUsage;
+  };
+  const auto failure = [&err](const std::string& message) {
+    err << "airmotor acquire: " << message << '\n';
+    return kFailure;
+  };
+  Result<Args> parsed = Args::parse(arguments, spec);
+  if (!parsed) return usageError(parsed.message());
+  const Args& args = *parsed;
+  if (args.flag("help")) {
+    out << acquireUsage();
+    return kSuccess;
+  }
+  if (args.has("backend"))
+    return usageError("--backend: hardware backends are not in this build yet; use --plant sim");
+  if (args.has("replay"))
+    return usageError("--replay: replaying a record is not in this build yet; use --plant sim");
+  Result<std::string> plantSpec = args.required("plant");
+  if (!plantSpec) return usageError(plantSpec.message());
+  Result<PlantPreset> preset = describePlant(*plantSpec);
+  if (!preset) return usageError("--plant: " + preset.message());
+  if (args.has("input") == args.has("signal"))
+    return usageError("give either --signal (and its options) or --input FILE.csv");
+
+  Result<double> ts = args.number("ts", preset->ts);
+  if (!ts) return usageError(ts.message());
+  if (*ts <= 0) return usageError("--ts: expected a positive number of seconds");
+  if (!args.has("duration")) return usageError("--duration is required");
+  Result<double> duration = args.number("duration", 0);
+  if (!duration) return usageError(duration.message());
+  const double count = std::floor(*duration / *ts + 1e-9);
+  if (count < 1 || count > 1e9)
+    return usageError("--duration: expected at least one sample time (" + std::to_string(*ts) +
+                      " s) and at most 1e9 samples");
+  const auto samples = static_cast<Eigen::Index>(count);
+  Result<std::string> outPath = args.required("out");
+  if (!outPath) return usageError(outPath.message());
+  if (QString::fromStdString(*outPath).endsWith(QStringLiteral(".airmotor")))
+    return usageError("--out: project files (.airmotor) are not in this build yet; write a .csv");
+  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
+  if (!seed) return usageError(seed.message());
+
+  // The input: generated, or a column of a file at the same sample time.
+  Eigen::VectorXd input;
+  std::string signalName;
+  if (args.has("signal")) {
+    ExcitationSpec s;
+    s.min = preset->uMin;
+    s.max = preset->uMax;
+    s.seed = static_cast<std::uint64_t>(*seed);
+    if (Status st = readSignalOptions(args, s); !st) return usageError(st.message());
+    s.samples = samples;
+    s.ts = *ts;
+    Result<TimeSeries> signal = generateSignal(s, "u", "");
+    if (!signal) return usageError(signal.message());
+    input = signal->u();
+    signalName = std::string(signalKindName(s.kind));
+  } else {
+    const std::string file = *args.value("input");
+    CsvReadOptions read;
+    read.inputColumns = {args.value("u").value_or("u")};
+    read.outputColumns.clear();
+    read.timeColumn = args.value("t").value_or("");
+    read.ts = args.has("ts") ? *ts : 0.0;
+    Result<TimeSeries> signal = readCsv(QString::fromStdString(file), read);
+    if (!signal) return failure(signal.message());
+    if (std::abs(signal->ts() - *ts) > 1e-9 * *ts) {
+      return failure(file + ": sample time " + std::to_string(signal->ts()) +
+                     " s differs from the acquisition's " + std::to_string(*ts) +
+                     " s (give --ts, or resample the file)");
+    }
+    if (signal->size() < samples) {
+      return failure(file + ": has " + std::to_string(signal->size()) + " samples, --duration " +
+                     "needs " + std::to_string(samples));
+    }
+    input = signal->u().head(samples);
+    signalName = "file " + file;
+  }
+
+  Result<std::unique_ptr<Plant>> plant = openPlant(*plantSpec, static_cast<std::uint64_t>(*seed));
+  if (!plant) return failure(plant.message());
+  if (Status st = (*plant)->setTs(*ts); !st) return usageError("--ts: " + st.message());
+  const SignalInfo in = (*plant)->input();
+  const SignalInfo measured = (*plant)->output();
+
+  std::string command = "airmotor acquire";
+  for (const std::string& a : arguments)
+    command += ' ' + a;
+  Result<TimeSeries> layout = TimeSeries::create(*ts, {{"u", in.unit, Eigen::VectorXd(0)}},
+                                                 {{"y", measured.unit, Eigen::VectorXd(0)}});
+  Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
+      QString::fromStdString(*outPath), layout->withMetadata("source", command)
+                                            .withMetadata("plant", (*plant)->name())
+                                            .withMetadata("signal", signalName)
+                                            .withMetadata("seed", std::to_string(*seed)));
+  if (!writer) return failure(writer.message());
+
+  SampleLoopOptions options;
+  options.samples = samples;
+  options.realtime = args.flag("realtime");
+  options.sink = [&writer](const LoopSample& s) {
+    const double row[] = {s.u, s.y};
+    return (*writer)->append(s.t, row);
+  };
+  // Ctrl-C or SIGTERM ends the run after the current sample; what was recorded stays on disk.
+  std::stop_source stop;
+  interrupted = false;
+  auto previousInt = std::signal(SIGINT, onInterrupt);
+  auto previousTerm = std::signal(SIGTERM, onInterrupt);
+  std::jthread watcher([&stop](std::stop_token done) {
+    while (!done.stop_requested()) {
+      if (interrupted) stop.request_stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  const SampleLoopSummary summary =
+      runSampleLoop(**plant, playSignal(std::move(input)), options, stop.get_token());
+  watcher.request_stop();
+  watcher.join();
+  std::signal(SIGINT, previousInt);
+  std::signal(SIGTERM, previousTerm);
+  const Status closed = (*writer)->close();
+
+  if (summary.end != LoopEnd::Completed) {
+    return failure(
+        (summary.end == LoopEnd::Cancelled ? std::string("interrupted") : summary.message) +
+        " after " + std::to_string(summary.samples) + " samples; they are in " + *outPath);
+  }
+  if (!closed) return failure(closed.message());
+  if (args.flag("json")) {
+    const QJsonObject o{{"samples", double(summary.samples)},
+                        {"duration", double(summary.samples) * *ts},
+                        {"dropped", 0},
+                        {"overruns", double(summary.overruns)},
+                        {"max_latency", summary.maxLatency},
+                        {"wall_seconds", summary.wallSeconds},
+                        {"ts", *ts},
+                        {"plant", QString::fromStdString((*plant)->name())},
+                        {"out", QString::fromStdString(*outPath)}};
+    out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
+  } else {
+    out << "recorded " << summary.samples << " samples (" << double(summary.samples) * *ts
+        << " s) from " << (*plant)->name() << " to " << *outPath << '\n';
+  }
+  return kSuccess;
+}
+
+}  // namespace airmotor::cli

@@ -1,0 +1,237 @@
+#include "docks/acquisition_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "excitation/excitation_designer.h"
+#include "workbench/loop_job.h"
+
+namespace airmotor {
+
+AcquisitionDock::AcquisitionDock(QWidget* parent)
+    : QWidget(parent),
+      plant_(new QComboBox),
+      excitation_(new QLabel),
+      design_(new QPushButton(tr("Design..."))),
+      ts_(new QDoubleSpinBox),
+      duration_(new QDoubleSpinBox),
+      realtime_(new QCheckBox(tr("Real time (paced like the rig)"))),
+      seed_(new QSpinBox),
+      start_(new QPushButton(tr("Start"))),
+      stop_(new QPushButton(tr("Stop"))),
+      progress_(new QProgressBar),
+      status_(new QLabel),
+      designerDialog_(new QDialog(this)),
+      designer_(new ExcitationDesigner),
+      job_(new LoopJob(this)),
+      recordFolder_(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                    QStringLiteral("/records")),
+      presets_(simulatorPresets()) {
+  for (const PlantPreset& p : presets_)
+    plant_->addItem(QString::fromStdString(p.label), QString::fromStdString(p.spec));
+  plant_->setToolTip(
+      tr("The plant to excite. Hardware rigs (Firmata, Modbus) will join this list."));
+  ts_->setRange(0.001, 60);
+  ts_->setDecimals(3);
+  ts_->setSuffix(tr(" s"));
+  duration_->setRange(0.01, 86400);
+  duration_->setDecimals(2);
+  duration_->setSuffix(tr(" s"));
+  duration_->setValue(60);
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  seed_->setValue(1);
+  seed_->setToolTip(tr("Seeds the simulator's noise and supply fluctuation"));
+  excitation_->setWordWrap(true);
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  stop_->setEnabled(false);
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+
+  auto* excitationRow = new QHBoxLayout;
+  excitationRow->addWidget(excitation_, 1);
+  excitationRow->addWidget(design_);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Plant"), plant_);
+  form->addRow(tr("Excitation"), excitationRow);
+  form->addRow(tr("Sample time"), ts_);
+  form->addRow(tr("Duration"), duration_);
+  form->addRow(tr("Seed"), seed_);
+  form->addRow(QString(), realtime_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(stop_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(status_);
+  layout->addStretch(1);
+
+  designerDialog_->setWindowTitle(tr("Excitation for the acquisition"));
+  auto* close = new QDialogButtonBox(QDialogButtonBox::Close);
+  connect(close, &QDialogButtonBox::rejected, designerDialog_, &QDialog::hide);
+  auto* dialogLayout = new QVBoxLayout(designerDialog_);
+  dialogLayout->addWidget(designer_);
+  dialogLayout->addWidget(close);
+  designerDialog_->resize(1000, 560);
+
+  connect(plant_, &QComboBox::currentIndexChanged, this, &AcquisitionDock::plantChanged);
+  connect(design_, &QPushButton::clicked, designerDialog_, &QDialog::show);
+  connect(designer_, &ExcitationDesigner::signalChanged, this,
+          &AcquisitionDock::updateExcitationSummary);
+  connect(ts_, &QDoubleSpinBox::valueChanged, this, &AcquisitionDock::updateExcitationSummary);
+  connect(duration_, &QDoubleSpinBox::valueChanged, this,
+          &AcquisitionDock::updateExcitationSummary);
+  connect(start_, &QPushButton::clicked, this, &AcquisitionDock::start);
+  connect(stop_, &QPushButton::clicked, this, &AcquisitionDock::stop);
+  connect(job_, &LoopJob::updated, this, [this](Eigen::Index done, Eigen::Index total) {
+    progress_->setValue(total > 0 ? static_cast<int>(1000 * done / total) : 0);
+    emit liveRecord(job_->recordSoFar(), duration_->value());
+  });
+  connect(job_, &LoopJob::finished, this, &AcquisitionDock::finished);
+  plantChanged();
+}
+
+AcquisitionDock::~AcquisitionDock() = default;
+
+void AcquisitionDock::setPlant(const QString& spec) {
+  const int i = plant_->findData(spec);
+  if (i >= 0) plant_->setCurrentIndex(i);
+}
+
+QString AcquisitionDock::plant() const {
+  return plant_->currentData().toString();
+}
+
+void AcquisitionDock::setTiming(double ts, double duration, bool realtime) {
+  ts_->setValue(ts);
+  duration_->setValue(duration);
+  realtime_->setChecked(realtime);
+}
+
+QString AcquisitionDock::statusText() const {
+  return status_->text();
+}
+
+void AcquisitionDock::setRecordFolder(const QString& folder) {
+  recordFolder_ = folder;
+}
+
+bool AcquisitionDock::isRunning() const {
+  return job_->isRunning();
+}
+
+// A new plant brings the excitation levels and sample time its preset suggests.
+void AcquisitionDock::plantChanged() {
+  Result<PlantPreset> preset = describePlant(plant().toStdString());
+  if (!preset) {
+    status_->setText(QString::fromStdString(preset.message()));
+    return;
+  }
+  ExcitationSpec spec = designer_->spec();
+  spec.min = preset->uMin;
+  spec.max = preset->uMax;
+  spec.ts = preset->ts;
+  designer_->setUnit(QStringLiteral("counts"));
+  designer_->setSpec(spec);
+  ts_->setValue(preset->ts);
+  status_->setText(QString::fromStdString(preset->description));
+  updateExcitationSummary();
+}
+
+void AcquisitionDock::updateExcitationSummary() {
+  const ExcitationSpec s = designer_->spec();
+  excitation_->setText(tr("%1 from %2 to %3")
+                           .arg(QString::fromUtf8(signalKindName(s.kind).data()).toUpper())
+                           .arg(s.min)
+                           .arg(s.max));
+}
+
+QString AcquisitionDock::newRecordPath() const {
+  QDir().mkpath(recordFolder_);
+  return QDir(recordFolder_)
+      .filePath(
+          QStringLiteral("acquisition-%1.csv")
+              .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"))));
+}
+
+bool AcquisitionDock::start() {
+  if (job_->isRunning()) return false;
+  const auto fail = [this](const QString& message) {
+    status_->setText(message);
+    return false;
+  };
+  ExcitationSpec spec = designer_->spec();
+  spec.ts = ts_->value();
+  spec.samples =
+      std::max<Eigen::Index>(1, std::llround(std::floor(duration_->value() / spec.ts + 1e-9)));
+  Result<TimeSeries> signal = generateExcitation(spec);
+  if (!signal) return fail(tr("Excitation: %1").arg(QString::fromStdString(signal.message())));
+  Result<std::unique_ptr<Plant>> opened =
+      openPlant(plant().toStdString(), static_cast<std::uint64_t>(seed_->value()));
+  if (!opened) return fail(QString::fromStdString(opened.message()));
+  if (Status s = (*opened)->setTs(spec.ts); !s) return fail(QString::fromStdString(s.message()));
+  SampleLoopOptions options;
+  options.samples = spec.samples;
+  options.realtime = realtime_->isChecked();
+  const QString path = newRecordPath();
+  if (Status s = job_->start(std::move(opened).value(), playSignal(signal->u()), options, path); !s)
+    return fail(QString::fromStdString(s.message()));
+  status_->setText(tr("Recording to %1").arg(QDir::toNativeSeparators(path)));
+  setRunning(true);
+  return true;
+}
+
+void AcquisitionDock::stop() {
+  job_->stop();
+}
+
+void AcquisitionDock::setRunning(bool running) {
+  start_->setEnabled(!running);
+  stop_->setEnabled(running);
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{plant_, design_, ts_, duration_, realtime_, seed_})
+    w->setEnabled(!running);
+}
+
+void AcquisitionDock::finished(const TimeSeries& record, const SampleLoopSummary& summary) {
+  setRunning(false);
+  QString message;
+  switch (summary.end) {
+    case LoopEnd::Completed:
+      message = tr("Recorded %1 samples to %2").arg(record.size()).arg(job_->recordPath());
+      if (summary.overruns > 0)
+        message += tr(" (%1 samples overran their deadline)").arg(summary.overruns);
+      break;
+    case LoopEnd::Cancelled:
+      message =
+          tr("Stopped after %1 samples; they are in %2").arg(record.size()).arg(job_->recordPath());
+      break;
+    case LoopEnd::Failed:
+      message = tr("Failed: %1. The %2 samples before it are in %3")
+                    .arg(QString::fromStdString(summary.message))
+                    .arg(record.size())
+                    .arg(job_->recordPath());
+      break;
+  }
+  progress_->setValue(summary.end == LoopEnd::Completed ? 1000 : progress_->value());
+  status_->setText(message);
+  emit recordFinished(record, job_->recordPath(), message);
+}
+
+}  // namespace airmotor

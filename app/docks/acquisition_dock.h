@@ -1,0 +1,82 @@
+#pragma once
+
+#include <QWidget>
+
+#include "io/plant_spec.h"
+#include "plant/sample_loop.h"
+#include "signal/time_series.h"
+
+class QCheckBox;
+class QComboBox;
+class QDialog;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace airmotor {
+
+class ExcitationDesigner;
+class LoopJob;
+
+/// The Acquisition dock: pick a plant (the simulated air motor at a preset; hardware backends
+/// plug in here later), design the excitation, set sample time and duration, and run it paced
+/// in real time or as fast as possible. The run happens on a LoopJob thread; the dock reports
+/// the growing record at a bounded rate (`liveRecord`) and, at the end, the whole record
+/// (`recordFinished`), which is also on disk from the first sample on.
+class AcquisitionDock : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit AcquisitionDock(QWidget* parent = nullptr);
+  ~AcquisitionDock() override;
+
+  /// Starts a run with the current settings; false (and the reason in statusText()) when the
+  /// plant cannot be opened, the excitation is invalid or the record file cannot be created.
+  bool start();
+  void stop();
+  bool isRunning() const;
+
+  /// Settings, for tests and for restoring a session.
+  void setPlant(const QString& spec);
+  QString plant() const;
+  void setTiming(double ts, double duration, bool realtime);
+  ExcitationDesigner* excitationDesigner() const { return designer_; }
+  QString statusText() const;
+  /// Folder where records are written as they arrive (default: the user's data folder).
+  void setRecordFolder(const QString& folder);
+
+ signals:
+  /// The record so far, at most ~20 times a second while running; `duration` is the planned one.
+  void liveRecord(const airmotor::TimeSeries& record, double duration);
+  /// The run ended (completed, stopped or failed): every sample, and the file that holds them.
+  void recordFinished(const airmotor::TimeSeries& record, const QString& path,
+                      const QString& message);
+
+ private:
+  void plantChanged();
+  void updateExcitationSummary();
+  void finished(const TimeSeries& record, const SampleLoopSummary& summary);
+  void setRunning(bool running);
+  QString newRecordPath() const;
+
+  QComboBox* plant_;
+  QLabel* excitation_;
+  QPushButton* design_;
+  QDoubleSpinBox* ts_;
+  QDoubleSpinBox* duration_;
+  QCheckBox* realtime_;
+  QSpinBox* seed_;
+  QPushButton* start_;
+  QPushButton* stop_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  QDialog* designerDialog_;
+  ExcitationDesigner* designer_;
+  LoopJob* job_;
+  QString recordFolder_;
+  std::vector<PlantPreset> presets_;
+};
+
+}  // namespace airmotor

@@ -1,0 +1,26 @@
+#include "plant/friction.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace airmotor {
+
+double slidingFriction(const FrictionParameters& f, double speed) {
+  if (speed == 0.0) return 0.0;
+  const double w = std::abs(speed) / f.stribeckVelocity;
+  // Gaussian Stribeck curve (delta = 2) without pow(): it runs in the integrator's inner loop.
+  const double shape =
+      f.stribeckExponent == 2.0 ? std::exp(-w * w) : std::exp(-std::pow(w, f.stribeckExponent));
+  const double magnitude = f.coulombTorque + (f.staticTorque - f.coulombTorque) * shape;
+  return std::copysign(magnitude, speed) + (f.viscous + f.quadratic * std::abs(speed)) * speed;
+}
+
+double stictionFriction(const FrictionParameters& f, double appliedTorque) {
+  return std::clamp(appliedTorque, -f.staticTorque, f.staticTorque);
+}
+
+bool staysStuck(const FrictionParameters& f, double appliedTorque) {
+  return std::abs(appliedTorque) <= f.staticTorque;
+}
+
+}  // namespace airmotor
