@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "docks/acquisition_dock.h"
 #include "workbench/main_window.h"
+#include "workbench/static_map_dialog.h"
 
 namespace {
 
@@ -55,7 +57,12 @@ int main(int argc, char** argv) {
                                 QStringLiteral("COL"));
   const QCommandLineOption designer(QStringLiteral("excitation-designer"),
                                     QStringLiteral("Open the excitation designer at start."));
-  parser.addOptions({inputs, outputs, time, designer});
+  const QCommandLineOption staticMap(QStringLiteral("static-map"),
+                                     QStringLiteral("Open the static map tool and run a sweep."));
+  const QCommandLineOption acquire(QStringLiteral("acquire"),
+                                   QStringLiteral("Start an acquisition on the simulated air motor "
+                                                  "(Acquisition dock settings)."));
+  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire});
   parser.process(app);
 
   airmotor::MainWindow window;
@@ -81,5 +88,13 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(designer))
     QTimer::singleShot(0, &window, [&window] { window.showExcitationDesigner(); });
+  if (parser.isSet(staticMap)) {
+    QTimer::singleShot(0, &window, [&window] {
+      window.showStaticMap();
+      window.staticMapDialog()->run();
+    });
+  }
+  if (parser.isSet(acquire))
+    QTimer::singleShot(0, &window, [&window] { window.acquisitionDock()->start(); });
   return app.exec();
 }

@@ -24,6 +24,7 @@
 #include "plot/time_series_plot.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/settings.h"
+#include "workbench/static_map_dialog.h"
 
 namespace airmotor {
 namespace {
@@ -162,6 +163,7 @@ void MainWindow::createMenus() {
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("&Excitation designer..."), this, &MainWindow::showExcitationDesigner);
+  tools->addAction(tr("&Static map of the air motor..."), this, &MainWindow::showStaticMap);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
@@ -261,6 +263,16 @@ void MainWindow::showExcitationDesigner() {
   excitationDesigner();
   designerDialog_->show();
   designerDialog_->raise();
+}
+
+StaticMapDialog* MainWindow::staticMapDialog() {
+  if (!staticMap_) staticMap_ = new StaticMapDialog(this);
+  return staticMap_;
+}
+
+void MainWindow::showStaticMap() {
+  staticMapDialog()->show();
+  staticMap_->raise();
 }
 
 void MainWindow::exportPlot(const QString& suffix) {

@@ -15,6 +15,7 @@ namespace airmotor {
 
 class AcquisitionDock;
 class ExcitationDesigner;
+class StaticMapDialog;
 class TimeSeriesPlot;
 
 /// The workbench's main window: the data plot in the centre, one dock per workflow step
@@ -44,6 +45,9 @@ class MainWindow : public QMainWindow {
   AcquisitionDock* acquisitionDock() const { return acquisition_; }
   /// Shows the excitation designer window (Tools > Excitation designer).
   void showExcitationDesigner();
+  /// The static map tool (Tools > Static map), created on first use.
+  StaticMapDialog* staticMapDialog();
+  void showStaticMap();
 
  signals:
   void dataLoaded(const QString& path);
@@ -69,6 +73,7 @@ class MainWindow : public QMainWindow {
   ExcitationDesigner* designer_ = nullptr;
   QList<QDockWidget*> docks_;
   AcquisitionDock* acquisition_ = nullptr;
+  StaticMapDialog* staticMap_ = nullptr;
   QAction* saveData_ = nullptr;
   TimeSeries data_;
   QString dataName_;

@@ -15,6 +15,9 @@ PlantPreset describe(const SimPreset& preset) {
   p.ts = preset.ts;
   p.uMin = preset.uMin;
   p.uMax = preset.uMax;
+  p.region = preset.name;
+  p.speedFrom = preset.speedFrom;
+  p.speedTo = preset.speedTo;
   return p;
 }
 

@@ -17,6 +17,9 @@ struct PlantPreset {
   double ts = 0.055;        ///< suggested sample time, s
   double uMin = 0.0;        ///< suggested excitation levels, plant input units
   double uMax = 0.0;
+  std::string region;      ///< "low", "medium", "high": the operating region's name
+  double speedFrom = 0.0;  ///< the region's speed range, output units (rev/min)
+  double speedTo = 0.0;
 };
 
 /// The simulator presets shipped in resources/rigs (sim-low, sim-medium, sim-high), in order.

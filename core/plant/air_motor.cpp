@@ -28,19 +28,24 @@ struct Rule {
   double value;
 };
 
-bool finite(double v) { return std::isfinite(v); }
-bool positive(double v) { return finite(v) && v > 0.0; }
-bool nonNegative(double v) { return finite(v) && v >= 0.0; }
+bool finite(double v) {
+  return std::isfinite(v);
+}
+bool positive(double v) {
+  return finite(v) && v > 0.0;
+}
+bool nonNegative(double v) {
+  return finite(v) && v >= 0.0;
+}
 
 Status checkValve(const IsoValve& v, const char* conductance, const char* ratio,
                   const char* laminar) {
   const Rule rules[] = {
-      {nonNegative(v.sonicConductance), conductance, "must be >= 0 m^3/(s Pa)",
-       v.sonicConductance},
+      {nonNegative(v.sonicConductance), conductance, "must be >= 0 m^3/(s Pa)", v.sonicConductance},
       {finite(v.criticalRatio) && v.criticalRatio >= 0.0 && v.criticalRatio < 1.0, ratio,
        "must be in [0, 1)", v.criticalRatio},
-      {finite(v.laminarRatio) && v.laminarRatio > v.criticalRatio && v.laminarRatio < 1.0,
-       laminar, "must lie between the critical ratio and 1", v.laminarRatio},
+      {finite(v.laminarRatio) && v.laminarRatio > v.criticalRatio && v.laminarRatio < 1.0, laminar,
+       "must lie between the critical ratio and 1", v.laminarRatio},
   };
   for (const Rule& r : rules)
     if (!r.ok) return invalid(r.field, r.rule, r.value);
@@ -67,10 +72,8 @@ Status AirMotorParameters::validate() const {
        "must exceed the atmospheric pressure (absolute Pa)", s.pressure},
       {positive(s.temperature), "supply.temperature", "must be > 0 K", s.temperature},
       {nonNegative(s.fluctuation), "supply.fluctuation", "must be >= 0 Pa", s.fluctuation},
-      {positive(s.fluctuationTime), "supply.fluctuationTime", "must be > 0 s",
-       s.fluctuationTime},
-      {positive(pcv.maxCommandVolts), "pcv.maxCommandVolts", "must be > 0 V",
-       pcv.maxCommandVolts},
+      {positive(s.fluctuationTime), "supply.fluctuationTime", "must be > 0 s", s.fluctuationTime},
+      {positive(pcv.maxCommandVolts), "pcv.maxCommandVolts", "must be > 0 V", pcv.maxCommandVolts},
       {nonNegative(pcv.deadbandVolts) && pcv.deadbandVolts < pcv.maxCommandVolts,
        "pcv.deadbandVolts", "must be in [0, pcv.maxCommandVolts)", pcv.deadbandVolts},
       {nonNegative(pcv.hysteresisVolts), "pcv.hysteresisVolts", "must be >= 0 V",
@@ -78,8 +81,7 @@ Status AirMotorParameters::validate() const {
       {positive(pcv.maxGaugePressure), "pcv.maxGaugePressure", "must be > 0 Pa",
        pcv.maxGaugePressure},
       {positive(pcv.timeConstant), "pcv.timeConstant", "must be > 0 s", pcv.timeConstant},
-      {finite(pcv.supplySensitivity) && pcv.supplySensitivity >= 0.0 &&
-           pcv.supplySensitivity < 1.0,
+      {finite(pcv.supplySensitivity) && pcv.supplySensitivity >= 0.0 && pcv.supplySensitivity < 1.0,
        "pcv.supplySensitivity", "must be in [0, 1)", pcv.supplySensitivity},
       {nonNegative(pcv.minDrop), "pcv.minDrop", "must be >= 0 Pa", pcv.minDrop},
       {positive(m.displacement), "motor.displacement", "must be > 0 m^3", m.displacement},
@@ -91,8 +93,7 @@ Status AirMotorParameters::validate() const {
        "motor.mechanicalEfficiency", "must be in (0, 1]", m.mechanicalEfficiency},
       {positive(m.inertia), "motor.inertia", "must be > 0 kg m^2", m.inertia},
       {nonNegative(m.loadTorque), "motor.loadTorque", "must be >= 0 N m", m.loadTorque},
-      {nonNegative(f.coulombTorque), "friction.coulombTorque", "must be >= 0 N m",
-       f.coulombTorque},
+      {nonNegative(f.coulombTorque), "friction.coulombTorque", "must be >= 0 N m", f.coulombTorque},
       {finite(f.staticTorque) && f.staticTorque >= f.coulombTorque, "friction.staticTorque",
        "must be >= friction.coulombTorque", f.staticTorque},
       {positive(f.stribeckVelocity), "friction.stribeckVelocity", "must be > 0 rad/s",
@@ -100,16 +101,14 @@ Status AirMotorParameters::validate() const {
       {positive(f.stribeckExponent), "friction.stribeckExponent", "must be > 0",
        f.stribeckExponent},
       {nonNegative(f.viscous), "friction.viscous", "must be >= 0 N m s/rad", f.viscous},
-      {nonNegative(f.quadratic), "friction.quadratic", "must be >= 0 N m s^2/rad^2",
-       f.quadratic},
+      {nonNegative(f.quadratic), "friction.quadratic", "must be >= 0 N m s^2/rad^2", f.quadratic},
       {positive(n.pulsesPerRevolution), "sensor.pulsesPerRevolution", "must be > 0",
        n.pulsesPerRevolution},
       {positive(n.fullScaleFrequency), "sensor.fullScaleFrequency", "must be > 0 Hz",
        n.fullScaleFrequency},
       {positive(n.fullScaleVolts), "sensor.fullScaleVolts", "must be > 0 V", n.fullScaleVolts},
       {positive(n.timeConstant), "sensor.timeConstant", "must be > 0 s", n.timeConstant},
-      {n.adcBits >= 1 && n.adcBits <= 24, "sensor.adcBits", "must be in 1..24",
-       double(n.adcBits)},
+      {n.adcBits >= 1 && n.adcBits <= 24, "sensor.adcBits", "must be in 1..24", double(n.adcBits)},
       {nonNegative(n.noiseVolts), "sensor.noiseVolts", "must be >= 0 V", n.noiseVolts},
       {positive(integration.maxStep) && integration.maxStep <= 0.01, "integration.maxStep",
        "must be in (0, 0.01] s", integration.maxStep},
@@ -124,7 +123,9 @@ Status AirMotorParameters::validate() const {
                     "bridge.exhaust.criticalRatio", "bridge.exhaust.laminarRatio");
 }
 
-std::vector<std::string> simPresetNames() { return {"low", "medium", "high"}; }
+std::vector<std::string> simPresetNames() {
+  return {"low", "medium", "high"};
+}
 
 std::optional<SimPreset> simPreset(std::string_view name) {
   SimPreset p;
@@ -137,18 +138,24 @@ std::optional<SimPreset> simPreset(std::string_view name) {
         "nonlinear.";
     p.uMin = -850;
     p.uMax = -650;
+    p.speedFrom = 0;
+    p.speedTo = 380;
   } else if (name == "medium") {
     p.description =
-        "Medium-speed region, about 380-470 rev/min in reverse: -1300..-850 counts; the "
-        "motor runs clear of static friction and the speed starts to saturate.";
-    p.uMin = -1300;
+        "Medium-speed region, about 380-520 rev/min in reverse: -1100..-850 counts; the motor "
+        "runs clear of static friction and the speed starts to saturate.";
+    p.uMin = -1100;
     p.uMax = -850;
+    p.speedFrom = 380;
+    p.speedTo = 520;
   } else if (name == "high") {
     p.description =
-        "High-speed region, about 470 rev/min up to the free speed in reverse: "
-        "-2047..-1300 counts; the flow through the valves limits the speed.";
+        "High-speed region, about 520 rev/min up to the free speed (about 670 rev/min) in "
+        "reverse: -2047..-1100 counts; the flow through the exhaust limits the speed.";
     p.uMin = -2047;
-    p.uMax = -1300;
+    p.uMax = -1100;
+    p.speedFrom = 520;
+    p.speedTo = 700;
   } else {
     return std::nullopt;
   }
@@ -166,8 +173,9 @@ Result<AirMotor> AirMotor::create(const AirMotorParameters& parameters, double t
 
 Result<AirMotor> AirMotor::fromPreset(std::string_view preset) {
   auto p = simPreset(preset);
-  if (!p) return Error{"Unknown simulator preset \"" + std::string(preset) +
-                       "\" (expected low, medium or high)."};
+  if (!p)
+    return Error{"Unknown simulator preset \"" + std::string(preset) +
+                 "\" (expected low, medium or high)."};
   return create(p->motor, p->ts, "sim:" + p->name + " air motor");
 }
 
@@ -178,7 +186,9 @@ AirMotor::AirMotor(const AirMotorParameters& parameters, double ts, std::string 
   friction_.coulombTorque += p_.motor.loadTorque;
 }
 
-std::string AirMotor::name() const { return label_; }
+std::string AirMotor::name() const {
+  return label_;
+}
 
 Status AirMotor::setTs(double ts) {
   if (!std::isfinite(ts) || ts <= 0.0 || ts > 60.0) {
@@ -199,9 +209,13 @@ SignalInfo AirMotor::input() const {
   return {"u", "counts", -half, half - 1.0};
 }
 
-SignalInfo AirMotor::output() const { return {"y", "rev/min", 0.0, p_.fullScaleSpeed()}; }
+SignalInfo AirMotor::output() const {
+  return {"y", "rev/min", 0.0, p_.fullScaleSpeed()};
+}
 
-double AirMotor::speedLsb() const { return p_.fullScaleSpeed() / std::ldexp(1.0, p_.sensor.adcBits); }
+double AirMotor::speedLsb() const {
+  return p_.fullScaleSpeed() / std::ldexp(1.0, p_.sensor.adcBits);
+}
 
 double AirMotor::gaussian() {
   // Box-Muller on the platform-independent uniform source; 1 - u keeps log() finite.
@@ -235,7 +249,7 @@ AirMotor::X AirMotor::derivative(const X& x, bool stuck) const {
   const PortFlows flows = bridgeFlows(bridge_, p_.bridge.supply, p_.bridge.exhaust, x.pPcv, x.pA,
                                       x.pB, p_.supply.atmosphericPressure, temperature);
   // The vanes carry the swept volume from the upstream to the downstream chamber at the
-  // upstream density (eq. 9); positive from A to B.
+  // upstream density (eq. 10 of docs/plant-model.md); positive from A to B.
   const double carried = (x.w >= 0.0 ? x.pA : x.pB) / rt * m.displacement / kTwoPi * x.w;
   const double leak = m.leakage * (x.pA - x.pB);
   const double k = m.polytropicIndex * rt / m.chamberVolume;
@@ -243,12 +257,7 @@ AirMotor::X AirMotor::derivative(const X& x, bool stuck) const {
   d.pA = k * (flows.intoA - carried - leak);
   d.pB = k * (flows.intoB + carried + leak);
   const double torque = pressureTorque(x);
-  if (stuck)
-    d.w = 0.0;
-  else if (x.w == 0.0)
-    d.w = (torque - stictionFriction(friction_, torque)) / m.inertia;
-  else
-    d.w = (torque - slidingFriction(friction_, x.w)) / m.inertia;
+  d.w = stuck ? 0.0 : (torque - slidingFriction(friction_, x.w, direction_)) / m.inertia;
   d.pPcv = (pcvTarget_ - x.pPcv) / p_.pcv.timeConstant;
   const double gain = p_.sensor.fullScaleVolts * p_.sensor.pulsesPerRevolution /
                       (kTwoPi * p_.sensor.fullScaleFrequency);
@@ -259,8 +268,17 @@ AirMotor::X AirMotor::derivative(const X& x, bool stuck) const {
 void AirMotor::integrateStep() {
   // Karnopp stick logic around a classical RK4 step: a stuck shaft stays at w = 0 while the
   // pressure torque is within the static friction; a sliding shaft whose speed crosses zero
-  // sticks if the torque at that instant cannot keep it moving.
-  if (stuck_ && !staysStuck(friction_, pressureTorque(x_))) stuck_ = false;
+  // sticks if the torque at that instant cannot keep it moving. Within a step the friction
+  // keeps the sign of the direction the step started in (breakaway: the torque's sign).
+  if (stuck_) {
+    const double torque = pressureTorque(x_);
+    if (!staysStuck(friction_, torque)) {
+      stuck_ = false;
+      direction_ = torque > 0.0 ? 1.0 : -1.0;
+    }
+  } else if (x_.w != 0.0) {
+    direction_ = x_.w > 0.0 ? 1.0 : -1.0;
+  }
   const double h = h_;
   auto add = [](const X& a, const X& b, double s) {
     return X{a.pA + s * b.pA, a.pB + s * b.pB, a.w + s * b.w, a.pPcv + s * b.pPcv,
@@ -277,7 +295,7 @@ void AirMotor::integrateStep() {
   next.w += s * (k1.w + 2.0 * k2.w + 2.0 * k3.w + k4.w);
   next.pPcv += s * (k1.pPcv + 2.0 * k2.pPcv + 2.0 * k3.pPcv + k4.pPcv);
   next.vF2v += s * (k1.vF2v + 2.0 * k2.vF2v + 2.0 * k3.vF2v + k4.vF2v);
-  if (!stuck_ && x_.w != 0.0 && (next.w == 0.0 || (next.w > 0.0) != (x_.w > 0.0))) {
+  if (!stuck_ && next.w * direction_ <= 0.0) {
     X rest = next;
     rest.w = 0.0;
     if (staysStuck(friction_, pressureTorque(rest))) {
@@ -304,8 +322,8 @@ double AirMotor::step(double u) {
   const double a = std::exp(-ts_ / p_.supply.fluctuationTime);
   supplyDeviation_ =
       a * supplyDeviation_ + p_.supply.fluctuation * std::sqrt(1.0 - a * a) * gaussian();
-  pcvTarget_ = pcvSetpoint(p_.pcv, play_, p_.supply.pressure + supplyDeviation_,
-                           p_.supply.pressure, p_.supply.atmosphericPressure);
+  pcvTarget_ = pcvSetpoint(p_.pcv, play_, p_.supply.pressure + supplyDeviation_, p_.supply.pressure,
+                           p_.supply.atmosphericPressure);
 
   for (int i = 0; i < substeps_; ++i)
     integrateStep();

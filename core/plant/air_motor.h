@@ -16,7 +16,7 @@ namespace airmotor {
 
 /// Every physical parameter of the simulated rig: D/A, supply, pressure control valve, H-bridge,
 /// vane motor, friction, encoder/F2V/A/D chain and integration. The in-class defaults are the
-/// calibrated default rig (docs/plant-model.md, section 7); SI units, pressures absolute in Pa.
+/// calibrated default rig (docs/plant-model.md, sections 8 and 10); SI units, absolute pressures.
 struct AirMotorParameters {
   struct Dac {
     int bits = 12;                 ///< signed counts -2^(bits-1) .. 2^(bits-1)-1
@@ -31,22 +31,22 @@ struct AirMotorParameters {
   };
   struct Bridge {
     /// PCV plus bridge valve, PCV output -> motor port.
-    IsoValve supply{3.5e-8, 0.3, 0.995};
+    IsoValve supply{8.0e-8, 0.3, 0.995};
     /// Bridge valve plus silencer, motor port -> atmosphere.
-    IsoValve exhaust{3.5e-8, 0.3, 0.995};
+    IsoValve exhaust{4.8e-8, 0.3, 0.995};
   };
   struct Motor {
-    double displacement = 3.5e-4;  ///< swept volume per output-shaft revolution, m^3
-    double chamberVolume = 2.0e-4; ///< each lumped chamber incl. port and line volume, m^3
+    double displacement = 3.5e-4;   ///< swept volume per output-shaft revolution, m^3
+    double chamberVolume = 1.2e-4;  ///< each lumped chamber incl. port and line volume, m^3
     double polytropicIndex = 1.2;
-    double leakage = 4.0e-9;              ///< laminar A <-> B leakage, kg/(s Pa)
+    double leakage = 4.0e-9;  ///< laminar A <-> B leakage, kg/(s Pa)
     double mechanicalEfficiency = 0.9;
-    double inertia = 0.02;  ///< rotor, gearbox and load referred to the shaft, kg m^2
+    double inertia = 0.03;    ///< rotor, gearbox and load referred to the shaft, kg m^2
     double loadTorque = 0.0;  ///< external load opposing rotation (brake-like), N m
   };
   struct Sensor {
     double pulsesPerRevolution = 100.0;  ///< shaft encoder
-    double fullScaleFrequency = 1000.0;  ///< encoder frequency giving fullScaleVolts, Hz
+    double fullScaleFrequency = 1250.0;  ///< encoder frequency giving fullScaleVolts, Hz
     double fullScaleVolts = 5.0;         ///< F2V output range 0..fullScaleVolts, V
     double timeConstant = 0.05;          ///< F2V output filter, s
     int adcBits = 12;                    ///< unipolar A/D over 0..fullScaleVolts
@@ -61,7 +61,7 @@ struct AirMotorParameters {
   PcvParameters pcv;
   Bridge bridge;
   Motor motor;
-  FrictionParameters friction{4.4, 4.0, 3.0, 2.0, 0.03};
+  FrictionParameters friction{4.70, 4.60, 4.0, 2.0, 0.015, 0.0};
   Sensor sensor;
   Integration integration;
 
@@ -77,9 +77,11 @@ struct SimPreset {
   std::string name;
   std::string description;
   AirMotorParameters motor;
-  double ts = 0.055;  ///< s
-  double uMin = 0.0;  ///< suggested PRBS/excitation low level, counts
-  double uMax = 0.0;  ///< suggested PRBS/excitation high level, counts
+  double ts = 0.055;       ///< s
+  double uMin = 0.0;       ///< suggested PRBS/excitation low level, counts
+  double uMax = 0.0;       ///< suggested PRBS/excitation high level, counts
+  double speedFrom = 0.0;  ///< the region's measured-speed range, rev/min (static map bands)
+  double speedTo = 0.0;
 };
 
 /// "low" (the study's region, -850..-650 counts, ts = 0.055 s), "medium", "high"; nullopt for
@@ -90,17 +92,17 @@ std::vector<std::string> simPresetNames();
 
 /// The simulator's full state, for tests and diagnostics.
 struct AirMotorState {
-  double time = 0.0;              ///< s since reset
-  double speed = 0.0;             ///< true signed shaft speed, rad/s (> 0 forward)
-  double speedRevPerMin = 0.0;    ///< the same in rev/min
-  double pressureA = 0.0;         ///< chamber A, Pa absolute
-  double pressureB = 0.0;         ///< chamber B, Pa absolute
-  double pcvPressure = 0.0;       ///< PCV output, Pa absolute
-  double supplyPressure = 0.0;    ///< current (fluctuating) supply, Pa absolute
-  double commandVolts = 0.0;      ///< D/A output magnitude after the PCV's play operator, V
-  double f2vVolts = 0.0;          ///< noise-free F2V output before clipping, V
-  double motorTorque = 0.0;       ///< pressure torque on the shaft, N m
-  bool stuck = true;              ///< held by static friction
+  double time = 0.0;            ///< s since reset
+  double speed = 0.0;           ///< true signed shaft speed, rad/s (> 0 forward)
+  double speedRevPerMin = 0.0;  ///< the same in rev/min
+  double pressureA = 0.0;       ///< chamber A, Pa absolute
+  double pressureB = 0.0;       ///< chamber B, Pa absolute
+  double pcvPressure = 0.0;     ///< PCV output, Pa absolute
+  double supplyPressure = 0.0;  ///< current (fluctuating) supply, Pa absolute
+  double commandVolts = 0.0;    ///< D/A output magnitude after the PCV's play operator, V
+  double f2vVolts = 0.0;        ///< noise-free F2V output before clipping, V
+  double motorTorque = 0.0;     ///< pressure torque on the shaft, N m
+  bool stuck = true;            ///< held by static friction
   BridgeState bridge = BridgeState::Coast;
 };
 
@@ -159,9 +161,10 @@ class AirMotor : public Plant {
   Random random_{1};
   X x_{};
   bool stuck_ = true;
+  double direction_ = 1.0;  // sign of the sliding friction in the current step
   BridgeState bridge_ = BridgeState::Coast;
-  double play_ = 0.0;          // play-operator output, V
-  double pcvTarget_ = 0.0;     // PCV setpoint for the current sample, Pa
+  double play_ = 0.0;       // play-operator output, V
+  double pcvTarget_ = 0.0;  // PCV setpoint for the current sample, Pa
   double supplyDeviation_ = 0.0;
   double time_ = 0.0;
   double measured_ = 0.0;

@@ -5,18 +5,18 @@
 
 namespace airmotor {
 
-double slidingFriction(const FrictionParameters& f, double speed) {
-  if (speed == 0.0) return 0.0;
+double slidingFriction(const FrictionParameters& f, double speed, double direction) {
   const double w = std::abs(speed) / f.stribeckVelocity;
   // Gaussian Stribeck curve (delta = 2) without pow(): it runs in the integrator's inner loop.
   const double shape =
       f.stribeckExponent == 2.0 ? std::exp(-w * w) : std::exp(-std::pow(w, f.stribeckExponent));
   const double magnitude = f.coulombTorque + (f.staticTorque - f.coulombTorque) * shape;
-  return std::copysign(magnitude, speed) + (f.viscous + f.quadratic * std::abs(speed)) * speed;
+  return std::copysign(magnitude, direction) + (f.viscous + f.quadratic * std::abs(speed)) * speed;
 }
 
-double stictionFriction(const FrictionParameters& f, double appliedTorque) {
-  return std::clamp(appliedTorque, -f.staticTorque, f.staticTorque);
+double slidingFriction(const FrictionParameters& f, double speed) {
+  if (speed == 0.0) return 0.0;
+  return slidingFriction(f, speed, speed);
 }
 
 bool staysStuck(const FrictionParameters& f, double appliedTorque) {

@@ -1,8 +1,8 @@
 #pragma once
 
-// Friction of the motor shaft (docs/plant-model.md, section 4): static friction with Karnopp's
-// stick logic, Coulomb friction, the Stribeck effect, viscous and speed-squared friction. Torques in N m,
-// speeds in rad/s.
+// Friction of the motor shaft (docs/plant-model.md, section 5): static friction with Karnopp's
+// stick logic, Coulomb friction, the Stribeck effect, viscous and speed-squared friction. Torques
+// in N m, speeds in rad/s.
 
 namespace airmotor {
 
@@ -22,12 +22,13 @@ struct FrictionParameters {
 /// magnitude tends to T_s.
 double slidingFriction(const FrictionParameters& f, double speed);
 
-/// Karnopp's friction for a shaft at rest (|w| below the stick band): it balances the
-/// applied (driving minus load) torque up to T_s, so the shaft stays at rest; beyond T_s it is
-/// T_s against the applied torque, so the shaft breaks away.
-double stictionFriction(const FrictionParameters& f, double appliedTorque);
+/// The same with the Coulomb/Stribeck part's sign fixed to `direction` (+1 or -1), for an
+/// integrator step that started sliding that way: inside the step the speed may pass zero, and
+/// letting the sign flip there would make the stages of one step disagree about the friction.
+double slidingFriction(const FrictionParameters& f, double speed, double direction);
 
-/// True when a shaft at rest with this applied torque stays stuck (|applied| <= T_s).
+/// Karnopp's stick condition: a shaft at rest stays at rest while the applied (driving minus
+/// load) torque is within the static friction, |applied| <= T_s; the friction then balances it.
 bool staysStuck(const FrictionParameters& f, double appliedTorque);
 
 }  // namespace airmotor

@@ -21,7 +21,7 @@ double isoFlowFunction(double ratio, const IsoValve& valve) {
   if (ratio >= 1.0) return 0.0;
   const double rl = valve.laminarRatio;
   if (ratio <= rl) return subsonic(ratio, b);
-  // Laminar region: the straight line from (rl, phi(rl)) to (1, 0) (eq. 3 in the model doc).
+  // Laminar region: the straight line from (rl, phi(rl)) to (1, 0) (eq. 7 of docs/plant-model.md).
   return subsonic(rl, b) * (1.0 - ratio) / (1.0 - rl);
 }
 

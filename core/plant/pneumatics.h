@@ -1,6 +1,6 @@
 #pragma once
 
-// Pneumatic building blocks of the simulated rig (docs/plant-model.md, section 2): valve mass
+// Pneumatic building blocks of the simulated rig (docs/plant-model.md, sections 1-3): valve mass
 // flow per ISO 6358, the pressure control valve's command path (dead band, play-operator
 // hysteresis, first-order pressure response) and the four-valve H-bridge. Pressures are absolute
 // in Pa, temperatures in K, mass flows in kg/s.
@@ -42,11 +42,11 @@ double playOperator(double input, double previousOutput, double width);
 
 /// The pressure control valve (proportional pressure regulator) driven by the D/A.
 struct PcvParameters {
-  double maxCommandVolts = 10.0;   ///< command for full output pressure, V
-  double deadbandVolts = 2.0;      ///< no output below this command, V
-  double hysteresisVolts = 0.15;   ///< play-operator width on the command, V
-  double maxGaugePressure = 6.0e5; ///< output at maxCommandVolts, Pa above atmosphere
-  double timeConstant = 0.12;      ///< first-order pressure response, s
+  double maxCommandVolts = 10.0;    ///< command for full output pressure, V
+  double deadbandVolts = 2.0;       ///< no output below this command, V
+  double hysteresisVolts = 0.1;     ///< play-operator width on the command, V
+  double maxGaugePressure = 6.0e5;  ///< output at maxCommandVolts, Pa above atmosphere
+  double timeConstant = 0.12;       ///< first-order pressure response, s
   /// Regulator droop: change of the regulated pressure per change of supply pressure (the
   /// "supply pressure effect" of a regulator), dimensionless.
   double supplySensitivity = 0.02;

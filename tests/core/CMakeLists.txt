@@ -6,3 +6,5 @@ airmotor_add_test(test_resample SOURCES test_resample.cpp LIBS airmotor_core LAB
 airmotor_add_test(test_split SOURCES test_split.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_sample_loop SOURCES test_sample_loop.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_static_map SOURCES test_static_map.cpp LIBS airmotor_core LABEL core)
+airmotor_add_test(test_pneumatics SOURCES test_pneumatics.cpp LIBS airmotor_core LABEL core)
+airmotor_add_test(test_air_motor SOURCES test_air_motor.cpp LIBS airmotor_core LABEL core)
