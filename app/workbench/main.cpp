@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption acquire(QStringLiteral("acquire"),
                                    QStringLiteral("Start an acquisition on the simulated air motor "
                                                   "(Acquisition dock settings)."));
-  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire});
+  const QCommandLineOption realtime(QStringLiteral("realtime"),
+                                    QStringLiteral("With --acquire: pace the run in real time."));
+  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime});
   parser.process(app);
 
   airmotor::MainWindow window;
@@ -94,7 +96,9 @@ int main(int argc, char** argv) {
       window.staticMapDialog()->run();
     });
   }
-  if (parser.isSet(acquire))
+  if (parser.isSet(acquire)) {
+    if (parser.isSet(realtime)) window.acquisitionDock()->setTiming(0.055, 60.0, true);
     QTimer::singleShot(0, &window, [&window] { window.acquisitionDock()->start(); });
+  }
   return app.exec();
 }

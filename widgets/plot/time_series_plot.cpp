@@ -143,16 +143,18 @@ void TimeSeriesPlot::updateSeries(const TimeSeries& series, const QString& title
                     true);
     }
   }
-  resetView();
-  if (timeSpan > 0.0) {
-    for (QCPAxisRect* rect : plot_->axisRects())
-      rect->axis(QCPAxis::atBottom)->setRange(series.t0(), series.t0() + timeSpan);
-    plot_->replot();
-  }
+  fitAxes(timeSpan > 0.0 ? QCPRange(series.t0(), series.t0() + timeSpan) : QCPRange());
 }
 
 void TimeSeriesPlot::resetView() {
+  fitAxes(QCPRange());
+}
+
+void TimeSeriesPlot::fitAxes(const QCPRange& time) {
   plot_->rescaleAxes();
+  if (time.size() > 0.0)
+    for (QCPAxisRect* rect : plot_->axisRects())
+      rect->axis(QCPAxis::atBottom)->setRange(time);
   // A little head room so that traces at the limits (PRBS levels) are not drawn on the frame.
   for (QCPAxisRect* rect : plot_->axisRects()) {
     QCPAxis* y = rect->axis(QCPAxis::atLeft);

@@ -10,6 +10,7 @@
 class QCustomPlot;
 class QCPGraph;
 class QCPAxisRect;
+class QCPRange;
 
 namespace airmotor {
 
@@ -53,6 +54,9 @@ class TimeSeriesPlot : public QWidget {
                         const Eigen::VectorXd& time, int& colorIndex);
   void showContextMenu(const QPoint& pos);
   bool showsChannelsOf(const TimeSeries& series) const;
+  /// Fits the value axes to the data and the time axis to `time` (the data when empty); one
+  /// replot.
+  void fitAxes(const QCPRange& time);
 
   QCustomPlot* plot_;
 };
