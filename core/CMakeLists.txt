@@ -13,6 +13,7 @@ add_library(airmotor_core STATIC
   plant/pneumatics.h plant/pneumatics.cpp
   plant/friction.h plant/friction.cpp
   plant/air_motor.h plant/air_motor.cpp
+  plant/air_motor_fields.h plant/air_motor_fields.cpp
   plant/plant.h
   plant/sample_loop.h plant/sample_loop.cpp
   plant/static_map.h plant/static_map.cpp

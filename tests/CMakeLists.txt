@@ -15,7 +15,8 @@ function(airmotor_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     AIRMOTOR_SHARED_DATA="${AIRMOTOR_SHARED_DATA}"
-    AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    AIRMOTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}"
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

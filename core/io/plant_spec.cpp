@@ -1,5 +1,6 @@
 #include "io/plant_spec.h"
 
+#include "io/sim_preset_json.h"
 #include "plant/air_motor.h"
 
 namespace airmotor {
@@ -7,10 +8,12 @@ namespace {
 
 constexpr std::string_view kSimPrefix = "sim";
 
-PlantPreset describe(const SimPreset& preset) {
+// `file` is the preset file for a preset read from one, else empty.
+PlantPreset describe(const SimPreset& preset, const std::string& file = {}) {
   PlantPreset p;
-  p.spec = "sim:" + preset.name;
-  p.label = "Simulated air motor, " + preset.name + " speed";
+  p.spec = file.empty() ? "sim:" + preset.name : "sim:" + file;
+  p.label = file.empty() ? "Simulated air motor, " + preset.name + " speed"
+                         : "Simulated air motor, preset '" + preset.name + "' from " + file;
   p.description = preset.description;
   p.ts = preset.ts;
   p.uMin = preset.uMin;
@@ -21,12 +24,15 @@ PlantPreset describe(const SimPreset& preset) {
   return p;
 }
 
-// The preset a spec names: "sim" is "sim:low".
+// The preset a spec names: "sim" is "sim:low"; "sim:FILE.json" reads a preset file.
 Result<SimPreset> presetOf(const std::string& spec) {
   if (spec.rfind(kSimPrefix, 0) != 0 || (spec.size() > 3 && spec[3] != ':')) {
-    return Error{"unknown plant '" + spec + "' (expected sim, sim:low, sim:medium or sim:high)"};
+    return Error{"unknown plant '" + spec +
+                 "' (expected sim, sim:low, sim:medium, sim:high or sim:FILE.json)"};
   }
   const std::string name = spec.size() > 4 ? spec.substr(4) : "low";
+  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0)
+    return readSimPreset(QString::fromStdString(name));
   if (std::optional<SimPreset> preset = simPreset(name)) return *preset;
   std::string known;
   for (const std::string& n : simPresetNames())
@@ -46,7 +52,8 @@ std::vector<PlantPreset> simulatorPresets() {
 Result<PlantPreset> describePlant(const std::string& spec) {
   Result<SimPreset> preset = presetOf(spec);
   if (!preset) return preset.error();
-  return describe(*preset);
+  const bool fromFile = spec.size() > 4 && spec.compare(spec.size() - 5, 5, ".json") == 0;
+  return describe(*preset, fromFile ? spec.substr(4) : std::string());
 }
 
 Result<std::unique_ptr<Plant>> openPlant(const std::string& spec, std::uint64_t seed) {

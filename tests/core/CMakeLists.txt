@@ -8,3 +8,4 @@ airmotor_add_test(test_sample_loop SOURCES test_sample_loop.cpp LIBS airmotor_co
 airmotor_add_test(test_static_map SOURCES test_static_map.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_pneumatics SOURCES test_pneumatics.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_air_motor SOURCES test_air_motor.cpp LIBS airmotor_core LABEL core)
+airmotor_add_test(test_air_motor_fields SOURCES test_air_motor_fields.cpp LIBS airmotor_core LABEL core)
