@@ -7,6 +7,7 @@ add_library(airmotor_workbench_lib STATIC
   workbench/loop_job.h workbench/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   workbench/static_map_dialog.h workbench/static_map_dialog.cpp
+  workbench/plant_parameters_dialog.h workbench/plant_parameters_dialog.cpp
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

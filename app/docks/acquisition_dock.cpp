@@ -19,6 +19,7 @@
 
 #include "excitation/excitation_designer.h"
 #include "workbench/loop_job.h"
+#include "workbench/plant_parameters_dialog.h"
 
 namespace airmotor {
 
@@ -27,6 +28,7 @@ AcquisitionDock::AcquisitionDock(QWidget* parent)
       plant_(new QComboBox),
       excitation_(new QLabel),
       design_(new QPushButton(tr("Design..."))),
+      parameters_(new QPushButton(tr("Parameters..."))),
       ts_(new QDoubleSpinBox),
       duration_(new QDoubleSpinBox),
       realtime_(new QCheckBox(tr("Real time (paced like the rig)"))),
@@ -62,11 +64,15 @@ AcquisitionDock::AcquisitionDock(QWidget* parent)
   progress_->setRange(0, 1000);
   progress_->setValue(0);
 
+  parameters_->setToolTip(tr("Edit every parameter of the simulated rig and save it as a preset"));
+  auto* plantRow = new QHBoxLayout;
+  plantRow->addWidget(plant_, 1);
+  plantRow->addWidget(parameters_);
   auto* excitationRow = new QHBoxLayout;
   excitationRow->addWidget(excitation_, 1);
   excitationRow->addWidget(design_);
   auto* form = new QFormLayout;
-  form->addRow(tr("Plant"), plant_);
+  form->addRow(tr("Plant"), plantRow);
   form->addRow(tr("Excitation"), excitationRow);
   form->addRow(tr("Sample time"), ts_);
   form->addRow(tr("Duration"), duration_);
@@ -92,6 +98,7 @@ AcquisitionDock::AcquisitionDock(QWidget* parent)
 
   connect(plant_, &QComboBox::currentIndexChanged, this, &AcquisitionDock::plantChanged);
   connect(design_, &QPushButton::clicked, designerDialog_, &QDialog::show);
+  connect(parameters_, &QPushButton::clicked, this, &AcquisitionDock::editParameters);
   connect(designer_, &ExcitationDesigner::signalChanged, this,
           &AcquisitionDock::updateExcitationSummary);
   connect(ts_, &QDoubleSpinBox::valueChanged, this, &AcquisitionDock::updateExcitationSummary);
@@ -112,6 +119,28 @@ AcquisitionDock::~AcquisitionDock() = default;
 void AcquisitionDock::setPlant(const QString& spec) {
   const int i = plant_->findData(spec);
   if (i >= 0) plant_->setCurrentIndex(i);
+}
+
+bool AcquisitionDock::addPlant(const QString& spec) {
+  Result<PlantPreset> preset = describePlant(spec.toStdString());
+  if (!preset) {
+    status_->setText(QString::fromStdString(preset.message()));
+    return false;
+  }
+  if (plant_->findData(spec) < 0) plant_->addItem(QString::fromStdString(preset->label), spec);
+  setPlant(spec);
+  return true;
+}
+
+void AcquisitionDock::editParameters() {
+  Result<SimPreset> preset = simulatorPresetOf(plant().toStdString());
+  if (!preset) {
+    status_->setText(QString::fromStdString(preset.message()));
+    return;
+  }
+  PlantParametersDialog dialog(*preset, this);
+  if (dialog.exec() == QDialog::Accepted && !dialog.savedPath().isEmpty())
+    addPlant(QStringLiteral("sim:") + dialog.savedPath());
 }
 
 QString AcquisitionDock::plant() const {
@@ -204,8 +233,8 @@ void AcquisitionDock::stop() {
 void AcquisitionDock::setRunning(bool running) {
   start_->setEnabled(!running);
   stop_->setEnabled(running);
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{plant_, design_, ts_, duration_, realtime_, seed_})
+  for (QWidget* w : std::initializer_list<QWidget*>{plant_, parameters_, design_, ts_, duration_,
+                                                    realtime_, seed_})
     w->setEnabled(!running);
 }
 

@@ -40,6 +40,11 @@ class AcquisitionDock : public QWidget {
 
   /// Settings, for tests and for restoring a session.
   void setPlant(const QString& spec);
+  /// Adds a plant spec (e.g. "sim:/path/preset.json") to the choices and selects it; false and
+  /// the reason in statusText() when the spec does not describe a plant.
+  bool addPlant(const QString& spec);
+  /// Opens the parameter editor for the current plant (the Parameters... button).
+  void editParameters();
   QString plant() const;
   void setTiming(double ts, double duration, bool realtime);
   ExcitationDesigner* excitationDesigner() const { return designer_; }
@@ -64,6 +69,7 @@ class AcquisitionDock : public QWidget {
   QComboBox* plant_;
   QLabel* excitation_;
   QPushButton* design_;
+  QPushButton* parameters_;
   QDoubleSpinBox* ts_;
   QDoubleSpinBox* duration_;
   QCheckBox* realtime_;

@@ -49,6 +49,10 @@ std::vector<PlantPreset> simulatorPresets() {
   return presets;
 }
 
+Result<SimPreset> simulatorPresetOf(const std::string& spec) {
+  return presetOf(spec);
+}
+
 Result<PlantPreset> describePlant(const std::string& spec) {
   Result<SimPreset> preset = presetOf(spec);
   if (!preset) return preset.error();

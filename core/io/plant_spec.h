@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "plant/air_motor.h"
 #include "plant/plant.h"
 
 namespace airmotor {
@@ -29,6 +30,9 @@ std::vector<PlantPreset> simulatorPresets();
 /// "sim:FILE.json" (a preset file, e.g. one edited in the workbench). Fails naming the spec or
 /// the file, line and field.
 Result<PlantPreset> describePlant(const std::string& spec);
+
+/// The simulator preset a spec names, with all its parameters (for editing).
+Result<SimPreset> simulatorPresetOf(const std::string& spec);
 
 /// A fresh plant for the spec, reset with `seed`, at the preset's sample time.
 Result<std::unique_ptr<Plant>> openPlant(const std::string& spec, std::uint64_t seed = 1);
