@@ -86,13 +86,9 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
                   {"mean", u.mean()},
                   {"out", QString::fromStdString(*path)}};
     if (s.kind == SignalKind::Prbs) {
-      PrbsOptions p;
-      p.samples = s.samples;
-      p.registerLength = s.registerLength;
-      p.clockPeriod = s.clockPeriod;
-      const int n = prbsRegisterLength(p);
-      o.insert("register_length", n);
-      o.insert("period_samples", double((1ull << n) - 1) * s.clockPeriod);
+      const PrbsPeriod period = prbsPeriod(s);
+      o.insert("register_length", period.registerLength);
+      o.insert("period_samples", period.samples);
     }
     out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {

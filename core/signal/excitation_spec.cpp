@@ -77,6 +77,15 @@ Result<Eigen::VectorXd> generateValues(const ExcitationSpec& spec) {
 
 }  // namespace
 
+PrbsPeriod prbsPeriod(const ExcitationSpec& spec) {
+  PrbsOptions o;
+  o.samples = spec.samples;
+  o.registerLength = spec.registerLength;
+  o.clockPeriod = spec.clockPeriod;
+  const int n = prbsRegisterLength(o);
+  return {n, static_cast<double>((std::uint64_t{1} << n) - 1) * spec.clockPeriod};
+}
+
 Result<TimeSeries> generateExcitation(const ExcitationSpec& spec, const std::string& name,
                                       const std::string& unit) {
   Result<Eigen::VectorXd> values = generateValues(spec);

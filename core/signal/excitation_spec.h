@@ -36,6 +36,13 @@ struct ExcitationSpec {
   std::uint64_t seed = 1;
 };
 
+/// The register length and period in samples of the PRBS that `spec` describes (kind Prbs).
+struct PrbsPeriod {
+  int registerLength = 0;
+  double samples = 0.0;
+};
+PrbsPeriod prbsPeriod(const ExcitationSpec& spec);
+
 /// The excitation as a series with one input channel (`name`, `unit`) and no outputs; its
 /// metadata records the kind and the seed. Fails, naming the parameter, when the spec is invalid.
 Result<TimeSeries> generateExcitation(const ExcitationSpec& spec, const std::string& name = "u",

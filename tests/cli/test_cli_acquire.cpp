@@ -5,26 +5,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli/cli_runner.h"
 #include "io/csv.h"
 
 using namespace airmotor;
-
-namespace {
-
-struct Run {
-  int exitCode = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(AIRMOTOR_CLI), args);
-  if (!p.waitForFinished(120000)) return {};
-  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
-}  // namespace
+using airmotor::test::Run;
+using airmotor::test::runCli;
 
 class TestCliAcquire : public QObject {
   Q_OBJECT

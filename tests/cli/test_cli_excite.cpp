@@ -5,24 +5,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli/cli_runner.h"
 #include "io/csv.h"
 
 using namespace airmotor;
+using airmotor::test::Run;
+using airmotor::test::runCli;
 
 namespace {
-
-struct Run {
-  int exitCode = -1;
-  QByteArray out;
-  QByteArray err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(AIRMOTOR_CLI), args);
-  if (!p.waitForFinished(60000)) return {};
-  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
 
 TimeSeries readInput(const QString& path) {
   CsvReadOptions options;

@@ -225,14 +225,11 @@ void ExcitationDesigner::regenerate() {
   signal_ = std::move(made).value();
   QString summary = tr("%1 samples, %2 s").arg(signal_.size()).arg(double(signal_.size()) * s.ts);
   if (s.kind == SignalKind::Prbs) {
-    PrbsOptions o;
-    o.samples = s.samples;
-    o.registerLength = s.registerLength;
-    o.clockPeriod = s.clockPeriod;
-    const int n = prbsRegisterLength(o);
-    const double period = double((1ull << n) - 1) * s.clockPeriod;
-    summary +=
-        tr("; %1-bit register, period %2 samples (%3 s)").arg(n).arg(period).arg(period * s.ts);
+    const PrbsPeriod period = prbsPeriod(s);
+    summary += tr("; %1-bit register, period %2 samples (%3 s)")
+                   .arg(period.registerLength)
+                   .arg(period.samples)
+                   .arg(period.samples * s.ts);
   }
   status_->setText(summary);
   status_->setStyleSheet({});

@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMenu>
 #include <QMessageBox>
 #include <QSvgGenerator>
 
@@ -59,6 +60,14 @@ QString exportPlotInteractively(QCustomPlot* plot, const QString& suffix, QWidge
     return {};
   }
   return path;
+}
+
+void addExportActions(QMenu& menu, QCustomPlot* plot, QWidget* parent) {
+  for (const char* suffix : {"png", "pdf", "svg"}) {
+    const QString s = QString::fromLatin1(suffix);
+    menu.addAction(QObject::tr("Export as %1...").arg(s.toUpper()), parent,
+                   [plot, s, parent] { exportPlotInteractively(plot, s, parent); });
+  }
 }
 
 }  // namespace airmotor

@@ -5,6 +5,7 @@
 #include "common/result.h"
 
 class QCustomPlot;
+class QMenu;
 class QWidget;
 
 namespace airmotor {
@@ -18,5 +19,8 @@ Status exportPlot(QCustomPlot* plot, const QString& path, int width = 0, int hei
 /// Asks for a file name (filter for the given suffix: "png", "pdf" or "svg") and exports; shows
 /// a message box on failure. Returns the path written, or an empty string.
 QString exportPlotInteractively(QCustomPlot* plot, const QString& suffix, QWidget* parent);
+
+/// Adds "Export as PNG/PDF/SVG..." actions for `plot` to a context menu.
+void addExportActions(QMenu& menu, QCustomPlot* plot, QWidget* parent);
 
 }  // namespace airmotor

@@ -82,11 +82,7 @@ Status StaticMapPlot::exportTo(const QString& path, int width, int height) const
 
 void StaticMapPlot::showContextMenu(const QPoint& pos) {
   QMenu menu(this);
-  for (const char* suffix : {"png", "pdf", "svg"}) {
-    const QString s = QString::fromLatin1(suffix);
-    menu.addAction(tr("Export as %1...").arg(s.toUpper()), this,
-                   [this, s] { exportPlotInteractively(plot_, s, this); });
-  }
+  addExportActions(menu, plot_, this);
   menu.exec(plot_->mapToGlobal(pos));
 }
 

@@ -173,11 +173,7 @@ void TimeSeriesPlot::showContextMenu(const QPoint& pos) {
   QMenu menu(this);
   menu.addAction(tr("Reset view"), this, &TimeSeriesPlot::resetView);
   menu.addSeparator();
-  for (const char* suffix : {"png", "pdf", "svg"}) {
-    const QString s = QString::fromLatin1(suffix);
-    menu.addAction(tr("Export as %1...").arg(s.toUpper()), this,
-                   [this, s] { exportPlotInteractively(plot_, s, this); });
-  }
+  addExportActions(menu, plot_, this);
   menu.exec(plot_->mapToGlobal(pos));
 }
 
