@@ -17,6 +17,17 @@ add_library(airmotor_core STATIC
   plant/plant.h
   plant/sample_loop.h plant/sample_loop.cpp
   plant/static_map.h plant/static_map.cpp
+  model/elman.h model/elman.cpp
+  model/narx.h model/narx.cpp
+  model/mlp.h model/mlp.cpp
+  model/narx_mlp.h model/narx_mlp.cpp
+  model/arx.h model/arx.cpp
+  train/training.h train/training_support.h train/training.cpp
+  train/levenberg_marquardt.h train/levenberg_marquardt.cpp
+  train/gradient_descent.h train/gradient_descent.cpp
+  train/least_squares.h
+  train/fit.h train/fit.cpp
+  model/model.h
 )
 target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_core PUBLIC Eigen3::Eigen airmotor_warnings)

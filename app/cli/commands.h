@@ -19,4 +19,8 @@ std::string exciteUsage();
 int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string acquireUsage();
 
+/// `airmotor train`: fits a NARX model (MLP, Elman, ARX) and writes it as JSON.
+int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+std::string trainUsage();
+
 }  // namespace airmotor::cli

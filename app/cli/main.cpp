@@ -14,6 +14,7 @@ const char* kUsage =
 Commands:
   excite    write an excitation signal (PRBS, APRBS, step, multisine) as CSV
   acquire   run an excitation through the simulated air motor and record t,u,y
+  train     fit a NARX model (MLP, Elman, ARX) to a record and save it as JSON
 
 Every command accepts --json (one JSON object on stdout). Exit codes: 0 success, 1 failure at
 run time (bad file, numerical failure), 2 usage error (unknown option, bad value).
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   }
   if (command == "excite") return airmotor::cli::runExcite(args, std::cout, std::cerr);
   if (command == "acquire") return airmotor::cli::runAcquire(args, std::cout, std::cerr);
+  if (command == "train") return airmotor::cli::runTrain(args, std::cout, std::cerr);
   std::cerr << "airmotor: unknown command '" << command << "' (airmotor --help lists them)\n";
   return airmotor::cli::kUsage;
 }

@@ -19,6 +19,7 @@
 #include <cstring>
 
 #include "docks/acquisition_dock.h"
+#include "docks/training_dock.h"
 #include "excitation/excitation_designer.h"
 #include "plot/plot_export.h"
 #include "plot/time_series_plot.h"
@@ -115,6 +116,10 @@ void MainWindow::createDocks() {
       acquisition_ = new AcquisitionDock;
       acquisition_->setToolTip(tr(spec.purpose));
       dock->setWidget(acquisition_);
+    } else if (std::strcmp(spec.objectName, "TrainingDock") == 0) {
+      training_ = new TrainingDock;
+      training_->setToolTip(tr(spec.purpose));
+      dock->setWidget(training_);
     } else {
       auto* label = new QLabel(tr(spec.purpose));
       label->setWordWrap(true);
@@ -231,6 +236,7 @@ void MainWindow::showDataSet(TimeSeries data, const QString& name) {
   dataInfo_->setText(QStringLiteral("%1: %2").arg(name, describe(data_)));
   setWindowTitle(tr("%1 - Air Motor Workbench").arg(name));
   saveData_->setEnabled(true);
+  training_->setData(data_, name);
 }
 
 void MainWindow::saveDataInteractively() {

@@ -14,6 +14,7 @@ class QStackedWidget;
 namespace airmotor {
 
 class AcquisitionDock;
+class TrainingDock;
 class ExcitationDesigner;
 class StaticMapDialog;
 class TimeSeriesPlot;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   /// The excitation designer window (created on first use).
   ExcitationDesigner* excitationDesigner();
   AcquisitionDock* acquisitionDock() const { return acquisition_; }
+  TrainingDock* trainingDock() const { return training_; }
   /// Shows the excitation designer window (Tools > Excitation designer).
   void showExcitationDesigner();
   /// The static map tool (Tools > Static map), created on first use.
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
   ExcitationDesigner* designer_ = nullptr;
   QList<QDockWidget*> docks_;
   AcquisitionDock* acquisition_ = nullptr;
+  TrainingDock* training_ = nullptr;
   StaticMapDialog* staticMap_ = nullptr;
   QAction* saveData_ = nullptr;
   TimeSeries data_;

@@ -1,0 +1,35 @@
+#include "cli/data_options.h"
+
+#include <QString>
+
+#include "io/csv.h"
+
+namespace airmotor::cli {
+
+const std::set<std::string>& dataOptionNames() {
+  static const std::set<std::string> names{"u", "y", "t", "ts"};
+  return names;
+}
+
+Result<TimeSeries> readDataOption(const Args& args, const std::string& option) {
+  Result<std::string> path = args.required(option);
+  if (!path) return path.error();
+  CsvReadOptions read;
+  read.inputColumns.clear();
+  const std::string inputs = args.value("u").value_or("u");
+  for (std::size_t start = 0; start <= inputs.size();) {
+    const std::size_t comma = std::min(inputs.find(',', start), inputs.size());
+    if (comma == start) return Error{"--u: an empty column name in '" + inputs + "'"};
+    read.inputColumns.push_back(inputs.substr(start, comma - start));
+    start = comma + 1;
+  }
+  read.outputColumns = {args.value("y").value_or("y")};
+  read.timeColumn = args.value("t").value_or("");
+  Result<double> ts = args.number("ts", 0.0);
+  if (!ts) return ts.error();
+  if (args.has("ts") && *ts <= 0) return Error{"--ts: expected a positive number of seconds"};
+  read.ts = *ts;
+  return readCsv(QString::fromStdString(*path), read);
+}
+
+}  // namespace airmotor::cli

@@ -1,0 +1,166 @@
+// `airmotor train`: fits a NARX model to a data file and writes it as JSON.
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+#include <chrono>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/data_options.h"
+#include "io/model_json.h"
+#include "signal/split.h"
+#include "train/fit.h"
+
+namespace airmotor::cli {
+
+std::string trainUsage() {
+  return R"(usage: airmotor train --data FILE.csv [--validation FILE.csv | --split 0.5]
+                      --model mlp|elman|arx [--ny 2] [--nu 2] [--nk 1] [--hidden 15]
+                      [--algorithm lm|gd|gda] [--epochs 500] [--seed K] [--restarts R]
+                      [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--json] --out MODEL.json
+
+Fits a NARX model y(k) = f(y(k-1..k-ny), u(k-nk..k-nk-nu+1)) to the estimation part of the data
+and writes it as JSON. The estimation part is the first --split of --data (default 0.5), or all of
+--data when --validation gives the test set; the rest is the test set.
+  --model       mlp: multilayer perceptron (tansig hidden layer(s), linear output)
+                elman: Elman recurrent network; arx: linear ARX by least squares
+  --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers
+  --algorithm   lm: Levenberg-Marquardt (default), gd: gradient descent, gda: adaptive rate
+  --epochs N    epoch limit (default 500); --restarts R starts from R seeds, keeps the best
+  --lr X, --momentum X      gradient descent learning rate (0.01) and momentum (0)
+  --segments S  train on S consecutive segments of the estimation data in turn
+  --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
+                "osa_mse_test", "mpo_mse_test", "parameters"} (errors in output units^2)
+)";
+}
+
+int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  OptionSpec spec{{"data", "validation", "split", "model", "ny", "nu", "nk", "hidden", "algorithm",
+                   "epochs", "seed", "restarts", "lr", "momentum", "segments", "out"},
+                  {"json", "help", "satlin"}};
+  spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
+  const auto usageError = [&err](const std::string& message) {
+    err << "airmotor train: " << message << '\n';
+    return kUsage;
+  };
+  const auto failure = [&err](const std::string& message) {
+    err << "airmotor train: " << message << '\n';
+    return kFailure;
+  };
+  Result<Args> parsed = Args::parse(arguments, spec);
+  if (!parsed) return usageError(parsed.message());
+  const Args& args = *parsed;
+  if (args.flag("help")) {
+    out << trainUsage();
+    return kSuccess;
+  }
+
+  FitOptions o;
+  Result<std::string> model = args.required("model");
+  if (!model) return usageError(model.message());
+  const std::optional<ModelKind> kind = parseModelKind(*model);
+  if (!kind) return usageError("--model: expected mlp, elman or arx, got '" + *model + "'");
+  o.model = *kind;
+  const std::string algorithm = args.value("algorithm").value_or("lm");
+  const std::optional<Algorithm> alg = parseAlgorithm(algorithm);
+  if (!alg) return usageError("--algorithm: expected lm, gd or gda, got '" + algorithm + "'");
+  o.algorithm = *alg;
+  const auto whole = [&args](const char* name, int& target, int min, int max) -> Status {
+    Result<long long> v = args.integer(name, target, min, max);
+    if (!v) return v.error();
+    target = static_cast<int>(*v);
+    return {};
+  };
+  for (Status st :
+       {whole("ny", o.structure.ny, 0, 100), whole("nu", o.structure.nu, 1, 100),
+        whole("nk", o.structure.nk, 0, 100), whole("epochs", o.epochs, 1, 10'000'000),
+        whole("restarts", o.restarts, 1, 256), whole("segments", o.segments, 1, 1000)}) {
+    if (!st) return usageError(st.message());
+  }
+  if (std::optional<std::string> hidden = args.value("hidden")) {
+    o.hidden.clear();
+    for (std::size_t start = 0; start <= hidden->size();) {
+      const std::size_t comma = std::min(hidden->find(',', start), hidden->size());
+      const std::string part = hidden->substr(start, comma - start);
+      char* end = nullptr;
+      const long n = std::strtol(part.c_str(), &end, 10);
+      if (part.empty() || *end != '\0' || n < 1 || n > 10000)
+        return usageError("--hidden: expected neuron counts like 15 or 10,5, got '" + *hidden +
+                          "'");
+      o.hidden.push_back(static_cast<int>(n));
+      start = comma + 1;
+    }
+  }
+  o.saturatedOutput = args.flag("satlin");
+  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
+  if (!seed) return usageError(seed.message());
+  o.seed = static_cast<std::uint64_t>(*seed);
+  Result<double> lr = args.number("lr", o.learningRate);
+  if (!lr || *lr <= 0) return usageError("--lr: expected a positive learning rate");
+  o.learningRate = *lr;
+  Result<double> momentum = args.number("momentum", o.momentum);
+  if (!momentum || *momentum < 0 || *momentum >= 1)
+    return usageError("--momentum: expected a number in [0, 1)");
+  o.momentum = *momentum;
+  if (args.has("validation") && args.has("split"))
+    return usageError("give --validation FILE or --split F, not both");
+  Result<double> split = args.number("split", 0.5);
+  if (!split || *split <= 0 || *split >= 1)
+    return usageError("--split: expected a fraction between 0 and 1");
+  Result<std::string> outPath = args.required("out");
+  if (!outPath) return usageError(outPath.message());
+
+  Result<TimeSeries> data = readDataOption(args, "data");
+  if (!data) {
+    return data.message().rfind("--", 0) == 0 ? usageError(data.message())
+                                              : failure(data.message());
+  }
+  Result<DataSplit> parts = Error{""};
+  if (args.has("validation")) {
+    Result<TimeSeries> test = readDataOption(args, "validation");
+    if (!test) return failure(test.message());
+    parts = splitByRecords(*data, *test);
+  } else {
+    parts = splitByFraction(*data, *split);
+  }
+  if (!parts) return failure(parts.message());
+  o.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
+  if (std::string e = o.validate(); !e.empty()) return usageError(e);
+
+  const auto start = std::chrono::steady_clock::now();
+  Result<FitResult> fit = fitModel(parts->estimation, nullptr, o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!fit) return failure(fit.message());
+  if (fit->summary.reason == StopReason::NumericalFailure)
+    return failure("numerical failure: " + fit->summary.message);
+  const Model& m = *fit->model;
+  const Eigen::Index lag = m.structure().maxLag();
+  const double osaTrain =
+      predictionMse(parts->estimation.y(), m.predictOsa(parts->estimation), lag);
+  const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
+  const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
+  if (Status st = writeModelJson(QString::fromStdString(*outPath), m, fit->summary); !st)
+    return failure(st.message());
+
+  if (args.flag("json")) {
+    const QJsonObject o2{{"train_seconds", seconds},
+                         {"epochs", fit->summary.epochs},
+                         {"stop_reason", stopReasonName(fit->summary.reason)},
+                         {"osa_mse_train", osaTrain},
+                         {"osa_mse_test", osaTest},
+                         {"mpo_mse_test", mpoTest},
+                         {"parameters", double(m.parameterCount())},
+                         {"model", QString::fromStdString(m.type())},
+                         {"out", QString::fromStdString(*outPath)}};
+    out << QJsonDocument(o2).toJson(QJsonDocument::Compact).toStdString() << '\n';
+  } else {
+    out << m.type() << ", " << m.parameterCount() << " parameters: " << fit->summary.epochs
+        << " epochs (" << stopReasonName(fit->summary.reason) << ") in " << seconds
+        << " s; OSA MSE train " << osaTrain << ", test " << osaTest << "; MPO MSE test " << mpoTest
+        << "; written to " << *outPath << '\n';
+  }
+  return kSuccess;
+}
+
+}  // namespace airmotor::cli

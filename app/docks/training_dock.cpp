@@ -1,0 +1,308 @@
+#include "docks/training_dock.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <chrono>
+
+#include "io/model_json.h"
+#include "plot/training_plot.h"
+#include "signal/split.h"
+
+namespace airmotor {
+namespace {
+
+QSpinBox* spin(int min, int max, int value) {
+  auto* b = new QSpinBox;
+  b->setRange(min, max);
+  b->setValue(value);
+  return b;
+}
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+TrainingDock::TrainingDock(QWidget* parent)
+    : QWidget(parent),
+      data_(new QLabel(tr("No data set: open one or record one first."))),
+      split_(new QDoubleSpinBox),
+      model_(new QComboBox),
+      ny_(spin(0, 50, 2)),
+      nu_(spin(1, 50, 2)),
+      nk_(spin(0, 50, 1)),
+      hidden_(spin(1, 500, 15)),
+      algorithm_(new QComboBox),
+      epochs_(spin(1, 100000, 500)),
+      restarts_(spin(1, 64, 1)),
+      seed_(spin(0, std::numeric_limits<int>::max(), 1)),
+      train_(new QPushButton(tr("Train"))),
+      cancel_(new QPushButton(tr("Cancel"))),
+      status_(new QLabel),
+      plot_(new TrainingPlot),
+      list_(new QListWidget),
+      delete_(new QPushButton(tr("Delete"))),
+      save_(new QPushButton(tr("Save as JSON..."))) {
+  data_->setWordWrap(true);
+  split_->setRange(0.05, 0.95);
+  split_->setSingleStep(0.05);
+  split_->setValue(0.5);
+  split_->setToolTip(tr("Share of the record used for estimation; the rest is the test part"));
+  model_->addItem(tr("NARX MLP"), int(ModelKind::Mlp));
+  model_->addItem(tr("Elman network"), int(ModelKind::Elman));
+  model_->addItem(tr("Linear ARX"), int(ModelKind::Arx));
+  algorithm_->addItem(tr("Levenberg-Marquardt"), int(Algorithm::Lm));
+  algorithm_->addItem(tr("Gradient descent"), int(Algorithm::Gd));
+  algorithm_->addItem(tr("Gradient descent, adaptive rate"), int(Algorithm::Gda));
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  cancel_->setEnabled(false);
+  list_->setMaximumHeight(110);
+
+  auto* lags = new QHBoxLayout;
+  for (auto [label, box] : {std::pair{tr("ny"), ny_}, {tr("nu"), nu_}, {tr("nk"), nk_}}) {
+    lags->addWidget(new QLabel(label));
+    lags->addWidget(box);
+  }
+  auto* form = new QFormLayout;
+  form->addRow(tr("Data"), data_);
+  form->addRow(tr("Estimation share"), split_);
+  form->addRow(tr("Model"), model_);
+  form->addRow(tr("Lags"), lags);
+  form->addRow(tr("Hidden neurons"), hidden_);
+  form->addRow(tr("Algorithm"), algorithm_);
+  form->addRow(tr("Epochs"), epochs_);
+  form->addRow(tr("Restarts"), restarts_);
+  form->addRow(tr("Seed"), seed_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(train_);
+  buttons->addWidget(cancel_);
+  auto* listButtons = new QHBoxLayout;
+  listButtons->addWidget(delete_);
+  listButtons->addWidget(save_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(status_);
+  layout->addWidget(plot_, 1);
+  layout->addWidget(new QLabel(tr("Trained models (double-click to rename):")));
+  layout->addWidget(list_);
+  layout->addLayout(listButtons);
+
+  connect(train_, &QPushButton::clicked, this, &TrainingDock::train);
+  connect(cancel_, &QPushButton::clicked, this, &TrainingDock::cancel);
+  connect(delete_, &QPushButton::clicked, this, &TrainingDock::deleteSelected);
+  connect(save_, &QPushButton::clicked, this, &TrainingDock::saveSelected);
+  connect(model_, &QComboBox::currentIndexChanged, this, &TrainingDock::updateControls);
+  connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    const int row = list_->row(item);
+    if (row >= 0 && row < int(models_.size())) models_[std::size_t(row)].name = item->text();
+  });
+  connect(&poll_, &QTimer::timeout, this, &TrainingDock::poll);
+  updateControls();
+}
+
+TrainingDock::~TrainingDock() {
+  if (thread_.joinable()) {
+    thread_.request_stop();
+    thread_.join();
+  }
+}
+
+void TrainingDock::setData(const TimeSeries& data, const QString& name) {
+  dataSet_ = data;
+  dataName_ = name;
+  data_->setText(tr("%1 (%2 samples)").arg(name).arg(data.size()));
+  updateControls();
+}
+
+FitOptions TrainingDock::options() const {
+  FitOptions o;
+  o.model = static_cast<ModelKind>(model_->currentData().toInt());
+  o.structure.ny = ny_->value();
+  o.structure.nu = nu_->value();
+  o.structure.nk = nk_->value();
+  o.hidden = {hidden_->value()};
+  o.algorithm = static_cast<Algorithm>(algorithm_->currentData().toInt());
+  o.epochs = epochs_->value();
+  o.restarts = restarts_->value();
+  o.seed = static_cast<std::uint64_t>(seed_->value());
+  return o;
+}
+
+void TrainingDock::setOptions(const FitOptions& o) {
+  model_->setCurrentIndex(model_->findData(int(o.model)));
+  ny_->setValue(o.structure.ny);
+  nu_->setValue(o.structure.nu);
+  nk_->setValue(o.structure.nk);
+  if (!o.hidden.empty()) hidden_->setValue(o.hidden.front());
+  algorithm_->setCurrentIndex(algorithm_->findData(int(o.algorithm)));
+  epochs_->setValue(o.epochs);
+  restarts_->setValue(o.restarts);
+  seed_->setValue(static_cast<int>(o.seed));
+}
+
+double TrainingDock::split() const {
+  return split_->value();
+}
+void TrainingDock::setSplit(double fraction) {
+  split_->setValue(fraction);
+}
+QString TrainingDock::statusText() const {
+  return status_->text();
+}
+
+void TrainingDock::updateControls() {
+  const bool arx = model_->currentData().toInt() == int(ModelKind::Arx);
+  for (QWidget* w : std::initializer_list<QWidget*>{hidden_, algorithm_, epochs_, restarts_, seed_})
+    w->setEnabled(!training_ && !arx);
+  for (QWidget* w : std::initializer_list<QWidget*>{split_, model_, ny_, nu_, nk_})
+    w->setEnabled(!training_);
+  train_->setEnabled(!training_ && !dataSet_.empty());
+  cancel_->setEnabled(training_);
+  delete_->setEnabled(!models_.empty());
+  save_->setEnabled(!models_.empty());
+}
+
+bool TrainingDock::train() {
+  if (training_) return false;
+  if (dataSet_.empty() || dataSet_.outputs().empty() || dataSet_.inputs().empty()) {
+    status_->setText(tr("Open or record a data set with inputs and an output first."));
+    return false;
+  }
+  FitOptions o = options();
+  o.structure.inputs = static_cast<int>(dataSet_.inputs().size());
+  if (std::string e = o.validate(); !e.empty()) {
+    status_->setText(QString::fromStdString(e));
+    return false;
+  }
+  Result<DataSplit> parts = splitByFraction(dataSet_, split_->value());
+  if (!parts) {
+    status_->setText(QString::fromStdString(parts.message()));
+    return false;
+  }
+  if (thread_.joinable()) thread_.join();
+  plot_->clear();
+  plot_->setStepLabel(o.algorithm == Algorithm::Lm ? tr("mu") : tr("learning rate"));
+  {
+    std::lock_guard lock(mutex_);
+    pending_.clear();
+    result_.reset();
+    test_ = parts->test;
+  }
+  training_ = true;
+  started_ = now();
+  updateControls();
+  status_->setText(tr("Training..."));
+  thread_ = std::jthread([this, o, estimation = parts->estimation](std::stop_token stop) {
+    Result<FitResult> fit = fitModel(
+        estimation, nullptr, o,
+        [this](const EpochRecord& e) {
+          std::lock_guard lock(mutex_);
+          pending_.push_back(e);
+        },
+        stop);
+    std::lock_guard lock(mutex_);
+    result_.emplace(std::move(fit));
+  });
+  poll_.start(50);
+  return true;
+}
+
+void TrainingDock::cancel() {
+  if (training_) thread_.request_stop();
+}
+
+void TrainingDock::poll() {
+  std::vector<EpochRecord> epochs;
+  bool done = false;
+  {
+    std::lock_guard lock(mutex_);
+    epochs.swap(pending_);
+    done = result_.has_value();
+  }
+  for (const EpochRecord& e : epochs)
+    plot_->addEpoch(e);
+  if (!epochs.empty()) {
+    const EpochRecord& last = epochs.back();
+    status_->setText(tr("Epoch %1, training MSE %2, %3 s")
+                         .arg(last.epoch)
+                         .arg(last.trainMse, 0, 'g', 4)
+                         .arg(now() - started_, 0, 'f', 1));
+  }
+  if (done) finish();
+}
+
+void TrainingDock::finish() {
+  poll_.stop();
+  thread_.join();
+  training_ = false;
+  Result<FitResult> fit = std::move(*result_);
+  result_.reset();
+  if (!fit) {
+    status_->setText(tr("Training failed: %1").arg(QString::fromStdString(fit.message())));
+    updateControls();
+    emit trainingFinished(false);
+    return;
+  }
+  TrainedModel entry;
+  entry.model = std::shared_ptr<const Model>(std::move(fit->model));
+  entry.summary = fit->summary;
+  const Eigen::VectorXd osa = entry.model->predictOsa(test_);
+  entry.testMse = predictionMse(test_.y(), osa, entry.model->structure().maxLag());
+  entry.name = tr("%1 %2 #%3")
+                   .arg(QString::fromUtf8(entry.model->type().c_str()), dataName_)
+                   .arg(models_.size() + 1);
+  models_.push_back(entry);
+  auto* item = new QListWidgetItem(entry.name, list_);
+  item->setFlags(item->flags() | Qt::ItemIsEditable);
+  list_->setCurrentItem(item);
+  status_->setText(tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
+                       .arg(QString::fromUtf8(stopReasonName(fit->summary.reason)))
+                       .arg(fit->summary.epochs)
+                       .arg(QString::fromStdString(fit->summary.message))
+                       .arg(fit->seconds, 0, 'f', 2)
+                       .arg(entry.testMse, 0, 'g', 4));
+  updateControls();
+  emit modelAdded(int(models_.size()) - 1);
+  emit trainingFinished(true);
+}
+
+QString TrainingDock::saveModel(int index, const QString& path) const {
+  if (index < 0 || index >= int(models_.size())) return tr("No such model.");
+  const TrainedModel& m = models_[std::size_t(index)];
+  const Status s = writeModelJson(path, *m.model, m.summary);
+  return s ? QString() : QString::fromStdString(s.message());
+}
+
+void TrainingDock::deleteSelected() {
+  const int row = list_->currentRow();
+  if (row < 0 || row >= int(models_.size())) return;
+  models_.erase(models_.begin() + row);
+  delete list_->takeItem(row);
+  updateControls();
+}
+
+void TrainingDock::saveSelected() {
+  const int row = list_->currentRow();
+  if (row < 0) return;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save model"), models_[std::size_t(row)].name + QStringLiteral(".json"),
+      tr("Models (*.json)"));
+  if (path.isEmpty()) return;
+  if (const QString error = saveModel(row, path); !error.isEmpty())
+    QMessageBox::warning(this, tr("Save failed"), error);
+}
+
+}  // namespace airmotor

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <QString>
+#include <QTimer>
+#include <QWidget>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "train/fit.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+
+namespace airmotor {
+
+class TrainingPlot;
+
+/// The Training dock: fits NARX models (MLP, Elman, ARX) to the current data set's estimation
+/// part on a worker thread, shows the training live (MSE, mu or learning rate, gradient norm per
+/// epoch), and keeps the trained models in a list (rename by editing, delete, save as JSON).
+class TrainingDock : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TrainingDock(QWidget* parent = nullptr);
+  /// Cancels a running fit and waits for it.
+  ~TrainingDock() override;
+
+  /// The data set to identify from (the first `split` of it is the estimation part).
+  void setData(const TimeSeries& data, const QString& name);
+  FitOptions options() const;
+  void setOptions(const FitOptions& options);
+  double split() const;
+  void setSplit(double fraction);
+
+  /// Starts a fit with the dock's settings; false (reason in statusText()) when there is no
+  /// data, the settings are invalid or a fit is running.
+  bool train();
+  void cancel();
+  bool isTraining() const { return training_; }
+
+  struct TrainedModel {
+    QString name;
+    std::shared_ptr<const Model> model;
+    TrainingSummary summary;
+    double testMse = -1.0;  ///< OSA MSE on the test part, engineering units
+  };
+  const std::vector<TrainedModel>& models() const { return models_; }
+  /// Saves model `index` as JSON; returns the error message or "".
+  QString saveModel(int index, const QString& path) const;
+  TrainingPlot* plot() const { return plot_; }
+  QString statusText() const;
+
+ signals:
+  void trainingFinished(bool succeeded);
+  void modelAdded(int index);
+
+ private:
+  void poll();
+  void finish();
+  void updateControls();
+  void deleteSelected();
+  void saveSelected();
+
+  QLabel* data_;
+  QDoubleSpinBox* split_;
+  QComboBox* model_;
+  QSpinBox* ny_;
+  QSpinBox* nu_;
+  QSpinBox* nk_;
+  QSpinBox* hidden_;
+  QComboBox* algorithm_;
+  QSpinBox* epochs_;
+  QSpinBox* restarts_;
+  QSpinBox* seed_;
+  QPushButton* train_;
+  QPushButton* cancel_;
+  QLabel* status_;
+  TrainingPlot* plot_;
+  QListWidget* list_;
+  QPushButton* delete_;
+  QPushButton* save_;
+
+  TimeSeries dataSet_;
+  QString dataName_;
+  std::vector<TrainedModel> models_;
+
+  // Shared with the worker thread under mutex_.
+  std::mutex mutex_;
+  std::vector<EpochRecord> pending_;
+  std::optional<Result<FitResult>> result_;
+  TimeSeries test_;
+  QTimer poll_;
+  std::jthread thread_;
+  bool training_ = false;
+  double started_ = 0.0;
+};
+
+}  // namespace airmotor

@@ -1,0 +1,225 @@
+#include "io/model_json.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cmath>
+
+#include "model/arx.h"
+#include "model/elman.h"
+#include "model/narx_mlp.h"
+
+namespace airmotor {
+namespace {
+
+constexpr const char* kFormat = "airmotor-model";
+constexpr int kVersion = 1;
+
+QJsonArray toArray(const Eigen::VectorXd& v) {
+  QJsonArray a;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    a.append(v[i]);
+  return a;
+}
+
+QJsonArray scalings(const std::vector<MinMaxScaling>& list) {
+  QJsonArray a;
+  for (const MinMaxScaling& s : list)
+    a.append(
+        QJsonObject{{"x_min", s.xMin}, {"x_max", s.xMax}, {"y_min", s.yMin}, {"y_max", s.yMax}});
+  return a;
+}
+
+// Readers of one field each; they fail with "FILE: 'path' ...".
+struct Reader {
+  std::string file;
+
+  Error fail(const std::string& path, const std::string& what) const {
+    return Error{file + ": '" + path + "' " + what};
+  }
+  Result<double> number(const QJsonObject& o, const char* key, const std::string& path) const {
+    if (!o.value(key).isDouble()) return fail(path, "must be a number");
+    return o.value(key).toDouble();
+  }
+  Result<int> whole(const QJsonObject& o, const char* key, const std::string& path) const {
+    const QJsonValue v = o.value(key);
+    if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
+      return fail(path, "must be a whole number");
+    return v.toInt();
+  }
+  Result<Eigen::VectorXd> vector(const QJsonValue& value, const std::string& path) const {
+    if (!value.isArray()) return fail(path, "must be an array of numbers");
+    const QJsonArray a = value.toArray();
+    Eigen::VectorXd v(a.size());
+    for (int i = 0; i < a.size(); ++i) {
+      if (!a[i].isDouble()) return fail(path + "[" + std::to_string(i) + "]", "must be a number");
+      v[i] = a[i].toDouble();
+    }
+    return v;
+  }
+  Result<std::vector<MinMaxScaling>> scalings(const QJsonValue& value,
+                                              const std::string& path) const {
+    if (!value.isArray()) return fail(path, "must be an array");
+    std::vector<MinMaxScaling> list;
+    const QJsonArray a = value.toArray();
+    for (int i = 0; i < a.size(); ++i) {
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      const QJsonObject o = a[i].toObject();
+      MinMaxScaling s;
+      for (auto [key, target] : {std::pair{"x_min", &s.xMin},
+                                 {"x_max", &s.xMax},
+                                 {"y_min", &s.yMin},
+                                 {"y_max", &s.yMax}}) {
+        Result<double> v = number(o, key, at + "." + key);
+        if (!v) return v.error();
+        *target = *v;
+      }
+      if (!(s.yMin < s.yMax)) return fail(at, "needs y_min < y_max");
+      list.push_back(s);
+    }
+    return list;
+  }
+};
+
+}  // namespace
+
+QByteArray modelToJson(const Model& model, const TrainingSummary* training) {
+  const NarxStructure& st = model.structure();
+  QJsonObject root{
+      {"format", kFormat},
+      {"version", kVersion},
+      {"type", QString::fromStdString(model.type())},
+      {"structure",
+       QJsonObject{{"ny", st.ny}, {"nu", st.nu}, {"nk", st.nk}, {"inputs", st.inputs}}},
+      {"normalisation", QJsonObject{{"inputs", scalings(model.normalisation().inputs)},
+                                    {"outputs", scalings(model.normalisation().outputs)}}},
+      {"parameters", toArray(model.parameters())}};
+  if (const auto* mlp = dynamic_cast<const NarxMlp*>(&model)) {
+    QJsonArray hidden;
+    for (int h : mlp->mlp().hiddenSizes())
+      hidden.append(h);
+    root.insert("network",
+                QJsonObject{{"hidden", hidden},
+                            {"hidden_activation", "tansig"},
+                            {"output", outputActivationName(mlp->mlp().outputActivation())}});
+  } else if (const auto* elman = dynamic_cast<const ElmanModel*>(&model)) {
+    root.insert("network", QJsonObject{{"hidden", elman->network().hiddenCount()},
+                                       {"hidden_activation", "tansig"},
+                                       {"output", "linear"}});
+  } else {
+    root.insert("network", QJsonObject{{"constant", true}});
+  }
+  if (training) {
+    root.insert("training", QJsonObject{{"stop_reason", stopReasonName(training->reason)},
+                                        {"message", QString::fromStdString(training->message)},
+                                        {"epochs", training->epochs},
+                                        {"best_epoch", training->bestEpoch},
+                                        {"seconds", training->seconds}});
+  }
+  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName) {
+  const Reader r{fileName};
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
+  if (parseError.error != QJsonParseError::NoError) {
+    const int line = 1 + static_cast<int>(json.left(parseError.offset).count('\n'));
+    return Error{fileName + ":" + std::to_string(line) + ": " +
+                 parseError.errorString().toStdString()};
+  }
+  const QJsonObject root = doc.object();
+  if (root.value("format").toString() != QLatin1String(kFormat))
+    return r.fail("format", "must be \"airmotor-model\"");
+  if (root.value("version").toInt(-1) != kVersion) return r.fail("version", "must be 1");
+  const QString type = root.value("type").toString();
+
+  NarxStructure st;
+  const QJsonObject so = root.value("structure").toObject();
+  for (auto [key, target] :
+       {std::pair{"ny", &st.ny}, {"nu", &st.nu}, {"nk", &st.nk}, {"inputs", &st.inputs}}) {
+    Result<int> v = r.whole(so, key, std::string("structure.") + key);
+    if (!v) return v.error();
+    *target = *v;
+  }
+  if (std::string e = st.validate(); !e.empty()) return r.fail("structure", "is invalid: " + e);
+  Normalisation scaling;
+  const QJsonObject no = root.value("normalisation").toObject();
+  Result<std::vector<MinMaxScaling>> in = r.scalings(no.value("inputs"), "normalisation.inputs");
+  if (!in) return in.error();
+  Result<std::vector<MinMaxScaling>> out = r.scalings(no.value("outputs"), "normalisation.outputs");
+  if (!out) return out.error();
+  scaling.inputs = std::move(in).value();
+  scaling.outputs = std::move(out).value();
+  Result<Eigen::VectorXd> parameters = r.vector(root.value("parameters"), "parameters");
+  if (!parameters) return parameters.error();
+  const QJsonObject network = root.value("network").toObject();
+
+  std::unique_ptr<Model> model;
+  if (type == QLatin1String("narx-mlp")) {
+    MlpOptions options;
+    options.hidden.clear();
+    const QJsonArray hidden = network.value("hidden").toArray();
+    for (int i = 0; i < hidden.size(); ++i) {
+      if (!hidden[i].isDouble() || hidden[i].toInt() < 1)
+        return r.fail("network.hidden", "must be an array of neuron counts");
+      options.hidden.push_back(hidden[i].toInt());
+    }
+    const std::optional<OutputActivation> output =
+        parseOutputActivation(network.value("output").toString().toStdString());
+    if (!output) return r.fail("network.output", "must be \"linear\" or \"satlin\"");
+    options.output = *output;
+    if (std::string e = options.validate(); !e.empty()) return r.fail("network", e);
+    Mlp mlp(st.regressorSize(), options);
+    if (mlp.parameterCount() != parameters->size()) {
+      return r.fail("parameters", "must have " + std::to_string(mlp.parameterCount()) +
+                                      " values for this network, has " +
+                                      std::to_string(parameters->size()));
+    }
+    mlp.setParameters(*parameters);
+    Result<NarxMlp> m = NarxMlp::fromParts(st, scaling, std::move(mlp));
+    if (!m) return Error{fileName + ": " + m.message()};
+    model = std::make_unique<NarxMlp>(std::move(m).value());
+  } else if (type == QLatin1String("elman")) {
+    Result<int> hidden = r.whole(network, "hidden", "network.hidden");
+    if (!hidden) return hidden.error();
+    if (*hidden < 1) return r.fail("network.hidden", "must be at least 1");
+    Result<ElmanModel> m = ElmanModel::create(st, *hidden, scaling, 0);
+    if (!m) return Error{fileName + ": " + m.message()};
+    if (m->parameterCount() != parameters->size()) {
+      return r.fail("parameters", "must have " + std::to_string(m->parameterCount()) +
+                                      " values for this network, has " +
+                                      std::to_string(parameters->size()));
+    }
+    m->setParameters(*parameters);
+    model = std::make_unique<ElmanModel>(std::move(m).value());
+  } else if (type == QLatin1String("arx")) {
+    Result<ArxModel> m = ArxModel::fromParts(st, scaling, *parameters);
+    if (!m) return Error{fileName + ": " + m.message()};
+    model = std::make_unique<ArxModel>(std::move(m).value());
+  } else {
+    return r.fail("type",
+                  "must be \"narx-mlp\", \"elman\" or \"arx\" (ANFIS models are .fis "
+                  "or arrive with the ANFIS issue)");
+  }
+  return model;
+}
+
+Result<std::unique_ptr<Model>> readModelJson(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    return Error{path.toStdString() + ": cannot be read: " + file.errorString().toStdString()};
+  return modelFromJson(file.readAll(), path.toStdString());
+}
+
+Status writeModelJson(const QString& path, const Model& model, const TrainingSummary& training) {
+  QSaveFile file(path);
+  const QByteArray json = modelToJson(model, &training);
+  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
+    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
+  return {};
+}
+
+}  // namespace airmotor

@@ -1,0 +1,246 @@
+#include "model/mlp.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+
+#include "common/random.h"
+
+namespace airmotor {
+namespace {
+
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstWeights = Eigen::Map<const RowMajorMatrix>;
+using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+
+// Rows per block of the batch forward and Jacobian: large enough for efficient matrix products,
+// small enough that a block's activations stay in cache.
+constexpr Eigen::Index kBlockRows = 256;
+constexpr int kMaxNeurons = 10000;
+
+// Nguyen-Widrow weights and biases of one layer (MATLAB's calcnw with inputs in [-1, 1]) whose
+// transfer function has the active input range [-halfActive, halfActive], into w (n x m,
+// row-major) and b (n).
+void nguyenWidrow(Random& random, int n, int m, double halfActive, double* w, double* b) {
+  const double magnitude = 0.7 * std::pow(static_cast<double>(n), 1.0 / m);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Map<Eigen::VectorXd> row(w + static_cast<std::ptrdiff_t>(i) * m, m);
+    for (int j = 0; j < m; ++j)
+      row(j) = random.uniform(-1.0, 1.0);
+    const double norm = row.norm();
+    if (norm > 0.0) row *= halfActive * magnitude / norm;
+    const double spread = n == 1 ? 0.0 : -1.0 + 2.0 * i / (n - 1);
+    const double sign = row(0) > 0.0 ? 1.0 : (row(0) < 0.0 ? -1.0 : 0.0);
+    b[i] = halfActive * magnitude * spread * sign;
+  }
+}
+
+}  // namespace
+
+const char* outputActivationName(OutputActivation activation) {
+  return activation == OutputActivation::SatLin ? "satlin" : "linear";
+}
+
+std::optional<OutputActivation> parseOutputActivation(std::string_view name) {
+  if (name == "linear" || name == "purelin") return OutputActivation::Linear;
+  if (name == "satlin" || name == "satlins") return OutputActivation::SatLin;
+  return std::nullopt;
+}
+
+std::string MlpOptions::validate() const {
+  for (std::size_t l = 0; l < hidden.size(); ++l) {
+    if (hidden[l] < 1 || hidden[l] > kMaxNeurons) {
+      std::ostringstream msg;
+      msg << "Hidden layer " << l + 1 << " must have 1 to " << kMaxNeurons << " neurons, not "
+          << hidden[l] << '.';
+      return msg.str();
+    }
+  }
+  return {};
+}
+
+// Scratch matrices of one batch call, allocated once for blocks of up to kBlockRows rows.
+struct Mlp::Workspace {
+  std::vector<Eigen::MatrixXd> activations;  // per hidden layer, kBlockRows x n_l
+  Eigen::MatrixXd delta;                     // kBlockRows x widest
+  Eigen::MatrixXd deltaBelow;                // kBlockRows x widest
+  Eigen::VectorXd z;                         // net input of the output neuron
+
+  explicit Workspace(const Mlp& mlp, bool backward) {
+    for (int n : mlp.hidden_)
+      activations.emplace_back(kBlockRows, n);
+    z.resize(kBlockRows);
+    if (backward) {
+      delta.resize(kBlockRows, mlp.widest_);
+      deltaBelow.resize(kBlockRows, mlp.widest_);
+    }
+  }
+};
+
+Mlp::Mlp(int inputs, const MlpOptions& options)
+    : inputs_(inputs), hidden_(options.hidden), output_(options.output) {
+  assert(inputs >= 1 && options.validate().empty());
+  Eigen::Index count = 0;
+  for (int l = 0; l < layerCount(); ++l) {
+    offsets_.push_back(count);
+    count += static_cast<Eigen::Index>(layerSize(l)) * (layerInputs(l) + 1);
+  }
+  parameters_ = Eigen::VectorXd::Zero(count);
+  for (int n : hidden_)
+    widest_ = std::max(widest_, n);
+}
+
+Mlp Mlp::create(int inputs, const MlpOptions& options, std::uint64_t seed) {
+  Mlp mlp(inputs, options);
+  Random random(seed);
+  double* p = mlp.parameters_.data();
+  for (int l = 0; l < mlp.layerCount(); ++l) {
+    const int n = mlp.layerSize(l);
+    const int m = mlp.layerInputs(l);
+    double* w = p + mlp.offsets_[std::size_t(l)];
+    double* b = w + static_cast<std::ptrdiff_t>(n) * m;
+    const bool output = l == mlp.layerCount() - 1;
+    if (!output) {
+      nguyenWidrow(random, n, m, 2.0, w, b);  // tansig: active input range [-2, 2]
+    } else if (mlp.output_ == OutputActivation::SatLin) {
+      nguyenWidrow(random, n, m, 1.0, w, b);  // satlins: active input range [-1, 1]
+    } else {
+      for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(n) * (m + 1); ++i)
+        w[i] = random.uniform(-1.0, 1.0);  // purelin: initnw falls back to rands
+    }
+  }
+  return mlp;
+}
+
+void Mlp::setParameters(const Eigen::VectorXd& w) {
+  assert(w.size() == parameters_.size());
+  parameters_ = w;
+}
+
+double Mlp::activate(double z) const {
+  return output_ == OutputActivation::SatLin ? std::clamp(z, -1.0, 1.0) : z;
+}
+
+double Mlp::evaluate(const double* x) const {
+  // Two ping-pong buffers per thread, so that evaluate stays const, thread-safe and free of
+  // allocations in the sample loop of a simulation.
+  thread_local std::vector<double> scratch;
+  scratch.resize(2 * static_cast<std::size_t>(widest_));
+  const double* in = x;
+  double* next = scratch.data();
+  int m = inputs_;
+  for (int l = 0; l + 1 < layerCount(); ++l) {
+    const int n = layerSize(l);
+    const double* p = parameters_.data() + offsets_[std::size_t(l)];
+    Eigen::Map<Eigen::VectorXd> a(next, n);
+    a.noalias() = ConstWeights(p, n, m) * ConstVector(in, m);
+    a += ConstVector(p + static_cast<std::ptrdiff_t>(n) * m, n);
+    a = a.array().tanh();
+    in = next;
+    next = next == scratch.data() ? scratch.data() + widest_ : scratch.data();
+    m = n;
+  }
+  const double* p = parameters_.data() + offsets_.back();
+  return activate(ConstVector(p, m).dot(ConstVector(in, m)) + p[m]);
+}
+
+Eigen::VectorXd Mlp::evaluate(const Eigen::MatrixXd& X) const {
+  Eigen::VectorXd out;
+  evaluate(X, 0, X.rows(), out);
+  return out;
+}
+
+void Mlp::evaluate(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index end,
+                   Eigen::VectorXd& out) const {
+  assert(X.cols() == inputs_ && 0 <= begin && begin <= end && end <= X.rows());
+  out.resize(end - begin);
+  Workspace ws(*this, false);
+  for (Eigen::Index r = begin; r < end; r += kBlockRows) {
+    const Eigen::Index count = std::min(kBlockRows, end - r);
+    runBlock(X, r, count, out.data() + (r - begin), nullptr, 0, ws);
+  }
+}
+
+void Mlp::jacobian(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index end,
+                   Eigen::VectorXd& out, Eigen::MatrixXd& J) const {
+  assert(X.cols() == inputs_ && 0 <= begin && begin <= end && end <= X.rows());
+  out.resize(end - begin);
+  J.resize(end - begin, parameterCount());
+  Workspace ws(*this, true);
+  for (Eigen::Index r = begin; r < end; r += kBlockRows) {
+    const Eigen::Index count = std::min(kBlockRows, end - r);
+    runBlock(X, r, count, out.data() + (r - begin), &J, r - begin, ws);
+  }
+}
+
+void Mlp::runBlock(const Eigen::MatrixXd& X, Eigen::Index first, Eigen::Index count, double* out,
+                   Eigen::MatrixXd* J, Eigen::Index row0, Workspace& ws) const {
+  const int hiddenLayers = layerCount() - 1;
+  const double* params = parameters_.data();
+  // The input of layer l: the block of X for l = 0, else the activations of layer l - 1.
+  auto layerInput = [&](int l) -> Eigen::Ref<const Eigen::MatrixXd> {
+    if (l == 0) return X.middleRows(first, count);
+    return ws.activations[std::size_t(l - 1)].topRows(count);
+  };
+
+  // Forward: A_l = tanh(A_{l-1} W_l^T + 1 b_l^T), row i of each block being one regressor.
+  for (int l = 0; l < hiddenLayers; ++l) {
+    const int n = layerSize(l);
+    const int m = layerInputs(l);
+    const double* p = params + offsets_[std::size_t(l)];
+    auto a = ws.activations[std::size_t(l)].topRows(count);
+    a.noalias() = layerInput(l) * ConstWeights(p, n, m).transpose();
+    a.rowwise() += ConstVector(p + static_cast<std::ptrdiff_t>(n) * m, n).transpose();
+    a = a.array().tanh();
+  }
+  const int m = layerInputs(hiddenLayers);
+  const double* po = params + offsets_.back();
+  auto z = ws.z.head(count);
+  z.noalias() = layerInput(hiddenLayers) * ConstVector(po, m);
+  z.array() += po[m];
+  for (Eigen::Index i = 0; i < count; ++i)
+    out[i] = activate(z(i));
+  if (J == nullptr) return;
+
+  // Backward. dOut(i) = g'(z_i); the output neuron's columns are dOut .* input.
+  auto dOut = ws.z.head(count);  // z is no longer needed: reuse it for g'(z)
+  for (Eigen::Index i = 0; i < count; ++i)
+    dOut(i) = output_ == OutputActivation::SatLin && std::abs(dOut(i)) > 1.0 ? 0.0 : 1.0;
+  {
+    const Eigen::Ref<const Eigen::MatrixXd> in = layerInput(hiddenLayers);
+    const Eigen::Index c0 = offsets_.back();
+    for (int q = 0; q < m; ++q)
+      J->col(c0 + q).segment(row0, count) = dOut.cwiseProduct(in.col(q));
+    J->col(c0 + m).segment(row0, count) = dOut;
+  }
+  if (hiddenLayers == 0) return;
+  // delta_l(i, p) = d out_i / d (net input of neuron p of layer l).
+  {
+    const int n = layerSize(hiddenLayers - 1);
+    const auto a = ws.activations[std::size_t(hiddenLayers - 1)].topRows(count).array();
+    ws.delta.topLeftCorner(count, n) =
+        (dOut * ConstVector(po, n).transpose()).array() * (1.0 - a.square());
+  }
+  for (int l = hiddenLayers - 1; l >= 0; --l) {
+    const int n = layerSize(l);
+    const int mi = layerInputs(l);
+    const Eigen::Index c0 = offsets_[std::size_t(l)];
+    const Eigen::Ref<const Eigen::MatrixXd> in = layerInput(l);
+    const auto delta = ws.delta.topLeftCorner(count, n);
+    for (int p = 0; p < n; ++p) {
+      const Eigen::Index c = c0 + static_cast<Eigen::Index>(p) * mi;
+      for (int q = 0; q < mi; ++q)
+        J->col(c + q).segment(row0, count) = delta.col(p).cwiseProduct(in.col(q));
+    }
+    J->middleCols(c0 + static_cast<Eigen::Index>(n) * mi, n).middleRows(row0, count) = delta;
+    if (l == 0) break;
+    const auto a = ws.activations[std::size_t(l - 1)].topRows(count).array();
+    const ConstWeights w(params + c0, n, mi);
+    ws.deltaBelow.topLeftCorner(count, mi).noalias() = delta * w;
+    ws.deltaBelow.topLeftCorner(count, mi).array() *= 1.0 - a.square();
+    ws.delta.swap(ws.deltaBelow);
+  }
+}
+
+}  // namespace airmotor

@@ -1,0 +1,103 @@
+#pragma once
+// A feed-forward network with tansig hidden layers and one output neuron, as MATLAB's
+// feedforwardnet: y = g(w_o . tanh(W_L ... tanh(W_1 x + b_1) ... + b_L) + b_o).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace airmotor {
+
+/// The transfer function of the output neuron.
+enum class OutputActivation {
+  Linear,  ///< purelin: y = z
+  SatLin,  ///< satlins: y = clamp(z, -1, 1); derivative 1 for |z| <= 1, 0 where clipped
+};
+
+/// "linear" or "satlin" (for the model JSON).
+const char* outputActivationName(OutputActivation activation);
+/// The activation named "linear" / "satlin" (also MATLAB's "purelin" / "satlins"), or nullopt.
+std::optional<OutputActivation> parseOutputActivation(std::string_view name);
+
+struct MlpOptions {
+  /// Neurons of each tansig hidden layer, input side first; empty is a single linear neuron.
+  std::vector<int> hidden{15};
+  OutputActivation output = OutputActivation::Linear;
+
+  /// Empty when every hidden layer has 1 .. 10000 neurons, else a sentence naming the layer.
+  std::string validate() const;
+};
+
+/// The network. Parameter layout (parameters(), setParameters(), the columns of jacobian()):
+/// layer by layer from the input side (hidden layers, then the output neuron); for a layer of
+/// n neurons fed by m values, first its n x m weights row by row (neuron-major: all m weights of
+/// neuron 0, then of neuron 1, ...), then its n biases. Layer l's block is n_l * (m_l + 1) long;
+/// the total is parameterCount(). E.g. 4 inputs, 15 hidden: W1 (15 x 4, 60 values), b1 (15),
+/// w_o (15), b_o (1) = 91 parameters.
+///
+/// A value type; evaluate() and jacobian() are const and thread-safe.
+class Mlp {
+ public:
+  /// A network of `inputs` (>= 1) inputs and valid `options` (programmer error otherwise) with
+  /// all parameters zero.
+  Mlp(int inputs, const MlpOptions& options);
+  Mlp() : Mlp(1, MlpOptions{}) {}
+
+  /// A network initialised as MATLAB's initnw for inputs normalised to [-1, 1], drawn from
+  /// Random(seed): each tansig layer of S neurons fed by R values gets Nguyen-Widrow weights,
+  /// rows of uniform [-1, 1) numbers normalised to length 2 * 0.7 * S^(1/R) (tansig's active
+  /// input range is [-2, 2]), and biases 2 * 0.7 * S^(1/R) * linspace(-1, 1, S)_i * sign(w_i1)
+  /// (0 when S = 1). The output neuron: Linear (infinite active range) gets uniform [-1, 1)
+  /// weights and bias, as initnw falls back to rands; SatLin (active range [-1, 1]) gets a
+  /// Nguyen-Widrow row of length 0.7 and bias 0. Same seed, same network.
+  static Mlp create(int inputs, const MlpOptions& options, std::uint64_t seed);
+
+  int inputCount() const { return inputs_; }
+  /// Neurons of each hidden layer, input side first.
+  const std::vector<int>& hiddenSizes() const { return hidden_; }
+  OutputActivation outputActivation() const { return output_; }
+  Eigen::Index parameterCount() const { return parameters_.size(); }
+
+  /// All weights and biases in the layout above.
+  const Eigen::VectorXd& parameters() const { return parameters_; }
+  /// w must have parameterCount() values (programmer error otherwise).
+  void setParameters(const Eigen::VectorXd& w);
+
+  /// The output for one input vector x[0 .. inputCount()). No allocation after the first call
+  /// on a thread.
+  double evaluate(const double* x) const;
+  /// The outputs for every row of X (rows x inputCount()), computed in blocks of rows as matrix
+  /// products.
+  Eigen::VectorXd evaluate(const Eigen::MatrixXd& X) const;
+  /// The outputs for rows [begin, end) of X into out (resized to end - begin).
+  void evaluate(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index end,
+                Eigen::VectorXd& out) const;
+  /// Outputs of rows [begin, end) of X into out (resized to end - begin) and their Jacobian
+  /// J(i, :) = d out_i / d w (resized to (end - begin) x parameterCount()) by backpropagation,
+  /// in blocks of rows as matrix products.
+  void jacobian(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index end,
+                Eigen::VectorXd& out, Eigen::MatrixXd& J) const;
+
+ private:
+  int layerCount() const { return static_cast<int>(hidden_.size()) + 1; }
+  int layerSize(int l) const { return l < layerCount() - 1 ? hidden_[std::size_t(l)] : 1; }
+  int layerInputs(int l) const { return l == 0 ? inputs_ : hidden_[std::size_t(l - 1)]; }
+  double activate(double z) const;
+  struct Workspace;
+  // Outputs of the block of rows [first, first + count) of X (count <= the workspace's block)
+  // into out; when J is given, also their Jacobian into J's rows [row0, row0 + count).
+  void runBlock(const Eigen::MatrixXd& X, Eigen::Index first, Eigen::Index count, double* out,
+                Eigen::MatrixXd* J, Eigen::Index row0, Workspace& ws) const;
+
+  int inputs_ = 1;
+  std::vector<int> hidden_;
+  OutputActivation output_ = OutputActivation::Linear;
+  Eigen::VectorXd parameters_;
+  std::vector<Eigen::Index> offsets_;  // start of each layer's block in parameters_
+  int widest_ = 1;                     // largest hidden layer (scratch size of evaluate)
+};
+
+}  // namespace airmotor

@@ -1,0 +1,61 @@
+#pragma once
+// NARX regressors and the two ways of running a NARX model over a record: one step ahead
+// (series-parallel, measured outputs in the regressor) and free run (parallel, the model's own
+// outputs fed back). Shared by every model of the NARX family (MLP, ARX).
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "model/model.h"
+#include "signal/normalisation.h"
+#include "signal/time_series.h"
+
+namespace airmotor {
+
+/// The model function of a NARX model: the prediction y(k) from one regressor of
+/// structure.regressorSize() values laid out as fillNarxRegressor() writes them.
+using NarxFunction = std::function<double(const double* regressor)>;
+
+/// Writes the regressor of sample k into out[0 .. s.regressorSize()), in the order
+///   y(k-1) .. y(k-ny), u_1(k-nk) .. u_1(k-nk-nu+1), u_2(k-nk) .. u_2(k-nk-nu+1), ...
+/// u is N x s.inputs (one column per input channel), y has N values; k must satisfy
+/// s.maxLag() <= k < N (programmer error otherwise). Units are whatever u and y are in.
+void fillNarxRegressor(const NarxStructure& s, const Eigen::MatrixXd& u, const Eigen::VectorXd& y,
+                       Eigen::Index k, double* out);
+
+/// The regressors of samples k = s.maxLag() .. N-1, one per row: a (N - maxLag) x regressorSize
+/// matrix (no rows when N <= maxLag). Row r belongs to sample maxLag + r, whose target is y(k).
+Eigen::MatrixXd narxRegressors(const NarxStructure& s, const Eigen::MatrixXd& u,
+                               const Eigen::VectorXd& y);
+
+/// The targets of narxRegressors(): y(maxLag .. N-1) (empty when N <= maxLag).
+Eigen::VectorXd narxTargets(const NarxStructure& s, const Eigen::VectorXd& y);
+
+/// Free run (parallel, MPO): returns N = u.rows() outputs, the first min(N, maxLag) copied from
+/// yInitial (which must hold at least that many values), every later one f(regressor) with the
+/// model's own earlier outputs in the output lags.
+Eigen::VectorXd simulateNarx(const NarxStructure& s, const Eigen::MatrixXd& u,
+                             const Eigen::VectorXd& yInitial, const NarxFunction& f);
+
+/// One step ahead (series-parallel, OSA): returns N = u.rows() outputs, the first
+/// min(N, maxLag) copied from the measured y, every later one f(regressor of measured values).
+/// y must have N values.
+Eigen::VectorXd predictNarxOsa(const NarxStructure& s, const Eigen::MatrixXd& u,
+                               const Eigen::VectorXd& y, const NarxFunction& f);
+
+/// Empty when n fits a model of structure s: n.inputs has s.inputs scalings and n.outputs at
+/// least one (the model uses output 0). Otherwise a sentence saying what does not match.
+std::string checkNarxNormalisation(const NarxStructure& s, const Normalisation& n);
+
+/// Empty when `data` fits a model of structure s normalised by n: data has exactly s.inputs
+/// input channels and at least one output (the model uses output 0), and n passes
+/// checkNarxNormalisation. Otherwise a sentence saying what does not match.
+std::string checkNarxData(const NarxStructure& s, const Normalisation& n, const TimeSeries& data);
+
+/// The inputs of `data` as an N x inputs matrix scaled by n.inputs, and output 0 scaled by
+/// n.outputs[0]. `data` must pass checkNarxData (programmer error otherwise).
+Eigen::MatrixXd normalisedInputs(const Normalisation& n, const TimeSeries& data);
+Eigen::VectorXd normalisedOutput(const Normalisation& n, const TimeSeries& data);
+
+}  // namespace airmotor

@@ -1,0 +1,90 @@
+#pragma once
+// The NARX model with an MLP as its function, and the least-squares problem that trains it on
+// one-step-ahead (series-parallel) regressors.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "common/result.h"
+#include "model/mlp.h"
+#include "model/model.h"
+#include "train/least_squares.h"
+
+namespace airmotor {
+
+/// y(k) = unscale(mlp(scaled regressor of k)): the network works in the normalised units of
+/// `normalisation()` (inputs and output 0 mapped to [-1, 1] on the estimation data); every
+/// public call takes and returns engineering units. parameters() are the network's (Mlp layout).
+class NarxMlp : public Model {
+ public:
+  /// A network of structure.regressorSize() inputs, initialised from `seed` (Mlp::create).
+  /// `normalisation` is fitted by the caller on the estimation data. Fails when the structure
+  /// or the options are invalid or the normalisation does not have structure.inputs inputs and
+  /// at least one output.
+  static Result<NarxMlp> create(const NarxStructure& structure, const MlpOptions& options,
+                                const Normalisation& normalisation, std::uint64_t seed);
+  /// A model from its saved parts (model JSON); fails as create() does, or when the network does
+  /// not have structure.regressorSize() inputs.
+  static Result<NarxMlp> fromParts(const NarxStructure& structure,
+                                   const Normalisation& normalisation, Mlp mlp);
+
+  std::string type() const override { return "narx-mlp"; }
+  const NarxStructure& structure() const override { return structure_; }
+  const Normalisation& normalisation() const override { return normalisation_; }
+  const Mlp& mlp() const { return mlp_; }
+  Mlp& mlp() { return mlp_; }
+
+  /// `data` must pass checkNarxData(structure(), normalisation(), data) (programmer error
+  /// otherwise); the first min(N, maxLag) values are the measured y(0) (model.h's convention).
+  Eigen::VectorXd predictOsa(const TimeSeries& data) const override;
+  Eigen::VectorXd simulate(const TimeSeries& data) const override;
+
+  Eigen::VectorXd parameters() const override { return mlp_.parameters(); }
+  void setParameters(const Eigen::VectorXd& parameters) override;
+  Eigen::Index parameterCount() const override { return mlp_.parameterCount(); }
+  std::unique_ptr<Model> clone() const override { return std::make_unique<NarxMlp>(*this); }
+
+ private:
+  NarxMlp(const NarxStructure& structure, const Normalisation& normalisation, Mlp mlp)
+      : structure_(structure), normalisation_(normalisation), mlp_(std::move(mlp)) {}
+
+  NarxStructure structure_;
+  Normalisation normalisation_;
+  Mlp mlp_;
+};
+
+/// 1/2 sum_i (mlp(x_i) - t_i)^2 over fixed regressor rows x_i and targets t_i, in normalised
+/// units. Reads and writes the parameters of the network it was built on, which must outlive
+/// the problem. evaluate() is thread-safe for disjoint blocks (rowsIndependent() is true);
+/// setParameters() must not run concurrently with it.
+class NarxMlpProblem : public LeastSquaresProblem {
+ public:
+  /// The OSA problem of `model` on `data` (in engineering units): data is normalised with the
+  /// model's normalisation and its regressor matrix built once. Fails when data does not fit
+  /// the model (checkNarxData) or has no sample after the first maxLag.
+  static Result<NarxMlpProblem> create(NarxMlp& model, const TimeSeries& data);
+
+  /// A problem on given rows: regressors (rows x mlp.inputCount()) and targets (rows).
+  NarxMlpProblem(Mlp& mlp, Eigen::MatrixXd regressors, Eigen::VectorXd targets);
+
+  Eigen::Index parameterCount() const override { return mlp_->parameterCount(); }
+  Eigen::Index residualCount() const override { return targets_.size(); }
+  Eigen::VectorXd parameters() const override { return mlp_->parameters(); }
+  void setParameters(const Eigen::VectorXd& w) override { mlp_->setParameters(w); }
+  bool rowsIndependent() const override { return true; }
+  void evaluate(Eigen::Index begin, Eigen::Index end, Eigen::VectorXd& residuals,
+                Eigen::MatrixXd* jacobian) const override;
+
+  const Eigen::MatrixXd& regressors() const { return regressors_; }
+  const Eigen::VectorXd& targets() const { return targets_; }
+
+ private:
+  Mlp* mlp_;
+  Eigen::MatrixXd regressors_;
+  Eigen::VectorXd targets_;
+};
+
+}  // namespace airmotor

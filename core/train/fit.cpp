@@ -1,0 +1,248 @@
+#include "train/fit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "model/arx.h"
+#include "model/elman.h"
+#include "model/narx_mlp.h"
+#include "signal/normalisation.h"
+#include "train/gradient_descent.h"
+#include "train/levenberg_marquardt.h"
+
+namespace airmotor {
+
+std::string_view modelKindName(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::Mlp:
+      return "mlp";
+    case ModelKind::Elman:
+      return "elman";
+    case ModelKind::Arx:
+      return "arx";
+  }
+  return "mlp";
+}
+
+std::optional<ModelKind> parseModelKind(std::string_view name) {
+  for (ModelKind k : {ModelKind::Mlp, ModelKind::Elman, ModelKind::Arx})
+    if (modelKindName(k) == name) return k;
+  return std::nullopt;
+}
+
+std::string_view algorithmName(Algorithm algorithm) {
+  switch (algorithm) {
+    case Algorithm::Lm:
+      return "lm";
+    case Algorithm::Gd:
+      return "gd";
+    case Algorithm::Gda:
+      return "gda";
+  }
+  return "lm";
+}
+
+std::optional<Algorithm> parseAlgorithm(std::string_view name) {
+  for (Algorithm a : {Algorithm::Lm, Algorithm::Gd, Algorithm::Gda})
+    if (algorithmName(a) == name) return a;
+  return std::nullopt;
+}
+
+std::string FitOptions::validate() const {
+  if (std::string e = structure.validate(); !e.empty()) return e;
+  if (hidden.empty()) return "hidden must name at least one layer";
+  for (int h : hidden)
+    if (h < 1) return "hidden layers need at least one neuron each";
+  if (model == ModelKind::Elman && hidden.size() != 1)
+    return "hidden: an Elman network has one recurrent layer";
+  if (epochs < 1) return "epochs must be at least 1";
+  if (restarts < 1) return "restarts must be at least 1";
+  if (segments < 1) return "segments must be at least 1";
+  if (!(learningRate > 0)) return "learningRate must be positive";
+  if (!(momentum >= 0 && momentum < 1)) return "momentum must be in [0, 1)";
+  if (!(goal >= 0)) return "goal must be >= 0";
+  return {};
+}
+
+double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
+                     Eigen::Index from) {
+  const Eigen::Index n = std::min(y.size(), prediction.size()) - from;
+  if (n <= 0) return 0.0;
+  return (y.tail(n) - prediction.tail(n)).squaredNorm() / static_cast<double>(n);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// One start: a fresh model from `seed`, trained on every segment in turn.
+struct Start {
+  std::unique_ptr<Model> model;
+  TrainingSummary summary;
+  double score = std::numeric_limits<double>::infinity();  // MSE the restarts are compared on
+  std::string error;
+};
+
+std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries& data,
+                                                 std::string& error) {
+  if (auto* mlp = dynamic_cast<NarxMlp*>(&model)) {
+    Result<NarxMlpProblem> p = NarxMlpProblem::create(*mlp, data);
+    if (!p) {
+      error = p.message();
+      return nullptr;
+    }
+    return std::make_unique<NarxMlpProblem>(std::move(p).value());
+  }
+  if (auto* elman = dynamic_cast<ElmanModel*>(&model)) {
+    Result<ElmanProblem> p = ElmanProblem::create(*elman, data);
+    if (!p) {
+      error = p.message();
+      return nullptr;
+    }
+    return std::make_unique<ElmanProblem>(std::move(p).value());
+  }
+  error = "the model type cannot be trained iteratively";
+  return nullptr;
+}
+
+TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* validation,
+                             const FitOptions& o, int epochs, const ProgressCallback& progress,
+                             std::stop_token stop) {
+  if (o.algorithm == Algorithm::Lm) {
+    LevenbergMarquardtOptions lm;
+    lm.maxEpochs = epochs;
+    lm.goal = o.goal;
+    return trainLevenbergMarquardt(problem, validation, lm, progress, stop);
+  }
+  GradientDescentOptions gd;
+  gd.maxEpochs = epochs;
+  gd.goal = o.goal;
+  gd.learningRate = o.learningRate;
+  gd.momentum = o.momentum;
+  gd.adaptive = o.algorithm == Algorithm::Gda;
+  return trainGradientDescent(problem, validation, gd, progress, stop);
+}
+
+Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const FitOptions& o,
+               const Normalisation& scaling, std::uint64_t seed, const ProgressCallback& progress,
+               std::stop_token stop) {
+  Start start;
+  if (o.model == ModelKind::Mlp) {
+    MlpOptions mlp;
+    mlp.hidden = o.hidden;
+    mlp.output = o.saturatedOutput ? OutputActivation::SatLin : OutputActivation::Linear;
+    Result<NarxMlp> m = NarxMlp::create(o.structure, mlp, scaling, seed);
+    if (!m) {
+      start.error = m.message();
+      return start;
+    }
+    start.model = std::make_unique<NarxMlp>(std::move(m).value());
+  } else {
+    Result<ElmanModel> m = ElmanModel::create(o.structure, o.hidden.front(), scaling, seed);
+    if (!m) {
+      start.error = m.message();
+      return start;
+    }
+    start.model = std::make_unique<ElmanModel>(std::move(m).value());
+  }
+  // Segments: consecutive parts of the estimation record, each trained for `epochs` epochs in
+  // turn, the weights carried from one to the next (the study: 10 segments x 30 epochs).
+  const Eigen::Index length = estimation.size() / o.segments;
+  std::unique_ptr<LeastSquaresProblem> validationProblem;
+  if (validation) {
+    validationProblem = makeProblem(*start.model, *validation, start.error);
+    if (!validationProblem) return start;
+  }
+  for (int s = 0; s < o.segments; ++s) {
+    const TimeSeries segment =
+        o.segments == 1
+            ? estimation
+            : estimation.slice(s * length, s + 1 == o.segments ? estimation.size() : length);
+    std::unique_ptr<LeastSquaresProblem> problem = makeProblem(*start.model, segment, start.error);
+    if (!problem) return start;
+    const int offset = static_cast<int>(start.summary.history.size());
+    ProgressCallback shifted;
+    if (progress) {
+      shifted = [&progress, offset](const EpochRecord& e) {
+        EpochRecord copy = e;
+        copy.epoch += offset;
+        progress(copy);
+      };
+    }
+    if (validationProblem) validationProblem->setParameters(problem->parameters());
+    TrainingSummary part =
+        trainProblem(*problem, validationProblem.get(), o, o.epochs, shifted, stop);
+    start.model->setParameters(problem->parameters());
+    for (EpochRecord e : part.history) {
+      e.epoch += offset;
+      start.summary.history.push_back(e);
+    }
+    start.summary.reason = part.reason;
+    start.summary.message = part.message;
+    start.summary.epochs += part.epochs;
+    start.summary.bestEpoch = offset + part.bestEpoch;
+    start.summary.seconds += part.seconds;
+    if (part.reason == StopReason::Cancelled || part.reason == StopReason::NumericalFailure) break;
+  }
+  const TimeSeries& judge = validation ? *validation : estimation;
+  start.score =
+      predictionMse(judge.y(), start.model->predictOsa(judge), start.model->structure().maxLag());
+  if (!std::isfinite(start.score)) start.score = std::numeric_limits<double>::infinity();
+  return start;
+}
+
+}  // namespace
+
+Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
+                           const FitOptions& options, const ProgressCallback& progress,
+                           std::stop_token stop) {
+  const Clock::time_point begin = Clock::now();
+  FitOptions o = options;
+  o.structure.inputs = static_cast<int>(estimation.inputs().size());
+  if (std::string e = o.validate(); !e.empty()) return Error{e};
+  if (estimation.outputs().size() != 1)
+    return Error{"the estimation data needs exactly one output channel"};
+  if (estimation.size() / o.segments <= o.structure.maxLag() + 1)
+    return Error{"the estimation data is too short for these lags and segments"};
+
+  FitResult result;
+  if (o.model == ModelKind::Arx) {
+    Result<ArxModel> arx = ArxModel::fit(o.structure, estimation);
+    if (!arx) return arx.error();
+    result.model = std::make_unique<ArxModel>(std::move(arx).value());
+    result.summary.reason = StopReason::Goal;
+    result.summary.message = "least-squares solution (QR)";
+    result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    result.summary.seconds = result.seconds;
+    return result;
+  }
+
+  const Normalisation scaling = Normalisation::fit(estimation);
+  std::vector<Start> starts(static_cast<std::size_t>(o.restarts));
+  // Restarts in parallel, at most one per core; the first reports progress.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  for (int first = 0; first < o.restarts; first += static_cast<int>(cores)) {
+    std::vector<std::jthread> workers;
+    for (int i = first; i < std::min(o.restarts, first + static_cast<int>(cores)); ++i) {
+      workers.emplace_back([&, i] {
+        starts[static_cast<std::size_t>(i)] =
+            runStart(estimation, validation, o, scaling, o.seed + static_cast<std::uint64_t>(i),
+                     i == 0 ? progress : ProgressCallback{}, stop);
+      });
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    if (!starts[i].error.empty()) return Error{starts[i].error};
+    if (starts[i].score < starts[best].score) best = i;
+  }
+  result.model = std::move(starts[best].model);
+  result.summary = std::move(starts[best].summary);
+  result.keptStart = static_cast<int>(best);
+  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+  return result;
+}
+
+}  // namespace airmotor

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/result.h"
+#include "model/model.h"
+#include "signal/time_series.h"
+#include "train/training.h"
+
+namespace airmotor {
+
+enum class ModelKind { Mlp, Elman, Arx };
+enum class Algorithm { Lm, Gd, Gda };
+
+/// "mlp", "elman", "arx" / "lm", "gd", "gda" (the CLI's --model and --algorithm).
+std::string_view modelKindName(ModelKind kind);
+std::optional<ModelKind> parseModelKind(std::string_view name);
+std::string_view algorithmName(Algorithm algorithm);
+std::optional<Algorithm> parseAlgorithm(std::string_view name);
+
+/// Everything `airmotor train` and the Training dock choose about a fit.
+struct FitOptions {
+  ModelKind model = ModelKind::Mlp;
+  NarxStructure structure;       ///< lags; `inputs` is taken from the data
+  std::vector<int> hidden{15};   ///< hidden layer sizes (Elman: the first one)
+  bool saturatedOutput = false;  ///< MLP output satlin instead of purelin
+  Algorithm algorithm = Algorithm::Lm;
+  int epochs = 500;
+  double goal = 0.0;           ///< training MSE (normalised) at which to stop
+  double learningRate = 0.01;  ///< gradient descent
+  double momentum = 0.0;       ///< gradient descent
+  int restarts = 1;            ///< independent starts from seeds seed, seed+1, ...; best kept
+  int segments = 1;            ///< train on this many consecutive segments in turn
+  std::uint64_t seed = 1;
+
+  std::string validate() const;
+};
+
+/// A trained model and how its training went.
+struct FitResult {
+  std::unique_ptr<Model> model;
+  TrainingSummary summary;  ///< of the start that was kept
+  int keptStart = 0;        ///< which restart (0-based) gave the model
+  double seconds = 0.0;     ///< the whole fit, all restarts
+};
+
+/// Fits a model to `estimation` (normalisation fitted on it). With `validation`, the trainers
+/// stop on validation checks and restarts are compared on it (else on the training error).
+/// Restarts run in parallel on the available cores. Progress reports epochs of the first start.
+Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
+                           const FitOptions& options, const ProgressCallback& progress = {},
+                           std::stop_token stop = {});
+
+/// MSE of a prediction against the measured output from sample `from` on, engineering units.
+double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
+                     Eigen::Index from);
+
+}  // namespace airmotor

@@ -1,0 +1,151 @@
+#include "train/levenberg_marquardt.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "train/training_support.h"
+
+namespace airmotor {
+
+std::string LevenbergMarquardtOptions::validate() const {
+  auto finite = [](double x) { return std::isfinite(x); };
+  if (maxEpochs < 0) return "maxEpochs must be >= 0, got " + std::to_string(maxEpochs);
+  if (!(goal >= 0.0) || !finite(goal)) return "goal must be a finite MSE >= 0";
+  if (!(minGradient >= 0.0) || !finite(minGradient)) return "minGradient must be finite and >= 0";
+  if (!(mu > 0.0) || !finite(mu)) return "mu must be finite and positive";
+  if (!(muDecrease > 0.0 && muDecrease < 1.0)) return "muDecrease must lie in (0, 1)";
+  if (!(muIncrease > 1.0) || !finite(muIncrease)) return "muIncrease must be finite and > 1";
+  if (!(muMax >= mu) || !finite(muMax)) return "muMax must be finite and >= mu";
+  if (maxFail < 1) return "maxFail must be at least 1, got " + std::to_string(maxFail);
+  if (blockRows < 1) return "blockRows must be at least 1, got " + std::to_string(blockRows);
+  if (threads < 0) return "threads must be >= 0 (0 = automatic), got " + std::to_string(threads);
+  return {};
+}
+
+TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquaresProblem* validation,
+                                        const LevenbergMarquardtOptions& options,
+                                        const ProgressCallback& progress, std::stop_token stop) {
+  EpochLog log(progress);
+  if (std::string e = options.validate(); !e.empty())
+    return log.finish(StopReason::NumericalFailure, "Invalid options: " + e + ".", 0);
+  const auto rows = static_cast<double>(train.residualCount());
+  if (train.residualCount() == 0)
+    return log.finish(StopReason::NumericalFailure, "The training set has no residuals.", 0);
+
+  int members = usefulThreads(options.threads, train);
+  if (validation) members = std::max(members, usefulThreads(options.threads, *validation));
+  WorkerTeam team(members);
+  LmDamping damping(options);
+  ValidationTracker checks(options.maxFail);
+  Eigen::VectorXd w = train.parameters();  // the last accepted (finite) parameters
+  int epoch = 0;
+
+  // Every exit leaves both problems at the parameters kept: the best-validation ones when
+  // there is a validation set, else the last accepted ones.
+  auto end = [&](StopReason reason, std::string message) {
+    const bool best = validation && checks.bestEpoch() >= 0;
+    const Eigen::VectorXd& kept = best ? checks.bestParameters() : w;
+    train.setParameters(kept);
+    if (validation) validation->setParameters(kept);
+    return log.finish(reason, std::move(message), best ? checks.bestEpoch() : epoch);
+  };
+  const std::string cancelled = "Training was cancelled.";
+  // Validation MSE at `at`. A NaN is a (failing) value, so cancellation comes through the flag.
+  auto validationMse = [&](const Eigen::VectorXd& at, bool& wasCancelled) {
+    validation->setParameters(at);
+    Accumulation v = accumulate(*validation, Accumulate::Sse, options.blockRows, &team, stop);
+    wasCancelled = v.cancelled;
+    return v.sse / static_cast<double>(validation->residualCount());
+  };
+
+  train.setParameters(w);
+  Accumulation a = accumulate(train, Accumulate::NormalEquations, options.blockRows, &team, stop);
+  if (a.cancelled) return end(StopReason::Cancelled, cancelled);
+  if (!a.finite())
+    return end(StopReason::NumericalFailure,
+               "The training error or its Jacobian is not finite at the initial parameters.");
+  double valMse = -1.0;
+  if (validation) {
+    bool wasCancelled = false;
+    valMse = validationMse(w, wasCancelled);
+    if (wasCancelled) return end(StopReason::Cancelled, cancelled);
+    checks.observe(0, valMse, w);
+  }
+  log.add({0, a.sse / rows, valMse, a.jtr.norm(), damping.mu(), 0.0});
+
+  Eigen::MatrixXd lhs;
+  for (;;) {
+    const double mse = a.sse / rows;
+    const double gradient = a.jtr.norm();
+    if (stop.stop_requested()) return end(StopReason::Cancelled, cancelled);
+    if (mse <= options.goal)
+      return end(StopReason::Goal, "The training MSE " + formatValue(mse) + " reached the goal " +
+                                       formatValue(options.goal) + ".");
+    if (epoch >= options.maxEpochs)
+      return end(StopReason::MaxEpochs,
+                 "Reached the maximum of " + std::to_string(options.maxEpochs) + " epochs.");
+    if (gradient <= options.minGradient)
+      return end(StopReason::MinGradient, "The gradient norm " + formatValue(gradient) +
+                                              " fell to the minimum " +
+                                              formatValue(options.minGradient) + ".");
+    if (validation && checks.exhausted())
+      return end(StopReason::ValidationChecks,
+                 "The validation error rose " + std::to_string(options.maxFail) +
+                     " epochs in a row; the parameters of epoch " +
+                     std::to_string(checks.bestEpoch()) + " are kept.");
+
+    // Trial steps with growing mu until the error decreases (MATLAB trainlm's inner loop).
+    bool accepted = false;
+    Eigen::VectorXd trial;
+    while (!damping.exhausted()) {
+      if (stop.stop_requested()) return end(StopReason::Cancelled, cancelled);
+      lhs = a.jtj;
+      lhs.diagonal().array() += damping.mu();
+      const Eigen::LLT<Eigen::MatrixXd> llt(lhs);
+      if (llt.info() == Eigen::Success) {
+        Eigen::VectorXd dx = llt.solve(-a.jtr);
+        if (dx.allFinite()) {
+          trial = w + dx;
+          train.setParameters(trial);
+          const Accumulation t = accumulate(train, Accumulate::Sse, options.blockRows, &team, stop);
+          if (t.cancelled) return end(StopReason::Cancelled, cancelled);
+          if (std::isfinite(t.sse) && t.sse < a.sse) {
+            accepted = true;
+            damping.accepted();
+            break;
+          }
+        }
+      }
+      damping.rejected();
+    }
+    if (!accepted)
+      return end(StopReason::MaxMu,
+                 "The damping mu exceeded mu_max = " + formatValue(options.muMax) +
+                     " without a step that lowers the error.");
+
+    Accumulation next =
+        accumulate(train, Accumulate::NormalEquations, options.blockRows, &team, stop);
+    if (next.cancelled) return end(StopReason::Cancelled, cancelled);
+    if (!next.finite())
+      return end(StopReason::NumericalFailure,
+                 "The Jacobian or the error is not finite after the step of epoch " +
+                     std::to_string(epoch + 1) + "; the parameters of epoch " +
+                     std::to_string(epoch) + " are kept.");
+    if (validation) {
+      bool wasCancelled = false;
+      valMse = validationMse(trial, wasCancelled);
+      if (wasCancelled) return end(StopReason::Cancelled, cancelled);
+    }
+    // The epoch is complete: commit it.
+    w = std::move(trial);
+    a = std::move(next);
+    ++epoch;
+    if (validation) checks.observe(epoch, valMse, w);
+    log.add({epoch, a.sse / rows, valMse, a.jtr.norm(), damping.mu(), 0.0});
+  }
+}
+
+}  // namespace airmotor

@@ -1,0 +1,88 @@
+#pragma once
+// Levenberg-Marquardt training (the study's eq. 13-15) with MATLAB trainlm's damping rule.
+
+#include <Eigen/Core>
+#include <stop_token>
+#include <string>
+
+#include "train/least_squares.h"
+#include "train/training.h"
+
+namespace airmotor {
+
+/// Settings of trainLevenbergMarquardt(); the defaults are MATLAB trainlm's.
+struct LevenbergMarquardtOptions {
+  int maxEpochs = 500;
+  double goal = 0.0;              ///< stop when the training MSE is <= goal (problem's units^2)
+  double minGradient = 1e-7;      ///< stop when ||J'r|| <= minGradient
+  double mu = 1e-3;               ///< initial damping
+  double muDecrease = 0.1;        ///< mu *= muDecrease after an accepted step (0 < . < 1)
+  double muIncrease = 10.0;       ///< mu *= muIncrease after a rejected step (> 1)
+  double muMax = 1e10;            ///< stop (MaxMu) when mu exceeds it
+  int maxFail = 6;                ///< validation checks: consecutive validation-error increases
+  Eigen::Index blockRows = 2048;  ///< rows per Jacobian block: memory O(P^2 + blockRows * P)
+  int threads = 0;                ///< 0 = automatic (see resolveThreads())
+
+  /// Empty when valid, else which option is wrong and why.
+  std::string validate() const;
+};
+
+/// The damping rule alone (the trust-region strategy of the minimiser): mu grows by muIncrease
+/// after a rejected step and shrinks by muDecrease after an accepted one, never below kMinMu (so
+/// that a long run of accepted steps cannot underflow mu to 0, where no rejection could raise it
+/// again). The loop stops trying once exhausted().
+class LmDamping {
+ public:
+  static constexpr double kMinMu = 1e-20;
+
+  explicit LmDamping(const LevenbergMarquardtOptions& options)
+      : mu_(options.mu),
+        decrease_(options.muDecrease),
+        increase_(options.muIncrease),
+        max_(options.muMax) {}
+
+  double mu() const { return mu_; }
+  /// mu = max(mu * muDecrease, kMinMu).
+  void accepted() { mu_ = mu_ * decrease_ < kMinMu ? kMinMu : mu_ * decrease_; }
+  /// mu = mu * muIncrease.
+  void rejected() { mu_ *= increase_; }
+  /// mu > muMax: no further step may be tried.
+  bool exhausted() const { return mu_ > max_; }
+
+ private:
+  double mu_;
+  double decrease_;
+  double increase_;
+  double max_;
+};
+
+/// Trains `train` by Levenberg-Marquardt, dx = -(J'J + mu I)^-1 J'r, with MATLAB trainlm's
+/// semantics: every epoch forms J'J, J'r and SSE at w (in row blocks, on options.threads
+/// threads), then tries steps with growing mu until the SSE decreases (accepted: mu shrinks) or
+/// mu exceeds muMax (the epoch is not counted; StopReason::MaxMu). A step whose Cholesky
+/// factorisation fails or that is not finite, or whose SSE is not finite, counts as rejected.
+///
+/// Units: MSE = SSE / residualCount(); the gradient reported and compared with minGradient is
+/// ||J'r||, the gradient of 1/2 SSE (not of the MSE), in the problem's residual units times
+/// d r / d w.
+///
+/// The history holds epoch 0 (the start) and every accepted epoch; `progress` is called with each
+/// record, while the problems hold that epoch's parameters. mu in a record is the damping after
+/// the epoch's updates. `validation` (may be null) has the same parameter vector; it is set with
+/// setParameters() before it is evaluated. With validation, training stops after maxFail
+/// consecutive validation-error increases (ValidationChecks), and every run ends with the
+/// best-validation parameters in both problems (bestEpoch); without, with the last accepted ones.
+///
+/// Stop order at the start of each epoch: cancelled, goal, max epochs, min gradient, validation
+/// checks. `stop` is also checked between trial steps and between row blocks: a stop requested
+/// during epoch e ends the run with epochs = e - 1 (the last completed one); one requested from
+/// the callback of epoch e ends it with epochs = e. A non-finite SSE, J'r or J'J ends the run with
+/// NumericalFailure and the last parameters at which they were finite (the start's when there
+/// were none). Invalid options (validate() not empty) end it at once, with NumericalFailure and
+/// the reason in the message.
+TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquaresProblem* validation,
+                                        const LevenbergMarquardtOptions& options,
+                                        const ProgressCallback& progress = {},
+                                        std::stop_token stop = {});
+
+}  // namespace airmotor

@@ -1,0 +1,142 @@
+#pragma once
+// What the trainers share: a fork-join team of threads, the blocked accumulation of J'J, J'r and
+// the sum of squared residuals over row blocks, the validation-check tracker and the epoch
+// bookkeeping; and segmented training. Implemented in training.cpp.
+
+#include <Eigen/Core>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <stop_token>
+#include <string>
+
+#include "train/least_squares.h"
+#include "train/training.h"
+
+namespace airmotor {
+
+/// Threads for `requested` (0 = automatic: std::thread::hardware_concurrency(), at least 1 and
+/// at most kMaxPartitions, the most that accumulate() can keep busy).
+int resolveThreads(int requested);
+
+/// Team members worth having for `problem`: resolveThreads(requested), but no more than the
+/// partitions accumulate() would cut its rows into (1 when !problem.rowsIndependent()).
+int usefulThreads(int requested, const LeastSquaresProblem& problem);
+
+/// A number for a message: %g with 4 significant digits ("1e-07", "0.0123").
+std::string formatValue(double value);
+
+/// A fork-join team: run() executes a task on every member and returns when all are done. The
+/// calling thread is member 0; the others are threads that wait between runs, so a run costs a
+/// wake-up, not a thread start (it matters for small data sets, where an epoch takes < 1 ms).
+class WorkerTeam {
+ public:
+  /// `threads` members (>= 1); 1 means run() calls the task on the calling thread only.
+  explicit WorkerTeam(int threads);
+  ~WorkerTeam();
+  WorkerTeam(const WorkerTeam&) = delete;
+  WorkerTeam& operator=(const WorkerTeam&) = delete;
+
+  int size() const { return size_; }
+  /// Calls task(member) for member = 0 .. size() - 1 concurrently and waits for all of them.
+  /// Rethrows the first exception a member threw (after every member has finished).
+  void run(const std::function<void(int member)>& task);
+
+ private:
+  struct State;
+  int size_ = 1;
+  std::unique_ptr<State> state_;
+};
+
+/// What accumulate() computes besides the sum of squared residuals.
+enum class Accumulate {
+  Sse,              ///< residuals only (no Jacobian is formed)
+  Gradient,         ///< and J'r
+  NormalEquations,  ///< and J'r and J'J
+};
+
+/// Sums over all residual rows of a problem at its current parameters.
+struct Accumulation {
+  double sse = 0.0;        ///< sum r_i^2
+  Eigen::VectorXd jtr;     ///< J'r (gradient of 1/2 SSE); empty for Accumulate::Sse
+  Eigen::MatrixXd jtj;     ///< J'J, full symmetric; empty unless Accumulate::NormalEquations
+  bool cancelled = false;  ///< the stop token fired between blocks: the sums are incomplete
+
+  /// Whether sse and every entry of jtr and jtj are finite.
+  bool finite() const;
+};
+
+/// Largest number of row partitions accumulate() uses (and so of threads that pay).
+constexpr int kMaxPartitions = 8;
+
+/// SSE, J'r and J'J of `problem` at its current parameters, summed over blocks of at most
+/// `blockRows` rows, so memory is O(P^2 + blockRows * P) per thread, never O(N * P).
+///
+/// The rows are cut into a fixed number of contiguous partitions (it depends on the row and
+/// parameter counts only: up to kMaxPartitions, at least 256 rows each, and at most 64 MiB of
+/// J'J copies); each partition has its own sums, the members of `team` share the partitions, and
+/// the partition sums are added in order at the end. So the result is bit-identical for any
+/// team size, including none (nullptr = the calling thread alone). When
+/// !problem.rowsIndependent() the problem is evaluated in one call over all rows on the calling
+/// thread (its Jacobian, N x P, is then held once). `stop` is checked before every block.
+Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index blockRows,
+                        WorkerTeam* team = nullptr, std::stop_token stop = {});
+
+/// MATLAB's validation checks: the first observation (epoch 0) is the best so far; later,
+/// an error below the best becomes the best and clears the failure count, an error above it
+/// (or a non-finite one) counts a failure, an equal one changes nothing.
+class ValidationTracker {
+ public:
+  explicit ValidationTracker(int maxFail) : maxFail_(maxFail) {}
+
+  /// Records the validation MSE of `epoch`, reached with parameters `w`.
+  void observe(int epoch, double mse, const Eigen::VectorXd& w);
+  /// Whether maxFail failures in a row have been counted.
+  bool exhausted() const { return failures_ >= maxFail_; }
+  int failures() const { return failures_; }
+  int bestEpoch() const { return bestEpoch_; }
+  double bestMse() const { return bestMse_; }
+  const Eigen::VectorXd& bestParameters() const { return best_; }
+
+ private:
+  int maxFail_;
+  int failures_ = 0;
+  int bestEpoch_ = -1;
+  double bestMse_ = 0.0;
+  Eigen::VectorXd best_;
+};
+
+/// The bookkeeping of one training run: elapsed time, history, progress callback, summary.
+class EpochLog {
+ public:
+  explicit EpochLog(const ProgressCallback& progress);
+
+  /// s since construction.
+  double elapsed() const;
+  /// Stamps record.elapsed, appends it to the history and calls the progress callback.
+  void add(EpochRecord record);
+  /// The summary with `reason`, `message`, epochs = the last recorded epoch, `bestEpoch`, the
+  /// history and the elapsed time.
+  TrainingSummary finish(StopReason reason, std::string message, int bestEpoch);
+
+ private:
+  const ProgressCallback& progress_;
+  std::chrono::steady_clock::time_point start_;
+  std::vector<EpochRecord> history_;
+};
+
+/// Segmented training as the study used it (10 segments x 30 epochs): the caller cuts the
+/// training rows into `segments` parts and trainSegment(segment, epochsPerSegment) trains the
+/// current parameters on part `segment` (0-based) and returns its summary; parameters carry
+/// over from one segment to the next inside the caller's problems.
+///
+/// The merged summary: epochs and seconds summed; history concatenated with epochs renumbered
+/// consecutively (later segments' epoch-0 records, the state before their first step, are
+/// dropped, so epochs increase by one); bestEpoch of the last segment, renumbered; reason and
+/// message of the last segment run. A segment ending Cancelled or NumericalFailure ends the whole
+/// run; any other reason moves on to the next segment. segments < 1 returns an empty summary.
+TrainingSummary trainInSegments(
+    int segments, int epochsPerSegment,
+    const std::function<TrainingSummary(int segment, int epochs)>& trainSegment);
+
+}  // namespace airmotor

@@ -1,0 +1,356 @@
+// Tests of the MLP: parameter layout, Nguyen-Widrow initialisation, batch forward, and the
+// backpropagated Jacobian (and the gradient of NarxMlpProblem) against central differences.
+
+#include <QTest>
+#include <cmath>
+#include <vector>
+
+#include "common/random.h"
+#include "model/mlp.h"
+#include "model/narx_mlp.h"
+#include "test_support.h"
+
+using airmotor::test::isSentence;
+using airmotor::test::vec;
+
+using airmotor::Mlp;
+using airmotor::MlpOptions;
+using airmotor::NarxMlpProblem;
+using airmotor::OutputActivation;
+using airmotor::Random;
+
+Q_DECLARE_METATYPE(std::vector<int>)
+Q_DECLARE_METATYPE(OutputActivation)
+
+namespace {
+
+Eigen::MatrixXd randomMatrix(Random& random, Eigen::Index rows, Eigen::Index cols) {
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index j = 0; j < cols; ++j)
+    for (Eigen::Index i = 0; i < rows; ++i)
+      m(i, j) = random.uniform(-1.0, 1.0);
+  return m;
+}
+
+MlpOptions options(std::vector<int> hidden, OutputActivation output = OutputActivation::Linear) {
+  MlpOptions o;
+  o.hidden = std::move(hidden);
+  o.output = output;
+  return o;
+}
+
+// Central differences of f(w) (a vector function) at w, step h per parameter.
+template <class F>
+Eigen::MatrixXd centralDifferences(const Eigen::VectorXd& w, Eigen::Index rows, F f) {
+  const double h = 1e-5;
+  Eigen::MatrixXd J(rows, w.size());
+  for (Eigen::Index j = 0; j < w.size(); ++j) {
+    Eigen::VectorXd plus = w, minus = w;
+    plus(j) += h;
+    minus(j) -= h;
+    J.col(j) = (f(plus) - f(minus)) / (2.0 * h);
+  }
+  return J;
+}
+
+// Row blocks of different sizes may take different matrix-product kernels: equal to rounding.
+double maxDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return HUGE_VAL;
+  return a.size() == 0 ? 0.0 : (a - b).cwiseAbs().maxCoeff();
+}
+
+double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+
+}  // namespace
+
+class TestMlp : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void parameterCount_data();
+  void parameterCount();
+  void layoutByHand();
+  void parameterRoundTrip();
+  void optionsAndNames();
+  void nguyenWidrowIsSeeded();
+  void nguyenWidrowMagnitudes();
+  void batchForwardEqualsPerRow_data();
+  void batchForwardEqualsPerRow();
+  void satLinClips();
+  void jacobianMatchesFiniteDifferences_data();
+  void jacobianMatchesFiniteDifferences();
+  void jacobianOfRowRange();
+  void problemGradientMatchesFiniteDifferences();
+  void problemBlocksAreIndependent();
+};
+
+void TestMlp::parameterCount_data() {
+  QTest::addColumn<int>("inputs");
+  QTest::addColumn<std::vector<int>>("hidden");
+  QTest::addColumn<int>("count");
+  QTest::newRow("4-15-1 (the study)") << 4 << std::vector<int>{15} << 91;
+  QTest::newRow("linear neuron") << 3 << std::vector<int>{} << 4;
+  QTest::newRow("2-5-3-1") << 2 << std::vector<int>{5, 3} << 5 * 3 + 3 * 6 + 4;
+}
+
+void TestMlp::parameterCount() {
+  QFETCH(int, inputs);
+  QFETCH(std::vector<int>, hidden);
+  QFETCH(int, count);
+  const Mlp mlp = Mlp::create(inputs, options(hidden), 1);
+  QCOMPARE(mlp.parameterCount(), Eigen::Index(count));
+  QCOMPARE(mlp.parameters().size(), Eigen::Index(count));
+  QCOMPARE(mlp.inputCount(), inputs);
+  QCOMPARE(mlp.hiddenSizes(), hidden);
+}
+
+void TestMlp::layoutByHand() {
+  // W1 = [1 2; 3 4], b1 = [0.5 -0.5], w_o = [1 -1], b_o = 0.25.
+  Mlp mlp(2, options({2}));
+  mlp.setParameters(vec({1, 2, 3, 4, 0.5, -0.5, 1, -1, 0.25}));
+  const double x[] = {0.1, 0.2};
+  const double expected = std::tanh(0.1 + 0.4 + 0.5) - std::tanh(0.3 + 0.8 - 0.5) + 0.25;
+  QVERIFY(std::abs(mlp.evaluate(x) - expected) <= 1e-15);
+}
+
+void TestMlp::parameterRoundTrip() {
+  Mlp mlp = Mlp::create(3, options({4, 2}), 9);
+  Random random(4);
+  const Eigen::VectorXd w = randomMatrix(random, mlp.parameterCount(), 1);
+  mlp.setParameters(w);
+  QCOMPARE(mlp.parameters(), w);
+  Mlp copy(3, options({4, 2}));
+  copy.setParameters(mlp.parameters());
+  const Eigen::MatrixXd X = randomMatrix(random, 10, 3);
+  QCOMPARE(copy.evaluate(X), mlp.evaluate(X));
+}
+
+void TestMlp::optionsAndNames() {
+  QVERIFY(MlpOptions{}.validate().empty());
+  QCOMPARE(MlpOptions{}.hidden, std::vector<int>{15});
+  QVERIFY(isSentence(options({3, 0}).validate()));
+  QVERIFY(isSentence(options({-2}).validate()));
+  QVERIFY(options({}).validate().empty());
+  for (OutputActivation a : {OutputActivation::Linear, OutputActivation::SatLin})
+    QVERIFY(airmotor::parseOutputActivation(airmotor::outputActivationName(a)) == a);
+  QVERIFY(airmotor::parseOutputActivation("purelin") == OutputActivation::Linear);
+  QVERIFY(airmotor::parseOutputActivation("satlins") == OutputActivation::SatLin);
+  QVERIFY(!airmotor::parseOutputActivation("logsig").has_value());
+}
+
+void TestMlp::nguyenWidrowIsSeeded() {
+  const Mlp a = Mlp::create(4, MlpOptions{}, 42);
+  const Mlp b = Mlp::create(4, MlpOptions{}, 42);
+  const Mlp c = Mlp::create(4, MlpOptions{}, 43);
+  QCOMPARE(a.parameters(), b.parameters());
+  // Every weight differs; the hidden biases are +-|fixed spread| (sign of the first weight).
+  const Eigen::VectorXd& pa = a.parameters();
+  const Eigen::VectorXd& pc = c.parameters();
+  QVERIFY(((pa.head(60) - pc.head(60)).array() != 0.0).all());
+  QVERIFY(((pa.tail(16) - pc.tail(16)).array() != 0.0).all());
+  QVERIFY((pa.segment(60, 15).cwiseAbs() - pc.segment(60, 15).cwiseAbs()).norm() <= 1e-14);
+  QVERIFY(pa.segment(60, 15) != pc.segment(60, 15));
+}
+
+void TestMlp::nguyenWidrowMagnitudes() {
+  // initnw for tansig (active input range [-2, 2]) on inputs in [-1, 1]: rows of length
+  // 2 * 0.7 * S^(1/R), biases 2 * 0.7 * S^(1/R) * linspace(-1, 1, S) * sign(w(:, 1)).
+  for (OutputActivation output : {OutputActivation::Linear, OutputActivation::SatLin}) {
+    const std::vector<int> hidden{6, 3};
+    const Mlp mlp = Mlp::create(4, options(hidden, output), 17);
+    const Eigen::VectorXd& w = mlp.parameters();
+    Eigen::Index offset = 0;
+    int m = 4;
+    for (int n : hidden) {
+      const double magnitude = 1.4 * std::pow(n, 1.0 / m);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::VectorXd row = w.segment(offset + i * m, m);
+        QVERIFY(std::abs(row.norm() - magnitude) <= 1e-12 * magnitude);
+        const double spread = -1.0 + 2.0 * i / (n - 1);
+        const double bias = magnitude * spread * (row(0) > 0 ? 1.0 : -1.0);
+        QVERIFY(std::abs(w(offset + n * m + i) - bias) <= 1e-12 * magnitude);
+      }
+      offset += n * (m + 1);
+      m = n;
+    }
+    const Eigen::VectorXd out = w.segment(offset, m);
+    const double bias = w(offset + m);
+    if (output == OutputActivation::Linear) {
+      QVERIFY(out.cwiseAbs().maxCoeff() <= 1.0 && std::abs(bias) <= 1.0);
+    } else {
+      QVERIFY(std::abs(out.norm() - 0.7) <= 1e-12);
+      QCOMPARE(bias, 0.0);
+    }
+  }
+}
+
+void TestMlp::batchForwardEqualsPerRow_data() {
+  QTest::addColumn<int>("inputs");
+  QTest::addColumn<std::vector<int>>("hidden");
+  QTest::addColumn<int>("rows");
+  QTest::newRow("4-15-1, several blocks") << 4 << std::vector<int>{15} << 1000;
+  QTest::newRow("3-linear") << 3 << std::vector<int>{} << 7;
+  QTest::newRow("5-8-4-1") << 5 << std::vector<int>{8, 4} << 300;
+}
+
+void TestMlp::batchForwardEqualsPerRow() {
+  QFETCH(int, inputs);
+  QFETCH(std::vector<int>, hidden);
+  QFETCH(int, rows);
+  const Mlp mlp = Mlp::create(inputs, options(hidden), 3);
+  Random random(8);
+  const Eigen::MatrixXd X = randomMatrix(random, rows, inputs);
+  const Eigen::VectorXd batch = mlp.evaluate(X);
+  QCOMPARE(batch.size(), Eigen::Index(rows));
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const Eigen::VectorXd x = X.row(i).transpose();
+    QVERIFY(std::abs(batch(i) - mlp.evaluate(x.data())) <= 1e-13 * (1.0 + std::abs(batch(i))));
+  }
+  Eigen::VectorXd part;
+  mlp.evaluate(X, 3, rows - 2, part);
+  QVERIFY(maxDifference(part, batch.segment(3, rows - 5)) <= 1e-14);
+}
+
+void TestMlp::satLinClips() {
+  Mlp mlp = Mlp::create(2, options({5}, OutputActivation::SatLin), 1);
+  Eigen::VectorXd w = mlp.parameters();
+  w.tail(6) *= 20.0;  // a large output layer: most outputs clip
+  mlp.setParameters(w);
+  Random random(5);
+  const Eigen::VectorXd y = mlp.evaluate(randomMatrix(random, 200, 2));
+  QCOMPARE(y.cwiseAbs().maxCoeff(), 1.0);
+  QVERIFY((y.array().abs() < 1.0).any());
+}
+
+void TestMlp::jacobianMatchesFiniteDifferences_data() {
+  QTest::addColumn<int>("inputs");
+  QTest::addColumn<std::vector<int>>("hidden");
+  QTest::addColumn<OutputActivation>("output");
+  QTest::addColumn<int>("rows");
+  const auto linear = OutputActivation::Linear;
+  const auto satlin = OutputActivation::SatLin;
+  QTest::newRow("1-1-1") << 1 << std::vector<int>{1} << linear << 20;
+  QTest::newRow("4-15-1, across blocks") << 4 << std::vector<int>{15} << linear << 600;
+  QTest::newRow("3-linear neuron") << 3 << std::vector<int>{} << linear << 20;
+  QTest::newRow("3-5-4-1") << 3 << std::vector<int>{5, 4} << linear << 50;
+  QTest::newRow("2-3-6-2-1") << 2 << std::vector<int>{3, 6, 2} << linear << 50;
+  QTest::newRow("4-6-1 satlin") << 4 << std::vector<int>{6} << satlin << 300;
+  QTest::newRow("2-4-3-1 satlin") << 2 << std::vector<int>{4, 3} << satlin << 300;
+}
+
+void TestMlp::jacobianMatchesFiniteDifferences() {
+  QFETCH(int, inputs);
+  QFETCH(std::vector<int>, hidden);
+  QFETCH(OutputActivation, output);
+  QFETCH(int, rows);
+  Mlp mlp = Mlp::create(inputs, options(hidden, output), 21);
+  Random random(6);
+  Eigen::VectorXd w = mlp.parameters();
+  for (Eigen::Index j = 0; j < w.size(); ++j)
+    w(j) += random.uniform(-0.3, 0.3);
+  const Eigen::Index outputBlock = hidden.empty() ? inputs + 1 : hidden.back() + 1;
+  if (output == OutputActivation::SatLin) w.tail(outputBlock) *= 3.0;  // some rows clip
+  mlp.setParameters(w);
+  Eigen::MatrixXd X = randomMatrix(random, rows, inputs);
+
+  if (output == OutputActivation::SatLin) {
+    // Keep rows whose net input is away from the clip points +-1, where the derivative jumps.
+    Mlp linear(inputs, options(hidden));
+    linear.setParameters(w);
+    const Eigen::VectorXd z = linear.evaluate(X);
+    std::vector<Eigen::Index> keep;
+    int clipped = 0;
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      if (std::abs(std::abs(z(i)) - 1.0) < 1e-2) continue;
+      keep.push_back(i);
+      clipped += std::abs(z(i)) > 1.0;
+    }
+    QVERIFY(clipped > 0 && clipped < static_cast<int>(keep.size()));
+    X = Eigen::MatrixXd(X(keep, Eigen::all));
+  }
+
+  Eigen::VectorXd out;
+  Eigen::MatrixXd J;
+  mlp.jacobian(X, 0, X.rows(), out, J);
+  QCOMPARE(J.rows(), X.rows());
+  QCOMPARE(J.cols(), mlp.parameterCount());
+  QVERIFY((out - mlp.evaluate(X)).cwiseAbs().maxCoeff() <= 1e-13);
+  Mlp probe = mlp;
+  const Eigen::MatrixXd numeric = centralDifferences(w, X.rows(), [&](const Eigen::VectorXd& v) {
+    probe.setParameters(v);
+    return probe.evaluate(X);
+  });
+  const double error = relativeError(J, numeric);
+  QVERIFY2(error < 1e-6, qPrintable(QString("relative error %1").arg(error)));
+  // Column by column too, so that a small parameter block cannot hide behind a large one.
+  for (Eigen::Index j = 0; j < J.cols(); ++j) {
+    const double scale = std::max(numeric.col(j).norm(), 1e-3 * numeric.norm());
+    QVERIFY2((J.col(j) - numeric.col(j)).norm() < 1e-6 * scale,
+             qPrintable(QString("parameter %1").arg(j)));
+  }
+}
+
+void TestMlp::jacobianOfRowRange() {
+  const Mlp mlp = Mlp::create(3, options({7, 5}), 2);
+  Random random(1);
+  const Eigen::MatrixXd X = randomMatrix(random, 700, 3);
+  Eigen::VectorXd all, part;
+  Eigen::MatrixXd jAll, jPart;
+  mlp.jacobian(X, 0, 700, all, jAll);
+  mlp.jacobian(X, 250, 611, part, jPart);
+  QVERIFY(maxDifference(part, all.segment(250, 361)) <= 1e-14);
+  QVERIFY(maxDifference(jPart, jAll.middleRows(250, 361)) <= 1e-14);
+  mlp.jacobian(X, 5, 5, part, jPart);
+  QCOMPARE(jPart.rows(), Eigen::Index(0));
+}
+
+void TestMlp::problemGradientMatchesFiniteDifferences() {
+  // The trainers' gradient J' r of 1/2 sum r^2 against central differences of the loss.
+  Mlp mlp = Mlp::create(4, options({8}), 13);
+  Random random(12);
+  const Eigen::MatrixXd X = randomMatrix(random, 120, 4);
+  const Eigen::VectorXd t = randomMatrix(random, 120, 1);
+  NarxMlpProblem problem(mlp, X, t);
+  QCOMPARE(problem.residualCount(), Eigen::Index(120));
+  QCOMPARE(problem.parameterCount(), mlp.parameterCount());
+  QVERIFY(problem.rowsIndependent());
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  problem.evaluate(0, 120, r, &J);
+  QVERIFY((r - (mlp.evaluate(X) - t)).cwiseAbs().maxCoeff() <= 1e-13);
+  const Eigen::VectorXd gradient = J.transpose() * r;
+  const Eigen::VectorXd w = problem.parameters();
+  const Eigen::MatrixXd numeric = centralDifferences(w, 1, [&](const Eigen::VectorXd& v) {
+    problem.setParameters(v);
+    Eigen::VectorXd residuals;
+    problem.evaluate(0, 120, residuals, nullptr);
+    return Eigen::VectorXd::Constant(1, 0.5 * residuals.squaredNorm());
+  });
+  problem.setParameters(w);
+  const double error = relativeError(gradient, numeric.row(0).transpose());
+  QVERIFY2(error < 1e-6, qPrintable(QString("relative error %1").arg(error)));
+  QCOMPARE(mlp.parameters(), w);  // the problem writes through to the network
+}
+
+void TestMlp::problemBlocksAreIndependent() {
+  Mlp mlp = Mlp::create(2, options({5}), 4);
+  Random random(3);
+  NarxMlpProblem problem(mlp, randomMatrix(random, 500, 2), randomMatrix(random, 500, 1));
+  Eigen::VectorXd r, r1, r2;
+  Eigen::MatrixXd J, J1, J2;
+  problem.evaluate(0, 500, r, &J);
+  problem.evaluate(0, 317, r1, &J1);
+  problem.evaluate(317, 500, r2, &J2);
+  QVERIFY(maxDifference(r1, r.head(317)) <= 1e-14);
+  QVERIFY(maxDifference(r2, r.tail(183)) <= 1e-14);
+  QVERIFY(maxDifference(J1, J.topRows(317)) <= 1e-14);
+  QVERIFY(maxDifference(J2, J.bottomRows(183)) <= 1e-14);
+  Eigen::VectorXd residualsOnly;
+  problem.evaluate(317, 500, residualsOnly, nullptr);
+  QVERIFY((residualsOnly - r2).cwiseAbs().maxCoeff() <= 1e-14);
+}
+
+QTEST_APPLESS_MAIN(TestMlp)
+#include "test_mlp.moc"
