@@ -1,0 +1,98 @@
+// The Training dock trains off the GUI thread and shows every epoch (issue 4).
+#include <qcustomplot.h>
+#include <QListWidget>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "docks/training_dock.h"
+#include "io/model_json.h"
+#include "io/plant_spec.h"
+#include "plant/sample_loop.h"
+#include "plot/training_plot.h"
+#include "signal/excitation_spec.h"
+#include "workbench/main_window.h"
+
+using namespace airmotor;
+
+namespace {
+
+// A short record of the simulated air motor under the study's PRBS.
+TimeSeries simulatorRecord() {
+  ExcitationSpec spec;
+  spec.samples = 600;
+  spec.min = -850;
+  spec.max = -650;
+  spec.clockPeriod = 5;
+  const Eigen::VectorXd u = generateExcitation(spec)->u();
+  std::unique_ptr<Plant> plant = std::move(openPlant("sim:low")).value();
+  Eigen::VectorXd y(u.size());
+  SampleLoopOptions options;
+  options.samples = u.size();
+  options.sink = [&y](const LoopSample& s) {
+    y[s.k] = s.y;
+    return Status{};
+  };
+  (void)runSampleLoop(*plant, playSignal(u), options);
+  return TimeSeries::create(0.055, {{"u", "counts", u}}, {{"y", "rev/min", y}}).value();
+}
+
+}  // namespace
+
+class TestTrainingDock : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void trainsAModelWithOnePointPerEpoch() {
+    MainWindow window;
+    window.show();
+    window.showDataSet(simulatorRecord(), "sim.csv");
+    TrainingDock* dock = window.trainingDock();
+    FitOptions o;
+    o.hidden = {5};
+    o.epochs = 15;
+    dock->setOptions(o);
+    QSignalSpy added(dock, &TrainingDock::modelAdded);
+    QSignalSpy finished(dock, &TrainingDock::trainingFinished);
+    QVERIFY2(dock->train(), qPrintable(dock->statusText()));
+    QVERIFY(dock->isTraining());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), true);
+    QCOMPARE(added.count(), 1);
+    QCOMPARE(int(dock->models().size()), 1);
+    const TrainingDock::TrainedModel& m = dock->models().front();
+    QCOMPARE(m.model->type(), std::string("narx-mlp"));
+    QCOMPARE(m.model->parameterCount(), Eigen::Index(4 * 5 + 5 + 5 + 1));
+    QVERIFY(m.testMse > 0);
+    // One point per reported epoch: epoch 0 (the initial weights) to the last.
+    QCOMPARE(dock->plot()->trainGraph()->data()->size(), int(m.summary.history.size()));
+    QCOMPARE(m.summary.history.back().epoch, m.summary.epochs);
+    QCOMPARE(dock->plot()->trainGraph()->data()->at(0)->key, 0.0);
+    QVERIFY(m.summary.epochs >= 1 && m.summary.epochs <= 15);
+    QCOMPARE(dock->findChild<QListWidget*>()->count(), 1);
+    QTemporaryDir dir;
+    QCOMPARE(dock->saveModel(0, dir.filePath("m.json")), QString());
+    QVERIFY(readModelJson(dir.filePath("m.json")).ok());
+  }
+
+  void cancelStopsWithinAnEpoch() {
+    TrainingDock dock;
+    dock.setData(simulatorRecord(), "sim.csv");
+    FitOptions o;
+    o.hidden = {15};
+    o.epochs = 100000;
+    dock.setOptions(o);
+    QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
+    QVERIFY(dock.train());
+    QTest::qWait(300);
+    dock.cancel();
+    QVERIFY(finished.wait(10000));
+    QVERIFY(!dock.isTraining());
+    QVERIFY2(dock.statusText().contains("cancelled"), qPrintable(dock.statusText()));
+  }
+};
+
+QTEST_MAIN(TestTrainingDock)
+#include "test_training_dock.moc"

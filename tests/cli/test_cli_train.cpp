@@ -1,0 +1,105 @@
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "cli/cli_runner.h"
+#include "common/random.h"
+#include "io/csv.h"
+#include "io/model_json.h"
+
+using namespace airmotor;
+using airmotor::test::Run;
+using airmotor::test::runCli;
+
+class TestCliTrain : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    data_ = dir_.filePath("d.csv");
+    Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
+                    "0.055", "--duration", "60", "--out", data_});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+  }
+
+  // Issue 4's "done when": the JSON of DESIGN.md section 6 for an LM-trained MLP.
+  void mlpWithLevenbergMarquardt() {
+    const QString out = dir_.filePath("mlp.json");
+    Run r = runCli({"train", "--data", data_, "--model", "mlp", "--algorithm", "lm", "--epochs",
+                    "40", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    for (const char* key : {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
+                            "osa_mse_test", "mpo_mse_test", "parameters"})
+      QVERIFY2(json.contains(key), key);
+    QCOMPARE(json["parameters"].toInt(), 91);  // 4 regressors, 15 tansig, 1 linear
+    QVERIFY(json["epochs"].toInt() >= 1 && json["epochs"].toInt() <= 40);
+    QVERIFY(json["osa_mse_test"].toDouble() > 0);
+    // Better than predicting the mean speed of the record (rev/min squared).
+    Result<TimeSeries> d = readCsv(data_);
+    const double variance = (d->y().array() - d->y().mean()).square().mean();
+    QVERIFY2(json["osa_mse_test"].toDouble() < 0.2 * variance,
+             qPrintable(QString("%1 vs %2").arg(json["osa_mse_test"].toDouble()).arg(variance)));
+    Result<std::unique_ptr<Model>> model = readModelJson(out);
+    QVERIFY2(model.ok(), model.ok() ? "" : model.message().c_str());
+    QCOMPARE((*model)->type(), std::string("narx-mlp"));
+  }
+
+  // A noise-free linear system is an ARX model: the fit predicts it exactly.
+  void arxRecoversALinearSystem() {
+    const QString file = dir_.filePath("linear.csv");
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# ts=0.1\nu,y\n");
+    double y1 = 0, y2 = 0, u1 = 0;
+    Random random(3);
+    for (int k = 0; k < 400; ++k) {
+      const double u = random.uniform(-1, 1);
+      const double y = 1.5 * y1 - 0.7 * y2 + 0.5 * u1;
+      f.write(QByteArray::number(u, 'g', 17) + ',' + QByteArray::number(y, 'g', 17) + '\n');
+      y2 = y1;
+      y1 = y;
+      u1 = u;
+    }
+    f.close();
+    Run r = runCli(
+        {"train", "--data", file, "--model", "arx", "--json", "--out", dir_.filePath("arx.json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QVERIFY2(json["osa_mse_test"].toDouble() < 1e-20, r.out.constData());
+    QVERIFY2(json["mpo_mse_test"].toDouble() < 1e-16, r.out.constData());
+  }
+
+  void errors_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<int>("code");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("unknown model") << QStringList{"--model", "svm"} << 2 << "--model";
+    QTest::newRow("bad hidden") << QStringList{"--model", "mlp", "--hidden", "ten"} << 2
+                                << "--hidden";
+    QTest::newRow("bad split") << QStringList{"--model", "mlp", "--split", "1.5"} << 2 << "--split";
+    QTest::newRow("missing column")
+        << QStringList{"--model", "mlp", "--y", "speed"} << 1 << "speed";
+  }
+  void errors() {
+    QFETCH(QStringList, args);
+    QFETCH(int, code);
+    QFETCH(QString, named);
+    const QString out = dir_.filePath("never.json");
+    Run r = runCli(QStringList{"train", "--data", data_} + args + QStringList{"--out", out});
+    QCOMPARE(r.exitCode, code);
+    QVERIFY2(r.err.contains(named.toUtf8()), r.err.constData());
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY(!QFile::exists(out));
+  }
+
+ private:
+  QTemporaryDir dir_;
+  QString data_;
+};
+
+QTEST_MAIN(TestCliTrain)
+#include "test_cli_train.moc"

@@ -1,0 +1,107 @@
+// Model files (io/model_json.h): a saved and reloaded model predicts bit for bit the same.
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "io/model_json.h"
+#include "model/arx.h"
+#include "model/elman.h"
+#include "model/narx_mlp.h"
+
+using namespace airmotor;
+
+namespace {
+
+TimeSeries record(Eigen::Index n, std::uint64_t seed) {
+  Random random(seed);
+  Eigen::VectorXd u(n), y(n);
+  double state = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    u[k] = random.uniform(-850, -650);
+    state = 0.9 * state + 0.1 * std::tanh((-u[k] - 700) / 80.0) * 380;
+    y[k] = state;
+  }
+  return TimeSeries::create(0.055, {{"u", "counts", u}}, {{"y", "rev/min", y}}).value();
+}
+
+std::unique_ptr<Model> makeModel(const QString& type, const TimeSeries& data) {
+  const NarxStructure st{2, 2, 1, 1};
+  const Normalisation scaling = Normalisation::fit(data);
+  if (type == "narx-mlp") {
+    MlpOptions o;
+    o.hidden = {7, 3};
+    o.output = OutputActivation::SatLin;
+    return std::make_unique<NarxMlp>(NarxMlp::create(st, o, scaling, 5).value());
+  }
+  if (type == "elman")
+    return std::make_unique<ElmanModel>(ElmanModel::create(st, 4, scaling, 5).value());
+  return std::make_unique<ArxModel>(ArxModel::fit(st, data).value());
+}
+
+}  // namespace
+
+class TestModelJson : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void roundTripPredictsIdentically_data() {
+    QTest::addColumn<QString>("type");
+    QTest::newRow("narx-mlp") << "narx-mlp";
+    QTest::newRow("elman") << "elman";
+    QTest::newRow("arx") << "arx";
+  }
+  void roundTripPredictsIdentically() {
+    QFETCH(QString, type);
+    const TimeSeries data = record(300, 1);
+    std::unique_ptr<Model> model = makeModel(type, data);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("m.json");
+    TrainingSummary summary;
+    summary.epochs = 12;
+    QVERIFY(writeModelJson(path, *model, summary).ok());
+    Result<std::unique_ptr<Model>> back = readModelJson(path);
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(QString::fromStdString((*back)->type()), type);
+    QVERIFY((*back)->parameters() == model->parameters());  // bit for bit
+    const TimeSeries other = record(200, 2);
+    QVERIFY((*back)->predictOsa(other) == model->predictOsa(other));
+    QVERIFY((*back)->simulate(other) == model->simulate(other));
+  }
+
+  void badFilesNameTheField_data() {
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("syntax") << QByteArray("{\n\"format\": \"airmotor-model\",\n}") << "m.json:3:";
+    QTest::newRow("format") << QByteArray("{\"format\": \"x\"}") << "'format'";
+    QTest::newRow("type") << QByteArray(
+                                 "{\"format\":\"airmotor-model\",\"version\":1,\"type\":\"svm\","
+                                 "\"structure\":{\"ny\":1,\"nu\":1,\"nk\":1,\"inputs\":1},"
+                                 "\"normalisation\":{\"inputs\":[],\"outputs\":[]},"
+                                 "\"parameters\":[]}")
+                          << "'type'";
+    QTest::newRow("lags") << QByteArray(
+                                 "{\"format\":\"airmotor-model\",\"version\":1,\"type\":\"arx\","
+                                 "\"structure\":{\"ny\":1.5,\"nu\":1,\"nk\":1,\"inputs\":1}}")
+                          << "'structure.ny'";
+  }
+  void badFilesNameTheField() {
+    QFETCH(QByteArray, json);
+    QFETCH(QString, expected);
+    Result<std::unique_ptr<Model>> m = modelFromJson(json, "m.json");
+    QVERIFY(!m.ok());
+    QVERIFY2(QString::fromStdString(m.message()).contains(expected), m.message().c_str());
+  }
+
+  void wrongParameterCountIsRefused() {
+    const TimeSeries data = record(300, 1);
+    std::unique_ptr<Model> model = makeModel("narx-mlp", data);
+    QByteArray json = modelToJson(*model);
+    json.replace("\"parameters\": [", "\"parameters\": [1.5, ");
+    Result<std::unique_ptr<Model>> m = modelFromJson(json, "m.json");
+    QVERIFY(!m.ok());
+    QVERIFY2(QString::fromStdString(m.message()).contains("'parameters'"), m.message().c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestModelJson)
+#include "test_model_json.moc"
