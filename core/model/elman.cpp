@@ -266,8 +266,8 @@ ElmanProblem::ElmanProblem(ElmanNetwork network, Eigen::MatrixXd regressors,
 Result<ElmanProblem> ElmanProblem::create(const ElmanModel& model, const TimeSeries& data,
                                           int truncation) {
   if (truncation < 0)
-    return Error{"The BPTT truncation depth must be 0 (full) or more (got " +
-                 std::to_string(truncation) + ")."};
+    return Error{"The BPTT truncation depth must be 0 (full) or more, not " +
+                 std::to_string(truncation) + "."};
   const int lag = model.structure().maxLag();
   if (data.size() <= lag)
     return Error{"The Elman model needs more than " + std::to_string(lag) +
@@ -286,13 +286,13 @@ void ElmanProblem::evaluate(Eigen::Index begin, Eigen::Index end, Eigen::VectorX
     residuals = network_.forward(x).tail(end - begin) - targets_.segment(begin, end - begin);
     return;
   }
+  if (begin == 0) {  // the trainers' call: straight into the caller's matrix
+    residuals = network_.jacobian(x, *jacobian) - targets_.head(end);
+    return;
+  }
   Eigen::MatrixXd full;
-  const Eigen::VectorXd y = network_.jacobian(x, full);
-  residuals = y.tail(end - begin) - targets_.segment(begin, end - begin);
-  if (begin == 0)
-    *jacobian = std::move(full);
-  else
-    *jacobian = full.bottomRows(end - begin);
+  residuals = network_.jacobian(x, full).tail(end - begin) - targets_.segment(begin, end - begin);
+  *jacobian = full.bottomRows(end - begin);
 }
 
 Eigen::VectorXd ElmanProblem::gradient(Eigen::VectorXd* residuals) const {

@@ -12,9 +12,9 @@ namespace airmotor {
 /// The lags of a NARX model: y(k) = f(y(k-1..k-ny), u_j(k-nk..k-nk-nu+1) for every input j).
 /// ny = 0, nu = 1, nk = 0 is a static map y(k) = f(u_1(k)..u_m(k)).
 struct NarxStructure {
-  int ny = 2;  ///< output lags, >= 0
-  int nu = 2;  ///< input lags per input, >= 1
-  int nk = 1;  ///< input delay, >= 0
+  int ny = 2;      ///< output lags, >= 0
+  int nu = 2;      ///< input lags per input, >= 1
+  int nk = 1;      ///< input delay, >= 0
   int inputs = 1;  ///< number of input channels, >= 1
 
   /// Samples needed before the first prediction: max(ny, nk + nu - 1).

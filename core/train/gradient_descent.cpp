@@ -40,7 +40,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
 
   int members = usefulThreads(options.threads, train);
   if (validation) members = std::max(members, usefulThreads(options.threads, *validation));
-  WorkerTeam team(members);
+  RowAccumulator accumulator(options.blockRows, members);
   ValidationTracker checks(options.maxFail);
   Eigen::VectorXd w = train.parameters();  // the last kept (finite) parameters
   Eigen::VectorXd velocity = Eigen::VectorXd::Zero(w.size());
@@ -57,7 +57,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
   const std::string cancelled = "Training was cancelled.";
   auto validationMse = [&](const Eigen::VectorXd& at, bool& wasCancelled) {
     validation->setParameters(at);
-    Accumulation v = accumulate(*validation, Accumulate::Sse, options.blockRows, &team, stop);
+    Accumulation v = accumulator.accumulate(*validation, Accumulate::Sse, stop);
     wasCancelled = v.cancelled;
     return v.sse / static_cast<double>(validation->residualCount());
   };
@@ -67,7 +67,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
   };
 
   train.setParameters(w);
-  Accumulation a = accumulate(train, Accumulate::Gradient, options.blockRows, &team, stop);
+  Accumulation a = accumulator.accumulate(train, Accumulate::Gradient, stop);
   if (a.cancelled) return end(StopReason::Cancelled, cancelled);
   if (!a.finite())
     return end(StopReason::NumericalFailure,
@@ -106,7 +106,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
         options.momentum * velocity - ((1.0 - options.momentum) * rate) * gradient;
     Eigen::VectorXd trial = w + step;
     train.setParameters(trial);
-    Accumulation t = accumulate(train, Accumulate::Gradient, options.blockRows, &team, stop);
+    Accumulation t = accumulator.accumulate(train, Accumulate::Gradient, stop);
     if (t.cancelled) return end(StopReason::Cancelled, cancelled);
 
     bool keep = true;

@@ -37,7 +37,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
 
   int members = usefulThreads(options.threads, train);
   if (validation) members = std::max(members, usefulThreads(options.threads, *validation));
-  WorkerTeam team(members);
+  RowAccumulator accumulator(options.blockRows, members);
   LmDamping damping(options);
   ValidationTracker checks(options.maxFail);
   Eigen::VectorXd w = train.parameters();  // the last accepted (finite) parameters
@@ -56,13 +56,13 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   // Validation MSE at `at`. A NaN is a (failing) value, so cancellation comes through the flag.
   auto validationMse = [&](const Eigen::VectorXd& at, bool& wasCancelled) {
     validation->setParameters(at);
-    Accumulation v = accumulate(*validation, Accumulate::Sse, options.blockRows, &team, stop);
+    Accumulation v = accumulator.accumulate(*validation, Accumulate::Sse, stop);
     wasCancelled = v.cancelled;
     return v.sse / static_cast<double>(validation->residualCount());
   };
 
   train.setParameters(w);
-  Accumulation a = accumulate(train, Accumulate::NormalEquations, options.blockRows, &team, stop);
+  Accumulation a = accumulator.accumulate(train, Accumulate::NormalEquations, stop);
   if (a.cancelled) return end(StopReason::Cancelled, cancelled);
   if (!a.finite())
     return end(StopReason::NumericalFailure,
@@ -110,7 +110,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
         if (dx.allFinite()) {
           trial = w + dx;
           train.setParameters(trial);
-          const Accumulation t = accumulate(train, Accumulate::Sse, options.blockRows, &team, stop);
+          const Accumulation t = accumulator.accumulate(train, Accumulate::Sse, stop);
           if (t.cancelled) return end(StopReason::Cancelled, cancelled);
           if (std::isfinite(t.sse) && t.sse < a.sse) {
             accepted = true;
@@ -126,8 +126,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
                  "The damping mu exceeded mu_max = " + formatValue(options.muMax) +
                      " without a step that lowers the error.");
 
-    Accumulation next =
-        accumulate(train, Accumulate::NormalEquations, options.blockRows, &team, stop);
+    Accumulation next = accumulator.accumulate(train, Accumulate::NormalEquations, stop);
     if (next.cancelled) return end(StopReason::Cancelled, cancelled);
     if (!next.finite())
       return end(StopReason::NumericalFailure,

@@ -122,91 +122,126 @@ bool Accumulation::finite() const {
 
 namespace {
 
-constexpr Eigen::Index kMinPartitionRows = 256;
 constexpr double kPartitionBytes = 64.0 * 1024 * 1024;
+// Eigen's rank-k update packs its operands into buffers that it puts on the stack up to
+// EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and else mallocs on every call; glibc then maps and
+// unmaps them each time, and the page faults cost more than the arithmetic (3-4x on a VM).
+// Updating J'J in chunks of rows that keep those buffers below the limit avoids that.
+constexpr double kStackBytes = 96.0 * 1024;
 
+// A power of two (so that 2 or 4 threads share the partitions evenly), each partition at least
+// 128 rows (1024 for residuals only, which are cheap), and at most 64 MiB of J'J copies.
 Eigen::Index partitionCount(Eigen::Index rows, Eigen::Index params, Accumulate what) {
-  Eigen::Index k = std::clamp<Eigen::Index>(rows / kMinPartitionRows, 1, kMaxPartitions);
-  if (what == Accumulate::NormalEquations) {
-    const double bytes = 8.0 * static_cast<double>(params) * static_cast<double>(params);
-    k = std::min(k, std::max<Eigen::Index>(1, static_cast<Eigen::Index>(kPartitionBytes / bytes)));
-  }
+  const Eigen::Index minRows = what == Accumulate::Sse ? 1024 : 128;
+  Eigen::Index k = 1;
+  while (k < kMaxPartitions && rows >= 2 * k * minRows)
+    k *= 2;
+  const double bytes = 8.0 * static_cast<double>(params) * static_cast<double>(params);
+  while (what == Accumulate::NormalEquations && k > 1 &&
+         static_cast<double>(k) * bytes > kPartitionBytes)
+    k /= 2;
   return k;
 }
 
-Accumulation zeroSums(Accumulate what, Eigen::Index params) {
-  Accumulation a;
-  if (what != Accumulate::Sse) a.jtr = Eigen::VectorXd::Zero(params);
-  if (what == Accumulate::NormalEquations) a.jtj = Eigen::MatrixXd::Zero(params, params);
-  return a;
-}
-
-// Adds rows [begin, end) to `sums`; `r` and `j` are the member's reusable buffers.
-void addRows(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index begin,
-             Eigen::Index end, Eigen::VectorXd& r, Eigen::MatrixXd& j, Accumulation& sums) {
-  const Eigen::Index n = end - begin;
-  r.resize(n);
-  if (what == Accumulate::Sse) {
-    problem.evaluate(begin, end, r, nullptr);
-  } else {
-    j.resize(n, problem.parameterCount());
-    problem.evaluate(begin, end, r, &j);
-    sums.jtr.noalias() += j.transpose() * r;
-    // Only the lower triangle: the symmetric rank-k update costs half a general product.
-    if (what == Accumulate::NormalEquations)
-      sums.jtj.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose());
-  }
-  sums.sse += r.squaredNorm();
+void resetSums(Accumulation& a, Accumulate what, Eigen::Index params) {
+  a.sse = 0.0;
+  a.cancelled = false;
+  if (what == Accumulate::Sse)
+    a.jtr.resize(0);
+  else
+    a.jtr.setZero(params);
+  if (what == Accumulate::NormalEquations)
+    a.jtj.setZero(params, params);
+  else
+    a.jtj.resize(0, 0);
 }
 
 }  // namespace
 
-Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index blockRows,
-                        WorkerTeam* team, std::stop_token stop) {
+Eigen::MatrixXd& RowAccumulator::Scratch::jacobian(Eigen::Index rows, Eigen::Index cols) {
+  for (Eigen::MatrixXd& j : jacobians)
+    if (j.rows() == rows && j.cols() == cols) return j;
+  Eigen::MatrixXd& j = jacobians[next];
+  next = (next + 1) % jacobians.size();
+  j.resize(rows, cols);
+  return j;
+}
+
+RowAccumulator::RowAccumulator(Eigen::Index blockRows, int threads)
+    : blockRows_(std::max<Eigen::Index>(1, blockRows)),
+      team_(threads),
+      scratch_(static_cast<std::size_t>(team_.size())) {}
+
+void RowAccumulator::addRows(const LeastSquaresProblem& problem, Accumulate what,
+                             Eigen::Index begin, Eigen::Index end, Scratch& scratch,
+                             Accumulation& sums) {
+  const Eigen::Index n = end - begin;
+  Eigen::VectorXd& r = scratch.residuals;
+  r.resize(n);
+  if (what == Accumulate::Sse) {
+    problem.evaluate(begin, end, r, nullptr);
+  } else {
+    const Eigen::Index params = problem.parameterCount();
+    Eigen::MatrixXd& j = scratch.jacobian(n, params);
+    problem.evaluate(begin, end, r, &j);
+    sums.jtr.noalias() += j.transpose() * r;
+    if (what == Accumulate::NormalEquations) {
+      // Only the lower triangle: the symmetric rank-k update costs half a general product.
+      const auto chunk = std::clamp<Eigen::Index>(
+          static_cast<Eigen::Index>(kStackBytes / (8.0 * static_cast<double>(params))), 16, 1024);
+      for (Eigen::Index c = 0; c < n; c += chunk)
+        sums.jtj.selfadjointView<Eigen::Lower>().rankUpdate(
+            j.middleRows(c, std::min(chunk, n - c)).transpose());
+    }
+  }
+  sums.sse += r.squaredNorm();
+}
+
+Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accumulate what,
+                                        std::stop_token stop) {
   const Eigen::Index rows = problem.residualCount();
   const Eigen::Index params = problem.parameterCount();
-  const Eigen::Index block = std::max<Eigen::Index>(1, blockRows);
-  Accumulation total = zeroSums(what, params);
-  Eigen::VectorXd r;
-  Eigen::MatrixXd j;
+  Accumulation total;
+  resetSums(total, what, params);
 
   if (!problem.rowsIndependent()) {
-    if (stop.stop_requested()) {
+    if (stop.stop_requested())
       total.cancelled = true;
-      return total;
-    }
-    if (rows > 0) addRows(problem, what, 0, rows, r, j, total);
+    else if (rows > 0)
+      addRows(problem, what, 0, rows, scratch_[0], total);
   } else if (rows > 0) {
     const Eigen::Index count = partitionCount(rows, params, what);
-    std::vector<Accumulation> parts(static_cast<std::size_t>(count));
-    const int members = team ? std::min<int>(team->size(), static_cast<int>(count)) : 1;
+    if (parts_.size() < static_cast<std::size_t>(count))
+      parts_.resize(static_cast<std::size_t>(count));
+    const int members = std::min<int>(team_.size(), static_cast<int>(count));
     auto work = [&](int member) {
       if (member >= members) return;
-      Eigen::VectorXd mr;
-      Eigen::MatrixXd mj;
-      // Member m takes partitions m, m + members, ...; each partition's sums are its own.
+      // Member m takes partitions m, m + members, ...; each partition has its own sums.
       for (Eigen::Index p = member; p < count; p += members) {
-        Accumulation& sums = parts[static_cast<std::size_t>(p)];
-        sums = zeroSums(what, params);
+        Accumulation& sums = parts_[static_cast<std::size_t>(p)];
+        resetSums(sums, what, params);
         const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
-        for (Eigen::Index b = first; b < last; b += block) {
+        for (Eigen::Index b = first; b < last; b += blockRows_) {
           if (stop.stop_requested()) {
             sums.cancelled = true;
-            return;
+            break;
           }
-          addRows(problem, what, b, std::min(b + block, last), mr, mj, sums);
+          addRows(problem, what, b, std::min(b + blockRows_, last),
+                  scratch_[static_cast<std::size_t>(member)], sums);
         }
       }
     };
     if (members > 1)
-      team->run(work);
+      team_.run(work);
     else
       work(0);
-    for (const Accumulation& part : parts) {
+    // Added in partition order, whichever member computed them: the same bits for any team.
+    for (Eigen::Index p = 0; p < count; ++p) {
+      const Accumulation& part = parts_[static_cast<std::size_t>(p)];
       total.cancelled = total.cancelled || part.cancelled;
       total.sse += part.sse;
-      if (what != Accumulate::Sse && part.jtr.size() == params) total.jtr += part.jtr;
-      if (what == Accumulate::NormalEquations && part.jtj.rows() == params) total.jtj += part.jtj;
+      if (what != Accumulate::Sse) total.jtr += part.jtr;
+      if (what == Accumulate::NormalEquations) total.jtj += part.jtj;
     }
   }
   if (what == Accumulate::NormalEquations) {

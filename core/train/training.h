@@ -9,13 +9,13 @@ namespace airmotor {
 
 /// Why a training run ended.
 enum class StopReason {
-  MaxEpochs,          ///< the epoch limit was reached
-  Goal,               ///< the training MSE reached the goal
-  MinGradient,        ///< the gradient norm fell below the minimum
-  MaxMu,              ///< Levenberg-Marquardt's mu exceeded mu_max
-  ValidationChecks,   ///< the validation error rose max_fail epochs in a row (best weights kept)
-  Cancelled,          ///< the stop token was triggered
-  NumericalFailure,   ///< a non-finite error, gradient or step that no damping could cure
+  MaxEpochs,         ///< the epoch limit was reached
+  Goal,              ///< the training MSE reached the goal
+  MinGradient,       ///< the gradient norm fell below the minimum
+  MaxMu,             ///< Levenberg-Marquardt's mu exceeded mu_max
+  ValidationChecks,  ///< the validation error rose max_fail epochs in a row (best weights kept)
+  Cancelled,         ///< the stop token was triggered
+  NumericalFailure,  ///< a non-finite error, gradient or step that no damping could cure
 };
 
 /// "max_epochs", "goal", "min_gradient", "max_mu", "validation_checks", "cancelled",
@@ -25,11 +25,11 @@ const char* stopReasonName(StopReason reason);
 /// One epoch as reported to the progress callback and kept in the history.
 struct EpochRecord {
   int epoch = 0;
-  double trainMse = 0.0;       ///< on the training rows, in the problem's (normalised) units
+  double trainMse = 0.0;        ///< on the training rows, in the problem's (normalised) units
   double validationMse = -1.0;  ///< -1 when there is no validation set
   double gradientNorm = 0.0;
-  double mu = 0.0;             ///< LM damping, or the learning rate for gradient descent
-  double elapsed = 0.0;        ///< s since the start of training
+  double mu = 0.0;       ///< LM damping, or the learning rate for gradient descent
+  double elapsed = 0.0;  ///< s since the start of training
 };
 
 using ProgressCallback = std::function<void(const EpochRecord&)>;

@@ -4,11 +4,13 @@
 // bookkeeping; and segmented training. Implemented in training.cpp.
 
 #include <Eigen/Core>
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
 #include <stop_token>
 #include <string>
+#include <vector>
 
 #include "train/least_squares.h"
 #include "train/training.h"
@@ -16,11 +18,11 @@
 namespace airmotor {
 
 /// Threads for `requested` (0 = automatic: std::thread::hardware_concurrency(), at least 1 and
-/// at most kMaxPartitions, the most that accumulate() can keep busy).
+/// at most kMaxPartitions, the most that RowAccumulator can keep busy).
 int resolveThreads(int requested);
 
-/// Team members worth having for `problem`: resolveThreads(requested), but no more than the
-/// partitions accumulate() would cut its rows into (1 when !problem.rowsIndependent()).
+/// Threads worth having for `problem`: resolveThreads(requested), but no more than the
+/// partitions RowAccumulator cuts its rows into for J'J (1 when !problem.rowsIndependent()).
 int usefulThreads(int requested, const LeastSquaresProblem& problem);
 
 /// A number for a message: %g with 4 significant digits ("1e-07", "0.0123").
@@ -48,7 +50,7 @@ class WorkerTeam {
   std::unique_ptr<State> state_;
 };
 
-/// What accumulate() computes besides the sum of squared residuals.
+/// What RowAccumulator::accumulate() computes besides the sum of squared residuals.
 enum class Accumulate {
   Sse,              ///< residuals only (no Jacobian is formed)
   Gradient,         ///< and J'r
@@ -66,21 +68,48 @@ struct Accumulation {
   bool finite() const;
 };
 
-/// Largest number of row partitions accumulate() uses (and so of threads that pay).
+/// Largest number of row partitions RowAccumulator uses (and so of threads that pay).
 constexpr int kMaxPartitions = 8;
 
-/// SSE, J'r and J'J of `problem` at its current parameters, summed over blocks of at most
-/// `blockRows` rows, so memory is O(P^2 + blockRows * P) per thread, never O(N * P).
+/// SSE, J'r and J'J of a problem at its current parameters, summed over blocks of at most
+/// blockRows rows, so memory is O(P^2 + blockRows * P) per thread, never O(N * P). Owns its
+/// threads and buffers, which it reuses from call to call (one per training run).
 ///
-/// The rows are cut into a fixed number of contiguous partitions (it depends on the row and
-/// parameter counts only: up to kMaxPartitions, at least 256 rows each, and at most 64 MiB of
-/// J'J copies); each partition has its own sums, the members of `team` share the partitions, and
-/// the partition sums are added in order at the end. So the result is bit-identical for any
-/// team size, including none (nullptr = the calling thread alone). When
+/// The rows are cut into a fixed number of contiguous partitions that depends on the row and
+/// parameter counts and the kind of sums only (a power of two up to kMaxPartitions, at least 128
+/// rows each, 1024 for Accumulate::Sse, and at most 64 MiB of J'J copies); each partition has
+/// its own sums, the threads share the partitions, and the partition sums are added in order
+/// at the end. So the result is bit-identical for any number of threads. When
 /// !problem.rowsIndependent() the problem is evaluated in one call over all rows on the calling
-/// thread (its Jacobian, N x P, is then held once). `stop` is checked before every block.
-Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index blockRows,
-                        WorkerTeam* team = nullptr, std::stop_token stop = {});
+/// thread (its Jacobian, N x P, is then held). `stop` is checked before every block.
+class RowAccumulator {
+ public:
+  /// Blocks of `blockRows` (>= 1) rows, on `threads` (>= 1) threads including the caller's.
+  RowAccumulator(Eigen::Index blockRows, int threads);
+
+  int threads() const { return team_.size(); }
+  /// The sums for `problem`, which must be thread-safe for disjoint blocks when
+  /// rowsIndependent(). Exceptions from evaluate() propagate (after all threads finished).
+  Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what,
+                          std::stop_token stop = {});
+
+ private:
+  struct Scratch {
+    Eigen::VectorXd residuals;
+    // A few Jacobian buffers by shape (full blocks and the partitions' last blocks), so that
+    // repeated calls allocate nothing: buffers of this size would be mapped and unmapped.
+    std::array<Eigen::MatrixXd, 4> jacobians;
+    std::size_t next = 0;
+    Eigen::MatrixXd& jacobian(Eigen::Index rows, Eigen::Index cols);
+  };
+  static void addRows(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index begin,
+                      Eigen::Index end, Scratch& scratch, Accumulation& sums);
+
+  Eigen::Index blockRows_;
+  WorkerTeam team_;
+  std::vector<Scratch> scratch_;     // one per thread
+  std::vector<Accumulation> parts_;  // one per partition
+};
 
 /// MATLAB's validation checks: the first observation (epoch 0) is the best so far; later,
 /// an error below the best becomes the best and clears the failure count, an error above it

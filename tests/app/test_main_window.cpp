@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include "docks/acquisition_dock.h"
+#include "docks/training_dock.h"
 #include "plot/time_series_plot.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
@@ -46,7 +47,9 @@ class TestMainWindow : public QObject {
     MainWindow window;
     QVERIFY(window.dock("AcquisitionDock"));
     QCOMPARE(window.dock("AcquisitionDock")->widget(), window.acquisitionDock());
-    for (const char* name : {"TrainingDock", "ValidationDock", "AnfisDock", "ControlDock"}) {
+    QVERIFY(window.dock("TrainingDock"));
+    QCOMPARE(window.dock("TrainingDock")->widget(), window.trainingDock());
+    for (const char* name : {"ValidationDock", "AnfisDock", "ControlDock"}) {
       QDockWidget* dock = window.dock(name);
       QVERIFY2(dock, name);
       auto* label = qobject_cast<QLabel*>(dock->widget());

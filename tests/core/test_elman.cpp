@@ -105,7 +105,7 @@ void addShapes() {
       for (int inputs : {1, 2}) {
         const QByteArray name = "H" + QByteArray::number(hidden) + " ny" + QByteArray::number(ny) +
                                 " m" + QByteArray::number(inputs);
-        QTest::newRow(name.c_str()) << hidden << ny << inputs;
+        QTest::newRow(name.constData()) << hidden << ny << inputs;
       }
 }
 
@@ -199,7 +199,7 @@ void TestElman::jacobianMatchesFiniteDifferences() {
     numeric.col(p) = (plus - minus) / (2.0 * kFdStep);
   }
   const double error = columnRelativeError(jacobian, numeric);
-  QVERIFY2(error < kFdTolerance, std::to_string(error).c_str());
+  QVERIFY2(error < kFdTolerance, QByteArray::number(error, 'e', 2).constData());
 }
 
 void TestElman::gradientMatchesFiniteDifferences() {
@@ -220,7 +220,7 @@ void TestElman::gradientMatchesFiniteDifferences() {
     numeric(p) = (plus - halfSse(problem)) / (2.0 * kFdStep);
   }
   const double error = relativeError(gradient, numeric);
-  QVERIFY2(error < kFdTolerance, std::to_string(error).c_str());
+  QVERIFY2(error < kFdTolerance, QByteArray::number(error, 'e', 2).constData());
 }
 
 void TestElman::gradientEqualsJacobianTransposeResidual() {
@@ -234,7 +234,7 @@ void TestElman::gradientEqualsJacobianTransposeResidual() {
   const Eigen::VectorXd gradient = problem.gradient(&rFromGradient);
   QVERIFY(relativeError(rFromGradient, r) < 1e-14);
   const double error = relativeError(gradient, jacobian.transpose() * r);
-  QVERIFY2(error < 1e-12, std::to_string(error).c_str());
+  QVERIFY2(error < 1e-12, QByteArray::number(error, 'e', 2).constData());
 }
 
 void TestElman::truncatedGradientMatchesCutObjective_data() {
@@ -280,7 +280,7 @@ void TestElman::truncatedGradientMatchesCutObjective() {
   problem.setTruncation(truncation);
   const Eigen::VectorXd gradient = problem.gradient();
   const double error = relativeError(gradient, numeric);
-  QVERIFY2(error < kFdTolerance, std::to_string(error).c_str());
+  QVERIFY2(error < kFdTolerance, QByteArray::number(error, 'e', 2).constData());
   if (truncation >= x.rows()) {
     problem.setTruncation(0);
     QCOMPARE(gradient, problem.gradient());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -271,8 +272,8 @@ void TestLevenbergMarquardt::accumulationMatchesOneBlock() {
   const Eigen::MatrixXd jtj = j.transpose() * j;
   const Eigen::VectorXd jtr = j.transpose() * r;
 
-  WorkerTeam team(threads);
-  const Accumulation a = accumulate(p, Accumulate::NormalEquations, blockRows, &team);
+  RowAccumulator accumulator(blockRows, threads);
+  const Accumulation a = accumulator.accumulate(p, Accumulate::NormalEquations);
   QVERIFY(!a.cancelled);
   QVERIFY(a.finite());
   QVERIFY(relativeError(a.jtj, jtj) < 1e-12);
@@ -281,26 +282,38 @@ void TestLevenbergMarquardt::accumulationMatchesOneBlock() {
   QVERIFY(a.jtj == a.jtj.transpose());
 
   // Bit-identical for any team size (fixed partitions), and the lighter modes agree.
-  const Accumulation alone = accumulate(p, Accumulate::NormalEquations, blockRows, nullptr);
-  QVERIFY(alone.jtj == a.jtj && alone.jtr == a.jtr && alone.sse == a.sse);
-  const Accumulation g = accumulate(p, Accumulate::Gradient, blockRows, &team);
+  RowAccumulator alone(blockRows, 1);
+  const Accumulation b = alone.accumulate(p, Accumulate::NormalEquations);
+  QVERIFY(b.jtj == a.jtj && b.jtr == a.jtr && b.sse == a.sse);
+  const Accumulation again = accumulator.accumulate(p, Accumulate::NormalEquations);  // reused
+  QVERIFY(again.jtj == a.jtj && again.jtr == a.jtr && again.sse == a.sse);
+  const Accumulation g = accumulator.accumulate(p, Accumulate::Gradient);
   QVERIFY(g.jtr == a.jtr && g.sse == a.sse && g.jtj.size() == 0);
-  const Accumulation e = accumulate(p, Accumulate::Sse, blockRows, &team);
-  QVERIFY(e.sse == a.sse && e.jtr.size() == 0);
+  const Accumulation e = accumulator.accumulate(p, Accumulate::Sse);
+  QVERIFY(std::abs(e.sse - a.sse) < 1e-13 * a.sse && e.jtr.size() == 0);
 }
 
 void TestLevenbergMarquardt::accumulationUsesTheTeam() {
   TanhSum p(5000);
-  WorkerTeam team(2);
-  (void)accumulate(p, Accumulate::NormalEquations, 256, &team);
+  RowAccumulator accumulator(256, 2);
+  QCOMPARE(accumulator.threads(), 2);
+  (void)accumulator.accumulate(p, Accumulate::NormalEquations);
   QCOMPARE(p.threadsSeen(), std::size_t(2));
   // A stop requested before the first block: nothing is evaluated and the sums say so.
   std::stop_source source;
   source.request_stop();
   const int before = p.calls();
-  const Accumulation a = accumulate(p, Accumulate::NormalEquations, 256, &team, source.get_token());
+  const Accumulation a = accumulator.accumulate(p, Accumulate::NormalEquations, source.get_token());
   QVERIFY(a.cancelled);
   QCOMPARE(p.calls(), before);
+  // An exception from evaluate() on either thread reaches the caller; the team survives it.
+  p.onEvaluate = [](Eigen::Index begin, Eigen::Index, bool) {
+    if (begin >= 2500) throw std::runtime_error("evaluate failed");
+  };
+  QVERIFY_THROWS_EXCEPTION(std::runtime_error,
+                           (void)accumulator.accumulate(p, Accumulate::NormalEquations));
+  p.onEvaluate = nullptr;
+  QVERIFY(accumulator.accumulate(p, Accumulate::NormalEquations).finite());
 }
 
 void TestLevenbergMarquardt::sequentialProblemIsOneCall() {
@@ -317,8 +330,8 @@ void TestLevenbergMarquardt::sequentialProblemIsOneCall() {
     QCOMPARE(end, Eigen::Index(3000));
   };
   QCOMPARE(usefulThreads(4, p), 1);
-  WorkerTeam team(2);
-  const Accumulation a = accumulate(p, Accumulate::NormalEquations, 16, &team);
+  RowAccumulator accumulator(16, 2);
+  const Accumulation a = accumulator.accumulate(p, Accumulate::NormalEquations);
   QCOMPARE(p.calls(), 1);
   QVERIFY(relativeError(a.jtj, p.a().transpose() * p.a()) < 1e-12);
   LevenbergMarquardtOptions o;
