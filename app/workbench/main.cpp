@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <QDockWidget>
+
 #include "docks/acquisition_dock.h"
+#include "docks/training_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/static_map_dialog.h"
 
@@ -64,11 +67,20 @@ int main(int argc, char** argv) {
                                                   "(Acquisition dock settings)."));
   const QCommandLineOption realtime(QStringLiteral("realtime"),
                                     QStringLiteral("With --acquire: pace the run in real time."));
-  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime});
+  const QCommandLineOption train(QStringLiteral("train"),
+                                 QStringLiteral("Train a model (Training dock settings) on the "
+                                                "data set once it is loaded."));
+  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, train});
   parser.process(app);
 
   airmotor::MainWindow window;
   window.show();
+  if (parser.isSet(train)) {
+    QObject::connect(&window, &airmotor::MainWindow::dataLoaded, &window, [&window] {
+      window.dock(QStringLiteral("TrainingDock"))->raise();
+      window.trainingDock()->train();
+    });
+  }
   if (!parser.positionalArguments().isEmpty()) {
     const QString path = parser.positionalArguments().first();
     if (parser.isSet(inputs) || parser.isSet(outputs) || parser.isSet(time)) {

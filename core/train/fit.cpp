@@ -107,13 +107,16 @@ std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries&
   return nullptr;
 }
 
+// `threads` for the trainer's row accumulation: 0 = all cores, 1 when restarts already run in
+// parallel (one per core).
 TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* validation,
-                             const FitOptions& o, int epochs, const ProgressCallback& progress,
-                             std::stop_token stop) {
+                             const FitOptions& o, int epochs, int threads,
+                             const ProgressCallback& progress, std::stop_token stop) {
   if (o.algorithm == Algorithm::Lm) {
     LevenbergMarquardtOptions lm;
     lm.maxEpochs = epochs;
     lm.goal = o.goal;
+    lm.threads = threads;
     return trainLevenbergMarquardt(problem, validation, lm, progress, stop);
   }
   GradientDescentOptions gd;
@@ -122,6 +125,7 @@ TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* 
   gd.learningRate = o.learningRate;
   gd.momentum = o.momentum;
   gd.adaptive = o.algorithm == Algorithm::Gda;
+  gd.threads = threads;
   return trainGradientDescent(problem, validation, gd, progress, stop);
 }
 
@@ -172,8 +176,8 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
       };
     }
     if (validationProblem) validationProblem->setParameters(problem->parameters());
-    TrainingSummary part =
-        trainProblem(*problem, validationProblem.get(), o, o.epochs, shifted, stop);
+    TrainingSummary part = trainProblem(*problem, validationProblem.get(), o, o.epochs,
+                                        o.restarts > 1 ? 1 : 0, shifted, stop);
     start.model->setParameters(problem->parameters());
     for (EpochRecord e : part.history) {
       e.epoch += offset;
