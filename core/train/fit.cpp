@@ -216,7 +216,7 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
     Result<ArxModel> arx = ArxModel::fit(o.structure, estimation);
     if (!arx) return arx.error();
     result.model = std::make_unique<ArxModel>(std::move(arx).value());
-    result.summary.reason = StopReason::Goal;
+    result.summary.reason = StopReason::Solved;
     result.summary.message = "least-squares solution (QR)";
     result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
     result.summary.seconds = result.seconds;

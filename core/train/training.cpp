@@ -31,6 +31,8 @@ const char* stopReasonName(StopReason reason) {
       return "cancelled";
     case StopReason::NumericalFailure:
       return "numerical_failure";
+    case StopReason::Solved:
+      return "solved";
   }
   return "unknown";
 }

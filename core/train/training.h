@@ -16,10 +16,11 @@ enum class StopReason {
   ValidationChecks,  ///< the validation error rose max_fail epochs in a row (best weights kept)
   Cancelled,         ///< the stop token was triggered
   NumericalFailure,  ///< a non-finite error, gradient or step that no damping could cure
+  Solved,            ///< solved in closed form (linear least squares: ARX), no iterations
 };
 
 /// "max_epochs", "goal", "min_gradient", "max_mu", "validation_checks", "cancelled",
-/// "numerical_failure" (the `stop_reason` of `airmotor train --json`).
+/// "numerical_failure", "solved" (the `stop_reason` of `airmotor train --json`).
 const char* stopReasonName(StopReason reason);
 
 /// One epoch as reported to the progress callback and kept in the history.
