@@ -1,5 +1,6 @@
 #include "docks/training_dock.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -47,6 +48,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       epochs_(spin(1, 100000, 500)),
       restarts_(spin(1, 64, 1)),
       seed_(spin(0, std::numeric_limits<int>::max(), 1)),
+      earlyStop_(new QCheckBox(tr("Stop early on the test part (validation checks)"))),
       train_(new QPushButton(tr("Train"))),
       cancel_(new QPushButton(tr("Cancel"))),
       status_(new QLabel),
@@ -85,6 +87,7 @@ TrainingDock::TrainingDock(QWidget* parent)
   form->addRow(tr("Epochs"), epochs_);
   form->addRow(tr("Restarts"), restarts_);
   form->addRow(tr("Seed"), seed_);
+  form->addRow(QString(), earlyStop_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(train_);
   buttons->addWidget(cancel_);
@@ -159,13 +162,17 @@ double TrainingDock::split() const {
 void TrainingDock::setSplit(double fraction) {
   split_->setValue(fraction);
 }
+void TrainingDock::setEarlyStopping(bool on) {
+  earlyStop_->setChecked(on);
+}
 QString TrainingDock::statusText() const {
   return status_->text();
 }
 
 void TrainingDock::updateControls() {
   const bool arx = model_->currentData().toInt() == int(ModelKind::Arx);
-  for (QWidget* w : std::initializer_list<QWidget*>{hidden_, algorithm_, epochs_, restarts_, seed_})
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{hidden_, algorithm_, epochs_, restarts_, seed_, earlyStop_})
     w->setEnabled(!training_ && !arx);
   for (QWidget* w : std::initializer_list<QWidget*>{split_, model_, ny_, nu_, nk_})
     w->setEnabled(!training_);
@@ -205,17 +212,19 @@ bool TrainingDock::train() {
   started_ = now();
   updateControls();
   status_->setText(tr("Training..."));
-  thread_ = std::jthread([this, o, estimation = parts->estimation](std::stop_token stop) {
-    Result<FitResult> fit = fitModel(
-        estimation, nullptr, o,
-        [this](const EpochRecord& e) {
-          std::lock_guard lock(mutex_);
-          pending_.push_back(e);
-        },
-        stop);
-    std::lock_guard lock(mutex_);
-    result_.emplace(std::move(fit));
-  });
+  const bool early = earlyStop_->isChecked();
+  thread_ = std::jthread(
+      [this, o, early, estimation = parts->estimation, test = parts->test](std::stop_token stop) {
+        Result<FitResult> fit = fitModel(
+            estimation, early ? &test : nullptr, o,
+            [this](const EpochRecord& e) {
+              std::lock_guard lock(mutex_);
+              pending_.push_back(e);
+            },
+            stop);
+        std::lock_guard lock(mutex_);
+        result_.emplace(std::move(fit));
+      });
   poll_.start(50);
   return true;
 }

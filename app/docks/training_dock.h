@@ -10,6 +10,7 @@
 
 #include "train/fit.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -38,6 +39,9 @@ class TrainingDock : public QWidget {
   void setOptions(const FitOptions& options);
   double split() const;
   void setSplit(double fraction);
+  /// Whether training stops on validation checks against the test part (MATLAB's 6 rises in a
+  /// row, best-validation weights kept) instead of running all epochs.
+  void setEarlyStopping(bool on);
 
   /// Starts a fit with the dock's settings; false (reason in statusText()) when there is no
   /// data, the settings are invalid or a fit is running.
@@ -79,6 +83,7 @@ class TrainingDock : public QWidget {
   QSpinBox* epochs_;
   QSpinBox* restarts_;
   QSpinBox* seed_;
+  QCheckBox* earlyStop_;
   QPushButton* train_;
   QPushButton* cancel_;
   QLabel* status_;

@@ -77,6 +77,26 @@ class TestTrainingDock : public QObject {
     QVERIFY(readModelJson(dir.filePath("m.json")).ok());
   }
 
+  // With early stopping the test part is the validation set: its MSE is drawn every epoch and
+  // the run may end on validation checks with the best-validation weights.
+  void earlyStoppingDrawsTheValidationCurve() {
+    TrainingDock dock;
+    dock.setData(simulatorRecord(), "sim.csv");
+    FitOptions o;
+    o.hidden = {15};
+    o.epochs = 200;
+    dock.setOptions(o);
+    dock.setEarlyStopping(true);
+    QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
+    QVERIFY(dock.train());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(int(dock.models().size()), 1);
+    const TrainingSummary& s = dock.models().front().summary;
+    QCOMPARE(dock.plot()->validationGraph()->data()->size(), int(s.history.size()));
+    QVERIFY(s.history.front().validationMse >= 0);
+    if (s.reason == StopReason::ValidationChecks) QVERIFY(s.bestEpoch < s.epochs);
+  }
+
   void cancelStopsWithinAnEpoch() {
     TrainingDock dock;
     dock.setData(simulatorRecord(), "sim.csv");
