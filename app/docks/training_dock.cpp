@@ -48,7 +48,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       epochs_(spin(1, 100000, 500)),
       restarts_(spin(1, 64, 1)),
       seed_(spin(0, std::numeric_limits<int>::max(), 1)),
-      earlyStop_(new QCheckBox(tr("Stop early on the test part (validation checks)"))),
+      earlyStop_(new QCheckBox(tr("Early stop on the test part"))),
       train_(new QPushButton(tr("Train"))),
       cancel_(new QPushButton(tr("Cancel"))),
       status_(new QLabel),

@@ -100,17 +100,20 @@ class TestMainWindow : public QObject {
   }
 
   void restoresDocksAndGeometry() {
+    // Comfortably above the window's minimum (which grows with the docks' contents).
+    const QSize wanted =
+        MainWindow().minimumSizeHint().expandedTo(QSize(1400, 860)) + QSize(111, 51);
     {
       MainWindow window;
       window.show();
-      window.resize(1511, 911);
+      window.resize(wanted);
       window.dock("ControlDock")->hide();
       window.close();  // saves the state
     }
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QCOMPARE(window.size(), QSize(1511, 911));
+    QCOMPARE(window.size(), wanted);
     QVERIFY(window.dock("ControlDock")->isHidden());
     QVERIFY(!window.dock("TrainingDock")->isHidden());
   }
