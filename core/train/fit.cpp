@@ -11,6 +11,7 @@
 #include "signal/normalisation.h"
 #include "train/gradient_descent.h"
 #include "train/levenberg_marquardt.h"
+#include "train/training_support.h"
 
 namespace airmotor {
 
@@ -159,37 +160,38 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     validationProblem = makeProblem(*start.model, *validation, start.error);
     if (!validationProblem) return start;
   }
-  for (int s = 0; s < o.segments; ++s) {
+  // trainInSegments merges the parts' histories (epochs numbered on, later epoch-0 records
+  // dropped); progress is renumbered the same way as it happens.
+  int epochsBefore = 0;
+  start.summary = trainInSegments(o.segments, o.epochs, [&](int s, int epochs) {
     const TimeSeries segment =
         o.segments == 1
             ? estimation
             : estimation.slice(s * length, s + 1 == o.segments ? estimation.size() : length);
     std::unique_ptr<LeastSquaresProblem> problem = makeProblem(*start.model, segment, start.error);
-    if (!problem) return start;
-    const int offset = static_cast<int>(start.summary.history.size());
+    if (!problem) {
+      TrainingSummary failed;
+      failed.reason = StopReason::NumericalFailure;
+      failed.message = start.error;
+      return failed;
+    }
     ProgressCallback shifted;
     if (progress) {
-      shifted = [&progress, offset](const EpochRecord& e) {
+      shifted = [&progress, s, offset = epochsBefore](const EpochRecord& e) {
+        if (s > 0 && e.epoch == 0) return;
         EpochRecord copy = e;
         copy.epoch += offset;
         progress(copy);
       };
     }
     if (validationProblem) validationProblem->setParameters(problem->parameters());
-    TrainingSummary part = trainProblem(*problem, validationProblem.get(), o, o.epochs,
+    TrainingSummary part = trainProblem(*problem, validationProblem.get(), o, epochs,
                                         o.restarts > 1 ? 1 : 0, shifted, stop);
     start.model->setParameters(problem->parameters());
-    for (EpochRecord e : part.history) {
-      e.epoch += offset;
-      start.summary.history.push_back(e);
-    }
-    start.summary.reason = part.reason;
-    start.summary.message = part.message;
-    start.summary.epochs += part.epochs;
-    start.summary.bestEpoch = offset + part.bestEpoch;
-    start.summary.seconds += part.seconds;
-    if (part.reason == StopReason::Cancelled || part.reason == StopReason::NumericalFailure) break;
-  }
+    epochsBefore += part.epochs;
+    return part;
+  });
+  if (!start.error.empty()) return start;
   const TimeSeries& judge = validation ? *validation : estimation;
   start.score =
       predictionMse(judge.y(), start.model->predictOsa(judge), start.model->structure().maxLag());

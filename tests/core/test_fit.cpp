@@ -73,6 +73,26 @@ class TestFit : public QObject {
     QVERIFY(c->model->parameters() != a->model->parameters());
   }
 
+  // The study's segmented training: 3 segments x 4 epochs is one run of 12 numbered epochs, and
+  // progress reports exactly the merged history.
+  void segmentsNumberEpochsOn() {
+    const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 600);
+    FitOptions o;
+    o.hidden = {4};
+    o.segments = 3;
+    o.epochs = 4;
+    std::vector<int> reported;
+    Result<FitResult> fit = fitModel(
+        data, nullptr, o, [&reported](const EpochRecord& e) { reported.push_back(e.epoch); });
+    QVERIFY(fit.ok());
+    QCOMPARE(fit->summary.epochs, 12);
+    QCOMPARE(int(fit->summary.history.size()), 13);
+    for (int i = 0; i < 13; ++i) {
+      QCOMPARE(fit->summary.history[std::size_t(i)].epoch, i);
+      QCOMPARE(reported[std::size_t(i)], i);
+    }
+  }
+
   void cancelsWithinAnEpoch() {
     MlpOptions shape;
     const TimeSeries data = teacherData(shape, {2, 2, 1, 1}, 300);
