@@ -143,8 +143,7 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
   std::string command = "airmotor acquire";
   for (const std::string& a : arguments)
     command += ' ' + a;
-  Result<TimeSeries> layout = TimeSeries::create(*ts, {{"u", in.unit, Eigen::VectorXd(0)}},
-                                                 {{"y", measured.unit, Eigen::VectorXd(0)}});
+  Result<TimeSeries> layout = loopRecord(*ts, in, measured);
   Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
       QString::fromStdString(*outPath), layout->withMetadata("source", command)
                                             .withMetadata("plant", (*plant)->name())

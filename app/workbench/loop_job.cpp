@@ -25,8 +25,7 @@ Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLo
   output_ = plant->output();
   ts_ = plant->ts();
   plantName_ = plant->name();
-  Result<TimeSeries> layout = TimeSeries::create(ts_, {{"u", input_.unit, Eigen::VectorXd(0)}},
-                                                 {{"y", output_.unit, Eigen::VectorXd(0)}});
+  Result<TimeSeries> layout = loopRecord(ts_, input_, output_);
   if (!layout) return layout.error();
   Result<std::unique_ptr<CsvStreamWriter>> writer =
       CsvStreamWriter::open(recordPath, layout->withMetadata("source", plantName_));
@@ -81,8 +80,7 @@ TimeSeries LoopJob::recordSoFar() const {
     u[k] = samples_[static_cast<std::size_t>(k)].u;
     y[k] = samples_[static_cast<std::size_t>(k)].y;
   }
-  Result<TimeSeries> record = TimeSeries::create(ts_, {{"u", input_.unit, std::move(u)}},
-                                                 {{"y", output_.unit, std::move(y)}});
+  Result<TimeSeries> record = loopRecord(ts_, input_, output_, std::move(u), std::move(y));
   if (!record) return {};
   return record->withMetadata("source", plantName_);
 }

@@ -24,6 +24,13 @@ PlantPreset describe(const SimPreset& preset, const std::string& file = {}) {
   return p;
 }
 
+// The preset file a "sim:FILE.json" spec names, or "" for a built-in preset.
+std::string presetFileOf(const std::string& spec) {
+  const std::string name = spec.size() > 4 ? spec.substr(4) : std::string();
+  const bool json = name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0;
+  return json ? name : std::string();
+}
+
 // The preset a spec names: "sim" is "sim:low"; "sim:FILE.json" reads a preset file.
 Result<SimPreset> presetOf(const std::string& spec) {
   if (spec.rfind(kSimPrefix, 0) != 0 || (spec.size() > 3 && spec[3] != ':')) {
@@ -31,8 +38,8 @@ Result<SimPreset> presetOf(const std::string& spec) {
                  "' (expected sim, sim:low, sim:medium, sim:high or sim:FILE.json)"};
   }
   const std::string name = spec.size() > 4 ? spec.substr(4) : "low";
-  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0)
-    return readSimPreset(QString::fromStdString(name));
+  if (const std::string file = presetFileOf(spec); !file.empty())
+    return readSimPreset(QString::fromStdString(file));
   if (std::optional<SimPreset> preset = simPreset(name)) return *preset;
   std::string known;
   for (const std::string& n : simPresetNames())
@@ -56,8 +63,7 @@ Result<SimPreset> simulatorPresetOf(const std::string& spec) {
 Result<PlantPreset> describePlant(const std::string& spec) {
   Result<SimPreset> preset = presetOf(spec);
   if (!preset) return preset.error();
-  const bool fromFile = spec.size() > 4 && spec.compare(spec.size() - 5, 5, ".json") == 0;
-  return describe(*preset, fromFile ? spec.substr(4) : std::string());
+  return describe(*preset, presetFileOf(spec));
 }
 
 Result<std::unique_ptr<Plant>> openPlant(const std::string& spec, std::uint64_t seed) {

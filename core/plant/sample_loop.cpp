@@ -15,6 +15,12 @@ std::string SampleLoopOptions::validate() const {
   return {};
 }
 
+Result<TimeSeries> loopRecord(double ts, const SignalInfo& input, const SignalInfo& output,
+                              Eigen::VectorXd u, Eigen::VectorXd y) {
+  return TimeSeries::create(ts, {{"u", input.unit, std::move(u)}},
+                            {{"y", output.unit, std::move(y)}});
+}
+
 InputSource playSignal(Eigen::VectorXd signal) {
   return [signal = std::move(signal)](Eigen::Index k, double, double) {
     if (signal.size() == 0) return 0.0;

@@ -8,6 +8,7 @@
 
 #include "common/result.h"
 #include "plant/plant.h"
+#include "signal/time_series.h"
 
 namespace airmotor {
 
@@ -60,6 +61,11 @@ struct SampleLoopSummary {
 /// sink ends it Failed. However it ends, plant.makeSafe() is called last.
 SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
                                 const SampleLoopOptions& options, std::stop_token stop = {});
+
+/// The record of a loop as DESIGN.md section 6 writes it: input "u" and output "y" in the plant's
+/// units (from its SignalInfo), at sample time ts. Empty vectors give the layout for a file head.
+Result<TimeSeries> loopRecord(double ts, const SignalInfo& input, const SignalInfo& output,
+                              Eigen::VectorXd u = {}, Eigen::VectorXd y = {});
 
 /// An InputSource that plays a precomputed signal (holding its last value past the end).
 InputSource playSignal(Eigen::VectorXd signal);
