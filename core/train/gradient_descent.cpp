@@ -38,9 +38,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
   if (train.residualCount() == 0)
     return log.finish(StopReason::NumericalFailure, "The training set has no residuals.", 0);
 
-  int members = usefulThreads(options.threads, train);
-  if (validation) members = std::max(members, usefulThreads(options.threads, *validation));
-  RowAccumulator accumulator(options.blockRows, members);
+  RowAccumulator accumulator(options.blockRows, usefulThreads(options.threads, train, validation));
   ValidationTracker checks(options.maxFail);
   Eigen::VectorXd w = train.parameters();  // the last kept (finite) parameters
   Eigen::VectorXd velocity = Eigen::VectorXd::Zero(w.size());

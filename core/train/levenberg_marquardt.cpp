@@ -35,9 +35,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   if (train.residualCount() == 0)
     return log.finish(StopReason::NumericalFailure, "The training set has no residuals.", 0);
 
-  int members = usefulThreads(options.threads, train);
-  if (validation) members = std::max(members, usefulThreads(options.threads, *validation));
-  RowAccumulator accumulator(options.blockRows, members);
+  RowAccumulator accumulator(options.blockRows, usefulThreads(options.threads, train, validation));
   LmDamping damping(options);
   ValidationTracker checks(options.maxFail);
   Eigen::VectorXd w = train.parameters();  // the last accepted (finite) parameters

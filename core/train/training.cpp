@@ -261,6 +261,12 @@ int usefulThreads(int requested, const LeastSquaresProblem& problem) {
   return std::min(resolveThreads(requested), static_cast<int>(parts));
 }
 
+int usefulThreads(int requested, const LeastSquaresProblem& train,
+                  const LeastSquaresProblem* validation) {
+  const int members = usefulThreads(requested, train);
+  return validation ? std::max(members, usefulThreads(requested, *validation)) : members;
+}
+
 std::string formatValue(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);

@@ -24,6 +24,9 @@ int resolveThreads(int requested);
 /// Threads worth having for `problem`: resolveThreads(requested), but no more than the
 /// partitions RowAccumulator cuts its rows into for J'J (1 when !problem.rowsIndependent()).
 int usefulThreads(int requested, const LeastSquaresProblem& problem);
+/// Threads for a training run on `train` and, when given, `validation`.
+int usefulThreads(int requested, const LeastSquaresProblem& train,
+                  const LeastSquaresProblem* validation);
 
 /// A number for a message: %g with 4 significant digits ("1e-07", "0.0123").
 std::string formatValue(double value);
