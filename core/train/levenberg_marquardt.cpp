@@ -53,6 +53,12 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   auto currentMu = [&] { return trustRegion ? region.par() : damping.mu(); };
   ValidationTracker checks(options.maxFail);
   Eigen::VectorXd w = train.parameters();  // the last accepted (finite) parameters
+  // J'(J d) at w, for refining the steps.
+  const NormalProduct product = [&](const Eigen::VectorXd& d) {
+    train.setParameters(w);
+    return accumulator.normalProduct(train, d);
+  };
+  const NormalProduct* refine = options.refineSteps ? &product : nullptr;
   int epoch = 0;
   int evaluations = 1;  // the error at the initial parameters
   auto budgetSpent = [&] {
@@ -128,7 +134,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
           return end(StopReason::MinStep, "The trust region shrank below " +
                                               formatValue(options.stepTolerance) +
                                               " of the parameter norm: converged.");
-        const LevenbergStep& step = region.propose(a.jtj, a.jtr, w);
+        const LevenbergStep& step = region.propose(a.jtj, a.jtr, w, refine);
         if (!step.ok)
           return end(StopReason::NumericalFailure,
                      "No finite Levenberg-Marquardt step could be formed at epoch " +
@@ -151,6 +157,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
         const Eigen::LLT<Eigen::MatrixXd> llt(lhs);
         if (llt.info() == Eigen::Success) {
           Eigen::VectorXd dx = llt.solve(-a.jtr);
+          if (refine && dx.allFinite()) refineStep(llt, a.jtr, damping.mu(), *refine, dx);
           if (dx.allFinite()) {
             trial = w + dx;
             train.setParameters(trial);

@@ -40,6 +40,11 @@ struct LevenbergMarquardtOptions {
   int maxFail = 6;                ///< validation checks: consecutive validation-error increases
   Eigen::Index blockRows = 2048;  ///< rows per Jacobian block: memory O(P^2 + blockRows * P)
   int threads = 0;                ///< 0 = automatic (see resolveThreads())
+  /// Refine every step once through the Jacobian itself (refineStep in train/trust_region.h),
+  /// so that it has the accuracy of a QR solve and not that of the normal equations: one
+  /// product with J (kept when it fits in RowAccumulator::kKeptJacobianBytes, else evaluated
+  /// again) per step. Off: the plain normal equations, as MATLAB's trainlm solves them.
+  bool refineSteps = true;
 
   /// Empty when valid, else which option is wrong and why.
   std::string validate() const;

@@ -232,7 +232,7 @@ RowAccumulator::RowAccumulator(Eigen::Index blockRows, int threads)
 
 void RowAccumulator::addRows(const LeastSquaresProblem& problem, Accumulate what,
                              Eigen::Index begin, Eigen::Index end, Scratch& scratch,
-                             Accumulation& sums) {
+                             Accumulation& sums, Eigen::MatrixXd* keep) {
   const Eigen::Index n = end - begin;
   Eigen::VectorXd& r = scratch.residuals;
   r.resize(n);
@@ -240,7 +240,8 @@ void RowAccumulator::addRows(const LeastSquaresProblem& problem, Accumulate what
     problem.evaluate(begin, end, r, nullptr);
   } else {
     const Eigen::Index params = problem.parameterCount();
-    Eigen::MatrixXd& j = scratch.jacobian(n, params);
+    Eigen::MatrixXd& j = keep ? *keep : scratch.jacobian(n, params);
+    if (keep) j.resize(n, params);
     problem.evaluate(begin, end, r, &j);
     sums.jtr.noalias() += j.transpose() * r;
     if (what == Accumulate::NormalEquations) {
@@ -255,44 +256,77 @@ void RowAccumulator::addRows(const LeastSquaresProblem& problem, Accumulate what
   sums.sse += r.squaredNorm();
 }
 
+void RowAccumulator::forPartitions(
+    Eigen::Index count, const std::function<void(int member, Eigen::Index partition)>& work) {
+  const int members = std::min<int>(team_.size(), static_cast<int>(count));
+  auto task = [&](int member) {
+    if (member >= members) return;
+    for (Eigen::Index p = member; p < count; p += members)
+      work(member, p);
+  };
+  if (members > 1)
+    team_.run(task);
+  else
+    task(0);
+}
+
+Eigen::Index RowAccumulator::blocksIn(Eigen::Index rows, Eigen::Index count, Eigen::Index p) const {
+  const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
+  return (last - first + blockRows_ - 1) / blockRows_;
+}
+
 Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accumulate what,
                                         std::stop_token stop) {
   const Eigen::Index rows = problem.residualCount();
   const Eigen::Index params = problem.parameterCount();
   Accumulation total;
   resetSums(total, what, params);
+  // The Jacobian of normal equations is kept when it fits (the blocks keep their buffers from
+  // call to call, so keeping costs no allocation after the first).
+  const bool keep =
+      what == Accumulate::NormalEquations &&
+      8.0 * static_cast<double>(rows) * static_cast<double>(params) <= kKeptJacobianBytes;
+  if (what == Accumulate::NormalEquations) {
+    kept_.valid = false;
+    if (keep) {
+      kept_.problem = &problem;
+      kept_.parameters = problem.parameters();
+    }
+  }
 
   if (!problem.rowsIndependent()) {
+    if (keep) kept_.blocks.assign(1, std::vector<Eigen::MatrixXd>(1));
     if (stop.stop_requested())
       total.cancelled = true;
     else if (rows > 0)
-      addRows(problem, what, 0, rows, scratch_[0], total);
+      addRows(problem, what, 0, rows, scratch_[0], total, keep ? &kept_.blocks[0][0] : nullptr);
   } else if (rows > 0) {
     const Eigen::Index count = partitionCount(rows, params, what);
     if (parts_.size() < static_cast<std::size_t>(count))
       parts_.resize(static_cast<std::size_t>(count));
-    const int members = std::min<int>(team_.size(), static_cast<int>(count));
-    auto work = [&](int member) {
-      if (member >= members) return;
-      // Member m takes partitions m, m + members, ...; each partition has its own sums.
-      for (Eigen::Index p = member; p < count; p += members) {
-        Accumulation& sums = parts_[static_cast<std::size_t>(p)];
-        resetSums(sums, what, params);
-        const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
-        for (Eigen::Index b = first; b < last; b += blockRows_) {
-          if (stop.stop_requested()) {
-            sums.cancelled = true;
-            break;
-          }
-          addRows(problem, what, b, std::min(b + blockRows_, last),
-                  scratch_[static_cast<std::size_t>(member)], sums);
+    if (keep) {
+      kept_.blocks.resize(static_cast<std::size_t>(count));
+      for (Eigen::Index p = 0; p < count; ++p)
+        kept_.blocks[static_cast<std::size_t>(p)].resize(
+            static_cast<std::size_t>(blocksIn(rows, count, p)));
+    }
+    // Each partition has its own sums, whichever member computes it.
+    forPartitions(count, [&](int member, Eigen::Index p) {
+      Accumulation& sums = parts_[static_cast<std::size_t>(p)];
+      resetSums(sums, what, params);
+      const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
+      std::size_t block = 0;
+      for (Eigen::Index b = first; b < last; b += blockRows_, ++block) {
+        if (stop.stop_requested()) {
+          sums.cancelled = true;
+          break;
         }
+        Eigen::MatrixXd* target =
+            keep ? &kept_.blocks[static_cast<std::size_t>(p)][block] : nullptr;
+        addRows(problem, what, b, std::min(b + blockRows_, last),
+                scratch_[static_cast<std::size_t>(member)], sums, target);
       }
-    };
-    if (members > 1)
-      team_.run(work);
-    else
-      work(0);
+    });
     // Added in partition order, whichever member computed them: the same bits for any team.
     for (Eigen::Index p = 0; p < count; ++p) {
       const Accumulation& part = parts_[static_cast<std::size_t>(p)];
@@ -303,10 +337,57 @@ Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accu
     }
   }
   if (what == Accumulate::NormalEquations) {
+    kept_.valid = keep && !total.cancelled && rows > 0;
     for (Eigen::Index c = 1; c < params; ++c)
       for (Eigen::Index i = 0; i < c; ++i)
         total.jtj(i, c) = total.jtj(c, i);
   }
+  return total;
+}
+
+Eigen::VectorXd RowAccumulator::normalProduct(const LeastSquaresProblem& problem,
+                                              const Eigen::VectorXd& d) {
+  const Eigen::Index rows = problem.residualCount();
+  const Eigen::Index params = problem.parameterCount();
+  const bool useKept = kept_.valid && kept_.problem == &problem &&
+                       kept_.parameters.size() == params &&
+                       kept_.parameters == problem.parameters();
+  // J d and then J'(J d) for rows [begin, end): the kept block, or the block evaluated again.
+  auto addBlock = [&](Eigen::Index begin, Eigen::Index end, const Eigen::MatrixXd* block,
+                      Scratch& scratch, Eigen::VectorXd& sum) {
+    const Eigen::MatrixXd* j = block;
+    if (!j) {
+      const Eigen::Index n = end - begin;
+      scratch.residuals.resize(n);
+      Eigen::MatrixXd& buffer = scratch.jacobian(n, params);
+      problem.evaluate(begin, end, scratch.residuals, &buffer);
+      j = &buffer;
+    }
+    scratch.product.noalias() = *j * d;
+    sum.noalias() += j->transpose() * scratch.product;
+  };
+
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(params);
+  if (rows == 0) return total;
+  if (!problem.rowsIndependent()) {
+    addBlock(0, rows, useKept ? &kept_.blocks[0][0] : nullptr, scratch_[0], total);
+    return total;
+  }
+  const Eigen::Index count = partitionCount(rows, params, Accumulate::NormalEquations);
+  if (products_.size() < static_cast<std::size_t>(count))
+    products_.resize(static_cast<std::size_t>(count));
+  forPartitions(count, [&](int member, Eigen::Index p) {
+    Eigen::VectorXd& sum = products_[static_cast<std::size_t>(p)];
+    sum.setZero(params);
+    const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
+    std::size_t block = 0;
+    for (Eigen::Index b = first; b < last; b += blockRows_, ++block)
+      addBlock(b, std::min(b + blockRows_, last),
+               useKept ? &kept_.blocks[static_cast<std::size_t>(p)][block] : nullptr,
+               scratch_[static_cast<std::size_t>(member)], sum);
+  });
+  for (Eigen::Index p = 0; p < count; ++p)
+    total += products_[static_cast<std::size_t>(p)];
   return total;
 }
 

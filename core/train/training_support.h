@@ -93,25 +93,56 @@ class RowAccumulator {
   int threads() const { return team_.size(); }
   /// The sums for `problem`, which must be thread-safe for disjoint blocks when
   /// rowsIndependent(). Exceptions from evaluate() propagate (after all threads finished).
+  /// Accumulate::NormalEquations keeps the Jacobian's blocks for normalProduct() when they fit
+  /// in kKeptJacobianBytes.
   Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what,
                           std::stop_token stop = {});
+
+  /// J'(J d) at the problem's current parameters, formed from the Jacobian itself and not from
+  /// J'J: its rounding is of the order of eps * cond(J), where J'J d carries eps * cond(J)^2 (the
+  /// product that iterative refinement of a step solved on the normal equations needs). When the
+  /// problem and its parameters are those of the last accumulate(NormalEquations) and its
+  /// blocks were kept, they are used; else the Jacobian is evaluated again block by block. The
+  /// rows are cut into the partitions of NormalEquations and the partitions added in order, so
+  /// both ways give the same bits, for any number of threads.
+  Eigen::VectorXd normalProduct(const LeastSquaresProblem& problem, const Eigen::VectorXd& d);
+
+  /// Largest Jacobian (bytes) that accumulate(NormalEquations) keeps for normalProduct().
+  static constexpr double kKeptJacobianBytes = 128.0 * 1024 * 1024;
 
  private:
   struct Scratch {
     Eigen::VectorXd residuals;
+    Eigen::VectorXd product;  // J d of a block
     // A few Jacobian buffers by shape (full blocks and the partitions' last blocks), so that
     // repeated calls allocate nothing: buffers of this size would be mapped and unmapped.
     std::array<Eigen::MatrixXd, 4> jacobians;
     std::size_t next = 0;
     Eigen::MatrixXd& jacobian(Eigen::Index rows, Eigen::Index cols);
   };
+  // Kept Jacobian blocks: blocks[p][b] is block b of partition p.
+  struct KeptJacobian {
+    const LeastSquaresProblem* problem = nullptr;
+    Eigen::VectorXd parameters;
+    std::vector<std::vector<Eigen::MatrixXd>> blocks;
+    bool valid = false;
+  };
+  // Calls work(member, partition) for every partition of `rows` (cut into `count`), partition
+  // p on member p % members, concurrently on the team when members > 1.
+  void forPartitions(Eigen::Index count,
+                     const std::function<void(int member, Eigen::Index partition)>& work);
+  // Blocks of partition p of `count` over `rows`: [first, last) cut into blockRows_.
+  Eigen::Index blocksIn(Eigen::Index rows, Eigen::Index count, Eigen::Index p) const;
   static void addRows(const LeastSquaresProblem& problem, Accumulate what, Eigen::Index begin,
-                      Eigen::Index end, Scratch& scratch, Accumulation& sums);
+                      Eigen::Index end, Scratch& scratch, Accumulation& sums,
+                      Eigen::MatrixXd* keep);
 
   Eigen::Index blockRows_;
   WorkerTeam team_;
-  std::vector<Scratch> scratch_;     // one per thread
-  std::vector<Accumulation> parts_;  // one per partition
+  std::vector<Scratch> scratch_;           // one per thread
+  std::vector<Accumulation> parts_;        // one per partition
+  std::vector<Eigen::VectorXd> products_;  // normalProduct's sum per partition
+  KeptJacobian kept_;
 };
 
 /// MATLAB's validation checks: the first observation (epoch 0) is the best so far; later,

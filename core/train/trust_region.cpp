@@ -8,7 +8,7 @@
 namespace airmotor {
 
 LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double delta,
-                            double par) {
+                            double par, const NormalProduct* product) {
   constexpr double dwarf = std::numeric_limits<double>::min();
   LevenbergStep out;
   // The Gauss-Newton step first: when it fits in the region, par = 0 and it is the answer.
@@ -22,6 +22,7 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
       const double norm = d.norm();
       fp = norm - delta;
       if (fp <= 0.1 * delta) {
+        if (product) refineStep(gaussNewton, jtr, 0.0, *product, d);
         out.step = std::move(d);
         out.ok = true;
         return out;
@@ -58,8 +59,11 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
     out.par = par;
     out.ok = true;
     if (std::abs(fp) <= 0.1 * delta || (parLow == 0.0 && fp <= fpOld && fpOld < 0.0) ||
-        iteration == 10)
+        iteration == 10) {
+      // Only the step returned is refined: par needs ||d|| to Moré's 10 %, not to eps.
+      if (product) refineStep(llt, jtr, par, *product, out.step);
       return out;
+    }
     // Newton's correction of phi(par) from phi'(par) = -||L^-1 d||^2 / ||d||.
     const double t = llt.matrixL().solve(out.step / norm).norm();
     const double correction = fp / delta / t / t;
@@ -71,12 +75,12 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
 }
 
 const LevenbergStep& TrustRegion::propose(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr,
-                                          const Eigen::VectorXd& w) {
+                                          const Eigen::VectorXd& w, const NormalProduct* product) {
   if (!started_) {
     delta_ = factor_ * w.norm();
     if (delta_ == 0.0) delta_ = factor_;
   }
-  step_ = levenbergStep(jtj, jtr, delta_, parStart_);
+  step_ = levenbergStep(jtj, jtr, delta_, parStart_, product);
   if (!started_ && step_.ok) {
     delta_ = std::min(delta_, step_.step.norm());
     started_ = true;

@@ -2,11 +2,14 @@
 // parameters, lags y(k-1), y(k-2), u(k-1), u(k-2), min-max scaling on the estimation half,
 // Levenberg-Marquardt, at most 500 epochs). One JSON line per seed, then one with the medians.
 //   bench_narx [DATASET.csv] [SEEDS] [trainlm|trust-region] [RESTARTS] [P0DIR] [EVALUATIONS]
+//              [refine|plain]
 // With P0DIR (written by peer_start.py), every seed starts from the peers' own initial
 // parameters P0DIR/p0_<seed>.txt instead of ours: the same start as scipy's run of that seed, so
 // that the comparison is of the minimisers alone, not of two random generators' luck. Only the
 // training call is timed, as in the peers. EVALUATIONS (with P0DIR) adds scipy's own budget,
 // at most that many error evaluations (max_nfev = 500 in the peers' runs), to the 500 epochs.
+// `plain` (with P0DIR) solves the steps on the normal equations alone, without the refinement
+// through J (LevenbergMarquardtOptions::refineSteps), for comparison.
 //   (default ../shared/bench/data/narendra_1k.csv, 5 seeds, both strategies)
 #include <sys/resource.h>
 
@@ -44,7 +47,7 @@ double peakRssMiB() {
 // (normalisation on the estimation part), its parameters read from the file, then
 // Levenberg-Marquardt alone, timed.
 Result<FitResult> fromPeerStart(const DataSplit& parts, const FitOptions& o, const std::string& dir,
-                                int seed, int evaluations) {
+                                int seed, int evaluations, bool refine) {
   const std::string file = dir + "/p0_" + std::to_string(seed) + ".txt";
   std::ifstream in(file);
   Eigen::VectorXd p0(91);
@@ -61,6 +64,7 @@ Result<FitResult> fromPeerStart(const DataSplit& parts, const FitOptions& o, con
   lm.strategy = o.lmStrategy;
   lm.maxEpochs = o.epochs;
   lm.maxEvaluations = evaluations;
+  lm.refineSteps = refine;
   const auto start = std::chrono::steady_clock::now();
   FitResult fit;
   fit.summary = trainLevenbergMarquardt(*problem, nullptr, lm);
@@ -88,6 +92,7 @@ int main(int argc, char** argv) {
   const int restarts = argc > 4 ? std::max(1, std::atoi(argv[4])) : 1;
   const std::string startDir = argc > 5 ? argv[5] : "";
   const int evaluations = argc > 6 ? std::max(0, std::atoi(argv[6])) : 0;
+  const bool refine = !(argc > 7 && std::string(argv[7]) == "plain");
   Result<TimeSeries> data = readCsv(QString::fromStdString(path));
   if (!data) {
     std::fprintf(stderr, "bench_narx: %s\n", data.message().c_str());
@@ -113,7 +118,7 @@ int main(int argc, char** argv) {
       o.restarts = restarts;
       Result<FitResult> fit = startDir.empty()
                                   ? fitModel(parts->estimation, nullptr, o)
-                                  : fromPeerStart(*parts, o, startDir, seed, evaluations);
+                                  : fromPeerStart(*parts, o, startDir, seed, evaluations, refine);
       if (!fit) {
         std::fprintf(stderr, "bench_narx: %s\n", fit.message().c_str());
         return 1;
@@ -126,28 +131,29 @@ int main(int argc, char** argv) {
       mpoTest.push_back(predictionMse(parts->test.y(), m.simulate(parts->test), 2));
       std::printf(
           "{\"bench\":\"narx_mlp_lm\",\"start\":\"%s\",\"strategy\":\"%s\",\"restarts\":%d,"
-          "\"max_evaluations\":%d,"
+          "\"max_evaluations\":%d,\"refined_steps\":%s,"
           "\"dataset\":\"%s\","
           "\"seed\":%d,\"train_"
           "seconds\":%.6g,"
           "\"epochs\":%d,\"stop_reason\":\"%s\",\"osa_mse_train\":%.6g,\"osa_mse_test\":%.6g,"
           "\"mpo_mse_test\":%.6g,\"parameters\":%ld}\n",
-          startName, lmStrategyName(strategy), restarts, evaluations, path.c_str(), seed,
-          seconds.back(), fit->summary.epochs, stopReasonName(fit->summary.reason), osaTrain.back(),
-          osaTest.back(), mpoTest.back(), static_cast<long>(m.parameterCount()));
+          startName, lmStrategyName(strategy), restarts, evaluations, refine ? "true" : "false",
+          path.c_str(), seed, seconds.back(), fit->summary.epochs,
+          stopReasonName(fit->summary.reason), osaTrain.back(), osaTest.back(), mpoTest.back(),
+          static_cast<long>(m.parameterCount()));
       std::fflush(stdout);
     }
     std::printf(
         "{\"bench\":\"narx_mlp_lm_median\",\"start\":\"%s\",\"strategy\":\"%s\",\"restarts\":%d,"
-        "\"max_evaluations\":%d,"
+        "\"max_evaluations\":%d,\"refined_steps\":%s,"
         "\"dataset\":\"%s\","
         "\"seeds\":%d,"
         "\"train_seconds\":%.6g,"
         "\"epochs\":%.6g,\"osa_mse_train\":%.6g,\"osa_mse_test\":%.6g,\"mpo_mse_test\":%.6g,"
         "\"peak_rss_mib\":%.1f}\n",
-        startName, lmStrategyName(strategy), restarts, evaluations, path.c_str(), seeds,
-        median(seconds), median(epochs), median(osaTrain), median(osaTest), median(mpoTest),
-        peakRssMiB());
+        startName, lmStrategyName(strategy), restarts, evaluations, refine ? "true" : "false",
+        path.c_str(), seeds, median(seconds), median(epochs), median(osaTrain), median(osaTest),
+        median(mpoTest), peakRssMiB());
   }
   return 0;
 }

@@ -82,6 +82,8 @@ class TestLevenbergMarquardt : public QObject {
   void accumulationMatchesOneBlock_data();
   void accumulationMatchesOneBlock();
   void accumulationUsesTheTeam();
+  void normalProductThroughTheJacobian_data();
+  void normalProductThroughTheJacobian();
   void sequentialProblemIsOneCall();
 
   void linearReachesNormalEquations();
@@ -352,6 +354,55 @@ void TestLevenbergMarquardt::accumulationUsesTheTeam() {
                            (void)accumulator.accumulate(p, Accumulate::NormalEquations));
   p.onEvaluate = nullptr;
   QVERIFY(accumulator.accumulate(p, Accumulate::NormalEquations).finite());
+}
+
+void TestLevenbergMarquardt::normalProductThroughTheJacobian_data() {
+  QTest::addColumn<qlonglong>("blockRows");
+  QTest::addColumn<int>("threads");
+  for (qlonglong block : {7, 300, 100000})
+    for (int threads : {1, 2, 3})
+      QTest::addRow("block %lld, %d threads", block, threads) << block << threads;
+}
+
+void TestLevenbergMarquardt::normalProductThroughTheJacobian() {
+  QFETCH(qlonglong, blockRows);
+  QFETCH(int, threads);
+  TanhSum p(5000);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd j;
+  p.evaluate(0, p.residualCount(), r, &j);
+  const Eigen::VectorXd d = (Eigen::VectorXd(6) << 1.0, -2.0, 0.5, 3.0, -0.25, 1.5).finished();
+  const Eigen::VectorXd truth = j.transpose() * (j * d);
+
+  RowAccumulator accumulator(blockRows, threads);
+  (void)accumulator.accumulate(p, Accumulate::NormalEquations);
+  const int calls = p.calls();
+  const Eigen::VectorXd kept = accumulator.normalProduct(p, d);
+  QCOMPARE(p.calls(), calls);  // the Jacobian of the accumulation was kept
+  QVERIFY(relativeError(kept, truth) < 1e-13);
+
+  // Another problem with the same rows (not the one accumulated): evaluated again, same bits.
+  TanhSum other(5000);
+  const Eigen::VectorXd evaluated = accumulator.normalProduct(other, d);
+  QVERIFY(other.calls() > 0);
+  QVERIFY(evaluated == kept);
+  // Other parameters: evaluated at them, not from the kept blocks.
+  Eigen::VectorXd moved = p.parameters();
+  moved(0) += 0.1;
+  p.setParameters(moved);
+  Eigen::MatrixXd jMoved;
+  p.evaluate(0, p.residualCount(), r, &jMoved);
+  QVERIFY(relativeError(accumulator.normalProduct(p, d), jMoved.transpose() * (jMoved * d)) <
+          1e-13);
+  // Lighter accumulations in between do not drop the kept blocks.
+  TanhSum q(5000);
+  RowAccumulator one(blockRows, 1);
+  (void)one.accumulate(q, Accumulate::NormalEquations);
+  (void)one.accumulate(q, Accumulate::Sse);
+  (void)one.accumulate(q, Accumulate::Gradient);
+  const int before = q.calls();
+  QVERIFY(one.normalProduct(q, d) == kept);  // and the same bits on one thread
+  QCOMPARE(q.calls(), before);
 }
 
 void TestLevenbergMarquardt::sequentialProblemIsOneCall() {

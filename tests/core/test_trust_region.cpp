@@ -2,6 +2,8 @@
 // the secular equation by eigen-decomposition and bisection.
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <QTest>
 #include <cmath>
 
@@ -67,6 +69,8 @@ class TestTrustRegion : public QObject {
   void rankDeficientJacobian();
   void ratioIsOneOnALinearProblem();
   void badStepShrinksTheRegion();
+  void refinementGivesTheStepOfJ_data();
+  void refinementGivesTheStepOfJ();
 };
 
 void TestTrustRegion::gaussNewtonStepWhenItFits() {
@@ -161,6 +165,56 @@ void TestTrustRegion::badStepShrinksTheRegion() {
     region.judge(sse, 2.0 * sse, n.jtj);
   }
   QVERIFY(region.exhausted(w));
+}
+
+void TestTrustRegion::refinementGivesTheStepOfJ_data() {
+  QTest::addColumn<double>("share");  // delta as a share of the Gauss-Newton step's length
+  QTest::newRow("Gauss-Newton step") << 2.0;
+  QTest::newRow("constrained to 10 %") << 0.1;
+  QTest::newRow("constrained to 1e-4") << 1e-4;
+}
+
+void TestTrustRegion::refinementGivesTheStepOfJ() {
+  // J = U S V' with singular values from 1 down to 1e-6 (cond(J) = 1e6, cond(J'J) = 1e12),
+  // as the Jacobians of saturated tanh units are. The truth: the step of J itself by SVD,
+  // d(par) = -V diag(s / (s^2 + par)) U'r, at the par the step chose.
+  QFETCH(double, share);
+  constexpr Eigen::Index rows = 200, cols = 12;
+  const Normal base = randomNormal(rows, cols, 7);
+  const Eigen::MatrixXd u = Eigen::HouseholderQR<Eigen::MatrixXd>(base.j).householderQ() *
+                            Eigen::MatrixXd::Identity(rows, cols);
+  const Eigen::MatrixXd v =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(randomNormal(cols, cols, 8).j).householderQ();
+  Eigen::VectorXd s(cols);
+  for (Eigen::Index i = 0; i < cols; ++i)
+    s(i) = std::pow(10.0, -6.0 * static_cast<double>(i) / static_cast<double>(cols - 1));
+  Normal n;
+  n.j = u * s.asDiagonal() * v.transpose();
+  n.r = base.r;
+  n.jtj = n.j.transpose() * n.j;
+  n.jtr = n.j.transpose() * n.r;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(n.j, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  auto exact = [&](double par) -> Eigen::VectorXd {
+    const Eigen::ArrayXd sv = svd.singularValues().array();
+    const Eigen::ArrayXd c = (svd.matrixU().transpose() * n.r).array();
+    return -svd.matrixV() * (sv * c / (sv * sv + par)).matrix();
+  };
+  const double delta = share * exact(0.0).norm();
+  const NormalProduct product = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
+    return n.j.transpose() * (n.j * d);
+  };
+  const LevenbergStep plain = levenbergStep(n.jtj, n.jtr, delta, 0.0);
+  const LevenbergStep refined = levenbergStep(n.jtj, n.jtr, delta, 0.0, &product);
+  QVERIFY(plain.ok && refined.ok);
+  const double plainError = (plain.step - exact(plain.par)).norm() / exact(plain.par).norm();
+  const double refinedError =
+      (refined.step - exact(refined.par)).norm() / exact(refined.par).norm();
+  qInfo("relative error of the step: normal equations %.2g, refined %.2g", plainError,
+        refinedError);
+  QVERIFY2(refinedError < 1e-7, QByteArray::number(refinedError).constData());
+  // The plain normal equations are measurably worse wherever the damping does not hide J'J's
+  // rounding (a tight region's large par does).
+  if (share >= 0.1) QVERIFY(plainError > 100.0 * refinedError);
 }
 
 QTEST_APPLESS_MAIN(TestTrustRegion)
