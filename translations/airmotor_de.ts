@@ -457,18 +457,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+78"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+79"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+541"/>
+        <location line="+578"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-540"/>
+        <location line="-577"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -484,12 +484,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+405"/>
+        <location line="+442"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-400"/>
+        <location line="-437"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -627,7 +627,7 @@
         <translation>Training: %1 (beste Prüfepoche %2).</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+96"/>
         <source>Membership (–)</source>
         <translation>Zugehörigkeit (–)</translation>
     </message>
@@ -720,7 +720,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+74"/>
+        <location filename="../app/docks/control_dock.cpp" line="+75"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
@@ -934,7 +934,7 @@
         <translation>Identifiziertes %1-Modell bei Ts %2 s; sein Stellbereich ist der Eingangsbereich, auf dem es trainiert wurde.</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+76"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -961,7 +961,7 @@ Abtastzeit (s):</translation>
         <translation>Hardware…</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+46"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s; u in %2 .. %3 %4 (in Ruhe %5); y in %6 .. %7 %8. %9</translation>
     </message>
@@ -1014,7 +1014,7 @@ Abtastzeit (s):</translation>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>The run recorded nothing: %1</source>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
     </message>
@@ -1794,7 +1794,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+55"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -3125,7 +3125,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+48"/>
+        <location filename="../app/docks/training_dock.cpp" line="+49"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -3306,12 +3306,12 @@ Die vorhandenen Abtastwerte behalten?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+122"/>
+        <location line="+127"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-125"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3407,7 +3407,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+32"/>
         <location line="+35"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
@@ -3478,7 +3478,17 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Kein solches Modell.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
+        <source>A model needs a name; it stays &quot;%1&quot;.</source>
+        <translation>Ein Modell braucht einen Namen; es bleibt &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Another model is called &quot;%1&quot;; &quot;%2&quot; keeps its name.</source>
+        <translation>Ein anderes Modell heißt &quot;%1&quot;; &quot;%2&quot; behält seinen Namen.</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Save model</source>
         <translation>Modell speichern</translation>
     </message>
@@ -3790,7 +3800,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         </translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+76"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>

@@ -456,18 +456,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+78"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+79"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+541"/>
+        <location line="+578"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-540"/>
+        <location line="-577"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -483,12 +483,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+405"/>
+        <location line="+442"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-400"/>
+        <location line="-437"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -625,7 +625,7 @@
         <translation>训练：%1（最佳检验轮次 %2）。</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+96"/>
         <source>Membership (–)</source>
         <translation>隶属度（–）</translation>
     </message>
@@ -718,7 +718,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+74"/>
+        <location filename="../app/docks/control_dock.cpp" line="+75"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
@@ -931,7 +931,7 @@
         <translation>在 Ts %2 s 下辨识得到的 %1 模型；其执行器范围即训练时的输入范围。</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+76"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -958,7 +958,7 @@ Sample time (s):</source>
         <translation>硬件…</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+46"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s；u 在 %2 .. %3 %4 之间（静止时 %5）；y 在 %6 .. %7 %8 之间。%9</translation>
     </message>
@@ -1011,7 +1011,7 @@ Sample time (s):</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>The run recorded nothing: %1</source>
         <translation>本次运行未记录任何数据：%1</translation>
     </message>
@@ -1790,7 +1790,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+55"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -3121,7 +3121,7 @@ Keep the samples they have?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+48"/>
+        <location filename="../app/docks/training_dock.cpp" line="+49"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
@@ -3302,12 +3302,12 @@ Keep the samples they have?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+122"/>
+        <location line="+127"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-125"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3403,7 +3403,7 @@ Keep the samples they have?</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+32"/>
         <location line="+35"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
@@ -3474,7 +3474,17 @@ Keep the samples they have?</source>
         <translation>没有该模型。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
+        <source>A model needs a name; it stays &quot;%1&quot;.</source>
+        <translation>模型需要名称；仍为“%1”。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Another model is called &quot;%1&quot;; &quot;%2&quot; keeps its name.</source>
+        <translation>已有模型名为“%1”；“%2”保留原名。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Save model</source>
         <translation>保存模型</translation>
     </message>
@@ -3785,7 +3795,7 @@ Keep the samples they have?</source>
         </translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+76"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>

@@ -11,6 +11,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
@@ -314,6 +315,43 @@ void AnfisDock::clearModels() {
   chooser_->clear();  // selects nothing: the editor empties
   models_.clear();
   select(-1);
+}
+
+QStringList AnfisDock::modelNames() const {
+  QStringList names;
+  for (const auto& m : models_)
+    names << m.first;
+  return names;
+}
+
+bool AnfisDock::renameModel(const QString& name, const QString& newName) {
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    if (models_[i].first != name) continue;
+    models_[i].first = newName;
+    chooser_->setItemText(int(i), newName);
+    return true;
+  }
+  return false;
+}
+
+bool AnfisDock::removeModel(const QString& name) {
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    if (models_[i].first != name) continue;
+    const bool edited = chooser_->currentIndex() == int(i);
+    if (edited && isTraining()) {
+      cancelTraining();
+      finishTraining();  // waits for the worker: it stops within an epoch
+    }
+    models_.erase(models_.begin() + std::ptrdiff_t(i));
+    if (edited) {
+      chooser_->removeItem(int(i));  // selects the next model (select() rebuilds the editor)
+    } else {
+      const QSignalBlocker keep(chooser_);  // the model being edited stays, with its undo
+      chooser_->removeItem(int(i));
+    }
+    return true;
+  }
+  return false;
 }
 
 QWidget* AnfisDock::takeEditor() {

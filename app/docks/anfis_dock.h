@@ -45,6 +45,13 @@ class AnfisDock : public QWidget {
   void addModel(const QString& name, const std::shared_ptr<const Model>& model);
   /// Forgets every model (a new or another project); a continued training is cancelled first.
   void clearModels();
+  /// Renames or withdraws the model `name` (the Training dock's list changed). Withdrawing the
+  /// one being edited cancels its training and empties the editor, or selects the next model.
+  /// False when there is no such model.
+  bool renameModel(const QString& name, const QString& newName);
+  bool removeModel(const QString& name);
+  int modelCount() const { return int(models_.size()); }
+  QStringList modelNames() const;
   /// The model being edited, or null.
   const NarxAnfis* model() const { return edited_.get(); }
   QUndoStack* undoStack() const { return undo_; }

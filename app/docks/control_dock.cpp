@@ -17,6 +17,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -310,7 +311,39 @@ bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> mod
           .arg(ts);
   e.suggestedSetpoint = kNan;
   e.model = true;
+  e.source = model;
+  e.inputUnit = inputUnit;
+  e.outputUnit = outputUnit;
   return offer(std::move(e));
+}
+
+bool ControlDock::renameModel(const QString& name, const QString& newName) {
+  for (std::size_t i = 0; i < plants_.size(); ++i) {
+    if (!plants_[i].model || plants_[i].key != name) continue;
+    const PlantEntry old = plants_[i];
+    const bool current = plant_->currentIndex() == int(i);
+    if (!addModel(newName, old.source, old.ts, old.inputUnit, old.outputUnit)) return false;
+    removeModel(name);
+    if (current) setPlant(newName);
+    return true;
+  }
+  return false;
+}
+
+bool ControlDock::removeModel(const QString& name) {
+  for (std::size_t i = 0; i < plants_.size(); ++i) {
+    if (!plants_[i].model || plants_[i].key != name) continue;
+    const bool current = plant_->currentIndex() == int(i);
+    plants_.erase(plants_.begin() + std::ptrdiff_t(i));
+    if (current) {
+      plant_->removeItem(int(i));  // the next plant is selected (plantChanged)
+    } else {
+      const QSignalBlocker keep(plant_);
+      plant_->removeItem(int(i));
+    }
+    return true;
+  }
+  return false;
 }
 
 bool ControlDock::removeModels() {
@@ -425,7 +458,12 @@ const ControlDock::PlantEntry* ControlDock::currentEntry() const {
 // simulator, which stands in for the rig; off for a model, which is only a computation).
 void ControlDock::plantChanged() {
   const PlantEntry* e = currentEntry();
-  if (!e || running_) return;  // (a model replaced while it runs: its run keeps its settings)
+  if (running_) {
+    plantPending_ = true;  // the run keeps its settings; the dock takes these when it ends
+    return;
+  }
+  plantPending_ = false;
+  if (!e) return;
   const QString in = unitOf(e->input), out = unitOf(e->output);
   const QString info = tr("Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9")
                            .arg(e->ts)
@@ -671,6 +709,7 @@ void ControlDock::stop() {
 
 void ControlDock::setRunning(bool running) {
   running_ = running;
+  if (!running && plantPending_) plantChanged();
   start_->setEnabled(!running);
   stop_->setEnabled(running);
   for (QWidget* w :

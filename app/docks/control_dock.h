@@ -140,6 +140,11 @@ class ControlDock : public QWidget {
   /// Withdraws every model plant (addModel, loadModel); the simulator presets and the hardware
   /// stay. Refused (false) while a run goes.
   bool removeModels();
+  /// Renames or withdraws the model plant `name` (the Training dock's list changed). A run of
+  /// it that goes on keeps its own copy; the dock takes the next plant's settings when it ends.
+  /// False when there is no such model plant.
+  bool renameModel(const QString& name, const QString& newName);
+  bool removeModel(const QString& name);
   /// Adds a run made earlier (from a project file): drawn in the overlay, listed in the table.
   void addRun(RunRecord run);
   /// The settings the next run starts with, as the project file keeps them: kp, ki, setpoint,
@@ -180,7 +185,9 @@ class ControlDock : public QWidget {
     QString key;  // the spec ("sim:low") or the model's name
     bool simulator = false;
     bool hardware = false;
-    bool model = false;  // an identified model (addModel)
+    bool model = false;                   // an identified model (addModel)
+    std::shared_ptr<const Model> source;  // the model (addModel), and its units
+    QString inputUnit, outputUnit;
     PlantFactory open;
     SignalInfo input, output;
     double rest = 0.0;
@@ -249,6 +256,7 @@ class ControlDock : public QWidget {
   std::stop_source stopSource_;
   QTimer poll_;
   bool running_ = false;
+  bool plantPending_ = false;  // the plant changed during a run (plantChanged)
   RunRecord live_;
   Settings startSettings_;
   Eigen::Index plannedSamples_ = 0;

@@ -12,6 +12,7 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <chrono>
@@ -183,7 +184,12 @@ TrainingDock::TrainingDock(QWidget* parent)
   connect(model_, &QComboBox::currentIndexChanged, this, &TrainingDock::updateControls);
   connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     const int row = list_->row(item);
-    if (row >= 0 && row < int(models_.size())) models_[std::size_t(row)].name = item->text();
+    if (row < 0 || row >= int(models_.size()) || models_[std::size_t(row)].name == item->text())
+      return;
+    if (!renameModel(row, item->text())) {
+      const QSignalBlocker block(list_);
+      item->setText(models_[std::size_t(row)].name);  // refused: the old name stays
+    }
   });
   connect(&poll_, &QTimer::timeout, this, &TrainingDock::poll);
   updateControls();
@@ -457,12 +463,43 @@ QString TrainingDock::saveModel(int index, const QString& path) const {
   return s ? QString() : QString::fromStdString(s.message());
 }
 
-void TrainingDock::deleteSelected() {
-  const int row = list_->currentRow();
-  if (row < 0 || row >= int(models_.size())) return;
-  models_.erase(models_.begin() + row);
-  delete list_->takeItem(row);
+bool TrainingDock::renameModel(int index, const QString& name) {
+  if (index < 0 || index >= int(models_.size())) return false;
+  const QString wanted = name.trimmed();
+  const QString old = models_[std::size_t(index)].name;
+  if (wanted == old) return true;
+  if (wanted.isEmpty()) {
+    status_->setText(tr("A model needs a name; it stays \"%1\".").arg(old));
+    return false;
+  }
+  for (const TrainedModel& m : models_) {
+    if (m.name == wanted) {
+      status_->setText(
+          tr("Another model is called \"%1\"; \"%2\" keeps its name.").arg(wanted, old));
+      return false;
+    }
+  }
+  models_[std::size_t(index)].name = wanted;
+  {
+    const QSignalBlocker block(list_);
+    list_->item(index)->setText(wanted);
+  }
+  emit modelRenamed(old, wanted);
+  return true;
+}
+
+bool TrainingDock::removeModel(int index) {
+  if (index < 0 || index >= int(models_.size())) return false;
+  const QString name = models_[std::size_t(index)].name;
+  models_.erase(models_.begin() + index);
+  delete list_->takeItem(index);
   updateControls();
+  emit modelRemoved(name);
+  return true;
+}
+
+void TrainingDock::deleteSelected() {
+  removeModel(list_->currentRow());
 }
 
 void TrainingDock::saveSelected() {

@@ -70,6 +70,11 @@ class TrainingDock : public QWidget {
   void addModel(TrainedModel entry);
   /// Forgets every model (a new or another project).
   void clearModels();
+  /// Renames model `index` (as double-clicking it in the list does): false, with the reason in
+  /// the status line, for an empty name or one another model has. Emits modelRenamed.
+  bool renameModel(int index, const QString& name);
+  /// Removes model `index` from the list (the Delete button). Emits modelRemoved.
+  bool removeModel(int index);
   /// Saves model `index` as JSON; returns the error message or "".
   QString saveModel(int index, const QString& path) const;
   TrainingPlot* plot() const { return plot_; }
@@ -78,6 +83,9 @@ class TrainingDock : public QWidget {
  signals:
   void trainingFinished(bool succeeded);
   void modelAdded(int index);
+  /// A model was renamed or removed: the docks that were given it follow (MainWindow).
+  void modelRenamed(const QString& oldName, const QString& newName);
+  void modelRemoved(const QString& name);
 
  private:
   void poll();

@@ -258,6 +258,33 @@ bool ValidationDock::clearModels() {
   return true;
 }
 
+bool ValidationDock::renameModel(const QString& name, const QString& newName) {
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    if (models_[i].name != name) continue;
+    models_[i].name = newName;
+    list_->item(int(i))->setText(newName);
+    return true;
+  }
+  return false;
+}
+
+bool ValidationDock::removeModel(const QString& name) {
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    if (models_[i].name != name) continue;
+    models_.erase(models_.begin() + std::ptrdiff_t(i));
+    delete list_->takeItem(int(i));  // a running validation holds its own copy of the model
+    return true;
+  }
+  return false;
+}
+
+QStringList ValidationDock::modelNames() const {
+  QStringList names;
+  for (const Entry& e : models_)
+    names << e.name;
+  return names;
+}
+
 int ValidationDock::modelCount() const {
   return int(models_.size());
 }

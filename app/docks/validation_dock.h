@@ -48,7 +48,12 @@ class ValidationDock : public QWidget {
   /// Forgets every model and the last validation's results (a new or another project). Refused
   /// (false) while validating.
   bool clearModels();
+  /// Renames or withdraws the model `name` (the Training dock's list changed); the results of
+  /// a validation already made keep the name they had. False when there is no such model.
+  bool renameModel(const QString& name, const QString& newName);
+  bool removeModel(const QString& name);
   int modelCount() const;
+  QStringList modelNames() const;
 
   /// Validates the checked models; false (reason in statusText()) when there is no data or no
   /// checked model, or a validation is running.

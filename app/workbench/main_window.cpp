@@ -197,6 +197,17 @@ void MainWindow::createDocks() {
                        QString::fromStdString(m.data.inputUnit),
                        QString::fromStdString(m.data.outputUnit));
   });
+  connect(training_, &TrainingDock::modelRenamed, this,
+          [this](const QString& name, const QString& newName) {
+            validation_->renameModel(name, newName);
+            anfis_->renameModel(name, newName);
+            control_->renameModel(name, newName);
+          });
+  connect(training_, &TrainingDock::modelRemoved, this, [this](const QString& name) {
+    validation_->removeModel(name);
+    anfis_->removeModel(name);
+    control_->removeModel(name);
+  });
   addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
   addDockWidget(Qt::RightDockWidgetArea, docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);

@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -15,6 +16,8 @@
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "plot/time_series_plot.h"
+#include "simulator_record.h"
+#include "train/fit.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
 
@@ -116,6 +119,58 @@ class TestMainWindow : public QObject {
     QCOMPARE(window.size(), wanted);
     QVERIFY(window.dock("ControlDock")->isHidden());
     QVERIFY(!window.dock("TrainingDock")->isHidden());
+  }
+
+  // A model renamed or deleted in the Training dock is renamed or withdrawn in the Validation,
+  // ANFIS and Control docks it was given to; a name another model has is refused.
+  void renamedAndDeletedModelsFollowInEveryDock() {
+    MainWindow window;
+    const TimeSeries data = test::simulatorRecord(600);
+    for (ModelKind kind : {ModelKind::Arx, ModelKind::Anfis}) {
+      FitOptions o;
+      o.model = kind;
+      if (kind == ModelKind::Anfis) o.algorithm = Algorithm::Hybrid;
+      o.epochs = 3;
+      Result<FitResult> fit = fitModel(data.slice(0, 300), nullptr, o);
+      QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+      TrainingDock::TrainedModel m;
+      m.name = kind == ModelKind::Arx ? "arx" : "anfis";
+      m.model = std::shared_ptr<const Model>(std::move(fit->model));
+      m.data.ts = 0.055;
+      window.trainingDock()->addModel(std::move(m));
+    }
+    TrainingDock* training = window.trainingDock();
+    ValidationDock* validation = window.validationDock();
+    AnfisDock* anfis = window.anfisDock();
+    ControlDock* control = window.controlDock();
+    QCOMPARE(validation->modelNames(), QStringList({"arx", "anfis"}));
+    QCOMPARE(anfis->modelNames(), QStringList({"anfis"}));
+    QVERIFY(control->setPlant("arx") && control->setPlant("anfis"));
+    const int plants = control->plantCount();
+
+    QSignalSpy renamed(training, &TrainingDock::modelRenamed);
+    QVERIFY(!training->renameModel(0, "anfis"));  // taken
+    QVERIFY2(training->statusText().contains("\"anfis\""), qPrintable(training->statusText()));
+    QVERIFY(!training->renameModel(0, "  "));
+    QVERIFY(renamed.isEmpty());
+    QCOMPARE(training->models()[0].name, QString("arx"));
+    QVERIFY(training->renameModel(1, "anfis 16 rules"));
+    QCOMPARE(renamed.size(), 1);
+    QCOMPARE(validation->modelNames(), QStringList({"arx", "anfis 16 rules"}));
+    QCOMPARE(anfis->modelNames(), QStringList({"anfis 16 rules"}));
+    QVERIFY(!control->setPlant("anfis"));
+    QVERIFY(control->setPlant("anfis 16 rules"));  // and it stays the plant chosen
+    QCOMPARE(control->plantCount(), plants);
+    QVERIFY(control->plant().contains("anfis 16 rules"));
+
+    QVERIFY(training->removeModel(1));
+    QCOMPARE(training->models().size(), std::size_t(1));
+    QCOMPARE(validation->modelNames(), QStringList({"arx"}));
+    QCOMPARE(anfis->modelCount(), 0);
+    QVERIFY(anfis->model() == nullptr);  // the editor emptied
+    QVERIFY(!control->setPlant("anfis 16 rules"));
+    QCOMPARE(control->plantCount(), plants - 1);
+    QVERIFY(control->setPlant("arx"));
   }
 
   void excitationDesignerIsReachable() {
