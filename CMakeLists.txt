@@ -17,7 +17,11 @@ option(AIRMOTOR_NATIVE "Compile for the host CPU (-march=native)" ON)
 
 find_program(AIRMOTOR_CCACHE ccache)
 if(AIRMOTOR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${AIRMOTOR_CCACHE}")
+  # ccache caches files compiled with a precompiled header only with this sloppiness (its
+  # manual, "Precompiled headers").
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${AIRMOTOR_CCACHE})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -50,6 +54,7 @@ if(AIRMOTOR_NATIVE)
 endif()
 
 set(CMAKE_AUTOMOC OFF)
+include(cmake/precompiled_headers.cmake)
 
 # Dependency direction: app -> widgets -> io -> core. Each library exposes only its own
 # include root, so an include against the arrow is a build error.

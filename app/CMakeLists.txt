@@ -26,10 +26,15 @@ add_library(airmotor_workbench_lib STATIC
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets Qt6::Concurrent)
+airmotor_pch(airmotor_workbench_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore}
+             ${airmotor_pch_eigen} ${airmotor_pch_std})
 
 add_executable(airmotor-workbench workbench/main.cpp)
 target_link_libraries(airmotor-workbench PRIVATE airmotor_workbench_lib airmotor_warnings)
 target_compile_definitions(airmotor-workbench PRIVATE AIRMOTOR_VERSION="${PROJECT_VERSION}")
+if(AIRMOTOR_PCH)
+  target_precompile_headers(airmotor-workbench REUSE_FROM airmotor_workbench_lib)
+endif()
 
 add_library(airmotor_cli_lib STATIC
   cli/args.h cli/args.cpp
@@ -48,9 +53,14 @@ add_library(airmotor_cli_lib STATIC
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io airmotor_widgets)  # widgets: paper
+airmotor_pch(airmotor_cli_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
+             ${airmotor_pch_std})
 
 add_executable(airmotor cli/main.cpp)
 target_link_libraries(airmotor PRIVATE airmotor_cli_lib airmotor_warnings)
+if(AIRMOTOR_PCH)
+  target_precompile_headers(airmotor REUSE_FROM airmotor_cli_lib)
+endif()
 
 # The virtual rig: the simulator served in real time as a Modbus TCP server (DESIGN.md section 7).
 add_executable(airmotor-rig rig/main.cpp rig/rig_server.h rig/rig_server.cpp rig/firmata_rig.h

@@ -17,6 +17,12 @@ function(airmotor_add_test name)
     AIRMOTOR_SHARED_DATA="${AIRMOTOR_SHARED_DATA}"
     AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
     AIRMOTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  list(GET ARG_LIBS 0 primary)
+  if(primary MATCHES "airmotor_(widgets|workbench_lib)")
+    airmotor_test_pch(${name} ${primary} ON)
+  else()
+    airmotor_test_pch(${name} ${primary} OFF)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}"
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

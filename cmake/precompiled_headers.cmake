@@ -1,0 +1,55 @@
+# Precompiled headers. Parsing Qt's and Eigen's headers is most of what a translation unit of ours
+# costs to compile (QtTest 1.5 s, QtWidgets with QCustomPlot 3 s, against a few tenths for the
+# code itself), and every test is its own executable: so every library and every test group
+# parses them once, into a precompiled header, instead of once per file.
+#
+# GCC uses a precompiled header only where the macros it tested are defined the same way, and
+# QtTest tests QT_GUI_LIB, QT_WIDGETS_LIB, QT_NETWORK_LIB and QT_TESTCASE_BUILDDIR (the test's
+# folder): so tests share a header per folder and per library they link, built by an owner
+# target in that folder with the same libraries (airmotor_test_pch_owner). -Winvalid-pch (set
+# by CMake) reports a header that could not be used; the file is then compiled without it.
+option(AIRMOTOR_PCH "Use precompiled headers" ON)
+
+set(airmotor_pch_std <algorithm> <cmath> <functional> <memory> <optional> <string> <utility>
+                     <vector>)
+set(airmotor_pch_eigen <Eigen/Core> <Eigen/Dense>)
+set(airmotor_pch_qtcore <QByteArray> <QFile> <QJsonArray> <QJsonDocument> <QJsonObject> <QObject>
+                        <QString> <QStringList>)
+set(airmotor_pch_qtwidgets <QtWidgets> <qcustomplot.h>)
+
+# airmotor_pch(TARGET HEADERS...): TARGET's own precompiled header of the given header lists.
+function(airmotor_pch target)
+  if(AIRMOTOR_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+# airmotor_test_pch(TEST LIB GUI): TEST reuses the precompiled header of the tests in its folder
+# that link LIB (made on first use); GUI adds QtWidgets and QCustomPlot to it.
+function(airmotor_test_pch test lib gui)
+  if(NOT AIRMOTOR_PCH)
+    return()
+  endif()
+  get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  string(MAKE_C_IDENTIFIER "airmotor_pch_${folder}_${lib}" owner)
+  if(NOT TARGET ${owner})
+    set(anchor "${CMAKE_CURRENT_BINARY_DIR}/${owner}.cpp")
+    if(NOT EXISTS "${anchor}")
+      file(WRITE "${anchor}" "// The owner of a precompiled header shared by tests (cmake/precompiled_headers.cmake).\nint main() { return 0; }\n")
+    endif()
+    add_executable(${owner} EXCLUDE_FROM_ALL "${anchor}")
+    target_link_libraries(${owner} PRIVATE ${lib} Qt6::Test airmotor_warnings)
+    get_target_property(definitions ${test} COMPILE_DEFINITIONS)
+    target_compile_definitions(${owner} PRIVATE ${definitions})
+    set(headers <QTest> ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor_pch_std})
+    if(gui)
+      list(APPEND headers ${airmotor_pch_qtwidgets})
+    endif()
+    target_precompile_headers(${owner} PRIVATE ${headers})
+  endif()
+  target_precompile_headers(${test} REUSE_FROM ${owner})
+  # A test includes its own moc output ("test_x.moc"), so AUTOMOC's mocs_compilation.cpp is
+  # empty: loading the header there would cost more than the file.
+  set_source_files_properties("${CMAKE_CURRENT_BINARY_DIR}/${test}_autogen/mocs_compilation.cpp"
+                              TARGET_DIRECTORY ${test} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endfunction()
