@@ -1,5 +1,5 @@
 # Precompiled headers. Parsing Qt's and Eigen's headers is most of what a translation unit of ours
-# costs to compile (QtTest 1.5 s, QtWidgets with QCustomPlot 3 s, against a few tenths for the
+# costs to compile (QtTest 1.5 s, QtWidgets with QCustomPlot 3-4 s, against a few tenths for the
 # code itself), and every test is its own executable: so every library and every test group
 # parses them once, into a precompiled header, instead of once per file.
 #
@@ -15,7 +15,16 @@ set(airmotor_pch_std <algorithm> <cmath> <functional> <memory> <optional> <strin
 set(airmotor_pch_eigen <Eigen/Core> <Eigen/Dense>)
 set(airmotor_pch_qtcore <QByteArray> <QFile> <QJsonArray> <QJsonDocument> <QJsonObject> <QObject>
                         <QString> <QStringList>)
-set(airmotor_pch_qtwidgets <QtWidgets> <qcustomplot.h>)
+# The widgets most of our windows use. Not QCustomPlot: qcustomplot.h includes QtPrintSupport,
+# and with it all of QtGui and QtWidgets, a 400 MB header that costs more to load (about 2 s) than
+# the 40 of 49 app and widgets files that do not include it spend parsing what they use.
+set(airmotor_pch_qtwidgets <QApplication> <QCheckBox> <QComboBox> <QDialog> <QDoubleSpinBox>
+                           <QFileDialog> <QFormLayout> <QGridLayout> <QGroupBox> <QHBoxLayout>
+                           <QHeaderView> <QLabel> <QLineEdit> <QListWidget> <QMessageBox>
+                           <QPushButton> <QSpinBox> <QTabWidget> <QTableWidget> <QTimer>
+                           <QVBoxLayout> <QWidget>)
+# For the plots (widgets/plot and its tests), which all include QCustomPlot.
+set(airmotor_pch_plots ${airmotor_pch_qtwidgets} <qcustomplot.h>)
 
 # airmotor_pch(TARGET HEADERS...): TARGET's own precompiled header of the given header lists.
 function(airmotor_pch target)
@@ -25,7 +34,8 @@ function(airmotor_pch target)
 endfunction()
 
 # airmotor_test_pch(TEST LIB GUI): TEST reuses the precompiled header of the tests in its folder
-# that link LIB (made on first use); GUI adds QtWidgets and QCustomPlot to it.
+# that link LIB (made on first use); GUI "widgets" adds airmotor_pch_qtwidgets to it, "plots"
+# airmotor_pch_plots, anything else nothing.
 function(airmotor_test_pch test lib gui)
   if(NOT AIRMOTOR_PCH)
     return()
@@ -42,8 +52,10 @@ function(airmotor_test_pch test lib gui)
     get_target_property(definitions ${test} COMPILE_DEFINITIONS)
     target_compile_definitions(${owner} PRIVATE ${definitions})
     set(headers <QTest> ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor_pch_std})
-    if(gui)
+    if(gui STREQUAL "widgets")
       list(APPEND headers ${airmotor_pch_qtwidgets})
+    elseif(gui STREQUAL "plots")
+      list(APPEND headers ${airmotor_pch_plots})
     endif()
     target_precompile_headers(${owner} PRIVATE ${headers})
   endif()

@@ -18,5 +18,5 @@ target_link_libraries(airmotor_widgets PUBLIC airmotor_io Qt6::Widgets Qt6::Svg 
                                               QCustomPlotQt6::QCustomPlotQt6)
 # qcustomplot.h is shared by Debian's Qt 5 and Qt 6 builds; this selects the Qt 6 one's ABI.
 target_compile_definitions(airmotor_widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
-airmotor_pch(airmotor_widgets ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
+airmotor_pch(airmotor_widgets ${airmotor_pch_plots} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
              ${airmotor_pch_std})

@@ -297,8 +297,21 @@ QString ValidationDock::statusText() const {
   return status_->text();
 }
 
+bool ValidationDock::restore(const QStringList& names, double split, int lags) {
+  if (isRunning()) return false;
+  splitBox_->setValue(split);
+  lags_->setValue(lags);
+  for (int i = 0; i < list_->count(); ++i)
+    list_->item(i)->setCheckState(names.contains(models_[std::size_t(i)].name) ? Qt::Checked
+                                                                               : Qt::Unchecked);
+  const bool started = validate();
+  restoring_ = started;
+  return started;
+}
+
 bool ValidationDock::validate() {
   if (isRunning()) return false;
+  restoring_ = false;
   if (data_.empty() || data_.inputs().empty() || data_.outputs().empty()) {
     status_->setText(tr("Open or record a data set with inputs and an output first."));
     return false;
@@ -316,6 +329,8 @@ bool ValidationDock::validate() {
     return false;
   }
   split_ = std::move(parts).value();
+  runSplit_ = splitBox_->value();
+  runLags_ = lags_->value();
   ValidationOptions options;
   options.correlation.maxLag = lags_->value();
   run_->setEnabled(false);
@@ -333,6 +348,8 @@ bool ValidationDock::validate() {
 void ValidationDock::finish() {
   run_->setEnabled(true);
   outcomes_ = watcher_.result();
+  validatedSplit_ = runSplit_;
+  validatedLags_ = runLags_;
   QStringList problems;
   for (const Outcome& o : outcomes_) {
     if (!o.result) {

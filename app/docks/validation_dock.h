@@ -58,6 +58,16 @@ class ValidationDock : public QWidget {
   /// Validates the checked models; false (reason in statusText()) when there is no data or no
   /// checked model, or a validation is running.
   bool validate();
+  /// Validates again what a project file kept the results of (MainWindow::openProject): the
+  /// models `names` only (ticked, the others not), at the estimation share `split` and
+  /// `lags` correlation lags. The results are those kept: the same models, data and settings
+  /// give the same numbers. False as validate().
+  bool restore(const QStringList& names, double split, int lags);
+  /// Whether the last validation started was a restore() (its results are not news).
+  bool restoring() const { return restoring_; }
+  /// The estimation share and lags of the results shown (the last validation finished).
+  double validatedSplit() const { return validatedSplit_; }
+  int validatedLags() const { return validatedLags_; }
   bool isRunning() const;
   QString statusText() const;
 
@@ -112,6 +122,9 @@ class ValidationDock : public QWidget {
   QString dataName_;
   std::vector<Entry> models_;
   std::vector<Outcome> outcomes_;
+  bool restoring_ = false;
+  double validatedSplit_ = 0.0, runSplit_ = 0.0;  // of the results shown; of the running one
+  int validatedLags_ = 0, runLags_ = 0;
   DataSplit split_;
   QFutureWatcher<std::vector<Outcome>> watcher_;
 

@@ -175,8 +175,9 @@ void MainWindow::createDocks() {
   // The validation results need room: they take the centre, next to the data plot.
   validationResults_ = validation_->takeResults();
   centre_->addWidget(validationResults_);
-  connect(validation_, &ValidationDock::validationFinished, this,
-          [this] { centre_->setCurrentWidget(validationResults_); });
+  connect(validation_, &ValidationDock::validationFinished, this, [this] {
+    if (!validation_->restoring()) centre_->setCurrentWidget(validationResults_);
+  });
   // The membership-function editor's plots too.
   anfisEditor_ = anfis_->takeEditor();
   centre_->addWidget(anfisEditor_);

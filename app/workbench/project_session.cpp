@@ -227,6 +227,8 @@ ProjectContents collectProject(const MainWindow& window) {
     if (!validated.insert(name).second) continue;
     QJsonObject o = validation->validationJson(i);
     o.insert("data", window.currentDataName());
+    o.insert("split", validation->validatedSplit());
+    o.insert("max_lag", validation->validatedLags());
     c.documents.push_back({"validation", name, QJsonDocument(o).toJson(QJsonDocument::Compact)});
   }
   for (const ProjectDocument& d : window.keptDocuments()) {
@@ -277,7 +279,27 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
       kept.push_back(d);
     }
   }
+  // The kept validation results on the current data set are shown again: validated anew with
+  // the settings they were made with, which gives the same numbers.
+  QStringList validated;
+  double split = 0.0;
+  int lags = 0;
+  for (const ProjectDocument& d : kept) {
+    if (d.kind != "validation") continue;
+    const QJsonObject o = QJsonDocument::fromJson(d.json).object();
+    if (o.value("data").toString() != window.currentDataName() || !o.contains("split") ||
+        !o.contains("max_lag"))
+      continue;
+    if (validated.isEmpty()) {
+      split = o.value("split").toDouble();
+      lags = o.value("max_lag").toInt();
+    } else if (o.value("split").toDouble() != split || o.value("max_lag").toInt() != lags) {
+      continue;  // another validation's settings: kept in the file, not shown
+    }
+    validated << QString::fromStdString(d.name);
+  }
   window.setKeptDocuments(std::move(kept));
+  if (!validated.isEmpty()) window.validationDock()->restore(validated, split, lags);
   for (const ProjectSeries& s : c.controlRuns)
     control->addRun(runFromSeries(s));
 

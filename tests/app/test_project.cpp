@@ -11,6 +11,7 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QStandardPaths>
@@ -234,6 +235,54 @@ class TestProject : public QObject {
     QVERIFY(third.anfisDock()->model() == nullptr);
     QCOMPARE(third.controlDock()->runCount(), 0);
     QVERIFY(third.projectPath().isEmpty());
+  }
+
+  // Validation results kept in the file are shown again after opening it, with the numbers they
+  // had (validated anew in the background with the settings they were made with), and the
+  // centre of the window stays where the layout put it.
+  void validationResultsComeBack() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("validated.airmotor");
+    MainWindow window;
+    window.showDataSet(simulatorRecord(600), "sim.csv");
+    TrainingDock* training = window.trainingDock();
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    FitOptions o;
+    o.hidden = {4};
+    o.epochs = 5;
+    training->setOptions(o);
+    QVERIFY(training->train());
+    QVERIFY(waitFor(trained, 1));
+    o.model = ModelKind::Arx;
+    training->setOptions(o);
+    QVERIFY(training->train());
+    QVERIFY(waitFor(trained, 2));
+    ValidationDock* validation = window.validationDock();
+    validation->findChild<QSpinBox*>()->setValue(12);  // not the default number of lags
+    QSignalSpy validated(validation, &ValidationDock::validationFinished);
+    QVERIFY(validation->validate());
+    QVERIFY(waitFor(validated, 1));
+    QCOMPARE(validation->outcomeCount(), 2);
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    window.saveProjectAs(path);
+    QVERIFY(waitFor(saved, 1));
+
+    MainWindow reopened;
+    ValidationDock* again = reopened.validationDock();
+    QSignalSpy revalidated(again, &ValidationDock::validationFinished);
+    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+    reopened.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    QVERIFY(waitFor(revalidated, 1));
+    QVERIFY(again->restoring());
+    QCOMPARE(again->validatedLags(), 12);
+    QCOMPARE(again->outcomeCount(), 2);
+    for (int i = 0; i < 2; ++i) {
+      QCOMPARE(again->outcomeName(i), validation->outcomeName(i));
+      QCOMPARE(again->validationJson(i), validation->validationJson(i));  // every number
+    }
+    QCOMPARE(again->table()->rowCount(), validation->table()->rowCount());
+    QVERIFY(!reopened.isProjectModified());
   }
 
   // File > Export report: a PDF whose pages render, with vector figures and the numbers of the

@@ -3,7 +3,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <QTest>
 #include <cmath>
 
@@ -176,8 +175,8 @@ void TestTrustRegion::refinementGivesTheStepOfJ_data() {
 
 void TestTrustRegion::refinementGivesTheStepOfJ() {
   // J = U S V' with singular values from 1 down to 1e-6 (cond(J) = 1e6, cond(J'J) = 1e12),
-  // as the Jacobians of saturated tanh units are. The truth: the step of J itself by SVD,
-  // d(par) = -V diag(s / (s^2 + par)) U'r, at the par the step chose.
+  // as the Jacobians of saturated tanh units are. The truth: the step of J itself from that
+  // SVD, d(par) = -V diag(s / (s^2 + par)) U'r, at the par the step chose.
   QFETCH(double, share);
   constexpr Eigen::Index rows = 200, cols = 12;
   const Normal base = randomNormal(rows, cols, 7);
@@ -193,11 +192,11 @@ void TestTrustRegion::refinementGivesTheStepOfJ() {
   n.r = base.r;
   n.jtj = n.j.transpose() * n.j;
   n.jtr = n.j.transpose() * n.r;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(n.j, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // The SVD is known by construction (forming J in floating point moves the exact step by about
+  // eps * cond(J) = 2e-10 relative, far below what is checked).
   auto exact = [&](double par) -> Eigen::VectorXd {
-    const Eigen::ArrayXd sv = svd.singularValues().array();
-    const Eigen::ArrayXd c = (svd.matrixU().transpose() * n.r).array();
-    return -svd.matrixV() * (sv * c / (sv * sv + par)).matrix();
+    const Eigen::ArrayXd c = (u.transpose() * n.r).array();
+    return -v * (s.array() * c / (s.array().square() + par)).matrix();
   };
   const double delta = share * exact(0.0).norm();
   const NormalProduct product = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
