@@ -11,6 +11,11 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
                             double par, const NormalProduct* product) {
   constexpr double dwarf = std::numeric_limits<double>::min();
   LevenbergStep out;
+  // The solve of J'J + par I errs by at most eps * cond(J'J + par I) <= eps * (trace + par) /
+  // par relative: with par above 1e-6 of J'J's trace that is below 2e-10, and refining would
+  // buy nothing. Smaller par (and Gauss-Newton steps) are refined.
+  const double refineBelow = 1e-6 * jtj.trace();
+  const auto refine = [&](double at) { return product && !(at > refineBelow); };
   // The Gauss-Newton step first: when it fits in the region, par = 0 and it is the answer.
   // Its Cholesky factor also gives the lower bound of par (Moré's eq. 5.6).
   double parLow = 0.0;
@@ -22,7 +27,7 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
       const double norm = d.norm();
       fp = norm - delta;
       if (fp <= 0.1 * delta) {
-        if (product) refineStep(gaussNewton, jtr, 0.0, *product, d);
+        if (refine(0.0)) refineStep(gaussNewton, jtr, 0.0, *product, d);
         out.step = std::move(d);
         out.ok = true;
         return out;
@@ -61,7 +66,7 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
     if (std::abs(fp) <= 0.1 * delta || (parLow == 0.0 && fp <= fpOld && fpOld < 0.0) ||
         iteration == 10) {
       // Only the step returned is refined: par needs ||d|| to Moré's 10 %, not to eps.
-      if (product) refineStep(llt, jtr, par, *product, out.step);
+      if (refine(par)) refineStep(llt, jtr, par, *product, out.step);
       return out;
     }
     // Newton's correction of phi(par) from phi'(par) = -||L^-1 d||^2 / ||d||.

@@ -33,7 +33,8 @@ void refineStep(const Factor& llt, const Eigen::VectorXd& jtr, double par,
 /// normal equations jtj = J'J, jtr = J'r by Moré's safeguarded Newton iteration on
 /// phi(par) = ||d(par)|| - delta (at most 10 iterations), starting from `par` (the previous
 /// epoch's value). `ok` is false when no finite step could be formed. With `product` the step
-/// returned is refined once (refineStep), so that it is the step of J, not of J'J's rounding.
+/// returned is refined once (refineStep), so that it is the step of J, not of J'J's rounding,
+/// unless par > 1e-6 trace(J'J), where the damping already bounds that rounding by 2e-10.
 struct LevenbergStep {
   Eigen::VectorXd step;
   double par = 0.0;
