@@ -205,7 +205,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+78"/>
+        <location filename="../app/workbench/main_window.cpp" line="+79"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1794,7 +1794,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1819,12 +1819,37 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Den angezeigten Datensatz als CSV oder als MATLAB-.mat-Datei schreiben</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+14"/>
+        <source>&amp;Data plot</source>
+        <translation>&amp;Datenplot</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Validation results</source>
+        <translation>&amp;Validierungsergebnisse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;ANFIS editor</source>
+        <translation>&amp;ANFIS-Editor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>C&amp;ontrol runs</source>
+        <translation>Regel&amp;läufe</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Show it in the centre of the window</source>
+        <translation>In der Fenstermitte zeigen</translation>
+    </message>
+    <message>
+        <location line="+114"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
     <message>
-        <location line="-102"/>
+        <location line="-134"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -1844,7 +1869,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+15"/>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
@@ -1859,7 +1884,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Statisches Kennfeld des Druckluftmotors...</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+34"/>
         <source>Open data</source>
         <translation>Daten öffnen</translation>
     </message>
@@ -3800,7 +3825,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         </translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+89"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
@@ -3810,7 +3835,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Ein Modell trainieren oder laden und ankreuzen.</translation>
     </message>
     <message numerus="yes">
-        <location line="+12"/>
+        <location line="+14"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>Validiere %n Modell...</numerusform>
@@ -3818,7 +3843,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>%n Modell auf %1 validiert.</numerusform>

@@ -204,7 +204,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+78"/>
+        <location filename="../app/workbench/main_window.cpp" line="+79"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1790,7 +1790,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1815,12 +1815,37 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将当前显示的数据集写为 CSV 或 MATLAB .mat 文件</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+14"/>
+        <source>&amp;Data plot</source>
+        <translation>数据图(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Validation results</source>
+        <translation>验证结果(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;ANFIS editor</source>
+        <translation>ANFIS 编辑器(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>C&amp;ontrol runs</source>
+        <translation>控制运行(&amp;O)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Show it in the centre of the window</source>
+        <translation>在窗口中央显示</translation>
+    </message>
+    <message>
+        <location line="+114"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
     <message>
-        <location line="-102"/>
+        <location line="-134"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -1840,7 +1865,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+15"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
@@ -1855,7 +1880,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>气动马达静态特性(&amp;S)...</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+34"/>
         <source>Open data</source>
         <translation>打开数据</translation>
     </message>
@@ -3795,7 +3820,7 @@ Keep the samples they have?</source>
         </translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+89"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
@@ -3805,14 +3830,14 @@ Keep the samples they have?</source>
         <translation>训练或加载一个模型，并勾选它。</translation>
     </message>
     <message numerus="yes">
-        <location line="+12"/>
+        <location line="+14"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>正在验证 %n 个模型...</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>已在 %1 上验证 %n 个模型。</numerusform>

@@ -1,5 +1,6 @@
 #include "workbench/main_window.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
@@ -239,6 +240,17 @@ void MainWindow::createMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_)
     view->addAction(dock->toggleViewAction());
+  view->addSeparator();
+  const std::pair<Centre, QString> centres[] = {{Centre::Data, tr("&Data plot")},
+                                                {Centre::Validation, tr("&Validation results")},
+                                                {Centre::Anfis, tr("&ANFIS editor")},
+                                                {Centre::Control, tr("C&ontrol runs")}};
+  int key = Qt::Key_1;
+  for (const auto& [what, label] : centres) {
+    QAction* a = view->addAction(label, this, [this, what = what] { showCentre(what); });
+    a->setShortcut(QKeySequence(int(Qt::CTRL) | key++));
+    a->setToolTip(tr("Show it in the centre of the window"));
+  }
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("&Excitation designer..."), this, &MainWindow::showExcitationDesigner);
@@ -246,6 +258,27 @@ void MainWindow::createMenus() {
   addSettingsAction(tools, *this);
   addRunMenu(*this);
   addHelpMenu(*this);
+}
+
+void MainWindow::showCentre(Centre what) {
+  switch (what) {
+    case Centre::Data:
+      centre_->setCurrentWidget(plot_);
+      break;
+    case Centre::Validation:
+      centre_->setCurrentWidget(validationResults_);
+      break;
+    case Centre::Anfis:
+      centre_->setCurrentWidget(anfisEditor_);
+      break;
+    case Centre::Control:
+      centre_->setCurrentWidget(controlView_);
+      break;
+  }
+}
+
+QWidget* MainWindow::centreWidget() const {
+  return centre_->currentWidget();
 }
 
 QDockWidget* MainWindow::dock(const QString& objectName) const {

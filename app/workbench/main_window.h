@@ -104,6 +104,12 @@ class MainWindow : public QMainWindow {
   ValidationDock* validationDock() const { return validation_; }
   AnfisDock* anfisDock() const { return anfis_; }
   ControlDock* controlDock() const { return control_; }
+  /// What the centre of the window shows (View > Data plot ... Control runs, Ctrl+1 .. Ctrl+4);
+  /// the docks switch it themselves when they have news (a validation, a run started).
+  enum class Centre { Data, Validation, Anfis, Control };
+  void showCentre(Centre what);
+  /// The widget the centre shows now (dataPlot(), the Validation dock's results, ...).
+  QWidget* centreWidget() const;
   /// Shows the excitation designer window (Tools > Excitation designer).
   void showExcitationDesigner();
   /// The static map tool (Tools > Static map), created on first use.

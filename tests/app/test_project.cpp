@@ -283,6 +283,9 @@ class TestProject : public QObject {
     }
     QCOMPARE(again->table()->rowCount(), validation->table()->rowCount());
     QVERIFY(!reopened.isProjectModified());
+    QVERIFY(!reopened.centreWidget()->isAncestorOf(again->table()));  // not switched to them
+    reopened.showCentre(MainWindow::Centre::Validation);              // View > Validation results
+    QVERIFY(reopened.centreWidget()->isAncestorOf(again->table()));
   }
 
   // File > Export report: a PDF whose pages render, with vector figures and the numbers of the

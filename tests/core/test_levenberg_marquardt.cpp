@@ -501,12 +501,15 @@ void TestLevenbergMarquardt::rosenbrock() {
 
 void TestLevenbergMarquardt::trustRegionStopsOnMinStep() {
   // A consistent linear system: once solved, every further step is rejected as too small to
-  // matter and the radius collapses (no mu_max with this strategy).
+  // matter and the radius collapses (no mu_max with this strategy), or the refined step solves
+  // it so exactly that the gradient is 0 (seen with the asan build's rounding).
   LinearProblem p = randomLinear(40, 3, 8);
   LevenbergMarquardtOptions o = exactOptions();
   o.strategy = LmStrategy::TrustRegion;
   const TrainingSummary s = trainLevenbergMarquardt(p, nullptr, o);
-  QVERIFY2(s.reason == StopReason::MinStep || s.reason == StopReason::Goal, s.message.c_str());
+  QVERIFY2(s.reason == StopReason::MinStep || s.reason == StopReason::Goal ||
+               (s.reason == StopReason::MinGradient && s.history.back().gradientNorm == 0.0),
+           s.message.c_str());
   QVERIFY(relativeError(p.parameters(), p.solution()) < 1e-10);
   QCOMPARE(std::string(stopReasonName(StopReason::MinStep)), std::string("min_step"));
   QCOMPARE(std::string(lmStrategyName(LmStrategy::TrustRegion)), std::string("trust-region"));

@@ -611,9 +611,10 @@ class TestFirmataBackend : public QObject {
     QElapsedTimer clock;
     clock.start();
     Result<double> y = backend->read();
-    if (y.ok()) {
-      // A report the board sent as it was told to stop was still in the pty: that read
-      // consumed it (new to it, so taken). Nothing arrives after it.
+    // Reports the board sent as it was told to stop can still be in the pty (more than one on a
+    // loaded machine, as under the sanitizers): each read takes one, new to it. After them
+    // nothing arrives.
+    for (int stale = 0; y.ok() && stale < 10; ++stale) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       clock.restart();
       y = backend->read();
