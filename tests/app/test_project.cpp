@@ -59,11 +59,8 @@ bool waitFor(QSignalSpy& spy, int count, int ms = 60000) {
   return spy.count() >= count;
 }
 
-// Builds a window holding every kind of object: two data sets, an MLP and an ARX, two control
-// runs (one with a gain change while it ran), changed control settings and a hidden dock.
-void fill(MainWindow& window) {
-  window.showDataSet(simulatorRecord(400), "second.csv");
-  window.showDataSet(simulatorRecord(600), "sim.csv");
+// Trains a small MLP and an ARX in the Training dock on the data set on display.
+void trainMlpAndArx(MainWindow& window) {
   TrainingDock* training = window.trainingDock();
   QSignalSpy trained(training, &TrainingDock::trainingFinished);
   FitOptions o;
@@ -77,6 +74,15 @@ void fill(MainWindow& window) {
   QVERIFY(training->train());
   QVERIFY(waitFor(trained, 2));
   QCOMPARE(int(training->models().size()), 2);
+}
+
+// Builds a window holding every kind of object: two data sets, an MLP and an ARX, two control
+// runs (one with a gain change while it ran), changed control settings and a hidden dock.
+void fill(MainWindow& window) {
+  window.showDataSet(simulatorRecord(400), "second.csv");
+  window.showDataSet(simulatorRecord(600), "sim.csv");
+  trainMlpAndArx(window);
+  if (QTest::currentTestFailed()) return;
 
   ControlDock* control = window.controlDock();
   QVERIFY(control->setPlant("sim:low"));
@@ -245,18 +251,8 @@ class TestProject : public QObject {
     const QString path = dir.filePath("validated.airmotor");
     MainWindow window;
     window.showDataSet(simulatorRecord(600), "sim.csv");
-    TrainingDock* training = window.trainingDock();
-    QSignalSpy trained(training, &TrainingDock::trainingFinished);
-    FitOptions o;
-    o.hidden = {4};
-    o.epochs = 5;
-    training->setOptions(o);
-    QVERIFY(training->train());
-    QVERIFY(waitFor(trained, 1));
-    o.model = ModelKind::Arx;
-    training->setOptions(o);
-    QVERIFY(training->train());
-    QVERIFY(waitFor(trained, 2));
+    trainMlpAndArx(window);
+    if (QTest::currentTestFailed()) return;
     ValidationDock* validation = window.validationDock();
     validation->findChild<QSpinBox*>()->setValue(12);  // not the default number of lags
     QSignalSpy validated(validation, &ValidationDock::validationFinished);
