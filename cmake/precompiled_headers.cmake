@@ -60,8 +60,4 @@ function(airmotor_test_pch test lib gui)
     target_precompile_headers(${owner} PRIVATE ${headers})
   endif()
   target_precompile_headers(${test} REUSE_FROM ${owner})
-  # A test includes its own moc output ("test_x.moc"), so AUTOMOC's mocs_compilation.cpp is
-  # empty: loading the header there would cost more than the file.
-  set_source_files_properties("${CMAKE_CURRENT_BINARY_DIR}/${test}_autogen/mocs_compilation.cpp"
-                              TARGET_DIRECTORY ${test} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endfunction()

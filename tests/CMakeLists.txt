@@ -7,10 +7,33 @@ if(NOT EXISTS "${AIRMOTOR_SHARED_DATA}/cascaded-tanks/estimation.csv")
                   "sets; the tests that read them will fail. Set it with -DAIRMOTOR_SHARED_DATA=...")
 endif()
 
+# A test's Q_OBJECT class is in its .cpp, which ends with #include "test_x.moc". moc runs on that
+# file alone, without include paths: a Qt Test class needs nothing from the headers, and AUTOMOC,
+# which preprocesses every Qt and Eigen header the test includes, took 2-3 s a test. So a test
+# slot must not sit inside an #if on a macro that a header defines (moc would not see it).
+function(airmotor_test_moc target)
+  set(dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_moc")
+  foreach(source IN LISTS ARGN)
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" qobject REGEX "Q_OBJECT")
+    if(NOT qobject)
+      continue()
+    endif()
+    get_filename_component(stem "${source}" NAME_WE)
+    add_custom_command(OUTPUT "${dir}/${stem}.moc"
+                       COMMAND Qt6::moc "${CMAKE_CURRENT_SOURCE_DIR}/${source}" -o "${dir}/${stem}.moc"
+                       DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" Qt6::moc
+                       COMMENT "moc ${source}" VERBATIM)
+    target_sources(${target} PRIVATE "${dir}/${stem}.moc")
+    set_source_files_properties("${dir}/${stem}.moc" TARGET_DIRECTORY ${target}
+                                PROPERTIES HEADER_FILE_ONLY ON)
+  endforeach()
+  target_include_directories(${target} PRIVATE "${dir}")
+endfunction()
+
 function(airmotor_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  airmotor_test_moc(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test airmotor_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
