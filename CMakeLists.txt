@@ -36,8 +36,14 @@ find_package(QCustomPlotQt6 REQUIRED)
 add_library(airmotor_warnings INTERFACE)
 target_compile_options(airmotor_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(AIRMOTOR_SANITIZE)
-  target_compile_options(airmotor_warnings INTERFACE -fsanitize=address,undefined
-                                                     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # The libraries and programs get both sanitizers. A test's own file (a target with the property
+  # AIRMOTOR_TEST_CODE) gets AddressSanitizer only: UBSan's instrumentation of QtTest and Eigen
+  # templates there doubled the sanitizer build's time, and the code it is there to check is the
+  # libraries', which keep it.
+  set(lib_only "$<NOT:$<BOOL:$<TARGET_PROPERTY:AIRMOTOR_TEST_CODE>>>")
+  target_compile_options(airmotor_warnings INTERFACE
+    -fsanitize=address -fno-omit-frame-pointer
+    "$<${lib_only}:-fsanitize=undefined;-fno-sanitize-recover=undefined>")
   target_link_options(airmotor_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
