@@ -61,6 +61,7 @@ endif()
 
 set(CMAKE_AUTOMOC OFF)
 include(cmake/precompiled_headers.cmake)
+include(cmake/unity_build.cmake)
 
 # Dependency direction: app -> widgets -> io -> core. Each library exposes only its own
 # include root, so an include against the arrow is a build error.

@@ -26,6 +26,7 @@ add_library(airmotor_workbench_lib STATIC
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets Qt6::Concurrent)
+airmotor_unity(airmotor_workbench_lib)
 airmotor_pch(airmotor_workbench_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore}
              ${airmotor_pch_eigen} ${airmotor_pch_std})
 
@@ -53,6 +54,7 @@ add_library(airmotor_cli_lib STATIC
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io airmotor_widgets)  # widgets: paper
+airmotor_unity(airmotor_cli_lib)
 airmotor_pch(airmotor_cli_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
              ${airmotor_pch_std})
 

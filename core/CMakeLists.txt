@@ -3,6 +3,7 @@
 add_library(airmotor_core STATIC
   common/result.h
   common/random.h
+  common/numbers.h
   signal/time_series.h signal/time_series.cpp
   signal/excitation.h signal/excitation.cpp
   signal/excitation_spec.h signal/excitation_spec.cpp
@@ -47,4 +48,5 @@ target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_core PUBLIC Eigen3::Eigen airmotor_warnings)
 target_compile_features(airmotor_core PUBLIC cxx_std_20)
 set_target_properties(airmotor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+airmotor_unity(airmotor_core)
 airmotor_pch(airmotor_core ${airmotor_pch_eigen} ${airmotor_pch_std})

@@ -9,6 +9,7 @@ add_library(airmotor_widgets STATIC
   plot/validation_plots.h plot/validation_plots.cpp
   plot/step_response_plot.h plot/step_response_plot.cpp
   plot/step_metrics_table.h plot/step_metrics_table.cpp
+  plot/value_text.h
   report/report_document.h report/report_document.cpp
   excitation/excitation_designer.h excitation/excitation_designer.cpp
 )
@@ -18,5 +19,6 @@ target_link_libraries(airmotor_widgets PUBLIC airmotor_io Qt6::Widgets Qt6::Svg 
                                               QCustomPlotQt6::QCustomPlotQt6)
 # qcustomplot.h is shared by Debian's Qt 5 and Qt 6 builds; this selects the Qt 6 one's ABI.
 target_compile_definitions(airmotor_widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
+airmotor_unity(airmotor_widgets)
 airmotor_pch(airmotor_widgets ${airmotor_pch_plots} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
              ${airmotor_pch_std})

@@ -34,19 +34,12 @@
 #include "model/model.h"
 #include "plant/model_plant.h"
 #include "plot/table_export.h"
+#include "plot/value_text.h"
 
 namespace airmotor {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-QString number(double v) {
-  return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("—");
-}
-
-QString unitOf(const SignalInfo& s) {
-  return QString::fromStdString(s.unit);
-}
 
 // An anti-windup mode as a run started; one changed while it ran follows an arrow.
 QString modeText(AntiWindup start, AntiWindup end) {
@@ -464,11 +457,12 @@ void ControlDock::plantChanged() {
   }
   plantPending_ = false;
   if (!e) return;
-  const QString in = unitOf(e->input), out = unitOf(e->output);
-  const QString info = tr("Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9")
-                           .arg(e->ts)
-                           .arg(number(e->input.min), number(e->input.max), in, number(e->rest))
-                           .arg(number(e->output.min), number(e->output.max), out, e->description);
+  const QString in = unitText(e->input), out = unitText(e->output);
+  const QString info =
+      tr("Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9")
+          .arg(e->ts)
+          .arg(shortNumber(e->input.min), shortNumber(e->input.max), in, shortNumber(e->rest))
+          .arg(shortNumber(e->output.min), shortNumber(e->output.max), out, e->description);
   plant_->setToolTip(tr("The plant in the loop: the simulated air motor at a preset, or an "
                         "identified model (trained in the Training dock or loaded from a file) "
                         "run as a plant.\n%1")
@@ -501,7 +495,8 @@ void ControlDock::updateLimitPreview() {
   const PlantEntry* e = currentEntry();
   if (r) {
     limitPreview_->setText(
-        tr("%1 .. %2 %3").arg(number(r->min), number(r->max), e ? unitOf(e->input) : ""));
+        tr("%1 .. %2 %3")
+            .arg(shortNumber(r->min), shortNumber(r->max), e ? unitText(e->input) : ""));
     limitPreview_->setStyleSheet(QString());
     limitPreview_->setToolTip(tr("The range of the limit stage"));
   } else {
@@ -566,8 +561,8 @@ std::vector<ControlDock::LiveChange> ControlDock::liveChanges() const {
 
 QString ControlDock::runName(int number, const Settings& start, const Settings& end) const {
   const auto value = [](double a, double b) {
-    return a == b ? airmotor::number(a)
-                  : QStringLiteral("%1→%2").arg(airmotor::number(a), airmotor::number(b));
+    return a == b ? airmotor::shortNumber(a)
+                  : QStringLiteral("%1→%2").arg(airmotor::shortNumber(a), airmotor::shortNumber(b));
   };
   return tr("Run %1: Kp %2, Ki %3, %4")
       .arg(number)
@@ -780,15 +775,15 @@ void ControlDock::finishRun() {
   const double seconds = double(samples) * live_.ts;
   switch (run.loop.end) {
     case LoopEnd::Completed:
-      status_->setText(
-          tr("%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5")
-              .arg(live_.name, number(run.metrics.overshootPercent), number(run.metrics.itae))
-              .arg(samples)
-              .arg(path + counters));
+      status_->setText(tr("%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5")
+                           .arg(live_.name, shortNumber(run.metrics.overshootPercent),
+                                shortNumber(run.metrics.itae))
+                           .arg(samples)
+                           .arg(path + counters));
       break;
     case LoopEnd::Cancelled:
       status_->setText(tr("%1 stopped after %2 s; the plant was left safe. %3 samples in %4")
-                           .arg(live_.name, number(seconds))
+                           .arg(live_.name, shortNumber(seconds))
                            .arg(samples)
                            .arg(path + counters));
       break;

@@ -8,18 +8,9 @@
 #include <cmath>
 #include <utility>
 
+#include "plot/value_text.h"
+
 namespace airmotor {
-namespace {
-
-QString number(double v) {
-  return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("—");
-}
-
-QString unitOf(const SignalInfo& s) {
-  return QString::fromStdString(s.unit);
-}
-
-}  // namespace
 
 ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
     : QGroupBox(tr("Tuning"), parent),
@@ -87,8 +78,8 @@ bool ControlTuningPanel::suggestGains(TuningMethod method) {
   request.tt = setup.tt;
   request.seed = setup.seed;
   tuningStop_ = std::stop_source();
-  inputUnit_ = unitOf(setup.input);
-  outputUnit_ = unitOf(setup.output);
+  inputUnit_ = unitText(setup.input);
+  outputUnit_ = unitText(setup.output);
   const auto makePlant = [open = setup.open, seed = request.seed] { return open(seed); };
   tuning_.setFuture(QtConcurrent::run([makePlant, request, stop = tuningStop_.get_token()] {
     return Outcome{suggestPiGains(makePlant, request, stop)};
@@ -98,7 +89,7 @@ bool ControlTuningPanel::suggestGains(TuningMethod method) {
   apply_->setEnabled(false);
   suggestionText_->setText(tr("Working out %1 gains for %2 at %3 %4...")
                                .arg(method_->itemText(method_->findData(int(method))), setup.plant,
-                                    number(request.setpoint), unitOf(setup.output)));
+                                    shortNumber(request.setpoint), unitText(setup.output)));
   return true;
 }
 
@@ -125,10 +116,11 @@ void ControlTuningPanel::finishSuggestion() {
   const QString& u = inputUnit_;
   suggestionText_->setText(tr("FOPDT around u = %1 %2: K = %3 %4 per %2, τ = %5 s, θ = %6 s.\n"
                               "Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).")
-                               .arg(number(s.operatingInput), u, number(s.model.gain), y,
-                                    number(s.model.timeConstant), number(s.model.deadTime),
-                                    number(s.gains.kp), number(s.gains.ki))
-                               .arg(number(s.itae), number(s.overshootPercent)));
+                               .arg(shortNumber(s.operatingInput), u, shortNumber(s.model.gain), y,
+                                    shortNumber(s.model.timeConstant),
+                                    shortNumber(s.model.deadTime), shortNumber(s.gains.kp),
+                                    shortNumber(s.gains.ki))
+                               .arg(shortNumber(s.itae), shortNumber(s.overshootPercent)));
   suggestionText_->setToolTip(QString::fromStdString(s.summary));
   apply_->setEnabled(true);
   emit suggestionFinished(true);

@@ -26,7 +26,7 @@ namespace {
 
 constexpr RigProfile::Kind kKinds[2] = {RigProfile::Kind::Modbus, RigProfile::Kind::Firmata};
 
-QString number(double v) {
+QString plainNumber(double v) {
   return QLocale::c().toString(v, 'g', 6);
 }
 
@@ -263,19 +263,20 @@ void RigProfileDialog::updatePreviews(const RigProfile& p) {
     const double uMax = std::max(std::abs(p.input.min), std::abs(p.input.max));
     const double raw = p.inputScaling.unitsToRaw(uMax);
     limits = tr("|u| up to %1 %2 -> %3 V -> raw %4")
-                 .arg(number(uMax), in, number(p.inputScaling.unitsToVolts(uMax)), number(raw));
+                 .arg(plainNumber(uMax), in, plainNumber(p.inputScaling.unitsToVolts(uMax)),
+                      plainNumber(raw));
     if (p.kind == RigProfile::Kind::Firmata && raw > p.firmata.pwmMax)
       limits += tr(" (beyond pwm_max %1: clamped)").arg(p.firmata.pwmMax);
     limits += tr("; speed %1..%2 %3 reads raw %4..%5")
-                  .arg(number(p.output.min), number(p.output.max), out,
-                       number(p.outputScaling.unitsToRaw(p.output.min)),
-                       number(p.outputScaling.unitsToRaw(p.output.max)));
+                  .arg(plainNumber(p.output.min), plainNumber(p.output.max), out,
+                       plainNumber(p.outputScaling.unitsToRaw(p.output.min)),
+                       plainNumber(p.outputScaling.unitsToRaw(p.output.max)));
   }
   limitsPreview_->setText(limits);
   bridgePreview_->setText(tr("u > 0 energises %1; u < 0 energises %2; u = 0 and the safe value "
                              "(%3 %4) energise %5")
                               .arg(energised(p.bridge.forward), energised(p.bridge.reverse),
-                                   number(p.safeInput), in, energised(p.bridge.stop)));
+                                   plainNumber(p.safeInput), in, energised(p.bridge.stop)));
 }
 
 Status RigProfileDialog::load(const QString& path) {

@@ -7,11 +7,11 @@
 #include <sstream>
 #include <vector>
 
+#include "common/numbers.h"
+
 namespace airmotor {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Minimum of f on [a, b] by golden-section search; returns the abscissa.
 template <typename F>

@@ -35,6 +35,7 @@ add_library(airmotor_io STATIC
 # Headers are included as "io/csv.h".
 target_include_directories(airmotor_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(airmotor_io PUBLIC airmotor_core Qt6::Core PRIVATE Qt6::Sql)
+airmotor_unity(airmotor_io)
 airmotor_pch(airmotor_io ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor_pch_std})
 # MATLAB .mat files (mat_file.cpp): Debian's libmatio-dev.
 find_package(PkgConfig REQUIRED)

@@ -23,7 +23,7 @@ constexpr int kPerLine = 4;  // numbers per line of an array initialiser
 
 // 17 significant digits, locale-independent (a Qt program runs under the user's LC_NUMERIC), and
 // always with a '.' or an exponent so that C reads a double (keeps the sign of -0.0).
-std::string number(double v) {
+std::string cNumber(double v) {
   char buffer[64];
   const auto [end, ec] =
       std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
@@ -109,7 +109,7 @@ std::string values(const std::vector<std::string>& items, std::size_t perLine = 
 std::vector<std::string> numbers(const double* v, std::size_t n) {
   std::vector<std::string> items;
   for (std::size_t i = 0; i < n; ++i)
-    items.push_back(number(v[i]));
+    items.push_back(cNumber(v[i]));
   return items;
 }
 
@@ -313,7 +313,7 @@ int kindCode(MembershipKind kind) {
 
 // A range end: HUGE_VAL (math.h's infinity) for an unbounded one.
 std::string rangeEnd(double v) {
-  if (std::isfinite(v)) return number(v);
+  if (std::isfinite(v)) return cNumber(v);
   return v > 0 ? "HUGE_VAL" : "-HUGE_VAL";
 }
 
@@ -334,7 +334,7 @@ Body anfisBody(const NarxAnfis& model) {
       mfInput.push_back(j);
       mfKind.push_back(kindCode(m.kind));
       for (int q = 0; q < 4; ++q)
-        mfParameters.push_back(q < m.parameterCount() ? number(m.p[std::size_t(q)]) : "0.0");
+        mfParameters.push_back(q < m.parameterCount() ? cNumber(m.p[std::size_t(q)]) : "0.0");
     }
   }
   std::string kindList;
@@ -359,7 +359,7 @@ Body anfisBody(const NarxAnfis& model) {
     for (int j = 0; j < n; ++j)
       ruleMfs.push_back(firstMf[std::size_t(j)] + rule.mf[std::size_t(j)]);
     for (Eigen::Index q = 0; q < rule.consequent.size(); ++q)
-      consequents.push_back(number(rule.consequent(q)));
+      consequents.push_back(cNumber(rule.consequent(q)));
   }
   std::ostringstream params;
   params << "#define @P_RULES " << anfis.ruleCount() << " /* rules */\n"
@@ -455,7 +455,7 @@ static inline double @p_unscale_output_(double y) { return y; }
   std::vector<int> pass;
   for (const MinMaxScaling& s : n.inputs) {
     for (double v : {s.xMin, s.xMax, s.yMin, s.yMax})
-      in.push_back(number(v));
+      in.push_back(cNumber(v));
     pass.push_back(passesThrough(s) ? 1 : 0);
   }
   const MinMaxScaling& o = n.outputs[0];
@@ -470,7 +470,7 @@ static inline double @p_unscale_output_(double y) { return y; }
       << intArray("Per input channel: 1 when it passes through unchanged.", "@p_input_constant",
                   "@P_INPUTS", pass)
       << doubleArray("The output: {x_min, x_max, y_min, y_max}.", "@p_output_scaling", "4",
-                     {number(o.xMin), number(o.xMax), number(o.yMin), number(o.yMax)})
+                     {cNumber(o.xMin), cNumber(o.xMax), cNumber(o.yMin), cNumber(o.yMax)})
       << "#define @P_OUTPUT_CONSTANT " << (passesThrough(o) ? 1 : 0)
       << " /* 1: the output passes through unchanged */\n\n"
       << R"(/* lo + (hi - lo) t, exact at t = 0 and t = 1. */

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace airmotor::csv_detail {
@@ -127,6 +128,12 @@ std::string number(double v) {
   std::string out;
   appendNumber(out, v);
   return out;
+}
+
+std::string percent(double fraction) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.3g %%", 100.0 * fraction);
+  return buf.data();
 }
 
 std::string shown(std::string_view cell) {

@@ -83,6 +83,8 @@ bool isReservedKey(const std::string& key);
 void appendNumber(std::string& out, double v);
 /// `v` as appendNumber writes it.
 std::string number(double v);
+/// A fraction as a percentage with three significant digits, "1.5 %".
+std::string percent(double fraction);
 
 /// A cell as shown in a message: quoted, and cut when it is long.
 std::string shown(std::string_view cell);

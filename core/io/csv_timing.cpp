@@ -15,12 +15,6 @@
 namespace airmotor::csv_detail {
 namespace {
 
-std::string percent(double fraction) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3g %%", 100.0 * fraction);
-  return buf.data();
-}
-
 // Seconds per unit as (factor, divide): dividing by 1000 is exact where multiplying by 0.001
 // is not.
 std::optional<std::pair<double, bool>> timeScale(const std::string& unit) {

@@ -14,7 +14,7 @@ namespace airmotor {
 
 namespace {
 
-QString number(double v) {
+QString fisNumber(double v) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", v);
   return QString::fromLatin1(text);
@@ -139,13 +139,13 @@ QByteArray fisText(const NarxAnfis& model, const QString& name) {
     out += QStringLiteral("\n[Input%1]\nName='%2'\nRange=[%3 %4]\nNumMFs=%5\n")
                .arg(j + 1)
                .arg(j < names.size() ? names[j] : QStringLiteral("input%1").arg(j + 1))
-               .arg(number(lo), number(hi))
+               .arg(fisNumber(lo), fisNumber(hi))
                .arg(a.memberships()[std::size_t(j)].size());
     for (std::size_t k = 0; k < a.memberships()[std::size_t(j)].size(); ++k) {
       const Membership& m = a.memberships()[std::size_t(j)][k];
       QStringList p;
       for (int i = 0; i < m.parameterCount(); ++i)
-        p << number(m.p[std::size_t(i)]);
+        p << fisNumber(m.p[std::size_t(i)]);
       out += QStringLiteral("MF%1='in%2mf%1':'%3',[%4]\n")
                  .arg(k + 1)
                  .arg(j + 1)
@@ -158,7 +158,7 @@ QByteArray fisText(const NarxAnfis& model, const QString& name) {
   for (int r = 0; r < a.ruleCount(); ++r) {
     QStringList c;
     for (Eigen::Index i = 0; i < a.rules()[std::size_t(r)].consequent.size(); ++i)
-      c << number(a.rules()[std::size_t(r)].consequent(i));
+      c << fisNumber(a.rules()[std::size_t(r)].consequent(i));
     out +=
         QStringLiteral("MF%1='out1mf%1':'linear',[%2]\n").arg(r + 1).arg(c.join(QLatin1Char(' ')));
   }

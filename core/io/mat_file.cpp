@@ -29,6 +29,7 @@ namespace airmotor {
 namespace {
 
 using csv_detail::number;
+using csv_detail::percent;
 
 // ---------------------------------------------------------------------------------------------
 // matio plumbing
@@ -364,12 +365,6 @@ struct Timing {
   double t0 = 0.0;
   bool resample = false;
 };
-
-std::string percent(double fraction) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3g %%", 100.0 * fraction);
-  return buf.data();
-}
 
 Result<Timing> timingFromVector(const std::string& file, const CsvReadOptions& options,
                                 const std::string& name, const std::string& unit,

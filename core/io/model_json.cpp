@@ -17,8 +17,8 @@
 namespace airmotor {
 namespace {
 
-constexpr const char* kFormat = "airmotor-model";
-constexpr int kVersion = 1;
+constexpr const char* kModelFormat = "airmotor-model";
+constexpr int kModelVersion = 1;
 
 QJsonArray toArray(const Eigen::VectorXd& v) {
   QJsonArray a;
@@ -101,8 +101,8 @@ ModelData modelDataOf(const TimeSeries& record) {
 QByteArray modelToJson(const Model& model, const TrainingSummary* training, const ModelData* data) {
   const NarxStructure& st = model.structure();
   QJsonObject root{
-      {"format", kFormat},
-      {"version", kVersion},
+      {"format", kModelFormat},
+      {"version", kModelVersion},
       {"type", QString::fromStdString(model.type())},
       {"structure",
        QJsonObject{{"ny", st.ny}, {"nu", st.nu}, {"nk", st.nk}, {"inputs", st.inputs}}},
@@ -181,9 +181,9 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
                  parseError.errorString().toStdString()};
   }
   const QJsonObject root = doc.object();
-  if (root.value("format").toString() != QLatin1String(kFormat))
+  if (root.value("format").toString() != QLatin1String(kModelFormat))
     return r.fail("format", "must be \"airmotor-model\"");
-  if (root.value("version").toInt(-1) != kVersion) return r.fail("version", "must be 1");
+  if (root.value("version").toInt(-1) != kModelVersion) return r.fail("version", "must be 1");
   const QString type = root.value("type").toString();
 
   NarxStructure st;

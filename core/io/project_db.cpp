@@ -19,7 +19,7 @@ namespace {
 static_assert(std::endian::native == std::endian::little,
               "the project file packs samples little-endian; add byte swapping for this host");
 
-constexpr const char* kFormat = "airmotor-project";
+constexpr const char* kProjectFormat = "airmotor-project";
 
 // Schema version 1 (docs/formats.md). A later version appends its migration to kMigrations.
 constexpr const char* kSchema[] = {
@@ -107,9 +107,9 @@ Status Db::checkFormat() {
     if (key == QLatin1String("format")) format = (*meta)->value(1).toString();
     if (key == QLatin1String("schema_version")) version = (*meta)->value(1).toString();
   }
-  if (format != QLatin1String(kFormat))
+  if (format != QLatin1String(kProjectFormat))
     return fail("not an Air Motor Workbench project (meta format is '" + format.toStdString() +
-                "', expected '" + kFormat + "')");
+                "', expected '" + kProjectFormat + "')");
   bool ok = false;
   const int number = version.toInt(&ok);
   if (!ok || number < 1)
@@ -161,7 +161,7 @@ Status Db::createSchema(const std::string& name) {
   }
   const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
   const std::pair<QString, QString> rows[] = {
-      {QStringLiteral("format"), QString::fromLatin1(kFormat)},
+      {QStringLiteral("format"), QString::fromLatin1(kProjectFormat)},
       {QStringLiteral("schema_version"), QString::number(kProjectSchemaVersion)},
       {QStringLiteral("name"), QString::fromStdString(name)},
       {QStringLiteral("created"), now},

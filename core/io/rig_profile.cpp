@@ -14,8 +14,8 @@
 namespace airmotor {
 namespace {
 
-constexpr const char* kFormat = "airmotor-rig";
-constexpr int kVersion = 1;
+constexpr const char* kRigFormat = "airmotor-rig";
+constexpr int kRigVersion = 1;
 constexpr int kMaxAddress = 65535;
 constexpr int kMaxFirmataPin = 127;
 constexpr int kMaxFirmataChannel = 15;
@@ -345,8 +345,8 @@ const char* rigKindName(RigProfile::Kind kind) {
 }
 
 QByteArray rigProfileToJson(const RigProfile& p) {
-  QJsonObject root{{"format", kFormat},
-                   {"version", kVersion},
+  QJsonObject root{{"format", kRigFormat},
+                   {"version", kRigVersion},
                    {"kind", rigKindName(p.kind)},
                    {"name", QString::fromStdString(p.name)},
                    {"description", QString::fromStdString(p.description)},
@@ -393,9 +393,9 @@ Result<RigProfile> rigProfileFromJson(const QByteArray& json, const std::string&
   }
   if (!doc.isObject()) return Error{fileName + ": expected a JSON object"};
   const QJsonObject root = doc.object();
-  if (root.value("format").toString() != QLatin1String(kFormat))
+  if (root.value("format").toString() != QLatin1String(kRigFormat))
     return Error{fileName + ": 'format' must be \"airmotor-rig\""};
-  if (root.value("version").toDouble(-1) != kVersion)
+  if (root.value("version").toDouble(-1) != kRigVersion)
     return Error{fileName + ": 'version' must be 1"};
   const QString kind = root.value("kind").toString();
   if (kind == QLatin1String("simulator")) {

@@ -12,8 +12,8 @@
 namespace airmotor {
 namespace {
 
-constexpr const char* kFormat = "airmotor-rig";
-constexpr int kVersion = 1;
+constexpr const char* kPresetFormat = "airmotor-rig";
+constexpr int kPresetVersion = 1;
 
 int lineOf(const QByteArray& text, int offset) {
   return 1 + static_cast<int>(text.left(offset).count('\n'));
@@ -31,8 +31,8 @@ QByteArray simPresetToJson(const SimPreset& preset) {
       parameters.insert(QString::fromStdString(f.key), f.get());
   }
   const QJsonObject root{
-      {"format", kFormat},
-      {"version", kVersion},
+      {"format", kPresetFormat},
+      {"version", kPresetVersion},
       {"kind", "simulator"},
       {"name", QString::fromStdString(preset.name)},
       {"description", QString::fromStdString(preset.description)},
@@ -53,9 +53,9 @@ Result<SimPreset> simPresetFromJson(const QByteArray& json, const std::string& f
   }
   if (!doc.isObject()) return fail("expected a JSON object");
   const QJsonObject root = doc.object();
-  if (root.value("format").toString() != QLatin1String(kFormat))
+  if (root.value("format").toString() != QLatin1String(kPresetFormat))
     return fail("'format' must be \"airmotor-rig\"");
-  if (root.value("version").toInt(-1) != kVersion) return fail("'version' must be 1");
+  if (root.value("version").toInt(-1) != kPresetVersion) return fail("'version' must be 1");
   if (root.value("kind").toString() != QLatin1String("simulator"))
     return fail("'kind' must be \"simulator\" (hardware rig profiles are read elsewhere)");
 

@@ -11,7 +11,7 @@ namespace airmotor {
 
 namespace {
 
-QJsonValue number(double value) {
+QJsonValue jsonNumber(double value) {
   return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
 }
 
@@ -20,16 +20,16 @@ QJsonObject testToJson(const CorrelationTest& test) {
   for (int lag : test.lags)
     lags.append(lag);
   for (double v : test.values)
-    values.append(number(v));
+    values.append(jsonNumber(v));
   for (int lag : test.outside)
     outside.append(lag);
   QJsonObject o{{"lags", lags},
                 {"values", values},
-                {"band", number(test.band)},
+                {"band", jsonNumber(test.band)},
                 {"pass", test.pass},
                 {"outside", outside},
                 {"allowed_outside", test.allowed},
-                {"limit", number(test.limit)}};
+                {"limit", jsonNumber(test.limit)}};
   if (!test.notApplicable.empty())
     o.insert("not_applicable", QString::fromStdString(test.notApplicable));
   return o;
@@ -50,16 +50,16 @@ QJsonObject predictionToJson(const PredictionValidation& p) {
                                    static_cast<qsizetype>(correlationKindName(t.kind).size())),
                  testToJson(t));
   return {{"n", static_cast<double>(m.n)},
-          {"itae", number(m.itae)},
-          {"iae", number(m.iae)},
-          {"ise", number(m.ise)},
-          {"sse", number(m.sse)},
-          {"mse", number(m.mse)},
-          {"rmse", number(m.rmse)},
-          {"ndei", number(m.ndei)},
-          {"fit_percent", number(m.fitPercent)},
-          {"r2", number(m.r2)},
-          {"max_abs_error", number(m.maxAbsError)},
+          {"itae", jsonNumber(m.itae)},
+          {"iae", jsonNumber(m.iae)},
+          {"ise", jsonNumber(m.ise)},
+          {"sse", jsonNumber(m.sse)},
+          {"mse", jsonNumber(m.mse)},
+          {"rmse", jsonNumber(m.rmse)},
+          {"ndei", jsonNumber(m.ndei)},
+          {"fit_percent", jsonNumber(m.fitPercent)},
+          {"r2", jsonNumber(m.r2)},
+          {"max_abs_error", jsonNumber(m.maxAbsError)},
           {"tests", tests}};
 }
 

@@ -5,18 +5,12 @@
 #include <sstream>
 #include <utility>
 
+#include "common/numbers.h"
+
 namespace airmotor {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr Eigen::Index kMaxOrder = 10000;
-
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 // The first coefficient of v that is not finite, as "name_i is not finite (nan)", or empty.
 std::string checkFinite(const Eigen::VectorXd& v, const char* name, Eigen::Index first) {
@@ -62,24 +56,25 @@ double LinearCoefficients::steadyState(double u) const {
 
 Result<LinearPlant> LinearPlant::create(double ts, LinearCoefficients c, LinearPlantOptions o) {
   if (!std::isfinite(ts) || ts <= 0.0)
-    return Error{"The sample time ts must be positive, not " + number(ts) + " s."};
+    return Error{"The sample time ts must be positive, not " + messageNumber(ts) + " s."};
   if (std::string e = c.validate(); !e.empty()) return Error{e};
   const bool limitsGiven = o.input.min != 0.0 || o.input.max != 0.0;
   if (limitsGiven && !(o.input.min < o.input.max))
-    return Error{"The input limits must have min < max, not " + number(o.input.min) + " .. " +
-                 number(o.input.max) + "."};
+    return Error{"The input limits must have min < max, not " + messageNumber(o.input.min) +
+                 " .. " + messageNumber(o.input.max) + "."};
   if (!limitsGiven) {
     o.input.min = -kInf;
     o.input.max = kInf;
   }
   const bool rangeGiven = o.output.min != 0.0 || o.output.max != 0.0;
   if (rangeGiven && !(o.output.min < o.output.max))
-    return Error{"The output range must have min < max, not " + number(o.output.min) + " .. " +
-                 number(o.output.max) + "."};
+    return Error{"The output range must have min < max, not " + messageNumber(o.output.min) +
+                 " .. " + messageNumber(o.output.max) + "."};
   if (std::isnan(o.restInput)) o.restInput = std::clamp(0.0, o.input.min, o.input.max);
   if (!(std::isfinite(o.restInput) && o.restInput >= o.input.min && o.restInput <= o.input.max))
-    return Error{"The rest input " + number(o.restInput) + " must lie within the input limits " +
-                 number(o.input.min) + " .. " + number(o.input.max) + "."};
+    return Error{"The rest input " + messageNumber(o.restInput) +
+                 " must lie within the input limits " + messageNumber(o.input.min) + " .. " +
+                 messageNumber(o.input.max) + "."};
   if (!rangeGiven) {
     const double denominator = 1.0 + c.a.sum();
     const bool integrates = std::abs(denominator) <= 1e-12 * (1.0 + c.a.cwiseAbs().sum());
@@ -114,10 +109,11 @@ Result<LinearPlant> LinearPlant::create(double ts, LinearCoefficients c, LinearP
 Result<LinearPlant> LinearPlant::firstOrder(double ts, double gain, double tau, int delaySamples,
                                             LinearPlantOptions options) {
   if (!std::isfinite(ts) || ts <= 0.0)
-    return Error{"The sample time ts must be positive, not " + number(ts) + " s."};
-  if (!std::isfinite(gain)) return Error{"The gain must be finite, not " + number(gain) + "."};
+    return Error{"The sample time ts must be positive, not " + messageNumber(ts) + " s."};
+  if (!std::isfinite(gain))
+    return Error{"The gain must be finite, not " + messageNumber(gain) + "."};
   if (!std::isfinite(tau) || tau <= 0.0)
-    return Error{"The time constant tau must be positive, not " + number(tau) + " s."};
+    return Error{"The time constant tau must be positive, not " + messageNumber(tau) + " s."};
   if (delaySamples < 0 || delaySamples >= kMaxOrder)
     return Error{"The dead time must be 0 to " + std::to_string(kMaxOrder - 1) + " samples, not " +
                  std::to_string(delaySamples) + "."};
@@ -172,8 +168,8 @@ Result<LinearPlant> LinearPlant::fromArx(const ArxModel& model, double ts,
 
 Status LinearPlant::setTs(double ts) {
   if (std::abs(ts - ts_) <= 1e-9 * ts_) return {};
-  return Error{"The linear plant's coefficients hold for its sample time " + number(ts_) +
-               " s only, not " + number(ts) + " s."};
+  return Error{"The linear plant's coefficients hold for its sample time " + messageNumber(ts_) +
+               " s only, not " + messageNumber(ts) + " s."};
 }
 
 void LinearPlant::reset(std::uint64_t /*seed*/) {

@@ -5,12 +5,12 @@
 #include <sstream>
 #include <utility>
 
+#include "common/numbers.h"
 #include "model/narx_anfis.h"
 
 namespace airmotor {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxSettleSteps = 100000;
 constexpr double kSettleTolerance = 1e-12;  // of the output range, per step
@@ -70,13 +70,6 @@ Rest settle(ModelStepper& stepper, double u, double y0, double span) {
   return {y, false};
 }
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
-
 }  // namespace
 
 Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOptions o) {
@@ -89,19 +82,19 @@ Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOp
     return Error{
         "The model plant's sample time ts must be positive (the sample time the model "
         "was identified at), not " +
-        number(o.ts) + " s."};
+        messageNumber(o.ts) + " s."};
   if (!std::isfinite(o.noise) || o.noise < 0.0)
-    return Error{"The measurement noise must be 0 or more, not " + number(o.noise) + "."};
+    return Error{"The measurement noise must be 0 or more, not " + messageNumber(o.noise) + "."};
   const bool limitsGiven = o.input.min != 0.0 || o.input.max != 0.0;
   if (limitsGiven &&
       !(std::isfinite(o.input.min) && std::isfinite(o.input.max) && o.input.min < o.input.max))
-    return Error{"The input limits must be finite with min < max, not " + number(o.input.min) +
-                 " .. " + number(o.input.max) + "."};
+    return Error{"The input limits must be finite with min < max, not " +
+                 messageNumber(o.input.min) + " .. " + messageNumber(o.input.max) + "."};
   const bool rangeGiven = o.output.min != 0.0 || o.output.max != 0.0;
   if (rangeGiven &&
       !(std::isfinite(o.output.min) && std::isfinite(o.output.max) && o.output.min < o.output.max))
-    return Error{"The output range must be finite with min < max, not " + number(o.output.min) +
-                 " .. " + number(o.output.max) + "."};
+    return Error{"The output range must be finite with min < max, not " +
+                 messageNumber(o.output.min) + " .. " + messageNumber(o.output.max) + "."};
 
   const Range trainedInput = trainingInputRange(*model);
   if (!trainedInput.known() && !limitsGiven)
@@ -117,8 +110,9 @@ Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOp
   if (o.output.name.empty()) o.output.name = "y";
   if (std::isnan(o.restInput)) o.restInput = std::clamp(0.0, o.input.min, o.input.max);
   if (!(o.restInput >= o.input.min && o.restInput <= o.input.max))
-    return Error{"The rest input " + number(o.restInput) + " must lie within the input limits " +
-                 number(o.input.min) + " .. " + number(o.input.max) + "."};
+    return Error{"The rest input " + messageNumber(o.restInput) +
+                 " must lie within the input limits " + messageNumber(o.input.min) + " .. " +
+                 messageNumber(o.input.max) + "."};
 
   ModelPlant plant;
   plant.stepper_ = model->stepper();
@@ -139,7 +133,7 @@ Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOp
   const Rest rest =
       settle(*plant.stepper_, restU, middle, trainedOutput.known() ? trainedOutput.span() : 0.0);
   if (!std::isfinite(rest.y))
-    return Error{"The model has no finite rest output at the input " + number(restU) +
+    return Error{"The model has no finite rest output at the input " + messageNumber(restU) +
                  ": its free run diverges there."};
   if (!rangeGiven) {
     if (!trainedOutput.known()) trainedOutput = {rest.y, rest.y};
@@ -169,7 +163,7 @@ Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOp
 Status ModelPlant::setTs(double ts) {
   if (std::abs(ts - ts_) <= 1e-9 * ts_) return {};
   return Error{"The model plant runs only at the sample time its model was identified at, " +
-               number(ts_) + " s, not " + number(ts) + " s."};
+               messageNumber(ts_) + " s, not " + messageNumber(ts) + " s."};
 }
 
 double ModelPlant::noisy(double y) {

@@ -4,6 +4,8 @@
 #include <QStringList>
 #include <cmath>
 
+#include "plot/value_text.h"
+
 namespace airmotor {
 namespace {
 
@@ -29,14 +31,6 @@ enum Column {
   kColumnCount
 };
 
-QString number(double v) {
-  return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("—");
-}
-
-QString unitOf(const SignalInfo& s) {
-  return QString::fromStdString(s.unit);
-}
-
 // A number cell: the exact value in Qt::UserRole, a readable one as text.
 QTableWidgetItem* numberItem(double v, const QString& unit = {}) {
   auto* item =
@@ -50,7 +44,8 @@ QTableWidgetItem* numberItem(double v, const QString& unit = {}) {
 // A gain as it started; one changed while the run went follows an arrow.
 QTableWidgetItem* gainItem(double start, double end) {
   QTableWidgetItem* item = numberItem(start);
-  if (start != end) item->setText(QStringLiteral("%1→%2").arg(number(start), number(end)));
+  if (start != end)
+    item->setText(QStringLiteral("%1→%2").arg(shortNumber(start), shortNumber(end)));
   return item;
 }
 
@@ -69,8 +64,8 @@ StepMetricsTable::StepMetricsTable(QWidget* parent) : QTableWidget(parent) {
 void StepMetricsTable::setUnits(const SignalInfo& input, const SignalInfo& output) {
   input_ = input;
   output_ = output;
-  const QString y = unitOf(output).isEmpty() ? tr("y's unit") : unitOf(output);
-  const QString u = unitOf(input).isEmpty() ? tr("u's unit") : unitOf(input);
+  const QString y = unitText(output).isEmpty() ? tr("y's unit") : unitText(output);
+  const QString u = unitText(input).isEmpty() ? tr("u's unit") : unitText(input);
   QStringList h(kColumnCount);
   h[kRunColumn] = tr("Run");
   h[kPlantColumn] = tr("Plant");
@@ -100,7 +95,7 @@ void StepMetricsTable::setUnits(const SignalInfo& input, const SignalInfo& outpu
 void StepMetricsTable::addRun(const StepMetricsRow& run) {
   const StepMetrics& m = run.metrics;
   const int row = rowCount();
-  const QString y = unitOf(output_), u = unitOf(input_);
+  const QString y = unitText(output_), u = unitText(input_);
   insertRow(row);
   auto* name = new QTableWidgetItem(run.name);
   name->setData(Qt::DecorationRole, run.colour);
@@ -111,8 +106,8 @@ void StepMetricsTable::addRun(const StepMetricsRow& run) {
   setItem(row, kKiColumn, gainItem(run.ki, run.kiEnd));
   setItem(row, kAntiWindupColumn, new QTableWidgetItem(run.antiWindup));
   setItem(row, kLimitsColumn,
-          new QTableWidgetItem(
-              QStringLiteral("%1 .. %2").arg(number(run.limits.min), number(run.limits.max))));
+          new QTableWidgetItem(QStringLiteral("%1 .. %2")
+                                   .arg(shortNumber(run.limits.min), shortNumber(run.limits.max))));
   setItem(row, kSetpointColumn, numberItem(run.setpoint, y));
   setItem(row, kOvershootColumn, numberItem(m.overshootPercent, tr("%")));
   setItem(row, kRiseColumn, numberItem(m.riseTime, tr("s")));
