@@ -434,7 +434,7 @@
         <translation>Aufzeichnung nach %1 in %2</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Abtastwerte nach %2 aufgezeichnet</translation>
     </message>
@@ -720,7 +720,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+75"/>
+        <location filename="../app/docks/control_dock.cpp" line="+68"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
@@ -961,7 +961,7 @@ Abtastzeit (s):</translation>
         <translation>Hardware…</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+47"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s; u in %2 .. %3 %4 (in Ruhe %5); y in %6 .. %7 %8. %9</translation>
     </message>
@@ -974,17 +974,17 @@ Abtastzeit (s):</translation>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+90"/>
+        <location line="+91"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-82"/>
         <source>%1 .. %2 %3</source>
         <translation>%1 .. %2 %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The range of the limit stage</source>
         <translation>Der Bereich der Begrenzungsstufe</translation>
     </message>
@@ -1019,12 +1019,12 @@ Abtastzeit (s):</translation>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5</source>
         <translation>%1 abgeschlossen: Überschwingen %2 %, ITAE %3; %4 Abtastwerte in %5</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1 stopped after %2 s; the plant was left safe. %3 samples in %4</source>
         <translation>%1 nach %2 s gestoppt; die Strecke blieb in sicherem Zustand. %3 Abtastwerte in %4</translation>
     </message>
@@ -1074,7 +1074,7 @@ Aufgezeichnet in %2</translation>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+25"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+16"/>
         <source>Tuning</source>
         <translation>Einstellung</translation>
     </message>
@@ -1784,17 +1784,17 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+145"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+62"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+64"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1917,7 +1917,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+131"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+140"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -1943,7 +1943,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-264"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-274"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2008,7 +2008,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -2023,7 +2023,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
     </message>
@@ -2046,7 +2046,7 @@ Keep the samples they have?</source>
 Die vorhandenen Abtastwerte behalten?</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
@@ -2056,7 +2056,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1 geöffnet; nicht wiederhergestellt: %2</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
@@ -2071,12 +2071,12 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1: eine Messung zeichnet in %2 auf; nach ihrem Ende speichern</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Saving %1...</source>
         <translation>Speichere %1...</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+57"/>
         <source>%1: a report is already being written</source>
         <translation>%1: ein Bericht wird bereits geschrieben</translation>
     </message>
@@ -2096,7 +2096,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Bericht %1 geschrieben (und seine HTML-Fassung)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
         <source>Recover work</source>
         <translation>Arbeit wiederherstellen</translation>
     </message>
@@ -2104,6 +2104,37 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <location line="+1"/>
         <source>There is unsaved work from %1 (the workbench was closed without saving, or stopped unexpectedly). Restore it?</source>
         <translation>Es gibt ungespeicherte Arbeit vom %1 (die Workbench wurde ohne Speichern geschlossen oder unerwartet beendet). Wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Recover records</source>
+        <translation>Aufzeichnungen wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These records were acquired in an untitled project after its last save, and the workbench stopped before it could keep them. Their files are still on disk:
+
+%1
+
+Open them as data sets?</source>
+        <translation>Diese Aufzeichnungen wurden in einem unbenannten Projekt nach dessen letzter Speicherung erfasst, und die Workbench wurde beendet, bevor sie sie übernehmen konnte. Ihre Dateien liegen noch auf der Festplatte:
+
+%1
+
+Als Datensätze öffnen?</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>Reading %n record(s)...</source>
+        <translation>
+            <numerusform>Lese %n Aufzeichnung...</numerusform>
+            <numerusform>Lese %n Aufzeichnungen...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Cannot open records</source>
+        <translation>Aufzeichnungen können nicht geöffnet werden</translation>
     </message>
     <message>
         <location filename="../app/workbench/workbench_menus.cpp" line="+29"/>
@@ -2126,7 +2157,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Messung s&amp;toppen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-276"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-386"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2601,7 +2632,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>|u| bis %1 %2 -&gt; %3 V -&gt; roh %4</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source> (beyond pwm_max %1: clamped)</source>
         <translation> (über pwm_max %1: begrenzt)</translation>
     </message>
@@ -2871,7 +2902,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+65"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+60"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>Sprungkennwerte aller Läufe, gemessen von y(0) bis zum endgültigen Sollwert</translation>
     </message>

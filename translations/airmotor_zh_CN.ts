@@ -433,7 +433,7 @@
         <translation>正在记录到 %2 中的 %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Recorded %1 samples to %2</source>
         <translation>已记录 %1 个样本到 %2</translation>
     </message>
@@ -718,7 +718,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+75"/>
+        <location filename="../app/docks/control_dock.cpp" line="+68"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
@@ -958,7 +958,7 @@ Sample time (s):</source>
         <translation>硬件…</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+47"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s；u 在 %2 .. %3 %4 之间（静止时 %5）；y 在 %6 .. %7 %8 之间。%9</translation>
     </message>
@@ -971,17 +971,17 @@ Sample time (s):</source>
     </message>
     <message>
         <location line="+23"/>
-        <location line="+90"/>
+        <location line="+91"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="-81"/>
+        <location line="-82"/>
         <source>%1 .. %2 %3</source>
         <translation>%1 .. %2 %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The range of the limit stage</source>
         <translation>限幅环节的范围</translation>
     </message>
@@ -1016,12 +1016,12 @@ Sample time (s):</source>
         <translation>本次运行未记录任何数据：%1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5</source>
         <translation>%1 已完成：超调量 %2 %，ITAE %3；%4 个样本保存在 %5</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1 stopped after %2 s; the plant was left safe. %3 samples in %4</source>
         <translation>%1 在 %2 s 后停止；被控对象保持安全。%3 个样本保存在 %4</translation>
     </message>
@@ -1071,7 +1071,7 @@ Recorded in %2</source>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+25"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+16"/>
         <source>Tuning</source>
         <translation>整定</translation>
     </message>
@@ -1780,17 +1780,17 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+145"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+62"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+64"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1913,7 +1913,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+131"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+140"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -1939,7 +1939,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-264"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-274"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2004,7 +2004,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
@@ -2019,7 +2019,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
     </message>
@@ -2042,7 +2042,7 @@ Keep the samples they have?</source>
 保留其中已有的样本吗？</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
@@ -2052,7 +2052,7 @@ Keep the samples they have?</source>
         <translation>已打开 %1；未恢复：%2</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
@@ -2067,12 +2067,12 @@ Keep the samples they have?</source>
         <translation>%1：正在采集并记录到 %2；请在其结束后保存</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Saving %1...</source>
         <translation>正在保存 %1...</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+57"/>
         <source>%1: a report is already being written</source>
         <translation>%1：报告正在写入中</translation>
     </message>
@@ -2092,7 +2092,7 @@ Keep the samples they have?</source>
         <translation>已写入报告 %1（及其 HTML 版本）</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
         <source>Recover work</source>
         <translation>恢复工作</translation>
     </message>
@@ -2100,6 +2100,36 @@ Keep the samples they have?</source>
         <location line="+1"/>
         <source>There is unsaved work from %1 (the workbench was closed without saving, or stopped unexpectedly). Restore it?</source>
         <translation>存在 %1 的未保存工作（工作台未保存即关闭，或意外终止）。是否恢复？</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Recover records</source>
+        <translation>恢复记录</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These records were acquired in an untitled project after its last save, and the workbench stopped before it could keep them. Their files are still on disk:
+
+%1
+
+Open them as data sets?</source>
+        <translation>这些记录是在未命名项目上次保存之后采集的，而工作台在保留它们之前就已停止。它们的文件仍在磁盘上：
+
+%1
+
+要将它们作为数据集打开吗？</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>Reading %n record(s)...</source>
+        <translation>
+            <numerusform>正在读取 %n 条记录...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Cannot open records</source>
+        <translation>无法打开记录</translation>
     </message>
     <message>
         <location filename="../app/workbench/workbench_menus.cpp" line="+29"/>
@@ -2122,7 +2152,7 @@ Keep the samples they have?</source>
         <translation>停止采集(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-276"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-386"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2597,7 +2627,7 @@ Keep the samples they have?</source>
         <translation>|u| 至 %1 %2 -&gt; %3 V -&gt; 原始值 %4</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source> (beyond pwm_max %1: clamped)</source>
         <translation>（超过 pwm_max %1：被限幅）</translation>
     </message>
@@ -2867,7 +2897,7 @@ Keep the samples they have?</source>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+65"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+60"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>每次运行的阶跃指标，从 y(0) 到最终设定值测量</translation>
     </message>

@@ -291,6 +291,7 @@ bool AcquisitionDock::start() {
           ? tr("Recording to %1").arg(QDir::toNativeSeparators(path))
           : tr("Recording to %1 in %2").arg(recordName_, QDir::toNativeSeparators(path)));
   setRunning(true);
+  emit recordStarted(path);
   return true;
 }
 

@@ -66,6 +66,9 @@ class AcquisitionDock : public QWidget {
   const QString& recordName() const { return recordName_; }
 
  signals:
+  /// A run started recording into `path`: a new CSV file in the record folder, or the project
+  /// file.
+  void recordStarted(const QString& path);
   /// The record so far, at most ~20 times a second while running; `duration` is the planned one.
   void liveRecord(const airmotor::TimeSeries& record, double duration);
   /// The run ended (completed, stopped or failed): every sample, and the file that holds them.

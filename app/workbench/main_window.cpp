@@ -114,6 +114,8 @@ MainWindow::MainWindow(QWidget* parent)
           &MainWindow::finishProjectRead);
   connect(&projectWriter_, &QFutureWatcher<Status>::finished, this, &MainWindow::finishProjectSave);
   connect(&reportWriter_, &QFutureWatcher<Status>::finished, this, &MainWindow::finishReport);
+  connect(&recordReader_, &QFutureWatcher<RecordRead>::finished, this,
+          &MainWindow::finishRecordRead);
   connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
   autosaveTimer_.start(60'000);
   connect(training_, &TrainingDock::modelAdded, this, [this] { setModified(true); });
@@ -127,6 +129,7 @@ MainWindow::~MainWindow() {
   projectReader_.waitForFinished();
   projectWriter_.waitForFinished();
   reportWriter_.waitForFinished();
+  recordReader_.waitForFinished();
 }
 
 void MainWindow::createDocks() {
@@ -167,10 +170,20 @@ void MainWindow::createDocks() {
             plot_->updateSeries(record, tr("Acquisition (running)"), duration);
             centre_->setCurrentWidget(plot_);
           });
+  // An untitled project's acquisitions go to CSV files: unsavedRecords() lists each until a
+  // save holds it, so that a crash before the next autosave does not hide it.
+  connect(acquisition_, &AcquisitionDock::recordStarted, this, [this](const QString& path) {
+    if (!projectPath_.isEmpty()) return;  // recording into the project file itself
+    runningRecord_ = path;
+    noteRecord(path);
+  });
   connect(acquisition_, &AcquisitionDock::recordFinished, this,
           [this](const TimeSeries& record, const QString& path, const QString& message) {
-            Q_UNUSED(path);
-            if (!record.empty()) showDataSet(record, acquisition_->recordName());
+            runningRecord_.clear();
+            if (!record.empty())
+              showDataSet(record, acquisition_->recordName());
+            else
+              forgetRecords({path});
             statusBar()->showMessage(message, 15000);
           });
   // The validation results need room: they take the centre, next to the data plot.

@@ -4,6 +4,7 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/result.h"
@@ -81,8 +82,13 @@ class MainWindow : public QMainWindow {
   void saveProjectAs(const QString& path);
   /// How to answer "keep the interrupted records?" without asking (tests); nullopt = ask.
   void setInterruptedRecordAnswer(std::optional<bool> keep) { interruptedAnswer_ = keep; }
-  /// After a crash: offers the autosaved project, if there is one. True when it was restored.
+  /// After a crash: offers the autosaved project, if there is one, and the records of
+  /// unsavedRecords() as data sets. True when the autosave was restored.
   bool offerRecovery();
+  /// The CSV files of acquisitions made in an untitled project that no save or autosave holds
+  /// yet (an acquisition writes them from its first sample on). Kept in the settings, so that
+  /// they outlive a crash; a save, an autosave, a clean close, New and Open forget them.
+  static QStringList unsavedRecords();
   /// Where the unsaved project is autosaved.
   static QString autosavePath();
   /// Writes the autosave now (as the timer does).
@@ -148,6 +154,12 @@ class MainWindow : public QMainWindow {
   void updateRecentMenu();
   void updateTitle();
   void showCurrent(const ProjectSeries& series);
+  void noteRecord(const QString& path);
+  QStringList recordsHeldBy(const ProjectContents& contents) const;
+  void forgetRecords(const QStringList& paths);
+  void forgetFinishedRecords();
+  void offerRecords(QStringList paths);
+  void finishRecordRead();
 
   QStackedWidget* centre_;
   TimeSeriesPlot* plot_;
@@ -183,6 +195,13 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QTimer autosaveTimer_;
   std::optional<bool> interruptedAnswer_;
+  // unsavedRecords(): the one being recorded now, those the save being written holds, those
+  // offered at recovery once the autosave is open, and the reading of the accepted ones.
+  QString runningRecord_;
+  QStringList savingRecords_;
+  QStringList recoveredRecords_;
+  using RecordRead = std::vector<std::pair<QString, Result<TimeSeries>>>;
+  QFutureWatcher<RecordRead> recordReader_;
 };
 
 }  // namespace airmotor

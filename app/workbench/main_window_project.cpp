@@ -12,6 +12,8 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <utility>
 
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
@@ -29,6 +31,7 @@ namespace {
 
 const Preference<QStringList> kRecent{QStringLiteral("Project/recent")};
 const Preference<QString> kProjectDir{QStringLiteral("Project/directory")};
+const Preference<QStringList> kUnsavedRecords{QStringLiteral("Project/unsavedRecords")};
 constexpr int kRecentCount = 8;
 // Which project an autosave belongs to ("" for an untitled one).
 constexpr const char* kAutosaveOf = "autosave/project";
@@ -121,6 +124,7 @@ void MainWindow::forgetModels() {
 }
 
 void MainWindow::newProject() {
+  forgetFinishedRecords();  // discarded with the project (the files stay)
   setDataSets({}, {});
   forgetModels();
   if (controlDock()->runCount() > 0) controlDock()->clearRuns();
@@ -175,6 +179,7 @@ void MainWindow::finishProjectRead() {
                                 QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
+    if (recovering) offerRecords(std::exchange(recoveredRecords_, {}));
     return;
   }
   ProjectContents contents = std::move(read).value();
@@ -206,6 +211,7 @@ void MainWindow::finishProjectRead() {
     changed = true;
   }
 
+  if (!recovering) forgetFinishedRecords();  // the untitled project's were discarded
   QString original = path;
   if (recovering) {
     const auto of = contents.state.find(kAutosaveOf);
@@ -220,6 +226,7 @@ void MainWindow::finishProjectRead() {
                                                          problems.join(QStringLiteral("; "))),
                            15000);
   emit projectOpened(path);
+  if (recovering) offerRecords(std::exchange(recoveredRecords_, {}));
 }
 
 void MainWindow::saveProjectInteractively(bool askForName) {
@@ -251,6 +258,7 @@ void MainWindow::saveProjectAs(const QString& path) {
   savingPath_ = path;
   savingAutosave_ = false;
   ProjectContents contents = collectProject(*this);
+  savingRecords_ = recordsHeldBy(contents);
   contents.name = QFileInfo(path).completeBaseName().toStdString();
   statusBar()->showMessage(tr("Saving %1...").arg(QDir::toNativeSeparators(path)));
   projectWriter_.setFuture(QtConcurrent::run(
@@ -264,6 +272,7 @@ void MainWindow::autosave() {
   savingAutosave_ = true;
   ProjectContents contents = collectProject(*this);
   contents.state[kAutosaveOf] = projectPath_.toUtf8();
+  savingRecords_ = recordsHeldBy(contents);
   projectWriter_.setFuture(QtConcurrent::run([path = savingPath_, contents = std::move(contents)] {
     return saveProject(path, contents);
   }));
@@ -273,6 +282,7 @@ void MainWindow::keepUnsavedWork() {
   projectWriter_.waitForFinished();
   if (!modified_) {
     QFile::remove(autosavePath());
+    forgetFinishedRecords();  // nothing unsaved: a saved project holds them
     return;
   }
   QDir().mkpath(QFileInfo(autosavePath()).absolutePath());
@@ -280,10 +290,13 @@ void MainWindow::keepUnsavedWork() {
   contents.state[kAutosaveOf] = projectPath_.toUtf8();
   if (Status st = saveProject(autosavePath(), contents); !st)
     qWarning("autosave: %s", st.message().c_str());
+  else
+    forgetRecords(recordsHeldBy(contents));
 }
 
 void MainWindow::finishProjectSave() {
   const Status st = projectWriter_.result();
+  if (st) forgetRecords(std::exchange(savingRecords_, {}));
   if (savingAutosave_) return;  // quietly; the next tick tries again
   if (!st) {
     const QString message = QString::fromStdString(st.message());
@@ -337,8 +350,17 @@ void MainWindow::finishReport() {
 }
 
 bool MainWindow::offerRecovery() {
+  QStringList records, gone;
+  for (const QString& record : unsavedRecords()) {
+    if (record == runningRecord_) continue;
+    (QFileInfo::exists(record) ? records : gone) << record;
+  }
+  forgetRecords(gone);
   const QString path = autosavePath();
-  if (!QFileInfo::exists(path)) return false;
+  if (!QFileInfo::exists(path)) {
+    offerRecords(records);
+    return false;
+  }
   const QDateTime when = QFileInfo(path).lastModified();
   if (QMessageBox::question(this, tr("Recover work"),
                             tr("There is unsaved work from %1 (the workbench was closed "
@@ -347,10 +369,97 @@ bool MainWindow::offerRecovery() {
                             QMessageBox::Yes | QMessageBox::No,
                             QMessageBox::Yes) != QMessageBox::Yes) {
     QFile::remove(path);
+    offerRecords(records);
     return false;
   }
+  recoveredRecords_ = records;  // offered once the autosave is open
   openProject(path);
   return true;
+}
+
+QStringList MainWindow::unsavedRecords() {
+  return kUnsavedRecords.get();
+}
+
+void MainWindow::noteRecord(const QString& path) {
+  QStringList records = kUnsavedRecords.get();
+  if (!records.contains(path)) kUnsavedRecords.set(records << path);
+}
+
+// The unsaved records whose data set `contents` holds (an untitled project names a record's
+// data set after its file).
+QStringList MainWindow::recordsHeldBy(const ProjectContents& contents) const {
+  QStringList held;
+  for (const QString& record : kUnsavedRecords.get()) {
+    const std::string name = QFileInfo(record).fileName().toStdString();
+    if (std::any_of(contents.dataSets.begin(), contents.dataSets.end(),
+                    [&name](const ProjectSeries& s) { return s.name == name; }))
+      held << record;
+  }
+  return held;
+}
+
+void MainWindow::forgetRecords(const QStringList& paths) {
+  if (paths.isEmpty()) return;
+  QStringList records = kUnsavedRecords.get();
+  for (const QString& path : paths)
+    records.removeAll(path);
+  kUnsavedRecords.set(records);
+}
+
+// All but the one still being recorded.
+void MainWindow::forgetFinishedRecords() {
+  QStringList records = kUnsavedRecords.get();
+  records.removeAll(runningRecord_);
+  forgetRecords(records);
+}
+
+void MainWindow::offerRecords(QStringList paths) {
+  if (paths.isEmpty() || recordReader_.isRunning()) return;
+  QStringList shown;
+  for (const QString& path : paths)
+    shown << QDir::toNativeSeparators(path);
+  if (QMessageBox::question(
+          this, tr("Recover records"),
+          tr("These records were acquired in an untitled project after its last save, and the "
+             "workbench stopped before it could keep them. Their files are still on disk:\n\n"
+             "%1\n\nOpen them as data sets?")
+              .arg(shown.join(QLatin1Char('\n'))),
+          QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) != QMessageBox::Yes) {
+    forgetRecords(paths);
+    return;
+  }
+  statusBar()->showMessage(tr("Reading %n record(s)...", nullptr, int(paths.size())));
+  recordReader_.setFuture(QtConcurrent::run([paths] {
+    RecordRead read;
+    for (const QString& path : paths) {
+      Result<CsvHeader> head = readCsvHeader(path);
+      read.emplace_back(path, head ? readCsv(path, guessColumns(*head))
+                                   : Result<TimeSeries>(Error{head.message()}));
+    }
+    return read;
+  }));
+}
+
+void MainWindow::finishRecordRead() {
+  RecordRead read = recordReader_.result();
+  QStringList problems, failed;
+  for (auto& [path, series] : read) {
+    if (!series) {
+      problems << QString::fromStdString(series.message());
+      failed << path;  // named in the message; the file stays where it is
+      continue;
+    }
+    // Still unsaved: the next autosave or save forgets it.
+    showDataSet(std::move(series).value(), QFileInfo(path).fileName());
+    emit dataLoaded(path);
+  }
+  forgetRecords(failed);
+  if (problems.isEmpty()) return;
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open records"),
+                              problems.join(QLatin1Char('\n')), QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
 }
 
 }  // namespace airmotor

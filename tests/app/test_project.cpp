@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QSqlDatabase>
@@ -57,6 +58,18 @@ bool waitFor(QSignalSpy& spy, int count, int ms = 60000) {
   while (spy.count() < count && timer.elapsed() < ms)
     spy.wait(std::max<int>(1, ms - int(timer.elapsed())));
   return spy.count() >= count;
+}
+
+// One short simulated acquisition from the Acquisition dock, into `folder` when the project is
+// untitled; the file it recorded into ("" when it did not finish).
+QString recordOnce(MainWindow& window, const QString& folder) {
+  AcquisitionDock* acquisition = window.acquisitionDock();
+  acquisition->setRecordFolder(folder);
+  acquisition->setPlant("sim:low");
+  acquisition->setTiming(0.055, 11.0, false);
+  QSignalSpy finished(acquisition, &AcquisitionDock::recordFinished);
+  if (!acquisition->start() || !waitFor(finished, 1)) return {};
+  return finished[0][1].toString();
 }
 
 // Trains a small MLP and an ARX in the Training dock on the data set on display.
@@ -188,9 +201,12 @@ class TestProject : public QObject {
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName("AirMotorWorkbenchTest");
     QCoreApplication::setApplicationName("test_project");
-    QFile::remove(MainWindow::autosavePath());
+    cleanup();
   }
-  void cleanup() { QFile::remove(MainWindow::autosavePath()); }
+  void cleanup() {
+    QFile::remove(MainWindow::autosavePath());
+    QSettings().remove(QStringLiteral("Project/unsavedRecords"));
+  }
 
   void everyKindOfObjectReopensIdentically() {
     QTemporaryDir dir;
@@ -447,6 +463,73 @@ class TestProject : public QObject {
     QCOMPARE(file->dataSets[0].data.size(), Eigen::Index(200));
     QCOMPARE(window.currentDataName(), acquisition->recordName());
     QVERIFY(sameBits(window.data().y(), file->dataSets[0].data.y()));
+  }
+
+  // An untitled project's acquisition goes to a CSV file from its first sample on. Until a save
+  // or an autosave holds it, it is listed, and after a crash the next start offers it.
+  void unsavedRecordsAreOfferedAfterACrash() {
+    QTemporaryDir dir;
+    QString path;
+    Eigen::VectorXd y;
+    {
+      MainWindow window;
+      path = recordOnce(window, dir.path());
+      QVERIFY(!path.isEmpty());
+      QCOMPARE(MainWindow::unsavedRecords(), QStringList{path});
+      y = window.data().y();
+    }  // gone without closing, as in a crash: nothing was autosaved
+    QVERIFY(!QFile::exists(MainWindow::autosavePath()));
+    MainWindow window;
+    window.show();
+    QSignalSpy loaded(&window, &MainWindow::dataLoaded);
+    QTimer::singleShot(200, [] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        box->button(QMessageBox::Yes)->click();
+    });
+    QVERIFY(!window.offerRecovery());  // no autosave to restore, but the record
+    QVERIFY(waitFor(loaded, 1));
+    QCOMPARE(loaded[0][0].toString(), path);
+    QCOMPARE(window.currentDataName(), QFileInfo(path).fileName());
+    QVERIFY(sameBits(window.data().y(), y));
+    QVERIFY(window.isProjectModified());
+    // Still listed until the autosave holds it.
+    QCOMPARE(MainWindow::unsavedRecords(), QStringList{path});
+    window.autosave();
+    QTRY_VERIFY_WITH_TIMEOUT(MainWindow::unsavedRecords().isEmpty(), 30000);
+    QVERIFY(QFile::exists(MainWindow::autosavePath()));
+  }
+
+  // A save holds the record; a declined offer, New and a clean close forget it.
+  void savedOrDiscardedRecordsAreNotOffered() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.show();
+    QVERIFY(!recordOnce(window, dir.path()).isEmpty());
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    window.saveProjectAs(dir.filePath("lab.airmotor"));
+    QVERIFY(waitFor(saved, 1));
+    QVERIFY(MainWindow::unsavedRecords().isEmpty());
+    QCOMPARE(recordOnce(window, dir.path()), dir.filePath("lab.airmotor"));  // not to CSV
+    QVERIFY(MainWindow::unsavedRecords().isEmpty());
+
+    window.newProject();
+    QVERIFY(!recordOnce(window, dir.path()).isEmpty());
+    QCOMPARE(MainWindow::unsavedRecords().size(), qsizetype(1));
+    window.newProject();  // discards the untitled project, and with it the record's offer
+    QVERIFY(MainWindow::unsavedRecords().isEmpty());
+
+    QVERIFY(!recordOnce(window, dir.path()).isEmpty());
+    QTimer::singleShot(200, [] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        box->button(QMessageBox::No)->click();
+    });
+    QVERIFY(!window.offerRecovery());
+    QVERIFY(MainWindow::unsavedRecords().isEmpty());
+
+    QVERIFY(!recordOnce(window, dir.path()).isEmpty());
+    window.close();  // the autosave keeps the unsaved record
+    QVERIFY(QFile::exists(MainWindow::autosavePath()));
+    QVERIFY(MainWindow::unsavedRecords().isEmpty());
   }
 
   // Closing with unsaved changes keeps them in the autosave, offered at the next start.

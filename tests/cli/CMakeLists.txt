@@ -38,3 +38,9 @@ add_dependencies(test_cli_paper airmotor)
 airmotor_add_test(test_cli_rtu SOURCES test_cli_rtu.cpp LIBS airmotor_io LABEL cli)
 target_compile_definitions(test_cli_rtu PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>")
 add_dependencies(test_cli_rtu airmotor)
+
+# CTest starts the tests with the highest COST first. These take longest (the whole study, and
+# rigs paced in real time), so they must not be the last ones left running on a 2-core machine.
+set_tests_properties(test_cli_paper PROPERTIES COST 40)
+set_tests_properties(test_cli_rig test_cli_rig_firmata test_cli_rig_equivalence
+                     PROPERTIES COST 12)
