@@ -409,9 +409,8 @@ void MainWindow::forgetRecords(const QStringList& paths) {
 
 // All but the one still being recorded.
 void MainWindow::forgetFinishedRecords() {
-  QStringList records = kUnsavedRecords.get();
-  records.removeAll(runningRecord_);
-  forgetRecords(records);
+  const bool running = !runningRecord_.isEmpty() && kUnsavedRecords.get().contains(runningRecord_);
+  kUnsavedRecords.set(running ? QStringList{runningRecord_} : QStringList{});
 }
 
 void MainWindow::offerRecords(QStringList paths) {

@@ -60,6 +60,14 @@ bool waitFor(QSignalSpy& spy, int count, int ms = 60000) {
   return spy.count() >= count;
 }
 
+// Clicks `button` of the message box that will be open in 200 ms (the one the next call asks).
+void answerNextQuestion(QMessageBox::StandardButton button) {
+  QTimer::singleShot(200, [button] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+      box->button(button)->click();
+  });
+}
+
 // One short simulated acquisition from the Acquisition dock, into `folder` when the project is
 // untitled; the file it recorded into ("" when it did not finish).
 QString recordOnce(MainWindow& window, const QString& folder) {
@@ -482,10 +490,7 @@ class TestProject : public QObject {
     MainWindow window;
     window.show();
     QSignalSpy loaded(&window, &MainWindow::dataLoaded);
-    QTimer::singleShot(200, [] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
-        box->button(QMessageBox::Yes)->click();
-    });
+    answerNextQuestion(QMessageBox::Yes);
     QVERIFY(!window.offerRecovery());  // no autosave to restore, but the record
     QVERIFY(waitFor(loaded, 1));
     QCOMPARE(loaded[0][0].toString(), path);
@@ -519,10 +524,7 @@ class TestProject : public QObject {
     QVERIFY(MainWindow::unsavedRecords().isEmpty());
 
     QVERIFY(!recordOnce(window, dir.path()).isEmpty());
-    QTimer::singleShot(200, [] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
-        box->button(QMessageBox::No)->click();
-    });
+    answerNextQuestion(QMessageBox::No);
     QVERIFY(!window.offerRecovery());
     QVERIFY(MainWindow::unsavedRecords().isEmpty());
 
@@ -545,10 +547,7 @@ class TestProject : public QObject {
     MainWindow window;
     window.show();
     QSignalSpy opened(&window, &MainWindow::projectOpened);
-    QTimer::singleShot(200, [] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
-        box->button(QMessageBox::Yes)->click();
-    });
+    answerNextQuestion(QMessageBox::Yes);
     QVERIFY(window.offerRecovery());
     QVERIFY(waitFor(opened, 1));
     QCOMPARE(window.currentDataName(), QStringLiteral("unsaved.csv"));
