@@ -30,6 +30,13 @@ function(airmotor_test_moc target)
   target_include_directories(${target} PRIVATE "${dir}")
 endfunction()
 
+# Eigen's dense decompositions as the tests' truths (support/dense_truth.h), instantiated once
+# here instead of in every test file that uses one (3-10 s of compile time each).
+add_library(airmotor_test_truth STATIC support/dense_truth.cpp support/dense_truth.h)
+target_link_libraries(airmotor_test_truth PUBLIC Eigen3::Eigen PRIVATE airmotor_warnings)
+target_include_directories(airmotor_test_truth PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+set_target_properties(airmotor_test_truth PROPERTIES AIRMOTOR_TEST_CODE ON)
+
 function(airmotor_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -4,7 +4,6 @@
 // rows, and scripted problems whose trial outcomes the test decides.
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -16,6 +15,7 @@
 #include <vector>
 
 #include "common/random.h"
+#include "support/dense_truth.h"
 #include "train/least_squares.h"
 
 namespace airmotor::test {
@@ -57,7 +57,7 @@ class LinearProblem : public TestProblem {
       : TestProblem(std::move(w0)), a_(std::move(a)), b_(std::move(b)) {}
   Eigen::Index residualCount() const override { return a_.rows(); }
   /// The least-squares solution (by QR, not through the normal equations).
-  Eigen::VectorXd solution() const { return a_.colPivHouseholderQr().solve(b_); }
+  Eigen::VectorXd solution() const { return leastSquaresByQr(a_, b_); }
   const Eigen::MatrixXd& a() const { return a_; }
   const Eigen::VectorXd& b() const { return b_; }
 

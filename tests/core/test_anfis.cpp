@@ -1,7 +1,6 @@
 // Tests of the first-order TSK ANFIS (core/model/anfis.h) and its hybrid learning
 // (core/train/anfis_training.h) against finite differences, independent solves, hand values and
 // Jang's published Mackey-Glass result.
-#include <Eigen/QR>
 #include <QtTest>
 #include <chrono>
 #include <cmath>
@@ -9,9 +8,11 @@
 #include "common/random.h"
 #include "io/csv.h"
 #include "model/anfis.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 #include "train/anfis_training.h"
 
+using airmotor::test::leastSquaresByQr;
 using namespace airmotor;
 
 namespace {
@@ -177,7 +178,7 @@ class TestAnfis : public QObject {
         A(i, Eigen::Index(r) * 3 + 2) = w[r] / sum;
       }
     }
-    const Eigen::VectorXd expected = A.colPivHouseholderQr().solve(t);
+    const Eigen::VectorXd expected = leastSquaresByQr(A, t);
     QVERIFY(refitConsequents(a, X, t, 0.0).ok());
     // Equal fits (the solution itself may be ill-determined: compare the predictions).
     QVERIFY2((A * expected - a.evaluate(X)).norm() < 1e-8 * t.norm(),

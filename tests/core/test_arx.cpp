@@ -1,8 +1,6 @@
 // Tests of the ARX baseline: exact recovery of known linear systems, honest standard errors on
 // noisy data, exact OSA / MPO on noise-free data, and the failures user data can cause.
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <QTest>
 #include <cmath>
 #include <vector>
@@ -10,9 +8,12 @@
 #include "common/random.h"
 #include "model/arx.h"
 #include "model/narx.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 
+using airmotor::test::inverseOf;
 using airmotor::test::isSentence;
+using airmotor::test::solveSymmetric;
 using airmotor::test::vec;
 
 using airmotor::ArxModel;
@@ -153,11 +154,11 @@ void TestArx::covarianceIsSigmaSquaredXtXInverse() {
   x.conservativeResize(Eigen::NoChange, x.cols() + 1);
   x.col(x.cols() - 1).setOnes();
   const Eigen::VectorXd t = airmotor::narxTargets(s, airmotor::normalisedOutput(n, data));
-  const Eigen::VectorXd theta = (x.transpose() * x).ldlt().solve(x.transpose() * t);
+  const Eigen::VectorXd theta = solveSymmetric(x.transpose() * x, x.transpose() * t);
   QVERIFY(maxAbs(theta - fitted->coefficients()) <= 1e-10);
   const double sigma2 = (x * theta - t).squaredNorm() / static_cast<double>(x.rows() - x.cols());
   QVERIFY(std::abs(sigma2 - fitted->residualVariance()) <= 1e-10 * sigma2);
-  const Eigen::MatrixXd expected = sigma2 * (x.transpose() * x).inverse();
+  const Eigen::MatrixXd expected = sigma2 * inverseOf(x.transpose() * x);
   const Eigen::MatrixXd& got = fitted->covariance();
   QVERIFY((got - expected).norm() <= 1e-8 * expected.norm());
   QVERIFY(maxAbs(fitted->standardErrors() - expected.diagonal().cwiseSqrt()) <= 1e-8);

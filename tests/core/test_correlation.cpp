@@ -2,7 +2,6 @@
 // out here, the known autocorrelation of an AR(1) residual, the false-alarm rate on white
 // residuals, and a system with a u^2 term that a linear ARX model misses.
 
-#include <Eigen/QR>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -13,10 +12,12 @@
 #include <vector>
 
 #include "common/random.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 #include "validate/correlation.h"
 
 using airmotor::test::isSentence;
+using airmotor::test::leastSquaresByQr;
 using airmotor::test::vec;
 
 using airmotor::CorrelationKind;
@@ -425,7 +426,7 @@ void TestCorrelation::squaredInputTermFailsLinearModel() {
   phi.col(0) = y.head(n);
   phi.col(1) = u.head(n);
   phi.col(2).setOnes();
-  const Eigen::VectorXd theta = phi.colPivHouseholderQr().solve(y.tail(n));
+  const Eigen::VectorXd theta = leastSquaresByQr(phi, y.tail(n));
   const Eigen::VectorXd linear = y.tail(n) - phi * theta;
   const Eigen::VectorXd truth =
       y.tail(n) - (0.5 * y.head(n) + u.head(n) + 0.8 * u.head(n).array().square().matrix());

@@ -1,7 +1,6 @@
 // Tests of the derived-channel filters against exact differences, hand-computed means, the
 // closed-form step response and transfer function of the low-pass, and least squares.
 
-#include <Eigen/QR>
 #include <QTest>
 #include <cctype>
 #include <cmath>
@@ -12,10 +11,12 @@
 
 #include "common/random.h"
 #include "signal/filters.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 
 using airmotor::test::isSentence;
 using airmotor::test::kEps;
+using airmotor::test::leastSquaresByQr;
 using airmotor::test::vec;
 
 using airmotor::backDifference;
@@ -342,7 +343,7 @@ void TestFilters::detrendMatchesLeastSquares() {
   Eigen::MatrixXd a(n, 2);
   a.col(0).setOnes();
   a.col(1) = Eigen::VectorXd::LinSpaced(n, 0.0, static_cast<double>(n - 1));
-  const Eigen::VectorXd coefficients = a.colPivHouseholderQr().solve(x);
+  const Eigen::VectorXd coefficients = leastSquaresByQr(a, x);
   QVERIFY(maxAbsDiff(detrend(x), x - a * coefficients) <= 1e-12);
 }
 

@@ -1,7 +1,6 @@
 // Tests of gradient-descent training: traingd, momentum (traingdm) and the adaptive learning
 // rate (traingda) (issue: "Gradient descent (traingd) and adaptive learning rate").
 
-#include <Eigen/Eigenvalues>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "least_squares_problems.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 #include "train/gradient_descent.h"
 
@@ -32,7 +32,7 @@ Eigen::VectorXd mseGradient(const LinearProblem& p, const Eigen::VectorXd& w) {
 /// Largest eigenvalue of the MSE Hessian 2 A'A / N: steps below 2 / L are stable.
 double lipschitz(const LinearProblem& p) {
   const Eigen::MatrixXd h = (2.0 / static_cast<double>(p.a().rows())) * p.a().transpose() * p.a();
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues().maxCoeff();
+  return symmetricEigen(h).values.maxCoeff();
 }
 
 /// One parameter, one residual, J = 1. Evaluation k >= 1 (the trial step of epoch k) returns a

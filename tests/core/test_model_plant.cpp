@@ -2,7 +2,6 @@
 // equation, clamping to the limits and clipping to the training range, the rest state as a fixed
 // point for every model kind, the default ranges, seeded noise, and the errors a user can cause.
 
-#include <Eigen/LU>
 #include <QTest>
 #include <cmath>
 #include <limits>
@@ -12,6 +11,7 @@
 #include "common/random.h"
 #include "model/arx.h"
 #include "plant/model_plant.h"
+#include "support/dense_truth.h"
 #include "test_models.h"
 #include "test_support.h"
 
@@ -29,6 +29,7 @@ using airmotor::test::Kind;
 using airmotor::test::kindName;
 using airmotor::test::makeModel;
 using airmotor::test::plantRecord;
+using airmotor::test::solveByLu;
 using airmotor::test::vec;
 
 Q_DECLARE_METATYPE(Kind)
@@ -60,7 +61,7 @@ std::unique_ptr<ArxModel> arxModel(const NarxStructure& s, const Eigen::VectorXd
   Eigen::MatrixXd T(p, p);
   for (Eigen::Index i = 0; i < p; ++i)
     T.col(i) = engineeringOf(Eigen::VectorXd::Unit(p, i)) - t;
-  const Eigen::VectorXd theta = T.fullPivLu().solve(engineering - t);
+  const Eigen::VectorXd theta = solveByLu(T, engineering - t);
   return std::make_unique<ArxModel>(ArxModel::fromParts(s, n, theta).value());
 }
 

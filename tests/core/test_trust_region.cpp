@@ -1,15 +1,18 @@
 // Tests of Moré's trust-region step (train/trust_region.h) against an independent solution of
 // the secular equation by eigen-decomposition and bisection.
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <QTest>
 #include <cmath>
 
 #include "common/random.h"
+#include "support/dense_truth.h"
 #include "test_support.h"
 #include "train/trust_region.h"
 
+using airmotor::test::leastSquaresByQr;
+using airmotor::test::orthonormalColumns;
+using airmotor::test::symmetricEigen;
+using airmotor::test::SymmetricEigen;
 using namespace airmotor;
 
 namespace {
@@ -37,15 +40,13 @@ Normal randomNormal(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) {
 }
 
 // ||d(par)|| with d(par) = -(J'J + par I)^-1 J'r from the eigen-decomposition of J'J.
-double stepNorm(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
-                const Eigen::VectorXd& jtr, double par) {
-  const Eigen::VectorXd c = eig.eigenvectors().transpose() * jtr;
-  return (c.array() / (eig.eigenvalues().array() + par)).matrix().norm();
+double stepNorm(const SymmetricEigen& eig, const Eigen::VectorXd& jtr, double par) {
+  const Eigen::VectorXd c = eig.vectors.transpose() * jtr;
+  return (c.array() / (eig.values.array() + par)).matrix().norm();
 }
 
 // The par > 0 at which ||d(par)|| = target, by bisection on the monotone step norm.
-double parFor(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig, const Eigen::VectorXd& jtr,
-              double target) {
+double parFor(const SymmetricEigen& eig, const Eigen::VectorXd& jtr, double target) {
   double lo = 0.0, hi = 1.0;
   while (stepNorm(eig, jtr, hi) > target)
     hi *= 2.0;
@@ -74,7 +75,7 @@ class TestTrustRegion : public QObject {
 
 void TestTrustRegion::gaussNewtonStepWhenItFits() {
   const Normal n = randomNormal(30, 5, 1);
-  const Eigen::VectorXd gaussNewton = n.j.colPivHouseholderQr().solve(-n.r);
+  const Eigen::VectorXd gaussNewton = leastSquaresByQr(n.j, -n.r);
   const LevenbergStep s = levenbergStep(n.jtj, n.jtr, 1.5 * gaussNewton.norm(), 0.3);
   QVERIFY(s.ok);
   QCOMPARE(s.par, 0.0);
@@ -94,7 +95,7 @@ void TestTrustRegion::constrainedStepSolvesTheSecularEquation() {
   QFETCH(double, share);
   QFETCH(double, startPar);
   const Normal n = randomNormal(50, 7, 2);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(n.jtj);
+  const SymmetricEigen eig = symmetricEigen(n.jtj);
   const double full = stepNorm(eig, n.jtr, 0.0);
   const double delta = share * full;
   const LevenbergStep s = levenbergStep(n.jtj, n.jtr, delta, startPar);
@@ -180,10 +181,8 @@ void TestTrustRegion::refinementGivesTheStepOfJ() {
   QFETCH(double, share);
   constexpr Eigen::Index rows = 200, cols = 12;
   const Normal base = randomNormal(rows, cols, 7);
-  const Eigen::MatrixXd u = Eigen::HouseholderQR<Eigen::MatrixXd>(base.j).householderQ() *
-                            Eigen::MatrixXd::Identity(rows, cols);
-  const Eigen::MatrixXd v =
-      Eigen::HouseholderQR<Eigen::MatrixXd>(randomNormal(cols, cols, 8).j).householderQ();
+  const Eigen::MatrixXd u = orthonormalColumns(base.j);
+  const Eigen::MatrixXd v = orthonormalColumns(randomNormal(cols, cols, 8).j);
   Eigen::VectorXd s(cols);
   for (Eigen::Index i = 0; i < cols; ++i)
     s(i) = std::pow(10.0, -6.0 * static_cast<double>(i) / static_cast<double>(cols - 1));
