@@ -163,8 +163,9 @@ class ScriptedBoard {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 
-  /// Stops the analog reports, as a hung board would.
-  void stopReporting() { reportA0_ = false; }
+  /// Stops the analog reports for good, as a hung board would: a report request the host sent
+  /// earlier and the board parses only now (on a loaded machine) does not start them again.
+  void stopReporting() { hung_ = true; }
 
   int samplingInterval() const { return interval_; }
   int reportsSent() const { return reportsSent_; }
@@ -220,13 +221,13 @@ class ScriptedBoard {
     } else if (kind == 0xC0) {
       if (nibble == 0) {
         reportA0_ = data_[0] != 0;
-        if (reportA0_) reportNow();  // StandardFirmata answers at once
+        if (reporting()) reportNow();  // StandardFirmata answers at once
       }
     } else if (kind == 0xF4) {
       // Setting an analog pin's mode turns its report on (ANALOG) or off.
       if (data_[0] == 14) {
         reportA0_ = data_[1] == 0x02;
-        if (reportA0_) reportNow();
+        if (reporting()) reportNow();
       }
     }
     data_.clear();  // running status: the next data bytes repeat the command
@@ -251,6 +252,8 @@ class ScriptedBoard {
         break;
     }
   }
+
+  bool reporting() const { return reportA0_ && !hung_; }
 
   void reportNow() {
     Bytes pending;
@@ -286,7 +289,7 @@ class ScriptedBoard {
             onByte(buf[i]);
         }
       }
-      if (behaviour_ == Behaviour::StandardFirmata && reportA0_ &&
+      if (behaviour_ == Behaviour::StandardFirmata && reporting() &&
           std::chrono::steady_clock::now() - lastReport_ >=
               std::chrono::milliseconds(interval_.load()))
         reportNow();
@@ -308,6 +311,7 @@ class ScriptedBoard {
   std::atomic<int> interval_{19};  // StandardFirmata's default
   std::atomic<int> reportsSent_{0};
   std::atomic<bool> reportA0_{false};
+  std::atomic<bool> hung_{false};
   // Board thread only.
   bool inSysex_ = false;
   Bytes sysex_;
