@@ -8,4 +8,5 @@ preset=release
 [ "${1:-}" = "--preset" ] && preset=${2:?--preset needs a value}
 bash scripts/setup.sh --preset "$preset"
 export QT_QPA_PLATFORM=offscreen
-ctest --preset "$preset" -j "$(nproc)"
+# Two tests per core: the real-time rig tests spend most of their 12 s asleep between samples.
+ctest --preset "$preset" -j "$((2 * $(nproc)))"

@@ -106,6 +106,9 @@ class TestCliPaper : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(a_.isValid() && b_.isValid());
+    // The second run, for deterministicForASeed, goes beside the first (under the sanitizers a
+    // run takes 15 s, and this test is the longest in the suite).
+    second_.start(QStringLiteral(AIRMOTOR_CLI), {"paper", "--out", b_.path(), "--seed", "2"});
     QElapsedTimer timer;
     timer.start();
     const Run r = runPaper({"--out", a_.path(), "--seed", "2", "--json"});
@@ -311,8 +314,8 @@ class TestCliPaper : public QObject {
   // The same seed, the same study: paper.json agrees to the last digit apart from timings, and
   // the record is the same file.
   void deterministicForASeed() {
-    const Run r = runPaper({"--out", b_.path(), "--seed", "2"});
-    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(second_.waitForFinished(300000));
+    QVERIFY2(second_.exitCode() == 0, second_.readAllStandardError().constData());
     const QJsonObject second = readJson(QDir(b_.path()).filePath("paper.json"));
     QVERIFY(!second.isEmpty());
     QCOMPARE(withoutTimings(second), withoutTimings(paper_));
@@ -333,6 +336,7 @@ class TestCliPaper : public QObject {
 
  private:
   QTemporaryDir a_, b_;
+  QProcess second_;
   QJsonObject stdout_, paper_;
 };
 
