@@ -5,9 +5,9 @@
 #
 # GCC uses a precompiled header only where the macros it tested are defined the same way, and
 # QtTest tests QT_GUI_LIB, QT_WIDGETS_LIB, QT_NETWORK_LIB and QT_TESTCASE_BUILDDIR (the test's
-# folder): so tests share a header per folder and per library they link, built by an owner
-# target in that folder with the same libraries (airmotor_test_pch_owner). -Winvalid-pch (set
-# by CMake) reports a header that could not be used; the file is then compiled without it.
+# folder): so a header with QtTest in it serves only tests of one folder that link the same
+# libraries (airmotor_test_pch). -Winvalid-pch (set by CMake) reports a header that could not be
+# used; the file is then compiled without it.
 option(AIRMOTOR_PCH "Use precompiled headers" ON)
 
 set(airmotor_pch_std <algorithm> <cmath> <functional> <memory> <optional> <string> <utility>
@@ -33,11 +33,22 @@ function(airmotor_pch target)
   endif()
 endfunction()
 
-# airmotor_test_pch(TEST LIB GUI): TEST reuses the precompiled header of the tests in its folder
-# that link LIB (made on first use); GUI "widgets" adds airmotor_pch_qtwidgets to it, "plots"
-# airmotor_pch_plots, anything else nothing.
-function(airmotor_test_pch test lib gui)
+# airmotor_test_pch(TEST LIB): TEST's precompiled header. A test of a library with Qt reuses that
+# library's own header: the test's extra macros (QT_TESTLIB_LIB, QT_TESTCASE_BUILDDIR, ...) appear
+# only in QtTest's headers, which are not in it, so GCC takes it, and QtTest costs each test about
+# 0.6 s to parse, against 12-26 s for a header of the test's own. The tests of airmotor_core,
+# which has no Qt, share one header with QtTest and QtCore per folder (made on first use).
+function(airmotor_test_pch test lib)
   if(NOT AIRMOTOR_PCH)
+    return()
+  endif()
+  if(NOT lib STREQUAL "airmotor_core")
+    # The library's private Qt modules too (airmotor_io's Qt6::Sql, ...): their QT_*_LIB macros
+    # are in its header's state. The test links them anyway, through the static library.
+    get_target_property(libraries ${lib} LINK_LIBRARIES)
+    list(FILTER libraries INCLUDE REGEX "^Qt6::")
+    target_link_libraries(${test} PRIVATE ${libraries})
+    target_precompile_headers(${test} REUSE_FROM ${lib})
     return()
   endif()
   get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
@@ -52,13 +63,8 @@ function(airmotor_test_pch test lib gui)
     target_link_libraries(${owner} PRIVATE ${lib} Qt6::Test airmotor_warnings)
     get_target_property(definitions ${test} COMPILE_DEFINITIONS)
     target_compile_definitions(${owner} PRIVATE ${definitions})
-    set(headers <QTest> ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor_pch_std})
-    if(gui STREQUAL "widgets")
-      list(APPEND headers ${airmotor_pch_qtwidgets})
-    elseif(gui STREQUAL "plots")
-      list(APPEND headers ${airmotor_pch_plots})
-    endif()
-    target_precompile_headers(${owner} PRIVATE ${headers})
+    target_precompile_headers(${owner} PRIVATE <QTest> ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
+                                               ${airmotor_pch_std})
   endif()
   target_precompile_headers(${test} REUSE_FROM ${owner})
 endfunction()
