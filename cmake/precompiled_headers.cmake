@@ -36,7 +36,7 @@ endfunction()
 # airmotor_test_pch(TEST LIB): TEST's precompiled header. A test of a library with Qt reuses that
 # library's own header: the test's extra macros (QT_TESTLIB_LIB, QT_TESTCASE_BUILDDIR, ...) appear
 # only in QtTest's headers, which are not in it, so GCC takes it, and QtTest costs each test about
-# 0.6 s to parse, against 12-26 s for a header of the test's own. The tests of airmotor_core,
+# 0.5 s to parse, against 12-26 s for a header of the test's own. The tests of airmotor_core,
 # which has no Qt, share one header with QtTest and QtCore per folder (made on first use).
 function(airmotor_test_pch test lib)
   if(NOT AIRMOTOR_PCH)

@@ -615,10 +615,10 @@ class TestFirmataBackend : public QObject {
     QElapsedTimer clock;
     clock.start();
     Result<double> y = backend->read();
-    // Reports the board sent as it was told to stop can still be in the pty (more than one on a
-    // loaded machine, as under the sanitizers): each read takes one, new to it. After them
-    // nothing arrives.
-    for (int stale = 0; y.ok() && stale < 10; ++stale) {
+    // Reports the board sent before it stopped can still be in the pty: the first read takes
+    // them all (it reads whatever the driver holds) and is answered from them. Then nothing
+    // arrives.
+    if (y.ok()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       clock.restart();
       y = backend->read();
