@@ -38,7 +38,10 @@ class FirstOrderPlant : public Plant {
     if (samples++ == failSampleAt) return Error{"device lost"};
     return {};
   }
-  void makeSafe() override { ++safeCalls; }
+  SafeStop makeSafe() override {
+    ++safeCalls;
+    return {};
+  }
 
  private:
   double ts_ = 0.01;

@@ -2,12 +2,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <optional>
-#include <thread>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -16,6 +12,7 @@
 #include "io/csv.h"
 #include "io/plant_spec.h"
 #include "io/project_recorder.h"
+#include "io/stop_signals.h"
 #include "plant/sample_loop.h"
 
 namespace airmotor::cli {
@@ -50,16 +47,6 @@ workbench offers to recover it when it opens the project.
   --json        print {"samples", "duration", "dropped", "overruns", "out", ...}
 )";
 }
-
-namespace {
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void onInterrupt(int) {
-  interrupted = true;
-}
-
-}  // namespace
 
 int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{
@@ -164,6 +151,10 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
     signalName = "file " + file;
   }
 
+  // Ctrl-C, SIGTERM or SIGHUP from here on ends the run after the current sample, the actuator
+  // at its safe value and what was recorded on disk (a signal during the connection is seen at
+  // the first sample).
+  StopSignals stopSignals;
   Result<std::unique_ptr<Plant>> plant =
       hardware ? openHardwarePlant(*plantSpec, *rig)
                : openPlant(*plantSpec, static_cast<std::uint64_t>(*seed));
@@ -194,34 +185,18 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
     const double row[] = {s.u, s.y};
     return (*writer)->append(s.t, row);
   };
-  // Ctrl-C or SIGTERM ends the run after the current sample; what was recorded stays on disk.
-  std::stop_source stop;
-  interrupted = false;
-  auto previousInt = std::signal(SIGINT, onInterrupt);
-  auto previousTerm = std::signal(SIGTERM, onInterrupt);
-  std::jthread watcher([&stop](std::stop_token done) {
-    while (!done.stop_requested()) {
-      if (interrupted) stop.request_stop();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  });
   const SampleLoopSummary summary =
-      runSampleLoop(**plant, playSignal(std::move(input)), options, stop.get_token());
-  watcher.request_stop();
-  watcher.join();
-  std::signal(SIGINT, previousInt);
-  std::signal(SIGTERM, previousTerm);
+      runSampleLoop(**plant, playSignal(std::move(input)), options, stopSignals.token());
   // A record cut short stays interrupted in a project file, for the workbench to offer.
   const Status closed =
       summary.end == LoopEnd::Completed ? (*writer)->close() : (*writer)->closeInterrupted();
 
   if (summary.end != LoopEnd::Completed) {
-    return failure(
-        (summary.end == LoopEnd::Cancelled ? std::string("interrupted") : summary.message) +
-        " after " + std::to_string(summary.samples) + " samples; they are in " +
-        (*writer)->destination().toStdString());
+    return failure(runEndText(summary, stopSignals.receivedName()) + "; they are in " +
+                   (*writer)->destination().toStdString());
   }
   if (!closed) return failure(closed.message());
+  if (summary.safeStop.failed()) return failure(summary.safeStop.message);
   if (args.flag("json")) {
     QJsonObject o{{"samples", double(summary.samples)},
                   {"duration", double(summary.samples) * *ts},

@@ -16,6 +16,7 @@
 #include "io/model_json.h"
 #include "io/plant_spec.h"
 #include "io/step_metrics_json.h"
+#include "io/stop_signals.h"
 #include "plant/model_plant.h"
 
 namespace airmotor::cli {
@@ -147,6 +148,9 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   } else {
     makePlant = [&]() { return openModelPlant(*plantSpec, *tsOption); };
   }
+  // Ctrl-C, SIGTERM or SIGHUP from here on ends the run after the current sample, the actuator
+  // at its safe value and the samples so far in FILE.csv.partial.
+  StopSignals stopSignals;
   Result<std::unique_ptr<Plant>> plant = makePlant();
   if (!plant) return failure(plant.message());
   const SignalInfo in = (*plant)->input(), measured = (*plant)->output();
@@ -209,12 +213,13 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     const double row[] = {r, y, u, uUnsat};
     return (*writer)->append(t, row);
   };
-  const ClosedLoopRun run = runClosedLoop(**plant, controller, loop);
+  const ClosedLoopRun run = runClosedLoop(**plant, controller, loop, stopSignals.token());
   const Status closed = (*writer)->close();
   if (run.loop.end != LoopEnd::Completed)
-    return failure(run.loop.message + " after " + std::to_string(run.loop.samples) +
-                   " samples; they are in " + partialPath.toStdString());
+    return failure(runEndText(run.loop, stopSignals.receivedName()) + "; they are in " +
+                   partialPath.toStdString());
   if (!closed) return failure(closed.message());
+  if (run.loop.safeStop.failed()) return failure(run.loop.safeStop.message);
   QFile::remove(finalPath);
   if (!QFile::rename(partialPath, finalPath))
     return failure(*outPath + ": cannot be written (the run is in " + partialPath.toStdString() +

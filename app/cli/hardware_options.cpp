@@ -37,4 +37,13 @@ std::optional<BackendStats> hardwareStats(const Plant& plant) {
   return std::nullopt;
 }
 
+std::string runEndText(const SampleLoopSummary& summary, const std::string& signal) {
+  std::string text = summary.end == LoopEnd::Cancelled
+                         ? (signal.empty() ? std::string("interrupted") : "stopped by " + signal)
+                         : summary.message;
+  text += " after " + std::to_string(summary.samples) + " samples";
+  if (!summary.safeStop.message.empty()) text += "; " + summary.safeStop.message;
+  return text;
+}
+
 }  // namespace airmotor::cli

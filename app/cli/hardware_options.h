@@ -8,6 +8,7 @@
 #include "io/backend.h"
 #include "io/rig_profile.h"
 #include "plant/plant.h"
+#include "plant/sample_loop.h"
 
 namespace airmotor::cli {
 
@@ -25,5 +26,11 @@ Result<std::unique_ptr<Plant>> openHardwarePlant(const std::string& uri, const R
 
 /// The backend's counters of a plant opened by openHardwarePlant (nullopt for another plant).
 std::optional<BackendStats> hardwareStats(const Plant& plant);
+
+/// How a run that did not complete ended, in one clause for the command's error line: "stopped
+/// by SIGTERM after 52 samples" (`signal`: the name of the signal that stopped it, if one did)
+/// or "<the loop's message> after 52 samples", followed by what the safe stop did when there was
+/// an actuator to stop ("; the actuator was set to its safe value 0 counts").
+std::string runEndText(const SampleLoopSummary& summary, const std::string& signal);
 
 }  // namespace airmotor::cli

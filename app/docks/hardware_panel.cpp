@@ -90,11 +90,12 @@ class LazyHardwarePlant : public Plant {
     publish();
     return y;
   }
-  void makeSafe() override {
-    if (!plant_) return;
-    plant_->makeSafe();
+  SafeStop makeSafe() override {
+    if (!plant_) return {};
+    SafeStop done = plant_->makeSafe();
     publish();
     plant_.reset();  // disconnects, on the thread that connected
+    return done;
   }
 
  private:
@@ -406,9 +407,13 @@ QString HardwarePanel::runEnded(const SampleLoopSummary& summary, Eigen::Index r
   const HardwareCounters c = monitor_->snapshot();
   const QString line = countersLine(c, recorded, summary.overruns);
   counters_->setText(line);
-  if (summary.end == LoopEnd::Failed)
+  // What the safe stop did, in core's words (English, as the device's messages are).
+  const QString safe = QString::fromStdString(summary.safeStop.message);
+  if (summary.safeStop.failed())
+    setState(State::Error, safe);
+  else if (summary.end == LoopEnd::Failed)
     setState(State::Error, QString::fromStdString(summary.message));
-  return line;
+  return safe.isEmpty() ? line : line + QStringLiteral("; ") + safe;
 }
 
 QString HardwarePanel::countersText() const {

@@ -91,8 +91,10 @@ class HardwarePanel : public QWidget {
   /// While a run goes the settings are locked; `recorded` counts the samples in the record.
   void setRunning(bool running);
   void showCounters(Eigen::Index recorded);
-  /// The run ended: the counters with the loop's own overruns; a failure (a lost device) puts
-  /// the indicator to the error with its message. Returns the counters as one line.
+  /// The run ended: the counters with the loop's own overruns; a failure (a lost device) or a
+  /// safe stop that could not be written puts the indicator to the error with its message.
+  /// Returns the counters as one line, then what the safe stop did ("; the actuator was set to
+  /// its safe value 0 counts").
   QString runEnded(const SampleLoopSummary& summary, Eigen::Index recorded);
   QString countersText() const;
 

@@ -11,8 +11,10 @@
 
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
+#include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "io/stop_signals.h"
 #include "workbench/language.h"
 #include "workbench/main_window.h"
 #include "workbench/static_map_dialog.h"
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
                                                   "(Acquisition dock settings)."));
   const QCommandLineOption realtime(QStringLiteral("realtime"),
                                     QStringLiteral("With --acquire: pace the run in real time."));
+  const QCommandLineOption backend(
+      QStringLiteral("backend"),
+      QStringLiteral("With --acquire: record from the rig at URI (modbus-tcp://HOST:PORT, "
+                     "firmata:///dev/ttyACM0) with the virtual rig's profile for its scheme, "
+                     "instead of the simulated air motor."),
+      QStringLiteral("URI"));
   const QCommandLineOption train(QStringLiteral("train"),
                                  QStringLiteral("Train a model (Training dock settings) on the "
                                                 "data set once it is loaded."));
@@ -96,8 +104,8 @@ int main(int argc, char** argv) {
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
                      "chosen in Tools > Settings, else the system's)."),
       QStringLiteral("LANG"));
-  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, train, validate,
-                     trainModel, control, language});
+  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend, train,
+                     validate, trainModel, control, language});
   parser.process(app);
 
   // The translators go in before any window exists, so every tr() sees them.
@@ -109,6 +117,23 @@ int main(int argc, char** argv) {
   }
   airmotor::installTranslators(code);
 
+  // SIGINT, SIGTERM, SIGHUP (a shutdown, a closed terminal) close the window as File > Quit
+  // does: every run stops after its current sample with the actuator at its safe value, what was
+  // recorded is on disk, unsaved work is kept for the next start. Declared before the window, so
+  // that a second signal during the safe stop is taken too.
+  airmotor::StopSignals stopSignals([&app](int signal) {
+    QMetaObject::invokeMethod(
+        &app,
+        [signal] {
+          std::fprintf(stderr,
+                       "airmotor-workbench: %s: stopping every run with the actuator at its safe "
+                       "value, then quitting\n",
+                       airmotor::stopSignalName(signal).c_str());
+          QApplication::closeAllWindows();
+          QApplication::exit(128 + signal);
+        },
+        Qt::QueuedConnection);
+  });
   airmotor::MainWindow window;
   window.show();
   if (parser.isSet(train)) {
@@ -219,8 +244,26 @@ int main(int argc, char** argv) {
     });
   }
   if (parser.isSet(acquire)) {
-    if (parser.isSet(realtime)) window.acquisitionDock()->setTiming(0.055, 60.0, true);
-    QTimer::singleShot(0, &window, [&window] { window.acquisitionDock()->start(); });
+    airmotor::AcquisitionDock* dock = window.acquisitionDock();
+    if (parser.isSet(realtime)) dock->setTiming(0.055, 60.0, true);
+    if (parser.isSet(backend)) {
+      // Connect first (the dock's Connect button), then start once the rig answered.
+      dock->setPlant(airmotor::AcquisitionDock::hardwareSpec());
+      airmotor::HardwarePanel* rig = dock->hardwarePanel();
+      rig->setUri(parser.value(backend));
+      auto connection = std::make_shared<QMetaObject::Connection>();
+      *connection = QObject::connect(rig, &airmotor::HardwarePanel::stateChanged, dock,
+                                     [dock, connection](airmotor::HardwarePanel::State state) {
+                                       if (state == airmotor::HardwarePanel::State::Connecting)
+                                         return;
+                                       QObject::disconnect(*connection);
+                                       if (state == airmotor::HardwarePanel::State::Connected)
+                                         dock->start();
+                                     });
+      QTimer::singleShot(0, rig, [rig] { rig->connectRig(); });
+    } else {
+      QTimer::singleShot(0, &window, [dock] { dock->start(); });
+    }
   }
   return app.exec();
 }

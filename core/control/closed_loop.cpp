@@ -99,7 +99,7 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   if (samples < 1) {
     run.loop.end = LoopEnd::Failed;
     run.loop.message = "the duration must give at least one sample of " + std::to_string(ts) + " s";
-    plant.makeSafe();
+    run.loop.safeStop = plant.makeSafe();
     return run;
   }
   run.loop = runSampleLoop(plant, source, loop, stop);

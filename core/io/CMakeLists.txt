@@ -31,6 +31,7 @@ add_library(airmotor_io STATIC
   backend_uri.h backend_uri.cpp
   firmata.h firmata.cpp
   firmata_backend.h firmata_backend.cpp
+  stop_signals.h stop_signals.cpp
 )
 # Headers are included as "io/csv.h".
 target_include_directories(airmotor_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -15,6 +15,7 @@ struct BackendStats {
   std::int64_t retries = 0;     ///< requests repeated after a timeout
   std::int64_t malformed = 0;   ///< frames or replies that could not be decoded
   std::int64_t outOfRange = 0;  ///< readings outside the profile's raw range
+  std::int64_t reconnects = 0;  ///< connections made again by safe() after a lost one
   double lastLatency = 0.0;     ///< s, of the last completed request
   double maxLatency = 0.0;      ///< s
 };
@@ -41,7 +42,10 @@ class Backend {
   virtual Result<double> read() = 0;
   /// Applies u (engineering units; the caller has limited it) to the actuator.
   virtual Status write(double u) = 0;
-  /// Writes the profile's safe value now. Must not throw; failing is reported, not fatal.
+  /// Writes the profile's safe value now. When the connection was lost while the device may
+  /// still be alive (a dropped TCP connection, a serial port that came back), connects once
+  /// more for this write (counted in stats().reconnects). Must not throw; failing is reported,
+  /// not fatal.
   virtual Status safe() = 0;
   virtual BackendStats stats() const = 0;
 };

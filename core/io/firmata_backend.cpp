@@ -430,8 +430,25 @@ Status FirmataBackend::write(double u) {
 
 Status FirmataBackend::safe() {
   try {
-    if (Status st = checkThread(); !st) return st;
-    return sendCommand(profile_.safeInput, profile_.bridge.stop, true);
+    Status st = checkThread();
+    if (st) st = sendCommand(profile_.safeInput, profile_.bridge.stop, true);
+    if (st || !open_ || !lost_ || port_ == nullptr || port_->thread() != QThread::currentThread())
+      return st;
+    // The port went away (a loose USB cable, a hub reset): when it is back under the same name,
+    // open it once more for the safe value. An Uno that reset on the way has every pin an input
+    // (nothing driven) and ignores the bytes until its boot loader is done; a board that kept
+    // its power still has its pin modes and takes them at once.
+    port_->close();
+    if (!port_->open(QIODevice::ReadWrite))
+      return Error{st.message() + "; opening " + portPath_ +
+                   " again for the safe value failed: " + portError(*port_)};
+    lost_ = false;
+    portsKnown_ = false;
+    ++stats_.reconnects;
+    if (Status written = sendCommand(profile_.safeInput, profile_.bridge.stop, true); !written)
+      return Error{st.message() +
+                   "; opened again, but the safe value failed: " + written.message()};
+    return {};
   } catch (const std::exception& e) {
     return Error{fail(std::string("cannot make the rig safe: ") + e.what())};
   } catch (...) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace airmotor {
@@ -51,8 +52,25 @@ double HardwarePlant::step(double u) {
   return y_;
 }
 
-void HardwarePlant::makeSafe() {
-  (void)backend_->safe();
+SafeStop HardwarePlant::makeSafe() {
+  const std::int64_t reconnects = backend_->stats().reconnects;
+  const Status st = backend_->safe();
+  const std::string value = safeValueText(profile_);
+  if (!st)
+    return {SafeStop::Outcome::Failed,
+            "the device did not confirm the safe value " + value + " (" + st.message() +
+                "); only its own watchdog is sure to stop the actuator now"};
+  const bool again = backend_->stats().reconnects > reconnects;
+  return {SafeStop::Outcome::Written,
+          "the actuator was set to its safe value " + value +
+              (again ? " after connecting to " + backend_->uri() + " again" : "")};
+}
+
+std::string safeValueText(const RigProfile& profile) {
+  std::ostringstream s;
+  s << profile.safeInput;
+  if (!profile.input.unit.empty()) s << ' ' << profile.input.unit;
+  return s.str();
 }
 
 }  // namespace airmotor

@@ -34,7 +34,9 @@ class HardwarePlant : public Plant {
   Status sample() override;
   double measure() const override { return y_; }
   double step(double u) override;
-  void makeSafe() override;
+  /// Writes the safe value (the backend reconnects once when the connection was lost) and says
+  /// what happened.
+  SafeStop makeSafe() override;
 
   const Backend& backend() const { return *backend_; }
   const RigProfile& profile() const { return profile_; }
@@ -47,5 +49,8 @@ class HardwarePlant : public Plant {
   double ts_;
   double y_ = 0.0;
 };
+
+/// "0 counts": the profile's safe input and its unit, for messages.
+std::string safeValueText(const RigProfile& profile);
 
 }  // namespace airmotor

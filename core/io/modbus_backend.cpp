@@ -344,15 +344,35 @@ Status ModbusBackend::write(double u) {
   return writeBridge(u > 0.0 ? b.forward : u < 0.0 ? b.reverse : b.stop);
 }
 
+Status ModbusBackend::writeSafe() {
+  Status command = writeCommand(profile_.safeInput);
+  if (profile_.modbus.command.isSigned) return command;
+  lastBridge_.reset();  // always written
+  Status bridge = writeBridge(profile_.bridge.stop);
+  return !command ? command : bridge;
+}
+
 Status ModbusBackend::safe() {
   try {
-    Status command = writeCommand(profile_.safeInput);
-    if (profile_.modbus.command.isSigned) return command;
-    lastBridge_.reset();  // always written
-    Status bridge = writeBridge(profile_.bridge.stop);
-    return !command ? command : bridge;
+    Status st = writeSafe();
+    const bool connected = client_ != nullptr && client_->state() == QModbusDevice::ConnectedState;
+    if (st || !open_ || connected) return st;
+    // The connection is gone but the device may be alive and driven (a dropped TCP connection,
+    // a restarted gateway): connect once more for the safe value. A device that merely stopped
+    // answering keeps its connection and gets no second try here (it would time out again).
+    if (Status again = connectClient(); !again)
+      return Error{st.message() +
+                   "; connecting again for the safe value failed: " + again.message()};
+    ++stats_.reconnects;
+    lastBridge_.reset();
+    if (Status written = writeSafe(); !written)
+      return Error{st.message() +
+                   "; connected again, but the safe value failed: " + written.message()};
+    return {};
   } catch (const std::exception& e) {
     return Error{fail(std::string("cannot make the rig safe: ") + e.what())};
+  } catch (...) {
+    return Error{fail("cannot make the rig safe")};
   }
 }
 

@@ -60,6 +60,8 @@ class ModbusBackend : public Backend {
   Status transact(QModbusDataUnit& unit, bool write, const std::string& what);
   Status writeCommand(double u);
   Status writeBridge(const std::array<int, 4>& valves);
+  /// The safe command and, for an unsigned command register, the stop valves.
+  Status writeSafe();
   std::string fail(const std::string& message) const;
 
   std::string uri_;

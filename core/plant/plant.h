@@ -15,6 +15,18 @@ struct SignalInfo {
   double max = 0.0;
 };
 
+/// What Plant::makeSafe() did: nothing was needed (a simulator or a model has no actuator to
+/// stop), the safe value was written to the device (perhaps after reconnecting to it), or it
+/// could not be. `message` says so in a sentence for the run's log ("the actuator was set to
+/// its safe value 0 counts"); empty when nothing was needed.
+struct SafeStop {
+  enum class Outcome { NotNeeded, Written, Failed };
+  Outcome outcome = Outcome::NotNeeded;
+  std::string message;
+
+  bool failed() const { return outcome == Outcome::Failed; }
+};
+
 /// A sampled single-input single-output plant: the simulator, an identified model wrapped as a
 /// plant, or a hardware backend wrapped for the real-time runner.
 ///
@@ -48,9 +60,10 @@ class Plant {
   virtual double measure() const = 0;
   /// Holds u (clamped to input().min..max) for one sample time; returns y(k+1).
   virtual double step(double u) = 0;
-  /// Puts the actuator at safeInput() now, without advancing time (hardware writes it at once).
-  /// Called on stop, error and disconnect; a simulator has nothing to do.
-  virtual void makeSafe() {}
+  /// Puts the actuator at safeInput() now, without advancing time (hardware writes it at once,
+  /// reconnecting once when the connection was lost). Called on stop, signal, error and
+  /// disconnect; never throws. A simulator has nothing to do.
+  virtual SafeStop makeSafe() { return {}; }
 };
 
 }  // namespace airmotor

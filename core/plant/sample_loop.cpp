@@ -88,7 +88,7 @@ SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
     summary.wallSeconds = seconds(Clock::now() - start);
     summary.end = end;
     summary.message = std::move(message);
-    plant.makeSafe();
+    summary.safeStop = plant.makeSafe();
     summary.latency = timingStats(latencies);
     summary.jitter = timingStats(jitters);
     return summary;
@@ -153,6 +153,8 @@ SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
     }
   } catch (const std::exception& e) {
     return finish(LoopEnd::Failed, std::string("the loop failed: ") + e.what());
+  } catch (...) {
+    return finish(LoopEnd::Failed, "the loop failed: an unknown exception");
   }
   if (options.progress) options.progress(summary.samples, options.samples);
   return finish(LoopEnd::Completed, {});

@@ -84,6 +84,8 @@ struct SampleLoopSummary {
   TimingStats latency;
   TimingStats jitter;
   double wallSeconds = 0.0;
+  /// What the plant's makeSafe() did when the run ended (however it ended).
+  SafeStop safeStop;
 };
 
 /// p50, p99 and max of `values` (nearest rank); zeros for none. Reorders `values`.
@@ -93,8 +95,9 @@ TimingStats timingStats(std::vector<double>& values);
 /// u(k) = source(k, t, y(k)) through the limit stage (options.limits and the plant's input range)
 /// -- the one place where the limits are enforced, whatever the source -- then applied(u(k)),
 /// sink(sample), and plant.step(u(k)). A stop request ends the run after the current sample
-/// (Cancelled). A source or plant that throws, a non-finite u or y, or a failing sink ends it
-/// Failed. However it ends, plant.makeSafe() is called last.
+/// (Cancelled). A source or plant that throws (anything), a non-finite u or y, or a failing sink
+/// ends it Failed. However it ends, plant.makeSafe() is called last and its outcome is in
+/// summary.safeStop.
 SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
                                 const SampleLoopOptions& options, std::stop_token stop = {});
 

@@ -67,7 +67,10 @@ class LoggingPlant : public test::FirstOrderPlant {
     if (log_->safeCalls > 0) ++log_->stepsAfterSafe;
     return FirstOrderPlant::step(u);
   }
-  void makeSafe() override { ++log_->safeCalls; }
+  SafeStop makeSafe() override {
+    ++log_->safeCalls;
+    return {};
+  }
 
  private:
   std::shared_ptr<SafetyLog> log_;

@@ -21,6 +21,12 @@ airmotor_add_test(test_cli_rig_firmata SOURCES test_cli_rig_firmata.cpp LIBS air
 target_compile_definitions(test_cli_rig_firmata PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>"
                            AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>")
 add_dependencies(test_cli_rig_firmata airmotor airmotor-rig)
+airmotor_add_test(test_cli_safe_stop SOURCES test_cli_safe_stop.cpp LIBS airmotor_io Qt6::Network
+                  LABEL cli)
+target_compile_definitions(test_cli_safe_stop PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>"
+                           AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>"
+                           AIRMOTOR_WORKBENCH="$<TARGET_FILE:airmotor-workbench>")
+add_dependencies(test_cli_safe_stop airmotor airmotor-rig airmotor-workbench)
 airmotor_add_test(test_cli_mat SOURCES test_cli_mat.cpp LIBS airmotor_io LABEL cli)
 target_compile_definitions(test_cli_mat PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>")
 add_dependencies(test_cli_mat airmotor)
@@ -42,5 +48,5 @@ add_dependencies(test_cli_rtu airmotor)
 # CTest starts the tests with the highest COST first. These take longest (the whole study, and
 # rigs paced in real time), so they must not be the last ones left running on a 2-core machine.
 set_tests_properties(test_cli_paper PROPERTIES COST 40)
-set_tests_properties(test_cli_rig test_cli_rig_firmata test_cli_rig_equivalence
+set_tests_properties(test_cli_rig test_cli_rig_firmata test_cli_rig_equivalence test_cli_safe_stop
                      PROPERTIES COST 12)

@@ -674,11 +674,48 @@ class TestFirmataBackend : public QObject {
     QVERIFY(!backend->isOpen());
     Status w = backend->write(100.0);
     QCOMPARE(w.message(), closed);
+    // The safe stop tries the port once more: it is gone for good here.
     Status s = backend->safe();
     QVERIFY(!s.ok());
-    QCOMPARE(s.message(), closed);
+    QVERIFY2(
+        s.message().rfind(
+            closed + "; opening " + board->path() + " again for the safe value failed: ", 0) == 0,
+        s.message().c_str());
+    QCOMPARE(backend->stats().reconnects, std::int64_t(0));
     backend->close();
     backend->close();
+  }
+
+  // Issue 17: the port goes away while the valves are driven and comes back under the same name
+  // (a loose USB cable, a hub reset; here a link to a second pseudo-terminal): the safe stop
+  // opens it once more and the board gets the safe command.
+  void aPortThatComesBackGetsTheSafeValue() {
+    QTemporaryDir dir;
+    const std::string link = dir.filePath("ttyACM0").toStdString();
+    auto first = std::make_unique<ScriptedBoard>();
+    QVERIFY(::symlink(first->path().c_str(), link.c_str()) == 0);
+    Result<std::unique_ptr<Backend>> made =
+        makeFirmataBackend("firmata://" + link, link, 57600, unoProfile());
+    QVERIFY(made.ok());
+    Backend& backend = **made;
+    QVERIFY(backend.open().ok());
+    QVERIFY(backend.write(-500.0).ok());
+    first->unplug();
+    std::string message;
+    for (int i = 0; i < 50 && message.empty(); ++i) {
+      Result<double> y = backend.read();
+      if (!y) message = y.message();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    QVERIFY2(message.find("the port was closed") != std::string::npos, message.c_str());
+    ScriptedBoard second;
+    QVERIFY(::unlink(link.c_str()) == 0);
+    QVERIFY(::symlink(second.path().c_str(), link.c_str()) == 0);
+    Status s = backend.safe();
+    QVERIFY2(s.ok(), s.message().c_str());
+    QCOMPARE(backend.stats().reconnects, std::int64_t(1));
+    QCOMPARE(hex(second.takeReceived(kSafe.size())), hex(kSafe));
+    backend.close();
   }
 
   void unpluggedWhileWriting() {
