@@ -3,6 +3,7 @@
 #include <QJsonObject>
 #include <QString>
 #include <chrono>
+#include <cmath>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -43,16 +44,31 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
   --segments S  train on S consecutive segments of the estimation data in turn
   --free-run-epochs N  then N more epochs on the free-run (MPO) error (MLP, ny >= 1), so that
                 the model does not drift in free run
+  --holdout F   hold the last share F of the estimation part out of training (default 0.2;
+                0 for arx): it stops training where its error is least (the best epoch's
+                weights kept), is ANFIS's checking data, and picks among --restarts on its
+                free-run error; the test part is never seen. --holdout 0 trains on all of it
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
-                "osa_mse_test", "mpo_mse_test", "parameters"} (errors in output units^2)
+                "osa_mse_test", "mpo_mse_test", "parameters", "holdout", "holdout_osa_mse",
+                "holdout_mpo_mse", "selected_restart"} (errors in output units^2; the
+                hold-out's null without one; selected_restart counts from 0: seed + it)
 )";
 }
 
+namespace {
+
+/// An MSE for the JSON output: null when there is none (no hold-out) or it is not finite.
+QJsonValue jsonMse(double mse) {
+  return std::isfinite(mse) ? QJsonValue(mse) : QJsonValue(QJsonValue::Null);
+}
+
+}  // namespace
+
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{
-      {"data",      "validation",      "split", "model",  "ny",    "nu",       "nk", "hidden",
-       "algorithm", "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr", "momentum",
-       "segments",  "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out"},
+      {"data",      "validation",      "split", "model",  "ny",    "nu",       "nk",  "hidden",
+       "algorithm", "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
+       "segments",  "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout"},
       {"json", "help", "satlin"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
@@ -151,6 +167,12 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   Result<double> ridge = args.number("ridge", o.ridge);
   if (!ridge || !(*ridge >= 0)) return usageError("--ridge: expected a number >= 0");
   o.ridge = *ridge;
+  // The hold-out: the last share of the estimation part, for early stopping and the choice
+  // among restarts; the test part stays unseen.
+  Result<double> holdout = args.number("holdout", o.model == ModelKind::Arx ? 0.0 : 0.2);
+  if (!holdout || !(*holdout >= 0.0 && *holdout < 1.0))
+    return usageError("--holdout: expected a share of the estimation part in [0, 1)");
+  o.holdout = *holdout;
   Result<std::string> outPath = args.required("out");
   if (!outPath) return usageError(outPath.message());
 
@@ -189,12 +211,21 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                          {"mpo_mse_test", mpoTest},
                          {"parameters", double(m.parameterCount())},
                          {"model", QString::fromStdString(m.type())},
+                         {"holdout", o.holdout},
+                         {"holdout_osa_mse", jsonMse(fit->holdoutOsaMse)},
+                         {"holdout_mpo_mse", jsonMse(fit->holdoutMpoMse)},
+                         {"selected_restart", fit->keptStart},
                          {"out", QString::fromStdString(*outPath)}};
     out << QJsonDocument(o2).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
     out << m.type() << ", " << m.parameterCount() << " parameters: " << fit->summary.epochs
         << " epochs (" << stopReasonName(fit->summary.reason) << ") in " << seconds
         << " s; OSA MSE train " << osaTrain << ", test " << osaTest << "; MPO MSE test " << mpoTest
+        << (std::isnan(fit->holdoutMpoMse)
+                ? std::string()
+                : "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (restart " +
+                      std::to_string(fit->keptStart + 1) + " of " + std::to_string(o.restarts) +
+                      ")")
         << "; written to " << *outPath << '\n';
   }
   return kSuccess;

@@ -1,6 +1,5 @@
 #include "docks/training_dock.h"
 
-#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -60,7 +59,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       restarts_(spin(1, 64, 1)),
       freeRun_(spin(0, 100000, 0)),
       seed_(spin(0, std::numeric_limits<int>::max(), 1)),
-      earlyStop_(new QCheckBox(tr("Early stop on the test part"))),
+      holdout_(new QDoubleSpinBox),
       train_(new QPushButton(tr("Train"))),
       cancel_(new QPushButton(tr("Cancel"))),
       status_(new QLabel),
@@ -91,11 +90,17 @@ TrainingDock::TrainingDock(QWidget* parent)
   hidden_->setToolTip(tr("Neurons in the hidden (tansig) layer of the MLP or Elman network"));
   epochs_->setToolTip(tr("Maximum number of training epochs"));
   restarts_->setToolTip(
-      tr("Trainings from different random initial weights; the best on the test part is kept"));
+      tr("Trainings from different random initial weights; the one whose free run fits the "
+         "held-out part best is kept"));
   seed_->setToolTip(tr("Seeds the random initial weights, so that a training can be repeated"));
-  earlyStop_->setToolTip(
-      tr("Stop when the error on the test part has not improved for a while, and keep the best "
-         "weights"));
+  holdout_->setRange(0.0, 0.9);
+  holdout_->setSingleStep(0.05);
+  holdout_->setValue(0.2);
+  holdout_->setToolTip(
+      tr("Share of the estimation part held out of training (its last samples): training stops "
+         "when the error on it has not improved for a while and keeps the best weights, and the "
+         "restarts are compared on its free run. The test part is never used. 0 = train on all "
+         "of the estimation part"));
   train_->setToolTip(tr("Train the model on the current data set (Ctrl+T)"));
   cancel_->setToolTip(tr("Stop the training; the best weights so far are kept"));
   delete_->setToolTip(tr("Remove the selected model from the list"));
@@ -161,7 +166,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       tr("After the one-step-ahead epochs, this many more on the free-run (MPO) error, so that "
          "the model does not drift in free run (NARX MLP with ny >= 1; 0 = off)"));
   form->addRow(tr("Seed"), seed_);
-  form->addRow(QString(), earlyStop_);
+  form->addRow(tr("Hold-out share"), holdout_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(train_);
   buttons->addWidget(cancel_);
@@ -269,6 +274,7 @@ FitOptions TrainingDock::options() const {
   o.restarts = restarts_->value();
   o.freeRunEpochs = freeRun_->value();
   o.seed = static_cast<std::uint64_t>(seed_->value());
+  o.holdout = o.model == ModelKind::Arx ? 0.0 : holdout_->value();
   if (o.model == ModelKind::Anfis) {
     // Jang's hybrid learning; a deterministic grid start, so no restarts.
     o.algorithm = Algorithm::Hybrid;
@@ -291,6 +297,7 @@ void TrainingDock::setOptions(const FitOptions& o) {
   epochs_->setValue(o.epochs);
   restarts_->setValue(o.restarts);
   freeRun_->setValue(o.freeRunEpochs);
+  if (o.model != ModelKind::Arx) holdout_->setValue(o.holdout);
   seed_->setValue(static_cast<int>(o.seed));
   mfs_->setValue(o.mfs);
   mfKind_->setCurrentIndex(mfKind_->findData(int(o.mf)));
@@ -302,8 +309,11 @@ double TrainingDock::split() const {
 void TrainingDock::setSplit(double fraction) {
   split_->setValue(fraction);
 }
-void TrainingDock::setEarlyStopping(bool on) {
-  earlyStop_->setChecked(on);
+double TrainingDock::holdout() const {
+  return holdout_->value();
+}
+void TrainingDock::setHoldout(double share) {
+  holdout_->setValue(share);
 }
 QString TrainingDock::statusText() const {
   return status_->text();
@@ -312,7 +322,7 @@ QString TrainingDock::statusText() const {
 void TrainingDock::updateControls() {
   const bool arx = model_->currentData().toInt() == int(ModelKind::Arx);
   for (QWidget* w :
-       std::initializer_list<QWidget*>{hidden_, algorithm_, epochs_, restarts_, seed_, earlyStop_})
+       std::initializer_list<QWidget*>{hidden_, algorithm_, epochs_, restarts_, seed_, holdout_})
     w->setEnabled(!training_ && !arx);
   for (QWidget* w : std::initializer_list<QWidget*>{model_, ny_, nu_, nk_})
     w->setEnabled(!training_);
@@ -363,19 +373,18 @@ bool TrainingDock::train() {
   started_ = now();
   updateControls();
   status_->setText(tr("Training..."));
-  const bool early = earlyStop_->isChecked();
-  thread_ = std::jthread(
-      [this, o, early, estimation = parts->estimation, test = parts->test](std::stop_token stop) {
-        Result<FitResult> fit = fitModel(
-            estimation, early ? &test : nullptr, o,
-            [this](const EpochRecord& e) {
-              std::lock_guard lock(mutex_);
-              pending_.push_back(e);
-            },
-            stop);
-        std::lock_guard lock(mutex_);
-        result_.emplace(std::move(fit));
-      });
+  // The test part stays unseen: a hold-out of the estimation part drives the training.
+  thread_ = std::jthread([this, o, estimation = parts->estimation](std::stop_token stop) {
+    Result<FitResult> fit = fitModel(
+        estimation, nullptr, o,
+        [this](const EpochRecord& e) {
+          std::lock_guard lock(mutex_);
+          pending_.push_back(e);
+        },
+        stop);
+    std::lock_guard lock(mutex_);
+    result_.emplace(std::move(fit));
+  });
   poll_.start(50);
   return true;
 }

@@ -11,7 +11,6 @@
 #include "io/model_json.h"
 #include "train/fit.h"
 
-class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -49,7 +48,9 @@ class TrainingDock : public QWidget {
   void setSplit(double fraction);
   /// Whether training stops on validation checks against the test part (MATLAB's 6 rises in a
   /// row, best-validation weights kept) instead of running all epochs.
-  void setEarlyStopping(bool on);
+  /// The share of the estimation part held out of training (FitOptions::holdout; default 0.2).
+  double holdout() const;
+  void setHoldout(double share);
 
   /// Starts a fit with the dock's settings; false (reason in statusText()) when there is no
   /// data, the settings are invalid or a fit is running.
@@ -109,7 +110,7 @@ class TrainingDock : public QWidget {
   QSpinBox* restarts_;
   QSpinBox* freeRun_;
   QSpinBox* seed_;
-  QCheckBox* earlyStop_;
+  QDoubleSpinBox* holdout_;
   QPushButton* train_;
   QPushButton* cancel_;
   QLabel* status_;

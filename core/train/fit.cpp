@@ -95,7 +95,22 @@ std::string FitOptions::validate() const {
   if (!(learningRate > 0)) return "learningRate must be positive";
   if (!(momentum >= 0 && momentum < 1)) return "momentum must be in [0, 1)";
   if (!(goal >= 0)) return "goal must be >= 0";
+  if (!(holdout >= 0.0 && holdout < 1.0))
+    return "holdout: the held-out share of the estimation data must be in [0, 1)";
   return {};
+}
+
+Result<HoldoutSplit> splitHoldout(const TimeSeries& estimation, double holdout, int maxLag) {
+  if (!(holdout > 0.0 && holdout < 1.0))
+    return Error{"holdout: the held-out share must be in (0, 1)"};
+  const Eigen::Index n = estimation.size();
+  const auto held = static_cast<Eigen::Index>(std::llround(holdout * static_cast<double>(n)));
+  const Eigen::Index least = maxLag + 2;
+  if (held < least || n - held < least)
+    return Error{"holdout " + std::to_string(holdout) + ": " + std::to_string(held) + " of " +
+                 std::to_string(n) + " estimation samples held out, but each part needs at least " +
+                 std::to_string(least) + " for these lags"};
+  return HoldoutSplit{estimation.slice(0, n - held), estimation.slice(n - held, held)};
 }
 
 double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
@@ -259,9 +274,11 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     phase.message = "Free-run phase: " + phase.message;
     appendTraining(start.summary, std::move(phase));
   }
+  // Restarts are compared on the free run of the held-out data when there is some (what the
+  // model is for), else on the training data's error.
   const TimeSeries& judge = validation ? *validation : estimation;
   const Eigen::VectorXd prediction =
-      freeRun ? start.model->simulate(judge) : start.model->predictOsa(judge);
+      freeRun || validation ? start.model->simulate(judge) : start.model->predictOsa(judge);
   start.score = predictionMse(judge.y(), prediction, start.model->structure().maxLag());
   if (!std::isfinite(start.score)) start.score = std::numeric_limits<double>::infinity();
   return start;
@@ -315,8 +332,32 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
   if (std::string e = o.validate(); !e.empty()) return Error{e};
   if (estimation.outputs().size() != 1)
     return Error{"the estimation data needs exactly one output channel"};
+  if (o.holdout > 0.0 && validation != nullptr)
+    return Error{"give either a hold-out share or a validation set, not both"};
+  if (o.holdout > 0.0) {
+    Result<HoldoutSplit> parts = splitHoldout(estimation, o.holdout, o.structure.maxLag());
+    if (!parts) return parts.error();
+    FitOptions inner = o;
+    inner.holdout = 0.0;
+    Result<FitResult> fit = fitModel(parts->train, &parts->held, inner, progress, stop);
+    if (fit) fit->seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    return fit;
+  }
   if (estimation.size() / o.segments <= o.structure.maxLag() + 1)
     return Error{"the estimation data is too short for these lags and segments"};
+
+  // The kept model's errors on the validation data, when there is some.
+  const auto scored = [&](FitResult result) {
+    if (validation && result.model) {
+      const Eigen::Index lag = result.model->structure().maxLag();
+      result.holdoutOsaMse =
+          predictionMse(validation->y(), result.model->predictOsa(*validation), lag);
+      result.holdoutMpoMse =
+          predictionMse(validation->y(), result.model->simulate(*validation), lag);
+    }
+    result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    return result;
+  };
 
   FitResult result;
   if (o.model == ModelKind::Arx) {
@@ -325,15 +366,15 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
     result.model = std::make_unique<ArxModel>(std::move(arx).value());
     result.summary.reason = StopReason::Solved;
     result.summary.message = "least-squares solution (QR)";
-    result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    result = scored(std::move(result));
     result.summary.seconds = result.seconds;
     return result;
   }
 
   if (o.model == ModelKind::Anfis) {
     Result<FitResult> anfis = fitAnfis(estimation, validation, o, progress, stop);
-    if (anfis) anfis->seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-    return anfis;
+    if (!anfis) return anfis;
+    return scored(std::move(anfis).value());
   }
 
   const Normalisation scaling = Normalisation::fit(estimation);
@@ -354,12 +395,12 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
   for (std::size_t i = 0; i < starts.size(); ++i) {
     if (!starts[i].error.empty()) return Error{starts[i].error};
     if (starts[i].score < starts[best].score) best = i;
+    if (validation) result.startScores.push_back(starts[i].score);
   }
   result.model = std::move(starts[best].model);
   result.summary = std::move(starts[best].summary);
   result.keptStart = static_cast<int>(best);
-  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-  return result;
+  return scored(std::move(result));
 }
 
 }  // namespace airmotor

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stop_token>
@@ -59,6 +60,13 @@ struct FitOptions {
   /// the free-run error (NarxMlpFreeRunProblem), so that the model does not drift in free run;
   /// restarts are then compared on the free-run MSE. 0 = off.
   int freeRunEpochs = 0;
+  /// The last `holdout` share of the estimation data, held out of training (0 <= holdout < 1):
+  /// it drives the validation checks of LM, GD/GDA and Elman (the weights of the best held-out
+  /// epoch are kept), ANFIS's checking data (the best epoch kept), the free-run epochs' checks,
+  /// and the choice among restarts, made on its free-run MSE. The test part is never seen. 0 =
+  /// all of the estimation data is trained on (then a `validation` set given to fitModel plays
+  /// the part). The CLI and the Training dock default to 0.2 for the networks and ANFIS.
+  double holdout = 0.0;
   std::uint64_t seed = 1;
 
   std::string validate() const;
@@ -70,14 +78,30 @@ struct FitResult {
   TrainingSummary summary;  ///< of the start that was kept
   int keptStart = 0;        ///< which restart (0-based) gave the model
   double seconds = 0.0;     ///< the whole fit, all restarts
+  /// With a hold-out (or a validation set): the kept model's one-step-ahead and free-run MSE on
+  /// it, engineering units^2, from its max lag on; NaN without.
+  double holdoutOsaMse = std::numeric_limits<double>::quiet_NaN();
+  double holdoutMpoMse = std::numeric_limits<double>::quiet_NaN();
+  /// Every start's free-run MSE on the hold-out (the restarts' scores), in start order.
+  std::vector<double> startScores;
 };
+
+/// The estimation data split for a fit with a hold-out share: the first part is trained on,
+/// the last `holdout` share (at least max lag + 2 samples) held out. Fails when either part
+/// would be too short for the lags.
+struct HoldoutSplit {
+  TimeSeries train;
+  TimeSeries held;
+};
+Result<HoldoutSplit> splitHoldout(const TimeSeries& estimation, double holdout, int maxLag);
 
 /// Fits a model to `estimation` (normalisation fitted on it; ANFIS works in engineering units on a
 /// grid partition of the regressors' ranges, trained by hybrid learning or, with Gd, plain
 /// backpropagation, its checking data the validation set; goal is then in output units^2). With
-/// `validation`, the trainers stop on validation checks and restarts are compared on it (else on
-/// the training error). Restarts run in parallel on the available cores. Progress reports epochs of
-/// the first start.
+/// options.holdout > 0 the last share of `estimation` is the validation set (and `validation`
+/// must be null); with a validation set the trainers stop on validation checks and restarts are
+/// compared on its free-run MSE (else on the training error). Restarts run in parallel on the
+/// available cores. Progress reports epochs of the first start.
 Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
                            const FitOptions& options, const ProgressCallback& progress = {},
                            std::stop_token stop = {});

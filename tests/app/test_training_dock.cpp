@@ -81,16 +81,16 @@ class TestTrainingDock : public QObject {
     QVERIFY(readModelJson(dir.filePath("a.json")).ok());
   }
 
-  // With early stopping the test part is the validation set: its MSE is drawn every epoch and
-  // the run may end on validation checks with the best-validation weights.
-  void earlyStoppingDrawsTheValidationCurve() {
+  // The held-out part of the estimation data is the validation set (issue 18): its MSE is drawn
+  // every epoch and the run may end on validation checks with the best-validation weights.
+  void theHeldOutPartDrawsTheValidationCurve() {
     TrainingDock dock;
     dock.setData(simulatorRecord(), "sim.csv");
     FitOptions o;
     o.hidden = {15};
     o.epochs = 200;
     dock.setOptions(o);
-    dock.setEarlyStopping(true);
+    dock.setHoldout(0.2);
     QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
     QVERIFY(dock.train());
     QVERIFY(finished.wait(60000));
@@ -99,6 +99,38 @@ class TestTrainingDock : public QObject {
     QCOMPARE(dock.plot()->validationGraph()->data()->size(), int(s.history.size()));
     QVERIFY(s.history.front().validationMse >= 0);
     if (s.reason == StopReason::ValidationChecks) QVERIFY(s.bestEpoch < s.epochs);
+  }
+
+  // Issue 18: training and the choice among restarts never see the test part. With the test
+  // half of the record poisoned (outputs of +-1e6: a data set holds no NaN), the dock trains the
+  // same model, to the bit, as on the clean record.
+  void theTestPartIsNeverSeenByTraining() {
+    const TimeSeries clean = simulatorRecord();
+    Eigen::VectorXd y = clean.y();
+    for (Eigen::Index k = y.size() / 2; k < y.size(); ++k)
+      y[k] = k % 2 ? 1e6 : -1e6;
+    const TimeSeries poisoned =
+        TimeSeries::create(clean.ts(), {{"u", "counts", clean.u()}}, {{"y", "rev/min", y}}).value();
+    FitOptions o;
+    o.hidden = {6};
+    o.epochs = 40;
+    o.restarts = 2;
+    o.holdout = 0.2;
+    std::vector<Eigen::VectorXd> weights;
+    for (const TimeSeries* data : {&clean, &poisoned}) {
+      TrainingDock dock;
+      dock.setData(*data, "sim.csv");
+      dock.setSplit(0.5);
+      dock.setOptions(o);
+      QCOMPARE(dock.holdout(), 0.2);
+      QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
+      QVERIFY(dock.train());
+      QVERIFY(finished.wait(60000));
+      QCOMPARE(finished.front().front().toBool(), true);
+      weights.push_back(dock.models().front().model->parameters());
+      QVERIFY(weights.back().allFinite());
+    }
+    QCOMPARE(weights[0], weights[1]);
   }
 
   void cancelStopsWithinAnEpoch() {

@@ -48,6 +48,33 @@ class TestCliTrain : public QObject {
     QCOMPARE((*model)->type(), std::string("narx-mlp"));
   }
 
+  // Issue 18: the hold-out (default 0.2 for the networks, 0 for ARX) and what the JSON says of it.
+  void theHoldOutDrivesTrainingAndIsReported() {
+    const QString out = dir_.filePath("held.json");
+    Run r = runCli({"train", "--data", data_, "--model", "mlp", "--hidden", "5", "--epochs", "60",
+                    "--restarts", "3", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(json["holdout"].toDouble(), 0.2);
+    QVERIFY(json["holdout_osa_mse"].toDouble() > 0);
+    QVERIFY(json["holdout_mpo_mse"].toDouble() >= json["holdout_osa_mse"].toDouble() * 0.5);
+    QVERIFY(json["selected_restart"].toInt() >= 0 && json["selected_restart"].toInt() < 3);
+    r = runCli({"train", "--data", data_, "--model", "mlp", "--hidden", "5", "--epochs", "20",
+                "--holdout", "0", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    json = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(json.contains("holdout_mpo_mse") && json["holdout_mpo_mse"].isNull());
+    QCOMPARE(json["holdout"].toDouble(), 0.0);
+    r = runCli({"train", "--data", data_, "--model", "arx", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["holdout"].toDouble(), 0.0);
+    for (const char* bad : {"1", "-0.1", "x"}) {
+      r = runCli({"train", "--data", data_, "--model", "mlp", "--holdout", bad, "--out", out});
+      QCOMPARE(r.exitCode, 2);
+      QVERIFY2(r.err.contains("--holdout"), r.err.constData());
+    }
+  }
+
   // ANFIS (issue 6): 2 gbell MFs on each of the 4 regressors, 16 rules: 24 premise and 80
   // consequent parameters; hybrid learning by default; the saved model validates.
   void anfisWithHybridLearning() {

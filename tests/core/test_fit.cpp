@@ -1,7 +1,9 @@
 // Fitting end to end (core/train/fit.h): a teacher network is re-learned, ARX is solved, runs
 // are deterministic and cancellable.
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/random.h"
 #include "model/narx_mlp.h"
@@ -169,6 +171,78 @@ class TestFit : public QObject {
     QVERIFY(fit.ok());
     QCOMPARE(fit->summary.reason, StopReason::Cancelled);
     QCOMPARE(fit->summary.epochs, 5);
+  }
+
+  // Issue 18: the hold-out is the last share of the estimation data; early stopping on it keeps
+  // the weights of the best held-out epoch exactly: the kept model's held-out MSE, recomputed
+  // here from the split and the model, is the least validation MSE the history recorded.
+  void earlyStoppingKeepsTheBestHeldOutEpoch() {
+    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
+    Random noise(5);
+    Eigen::VectorXd y = data.y();
+    for (Eigen::Index k = 0; k < y.size(); ++k)
+      y[k] += 0.05 * noise.uniform(-1, 1);  // noise to overfit, so that the checks stop it
+    data = TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {25};
+    o.epochs = 300;
+    o.holdout = 0.3;
+    Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const TrainingSummary& s = fit->summary;
+    double least = std::numeric_limits<double>::infinity();
+    int leastAt = -1;
+    for (const EpochRecord& e : s.history) {
+      QVERIFY(e.validationMse >= 0);  // every epoch is checked
+      if (e.validationMse < least) {
+        least = e.validationMse;
+        leastAt = e.epoch;
+      }
+    }
+    QCOMPARE(s.bestEpoch, leastAt);
+    const Result<HoldoutSplit> parts = splitHoldout(data, 0.3, 2);
+    QVERIFY(parts.ok());
+    QCOMPARE(parts->held.size(), Eigen::Index(150));
+    QCOMPARE(parts->train.size(), Eigen::Index(350));
+    QCOMPARE(parts->held.y()(0), data.y()(350));
+    // The history's validation MSE is in the network's normalised units: y scaled by 2 / span.
+    const Normalisation& n = fit->model->normalisation();
+    const double scale = n.outputs.front().gain();
+    const double held =
+        predictionMse(parts->held.y(), fit->model->predictOsa(parts->held), 2) * scale * scale;
+    QVERIFY2(std::abs(held - least) <= 1e-12 * least,
+             qPrintable(QString("held-out MSE %1, least recorded %2").arg(held).arg(least)));
+    QCOMPARE(fit->holdoutOsaMse,
+             predictionMse(parts->held.y(), fit->model->predictOsa(parts->held), 2));
+  }
+
+  // The restarts are chosen on the held-out free run: the kept start has the least score, and
+  // the score is the kept model's held-out free-run MSE.
+  void restartsAreChosenOnTheHeldOutFreeRun() {
+    const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 400);
+    FitOptions o;
+    o.structure = {1, 1, 1, 1};  // cannot fit exactly: the starts differ
+    o.hidden = {4};
+    o.epochs = 30;
+    o.restarts = 4;
+    o.holdout = 0.25;
+    Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    QCOMPARE(int(fit->startScores.size()), 4);
+    const auto least = std::min_element(fit->startScores.begin(), fit->startScores.end());
+    QCOMPARE(int(least - fit->startScores.begin()), fit->keptStart);
+    const HoldoutSplit parts = splitHoldout(data, 0.25, 1).value();
+    QCOMPARE(*least, predictionMse(parts.held.y(), fit->model->simulate(parts.held), 1));
+    QCOMPARE(fit->holdoutMpoMse, *least);
+    // A hold-out and a validation set together are refused; so is a share out of [0, 1).
+    QVERIFY(!fitModel(data, &data, o).ok());
+    o.holdout = 1.0;
+    QVERIFY(!fitModel(data, nullptr, o).ok());
+    o.holdout = 0.001;  // too few held-out samples for the lags
+    Result<FitResult> tiny = fitModel(data, nullptr, o);
+    QVERIFY(!tiny.ok());
+    QVERIFY2(tiny.message().find("holdout") != std::string::npos, tiny.message().c_str());
   }
 
   void arxIsSolvedAndOptionsAreChecked() {
