@@ -31,7 +31,11 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 default gbell) per regressor, trained by hybrid learning (default) or gd;
                 --ridge X regularises its least-squares consequents (default 1e-9; 1e-6 to
                 1e-4 for plant records whose regressors leave grid corners empty)
-  --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers
+  --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers; --hidden 0
+                an MLP without hidden layers (one linear neuron)
+  --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part
+                started from the least-squares fit, the network's output weights from zero,
+                trained together, so that no start is worse than the ARX model
   --algorithm   lm: Levenberg-Marquardt (default), gd: gradient descent, gda: adaptive rate,
                 hybrid: Jang's hybrid learning (ANFIS, its default)
   --lm-strategy trainlm: mu x10 / x0.1 as MATLAB's trainlm (default, the study's);
@@ -69,7 +73,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       {"data",      "validation",      "split", "model",  "ny",    "nu",       "nk",  "hidden",
        "algorithm", "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
        "segments",  "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout"},
-      {"json", "help", "satlin"}};
+      {"json", "help", "satlin", "linear"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor train: " << message << '\n';
@@ -139,13 +143,14 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       const std::string part = hidden->substr(start, comma - start);
       char* end = nullptr;
       const long n = std::strtol(part.c_str(), &end, 10);
-      if (part.empty() || *end != '\0' || n < 1 || n > 10000)
-        return usageError("--hidden: expected neuron counts like 15 or 10,5, got '" + *hidden +
-                          "'");
-      o.hidden.push_back(static_cast<int>(n));
+      if (part.empty() || *end != '\0' || n < 0 || n > 10000 || (n == 0 && *hidden != "0"))
+        return usageError("--hidden: expected neuron counts like 15 or 10,5 (0: none), got '" +
+                          *hidden + "'");
+      if (n > 0) o.hidden.push_back(static_cast<int>(n));
       start = comma + 1;
     }
   }
+  o.linear = args.flag("linear");
   o.saturatedOutput = args.flag("satlin");
   if (std::optional<std::string> mf = args.value("mf")) {
     std::optional<MembershipKind> k = parseMembershipKind(*mf);

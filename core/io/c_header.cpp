@@ -176,8 +176,9 @@ Body mlpBody(const NarxMlp& model) {
   const bool satlin = mlp.outputActivation() == OutputActivation::SatLin;
   Body b;
   b.description = "NARX multilayer perceptron (narx-mlp): " + describeLayers(hidden) + ", " +
-                  (satlin ? "satlin (clipped to [-1, 1])" : "purelin (linear)") +
-                  " output neuron, " + std::to_string(mlp.parameterCount()) +
+                  (satlin ? "satlin (clipped to [-1, 1])" : "purelin (linear)") + " output neuron" +
+                  (mlp.hasBypass() ? " with a linear bypass" : "") + ", " +
+                  std::to_string(mlp.parameterCount()) +
                   " parameters, working on the normalised regressor.";
   const double* p = mlp.parameters().data();
   std::ostringstream params, f;
@@ -217,6 +218,15 @@ Body mlpBody(const NarxMlp& model) {
         << "  for (int j = 0; j < " << inputs << "; ++j) z += @p_output_weights[j] * " << in
         << "[j];\n"
         << "  z += @p_output_bias[0];\n";
+      if (mlp.hasBypass()) {
+        const auto r = std::size_t(mlp.inputCount());
+        params << doubleArray(
+            "The linear bypass: each regressor's direct weight to the output "
+            "neuron.",
+            "@p_bypass_weights", std::to_string(r), numbers(p, r));
+        p += r;
+        f << "  for (int j = 0; j < " << r << "; ++j) z += @p_bypass_weights[j] * x[j];\n";
+      }
       if (satlin)
         f << "  return z < -1.0 ? -1.0 : (1.0 < z ? 1.0 : z); /* satlin */\n";
       else

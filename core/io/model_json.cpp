@@ -113,10 +113,11 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
     QJsonArray hidden;
     for (int h : mlp->mlp().hiddenSizes())
       hidden.append(h);
-    root.insert("network",
-                QJsonObject{{"hidden", hidden},
-                            {"hidden_activation", "tansig"},
-                            {"output", outputActivationName(mlp->mlp().outputActivation())}});
+    QJsonObject network{{"hidden", hidden},
+                        {"hidden_activation", "tansig"},
+                        {"output", outputActivationName(mlp->mlp().outputActivation())}};
+    if (mlp->mlp().hasBypass()) network.insert("bypass", true);
+    root.insert("network", network);
   } else if (const auto* elman = dynamic_cast<const ElmanModel*>(&model)) {
     root.insert("network", QJsonObject{{"hidden", elman->network().hiddenCount()},
                                        {"hidden_activation", "tansig"},
@@ -221,6 +222,12 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
         parseOutputActivation(network.value("output").toString().toStdString());
     if (!output) return r.fail("network.output", "must be \"linear\" or \"satlin\"");
     options.output = *output;
+    const QJsonValue bypass = network.value("bypass");
+    if (!bypass.isUndefined() && !bypass.isBool())
+      return r.fail("network.bypass", "must be true or false");
+    options.bypass = bypass.toBool(false);
+    if (options.bypass && options.hidden.empty())
+      return r.fail("network.bypass", "needs a hidden layer (without one the network is linear)");
     if (std::string e = options.validate(); !e.empty()) return r.fail("network", e);
     Mlp mlp(st.regressorSize(), options);
     if (mlp.parameterCount() != parameters->size()) {

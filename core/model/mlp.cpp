@@ -106,13 +106,18 @@ struct Mlp::Workspace {
 };
 
 Mlp::Mlp(int inputs, const MlpOptions& options)
-    : inputs_(inputs), hidden_(options.hidden), output_(options.output) {
+    : inputs_(inputs),
+      hidden_(options.hidden),
+      output_(options.output),
+      bypass_(options.bypass && !options.hidden.empty()) {
   assert(inputs >= 1 && options.validate().empty());
   Eigen::Index count = 0;
   for (int l = 0; l < layerCount(); ++l) {
     offsets_.push_back(count);
     count += static_cast<Eigen::Index>(layerSize(l)) * (layerInputs(l) + 1);
   }
+  bypassOffset_ = count;
+  if (bypass_) count += inputs_;
   parameters_ = Eigen::VectorXd::Zero(count);
   for (int n : hidden_)
     widest_ = std::max(widest_, n);
@@ -176,7 +181,10 @@ double Mlp::evaluate(const double* x) const {
     m = n;
   }
   const double* p = parameters_.data() + offsets_.back();
-  return activate(ConstVector(p, m).dot(ConstVector(in, m)) + p[m]);
+  double z = ConstVector(p, m).dot(ConstVector(in, m)) + p[m];
+  if (bypass_)
+    z += ConstVector(parameters_.data() + bypassOffset_, inputs_).dot(ConstVector(x, inputs_));
+  return activate(z);
 }
 
 Eigen::VectorXd Mlp::evaluate(const Eigen::MatrixXd& X) const {
@@ -226,12 +234,16 @@ double Mlp::gradients(const double* x, double* dw, double* dx) const {
   }
   const int m = layerInputs(hiddenLayers);
   const double* po = parameters_.data() + offsets_.back();
-  const double z = ConstVector(po, m).dot(ConstVector(in, m)) + po[m];
+  const ConstVector v(parameters_.data() + bypassOffset_, bypass_ ? inputs_ : 0);
+  double z = ConstVector(po, m).dot(ConstVector(in, m)) + po[m];
+  if (bypass_) z += v.dot(ConstVector(x, inputs_));
   const double y = activate(z);
   const double dOut = output_ == OutputActivation::SatLin && std::abs(z) > 1.0 ? 0.0 : 1.0;
-  // The output neuron's block.
+  // The output neuron's block, and the bypass's.
   Eigen::Map<Eigen::VectorXd>(dw + offsets_.back(), m) = dOut * ConstVector(in, m);
   dw[offsets_.back() + m] = dOut;
+  if (bypass_)
+    Eigen::Map<Eigen::VectorXd>(dw + bypassOffset_, inputs_) = dOut * ConstVector(x, inputs_);
   if (hiddenLayers == 0) {
     Eigen::Map<Eigen::VectorXd>(dx, inputs_) = dOut * ConstVector(po, inputs_);
     return y;
@@ -256,7 +268,10 @@ double Mlp::gradients(const double* x, double* dw, double* dx) const {
                                 n) = d;
     Eigen::Map<Eigen::VectorXd> back(l == 0 ? dx : below.data(), mi);
     back.noalias() = ConstWeights(p, n, mi).transpose() * d;
-    if (l == 0) break;
+    if (l == 0) {
+      if (bypass_) back += dOut * v;
+      break;
+    }
     const auto h = ConstVector(a[std::size_t(l - 1)], mi).array();
     back.array() *= 1.0 - h.square();
     std::copy(below.begin(), below.begin() + mi, delta.begin());
@@ -301,6 +316,8 @@ void Mlp::runBlock(const Eigen::MatrixXd& X, Eigen::Index first, Eigen::Index co
   auto z = ws.z.head(count);
   z.noalias() = layerInput(hiddenLayers) * ConstVector(po, m);
   z.array() += po[m];
+  if (bypass_)
+    z.noalias() += X.middleRows(first, count) * ConstVector(params + bypassOffset_, inputs_);
   for (Eigen::Index i = 0; i < count; ++i)
     out[i] = activate(z(i));
   if (J == nullptr) return;
@@ -315,6 +332,9 @@ void Mlp::runBlock(const Eigen::MatrixXd& X, Eigen::Index first, Eigen::Index co
     for (int q = 0; q < m; ++q)
       J->col(c0 + q).segment(row0, count) = dOut.cwiseProduct(in.col(q));
     J->col(c0 + m).segment(row0, count) = dOut;
+    for (int q = 0; bypass_ && q < inputs_; ++q)
+      J->col(bypassOffset_ + q).segment(row0, count) =
+          dOut.cwiseProduct(X.col(q).segment(first, count));
   }
   if (hiddenLayers == 0) return;
   // delta_l(i, p) = d out_i / d (net input of neuron p of layer l).

@@ -39,6 +39,11 @@ struct MlpOptions {
   std::vector<int> hidden{15};
   OutputActivation output = OutputActivation::Linear;
   MlpInit init = MlpInit::NguyenWidrow;
+  /// Direct weights from every input to the output neuron besides the hidden layers (MATLAB's
+  /// cascadeforwardnet input-output connection): z = w_o . h + b_o + v . x, so that the network
+  /// holds a linear (ARX) model exactly with w_o = 0. Without hidden layers the output neuron is
+  /// linear in x already, and the option adds nothing.
+  bool bypass = false;
 
   /// Empty when every hidden layer has 1 .. 10000 neurons, else a sentence naming the layer.
   std::string validate() const;
@@ -49,7 +54,7 @@ struct MlpOptions {
 /// n neurons fed by m values, first its n x m weights row by row (neuron-major: all m weights of
 /// neuron 0, then of neuron 1, ...), then its n biases. Layer l's block is n_l * (m_l + 1) long;
 /// the total is parameterCount(). E.g. 4 inputs, 15 hidden: W1 (15 x 4, 60 values), b1 (15),
-/// w_o (15), b_o (1) = 91 parameters.
+/// w_o (15), b_o (1) = 91 parameters. With a bypass, its inputCount() weights v come last (95).
 ///
 /// A value type; evaluate() and jacobian() are const and thread-safe.
 class Mlp {
@@ -68,13 +73,20 @@ class Mlp {
   /// 2 * 0.7 * S^(1/R) (tansig's active input range is [-2, 2]), and biases
   /// 2 * 0.7 * S^(1/R) * linspace(-1, 1, S)_i * sign(w_i1) (0 when S = 1); a Linear output gets
   /// uniform [-1, 1) weights and bias, as initnw falls back to rands; SatLin (active range
-  /// [-1, 1]) a row of length 0.7 and bias 0. Same seed, same network.
+  /// [-1, 1]) a row of length 0.7 and bias 0. A bypass starts at zero (the draws are those of the
+  /// same network without one). Same seed, same network.
   static Mlp create(int inputs, const MlpOptions& options, std::uint64_t seed);
 
   int inputCount() const { return inputs_; }
   /// Neurons of each hidden layer, input side first.
   const std::vector<int>& hiddenSizes() const { return hidden_; }
   OutputActivation outputActivation() const { return output_; }
+  /// Whether the inputs reach the output neuron directly too (MlpOptions::bypass with at least
+  /// one hidden layer); its weights start at bypassOffset().
+  bool hasBypass() const { return bypass_; }
+  Eigen::Index bypassOffset() const { return bypassOffset_; }
+  /// The offset of the output neuron's weights (then its bias) in parameters().
+  Eigen::Index outputOffset() const { return offsets_.back(); }
   Eigen::Index parameterCount() const { return parameters_.size(); }
 
   /// All weights and biases in the layout above.
@@ -116,6 +128,8 @@ class Mlp {
   int inputs_ = 1;
   std::vector<int> hidden_;
   OutputActivation output_ = OutputActivation::Linear;
+  bool bypass_ = false;
+  Eigen::Index bypassOffset_ = 0;  // start of the bypass weights (parameterCount() without one)
   Eigen::VectorXd parameters_;
   std::vector<Eigen::Index> offsets_;  // start of each layer's block in parameters_
   int widest_ = 1;                     // largest hidden layer (scratch size of evaluate)

@@ -66,7 +66,8 @@ std::optional<LmStrategy> parseLmStrategy(std::string_view name) {
 
 std::string FitOptions::validate() const {
   if (std::string e = structure.validate(); !e.empty()) return e;
-  if (hidden.empty()) return "hidden must name at least one layer";
+  if (hidden.empty() && model != ModelKind::Mlp)
+    return "hidden must name at least one layer (an MLP may have none: a linear neuron)";
   for (int h : hidden)
     if (h < 1) return "hidden layers need at least one neuron each";
   if (model == ModelKind::Elman && hidden.size() != 1)
@@ -87,6 +88,8 @@ std::string FitOptions::validate() const {
   } else if (algorithm == Algorithm::Hybrid) {
     return "hybrid learning is ANFIS's; the networks train by lm, gd or gda";
   }
+  if (linear && model != ModelKind::Mlp)
+    return "linear: the linear bypass is the NARX MLP's (--model mlp)";
   if (freeRunEpochs > 0 && model != ModelKind::Mlp)
     return "free-run epochs: only the NARX MLP trains on its free-run error";
   if (freeRunEpochs > 0 && structure.ny < 1)
@@ -154,6 +157,30 @@ std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries&
   return nullptr;
 }
 
+// The linear bypass's start: the ARX least-squares fit of the same regressors (on the same
+// normalisation, fitted by both on `estimation`) in the bypass weights and the output bias, the
+// output neuron's weights zero, so that the network is that ARX model. Without hidden layers the
+// output neuron itself takes the ARX coefficients.
+Status startFromArx(NarxMlp& model, const TimeSeries& estimation) {
+  Result<ArxModel> arx = ArxModel::fit(model.structure(), estimation);
+  if (!arx) return Error{"linear bypass: " + arx.message()};
+  const Eigen::VectorXd& c = arx->coefficients();  // [regressor coefficients, constant]
+  const Mlp& mlp = model.mlp();
+  const Eigen::Index r = mlp.inputCount();
+  Eigen::VectorXd w = mlp.parameters();
+  const Eigen::Index out = mlp.outputOffset();
+  const Eigen::Index fanIn = mlp.bypassOffset() - out - 1;  // the output neuron's inputs
+  if (mlp.hasBypass()) {
+    w.segment(out, fanIn).setZero();
+    w.segment(mlp.bypassOffset(), r) = c.head(r);
+  } else {
+    w.segment(out, r) = c.head(r);
+  }
+  w(out + fanIn) = c(r);
+  model.setParameters(w);
+  return {};
+}
+
 // `threads` for the trainer's row accumulation: 0 = all cores, 1 when restarts already run in
 // parallel (one per core).
 TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* validation,
@@ -186,10 +213,17 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     mlp.hidden = o.hidden;
     mlp.output = o.saturatedOutput ? OutputActivation::SatLin : OutputActivation::Linear;
     mlp.init = o.init;
+    mlp.bypass = o.linear;
     Result<NarxMlp> m = NarxMlp::create(o.structure, mlp, scaling, seed);
     if (!m) {
       start.error = m.message();
       return start;
+    }
+    if (o.linear) {
+      if (Status st = startFromArx(*m, estimation); !st) {
+        start.error = st.message();
+        return start;
+      }
     }
     start.model = std::make_unique<NarxMlp>(std::move(m).value());
   } else {

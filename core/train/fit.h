@@ -34,9 +34,13 @@ std::optional<LmStrategy> parseLmStrategy(std::string_view name);
 /// Everything `airmotor train` and the Training dock choose about a fit.
 struct FitOptions {
   ModelKind model = ModelKind::Mlp;
-  NarxStructure structure;                    ///< lags; `inputs` is taken from the data
-  std::vector<int> hidden{15};                ///< hidden layer sizes (Elman: the first one)
-  bool saturatedOutput = false;               ///< MLP output satlin instead of purelin
+  NarxStructure structure;       ///< lags; `inputs` is taken from the data
+  std::vector<int> hidden{15};   ///< hidden layer sizes (Elman: the first one)
+  bool saturatedOutput = false;  ///< MLP output satlin instead of purelin
+  /// MLP: a linear bypass, y = ARX(regressors) + MLP(regressors) (MlpOptions::bypass), the ARX
+  /// part started from the least-squares fit on the training data and the network's output
+  /// weights from zero, trained together: every start begins as the ARX model.
+  bool linear = false;
   MlpInit init = MlpInit::NguyenWidrow;       ///< MLP initial weights
   int mfs = 2;                                ///< ANFIS: membership functions per regressor
   MembershipKind mf = MembershipKind::GBell;  ///< ANFIS: their kind (grid partition)

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "common/random.h"
+#include "model/arx.h"
+#include "model/narx.h"
 #include "model/narx_mlp.h"
 #include "train/fit.h"
 
@@ -243,6 +245,54 @@ class TestFit : public QObject {
     Result<FitResult> tiny = fitModel(data, nullptr, o);
     QVERIFY(!tiny.ok());
     QVERIFY2(tiny.message().find("holdout") != std::string::npos, tiny.message().c_str());
+  }
+
+  // Issue 18, the linear bypass: without hidden neurons the network is the ARX model (its
+  // least-squares start is the optimum, so training leaves it there), to 1e-9; with hidden
+  // neurons every start begins as that ARX model (the first epoch's training error is ARX's).
+  void theLinearBypassStartsAsArx() {
+    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 400);
+    FitOptions arxOptions;
+    arxOptions.model = ModelKind::Arx;
+    arxOptions.structure = {2, 2, 1, 1};
+    const Result<FitResult> arx = fitModel(data, nullptr, arxOptions);
+    QVERIFY(arx.ok());
+    const Eigen::VectorXd arxFree = arx->model->simulate(data);
+    const Eigen::VectorXd arxOsa = arx->model->predictOsa(data);
+
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {};
+    o.linear = true;
+    o.epochs = 50;
+    const Result<FitResult> lin = fitModel(data, nullptr, o);
+    QVERIFY2(lin.ok(), lin.ok() ? "" : lin.message().c_str());
+    QCOMPARE(lin->model->parameterCount(), Eigen::Index(5));  // 4 regressors and the constant
+    const double scale = data.y().cwiseAbs().maxCoeff();
+    QVERIFY((lin->model->predictOsa(data) - arxOsa).cwiseAbs().maxCoeff() <= 1e-9 * scale);
+    QVERIFY((lin->model->simulate(data) - arxFree).cwiseAbs().maxCoeff() <= 1e-9 * scale);
+
+    o.hidden = {6};
+    o.epochs = 20;
+    o.restarts = 2;
+    const Result<FitResult> bypass = fitModel(data, nullptr, o);
+    QVERIFY2(bypass.ok(), bypass.ok() ? "" : bypass.message().c_str());
+    QCOMPARE(bypass->model->parameterCount(), Eigen::Index(6 * 5 + 6 + 1 + 4));
+    const double arxMse = bypass->summary.history.front().trainMse;  // epoch 0: the start
+    const auto& c = static_cast<const ArxModel&>(*arx->model).coefficients();
+    const Normalisation& n = arx->model->normalisation();
+    Eigen::MatrixXd X =
+        narxRegressors(o.structure, normalisedInputs(n, data), normalisedOutput(n, data));
+    const Eigen::VectorXd t = narxTargets(o.structure, normalisedOutput(n, data));
+    const double expected =
+        (X * c.head(4) + Eigen::VectorXd::Constant(X.rows(), c(4)) - t).squaredNorm() /
+        double(t.size());
+    QVERIFY2(std::abs(arxMse - expected) <= 1e-12 * expected,
+             qPrintable(QString("start MSE %1, ARX's %2").arg(arxMse).arg(expected)));
+    QVERIFY(bypass->summary.history.back().trainMse <= arxMse);
+    // Only the MLP has a bypass.
+    o.model = ModelKind::Elman;
+    QVERIFY(!fitModel(data, nullptr, o).ok());
   }
 
   void arxIsSolvedAndOptionsAreChecked() {

@@ -300,15 +300,20 @@ void TestMlp::jacobianMatchesFiniteDifferences_data() {
   QTest::addColumn<std::vector<int>>("hidden");
   QTest::addColumn<OutputActivation>("output");
   QTest::addColumn<int>("rows");
+  QTest::addColumn<bool>("bypass");
   const auto linear = OutputActivation::Linear;
   const auto satlin = OutputActivation::SatLin;
-  QTest::newRow("1-1-1") << 1 << std::vector<int>{1} << linear << 20;
-  QTest::newRow("4-15-1, across blocks") << 4 << std::vector<int>{15} << linear << 600;
-  QTest::newRow("3-linear neuron") << 3 << std::vector<int>{} << linear << 20;
-  QTest::newRow("3-5-4-1") << 3 << std::vector<int>{5, 4} << linear << 50;
-  QTest::newRow("2-3-6-2-1") << 2 << std::vector<int>{3, 6, 2} << linear << 50;
-  QTest::newRow("4-6-1 satlin") << 4 << std::vector<int>{6} << satlin << 300;
-  QTest::newRow("2-4-3-1 satlin") << 2 << std::vector<int>{4, 3} << satlin << 300;
+  QTest::newRow("1-1-1") << 1 << std::vector<int>{1} << linear << 20 << false;
+  QTest::newRow("4-15-1, across blocks") << 4 << std::vector<int>{15} << linear << 600 << false;
+  QTest::newRow("3-linear neuron") << 3 << std::vector<int>{} << linear << 20 << false;
+  QTest::newRow("3-5-4-1") << 3 << std::vector<int>{5, 4} << linear << 50 << false;
+  QTest::newRow("2-3-6-2-1") << 2 << std::vector<int>{3, 6, 2} << linear << 50 << false;
+  QTest::newRow("4-6-1 satlin") << 4 << std::vector<int>{6} << satlin << 300 << false;
+  QTest::newRow("2-4-3-1 satlin") << 2 << std::vector<int>{4, 3} << satlin << 300 << false;
+  // Issue 18: the linear bypass (direct input-to-output weights).
+  QTest::newRow("4-15-1 bypass, across blocks")
+      << 4 << std::vector<int>{15} << linear << 600 << true;
+  QTest::newRow("3-5-4-1 bypass") << 3 << std::vector<int>{5, 4} << linear << 50 << true;
 }
 
 void TestMlp::jacobianMatchesFiniteDifferences() {
@@ -316,9 +321,13 @@ void TestMlp::jacobianMatchesFiniteDifferences() {
   QFETCH(std::vector<int>, hidden);
   QFETCH(OutputActivation, output);
   QFETCH(int, rows);
+  QFETCH(bool, bypass);
   MlpOptions o = options(hidden, output);
   o.init = MlpInit::Initnw;  // larger weights: some satlin rows clip
+  o.bypass = bypass;
   Mlp mlp = Mlp::create(inputs, o, 21);
+  QCOMPARE(mlp.hasBypass(), bypass);
+  if (bypass) QVERIFY(mlp.parameters().tail(inputs).isZero(0.0));  // it starts at zero
   Random random(6);
   Eigen::VectorXd w = mlp.parameters();
   for (Eigen::Index j = 0; j < w.size(); ++j)
@@ -414,14 +423,23 @@ void TestMlp::singleRowGradientsMatchFiniteDifferences_data() {
   QTest::newRow("4-5-3-1") << std::vector<int>{5, 3} << OutputActivation::Linear;
   QTest::newRow("4-linear neuron") << std::vector<int>{} << OutputActivation::Linear;
   QTest::newRow("4-6-1 satlin") << std::vector<int>{6} << OutputActivation::SatLin;
+  QTest::newRow("4-5-3-1 bypass") << std::vector<int>{5, 3} << OutputActivation::Linear;
 }
 
 void TestMlp::singleRowGradientsMatchFiniteDifferences() {
   // d out / d w and d out / d x of one row, against central differences of evaluate().
   QFETCH(std::vector<int>, hidden);
   QFETCH(OutputActivation, output);
-  Mlp mlp = Mlp::create(4, options(hidden, output), 31);
+  MlpOptions o = options(hidden, output);
+  o.bypass = QString(QTest::currentDataTag()).contains("bypass");
+  Mlp mlp = Mlp::create(4, o, 31);
   Random random(9);
+  if (o.bypass) {  // nonzero bypass weights
+    Eigen::VectorXd w = mlp.parameters();
+    for (Eigen::Index j = mlp.bypassOffset(); j < w.size(); ++j)
+      w(j) = random.uniform(-1, 1);
+    mlp.setParameters(w);
+  }
   const Eigen::VectorXd x = randomMatrix(random, 4, 1);
   Eigen::VectorXd dw(mlp.parameterCount()), dx(4);
   const double y = mlp.gradients(x.data(), dw.data(), dx.data());

@@ -136,6 +136,13 @@ std::map<std::string, Case> cases() {
                           return fitted(d, o);
                         },
                         1};
+  c["mlp_linear_bypass_two_inputs"] = {[](const TimeSeries& d) {  // issue 18's --linear
+                                         FitOptions o = options(ModelKind::Mlp, lags(2, 2, 1, 2));
+                                         o.hidden = {4};
+                                         o.linear = true;
+                                         return fitted(d, o);
+                                       },
+                                       2};
   c["mlp_two_layers_satlin_nk2"] = {[](const TimeSeries& d) {
                                       FitOptions o = options(ModelKind::Mlp, lags(1, 2, 2, 2));
                                       o.hidden = {4, 3};

@@ -34,6 +34,14 @@ std::unique_ptr<Model> makeModel(const QString& type, const TimeSeries& data) {
     o.output = OutputActivation::SatLin;
     return std::make_unique<NarxMlp>(NarxMlp::create(st, o, scaling, 5).value());
   }
+  if (type == "narx-mlp bypass") {  // trained, so that the bypass weights are not zero
+    FitOptions o;
+    o.structure = st;
+    o.hidden = {3};
+    o.linear = true;
+    o.epochs = 5;
+    return std::move(fitModel(data, nullptr, o).value().model);
+  }
   if (type == "elman")
     return std::make_unique<ElmanModel>(ElmanModel::create(st, 4, scaling, 5).value());
   if (type == "anfis") {
@@ -58,6 +66,7 @@ class TestModelJson : public QObject {
   void roundTripPredictsIdentically_data() {
     QTest::addColumn<QString>("type");
     QTest::newRow("narx-mlp") << "narx-mlp";
+    QTest::newRow("narx-mlp with a linear bypass") << "narx-mlp bypass";
     QTest::newRow("elman") << "elman";
     QTest::newRow("arx") << "arx";
     QTest::newRow("anfis") << "anfis";
@@ -73,7 +82,7 @@ class TestModelJson : public QObject {
     QVERIFY(writeModelJson(path, *model, summary).ok());
     Result<std::unique_ptr<Model>> back = readModelJson(path);
     QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
-    QCOMPARE(QString::fromStdString((*back)->type()), type);
+    QCOMPARE(QString::fromStdString((*back)->type()), type.split(' ').front());
     QVERIFY((*back)->parameters() == model->parameters());  // bit for bit
     const TimeSeries other = record(200, 2);
     QVERIFY((*back)->predictOsa(other) == model->predictOsa(other));
