@@ -36,8 +36,11 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
   --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part
                 started from the least-squares fit, the network's output weights from zero,
                 trained together, so that no start is worse than the ARX model
-  --algorithm   lm: Levenberg-Marquardt (default), gd: gradient descent, gda: adaptive rate,
-                hybrid: Jang's hybrid learning (ANFIS, its default)
+  --algorithm   lm: Levenberg-Marquardt (default), br: Levenberg-Marquardt with Bayesian
+                regularisation (MATLAB's trainbr; the held-out part then watches but does not
+                stop it), gd: gradient descent, gda: adaptive rate, hybrid: Jang's hybrid
+                learning (ANFIS, its default)
+  --weight-decay L  lm: minimise SSE + L ||w||^2 (normalised units; default 0)
   --lm-strategy trainlm: mu x10 / x0.1 as MATLAB's trainlm (default, the study's);
                 trust-region: Moré's trust region as MINPACK (usually better minima)
   --init        MLP initial weights: nguyen-widrow (the 1990 paper's, default) or initnw
@@ -54,7 +57,8 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 free-run error; the test part is never seen. --holdout 0 trains on all of it
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
                 "osa_mse_test", "mpo_mse_test", "parameters", "holdout", "holdout_osa_mse",
-                "holdout_mpo_mse", "selected_restart"} (errors in output units^2; the
+                "holdout_mpo_mse", "selected_restart", "effective_parameters"} (errors in
+                output units^2; effective_parameters br's gamma, else null; the
                 hold-out's null without one; selected_restart counts from 0: seed + it)
 )";
 }
@@ -70,9 +74,10 @@ QJsonValue jsonMse(double mse) {
 
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{
-      {"data",      "validation",      "split", "model",  "ny",    "nu",       "nk",  "hidden",
-       "algorithm", "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
-       "segments",  "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout"},
+      {"data",        "validation",      "split", "model",  "ny",    "nu",       "nk",  "hidden",
+       "algorithm",   "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
+       "segments",    "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout",
+       "weight-decay"},
       {"json", "help", "satlin", "linear"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
@@ -101,7 +106,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       args.value("algorithm").value_or(o.model == ModelKind::Anfis ? "hybrid" : "lm");
   const std::optional<Algorithm> alg = parseAlgorithm(algorithm);
   if (!alg)
-    return usageError("--algorithm: expected lm, gd, gda or hybrid, got '" + algorithm + "'");
+    return usageError("--algorithm: expected lm, br, gd, gda or hybrid, got '" + algorithm + "'");
   o.algorithm = *alg;
   const std::string strategy = args.value("lm-strategy").value_or("trainlm");
   const std::optional<LmStrategy> lmStrategy = parseLmStrategy(strategy);
@@ -169,6 +174,10 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (!momentum || *momentum < 0 || *momentum >= 1)
     return usageError("--momentum: expected a number in [0, 1)");
   o.momentum = *momentum;
+  Result<double> decay = args.number("weight-decay", 0.0);
+  if (!decay || !(*decay >= 0.0) || !std::isfinite(*decay))
+    return usageError("--weight-decay: expected a number >= 0");
+  o.weightDecay = *decay;
   Result<double> ridge = args.number("ridge", o.ridge);
   if (!ridge || !(*ridge >= 0)) return usageError("--ridge: expected a number >= 0");
   o.ridge = *ridge;
@@ -220,6 +229,9 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                          {"holdout_osa_mse", jsonMse(fit->holdoutOsaMse)},
                          {"holdout_mpo_mse", jsonMse(fit->holdoutMpoMse)},
                          {"selected_restart", fit->keptStart},
+                         {"effective_parameters", fit->summary.effectiveParameters >= 0.0
+                                                      ? QJsonValue(fit->summary.effectiveParameters)
+                                                      : QJsonValue(QJsonValue::Null)},
                          {"out", QString::fromStdString(*outPath)}};
     out << QJsonDocument(o2).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {

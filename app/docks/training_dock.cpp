@@ -109,6 +109,8 @@ TrainingDock::TrainingDock(QWidget* parent)
                       algorithmCode(Algorithm::Lm, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Levenberg-Marquardt, trust region (MINPACK)"),
                       algorithmCode(Algorithm::Lm, LmStrategy::TrustRegion));
+  algorithm_->addItem(tr("Levenberg-Marquardt, Bayesian regularisation (trainbr)"),
+                      algorithmCode(Algorithm::Br, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Gradient descent"), algorithmCode(Algorithm::Gd, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Gradient descent, adaptive rate"),
                       algorithmCode(Algorithm::Gda, LmStrategy::Trainlm));
@@ -360,8 +362,8 @@ bool TrainingDock::train() {
   }
   if (thread_.joinable()) thread_.join();
   plot_->clear();
-  plot_->setStepLabel(o.algorithm == Algorithm::Lm       ? tr("mu")
-                      : o.algorithm == Algorithm::Hybrid ? tr("step size")
+  plot_->setStepLabel(o.algorithm == Algorithm::Lm || o.algorithm == Algorithm::Br ? tr("mu")
+                      : o.algorithm == Algorithm::Hybrid                           ? tr("step size")
                                                          : tr("learning rate"));
   {
     std::lock_guard lock(mutex_);

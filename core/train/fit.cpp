@@ -48,12 +48,15 @@ std::string_view algorithmName(Algorithm algorithm) {
       return "gda";
     case Algorithm::Hybrid:
       return "hybrid";
+    case Algorithm::Br:
+      return "br";
   }
   return "lm";
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::Lm, Algorithm::Gd, Algorithm::Gda, Algorithm::Hybrid})
+  for (Algorithm a :
+       {Algorithm::Lm, Algorithm::Gd, Algorithm::Gda, Algorithm::Hybrid, Algorithm::Br})
     if (algorithmName(a) == name) return a;
   return std::nullopt;
 }
@@ -76,6 +79,14 @@ std::string FitOptions::validate() const {
   if (restarts < 1) return "restarts must be at least 1";
   if (segments < 1) return "segments must be at least 1";
   if (freeRunEpochs < 0) return "freeRunEpochs must be >= 0";
+  if (!(weightDecay >= 0.0) || !std::isfinite(weightDecay))
+    return "weightDecay must be finite and >= 0";
+  if (weightDecay > 0.0 && algorithm != Algorithm::Lm)
+    return "weight decay is for Levenberg-Marquardt (lm); br chooses its own";
+  if (algorithm == Algorithm::Br && lmStrategy != LmStrategy::Trainlm)
+    return "br: Bayesian regularisation takes trainlm's damping, not the trust region";
+  if (weightDecay > 0.0 && lmStrategy != LmStrategy::Trainlm)
+    return "weight decay takes trainlm's damping, not the trust region";
   if (model == ModelKind::Anfis) {
     if (algorithm != Algorithm::Hybrid && algorithm != Algorithm::Gd)
       return "an ANFIS trains by hybrid learning (hybrid) or backpropagation (gd)";
@@ -86,7 +97,7 @@ std::string FitOptions::validate() const {
     if (subtractiveClustering && !(radius > 0.0 && radius <= 1.0))
       return "radius: the clustering radius is a share of the data range in (0, 1]";
   } else if (algorithm == Algorithm::Hybrid) {
-    return "hybrid learning is ANFIS's; the networks train by lm, gd or gda";
+    return "hybrid learning is ANFIS's; the networks train by lm, br, gd or gda";
   }
   if (linear && model != ModelKind::Mlp)
     return "linear: the linear bypass is the NARX MLP's (--model mlp)";
@@ -186,9 +197,11 @@ Status startFromArx(NarxMlp& model, const TimeSeries& estimation) {
 TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* validation,
                              const FitOptions& o, int epochs, int threads,
                              const ProgressCallback& progress, std::stop_token stop) {
-  if (o.algorithm == Algorithm::Lm) {
+  if (o.algorithm == Algorithm::Lm || o.algorithm == Algorithm::Br) {
     LevenbergMarquardtOptions lm;
     lm.strategy = o.lmStrategy;
+    lm.weightDecay = o.weightDecay;
+    lm.bayesian = o.algorithm == Algorithm::Br;
     lm.maxEpochs = epochs;
     lm.goal = o.goal;
     lm.threads = threads;

@@ -20,9 +20,10 @@
 namespace airmotor {
 
 enum class ModelKind { Mlp, Elman, Arx, Anfis };
-enum class Algorithm { Lm, Gd, Gda, Hybrid };
+/// Br: Levenberg-Marquardt with Bayesian regularisation (MATLAB's trainbr).
+enum class Algorithm { Lm, Gd, Gda, Hybrid, Br };
 
-/// "mlp", "elman", "arx", "anfis" / "lm", "gd", "gda", "hybrid" (the CLI's --model and
+/// "mlp", "elman", "arx", "anfis" / "lm", "gd", "gda", "hybrid", "br" (the CLI's --model and
 /// --algorithm).
 std::string_view modelKindName(ModelKind kind);
 std::optional<ModelKind> parseModelKind(std::string_view name);
@@ -55,7 +56,9 @@ struct FitOptions {
   Algorithm algorithm = Algorithm::Lm;
   LmStrategy lmStrategy = LmStrategy::Trainlm;  ///< how Levenberg-Marquardt damps its steps
   int epochs = 500;
-  double goal = 0.0;           ///< training MSE (normalised) at which to stop
+  double goal = 0.0;  ///< training MSE (normalised) at which to stop
+  /// Lm: weight decay lambda, minimising SSE + lambda ||w||^2 in normalised units (0 = none).
+  double weightDecay = 0.0;
   double learningRate = 0.01;  ///< gradient descent
   double momentum = 0.0;       ///< gradient descent
   int restarts = 1;            ///< independent starts from seeds seed, seed+1, ...; best kept

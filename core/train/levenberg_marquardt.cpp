@@ -33,6 +33,11 @@ std::string LevenbergMarquardtOptions::validate() const {
     return "stepTolerance must be finite and >= 0";
   if (blockRows < 1) return "blockRows must be at least 1, got " + std::to_string(blockRows);
   if (threads < 0) return "threads must be >= 0 (0 = automatic), got " + std::to_string(threads);
+  if (!(weightDecay >= 0.0) || !finite(weightDecay)) return "weightDecay must be finite and >= 0";
+  if ((bayesian || weightDecay > 0.0) && strategy != LmStrategy::Trainlm)
+    return "weight decay and Bayesian regularisation take the trainlm strategy";
+  if (bayesian && weightDecay > 0.0)
+    return "Bayesian regularisation chooses its own weight decay: give one or the other";
   return {};
 }
 
@@ -58,7 +63,30 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
     train.setParameters(w);
     return accumulator.normalProduct(train, d);
   };
-  const NormalProduct* refine = options.refineSteps ? &product : nullptr;
+  // The refinement is of the plain normal equations: not for the regularised ones.
+  const bool regularised = options.bayesian || options.weightDecay > 0.0;
+  const NormalProduct* refine = options.refineSteps && !regularised ? &product : nullptr;
+  // The objective F = beta SSE + alpha ||w||^2 (beta 1, alpha the weight decay, unless Bayesian).
+  double alpha = options.weightDecay, beta = 1.0, gamma = -1.0;
+  const auto objective = [&](double sse, const Eigen::VectorXd& at) {
+    return regularised ? beta * sse + alpha * at.squaredNorm() : sse;
+  };
+  // MacKay's re-estimation at w from its J'J and SSE (Foresee & Hagan's step 4).
+  const auto reestimate = [&](const Accumulation& at) {
+    const auto P = static_cast<double>(w.size());
+    Eigen::MatrixXd h = beta * at.jtj;
+    h.diagonal().array() += alpha;
+    const Eigen::LLT<Eigen::MatrixXd> hl(h);
+    if (alpha > 0.0 && hl.info() == Eigen::Success) {
+      const Eigen::MatrixXd inverse = hl.solve(Eigen::MatrixXd::Identity(h.rows(), h.cols()));
+      gamma = std::clamp(P - alpha * inverse.trace(), 0.0, P);
+    } else {
+      gamma = P;
+    }
+    const double ssw = w.squaredNorm();
+    if (ssw > 0.0) alpha = gamma / (2.0 * ssw);
+    if (at.sse > 0.0 && rows > gamma) beta = (rows - gamma) / (2.0 * at.sse);
+  };
   int epoch = 0;
   int evaluations = 1;  // the error at the initial parameters
   auto budgetSpent = [&] {
@@ -72,11 +100,17 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   // Every exit leaves both problems at the parameters kept: the best-validation ones when
   // there is a validation set, else the last accepted ones.
   auto end = [&](StopReason reason, std::string message) {
-    const bool best = validation && checks.bestEpoch() >= 0;
+    const bool best = validation && !options.bayesian && checks.bestEpoch() >= 0;
     const Eigen::VectorXd& kept = best ? checks.bestParameters() : w;
     train.setParameters(kept);
     if (validation) validation->setParameters(kept);
-    return log.finish(reason, std::move(message), best ? checks.bestEpoch() : epoch);
+    TrainingSummary s = log.finish(reason, std::move(message), best ? checks.bestEpoch() : epoch);
+    if (options.bayesian) {
+      s.effectiveParameters = gamma;
+      s.alpha = alpha;
+      s.beta = beta;
+    }
+    return s;
   };
   const std::string cancelled = "Training was cancelled.";
   // Validation MSE at `at`. A NaN is a (failing) value, so cancellation comes through the flag.
@@ -100,12 +134,23 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
     if (wasCancelled) return end(StopReason::Cancelled, cancelled);
     checks.observe(0, valMse, w);
   }
-  log.add({0, a.sse / rows, valMse, a.jtr.norm(), trustRegion ? 0.0 : damping.mu(), 0.0});
+  if (options.bayesian) {
+    // trainbr's start: gamma = P, then alpha and beta from it (alpha 0 at zero weights).
+    gamma = static_cast<double>(w.size());
+    const double ssw = w.squaredNorm();
+    alpha = ssw > 0.0 ? gamma / (2.0 * ssw) : 0.0;
+    beta = a.sse > 0.0 && rows > gamma ? (rows - gamma) / (2.0 * a.sse) : 1.0;
+  }
+  // The gradient of F / 2 (of SSE / 2 without regularisation).
+  const auto gradientOf = [&](const Accumulation& at) {
+    return regularised ? Eigen::VectorXd(beta * at.jtr + alpha * w) : at.jtr;
+  };
+  log.add({0, a.sse / rows, valMse, gradientOf(a).norm(), trustRegion ? 0.0 : damping.mu(), 0.0});
 
   Eigen::MatrixXd lhs;
   for (;;) {
     const double mse = a.sse / rows;
-    const double gradient = a.jtr.norm();
+    const double gradient = gradientOf(a).norm();
     if (stop.stop_requested()) return end(StopReason::Cancelled, cancelled);
     if (mse <= options.goal)
       return end(StopReason::Goal, "The training MSE " + formatValue(mse) + " reached the goal " +
@@ -118,7 +163,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
       return end(StopReason::MinGradient, "The gradient norm " + formatValue(gradient) +
                                               " fell to the minimum " +
                                               formatValue(options.minGradient) + ".");
-    if (validation && checks.exhausted())
+    if (validation && !options.bayesian && checks.exhausted())
       return end(StopReason::ValidationChecks,
                  "The validation error rose " + std::to_string(options.maxFail) +
                      " epochs in a row; the parameters of epoch " +
@@ -152,11 +197,16 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
       bool accepted = false;
       while (!damping.exhausted()) {
         if (stop.stop_requested()) return end(StopReason::Cancelled, cancelled);
-        lhs = a.jtj;
-        lhs.diagonal().array() += damping.mu();
+        if (regularised) {
+          lhs = beta * a.jtj;
+          lhs.diagonal().array() += alpha + damping.mu();
+        } else {
+          lhs = a.jtj;
+          lhs.diagonal().array() += damping.mu();
+        }
         const Eigen::LLT<Eigen::MatrixXd> llt(lhs);
         if (llt.info() == Eigen::Success) {
-          Eigen::VectorXd dx = llt.solve(-a.jtr);
+          Eigen::VectorXd dx = llt.solve(-gradientOf(a));
           if (refine && dx.allFinite()) refineStep(llt, a.jtr, damping.mu(), *refine, dx);
           if (dx.allFinite()) {
             trial = w + dx;
@@ -164,7 +214,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
             const Accumulation t = accumulator.accumulate(train, Accumulate::Sse, stop);
             if (t.cancelled) return end(StopReason::Cancelled, cancelled);
             ++evaluations;
-            if (std::isfinite(t.sse) && t.sse < a.sse) {
+            if (std::isfinite(t.sse) && objective(t.sse, trial) < objective(a.sse, w)) {
               accepted = true;
               damping.accepted();
               break;
@@ -196,8 +246,9 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
     w = std::move(trial);
     a = std::move(next);
     ++epoch;
+    if (options.bayesian) reestimate(a);
     if (validation) checks.observe(epoch, valMse, w);
-    log.add({epoch, a.sse / rows, valMse, a.jtr.norm(), currentMu(), 0.0});
+    log.add({epoch, a.sse / rows, valMse, gradientOf(a).norm(), currentMu(), 0.0});
   }
 }
 

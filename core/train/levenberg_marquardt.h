@@ -45,6 +45,15 @@ struct LevenbergMarquardtOptions {
   /// product with J (kept when it fits in RowAccumulator::kKeptJacobianBytes, else evaluated
   /// again) per step. Off: the plain normal equations, as MATLAB's trainlm solves them.
   bool refineSteps = true;
+  /// Weight decay lambda >= 0: minimise SSE + lambda ||w||^2 instead of the SSE (Trainlm only).
+  double weightDecay = 0.0;
+  /// Bayesian regularisation as MATLAB's trainbr (MacKay 1992, in the Gauss-Newton form of
+  /// Foresee & Hagan 1997; Trainlm only): minimise F = beta SSE + alpha ||w||^2, where after
+  /// every accepted step gamma = P - alpha tr((beta J'J + alpha I)^-1) (the effective number of
+  /// parameters), alpha = gamma / (2 ||w||^2) and beta = (N - gamma) / (2 SSE). Validation data
+  /// is then watched but stops nothing (the last parameters are kept, as trainbr's max_fail is
+  /// off by default).
+  bool bayesian = false;
 
   /// Empty when valid, else which option is wrong and why.
   std::string validate() const;

@@ -465,6 +465,11 @@ void appendTraining(TrainingSummary& merged, TrainingSummary next) {
   merged.seconds += next.seconds;
   merged.reason = next.reason;
   merged.message = std::move(next.message);
+  if (next.effectiveParameters >= 0.0) {  // the last part's regularisation holds
+    merged.effectiveParameters = next.effectiveParameters;
+    merged.alpha = next.alpha;
+    merged.beta = next.beta;
+  }
 }
 
 TrainingSummary trainInSegments(

@@ -48,6 +48,12 @@ struct TrainingSummary {
   int epochs = 0;
   int bestEpoch = 0;  ///< epoch whose weights were kept (best validation when there is one)
   double seconds = 0.0;
+  /// Bayesian regularisation (LevenbergMarquardtOptions::bayesian): the effective number of
+  /// parameters gamma and the hyperparameters alpha (weights) and beta (data) at the end; -1
+  /// otherwise.
+  double effectiveParameters = -1.0;
+  double alpha = -1.0;
+  double beta = -1.0;
   std::vector<EpochRecord> history;
 };
 

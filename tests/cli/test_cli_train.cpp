@@ -75,6 +75,26 @@ class TestCliTrain : public QObject {
     }
   }
 
+  // Issue 18: --algorithm br reports the effective number of parameters; --weight-decay is LM's.
+  void bayesianRegularisationAndWeightDecay() {
+    const QString out = dir_.filePath("br.json");
+    Run r = runCli({"train", "--data", data_, "--model", "mlp", "--hidden", "5", "--algorithm",
+                    "br", "--epochs", "50", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    const double gamma = json["effective_parameters"].toDouble();
+    QVERIFY2(gamma > 0 && gamma < json["parameters"].toDouble(), r.out.constData());
+    r = runCli({"train", "--data", data_, "--model", "mlp", "--hidden", "5", "--weight-decay",
+                "0.01", "--epochs", "20", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(QJsonDocument::fromJson(r.out).object()["effective_parameters"].isNull());
+    r = runCli({"train", "--data", data_, "--model", "mlp", "--algorithm", "br", "--lm-strategy",
+                "trust-region", "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    r = runCli({"train", "--data", data_, "--model", "mlp", "--weight-decay", "-1", "--out", out});
+    QCOMPARE(r.exitCode, 2);
+  }
+
   // ANFIS (issue 6): 2 gbell MFs on each of the 4 regressors, 16 rules: 24 premise and 80
   // consequent parameters; hybrid learning by default; the saved model validates.
   void anfisWithHybridLearning() {

@@ -87,6 +87,8 @@ class TestLevenbergMarquardt : public QObject {
   void sequentialProblemIsOneCall();
 
   void linearReachesNormalEquations();
+  void bayesianRegularisationReachesMacKaysFixedPoint();
+  void weightDecayReachesTheRidgeSolution();
   void nistCertified_data();
   void nistCertified();
   void rosenbrock();
@@ -439,6 +441,75 @@ void TestLevenbergMarquardt::linearReachesNormalEquations() {
            QByteArray::number(relativeError(p.parameters(), p.solution())).constData());
   // It ends because no step lowers the error any further, or the gradient vanished.
   QVERIFY(s.reason == StopReason::MaxMu || s.reason == StopReason::MinGradient);
+}
+
+// Issue 18: trainbr on a linear model, where the Gauss-Newton Hessian is exact and MacKay's
+// evidence framework has a closed form. At the end, with the final alpha and beta: the weights
+// are the posterior mode w = (beta A'A + alpha I)^-1 beta A'b, the effective number of
+// parameters is gamma = sum_i beta l_i / (beta l_i + alpha) over the eigenvalues l_i of A'A
+// (computed here by an independent symmetric eigensolver), and alpha = gamma / (2 ||w||^2),
+// beta = (N - gamma) / (2 SSE) hold.
+void TestLevenbergMarquardt::bayesianRegularisationReachesMacKaysFixedPoint() {
+  // b = A w_true + noise (pure noise would rightly drive alpha to infinity: no evidence of w).
+  const LinearProblem shape = randomLinear(40, 5, 3);
+  Random random(17);
+  Eigen::VectorXd truth(5);
+  truth << 1.0, -2.0, 0.5, 3.0, -1.0;
+  Eigen::VectorXd b = shape.a() * truth;
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+    b(i) += random.uniform(-0.5, 0.5);
+  LinearProblem p(shape.a(), b, Eigen::VectorXd::Zero(5));
+  LevenbergMarquardtOptions o = exactOptions();
+  o.bayesian = true;
+  o.maxEpochs = 2000;
+  const TrainingSummary s = trainLevenbergMarquardt(p, nullptr, o);
+  QVERIFY2(!trainingFailed(s.reason), s.message.c_str());
+  const double alpha = s.alpha, beta = s.beta, gamma = s.effectiveParameters;
+  qInfo("%s after %d epochs: alpha %.10g beta %.10g gamma %.10g", s.message.c_str(), s.epochs,
+        alpha, beta, gamma);
+  QVERIFY2(alpha > 0.0 && beta > 0.0 && gamma > 0.0 && gamma < 5.0,
+           qPrintable(QString("alpha %1 beta %2 gamma %3").arg(alpha).arg(beta).arg(gamma)));
+  const Eigen::MatrixXd ata = p.a().transpose() * p.a();
+  const Eigen::VectorXd l = symmetricEigen(ata).values;
+  double gammaTruth = 0.0;
+  for (Eigen::Index i = 0; i < l.size(); ++i)
+    gammaTruth += beta * l(i) / (beta * l(i) + alpha);
+  Eigen::MatrixXd h = beta * ata;
+  h.diagonal().array() += alpha;
+  const Eigen::VectorXd mode = solveSymmetric(h, beta * p.a().transpose() * p.b());
+  const Eigen::VectorXd w = p.parameters();
+  const double sse = (p.a() * w - p.b()).squaredNorm();
+  QVERIFY2(relativeError(w, mode) < 1e-7, qPrintable(QString::number(relativeError(w, mode))));
+  QVERIFY2(std::abs(gamma - gammaTruth) < 1e-7 * gammaTruth,
+           qPrintable(QString("gamma %1, MacKay's %2").arg(gamma).arg(gammaTruth)));
+  QVERIFY2(std::abs(alpha - gammaTruth / (2.0 * w.squaredNorm())) < 1e-6 * alpha,
+           qPrintable(QString::number(alpha)));
+  QVERIFY2(std::abs(beta - (40.0 - gammaTruth) / (2.0 * sse)) < 1e-6 * beta,
+           qPrintable(QString::number(beta)));
+  // Regularised: the weights are shrunk from the least-squares solution.
+  QVERIFY(w.norm() < p.solution().norm());
+  // Not with the trust region, and not together with a fixed weight decay.
+  o.strategy = LmStrategy::TrustRegion;
+  QVERIFY(!o.validate().empty());
+  o.strategy = LmStrategy::Trainlm;
+  o.weightDecay = 0.1;
+  QVERIFY(!o.validate().empty());
+}
+
+// A fixed weight decay lambda: the minimum of SSE + lambda ||w||^2 on a linear problem is the
+// ridge solution (A'A + lambda I)^-1 A'b.
+void TestLevenbergMarquardt::weightDecayReachesTheRidgeSolution() {
+  LinearProblem p = randomLinear(40, 5, 4);
+  LevenbergMarquardtOptions o = exactOptions();
+  o.weightDecay = 3.0;
+  const TrainingSummary s = trainLevenbergMarquardt(p, nullptr, o);
+  QVERIFY2(!trainingFailed(s.reason), s.message.c_str());
+  Eigen::MatrixXd h = p.a().transpose() * p.a();
+  h.diagonal().array() += 3.0;
+  const Eigen::VectorXd ridge = solveSymmetric(h, p.a().transpose() * p.b());
+  QVERIFY2(relativeError(p.parameters(), ridge) < 1e-8,
+           qPrintable(QString::number(relativeError(p.parameters(), ridge))));
+  QCOMPARE(s.effectiveParameters, -1.0);
 }
 
 void TestLevenbergMarquardt::nistCertified_data() {
