@@ -29,8 +29,10 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 elman: Elman recurrent network; arx: linear ARX by least squares;
                 anfis: first-order TSK ANFIS on a grid of --mfs membership functions (--mf,
                 default gbell) per regressor, trained by hybrid learning (default) or gd;
-                --ridge X regularises its least-squares consequents (default 1e-9; 1e-6 to
-                1e-4 for plant records whose regressors leave grid corners empty)
+                --ridge X regularises its least-squares consequents (default: the one of
+                1e-9, 1e-7, 1e-5, 1e-3, 1e-1 whose first fit free-runs best on the hold-out;
+                1e-9 without a hold-out); an ANFIS with more parameters than half the training
+                samples is refused unless --force (use --init subclust or fewer --mfs)
   --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers; --hidden 0
                 an MLP without hidden layers (one linear neuron)
   --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part
@@ -55,10 +57,12 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 0 for arx): it stops training where its error is least (the best epoch's
                 weights kept), is ANFIS's checking data, and picks among --restarts on its
                 free-run error; the test part is never seen. --holdout 0 trains on all of it
+  --progress    a line on stderr at most every second: epoch, training and held-out MSE,
+                elapsed time and an estimate of the time left
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
                 "osa_mse_test", "mpo_mse_test", "parameters", "holdout", "holdout_osa_mse",
-                "holdout_mpo_mse", "selected_restart", "effective_parameters"} (errors in
-                output units^2; effective_parameters br's gamma, else null; the
+                "holdout_mpo_mse", "selected_restart", "effective_parameters", "ridge"} (errors in
+                output units^2; effective_parameters br's gamma, ridge ANFIS's, else null; the
                 hold-out's null without one; selected_restart counts from 0: seed + it)
 )";
 }
@@ -78,7 +82,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
        "algorithm",   "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
        "segments",    "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout",
        "weight-decay"},
-      {"json", "help", "satlin", "linear"}};
+      {"json", "help", "satlin", "linear", "force", "progress"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor train: " << message << '\n';
@@ -181,6 +185,8 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   Result<double> ridge = args.number("ridge", o.ridge);
   if (!ridge || !(*ridge >= 0)) return usageError("--ridge: expected a number >= 0");
   o.ridge = *ridge;
+  o.autoRidge = !args.has("ridge");  // chosen on the hold-out unless given
+  o.force = args.flag("force");
   // The hold-out: the last share of the estimation part, for early stopping and the choice
   // among restarts; the test part stays unseen.
   Result<double> holdout = args.number("holdout", o.model == ModelKind::Arx ? 0.0 : 0.2);
@@ -197,7 +203,25 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (std::string e = o.validate(); !e.empty()) return usageError(e);
 
   const auto start = std::chrono::steady_clock::now();
-  Result<FitResult> fit = fitModel(parts->estimation, nullptr, o);
+  // --progress: a line on stderr at most every second (the first start's epochs).
+  ProgressCallback progress;
+  auto lastLine = start - std::chrono::seconds(1);
+  if (args.flag("progress")) {
+    progress = [&err, &lastLine, start, epochs = o.epochs](const EpochRecord& e) {
+      const auto now = std::chrono::steady_clock::now();
+      if (e.epoch < epochs && now - lastLine < std::chrono::seconds(1)) return;
+      lastLine = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      err << "airmotor train: epoch " << e.epoch << "/" << epochs << ", training MSE "
+          << e.trainMse;
+      if (e.validationMse >= 0) err << ", held-out MSE " << e.validationMse;
+      err << ", " << elapsed << " s";
+      if (e.epoch > 0 && e.epoch < epochs)
+        err << ", about " << elapsed / e.epoch * (epochs - e.epoch) << " s left at most";
+      err << std::endl;
+    };
+  }
+  Result<FitResult> fit = fitModel(parts->estimation, nullptr, o, progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!fit) return failure(fit.message());
@@ -229,6 +253,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                          {"holdout_osa_mse", jsonMse(fit->holdoutOsaMse)},
                          {"holdout_mpo_mse", jsonMse(fit->holdoutMpoMse)},
                          {"selected_restart", fit->keptStart},
+                         {"ridge", jsonMse(fit->ridge)},
                          {"effective_parameters", fit->summary.effectiveParameters >= 0.0
                                                       ? QJsonValue(fit->summary.effectiveParameters)
                                                       : QJsonValue(QJsonValue::Null)},

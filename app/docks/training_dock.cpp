@@ -284,6 +284,7 @@ FitOptions TrainingDock::options() const {
     o.mf = static_cast<MembershipKind>(mfKind_->currentData().toInt());
     o.restarts = 1;
     o.freeRunEpochs = 0;
+    o.autoRidge = true;  // the ridge chosen on the hold-out (train's default too)
   }
   return o;
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "model/arx.h"
@@ -339,12 +340,35 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
   const NarxStructure& s = o.structure;
   const Eigen::MatrixXd X = narxRegressors(s, estimation.inputMatrix(), estimation.y());
   const Eigen::VectorXd t = narxTargets(s, estimation.y());
-  Result<Anfis> anfis =
-      o.subtractiveClustering
-          ? Anfis::clustered(X, o.radius)
-          : Anfis::grid(std::vector<int>(std::size_t(s.regressorSize()), o.mfs), o.mf,
-                        X.colwise().minCoeff().transpose(), X.colwise().maxCoeff().transpose());
+  const std::vector<int> counts(std::size_t(s.regressorSize()), o.mfs);
+  // More parameters than half the samples is an interpolant, not a model: refused before the
+  // grid is built (a grid's size is known without building it).
+  const auto tooLarge = [&](long long rules, long long parameters) -> Status {
+    if (o.force || 2 * parameters <= t.size()) return {};
+    std::ostringstream msg;
+    msg << "The ANFIS has " << parameters << " parameters (" << rules << " rules) but only "
+        << t.size() << " training samples to fit them: more than half as many parameters as "
+        << "samples. Use --init subclust (one rule per cluster) or fewer membership functions "
+        << "(--mfs) or lags, or --force to fit it anyway.";
+    return Error{msg.str()};
+  };
+  if (!o.subtractiveClustering) {
+    Result<Anfis::Size> size = Anfis::gridSize(counts, o.mf, s.regressorSize());
+    if (!size) return size.error();
+    if (Status st = tooLarge(size->rules, size->premise + size->consequent); !st)
+      return Error{st.message()};
+  }
+  Result<Anfis> anfis = o.subtractiveClustering
+                            ? Anfis::clustered(X, o.radius)
+                            : Anfis::grid(counts, o.mf, X.colwise().minCoeff().transpose(),
+                                          X.colwise().maxCoeff().transpose());
   if (!anfis) return anfis.error();
+  if (o.subtractiveClustering) {
+    if (Status st = tooLarge(anfis->ruleCount(), static_cast<long long>(anfis->premiseCount() +
+                                                                        anfis->consequentCount()));
+        !st)
+      return Error{st.message()};
+  }
   Eigen::MatrixXd Xc;
   Eigen::VectorXd tc;
   if (validation) {
@@ -359,7 +383,24 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
   ao.goal = o.goal;
   ao.hybrid = o.algorithm == Algorithm::Hybrid;
   ao.ridge = o.ridge;
+  if (o.autoRidge && validation) {
+    // The ridge whose initial consequents free-run best on the checking data.
+    double best = std::numeric_limits<double>::infinity();
+    for (double ridge : {1e-9, 1e-7, 1e-5, 1e-3, 1e-1}) {
+      Anfis candidate = *anfis;
+      if (!refitConsequents(candidate, X, t, ridge)) continue;
+      Result<NarxAnfis> m = NarxAnfis::create(s, std::move(candidate));
+      if (!m) continue;
+      double mse = predictionMse(validation->y(), m->simulate(*validation), s.maxLag());
+      if (!std::isfinite(mse)) mse = std::numeric_limits<double>::infinity();
+      if (mse < best) {
+        best = mse;
+        ao.ridge = ridge;
+      }
+    }
+  }
   FitResult result;
+  result.ridge = ao.ridge;
   result.summary = trainAnfis(*anfis, X, t, validation ? &Xc : nullptr, validation ? &tc : nullptr,
                               ao, progress, stop);
   Result<NarxAnfis> model = NarxAnfis::create(s, std::move(anfis).value());

@@ -49,6 +49,13 @@ struct FitOptions {
   /// values (1e-6 .. 1e-4) tame the consequents of rules the data hardly reaches, at some cost
   /// in fit on well-covered data.
   double ridge = 1e-9;
+  /// ANFIS: choose the ridge from the data instead (ignoring `ridge`): with checking data (a
+  /// hold-out), the one of 1e-9, 1e-7, 1e-5, 1e-3, 1e-1 whose initial consequents give the least
+  /// free-run MSE on it; without, `ridge`. The CLI and the Training dock do this unless a ridge
+  /// is given.
+  bool autoRidge = false;
+  /// ANFIS: fit even when the parameters exceed half the training samples (else refused).
+  bool force = false;
   /// ANFIS: the initial structure, a grid partition (mfs per regressor) or subtractive clustering
   /// (one rule per cluster, `radius` a share of each regressor's range) for many regressors.
   bool subtractiveClustering = false;
@@ -91,6 +98,8 @@ struct FitResult {
   double holdoutMpoMse = std::numeric_limits<double>::quiet_NaN();
   /// Every start's free-run MSE on the hold-out (the restarts' scores), in start order.
   std::vector<double> startScores;
+  /// ANFIS: the ridge its consequents were fitted with (chosen, with autoRidge); NaN otherwise.
+  double ridge = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The estimation data split for a fit with a hold-out share: the first part is trained on,

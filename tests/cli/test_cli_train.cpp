@@ -95,6 +95,38 @@ class TestCliTrain : public QObject {
     QCOMPARE(r.exitCode, 2);
   }
 
+  // Issue 18: an ANFIS with more parameters than half the training samples is refused (exit 1,
+  // the way out named) unless --force; its ridge is chosen on the hold-out unless given;
+  // --progress reports on stderr.
+  void anfisRefusesNonsenseAndChoosesItsRidge() {
+    const QString out = dir_.filePath("big.json");
+    // 3 MFs on 4 regressors: 81 rules, 441 parameters; about 430 training samples.
+    Run r = runCli({"train", "--data", data_, "--model", "anfis", "--mfs", "3", "--epochs", "2",
+                    "--out", out});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("441 parameters") && r.err.contains("--init subclust") &&
+                 r.err.contains("--force"),
+             r.err.constData());
+    QVERIFY(!QFile::exists(out));
+    r = runCli({"train", "--data", data_, "--model", "anfis", "--mfs", "3", "--epochs", "2",
+                "--force", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["parameters"].toInt(), 441);
+    r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "5", "--progress",
+                "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const double ridge = QJsonDocument::fromJson(r.out).object()["ridge"].toDouble();
+    QVERIFY2(ridge == 1e-9 || ridge == 1e-7 || ridge == 1e-5 || ridge == 1e-3 || ridge == 1e-1,
+             r.out.constData());
+    QVERIFY2(r.err.contains("airmotor train: epoch 5/5, training MSE ") &&
+                 r.err.contains("held-out MSE"),
+             r.err.constData());
+    r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "5", "--ridge", "1e-6",
+                "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["ridge"].toDouble(), 1e-6);
+  }
+
   // ANFIS (issue 6): 2 gbell MFs on each of the 4 regressors, 16 rules: 24 premise and 80
   // consequent parameters; hybrid learning by default; the saved model validates.
   void anfisWithHybridLearning() {

@@ -8,7 +8,9 @@
 #include "common/random.h"
 #include "model/arx.h"
 #include "model/narx.h"
+#include "model/narx_anfis.h"
 #include "model/narx_mlp.h"
+#include "train/anfis_training.h"
 #include "train/fit.h"
 
 using namespace airmotor;
@@ -293,6 +295,54 @@ class TestFit : public QObject {
     // Only the MLP has a bypass.
     o.model = ModelKind::Elman;
     QVERIFY(!fitModel(data, nullptr, o).ok());
+  }
+
+  // Issue 18: the ANFIS ridge chosen from the data is the candidate whose first least-squares
+  // consequents (on the grid start) free-run best on the hold-out; and an ANFIS with more
+  // parameters than half the training samples is refused unless forced.
+  void anfisChoosesItsRidgeOnTheHoldOut() {
+    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 400);
+    FitOptions o;
+    o.model = ModelKind::Anfis;
+    o.algorithm = Algorithm::Hybrid;
+    o.structure = {2, 2, 1, 1};
+    o.mfs = 3;  // 81 rules, 441 parameters on 4 regressors: far too many for 280 samples
+    o.epochs = 1;
+    o.holdout = 0.3;
+    o.autoRidge = true;
+    Result<FitResult> refused = fitModel(data, nullptr, o);
+    QVERIFY(!refused.ok());
+    QVERIFY2(refused.message().find("--init subclust") != std::string::npos,
+             refused.message().c_str());
+    o.mfs = 2;  // 16 rules, 104 parameters
+    Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const HoldoutSplit parts = splitHoldout(data, 0.3, 2).value();
+    const NarxStructure& st = o.structure;
+    const Eigen::MatrixXd X = narxRegressors(st, parts.train.inputMatrix(), parts.train.y());
+    const Eigen::VectorXd t = narxTargets(st, parts.train.y());
+    double bestMse = std::numeric_limits<double>::infinity(), bestRidge = -1;
+    for (double ridge : {1e-9, 1e-7, 1e-5, 1e-3, 1e-1}) {
+      Anfis start =
+          Anfis::grid({2, 2, 2, 2}, MembershipKind::GBell, X.colwise().minCoeff().transpose(),
+                      X.colwise().maxCoeff().transpose())
+              .value();
+      QVERIFY(refitConsequents(start, X, t, ridge).ok());
+      const NarxAnfis m = NarxAnfis::create(st, std::move(start)).value();
+      const double mse = predictionMse(parts.held.y(), m.simulate(parts.held), 2);
+      if (mse < bestMse) {
+        bestMse = mse;
+        bestRidge = ridge;
+      }
+    }
+    qInfo("ridge chosen %g (free-run MSE %g on the hold-out)", bestRidge, bestMse);
+    QCOMPARE(fit->ridge, bestRidge);
+    o.autoRidge = false;
+    o.ridge = 1e-4;
+    QCOMPARE(fitModel(data, nullptr, o)->ridge, 1e-4);
+    o.mfs = 3;
+    o.force = true;
+    QVERIFY(fitModel(data, nullptr, o).ok());
   }
 
   void arxIsSolvedAndOptionsAreChecked() {
