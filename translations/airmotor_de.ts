@@ -144,7 +144,12 @@
         <translation>Einschrittprädiktion (OSA: gemessene Ausgänge in den Regressoren) und freie Simulation (MPO: die eigenen Ausgänge des Modells zurückgeführt) auf dem Schätz- und Testteil von %1. Die Fehler sind e = y - Prädiktion im Maßstab des Ausgangs.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Table 3: validation metrics</source>
         <translation>Tabelle 3: Validierungsmaße</translation>
     </message>
@@ -1191,7 +1196,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>außerhalb des Bands</translation>
     </message>
     <message numerus="yes">
-        <location line="+22"/>
+        <location line="+24"/>
         <source>: %n lag(s) out</source>
         <translation>
             <numerusform>: %n Verschiebung außerhalb</numerusform>
@@ -1588,7 +1593,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::HardwarePanel</name>
     <message>
-        <location filename="../app/docks/hardware_panel.cpp" line="+136"/>
+        <location filename="../app/docks/hardware_panel.cpp" line="+137"/>
         <source>Browse...</source>
         <translation>Durchsuchen...</translation>
     </message>
@@ -1794,7 +1799,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+66"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2106,7 +2111,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Es gibt ungespeicherte Arbeit vom %1 (die Workbench wurde ohne Speichern geschlossen oder unerwartet beendet). Wiederherstellen?</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>Recover records</source>
         <translation>Aufzeichnungen wiederherstellen</translation>
     </message>
@@ -2157,7 +2162,7 @@ Als Datensätze öffnen?</translation>
         <translation>Messung s&amp;toppen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-386"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-387"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2236,7 +2241,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-175"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-177"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -3181,17 +3186,12 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+49"/>
+        <location filename="../app/docks/training_dock.cpp" line="+48"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <source>Early stop on the test part</source>
-        <translation>Früher Abbruch (Testteil)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+15"/>
         <source>Train</source>
         <translation>Trainieren</translation>
     </message>
@@ -3276,22 +3276,22 @@ Als Datensätze öffnen?</translation>
         <translation>Höchstzahl der Trainingsepochen</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Trainings from different random initial weights; the best on the test part is kept</source>
-        <translation>Trainings aus verschiedenen zufälligen Startgewichten; das beste auf dem Testteil wird behalten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>Initialisiert die zufälligen Startgewichte, damit ein Training wiederholbar ist</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Stop when the error on the test part has not improved for a while, and keep the best weights</source>
-        <translation>Stoppen, wenn sich der Fehler auf dem Testteil eine Weile nicht verbessert hat, und die besten Gewichte behalten</translation>
+        <location line="-2"/>
+        <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
+        <translation>Trainings aus verschiedenen zufälligen Startgewichten; behalten wird das, dessen freie Simulation den zurückgehaltenen Teil am besten trifft</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
+        <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
+        <translation>Anteil des Schätzteils, der vom Training zurückgehalten wird (seine letzten Abtastwerte): Das Training stoppt, wenn sich der Fehler darauf eine Weile nicht verbessert hat, und behält die besten Gewichte; die Neustarts werden an seiner freien Simulation verglichen. Der Testteil wird nie verwendet. 0 = auf dem ganzen Schätzteil trainieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Train the model on the current data set (Ctrl+T)</source>
         <translation>Das Modell auf dem aktuellen Datensatz trainieren (Ctrl+T)</translation>
     </message>
@@ -3319,6 +3319,11 @@ Als Datensätze öffnen?</translation>
         <location line="+2"/>
         <source>Levenberg-Marquardt, trust region (MINPACK)</source>
         <translation>Levenberg-Marquardt, Trust-Region (MINPACK)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Bayesian regularisation (trainbr)</source>
+        <translation>Bayes-Regularisierung (trainbr)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3458,7 +3463,12 @@ Als Datensätze öffnen?</translation>
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+1"/>
+        <source>Hold-out share</source>
+        <translation>Hold-out-Anteil</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Trained models (double-click to rename):</source>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
@@ -3484,7 +3494,7 @@ Als Datensätze öffnen?</translation>
         <translation>Test auf %1; der ganze Datensatz dient der Schätzung.</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+95"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
@@ -3509,7 +3519,7 @@ Als Datensätze öffnen?</translation>
         <translation>Training...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+33"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>Epoche %1, Trainings-MSE %2, %3 s</translation>
     </message>
@@ -3638,7 +3648,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+40"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+44"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3703,7 +3713,7 @@ Als Datensätze öffnen?</translation>
         <translation>Validieren</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Share of the record that is the estimation part; the rest is test</source>
         <translation>Anteil der Aufzeichnung, der Schätzteil ist; der Rest ist Test</translation>
     </message>
@@ -3728,7 +3738,7 @@ Als Datensätze öffnen?</translation>
         <translation>Die angekreuzten Modelle auf dem Datensatz validieren (Einschritt und freie Simulation; Ctrl+Shift+V)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>Data</source>
         <translation>Daten</translation>
     </message>
@@ -3848,7 +3858,7 @@ Als Datensätze öffnen?</translation>
         <translation>Korrelationstests</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+30"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1 (%n Abtastwert)</numerusform>
@@ -3856,7 +3866,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+94"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
@@ -3882,7 +3892,17 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+29"/>
+        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
+        <translation>%1: Die freie Simulation ist auf dem Teil „%2“ DIVERGIERT (nicht endlich oder außerhalb des um seine Spannweite erweiterten Ausgangsbereichs des Schätzteils): Sie ist keine Prädiktion, und jeder Korrelationstest schlägt fehl.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
+        <translation>%1 ist INSTABIL: Ein Pol von A(q) liegt auf oder außerhalb des Einheitskreises (größter |Pol| %2).</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>y&apos;s unit</source>
         <translation>Einheit von y</translation>
     </message>
@@ -3892,7 +3912,8 @@ Als Datensätze öffnen?</translation>
         <translation>Fehler im Maßstab des Ausgangs: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, SSE und MSE in (%1)², RMSE und max |e| in %1; NDEI, Fit % und R² sind einheitenlos. Bestandene Tests: von den fünf Korrelationstests auf dem 95-%-Niveau.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-25"/>
+        <location line="+37"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>Schätzung</translation>
@@ -3900,35 +3921,41 @@ Als Datensätze öffnen?</translation>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+46"/>
+        <location line="+60"/>
         <source>OSA</source>
         <translation>Einschritt</translation>
     </message>
     <message>
-        <location line="-47"/>
+        <location line="-61"/>
         <location line="+2"/>
-        <location line="+45"/>
+        <location line="+59"/>
         <source>MPO</source>
         <translation>Frei (MPO)</translation>
     </message>
     <message>
-        <location line="-46"/>
+        <location line="-98"/>
+        <location line="+38"/>
         <location line="+1"/>
         <source>test</source>
         <translation>Test</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+28"/>
         <source>%1 of 5</source>
         <translation>%1 von 5</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-11"/>
         <source>diverged</source>
         <translation>divergiert</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+8"/>
+        <source>not computed</source>
+        <translation>nicht berechnet</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>

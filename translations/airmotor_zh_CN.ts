@@ -144,7 +144,12 @@
         <translation>在 %1 的辨识部分和测试部分上的一步预测（OSA：回归量中使用实测输出）与自由运行（MPO：反馈模型自身的输出）。误差 e = y - 预测值，以输出本身的量纲表示。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Table 3: validation metrics</source>
         <translation>表 3：验证指标</translation>
     </message>
@@ -1188,7 +1193,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>超出置信带</translation>
     </message>
     <message numerus="yes">
-        <location line="+22"/>
+        <location line="+24"/>
         <source>: %n lag(s) out</source>
         <translation>
             <numerusform>：%n 个滞后超出</numerusform>
@@ -1584,7 +1589,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::HardwarePanel</name>
     <message>
-        <location filename="../app/docks/hardware_panel.cpp" line="+136"/>
+        <location filename="../app/docks/hardware_panel.cpp" line="+137"/>
         <source>Browse...</source>
         <translation>浏览...</translation>
     </message>
@@ -1790,7 +1795,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+66"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2102,7 +2107,7 @@ Keep the samples they have?</source>
         <translation>存在 %1 的未保存工作（工作台未保存即关闭，或意外终止）。是否恢复？</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>Recover records</source>
         <translation>恢复记录</translation>
     </message>
@@ -2152,7 +2157,7 @@ Open them as data sets?</source>
         <translation>停止采集(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-386"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-387"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2231,7 +2236,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-175"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-177"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -3176,17 +3181,12 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+49"/>
+        <location filename="../app/docks/training_dock.cpp" line="+48"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <source>Early stop on the test part</source>
-        <translation>基于测试部分提前停止</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+15"/>
         <source>Train</source>
         <translation>训练</translation>
     </message>
@@ -3271,22 +3271,22 @@ Open them as data sets?</source>
         <translation>最大训练轮数</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Trainings from different random initial weights; the best on the test part is kept</source>
-        <translation>从不同的随机初始权值多次训练；保留在测试部分上最好的一次</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>随机初始权值的种子，使训练可以重复</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Stop when the error on the test part has not improved for a while, and keep the best weights</source>
-        <translation>当测试部分上的误差一段时间内没有改善时停止，并保留最佳权值</translation>
+        <location line="-2"/>
+        <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
+        <translation>从不同的随机初始权重多次训练；保留自由运行最贴合留出部分的那一次</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
+        <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
+        <translation>从训练中留出的辨识部分比例（其最后的样本）：当其上的误差一段时间未改善时停止训练并保留最佳权重，各次重启按其上的自由运行比较。从不使用测试部分。0 = 使用全部辨识部分训练</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Train the model on the current data set (Ctrl+T)</source>
         <translation>在当前数据集上训练模型（Ctrl+T）</translation>
     </message>
@@ -3314,6 +3314,11 @@ Open them as data sets?</source>
         <location line="+2"/>
         <source>Levenberg-Marquardt, trust region (MINPACK)</source>
         <translation>Levenberg-Marquardt，信赖域（MINPACK）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Bayesian regularisation (trainbr)</source>
+        <translation>贝叶斯正则化 (trainbr)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3453,7 +3458,12 @@ Open them as data sets?</source>
         <translation>随机种子</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+1"/>
+        <source>Hold-out share</source>
+        <translation>留出比例</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Trained models (double-click to rename):</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
@@ -3479,7 +3489,7 @@ Open them as data sets?</source>
         <translation>在 %1 上测试；整个数据集用于估计。</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+95"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
@@ -3504,7 +3514,7 @@ Open them as data sets?</source>
         <translation>正在训练...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+33"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>第 %1 轮，训练 MSE %2，%3 s</translation>
     </message>
@@ -3633,7 +3643,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+40"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+44"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3698,7 +3708,7 @@ Open them as data sets?</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Share of the record that is the estimation part; the rest is test</source>
         <translation>记录中作为辨识部分的比例；其余为测试部分</translation>
     </message>
@@ -3723,7 +3733,7 @@ Open them as data sets?</source>
         <translation>在数据集上验证勾选的模型（一步预测与自由运行；Ctrl+Shift+V）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>Data</source>
         <translation>数据</translation>
     </message>
@@ -3843,14 +3853,14 @@ Open them as data sets?</source>
         <translation>相关性检验</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+30"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1（%n 个样本）</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+94"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
@@ -3874,7 +3884,17 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+29"/>
+        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
+        <translation>%1：自由运行在%2部分已发散（非有限值，或超出辨识部分输出范围向两侧各扩展一个跨度后的区间）：它不是预测，所有相关性检验均不通过。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
+        <translation>%1 不稳定：A(q) 的一个极点位于单位圆上或单位圆外（最大 |极点| %2）。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>y&apos;s unit</source>
         <translation>y 的单位</translation>
     </message>
@@ -3884,7 +3904,8 @@ Open them as data sets?</source>
         <translation>误差以输出的量纲表示：IAE 单位为 %1·s，ITAE 为 %1·s²，ISE 为 (%1)²·s，SSE 和 MSE 为 (%1)²，RMSE 和 max |e| 为 %1；NDEI、拟合度 % 和 R² 无单位。通过的检验：在 95 % 置信水平下五项相关性检验中通过的项数。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-25"/>
+        <location line="+37"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>辨识</translation>
@@ -3892,35 +3913,41 @@ Open them as data sets?</source>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+46"/>
+        <location line="+60"/>
         <source>OSA</source>
         <translation>一步预测</translation>
     </message>
     <message>
-        <location line="-47"/>
+        <location line="-61"/>
         <location line="+2"/>
-        <location line="+45"/>
+        <location line="+59"/>
         <source>MPO</source>
         <translation>自由运行</translation>
     </message>
     <message>
-        <location line="-46"/>
+        <location line="-98"/>
+        <location line="+38"/>
         <location line="+1"/>
         <source>test</source>
         <translation>测试</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+28"/>
         <source>%1 of 5</source>
         <translation>%1 / 5</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-11"/>
         <source>diverged</source>
         <translation>已发散</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+8"/>
+        <source>not computed</source>
+        <translation>未计算</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>

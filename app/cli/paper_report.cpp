@@ -81,6 +81,7 @@ std::vector<ReportCell> metricsRow(const QString& model, const QString& kind,
 }
 
 QString verdict(const CorrelationTest& t) {
+  if (!t.failedBecause.empty()) return QStringLiteral("FAIL (diverged)");
   if (!t.notApplicable.empty()) return QStringLiteral("n/a");
   if (t.pass)
     return t.outside.empty() ? QStringLiteral("pass")
@@ -261,9 +262,23 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
     for (const Identified& id : models) {
       const SetValidation& s = test2 ? id.validation.test : id.validation.estimation;
       t.rows.push_back(metricsRow(id.label, QStringLiteral("OSA"), s.osa.metrics));
-      t.rows.push_back(metricsRow(id.label, QStringLiteral("MPO"), s.mpo.metrics));
+      t.rows.push_back(metricsRow(
+          id.label, s.mpo.diverged ? QStringLiteral("MPO (diverged)") : QStringLiteral("MPO"),
+          s.mpo.metrics));
     }
     doc.addTable(t);
+  }
+  // A free run that diverged is no prediction: said in words, not only marked in the tables.
+  for (const Identified& id : models) {
+    for (const auto& [half, s] : {std::pair{"estimation", &id.validation.estimation},
+                                  std::pair{"test", &id.validation.test}}) {
+      if (!s->mpo.diverged) continue;
+      doc.addParagraph(
+          QStringLiteral("Warning: the %1's free run diverged on the %2 half, so its "
+                         "MPO errors above are not those of a prediction and its "
+                         "correlation tests fail. %3")
+              .arg(id.label, QLatin1String(half), QString::fromStdString(s->mpo.verdict)));
+    }
   }
   {
     ReportTable t;

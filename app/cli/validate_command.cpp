@@ -3,6 +3,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <complex>
 #include <cstdio>
 
 #include "cli/args.h"
@@ -26,10 +27,14 @@ Runs the model one step ahead (OSA) and in free run (MPO) over the estimation pa
 SSE, MSE, RMSE, NDEI, fit %, R^2 and the largest error on the original output scale, and the five
 residual correlation tests of Billings & Voon (ee, ue, u2e, u2e2, eeu) at lags -L..L with the
 95 % band +-1.96/sqrt(N).
+A free run that is not finite or leaves the estimation part's output range widened by its span
+on either side has DIVERGED: it is no prediction, and its correlation tests fail. An ARX model
+also reports its poles (the roots of A(q)) and whether it is stable (every |pole| < 1).
   --lags L          correlation lags (default 20)
   --skip N          leave out N samples after the model's initial conditions
   --residuals FILE  write t,set,u,y,osa,mpo,e_osa,e_mpo
-  --json            print {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}
+  --json            print {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, M with
+                    "diverged" (and "verdict"); ARX adds "poles": [{"re", "im"}] and "stable"
 )";
 }
 
@@ -38,7 +43,7 @@ namespace {
 void printPrediction(std::ostream& out, const char* set, const char* kind,
                      const PredictionValidation& p) {
   if (!p.ok()) {
-    out << set << ' ' << kind << ": " << p.error << '\n';
+    out << set << ' ' << kind << ": " << (p.diverged ? "DIVERGED: " : "") << p.error << '\n';
     return;
   }
   const ErrorMetrics& m = p.metrics;
@@ -57,6 +62,25 @@ void printPrediction(std::ostream& out, const char* set, const char* kind,
     if (!t.outside.empty()) out << " (" << t.outside.size() << " lags out)";
   }
   out << '\n';
+  if (p.diverged) out << "           DIVERGED: " << p.verdict << " Every correlation test fails.\n";
+}
+
+// "poles of A(q): 1.2 0.5+0.3i 0.5-0.3i: UNSTABLE: <sentence>" or "...: stable (every |pole| < 1)".
+void printPoles(std::ostream& out, const PoleVerdict& v) {
+  out << "poles of A(q):";
+  if (v.poles.empty()) out << " none (ny = 0)";
+  char number[96];
+  for (const std::complex<double>& z : v.poles) {
+    if (z.imag() == 0.0)
+      std::snprintf(number, sizeof number, " %.6g", z.real());
+    else
+      std::snprintf(number, sizeof number, " %.6g%+.6gi", z.real(), z.imag());
+    out << number;
+  }
+  if (v.stable)
+    out << ": stable (every |pole| < 1)\n";
+  else
+    out << ": UNSTABLE: " << v.verdict << '\n';
 }
 
 }  // namespace
@@ -114,6 +138,7 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
     printPrediction(out, "estimation", "MPO", v->estimation.mpo);
     printPrediction(out, "test", "OSA", v->test.osa);
     printPrediction(out, "test", "MPO", v->test.mpo);
+    if (v->poles) printPoles(out, *v->poles);
   }
   return kSuccess;
 }

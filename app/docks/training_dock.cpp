@@ -109,7 +109,7 @@ TrainingDock::TrainingDock(QWidget* parent)
                       algorithmCode(Algorithm::Lm, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Levenberg-Marquardt, trust region (MINPACK)"),
                       algorithmCode(Algorithm::Lm, LmStrategy::TrustRegion));
-  algorithm_->addItem(tr("Levenberg-Marquardt, Bayesian regularisation (trainbr)"),
+  algorithm_->addItem(tr("Bayesian regularisation (trainbr)"),
                       algorithmCode(Algorithm::Br, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Gradient descent"), algorithmCode(Algorithm::Gd, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Gradient descent, adaptive rate"),

@@ -2,10 +2,12 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QColor>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFont>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -18,7 +20,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "io/model_json.h"
@@ -101,6 +105,7 @@ ValidationDock::ValidationDock(QWidget* parent)
       load_(new QPushButton(tr("Load model..."))),
       run_(new QPushButton(tr("Validate"))),
       status_(new QLabel),
+      warning_(new QLabel),
       tabs_(new QTabWidget),
       osaPlot_(new OverlayPlot),
       mpoPlot_(new OverlayPlot),
@@ -122,6 +127,12 @@ ValidationDock::ValidationDock(QWidget* parent)
       tr("Validate the ticked models on the data set (OSA and free run; Ctrl+Shift+V)"));
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warning_->setWordWrap(true);
+  warning_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warning_->setStyleSheet(
+      QStringLiteral("QLabel { color: white; background: #b01818; "
+                     "font-weight: bold; padding: 4px; border-radius: 3px; }"));
+  warning_->hide();
 
   auto* form = new QFormLayout;
   form->addRow(tr("Data"), dataLabel_);
@@ -201,6 +212,7 @@ ValidationDock::ValidationDock(QWidget* parent)
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addWidget(status_);
+  layout->addWidget(warning_);
   layout->addWidget(tabs_, 1);
   layout->addStretch(0);
 
@@ -249,6 +261,7 @@ bool ValidationDock::clearModels() {
   models_.clear();
   list_->clear();
   outcomes_.clear();
+  fillWarnings();
   table_->setSortingEnabled(false);
   table_->setRowCount(0);
   osaPlot_->clear();
@@ -295,6 +308,10 @@ bool ValidationDock::isRunning() const {
 
 QString ValidationDock::statusText() const {
   return status_->text();
+}
+
+bool ValidationDock::warningShown() const {
+  return !warning_->isHidden();
 }
 
 bool ValidationDock::restore(const QStringList& names, double split, int lags) {
@@ -365,6 +382,7 @@ void ValidationDock::finish() {
       problems.isEmpty()
           ? tr("Validated %n model(s) on %1.", nullptr, int(outcomes_.size())).arg(dataName_)
           : problems.join(QLatin1Char('\n')));
+  fillWarnings();
   fillTable();
   fillOverlays();
   {
@@ -378,6 +396,35 @@ void ValidationDock::finish() {
   for (const Outcome& o : outcomes_)
     ok = ok && o.result.ok();
   emit validationFinished(ok);
+}
+
+void ValidationDock::fillWarnings() {
+  warnings_.clear();
+  for (const Outcome& o : outcomes_) {
+    if (!o.result) continue;
+    const struct {
+      const char* part;
+      const PredictionValidation* p;
+    } runs[] = {{QT_TR_NOOP("estimation"), &o.result->estimation.mpo},
+                {QT_TR_NOOP("test"), &o.result->test.mpo}};
+    for (const auto& r : runs) {
+      if (!r.p->diverged) continue;
+      warnings_ << tr("%1: the free run DIVERGED on the %2 part (not finite, or outside the "
+                      "estimation output's range widened by its span): it is no prediction, and "
+                      "every correlation test fails.")
+                       .arg(o.name, tr(r.part));
+    }
+    if (o.result->poles && !o.result->poles->stable) {
+      double largest = 0.0;
+      for (const std::complex<double>& z : o.result->poles->poles)
+        largest = std::max(largest, std::abs(z));
+      warnings_ << tr("%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle "
+                      "(largest |pole| %2).")
+                       .arg(o.name, QString::number(largest, 'g', 4));
+    }
+  }
+  warning_->setText(warnings_.join(QLatin1Char('\n')));
+  warning_->setVisible(!warnings_.isEmpty());
 }
 
 void ValidationDock::fillTable() {
@@ -412,8 +459,22 @@ void ValidationDock::fillTable() {
       int passed = 0;
       for (const CorrelationTest& t : r.p->tests.tests)
         passed += r.p->ok() && t.pass && t.notApplicable.empty();
-      auto* verdict = new QTableWidgetItem(r.p->ok() ? tr("%1 of 5").arg(passed) : tr("diverged"));
-      verdict->setToolTip(QString::fromStdString(r.p->error));
+      QTableWidgetItem* verdict = nullptr;
+      if (r.p->diverged) {
+        // A red badge: the numbers of this row are not those of a prediction.
+        verdict = new QTableWidgetItem(tr("diverged"));
+        verdict->setBackground(QColor(176, 24, 24));
+        verdict->setForeground(Qt::white);
+        QFont bold = verdict->font();
+        bold.setBold(true);
+        verdict->setFont(bold);
+        verdict->setToolTip(QString::fromStdString(r.p->verdict));
+      } else if (!r.p->ok()) {
+        verdict = new QTableWidgetItem(tr("not computed"));
+        verdict->setToolTip(QString::fromStdString(r.p->error));
+      } else {
+        verdict = new QTableWidgetItem(tr("%1 of 5").arg(passed));
+      }
       table_->setItem(row, column, verdict);
     }
   }

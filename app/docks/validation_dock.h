@@ -33,7 +33,9 @@ class OverlayPlot;
 /// test parts (OSA and free run, on a worker thread), and shows the measured output against
 /// both predictions with the split marked, the metrics of every model in one sortable table
 /// (the study's Table 2; copy as text or CSV) and the five correlation tests of a chosen model
-/// and residual as stem plots with the 95 % band and a pass/fail badge each.
+/// and residual as stem plots with the 95 % band and a pass/fail badge each. A free run that
+/// diverged (validate/validation.h) gets a red "diverged" badge in the table, and it and an
+/// unstable ARX model are named in a red warning under the status line.
 class ValidationDock : public QWidget {
   Q_OBJECT
 
@@ -70,6 +72,12 @@ class ValidationDock : public QWidget {
   int validatedLags() const { return validatedLags_; }
   bool isRunning() const;
   QString statusText() const;
+  /// The last validation's warnings, one sentence each, translated: every free run that
+  /// diverged (model and part) and every unstable ARX model (its largest |pole|). Empty when
+  /// there is nothing to warn of; the dock shows them in red under the status line.
+  QStringList warnings() const { return warnings_; }
+  /// Whether the red warning is shown (not hidden), for tests.
+  bool warningShown() const;
 
   /// The metrics table as lines of cells separated by `separator` ('\t' or ','), header first.
   QString tableText(QChar separator) const;
@@ -113,6 +121,7 @@ class ValidationDock : public QWidget {
     Result<ModelValidation> result = Error{""};
   };
   void finish();
+  void fillWarnings();
   void fillTable();
   void fillOverlays();
   void loadModelInteractively();
@@ -135,6 +144,8 @@ class ValidationDock : public QWidget {
   QPushButton* load_;
   QPushButton* run_;
   QLabel* status_;
+  QLabel* warning_;  // red, hidden when warnings_ is empty
+  QStringList warnings_;
   QTabWidget* tabs_;
   OverlayPlot* osaPlot_;
   OverlayPlot* mpoPlot_;

@@ -159,6 +159,9 @@ void addValidation(ReportDocument& doc, MainWindow& window) {
                "model's own outputs fed back) on the estimation and test parts of %1. Errors are "
                "e = y - prediction on the output's own scale.")
           .arg(window.currentDataName()));
+  // Diverged free runs and unstable models, said before the numbers that they invalidate.
+  for (const QString& warning : v->warnings())
+    doc.addParagraph(Text::tr("Warning: %1").arg(warning));
   // The first three columns name the model, the part and the prediction; the metrics follow.
   addWideTable(doc, *v->table(), Text::tr("Table 3: validation metrics"), 3, 6);
   doc.addFigure({v->osaPlot()->customPlot()},

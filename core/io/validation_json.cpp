@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QSaveFile>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <string>
 #include <tuple>
@@ -32,7 +33,17 @@ QJsonObject testToJson(const CorrelationTest& test) {
                 {"limit", jsonNumber(test.limit)}};
   if (!test.notApplicable.empty())
     o.insert("not_applicable", QString::fromStdString(test.notApplicable));
+  if (!test.failedBecause.empty()) o.insert("reason", QString::fromStdString(test.failedBecause));
   return o;
+}
+
+QJsonObject testsToJson(const CorrelationSuite& suite) {
+  QJsonObject tests;
+  for (const CorrelationTest& t : suite.tests)
+    tests.insert(QString::fromUtf8(correlationKindName(t.kind).data(),
+                                   static_cast<qsizetype>(correlationKindName(t.kind).size())),
+                 testToJson(t));
+  return tests;
 }
 
 QJsonObject setToJson(const SetValidation& set) {
@@ -42,30 +53,44 @@ QJsonObject setToJson(const SetValidation& set) {
 }  // namespace
 
 QJsonObject predictionToJson(const PredictionValidation& p) {
-  if (!p.ok()) return {{"error", QString::fromStdString(p.error)}};
+  if (!p.ok()) {
+    QJsonObject o{{"error", QString::fromStdString(p.error)}, {"diverged", p.diverged}};
+    if (p.diverged) {
+      o.insert("verdict", QString::fromStdString(p.verdict));
+      o.insert("tests", testsToJson(p.tests));
+    }
+    return o;
+  }
   const ErrorMetrics& m = p.metrics;
-  QJsonObject tests;
-  for (const CorrelationTest& t : p.tests.tests)
-    tests.insert(QString::fromUtf8(correlationKindName(t.kind).data(),
-                                   static_cast<qsizetype>(correlationKindName(t.kind).size())),
-                 testToJson(t));
-  return {{"n", static_cast<double>(m.n)},
-          {"itae", jsonNumber(m.itae)},
-          {"iae", jsonNumber(m.iae)},
-          {"ise", jsonNumber(m.ise)},
-          {"sse", jsonNumber(m.sse)},
-          {"mse", jsonNumber(m.mse)},
-          {"rmse", jsonNumber(m.rmse)},
-          {"ndei", jsonNumber(m.ndei)},
-          {"fit_percent", jsonNumber(m.fitPercent)},
-          {"r2", jsonNumber(m.r2)},
-          {"max_abs_error", jsonNumber(m.maxAbsError)},
-          {"tests", tests}};
+  QJsonObject o{{"n", static_cast<double>(m.n)},
+                {"itae", jsonNumber(m.itae)},
+                {"iae", jsonNumber(m.iae)},
+                {"ise", jsonNumber(m.ise)},
+                {"sse", jsonNumber(m.sse)},
+                {"mse", jsonNumber(m.mse)},
+                {"rmse", jsonNumber(m.rmse)},
+                {"ndei", jsonNumber(m.ndei)},
+                {"fit_percent", jsonNumber(m.fitPercent)},
+                {"r2", jsonNumber(m.r2)},
+                {"max_abs_error", jsonNumber(m.maxAbsError)},
+                {"tests", testsToJson(p.tests)},
+                {"diverged", p.diverged}};
+  if (p.diverged) o.insert("verdict", QString::fromStdString(p.verdict));
+  return o;
 }
 
 QJsonObject validationToJson(const ModelValidation& v) {
-  return {
+  QJsonObject o{
       {"sets", QJsonObject{{"estimation", setToJson(v.estimation)}, {"test", setToJson(v.test)}}}};
+  if (v.poles) {
+    QJsonArray poles;
+    for (const std::complex<double>& z : v.poles->poles)
+      poles.append(QJsonObject{{"re", jsonNumber(z.real())}, {"im", jsonNumber(z.imag())}});
+    o.insert("poles", poles);
+    o.insert("stable", v.poles->stable);
+    if (!v.poles->stable) o.insert("stability", QString::fromStdString(v.poles->verdict));
+  }
+  return o;
 }
 
 Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, const TimeSeries& test,

@@ -12,14 +12,20 @@
 namespace airmotor {
 
 /// {"n", "itae", "iae", "ise", "sse", "mse", "rmse", "ndei", "fit_percent", "r2",
-/// "max_abs_error", "tests": {"ee", "ue", "u2e", "u2e2", "eeu"}} of one prediction; each test
-/// {"lags", "values", "band", "pass", "outside", "allowed_outside", "limit"} (plus
-/// "not_applicable" with the reason when it could not be computed; the verdict rule is in
-/// docs/validation.md). A prediction that diverged gives {"error": sentence} instead.
-/// Non-finite numbers (ndei of a constant output) are written as null.
+/// "max_abs_error", "tests": {"ee", "ue", "u2e", "u2e2", "eeu"}, "diverged"} of one prediction;
+/// each test {"lags", "values", "band", "pass", "outside", "allowed_outside", "limit"} (plus
+/// "not_applicable" with the reason when it could not be computed, and "reason" when it was
+/// failed whatever its values; the verdict rules are in docs/validation.md). "diverged" is the
+/// verdict of PredictionValidation (true: the prediction is none, every test has "pass": false
+/// and a "reason"), with "verdict", a sentence, when true. A prediction that is not finite gives
+/// {"error": sentence, "diverged": true, "verdict": sentence, "tests": {...}} instead (the tests
+/// without values); any other failure {"error": sentence, "diverged": false}. Non-finite numbers
+/// (ndei of a constant output) are written as null.
 QJsonObject predictionToJson(const PredictionValidation& prediction);
 
-/// {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}.
+/// {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, and for an ARX model
+/// (ModelValidation::poles) "poles": [{"re": x, "im": y}, ...] (by decreasing magnitude; [] for
+/// ny = 0), "stable": every |pole| < 1, and when not stable "stability", a sentence.
 QJsonObject validationToJson(const ModelValidation& validation);
 
 /// Writes the columns t,set,u,y,osa,mpo,e_osa,e_mpo for every sample of both parts (t each

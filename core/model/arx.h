@@ -2,8 +2,10 @@
 // The linear ARX model, fitted by linear least squares: the baseline for the networks.
 
 #include <Eigen/Core>
+#include <complex>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "model/model.h"
@@ -53,6 +55,19 @@ class ArxModel : public Model {
   Eigen::VectorXd engineeringCoefficients() const;
   /// Standard errors of engineeringCoefficients() (from the transformed covariance), or empty.
   Eigen::VectorXd engineeringStandardErrors() const;
+
+  /// The poles: the ny roots of the output polynomial, z^ny A(z) = z^ny - a_1 z^(ny-1) - ... -
+  /// a_ny for A(q) = 1 - a_1 q^-1 - ... - a_ny q^-ny, computed as the eigenvalues of its
+  /// companion matrix (first row a_1 .. a_ny, ones below the diagonal). Sorted by decreasing
+  /// magnitude, then by decreasing imaginary part (of a conjugate pair, +im first), then by
+  /// decreasing real part. The same in normalised and engineering units (the scalings leave a
+  /// unchanged). Empty for ny = 0 (a finite impulse response). NaN values when a coefficient is
+  /// not finite or the eigenvalue iteration does not converge.
+  std::vector<std::complex<double>> poles() const;
+  /// Every pole strictly inside the unit circle (true for ny = 0): the free run forgets its
+  /// initial conditions and follows a bounded input with a bounded output. False when a pole is
+  /// NaN.
+  bool isStable() const;
 
   /// `data` must pass checkNarxData(structure(), normalisation(), data) (programmer error
   /// otherwise); the first min(N, maxLag) values are the measured y(0) (model.h's convention).

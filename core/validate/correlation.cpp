@@ -220,6 +220,14 @@ bool CorrelationSuite::allPass() const {
   return std::all_of(tests.begin(), tests.end(), [](const CorrelationTest& t) { return t.pass; });
 }
 
+void CorrelationSuite::failAll(const std::string& reason) {
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    tests[i].kind = static_cast<CorrelationKind>(i);
+    tests[i].pass = false;
+    tests[i].failedBecause = reason;
+  }
+}
+
 std::string CorrelationOptions::validate() const {
   std::ostringstream msg;
   if (maxLag < 0) {

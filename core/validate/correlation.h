@@ -40,6 +40,7 @@ struct CorrelationTest {
   double band = 0;             ///< criticalZ / sqrt(N)
   /// No more lags outside the band than `allowed` and none beyond `limit` (see
   /// CorrelationOptions::strict); for Ee, lag 0 is not judged and +-tau (equal values) count once.
+  /// False whatever the values when `failedBecause` is set.
   bool pass = true;
   std::vector<int> outside;  ///< the lags whose |value| > band, ascending
   int allowed = 0;           ///< lags that may lie outside the band by chance
@@ -50,6 +51,11 @@ struct CorrelationTest {
   /// way, and a display should say so. (An unbalanced two-level input such as a maximum-length
   /// PRBS is not constant in u'^2, but its u2e test is then the ue test up to the sign.)
   std::string notApplicable;
+  /// Empty unless the test was failed whatever its values (CorrelationSuite::failAll): the
+  /// sentence saying why, e.g. the residual is that of a free run that diverged, which is no
+  /// prediction to judge (validate/validation.h). pass is then false; the values, band and
+  /// outside lags are kept as computed (none when there was nothing to compute).
+  std::string failedBecause;
 };
 
 /// The five tests, in the order of CorrelationKind.
@@ -58,6 +64,9 @@ struct CorrelationSuite {
 
   /// True when every test passes (tests that are not applicable count as passing).
   bool allPass() const;
+  /// Fails all five tests with `reason` (a sentence; CorrelationTest::failedBecause), the
+  /// applicable or not. Kinds that were never computed (a default suite) are set in order.
+  void failAll(const std::string& reason);
   const CorrelationTest& test(CorrelationKind kind) const {
     return tests[static_cast<std::size_t>(kind)];
   }

@@ -1,22 +1,61 @@
 #include "validate/validation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <utility>
 
+#include "model/arx.h"
 #include "model/narx.h"
 
 namespace airmotor {
 
+OutputRange OutputRange::widenedOf(const Eigen::VectorXd& y) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (double v : y) {
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  OutputRange range;
+  const double span = hi - lo;
+  if (!(span > 0.0) || !std::isfinite(span)) return range;  // no finite value, or constant
+  range.low = lo - span;
+  range.high = hi + span;
+  return range;
+}
+
 std::string ValidationOptions::validate() const {
   if (std::string e = correlation.validate(); !e.empty()) return e;
   if (skip < 0) return "skip must be >= 0 samples, got " + std::to_string(skip) + ".";
+  if (freeRunRange && !(freeRunRange->low <= freeRunRange->high))
+    return "The free-run range freeRunRange must have low <= high (and no NaN).";
   return {};
+}
+
+bool ModelValidation::anyDiverged() const {
+  return estimation.osa.diverged || estimation.mpo.diverged || test.osa.diverged ||
+         test.mpo.diverged;
 }
 
 namespace {
 
+// A number as a reader wants it in a sentence: six significant digits.
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string withUnit(const std::string& value, const std::string& unit) {
+  return unit.empty() ? value : value + " " + unit;
+}
+
 PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data, Eigen::Index from,
-                              const CorrelationOptions& options, const char* what) {
+                              const CorrelationOptions& options, const char* what,
+                              const OutputRange* range) {
   PredictionValidation v;
   v.prediction = std::move(prediction);
   const Eigen::Index n = data.size() - from;
@@ -26,13 +65,44 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
       v.error = std::string("The ") + what + " prediction is not finite from sample " +
                 std::to_string(k) + " (t = " + std::to_string(static_cast<double>(k) * data.ts()) +
                 " s) on: the model diverges on this record.";
+      v.diverged = true;
+      v.verdict = v.error;
+      v.tests.failAll(std::string("The ") + what + " prediction diverged: it is not finite from " +
+                      "sample " + std::to_string(k) + " on, so there is no residual to test.");
       return v;
     }
   }
+  // The free run's verdict: the first sample outside the range, and how far it went.
+  if (range && n > 0) {
+    const auto evaluated = v.prediction.tail(n);
+    for (Eigen::Index k = from; k < data.size(); ++k) {
+      if (range->contains(v.prediction(k))) continue;
+      const std::string& unit = data.outputs().front().unit;
+      v.diverged = true;
+      v.verdict = std::string("The ") + what + " prediction leaves " +
+                  withUnit("[" + number(range->low) + ", " + number(range->high) + "]", unit) +
+                  " (the estimation part's measured output range widened by its span on either "
+                  "side) at sample " +
+                  std::to_string(k) + " (t = " + number(data.time(k)) + " s) and spans " +
+                  number(evaluated.minCoeff()) + " .. " +
+                  withUnit(number(evaluated.maxCoeff()), unit) +
+                  ": the model diverges on this record, so its errors and correlation tests do "
+                  "not describe a prediction.";
+      break;
+    }
+  }
+  const auto judge = [&v, what] {
+    if (v.diverged)
+      v.tests.failAll(std::string("The ") + what +
+                      " prediction diverged: it leaves the estimation part's output range "
+                      "widened by one span on either side, so its residual is no prediction's "
+                      "to judge.");
+  };
   v.residual = y.tail(n) - v.prediction.tail(n);
   Result<ErrorMetrics> metrics = errorMetrics(y, v.prediction, data.ts(), SampleRange{from, -1});
   if (!metrics) {
     v.error = metrics.message();
+    judge();
     return v;
   }
   v.metrics = *metrics;
@@ -40,10 +110,32 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
   Result<CorrelationSuite> tests = correlationTests(v.residual, u, options);
   if (!tests) {
     v.error = std::string("Correlation tests of the ") + what + " residual: " + tests.message();
+    judge();
     return v;
   }
   v.tests = std::move(tests).value();
+  judge();
   return v;
+}
+
+PoleVerdict poleVerdict(const ArxModel& arx) {
+  PoleVerdict p;
+  p.poles = arx.poles();
+  p.stable = arx.isStable();
+  if (!p.stable) {
+    double largest = 0.0;
+    int outside = 0;
+    for (const std::complex<double>& z : p.poles) {
+      largest = std::max(largest, std::abs(z));
+      outside += !(std::abs(z) < 1.0);
+    }
+    p.verdict =
+        "The ARX model is unstable: the largest of its poles (the roots of A(q)) has "
+        "|p| = " +
+        number(largest) + " (" + std::to_string(outside) + " of " + std::to_string(p.poles.size()) +
+        " on or outside the unit circle), so its free run grows without bound.";
+  }
+  return p;
 }
 
 }  // namespace
@@ -61,20 +153,27 @@ Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
                  "at least " + std::to_string(needed) + " (" + std::to_string(set.from) +
                  " initial conditions and skipped samples, then more than the " +
                  std::to_string(options.correlation.maxLag) + " correlation lags)."};
-  set.osa = evaluate(model.predictOsa(data), data, set.from, options.correlation, "one-step-ahead");
-  set.mpo = evaluate(model.simulate(data), data, set.from, options.correlation, "free-run");
+  const OutputRange range =
+      options.freeRunRange ? *options.freeRunRange : OutputRange::widenedOf(data.y());
+  set.osa = evaluate(model.predictOsa(data), data, set.from, options.correlation, "one-step-ahead",
+                     nullptr);
+  set.mpo = evaluate(model.simulate(data), data, set.from, options.correlation, "free-run", &range);
   return set;
 }
 
 Result<ModelValidation> validateModel(const Model& model, const TimeSeries& estimation,
                                       const TimeSeries& test, const ValidationOptions& options) {
   ModelValidation v;
-  Result<SetValidation> e = validateSet(model, estimation, options);
+  ValidationOptions judged = options;
+  if (!judged.freeRunRange && !estimation.outputs().empty())
+    judged.freeRunRange = OutputRange::widenedOf(estimation.y());
+  Result<SetValidation> e = validateSet(model, estimation, judged);
   if (!e) return Error{"Estimation part: " + e.message()};
-  Result<SetValidation> t = validateSet(model, test, options);
+  Result<SetValidation> t = validateSet(model, test, judged);
   if (!t) return Error{"Test part: " + t.message()};
   v.estimation = std::move(e).value();
   v.test = std::move(t).value();
+  if (const auto* arx = dynamic_cast<const ArxModel*>(&model)) v.poles = poleVerdict(*arx);
   return v;
 }
 

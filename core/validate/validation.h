@@ -4,7 +4,11 @@
 // on the estimation and on the test part (the study's section 3.2; DESIGN.md section 4).
 
 #include <Eigen/Core>
+#include <complex>
+#include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "model/model.h"
@@ -14,11 +18,28 @@
 
 namespace airmotor {
 
+/// The values a free run may take and still count as a prediction: the measured output of the
+/// estimation part, [ymin, ymax], widened by its span ymax - ymin on either side. A free run that
+/// leaves it, or is not finite, has diverged (docs/validation.md section 3).
+struct OutputRange {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+
+  /// [ymin - span, ymax + span] of the finite values of y, in y's units. The whole real line
+  /// when y has no finite value or is constant (span 0): there is no scale to judge by, and
+  /// only a non-finite free run counts as diverged.
+  static OutputRange widenedOf(const Eigen::VectorXd& y);
+  bool contains(double value) const { return value >= low && value <= high; }
+};
+
 struct ValidationOptions {
   CorrelationOptions correlation;  ///< maxLag L (default 20) and the band's z
   /// Samples left out at the start of every record on top of the model's maxLag() initial
   /// conditions (benchmark protocols skip a transient).
   Eigen::Index skip = 0;
+  /// The range a free run must stay inside. Unset: validateModel takes the estimation part's,
+  /// OutputRange::widenedOf(estimation y), for both parts; validateSet alone that of its record.
+  std::optional<OutputRange> freeRunRange;
 
   /// Empty when valid, else a sentence naming the field.
   std::string validate() const;
@@ -26,14 +47,23 @@ struct ValidationOptions {
 
 /// One prediction of one record: the predicted output, the residual e = y - prediction over the
 /// evaluated samples [from, N), and what they give. When the prediction is not finite over that
-/// range (a free run that diverged), `error` says from which sample, and metrics and tests are
-/// left empty.
+/// range (a free run that diverged), `error` says from which sample, the metrics are left empty
+/// and the tests hold no values.
+///
+/// The verdict (docs/validation.md section 3): a prediction that is not finite over [from, N),
+/// or a free run (MPO) that leaves ValidationOptions::freeRunRange there, has `diverged`: it is
+/// no prediction, `verdict` says so in a sentence, and every correlation test fails with the
+/// reason (CorrelationTest::failedBecause). The metrics of a finite diverged run are kept (they
+/// are what the numbers are), but say nothing about the model.
 struct PredictionValidation {
   Eigen::VectorXd prediction;  ///< one value per sample (model.h's convention)
   Eigen::VectorXd residual;    ///< y - prediction for samples from .. N-1
   ErrorMetrics metrics;
   CorrelationSuite tests;
   std::string error;
+  bool diverged = false;
+  std::string verdict;  ///< empty unless diverged: from which sample, and how far it went
+  /// Metrics and tests were computed (diverged or not).
   bool ok() const { return error.empty(); }
 };
 
@@ -44,20 +74,38 @@ struct SetValidation {
   PredictionValidation mpo;
 };
 
+/// The poles of a model with an output polynomial A(q) (ARX) and what they say.
+struct PoleVerdict {
+  /// ArxModel::poles(): the roots of z^ny A(z), by decreasing magnitude.
+  std::vector<std::complex<double>> poles;
+  bool stable = true;   ///< every |pole| < 1
+  std::string verdict;  ///< empty when stable, else a sentence naming the largest |pole|
+};
+
 /// The estimation and the test part.
 struct ModelValidation {
   SetValidation estimation;
   SetValidation test;
+  /// Set for an ARX model (whatever its ny; no poles for ny = 0), unset for the others, whose
+  /// dynamics have no poles to report.
+  std::optional<PoleVerdict> poles;
+
+  /// A prediction of either part diverged.
+  bool anyDiverged() const;
 };
 
 /// Runs the model over `data` both ways and evaluates both predictions from sample maxLag + skip
 /// on: metrics with the record's sample time, correlation tests of the residual against the first
-/// input. Fails, with a sentence naming what is wrong, when the data does not fit the model
-/// (inputs, normalisation), has too few samples for the lags, or the options are invalid.
+/// input, and the verdict (PredictionValidation) against options.freeRunRange, or when that is
+/// unset against OutputRange::widenedOf(data's output). Fails, with a sentence naming what is
+/// wrong, when the data does not fit the model (inputs, normalisation), has too few samples for
+/// the lags, or the options are invalid. A prediction that diverged is a result, not a failure.
 Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
                                   const ValidationOptions& options = {});
 
-/// validateSet on both parts; the message says which part failed.
+/// validateSet on both parts, the free runs of both judged against the estimation part's range
+/// (unless options.freeRunRange is set), and for an ARX model its poles; the message says
+/// which part failed.
 Result<ModelValidation> validateModel(const Model& model, const TimeSeries& estimation,
                                       const TimeSeries& test,
                                       const ValidationOptions& options = {});

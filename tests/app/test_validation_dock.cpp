@@ -1,6 +1,7 @@
 // The Validation dock validates trained models off the GUI thread and fills the overlays, the
 // metrics table and the five correlation plots (issue 5).
 #include <qcustomplot.h>
+#include <QJsonObject>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -10,6 +11,7 @@
 
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "model/arx.h"
 #include "plot/validation_plots.h"
 #include "simulator_record.h"
 #include "train/fit.h"
@@ -94,6 +96,76 @@ class TestValidationDock : public QObject {
         QVERIFY(!p->customPlot()->xAxis->label().isEmpty());
       }
     }
+  }
+
+  // Issue 18, item 2: a free run that diverged gets a red badge in the table, and it and an
+  // unstable ARX model are named in the red warning; a good model is not.
+  void divergedFreeRunIsFlaggedInRed() {
+    const TimeSeries data = simulatorRecord(800);
+    const TimeSeries estimation = data.slice(0, 400);
+    Eigen::VectorXd theta(3);
+    theta << 1.2, 0.5, 0.0;  // y(k) = 1.2 y(k-1) + ...: the pole 1.2
+    auto unstable = ArxModel::fromParts({1, 1, 1, 1}, Normalisation::fit(estimation), theta);
+    QVERIFY(unstable.ok());
+    ValidationDock dock;
+    dock.resize(900, 900);
+    dock.show();
+    dock.setData(data, "sim.csv");
+    dock.addModel("good", fit(estimation, ModelKind::Arx));
+    dock.addModel("runaway", std::make_shared<ArxModel>(*unstable));
+    QSignalSpy done(&dock, &ValidationDock::validationFinished);
+    QVERIFY(dock.validate());
+    QVERIFY(done.count() == 1 || done.wait(30000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), true);  // diverging is a result, not a failure
+
+    QTableWidget* table = dock.table();
+    QCOMPARE(table->rowCount(), 8);
+    const int verdict = table->columnCount() - 1;
+    int badges = 0;
+    for (int r = 0; r < table->rowCount(); ++r) {
+      const QTableWidgetItem* cell = table->item(r, verdict);
+      const bool runaway = table->item(r, 0)->text() == "runaway";
+      const bool mpo = table->item(r, 2)->text() == "MPO";
+      if (runaway && mpo) {
+        QCOMPARE(cell->text(), QString("diverged"));
+        QCOMPARE(cell->background().color(), QColor(176, 24, 24));
+        QVERIFY(cell->toolTip().contains("leaves"));
+        ++badges;
+      } else {
+        QVERIFY2(cell->text().endsWith("of 5"), qPrintable(cell->text()));
+        QVERIFY(cell->background().style() == Qt::NoBrush);
+      }
+    }
+    QCOMPARE(badges, 2);
+    const QStringList warnings = dock.warnings();
+    QCOMPARE(warnings.size(), 3);  // two diverged free runs, one unstable model
+    QVERIFY(dock.warningShown());
+    for (const QString& w : warnings) {
+      QVERIFY2(w.startsWith("runaway"), qPrintable(w));
+      QVERIFY(!w.contains("good"));
+    }
+    QVERIFY(warnings[0].contains("DIVERGED") && warnings[0].contains("estimation"));
+    QVERIFY(warnings[1].contains("DIVERGED") && warnings[1].contains("test"));
+    QVERIFY(warnings[2].contains("UNSTABLE") && warnings[2].contains("1.2"));
+    // The free run's correlation plots: every badge FAIL, the reason as tooltip.
+    dock.showCorrelations(1, 3);
+    for (int i = 0; i < 5; ++i) {
+      QCOMPARE(dock.correlationPlot(i)->verdict(), QString("FAIL"));
+      QVERIFY(dock.correlationPlot(i)->toolTip().contains("diverged"));
+    }
+    // The JSON the project keeps says it as `airmotor validate --json` does.
+    const QJsonObject json = dock.validationJson(1);
+    QCOMPARE(json["stable"].toBool(true), false);
+    QCOMPARE(json["sets"].toObject()["test"].toObject()["mpo"].toObject()["diverged"].toBool(),
+             true);
+    QCOMPARE(dock.validationJson(0)["stable"].toBool(false), true);
+
+    // Without the runaway, nothing to warn of: the label goes.
+    QVERIFY(dock.removeModel("runaway"));
+    QVERIFY(dock.validate());
+    QVERIFY(done.wait(30000));
+    QVERIFY(dock.warnings().isEmpty());
+    QVERIFY(!dock.warningShown());
   }
 
   void trainedModelsJoinTheDockInTheWindow() {

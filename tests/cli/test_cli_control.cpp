@@ -57,7 +57,10 @@ class TestCliControl : public QObject {
     Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
                     "0.055", "--duration", "110", "--seed", "2", "--out", data_});
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "100", "--out", model_});
+    // Trained as the study trains it: on the whole estimation half, the study's ridge (no
+    // hold-out: the held-out training of issue 18 gives another model, issue 19's subject).
+    r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "100", "--holdout", "0",
+                "--ridge", "1e-9", "--out", model_});
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 

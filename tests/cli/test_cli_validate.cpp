@@ -1,5 +1,6 @@
 // `airmotor validate` (DESIGN.md section 6): the JSON's every key for both parts and both
-// predictions, the residuals file, and the metrics recomputed independently from that file.
+// predictions, the residuals file, the metrics recomputed independently from that file, and the
+// verdicts of issue 18, item 2: a diverged free run and an unstable ARX model are flagged.
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -35,11 +36,15 @@ class TestCliValidate : public QObject {
     Run r = runCli({"validate", "--model", model_, "--data", data_, "--lags", "15", "--json",
                     "--residuals", residuals});
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    const QJsonObject sets = QJsonDocument::fromJson(r.out).object()["sets"].toObject();
+    const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(root.keys(), QStringList({"sets"}));  // no poles: an MLP has none
+    const QJsonObject sets = root["sets"].toObject();
     QCOMPARE(sets.keys(), QStringList({"estimation", "test"}));
     for (const QString set : {"estimation", "test"}) {
       for (const QString kind : {"osa", "mpo"}) {
         const QJsonObject m = sets[set].toObject()[kind].toObject();
+        QCOMPARE(m["diverged"], QJsonValue(false));
+        QVERIFY(!m.contains("verdict"));
         for (const char* key : {"n", "itae", "iae", "ise", "sse", "mse", "rmse", "ndei",
                                 "fit_percent", "r2", "max_abs_error"})
           QVERIFY2(m[key].isDouble(), qPrintable(set + " " + kind + " " + key));
@@ -108,6 +113,90 @@ class TestCliValidate : public QObject {
     QVERIFY(std::abs(osa["fit_percent"].toDouble() - fit) <= 1e-9 * std::abs(fit));
   }
 
+  // Issue 18, item 2: y(k) = 1.2 y(k-1) + b u(k-1) + c (normalised units) has the pole 1.2; its
+  // free run leaves the estimation output's range widened by one span, and says so.
+  void unstableArxIsFlagged() {
+    const QString stable = arxWithPole(1.2, "unstable.json", nullptr);
+    QVERIFY(!stable.isEmpty());
+    Run r = runCli({"validate", "--model", stable, "--data", data_, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+    const QJsonArray poles = root["poles"].toArray();
+    QCOMPARE(poles.size(), 1);
+    QVERIFY(std::abs(poles[0].toObject()["re"].toDouble() - 1.2) <= 1e-12);
+    QCOMPARE(poles[0].toObject()["im"].toDouble(), 0.0);
+    QCOMPARE(root["stable"], QJsonValue(false));
+    QVERIFY(root["stability"].toString().contains("unstable"));
+    const QJsonObject sets = root["sets"].toObject();
+    for (const QString set : {"estimation", "test"}) {
+      const QJsonObject osa = sets[set].toObject()["osa"].toObject();
+      QCOMPARE(osa["diverged"], QJsonValue(false));
+      const QJsonObject mpo = sets[set].toObject()["mpo"].toObject();
+      QCOMPARE(mpo["diverged"], QJsonValue(true));
+      QVERIFY2(mpo["verdict"].toString().contains("leaves"), qPrintable(mpo["verdict"].toString()));
+      // The existing keys stay: the numbers are there, and every test fails with the reason.
+      for (const char* key : {"n", "mse", "rmse", "fit_percent", "max_abs_error"})
+        QVERIFY2(mpo[key].isDouble(), key);
+      const QJsonObject tests = mpo["tests"].toObject();
+      QCOMPARE(tests.keys(), QStringList({"ee", "eeu", "u2e", "u2e2", "ue"}));
+      for (const QString& t : tests.keys()) {
+        QCOMPARE(tests[t].toObject()["pass"], QJsonValue(false));
+        QVERIFY(tests[t].toObject()["reason"].toString().contains("diverged"));
+        QVERIFY(!tests[t].toObject()["values"].toArray().isEmpty());
+      }
+    }
+    r = runCli({"validate", "--model", stable, "--data", data_});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.out.contains("DIVERGED: The free-run prediction leaves"), r.out.constData());
+    QVERIFY2(r.out.contains("poles of A(q): 1.2: UNSTABLE"), r.out.constData());
+  }
+
+  void nonFiniteFreeRunIsFlagged() {
+    const QString model = arxWithPole(1000.0, "overflow.json", nullptr);
+    QVERIFY(!model.isEmpty());
+    Run r = runCli({"validate", "--model", model, "--data", data_, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject mpo = QJsonDocument::fromJson(r.out)
+                                .object()["sets"]
+                                .toObject()["test"]
+                                .toObject()["mpo"]
+                                .toObject();
+    QVERIFY(mpo["error"].toString().contains("not finite"));
+    QCOMPARE(mpo["diverged"], QJsonValue(true));
+    QVERIFY(!mpo["verdict"].toString().isEmpty());
+    const QJsonObject tests = mpo["tests"].toObject();
+    QCOMPARE(tests.size(), 5);
+    for (const QString& t : tests.keys()) {
+      QCOMPARE(tests[t].toObject()["pass"], QJsonValue(false));
+      QVERIFY(tests[t].toObject()["reason"].toString().contains("diverged"));
+    }
+  }
+
+  void stableArxIsNotFlagged() {
+    double pole = 0;
+    const QString model = arxWithPole(std::nan(""), "stable.json", &pole);
+    QVERIFY(!model.isEmpty());
+    QVERIFY(std::abs(pole) < 1.0);
+    Run r = runCli({"validate", "--model", model, "--data", data_, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(root["stable"], QJsonValue(true));
+    QVERIFY(!root.contains("stability"));
+    QCOMPARE(root["poles"].toArray().size(), 1);
+    // ny = 1: the pole is a_1 itself.
+    QVERIFY(std::abs(root["poles"].toArray()[0].toObject()["re"].toDouble() - pole) <= 1e-12);
+    for (const QString set : {"estimation", "test"})
+      for (const QString kind : {"osa", "mpo"}) {
+        const QJsonObject m = root["sets"].toObject()[set].toObject()[kind].toObject();
+        QCOMPARE(m["diverged"], QJsonValue(false));
+        for (const QJsonValue t : m["tests"].toObject())
+          QVERIFY(!t.toObject().contains("reason"));
+      }
+    r = runCli({"validate", "--model", model, "--data", data_});
+    QVERIFY(r.out.contains(": stable (every |pole| < 1)"));
+    QVERIFY(!r.out.contains("DIVERGED"));
+  }
+
   void humanReadableSummary() {
     Run r = runCli({"validate", "--model", model_, "--data", data_});
     QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -146,6 +235,26 @@ class TestCliValidate : public QObject {
   }
 
  private:
+  // An ARX(1, 1) trained on the record and saved as `name`, with a_1 (the pole) replaced by
+  // `pole` unless that is NaN; `fitted` receives the a_1 the file holds. Empty on failure.
+  QString arxWithPole(double pole, const QString& name, double* fitted) {
+    const QString path = dir_.filePath(name);
+    Run r = runCli(
+        {"train", "--data", data_, "--model", "arx", "--ny", "1", "--nu", "1", "--out", path});
+    if (r.exitCode != 0) return {};
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    QJsonObject model = QJsonDocument::fromJson(f.readAll()).object();
+    f.close();
+    QJsonArray parameters = model["parameters"].toArray();
+    if (!std::isnan(pole)) parameters[0] = pole;
+    if (fitted) *fitted = parameters[0].toDouble();
+    model["parameters"] = parameters;
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return {};
+    f.write(QJsonDocument(model).toJson());
+    return path;
+  }
+
   QTemporaryDir dir_;
   QString data_;
   QString model_;

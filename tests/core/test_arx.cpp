@@ -1,8 +1,11 @@
 // Tests of the ARX baseline: exact recovery of known linear systems, honest standard errors on
-// noisy data, exact OSA / MPO on noise-free data, and the failures user data can cause.
+// noisy data, exact OSA / MPO on noise-free data, the failures user data can cause, and the poles
+// of A(q) against their closed forms (issue 18, item 2).
 
 #include <QTest>
 #include <cmath>
+#include <complex>
+#include <tuple>
 #include <vector>
 
 #include "common/random.h"
@@ -78,6 +81,9 @@ class TestArx : public QObject {
   void standardErrorsMatchMonteCarloSpread();
   void fromPartsAndSetParameters();
   void rejectsUnusableData();
+  void polesAreTheRootsOfA_data();
+  void polesAreTheRootsOfA();
+  void fittedPolesAreTheSystemsPoles();
 };
 
 void TestArx::recoversNoiseFreeSystem_data() {
@@ -237,6 +243,98 @@ void TestArx::rejectsUnusableData() {
   auto rank = ArxModel::fit(s, *constant);
   QVERIFY(check(rank));
   QVERIFY2(rank.message().find("rank") != std::string::npos, rank.message().c_str());
+}
+
+namespace {
+
+using Poles = std::vector<std::complex<double>>;
+
+// An ARX model of one input with the output coefficients a (ny = a.size(), nu = 1, nk = 1),
+// b = 0.3, c = 0, identity scaling: its poles are the roots of z^ny - a_1 z^(ny-1) - ... - a_ny.
+ArxModel arxWithA(const std::vector<double>& a) {
+  airmotor::Normalisation n;
+  n.inputs = {airmotor::MinMaxScaling{}};
+  n.outputs = {airmotor::MinMaxScaling{}};
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(Eigen::Index(a.size()) + 2);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    theta(Eigen::Index(i)) = a[i];
+  theta(Eigen::Index(a.size())) = 0.3;
+  auto m = ArxModel::fromParts({int(a.size()), 1, 1, 1}, n, theta);
+  Q_ASSERT(m.ok());
+  return *m;
+}
+
+}  // namespace
+
+Q_DECLARE_METATYPE(Poles)
+
+void TestArx::polesAreTheRootsOfA_data() {
+  QTest::addColumn<std::vector<double>>("a");
+  QTest::addColumn<Poles>("poles");  // the closed form, in the documented order
+  QTest::addColumn<bool>("stable");
+  // y(k) = 1.2 y(k-1) + 0.3 u(k-1): A(q) = 1 - 1.2 q^-1, the pole 1.2.
+  QTest::newRow("first order, unstable") << std::vector<double>{1.2} << Poles{{1.2, 0.0}} << false;
+  QTest::newRow("first order, stable") << std::vector<double>{-0.5} << Poles{{-0.5, 0.0}} << true;
+  QTest::newRow("integrator") << std::vector<double>{1.0} << Poles{{1.0, 0.0}} << false;
+  // z^2 - 2 r cos(w) z + r^2: the pair r e^(+-iw).
+  for (const auto& [r, w, stable] : {std::tuple{0.9, 0.7, true}, std::tuple{1.05, 2.1, false}}) {
+    QTest::addRow("complex pair r=%g w=%g", r, w)
+        << std::vector<double>{2.0 * r * std::cos(w), -r * r}
+        << Poles{{r * std::cos(w), r * std::sin(w)}, {r * std::cos(w), -r * std::sin(w)}} << stable;
+  }
+  // (z - 1.5)(z - 0.5)(z + 0.3) = z^3 - 1.7 z^2 + 0.15 z + 0.225.
+  QTest::newRow("three real") << std::vector<double>{1.7, -0.15, -0.225}
+                              << Poles{{1.5, 0.0}, {0.5, 0.0}, {-0.3, 0.0}} << false;
+  QTest::newRow("ny = 0 (FIR)") << std::vector<double>{} << Poles{} << true;
+}
+
+void TestArx::polesAreTheRootsOfA() {
+  QFETCH(std::vector<double>, a);
+  QFETCH(Poles, poles);
+  QFETCH(bool, stable);
+  const ArxModel m = arxWithA(a);
+  const Poles got = m.poles();
+  QCOMPARE(got.size(), poles.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    QVERIFY2(std::abs(got[i] - poles[i]) <= 1e-12,
+             qPrintable(QString("pole %1: %2%3%4i, expected %5%6%7i")
+                            .arg(i)
+                            .arg(got[i].real(), 0, 'g', 17)
+                            .arg(got[i].imag() < 0 ? "" : "+")
+                            .arg(got[i].imag(), 0, 'g', 17)
+                            .arg(poles[i].real(), 0, 'g', 17)
+                            .arg(poles[i].imag() < 0 ? "" : "+")
+                            .arg(poles[i].imag(), 0, 'g', 17)));
+  }
+  QCOMPARE(m.isStable(), stable);
+  // Each pole is a root of z^ny A(z).
+  for (const std::complex<double>& z : got) {
+    std::complex<double> value = std::pow(z, int(a.size()));
+    for (std::size_t i = 0; i < a.size(); ++i)
+      value -= a[i] * std::pow(z, int(a.size() - 1 - i));
+    QVERIFY(std::abs(value) <= 1e-12);
+  }
+}
+
+void TestArx::fittedPolesAreTheSystemsPoles() {
+  // y(k) = 1.5 y(k-1) - 0.7 y(k-2) + ...: z^2 - 1.5 z + 0.7, the pair 0.75 +- i sqrt(0.1375).
+  const NarxStructure s{2, 2, 1, 1};
+  Random random(8);
+  const TimeSeries data = arxRecord(s, vec({1.5, -0.7, 0.5, 0.3, 2.0}), 300, 0.0, random);
+  auto fitted = ArxModel::fit(s, data);
+  QVERIFY(fitted.ok());
+  const Poles p = fitted->poles();
+  QCOMPARE(p.size(), std::size_t(2));
+  QVERIFY(std::abs(p[0] - std::complex<double>(0.75, std::sqrt(0.1375))) < 1e-9);
+  QVERIFY(std::abs(p[1] - std::complex<double>(0.75, -std::sqrt(0.1375))) < 1e-9);
+  QVERIFY(fitted->isStable());
+  // A coefficient that is not finite gives NaN poles, and not a stable verdict.
+  ArxModel broken = *fitted;
+  Eigen::VectorXd w = broken.parameters();
+  w(1) = std::nan("");
+  broken.setParameters(w);
+  QVERIFY(std::isnan(broken.poles()[0].real()));
+  QVERIFY(!broken.isStable());
 }
 
 QTEST_APPLESS_MAIN(TestArx)

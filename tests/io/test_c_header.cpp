@@ -74,6 +74,7 @@ FitOptions options(ModelKind kind, const NarxStructure& s) {
   o.model = kind;
   o.structure = s;
   o.seed = 5;
+  o.force = true;  // short records on purpose: past the ANFIS size rule (issue 18)
   return o;
 }
 

@@ -74,6 +74,7 @@ class TestFis : public QObject {
     const TimeSeries data = record(300);
     FitOptions o;
     o.model = ModelKind::Anfis;
+    o.force = true;  // a short record on purpose: past the ANFIS size rule (issue 18)
     o.algorithm = Algorithm::Hybrid;
     o.epochs = 10;
     Result<FitResult> fit = fitModel(data.slice(0, 200), nullptr, o);

@@ -49,6 +49,7 @@ std::unique_ptr<Model> makeModel(const QString& type, const TimeSeries& data) {
     // is clipped in places.
     FitOptions o;
     o.model = ModelKind::Anfis;
+    o.force = true;  // a short record on purpose: past the ANFIS size rule (issue 18)
     o.algorithm = Algorithm::Hybrid;
     o.epochs = 5;
     o.mf = MembershipKind::Gauss;

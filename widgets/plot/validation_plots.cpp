@@ -211,7 +211,9 @@ void CorrelationPlot::setTest(const CorrelationTest& test, const QString& subtit
   if (outside->dataCount() == 0) outside->removeFromLegend();
   plot_->xAxis->setRange(first, last);
   plot_->yAxis->setRange(-1.05, 1.05);
-  if (!test.notApplicable.empty())
+  if (!test.failedBecause.empty())
+    verdict_ = QStringLiteral("FAIL");  // whatever the values: e.g. the free run diverged
+  else if (!test.notApplicable.empty())
     verdict_ = QStringLiteral("n/a");
   else
     verdict_ = test.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL");
@@ -223,7 +225,8 @@ void CorrelationPlot::setTest(const CorrelationTest& test, const QString& subtit
   t->setTextColor(verdict_ == QStringLiteral("FAIL")   ? QColor(190, 20, 20)
                   : verdict_ == QStringLiteral("PASS") ? QColor(0, 120, 60)
                                                        : QColor(90, 90, 90));
-  setToolTip(QString::fromStdString(test.notApplicable));
+  setToolTip(QString::fromStdString(!test.failedBecause.empty() ? test.failedBecause
+                                                                : test.notApplicable));
   plot_->replot();
 }
 

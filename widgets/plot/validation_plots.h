@@ -48,7 +48,8 @@ class OverlayPlot : public QWidget {
 };
 
 /// One correlation test: a stem per lag, the band +-b shaded, the lags outside drawn in red,
-/// and "PASS" / "FAIL" / "n/a" in the title with the number of lags outside.
+/// and "PASS" / "FAIL" / "n/a" in the title with the number of lags outside; a test failed
+/// whatever its values (CorrelationTest::failedBecause) shows "FAIL" and the reason as tooltip.
 class CorrelationPlot : public QWidget {
   Q_OBJECT
 
