@@ -44,7 +44,9 @@ add_library(airmotor_cli_lib STATIC
   cli/excite_command.cpp
   cli/acquire_command.cpp
   cli/data_options.h cli/data_options.cpp
+  cli/fit_options.h cli/fit_options.cpp
   cli/train_command.cpp
+  cli/search_command.cpp
   cli/validate_command.cpp
   cli/control_command.cpp
   cli/export_command.cpp

@@ -35,6 +35,7 @@ add_library(airmotor_core STATIC
   train/gradient_descent.h train/gradient_descent.cpp
   train/least_squares.h
   train/fit.h train/fit.cpp
+  train/structure_search.h train/structure_search.cpp
   validate/metrics.h validate/metrics.cpp
   validate/correlation.h validate/correlation.cpp
   validate/validation.h validate/validation.cpp

@@ -23,6 +23,10 @@ std::string acquireUsage();
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string trainUsage();
 
+/// `airmotor search`: a structure search (lags, hidden sizes) scored on a hold-out's free run.
+int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+std::string searchUsage();
+
 /// `airmotor validate`: OSA/MPO metrics and the five correlation tests of a saved model.
 int runValidate(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string validateUsage();

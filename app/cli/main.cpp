@@ -15,7 +15,8 @@ const char* kUsage =
 Commands:
   excite    write an excitation signal (PRBS, APRBS, step, multisine) as CSV
   acquire   run an excitation through the simulated air motor and record t,u,y
-  train     fit a NARX model (MLP, Elman, ARX) to a record and save it as JSON
+  train     fit a NARX model (MLP, Elman, ARX, ANFIS) to a record and save it as JSON
+  search    fit every candidate structure (lags, hidden sizes), pick the best held-out free run
   validate  OSA and free-run metrics and the five correlation tests of a model on a record
   control   a PI step response (anti-windup, limits, auto-tuning) on the simulator or a model
   export    write an ANFIS model as a MATLAB/Octave .fis file
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   if (command == "excite") return airmotor::cli::runExcite(args, std::cout, std::cerr);
   if (command == "acquire") return airmotor::cli::runAcquire(args, std::cout, std::cerr);
   if (command == "train") return airmotor::cli::runTrain(args, std::cout, std::cerr);
+  if (command == "search") return airmotor::cli::runSearch(args, std::cout, std::cerr);
   if (command == "validate") return airmotor::cli::runValidate(args, std::cout, std::cerr);
   if (command == "control") return airmotor::cli::runControl(args, std::cout, std::cerr);
   if (command == "export") return airmotor::cli::runExport(args, std::cout, std::cerr);

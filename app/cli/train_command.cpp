@@ -8,6 +8,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/data_options.h"
+#include "cli/fit_options.h"
 #include "io/model_json.h"
 #include "signal/split.h"
 #include "train/fit.h"
@@ -67,22 +68,10 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
 )";
 }
 
-namespace {
-
-/// An MSE for the JSON output: null when there is none (no hold-out) or it is not finite.
-QJsonValue jsonMse(double mse) {
-  return std::isfinite(mse) ? QJsonValue(mse) : QJsonValue(QJsonValue::Null);
-}
-
-}  // namespace
-
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{
-      {"data",        "validation",      "split", "model",  "ny",    "nu",       "nk",  "hidden",
-       "algorithm",   "lm-strategy",     "init",  "epochs", "seed",  "restarts", "lr",  "momentum",
-       "segments",    "free-run-epochs", "mfs",   "mf",     "ridge", "radius",   "out", "holdout",
-       "weight-decay"},
-      {"json", "help", "satlin", "linear", "force", "progress"}};
+  OptionSpec spec{{"data", "validation", "split", "out"}, {"json", "help", "progress"}};
+  spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
+  spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor train: " << message << '\n';
@@ -101,98 +90,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
 
   FitOptions o;
-  Result<std::string> model = args.required("model");
-  if (!model) return usageError(model.message());
-  const std::optional<ModelKind> kind = parseModelKind(*model);
-  if (!kind) return usageError("--model: expected mlp, elman, arx or anfis, got '" + *model + "'");
-  o.model = *kind;
-  const std::string algorithm =
-      args.value("algorithm").value_or(o.model == ModelKind::Anfis ? "hybrid" : "lm");
-  const std::optional<Algorithm> alg = parseAlgorithm(algorithm);
-  if (!alg)
-    return usageError("--algorithm: expected lm, br, gd, gda or hybrid, got '" + algorithm + "'");
-  o.algorithm = *alg;
-  const std::string strategy = args.value("lm-strategy").value_or("trainlm");
-  const std::optional<LmStrategy> lmStrategy = parseLmStrategy(strategy);
-  if (!lmStrategy)
-    return usageError("--lm-strategy: expected trainlm or trust-region, got '" + strategy + "'");
-  o.lmStrategy = *lmStrategy;
-  if (o.model == ModelKind::Anfis) {
-    const std::string init = args.value("init").value_or("grid");
-    if (init != "grid" && init != "subclust")
-      return usageError("--init: an ANFIS starts from grid or subclust, got '" + init + "'");
-    o.subtractiveClustering = init == "subclust";
-  } else {
-    const std::string init = args.value("init").value_or("nguyen-widrow");
-    const std::optional<MlpInit> mlpInit = parseMlpInit(init);
-    if (!mlpInit) return usageError("--init: expected nguyen-widrow or initnw, got '" + init + "'");
-    o.init = *mlpInit;
-  }
-  Result<double> radius = args.number("radius", o.radius);
-  if (!radius || !(*radius > 0 && *radius <= 1))
-    return usageError("--radius: expected a share of the data range in (0, 1]");
-  o.radius = *radius;
-  const auto whole = [&args](const char* name, int& target, int min, int max) -> Status {
-    Result<long long> v = args.integer(name, target, min, max);
-    if (!v) return v.error();
-    target = static_cast<int>(*v);
-    return {};
-  };
-  for (Status st :
-       {whole("ny", o.structure.ny, 0, 100), whole("nu", o.structure.nu, 1, 100),
-        whole("nk", o.structure.nk, 0, 100), whole("epochs", o.epochs, 1, 10'000'000),
-        whole("restarts", o.restarts, 1, 256), whole("segments", o.segments, 1, 1000),
-        whole("free-run-epochs", o.freeRunEpochs, 0, 10'000'000), whole("mfs", o.mfs, 1, 100)}) {
-    if (!st) return usageError(st.message());
-  }
-  if (std::optional<std::string> hidden = args.value("hidden")) {
-    o.hidden.clear();
-    for (std::size_t start = 0; start <= hidden->size();) {
-      const std::size_t comma = std::min(hidden->find(',', start), hidden->size());
-      const std::string part = hidden->substr(start, comma - start);
-      char* end = nullptr;
-      const long n = std::strtol(part.c_str(), &end, 10);
-      if (part.empty() || *end != '\0' || n < 0 || n > 10000 || (n == 0 && *hidden != "0"))
-        return usageError("--hidden: expected neuron counts like 15 or 10,5 (0: none), got '" +
-                          *hidden + "'");
-      if (n > 0) o.hidden.push_back(static_cast<int>(n));
-      start = comma + 1;
-    }
-  }
-  o.linear = args.flag("linear");
-  o.saturatedOutput = args.flag("satlin");
-  if (std::optional<std::string> mf = args.value("mf")) {
-    std::optional<MembershipKind> k = parseMembershipKind(*mf);
-    if (!k) k = parseMembershipKind(*mf + "mf");  // gbell, gauss, trim, trap as well
-    if (!k && *mf == "triangle") k = MembershipKind::Triangle;
-    if (!k) return usageError("--mf: expected gbell, gauss, trimf or trapmf, got '" + *mf + "'");
-    o.mf = *k;
-  }
-  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
-  if (!seed) return usageError(seed.message());
-  o.seed = static_cast<std::uint64_t>(*seed);
-  Result<double> lr = args.number("lr", o.learningRate);
-  if (!lr || *lr <= 0) return usageError("--lr: expected a positive learning rate");
-  o.learningRate = *lr;
-  Result<double> momentum = args.number("momentum", o.momentum);
-  if (!momentum || *momentum < 0 || *momentum >= 1)
-    return usageError("--momentum: expected a number in [0, 1)");
-  o.momentum = *momentum;
-  Result<double> decay = args.number("weight-decay", 0.0);
-  if (!decay || !(*decay >= 0.0) || !std::isfinite(*decay))
-    return usageError("--weight-decay: expected a number >= 0");
-  o.weightDecay = *decay;
-  Result<double> ridge = args.number("ridge", o.ridge);
-  if (!ridge || !(*ridge >= 0)) return usageError("--ridge: expected a number >= 0");
-  o.ridge = *ridge;
-  o.autoRidge = !args.has("ridge");  // chosen on the hold-out unless given
-  o.force = args.flag("force");
-  // The hold-out: the last share of the estimation part, for early stopping and the choice
-  // among restarts; the test part stays unseen.
-  Result<double> holdout = args.number("holdout", o.model == ModelKind::Arx ? 0.0 : 0.2);
-  if (!holdout || !(*holdout >= 0.0 && *holdout < 1.0))
-    return usageError("--holdout: expected a share of the estimation part in [0, 1)");
-  o.holdout = *holdout;
+  if (Status st = readFitOptions(args, o); !st) return usageError(st.message());
   Result<std::string> outPath = args.required("out");
   if (!outPath) return usageError(outPath.message());
 
@@ -250,10 +148,10 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                          {"parameters", double(m.parameterCount())},
                          {"model", QString::fromStdString(m.type())},
                          {"holdout", o.holdout},
-                         {"holdout_osa_mse", jsonMse(fit->holdoutOsaMse)},
-                         {"holdout_mpo_mse", jsonMse(fit->holdoutMpoMse)},
+                         {"holdout_osa_mse", finiteOrNull(fit->holdoutOsaMse)},
+                         {"holdout_mpo_mse", finiteOrNull(fit->holdoutMpoMse)},
                          {"selected_restart", fit->keptStart},
-                         {"ridge", jsonMse(fit->ridge)},
+                         {"ridge", finiteOrNull(fit->ridge)},
                          {"effective_parameters", fit->summary.effectiveParameters >= 0.0
                                                       ? QJsonValue(fit->summary.effectiveParameters)
                                                       : QJsonValue(QJsonValue::Null)},

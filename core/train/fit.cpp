@@ -110,6 +110,7 @@ std::string FitOptions::validate() const {
   if (!(learningRate > 0)) return "learningRate must be positive";
   if (!(momentum >= 0 && momentum < 1)) return "momentum must be in [0, 1)";
   if (!(goal >= 0)) return "goal must be >= 0";
+  if (threads < 0) return "threads must be >= 0 (0 = every core)";
   if (!(holdout >= 0.0 && holdout < 1.0))
     return "holdout: the held-out share of the estimation data must be in [0, 1)";
   return {};
@@ -282,7 +283,7 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     }
     if (validationProblem) validationProblem->setParameters(problem->parameters());
     TrainingSummary part = trainProblem(*problem, validationProblem.get(), o, epochs,
-                                        o.restarts > 1 ? 1 : 0, shifted, stop);
+                                        o.restarts > 1 || o.threads == 1 ? 1 : 0, shifted, stop);
     start.model->setParameters(problem->parameters());
     epochsBefore += part.epochs;
     return part;
@@ -467,8 +468,9 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
 
   const Normalisation scaling = Normalisation::fit(estimation);
   std::vector<Start> starts(static_cast<std::size_t>(o.restarts));
-  // Restarts in parallel, at most one per core; the first reports progress.
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // Restarts in parallel, at most one per core (one at a time with threads = 1); the first
+  // reports progress.
+  const unsigned cores = o.threads == 1 ? 1u : std::max(1u, std::thread::hardware_concurrency());
   for (int first = 0; first < o.restarts; first += static_cast<int>(cores)) {
     std::vector<std::jthread> workers;
     for (int i = first; i < std::min(o.restarts, first + static_cast<int>(cores)); ++i) {

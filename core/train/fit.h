@@ -82,6 +82,9 @@ struct FitOptions {
   /// the part). The CLI and the Training dock default to 0.2 for the networks and ANFIS.
   double holdout = 0.0;
   std::uint64_t seed = 1;
+  /// Threads the fit may use: 0 = every core (restarts side by side, or one start's row
+  /// accumulation); 1 = only the calling thread (a structure search runs fits side by side).
+  int threads = 0;
 
   std::string validate() const;
 };

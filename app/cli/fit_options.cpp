@@ -1,0 +1,129 @@
+#include "cli/fit_options.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
+namespace airmotor::cli {
+
+const std::set<std::string>& fitOptionNames() {
+  static const std::set<std::string> names{
+      "model",       "ny",          "nu",       "nk",       "hidden",
+      "algorithm",   "lm-strategy", "init",     "epochs",   "seed",
+      "restarts",    "lr",          "momentum", "segments", "free-run-epochs",
+      "mfs",         "mf",          "ridge",    "radius",   "holdout",
+      "weight-decay"};
+  return names;
+}
+
+const std::set<std::string>& fitFlagNames() {
+  static const std::set<std::string> names{"satlin", "linear", "force"};
+  return names;
+}
+
+QJsonValue finiteOrNull(double value) {
+  return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
+  Result<std::string> model = args.required("model");
+  if (!model) return Error{model.message()};
+  const std::optional<ModelKind> kind = parseModelKind(*model);
+  if (!kind) return Error{"--model: expected mlp, elman, arx or anfis, got '" + *model + "'"};
+  o.model = *kind;
+  const std::string algorithm =
+      args.value("algorithm").value_or(o.model == ModelKind::Anfis ? "hybrid" : "lm");
+  const std::optional<Algorithm> alg = parseAlgorithm(algorithm);
+  if (!alg)
+    return Error{"--algorithm: expected lm, br, gd, gda or hybrid, got '" + algorithm + "'"};
+  o.algorithm = *alg;
+  const std::string strategy = args.value("lm-strategy").value_or("trainlm");
+  const std::optional<LmStrategy> lmStrategy = parseLmStrategy(strategy);
+  if (!lmStrategy)
+    return Error{"--lm-strategy: expected trainlm or trust-region, got '" + strategy + "'"};
+  o.lmStrategy = *lmStrategy;
+  if (o.model == ModelKind::Anfis) {
+    const std::string init = args.value("init").value_or("grid");
+    if (init != "grid" && init != "subclust")
+      return Error{"--init: an ANFIS starts from grid or subclust, got '" + init + "'"};
+    o.subtractiveClustering = init == "subclust";
+  } else {
+    const std::string init = args.value("init").value_or("nguyen-widrow");
+    const std::optional<MlpInit> mlpInit = parseMlpInit(init);
+    if (!mlpInit) return Error{"--init: expected nguyen-widrow or initnw, got '" + init + "'"};
+    o.init = *mlpInit;
+  }
+  Result<double> radius = args.number("radius", o.radius);
+  if (!radius || !(*radius > 0 && *radius <= 1))
+    return Error{"--radius: expected a share of the data range in (0, 1]"};
+  o.radius = *radius;
+  const auto whole = [&args](const char* name, int& target, int min, int max) -> Status {
+    Result<long long> v = args.integer(name, target, min, max);
+    if (!v) return v.error();
+    target = static_cast<int>(*v);
+    return {};
+  };
+  if (structure) {
+    for (Status st : {whole("ny", o.structure.ny, 0, 100), whole("nu", o.structure.nu, 1, 100),
+                      whole("nk", o.structure.nk, 0, 100)})
+      if (!st) return st;
+  }
+  for (Status st :
+       {whole("epochs", o.epochs, 1, 10'000'000), whole("restarts", o.restarts, 1, 256),
+        whole("segments", o.segments, 1, 1000),
+        whole("free-run-epochs", o.freeRunEpochs, 0, 10'000'000), whole("mfs", o.mfs, 1, 100)}) {
+    if (!st) return st;
+  }
+  if (std::optional<std::string> hidden = structure ? args.value("hidden") : std::nullopt) {
+    o.hidden.clear();
+    for (std::size_t start = 0; start <= hidden->size();) {
+      const std::size_t comma = std::min(hidden->find(',', start), hidden->size());
+      const std::string part = hidden->substr(start, comma - start);
+      char* end = nullptr;
+      const long n = std::strtol(part.c_str(), &end, 10);
+      if (part.empty() || *end != '\0' || n < 0 || n > 10000 || (n == 0 && *hidden != "0"))
+        return Error{"--hidden: expected neuron counts like 15 or 10,5 (0: none), got '" + *hidden +
+                     "'"};
+      if (n > 0) o.hidden.push_back(static_cast<int>(n));
+      start = comma + 1;
+    }
+  }
+  o.linear = args.flag("linear");
+  o.saturatedOutput = args.flag("satlin");
+  if (std::optional<std::string> mf = args.value("mf")) {
+    std::optional<MembershipKind> k = parseMembershipKind(*mf);
+    if (!k) k = parseMembershipKind(*mf + "mf");  // gbell, gauss, trim, trap as well
+    if (!k && *mf == "triangle") k = MembershipKind::Triangle;
+    if (!k) return Error{"--mf: expected gbell, gauss, trimf or trapmf, got '" + *mf + "'"};
+    o.mf = *k;
+  }
+  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
+  if (!seed) return Error{seed.message()};
+  o.seed = static_cast<std::uint64_t>(*seed);
+  Result<double> lr = args.number("lr", o.learningRate);
+  if (!lr || *lr <= 0) return Error{"--lr: expected a positive learning rate"};
+  o.learningRate = *lr;
+  Result<double> momentum = args.number("momentum", o.momentum);
+  if (!momentum || *momentum < 0 || *momentum >= 1)
+    return Error{"--momentum: expected a number in [0, 1)"};
+  o.momentum = *momentum;
+  Result<double> decay = args.number("weight-decay", 0.0);
+  if (!decay || !(*decay >= 0.0) || !std::isfinite(*decay))
+    return Error{"--weight-decay: expected a number >= 0"};
+  o.weightDecay = *decay;
+  Result<double> ridge = args.number("ridge", o.ridge);
+  if (!ridge || !(*ridge >= 0)) return Error{"--ridge: expected a number >= 0"};
+  o.ridge = *ridge;
+  o.autoRidge = !args.has("ridge");  // chosen on the hold-out unless given
+  o.force = args.flag("force");
+  // The hold-out: the last share of the estimation part, for early stopping and the choice
+  // among restarts; the test part stays unseen.
+  Result<double> holdout = args.number("holdout", o.model == ModelKind::Arx ? 0.0 : 0.2);
+  if (!holdout || !(*holdout >= 0.0 && *holdout < 1.0))
+    return Error{"--holdout: expected a share of the estimation part in [0, 1)"};
+  o.holdout = *holdout;
+  return {};
+}
+
+}  // namespace airmotor::cli

@@ -1,0 +1,225 @@
+// `airmotor search`: fits every candidate structure of a model family, scores each on the
+// held-out part's free run, and writes the selected model.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/data_options.h"
+#include "cli/fit_options.h"
+#include "io/model_json.h"
+#include "io/stop_signals.h"
+#include "signal/split.h"
+#include "train/structure_search.h"
+
+namespace airmotor::cli {
+
+std::string searchUsage() {
+  return R"(usage: airmotor search --data FILE.csv [--validation FILE.csv | --split 0.5]
+                       --model mlp|elman|arx|anfis [--linear] [--ny 1..4] [--nu 1..4]
+                       [--nk 1] [--hidden 5,10,15] [--holdout 0.2] [--restarts R]
+                       [--u COL[,COL]] [--y COL] [--t COL] [--json] [--out BEST.json]
+
+Fits every candidate structure -- each combination of --ny, --nu, --nk and (MLP, Elman)
+--hidden -- to the estimation part with train's options, scores each on the free-run (MPO)
+MSE of the held-out last --holdout share of the estimation part (default 0.2, for arx too),
+reports Akaike's AIC and FPE of its one-step fit on the training part beside, selects the least
+held-out free-run MSE and writes that model to --out. The test part (--validation, or the rest
+after --split) is never seen by the fits or the choice; the selected model's test errors are
+reported. Fits run side by side on every core; a line per candidate goes to stderr as it is
+done; Ctrl-C stops the search after the fits running and keeps the best so far.
+  --ny, --nu, --nk  a value (2), a range (1..4) or a list (1,2,4); defaults 1..4, 1..4, 1
+  --hidden      hidden sizes to try, a list (5,10,15) or range; default train's 15
+  (every other option as `airmotor train`: --algorithm, --epochs, --restarts, --seed, --mfs,
+  --init, --ridge, --force, --linear, ...)
+  --json        print {"candidates": [{"ny", "nu", "nk", "hidden", "parameters",
+                "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe", "seconds", "error"}],
+                "selected" (the index of the selected candidate), "osa_mse_test",
+                "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
+                "cancelled", "out"}
+)";
+}
+
+namespace {
+
+/// "2", "1..4" or "1,2,4" as the list of values, each in [min, max].
+Result<std::vector<int>> parseValues(const std::string& name, const std::string& text, int min,
+                                     int max) {
+  const auto bad = [&] {
+    return Error{"--" + name + ": expected a value, a range like 1..4 or a list like 1,2,4, got '" +
+                 text + "'"};
+  };
+  const auto number = [&](const std::string& part, int& v) {
+    char* end = nullptr;
+    const long n = std::strtol(part.c_str(), &end, 10);
+    if (part.empty() || *end != '\0' || n < min || n > max) return false;
+    v = static_cast<int>(n);
+    return true;
+  };
+  std::vector<int> values;
+  if (const std::size_t dots = text.find(".."); dots != std::string::npos) {
+    int lo = 0, hi = 0;
+    if (!number(text.substr(0, dots), lo) || !number(text.substr(dots + 2), hi) || lo > hi)
+      return bad();
+    for (int v = lo; v <= hi; ++v)
+      values.push_back(v);
+    return values;
+  }
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    int v = 0;
+    if (!number(text.substr(start, comma - start), v)) return bad();
+    values.push_back(v);
+    start = comma + 1;
+  }
+  return values;
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "-" : (v > 0 ? "inf" : "-inf");
+  std::ostringstream s;
+  s << std::setprecision(4) << v;
+  return s.str();
+}
+
+}  // namespace
+
+int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  OptionSpec spec{{"data", "validation", "split", "out"}, {"json", "help"}};
+  spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
+  spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
+  spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
+  const auto usageError = [&err](const std::string& message) {
+    err << "airmotor search: " << message << '\n';
+    return kUsage;
+  };
+  const auto failure = [&err](const std::string& message) {
+    err << "airmotor search: " << message << '\n';
+    return kFailure;
+  };
+  Result<Args> parsed = Args::parse(arguments, spec);
+  if (!parsed) return usageError(parsed.message());
+  const Args& args = *parsed;
+  if (args.flag("help")) {
+    out << searchUsage();
+    return kSuccess;
+  }
+  SearchOptions search;
+  if (Status st = readFitOptions(args, search.fit, false); !st) return usageError(st.message());
+  // The search scores on a hold-out whatever the model (train's default for arx is 0).
+  if (!args.has("holdout")) search.fit.holdout = 0.2;
+  if (!(search.fit.holdout > 0.0))
+    return usageError(
+        "--holdout: the search scores the candidates on a hold-out; give a share "
+        "in (0, 1)");
+  struct Range {
+    const char* name;
+    std::vector<int>& target;
+    const char* fallback;
+    int min, max;
+  };
+  for (const Range& r :
+       {Range{"ny", search.ny, "1..4", 0, 100}, Range{"nu", search.nu, "1..4", 1, 100},
+        Range{"nk", search.nk, "1", 0, 100}, Range{"hidden", search.hidden, "", 0, 10000}}) {
+    const std::string text = args.value(r.name).value_or(r.fallback);
+    if (text.empty()) continue;
+    Result<std::vector<int>> values = parseValues(r.name, text, r.min, r.max);
+    if (!values) return usageError(values.message());
+    r.target = *values;
+  }
+  if (std::string e = search.validate(); !e.empty()) return usageError(e);
+
+  bool usage = false;
+  Result<DataSplit> parts = readDataParts(args, usage);
+  if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
+  search.fit.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
+  {
+    FitOptions check = search.fit;
+    check.structure.ny = search.ny.front();
+    check.structure.nu = search.nu.front();
+    check.structure.nk = search.nk.front();
+    if (std::string e = check.validate(); !e.empty()) return usageError(e);
+  }
+  const std::optional<std::string> outPath = args.value("out");
+
+  StopSignals stopSignals;
+  Result<SearchResult> result = searchStructure(
+      parts->estimation, search,
+      [&err](const SearchCandidate& c, int finished, int total) {
+        err << "airmotor search: " << finished << "/" << total << " ny " << c.structure.ny << " nu "
+            << c.structure.nu << " nk " << c.structure.nk;
+        if (c.hidden > 0) err << " hidden " << c.hidden;
+        if (!c.error.empty())
+          err << ": " << c.error;
+        else
+          err << ": held-out MPO MSE " << number(c.holdoutMpoMse) << ", " << c.parameters
+              << " parameters, " << number(c.seconds) << " s";
+        err << std::endl;
+      },
+      stopSignals.token());
+  if (!result) return failure(result.message());
+  const Model& m = *result->model;
+  const Eigen::Index lag = m.structure().maxLag();
+  const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
+  const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
+  if (outPath) {
+    const ModelData data = modelDataOf(parts->estimation);
+    if (Status st = writeModelJson(QString::fromStdString(*outPath), m, result->summary, &data);
+        !st)
+      return failure(st.message());
+  }
+
+  if (args.flag("json")) {
+    QJsonArray candidates;
+    for (const SearchCandidate& c : result->candidates) {
+      QJsonObject o{{"ny", c.structure.ny},
+                    {"nu", c.structure.nu},
+                    {"nk", c.structure.nk},
+                    {"hidden", c.hidden},
+                    {"parameters", double(c.parameters)},
+                    {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
+                    {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
+                    {"aic", finiteOrNull(c.aic)},
+                    {"fpe", finiteOrNull(c.fpe)},
+                    {"seconds", c.seconds}};
+      if (!c.error.empty()) o.insert("error", QString::fromStdString(c.error));
+      candidates.append(o);
+    }
+    QJsonObject o{{"candidates", candidates},
+                  {"selected", result->selected},
+                  {"model", QString::fromStdString(m.type())},
+                  {"osa_mse_test", finiteOrNull(osaTest)},
+                  {"mpo_mse_test", finiteOrNull(mpoTest)},
+                  {"search_seconds", result->seconds},
+                  {"cancelled", result->cancelled}};
+    if (outPath) o.insert("out", QString::fromStdString(*outPath));
+    out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
+  } else {
+    out << "  ny  nu  nk  hidden  params  held-out MPO MSE         AIC         FPE\n";
+    for (std::size_t i = 0; i < result->candidates.size(); ++i) {
+      const SearchCandidate& c = result->candidates[i];
+      char line[160];
+      std::snprintf(line, sizeof line, "%c%3d %3d %3d %7d %7lld %17s %11s %11s",
+                    int(i) == result->selected ? '*' : ' ', c.structure.ny, c.structure.nu,
+                    c.structure.nk, c.hidden, static_cast<long long>(c.parameters),
+                    number(c.holdoutMpoMse).c_str(), number(c.aic).c_str(), number(c.fpe).c_str());
+      out << line;
+      if (!c.error.empty()) out << "  " << c.error;
+      out << '\n';
+    }
+    out << "selected (*): " << m.type() << " ny " << m.structure().ny << " nu " << m.structure().nu
+        << " nk " << m.structure().nk << ", test OSA MSE " << number(osaTest) << ", test MPO MSE "
+        << number(mpoTest) << " in " << number(result->seconds) << " s"
+        << (result->cancelled ? " (cancelled: not every candidate was fitted)" : "")
+        << (outPath ? "; written to " + *outPath : std::string()) << '\n';
+  }
+  return kSuccess;
+}
+
+}  // namespace airmotor::cli

@@ -1,0 +1,151 @@
+#include "train/structure_search.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace airmotor {
+
+std::string SearchOptions::validate() const {
+  if (ny.empty() || nu.empty() || nk.empty()) return "give at least one ny, nu and nk";
+  for (int v : ny)
+    if (v < 0 || v > 100) return "ny: lags must be in 0..100";
+  for (int v : nu)
+    if (v < 1 || v > 100) return "nu: lags must be in 1..100";
+  for (int v : nk)
+    if (v < 0 || v > 100) return "nk: delays must be in 0..100";
+  for (int h : hidden)
+    if (h < 0 || h > 10000) return "hidden: sizes must be in 0..10000";
+  if (threads < 0) return "threads must be >= 0 (0 = one per core)";
+  if (!(fit.holdout > 0.0)) return "holdout: the search scores the candidates on a hold-out (> 0)";
+  return {};
+}
+
+std::vector<SearchCandidate> searchCandidates(const SearchOptions& options) {
+  std::vector<SearchCandidate> out;
+  const bool network = options.fit.model == ModelKind::Mlp || options.fit.model == ModelKind::Elman;
+  std::vector<int> hidden = options.hidden;
+  if (!network) hidden = {0};
+  if (hidden.empty()) hidden = {options.fit.hidden.empty() ? 0 : options.fit.hidden.front()};
+  for (int ny : options.ny)
+    for (int nu : options.nu)
+      for (int nk : options.nk)
+        for (int h : hidden) {
+          SearchCandidate c;
+          c.structure.ny = ny;
+          c.structure.nu = nu;
+          c.structure.nk = nk;
+          c.hidden = h;
+          out.push_back(c);
+        }
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Akaike's criteria of the OSA fit of `model` on `data` (training part).
+void akaike(const Model& model, const TimeSeries& data, SearchCandidate& c) {
+  const Eigen::Index lag = model.structure().maxLag();
+  const double n = static_cast<double>(data.size() - lag);
+  const double p = static_cast<double>(model.parameterCount());
+  const double v = predictionMse(data.y(), model.predictOsa(data), lag);
+  c.aic = v > 0.0 ? n * std::log(v) + 2.0 * p : -std::numeric_limits<double>::infinity();
+  c.fpe = p < n ? v * (n + p) / (n - p) : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+Result<SearchResult> searchStructure(
+    const TimeSeries& estimation, const SearchOptions& options,
+    const std::function<void(const SearchCandidate&, int, int)>& progress, std::stop_token stop) {
+  const Clock::time_point begin = Clock::now();
+  if (std::string e = options.validate(); !e.empty()) return Error{e};
+  SearchResult result;
+  result.candidates = searchCandidates(options);
+  const int total = static_cast<int>(result.candidates.size());
+  std::vector<std::unique_ptr<Model>> models(result.candidates.size());
+  std::vector<TrainingSummary> summaries(result.candidates.size());
+
+  std::atomic<int> next{0};
+  std::mutex reporting;
+  int finished = 0;
+  const auto work = [&] {
+    for (;;) {
+      if (stop.stop_requested()) return;
+      const int i = next++;
+      if (i >= total) return;
+      SearchCandidate& c = result.candidates[std::size_t(i)];
+      const Clock::time_point start = Clock::now();
+      FitOptions o = options.fit;
+      o.structure.ny = c.structure.ny;
+      o.structure.nu = c.structure.nu;
+      o.structure.nk = c.structure.nk;
+      if (o.model == ModelKind::Mlp || o.model == ModelKind::Elman)
+        o.hidden = c.hidden > 0 ? std::vector<int>{c.hidden} : std::vector<int>{};
+      o.threads = 1;
+      Result<FitResult> fit = fitModel(estimation, nullptr, o, {}, stop);
+      if (!fit) {
+        c.error = fit.message();
+      } else if (trainingFailed(fit->summary.reason)) {
+        c.error = fit->summary.message;
+      } else if (fit->summary.reason == StopReason::Cancelled) {
+        c.error = "cancelled";
+      } else {
+        c.structure = fit->model->structure();
+        c.parameters = fit->model->parameterCount();
+        c.holdoutMpoMse = fit->holdoutMpoMse;
+        c.holdoutOsaMse = fit->holdoutOsaMse;
+        const Result<HoldoutSplit> parts =
+            splitHoldout(estimation, o.holdout, fit->model->structure().maxLag());
+        if (parts) akaike(*fit->model, parts->train, c);
+        summaries[std::size_t(i)] = fit->summary;
+        models[std::size_t(i)] = std::move(fit->model);
+      }
+      c.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      std::lock_guard lock(reporting);
+      ++finished;
+      if (progress) progress(c, finished, total);
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = std::min(total, options.threads > 0 ? options.threads : int(cores));
+  {
+    std::vector<std::jthread> team;
+    for (int t = 1; t < threads; ++t)
+      team.emplace_back(work);
+    work();
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < total; ++i) {
+    const SearchCandidate& c = result.candidates[std::size_t(i)];
+    if (c.error.empty() && models[std::size_t(i)] && std::isfinite(c.holdoutMpoMse) &&
+        c.holdoutMpoMse < best) {
+      best = c.holdoutMpoMse;
+      result.selected = i;
+    }
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+  result.cancelled = stop.stop_requested();
+  if (result.selected < 0) {
+    if (stop.stop_requested())
+      return Error{"The search was cancelled before a candidate was fitted."};
+    std::string why = "No candidate could be fitted";
+    for (const SearchCandidate& c : result.candidates)
+      if (!c.error.empty()) {
+        why += ": " + c.error;
+        break;
+      }
+    return Error{why};
+  }
+  result.model = std::move(models[std::size_t(result.selected)]);
+  result.summary = std::move(summaries[std::size_t(result.selected)]);
+  return result;
+}
+
+}  // namespace airmotor

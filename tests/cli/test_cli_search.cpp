@@ -1,0 +1,117 @@
+// `airmotor search` (issue 18): every candidate fitted and scored on the hold-out's free run,
+// the least one selected and written, Akaike's criteria beside, the options checked.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <limits>
+
+#include "cli/cli_runner.h"
+#include "io/csv.h"
+#include "io/model_json.h"
+#include "model/model.h"
+
+using namespace airmotor;
+using airmotor::test::Run;
+using airmotor::test::runCli;
+
+class TestCliSearch : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    data_ = dir_.filePath("d.csv");
+    Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
+                    "0.055", "--duration", "60", "--out", data_});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+  }
+
+  void searchesEveryCandidateAndSelectsTheBestHeldOutFreeRun() {
+    const QString out = dir_.filePath("best.json");
+    Run r = runCli({"search", "--data", data_, "--model", "mlp", "--ny", "1..2", "--nu", "1,2",
+                    "--hidden", "3,6", "--epochs", "30", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    const QJsonArray candidates = json["candidates"].toArray();
+    QCOMPARE(candidates.size(), 8);  // 2 ny x 2 nu x 1 nk x 2 hidden
+    QCOMPARE(r.err.count('\n'), 8);  // a progress line per candidate
+    double least = std::numeric_limits<double>::infinity();
+    int leastAt = -1;
+    for (int i = 0; i < candidates.size(); ++i) {
+      const QJsonObject c = candidates[i].toObject();
+      for (const char* key : {"ny", "nu", "nk", "hidden", "parameters", "holdout_mpo_mse",
+                              "holdout_osa_mse", "aic", "fpe"})
+        QVERIFY2(c.contains(key), key);
+      // 4-2-... parameter counts: (ny + nu + 1) * hidden + hidden + 1.
+      const int r0 = c["ny"].toInt() + c["nu"].toInt(), h = c["hidden"].toInt();
+      QCOMPARE(c["parameters"].toInt(), (r0 + 1) * h + h + 1);
+      QVERIFY(c["fpe"].toDouble() > 0);
+      if (c["holdout_mpo_mse"].toDouble() < least) {
+        least = c["holdout_mpo_mse"].toDouble();
+        leastAt = i;
+      }
+    }
+    QCOMPARE(json["selected"].toInt(), leastAt);
+    QVERIFY(json["mpo_mse_test"].toDouble() > 0);
+    // The model written is the selected one.
+    Result<std::unique_ptr<Model>> model = readModelJson(out);
+    QVERIFY2(model.ok(), model.ok() ? "" : model.message().c_str());
+    const QJsonObject chosen = candidates[leastAt].toObject();
+    QCOMPARE((*model)->structure().ny, chosen["ny"].toInt());
+    QCOMPARE((*model)->structure().nu, chosen["nu"].toInt());
+    QCOMPARE(int((*model)->parameterCount()), chosen["parameters"].toInt());
+  }
+
+  // Akaike's criteria against their definitions: for ARX candidates the one-step training MSE V
+  // follows from FPE and the parameter count, and AIC = N ln V + 2p with the same V and N.
+  void akaikesCriteriaAreConsistent() {
+    Run r = runCli(
+        {"search", "--data", data_, "--model", "arx", "--ny", "1..3", "--nu", "1..2", "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonArray candidates = QJsonDocument::fromJson(r.out).object()["candidates"].toArray();
+    QCOMPARE(candidates.size(), 6);
+    // The estimation half of 1091 samples (split 0.5: 545), 80 % of it trained on: 436 rows,
+    // less the max lag.
+    for (const QJsonValue& value : candidates) {
+      const QJsonObject c = value.toObject();
+      const double p = c["parameters"].toDouble();
+      QCOMPARE(p, c["ny"].toDouble() + c["nu"].toDouble() + 1.0);
+      const int lag = std::max(c["ny"].toInt(), c["nu"].toInt());  // nk 1: nk + nu - 1 = nu
+      const double n = 436.0 - lag;
+      const double v = c["fpe"].toDouble() * (n - p) / (n + p);
+      const double aic = n * std::log(v) + 2.0 * p;
+      QVERIFY2(std::abs(aic - c["aic"].toDouble()) < 1e-9 * std::abs(aic),
+               qPrintable(QString("AIC %1, from FPE %2").arg(c["aic"].toDouble()).arg(aic)));
+    }
+  }
+
+  void badOptionsAreUsageErrors_data() {
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("said");
+    QTest::newRow("backwards range") << QStringList{"--ny", "3..1"} << "--ny";
+    QTest::newRow("not a list") << QStringList{"--nu", "1,x"} << "--nu";
+    QTest::newRow("no hold-out") << QStringList{"--holdout", "0"} << "--holdout";
+    QTest::newRow("unknown model") << QStringList{"--model", "rnn"} << "--model";
+  }
+  void badOptionsAreUsageErrors() {
+    QFETCH(QStringList, extra);
+    QFETCH(QString, said);
+    QStringList args{"search", "--data", data_};
+    if (!extra.contains("--model"))
+      args << "--model"
+           << "arx";
+    Run r = runCli(args + extra);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(said.toUtf8()), r.err.constData());
+  }
+
+ private:
+  QTemporaryDir dir_;
+  QString data_;
+};
+
+QTEST_GUILESS_MAIN(TestCliSearch)
+#include "test_cli_search.moc"
