@@ -18,7 +18,7 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin", "linear", "force"};
+  static const std::set<std::string> names{"satlin", "linear", "force", "osa-checks"};
   return names;
 }
 
@@ -123,6 +123,7 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
   if (!holdout || !(*holdout >= 0.0 && *holdout < 1.0))
     return Error{"--holdout: expected a share of the estimation part in [0, 1)"};
   o.holdout = *holdout;
+  o.freeRunChecks = !args.flag("osa-checks");
   return {};
 }
 

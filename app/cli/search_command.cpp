@@ -29,8 +29,10 @@ std::string searchUsage() {
 Fits every candidate structure -- each combination of --ny, --nu, --nk and (MLP, Elman)
 --hidden -- to the estimation part with train's options, scores each on the free-run (MPO)
 MSE of the held-out last --holdout share of the estimation part (default 0.2, for arx too),
-reports Akaike's AIC and FPE of its one-step fit on the training part beside, selects the least
-held-out free-run MSE and writes that model to --out. The test part (--validation, or the rest
+reports Akaike's AIC and FPE of its one-step fit on the training part beside, and selects the
+least held-out free-run MSE among the candidates whose free run over the whole estimation part
+stays within its output range widened by one span (others are marked unstable), and writes that
+model to --out. The test part (--validation, or the rest
 after --split) is never seen by the fits or the choice; the selected model's test errors are
 reported. Fits run side by side on every core; a line per candidate goes to stderr as it is
 done; Ctrl-C stops the search after the fits running and keeps the best so far.
@@ -39,7 +41,8 @@ done; Ctrl-C stops the search after the fits running and keeps the best so far.
   (every other option as `airmotor train`: --algorithm, --epochs, --restarts, --seed, --mfs,
   --init, --ridge, --force, --linear, ...)
   --json        print {"candidates": [{"ny", "nu", "nk", "hidden", "parameters",
-                "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe", "seconds", "error"}],
+                "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe", "seconds",
+                "stable_on_estimation", "error"}],
                 "selected" (the index of the selected candidate), "osa_mse_test",
                 "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
                 "cancelled", "out"}
@@ -187,7 +190,8 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
                     {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
                     {"aic", finiteOrNull(c.aic)},
                     {"fpe", finiteOrNull(c.fpe)},
-                    {"seconds", c.seconds}};
+                    {"seconds", c.seconds},
+                    {"stable_on_estimation", c.stableOnEstimation}};
       if (!c.error.empty()) o.insert("error", QString::fromStdString(c.error));
       candidates.append(o);
     }
@@ -210,7 +214,10 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
                     c.structure.nk, c.hidden, static_cast<long long>(c.parameters),
                     number(c.holdoutMpoMse).c_str(), number(c.aic).c_str(), number(c.fpe).c_str());
       out << line;
-      if (!c.error.empty()) out << "  " << c.error;
+      if (!c.error.empty())
+        out << "  " << c.error;
+      else if (!c.stableOnEstimation)
+        out << "  diverges on the estimation record";
       out << '\n';
     }
     out << "selected (*): " << m.type() << " ny " << m.structure().ny << " nu " << m.structure().nu

@@ -57,7 +57,9 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
   --holdout F   hold the last share F of the estimation part out of training (default 0.2;
                 0 for arx): it stops training where its error is least (the best epoch's
                 weights kept), is ANFIS's checking data, and picks among --restarts on its
-                free-run error; the test part is never seen. --holdout 0 trains on all of it
+                free-run error; the test part is never seen. --holdout 0 trains on all of it.
+                A NARX MLP (ny >= 1) is checked on its free run of the hold-out (the best
+                free-run epoch kept); --osa-checks checks its one-step error instead
   --progress    a line on stderr at most every second: epoch, training and held-out MSE,
                 elapsed time and an estimate of the time left
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",

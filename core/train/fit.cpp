@@ -254,8 +254,20 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
   const Eigen::Index length = estimation.size() / o.segments;
   std::unique_ptr<LeastSquaresProblem> validationProblem;
   if (validation) {
-    validationProblem = makeProblem(*start.model, *validation, start.error);
-    if (!validationProblem) return start;
+    // A NARX MLP with output lags is checked on its free run of the validation data (what it is
+    // for: an epoch whose one-step error improves while its free run drifts is not kept).
+    auto* mlp = dynamic_cast<NarxMlp*>(start.model.get());
+    if (mlp && o.freeRunChecks && o.structure.ny > 0) {
+      Result<NarxMlpFreeRunProblem> p = NarxMlpFreeRunProblem::create(*mlp, *validation);
+      if (!p) {
+        start.error = p.message();
+        return start;
+      }
+      validationProblem = std::make_unique<NarxMlpFreeRunProblem>(std::move(p).value());
+    } else {
+      validationProblem = makeProblem(*start.model, *validation, start.error);
+      if (!validationProblem) return start;
+    }
   }
   // trainInSegments merges the parts' histories (epochs numbered on, later epoch-0 records
   // dropped); progress is renumbered the same way as it happens.

@@ -81,6 +81,9 @@ struct FitOptions {
   /// all of the estimation data is trained on (then a `validation` set given to fitModel plays
   /// the part). The CLI and the Training dock default to 0.2 for the networks and ANFIS.
   double holdout = 0.0;
+  /// With validation data (a hold-out): a NARX MLP with output lags is checked on its free-run
+  /// error there (the best free-run epoch kept), not on its one-step error.
+  bool freeRunChecks = false;
   std::uint64_t seed = 1;
   /// Threads the fit may use: 0 = every core (restarts side by side, or one start's row
   /// accumulation); 1 = only the calling thread (a structure search runs fits side by side).

@@ -59,6 +59,18 @@ void akaike(const Model& model, const TimeSeries& data, SearchCandidate& c) {
   c.fpe = p < n ? v * (n + p) / (n - p) : std::numeric_limits<double>::infinity();
 }
 
+// The free run over the whole estimation record (training and held-out parts, from its first
+// samples) stays finite and inside the record's output range widened by its span on either side
+// (the divergence verdict of validation.h).
+bool staysInRange(const Model& model, const TimeSeries& estimation) {
+  const Eigen::VectorXd run = model.simulate(estimation);
+  const Eigen::VectorXd& y = estimation.y();
+  const double lo = y.minCoeff(), hi = y.maxCoeff(), span = hi - lo;
+  for (Eigen::Index k = model.structure().maxLag(); k < run.size(); ++k)
+    if (!std::isfinite(run(k)) || run(k) < lo - span || run(k) > hi + span) return false;
+  return true;
+}
+
 }  // namespace
 
 Result<SearchResult> searchStructure(
@@ -104,6 +116,7 @@ Result<SearchResult> searchStructure(
         const Result<HoldoutSplit> parts =
             splitHoldout(estimation, o.holdout, fit->model->structure().maxLag());
         if (parts) akaike(*fit->model, parts->train, c);
+        c.stableOnEstimation = staysInRange(*fit->model, estimation);
         summaries[std::size_t(i)] = fit->summary;
         models[std::size_t(i)] = std::move(fit->model);
       }
@@ -124,8 +137,8 @@ Result<SearchResult> searchStructure(
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < total; ++i) {
     const SearchCandidate& c = result.candidates[std::size_t(i)];
-    if (c.error.empty() && models[std::size_t(i)] && std::isfinite(c.holdoutMpoMse) &&
-        c.holdoutMpoMse < best) {
+    if (c.error.empty() && models[std::size_t(i)] && c.stableOnEstimation &&
+        std::isfinite(c.holdoutMpoMse) && c.holdoutMpoMse < best) {
       best = c.holdoutMpoMse;
       result.selected = i;
     }

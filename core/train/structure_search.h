@@ -46,16 +46,20 @@ struct SearchCandidate {
   double aic = std::numeric_limits<double>::quiet_NaN();
   double fpe = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0.0;
+  /// Its free run over the whole estimation record stays finite and inside the record's output
+  /// range widened by one span on either side; a candidate that diverges there is not selected.
+  bool stableOnEstimation = false;
   std::string error;  ///< why its fit failed (then it is not scored); empty when it was fitted
 };
 
 struct SearchResult {
   std::vector<SearchCandidate> candidates;  ///< in the order ny, nu, nk, hidden (innermost)
-  int selected = -1;                        ///< the least finite held-out free-run MSE
-  std::unique_ptr<Model> model;             ///< the selected candidate's model
-  TrainingSummary summary;                  ///< its training
-  double seconds = 0.0;                     ///< the whole search
-  bool cancelled = false;                   ///< stopped early: not every candidate was fitted
+  /// The least finite held-out free-run MSE among the candidates stable on the estimation record.
+  int selected = -1;
+  std::unique_ptr<Model> model;  ///< the selected candidate's model
+  TrainingSummary summary;       ///< its training
+  double seconds = 0.0;          ///< the whole search
+  bool cancelled = false;        ///< stopped early: not every candidate was fitted
 };
 
 /// The candidates of `options` in the order they are fitted and reported.

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Issue 18's targets, measured side by side with `airmotor train` and `airmotor search` on real
+records: the test free-run (MPO) RMSE over seeds of the defaults and of the options issue 18 added,
+and each record's search (--linear allowed) against the ARX search of the same lags.
+
+    /usr/bin/python3 tests/bench/holdout_seeds.py [--cli build/release/app/airmotor] [--seeds 5]
+
+Prints one JSON line per case, then a Markdown table (tests/bench/README.md). The records are read
+in place from ../shared/data; nothing is written to the repository.
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DATA = os.path.join(ROOT, "..", "shared", "data")
+
+# name: (estimation file, test file, columns)
+RECORDS = {
+    "cascaded-tanks": ("cascaded-tanks/estimation.csv", "cascaded-tanks/test.csv",
+                       ["--u", "u_V", "--y", "y_V", "--t", "t_s"]),
+    "coupled-electric-drives": ("coupled-electric-drives/prbs_record1.csv",
+                                "coupled-electric-drives/prbs_record2.csv",
+                                ["--u", "u", "--y", "z_pulley_speed", "--t", "t_s"]),
+}
+
+
+def run(cli, args):
+    out = subprocess.run([cli] + args, capture_output=True, text=True)
+    if out.returncode != 0:
+        return {"error": out.stderr.strip()}
+    return json.loads(out.stdout)
+
+
+def rmse(j):
+    v = j.get("mpo_mse_test")
+    return math.sqrt(v) if isinstance(v, (int, float)) and v >= 0 else float("inf")
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--cli", default=os.path.join(ROOT, "build", "release", "app", "airmotor"))
+    p.add_argument("--seeds", type=int, default=5)
+    a = p.parse_args()
+    tmp = tempfile.mkdtemp()
+    rows = []
+    for name, (est, test, cols) in RECORDS.items():
+        data = ["--data", os.path.join(DATA, est), "--validation", os.path.join(DATA, test)] + cols
+        out = os.path.join(tmp, "m.json")
+        cases = [
+            ("mlp ny=nu=3, --holdout 0 (before issue 18)",
+             ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--holdout", "0"]),
+            ("mlp ny=nu=3, defaults (hold-out 0.2)", ["train", "--model", "mlp", "--ny", "3", "--nu", "3"]),
+            ("mlp ny=nu=4, defaults", ["train", "--model", "mlp", "--ny", "4", "--nu", "4"]),
+            ("mlp ny=nu=3, --restarts 4", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
+                                           "--restarts", "4"]),
+            ("mlp ny=nu=3, --linear --restarts 4", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
+                                                    "--linear", "--restarts", "4"]),
+            ("mlp ny=nu=3, --algorithm br", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
+                                             "--algorithm", "br"]),
+            ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
+            ("search arx ny,nu 1..4", ["search", "--model", "arx", "--ny", "1..4", "--nu", "1..4"]),
+            ("search mlp --linear ny,nu 1..4 hidden 5,10",
+             ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10"]),
+        ]
+        for label, args in cases:
+            seeds = [1] if args[2] == "arx" else list(range(1, a.seeds + 1))
+            values, seconds = [], []
+            for s in seeds:
+                j = run(a.cli, args + data + ["--seed", str(s), "--json", "--out", out])
+                values.append(rmse(j))
+                seconds.append(j.get("train_seconds", j.get("search_seconds", float("nan"))))
+            finite = [v for v in values if math.isfinite(v)]
+            row = {"record": name, "case": label, "seeds": seeds,
+                   "test_mpo_rmse": values,
+                   "median": statistics.median(values),
+                   "best": min(values), "worst": max(values),
+                   "worst_over_best": max(values) / min(values) if finite and min(values) > 0 else None,
+                   "seconds_median": statistics.median(seconds)}
+            print(json.dumps(row))
+            rows.append(row)
+    print()
+    print("| record | case | test MPO RMSE per seed | median | worst / best | s (median) |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        per = ", ".join("%.3g" % v for v in r["test_mpo_rmse"])
+        ratio = "%.2f" % r["worst_over_best"] if r["worst_over_best"] is not None else "-"
+        if r["worst_over_best"] is not None and r["worst_over_best"] > 1e3:
+            ratio = "%.1e" % r["worst_over_best"]
+        print("| %s | %s | %s | %.3g | %s | %.2f |" % (r["record"], r["case"], per, r["median"], ratio,
+                                                    r["seconds_median"]))
+
+
+if __name__ == "__main__":
+    main()
