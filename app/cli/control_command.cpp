@@ -18,6 +18,7 @@
 #include "io/step_metrics_json.h"
 #include "io/stop_signals.h"
 #include "plant/model_plant.h"
+#include "validate/metrics.h"
 
 namespace airmotor::cli {
 
@@ -26,7 +27,7 @@ std::string controlUsage() {
                         (--kp X --ki Y | --auto-tune simc|itae) --setpoint R [--limit L]
                         [--anti-windup none|clamp|backcalc] [--tt S] --duration S [--ts S]
                         [--form position|velocity] [--rate R] [--overshoot-max P] [--realtime]
-                        [--seed K] [--json] --out FILE.csv
+                        [--seed K] [--compare PLANT] [--json] --out FILE.csv
 
 Runs a PI loop from rest with a step of the setpoint to R at t = 0 and writes the columns
 t,r,y,u,u_unsat (u applied, u_unsat the controller's request before the limit stage). Samples
@@ -51,14 +52,36 @@ go to FILE.csv.partial as they happen; it becomes FILE.csv when the run complete
   --rate R         rate limit of the actuator, input units per second (default none)
   --realtime       pace the loop to the sample time (default: as fast as the plant computes)
   --seed K         seeds the plant's noise (default 1)
-  --json           print the step metrics {"overshoot_percent", "rise_time", ...} and the gains
+  --compare PLANT  run the same controller (gains, the limits in the first plant's counts,
+                   anti-windup, form) on a second plant too -- sim[:PRESET], a rig's URI or a
+                   model file -- from rest, into FILE.compare.csv, and report how closely the
+                   first run's response follows it: closed_loop_fit_percent, 100 (1 - ||y1 - y2||
+                   / ||y2 - mean(y2)||), MATLAB compare's fit of y1 against y2 (is the test bed
+                   to be trusted?)
+  --json           print the step metrics {"overshoot_percent", "rise_time", ...} and the gains;
+                   with --compare also "closed_loop_fit_percent" and "compare": the second run's
+                   step metrics, "plant", "out", "samples"
 )";
 }
 
+namespace {
+
+/// Where --compare's run goes: pi.csv -> pi.compare.csv.
+std::string compareOutPath(const std::string& out) {
+  const std::string suffix = ".csv";
+  if (out.size() > suffix.size() &&
+      out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return out.substr(0, out.size() - suffix.size()) + ".compare.csv";
+  return out + ".compare.csv";
+}
+
+}  // namespace
+
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  const OptionSpec spec{{"plant", "kp", "ki", "auto-tune", "setpoint", "limit", "anti-windup", "tt",
-                         "duration", "ts", "form", "rate", "overshoot-max", "seed", "out", "rig"},
-                        {"json", "help", "realtime"}};
+  const OptionSpec spec{
+      {"plant", "kp", "ki", "auto-tune", "setpoint", "limit", "anti-windup", "tt", "duration", "ts",
+       "form", "rate", "overshoot-max", "seed", "out", "rig", "compare"},
+      {"json", "help", "realtime"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor control: " << message << '\n';
     return kUsage;
@@ -148,6 +171,22 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   } else {
     makePlant = [&]() { return openModelPlant(*plantSpec, *tsOption); };
   }
+  // --compare PLANT: the same loop on a second plant (the simulator, a rig or another model).
+  const std::optional<std::string> compare = args.value("compare");
+  std::function<Result<std::unique_ptr<Plant>>()> makeComparePlant;
+  if (compare) {
+    if (isHardwareUri(*compare)) {
+      Result<RigProfile> profile = hardwareProfile(*compare, std::nullopt);
+      if (!profile) return usageError("--compare: " + profile.message());
+      makeComparePlant = [&, rig = *profile] { return openHardwarePlant(*compare, rig); };
+    } else if (compare->rfind("sim", 0) == 0) {
+      Result<PlantPreset> preset = describePlant(*compare);
+      if (!preset) return usageError("--compare: " + preset.message());
+      makeComparePlant = [&] { return openPlant(*compare, static_cast<std::uint64_t>(*seed)); };
+    } else {
+      makeComparePlant = [&] { return openModelPlant(*compare, *tsOption); };
+    }
+  }
   // Ctrl-C, SIGTERM or SIGHUP from here on ends the run after the current sample, the actuator
   // at its safe value and the samples so far in FILE.csv.partial.
   StopSignals stopSignals;
@@ -183,47 +222,84 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   PiOptions pi = loopPiOptions(**plant, *kp, *ki, limits, *antiWindup, *tt);
   pi.form = form == "velocity" ? PiForm::Velocity : PiForm::Position;
   if (std::string e = pi.validate(); !e.empty()) return usageError(e);
-  PiController controller(pi);
-
-  // Every sample to FILE.partial as it happens; renamed when the run completes.
-  const QString finalPath = QString::fromStdString(*outPath);
-  const QString partialPath = finalPath + QStringLiteral(".partial");
-  Result<TimeSeries> layout =
-      TimeSeries::create((*plant)->ts(), {{"r", measured.unit, {}}},
-                         {{"y", measured.unit, {}}, {"u", in.unit, {}}, {"u_unsat", in.unit, {}}});
-  if (!layout) return failure(layout.message());
   std::string command = "airmotor control";
   for (const std::string& a : arguments)
     command += ' ' + a;
-  Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
-      partialPath,
-      layout->withMetadata("source", command)
-          .withMetadata("plant", (*plant)->name())
-          .withMetadata("kp", std::to_string(*kp))
-          .withMetadata("ki", std::to_string(*ki))
-          .withMetadata("anti_windup", antiWindupName(*antiWindup))
-          .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max)));
-  if (!writer) return failure(writer.message());
   ClosedLoopOptions loop;
   loop.duration = *duration;
   loop.setpoint = [r = *setpoint](double) { return r; };
   loop.rateLimit = *rate;
   loop.realtime = args.flag("realtime") || hardware;  // a rig runs in real time
-  loop.sink = [&writer](double t, double r, double y, double u, double uUnsat) {
-    const double row[] = {r, y, u, uUnsat};
-    return (*writer)->append(t, row);
+  // One run of the loop on `target`, every sample to PATH.partial as it happens, renamed to PATH
+  // when the run completes; the error line (naming the file) when it does not.
+  const auto runOn = [&](Plant& target, PiController& pid, const QString& path,
+                         bool realtime) -> Result<ClosedLoopRun> {
+    const QString partial = path + QStringLiteral(".partial");
+    const SignalInfo targetIn = target.input(), targetOut = target.output();
+    Result<TimeSeries> layout = TimeSeries::create(
+        target.ts(), {{"r", targetOut.unit, {}}},
+        {{"y", targetOut.unit, {}}, {"u", targetIn.unit, {}}, {"u_unsat", targetIn.unit, {}}});
+    if (!layout) return layout.error();
+    Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
+        partial,
+        layout->withMetadata("source", command)
+            .withMetadata("plant", target.name())
+            .withMetadata("kp", std::to_string(*kp))
+            .withMetadata("ki", std::to_string(*ki))
+            .withMetadata("anti_windup", antiWindupName(*antiWindup))
+            .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max)));
+    if (!writer) return writer.error();
+    ClosedLoopOptions o = loop;
+    o.realtime = realtime;
+    o.sink = [&writer](double t, double r, double y, double u, double uUnsat) {
+      const double row[] = {r, y, u, uUnsat};
+      return (*writer)->append(t, row);
+    };
+    ClosedLoopRun run = runClosedLoop(target, pid, o, stopSignals.token());
+    const Status closed = (*writer)->close();
+    if (run.loop.end != LoopEnd::Completed)
+      return Error{runEndText(run.loop, stopSignals.receivedName()) + "; they are in " +
+                   partial.toStdString()};
+    if (!closed) return Error{closed.message()};
+    if (run.loop.safeStop.failed()) return Error{run.loop.safeStop.message};
+    QFile::remove(path);
+    if (!QFile::rename(partial, path))
+      return Error{path.toStdString() + ": cannot be written (the run is in " +
+                   partial.toStdString() + ")"};
+    return run;
   };
-  const ClosedLoopRun run = runClosedLoop(**plant, controller, loop, stopSignals.token());
-  const Status closed = (*writer)->close();
-  if (run.loop.end != LoopEnd::Completed)
-    return failure(runEndText(run.loop, stopSignals.receivedName()) + "; they are in " +
-                   partialPath.toStdString());
-  if (!closed) return failure(closed.message());
-  if (run.loop.safeStop.failed()) return failure(run.loop.safeStop.message);
-  QFile::remove(finalPath);
-  if (!QFile::rename(partialPath, finalPath))
-    return failure(*outPath + ": cannot be written (the run is in " + partialPath.toStdString() +
-                   ")");
+
+  PiController controller(pi);
+  Result<ClosedLoopRun> ran =
+      runOn(**plant, controller, QString::fromStdString(*outPath), loop.realtime);
+  if (!ran) return failure(ran.message());
+  const ClosedLoopRun& run = *ran;
+
+  // --compare: the same controller -- gains, limits in counts, anti-windup, form -- on another
+  // plant, and how closely the first run's response follows that one's.
+  std::optional<ClosedLoopRun> other;
+  std::string otherName, otherOut;
+  double closedLoopFit = 0.0;
+  if (compare) {
+    Result<std::unique_ptr<Plant>> twin = makeComparePlant();
+    if (!twin) return failure("--compare: " + twin.message());
+    if (Status st = (*twin)->setTs((*plant)->ts()); !st)
+      return failure("--compare: " + st.message());
+    (*twin)->reset(static_cast<std::uint64_t>(*seed));
+    PiOptions twinPi = loopPiOptions(**twin, *kp, *ki, limits, *antiWindup, *tt);
+    twinPi.form = pi.form;
+    PiController twinController(twinPi);
+    otherName = (*twin)->name();
+    otherOut = compareOutPath(*outPath);
+    Result<ClosedLoopRun> second = runOn(**twin, twinController, QString::fromStdString(otherOut),
+                                         loop.realtime || isHardwareUri(*compare));
+    if (!second) return failure("--compare: " + second.message());
+    other = std::move(second).value();
+    const Eigen::Index n = std::min(other->y.size(), run.y.size());
+    Result<ErrorMetrics> fit = errorMetrics(other->y.head(n), run.y.head(n), (*plant)->ts());
+    if (!fit) return failure("--compare: " + fit.message());
+    closedLoopFit = fit->fitPercent;
+  }
 
   const StepMetrics& m = run.metrics;
   if (args.flag("json")) {
@@ -240,6 +316,15 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     for (auto it = settings.begin(); it != settings.end(); ++it)
       o.insert(it.key(), it.value());
     if (!tuningSummary.empty()) o.insert("tuning", QString::fromStdString(tuningSummary));
+    if (other) {
+      o.insert("closed_loop_fit_percent", closedLoopFit);
+      QJsonObject c = stepMetricsToJson(other->metrics);
+      c.insert("plant", QString::fromStdString(otherName));
+      c.insert("out", QString::fromStdString(otherOut));
+      c.insert("samples", double(other->loop.samples));
+      c.insert("closed_loop_fit_percent", 100.0);  // the reference, against itself
+      o.insert("compare", c);
+    }
     if (loop.realtime) {
       o.insert("jitter_p50", run.loop.jitter.p50);
       o.insert("jitter_p99", run.loop.jitter.p99);
@@ -253,6 +338,13 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         << limits.min << " .. " << limits.max << " " << in.unit << ": overshoot "
         << m.overshootPercent << " %, settling " << m.settlingTime << " s, ITAE " << m.itae << "; "
         << run.loop.samples << " samples to " << *outPath << '\n';
+    if (other) {
+      const StepMetrics& c = other->metrics;
+      out << "the same loop on " << otherName << ": overshoot " << c.overshootPercent
+          << " %, settling " << c.settlingTime << " s, ITAE " << c.itae << "; "
+          << other->loop.samples << " samples to " << otherOut << "; closed-loop fit of "
+          << (*plant)->name() << " against it " << closedLoopFit << " %\n";
+    }
   }
   return kSuccess;
 }

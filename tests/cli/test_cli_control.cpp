@@ -12,7 +12,12 @@
 #include <vector>
 
 #include "cli/cli_runner.h"
+#include "common/random.h"
+#include "io/csv.h"
+#include "io/model_json.h"
+#include "model/arx.h"
 
+using namespace airmotor;
 using airmotor::test::Run;
 using airmotor::test::runCli;
 
@@ -62,6 +67,67 @@ class TestCliControl : public QObject {
     r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "100", "--holdout", "0",
                 "--ridge", "1e-9", "--out", model_});
     QVERIFY2(r.exitCode == 0, r.err.constData());
+  }
+
+  // Issue 19, closed-loop validation: the same PI on a model and on a second plant. A plant
+  // against itself fits 100 %; an ARX identified exactly from a known difference equation runs
+  // the loop as that equation does, to 1e-9.
+  void compareRunsTheSameLoopOnTwoPlants() {
+    // y(k) = 1.5 y(k-1) - 0.7 y(k-2) + 0.4 u(k-1) + 0.2 u(k-2): poles 0.75 +- 0.37i.
+    const Eigen::Index n = 600;
+    Random random(3);
+    Eigen::VectorXd u(n), y = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index k = 0; k < n; ++k)
+      u[k] = k % 9 == 0 || k == 0 ? random.uniform(-1, 1) : u[k - 1];
+    u[5] = -1.0;
+    u[50] = 1.0;  // the range is exactly [-1, 1]: both models' actuator range
+    for (Eigen::Index k = 2; k < n; ++k)
+      y[k] = 1.5 * y[k - 1] - 0.7 * y[k - 2] + 0.4 * u[k - 1] + 0.2 * u[k - 2];
+    const QString data = dir_.filePath("linear.csv");
+    QVERIFY(writeCsv(data, TimeSeries::create(0.1, {{"u", "V", u}}, {{"y", "V", y}}).value()).ok());
+    const QString identified = dir_.filePath("identified.json");
+    Run r = runCli({"train", "--data", data, "--model", "arx", "--ny", "2", "--nu", "2", "--split",
+                    "0.9", "--out", identified});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    // The true equation as a model file, on an identity scaling over the same ranges.
+    Normalisation scaling;
+    scaling.inputs = {MinMaxScaling::fit(u.head(540), -1, 1)};
+    scaling.outputs = {MinMaxScaling::fit(y.head(540), -1, 1)};
+    const double gu = scaling.inputs[0].gain(), gy = scaling.outputs[0].gain();
+    // In normalised units: z = g (x - xMin) - 1, so the constant collects the offsets.
+    const double oy = -1.0 - gy * scaling.outputs[0].xMin, ou = -1.0 - gu * scaling.inputs[0].xMin;
+    Eigen::VectorXd c(5);
+    c << 1.5, -0.7, 0.4 * gy / gu, 0.2 * gy / gu, 0.0;
+    c(4) = oy * (1.0 - 1.5 + 0.7) - (0.4 + 0.2) * gy / gu * ou;
+    const QString truth = dir_.filePath("truth.json");
+    const ArxModel exact = ArxModel::fromParts({2, 2, 1, 1}, scaling, c).value();
+    const ModelData meta{0.1, "", "V", "V"};
+    QVERIFY(writeModelJson(truth, exact, TrainingSummary{}, &meta).ok());
+    const QString out = dir_.filePath("cmp.csv");
+    r = runCli({"control", "--plant", identified, "--compare", truth, "--kp", "0.3", "--ki", "0.5",
+                "--setpoint", "1.0", "--limit", "-1:1", "--duration", "20", "--json", "--out",
+                out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QVERIFY2(json["closed_loop_fit_percent"].toDouble() > 100.0 - 1e-6, r.out.constData());
+    QCOMPARE(json["compare"].toObject()["out"].toString(), dir_.filePath("cmp.compare.csv"));
+    const Rows a = readRows(out), b = readRows(dir_.filePath("cmp.compare.csv"));
+    QCOMPARE(a.values[2].size(), std::size_t(200));
+    QCOMPARE(b.values[2].size(), a.values[2].size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.values[2].size(); ++k)
+      worst = std::max(worst, std::abs(a.values[2][k] - b.values[2][k]));
+    QVERIFY2(worst <= 1e-9, qPrintable(QString("largest difference %1").arg(worst)));
+    // The simulator against itself: 100 % exactly.
+    r = runCli({"control", "--plant", "sim:low", "--compare", "sim:low", "--kp", "-0.5", "--ki",
+                "-3", "--setpoint", "150", "--limit", "-900:0", "--duration", "5", "--json",
+                "--out", dir_.filePath("self.csv")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["closed_loop_fit_percent"].toDouble(), 100.0);
+    r = runCli({"control", "--plant", "sim:low", "--compare", "sim:nowhere", "--kp", "-0.5", "--ki",
+                "-3", "--setpoint", "150", "--duration", "5", "--out", dir_.filePath("x.csv")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--compare"), r.err.constData());
   }
 
   void studyScenario() {
