@@ -4,6 +4,7 @@ add_library(airmotor_core STATIC
   common/result.h
   common/random.h
   common/numbers.h
+  signal/coverage.h signal/coverage.cpp
   signal/time_series.h signal/time_series.cpp
   signal/excitation.h signal/excitation.cpp
   signal/excitation_spec.h signal/excitation_spec.cpp

@@ -58,7 +58,10 @@ go to FILE.csv.partial as they happen; it becomes FILE.csv when the run complete
                    first run's response follows it: closed_loop_fit_percent, 100 (1 - ||y1 - y2||
                    / ||y2 - mean(y2)||), MATLAB compare's fit of y1 against y2 (is the test bed
                    to be trusted?)
-  --json           print the step metrics {"overshoot_percent", "rise_time", ...} and the gains;
+  --json           print the step metrics {"overshoot_percent", "rise_time", ...} and the gains,
+                   "outside_training_share" (a model plant: the share of the samples whose u or
+                   y lay outside the model's training range or in a 1/20 bin of it holding under
+                   1 % of the training samples; null for another plant);
                    with --compare also "closed_loop_fit_percent" and "compare": the second run's
                    step metrics, "plant", "out", "samples"
 )";
@@ -301,6 +304,14 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     closedLoopFit = fit->fitPercent;
   }
 
+  // A model plant: the share of the run spent where its training data was not (issue 19).
+  double outsideShare = std::numeric_limits<double>::quiet_NaN();
+  if (!hardware && !simulator) {
+    Result<ModelData> data = readModelData(QString::fromStdString(*plantSpec));
+    if (data && !data->coverage.empty())
+      outsideShare = data->coverage.outsideShare(Eigen::MatrixXd(run.u), run.y);
+  }
+
   const StepMetrics& m = run.metrics;
   if (args.flag("json")) {
     QJsonObject o = stepMetricsToJson(m);
@@ -316,6 +327,8 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     for (auto it = settings.begin(); it != settings.end(); ++it)
       o.insert(it.key(), it.value());
     if (!tuningSummary.empty()) o.insert("tuning", QString::fromStdString(tuningSummary));
+    o.insert("outside_training_share",
+             std::isfinite(outsideShare) ? QJsonValue(outsideShare) : QJsonValue(QJsonValue::Null));
     if (other) {
       o.insert("closed_loop_fit_percent", closedLoopFit);
       QJsonObject c = stepMetricsToJson(other->metrics);
@@ -338,6 +351,10 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         << limits.min << " .. " << limits.max << " " << in.unit << ": overshoot "
         << m.overshootPercent << " %, settling " << m.settlingTime << " s, ITAE " << m.itae << "; "
         << run.loop.samples << " samples to " << *outPath << '\n';
+    if (std::isfinite(outsideShare) && outsideShare > 0.0)
+      out << "warning: " << 100.0 * outsideShare
+          << " % of the run drove the model where its training data was not (outside its "
+             "range, or in a part of it the data hardly visited): its response there is a guess\n";
     if (other) {
       const StepMetrics& c = other->metrics;
       out << "the same loop on " << otherName << ": overshoot " << c.overshootPercent

@@ -95,8 +95,44 @@ ModelData modelDataOf(const TimeSeries& record) {
     d.plant = it->second;
   if (!record.inputs().empty()) d.inputUnit = record.inputs().front().unit;
   if (!record.outputs().empty()) d.outputUnit = record.outputs().front().unit;
+  if (record.size() > 0 && !record.outputs().empty()) d.coverage = TrainingCoverage::of(record);
   return d;
 }
+
+namespace {
+
+QJsonObject coverageChannel(const ChannelCoverage& c) {
+  QJsonArray counts;
+  for (long long n : c.counts)
+    counts.append(double(n));
+  return QJsonObject{{"min", c.min}, {"max", c.max}, {"counts", counts}};
+}
+
+Result<ChannelCoverage> readCoverageChannel(const QJsonValue& v, const std::string& name,
+                                            const std::string& field) {
+  const auto bad = [&](const std::string& what) {
+    return Error{name + ": field 'data.coverage." + field + "' " + what};
+  };
+  if (!v.isObject()) return bad("must be an object {\"min\", \"max\", \"counts\"}");
+  const QJsonObject o = v.toObject();
+  ChannelCoverage c;
+  if (!o.value("min").isDouble() || !o.value("max").isDouble())
+    return bad("needs numbers min and max");
+  c.min = o.value("min").toDouble();
+  c.max = o.value("max").toDouble();
+  const QJsonArray counts = o.value("counts").toArray();
+  if (counts.isEmpty() || counts.size() > 10000) return bad("needs 1 to 10000 counts");
+  for (const QJsonValue& n : counts) {
+    if (!n.isDouble() || n.toDouble() < 0 || n.toDouble() > 9e15 ||
+        n.toDouble() != std::floor(n.toDouble()))
+      return bad("counts must be whole numbers >= 0");
+    c.counts.push_back(static_cast<long long>(n.toDouble()));
+  }
+  if (!(c.min <= c.max)) return bad("needs min <= max");
+  return c;
+}
+
+}  // namespace
 
 QByteArray modelToJson(const Model& model, const TrainingSummary* training, const ModelData* data) {
   const NarxStructure& st = model.structure();
@@ -164,10 +200,18 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
                                         {"seconds", training->seconds}});
   }
   if (data) {
-    root.insert("data", QJsonObject{{"ts", data->ts},
-                                    {"plant", QString::fromStdString(data->plant)},
-                                    {"input_unit", QString::fromStdString(data->inputUnit)},
-                                    {"output_unit", QString::fromStdString(data->outputUnit)}});
+    QJsonObject block{{"ts", data->ts},
+                      {"plant", QString::fromStdString(data->plant)},
+                      {"input_unit", QString::fromStdString(data->inputUnit)},
+                      {"output_unit", QString::fromStdString(data->outputUnit)}};
+    if (!data->coverage.empty()) {
+      QJsonArray inputs;
+      for (const ChannelCoverage& c : data->coverage.inputs)
+        inputs.append(coverageChannel(c));
+      block.insert("coverage", QJsonObject{{"inputs", inputs},
+                                           {"output", coverageChannel(data->coverage.output)}});
+    }
+    root.insert("data", block);
   }
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
@@ -379,6 +423,21 @@ Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& n
     if (!o.value(key).isString())
       return Error{name + ": field 'data." + key + "' must be a string"};
     *target = o.value(key).toString().toStdString();
+  }
+  if (o.contains("coverage")) {
+    const QJsonObject c = o.value("coverage").toObject();
+    const QJsonArray inputs = c.value("inputs").toArray();
+    if (inputs.isEmpty() || inputs.size() > 1000)
+      return Error{name + ": field 'data.coverage.inputs' must list 1 to 1000 channels"};
+    for (int j = 0; j < inputs.size(); ++j) {
+      Result<ChannelCoverage> ch =
+          readCoverageChannel(inputs[j], name, "inputs[" + std::to_string(j) + "]");
+      if (!ch) return ch.error();
+      d.coverage.inputs.push_back(std::move(ch).value());
+    }
+    Result<ChannelCoverage> out = readCoverageChannel(c.value("output"), name, "output");
+    if (!out) return out.error();
+    d.coverage.output = std::move(out).value();
   }
   return d;
 }

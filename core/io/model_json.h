@@ -7,6 +7,7 @@
 
 #include "common/result.h"
 #include "model/model.h"
+#include "signal/coverage.h"
 #include "train/training.h"
 
 namespace airmotor {
@@ -26,6 +27,8 @@ struct ModelData {
   std::string plant;
   std::string inputUnit;
   std::string outputUnit;
+  /// Where the training record's inputs and output lay (issue 19); empty when not recorded.
+  TrainingCoverage coverage;
 };
 /// The data block of a record: its ts, metadata "plant" and the units of u and y.
 ModelData modelDataOf(const TimeSeries& record);

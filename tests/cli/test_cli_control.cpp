@@ -124,6 +124,10 @@ class TestCliControl : public QObject {
                 "--out", dir_.filePath("self.csv")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QCOMPARE(QJsonDocument::fromJson(r.out).object()["closed_loop_fit_percent"].toDouble(), 100.0);
+    // Coverage is a model's: null on the simulator; on the model a share in [0, 1].
+    QVERIFY(QJsonDocument::fromJson(r.out).object()["outside_training_share"].isNull());
+    const double share = json["outside_training_share"].toDouble(-1.0);
+    QVERIFY2(share >= 0.0 && share <= 1.0, qPrintable(QString::number(share)));
     r = runCli({"control", "--plant", "sim:low", "--compare", "sim:nowhere", "--kp", "-0.5", "--ki",
                 "-3", "--setpoint", "150", "--duration", "5", "--out", dir_.filePath("x.csv")});
     QCOMPARE(r.exitCode, 2);

@@ -1,6 +1,7 @@
 airmotor_add_test(test_time_series SOURCES test_time_series.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_excitation SOURCES test_excitation.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_normalisation SOURCES test_normalisation.cpp LIBS airmotor_core LABEL core)
+airmotor_add_test(test_coverage SOURCES test_coverage.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_filters SOURCES test_filters.cpp LIBS airmotor_core airmotor_test_truth LABEL core)
 airmotor_add_test(test_resample SOURCES test_resample.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_split SOURCES test_split.cpp LIBS airmotor_core LABEL core)

@@ -90,6 +90,31 @@ class TestModelJson : public QObject {
     QVERIFY((*back)->simulate(other) == model->simulate(other));
   }
 
+  // Issue 19: the training record's coverage travels with the model in its data block.
+  void theDataBlockKeepsTheCoverage() {
+    const TimeSeries data = record(300, 1);
+    std::unique_ptr<Model> model = makeModel("arx", data);
+    const ModelData meta = modelDataOf(data);
+    QCOMPARE(int(meta.coverage.inputs.size()), 1);
+    QCOMPARE(meta.coverage.inputs[0].min, data.u().minCoeff());
+    QTemporaryDir dir;
+    const QString path = dir.filePath("m.json");
+    QVERIFY(writeModelJson(path, *model, TrainingSummary{}, &meta).ok());
+    Result<ModelData> back = readModelData(path);
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(back->coverage.inputs[0].counts, meta.coverage.inputs[0].counts);
+    QCOMPARE(back->coverage.output.counts, meta.coverage.output.counts);
+    QCOMPARE(back->coverage.output.max, meta.coverage.output.max);
+    // A damaged block is refused, naming the field.
+    Result<ModelData> bad = modelDataFromJson(
+        R"({"data": {"coverage": {"inputs": [{"min": 0, "max": 1, "counts": [-1]}],
+            "output": {"min": 0, "max": 1, "counts": [3]}}}})",
+        "m.json");
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.message().find("data.coverage.inputs[0]") != std::string::npos,
+             bad.message().c_str());
+  }
+
   void badFilesNameTheField_data() {
     QTest::addColumn<QByteArray>("json");
     QTest::addColumn<QString>("expected");
