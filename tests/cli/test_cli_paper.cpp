@@ -108,7 +108,9 @@ class TestCliPaper : public QObject {
     QVERIFY(a_.isValid() && b_.isValid());
     // The second run, for deterministicForASeed, goes beside the first (under the sanitizers a
     // run takes 15 s, and this test is the longest in the suite).
-    second_.start(QStringLiteral(AIRMOTOR_CLI), {"paper", "--out", b_.path(), "--seed", "2"});
+    // It runs as `--seeds 2..2` (issue 19's summary over seeds), which writes seed 2's study in
+    // seed-2/ and the summary beside it.
+    second_.start(QStringLiteral(AIRMOTOR_CLI), {"paper", "--out", b_.path(), "--seeds", "2..2"});
     QElapsedTimer timer;
     timer.start();
     const Run r = runPaper({"--out", a_.path(), "--seed", "2", "--json"});
@@ -316,18 +318,52 @@ class TestCliPaper : public QObject {
   void deterministicForASeed() {
     QVERIFY(second_.waitForFinished(300000));
     QVERIFY2(second_.exitCode() == 0, second_.readAllStandardError().constData());
-    const QJsonObject second = readJson(QDir(b_.path()).filePath("paper.json"));
+    const QJsonObject second = readJson(QDir(b_.path()).filePath("seed-2/paper.json"));
     QVERIFY(!second.isEmpty());
     QCOMPARE(withoutTimings(second), withoutTimings(paper_));
-    QFile d1(QDir(a_.path()).filePath("data.csv")), d2(QDir(b_.path()).filePath("data.csv"));
+    QFile d1(QDir(a_.path()).filePath("data.csv")), d2(QDir(b_.path()).filePath("seed-2/data.csv"));
     QVERIFY(d1.open(QIODevice::ReadOnly) && d2.open(QIODevice::ReadOnly));
     QCOMPARE(d1.readAll(), d2.readAll());
+  }
+
+  // Issue 19: `--seeds A..B` sums up whether the study's result holds on each seed, by the
+  // issue's criteria, recomputed here from the seed's paper.json.
+  void theSeedSummaryAppliesTheCriteria() {
+    if (second_.state() != QProcess::NotRunning) QVERIFY(second_.waitForFinished(300000));
+    QCOMPARE(second_.exitCode(), 0);
+    const QJsonObject summary = readJson(QDir(b_.path()).filePath("seeds.json"));
+    QCOMPARE(summary["of"].toInt(), 1);
+    const QJsonObject row = summary["seeds"].toArray().first().toObject();
+    QCOMPARE(row["seed"].toInt(), 2);
+    const QJsonObject runs = paper_["control"].toObject()["runs"].toObject();
+    const double without = runs["none"].toObject()["overshoot_percent"].toDouble();
+    const double with = runs["clamp"].toObject()["overshoot_percent"].toDouble();
+    QCOMPARE(row["overshoot_without_percent"].toDouble(), without);
+    QCOMPARE(row["overshoot_with_percent"].toDouble(), with);
+    double worstFit = 1e300;
+    for (const QString m : {"mlp", "elman", "anfis"})
+      worstFit = std::min(
+          worstFit,
+          paper_["models"][m]["validation"]["sets"]["test"]["mpo"]["fit_percent"].toDouble());
+    const bool holds = runs["none"].toObject()["setpoint_reached"].toBool() &&
+                       runs["clamp"].toObject()["setpoint_reached"].toBool() && without >= 20.0 &&
+                       with <= 0.5 * without && worstFit >= 70.0;
+    QCOMPARE(row["holds"].toBool(), holds);
+    QCOMPARE(summary["holding"].toInt(), int(holds));
+    QVERIFY(holds);  // seed 2 is one of the two seeds where it does today (issue 19)
+    QFile csv(QDir(b_.path()).filePath("seeds.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(csv.readAll()).trimmed().split('\n');
+    QCOMPARE(lines.size(), 2);
+    QVERIFY(lines[1].startsWith("2,1,1,"));
   }
 
   void usageErrors() {
     QCOMPARE(runPaper({}).exitCode, 2);
     QCOMPARE(runPaper({"--out", b_.filePath("x"), "--seed", "abc"}).exitCode, 2);
     QCOMPARE(runPaper({"--out", b_.filePath("x"), "--epochs", "3"}).exitCode, 2);
+    QCOMPARE(runPaper({"--out", b_.filePath("x"), "--seeds", "3..1"}).exitCode, 2);
+    QCOMPARE(runPaper({"--out", b_.filePath("x"), "--seeds", "1..2", "--seed", "1"}).exitCode, 2);
     QVERIFY(!QDir(b_.filePath("x")).exists());  // nothing written on a usage error
     const Run help = runPaper({"--help"});
     QCOMPARE(help.exitCode, 0);
