@@ -3161,6 +3161,342 @@ Als Datensätze öffnen?</translation>
     </message>
 </context>
 <context>
+    <name>airmotor::StructureSearchDialog</name>
+    <message>
+        <location filename="../app/docks/structure_search_dialog.cpp" line="+67"/>
+        <source>Smallest number of past outputs in the regressor</source>
+        <translation>Kleinste Anzahl vergangener Ausgänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past outputs in the regressor</source>
+        <translation>Größte Anzahl vergangener Ausgänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past inputs in the regressor</source>
+        <translation>Kleinste Anzahl vergangener Eingänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past inputs in the regressor</source>
+        <translation>Größte Anzahl vergangener Eingänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest input delay, in samples</source>
+        <translation>Kleinste Eingangsverzögerung, in Abtastschritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest input delay, in samples</source>
+        <translation>Größte Eingangsverzögerung, in Abtastschritten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add selected (★) to models</source>
+        <translation>Gewähltes (★) zu den Modellen hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Search structure</source>
+        <translation>Struktursuche</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the Training dock&apos;s</source>
+        <translation>die des Training-Docks</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
+        <translation>MLP und Elman-Netz: die zu probierenden Größen der verdeckten Schicht, eine Liste (5,10,15) oder ein Bereich (5..20); leer: die des Training-Docks</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE on the hold-out</source>
+        <translation>Jeden Kandidaten mit den Einstellungen des Training-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den mit dem kleinsten MSE der freien Simulation auf dem Hold-out wählen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the search after the fits running; the candidates so far are kept</source>
+        <translation>Die Suche nach den laufenden Anpassungen beenden; die bisherigen Kandidaten bleiben erhalten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add the selected candidate (★, the least held-out free-run MSE) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation auf dem Hold-out) zu den Modellen des Training-Docks hinzufügen, mit seinem Einschritt-MSE auf dem Testteil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%v of %m</source>
+        <translation>%v von %m</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Candidates</source>
+        <translation>Kandidaten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ny (output lags)</source>
+        <translation>ny (Ausgangsverzögerungen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nu (input lags)</source>
+        <translation>nu (Eingangsverzögerungen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nk (input delay)</source>
+        <translation>nk (Totzeit)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hidden sizes</source>
+        <translation>Größen der verdeckten Schicht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From the Training dock</source>
+        <translation>Aus dem Training-Dock</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hold-out share</source>
+        <translation>Hold-out-Anteil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Algorithm, epochs, restarts, seed and the rest: the Training dock&apos;s.</source>
+        <translation>Algorithmus, Epochen, Neustarts, Startwert und der Rest: wie im Training-Dock.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close the dialog; a running search is cancelled</source>
+        <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>%1: the range&apos;s start is above its end</source>
+        <translation>%1: Der Anfang des Bereichs liegt über seinem Ende</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
+        <translation>Größen der verdeckten Schicht: erwartet wird eine Liste wie 5,10,15 oder ein Bereich wie 5..20 (0 bis 10000), nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 of the estimation part, its last samples: the candidates are scored on its free run</source>
+        <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten werden nach ihrer freien Simulation darauf bewertet</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
+        <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>(output units)²</source>
+        <translation>(Ausgangseinheit)²</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Hidden</source>
+        <translation>Neuronen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Held-out MPO MSE</source>
+        <translation>Hold-out-MSE MPO</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Held-out OSA MSE</source>
+        <translation>Hold-out-MSE OSA</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time
+(s)</source>
+        <translation>Zeit
+(s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The candidate&apos;s number in the search order; ★ marks the best</source>
+        <translation>Die Nummer des Kandidaten in der Suchreihenfolge; ★ markiert den besten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Neurons in the hidden layer (MLP, Elman network)</source>
+        <translation>Neuronen in der verdeckten Schicht (MLP, Elman-Netz)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part: the score, the least is selected</source>
+        <translation>MSE der freien Simulation (MPO) auf dem Hold-out des Schätzteils: die Bewertung, der kleinste wird gewählt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>One-step-ahead (OSA) MSE on the hold-out</source>
+        <translation>MSE der Einschrittprädiktion (OSA) auf dem Hold-out</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Akaike&apos;s information criterion of the one-step fit on the training part, N ln V + 2p: lower is better</source>
+        <translation>Akaikes Informationskriterium der Einschritt-Anpassung auf dem Trainingsteil, N ln V + 2p: kleiner ist besser</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Akaike&apos;s final prediction error, V (N + p) / (N - p)</source>
+        <translation>Akaikes Final Prediction Error, V (N + p) / (N - p)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time the candidate&apos;s fit took, in seconds</source>
+        <translation>Dauer der Anpassung des Kandidaten, in Sekunden</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-23"/>
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n Kandidat</numerusform>
+            <numerusform>%n Kandidaten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
+        <translation>Warum die Anpassung des Kandidaten fehlschlug oder dass seine freie Simulation den um seine Spannweite erweiterten Ausgangsbereich des Schätzteils verlässt (dann wird er nicht gewählt)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+60"/>
+        <source>Searching %n candidate(s)...</source>
+        <translation>
+            <numerusform>Suche %n Kandidat...</numerusform>
+            <numerusform>Suche %n Kandidaten...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Cancelling: waiting for the fits running...</source>
+        <translation>Abbruch: warte auf die laufenden Anpassungen...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny %1 nu %2 nk %3 h %4</source>
+        <translation>ny %1 nu %2 nk %3 h %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ny %1 nu %2 nk %3</source>
+        <translation>ny %1 nu %2 nk %3</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>%1 of %2 candidates fitted, %3 s</source>
+        <translation>%1 von %2 Kandidaten angepasst, %3 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1; best so far (★): %2, held-out MPO MSE %3</source>
+        <translation>%1; bisher bester (★): %2, Hold-out-MSE MPO %3</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The search ended without a model: %1</source>
+        <translation>Die Suche endete ohne Modell: %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Selected (★): %1, held-out MPO MSE %2; %3 of %4 candidates in %5 s%6</source>
+        <translation>Gewählt (★): %1, Hold-out-MSE MPO %2; %3 von %4 Kandidaten in %5 s%6</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> (cancelled: not every candidate was fitted)</source>
+        <translation> (abgebrochen: nicht jeder Kandidat wurde angepasst)</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>diverges in free run on the estimation record: not selected</source>
+        <translation>divergiert in freier Simulation auf dem Schätzteil: nicht gewählt</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Selected: the least held-out free-run MSE</source>
+        <translation>Gewählt: der kleinste Hold-out-MSE der freien Simulation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The least held-out free-run MSE so far</source>
+        <translation>Der bisher kleinste Hold-out-MSE der freien Simulation</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
+        <translation>Suche: %1 ny%2 nu%3 nk%4 h%5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>search: %1 ny%2 nu%3 nk%4</source>
+        <translation>Suche: %1 ny%2 nu%3 nk%4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
+        <translation>„%1“ zu den Modellen des Training-Docks hinzugefügt: Einschritt-Test-MSE %2</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::TimeSeriesPlot</name>
     <message>
         <location filename="../widgets/plot/time_series_plot.cpp" line="+106"/>
@@ -3186,7 +3522,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+48"/>
+        <location filename="../app/docks/training_dock.cpp" line="+50"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -3201,7 +3537,7 @@ Als Datensätze öffnen?</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
@@ -3286,7 +3622,12 @@ Als Datensätze öffnen?</translation>
         <translation>Trainings aus verschiedenen zufälligen Startgewichten; behalten wird das, dessen freie Simulation den zurückgehaltenen Teil am besten trifft</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-29"/>
+        <source>Search...</source>
+        <translation>Suchen...</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>Anteil des Schätzteils, der vom Training zurückgehalten wird (seine letzten Abtastwerte): Das Training stoppt, wenn sich der Fehler darauf eine Weile nicht verbessert hat, und behält die besten Gewichte; die Neustarts werden an seiner freien Simulation verglichen. Der Testteil wird nie verwendet. 0 = auf dem ganzen Schätzteil trainieren</translation>
     </message>
@@ -3301,7 +3642,12 @@ Als Datensätze öffnen?</translation>
         <translation>Das Training stoppen; die bisher besten Gewichte bleiben erhalten</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Search structure: fit every ny, nu, nk (and hidden size) in given ranges with these settings, score each on the hold-out&apos;s free run, and add the best to the models</source>
+        <translation>Struktursuche: jedes ny, nu, nk (und jede verdeckte Größe) in gegebenen Bereichen mit diesen Einstellungen anpassen, jedes nach der freien Simulation auf dem Hold-out bewerten und das beste zu den Modellen hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Remove the selected model from the list</source>
         <translation>Das gewählte Modell aus der Liste entfernen</translation>
     </message>
@@ -3367,12 +3713,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+127"/>
+        <location line="+139"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-137"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3468,13 +3814,13 @@ Als Datensätze öffnen?</translation>
         <translation>Hold-out-Anteil</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Trained models (double-click to rename):</source>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+32"/>
-        <location line="+35"/>
+        <location line="+41"/>
+        <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
     </message>
@@ -3489,17 +3835,17 @@ Als Datensätze öffnen?</translation>
         <translation>%1: ihre Abtastzeit %2 s ist nicht die des Datensatzes (%3 s)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Testing on %1; the whole data set estimates.</source>
         <translation>Test auf %1; der ganze Datensatz dient der Schätzung.</translation>
     </message>
     <message>
-        <location line="+95"/>
+        <location line="+15"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+107"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3529,17 +3875,17 @@ Als Datensätze öffnen?</translation>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+31"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-22"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+60"/>
         <source>No such model.</source>
         <translation>Kein solches Modell.</translation>
     </message>

@@ -3156,6 +3156,340 @@ Open them as data sets?</source>
     </message>
 </context>
 <context>
+    <name>airmotor::StructureSearchDialog</name>
+    <message>
+        <location filename="../app/docks/structure_search_dialog.cpp" line="+67"/>
+        <source>Smallest number of past outputs in the regressor</source>
+        <translation>回归向量中过去输出个数的最小值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past outputs in the regressor</source>
+        <translation>回归向量中过去输出个数的最大值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past inputs in the regressor</source>
+        <translation>回归向量中过去输入个数的最小值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past inputs in the regressor</source>
+        <translation>回归向量中过去输入个数的最大值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest input delay, in samples</source>
+        <translation>输入延迟的最小值（采样点数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest input delay, in samples</source>
+        <translation>输入延迟的最大值（采样点数）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Search</source>
+        <translation>搜索</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add selected (★) to models</source>
+        <translation>将选中项（★）加入模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Search structure</source>
+        <translation>结构搜索</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the Training dock&apos;s</source>
+        <translation>训练面板的设置</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
+        <translation>MLP 与 Elman 网络：要尝试的隐含层大小，列表（5,10,15）或范围（5..20）；留空：采用训练面板的设置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE on the hold-out</source>
+        <translation>用训练面板的设置在辨识部分上拟合每个候选结构（多核并行），并选出留出部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the search after the fits running; the candidates so far are kept</source>
+        <translation>在正在进行的拟合结束后停止搜索；保留已完成的候选结构</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add the selected candidate (★, the least held-out free-run MSE) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>将选中的候选结构（★，留出部分上自由运行 MSE 最小）连同其在测试部分上的一步预测 MSE 加入训练面板的模型列表</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%v of %m</source>
+        <translation>%v / %m</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Candidates</source>
+        <translation>候选结构</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ny (output lags)</source>
+        <translation>ny（输出阶次）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nu (input lags)</source>
+        <translation>nu（输入阶次）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nk (input delay)</source>
+        <translation>nk（输入延迟）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hidden sizes</source>
+        <translation>隐含层大小</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From the Training dock</source>
+        <translation>来自训练面板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hold-out share</source>
+        <translation>留出比例</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Algorithm, epochs, restarts, seed and the rest: the Training dock&apos;s.</source>
+        <translation>算法、训练轮数、重启次数、随机种子及其余设置：同训练面板。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close the dialog; a running search is cancelled</source>
+        <translation>关闭对话框；正在进行的搜索将被取消</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>%1: the range&apos;s start is above its end</source>
+        <translation>%1：范围的起点大于终点</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
+        <translation>隐含层大小：应为列表（如 5,10,15）或范围（如 5..20，0 至 10000），而输入的是“%1”</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 of the estimation part, its last samples: the candidates are scored on its free run</source>
+        <translation>辨识部分末尾的 %1：按候选结构在其上的自由运行结果评分</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
+        <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>(output units)²</source>
+        <translation>（输出单位）²</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Hidden</source>
+        <translation>隐含层</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Held-out MPO MSE</source>
+        <translation>留出部分 MPO MSE</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Held-out OSA MSE</source>
+        <translation>留出部分 OSA MSE</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time
+(s)</source>
+        <translation>用时
+(s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Error</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The candidate&apos;s number in the search order; ★ marks the best</source>
+        <translation>候选结构在搜索顺序中的编号；★ 标记最优者</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Neurons in the hidden layer (MLP, Elman network)</source>
+        <translation>隐含层神经元数（MLP、Elman 网络）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part: the score, the least is selected</source>
+        <translation>辨识部分中留出部分上的自由运行（MPO）MSE：评分依据，最小者被选中</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>One-step-ahead (OSA) MSE on the hold-out</source>
+        <translation>留出部分上的一步预测（OSA）MSE</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Akaike&apos;s information criterion of the one-step fit on the training part, N ln V + 2p: lower is better</source>
+        <translation>训练部分上一步拟合的赤池信息准则，N ln V + 2p：越小越好</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Akaike&apos;s final prediction error, V (N + p) / (N - p)</source>
+        <translation>赤池最终预测误差，V (N + p) / (N - p)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time the candidate&apos;s fit took, in seconds</source>
+        <translation>该候选结构拟合所用时间（秒）</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-23"/>
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n 个候选结构</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
+        <translation>该候选结构拟合失败的原因，或其自由运行超出辨识部分输出范围向两侧各扩展一个跨度后的区间（此时不会被选中）</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+60"/>
+        <source>Searching %n candidate(s)...</source>
+        <translation>
+            <numerusform>正在搜索 %n 个候选结构...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Cancelling: waiting for the fits running...</source>
+        <translation>正在取消：等待进行中的拟合结束...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny %1 nu %2 nk %3 h %4</source>
+        <translation>ny %1 nu %2 nk %3 h %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ny %1 nu %2 nk %3</source>
+        <translation>ny %1 nu %2 nk %3</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>%1 of %2 candidates fitted, %3 s</source>
+        <translation>已拟合 %1 / %2 个候选结构，%3 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1; best so far (★): %2, held-out MPO MSE %3</source>
+        <translation>%1；目前最优（★）：%2，留出部分 MPO MSE %3</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The search ended without a model: %1</source>
+        <translation>搜索结束，未得到模型：%1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Selected (★): %1, held-out MPO MSE %2; %3 of %4 candidates in %5 s%6</source>
+        <translation>已选中（★）：%1，留出部分 MPO MSE %2；%3 / %4 个候选结构，用时 %5 s%6</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> (cancelled: not every candidate was fitted)</source>
+        <translation>（已取消：并非所有候选结构都已拟合）</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>diverges in free run on the estimation record: not selected</source>
+        <translation>在辨识部分上自由运行发散：不予选中</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Selected: the least held-out free-run MSE</source>
+        <translation>已选中：留出部分自由运行 MSE 最小</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The least held-out free-run MSE so far</source>
+        <translation>目前留出部分自由运行 MSE 最小</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
+        <translation>搜索：%1 ny%2 nu%3 nk%4 h%5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>search: %1 ny%2 nu%3 nk%4</source>
+        <translation>搜索：%1 ny%2 nu%3 nk%4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
+        <translation>已将“%1”加入训练面板的模型：一步预测测试 MSE %2</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::TimeSeriesPlot</name>
     <message>
         <location filename="../widgets/plot/time_series_plot.cpp" line="+106"/>
@@ -3181,7 +3515,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+48"/>
+        <location filename="../app/docks/training_dock.cpp" line="+50"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
@@ -3196,7 +3530,7 @@ Open them as data sets?</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
@@ -3281,7 +3615,12 @@ Open them as data sets?</source>
         <translation>从不同的随机初始权重多次训练；保留自由运行最贴合留出部分的那一次</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-29"/>
+        <source>Search...</source>
+        <translation>搜索...</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>从训练中留出的辨识部分比例（其最后的样本）：当其上的误差一段时间未改善时停止训练并保留最佳权重，各次重启按其上的自由运行比较。从不使用测试部分。0 = 使用全部辨识部分训练</translation>
     </message>
@@ -3296,7 +3635,12 @@ Open them as data sets?</source>
         <translation>停止训练；保留迄今为止最好的权值</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Search structure: fit every ny, nu, nk (and hidden size) in given ranges with these settings, score each on the hold-out&apos;s free run, and add the best to the models</source>
+        <translation>结构搜索：用这些设置拟合给定范围内的每个 ny、nu、nk（及隐含层大小），按留出部分上的自由运行结果评分，并将最优者加入模型</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Remove the selected model from the list</source>
         <translation>从列表中移除所选模型</translation>
     </message>
@@ -3362,12 +3706,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+127"/>
+        <location line="+139"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-137"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3463,13 +3807,13 @@ Open them as data sets?</source>
         <translation>留出比例</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Trained models (double-click to rename):</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+32"/>
-        <location line="+35"/>
+        <location line="+41"/>
+        <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
     </message>
@@ -3484,17 +3828,17 @@ Open them as data sets?</source>
         <translation>%1：其采样时间 %2 s 与数据集的 %3 s 不同</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Testing on %1; the whole data set estimates.</source>
         <translation>在 %1 上测试；整个数据集用于估计。</translation>
     </message>
     <message>
-        <location line="+95"/>
+        <location line="+15"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+107"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3524,17 +3868,17 @@ Open them as data sets?</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+31"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-22"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+60"/>
         <source>No such model.</source>
         <translation>没有该模型。</translation>
     </message>

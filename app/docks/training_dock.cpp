@@ -1,5 +1,7 @@
 #include "docks/training_dock.h"
 
+#include "docks/structure_search_dialog.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -62,6 +64,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       holdout_(new QDoubleSpinBox),
       train_(new QPushButton(tr("Train"))),
       cancel_(new QPushButton(tr("Cancel"))),
+      search_(new QPushButton(tr("Search..."))),
       status_(new QLabel),
       plot_(new TrainingPlot),
       list_(new QListWidget),
@@ -103,6 +106,9 @@ TrainingDock::TrainingDock(QWidget* parent)
          "of the estimation part"));
   train_->setToolTip(tr("Train the model on the current data set (Ctrl+T)"));
   cancel_->setToolTip(tr("Stop the training; the best weights so far are kept"));
+  search_->setToolTip(
+      tr("Search structure: fit every ny, nu, nk (and hidden size) in given ranges with these "
+         "settings, score each on the hold-out's free run, and add the best to the models"));
   delete_->setToolTip(tr("Remove the selected model from the list"));
   save_->setToolTip(tr("Save the selected model as a JSON file"));
   algorithm_->addItem(tr("Levenberg-Marquardt (trainlm)"),
@@ -172,6 +178,7 @@ TrainingDock::TrainingDock(QWidget* parent)
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(train_);
   buttons->addWidget(cancel_);
+  buttons->addWidget(search_);
   auto* listButtons = new QHBoxLayout;
   listButtons->addWidget(delete_);
   listButtons->addWidget(save_);
@@ -186,6 +193,15 @@ TrainingDock::TrainingDock(QWidget* parent)
 
   connect(train_, &QPushButton::clicked, this, &TrainingDock::train);
   connect(cancel_, &QPushButton::clicked, this, &TrainingDock::cancel);
+  connect(search_, &QPushButton::clicked, this, [this] {
+    StructureSearchDialog* dialog = searchDialog();
+    dialog->show();
+    dialog->raise();
+    dialog->activateWindow();
+  });
+  connect(model_, &QComboBox::currentIndexChanged, this, &TrainingDock::settingsChanged);
+  connect(holdout_, &QDoubleSpinBox::valueChanged, this, &TrainingDock::settingsChanged);
+  connect(split_, &QDoubleSpinBox::valueChanged, this, &TrainingDock::settingsChanged);
   connect(delete_, &QPushButton::clicked, this, &TrainingDock::deleteSelected);
   connect(save_, &QPushButton::clicked, this, &TrainingDock::saveSelected);
   connect(model_, &QComboBox::currentIndexChanged, this, &TrainingDock::updateControls);
@@ -216,6 +232,7 @@ void TrainingDock::setData(const TimeSeries& data, const QString& name) {
   // A test file is read again with the new data set's channels (or dropped if it does not fit).
   if (!testFile_.isEmpty() && !setTestFile(testFile_)) clearTestFile();
   updateControls();
+  emit settingsChanged();
 }
 
 bool TrainingDock::setTestFile(const QString& path) {
@@ -250,6 +267,7 @@ bool TrainingDock::setTestFile(const QString& path) {
   testSource_->setText(tr("%1 (%2 samples)").arg(QFileInfo(path).fileName()).arg(testData_.size()));
   testClear_->setEnabled(true);
   updateControls();
+  emit settingsChanged();
   status_->setText(tr("Testing on %1; the whole data set estimates.").arg(path));
   return true;
 }
@@ -260,6 +278,18 @@ void TrainingDock::clearTestFile() {
   testSource_->setText(tr("the rest of the record"));
   testClear_->setEnabled(false);
   updateControls();
+  emit settingsChanged();
+}
+
+Result<DataSplit> TrainingDock::dataParts() const {
+  if (dataSet_.empty() || dataSet_.outputs().empty() || dataSet_.inputs().empty())
+    return Error{tr("Open or record a data set with inputs and an output first.").toStdString()};
+  if (!testFile_.isEmpty()) return DataSplit{dataSet_, testData_};
+  return splitByFraction(dataSet_, split_->value());
+}
+
+QString TrainingDock::modelText() const {
+  return model_->currentText();
 }
 
 FitOptions TrainingDock::options() const {
@@ -277,6 +307,7 @@ FitOptions TrainingDock::options() const {
   o.freeRunEpochs = freeRun_->value();
   o.seed = static_cast<std::uint64_t>(seed_->value());
   o.holdout = o.model == ModelKind::Arx ? 0.0 : holdout_->value();
+  o.freeRunChecks = true;  // a NARX MLP is checked on its held-out free run (train's default)
   if (o.model == ModelKind::Anfis) {
     // Jang's hybrid learning; a deterministic grid start, so no restarts.
     o.algorithm = Algorithm::Hybrid;
@@ -338,6 +369,7 @@ void TrainingDock::updateControls() {
     for (QWidget* w : std::initializer_list<QWidget*>{hidden_, algorithm_, restarts_})
       w->setEnabled(false);
   train_->setEnabled(!training_ && !dataSet_.empty());
+  search_->setEnabled(!training_ && !dataSet_.empty());
   cancel_->setEnabled(training_);
   delete_->setEnabled(!models_.empty());
   save_->setEnabled(!models_.empty());
@@ -345,20 +377,15 @@ void TrainingDock::updateControls() {
 
 bool TrainingDock::train() {
   if (training_) return false;
-  if (dataSet_.empty() || dataSet_.outputs().empty() || dataSet_.inputs().empty()) {
-    status_->setText(tr("Open or record a data set with inputs and an output first."));
+  Result<DataSplit> parts = dataParts();
+  if (!parts) {
+    status_->setText(QString::fromStdString(parts.message()));
     return false;
   }
   FitOptions o = options();
   o.structure.inputs = static_cast<int>(dataSet_.inputs().size());
   if (std::string e = o.validate(); !e.empty()) {
     status_->setText(QString::fromStdString(e));
-    return false;
-  }
-  Result<DataSplit> parts = testFile_.isEmpty() ? splitByFraction(dataSet_, split_->value())
-                                                : Result<DataSplit>(DataSplit{dataSet_, testData_});
-  if (!parts) {
-    status_->setText(QString::fromStdString(parts.message()));
     return false;
   }
   if (thread_.joinable()) thread_.join();
@@ -428,25 +455,48 @@ void TrainingDock::finish() {
     emit trainingFinished(false);
     return;
   }
-  TrainedModel entry;
-  entry.model = std::shared_ptr<const Model>(std::move(fit->model));
-  entry.summary = fit->summary;
-  entry.data = modelDataOf(dataSet_);
-  const Eigen::VectorXd osa = entry.model->predictOsa(test_);
-  entry.testMse = predictionMse(test_.y(), osa, entry.model->structure().maxLag());
-  entry.name = tr("%1 %2 #%3")
-                   .arg(QString::fromUtf8(entry.model->type().c_str()), dataName_)
-                   .arg(models_.size() + 1);
-  appendModel(entry);
+  TrainedModel entry = entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary,
+                               test_, modelDataOf(dataSet_), {});
+  const double testMse = entry.testMse;
+  appendModel(std::move(entry));
   status_->setText(tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
                        .arg(QString::fromUtf8(stopReasonName(fit->summary.reason)))
                        .arg(fit->summary.epochs)
                        .arg(QString::fromStdString(fit->summary.message))
                        .arg(fit->seconds, 0, 'f', 2)
-                       .arg(entry.testMse, 0, 'g', 4));
+                       .arg(testMse, 0, 'g', 4));
   updateControls();
   emit modelAdded(int(models_.size()) - 1);
   emit trainingFinished(true);
+}
+
+TrainingDock::TrainedModel TrainingDock::entryOf(std::shared_ptr<const Model> model,
+                                                 const TrainingSummary& summary,
+                                                 const TimeSeries& test, const ModelData& data,
+                                                 const QString& name) const {
+  TrainedModel entry;
+  entry.model = std::move(model);
+  entry.summary = summary;
+  entry.data = data;
+  const Eigen::VectorXd osa = entry.model->predictOsa(test);
+  entry.testMse = predictionMse(test.y(), osa, entry.model->structure().maxLag());
+  entry.name = !name.isEmpty() ? name
+                               : tr("%1 %2 #%3")
+                                     .arg(QString::fromUtf8(entry.model->type().c_str()), dataName_)
+                                     .arg(models_.size() + 1);
+  return entry;
+}
+
+void TrainingDock::addFittedModel(std::unique_ptr<Model> model, const TrainingSummary& summary,
+                                  const DataSplit& parts, const QString& name) {
+  Q_ASSERT(model);
+  addModel(entryOf(std::shared_ptr<const Model>(std::move(model)), summary, parts.test,
+                   modelDataOf(parts.estimation), name));
+}
+
+StructureSearchDialog* TrainingDock::searchDialog() {
+  if (!searchDialog_) searchDialog_ = new StructureSearchDialog(this);
+  return searchDialog_;
 }
 
 void TrainingDock::appendModel(TrainedModel entry) {

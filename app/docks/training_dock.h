@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/model_json.h"
+#include "signal/split.h"
 #include "train/fit.h"
 
 class QComboBox;
@@ -20,11 +21,13 @@ class QSpinBox;
 
 namespace airmotor {
 
+class StructureSearchDialog;
 class TrainingPlot;
 
 /// The Training dock: fits NARX models (MLP, Elman, ARX) to the current data set's estimation
 /// part on a worker thread, shows the training live (MSE, mu or learning rate, gradient norm per
 /// epoch), and keeps the trained models in a list (rename by editing, delete, save as JSON).
+/// *Search...* opens a StructureSearchDialog that fits many lag structures with its settings.
 class TrainingDock : public QWidget {
   Q_OBJECT
 
@@ -35,7 +38,14 @@ class TrainingDock : public QWidget {
 
   /// The data set to identify from (the first `split` of it is the estimation part).
   void setData(const TimeSeries& data, const QString& name);
+  const QString& dataName() const { return dataName_; }
+  /// The estimation and test parts train() uses: the record split at the estimation share, or
+  /// the whole record and the test file. Fails (with a message) without a data set with inputs
+  /// and an output, or when the split leaves a part empty.
+  Result<DataSplit> dataParts() const;
   FitOptions options() const;
+  /// The model family as the Model box names it, in the interface language.
+  QString modelText() const;
   void setOptions(const FitOptions& options);
   double split() const;
   /// A separate test file (CSV or MAT, read with the data set's channel names and ts) instead of
@@ -69,6 +79,11 @@ class TrainingDock : public QWidget {
   /// Adds a model trained earlier (from a project file) as if it had just been trained:
   /// listed, selected, modelAdded emitted.
   void addModel(TrainedModel entry);
+  /// Adds a model fitted elsewhere on `parts.estimation` (a structure search) the way train()
+  /// adds its own: testMse its OSA MSE on `parts.test`, data that of the estimation part, named
+  /// `name` (empty: train()'s "<type> <data set> #n"); listed, selected, modelAdded emitted.
+  void addFittedModel(std::unique_ptr<Model> model, const TrainingSummary& summary,
+                      const DataSplit& parts, const QString& name = {});
   /// Forgets every model (a new or another project).
   void clearModels();
   /// Renames model `index` (as double-clicking it in the list does): false, with the reason in
@@ -80,6 +95,8 @@ class TrainingDock : public QWidget {
   QString saveModel(int index, const QString& path) const;
   TrainingPlot* plot() const { return plot_; }
   QString statusText() const;
+  /// The *Search...* dialog, made on first use and owned by the dock (not shown by this).
+  StructureSearchDialog* searchDialog();
 
  signals:
   void trainingFinished(bool succeeded);
@@ -87,10 +104,17 @@ class TrainingDock : public QWidget {
   /// A model was renamed or removed: the docks that were given it follow (MainWindow).
   void modelRenamed(const QString& oldName, const QString& newName);
   void modelRemoved(const QString& name);
+  /// The data set, its split, the model family or the hold-out share changed (the search
+  /// dialog shows them).
+  void settingsChanged();
 
  private:
   void poll();
   void finish();
+  /// A list entry as train() makes it: testMse the OSA MSE on `test`, an empty name made
+  /// "<type> <data set> #n".
+  TrainedModel entryOf(std::shared_ptr<const Model> model, const TrainingSummary& summary,
+                       const TimeSeries& test, const ModelData& data, const QString& name) const;
   void updateControls();
   void appendModel(TrainedModel entry);
   void deleteSelected();
@@ -113,6 +137,8 @@ class TrainingDock : public QWidget {
   QDoubleSpinBox* holdout_;
   QPushButton* train_;
   QPushButton* cancel_;
+  QPushButton* search_;
+  StructureSearchDialog* searchDialog_ = nullptr;
   QLabel* status_;
   TrainingPlot* plot_;
   QListWidget* list_;

@@ -3,6 +3,7 @@ airmotor_add_test(test_loop_job SOURCES test_loop_job.cpp LIBS airmotor_workbenc
 airmotor_add_test(test_acquisition_dock SOURCES test_acquisition_dock.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_plant_parameters SOURCES test_plant_parameters.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_training_dock SOURCES test_training_dock.cpp LIBS airmotor_workbench_lib LABEL app)
+airmotor_add_test(test_structure_search SOURCES test_structure_search.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_validation_dock SOURCES test_validation_dock.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_anfis_dock SOURCES test_anfis_dock.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_control_dock SOURCES test_control_dock.cpp LIBS airmotor_workbench_lib LABEL app)
