@@ -54,6 +54,15 @@ class TestCliSafeStop : public QObject {
   Q_OBJECT
 
  private:
+  /// checkSafeStop for `airmotor control` on the bench (its samples in pi.csv.partial).
+  void checkControlSafeStop(const std::function<void(QProcess&)>& inject,
+                            const QByteArrayList& said) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("pi.csv");
+    checkSafeStop(*bench_, controlArgs(bench_->proxy.uri(), out), inject, said, out + ".partial");
+    QVERIFY(!QFile::exists(out));  // a run cut short is not a result
+  }
+
   /// Runs `args` against the bench, drives the fault `inject` once the device is driven, and
   /// checks that the CLI exits 1 within 10 s with each of `said` in its error line and that the
   /// last command the device received is the safe value 0, received after the fault.
@@ -91,6 +100,14 @@ class TestCliSafeStop : public QObject {
   }
 
  private slots:
+  // A fresh rig and proxy for every test.
+  void init() {
+    bench_ = std::make_unique<Bench>();
+    const QString why = bench_->start();
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+  void cleanup() { bench_.reset(); }
+
   void aSignalStopsControlWithTheSafeValue_data() {
     QTest::addColumn<int>("signal");
     QTest::addColumn<QByteArray>("name");
@@ -101,22 +118,12 @@ class TestCliSafeStop : public QObject {
   void aSignalStopsControlWithTheSafeValue() {
     QFETCH(int, signal);
     QFETCH(QByteArray, name);
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
-    QTemporaryDir dir;
-    const QString out = dir.filePath("pi.csv");
-    checkSafeStop(
-        bench, controlArgs(bench.proxy.uri(), out),
-        [signal](QProcess& cli) { ::kill(pid_t(cli.processId()), signal); },
-        {"stopped by " + name + " after ", kWritten}, out + ".partial");
-    QVERIFY(!QFile::exists(out));  // an interrupted run is not a result
+    checkControlSafeStop([signal](QProcess& cli) { ::kill(pid_t(cli.processId()), signal); },
+                         {"stopped by " + name + " after ", kWritten});
   }
 
   void aSignalStopsAnAcquisitionWithTheSafeValue() {
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
+    Bench& bench = *bench_;
     QTemporaryDir dir;
     const QString out = dir.filePath("rec.csv");
     checkSafeStop(
@@ -129,17 +136,10 @@ class TestCliSafeStop : public QObject {
   // value goes to the device over a second connection (before, it stayed at its last command
   // until the rig's own watchdog).
   void aDroppedConnectionIsMadeAgainForTheSafeValue() {
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
-    QTemporaryDir dir;
-    const QString out = dir.filePath("pi.csv");
-    checkSafeStop(
-        bench, controlArgs(bench.proxy.uri(), out),
-        [&bench](QProcess&) { bench.proxy.dropClients(); },
-        {"the connection was closed",
-         kWritten + " after connecting to " + bench.proxy.uri().toUtf8() + " again"},
-        out + ".partial");
+    Bench& bench = *bench_;
+    checkControlSafeStop([&bench](QProcess&) { bench.proxy.dropClients(); },
+                         {"the connection was closed", kWritten + " after connecting to " +
+                                                           bench.proxy.uri().toUtf8() + " again"});
     QCOMPARE(bench.proxy.connections(), 2);
     QCOMPARE(bench.proxy.lastRegisterWrite(kCommandRegister)->connection, 2);
   }
@@ -147,39 +147,25 @@ class TestCliSafeStop : public QObject {
   // The device stops answering but still hears: the run ends on the timeout and the safe value
   // reaches it, though unconfirmed, as the message says.
   void aDeviceThatStopsAnsweringGetsTheSafeValue() {
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
-    QTemporaryDir dir;
-    const QString out = dir.filePath("pi.csv");
-    checkSafeStop(
-        bench, controlArgs(bench.proxy.uri(), out),
+    Bench& bench = *bench_;
+    checkControlSafeStop(
         [&bench](QProcess&) { bench.proxy.stallReplies(); },
-        {"no reply within 200 ms", "the device did not confirm the safe value 0 counts"},
-        out + ".partial");
+        {"no reply within 200 ms", "the device did not confirm the safe value 0 counts"});
     QCOMPARE(bench.proxy.connections(), 1);
   }
 
   // The device refuses a command (an exception reply): the write fails, the loop ends, and the
   // safe value is written.
   void aRefusedCommandEndsTheRunSafe() {
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
-    QTemporaryDir dir;
-    const QString out = dir.filePath("pi.csv");
-    checkSafeStop(
-        bench, controlArgs(bench.proxy.uri(), out),
-        [&bench](QProcess&) { bench.proxy.failNextWriteOf(kCommandRegister); },
-        {"exception 4 (server device failure)", kWritten}, out + ".partial");
+    Bench& bench = *bench_;
+    checkControlSafeStop([&bench](QProcess&) { bench.proxy.failNextWriteOf(kCommandRegister); },
+                         {"exception 4 (server device failure)", kWritten});
   }
 
   // The workbench recording from the rig gets SIGTERM (a shutdown): it stops the run, writes the
   // safe value and quits with 128 + 15, the record so far on disk.
   void aSignalStopsTheWorkbenchsRunWithTheSafeValue() {
-    Bench bench;
-    const QString why = bench.start();
-    QVERIFY2(why.isEmpty(), qPrintable(why));
+    Bench& bench = *bench_;
     QTemporaryDir home;
     QProcess workbench;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -216,6 +202,9 @@ class TestCliSafeStop : public QObject {
     QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
     QVERIFY(d->size() > 0);
   }
+
+ private:
+  std::unique_ptr<Bench> bench_;
 };
 
 QTEST_GUILESS_MAIN(TestCliSafeStop)
