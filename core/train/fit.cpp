@@ -129,6 +129,27 @@ Result<HoldoutSplit> splitHoldout(const TimeSeries& estimation, double holdout, 
   return HoldoutSplit{estimation.slice(0, n - held), estimation.slice(n - held, held)};
 }
 
+std::string degenerateData(const TimeSeries& estimation) {
+  const auto check = [](const Channel& c, const char* role) -> std::string {
+    if (c.values.size() == 0) return {};
+    const double lo = c.values.minCoeff(), hi = c.values.maxCoeff();
+    const std::string name = std::string(role) + " '" + c.name + "'";
+    if (!std::isfinite(lo) || !std::isfinite(hi)) return "the " + name + " is not finite";
+    if (std::max(std::abs(lo), std::abs(hi)) > kMaxTrainingMagnitude)
+      return "the " + name + " reaches " + std::to_string(std::max(std::abs(lo), std::abs(hi))) +
+             ", beyond what the normalisation can scale (|x| <= 1e150): rescale the data";
+    if (lo == hi)
+      return "the " + name + " is constant (" + std::to_string(lo) +
+             ") over the estimation data: there is nothing to identify from it";
+    return {};
+  };
+  for (const Channel& c : estimation.inputs())
+    if (std::string e = check(c, "input"); !e.empty()) return e;
+  for (const Channel& c : estimation.outputs())
+    if (std::string e = check(c, "output"); !e.empty()) return e;
+  return {};
+}
+
 double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
                      Eigen::Index from) {
   const Eigen::Index n = std::min(y.size(), prediction.size()) - from;
@@ -433,6 +454,7 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
   if (std::string e = o.validate(); !e.empty()) return Error{e};
   if (estimation.outputs().size() != 1)
     return Error{"the estimation data needs exactly one output channel"};
+  if (std::string e = degenerateData(estimation); !e.empty()) return Error{e};
   if (o.holdout > 0.0 && validation != nullptr)
     return Error{"give either a hold-out share or a validation set, not both"};
   if (o.holdout > 0.0) {

@@ -128,6 +128,15 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
                            const FitOptions& options, const ProgressCallback& progress = {},
                            std::stop_token stop = {});
 
+/// The largest magnitude a training channel may reach: the normalisation squares spans, and
+/// beyond 1e150 they overflow.
+inline constexpr double kMaxTrainingMagnitude = 1e150;
+
+/// Why `estimation` cannot be trained on by any model, the same sentence for every trainer
+/// (fitModel checks it first): a channel that is constant (nothing to identify), or whose values
+/// exceed kMaxTrainingMagnitude; empty when it can be.
+std::string degenerateData(const TimeSeries& estimation);
+
 /// MSE of a prediction against the measured output from sample `from` on, engineering units.
 double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
                      Eigen::Index from);

@@ -375,6 +375,42 @@ class TestFit : public QObject {
     QVERIFY(fitModel(data, nullptr, o).ok());
   }
 
+  // Issue 17: degenerate data is refused by every trainer with the same sentence: a constant
+  // input or output (nothing to identify) and values beyond what doubles can normalise.
+  void degenerateDataIsRefusedByEveryModel_data() {
+    QTest::addColumn<int>("kind");
+    QTest::newRow("mlp") << int(ModelKind::Mlp);
+    QTest::newRow("elman") << int(ModelKind::Elman);
+    QTest::newRow("arx") << int(ModelKind::Arx);
+    QTest::newRow("anfis") << int(ModelKind::Anfis);
+  }
+  void degenerateDataIsRefusedByEveryModel() {
+    QFETCH(int, kind);
+    const TimeSeries good = teacherData(MlpOptions{}, {1, 1, 1, 1}, 200);
+    FitOptions o;
+    o.model = ModelKind(kind);
+    o.algorithm = o.model == ModelKind::Anfis ? Algorithm::Hybrid : Algorithm::Lm;
+    o.structure = {1, 1, 1, 1};
+    o.epochs = 2;
+    o.force = true;
+    QVERIFY(fitModel(good, nullptr, o).ok());
+    const auto with = [&](Eigen::VectorXd u, Eigen::VectorXd y) {
+      return TimeSeries::create(0.1, {{"u", "", u}}, {{"y", "", y}}).value();
+    };
+    const Eigen::VectorXd constant = Eigen::VectorXd::Constant(200, -650.0);
+    Result<FitResult> flat = fitModel(with(constant, good.y()), nullptr, o);
+    QVERIFY(!flat.ok());
+    QCOMPARE(flat.message(), std::string("the input 'u' is constant (-650.000000) over the "
+                                         "estimation data: there is nothing to identify from it"));
+    Result<FitResult> flatY = fitModel(with(good.u(), Eigen::VectorXd::Zero(200)), nullptr, o);
+    QVERIFY(!flatY.ok());
+    QVERIFY(flatY.message().rfind("the output 'y' is constant", 0) == 0);
+    Result<FitResult> huge = fitModel(with(good.u() * 1e300, good.y()), nullptr, o);
+    QVERIFY(!huge.ok());
+    QVERIFY2(huge.message().find("beyond what the normalisation can scale") != std::string::npos,
+             huge.message().c_str());
+  }
+
   void arxIsSolvedAndOptionsAreChecked() {
     const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 300);
     FitOptions o;
