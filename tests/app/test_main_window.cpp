@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QDockWidget>
+#include <QFile>
 #include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
@@ -64,6 +65,10 @@ class TestMainWindow : public QObject {
 
   // Issue 2: File > Open data plots the cascaded-tanks estimation record, all 1024 points.
   void opensTheCascadedTanksRecord() {
+    // Without the shared data next to the repository the window would show its error box and
+    // wait for an answer: fail at once instead.
+    QVERIFY2(QFile::exists(kTanks),
+             qPrintable(QString(kTanks) + " is missing (AIRMOTOR_SHARED_DATA)"));
     MainWindow window;
     window.show();
     QSignalSpy loaded(&window, &MainWindow::dataLoaded);
