@@ -725,7 +725,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+68"/>
+        <location filename="../app/docks/control_dock.cpp" line="+69"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
@@ -750,7 +750,12 @@
         <translation>Läufe löschen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
+        <source>Compare with</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Add a model saved as JSON or .fis as a plant</source>
         <translation>Ein als JSON oder .fis gespeichertes Modell als Strecke hinzufügen</translation>
     </message>
@@ -901,7 +906,17 @@
         <translation>Tt</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>Closed-loop validation: run the last run&apos;s controller (gains, anti-windup, setpoint and its limits in counts) on this plant too, overlay it, and give how closely the last run&apos;s response follows it (closed-loop fit %). Is the test bed to be trusted?</source>
+        <translation>Validierung im geschlossenen Regelkreis: den Regler des letzten Laufs (Verstärkungen, Anti-Windup, Sollwert und seine Grenzen in Counts) auch an dieser Strecke laufen lassen, überlagern und angeben, wie genau die Antwort des letzten Laufs ihr folgt (Closed-Loop-Fit %). Ist der Prüfstand vertrauenswürdig?</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The plant to compare the last run with</source>
+        <translation>Die Strecke, mit der der letzte Lauf verglichen wird</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>PI controller</source>
         <translation>PI-Regler</translation>
     </message>
@@ -916,7 +931,7 @@
         <translation>Die Sprungkennwerte aller Läufe in eine CSV-Datei schreiben</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Lauf).</numerusform>
@@ -924,7 +939,7 @@
         </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1005,11 +1020,12 @@ Abtastzeit (s):</translation>
     </message>
     <message>
         <location line="+11"/>
+        <location line="+385"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-381"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
@@ -1019,7 +1035,7 @@ Abtastzeit (s):</translation>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>The run recorded nothing: %1</source>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
     </message>
@@ -1066,7 +1082,7 @@ Aufgezeichnet in %2</translation>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>Läufe gelöscht; ihre Aufzeichnungen bleiben in %1</translation>
     </message>
@@ -1074,6 +1090,26 @@ Aufgezeichnet in %2</translation>
         <location line="+27"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>Verstärkungen werden für eine simulierte Strecke oder ein Modell vorgeschlagen, nicht für den Prüfstand; den Simulator oder ein identifiziertes Modell davon wählen.</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>Run the loop once first: the comparison repeats it.</source>
+        <translation>Zuerst den Regelkreis einmal laufen lassen: der Vergleich wiederholt ihn.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>No plant %1 to compare with.</source>
+        <translation>Keine Strecke %1 zum Vergleichen.</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
+        <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The comparison run could not be compared with %1.</source>
+        <translation>Der Vergleichslauf ließ sich nicht mit %1 vergleichen.</translation>
     </message>
 </context>
 <context>

@@ -723,7 +723,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+68"/>
+        <location filename="../app/docks/control_dock.cpp" line="+69"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
@@ -748,7 +748,12 @@
         <translation>清除运行记录</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
+        <source>Compare with</source>
+        <translation>比较对象</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Add a model saved as JSON or .fis as a plant</source>
         <translation>将以 JSON 或 .fis 保存的模型添加为被控对象</translation>
     </message>
@@ -899,7 +904,17 @@
         <translation>Tt</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>Closed-loop validation: run the last run&apos;s controller (gains, anti-windup, setpoint and its limits in counts) on this plant too, overlay it, and give how closely the last run&apos;s response follows it (closed-loop fit %). Is the test bed to be trusted?</source>
+        <translation>闭环验证：将上次运行的控制器（增益、抗饱和、设定值及其以计数表示的限幅）也在此对象上运行，叠加显示，并给出上次运行的响应与之的吻合程度（闭环拟合 %）。试验台是否可信？</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The plant to compare the last run with</source>
+        <translation>与上次运行比较的对象</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>PI controller</source>
         <translation>PI 控制器</translation>
     </message>
@@ -914,14 +929,14 @@
         <translation>将所有运行的阶跃指标写入 CSV 文件</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 次运行）。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -1002,11 +1017,12 @@ Sample time (s):</source>
     </message>
     <message>
         <location line="+11"/>
+        <location line="+385"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-381"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
@@ -1016,7 +1032,7 @@ Sample time (s):</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>The run recorded nothing: %1</source>
         <translation>本次运行未记录任何数据：%1</translation>
     </message>
@@ -1063,7 +1079,7 @@ Recorded in %2</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>已清除运行；其记录仍保存在 %1</translation>
     </message>
@@ -1071,6 +1087,26 @@ Recorded in %2</source>
         <location line="+27"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>增益建议仅适用于仿真被控对象或模型，不适用于试验台；请选择仿真器或其辨识模型。</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>Run the loop once first: the comparison repeats it.</source>
+        <translation>请先运行一次回路：比较会重复该运行。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>No plant %1 to compare with.</source>
+        <translation>没有可比较的对象 %1。</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
+        <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The comparison run could not be compared with %1.</source>
+        <translation>比较运行无法与 %1 比较。</translation>
     </message>
 </context>
 <context>

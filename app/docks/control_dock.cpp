@@ -35,6 +35,7 @@
 #include "plant/model_plant.h"
 #include "plot/table_export.h"
 #include "plot/value_text.h"
+#include "validate/metrics.h"
 
 namespace airmotor {
 namespace {
@@ -84,6 +85,8 @@ ControlDock::ControlDock(QWidget* parent)
       tuning_(new ControlTuningPanel([this] { return tuningSetup(); })),
       table_(new StepMetricsTable),
       clear_(new QPushButton(tr("Clear runs"))),
+      compare_(new QPushButton(tr("Compare with"))),
+      comparePlant_(new QComboBox),
       plot_(new StepResponsePlot),
       view_(new QSplitter(Qt::Vertical)) {
   setObjectName(QStringLiteral("controlDock"));
@@ -170,6 +173,16 @@ ControlDock::ControlDock(QWidget* parent)
   pi->addWidget(start_, 2, 0);
   pi->addWidget(stop_, 2, 1);
   pi->addWidget(progress_, 2, 2, 1, 2);
+  pi->addWidget(compare_, 3, 0);
+  pi->addWidget(comparePlant_, 3, 1, 1, 3);
+  compare_->setToolTip(
+      tr("Closed-loop validation: run the last run's controller (gains, anti-windup, setpoint and "
+         "its limits in counts) on this plant too, overlay it, and give how closely the last "
+         "run's response follows it (closed-loop fit %). Is the test bed to be trusted?"));
+  compare_->setEnabled(false);
+  comparePlant_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  comparePlant_->setMinimumContentsLength(8);
+  comparePlant_->setToolTip(tr("The plant to compare the last run with"));
   pi->setColumnStretch(1, 1);
   pi->setColumnStretch(3, 1);
   auto* piBox = new QGroupBox(tr("PI controller"));
@@ -216,6 +229,8 @@ ControlDock::ControlDock(QWidget* parent)
   connect(start_, &QPushButton::clicked, this, &ControlDock::start);
   connect(stop_, &QPushButton::clicked, this, &ControlDock::stop);
   connect(clear_, &QPushButton::clicked, this, &ControlDock::clearRuns);
+  connect(compare_, &QPushButton::clicked, this, [this] { compareWithPlant(); });
+  connect(this, &ControlDock::runFinished, this, &ControlDock::comparisonEnded);
   connect(copy, &QPushButton::clicked, this, [this] {
     QApplication::clipboard()->setText(tableText());
     status_->setText(tr("Copied the table (%n run(s)).", nullptr, table_->rowCount()));
@@ -234,6 +249,7 @@ ControlDock::ControlDock(QWidget* parent)
     e.description = presetDescriptionText(p.description);
     // The middle of the preset's speed region, to the nearest 10.
     e.suggestedSetpoint = 10.0 * std::round((p.speedFrom + p.speedTo) / 20.0);
+    comparePlant_->addItem(e.label, e.key);
     offer(std::move(e));
   }
   offerHardware();
@@ -706,6 +722,7 @@ void ControlDock::setRunning(bool running) {
   running_ = running;
   if (!running && plantPending_) plantChanged();
   start_->setEnabled(!running);
+  compare_->setEnabled(!running && !runs_.empty());
   stop_->setEnabled(running);
   for (QWidget* w :
        std::initializer_list<QWidget*>{plant_, load_, limit_, duration_, paced_, seed_, clear_})
@@ -885,6 +902,7 @@ void ControlDock::clearRuns() {
   runs_.clear();
   table_->clearRuns();
   plot_->clearRuns();
+  compare_->setEnabled(false);
   status_->setText(
       tr("Cleared the runs; their records stay in %1").arg(QDir::toNativeSeparators(runFolder_)));
 }
@@ -951,6 +969,76 @@ const std::optional<TuningResult>& ControlDock::suggestion() const {
 
 void ControlDock::applySuggestion() {
   tuning_->applySuggestion();
+}
+
+bool ControlDock::compareWithPlant(const QString& spec) {
+  const auto fail = [this](const QString& why) {
+    status_->setText(why);
+    return false;
+  };
+  if (running_ || comparison_) return fail(tr("A run is going; stop it first."));
+  if (runs_.empty()) return fail(tr("Run the loop once first: the comparison repeats it."));
+  const QString target = spec.isEmpty() ? comparePlant_->currentData().toString() : spec;
+  Comparison c;
+  c.reference = int(runs_.size()) - 1;
+  c.plant = plant_->currentData().toString();
+  c.limit = limit_->text();
+  c.settings = currentSettings();
+  c.paced = paced_->isChecked();
+  const RunRecord& ref = runs_.back();
+  if (!setPlant(target)) return fail(tr("No plant %1 to compare with.").arg(target));
+  // The reference run's controller, its limits in counts.
+  setLimit(QStringLiteral("%1:%2").arg(ref.limits.min, 0, 'g', 17).arg(ref.limits.max, 0, 'g', 17));
+  setGains(ref.kp, ref.ki);
+  setSetpoint(ref.setpoint);
+  setAntiWindup(ref.antiWindup, ref.tt);
+  setPaced(false);
+  comparison_ = c;
+  if (!start()) {
+    const QString why = status_->text();
+    comparison_.reset();
+    setPlant(c.plant);
+    setLimit(c.limit);
+    setGains(c.settings.kp, c.settings.ki);
+    setSetpoint(c.settings.setpoint);
+    setAntiWindup(c.settings.antiWindup, c.settings.tt);
+    setPaced(c.paced);
+    return fail(why);
+  }
+  return true;
+}
+
+void ControlDock::comparisonEnded(int index) {
+  compare_->setEnabled(!running_ && !runs_.empty());
+  if (!comparison_) return;
+  const Comparison c = *comparison_;
+  comparison_.reset();
+  double fit = std::numeric_limits<double>::quiet_NaN();
+  QString text;
+  if (index >= 0 && c.reference >= 0 && c.reference < int(runs_.size())) {
+    const RunRecord& model = runs_[std::size_t(c.reference)];
+    const RunRecord& plant = runs_[std::size_t(index)];
+    const Eigen::Index n = std::min(model.result.y.size(), plant.result.y.size());
+    if (n > 0) {
+      Result<ErrorMetrics> m = errorMetrics(plant.result.y.head(n), model.result.y.head(n),
+                                            plant.ts > 0.0 ? plant.ts : 1.0);
+      if (m) fit = m->fitPercent;
+    }
+    text = std::isfinite(fit)
+               ? tr("Closed-loop fit of %1 (%2) against %3 (%4): %5 %")
+                     .arg(model.name, model.plant, plant.name, plant.plant, shortNumber(fit))
+               : tr("The comparison run could not be compared with %1.").arg(model.name);
+  }
+  // The dock's own settings again.
+  setPlant(c.plant);
+  setLimit(c.limit);
+  setGains(c.settings.kp, c.settings.ki);
+  setSetpoint(c.settings.setpoint);
+  setAntiWindup(c.settings.antiWindup, c.settings.tt);
+  setPaced(c.paced);
+  if (!text.isEmpty()) status_->setText(text + QStringLiteral(". ") + status_->text());
+  lastFit_ = fit;
+  emit compareFinished(fit);
 }
 
 }  // namespace airmotor

@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <QWidget>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -172,12 +173,24 @@ class ControlDock : public QWidget {
   /// centre); the dock keeps driving them. Call once.
   QWidget* takeView();
 
+  /// Closed-loop validation (issue 19): runs the last run's controller -- gains, anti-windup,
+  /// setpoint, duration and its limits in counts -- on the simulator preset `spec` ("sim:low";
+  /// empty: the one chosen beside the button) as fast as it computes, from rest, overlays it, and
+  /// gives the closed-loop fit of the last run's response against it (compareFinished). The
+  /// dock's settings and plant come back afterwards. False, with the reason in statusText(),
+  /// while a run goes, without a run, or when the plant cannot be chosen.
+  bool compareWithPlant(const QString& spec = {});
+  /// The last comparison's closed-loop fit, % (MATLAB compare's); NaN before the first.
+  double lastClosedLoopFit() const { return lastFit_; }
+
  signals:
   void runStarted(int index);
   /// A run ended (completed, stopped or failed): its index in runs(), or -1 when it recorded
   /// no sample (the reason is in statusText()).
   void runFinished(int index);
   void suggestionFinished(bool succeeded);
+  /// A comparison ended: the closed-loop fit %, NaN when its run failed.
+  void compareFinished(double fitPercent);
 
  private:
   struct PlantEntry {
@@ -240,6 +253,8 @@ class ControlDock : public QWidget {
   ControlTuningPanel* tuning_;
   StepMetricsTable* table_;
   QPushButton* clear_;
+  QPushButton* compare_;
+  QComboBox* comparePlant_;
   StepResponsePlot* plot_;
   QSplitter* view_;
 
@@ -257,6 +272,16 @@ class ControlDock : public QWidget {
   QTimer poll_;
   bool running_ = false;
   bool plantPending_ = false;  // the plant changed during a run (plantChanged)
+  // A comparison under way: the run it refers to and the settings to restore.
+  struct Comparison {
+    int reference = -1;
+    QString plant, limit;
+    Settings settings;
+    bool paced = false;
+  };
+  std::optional<Comparison> comparison_;
+  double lastFit_ = std::numeric_limits<double>::quiet_NaN();
+  void comparisonEnded(int index);
   RunRecord live_;
   Settings startSettings_;
   Eigen::Index plannedSamples_ = 0;

@@ -346,6 +346,65 @@ class TestControlDock : public QObject {
       QVERIFY(run.result.u[k] >= run.limits.min && run.result.u[k] <= run.limits.max);
   }
 
+  // Issue 19, closed-loop validation in the dock: the last run's controller runs again on a
+  // simulator preset with the same limits in counts, is overlaid, and the closed-loop fit is
+  // given; the dock's own plant and settings come back. A plant against itself fits 100 %.
+  void comparesTheLastRunWithThePlant() {
+    QTemporaryDir dir;
+    const TimeSeries data = test::simulatorRecord(800);
+    FitOptions o;
+    o.model = ModelKind::Arx;
+    o.structure.inputs = 1;
+    Result<FitResult> fit = fitModel(data.slice(0, 400), nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(!dock.compareWithPlant("sim:low"));  // nothing to compare yet
+    QVERIFY(dock.addModel("arx #1", std::shared_ptr<const Model>(std::move(fit->model)), 0.055,
+                          "counts", "rev/min"));
+    QVERIFY(dock.setPlant("arx #1"));
+    dock.setGains(-1.0, -5.0);
+    dock.setSetpoint(150.0);
+    dock.setLimit("33%");
+    dock.setDuration(10.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QSignalSpy compared(&dock, &ControlDock::compareFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 1));
+    const InputRange limits = dock.runs().front().limits;
+    QVERIFY2(dock.compareWithPlant("sim:low"), qPrintable(dock.statusText()));
+    QTRY_VERIFY_WITH_TIMEOUT(!compared.isEmpty(), 30000);
+    QCOMPARE(dock.runCount(), 2);
+    const ControlDock::RunRecord& plant = dock.runs().back();
+    QCOMPARE(plant.limits.min, limits.min);  // the model's limits, in counts
+    QCOMPARE(plant.limits.max, limits.max);
+    QCOMPARE(plant.kp, -1.0);
+    QCOMPARE(plant.setpoint, 150.0);
+    QCOMPARE(plant.result.y.size(), dock.runs().front().result.y.size());
+    // The fit, recomputed: 100 (1 - ||y_model - y_plant|| / ||y_plant - mean||).
+    const Eigen::VectorXd& ym = dock.runs().front().result.y;
+    const Eigen::VectorXd& yp = plant.result.y;
+    const double expected =
+        100.0 * (1.0 - (ym - yp).norm() / (yp.array() - yp.mean()).matrix().norm());
+    QVERIFY2(
+        std::abs(dock.lastClosedLoopFit() - expected) < 1e-9 * std::max(1.0, std::abs(expected)),
+        qPrintable(QString("%1 vs %2").arg(dock.lastClosedLoopFit()).arg(expected)));
+    QVERIFY2(dock.statusText().contains("Closed-loop fit"), qPrintable(dock.statusText()));
+    // The dock's settings are its own again.
+    QVERIFY2(dock.plant().contains("arx #1"), qPrintable(dock.plant()));
+    QCOMPARE(dock.limitEdit()->text(), QString("33%"));
+    // The simulator against itself: 100 %.
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setPaced(false);
+    dock.setLimit("-900:0");
+    QVERIFY(dock.start());
+    QVERIFY(waitForRun(finished, 3));
+    compared.clear();
+    QVERIFY(dock.compareWithPlant("sim:low"));
+    QTRY_VERIFY_WITH_TIMEOUT(!compared.isEmpty(), 30000);
+    QCOMPARE(dock.lastClosedLoopFit(), 100.0);
+  }
+
   // In the workbench, a trained model joins the plants (in the record's units and sample time)
   // and a run shows its step response in the centre.
   void trainedModelsJoinTheDockInTheMainWindow() {
