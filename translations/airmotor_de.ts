@@ -954,7 +954,7 @@
         <translation>Identifiziertes %1-Modell bei Ts %2 s; sein Stellbereich ist der Eingangsbereich, auf dem es trainiert wurde.</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+87"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -1020,22 +1020,22 @@ Abtastzeit (s):</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+385"/>
+        <location line="+394"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="-381"/>
+        <location line="-390"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
     <message>
-        <location line="+113"/>
+        <location line="+114"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+68"/>
         <source>The run recorded nothing: %1</source>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
     </message>
@@ -1055,7 +1055,12 @@ Abtastzeit (s):</translation>
         <translation>%1 fehlgeschlagen: %2. Die Strecke blieb in sicherem Zustand; die %3 Abtastwerte davor liegen in %4</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+7"/>
+        <source>Warning: %1 % of the run drove the model where its training data was not (outside its range, or where the data hardly went): its response there is a guess. %2</source>
+        <translation>Warnung: %1 % des Laufs trieben das Modell dorthin, wo seine Trainingsdaten nicht waren (außerhalb ihres Bereichs oder wo die Daten kaum hinkamen): seine Antwort dort ist eine Vermutung. %2</translation>
+    </message>
+    <message>
+        <location line="+57"/>
         <source>Run %1</source>
         <translation>Lauf %1</translation>
     </message>
@@ -1835,7 +1840,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+67"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -3911,7 +3916,7 @@ Als Datensätze öffnen?</translation>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+33"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>

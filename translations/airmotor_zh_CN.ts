@@ -951,7 +951,7 @@
         <translation>在 Ts %2 s 下辨识得到的 %1 模型；其执行器范围即训练时的输入范围。</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+87"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -1017,22 +1017,22 @@ Sample time (s):</source>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+385"/>
+        <location line="+394"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="-381"/>
+        <location line="-390"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
     <message>
-        <location line="+113"/>
+        <location line="+114"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+68"/>
         <source>The run recorded nothing: %1</source>
         <translation>本次运行未记录任何数据：%1</translation>
     </message>
@@ -1052,7 +1052,12 @@ Sample time (s):</source>
         <translation>%1 失败：%2。被控对象保持安全；此前的 %3 个样本保存在 %4</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+7"/>
+        <source>Warning: %1 % of the run drove the model where its training data was not (outside its range, or where the data hardly went): its response there is a guess. %2</source>
+        <translation>警告：运行的 %1 % 将模型驱动到其训练数据未覆盖之处（超出其范围，或数据几乎未到达之处）：模型在那里的响应只是猜测。%2</translation>
+    </message>
+    <message>
+        <location line="+57"/>
         <source>Run %1</source>
         <translation>运行 %1</translation>
     </message>
@@ -1831,7 +1836,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+67"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -3904,7 +3909,7 @@ Open them as data sets?</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+33"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>

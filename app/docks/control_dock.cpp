@@ -326,12 +326,22 @@ bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> mod
   return offer(std::move(e));
 }
 
+bool ControlDock::setModelCoverage(const QString& name, const TrainingCoverage& coverage) {
+  for (PlantEntry& e : plants_) {
+    if (!e.model || e.key != name) continue;
+    e.coverage = coverage;
+    return true;
+  }
+  return false;
+}
+
 bool ControlDock::renameModel(const QString& name, const QString& newName) {
   for (std::size_t i = 0; i < plants_.size(); ++i) {
     if (!plants_[i].model || plants_[i].key != name) continue;
     const PlantEntry old = plants_[i];
     const bool current = plant_->currentIndex() == int(i);
     if (!addModel(newName, old.source, old.ts, old.inputUnit, old.outputUnit)) return false;
+    setModelCoverage(newName, old.coverage);
     removeModel(name);
     if (current) setPlant(newName);
     return true;
@@ -384,6 +394,7 @@ bool ControlDock::loadModel(const QString& path, double tsIfUnknown) {
   if (!addModel(name, std::shared_ptr<const Model>(std::move(model).value()), ts,
                 QString::fromStdString(data->inputUnit), QString::fromStdString(data->outputUnit)))
     return false;
+  setModelCoverage(name, data->coverage);
   setPlant(name);
   return true;
 }
@@ -631,6 +642,7 @@ bool ControlDock::start() {
   if (!writer) return fail(QString::fromStdString(writer.message()));
 
   live_ = RunRecord{};
+  liveCoverage_ = entry->coverage;
   live_.plant = entry->label;
   live_.kp = s.kp;
   live_.ki = s.ki;
@@ -765,6 +777,9 @@ void ControlDock::finishRun() {
     samples_.clear();
   }
   setRunning(false);
+  if (!liveCoverage_.empty() && live_.result.y.size() > 0)
+    live_.outsideTrainingShare =
+        liveCoverage_.outsideShare(Eigen::MatrixXd(live_.result.u), live_.result.y);
   const ClosedLoopRun& run = live_.result;
   const QString path = QDir::toNativeSeparators(live_.recordPath);
   const auto samples = run.y.size();
@@ -812,6 +827,11 @@ void ControlDock::finishRun() {
               .arg(path + counters));
       break;
   }
+  if (std::isfinite(live_.outsideTrainingShare) && live_.outsideTrainingShare > 0.0)
+    status_->setText(tr("Warning: %1 % of the run drove the model where its training data was "
+                        "not (outside its range, or where the data hardly went): its response "
+                        "there is a guess. %2")
+                         .arg(shortNumber(100.0 * live_.outsideTrainingShare), status_->text()));
   emit runFinished(index);
 }
 

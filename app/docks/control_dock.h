@@ -20,6 +20,7 @@
 #include "plant/plant.h"
 #include "plot/step_metrics_table.h"
 #include "plot/step_response_plot.h"
+#include "signal/coverage.h"
 
 class QCheckBox;
 class QComboBox;
@@ -78,6 +79,9 @@ class ControlDock : public QWidget {
     ClosedLoopRun result;  ///< t, r, y, u, u_unsat, metrics and how the loop ended
     std::vector<LiveChange> changes;
     QString recordPath;
+    /// A model plant whose training coverage is known: the share of the run's samples where u
+    /// or y lay outside it (signal/coverage.h); NaN otherwise.
+    double outsideTrainingShare = std::numeric_limits<double>::quiet_NaN();
   };
 
   explicit ControlDock(QWidget* parent = nullptr);
@@ -89,6 +93,9 @@ class ControlDock : public QWidget {
   /// False, with the reason in statusText(), when the model cannot run as a plant.
   bool addModel(const QString& name, std::shared_ptr<const Model> model, double ts,
                 const QString& inputUnit = {}, const QString& outputUnit = {});
+  /// Where the model plant `name`'s training record lay, so that its runs report the share
+  /// spent elsewhere (RunRecord::outsideTrainingShare); false when there is no such model.
+  bool setModelCoverage(const QString& name, const TrainingCoverage& coverage);
   /// Loads a model file (JSON or .fis) as a plant named after the file; `tsIfUnknown` (s) is
   /// used when the file does not record its sample time. False with the reason in statusText().
   bool loadModel(const QString& path, double tsIfUnknown);
@@ -201,6 +208,7 @@ class ControlDock : public QWidget {
     bool model = false;                   // an identified model (addModel)
     std::shared_ptr<const Model> source;  // the model (addModel), and its units
     QString inputUnit, outputUnit;
+    TrainingCoverage coverage;  // a model's training record (setModelCoverage); may be empty
     PlantFactory open;
     SignalInfo input, output;
     double rest = 0.0;
@@ -280,6 +288,7 @@ class ControlDock : public QWidget {
     bool paced = false;
   };
   std::optional<Comparison> comparison_;
+  TrainingCoverage liveCoverage_;  // the running model plant's, when known
   double lastFit_ = std::numeric_limits<double>::quiet_NaN();
   void comparisonEnded(int index);
   RunRecord live_;

@@ -455,8 +455,10 @@ void TrainingDock::finish() {
     emit trainingFinished(false);
     return;
   }
+  // The data block of the estimation part (its coverage is where the model was trained).
+  Result<DataSplit> parts = dataParts();
   TrainedModel entry = entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary,
-                               test_, modelDataOf(dataSet_), {});
+                               test_, modelDataOf(parts ? parts->estimation : dataSet_), {});
   const double testMse = entry.testMse;
   appendModel(std::move(entry));
   status_->setText(tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")

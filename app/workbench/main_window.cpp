@@ -211,6 +211,7 @@ void MainWindow::createDocks() {
     control_->addModel(m.name, m.model, m.data.ts > 0.0 ? m.data.ts : data_.ts(),
                        QString::fromStdString(m.data.inputUnit),
                        QString::fromStdString(m.data.outputUnit));
+    control_->setModelCoverage(m.name, m.data.coverage);
   });
   connect(training_, &TrainingDock::modelRenamed, this,
           [this](const QString& name, const QString& newName) {

@@ -405,6 +405,38 @@ class TestControlDock : public QObject {
     QCOMPARE(dock.lastClosedLoopFit(), 100.0);
   }
 
+  // Issue 19: a model plant whose training coverage is known reports the share of a run spent
+  // where its training data was not, and warns.
+  void aRunOutsideTheTrainingDataSaysSo() {
+    QTemporaryDir dir;
+    const TimeSeries data = test::simulatorRecord(800);
+    FitOptions o;
+    o.model = ModelKind::Arx;
+    o.structure.inputs = 1;
+    Result<FitResult> fit = fitModel(data.slice(0, 400), nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.addModel("arx", std::shared_ptr<const Model>(std::move(fit->model)), 0.055,
+                          "counts", "rev/min"));
+    QVERIFY(!dock.setModelCoverage("no such model", {}));
+    const TrainingCoverage coverage = TrainingCoverage::of(data.slice(0, 400));
+    QVERIFY(dock.setModelCoverage("arx", coverage));
+    QVERIFY(dock.setPlant("arx"));
+    dock.setGains(-1.0, -5.0);
+    dock.setSetpoint(150.0);
+    dock.setLimit("33%");
+    dock.setDuration(10.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 1));
+    const ControlDock::RunRecord& run = dock.runs().front();
+    const double share = coverage.outsideShare(Eigen::MatrixXd(run.result.u), run.result.y);
+    QCOMPARE(run.outsideTrainingShare, share);
+    QVERIFY2(share > 0.0, qPrintable(QString::number(share)));  // a PRBS record: between levels
+    QVERIFY2(dock.statusText().startsWith("Warning:"), qPrintable(dock.statusText()));
+  }
+
   // In the workbench, a trained model joins the plants (in the record's units and sample time)
   // and a run shows its step response in the centre.
   void trainedModelsJoinTheDockInTheMainWindow() {
