@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/hardware_options.h"
 #include "cli/model_plant_file.h"
+#include "common/numbers.h"
 #include "control/closed_loop.h"
 #include "control/tuning.h"
 #include "io/csv_stream.h"
@@ -247,10 +248,10 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         partial,
         layout->withMetadata("source", command)
             .withMetadata("plant", target.name())
-            .withMetadata("kp", std::to_string(*kp))
-            .withMetadata("ki", std::to_string(*ki))
+            .withMetadata("kp", exactNumber(*kp))
+            .withMetadata("ki", exactNumber(*ki))
             .withMetadata("anti_windup", antiWindupName(*antiWindup))
-            .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max)));
+            .withMetadata("limit", exactNumber(limits.min) + ":" + exactNumber(limits.max)));
     if (!writer) return writer.error();
     ClosedLoopOptions o = loop;
     o.realtime = realtime;

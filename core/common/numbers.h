@@ -16,4 +16,12 @@ inline std::string messageNumber(double x) {
   return s.str();
 }
 
+/// `x` with 17 significant digits, so that it reads back as the same double (file headers).
+inline std::string exactNumber(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
 }  // namespace airmotor

@@ -101,7 +101,9 @@ class TestCliControl : public QObject {
     c(4) = oy * (1.0 - 1.5 + 0.7) - (0.4 + 0.2) * gy / gu * ou;
     const QString truth = dir_.filePath("truth.json");
     const ArxModel exact = ArxModel::fromParts({2, 2, 1, 1}, scaling, c).value();
-    const ModelData meta{0.1, "", "V", "V"};
+    ModelData meta;
+    meta.ts = 0.1;
+    meta.inputUnit = meta.outputUnit = "V";
     QVERIFY(writeModelJson(truth, exact, TrainingSummary{}, &meta).ok());
     const QString out = dir_.filePath("cmp.csv");
     r = runCli({"control", "--plant", identified, "--compare", truth, "--kp", "0.3", "--ki", "0.5",
@@ -132,6 +134,21 @@ class TestCliControl : public QObject {
                 "-3", "--setpoint", "150", "--duration", "5", "--out", dir_.filePath("x.csv")});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("--compare"), r.err.constData());
+  }
+
+  // Issue 17: the gains in the file's head read back as the same numbers (they were written with
+  // six decimals: -1.23e-7 became -0.000000).
+  void theHeadKeepsTheGainsExactly() {
+    const QString out = dir_.filePath("tiny.csv");
+    Run r = runCli({"control", "--plant", "sim:low", "--kp", "-1.23e-7", "--ki", "-0.1",
+                    "--setpoint", "100", "--limit", "-900:0", "--duration", "1", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray head = f.readAll();
+    QVERIFY2(head.contains("# kp=-1.23e-07\n"), head.left(400).constData());
+    QVERIFY2(head.contains("# ki=-0.10000000000000001\n") || head.contains("# ki=-0.1\n"),
+             head.left(400).constData());
   }
 
   void studyScenario() {
