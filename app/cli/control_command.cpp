@@ -70,6 +70,32 @@ go to FILE.csv.partial as they happen; it becomes FILE.csv when the run complete
 
 namespace {
 
+using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
+
+/// What opens the plant `spec` names -- a rig's URI (with `rigFile`, or its scheme's profile),
+/// sim[:PRESET] seeded with `seed`, or a model file -- at the sample time `ts` when > 0. Fails
+/// with the rig profile's or the preset's message (a usage error).
+Result<PlantMaker> plantMaker(const std::string& spec, const std::optional<std::string>& rigFile,
+                              double ts, std::uint64_t seed) {
+  const auto atTs = [ts](Result<std::unique_ptr<Plant>> p) -> Result<std::unique_ptr<Plant>> {
+    if (p && ts > 0.0) {
+      if (Status st = (*p)->setTs(ts); !st) return Error{"--ts: " + st.message()};
+    }
+    return p;
+  };
+  if (isHardwareUri(spec)) {
+    Result<RigProfile> profile = hardwareProfile(spec, rigFile);
+    if (!profile) return profile.error();
+    return PlantMaker([=, rig = *profile] { return atTs(openHardwarePlant(spec, rig)); });
+  }
+  if (spec.rfind("sim", 0) == 0) {
+    Result<PlantPreset> preset = describePlant(spec);
+    if (!preset) return preset.error();
+    return PlantMaker([=] { return atTs(openPlant(spec, seed)); });
+  }
+  return PlantMaker([=] { return openModelPlant(spec, ts); });
+}
+
 /// Where --compare's run goes: pi.csv -> pi.compare.csv.
 std::string compareOutPath(const std::string& out) {
   const std::string suffix = ".csv";
@@ -149,52 +175,24 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   Result<std::string> outPath = args.required("out");
   if (!outPath) return usageError(outPath.message());
 
-  // The plant: the simulator at a preset, or a model file run as a plant.
+  // The plant: the simulator at a preset, a rig, or a model file run as a plant; --compare PLANT
+  // the same loop on a second one.
   const bool simulator = plantSpec->rfind("sim", 0) == 0;
-  std::function<Result<std::unique_ptr<Plant>>()> makePlant;
-  if (hardware) {
-    Result<RigProfile> profile = hardwareProfile(*plantSpec, args.value("rig"));
-    if (!profile) return usageError(profile.message());
-    makePlant = [&, rig = *profile]() -> Result<std::unique_ptr<Plant>> {
-      Result<std::unique_ptr<Plant>> p = openHardwarePlant(*plantSpec, rig);
-      if (p && *tsOption > 0.0) {
-        if (Status st = (*p)->setTs(*tsOption); !st) return Error{"--ts: " + st.message()};
-      }
-      return p;
-    };
-  } else if (simulator) {
-    Result<PlantPreset> preset = describePlant(*plantSpec);
-    if (!preset) return usageError("--plant: " + preset.message());
-    makePlant = [&]() -> Result<std::unique_ptr<Plant>> {
-      Result<std::unique_ptr<Plant>> p = openPlant(*plantSpec, static_cast<std::uint64_t>(*seed));
-      if (p && *tsOption > 0.0) {
-        if (Status st = (*p)->setTs(*tsOption); !st) return Error{"--ts: " + st.message()};
-      }
-      return p;
-    };
-  } else {
-    makePlant = [&]() { return openModelPlant(*plantSpec, *tsOption); };
-  }
-  // --compare PLANT: the same loop on a second plant (the simulator, a rig or another model).
+  const auto seedValue = static_cast<std::uint64_t>(*seed);
+  Result<PlantMaker> makePlant = plantMaker(*plantSpec, args.value("rig"), *tsOption, seedValue);
+  if (!makePlant)
+    return usageError(hardware ? makePlant.message() : "--plant: " + makePlant.message());
   const std::optional<std::string> compare = args.value("compare");
-  std::function<Result<std::unique_ptr<Plant>>()> makeComparePlant;
+  PlantMaker makeComparePlant;
   if (compare) {
-    if (isHardwareUri(*compare)) {
-      Result<RigProfile> profile = hardwareProfile(*compare, std::nullopt);
-      if (!profile) return usageError("--compare: " + profile.message());
-      makeComparePlant = [&, rig = *profile] { return openHardwarePlant(*compare, rig); };
-    } else if (compare->rfind("sim", 0) == 0) {
-      Result<PlantPreset> preset = describePlant(*compare);
-      if (!preset) return usageError("--compare: " + preset.message());
-      makeComparePlant = [&] { return openPlant(*compare, static_cast<std::uint64_t>(*seed)); };
-    } else {
-      makeComparePlant = [&] { return openModelPlant(*compare, *tsOption); };
-    }
+    Result<PlantMaker> maker = plantMaker(*compare, std::nullopt, *tsOption, seedValue);
+    if (!maker) return usageError("--compare: " + maker.message());
+    makeComparePlant = *maker;
   }
   // Ctrl-C, SIGTERM or SIGHUP from here on ends the run after the current sample, the actuator
   // at its safe value and the samples so far in FILE.csv.partial.
   StopSignals stopSignals;
-  Result<std::unique_ptr<Plant>> plant = makePlant();
+  Result<std::unique_ptr<Plant>> plant = (*makePlant)();
   if (!plant) return failure(plant.message());
   const SignalInfo in = (*plant)->input(), measured = (*plant)->output();
   InputRange limits{in.min, in.max};
@@ -216,7 +214,7 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     request.tt = *tt;
     request.overshootMax = *overshootMax;
     request.seed = static_cast<std::uint64_t>(*seed);
-    Result<TuningResult> suggestion = suggestPiGains(makePlant, request);
+    Result<TuningResult> suggestion = suggestPiGains(*makePlant, request);
     if (!suggestion) return failure("--auto-tune: " + suggestion.message());
     *kp = suggestion->gains.kp;
     *ki = suggestion->gains.ki;

@@ -119,7 +119,8 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
   o.force = args.flag("force");
   // The hold-out: the last share of the estimation part, for early stopping and the choice
   // among restarts; the test part stays unseen.
-  Result<double> holdout = args.number("holdout", o.model == ModelKind::Arx ? 0.0 : 0.2);
+  Result<double> holdout =
+      args.number("holdout", o.model == ModelKind::Arx ? 0.0 : kDefaultHoldout);
   if (!holdout || !(*holdout >= 0.0 && *holdout < 1.0))
     return Error{"--holdout: expected a share of the estimation part in [0, 1)"};
   o.holdout = *holdout;

@@ -149,9 +149,12 @@ SeedVerdict verdictOf(const QJsonObject& paper, long long seed) {
 // --seeds A..B: the study once per seed, then the summary.
 int runPaperSeeds(const std::string& outDir, long long first, long long last, bool json,
                   std::ostream& out, std::ostream& err) {
+  const auto fail = [&err](const std::string& message) {
+    err << "airmotor paper: " << message << '\n';
+    return kFailure;
+  };
   QDir dir(QString::fromStdString(outDir));
-  if (!dir.mkpath(QStringLiteral(".")))
-    return (err << "airmotor paper: " << outDir << ": the folder cannot be created\n", kFailure);
+  if (!dir.mkpath(QStringLiteral("."))) return fail(outDir + ": the folder cannot be created");
   std::vector<SeedVerdict> verdicts;
   for (long long seed = first; seed <= last; ++seed) {
     const QString sub = dir.absoluteFilePath(QStringLiteral("seed-%1").arg(seed));
@@ -160,9 +163,7 @@ int runPaperSeeds(const std::string& outDir, long long first, long long last, bo
         runPaper({"--out", sub.toStdString(), "--seed", std::to_string(seed)}, quiet, err);
     if (code != kSuccess) return code;
     QFile f(sub + QStringLiteral("/paper.json"));
-    if (!f.open(QIODevice::ReadOnly))
-      return (err << "airmotor paper: " << sub.toStdString() << "/paper.json cannot be read\n",
-              kFailure);
+    if (!f.open(QIODevice::ReadOnly)) return fail(sub.toStdString() + "/paper.json cannot be read");
     verdicts.push_back(verdictOf(QJsonDocument::fromJson(f.readAll()).object(), seed));
   }
   QString csv = QStringLiteral(
@@ -205,9 +206,7 @@ int runPaperSeeds(const std::string& outDir, long long first, long long last, bo
                   QJsonDocument(summary).toJson(QJsonDocument::Indented)}}) {
     QSaveFile f(dir.absoluteFilePath(name));
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) < 0 || !f.commit())
-      return (err << "airmotor paper: " << dir.absoluteFilePath(name).toStdString()
-                  << ": cannot be written\n",
-              kFailure);
+      return fail(dir.absoluteFilePath(name).toStdString() + ": cannot be written");
   }
   if (json) {
     out << QJsonDocument(summary).toJson(QJsonDocument::Compact).toStdString() << '\n';

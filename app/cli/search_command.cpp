@@ -116,7 +116,7 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   SearchOptions search;
   if (Status st = readFitOptions(args, search.fit, false); !st) return usageError(st.message());
   // The search scores on a hold-out whatever the model (train's default for arx is 0).
-  if (!args.has("holdout")) search.fit.holdout = 0.2;
+  if (!args.has("holdout")) search.fit.holdout = kDefaultHoldout;
   if (!(search.fit.holdout > 0.0))
     return usageError(
         "--holdout: the search scores the candidates on a hold-out; give a share "

@@ -1017,15 +1017,20 @@ bool ControlDock::compareWithPlant(const QString& spec) {
   if (!start()) {
     const QString why = status_->text();
     comparison_.reset();
-    setPlant(c.plant);
-    setLimit(c.limit);
-    setGains(c.settings.kp, c.settings.ki);
-    setSetpoint(c.settings.setpoint);
-    setAntiWindup(c.settings.antiWindup, c.settings.tt);
-    setPaced(c.paced);
+    restoreSettings(c);
     return fail(why);
   }
   return true;
+}
+
+// The dock's own plant and settings, as they were before a comparison.
+void ControlDock::restoreSettings(const Comparison& c) {
+  setPlant(c.plant);
+  setLimit(c.limit);
+  setGains(c.settings.kp, c.settings.ki);
+  setSetpoint(c.settings.setpoint);
+  setAntiWindup(c.settings.antiWindup, c.settings.tt);
+  setPaced(c.paced);
 }
 
 void ControlDock::comparisonEnded(int index) {
@@ -1049,13 +1054,7 @@ void ControlDock::comparisonEnded(int index) {
                      .arg(model.name, model.plant, plant.name, plant.plant, shortNumber(fit))
                : tr("The comparison run could not be compared with %1.").arg(model.name);
   }
-  // The dock's own settings again.
-  setPlant(c.plant);
-  setLimit(c.limit);
-  setGains(c.settings.kp, c.settings.ki);
-  setSetpoint(c.settings.setpoint);
-  setAntiWindup(c.settings.antiWindup, c.settings.tt);
-  setPaced(c.paced);
+  restoreSettings(c);
   if (!text.isEmpty()) status_->setText(text + QStringLiteral(". ") + status_->text());
   lastFit_ = fit;
   emit compareFinished(fit);

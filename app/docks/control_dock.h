@@ -291,6 +291,7 @@ class ControlDock : public QWidget {
   TrainingCoverage liveCoverage_;  // the running model plant's, when known
   double lastFit_ = std::numeric_limits<double>::quiet_NaN();
   void comparisonEnded(int index);
+  void restoreSettings(const Comparison& c);
   RunRecord live_;
   Settings startSettings_;
   Eigen::Index plannedSamples_ = 0;

@@ -98,7 +98,7 @@ TrainingDock::TrainingDock(QWidget* parent)
   seed_->setToolTip(tr("Seeds the random initial weights, so that a training can be repeated"));
   holdout_->setRange(0.0, 0.9);
   holdout_->setSingleStep(0.05);
-  holdout_->setValue(0.2);
+  holdout_->setValue(kDefaultHoldout);
   holdout_->setToolTip(
       tr("Share of the estimation part held out of training (its last samples): training stops "
          "when the error on it has not improved for a while and keeps the best weights, and the "

@@ -7,6 +7,18 @@
 
 namespace airmotor {
 
+namespace {
+
+// "0 counts": the profile's safe input and its unit, for messages.
+std::string safeValueText(const RigProfile& profile) {
+  std::ostringstream s;
+  s << profile.safeInput;
+  if (!profile.input.unit.empty()) s << ' ' << profile.input.unit;
+  return s.str();
+}
+
+}  // namespace
+
 Result<std::unique_ptr<HardwarePlant>> HardwarePlant::open(std::unique_ptr<Backend> backend,
                                                            RigProfile profile) {
   if (std::string e = profile.validate(); !e.empty())
@@ -64,13 +76,6 @@ SafeStop HardwarePlant::makeSafe() {
   return {SafeStop::Outcome::Written,
           "the actuator was set to its safe value " + value +
               (again ? " after connecting to " + backend_->uri() + " again" : "")};
-}
-
-std::string safeValueText(const RigProfile& profile) {
-  std::ostringstream s;
-  s << profile.safeInput;
-  if (!profile.input.unit.empty()) s << ' ' << profile.input.unit;
-  return s.str();
 }
 
 }  // namespace airmotor

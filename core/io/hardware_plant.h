@@ -50,7 +50,4 @@ class HardwarePlant : public Plant {
   double y_ = 0.0;
 };
 
-/// "0 counts": the profile's safe input and its unit, for messages.
-std::string safeValueText(const RigProfile& profile);
-
 }  // namespace airmotor

@@ -475,8 +475,9 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
       const Eigen::Index lag = result.model->structure().maxLag();
       result.holdoutOsaMse =
           predictionMse(validation->y(), result.model->predictOsa(*validation), lag);
-      result.holdoutMpoMse =
-          predictionMse(validation->y(), result.model->simulate(*validation), lag);
+      if (std::isnan(result.holdoutMpoMse))  // the restarts' score already holds it
+        result.holdoutMpoMse =
+            predictionMse(validation->y(), result.model->simulate(*validation), lag);
     }
     result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
     return result;
@@ -524,6 +525,7 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
   result.model = std::move(starts[best].model);
   result.summary = std::move(starts[best].summary);
   result.keptStart = static_cast<int>(best);
+  if (validation) result.holdoutMpoMse = starts[best].score;  // its held-out free-run MSE
   return scored(std::move(result));
 }
 

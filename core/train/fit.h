@@ -32,6 +32,10 @@ std::optional<Algorithm> parseAlgorithm(std::string_view name);
 /// "trainlm", "trust-region" (the CLI's --lm-strategy).
 std::optional<LmStrategy> parseLmStrategy(std::string_view name);
 
+/// The share of the estimation data that `airmotor train`, `airmotor search` and the Training
+/// dock hold out by default (FitOptions::holdout; train and the dock hold none out for ARX).
+inline constexpr double kDefaultHoldout = 0.2;
+
 /// Everything `airmotor train` and the Training dock choose about a fit.
 struct FitOptions {
   ModelKind model = ModelKind::Mlp;

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "validate/validation.h"
+
 namespace airmotor {
 
 std::string SearchOptions::validate() const {
@@ -64,10 +66,9 @@ void akaike(const Model& model, const TimeSeries& data, SearchCandidate& c) {
 // (the divergence verdict of validation.h).
 bool staysInRange(const Model& model, const TimeSeries& estimation) {
   const Eigen::VectorXd run = model.simulate(estimation);
-  const Eigen::VectorXd& y = estimation.y();
-  const double lo = y.minCoeff(), hi = y.maxCoeff(), span = hi - lo;
+  const OutputRange range = OutputRange::widenedOf(estimation.y());
   for (Eigen::Index k = model.structure().maxLag(); k < run.size(); ++k)
-    if (!std::isfinite(run(k)) || run(k) < lo - span || run(k) > hi + span) return false;
+    if (!std::isfinite(run(k)) || !range.contains(run(k))) return false;
   return true;
 }
 

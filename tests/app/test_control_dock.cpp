@@ -86,6 +86,16 @@ ControlDock::PlantFactory firstOrder(std::shared_ptr<SafetyLog> log, double ts,
   };
 }
 
+// An ARX model of `data` (the identified model the tests run as a plant); null when it fails.
+std::shared_ptr<const Model> arxOf(const TimeSeries& data) {
+  FitOptions o;
+  o.model = ModelKind::Arx;
+  o.structure.inputs = 1;
+  Result<FitResult> fit = fitModel(data, nullptr, o);
+  if (!fit) return nullptr;
+  return std::shared_ptr<const Model>(std::move(fit->model));
+}
+
 bool waitForRun(QSignalSpy& finished, int count, int ms = 30000) {
   QElapsedTimer timer;
   timer.start();
@@ -317,16 +327,12 @@ class TestControlDock : public QObject {
   void runsAnIdentifiedModelAsThePlant() {
     QTemporaryDir dir;
     const TimeSeries data = test::simulatorRecord(800);
-    FitOptions o;
-    o.model = ModelKind::Arx;
-    o.structure.inputs = 1;
-    Result<FitResult> fit = fitModel(data.slice(0, 400), nullptr, o);
-    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const std::shared_ptr<const Model> arx = arxOf(data.slice(0, 400));
+    QVERIFY(arx);
     ControlDock dock;
     dock.setRunFolder(dir.path());
     const int before = dock.plantCount();
-    QVERIFY2(dock.addModel("arx #1", std::shared_ptr<const Model>(std::move(fit->model)), 0.055,
-                           "counts", "rev/min"),
+    QVERIFY2(dock.addModel("arx #1", arx, 0.055, "counts", "rev/min"),
              qPrintable(dock.statusText()));
     QCOMPARE(dock.plantCount(), before + 1);
     QVERIFY(dock.setPlant("arx #1"));
@@ -352,16 +358,12 @@ class TestControlDock : public QObject {
   void comparesTheLastRunWithThePlant() {
     QTemporaryDir dir;
     const TimeSeries data = test::simulatorRecord(800);
-    FitOptions o;
-    o.model = ModelKind::Arx;
-    o.structure.inputs = 1;
-    Result<FitResult> fit = fitModel(data.slice(0, 400), nullptr, o);
-    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const std::shared_ptr<const Model> arx = arxOf(data.slice(0, 400));
+    QVERIFY(arx);
     ControlDock dock;
     dock.setRunFolder(dir.path());
     QVERIFY(!dock.compareWithPlant("sim:low"));  // nothing to compare yet
-    QVERIFY(dock.addModel("arx #1", std::shared_ptr<const Model>(std::move(fit->model)), 0.055,
-                          "counts", "rev/min"));
+    QVERIFY(dock.addModel("arx #1", arx, 0.055, "counts", "rev/min"));
     QVERIFY(dock.setPlant("arx #1"));
     dock.setGains(-1.0, -5.0);
     dock.setSetpoint(150.0);
@@ -410,15 +412,11 @@ class TestControlDock : public QObject {
   void aRunOutsideTheTrainingDataSaysSo() {
     QTemporaryDir dir;
     const TimeSeries data = test::simulatorRecord(800);
-    FitOptions o;
-    o.model = ModelKind::Arx;
-    o.structure.inputs = 1;
-    Result<FitResult> fit = fitModel(data.slice(0, 400), nullptr, o);
-    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const std::shared_ptr<const Model> arx = arxOf(data.slice(0, 400));
+    QVERIFY(arx);
     ControlDock dock;
     dock.setRunFolder(dir.path());
-    QVERIFY(dock.addModel("arx", std::shared_ptr<const Model>(std::move(fit->model)), 0.055,
-                          "counts", "rev/min"));
+    QVERIFY(dock.addModel("arx", arx, 0.055, "counts", "rev/min"));
     QVERIFY(!dock.setModelCoverage("no such model", {}));
     const TrainingCoverage coverage = TrainingCoverage::of(data.slice(0, 400));
     QVERIFY(dock.setModelCoverage("arx", coverage));

@@ -59,8 +59,7 @@ class TestCliControl : public QObject {
     data_ = dir_.filePath("low.csv");
     model_ = dir_.filePath("anfis.json");
     // The study's test bed: a PRBS record of the low-speed region, an ANFIS model of it.
-    Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
-                    "0.055", "--duration", "110", "--seed", "2", "--out", data_});
+    Run r = airmotor::test::acquireStudyRecord(data_, "110", "2");
     QVERIFY2(r.exitCode == 0, r.err.constData());
     // Trained as the study trains it: on the whole estimation half, the study's ridge (no
     // hold-out: the held-out training of issue 18 gives another model, issue 19's subject).

@@ -11,7 +11,9 @@
 #include "cli/cli_runner.h"
 #include "io/csv.h"
 #include "io/model_json.h"
+#include "model/arx.h"
 #include "model/model.h"
+#include "signal/split.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -24,8 +26,7 @@ class TestCliSearch : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     data_ = dir_.filePath("d.csv");
-    Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
-                    "0.055", "--duration", "60", "--out", data_});
+    Run r = airmotor::test::acquireStudyRecord(data_, "60");
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 
@@ -65,26 +66,36 @@ class TestCliSearch : public QObject {
     QCOMPARE(int((*model)->parameterCount()), chosen["parameters"].toInt());
   }
 
-  // Akaike's criteria against their definitions: for ARX candidates the one-step training MSE V
-  // follows from FPE and the parameter count, and AIC = N ln V + 2p with the same V and N.
-  void akaikesCriteriaAreConsistent() {
+  // Akaike's criteria against their definitions, from an ARX fitted here on the same training
+  // rows (the first 80 % of the estimation half): V = its one-step MSE there, N the rows after
+  // the max lag, p its coefficients; AIC = N ln V + 2 p, FPE = V (N + p) / (N - p).
+  void akaikesCriteriaFollowTheirDefinitions() {
     Run r = runCli(
         {"search", "--data", data_, "--model", "arx", "--ny", "1..3", "--nu", "1..2", "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonArray candidates = QJsonDocument::fromJson(r.out).object()["candidates"].toArray();
     QCOMPARE(candidates.size(), 6);
-    // The estimation half of 1091 samples (split 0.5: 545), 80 % of it trained on: 436 rows,
-    // less the max lag.
+    Result<TimeSeries> record = readCsv(data_);
+    QVERIFY(record.ok());
+    const TimeSeries estimation = splitByFraction(*record, 0.5)->estimation;
+    const TimeSeries train =
+        estimation.slice(0, estimation.size() - std::llround(0.2 * estimation.size()));
     for (const QJsonValue& value : candidates) {
       const QJsonObject c = value.toObject();
-      const double p = c["parameters"].toDouble();
-      QCOMPARE(p, c["ny"].toDouble() + c["nu"].toDouble() + 1.0);
-      const int lag = std::max(c["ny"].toInt(), c["nu"].toInt());  // nk 1: nk + nu - 1 = nu
-      const double n = 436.0 - lag;
-      const double v = c["fpe"].toDouble() * (n - p) / (n + p);
-      const double aic = n * std::log(v) + 2.0 * p;
-      QVERIFY2(std::abs(aic - c["aic"].toDouble()) < 1e-9 * std::abs(aic),
-               qPrintable(QString("AIC %1, from FPE %2").arg(c["aic"].toDouble()).arg(aic)));
+      const NarxStructure st{c["ny"].toInt(), c["nu"].toInt(), c["nk"].toInt(), 1};
+      const ArxModel arx = ArxModel::fit(st, train).value();
+      const Eigen::Index lag = st.maxLag();
+      const double n = double(train.size() - lag), p = double(arx.parameterCount());
+      QCOMPARE(c["parameters"].toDouble(), p);
+      const double v =
+          (train.y() - arx.predictOsa(train)).tail(train.size() - lag).squaredNorm() / n;
+      const double aic = n * std::log(v) + 2.0 * p, fpe = v * (n + p) / (n - p);
+      QVERIFY2(
+          std::abs(aic - c["aic"].toDouble()) < 1e-9 * std::abs(aic),
+          qPrintable(QString("AIC %1, by its definition %2").arg(c["aic"].toDouble()).arg(aic)));
+      QVERIFY2(
+          std::abs(fpe - c["fpe"].toDouble()) < 1e-9 * fpe,
+          qPrintable(QString("FPE %1, by its definition %2").arg(c["fpe"].toDouble()).arg(fpe)));
     }
   }
 

@@ -20,8 +20,7 @@ class TestCliTrain : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     data_ = dir_.filePath("d.csv");
-    Run r = runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--clock", "5", "--ts",
-                    "0.055", "--duration", "60", "--out", data_});
+    Run r = airmotor::test::acquireStudyRecord(data_, "60");
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 
