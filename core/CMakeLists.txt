@@ -44,7 +44,7 @@ add_library(airmotor_core STATIC
   control/step_metrics.h control/step_metrics.cpp
   control/closed_loop.h control/closed_loop.cpp
   control/tuning.h control/tuning.cpp
-  model/model.h
+  model/model.h model/model.cpp
 )
 target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_core PUBLIC Eigen3::Eigen airmotor_warnings)

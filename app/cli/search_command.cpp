@@ -1,5 +1,5 @@
-// `airmotor search`: fits every candidate structure of a model family, scores each on the
-// held-out part's free run, and writes the selected model.
+// `airmotor search`: fits every candidate structure of a model family, scores each on its free
+// run over the estimation part (or the held-out part alone), and writes the selected model.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -24,25 +24,31 @@ std::string searchUsage() {
   return R"(usage: airmotor search --data FILE.csv [--validation FILE.csv | --split 0.5]
                        --model mlp|elman|arx|anfis [--linear] [--ny 1..4] [--nu 1..4]
                        [--nk 1] [--hidden 5,10,15] [--holdout 0.2] [--restarts R]
+                       [--score estimation|holdout]
                        [--u COL[,COL]] [--y COL] [--t COL] [--json] [--out BEST.json]
 
 Fits every candidate structure -- each combination of --ny, --nu, --nk and (MLP, Elman)
---hidden -- to the estimation part with train's options, scores each on the free-run (MPO)
-MSE of the held-out last --holdout share of the estimation part (default 0.2, for arx too),
-reports Akaike's AIC and FPE of its one-step fit on the training part beside, and selects the
-least held-out free-run MSE among the candidates whose free run over the whole estimation part
-stays within its output range widened by one span (others are marked unstable), and writes that
-model to --out. The test part (--validation, or the rest
-after --split) is never seen by the fits or the choice; the selected model's test errors are
+--hidden -- to the estimation part with train's options (each stopping early on the held-out
+last --holdout share of the estimation part, default 0.2, for arx too), scores each on its
+free-run (MPO) MSE, reports Akaike's AIC and FPE of its one-step fit on the training part
+beside, and selects the least score among the candidates whose free run over the whole
+estimation part stays within its output range widened by one span and whose linear part (ARX;
+an MLP's bypass) has its poles inside the unit circle (others are marked), and writes that
+model to --out. The test part (--validation, or the rest after
+--split) is never seen by the fits or the choice; the selected model's test errors are
 reported. Fits run side by side on every core; a line per candidate goes to stderr as it is
 done; Ctrl-C stops the search after the fits running and keeps the best so far.
   --ny, --nu, --nk  a value (2), a range (1..4) or a list (1,2,4); defaults 1..4, 1..4, 1
   --hidden      hidden sizes to try, a list (5,10,15) or range; default train's 15
+  --score S     what the candidates are ranked on: estimation (default; the free run over the
+                whole estimation part, training and held-out) or holdout (the held-out part's
+                free run alone, too short on records of a few hundred samples to rank on:
+                docs/validation.md)
   (every other option as `airmotor train`: --algorithm, --epochs, --restarts, --seed, --mfs,
   --init, --ridge, --force, --linear, ...)
   --json        print {"candidates": [{"ny", "nu", "nk", "hidden", "parameters",
-                "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe", "seconds",
-                "stable_on_estimation", "error"}],
+                "estimation_mpo_mse", "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe",
+                "seconds", "stable_on_estimation", "linear_part_stable", "error"}], "score" (estimation|holdout),
                 "selected" (the index of the selected candidate), "osa_mse_test",
                 "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
                 "cancelled", "out"}
@@ -94,7 +100,7 @@ std::string number(double v) {
 }  // namespace
 
 int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{{"data", "validation", "split", "out"}, {"json", "help"}};
+  OptionSpec spec{{"data", "validation", "split", "out", "score"}, {"json", "help"}};
   spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
   spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
@@ -149,6 +155,12 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
     check.structure.nk = search.nk.front();
     if (std::string e = check.validate(); !e.empty()) return usageError(e);
   }
+  if (const std::optional<std::string> score = args.value("score")) {
+    const std::optional<SearchScore> parsedScore = parseSearchScore(*score);
+    if (!parsedScore)
+      return usageError("--score: expected estimation or holdout, got '" + *score + "'");
+    search.score = *parsedScore;
+  }
   const std::optional<std::string> outPath = args.value("out");
 
   StopSignals stopSignals;
@@ -161,8 +173,9 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
         if (!c.error.empty())
           err << ": " << c.error;
         else
-          err << ": held-out MPO MSE " << number(c.holdoutMpoMse) << ", " << c.parameters
-              << " parameters, " << number(c.seconds) << " s";
+          err << ": MPO MSE " << number(c.estimationMpoMse) << " (held-out "
+              << number(c.holdoutMpoMse) << "), " << c.parameters << " parameters, "
+              << number(c.seconds) << " s";
         err << std::endl;
       },
       stopSignals.token());
@@ -186,16 +199,19 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
                     {"nk", c.structure.nk},
                     {"hidden", c.hidden},
                     {"parameters", double(c.parameters)},
+                    {"estimation_mpo_mse", finiteOrNull(c.estimationMpoMse)},
                     {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
                     {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
                     {"aic", finiteOrNull(c.aic)},
                     {"fpe", finiteOrNull(c.fpe)},
                     {"seconds", c.seconds},
-                    {"stable_on_estimation", c.stableOnEstimation}};
+                    {"stable_on_estimation", c.stableOnEstimation},
+                    {"linear_part_stable", c.linearPartStable}};
       if (!c.error.empty()) o.insert("error", QString::fromStdString(c.error));
       candidates.append(o);
     }
     QJsonObject o{{"candidates", candidates},
+                  {"score", searchScoreName(search.score)},
                   {"selected", result->selected},
                   {"model", QString::fromStdString(m.type())},
                   {"osa_mse_test", finiteOrNull(osaTest)},
@@ -205,19 +221,24 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
     if (outPath) o.insert("out", QString::fromStdString(*outPath));
     out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
-    out << "  ny  nu  nk  hidden  params  held-out MPO MSE         AIC         FPE\n";
+    out << "  ny  nu  nk  hidden  params  estimation MPO MSE  held-out MPO MSE         AIC         "
+           "FPE"
+        << "   (ranked on: " << searchScoreName(search.score) << ")\n";
     for (std::size_t i = 0; i < result->candidates.size(); ++i) {
       const SearchCandidate& c = result->candidates[i];
-      char line[160];
-      std::snprintf(line, sizeof line, "%c%3d %3d %3d %7d %7lld %17s %11s %11s",
+      char line[200];
+      std::snprintf(line, sizeof line, "%c%3d %3d %3d %7d %7lld %19s %17s %11s %11s",
                     int(i) == result->selected ? '*' : ' ', c.structure.ny, c.structure.nu,
                     c.structure.nk, c.hidden, static_cast<long long>(c.parameters),
-                    number(c.holdoutMpoMse).c_str(), number(c.aic).c_str(), number(c.fpe).c_str());
+                    number(c.estimationMpoMse).c_str(), number(c.holdoutMpoMse).c_str(),
+                    number(c.aic).c_str(), number(c.fpe).c_str());
       out << line;
       if (!c.error.empty())
         out << "  " << c.error;
       else if (!c.stableOnEstimation)
         out << "  diverges on the estimation record";
+      else if (!c.linearPartStable)
+        out << "  its linear part is unstable";
       out << '\n';
     }
     out << "selected (*): " << m.type() << " ny " << m.structure().ny << " nu " << m.structure().nu

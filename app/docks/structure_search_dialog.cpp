@@ -86,11 +86,11 @@ StructureSearchDialog::StructureSearchDialog(TrainingDock* dock)
          "(5..20); empty: the Training dock's"));
   search_->setToolTip(
       tr("Fit every candidate on the estimation part with the Training dock's settings, side by "
-         "side on the cores, and select the least free-run MSE on the hold-out"));
+         "side on the cores, and select the least free-run MSE over the estimation part"));
   cancel_->setToolTip(tr("Stop the search after the fits running; the candidates so far are kept"));
   add_->setToolTip(
-      tr("Add the selected candidate (★, the least held-out free-run MSE) to the Training dock's "
-         "models, with its OSA MSE on the test part"));
+      tr("Add the selected candidate (★, the least free-run MSE over the estimation part) to the "
+         "Training dock's models, with its OSA MSE on the test part"));
   search_->setDefault(true);  // Return in the hidden sizes starts it
   progress_->setFormat(tr("%v of %m"));
   progress_->setValue(0);
@@ -281,15 +281,17 @@ void StructureSearchDialog::setHeaders(const QString& unit) {
   const QString mse = QStringLiteral("%1\n%2");
   table_->setHorizontalHeaderLabels(
       {QStringLiteral("#"), QStringLiteral("ny"), QStringLiteral("nu"), QStringLiteral("nk"),
-       tr("Hidden"), tr("Parameters"), mse.arg(tr("Held-out MPO MSE"), squared),
-       mse.arg(tr("Held-out OSA MSE"), squared), QStringLiteral("AIC"),
-       mse.arg(QStringLiteral("FPE"), squared), tr("Time\n(s)"), tr("Error")});
+       tr("Hidden"), tr("Parameters"), mse.arg(tr("MPO MSE"), squared),
+       mse.arg(tr("Held-out MPO MSE"), squared), mse.arg(tr("Held-out OSA MSE"), squared),
+       QStringLiteral("AIC"), mse.arg(QStringLiteral("FPE"), squared), tr("Time\n(s)"),
+       tr("Error")});
   const std::pair<Column, QString> tips[] = {
       {Index, tr("The candidate's number in the search order; ★ marks the best")},
       {Hidden, tr("Neurons in the hidden layer (MLP, Elman network)")},
-      {HoldoutMpo,
-       tr("Free-run (MPO) MSE on the hold-out of the estimation part: the score, the least "
-          "is selected")},
+      {EstimationMpo,
+       tr("Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, "
+          "the least is selected")},
+      {HoldoutMpo, tr("Free-run (MPO) MSE on the hold-out of the estimation part alone")},
       {HoldoutOsa, tr("One-step-ahead (OSA) MSE on the hold-out")},
       {Aic, tr("Akaike's information criterion of the one-step fit on the training part, "
                "N ln V + 2p: lower is better")},
@@ -415,11 +417,11 @@ void StructureSearchDialog::poll() {
     grid_[std::size_t(i)] = r.candidate;
     showCandidate(i, r.candidate);
     const SearchCandidate& c = r.candidate;
-    // The core's rule: the least finite held-out free-run MSE of those whose free run stays in
-    // range on the estimation record, the first in order on a tie.
-    if (c.error.empty() && c.stableOnEstimation && std::isfinite(c.holdoutMpoMse) &&
-        (best_ < 0 || c.holdoutMpoMse < grid_[std::size_t(best_)].holdoutMpoMse ||
-         (c.holdoutMpoMse == grid_[std::size_t(best_)].holdoutMpoMse && i < best_)))
+    // The core's rule: the least score of the selectable ones, the first in order on a tie.
+    const SearchScore score = SearchOptions{}.score;
+    if (selectable(c, score) &&
+        (best_ < 0 || scoreOf(c, score) < scoreOf(grid_[std::size_t(best_)], score) ||
+         (scoreOf(c, score) == scoreOf(grid_[std::size_t(best_)], score) && i < best_)))
       markBest(i, false);
     else if (i == best_)
       markBest(i, false);  // its cells were made anew
@@ -430,9 +432,9 @@ void StructureSearchDialog::poll() {
                                .arg(reports.back().total)
                                .arg(started_.elapsed() / 1000.0, 0, 'f', 1);
     status_->setText(best_ < 0 ? fitted
-                               : tr("%1; best so far (★): %2, held-out MPO MSE %3")
+                               : tr("%1; best so far (★): %2, MPO MSE %3")
                                      .arg(fitted, describe(grid_[std::size_t(best_)]),
-                                          scoreText(grid_[std::size_t(best_)].holdoutMpoMse)));
+                                          scoreText(grid_[std::size_t(best_)].estimationMpoMse)));
   }
   if (done) finish();
 }
@@ -470,8 +472,8 @@ void StructureSearchDialog::finish() {
   const int fitted = int(std::count_if(rows_.begin(), rows_.end(), [](auto* p) { return p; }));
   const SearchCandidate& c = r->candidates[std::size_t(r->selected)];
   status_->setText(
-      tr("Selected (★): %1, held-out MPO MSE %2; %3 of %4 candidates in %5 s%6")
-          .arg(describe(c), scoreText(c.holdoutMpoMse))
+      tr("Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6")
+          .arg(describe(c), scoreText(c.estimationMpoMse))
           .arg(fitted)
           .arg(r->candidates.size())
           .arg(r->seconds, 0, 'f', 1)
@@ -502,15 +504,18 @@ void StructureSearchDialog::showCandidate(int index, const SearchCandidate& c) {
   const bool fitted = c.error.empty();
   set(Parameters, new ScoreItem(fitted ? double(c.parameters) : kUnscored,
                                 fitted ? QString::number(c.parameters) : QStringLiteral("-")));
+  set(EstimationMpo, new ScoreItem(c.estimationMpoMse, scoreText(c.estimationMpoMse)));
   set(HoldoutMpo, new ScoreItem(c.holdoutMpoMse, scoreText(c.holdoutMpoMse)));
   set(HoldoutOsa, new ScoreItem(c.holdoutOsaMse, scoreText(c.holdoutOsaMse)));
   set(Aic, new ScoreItem(c.aic, scoreText(c.aic, 'f', 1)));
   set(Fpe, new ScoreItem(c.fpe, scoreText(c.fpe)));
   set(Seconds, new ScoreItem(c.seconds, scoreText(c.seconds, 'f', 2)));
-  const QString error = c.error == "cancelled" ? tr("cancelled")
-                        : !c.error.empty()     ? QString::fromStdString(c.error)
-                        : !c.stableOnEstimation
-                            ? tr("diverges in free run on the estimation record: not selected")
+  const QString error =
+      c.error == "cancelled"  ? tr("cancelled")
+      : !c.error.empty()      ? QString::fromStdString(c.error)
+      : !c.stableOnEstimation ? tr("diverges in free run on the estimation record: not selected")
+      : !c.linearPartStable ? tr("its linear part has a pole outside the unit circle: it diverges "
+                                 "outside its training data, not selected")
                             : QString();
   auto* errorItem = new QTableWidgetItem(error);
   errorItem->setToolTip(error);
@@ -536,9 +541,10 @@ void StructureSearchDialog::markBest(int index, bool final) {
     }
     first->setText(best ? QStringLiteral("★ %1").arg(candidate + 1)
                         : QString::number(candidate + 1));
-    first->setToolTip(best ? (final ? tr("Selected: the least held-out free-run MSE")
-                                    : tr("The least held-out free-run MSE so far"))
-                           : QString());
+    first->setToolTip(best
+                          ? (final ? tr("Selected: the least free-run MSE over the estimation part")
+                                   : tr("The least free-run MSE over the estimation part so far"))
+                          : QString());
   };
   if (best_ >= 0 && best_ != index) style(best_, false, false);
   best_ = index;

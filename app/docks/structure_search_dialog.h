@@ -44,6 +44,7 @@ class StructureSearchDialog : public QDialog {
     Nk,
     Hidden,
     Parameters,
+    EstimationMpo,
     HoldoutMpo,
     HoldoutOsa,
     Aic,

@@ -64,6 +64,7 @@ class ArxModel : public Model {
   /// unchanged). Empty for ny = 0 (a finite impulse response). NaN values when a coefficient is
   /// not finite or the eigenvalue iteration does not converge.
   std::vector<std::complex<double>> poles() const;
+  Eigen::VectorXd linearOutputLags() const override { return coefficients_.head(structure_.ny); }
   /// Every pole strictly inside the unit circle (true for ny = 0): the free run forgets its
   /// initial conditions and follows a bounded input with a bounded output. False when a pole is
   /// NaN.

@@ -1,8 +1,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <complex>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "signal/normalisation.h"
 #include "signal/time_series.h"
@@ -83,10 +85,28 @@ class Model {
   virtual void setParameters(const Eigen::VectorXd& parameters) = 0;
   virtual Eigen::Index parameterCount() const = 0;
 
+  /// The output-lag coefficients a_1 .. a_ny of the linear part the free run follows where every
+  /// saturating part of the model is constant (far outside its training data):
+  /// y(k) = sum a_i y(k-i) + bounded terms. ARX: its a; an MLP with a linear output and a bypass
+  /// (or no hidden layer): the output-lag weights of that linear path. Empty for a model with no
+  /// unbounded linear path (a network's tanh layers alone, Elman) and for ANFIS, whose rules'
+  /// consequents each hold one (not checked).
+  virtual Eigen::VectorXd linearOutputLags() const { return {}; }
+
   virtual std::unique_ptr<Model> clone() const = 0;
   /// A stepper of this model (its parameters copied); its histories and state are zero until
   /// reset.
   virtual std::unique_ptr<ModelStepper> stepper() const = 0;
 };
+
+/// The roots of z^n - a_1 z^(n-1) - ... - a_n (the poles of 1 / A(q) for
+/// A(q) = 1 - a_1 q^-1 - ... - a_n q^-n), as the eigenvalues of its companion matrix (first row
+/// a, ones below the diagonal). Sorted by decreasing magnitude, then by decreasing imaginary part
+/// (of a conjugate pair, +im first), then by decreasing real part. Empty for n = 0; NaN values
+/// when a coefficient is not finite or the eigenvalue iteration does not converge.
+std::vector<std::complex<double>> outputPolynomialPoles(const Eigen::VectorXd& a);
+
+/// Every pole strictly inside the unit circle (true for none); false when one is NaN.
+bool insideUnitCircle(const std::vector<std::complex<double>>& poles);
 
 }  // namespace airmotor

@@ -82,6 +82,14 @@ std::unique_ptr<ModelStepper> NarxMlp::stepper() const {
   return std::make_unique<NarxMlpStepper>(structure_, normalisation_, mlp_);
 }
 
+Eigen::VectorXd NarxMlp::linearOutputLags() const {
+  if (mlp_.outputActivation() != OutputActivation::Linear) return {};
+  const Eigen::Index ny = structure_.ny;  // the regressor's first ny values are the output lags
+  if (mlp_.hasBypass()) return mlp_.parameters().segment(mlp_.bypassOffset(), ny);
+  if (mlp_.hiddenSizes().empty()) return mlp_.parameters().segment(mlp_.outputOffset(), ny);
+  return {};
+}
+
 void NarxMlp::setParameters(const Eigen::VectorXd& parameters) {
   mlp_.setParameters(parameters);
 }

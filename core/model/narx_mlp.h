@@ -45,6 +45,9 @@ class NarxMlp : public Model {
   Eigen::VectorXd parameters() const override { return mlp_.parameters(); }
   void setParameters(const Eigen::VectorXd& parameters) override;
   Eigen::Index parameterCount() const override { return mlp_.parameterCount(); }
+  /// With a linear output: the bypass's output-lag weights, or without hidden layers the output
+  /// neuron's (the output lags scale as the output, so the weights are the a_i as they are).
+  Eigen::VectorXd linearOutputLags() const override;
   std::unique_ptr<Model> clone() const override { return std::make_unique<NarxMlp>(*this); }
   std::unique_ptr<ModelStepper> stepper() const override;
 

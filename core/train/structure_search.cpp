@@ -23,8 +23,27 @@ std::string SearchOptions::validate() const {
   for (int h : hidden)
     if (h < 0 || h > 10000) return "hidden: sizes must be in 0..10000";
   if (threads < 0) return "threads must be >= 0 (0 = one per core)";
-  if (!(fit.holdout > 0.0)) return "holdout: the search scores the candidates on a hold-out (> 0)";
+  if (!(fit.holdout > 0.0)) return "holdout: the search's fits stop early on a hold-out (> 0)";
   return {};
+}
+
+double scoreOf(const SearchCandidate& c, SearchScore score) {
+  return score == SearchScore::Holdout ? c.holdoutMpoMse : c.estimationMpoMse;
+}
+
+bool selectable(const SearchCandidate& c, SearchScore score) {
+  return c.error.empty() && c.stableOnEstimation && c.linearPartStable &&
+         std::isfinite(scoreOf(c, score));
+}
+
+const char* searchScoreName(SearchScore score) {
+  return score == SearchScore::Holdout ? "holdout" : "estimation";
+}
+
+std::optional<SearchScore> parseSearchScore(const std::string& name) {
+  if (name == "estimation") return SearchScore::Estimation;
+  if (name == "holdout") return SearchScore::Holdout;
+  return std::nullopt;
 }
 
 std::vector<SearchCandidate> searchCandidates(const SearchOptions& options) {
@@ -62,14 +81,16 @@ void akaike(const Model& model, const TimeSeries& data, SearchCandidate& c) {
 }
 
 // The free run over the whole estimation record (training and held-out parts, from its first
-// samples) stays finite and inside the record's output range widened by its span on either side
-// (the divergence verdict of validation.h).
-bool staysInRange(const Model& model, const TimeSeries& estimation) {
+// samples): its MSE, and whether it stays finite and inside the record's output range widened by
+// its span on either side (the divergence verdict of validation.h).
+void freeRunOnEstimation(const Model& model, const TimeSeries& estimation, SearchCandidate& c) {
   const Eigen::VectorXd run = model.simulate(estimation);
   const OutputRange range = OutputRange::widenedOf(estimation.y());
-  for (Eigen::Index k = model.structure().maxLag(); k < run.size(); ++k)
-    if (!std::isfinite(run(k)) || !range.contains(run(k))) return false;
-  return true;
+  const Eigen::Index lag = model.structure().maxLag();
+  c.stableOnEstimation = true;
+  for (Eigen::Index k = lag; k < run.size(); ++k)
+    if (!std::isfinite(run(k)) || !range.contains(run(k))) c.stableOnEstimation = false;
+  c.estimationMpoMse = predictionMse(estimation.y(), run, lag);
 }
 
 }  // namespace
@@ -117,7 +138,9 @@ Result<SearchResult> searchStructure(
         const Result<HoldoutSplit> parts =
             splitHoldout(estimation, o.holdout, fit->model->structure().maxLag());
         if (parts) akaike(*fit->model, parts->train, c);
-        c.stableOnEstimation = staysInRange(*fit->model, estimation);
+        freeRunOnEstimation(*fit->model, estimation, c);
+        c.linearPartStable =
+            insideUnitCircle(outputPolynomialPoles(fit->model->linearOutputLags()));
         summaries[std::size_t(i)] = fit->summary;
         models[std::size_t(i)] = std::move(fit->model);
       }
@@ -138,9 +161,9 @@ Result<SearchResult> searchStructure(
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < total; ++i) {
     const SearchCandidate& c = result.candidates[std::size_t(i)];
-    if (c.error.empty() && models[std::size_t(i)] && c.stableOnEstimation &&
-        std::isfinite(c.holdoutMpoMse) && c.holdoutMpoMse < best) {
-      best = c.holdoutMpoMse;
+    if (models[std::size_t(i)] && selectable(c, options.score) &&
+        scoreOf(c, options.score) < best) {
+      best = scoreOf(c, options.score);
       result.selected = i;
     }
   }

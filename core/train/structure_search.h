@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -16,6 +17,14 @@
 #include "train/fit.h"
 
 namespace airmotor {
+
+/// What the candidates are ranked on (both are free-run MSEs, in output units^2).
+/// - Estimation: the free run over the whole estimation record (training and held-out parts).
+///   Measured on three real records (tests/bench/README.md), its ranking of the candidates
+///   agrees with their test ranking far better (Spearman 0.62-0.74) than the held-out part's alone
+///   (-0.40 to 0.12): a held-out tail of 100-200 samples is too short to rank 32 fits on.
+/// - Holdout: the free run over the held-out part alone.
+enum class SearchScore { Estimation, Holdout };
 
 struct SearchOptions {
   /// Everything but the structure: model, algorithm, epochs, restarts, seed, linear bypass,
@@ -28,6 +37,7 @@ struct SearchOptions {
   std::vector<int> hidden;
   /// Fits side by side: 0 = one per core, each on one thread.
   int threads = 0;
+  SearchScore score = SearchScore::Estimation;
 
   /// Empty when valid, else a sentence naming the field.
   std::string validate() const;
@@ -40,6 +50,8 @@ struct SearchCandidate {
   Eigen::Index parameters = 0;
   double holdoutMpoMse = std::numeric_limits<double>::quiet_NaN();  ///< its score
   double holdoutOsaMse = std::numeric_limits<double>::quiet_NaN();
+  /// The free run over the whole estimation record (from its first samples), after the lags.
+  double estimationMpoMse = std::numeric_limits<double>::quiet_NaN();
   /// Akaike's criteria of the one-step-ahead fit on the training part (N rows, p parameters,
   /// V = SSE / N in output units^2): AIC = N ln V + 2 p, FPE = V (N + p) / (N - p) (infinite
   /// when p >= N).
@@ -49,12 +61,20 @@ struct SearchCandidate {
   /// Its free run over the whole estimation record stays finite and inside the record's output
   /// range widened by one span on either side; a candidate that diverges there is not selected.
   bool stableOnEstimation = false;
+  /// The poles of its linear part (Model::linearOutputLags: what its free run follows where its
+  /// tanh layers saturate, outside the training data) are inside the unit circle, or it has
+  /// none. A candidate whose linear part is unstable diverges as soon as a record takes it out
+  /// of its training range (measured: a bypass MLP of the cascaded tanks, in range on the whole
+  /// estimation record, at -1e6 V 40 samples after the test record left it); it is not
+  /// selected.
+  bool linearPartStable = true;
   std::string error;  ///< why its fit failed (then it is not scored); empty when it was fitted
 };
 
 struct SearchResult {
   std::vector<SearchCandidate> candidates;  ///< in the order ny, nu, nk, hidden (innermost)
-  /// The least finite held-out free-run MSE among the candidates stable on the estimation record.
+  /// The least finite score (SearchOptions::score) among the candidates stable on the
+  /// estimation record.
   int selected = -1;
   std::unique_ptr<Model> model;  ///< the selected candidate's model
   TrainingSummary summary;       ///< its training
@@ -62,13 +82,24 @@ struct SearchResult {
   bool cancelled = false;        ///< stopped early: not every candidate was fitted
 };
 
+/// The figure `score` ranks `c` on (NaN when it was not fitted).
+double scoreOf(const SearchCandidate& c, SearchScore score);
+
+/// `c` can be selected: fitted, stable on the estimation record, its linear part stable, and
+/// with a finite score.
+bool selectable(const SearchCandidate& c, SearchScore score);
+
+/// "estimation" or "holdout"; parseSearchScore is its inverse (nullopt for any other text).
+const char* searchScoreName(SearchScore score);
+std::optional<SearchScore> parseSearchScore(const std::string& name);
+
 /// The candidates of `options` in the order they are fitted and reported.
 std::vector<SearchCandidate> searchCandidates(const SearchOptions& options);
 
 /// Fits every candidate on `estimation` (each with options.fit, its hold-out the same last
-/// share of the record) side by side on options.threads threads, and selects the one with the
-/// least finite held-out free-run MSE. `progress` is called (on a worker thread, one call at a
-/// time) with each candidate as it is done. A stop request ends the search after the fits
+/// share of the record) side by side on options.threads threads, and selects the selectable one
+/// with the least score (the first of equal ones). `progress` is called (on a worker thread, one
+/// call at a time) with each candidate as it is done. A stop request ends the search after the fits
 /// running: Cancelled in the message, the candidates so far kept. Fails when the options are
 /// invalid, the hold-out share is 0 (nothing to score on), or no candidate could be fitted.
 Result<SearchResult> searchStructure(

@@ -121,10 +121,10 @@ class TestStructureSearch : public QObject {
     // Of the rows with nothing in the Error column: fitted, and its free run stays in range on
     // the estimation record.
     for (int row = 0; row < table->rowCount(); ++row) {
-      const double mse = cell(table, row, Dialog::HoldoutMpo);
+      const double mse = cell(table, row, Dialog::EstimationMpo);
       const bool eligible = table->item(row, Dialog::ErrorText)->text().isEmpty();
-      QCOMPARE(eligible,
-               result.candidates[std::size_t(cell(table, row, Dialog::Index))].stableOnEstimation);
+      QCOMPARE(eligible, selectable(result.candidates[std::size_t(cell(table, row, Dialog::Index))],
+                                    SearchScore::Estimation));
       if (eligible && std::isfinite(mse) && mse < leastMse) {
         leastMse = mse;
         least = int(cell(table, row, Dialog::Index));
@@ -133,7 +133,7 @@ class TestStructureSearch : public QObject {
     QCOMPARE(result.selected, least);
     const int selectedRow = rowOf(table, result.selected);
     QVERIFY(table->item(selectedRow, Dialog::Index)->text().contains(QStringLiteral("★")));
-    QVERIFY(table->item(selectedRow, Dialog::HoldoutMpo)->font().bold());
+    QVERIFY(table->item(selectedRow, Dialog::EstimationMpo)->font().bold());
     for (int row = 0; row < table->rowCount(); ++row)
       if (row != selectedRow) QVERIFY(!table->item(row, Dialog::Index)->font().bold());
     const double parameters = cell(table, selectedRow, Dialog::Parameters);

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Issue 18's targets, measured side by side with `airmotor train` and `airmotor search` on real
 records: the test free-run (MPO) RMSE over seeds of the defaults and of the options issue 18 added,
-and each record's search (--linear allowed) against the ARX search of the same lags.
+and each record's search (--linear allowed; ranked on the estimation part's free run, the default,
+and on the held-out part's alone) against the ARX search of the same lags.
 
     /usr/bin/python3 tests/bench/holdout_seeds.py [--cli build/release/app/airmotor] [--seeds 5]
 
@@ -19,14 +20,30 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DATA = os.path.join(ROOT, "..", "shared", "data")
 
-# name: (estimation file, test file, columns)
+TANKS = ["--u", "u_V", "--y", "y_V", "--t", "t_s"]
+DRIVES = ["--u", "u", "--y", "z_pulley_speed", "--t", "t_s"]
+
+
+def drives(name):
+    return os.path.join(DATA, "coupled-electric-drives", name)
+
+
+# name: (data options, every case or only the short list). The coupled drives follow the
+# nonlinear_benchmarks split of each PRBS record (first 400 samples estimation, last 100 test);
+# "record 1 -> 2" tests a model of the +-1.0 record on the +-1.5 one, outside its training
+# amplitudes (the coverage issue 19 is about), and is kept to show what that does.
 RECORDS = {
-    "cascaded-tanks": ("cascaded-tanks/estimation.csv", "cascaded-tanks/test.csv",
-                       ["--u", "u_V", "--y", "y_V", "--t", "t_s"]),
-    "coupled-electric-drives": ("coupled-electric-drives/prbs_record1.csv",
-                                "coupled-electric-drives/prbs_record2.csv",
-                                ["--u", "u", "--y", "z_pulley_speed", "--t", "t_s"]),
+    "cascaded-tanks": (["--data", os.path.join(DATA, "cascaded-tanks/estimation.csv"),
+                        "--validation", os.path.join(DATA, "cascaded-tanks/test.csv")] + TANKS, True),
+    "drives PRBS 1 (+-1.0)": (["--data", drives("prbs_record1.csv"), "--split", "0.8"] + DRIVES, True),
+    "drives PRBS 2 (+-1.5)": (["--data", drives("prbs_record2.csv"), "--split", "0.8"] + DRIVES, False),
+    "drives PRBS 3 (+-0.5)": (["--data", drives("prbs_record3.csv"), "--split", "0.8"] + DRIVES, False),
+    "drives record 1 -> 2 (extrapolation)": (["--data", drives("prbs_record1.csv"), "--validation",
+                                              drives("prbs_record2.csv")] + DRIVES, False),
 }
+SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
+HOLDOUT = SEARCH + ", --score holdout"
+SHORT = {"mlp ny=nu=3, defaults (hold-out 0.2)", "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, HOLDOUT}
 
 
 def run(cli, args):
@@ -48,8 +65,8 @@ def main():
     a = p.parse_args()
     tmp = tempfile.mkdtemp()
     rows = []
-    for name, (est, test, cols) in RECORDS.items():
-        data = ["--data", os.path.join(DATA, est), "--validation", os.path.join(DATA, test)] + cols
+    summary = []
+    for name, (data, every) in RECORDS.items():
         out = os.path.join(tmp, "m.json")
         cases = [
             ("mlp ny=nu=3, --holdout 0 (before issue 18)",
@@ -64,10 +81,15 @@ def main():
                                              "--algorithm", "br"]),
             ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
             ("search arx ny,nu 1..4", ["search", "--model", "arx", "--ny", "1..4", "--nu", "1..4"]),
-            ("search mlp --linear ny,nu 1..4 hidden 5,10",
-             ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10"]),
+            (SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
+                      "--hidden", "5,10"]),
+            (HOLDOUT, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
+                       "--hidden", "5,10", "--score", "holdout"]),
         ]
+        by_label = {}
         for label, args in cases:
+            if not every and label not in SHORT:
+                continue
             seeds = [1] if args[2] == "arx" else list(range(1, a.seeds + 1))
             values, seconds = [], []
             for s in seeds:
@@ -83,6 +105,11 @@ def main():
                    "seconds_median": statistics.median(seconds)}
             print(json.dumps(row))
             rows.append(row)
+            by_label[label] = values
+        arx = by_label["search arx ny,nu 1..4"][0]
+        for label, score in ((SEARCH, "estimation (default)"), (HOLDOUT, "holdout")):
+            summary.append((name, score, max(by_label[label]) / arx,
+                            sum(v < arx for v in by_label[label]), len(by_label[label])))
     print()
     print("| record | case | test MPO RMSE per seed | median | worst / best | s (median) |")
     print("|---|---|---|---|---|---|")
@@ -93,6 +120,11 @@ def main():
             ratio = "%.1e" % r["worst_over_best"]
         print("| %s | %s | %s | %.3g | %s | %.2f |" % (r["record"], r["case"], per, r["median"], ratio,
                                                     r["seconds_median"]))
+    print()
+    print("| record | search mlp --linear, --score | worst seed / search arx | seeds better than search arx |")
+    print("|---|---|---|---|")
+    for name, score, worst, better, n in summary:
+        print("| %s | %s | %.3g | %d of %d |" % (name, score, worst, better, n))
 
 
 if __name__ == "__main__":

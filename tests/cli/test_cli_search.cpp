@@ -1,4 +1,4 @@
-// `airmotor search` (issue 18): every candidate fitted and scored on the hold-out's free run,
+// `airmotor search` (issue 18): every candidate fitted and scored on its free run,
 // the least one selected and written, Akaike's criteria beside, the options checked.
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -30,10 +30,22 @@ class TestCliSearch : public QObject {
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 
-  void searchesEveryCandidateAndSelectsTheBestHeldOutFreeRun() {
+  void searchesEveryCandidateAndSelectsTheBestFreeRun_data() {
+    QTest::addColumn<QString>("score");
+    QTest::addColumn<QString>("key");
+    QTest::newRow("default: over the estimation part") << QString() << "estimation_mpo_mse";
+    QTest::newRow("--score holdout") << "holdout"
+                                     << "holdout_mpo_mse";
+  }
+
+  void searchesEveryCandidateAndSelectsTheBestFreeRun() {
+    QFETCH(QString, score);
+    QFETCH(QString, key);
     const QString out = dir_.filePath("best.json");
-    Run r = runCli({"search", "--data", data_, "--model", "mlp", "--ny", "1..2", "--nu", "1,2",
-                    "--hidden", "3,6", "--epochs", "30", "--json", "--out", out});
+    QStringList args{"search", "--data",   data_, "--model",  "mlp", "--ny",   "1..2",  "--nu",
+                     "1,2",    "--hidden", "3,6", "--epochs", "30",  "--json", "--out", out};
+    if (!score.isEmpty()) args << "--score" << score;
+    Run r = runCli(args);
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject json = QJsonDocument::fromJson(r.out).object();
     const QJsonArray candidates = json["candidates"].toArray();
@@ -43,18 +55,22 @@ class TestCliSearch : public QObject {
     int leastAt = -1;
     for (int i = 0; i < candidates.size(); ++i) {
       const QJsonObject c = candidates[i].toObject();
-      for (const char* key : {"ny", "nu", "nk", "hidden", "parameters", "holdout_mpo_mse",
-                              "holdout_osa_mse", "aic", "fpe"})
-        QVERIFY2(c.contains(key), key);
+      for (const char* name :
+           {"ny", "nu", "nk", "hidden", "parameters", "estimation_mpo_mse", "holdout_mpo_mse",
+            "holdout_osa_mse", "aic", "fpe", "stable_on_estimation", "linear_part_stable"})
+        QVERIFY2(c.contains(name), name);
       // 4-2-... parameter counts: (ny + nu + 1) * hidden + hidden + 1.
       const int r0 = c["ny"].toInt() + c["nu"].toInt(), h = c["hidden"].toInt();
       QCOMPARE(c["parameters"].toInt(), (r0 + 1) * h + h + 1);
       QVERIFY(c["fpe"].toDouble() > 0);
-      if (c["holdout_mpo_mse"].toDouble() < least) {
-        least = c["holdout_mpo_mse"].toDouble();
+      const bool selectable =
+          c["stable_on_estimation"].toBool() && c["linear_part_stable"].toBool();
+      if (selectable && c[key].toDouble() < least) {
+        least = c[key].toDouble();
         leastAt = i;
       }
     }
+    QCOMPARE(json["score"].toString(), score.isEmpty() ? QStringLiteral("estimation") : score);
     QCOMPARE(json["selected"].toInt(), leastAt);
     QVERIFY(json["mpo_mse_test"].toDouble() > 0);
     // The model written is the selected one.
@@ -64,6 +80,19 @@ class TestCliSearch : public QObject {
     QCOMPARE((*model)->structure().ny, chosen["ny"].toInt());
     QCOMPARE((*model)->structure().nu, chosen["nu"].toInt());
     QCOMPARE(int((*model)->parameterCount()), chosen["parameters"].toInt());
+    // Its free-run MSE over the estimation part as `validate` computes it on the same split.
+    Run v = runCli({"validate", "--model", out, "--data", data_, "--json"});
+    QVERIFY2(v.exitCode == 0, v.err.constData());
+    const double validated = QJsonDocument::fromJson(v.out)
+                                 .object()["sets"]
+                                 .toObject()["estimation"]
+                                 .toObject()["mpo"]
+                                 .toObject()["mse"]
+                                 .toDouble();
+    QVERIFY2(std::abs(validated - chosen["estimation_mpo_mse"].toDouble()) <= 1e-9 * validated,
+             qPrintable(QStringLiteral("%1 vs %2")
+                            .arg(validated)
+                            .arg(chosen["estimation_mpo_mse"].toDouble())));
   }
 
   // Akaike's criteria against their definitions, from an ARX fitted here on the same training

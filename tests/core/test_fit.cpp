@@ -3,6 +3,7 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "common/random.h"
@@ -325,6 +326,52 @@ class TestFit : public QObject {
     // Only the MLP has a bypass.
     o.model = ModelKind::Elman;
     QVERIFY(!fitModel(data, nullptr, o).ok());
+  }
+
+  // The linear part a trained bypass network follows far outside its training data, where its
+  // tanh neurons saturate (at +-1 by the signs of the lags): started at 1e6 and at 1e9 times the
+  // output span with a constant input, its free run y satisfies y(k) - a_1 y(k-1) - a_2 y(k-2)
+  // = r(k) with the a of linearOutputLags(), in engineering units, and r bounded by the same
+  // figure at both scales (the saturated neurons' output weights): a wrong a would leave an r
+  // growing with the scale. Without a bypass a tanh network has no such part.
+  void theLinearPartIsWhatTheFreeRunFollowsFarAway() {
+    const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 400);
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {6};
+    o.linear = true;
+    o.epochs = 20;
+    const Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    const Eigen::VectorXd a = fit->model->linearOutputLags();
+    QCOMPARE(a.size(), Eigen::Index(2));
+    const double span = data.y().maxCoeff() - data.y().minCoeff();
+    const auto largestRest = [&](double scale) {
+      Eigen::VectorXd y = Eigen::VectorXd::Zero(12);
+      y(0) = scale * span;
+      y(1) = -2 * scale * span;
+      const TimeSeries far =
+          TimeSeries::create(0.1, {{"u", "", Eigen::VectorXd::Constant(12, 0.3)}}, {{"y", "", y}})
+              .value();
+      const Eigen::VectorXd run = fit->model->simulate(far);
+      double largest = 0;
+      for (Eigen::Index k = 2; k < run.size(); ++k)
+        largest = std::max(largest, std::abs(run(k) - a(0) * run(k - 1) - a(1) * run(k - 2)));
+      return largest;
+    };
+    const double at6 = largestRest(1e6), at9 = largestRest(1e9);
+    QVERIFY2(at6 < 1e3 * span && at9 < 1e3 * span,
+             qPrintable(QString("|r| up to %1 and %2 (span %3)").arg(at6).arg(at9).arg(span)));
+    // Its poles are the roots of z^2 - a_1 z - a_2.
+    const std::vector<std::complex<double>> p = outputPolynomialPoles(a);
+    QCOMPARE(int(p.size()), 2);
+    for (const std::complex<double>& z : p)
+      QVERIFY(std::abs(z * z - a(0) * z - a(1)) <= 1e-12 * (1 + std::norm(z)));
+
+    o.linear = false;
+    const Result<FitResult> plain = fitModel(data, nullptr, o);
+    QVERIFY(plain.ok());
+    QCOMPARE(plain->model->linearOutputLags().size(), Eigen::Index(0));
   }
 
   // Issue 18: the ANFIS ridge chosen from the data is the candidate whose first least-squares
