@@ -1107,7 +1107,7 @@ Aufgezeichnet in %2</translation>
         <translation>Keine Strecke %1 zum Vergleichen.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+44"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
     </message>
@@ -3264,22 +3264,12 @@ Als Datensätze öffnen?</translation>
         <translation>MLP und Elman-Netz: die zu probierenden Größen der verdeckten Schicht, eine Liste (5,10,15) oder ein Bereich (5..20); leer: die des Training-Docks</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE on the hold-out</source>
-        <translation>Jeden Kandidaten mit den Einstellungen des Training-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den mit dem kleinsten MSE der freien Simulation auf dem Hold-out wählen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Stop the search after the fits running; the candidates so far are kept</source>
         <translation>Die Suche nach den laufenden Anpassungen beenden; die bisherigen Kandidaten bleiben erhalten</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Add the selected candidate (★, the least held-out free-run MSE) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation auf dem Hold-out) zu den Modellen des Training-Docks hinzufügen, mit seinem Einschritt-MSE auf dem Testteil</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>%v of %m</source>
         <translation>%v von %m</translation>
     </message>
@@ -3385,11 +3375,16 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+0"/>
+        <source>MPO MSE</source>
+        <translation>MSE MPO</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Held-out MPO MSE</source>
         <translation>Hold-out-MSE MPO</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Held-out OSA MSE</source>
         <translation>Hold-out-MSE OSA</translation>
     </message>
@@ -3401,7 +3396,7 @@ Als Datensätze öffnen?</translation>
 (s)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Error</source>
         <translation>Fehler</translation>
     </message>
@@ -3416,12 +3411,32 @@ Als Datensätze öffnen?</translation>
         <translation>Neuronen in der verdeckten Schicht (MLP, Elman-Netz)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Free-run (MPO) MSE on the hold-out of the estimation part: the score, the least is selected</source>
-        <translation>MSE der freien Simulation (MPO) auf dem Hold-out des Schätzteils: die Bewertung, der kleinste wird gewählt</translation>
+        <location line="+145"/>
+        <source>%1; best so far (★): %2, MPO MSE %3</source>
+        <translation>%1; bisher bester (★): %2, MSE MPO %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+40"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
+        <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil; %3 von %4 Kandidaten in %5 s%6</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
+        <translation>sein linearer Teil hat einen Pol außerhalb des Einheitskreises: er divergiert außerhalb seiner Trainingsdaten, nicht gewählt</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Selected: the least free-run MSE over the estimation part</source>
+        <translation>Gewählt: kleinster MSE der freien Simulation über den Schätzteil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The least free-run MSE over the estimation part so far</source>
+        <translation>Bisher kleinster MSE der freien Simulation über den Schätzteil</translation>
+    </message>
+    <message>
+        <location line="-251"/>
         <source>One-step-ahead (OSA) MSE on the hold-out</source>
         <translation>MSE der Einschrittprädiktion (OSA) auf dem Hold-out</translation>
     </message>
@@ -3441,7 +3456,7 @@ Als Datensätze öffnen?</translation>
         <translation>Dauer der Anpassung des Kandidaten, in Sekunden</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-25"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n Kandidat</numerusform>
@@ -3449,7 +3464,27 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="-186"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
+        <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+200"/>
+        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
+        <translation>MSE der freien Simulation (MPO) über den ganzen Schätzteil, Training und Hold-out: die Bewertung, der kleinste wird gewählt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
+        <translation>MSE der freien Simulation (MPO) nur auf dem Hold-out des Schätzteils</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
         <translation>Warum die Anpassung des Kandidaten fehlschlug oder dass seine freie Simulation den um seine Spannweite erweiterten Ausgangsbereich des Schätzteils verlässt (dann wird er nicht gewählt)</translation>
     </message>
@@ -3482,47 +3517,27 @@ Als Datensätze öffnen?</translation>
         <translation>%1 von %2 Kandidaten angepasst, %3 s</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>%1; best so far (★): %2, held-out MPO MSE %3</source>
-        <translation>%1; bisher bester (★): %2, Hold-out-MSE MPO %3</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>The search ended without a model: %1</source>
         <translation>Die Suche endete ohne Modell: %1</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>Selected (★): %1, held-out MPO MSE %2; %3 of %4 candidates in %5 s%6</source>
-        <translation>Gewählt (★): %1, Hold-out-MSE MPO %2; %3 von %4 Kandidaten in %5 s%6</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+26"/>
         <source> (cancelled: not every candidate was fitted)</source>
         <translation> (abgebrochen: nicht jeder Kandidat wurde angepasst)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>diverges in free run on the estimation record: not selected</source>
         <translation>divergiert in freier Simulation auf dem Schätzteil: nicht gewählt</translation>
     </message>
     <message>
-        <location line="+26"/>
-        <source>Selected: the least held-out free-run MSE</source>
-        <translation>Gewählt: der kleinste Hold-out-MSE der freien Simulation</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The least held-out free-run MSE so far</source>
-        <translation>Der bisher kleinste Hold-out-MSE der freien Simulation</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+44"/>
         <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
         <translation>Suche: %1 ny%2 nu%3 nk%4 h%5</translation>
     </message>

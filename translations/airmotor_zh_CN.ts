@@ -1104,7 +1104,7 @@ Recorded in %2</source>
         <translation>没有可比较的对象 %1。</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+44"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
     </message>
@@ -3259,22 +3259,12 @@ Open them as data sets?</source>
         <translation>MLP 与 Elman 网络：要尝试的隐含层大小，列表（5,10,15）或范围（5..20）；留空：采用训练面板的设置</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE on the hold-out</source>
-        <translation>用训练面板的设置在辨识部分上拟合每个候选结构（多核并行），并选出留出部分上自由运行 MSE 最小者</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Stop the search after the fits running; the candidates so far are kept</source>
         <translation>在正在进行的拟合结束后停止搜索；保留已完成的候选结构</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Add the selected candidate (★, the least held-out free-run MSE) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>将选中的候选结构（★，留出部分上自由运行 MSE 最小）连同其在测试部分上的一步预测 MSE 加入训练面板的模型列表</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>%v of %m</source>
         <translation>%v / %m</translation>
     </message>
@@ -3380,11 +3370,16 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+0"/>
+        <source>MPO MSE</source>
+        <translation>MPO MSE</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Held-out MPO MSE</source>
         <translation>留出部分 MPO MSE</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Held-out OSA MSE</source>
         <translation>留出部分 OSA MSE</translation>
     </message>
@@ -3396,7 +3391,7 @@ Open them as data sets?</source>
 (s)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Error</source>
         <translation>错误</translation>
     </message>
@@ -3411,12 +3406,32 @@ Open them as data sets?</source>
         <translation>隐含层神经元数（MLP、Elman 网络）</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Free-run (MPO) MSE on the hold-out of the estimation part: the score, the least is selected</source>
-        <translation>辨识部分中留出部分上的自由运行（MPO）MSE：评分依据，最小者被选中</translation>
+        <location line="+145"/>
+        <source>%1; best so far (★): %2, MPO MSE %3</source>
+        <translation>%1；目前最佳（★）：%2，MPO MSE %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+40"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
+        <translation>已选中（★）：%1，辨识部分上 MPO MSE %2；%4 个候选中的 %3 个，用时 %5 秒%6</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
+        <translation>其线性部分有单位圆外的极点：在训练数据之外会发散，不予选中</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Selected: the least free-run MSE over the estimation part</source>
+        <translation>已选中：整个辨识部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The least free-run MSE over the estimation part so far</source>
+        <translation>目前整个辨识部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="-251"/>
         <source>One-step-ahead (OSA) MSE on the hold-out</source>
         <translation>留出部分上的一步预测（OSA）MSE</translation>
     </message>
@@ -3436,14 +3451,34 @@ Open them as data sets?</source>
         <translation>该候选结构拟合所用时间（秒）</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-25"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n 个候选结构</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="-186"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
+        <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
+    </message>
+    <message>
+        <location line="+200"/>
+        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
+        <translation>整个辨识部分（训练与留出）上的自由运行（MPO）MSE：评分，最小者被选中</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
+        <translation>仅在辨识部分的留出部分上的自由运行（MPO）MSE</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
         <translation>该候选结构拟合失败的原因，或其自由运行超出辨识部分输出范围向两侧各扩展一个跨度后的区间（此时不会被选中）</translation>
     </message>
@@ -3475,47 +3510,27 @@ Open them as data sets?</source>
         <translation>已拟合 %1 / %2 个候选结构，%3 s</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>%1; best so far (★): %2, held-out MPO MSE %3</source>
-        <translation>%1；目前最优（★）：%2，留出部分 MPO MSE %3</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>The search ended without a model: %1</source>
         <translation>搜索结束，未得到模型：%1</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>Selected (★): %1, held-out MPO MSE %2; %3 of %4 candidates in %5 s%6</source>
-        <translation>已选中（★）：%1，留出部分 MPO MSE %2；%3 / %4 个候选结构，用时 %5 s%6</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+26"/>
         <source> (cancelled: not every candidate was fitted)</source>
         <translation>（已取消：并非所有候选结构都已拟合）</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>diverges in free run on the estimation record: not selected</source>
         <translation>在辨识部分上自由运行发散：不予选中</translation>
     </message>
     <message>
-        <location line="+26"/>
-        <source>Selected: the least held-out free-run MSE</source>
-        <translation>已选中：留出部分自由运行 MSE 最小</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The least held-out free-run MSE so far</source>
-        <translation>目前留出部分自由运行 MSE 最小</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+44"/>
         <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
         <translation>搜索：%1 ny%2 nu%3 nk%4 h%5</translation>
     </message>
