@@ -255,7 +255,8 @@ void StructureSearchDialog::refreshSettings() {
   const FitOptions fit = dock_->options();
   family_->setText(dock_->modelText());
   holdout_->setText(
-      tr("%1 of the estimation part, its last samples: the candidates are scored on its free run")
+      tr("%1 of the estimation part, its last samples: the candidates stop early on it and are "
+         "scored on their free run over the whole estimation part")
           .arg(dock_->holdout(), 0, 'f', 2));
   const Result<DataSplit> parts = dock_->dataParts();
   QString unit;
