@@ -15,9 +15,9 @@
 namespace airmotor::cli {
 
 std::string exciteUsage() {
-  return R"(usage: airmotor excite --signal prbs|aprbs|step|multisine [--samples N] [--ts S]
+  return R"(usage: airmotor excite --signal prbs|mlprbs|aprbs|step|multisine [--samples N] [--ts S]
                       [--min A] [--max B] [--hold-min S] [--hold-max S] [--seed K]
-                      [--register N] [--clock N] [--step-time S] [--fmin HZ] [--fmax HZ]
+                      [--register N] [--clock N] [--levels Q] [--step-time S] [--fmin HZ] [--fmax HZ]
                       [--name COL] [--unit UNIT] [--json] --out FILE.csv
 
 Writes an excitation signal as CSV with the columns t,COL (default t,u).
@@ -85,7 +85,7 @@ int runExcite(const std::vector<std::string>& arguments, std::ostream& out, std:
                   {"max", u.maxCoeff()},
                   {"mean", u.mean()},
                   {"out", QString::fromStdString(*path)}};
-    if (s.kind == SignalKind::Prbs) {
+    if (s.kind == SignalKind::Prbs || s.kind == SignalKind::MultilevelPrbs) {
       const PrbsPeriod period = prbsPeriod(s);
       o.insert("register_length", period.registerLength);
       o.insert("period_samples", period.samples);

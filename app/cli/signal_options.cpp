@@ -10,7 +10,7 @@ namespace airmotor::cli {
 const std::set<std::string>& signalOptionNames() {
   static const std::set<std::string> names{"signal",    "min",  "max",      "hold-min",
                                            "hold-max",  "seed", "register", "clock",
-                                           "step-time", "fmin", "fmax"};
+                                           "step-time", "fmin", "fmax",     "levels"};
   return names;
 }
 
@@ -19,7 +19,8 @@ Status readSignalOptions(const Args& args, ExcitationSpec& s) {
   if (!signal) return signal.error();
   const std::optional<SignalKind> kind = parseSignalKind(*signal);
   if (!kind)
-    return Error{"--signal: expected prbs, aprbs, step or multisine, got '" + *signal + "'"};
+    return Error{"--signal: expected prbs, mlprbs, aprbs, step or multisine, got '" + *signal +
+                 "'"};
   s.kind = *kind;
   // Each option is checked in turn; the first bad one is reported.
   const auto num = [&args](const char* name, double& target) -> Status {
@@ -36,11 +37,12 @@ Status readSignalOptions(const Args& args, ExcitationSpec& s) {
     return {};
   };
   long long seed = static_cast<long long>(s.seed);
-  for (Status st : {num("min", s.min), num("max", s.max), num("hold-min", s.holdMin),
-                    num("hold-max", s.holdMax), num("step-time", s.stepTime),
-                    whole("register", s.registerLength, 2, 32),
-                    whole("clock", s.clockPeriod, 1, 1'000'000), num("fmin", s.fMin),
-                    num("fmax", s.fMax), whole("seed", seed, 0, 9'007'199'254'740'991LL)}) {
+  for (Status st :
+       {num("min", s.min), num("max", s.max), num("hold-min", s.holdMin),
+        num("hold-max", s.holdMax), num("step-time", s.stepTime),
+        whole("register", s.registerLength, 2, 32), whole("clock", s.clockPeriod, 1, 1'000'000),
+        whole("levels", s.levels, 2, 64), num("fmin", s.fMin), num("fmax", s.fMax),
+        whole("seed", seed, 0, 9'007'199'254'740'991LL)}) {
     if (!st) return st;
   }
   s.seed = static_cast<std::uint64_t>(seed);
@@ -57,6 +59,7 @@ std::string withOptionName(const std::string& message) {
                                                                 {"ts", "--ts"},
                                                                 {"registerLength", "--register"},
                                                                 {"clockPeriod", "--clock"},
+                                                                {"levels", "--levels"},
                                                                 {"low", "--min"},
                                                                 {"high", "--max"},
                                                                 {"initial", "--min"},
@@ -88,6 +91,8 @@ Result<TimeSeries> generateSignal(const ExcitationSpec& spec, const std::string&
 
 std::string signalOptionsUsage() {
   return R"(  --signal      prbs: maximum-length LFSR sequence switching between --min and --max
+                mlprbs: multi-level maximum-length sequence over GF(--levels): --levels
+                       equally spaced levels from --min to --max, every one visited
                 aprbs: random steps, levels uniform in [--min, --max], held --hold-min to
                        --hold-max seconds
                 step: --min until --step-time (default a tenth of the record), then --max
@@ -97,7 +102,8 @@ std::string signalOptionsUsage() {
   --hold-min, --hold-max   APRBS hold times in seconds (default 1 and 5)
   --seed K      seed of the random choices and of the PRBS start state (default 1)
   --register N  PRBS register length 2..32 (default: shortest whose period covers the record)
-  --clock N     PRBS samples per bit (default 1)
+  --clock N     PRBS samples per bit, multi-level PRBS per symbol (default 1)
+  --levels Q    multi-level PRBS levels: 3, 5 or 7 (default 5)
   --fmin, --fmax  multisine band in Hz (default: 1/(N ts) to a quarter of 1/ts)
 )";
 }

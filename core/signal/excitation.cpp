@@ -166,6 +166,123 @@ Result<Eigen::VectorXd> prbs(const PrbsOptions& options) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Multi-level PRBS
+
+namespace {
+
+constexpr std::uint64_t kMaxMultilevelPeriod = std::uint64_t{1} << 24;
+
+bool isSupportedLevelCount(int q) {
+  return q == 3 || q == 5 || q == 7;
+}
+
+// q^n - 1, or 0 when it exceeds kMaxMultilevelPeriod.
+std::uint64_t multilevelPeriod(int q, int n) {
+  std::uint64_t p = 1;
+  for (int i = 0; i < n; ++i) {
+    p *= static_cast<std::uint64_t>(q);
+    if (p - 1 > kMaxMultilevelPeriod) return 0;
+  }
+  return p - 1;
+}
+
+// One step of the recurrence on the state a_(k-1) .. a_(k-n) (state[0] the newest): returns the
+// new symbol and shifts it in.
+int advance(std::vector<int>& state, const std::vector<int>& c, int q) {
+  int next = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    next = (next + c[i] * state[i]) % q;
+  for (std::size_t i = state.size() - 1; i > 0; --i)
+    state[i] = state[i - 1];
+  state[0] = next;
+  return next;
+}
+
+}  // namespace
+
+std::string MultilevelPrbsOptions::validate() const {
+  const int n = registerLength;
+  return firstError({
+      checkSamples(samples),
+      !isSupportedLevelCount(levels)
+          ? concat("levels must be 3, 5 or 7 (a prime: the sequence is over GF(levels)), got ",
+                   levels)
+          : std::string{},
+      registerLength < 0 || (n > 0 && isSupportedLevelCount(levels) &&
+                             (n > 64 || multilevelPeriod(levels, n) == 0))
+          ? concat("registerLength must be 0 (automatic) or 1 .. the largest with levels^n - 1 <= ",
+                   kMaxMultilevelPeriod, ", got ", registerLength)
+          : std::string{},
+      clockPeriod < 1 ? concat("clockPeriod must be at least 1 sample, got ", clockPeriod)
+                      : std::string{},
+      checkFinite("low", low),
+      checkFinite("high", high),
+  });
+}
+
+int multilevelPrbsRegisterLength(const MultilevelPrbsOptions& options) {
+  if (options.registerLength != 0) return options.registerLength;
+  const auto samples = static_cast<std::uint64_t>(std::max<Eigen::Index>(options.samples, 1));
+  const auto clock = static_cast<std::uint64_t>(std::max(options.clockPeriod, 1));
+  const std::uint64_t symbols = (samples + clock - 1) / clock;
+  int n = 2;
+  while (multilevelPeriod(options.levels, n + 1) != 0 &&
+         multilevelPeriod(options.levels, n) < symbols)
+    ++n;
+  return n;
+}
+
+std::vector<int> primitiveRecurrence(int q, int n) {
+  if (!isSupportedLevelCount(q) || n < 1) return {};
+  const std::uint64_t period = multilevelPeriod(q, n);
+  if (period == 0) return {};
+  std::vector<int> c(static_cast<std::size_t>(n), 0);
+  c.back() = 1;
+  for (;;) {
+    std::vector<int> state(static_cast<std::size_t>(n), 0);
+    state[0] = 1;
+    const std::vector<int> start = state;
+    std::uint64_t steps = 0;
+    do {
+      advance(state, c, q);
+      ++steps;
+    } while (state != start && steps <= period);
+    if (steps == period) return c;
+    // The next candidate: c_1 counts fastest, c_n (never 0) slowest.
+    std::size_t i = 0;
+    while (i < c.size()) {
+      if (++c[i] < q) break;
+      c[i] = 0;
+      ++i;
+    }
+    if (i == c.size()) return {};  // not reached: a primitive polynomial exists for every n
+    if (c.back() == 0) c.back() = 1;
+  }
+}
+
+Result<Eigen::VectorXd> multilevelPrbs(const MultilevelPrbsOptions& options) {
+  if (std::string e = options.validate(); !e.empty()) return Error{e};
+  const int q = options.levels;
+  const int n = multilevelPrbsRegisterLength(options);
+  const std::vector<int> c = primitiveRecurrence(q, n);
+  if (c.empty()) return Error{concat("no primitive recurrence of degree ", n, " over GF(", q, ")")};
+  const std::uint64_t period = multilevelPeriod(q, n);
+  std::vector<int> state(static_cast<std::size_t>(n), 0);
+  std::uint64_t index = 1 + options.seed % period;
+  for (int i = 0; i < n; ++i, index /= static_cast<std::uint64_t>(q))
+    state[static_cast<std::size_t>(i)] = static_cast<int>(index % static_cast<std::uint64_t>(q));
+  const double step = (options.high - options.low) / static_cast<double>(q - 1);
+  Eigen::VectorXd out(options.samples);
+  for (Eigen::Index k = 0; k < options.samples; k += options.clockPeriod) {
+    const Eigen::Index length = std::min<Eigen::Index>(options.clockPeriod, options.samples - k);
+    const int symbol = advance(state, c, q);
+    out.segment(k, length).setConstant(symbol == q - 1 ? options.high
+                                                       : options.low + step * symbol);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // APRBS
 
 std::string AprbsOptions::validate() const {

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 
@@ -35,6 +36,40 @@ int prbsRegisterLength(const PrbsOptions& options);
 
 /// The PRBS; fails when the options are invalid.
 Result<Eigen::VectorXd> prbs(const PrbsOptions& options);
+
+/// Multi-level pseudo-random sequence (a q-level maximum-length sequence, Godfrey 1993): the
+/// output of a linear recurrence over GF(q), q prime, a_k = c_1 a_(k-1) + ... + c_n a_(k-n)
+/// mod q with a primitive characteristic polynomial, so that every non-zero n-tuple of symbols
+/// occurs once per period q^n - 1 (each non-zero symbol q^(n-1) times, zero q^(n-1) - 1 times).
+/// Symbol s maps to the level low + s (high - low) / (q - 1): q equally spaced levels, which a
+/// nonlinear model needs between the two of a PRBS (issue 19).
+struct MultilevelPrbsOptions {
+  Eigen::Index samples = 1000;
+  /// Levels q: a prime, 3, 5 or 7.
+  int levels = 5;
+  /// Register length n, 1..; q^n - 1 at most 2^24. 0 picks the shortest whose period covers the
+  /// record (at least 2).
+  int registerLength = 0;
+  int clockPeriod = 1;  ///< samples each symbol is held, >= 1
+  double low = -1.0;    ///< the level of symbol 0
+  double high = 1.0;    ///< the level of symbol q - 1
+  /// Chooses the non-zero initial state: its index 1 + seed mod (q^n - 1), digits base q.
+  std::uint64_t seed = 1;
+
+  std::string validate() const;
+};
+
+/// Register length that MultilevelPrbsOptions::registerLength = 0 resolves to.
+int multilevelPrbsRegisterLength(const MultilevelPrbsOptions& options);
+
+/// The coefficients c_1 .. c_n (each in 0..q-1, c_n != 0) of the first primitive recurrence of
+/// degree n over GF(q) in lexicographic order of (c_n, ..., c_1), found by running each
+/// candidate until its state returns: maximal period q^n - 1 is the definition of primitive.
+/// Empty when q is not prime or q^n - 1 exceeds 2^24.
+std::vector<int> primitiveRecurrence(int q, int n);
+
+/// The sequence; fails when the options are invalid.
+Result<Eigen::VectorXd> multilevelPrbs(const MultilevelPrbsOptions& options);
 
 /// Amplitude-modulated pseudo-random steps (APRBS): a staircase whose levels are uniform in
 /// [min, max] and whose hold times are uniform in [holdMin, holdMax] seconds (rounded to whole

@@ -2,6 +2,8 @@
 
 #include "signal/excitation.h"
 
+#include <cmath>
+
 namespace airmotor {
 
 std::string_view signalKindName(SignalKind kind) {
@@ -14,13 +16,15 @@ std::string_view signalKindName(SignalKind kind) {
       return "step";
     case SignalKind::Multisine:
       return "multisine";
+    case SignalKind::MultilevelPrbs:
+      return "mlprbs";
   }
   return "prbs";
 }
 
 std::optional<SignalKind> parseSignalKind(std::string_view name) {
-  for (SignalKind k :
-       {SignalKind::Prbs, SignalKind::Aprbs, SignalKind::Step, SignalKind::Multisine})
+  for (SignalKind k : {SignalKind::Prbs, SignalKind::Aprbs, SignalKind::Step, SignalKind::Multisine,
+                       SignalKind::MultilevelPrbs})
     if (signalKindName(k) == name) return k;
   return std::nullopt;
 }
@@ -38,6 +42,17 @@ Result<Eigen::VectorXd> generateValues(const ExcitationSpec& spec) {
       o.high = spec.max;
       o.seed = spec.seed;
       return prbs(o);
+    }
+    case SignalKind::MultilevelPrbs: {
+      MultilevelPrbsOptions o;
+      o.samples = spec.samples;
+      o.levels = spec.levels;
+      o.registerLength = spec.registerLength;
+      o.clockPeriod = spec.clockPeriod;
+      o.low = spec.min;
+      o.high = spec.max;
+      o.seed = spec.seed;
+      return multilevelPrbs(o);
     }
     case SignalKind::Aprbs: {
       AprbsOptions o;
@@ -78,6 +93,15 @@ Result<Eigen::VectorXd> generateValues(const ExcitationSpec& spec) {
 }  // namespace
 
 PrbsPeriod prbsPeriod(const ExcitationSpec& spec) {
+  if (spec.kind == SignalKind::MultilevelPrbs) {
+    MultilevelPrbsOptions m;
+    m.samples = spec.samples;
+    m.levels = spec.levels;
+    m.registerLength = spec.registerLength;
+    m.clockPeriod = spec.clockPeriod;
+    const int n = multilevelPrbsRegisterLength(m);
+    return {n, (std::pow(double(spec.levels), n) - 1.0) * spec.clockPeriod};
+  }
   PrbsOptions o;
   o.samples = spec.samples;
   o.registerLength = spec.registerLength;

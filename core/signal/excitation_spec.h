@@ -11,9 +11,9 @@
 
 namespace airmotor {
 
-enum class SignalKind { Prbs, Aprbs, Step, Multisine };
+enum class SignalKind { Prbs, Aprbs, Step, Multisine, MultilevelPrbs };
 
-/// "prbs", "aprbs", "step", "multisine".
+/// "prbs", "aprbs", "step", "multisine", "mlprbs".
 std::string_view signalKindName(SignalKind kind);
 std::optional<SignalKind> parseSignalKind(std::string_view name);
 
@@ -23,20 +23,22 @@ std::optional<SignalKind> parseSignalKind(std::string_view name);
 struct ExcitationSpec {
   SignalKind kind = SignalKind::Prbs;
   Eigen::Index samples = 1000;
-  double ts = 0.055;       ///< s
-  double min = -1.0;       ///< PRBS low level, APRBS/multisine minimum, step initial level
-  double max = 1.0;        ///< PRBS high level, APRBS/multisine maximum, step final level
+  double ts = 0.055;  ///< s
+  double min = -1.0;  ///< PRBS low level, APRBS/multisine/multi-level minimum, step initial level
+  double max = 1.0;   ///< PRBS high level, APRBS/multisine/multi-level maximum, step final level
   double holdMin = 1.0;    ///< APRBS shortest hold, s
   double holdMax = 5.0;    ///< APRBS longest hold, s
   double stepTime = -1;    ///< step time in s; negative = a tenth of the record
   int registerLength = 0;  ///< PRBS register length; 0 = shortest covering the record
-  int clockPeriod = 1;     ///< PRBS samples per bit
+  int clockPeriod = 1;     ///< PRBS samples per bit (multi-level PRBS: per symbol)
+  int levels = 5;          ///< multi-level PRBS levels: 3, 5 or 7
   double fMin = 0.0;       ///< multisine band, Hz (0 = defaults of MultisineOptions)
   double fMax = 0.0;
   std::uint64_t seed = 1;
 };
 
-/// The register length and period in samples of the PRBS that `spec` describes (kind Prbs).
+/// The register length and period in samples of the PRBS that `spec` describes (kind Prbs or
+/// MultilevelPrbs).
 struct PrbsPeriod {
   int registerLength = 0;
   double samples = 0.0;

@@ -4,6 +4,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <map>
 
 #include "cli/cli_runner.h"
 #include "io/csv.h"
@@ -34,7 +35,7 @@ class TestCliExcite : public QObject {
     QVERIFY(r.out.contains("excite"));
     Run e = runCli({"excite", "--help"});
     QCOMPARE(e.exitCode, 0);
-    QVERIFY(e.out.contains("--signal prbs|aprbs|step|multisine"));
+    QVERIFY(e.out.contains("--signal prbs|mlprbs|aprbs|step|multisine"));
   }
 
   // The study's PRBS: -850 / -650 DAC counts at 55 ms; one full period of a 10-bit register.
@@ -64,6 +65,29 @@ class TestCliExcite : public QObject {
       highs += s.u()[k] == -650.0;
     }
     QCOMPARE(highs, 512);  // a maximum-length sequence has 2^(n-1) ones per period
+  }
+
+  // Issue 19: the multi-level PRBS from the command line: 5 levels over GF(5), register 4,
+  // period 5^4 - 1 = 624 symbols; over one period each non-zero level 125 times, the lowest 124.
+  void multilevelPrbsWithJson() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("ml.csv");
+    Run r = runCli({"excite", "--signal", "mlprbs", "--levels", "5", "--samples", "624", "--min",
+                    "-850", "--max", "-650", "--register", "4", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(json["signal"].toString(), QStringLiteral("mlprbs"));
+    QCOMPARE(json["register_length"].toInt(), 4);
+    QCOMPARE(json["period_samples"].toInt(), 624);
+    const TimeSeries s = readInput(out);
+    std::map<double, int> count;
+    for (Eigen::Index k = 0; k < s.size(); ++k)
+      ++count[s.u()[k]];
+    QCOMPARE(count, (std::map<double, int>{
+                        {-850, 124}, {-800, 125}, {-750, 125}, {-700, 125}, {-650, 125}}));
+    Run bad = runCli({"excite", "--signal", "mlprbs", "--levels", "4", "--out", out});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("--levels"), bad.err.constData());
   }
 
   void sameSeedSameFile() {

@@ -22,8 +22,10 @@ Q_DECLARE_METATYPE(airmotor::PrbsOptions)
 Q_DECLARE_METATYPE(airmotor::AprbsOptions)
 Q_DECLARE_METATYPE(airmotor::StepOptions)
 Q_DECLARE_METATYPE(airmotor::MultisineOptions)
+Q_DECLARE_METATYPE(airmotor::MultilevelPrbsOptions)
 
 using airmotor::AprbsOptions;
+using airmotor::MultilevelPrbsOptions;
 using airmotor::MultisineOptions;
 using airmotor::PrbsOptions;
 using airmotor::StepOptions;
@@ -217,6 +219,13 @@ class TestExcitation : public QObject {
   void multisineNoHarmonicInBand();
   void multisineValidation_data();
   void multisineValidation();
+
+  void multilevelWindowProperty_data();
+  void multilevelWindowProperty();
+  void multilevelLevelsAndClock();
+  void multilevelRegisterLengthAuto();
+  void multilevelValidation_data();
+  void multilevelValidation();
 };
 
 void TestExcitation::defaultsAreValid() {
@@ -959,6 +968,127 @@ void TestExcitation::multisineValidation() {
   auto result = airmotor::multisine(options);
   QVERIFY(!result);
   QCOMPARE(QString::fromStdString(result.message()), message);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Multi-level PRBS
+
+void TestExcitation::multilevelWindowProperty_data() {
+  QTest::addColumn<int>("q");
+  QTest::addColumn<int>("n");
+  for (auto [q, n] :
+       {std::pair{3, 2}, {3, 3}, {3, 5}, {3, 7}, {5, 2}, {5, 3}, {5, 4}, {7, 2}, {7, 3}})
+    QTest::addRow("q=%d n=%d", q, n) << q << n;
+}
+
+// The defining property of a q-level maximum-length sequence, checked on the output alone (not
+// on the recurrence): over one period q^n - 1, read cyclically, every non-zero n-tuple of
+// symbols occurs exactly once and the zero tuple never; so each non-zero symbol occurs q^(n-1)
+// times and zero q^(n-1) - 1 times, and the sequence repeats with that period.
+void TestExcitation::multilevelWindowProperty() {
+  QFETCH(int, q);
+  QFETCH(int, n);
+  std::uint64_t p = 1;
+  for (int i = 0; i < n; ++i)
+    p *= static_cast<std::uint64_t>(q);
+  const auto period = static_cast<Eigen::Index>(p - 1);
+  MultilevelPrbsOptions o;
+  o.levels = q;
+  o.registerLength = n;
+  o.low = 0.0;
+  o.high = q - 1.0;  // the level is the symbol
+  o.samples = 2 * period;
+  o.seed = 12345;
+  auto x = airmotor::multilevelPrbs(o);
+  QVERIFY2(x.ok(), x.ok() ? "" : x.message().c_str());
+  std::vector<int> symbol(static_cast<std::size_t>(x->size()));
+  for (Eigen::Index k = 0; k < x->size(); ++k) {
+    const double v = (*x)(k);
+    QCOMPARE(v, std::round(v));
+    symbol[std::size_t(k)] = int(v);
+  }
+  for (Eigen::Index k = 0; k < period; ++k)
+    QCOMPARE(symbol[std::size_t(k + period)], symbol[std::size_t(k)]);
+  std::set<std::uint64_t> windows;
+  std::vector<Eigen::Index> count(static_cast<std::size_t>(q), 0);
+  for (Eigen::Index k = 0; k < period; ++k) {
+    ++count[std::size_t(symbol[std::size_t(k)])];
+    std::uint64_t w = 0;
+    for (int i = 0; i < n; ++i)
+      w = w * std::uint64_t(q) + std::uint64_t(symbol[std::size_t((k + i) % period)]);
+    QVERIFY2(w != 0, "the zero window occurs");
+    QVERIFY2(windows.insert(w).second, qPrintable(QString("window %1 occurs twice").arg(w)));
+  }
+  QCOMPARE(Eigen::Index(windows.size()), period);
+  QCOMPARE(count[0], Eigen::Index(p / std::uint64_t(q)) - 1);
+  for (int s = 1; s < q; ++s)
+    QCOMPARE(count[std::size_t(s)], Eigen::Index(p / std::uint64_t(q)));
+  // The recurrence found is of degree n with c_n != 0.
+  const std::vector<int> c = airmotor::primitiveRecurrence(q, n);
+  QCOMPARE(int(c.size()), n);
+  QVERIFY(c.back() != 0);
+}
+
+// q equally spaced levels from low to high, each symbol held clockPeriod samples; seeds start
+// elsewhere in the sequence.
+void TestExcitation::multilevelLevelsAndClock() {
+  MultilevelPrbsOptions o;
+  o.levels = 5;
+  o.low = -850;
+  o.high = -650;
+  o.clockPeriod = 5;
+  o.samples = 2003;  // ends inside a hold
+  auto x = airmotor::multilevelPrbs(o);
+  QVERIFY(x.ok());
+  std::set<double> levels(x->data(), x->data() + x->size());
+  QCOMPARE(levels, (std::set<double>{-850, -800, -750, -700, -650}));
+  for (Eigen::Index k = 0; k < x->size(); ++k)
+    QCOMPARE((*x)(k), (*x)(k - k % 5));
+  o.seed = 2;
+  auto y = airmotor::multilevelPrbs(o);
+  QVERIFY(y.ok());
+  QVERIFY(*x != *y);
+  o.seed = 1;
+  QCOMPARE(*airmotor::multilevelPrbs(o), *x);  // same seed, same sequence
+}
+
+void TestExcitation::multilevelRegisterLengthAuto() {
+  MultilevelPrbsOptions o;
+  o.levels = 5;
+  o.clockPeriod = 5;
+  o.samples = 2000;  // 400 symbols: 5^3 - 1 = 124 is too short, 5^4 - 1 = 624 covers them
+  QCOMPARE(airmotor::multilevelPrbsRegisterLength(o), 4);
+  o.levels = 3;  // 3^5 - 1 = 242, 3^6 - 1 = 728
+  QCOMPARE(airmotor::multilevelPrbsRegisterLength(o), 6);
+}
+
+void TestExcitation::multilevelValidation_data() {
+  QTest::addColumn<MultilevelPrbsOptions>("options");
+  QTest::addColumn<QString>("field");
+  MultilevelPrbsOptions o;
+  MultilevelPrbsOptions four = o;
+  four.levels = 4;
+  QTest::newRow("4 levels (not prime)") << four << "levels";
+  MultilevelPrbsOptions two = o;
+  two.levels = 2;
+  QTest::newRow("2 levels (the PRBS)") << two << "levels";
+  MultilevelPrbsOptions longRegister = o;
+  longRegister.registerLength = 11;  // 5^11 - 1 > 2^24
+  QTest::newRow("register too long") << longRegister << "registerLength";
+  MultilevelPrbsOptions clock = o;
+  clock.clockPeriod = 0;
+  QTest::newRow("clock 0") << clock << "clockPeriod";
+  MultilevelPrbsOptions low = o;
+  low.low = kNan;
+  QTest::newRow("low NaN") << low << "low";
+}
+
+void TestExcitation::multilevelValidation() {
+  QFETCH(MultilevelPrbsOptions, options);
+  QFETCH(QString, field);
+  const std::string e = options.validate();
+  QVERIFY2(QString::fromStdString(e).startsWith(field), e.c_str());
+  QVERIFY(!airmotor::multilevelPrbs(options).ok());
 }
 
 QTEST_APPLESS_MAIN(TestExcitation)

@@ -2,6 +2,7 @@
 #include <QComboBox>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <set>
 
 #include "excitation/excitation_designer.h"
 #include "io/csv.h"
@@ -37,6 +38,33 @@ class TestExcitationDesigner : public QObject {
     QVERIFY(highs > 300 && highs < 700);
     QCOMPARE(designer.preview()->graph("u")->data()->size(), 1000);
     QVERIFY(designer.statusText().contains("period"));
+  }
+
+  // Issue 19: the multi-level PRBS is a choice of the Signal box; its Levels box sets how many
+  // equally spaced levels the signal visits.
+  void multilevelPrbsFromTheSignalBox() {
+    ExcitationDesigner designer;
+    ExcitationSpec spec;
+    spec.samples = 2000;
+    spec.min = -850;
+    spec.max = -650;
+    spec.clockPeriod = 5;
+    designer.setSpec(spec);
+    const QList<QComboBox*> boxes = designer.findChildren<QComboBox*>();
+    QComboBox* kind = nullptr;
+    QComboBox* levels = nullptr;
+    for (QComboBox* b : boxes) {
+      if (b->findData(int(SignalKind::MultilevelPrbs)) >= 0) kind = b;
+      if (b->findData(7) >= 0 && b->count() == 3) levels = b;
+    }
+    QVERIFY(kind && levels);
+    kind->setCurrentIndex(kind->findData(int(SignalKind::MultilevelPrbs)));
+    levels->setCurrentIndex(levels->findData(3));
+    QCOMPARE(designer.spec().kind, SignalKind::MultilevelPrbs);
+    QCOMPARE(designer.spec().levels, 3);
+    const Eigen::VectorXd u = designer.signal().u();
+    QCOMPARE(std::set<double>(u.data(), u.data() + u.size()), (std::set<double>{-850, -750, -650}));
+    QVERIFY2(designer.statusText().contains("3 levels"), qPrintable(designer.statusText()));
   }
 
   void invalidParametersKeepTheLastSignal() {

@@ -83,6 +83,7 @@ ExcitationDesigner::ExcitationDesigner(QWidget* parent)
       stepTime_(doubleBox(0, 1e7, 3, tr(" s"))),
       register_(intBox(0, 32)),
       clock_(intBox(1, 100000)),
+      levels_(new QComboBox),
       fMin_(doubleBox(0, 1e5, 4, tr(" Hz"))),
       fMax_(doubleBox(0, 1e5, 4, tr(" Hz"))),
       seed_(intBox(0, std::numeric_limits<int>::max())),
@@ -94,7 +95,10 @@ ExcitationDesigner::ExcitationDesigner(QWidget* parent)
   for (const Preset& p : presets())
     preset_->addItem(tr(p.label));
   kind_->addItem(tr("PRBS (maximum-length LFSR)"), int(SignalKind::Prbs));
+  kind_->addItem(tr("Multi-level PRBS (maximum-length, GF(q))"), int(SignalKind::MultilevelPrbs));
   kind_->addItem(tr("Random steps (APRBS)"), int(SignalKind::Aprbs));
+  for (int q : {3, 5, 7})
+    levels_->addItem(QString::number(q), q);
   kind_->addItem(tr("Step"), int(SignalKind::Step));
   kind_->addItem(tr("Multisine, random phases"), int(SignalKind::Multisine));
   register_->setSpecialValueText(tr("auto"));
@@ -111,7 +115,10 @@ ExcitationDesigner::ExcitationDesigner(QWidget* parent)
   holdMax_->setToolTip(tr("Random steps: longest time a level is held, in seconds"));
   register_->setToolTip(
       tr("PRBS: length of the shift register in bits (period 2^n - 1); auto fits the samples"));
-  clock_->setToolTip(tr("PRBS: samples each bit is held"));
+  clock_->setToolTip(tr("PRBS: samples each bit (multi-level: each level) is held"));
+  levels_->setToolTip(
+      tr("Multi-level PRBS: equally spaced levels from low to high, each visited equally often, "
+         "so that a nonlinear model sees the amplitudes between the two of a PRBS"));
   fMin_->setToolTip(tr("Multisine: lowest frequency, in Hz"));
   fMax_->setToolTip(tr("Multisine: highest frequency, in Hz"));
   seed_->setToolTip(tr("Seeds the random levels, holds or phases"));
@@ -131,6 +138,7 @@ ExcitationDesigner::ExcitationDesigner(QWidget* parent)
   form_->addRow(tr("Step time"), stepTime_);
   form_->addRow(tr("Register length"), register_);
   form_->addRow(tr("Samples per bit"), clock_);
+  form_->addRow(tr("Levels"), levels_);
   form_->addRow(tr("Lowest frequency"), fMin_);
   form_->addRow(tr("Highest frequency"), fMax_);
   form_->addRow(tr("Seed"), seed_);
@@ -153,6 +161,7 @@ ExcitationDesigner::ExcitationDesigner(QWidget* parent)
   });
   for (QSpinBox* box : {samples_, register_, clock_, seed_})
     connect(box, &QSpinBox::valueChanged, this, &ExcitationDesigner::regenerate);
+  connect(levels_, &QComboBox::currentIndexChanged, this, &ExcitationDesigner::regenerate);
   for (QDoubleSpinBox* box : {ts_, min_, max_, holdMin_, holdMax_, stepTime_, fMin_, fMax_})
     connect(box, &QDoubleSpinBox::valueChanged, this, &ExcitationDesigner::regenerate);
   connect(unit_, &QLineEdit::editingFinished, this, &ExcitationDesigner::regenerate);
@@ -171,6 +180,7 @@ ExcitationSpec ExcitationDesigner::spec() const {
   s.stepTime = stepTime_->value();
   s.registerLength = register_->value();
   s.clockPeriod = clock_->value();
+  s.levels = levels_->currentData().toInt();
   s.fMin = fMin_->value();
   s.fMax = fMax_->value();
   s.seed = static_cast<std::uint64_t>(seed_->value());
@@ -189,6 +199,7 @@ void ExcitationDesigner::setSpec(const ExcitationSpec& s) {
   stepTime_->setValue(s.stepTime >= 0 ? s.stepTime : 0.1 * double(s.samples) * s.ts);
   register_->setValue(s.registerLength);
   clock_->setValue(s.clockPeriod);
+  if (const int i = levels_->findData(s.levels); i >= 0) levels_->setCurrentIndex(i);
   fMin_->setValue(s.fMin);
   fMax_->setValue(s.fMax);
   seed_->setValue(static_cast<int>(s.seed));
@@ -223,8 +234,10 @@ void ExcitationDesigner::updateVisibleRows() {
   form_->setRowVisible(holdMin_, kind == SignalKind::Aprbs);
   form_->setRowVisible(holdMax_, kind == SignalKind::Aprbs);
   form_->setRowVisible(stepTime_, kind == SignalKind::Step);
-  form_->setRowVisible(register_, kind == SignalKind::Prbs);
-  form_->setRowVisible(clock_, kind == SignalKind::Prbs);
+  const bool prbsLike = kind == SignalKind::Prbs || kind == SignalKind::MultilevelPrbs;
+  form_->setRowVisible(register_, prbsLike);
+  form_->setRowVisible(clock_, prbsLike);
+  form_->setRowVisible(levels_, kind == SignalKind::MultilevelPrbs);
   form_->setRowVisible(fMin_, kind == SignalKind::Multisine);
   form_->setRowVisible(fMax_, kind == SignalKind::Multisine);
   form_->setRowVisible(seed_, kind != SignalKind::Step);
@@ -242,7 +255,14 @@ void ExcitationDesigner::regenerate() {
   }
   signal_ = std::move(made).value();
   QString summary = tr("%1 samples, %2 s").arg(signal_.size()).arg(double(signal_.size()) * s.ts);
-  if (s.kind == SignalKind::Prbs) {
+  if (s.kind == SignalKind::MultilevelPrbs) {
+    const PrbsPeriod period = prbsPeriod(s);
+    summary += tr("; %1 levels, register of %2, period %3 samples (%4 s)")
+                   .arg(s.levels)
+                   .arg(period.registerLength)
+                   .arg(period.samples)
+                   .arg(period.samples * s.ts);
+  } else if (s.kind == SignalKind::Prbs) {
     const PrbsPeriod period = prbsPeriod(s);
     summary += tr("; %1-bit register, period %2 samples (%3 s)")
                    .arg(period.registerLength)

@@ -63,6 +63,7 @@ class ExcitationDesigner : public QWidget {
   QDoubleSpinBox* stepTime_;
   QSpinBox* register_;
   QSpinBox* clock_;
+  QComboBox* levels_;
   QDoubleSpinBox* fMin_;
   QDoubleSpinBox* fMax_;
   QSpinBox* seed_;
