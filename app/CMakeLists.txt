@@ -10,7 +10,7 @@ add_library(airmotor_workbench_lib STATIC
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   docks/training_dock.h docks/training_dock.cpp
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp
-  docks/validation_dock.h docks/validation_dock.cpp
+  docks/validation_dock.h docks/validation_dock.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp
   docks/control_dock.h docks/control_dock.cpp
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp

@@ -19,6 +19,7 @@ add_library(airmotor_core STATIC
   plant/plant.h
   plant/sample_loop.h plant/sample_loop.cpp
   plant/static_map.h plant/static_map.cpp
+  plant/actuator.h plant/actuator.cpp
   plant/model_plant.h plant/model_plant.cpp
   plant/linear_plant.h plant/linear_plant.cpp
   model/elman.h model/elman.cpp

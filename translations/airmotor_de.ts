@@ -944,17 +944,27 @@
         <translation>%1: %2</translation>
     </message>
     <message>
+        <location line="+8"/>
+        <source>Its input is clipped to the range it was trained on, %1 .. %2, before it enters the model.</source>
+        <translation>Sein Eingang wird auf den Bereich begrenzt, auf dem es trainiert wurde, %1 .. %2, bevor er in das Modell geht.</translation>
+    </message>
+    <message>
         <location line="+28"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
         <location line="+10"/>
-        <source>Identified %1 model at Ts %2 s; its actuator range is the input range it was trained on.</source>
-        <translation>Identifiziertes %1-Modell bei Ts %2 s; sein Stellbereich ist der Eingangsbereich, auf dem es trainiert wurde.</translation>
+        <source>Identified %1 model at Ts %2 s, with the actuator range and rest value of the plant its data came from.</source>
+        <translation>Identifiziertes %1-Modell bei Ts %2 s, mit Stellbereich und Ruhewert der Strecke, von der seine Daten stammen.</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+2"/>
+        <source>Identified %1 model at Ts %2 s; its data records no actuator, so its actuator range is the input range it was trained on.</source>
+        <translation>Identifiziertes %1-Modell bei Ts %2 s; seine Daten verzeichnen kein Stellglied, daher ist sein Stellbereich der Eingangsbereich, auf dem es trainiert wurde.</translation>
+    </message>
+    <message>
+        <location line="+82"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -1020,17 +1030,17 @@ Abtastzeit (s):</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+394"/>
+        <location line="+395"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="-390"/>
+        <location line="-391"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+115"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
@@ -1403,7 +1413,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <location line="+1"/>
         <source> Hz</source>
         <translation> Hz</translation>
@@ -1420,11 +1430,16 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Multi-level PRBS (maximum-length, GF(q))</source>
+        <translation>Mehrstufiges PRBS (maximale Länge, GF(q))</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Random steps (APRBS)</source>
         <translation>Zufallssprünge (APRBS)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Step</source>
         <translation>Sprung</translation>
     </message>
@@ -1492,11 +1507,16 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>PRBS: samples each bit is held</source>
-        <translation>PRBS: Abtastwerte, die jedes Bit gehalten wird</translation>
+        <source>PRBS: samples each bit (multi-level: each level) is held</source>
+        <translation>PRBS: Abtastwerte, die jedes Bit (mehrstufig: jede Stufe) gehalten wird</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Multi-level PRBS: equally spaced levels from low to high, each visited equally often, so that a nonlinear model sees the amplitudes between the two of a PRBS</source>
+        <translation>Mehrstufiges PRBS: gleichabständige Pegel von unten bis oben, jeder gleich oft besucht, damit ein nichtlineares Modell die Amplituden zwischen den beiden eines PRBS sieht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Multisine: lowest frequency, in Hz</source>
         <translation>Multisinus: niedrigste Frequenz in Hz</translation>
     </message>
@@ -1577,6 +1597,11 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Levels</source>
+        <translation>Pegel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Lowest frequency</source>
         <translation>Niedrigste Frequenz</translation>
     </message>
@@ -1596,7 +1621,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Einheit</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+106"/>
         <source>Cannot generate: %1</source>
         <translation>Kann nicht erzeugt werden: %1</translation>
     </message>
@@ -1607,6 +1632,11 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>; %1 levels, register of %2, period %3 samples (%4 s)</source>
+        <translation>; %1 Pegel, Register der Länge %2, Periode %3 Abtastwerte (%4 s)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>; %1-bit register, period %2 samples (%3 s)</source>
         <translation>; %1-Bit-Register, Periode %2 Abtastwerte (%3 s)</translation>
     </message>
@@ -1840,7 +1870,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+66"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2935,12 +2965,16 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StaticMapPlot</name>
     <message>
-        <location filename="../widgets/plot/static_map_plot.cpp" line="+23"/>
+        <location filename="../widgets/plot/static_map_plot.cpp" line="+46"/>
+        <location line="+26"/>
+        <location line="+50"/>
         <source>Command increasing</source>
         <translation>Befehl steigend</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-75"/>
+        <location line="+26"/>
+        <location line="+50"/>
         <source>Command decreasing</source>
         <translation>Befehl fallend</translation>
     </message>
@@ -3349,12 +3383,7 @@ Als Datensätze öffnen?</translation>
         <translation>Größen der verdeckten Schicht: erwartet wird eine Liste wie 5,10,15 oder ein Bereich wie 5..20 (0 bis 10000), nicht „%1“</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <source>%1 of the estimation part, its last samples: the candidates are scored on its free run</source>
-        <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten werden nach ihrer freien Simulation darauf bewertet</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+43"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
@@ -3464,7 +3493,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="-186"/>
+        <location line="-187"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
     </message>
@@ -3474,7 +3503,12 @@ Als Datensätze öffnen?</translation>
         <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
     </message>
     <message>
-        <location line="+200"/>
+        <location line="+166"/>
+        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
+        <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
         <translation>MSE der freien Simulation (MPO) über den ganzen Schätzteil, Training und Hold-out: die Bewertung, der kleinste wird gewählt</translation>
     </message>
@@ -4115,7 +4149,7 @@ Als Datensätze öffnen?</translation>
         <translation>Validieren</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Share of the record that is the estimation part; the rest is test</source>
         <translation>Anteil der Aufzeichnung, der Schätzteil ist; der Rest ist Test</translation>
     </message>
@@ -4259,8 +4293,13 @@ Als Datensätze öffnen?</translation>
         <source>Correlation tests</source>
         <translation>Korrelationstests</translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>Static map</source>
+        <translation>Statisches Kennfeld</translation>
+    </message>
     <message numerus="yes">
-        <location line="+30"/>
+        <location line="+34"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1 (%n Abtastwert)</numerusform>
@@ -4268,7 +4307,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+100"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
@@ -4388,6 +4427,125 @@ Als Datensätze öffnen?</translation>
         <location line="+0"/>
         <source>Models (*.json *.fis)</source>
         <translation>Modelle (*.json *.fis)</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ValidationStaticMap</name>
+    <message>
+        <location filename="../app/docks/validation_static_map.cpp" line="+140"/>
+        <source>The model whose static map is swept beside the plant&apos;s</source>
+        <translation>Das Modell, dessen statisches Kennfeld neben dem der Strecke durchfahren wird</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Steady output against constant input: solid with circles while the input rises, dashed with triangles while it falls. Double-click to fit; right-click to export.</source>
+        <translation>Stationärer Ausgang über konstantem Eingang: durchgezogen mit Kreisen, solange der Eingang steigt, gestrichelt mit Dreiecken, solange er fällt. Doppelklick zum Einpassen der Ansicht; Rechtsklick zum Exportieren.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Where the model&apos;s steady output is furthest from the plant&apos;s: a model identified from a few input levels can be far off between them, where a controller works</source>
+        <translation>Wo der stationäre Ausgang des Modells am weitesten von dem der Strecke abweicht: Ein aus wenigen Eingangsstufen identifiziertes Modell kann zwischen ihnen weit danebenliegen, also dort, wo ein Regler arbeitet</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Open or record a data set with an input and an output to see a model&apos;s static map beside the plant&apos;s.</source>
+        <translation>Einen Datensatz mit einem Eingang und einem Ausgang öffnen oder aufzeichnen, um das statische Kennfeld eines Modells neben dem der Strecke zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Train or load a model to see its static map.</source>
+        <translation>Ein Modell trainieren oder laden, um sein statisches Kennfeld zu sehen.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+24"/>
+        <source>Sweeping %1 over %n level(s) up and down...</source>
+        <translation>
+            <numerusform>Durchfahre %1 über %n Stufe auf- und abwärts...</numerusform>
+            <numerusform>Durchfahre %1 über %n Stufen auf- und abwärts...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>No static map of %1: %2</source>
+        <translation>Kein statisches Kennfeld von %1: %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Constant input %1</source>
+        <translation>Konstanter Eingang %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Constant input</source>
+        <translation>Konstanter Eingang</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steady output %1</source>
+        <translation>Stationärer Ausgang %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steady output</source>
+        <translation>Stationärer Ausgang</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>model %1</source>
+        <translation>Modell %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>plant %1</source>
+        <translation>Strecke %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%1 run as a plant over its training input range, %2 .. %3 %4: %n level(s) up and down, each held %5 s, the output averaged over its last %6 s.</source>
+        <translation>
+            <numerusform>%1 als Strecke über seinen Eingangsbereich aus dem Training, %2 .. %3 %4, betrieben: %n Stufe auf- und abwärts, je %5 s gehalten, der Ausgang jeweils über die letzten %6 s gemittelt.</numerusform>
+            <numerusform>%1 als Strecke über seinen Eingangsbereich aus dem Training, %2 .. %3 %4, betrieben: %n Stufen auf- und abwärts, je %5 s gehalten, der Ausgang jeweils über die letzten %6 s gemittelt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Plant map: the simulator %1, opened afresh (seed %2) at the data set&apos;s sample time, %3 s, and swept over the same levels.</source>
+        <translation>Kennfeld der Strecke: der Simulator %1, neu geöffnet (Seed %2) mit der Abtastzeit des Datensatzes, %3 s, und über dieselben Stufen durchfahren.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No plant map: the simulator %1 could not be swept: %2</source>
+        <translation>Kein Kennfeld der Strecke: Der Simulator %1 konnte nicht durchfahren werden: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No plant map: the data set came from &apos;%1&apos;, which is no simulator preset (%2); only the simulator&apos;s static map can be swept here.</source>
+        <translation>Kein Kennfeld der Strecke: Der Datensatz stammt von „%1“, keiner Simulator-Voreinstellung (%2); hier kann nur das statische Kennfeld des Simulators durchfahren werden.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No plant map: the data set does not say which plant it came from (its metadata has no &apos;plant&apos;; a CSV file from elsewhere, say), so there is no plant to sweep beside the model.</source>
+        <translation>Kein Kennfeld der Strecke: Der Datensatz gibt nicht an, von welcher Strecke er stammt (seine Metadaten enthalten kein &apos;plant&apos;, etwa bei einer CSV-Datei von anderswo), daher gibt es keine Strecke, die neben dem Modell durchfahren werden könnte.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Largest |model − plant| difference: %1 %2, at u = %3 %4 on the %5 sweep (model %6, plant %7).</source>
+        <translation>Größte Abweichung |Modell − Strecke|: %1 %2, bei u = %3 %4 im %5 Durchlauf (Modell %6, Strecke %7).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>rising</source>
+        <translation>steigenden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>falling</source>
+        <translation>fallenden</translation>
     </message>
 </context>
 </TS>

@@ -941,17 +941,27 @@
         <translation>%1：%2</translation>
     </message>
     <message>
+        <location line="+8"/>
+        <source>Its input is clipped to the range it was trained on, %1 .. %2, before it enters the model.</source>
+        <translation>其输入在进入模型之前被限制在训练时的范围 %1 .. %2 内。</translation>
+    </message>
+    <message>
         <location line="+28"/>
         <source>Model: %1</source>
         <translation>模型：%1</translation>
     </message>
     <message>
         <location line="+10"/>
-        <source>Identified %1 model at Ts %2 s; its actuator range is the input range it was trained on.</source>
-        <translation>在 Ts %2 s 下辨识得到的 %1 模型；其执行器范围即训练时的输入范围。</translation>
+        <source>Identified %1 model at Ts %2 s, with the actuator range and rest value of the plant its data came from.</source>
+        <translation>在 Ts %2 s 下辨识得到的 %1 模型，采用其数据来源被控对象的执行器范围和静止值。</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+2"/>
+        <source>Identified %1 model at Ts %2 s; its data records no actuator, so its actuator range is the input range it was trained on.</source>
+        <translation>在 Ts %2 s 下辨识得到的 %1 模型；其数据未记录执行器，因此其执行器范围即训练时的输入范围。</translation>
+    </message>
+    <message>
+        <location line="+82"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -1017,17 +1027,17 @@ Sample time (s):</source>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+394"/>
+        <location line="+395"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="-390"/>
+        <location line="-391"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+115"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
@@ -1399,7 +1409,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <location line="+1"/>
         <source> Hz</source>
         <translation> Hz</translation>
@@ -1416,11 +1426,16 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Multi-level PRBS (maximum-length, GF(q))</source>
+        <translation>多电平 PRBS（最大长度，GF(q)）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Random steps (APRBS)</source>
         <translation>随机阶跃（APRBS）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Step</source>
         <translation>阶跃</translation>
     </message>
@@ -1488,11 +1503,16 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>PRBS: samples each bit is held</source>
-        <translation>PRBS：每一位保持的样本数</translation>
+        <source>PRBS: samples each bit (multi-level: each level) is held</source>
+        <translation>PRBS：每一位（多电平：每个电平）保持的样本数</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Multi-level PRBS: equally spaced levels from low to high, each visited equally often, so that a nonlinear model sees the amplitudes between the two of a PRBS</source>
+        <translation>多电平 PRBS：从低到高等间距的电平，每个电平出现次数相同，使非线性模型能看到 PRBS 两个电平之间的幅值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Multisine: lowest frequency, in Hz</source>
         <translation>多正弦：最低频率，单位为 Hz</translation>
     </message>
@@ -1573,6 +1593,11 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Levels</source>
+        <translation>电平数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Lowest frequency</source>
         <translation>最低频率</translation>
     </message>
@@ -1592,7 +1617,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>单位</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+106"/>
         <source>Cannot generate: %1</source>
         <translation>无法生成：%1</translation>
     </message>
@@ -1603,6 +1628,11 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+3"/>
+        <source>; %1 levels, register of %2, period %3 samples (%4 s)</source>
+        <translation>；%1 个电平，寄存器长度 %2，周期 %3 个样本（%4 s）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>; %1-bit register, period %2 samples (%3 s)</source>
         <translation>；%1 位寄存器，周期 %2 个样本（%3 s）</translation>
     </message>
@@ -1836,7 +1866,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+66"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2930,12 +2960,16 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StaticMapPlot</name>
     <message>
-        <location filename="../widgets/plot/static_map_plot.cpp" line="+23"/>
+        <location filename="../widgets/plot/static_map_plot.cpp" line="+46"/>
+        <location line="+26"/>
+        <location line="+50"/>
         <source>Command increasing</source>
         <translation>指令递增</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-75"/>
+        <location line="+26"/>
+        <location line="+50"/>
         <source>Command decreasing</source>
         <translation>指令递减</translation>
     </message>
@@ -3344,12 +3378,7 @@ Open them as data sets?</source>
         <translation>隐含层大小：应为列表（如 5,10,15）或范围（如 5..20，0 至 10000），而输入的是“%1”</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <source>%1 of the estimation part, its last samples: the candidates are scored on its free run</source>
-        <translation>辨识部分末尾的 %1：按候选结构在其上的自由运行结果评分</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+43"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
@@ -3458,7 +3487,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="-186"/>
+        <location line="-187"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
@@ -3468,7 +3497,12 @@ Open them as data sets?</source>
         <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
     </message>
     <message>
-        <location line="+200"/>
+        <location line="+166"/>
+        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
+        <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
         <translation>整个辨识部分（训练与留出）上的自由运行（MPO）MSE：评分，最小者被选中</translation>
     </message>
@@ -4108,7 +4142,7 @@ Open them as data sets?</source>
         <translation>验证</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Share of the record that is the estimation part; the rest is test</source>
         <translation>记录中作为辨识部分的比例；其余为测试部分</translation>
     </message>
@@ -4252,15 +4286,20 @@ Open them as data sets?</source>
         <source>Correlation tests</source>
         <translation>相关性检验</translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>Static map</source>
+        <translation>静态特性</translation>
+    </message>
     <message numerus="yes">
-        <location line="+30"/>
+        <location line="+34"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1（%n 个样本）</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+100"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
@@ -4377,6 +4416,123 @@ Open them as data sets?</source>
         <location line="+0"/>
         <source>Models (*.json *.fis)</source>
         <translation>模型 (*.json *.fis)</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ValidationStaticMap</name>
+    <message>
+        <location filename="../app/docks/validation_static_map.cpp" line="+140"/>
+        <source>The model whose static map is swept beside the plant&apos;s</source>
+        <translation>要扫描其静态特性、并与被控对象的静态特性并列显示的模型</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Steady output against constant input: solid with circles while the input rises, dashed with triangles while it falls. Double-click to fit; right-click to export.</source>
+        <translation>稳态输出与恒定输入的关系：输入递增时为带圆圈的实线，递减时为带三角形的虚线。双击适配视图；右键单击导出。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Where the model&apos;s steady output is furthest from the plant&apos;s: a model identified from a few input levels can be far off between them, where a controller works</source>
+        <translation>模型的稳态输出与被控对象相差最大之处：仅由少数几级输入辨识的模型，在各级之间可能偏差很大，而控制器恰恰工作在那里</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Open or record a data set with an input and an output to see a model&apos;s static map beside the plant&apos;s.</source>
+        <translation>打开或记录一个包含输入和输出的数据集，以查看模型的静态特性与被控对象的静态特性并列对比。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Train or load a model to see its static map.</source>
+        <translation>训练或加载一个模型以查看其静态特性。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+24"/>
+        <source>Sweeping %1 over %n level(s) up and down...</source>
+        <translation>
+            <numerusform>正在扫描 %1，共 %n 级，先递增后递减...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>No static map of %1: %2</source>
+        <translation>无法得到 %1 的静态特性：%2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Constant input %1</source>
+        <translation>恒定输入 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Constant input</source>
+        <translation>恒定输入</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steady output %1</source>
+        <translation>稳态输出 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steady output</source>
+        <translation>稳态输出</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>model %1</source>
+        <translation>模型 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>plant %1</source>
+        <translation>被控对象 %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%1 run as a plant over its training input range, %2 .. %3 %4: %n level(s) up and down, each held %5 s, the output averaged over its last %6 s.</source>
+        <translation>
+            <numerusform>%1 作为被控对象在其训练输入范围 %2 .. %3 %4 内运行：共 %n 级，先递增后递减，每级保持 %5 s，输出取最后 %6 s 的平均值。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Plant map: the simulator %1, opened afresh (seed %2) at the data set&apos;s sample time, %3 s, and swept over the same levels.</source>
+        <translation>被控对象的静态特性：仿真器 %1 以数据集的采样时间 %3 s 重新打开（随机种子 %2），并在相同的各级上扫描。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No plant map: the simulator %1 could not be swept: %2</source>
+        <translation>无被控对象的静态特性：无法扫描仿真器 %1：%2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No plant map: the data set came from &apos;%1&apos;, which is no simulator preset (%2); only the simulator&apos;s static map can be swept here.</source>
+        <translation>无被控对象的静态特性：数据集来自“%1”，它不是仿真器预设（%2）；此处只能扫描仿真器的静态特性。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No plant map: the data set does not say which plant it came from (its metadata has no &apos;plant&apos;; a CSV file from elsewhere, say), so there is no plant to sweep beside the model.</source>
+        <translation>无被控对象的静态特性：数据集未说明其来自哪个被控对象（其元数据中没有“plant”，例如来自别处的 CSV 文件），因此没有可与模型并列扫描的被控对象。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Largest |model − plant| difference: %1 %2, at u = %3 %4 on the %5 sweep (model %6, plant %7).</source>
+        <translation>|模型 − 被控对象| 最大差值：%1 %2，位于%5扫描中 u = %3 %4 处（模型 %6，被控对象 %7）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>rising</source>
+        <translation>递增</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>falling</source>
+        <translation>递减</translation>
     </message>
 </context>
 </TS>

@@ -13,6 +13,7 @@
 #include "io/plant_spec.h"
 #include "io/project_recorder.h"
 #include "io/stop_signals.h"
+#include "plant/actuator.h"
 #include "plant/sample_loop.h"
 
 namespace airmotor::cli {
@@ -171,10 +172,11 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
       args.value("name").value_or(signalName + " on " + (*plant)->name());
   Result<std::unique_ptr<RecordWriter>> writer =
       openRecordWriter(QString::fromStdString(*outPath),
-                       layout->withMetadata("source", command)
-                           .withMetadata("plant", (*plant)->name())
-                           .withMetadata("signal", signalName)
-                           .withMetadata("seed", std::to_string(*seed)),
+                       withActuatorOf(layout->withMetadata("source", command)
+                                          .withMetadata("plant", (*plant)->name())
+                                          .withMetadata("signal", signalName)
+                                          .withMetadata("seed", std::to_string(*seed)),
+                                      **plant),
                        recordName);
   if (!writer) return failure(writer.message());
 

@@ -18,6 +18,7 @@
 #include "io/plant_spec.h"
 #include "io/step_metrics_json.h"
 #include "io/stop_signals.h"
+#include "plant/actuator.h"
 #include "plant/model_plant.h"
 #include "validate/metrics.h"
 
@@ -34,8 +35,9 @@ Runs a PI loop from rest with a step of the setpoint to R at t = 0 and writes th
 t,r,y,u,u_unsat (u applied, u_unsat the controller's request before the limit stage). Samples
 go to FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
   --plant          sim = sim:low, sim:medium, sim:high (the simulated air motor), or a model
-                   file (the model as a plant: its actuator range is the input range it was
-                   trained on, at rest at the end nearest zero), or a rig's URI:
+                   file (the model as a plant, with the actuator range and rest value of the
+                   plant its data came from when the file records them, else the input range it
+                   was trained on, at rest at the end nearest zero), or a rig's URI:
                    modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0[?baud=B&unit=N]
                    (airmotor-rig serves the simulator as one); a rig always runs in real time
   --rig FILE       the rig profile for a URI (default: the virtual rig's, virtual-modbus)
@@ -243,13 +245,14 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         {{"y", targetOut.unit, {}}, {"u", targetIn.unit, {}}, {"u_unsat", targetIn.unit, {}}});
     if (!layout) return layout.error();
     Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
-        partial,
-        layout->withMetadata("source", command)
-            .withMetadata("plant", target.name())
-            .withMetadata("kp", exactNumber(*kp))
-            .withMetadata("ki", exactNumber(*ki))
-            .withMetadata("anti_windup", antiWindupName(*antiWindup))
-            .withMetadata("limit", exactNumber(limits.min) + ":" + exactNumber(limits.max)));
+        partial, withActuatorOf(layout->withMetadata("source", command)
+                                    .withMetadata("plant", target.name())
+                                    .withMetadata("kp", exactNumber(*kp))
+                                    .withMetadata("ki", exactNumber(*ki))
+                                    .withMetadata("anti_windup", antiWindupName(*antiWindup))
+                                    .withMetadata("limit", exactNumber(limits.min) + ":" +
+                                                               exactNumber(limits.max)),
+                                target));
     if (!writer) return writer.error();
     ClosedLoopOptions o = loop;
     o.realtime = realtime;

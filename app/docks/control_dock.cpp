@@ -283,6 +283,11 @@ bool ControlDock::offer(PlantEntry entry) {
   entry.output = (*plant)->output();
   entry.rest = (*plant)->safeInput();
   entry.ts = (*plant)->ts();
+  if (const auto* model = dynamic_cast<const ModelPlant*>(plant->get()))
+    entry.description += QLatin1Char(' ') + tr("Its input is clipped to the range it was trained "
+                                               "on, %1 .. %2, before it enters the model.")
+                                                .arg(shortNumber(model->modelInputMin()),
+                                                     shortNumber(model->modelInputMax()));
   for (std::size_t i = 0; i < plants_.size(); ++i) {
     if (plants_[i].key != entry.key) continue;
     plants_[i] = std::move(entry);
@@ -295,13 +300,16 @@ bool ControlDock::offer(PlantEntry entry) {
   return true;
 }
 
-bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> model, double ts,
-                           const QString& inputUnit, const QString& outputUnit) {
+bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> model,
+                           const ModelData& data) {
   if (!model) return false;
   ModelPlantOptions options;
-  options.ts = ts;
-  options.input.unit = inputUnit.toStdString();
-  options.output.unit = outputUnit.toStdString();
+  options.ts = data.ts;
+  options.input.unit = data.inputUnit;
+  options.output.unit = data.outputUnit;
+  // The actuator of the plant the data came from (issue 19), so that the dock's limit means the
+  // same counts on the model as on that plant; without one, the model's training input range.
+  if (data.actuator) options.setActuator(*data.actuator);
   options.name = "model " + name.toStdString();
   PlantEntry e;
   e.label = tr("Model: %1").arg(name);
@@ -314,22 +322,23 @@ bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> mod
     return std::unique_ptr<Plant>(std::move(plant));
   };
   e.description =
-      tr("Identified %1 model at Ts %2 s; its actuator range is the input range it was trained "
-         "on.")
+      (data.actuator ? tr("Identified %1 model at Ts %2 s, with the actuator range and rest value "
+                          "of the plant its data came from.")
+                     : tr("Identified %1 model at Ts %2 s; its data records no actuator, so its "
+                          "actuator range is the input range it was trained on."))
           .arg(QString::fromStdString(model->type()))
-          .arg(ts);
+          .arg(data.ts);
   e.suggestedSetpoint = kNan;
   e.model = true;
   e.source = model;
-  e.inputUnit = inputUnit;
-  e.outputUnit = outputUnit;
+  e.data = data;
   return offer(std::move(e));
 }
 
 bool ControlDock::setModelCoverage(const QString& name, const TrainingCoverage& coverage) {
   for (PlantEntry& e : plants_) {
     if (!e.model || e.key != name) continue;
-    e.coverage = coverage;
+    e.data.coverage = coverage;
     return true;
   }
   return false;
@@ -340,8 +349,7 @@ bool ControlDock::renameModel(const QString& name, const QString& newName) {
     if (!plants_[i].model || plants_[i].key != name) continue;
     const PlantEntry old = plants_[i];
     const bool current = plant_->currentIndex() == int(i);
-    if (!addModel(newName, old.source, old.ts, old.inputUnit, old.outputUnit)) return false;
-    setModelCoverage(newName, old.coverage);
+    if (!addModel(newName, old.source, old.data)) return false;
     removeModel(name);
     if (current) setPlant(newName);
     return true;
@@ -387,14 +395,11 @@ bool ControlDock::loadModel(const QString& path, double tsIfUnknown) {
   if (!model) return fail(model.message());
   Result<ModelData> data = readModelData(path);
   if (!data) return fail(data.message());
-  const double ts = data->ts > 0.0 ? data->ts : tsIfUnknown;
-  if (!(ts > 0.0))
+  if (!(data->ts > 0.0)) data->ts = tsIfUnknown;
+  if (!(data->ts > 0.0))
     return fail(path.toStdString() + ": the file does not record the model's sample time");
   const QString name = QFileInfo(path).completeBaseName();
-  if (!addModel(name, std::shared_ptr<const Model>(std::move(model).value()), ts,
-                QString::fromStdString(data->inputUnit), QString::fromStdString(data->outputUnit)))
-    return false;
-  setModelCoverage(name, data->coverage);
+  if (!addModel(name, std::shared_ptr<const Model>(std::move(model).value()), *data)) return false;
   setPlant(name);
   return true;
 }
@@ -632,17 +637,18 @@ bool ControlDock::start() {
                   .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")))
                   .arg(number));
   Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
-      path,
-      layout->withMetadata("source", "airmotor-workbench control dock")
-          .withMetadata("plant", plant.name())
-          .withMetadata("kp", std::to_string(s.kp))
-          .withMetadata("ki", std::to_string(s.ki))
-          .withMetadata("anti_windup", antiWindupName(s.antiWindup))
-          .withMetadata("limit", std::to_string(limits->min) + ":" + std::to_string(limits->max)));
+      path, withActuatorOf(layout->withMetadata("source", "airmotor-workbench control dock")
+                               .withMetadata("plant", plant.name())
+                               .withMetadata("kp", std::to_string(s.kp))
+                               .withMetadata("ki", std::to_string(s.ki))
+                               .withMetadata("anti_windup", antiWindupName(s.antiWindup))
+                               .withMetadata("limit", std::to_string(limits->min) + ":" +
+                                                          std::to_string(limits->max)),
+                           plant));
   if (!writer) return fail(QString::fromStdString(writer.message()));
 
   live_ = RunRecord{};
-  liveCoverage_ = entry->coverage;
+  liveCoverage_ = entry->data.coverage;
   live_.plant = entry->label;
   live_.kp = s.kp;
   live_.ki = s.ki;

@@ -17,6 +17,7 @@
 #include "control/closed_loop.h"
 #include "control/tuning.h"
 #include "docks/control_tuning_panel.h"
+#include "io/model_json.h"
 #include "plant/plant.h"
 #include "plot/step_metrics_table.h"
 #include "plot/step_response_plot.h"
@@ -88,11 +89,15 @@ class ControlDock : public QWidget {
   /// Stops a run and a tuning and waits for them.
   ~ControlDock() override;
 
-  /// Offers an identified model as a plant, at the sample time `ts` (s) it was identified at,
-  /// with the units of its input and output (may be empty); one of the same name is replaced.
-  /// False, with the reason in statusText(), when the model cannot run as a plant.
-  bool addModel(const QString& name, std::shared_ptr<const Model> model, double ts,
-                const QString& inputUnit = {}, const QString& outputUnit = {});
+  /// Offers an identified model as a plant, with what `data` records of its training record:
+  /// the sample time it was identified at (s, > 0: a caller that does not know it supplies one),
+  /// the units of its input and output (may be empty), where the record lay (its coverage, as
+  /// setModelCoverage) and the actuator of the plant it came from. The model plant takes that
+  /// actuator's range and rest value (issue 19: a limit then resolves to the same counts as on
+  /// that plant); without one, the input range the model was trained on, at rest at its end
+  /// nearest zero. One of the same name is replaced. False, with the reason in statusText(), when
+  /// the model cannot run as a plant.
+  bool addModel(const QString& name, std::shared_ptr<const Model> model, const ModelData& data);
   /// Where the model plant `name`'s training record lay, so that its runs report the share
   /// spent elsewhere (RunRecord::outsideTrainingShare); false when there is no such model.
   bool setModelCoverage(const QString& name, const TrainingCoverage& coverage);
@@ -206,9 +211,8 @@ class ControlDock : public QWidget {
     bool simulator = false;
     bool hardware = false;
     bool model = false;                   // an identified model (addModel)
-    std::shared_ptr<const Model> source;  // the model (addModel), and its units
-    QString inputUnit, outputUnit;
-    TrainingCoverage coverage;  // a model's training record (setModelCoverage); may be empty
+    std::shared_ptr<const Model> source;  // the model (addModel), and its training record's
+    ModelData data;                       // ts, units, coverage (may be empty) and actuator
     PlantFactory open;
     SignalInfo input, output;
     double rest = 0.0;

@@ -111,7 +111,8 @@ ValidationDock::ValidationDock(QWidget* parent)
       mpoPlot_(new OverlayPlot),
       table_(new QTableWidget),
       shownModel_(new QComboBox),
-      shownResidual_(new QComboBox) {
+      shownResidual_(new QComboBox),
+      staticMap_(new ValidationStaticMap) {
   dataLabel_->setWordWrap(true);
   splitBox_->setRange(0.05, 0.95);
   splitBox_->setSingleStep(0.05);
@@ -207,6 +208,7 @@ ValidationDock::ValidationDock(QWidget* parent)
   tabs_->addTab(predictions, tr("Predictions"));
   tabs_->addTab(metrics, tr("Metrics"));
   tabs_->addTab(correlations, tr("Correlation tests"));
+  tabs_->addTab(staticMap_, tr("Static map"));
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
@@ -227,6 +229,10 @@ ValidationDock::ValidationDock(QWidget* parent)
   };
   connect(shownModel_, &QComboBox::currentIndexChanged, this, update);
   connect(shownResidual_, &QComboBox::currentIndexChanged, this, update);
+  connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && row < int(models_.size()))
+      staticMap_->selectModel(models_[std::size_t(row)].name);
+  });
 }
 
 ValidationDock::~ValidationDock() {
@@ -237,6 +243,7 @@ void ValidationDock::setData(const TimeSeries& data, const QString& name) {
   data_ = data;
   dataName_ = name;
   dataLabel_->setText(tr("%1 (%n sample(s))", nullptr, int(data.size())).arg(name));
+  staticMap_->setData(data);
 }
 
 void ValidationDock::setSplit(double fraction) {
@@ -247,6 +254,7 @@ void ValidationDock::addModel(const QString& name, std::shared_ptr<const Model> 
   for (std::size_t i = 0; i < models_.size(); ++i) {
     if (models_[i].name == name) {
       models_[i].model = std::move(model);
+      staticMap_->setModels(models_);
       return;
     }
   }
@@ -254,12 +262,14 @@ void ValidationDock::addModel(const QString& name, std::shared_ptr<const Model> 
   auto* item = new QListWidgetItem(name, list_);
   item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
   item->setCheckState(Qt::Checked);
+  staticMap_->setModels(models_);
 }
 
 bool ValidationDock::clearModels() {
   if (isRunning()) return false;
   models_.clear();
   list_->clear();
+  staticMap_->setModels(models_);
   outcomes_.clear();
   fillWarnings();
   table_->setSortingEnabled(false);
@@ -276,6 +286,7 @@ bool ValidationDock::renameModel(const QString& name, const QString& newName) {
     if (models_[i].name != name) continue;
     models_[i].name = newName;
     list_->item(int(i))->setText(newName);
+    staticMap_->setModels(models_);
     return true;
   }
   return false;
@@ -286,6 +297,7 @@ bool ValidationDock::removeModel(const QString& name) {
     if (models_[i].name != name) continue;
     models_.erase(models_.begin() + std::ptrdiff_t(i));
     delete list_->takeItem(int(i));  // a running validation holds its own copy of the model
+    staticMap_->setModels(models_);
     return true;
   }
   return false;
@@ -564,7 +576,7 @@ QWidget* ValidationDock::takeResults() {
 
 bool ValidationDock::showTab(const QString& name) {
   const QStringList names{QStringLiteral("predictions"), QStringLiteral("metrics"),
-                          QStringLiteral("correlations")};
+                          QStringLiteral("correlations"), QStringLiteral("static-map")};
   const int index = int(names.indexOf(name));
   if (index < 0) return false;
   tabs_->setCurrentIndex(index);

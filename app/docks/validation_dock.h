@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "docks/validation_static_map.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
 #include "validate/validation.h"
@@ -35,7 +36,9 @@ class OverlayPlot;
 /// (the study's Table 2; copy as text or CSV) and the five correlation tests of a chosen model
 /// and residual as stem plots with the 95 % band and a pass/fail badge each. A free run that
 /// diverged (validate/validation.h) gets a red "diverged" badge in the table, and it and an
-/// unstable ARX model are named in a red warning under the status line.
+/// unstable ARX model are named in a red warning under the status line. A Static map tab sweeps
+/// the chosen model's steady output against constant input, and the plant's beside it when the
+/// data came from the simulator, once the tab is shown (docks/validation_static_map.h).
 class ValidationDock : public QWidget {
   Q_OBJECT
 
@@ -101,20 +104,20 @@ class ValidationDock : public QWidget {
   void showCorrelations(int model, int residual);
   /// The correlations of the model and residual the dock's choosers show.
   void showSelectedCorrelations();
-  /// Shows the tab "predictions", "metrics" or "correlations"; false for another name.
+  /// The Static map tab; its model follows the model list's current row.
+  ValidationStaticMap* staticMap() const { return staticMap_; }
+  /// Shows the tab "predictions", "metrics", "correlations" or "static-map"; false for another
+  /// name.
   bool showTab(const QString& name);
-  /// The result tabs (predictions, metrics, correlation tests) leave the dock, for a larger
-  /// place (the main window's centre); the dock keeps working them. Call once.
+  /// The result tabs (predictions, metrics, correlation tests, static map) leave the dock, for a
+  /// larger place (the main window's centre); the dock keeps working them. Call once.
   QWidget* takeResults();
 
  signals:
   void validationFinished(bool succeeded);
 
  private:
-  struct Entry {
-    QString name;
-    std::shared_ptr<const Model> model;
-  };
+  using Entry = NamedModel;
   struct Outcome {
     QString name;
     std::shared_ptr<const Model> model;
@@ -154,6 +157,7 @@ class ValidationDock : public QWidget {
   QComboBox* shownModel_;
   QComboBox* shownResidual_;
   std::array<CorrelationPlot*, 5> correlation_{};
+  ValidationStaticMap* staticMap_;
 };
 
 }  // namespace airmotor

@@ -25,9 +25,11 @@ Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLo
   output_ = plant->output();
   ts_ = plant->ts();
   plantName_ = plant->name();
+  actuator_ = actuatorOf(*plant);
   Result<TimeSeries> layout = loopRecord(ts_, input_, output_);
   if (!layout) return layout.error();
-  const TimeSeries recordLayout = layout->withMetadata("source", plantName_);
+  const TimeSeries recordLayout =
+      withActuator(layout->withMetadata("source", plantName_), actuator_);
   writer_.reset();
   const bool project = isProjectPath(recordPath);
   if (!project) {
@@ -108,7 +110,7 @@ TimeSeries LoopJob::recordSoFar() const {
   }
   Result<TimeSeries> record = loopRecord(ts_, input_, output_, std::move(u), std::move(y));
   if (!record) return {};
-  return record->withMetadata("source", plantName_);
+  return withActuator(record->withMetadata("source", plantName_), actuator_);
 }
 
 void LoopJob::poll() {

@@ -9,6 +9,7 @@
 #include <stop_token>
 #include <vector>
 
+#include "plant/actuator.h"
 #include "plant/sample_loop.h"
 #include "signal/time_series.h"
 
@@ -21,7 +22,7 @@ class RecordWriter;
 /// runs, then `finished` once. Every sample is also written to `recordPath` as it arrives (a
 /// CSV file, or a data set named `recordName` in a project file: io/record_writer.h), so a
 /// crash of the workbench loses at most the last tenth of a second. The record has the columns
-/// t, u, y in the plant's units.
+/// t, u, y in the plant's units, and the plant's actuator in its metadata (plant/actuator.h).
 class LoopJob : public QObject {
   Q_OBJECT
 
@@ -66,6 +67,7 @@ class LoopJob : public QObject {
   SignalInfo input_, output_;
   double ts_ = 1.0;
   std::string plantName_;
+  Actuator actuator_;  // the plant's, recorded with the data (issue 19)
   Eigen::Index total_ = 0;
   QString recordPath_;
   QTimer timer_;

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption validate(
       QStringLiteral("validate"),
       QStringLiteral("With --train: validate the model once trained (Validation dock) and show "
-                     "TAB (predictions, metrics or correlations)."),
+                     "TAB (predictions, metrics, correlations or static-map)."),
       QStringLiteral("TAB"));
   const QCommandLineOption trainModel(
       QStringLiteral("train-model"),
@@ -97,8 +97,9 @@ int main(int argc, char** argv) {
       QStringLiteral("control"),
       QStringLiteral("Open the Control dock and run a limited PI step without and then with "
                      "anti-windup (clamp), overlaid: with --train on the trained model (the "
-                     "study's scenario: Kp -0.5, Ki -3, 200 rev/min, 33 % limit), else on the "
-                     "simulated air motor (sim:low) with the dock's settings."));
+                     "study's scenario: Kp -0.5, Ki -3, 200 rev/min, its 33 % limit in counts, "
+                     "-716:-650), else on the simulated air motor (sim:low) with the dock's "
+                     "settings."));
   const QCommandLineOption language(
       QStringLiteral("language"),
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
@@ -195,12 +196,14 @@ int main(int argc, char** argv) {
       QObject::connect(window.trainingDock(), &airmotor::TrainingDock::trainingFinished, &window,
                        [&window, compare](bool ok) {
                          if (!ok || window.trainingDock()->models().empty()) return;
-                         // The study's scenario on its test bed (docs/control.md): a 33 % limit.
+                         // The study's scenario on its test bed (docs/control.md): its 33 %
+                         // limit in counts (of the -850 .. -650 travel from rest at -650), since a
+                         // model of a recorded plant has that plant's actuator (issue 19).
                          airmotor::ControlDock* dock = window.controlDock();
                          dock->setPlant(window.trainingDock()->models().back().name);
                          dock->setGains(-0.5, -3.0);
                          dock->setSetpoint(200.0);
-                         dock->setLimit(QStringLiteral("33%"));
+                         dock->setLimit(QStringLiteral("-716:-650"));
                          dock->setDuration(20.0);
                          compare();
                        });

@@ -208,10 +208,9 @@ void MainWindow::createDocks() {
     validation_->addModel(m.name, m.model);
     anfis_->setData(data_, training_->split());
     anfis_->addModel(m.name, m.model);
-    control_->addModel(m.name, m.model, m.data.ts > 0.0 ? m.data.ts : data_.ts(),
-                       QString::fromStdString(m.data.inputUnit),
-                       QString::fromStdString(m.data.outputUnit));
-    control_->setModelCoverage(m.name, m.data.coverage);
+    ModelData data = m.data;  // its sample time, units, coverage and actuator
+    if (!(data.ts > 0.0)) data.ts = data_.ts();
+    control_->addModel(m.name, m.model, data);
   });
   connect(training_, &TrainingDock::modelRenamed, this,
           [this](const QString& name, const QString& newName) {

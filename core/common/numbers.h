@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <charconv>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -22,6 +24,14 @@ inline std::string exactNumber(double x) {
   s.precision(17);
   s << x;
   return s.str();
+}
+
+/// `x` in the shortest form that reads back as the same double (std::to_chars), for metadata
+/// that must round-trip without 17-digit noise ("2047", "0.1").
+inline std::string shortestNumber(double x) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
+  return std::string(buffer.data(), result.ptr);
 }
 
 }  // namespace airmotor

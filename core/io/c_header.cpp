@@ -203,7 +203,8 @@ Body mlpBody(const NarxMlp& model) {
                           name + (output ? "_bias" : "_biases"), std::to_string(n), numbers(p, n));
     p += n;
     if (!output) {
-      const std::string a = "a" + std::to_string(l + 1);
+      // append, not operator+: GCC 12 warns falsely (-Wstringop-overflow) on "a" + to_string.
+      const std::string a = std::string("a").append(std::to_string(l + 1));
       f << "  double " << a << '[' << n << "];\n"
         << "  for (int i = 0; i < " << n << "; ++i) {\n"
         << "    double z = 0.0;\n"

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "io/csv_text.h"
+#include "plant/actuator.h"
 
 namespace airmotor {
 namespace csv_detail {
@@ -88,6 +89,16 @@ Result<Head> scanHead(std::string_view text, const std::string& file) {
   if (!found) {
     return Error{at(file, 0) + (anyLine ? "no header row (the file has only '#' lines)"
                                         : "empty file: expected a header row of column names")};
+  }
+  // The actuator the record was made with (plant/actuator.h): refused here when malformed, with
+  // its line, rather than dropped without a word when a model is identified from the data.
+  std::string faulty;
+  if (Result<std::optional<Actuator>> a = readActuator(head.header.metadata, &faulty); !a) {
+    int line = 0;  // the faulty key's line; for a missing key, the first actuator key's
+    for (const char* key : {faulty.c_str(), kActuatorMinKey, kActuatorMaxKey, kActuatorRestKey})
+      if (const auto it = head.metadataLine.find(key); line == 0 && it != head.metadataLine.end())
+        line = it->second;
+    return Error{at(file, line) + a.message()};
   }
   head.header.headerLine = lines.line();
   head.data = lines.rest();

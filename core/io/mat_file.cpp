@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -23,6 +24,7 @@
 
 #include "io/csv_text.h"
 #include "io/time_steps.h"
+#include "plant/actuator.h"
 #include "signal/resample.h"
 
 namespace airmotor {
@@ -508,6 +510,31 @@ std::string matlabName(const std::string& key) {
   return out;
 }
 
+// The metadata key a field of the struct `metadata` stands for: the workbench's own dotted keys
+// (the actuator's, issue 19) come back under their names, which matlabName() wrote as
+// `actuator_min` ...; any other field is its own key.
+std::string metadataKey(const std::string& field) {
+  for (const char* key : {kActuatorMinKey, kActuatorMaxKey, kActuatorRestKey})
+    if (field == matlabName(key)) return key;
+  return field;
+}
+
+// The metadata read from a file as a map, its actuator checked (plant/actuator.h): a malformed
+// one is an error naming the file and the field.
+Result<std::map<std::string, std::string>> metadataMap(const Fields& fields,
+                                                       const std::string& file) {
+  std::map<std::string, std::string> map;
+  for (const auto& [field, value] : fields) {
+    const std::string key = metadataKey(field);
+    if (!csv_detail::isReservedKey(key)) map[key] = value;
+  }
+  std::string faulty;
+  if (Result<std::optional<Actuator>> a = readActuator(map, &faulty); !a)
+    return Error{
+        cat({file, ": variable 'metadata', field '", matlabName(faulty), "': ", a.message()})};
+  return map;
+}
+
 }  // namespace
 
 bool isMatPath(const QString& path) {
@@ -641,8 +668,10 @@ Result<TimeSeries> readMat(const QString& path, const CsvReadOptions& options) {
   Result<TimeSeries> base = TimeSeries::create(timing.ts, {}, {}, timing.t0);
   if (!base) return Error{cat({file, ": ", base.message()})};
   TimeSeries series = std::move(*base);
-  for (const auto& [key, value] : *metadata)
-    if (!csv_detail::isReservedKey(key)) series = series.withMetadata(key, value);
+  Result<std::map<std::string, std::string>> keys = metadataMap(*metadata, file);
+  if (!keys) return keys.error();
+  for (const auto& [key, value] : *keys)
+    series = series.withMetadata(key, value);
   Result<TimeSeries> made = series.withChannels(std::move(inputs), std::move(outputs));
   if (!made) return Error{cat({file, ": ", made.message()})};
   return made;
@@ -660,8 +689,10 @@ Result<CsvHeader> readMatHeader(const QString& path) {
     header.metadata[cat({"unit.", key})] = value;
   Result<Fields> metadata = readStruct(*opened, "metadata", file);
   if (!metadata) return metadata.error();
-  for (const auto& [key, value] : *metadata)
-    if (!csv_detail::isReservedKey(key)) header.metadata[key] = value;
+  Result<std::map<std::string, std::string>> keys = metadataMap(*metadata, file);
+  if (!keys) return keys.error();
+  for (const auto& [key, value] : *keys)
+    header.metadata[key] = value;
   for (const VarInfo& v : opened->vars) {
     if (refusal(v, false)) continue;
     if (v.elements() >= 2) {

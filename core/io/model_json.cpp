@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/numbers.h"
 #include "io/fis.h"
 #include "model/arx.h"
 #include "model/elman.h"
@@ -96,6 +97,7 @@ ModelData modelDataOf(const TimeSeries& record) {
   if (!record.inputs().empty()) d.inputUnit = record.inputs().front().unit;
   if (!record.outputs().empty()) d.outputUnit = record.outputs().front().unit;
   if (record.size() > 0 && !record.outputs().empty()) d.coverage = TrainingCoverage::of(record);
+  d.actuator = actuatorOf(record);
   return d;
 }
 
@@ -130,6 +132,29 @@ Result<ChannelCoverage> readCoverageChannel(const QJsonValue& v, const std::stri
   }
   if (!(c.min <= c.max)) return bad("needs min <= max");
   return c;
+}
+
+// data.actuator: {"min", "max", "rest"}, numbers in the input's unit.
+Result<Actuator> readActuatorBlock(const QJsonValue& v, const std::string& name) {
+  if (!v.isObject())
+    return Error{name + ": field 'data.actuator' must be an object {\"min\", \"max\", \"rest\"}"};
+  const QJsonObject o = v.toObject();
+  Actuator a;
+  for (auto [key, target] : {std::pair{"min", &a.min}, {"max", &a.max}, {"rest", &a.rest}}) {
+    // JSON has no NaN or infinity (and Qt refuses 1e999); checked all the same, as the message
+    // promises a finite number.
+    if (!o.value(key).isDouble() || !std::isfinite(o.value(key).toDouble()))
+      return Error{name + ": field 'data.actuator." + key + "' must be a finite number"};
+    *target = o.value(key).toDouble();
+  }
+  if (!(a.min < a.max))
+    return Error{name + ": field 'data.actuator.min' must be below 'data.actuator.max' (" +
+                 messageNumber(a.min) + " >= " + messageNumber(a.max) + ")"};
+  if (a.rest < a.min || a.rest > a.max)
+    return Error{name + ": field 'data.actuator.rest' " + messageNumber(a.rest) +
+                 " must lie in [min, max] = [" + messageNumber(a.min) + ", " +
+                 messageNumber(a.max) + "]"};
+  return a;
 }
 
 }  // namespace
@@ -210,6 +235,9 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
         inputs.append(coverageChannel(c));
       block.insert("coverage", QJsonObject{{"inputs", inputs},
                                            {"output", coverageChannel(data->coverage.output)}});
+    }
+    if (const std::optional<Actuator>& a = data->actuator) {
+      block.insert("actuator", QJsonObject{{"min", a->min}, {"max", a->max}, {"rest", a->rest}});
     }
     root.insert("data", block);
   }
@@ -438,6 +466,11 @@ Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& n
     Result<ChannelCoverage> out = readCoverageChannel(c.value("output"), name, "output");
     if (!out) return out.error();
     d.coverage.output = std::move(out).value();
+  }
+  if (o.contains("actuator")) {
+    Result<Actuator> a = readActuatorBlock(o.value("actuator"), name);
+    if (!a) return a.error();
+    d.actuator = *a;
   }
   return d;
 }

@@ -3,10 +3,12 @@
 #include <QByteArray>
 #include <QString>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "common/result.h"
 #include "model/model.h"
+#include "plant/actuator.h"
 #include "signal/coverage.h"
 #include "train/training.h"
 
@@ -29,8 +31,13 @@ struct ModelData {
   std::string outputUnit;
   /// Where the training record's inputs and output lay (issue 19); empty when not recorded.
   TrainingCoverage coverage;
+  /// The actuator of the plant the record came from (issue 19), in the input's unit: a model run
+  /// as a plant takes its range and rest value, so that a limit means the same counts on the
+  /// model as on that plant. nullopt when the record did not carry one.
+  std::optional<Actuator> actuator;
 };
-/// The data block of a record: its ts, metadata "plant" and the units of u and y.
+/// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
+/// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
 
 /// The model as JSON; `training` (may be null) is summarised under "training", `data` (may be
@@ -47,7 +54,8 @@ Result<std::unique_ptr<Model>> readModelFile(const QString& path);
 Status writeModelJson(const QString& path, const Model& model, const TrainingSummary& training = {},
                       const ModelData* data = nullptr);
 /// The "data" block of a model file (all empty/0 for a .fis file or a JSON without one).
-/// Fails naming the file and field when the block is malformed.
+/// Fails naming the file and field when the block is malformed (an actuator whose values are
+/// not finite numbers, with min >= max or rest outside [min, max]: 'data.actuator.rest' ...).
 Result<ModelData> readModelData(const QString& path);
 /// The same from model JSON text; errors name `fileName`.
 Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& fileName);

@@ -10,6 +10,7 @@
 #include "common/random.h"
 #include "common/result.h"
 #include "model/model.h"
+#include "plant/actuator.h"
 #include "plant/plant.h"
 
 namespace airmotor {
@@ -32,6 +33,15 @@ struct ModelPlantOptions {
   double noise = 0.0;
   /// For name(); empty = "model:<type>" (e.g. "model:narx-mlp").
   std::string name;
+
+  /// Takes the input limits and the rest value of `actuator`: that of the plant the model's data
+  /// came from (issue 19), so that a limit resolves to the same counts as on that plant. The
+  /// model's input is still clipped to its training range.
+  void setActuator(const Actuator& actuator) {
+    input.min = actuator.min;
+    input.max = actuator.max;
+    restInput = actuator.rest;
+  }
 };
 
 /// A single-input model (Model::stepper(), free run) behind the Plant interface, at the model's

@@ -21,6 +21,7 @@
 #include "docks/training_dock.h"
 #include "io/csv.h"
 #include "io/plant_spec.h"
+#include "plant/actuator.h"
 #include "plot/step_response_plot.h"
 #include "simulator_record.h"
 #include "test_plants.h"
@@ -94,6 +95,15 @@ std::shared_ptr<const Model> arxOf(const TimeSeries& data) {
   Result<FitResult> fit = fitModel(data, nullptr, o);
   if (!fit) return nullptr;
   return std::shared_ptr<const Model>(std::move(fit->model));
+}
+
+// What the Training dock records of a record without actuator metadata: ts and units.
+ModelData recordData(double ts) {
+  ModelData d;
+  d.ts = ts;
+  d.inputUnit = "counts";
+  d.outputUnit = "rev/min";
+  return d;
 }
 
 bool waitForRun(QSignalSpy& finished, int count, int ms = 30000) {
@@ -332,8 +342,7 @@ class TestControlDock : public QObject {
     ControlDock dock;
     dock.setRunFolder(dir.path());
     const int before = dock.plantCount();
-    QVERIFY2(dock.addModel("arx #1", arx, 0.055, "counts", "rev/min"),
-             qPrintable(dock.statusText()));
+    QVERIFY2(dock.addModel("arx #1", arx, recordData(0.055)), qPrintable(dock.statusText()));
     QCOMPARE(dock.plantCount(), before + 1);
     QVERIFY(dock.setPlant("arx #1"));
     QVERIFY(!dock.pacedBox()->isChecked());  // a model is only a computation
@@ -363,7 +372,7 @@ class TestControlDock : public QObject {
     ControlDock dock;
     dock.setRunFolder(dir.path());
     QVERIFY(!dock.compareWithPlant("sim:low"));  // nothing to compare yet
-    QVERIFY(dock.addModel("arx #1", arx, 0.055, "counts", "rev/min"));
+    QVERIFY(dock.addModel("arx #1", arx, recordData(0.055)));
     QVERIFY(dock.setPlant("arx #1"));
     dock.setGains(-1.0, -5.0);
     dock.setSetpoint(150.0);
@@ -416,7 +425,7 @@ class TestControlDock : public QObject {
     QVERIFY(arx);
     ControlDock dock;
     dock.setRunFolder(dir.path());
-    QVERIFY(dock.addModel("arx", arx, 0.055, "counts", "rev/min"));
+    QVERIFY(dock.addModel("arx", arx, recordData(0.055)));
     QVERIFY(!dock.setModelCoverage("no such model", {}));
     const TrainingCoverage coverage = TrainingCoverage::of(data.slice(0, 400));
     QVERIFY(dock.setModelCoverage("arx", coverage));
@@ -435,13 +444,58 @@ class TestControlDock : public QObject {
     QVERIFY2(dock.statusText().startsWith("Warning:"), qPrintable(dock.statusText()));
   }
 
+  // Issue 19, one actuator: a model of a simulator record has the simulator's actuator, so the
+  // dock's "33%" is the same counts on both; a model whose data records no actuator keeps the
+  // input range it was trained on.
+  void aModelOfThePlantHasThePlantsLimits() {
+    QTemporaryDir dir;
+    std::unique_ptr<Plant> sim = std::move(openPlant("sim:low")).value();
+    const TimeSeries record = withActuatorOf(test::simulatorRecord(800), *sim);
+    const TimeSeries estimation = record.slice(0, 400);
+    const std::shared_ptr<const Model> arx = arxOf(estimation);
+    QVERIFY(arx);
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY2(dock.addModel("arx", arx, modelDataOf(estimation)), qPrintable(dock.statusText()));
+    QVERIFY(dock.addModel("arx without actuator", arx, recordData(0.055)));
+    dock.setGains(-1.0, -5.0);
+    dock.setSetpoint(150.0);
+    dock.setDuration(1.0);
+    dock.setPaced(false);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    const auto limitsOn = [&](const QString& plant) {
+      if (!dock.setPlant(plant)) qFatal("no plant %s", qPrintable(plant));
+      dock.setPaced(false);
+      dock.setLimit("33%");
+      if (!dock.start()) qFatal("%s", qPrintable(dock.statusText()));
+      if (!waitForRun(finished, finished.count() + 1)) qFatal("the run did not end");
+      return dock.runs().back().limits;
+    };
+    const InputRange onModel = limitsOn("arx");
+    const InputRange onSim = limitsOn("sim:low");
+    QCOMPARE(onSim.min, -0.33 * 2048.0);
+    QCOMPARE(onSim.max, 0.33 * 2047.0);
+    QCOMPARE(onModel.min, onSim.min);
+    QCOMPARE(onModel.max, onSim.max);
+    // The model saw only -850 .. -650: at rest (0) and beyond, its input is clipped to that.
+    QVERIFY(dock.setPlant("arx"));
+    QVERIFY2(dock.statusText().contains("plant its data came from"), qPrintable(dock.statusText()));
+    QVERIFY2(dock.statusText().contains("-850 .. -650"), qPrintable(dock.statusText()));
+    // Without the recorded actuator: 33 % of the training range -850 .. -650 from rest at -650.
+    const InputRange onOld = limitsOn("arx without actuator");
+    QCOMPARE(onOld.min, -650.0 - 0.33 * 200.0);
+    QCOMPARE(onOld.max, -650.0);
+  }
+
   // In the workbench, a trained model joins the plants (in the record's units and sample time)
   // and a run shows its step response in the centre.
   void trainedModelsJoinTheDockInTheMainWindow() {
     QTemporaryDir dir;
     MainWindow window;
     window.show();
-    window.showDataSet(test::simulatorRecord(600), "sim.csv");
+    // A record made from sim:low, which carries its actuator (issue 19).
+    std::unique_ptr<Plant> sim = std::move(openPlant("sim:low")).value();
+    window.showDataSet(withActuatorOf(test::simulatorRecord(600), *sim), "sim.csv");
     ControlDock* dock = window.controlDock();
     QVERIFY(dock);
     QCOMPARE(dock->objectName(), QString("controlDock"));
@@ -459,10 +513,14 @@ class TestControlDock : public QObject {
     QVERIFY(dock->setpointBox()->suffix().contains("rev/min"));
     dock->setPaced(false);
     dock->setDuration(5.0);
+    dock->setLimit("33%");
     QSignalSpy finished(dock, &ControlDock::runFinished);
     QVERIFY2(dock->start(), qPrintable(dock->statusText()));
     QVERIFY(waitForRun(finished, 1));
     QCOMPARE(dock->runs().front().ts, 0.055);
+    // The trained model has the simulator's actuator: 33 % of -2048 .. 2047 from rest at 0.
+    QCOMPARE(dock->runs().front().limits.min, -0.33 * 2048.0);
+    QCOMPARE(dock->runs().front().limits.max, 0.33 * 2047.0);
     QCOMPARE(dock->plot()->outputPlot()->yAxis->label(), QString("Speed (rev/min)"));
     auto* centre = qobject_cast<QStackedWidget*>(window.centralWidget());
     QVERIFY(centre);

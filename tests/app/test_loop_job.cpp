@@ -40,6 +40,9 @@ class TestLoopJob : public QObject {
     QVERIFY(onDisk->u() == record.u());
     QVERIFY(onDisk->y() == record.y());
     QCOMPARE(onDisk->ts(), 0.01);
+    // Both carry the plant's actuator (issue 19): input -1 .. 2 V, at rest at 0.
+    QVERIFY(actuatorOf(record) == (Actuator{-1.0, 2.0, 0.0}));
+    QVERIFY(actuatorOf(*onDisk) == (Actuator{-1.0, 2.0, 0.0}));
   }
 
   void stopKeepsWhatWasRecorded() {

@@ -11,7 +11,10 @@
 
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "docks/validation_static_map.h"
 #include "model/arx.h"
+#include "plant/static_map.h"
+#include "plot/static_map_plot.h"
 #include "plot/validation_plots.h"
 #include "simulator_record.h"
 #include "train/fit.h"
@@ -29,6 +32,33 @@ std::shared_ptr<const Model> fit(const TimeSeries& estimation, ModelKind kind) {
   o.epochs = 15;
   o.structure.inputs = 1;
   return std::shared_ptr<const Model>(std::move(fitModel(estimation, nullptr, o)->model));
+}
+
+// y(k) = a y(k-1) + b u(k-1) + c in the normalised units of `estimation`: a model whose static
+// map is known in closed form.
+std::shared_ptr<const ArxModel> firstOrderArx(const TimeSeries& estimation, double a, double b,
+                                              double c) {
+  Eigen::VectorXd theta(3);
+  theta << a, b, c;
+  return std::make_shared<ArxModel>(
+      ArxModel::fromParts({1, 1, 1, 1}, Normalisation::fit(estimation), theta).value());
+}
+
+// The legend entries of a plot, in order.
+QStringList legendNames(const QCustomPlot& plot) {
+  QStringList names;
+  for (int i = 0; i < plot.legend->itemCount(); ++i)
+    names << static_cast<QCPPlottableLegendItem*>(plot.legend->item(i))->plottable()->name();
+  return names;
+}
+
+bool samePoints(const std::vector<StaticMapPoint>& a, const std::vector<StaticMapPoint>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].u != b[i].u || a[i].y != b[i].y || a[i].yStd != b[i].yStd ||
+        a[i].rising != b[i].rising)
+      return false;
+  return true;
 }
 
 }  // namespace
@@ -166,6 +196,198 @@ class TestValidationDock : public QObject {
     QVERIFY(done.wait(30000));
     QVERIFY(dock.warnings().isEmpty());
     QVERIFY(!dock.warningShown());
+  }
+
+  // Issue 19, item 2: the model's static map beside the plant's, on the Static map tab. An ARX
+  // model's map is known in closed form; the plant's is the simulator's own sweep.
+  void staticMapOfAModelBesideThePlant() {
+    const TimeSeries data = simulatorRecord(800).withMetadata("plant", "sim:low");
+    const TimeSeries estimation = data.slice(0, 400);
+    const std::shared_ptr<const ArxModel> arx = firstOrderArx(estimation, 0.5, 0.4, 0.1);
+    const Eigen::VectorXd abc = arx->engineeringCoefficients();  // in counts and rev/min
+    const double a = abc[0], b = abc[1], c = abc[2];
+    ValidationDock dock;
+    dock.resize(900, 900);
+    dock.show();
+    dock.setData(data, "sim.csv");
+    dock.addModel("arx", arx);
+    ValidationStaticMap* map = dock.staticMap();
+    QVERIFY(!map->isRunning() && !map->comparison());  // lazily: not before the tab is shown
+    QSignalSpy finished(map, &ValidationStaticMap::mapFinished);
+    QVERIFY(dock.showTab("static-map"));
+    QVERIFY(map->isRunning());
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QCOMPARE(finished.first().at(0).toBool(), true);
+    QVERIFY(!map->isRunning());
+    const StaticMapComparison& m = *map->comparison();
+    QCOMPARE(map->shownModel(), QString("arx"));
+    QVERIFY(!m.cancelled);
+
+    // Over the training input range (the PRBS's two levels), 21 levels up and 20 down.
+    QCOMPARE(m.sweep.from, estimation.u().minCoeff());
+    QCOMPARE(m.sweep.to, estimation.u().maxCoeff());
+    QCOMPARE(m.sweep.levels, 21);
+    QCOMPARE(m.model.size(), std::size_t(41));
+    // The model's steady state (b u + c) / (1 - a), to 1e-6 relative at every level.
+    for (const StaticMapPoint& p : m.model) {
+      const double expected = (b * p.u + c) / (1.0 - a);
+      QVERIFY(std::abs(expected) > 1.0);
+      QVERIFY2(std::abs(p.y - expected) <= 1e-6 * std::abs(expected),
+               qPrintable(QString("u %1: %2, expected %3").arg(p.u).arg(p.y).arg(expected)));
+    }
+    // The plant's: a fresh simulator of the same preset and seed swept with the same options.
+    QCOMPARE(m.plant.spec, std::string("sim:low"));
+    std::unique_ptr<Plant> plant = std::move(openPlant("sim:low", m.seed)).value();
+    QVERIFY(plant->setTs(data.ts()).ok());
+    const std::vector<StaticMapPoint> direct = sweepStaticMap(*plant, m.sweep).value();
+    QVERIFY(samePoints(m.plantPoints, direct));
+
+    // Both in the plot, against u, with their legend entries and the axes' units.
+    StaticMapPlot* plot = map->plot();
+    QCOMPARE(plot->sweepCount(), 2);
+    QCPGraph* plantRising = plot->sweepGraph(1, true);
+    QCOMPARE(plantRising->data()->size(), 21);
+    for (int i = 0; i < 21; ++i) {
+      QVERIFY(plantRising->data()->at(i)->key == direct[std::size_t(i)].u);
+      QVERIFY(plantRising->data()->at(i)->value == direct[std::size_t(i)].y);
+    }
+    QCOMPARE(plot->sweepGraph(0, false)->data()->size(), 20);
+    const QStringList legend = legendNames(*plot->customPlot());
+    QVERIFY2(legend.contains("model arx") && legend.contains("plant sim:low"),
+             qPrintable(legend.join(", ")));
+    QCOMPARE(plot->customPlot()->xAxis->label(), QString("Constant input u (counts)"));
+    QCOMPARE(plot->customPlot()->yAxis->label(), QString("Steady output y (rev/min)"));
+    QVERIFY(map->plantText().contains("sim:low"));
+
+    // The largest |model - plant| over the levels, in the output's unit, under the plot.
+    double largest = 0.0;
+    for (std::size_t i = 0; i < direct.size(); ++i)
+      largest = std::max(largest, std::abs(m.model[i].y - direct[i].y));
+    QCOMPARE(m.largestDifference()->size, largest);
+    const QString difference = map->differenceText();
+    QVERIFY2(difference.contains(QString::number(largest, 'g', 4) + " rev/min"),
+             qPrintable(difference));
+
+    // A renamed model keeps its map (no new sweep); the legend takes the new name.
+    QVERIFY(dock.renameModel("arx", "first order"));
+    QVERIFY(!map->isRunning());
+    QVERIFY(legendNames(*plot->customPlot()).contains("model first order"));
+    QCOMPARE(finished.count(), 1);
+  }
+
+  // Issue 19, item 2: without a simulator plant, the model's map alone and a label saying why.
+  void staticMapWithoutAPlant_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("why");
+    QTest::newRow("a CSV from elsewhere") << ""
+                                          << ""
+                                          << "does not say which plant";
+    QTest::newRow("a model plant's run") << "plant"
+                                         << "model:arx"
+                                         << "'model:arx', which is no";
+    QTest::newRow("a rig's record") << "plant"
+                                    << "modbus-tcp://rig:502"
+                                    << "no simulator preset";
+  }
+  void staticMapWithoutAPlant() {
+    QFETCH(QString, key);
+    QFETCH(QString, value);
+    QFETCH(QString, why);
+    TimeSeries data = simulatorRecord(800);
+    if (!key.isEmpty()) data = data.withMetadata(key.toStdString(), value.toStdString());
+    ValidationDock dock;
+    dock.resize(900, 900);
+    dock.show();
+    dock.setData(data, "elsewhere.csv");
+    dock.addModel("arx", firstOrderArx(data.slice(0, 400), 0.5, 0.4, 0.1));
+    ValidationStaticMap* map = dock.staticMap();
+    QSignalSpy finished(map, &ValidationStaticMap::mapFinished);
+    QVERIFY(dock.showTab("static-map"));
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QCOMPARE(finished.first().at(0).toBool(), true);
+    QVERIFY(map->comparison()->plantPoints.empty());
+    QCOMPARE(map->plot()->sweepCount(), 1);
+    QVERIFY(legendNames(*map->plot()->customPlot()).contains("model arx"));
+    QVERIFY2(map->plantText().startsWith("No plant map") && map->plantText().contains(why),
+             qPrintable(map->plantText()));
+    QVERIFY(map->differenceText().isEmpty());
+  }
+
+  // A stop request ends the sweeps with the levels done: here at the first progress report, so
+  // the plant is not swept at all.
+  void staticMapSweepsStopOnRequest() {
+    const TimeSeries data = simulatorRecord(800).withMetadata("plant", "sim:low");
+    const std::shared_ptr<const ArxModel> arx = firstOrderArx(data.slice(0, 400), 0.5, 0.4, 0.1);
+    std::stop_source stop;
+    double reported = -1.0;
+    const auto progress = [&](double fraction) {
+      reported = fraction;
+      stop.request_stop();
+    };
+    const StaticMapComparison c =
+        compareStaticMaps(*arx, data, {}, progress, stop.get_token()).value();
+    QVERIFY(c.cancelled);
+    QVERIFY(reported >= 0.0 && reported <= 0.5);  // the model's half
+    QVERIFY(c.model.size() <= 41);
+    QVERIFY(c.plantPoints.empty());
+    QVERIFY(!c.largestDifference());
+    // Already stopped: nothing is swept.
+    const StaticMapComparison none =
+        compareStaticMaps(*arx, data, {}, {}, stop.get_token()).value();
+    QVERIFY(none.cancelled && none.model.empty());
+    // Without channels, a sentence.
+    QVERIFY(!compareStaticMaps(*arx, TimeSeries()).ok());
+  }
+
+  // The Acquisition dock's records name their plant as their source.
+  void staticMapFindsThePlantInTheSource() {
+    const TimeSeries data = simulatorRecord(400).withMetadata("source", "sim:low");
+    QCOMPARE(recordedPlantOf(data).spec, std::string("sim:low"));
+    QVERIFY(recordedPlantOf(data.withMetadata("source", "airmotor acquire")).spec.empty());
+    QVERIFY(recordedPlantOf(data.withMetadata("plant", "model:arx")).spec.empty());
+  }
+
+  // The sweeps wait for the tab, and a change of model or data cancels the one running: only
+  // the map of the model chosen last arrives.
+  void staticMapIsSweptLazilyAndCancelledOnChange() {
+    const TimeSeries data = simulatorRecord(800).withMetadata("plant", "sim:low");
+    const TimeSeries estimation = data.slice(0, 400);
+    auto dock = std::make_unique<ValidationDock>();
+    dock->resize(900, 900);
+    dock->show();
+    dock->setData(data, "sim.csv");
+    dock->addModel("first", firstOrderArx(estimation, 0.5, 0.4, 0.1));
+    dock->addModel("second", firstOrderArx(estimation, 0.2, 0.6, -0.1));
+    ValidationStaticMap* map = dock->staticMap();
+    QVERIFY(!map->isRunning());  // the Predictions tab is shown
+    QSignalSpy finished(map, &ValidationStaticMap::mapFinished);
+    QVERIFY(dock->showTab("static-map"));
+    QVERIFY(map->isRunning());
+    QCOMPARE(map->selectedModel(), QString("first"));
+    // Choosing another model in the list: the first's sweep is dropped for the second's.
+    dock->findChild<QListWidget*>()->setCurrentRow(1);
+    QCOMPARE(map->selectedModel(), QString("second"));
+    QVERIFY(map->isRunning());
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QCOMPARE(map->shownModel(), QString("second"));
+    // A new data set while another tab is shown: nothing runs until the map's tab is shown.
+    QVERIFY(dock->showTab("metrics"));
+    dock->setData(data.withMetadata("seed", "2"), "again.csv");
+    QVERIFY(!map->isRunning());
+    QVERIFY(dock->showTab("static-map"));
+    QVERIFY(map->isRunning());
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 60000);
+    QCOMPARE(map->shownModel(), QString("second"));
+    // Shown again with nothing changed: no new sweep.
+    QVERIFY(dock->showTab("metrics"));
+    QVERIFY(dock->showTab("static-map"));
+    QVERIFY(!map->isRunning());
+    // Destroyed while sweeping: the destructor cancels the sweep and waits for it.
+    dock->addModel("second", firstOrderArx(estimation, 0.3, 0.6, -0.1));  // replaced: swept anew
+    QVERIFY(map->isRunning());
+    dock.reset();
+    QCOMPARE(finished.count(), 2);
   }
 
   void trainedModelsJoinTheDockInTheWindow() {

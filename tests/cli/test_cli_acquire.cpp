@@ -9,6 +9,7 @@
 #include "cli/cli_runner.h"
 #include "io/csv.h"
 #include "io/project_store.h"
+#include "plant/actuator.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -38,6 +39,12 @@ class TestCliAcquire : public QObject {
     QCOMPARE(d->inputs().front().unit, std::string("counts"));
     QCOMPARE(d->outputs().front().unit, std::string("rev/min"));
     QVERIFY(d->metadata().count("source"));
+    // Issue 19: the record carries the plant's actuator (the D/A's counts, at rest at 0), so
+    // that a model of it runs with the same limits as the simulator.
+    QCOMPARE(d->metadata().at("actuator.min"), std::string("-2048"));
+    QCOMPARE(d->metadata().at("actuator.max"), std::string("2047"));
+    QCOMPARE(d->metadata().at("actuator.rest"), std::string("0"));
+    QVERIFY(actuatorOf(*d) == (Actuator{-2048.0, 2047.0, 0.0}));
     QVERIFY(d->y().minCoeff() >= 0.0);
     QVERIFY2(d->y().maxCoeff() <= 380.0 * 1.15, qPrintable(QString::number(d->y().maxCoeff())));
   }
@@ -124,6 +131,7 @@ class TestCliAcquire : public QObject {
     QCOMPARE(s.data.y(), fromCsv->y());
     QCOMPARE(s.data.outputs()[0].unit, std::string("rev/min"));
     QCOMPARE(s.data.metadata().at("plant"), std::string("sim:low"));
+    QVERIFY(actuatorOf(s.data) == (Actuator{-2048.0, 2047.0, 0.0}));  // issue 19
   }
 
   // kill -9 in the middle of a paced acquisition into a project: every row committed before

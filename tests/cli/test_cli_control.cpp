@@ -16,6 +16,7 @@
 #include "io/csv.h"
 #include "io/model_json.h"
 #include "model/arx.h"
+#include "plant/actuator.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -150,14 +151,18 @@ class TestCliControl : public QObject {
              head.left(400).constData());
   }
 
+  // The study's 33 % limit was of the travel its model was trained on: -850 .. -650 counts from
+  // rest at -650, i.e. -716 .. -650. Since issue 19 a model plant has the actuator of the plant
+  // its data came from (the D/A's -2048 .. 2047 counts at rest 0), where 33 % is -676 .. 675,
+  // inside the motor's dead band; so the scenario is given here in counts.
   void studyScenario() {
     double overshoot[2] = {0, 0};
     int i = 0;
     for (const char* mode : {"none", "clamp"}) {
       const QString out = dir_.filePath(QString("pi_%1.csv").arg(mode));
       Run r = runCli({"control", "--plant", model_, "--kp", "-0.5", "--ki", "-3", "--setpoint",
-                      "200", "--limit", "33%", "--anti-windup", mode, "--duration", "20", "--json",
-                      "--out", out});
+                      "200", "--limit", "-716:-650", "--anti-windup", mode, "--duration", "20",
+                      "--json", "--out", out});
       QVERIFY2(r.exitCode == 0, r.err.constData());
       const QJsonObject o = QJsonDocument::fromJson(r.out).object();
       for (const char* key :
@@ -166,8 +171,7 @@ class TestCliControl : public QObject {
         QVERIFY2(o[key].isDouble(), key);
       QCOMPARE(o["kp"].toDouble(), -0.5);
       QCOMPARE(o["ki"].toDouble(), -3.0);
-      // 33 % of the model's actuator travel (its training range -850 .. -650) from rest (-650).
-      QCOMPARE(o["u_min"].toDouble(), -650.0 - 0.33 * 200.0);
+      QCOMPARE(o["u_min"].toDouble(), -716.0);
       QCOMPARE(o["u_max"].toDouble(), -650.0);
       QVERIFY(!QFile::exists(out + ".partial"));
 
@@ -200,6 +204,75 @@ class TestCliControl : public QObject {
     // The study: 44 % without anti-windup, 11 % with it.
     QVERIFY2(overshoot[0] > 30.0, qPrintable(QString::number(overshoot[0])));
     QVERIFY2(overshoot[1] < 0.5 * overshoot[0], qPrintable(QString::number(overshoot[1])));
+  }
+
+  // Issue 19, one actuator: a record acquired from sim:low carries the simulator's actuator, a
+  // model trained on it keeps it, and "33%" resolves to the same counts on the simulator and on
+  // the model -- also in the files they write. A model file without an actuator (older files)
+  // keeps the input range it was trained on; a malformed one is refused, naming the field.
+  void theSameLimitOnTheSimulatorAndOnAModelOfIt() {
+    Result<TimeSeries> record = readCsv(data_);
+    QVERIFY(record.ok());
+    QVERIFY(actuatorOf(*record) == (Actuator{-2048.0, 2047.0, 0.0}));
+    QFile file(model_);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QJsonObject model = QJsonDocument::fromJson(file.readAll()).object();
+    file.close();
+    const QJsonObject actuator = model["data"].toObject()["actuator"].toObject();
+    QCOMPARE(actuator["min"].toDouble(), -2048.0);
+    QCOMPARE(actuator["max"].toDouble(), 2047.0);
+    QCOMPARE(actuator["rest"].toDouble(), 0.0);
+
+    const auto limits = [this](const QString& plant, const QString& name) {
+      const QString out = dir_.filePath(name);
+      const Run r = runCli({"control", "--plant", plant, "--kp", "-0.5", "--ki", "-3", "--setpoint",
+                            "200", "--limit", "33%", "--duration", "2", "--json", "--out", out});
+      if (r.exitCode != 0) qWarning("%s", r.err.constData());
+      const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+      return std::pair{o["u_min"].toDouble(NAN), o["u_max"].toDouble(NAN)};
+    };
+    const auto onSim = limits("sim:low", "limit_sim.csv");
+    const auto onModel = limits(model_, "limit_model.csv");
+    // 33 % of the travel from rest 0 to either end of -2048 .. 2047.
+    QCOMPARE(onSim.first, 0.0 - 0.33 * 2048.0);
+    QCOMPARE(onSim.second, 0.33 * 2047.0);
+    QCOMPARE(onModel.first, onSim.first);
+    QCOMPARE(onModel.second, onSim.second);
+    // control's file carries the plant's actuator too: a model plant's is the simulator's.
+    CsvReadOptions columns;
+    columns.inputColumns = {"r"};
+    columns.outputColumns = {"y", "u", "u_unsat"};
+    Result<TimeSeries> run = readCsv(dir_.filePath("limit_model.csv"), columns);
+    QVERIFY2(run.ok(), run.ok() ? "" : run.message().c_str());
+    QVERIFY(actuatorOf(*run) == (Actuator{-2048.0, 2047.0, 0.0}));
+
+    // Without data.actuator: the training input range, -850 .. -650 at rest at -650.
+    const auto write = [this](const QString& name, const QJsonObject& o) {
+      QFile f(dir_.filePath(name));
+      if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(name));
+      f.write(QJsonDocument(o).toJson());
+      return dir_.filePath(name);
+    };
+    QJsonObject data = model["data"].toObject();
+    data.remove("actuator");
+    QJsonObject old = model;
+    old["data"] = data;
+    const auto onOld = limits(write("no_actuator.json", old), "limit_old.csv");
+    QCOMPARE(onOld.first, -650.0 - 0.33 * 200.0);
+    QCOMPARE(onOld.second, -650.0);
+
+    // A malformed actuator: refused before anything runs, naming the file and the field.
+    data["actuator"] = QJsonObject{{"min", -2048}, {"max", 2047}, {"rest", 3000}};
+    QJsonObject bad = model;
+    bad["data"] = data;
+    const QString badFile = write("bad_actuator.json", bad);
+    const QString out = dir_.filePath("bad.csv");
+    const Run r = runCli({"control", "--plant", badFile, "--kp", "-0.5", "--ki", "-3", "--setpoint",
+                          "200", "--duration", "2", "--out", out});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("bad_actuator.json") && r.err.contains("data.actuator.rest"),
+             r.err.constData());
+    QVERIFY(!QFile::exists(out));
   }
 
   void autoTuneOnTheSimulator() {

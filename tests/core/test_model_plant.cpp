@@ -3,18 +3,27 @@
 // point for every model kind, the default ranges, seeded noise, and the errors a user can cause.
 
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/random.h"
 #include "model/arx.h"
+#include "plant/actuator.h"
+#include "plant/air_motor.h"
 #include "plant/model_plant.h"
 #include "support/dense_truth.h"
 #include "test_models.h"
 #include "test_support.h"
 
+using airmotor::Actuator;
+using airmotor::AirMotor;
 using airmotor::ArxModel;
 using airmotor::Model;
 using airmotor::ModelPlant;
@@ -81,6 +90,10 @@ class TestModelPlant : public QObject {
   void noiseIsSeeded();
   void setTsOnlyAtTheModelsSampleTime();
   void rejectsWhatCannotRun();
+  void aRecordCarriesItsPlantsActuator();
+  void malformedActuatorsNameTheKey_data();
+  void malformedActuatorsNameTheKey();
+  void theRecordedActuatorIsTheModelPlantsRange();
 };
 
 // y(k+1) = 0.5 y(k) - 0.2 y(k-1) + 0.8 u(k) + 0.3 u(k-1) + 0.1 (nk = 1): step(u(k)) returns
@@ -339,6 +352,126 @@ void TestModelPlant::rejectsWhatCannotRun() {
   QVERIFY2(given.ok(), given.ok() ? "" : given.message().c_str());
   QCOMPARE(given->modelInputMax(), 6.0);
   QVERIFY(std::isfinite(given->output().min) && given->output().min < given->output().max);
+}
+
+// Issue 19: a record made from a plant carries the plant's actuator (range and rest, written
+// exactly), and keeps it through slicing; a record without one has none.
+void TestModelPlant::aRecordCarriesItsPlantsActuator() {
+  const AirMotor motor = AirMotor::fromPreset("low").value();
+  QVERIFY(airmotor::actuatorOf(motor) == (Actuator{-2048.0, 2047.0, 0.0}));
+  Random random(5);
+  const TimeSeries data = plantRecord(random, 100, 1);
+  QVERIFY(!airmotor::actuatorOf(data));
+  const TimeSeries recorded = airmotor::withActuatorOf(data, motor);
+  QCOMPARE(recorded.metadata().at("actuator.min"), std::string("-2048"));
+  QCOMPARE(recorded.metadata().at("actuator.max"), std::string("2047"));
+  QCOMPARE(recorded.metadata().at("actuator.rest"), std::string("0"));
+  QVERIFY(airmotor::actuatorOf(recorded.slice(50, 20)) == (Actuator{-2048.0, 2047.0, 0.0}));
+  // Shortest round trip: 0.1 is written "0.1" and reads back as the same double.
+  const Actuator odd{-1.0 / 3.0, 0.1, 0.1};
+  const TimeSeries exact = airmotor::withActuator(data, odd);
+  QCOMPARE(exact.metadata().at("actuator.max"), std::string("0.1"));
+  QVERIFY(airmotor::actuatorOf(exact) == odd);
+}
+
+void TestModelPlant::malformedActuatorsNameTheKey_data() {
+  QTest::addColumn<QString>("min");
+  QTest::addColumn<QString>("max");
+  QTest::addColumn<QString>("rest");
+  QTest::addColumn<QString>("key");
+  QTest::addColumn<QString>("what");
+  // An empty cell leaves the key out.
+  QTest::newRow("rest missing") << "-1"
+                                << "1"
+                                << ""
+                                << "actuator.rest"
+                                << "is missing";
+  QTest::newRow("min missing") << ""
+                               << "1"
+                               << "0"
+                               << "actuator.min"
+                               << "is missing";
+  QTest::newRow("not a number") << "-1"
+                                << "one"
+                                << "0"
+                                << "actuator.max"
+                                << "'one' is not a finite number";
+  QTest::newRow("trailing text") << "-1"
+                                 << "1V"
+                                 << "0"
+                                 << "actuator.max"
+                                 << "'1V'";
+  QTest::newRow("nan") << "nan"
+                       << "1"
+                       << "0"
+                       << "actuator.min"
+                       << "not a finite number";
+  QTest::newRow("infinite") << "-1"
+                            << "inf"
+                            << "0"
+                            << "actuator.max"
+                            << "not a finite number";
+  QTest::newRow("min = max") << "1"
+                             << "1"
+                             << "1"
+                             << "actuator.min"
+                             << "must lie below";
+  QTest::newRow("rest outside") << "-1"
+                                << "1"
+                                << "1.5"
+                                << "actuator.rest"
+                                << "actuator.rest 1.5 lies outside [-1, 1]";
+}
+
+void TestModelPlant::malformedActuatorsNameTheKey() {
+  QFETCH(QString, min);
+  QFETCH(QString, max);
+  QFETCH(QString, rest);
+  QFETCH(QString, key);
+  QFETCH(QString, what);
+  std::map<std::string, std::string> metadata{{"source", "test"}};
+  for (auto [name, value] :
+       {std::pair{"actuator.min", min}, {"actuator.max", max}, {"actuator.rest", rest}})
+    if (!value.isEmpty()) metadata[name] = value.toStdString();
+  std::string faulty;
+  Result<std::optional<Actuator>> a = airmotor::readActuator(metadata, &faulty);
+  QVERIFY(!a.ok());
+  QCOMPARE(QString::fromStdString(faulty), key);
+  QVERIFY2(QString::fromStdString(a.message()).contains(what), a.message().c_str());
+  QVERIFY2(QString::fromStdString(a.message()).contains(key), a.message().c_str());
+  // A record with such metadata has no actuator (the file readers refuse it before).
+  TimeSeries series;
+  for (const auto& [k, v] : metadata)
+    series = series.withMetadata(k, v);
+  QVERIFY(!airmotor::actuatorOf(series));
+}
+
+// With the recorded actuator a model plant has the plant's range and rest, whatever its training
+// range; the model still sees only its training range (u clipped to it). Without one, the
+// training range is the actuator (the behaviour of older model files).
+void TestModelPlant::theRecordedActuatorIsTheModelPlantsRange() {
+  Random random(8);
+  const TimeSeries data = plantRecord(random, 300, 1, 1.0, 5.0);
+  const NarxStructure s{2, 2, 1, 1};
+  const double lo = data.u().minCoeff(), hi = data.u().maxCoeff();
+  for (Kind kind : {Kind::Mlp, Kind::Arx, Kind::Anfis}) {
+    ModelPlantOptions recorded;
+    recorded.setActuator({-10.0, 10.0, 0.0});
+    ModelPlant a = makePlant(makeModel(kind, s, data, 1, 0.5), recorded);
+    QCOMPARE(a.input().min, -10.0);
+    QCOMPARE(a.input().max, 10.0);
+    QCOMPARE(a.safeInput(), 0.0);
+    QCOMPARE(a.modelInputMin(), lo);
+    QCOMPARE(a.modelInputMax(), hi);
+    ModelPlant b = makePlant(makeModel(kind, s, data, 1, 0.5));
+    QCOMPARE(b.input().min, lo);
+    QCOMPARE(b.input().max, hi);
+    QCOMPARE(b.safeInput(), lo);  // the end of the training range nearest to zero
+    // At rest a holds 0, clipped to the training range: b's rest at lo.
+    QCOMPARE(a.restOutput(), b.restOutput());
+    for (double u : {7.0, 3.0, -9.0, 2.0})
+      QCOMPARE(a.step(u), b.step(std::clamp(u, lo, hi)));
+  }
 }
 
 QTEST_APPLESS_MAIN(TestModelPlant)

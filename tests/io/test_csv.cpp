@@ -9,6 +9,7 @@
 #include <random>
 
 #include "io/csv.h"
+#include "plant/actuator.h"
 #include "test_support.h"
 
 using airmotor::test::vec;
@@ -179,6 +180,21 @@ void TestCsv::badFiles_data() {
       {"t0 with unit", "# source=x\n# t0=1.5s\nu,y\n0,1\n", 2, "", "'# t0=1.5s'"},
       {"metadata key twice", "# ts=1\n# ts=2\nu,y\n0,1\n", 2, "", "first on line 1"},
       {"metadata without key", "# =2\nu,y\n0,1\n", 1, "", "no key"},
+      // The actuator a record was made with (issue 19): all three keys, finite, consistent.
+      {"actuator not a number",
+       "# ts=1\n# actuator.min=low\n# actuator.max=1\n# actuator.rest=0\nu,y\n0,1\n", 2, "",
+       "metadata 'actuator.min': 'low' is not a finite number"},
+      {"actuator infinite",
+       "# ts=1\n# actuator.min=-1\n# actuator.max=inf\n# actuator.rest=0\nu,y\n0,1\n", 3, "",
+       "metadata 'actuator.max': 'inf' is not a finite number"},
+      {"actuator incomplete", "# ts=1\n# actuator.max=1\n# actuator.rest=0\nu,y\n0,1\n", 2, "",
+       "metadata 'actuator.min' is missing"},
+      {"actuator min above max",
+       "# ts=1\n# actuator.min=2\n# actuator.max=1\n# actuator.rest=1\nu,y\n0,1\n", 2, "",
+       "actuator.min 2 must lie below actuator.max 1"},
+      {"actuator rest outside",
+       "# ts=1\n# actuator.min=-1\n# actuator.max=1\n# actuator.rest=2\nu,y\n0,1\n", 4, "",
+       "actuator.rest 2 lies outside [-1, 1]"},
       // Physical line numbers count BOM-prefixed, CRLF, metadata and blank lines.
       {"physical line numbers", "\xEF\xBB\xBF# ts=1\r\n# source=rig\r\n\r\nu,y\r\n1,2\r\n3,x\r\n",
        6, "y", "'x'"},
@@ -571,7 +587,10 @@ void TestCsv::roundTripExact() {
   Result<TimeSeries> made = TimeSeries::create(0.1, {{"u_V", "V", normal}, {"valve", "", small}},
                                                {{"speed", "rev/min", bits}}, 12.3);
   QVERIFY(made.ok());
-  const TimeSeries series = made->withMetadata("source", "sim, seed 7").withMetadata("note", "a=b");
+  // With an actuator (issue 19), whose values must come back exactly as well.
+  const TimeSeries series =
+      withActuator(made->withMetadata("source", "sim, seed 7").withMetadata("note", "a=b"),
+                   Actuator{-2048.0, 2047.0, 0.1});
 
   QTemporaryDir dir;
   const QString path = dir.filePath("round.csv");
@@ -592,6 +611,7 @@ void TestCsv::roundTripExact() {
   QVERIFY(sameBits(back->t0(), series.t0()));
   QCOMPARE(back->size(), n);
   QCOMPARE(back->metadata(), series.metadata());
+  QVERIFY(actuatorOf(*back) == (Actuator{-2048.0, 2047.0, 0.1}));
   for (std::size_t i = 0; i < 2; ++i) {
     QCOMPARE(back->inputs()[i].name, series.inputs()[i].name);
     QCOMPARE(back->inputs()[i].unit, series.inputs()[i].unit);

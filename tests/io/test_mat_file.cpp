@@ -23,6 +23,7 @@
 
 #include "io/csv.h"
 #include "io/mat_file.h"
+#include "plant/actuator.h"
 
 using namespace airmotor;
 
@@ -276,8 +277,10 @@ class TestMatFile : public QObject {
   void scipyReadsOurFile() {
     if (!haveScipy_) QSKIP("scipy is not installed for /usr/bin/python3");
     QFETCH(bool, compress);
-    // A metadata key that is not a MATLAB name is written as one.
-    const TimeSeries series = awkwardSeries(2.5).withMetadata("odd key!", "x");
+    // A metadata key that is not a MATLAB name is written as one; the actuator's (issue 19)
+    // come back under their own names.
+    const TimeSeries series =
+        withActuator(awkwardSeries(2.5).withMetadata("odd key!", "x"), {-2048.0, 2047.0, 0.0});
     const QString path = dir_.filePath(compress ? "ours_z.mat" : "ours.mat");
     MatWriteOptions options;
     options.compress = compress;
@@ -308,7 +311,10 @@ class TestMatFile : public QObject {
     QCOMPARE(vars.at("units").fields,
              (QJsonObject{
                  {"u", QString::fromUtf8("\xC2\xB5V")}, {"u2_bar", "bar"}, {"y_rpm", "rev/min"}}));
-    QCOMPARE(vars.at("metadata").fields, (QJsonObject{{"odd_key_", "x"},
+    QCOMPARE(vars.at("metadata").fields, (QJsonObject{{"actuator_max", "2047"},
+                                                      {"actuator_min", "-2048"},
+                                                      {"actuator_rest", "0"},
+                                                      {"odd_key_", "x"},
                                                       {"plant", "sim:low"},
                                                       {"source", "airmotor acquire --out d.csv"}}));
 
@@ -318,6 +324,7 @@ class TestMatFile : public QObject {
     compareSeries(series, *back, false);
     QCOMPARE(back->metadata().at("odd_key_"), std::string("x"));
     QCOMPARE(back->metadata().at("plant"), std::string("sim:low"));
+    QVERIFY(actuatorOf(*back) == (Actuator{-2048.0, 2047.0, 0.0}));
   }
 
   // (c) v7.3 (HDF5), which scipy cannot read: our reader gives back the same bits.
@@ -339,10 +346,12 @@ class TestMatFile : public QObject {
     compareSeries(series, *back);
   }
 
-  // (d) CSV -> .mat -> TimeSeries, bit for bit, with a time column in ms.
+  // (d) CSV -> .mat -> TimeSeries, bit for bit, with a time column in ms; the metadata too,
+  // the actuator's dotted keys included (issue 19).
   void csvRoundTrip() {
     std::string text =
-        "# ts=0.02\n# unit.speed_rpm=rev/min\n# plant=sim:low\ntime_ms,cmd_V,speed_rpm\n";
+        "# ts=0.02\n# unit.speed_rpm=rev/min\n# plant=sim:low\n# actuator.min=-10\n"
+        "# actuator.max=10\n# actuator.rest=0.1\ntime_ms,cmd_V,speed_rpm\n";
     for (int k = 0; k < 500; ++k) {
       std::array<char, 128> row{};
       std::snprintf(row.data(), row.size(), "%d,%.17g,%.17g\n", 1000 + 20 * k,
@@ -361,7 +370,25 @@ class TestMatFile : public QObject {
     QCOMPARE(mat->inputs()[0].unit, std::string("V"));
     QCOMPARE(mat->outputs()[0].unit, std::string("rev/min"));
     QCOMPARE(mat->metadata().at("plant"), std::string("sim:low"));
+    QVERIFY(actuatorOf(*mat) == (Actuator{-10.0, 10.0, 0.1}));
     QVERIFY(sameBits(mat->t0(), 1.0));
+  }
+
+  // A malformed actuator in the struct metadata is refused, naming the field MATLAB shows.
+  void aMalformedActuatorIsRefused() {
+    const TimeSeries series = awkwardSeries(0.0)
+                                  .withMetadata("actuator.min", "5")
+                                  .withMetadata("actuator.max", "1")
+                                  .withMetadata("actuator.rest", "1");
+    const QString path = dir_.filePath("bad_actuator.mat");
+    QVERIFY(writeMat(path, series).ok());
+    Result<TimeSeries> r = readMat(path, columns({"u"}, {"y_rpm"}));
+    QVERIFY(!r.ok());
+    QVERIFY2(r.message().rfind(path.toStdString() + ": variable 'metadata', field 'actuator_min'",
+                               0) == 0,
+             r.message().c_str());
+    QVERIFY2(r.message().find("actuator.min 5 must lie below actuator.max 1") != std::string::npos,
+             r.message().c_str());
   }
 
   // A channel called t: the time vector becomes t_s and t0 is kept in a scalar, as a CSV file

@@ -1,4 +1,6 @@
 // Model files (io/model_json.h): a saved and reloaded model predicts bit for bit the same.
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -113,6 +115,62 @@ class TestModelJson : public QObject {
     QVERIFY(!bad.ok());
     QVERIFY2(bad.message().find("data.coverage.inputs[0]") != std::string::npos,
              bad.message().c_str());
+  }
+
+  // Issue 19: the actuator of the plant the record came from travels with the model, under
+  // data.actuator; a record without one gives a model without one, as older files are.
+  void theDataBlockKeepsTheActuator() {
+    const TimeSeries data = withActuator(record(300, 1), Actuator{-2048.0, 2047.0, 0.5});
+    std::unique_ptr<Model> model = makeModel("arx", data);
+    const ModelData meta = modelDataOf(data.slice(0, 150));  // the estimation part keeps it
+    QVERIFY(meta.actuator == (Actuator{-2048.0, 2047.0, 0.5}));
+    const QByteArray json = modelToJson(*model, nullptr, &meta);
+    const QJsonObject written =
+        QJsonDocument::fromJson(json).object()["data"].toObject()["actuator"].toObject();
+    QCOMPARE(written.keys(), QStringList({"max", "min", "rest"}));
+    QCOMPARE(written["min"].toDouble(), -2048.0);
+    QCOMPARE(written["max"].toDouble(), 2047.0);
+    QCOMPARE(written["rest"].toDouble(), 0.5);
+    Result<ModelData> back = modelDataFromJson(json, "m.json");
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QVERIFY(back->actuator == meta.actuator);
+
+    const ModelData none = modelDataOf(record(300, 1));
+    QVERIFY(!none.actuator);
+    const QByteArray plain = modelToJson(*model, nullptr, &none);
+    QVERIFY(!QJsonDocument::fromJson(plain).object()["data"].toObject().contains("actuator"));
+    Result<ModelData> old = modelDataFromJson(plain, "m.json");
+    QVERIFY(old.ok());
+    QVERIFY(!old->actuator);
+  }
+
+  void aBadActuatorNamesTheField_data() {
+    QTest::addColumn<QByteArray>("actuator");
+    QTest::addColumn<QString>("field");
+    QTest::newRow("not an object") << QByteArray("[0, 1, 0]") << "'data.actuator'";
+    QTest::newRow("min missing") << QByteArray(R"({"max": 1, "rest": 0})")
+                                 << "'data.actuator.min' must be a finite number";
+    QTest::newRow("max a string") << QByteArray(R"({"min": 0, "max": "1", "rest": 0})")
+                                  << "'data.actuator.max' must be a finite number";
+    QTest::newRow("rest NaN as text") << QByteArray(R"({"min": 0, "max": 1, "rest": "nan"})")
+                                      << "'data.actuator.rest' must be a finite number";
+    QTest::newRow("min = max") << QByteArray(R"({"min": 1, "max": 1, "rest": 1})")
+                               << "'data.actuator.min' must be below 'data.actuator.max'";
+    QTest::newRow("min > max") << QByteArray(R"({"min": 2, "max": 1, "rest": 1})")
+                               << "'data.actuator.min' must be below";
+    QTest::newRow("rest above") << QByteArray(R"({"min": -2048, "max": 2047, "rest": 3000})")
+                                << "'data.actuator.rest' 3000 must lie in [min, max]";
+    QTest::newRow("rest below") << QByteArray(R"({"min": -2048, "max": 2047, "rest": -2049})")
+                                << "'data.actuator.rest' -2049";
+  }
+  void aBadActuatorNamesTheField() {
+    QFETCH(QByteArray, actuator);
+    QFETCH(QString, field);
+    const QByteArray json = R"({"data": {"ts": 0.055, "actuator": )" + actuator + "}}";
+    Result<ModelData> d = modelDataFromJson(json, "motor.json");
+    QVERIFY(!d.ok());
+    QVERIFY2(d.message().rfind("motor.json: ", 0) == 0, d.message().c_str());
+    QVERIFY2(QString::fromStdString(d.message()).contains(field), d.message().c_str());
   }
 
   void badFilesNameTheField_data() {

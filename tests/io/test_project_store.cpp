@@ -17,6 +17,7 @@
 
 #include "io/project_recorder.h"
 #include "io/project_store.h"
+#include "plant/actuator.h"
 
 using namespace airmotor;
 
@@ -84,7 +85,9 @@ QByteArray fileHash(const QString& path) {
 ProjectContents everyKind() {
   ProjectContents c;
   c.name = "lab 3";
-  c.dataSets.push_back({"prbs low", randomSeries(1, 10'000, 0.055, 0.0, 1), true});
+  // A record made from a plant carries its actuator (issue 19).
+  c.dataSets.push_back(
+      {"prbs low", withActuator(randomSeries(1, 10'000, 0.055, 0.0, 1), {-2048, 2047, 0}), true});
   c.dataSets.push_back({"two inputs", randomSeries(2, 4097, 0.01, 12.5, 2), true});
   c.dataSets.push_back({"empty", randomSeries(1, 0, 0.1, 0.0, 3), true});
   c.dataSets.push_back({"interrupted", randomSeries(1, 77, 0.055, 0.0, 4), false});
@@ -129,6 +132,7 @@ class TestProjectStore : public QObject {
       }
     };
     sameSeries(read->dataSets, saved.dataSets);
+    QVERIFY(actuatorOf(read->dataSets[0].data) == (Actuator{-2048.0, 2047.0, 0.0}));
     sameSeries(read->controlRuns, saved.controlRuns);
     QCOMPARE(read->models.size(), saved.models.size());
     for (std::size_t i = 0; i < saved.models.size(); ++i) {

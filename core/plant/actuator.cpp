@@ -1,0 +1,88 @@
+#include "plant/actuator.h"
+
+#include <charconv>
+#include <cmath>
+#include <utility>
+
+#include "common/numbers.h"
+
+namespace airmotor {
+
+namespace {
+
+// What is wrong with `a`, and the key of the field at fault; an empty message when it is valid.
+std::pair<const char*, std::string> problem(const Actuator& a) {
+  for (auto [key, value] :
+       {std::pair{kActuatorMinKey, a.min}, {kActuatorMaxKey, a.max}, {kActuatorRestKey, a.rest}}) {
+    if (!std::isfinite(value)) return {key, std::string(key) + " must be a finite number"};
+  }
+  if (!(a.min < a.max))
+    return {kActuatorMinKey, std::string(kActuatorMinKey) + " " + shortestNumber(a.min) +
+                                 " must lie below " + kActuatorMaxKey + " " +
+                                 shortestNumber(a.max)};
+  if (a.rest < a.min || a.rest > a.max)
+    return {kActuatorRestKey, std::string(kActuatorRestKey) + " " + shortestNumber(a.rest) +
+                                  " lies outside [" + shortestNumber(a.min) + ", " +
+                                  shortestNumber(a.max) + "]"};
+  return {nullptr, {}};
+}
+
+}  // namespace
+
+Actuator actuatorOf(const Plant& plant) {
+  const SignalInfo in = plant.input();
+  return {in.min, in.max, plant.safeInput()};
+}
+
+TimeSeries withActuator(const TimeSeries& record, const Actuator& actuator) {
+  return record.withMetadata(kActuatorMinKey, shortestNumber(actuator.min))
+      .withMetadata(kActuatorMaxKey, shortestNumber(actuator.max))
+      .withMetadata(kActuatorRestKey, shortestNumber(actuator.rest));
+}
+
+TimeSeries withActuatorOf(const TimeSeries& record, const Plant& plant) {
+  return withActuator(record, actuatorOf(plant));
+}
+
+Result<std::optional<Actuator>> readActuator(const std::map<std::string, std::string>& metadata,
+                                             std::string* faultyKey) {
+  const auto fail = [faultyKey](const char* key, const std::string& what) {
+    if (faultyKey) *faultyKey = key;
+    return Error{std::string("metadata '") + key + "'" + what};
+  };
+  Actuator a;
+  int found = 0;
+  const char* missing = nullptr;
+  for (auto [key, target] : {std::pair{kActuatorMinKey, &a.min},
+                             {kActuatorMaxKey, &a.max},
+                             {kActuatorRestKey, &a.rest}}) {
+    const auto it = metadata.find(key);
+    if (it == metadata.end()) {
+      if (!missing) missing = key;
+      continue;
+    }
+    ++found;
+    const std::string& text = it->second;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, *target);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(*target))
+      return fail(key, ": '" + text +
+                           "' is not a finite number (the actuator's value in the input's unit)");
+  }
+  if (found == 0) return std::optional<Actuator>();
+  if (missing)
+    return fail(missing, std::string(" is missing: ") + kActuatorMinKey + ", " + kActuatorMaxKey +
+                             " and " + kActuatorRestKey + " go together");
+  if (auto [key, what] = problem(a); !what.empty()) {
+    if (faultyKey) *faultyKey = key;
+    return Error{"metadata: " + what};
+  }
+  return std::optional<Actuator>(a);
+}
+
+std::optional<Actuator> actuatorOf(const TimeSeries& record) {
+  Result<std::optional<Actuator>> a = readActuator(record.metadata());
+  return a ? *a : std::nullopt;
+}
+
+}  // namespace airmotor
