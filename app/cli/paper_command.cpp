@@ -31,6 +31,7 @@
 #include "io/plant_spec.h"
 #include "io/step_metrics_json.h"
 #include "io/validation_json.h"
+#include "plant/actuator.h"
 #include "plant/sample_loop.h"
 #include "signal/split.h"
 #include "train/fit.h"
@@ -47,7 +48,8 @@ deterministic for a seed: a PRBS record of the simulated air motor in the low-sp
 tansig, Levenberg-Marquardt, 500 epochs), the Elman network (15, 500 epochs, early stopping on
 the last quarter of the estimation half) and ANFIS (2 gbell MFs per regressor, hybrid, 100
 epochs); OSA and MPO validation with the five correlation tests; Table 2 (ITAE, IAE, ISE, SSE,
-MSE); the PI loop (Kp -0.5, Ki -3, setpoint 200 rev/min, 33 % limit, 20 s) on the ANFIS model
+MSE); the PI loop (Kp -0.5, Ki -3, setpoint 200 rev/min, the study's 33 % limit of the
+-850 .. -650 travel, -716 .. -650 counts, 20 s) on the ANFIS model
 without anti-windup and with clamping; the report and every figure.
   --out DIR   where everything goes (created): data.csv, mlp.json, elman.json, anfis.json,
               MODEL_validation.json, MODEL_residuals.csv, table2.csv, pi_none.csv,
@@ -315,7 +317,8 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
                  Eigen::Map<Eigen::VectorXd>(ys.data(), Eigen::Index(ys.size())));
   if (!layout) return failure(layout.message());
   study.preset = *preset;
-  study.record = layout->withMetadata("plant", plantSpec)
+  study.record = withActuatorOf(*layout, **sim)
+                     .withMetadata("plant", plantSpec)
                      .withMetadata("signal", "prbs")
                      .withMetadata("seed", std::to_string(seed))
                      .withMetadata("source", "airmotor paper --seed " + std::to_string(seed));
@@ -431,7 +434,8 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
 
   // ---- 3. PI control on the ANFIS model as the plant ---------------------------------------
-  progress("PI control on the ANFIS model: Kp -0.5, Ki -3, setpoint 200 rev/min, limit 33 %");
+  progress("PI control on the ANFIS model: Kp -0.5, Ki -3, setpoint 200 rev/min, limit " +
+           std::string(kLimit) + " counts");
   study.runs.push_back(
       {AntiWindup::None, QStringLiteral("without anti-windup"), QStringLiteral("pi_none.csv"), {}});
   study.runs.push_back({AntiWindup::Clamp,

@@ -331,7 +331,8 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
           "As in the study, the ANFIS model of the low-speed region served as the test bed: a "
           "PI controller (position form, Kp %1, Ki %2 per s; negative because the speed rises "
           "as the command falls) stepped the setpoint to %3 %4 from rest, with the control "
-          "signal limited to 33 % of the actuator's travel from rest (%5 .. %6 %7), for %8 s, "
+          "signal limited to 33 % of the travel the model was trained on, from rest at its end "
+          "nearest zero (%5 .. %6 %7), for %8 s, "
           "once without anti-windup and once with it (conditional integration).")
           .arg(kKp)
           .arg(kKi)

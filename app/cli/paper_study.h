@@ -29,7 +29,10 @@ inline constexpr double kTs = 0.055;        // s
 inline constexpr double kDuration = 110.0;  // s of PRBS record
 inline constexpr int kClock = 5;            // samples per PRBS bit
 inline constexpr double kKp = -0.5, kKi = -3.0, kSetpoint = 200.0, kRunSeconds = 20.0;
-inline constexpr const char* kLimit = "33%";
+/// The study's 33 % limit, of the -850 .. -650 travel its model was trained on from rest at
+/// -650, in counts: the record carries the simulator's actuator (-2048 .. 2047, rest 0), on which
+/// "33%" would be -676 .. 675 counts, inside the motor's dead band (issue 19; docs/paper.md).
+inline constexpr const char* kLimit = "-716:-650";
 inline constexpr double kStudyOvershootNone = 44.0, kStudyOvershootWith = 11.0;  // %
 inline const QSize kFigure(640, 400);  // layout pixels of a figure
 
@@ -61,7 +64,7 @@ struct StudyRun {
   DataSplit split;                 ///< its estimation and test halves
   std::vector<Identified> models;  ///< mlp, elman, anfis
   std::vector<ControlRun> runs;    ///< without anti-windup, with it
-  InputRange limits;               ///< the 33 % limit in the model's input units
+  InputRange limits;               ///< the study's 33 % limit (kLimit), in counts
   SignalInfo plantInput, plantOutput;
 };
 

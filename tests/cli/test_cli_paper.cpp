@@ -301,8 +301,8 @@ class TestCliPaper : public QObject {
 
       const Run r =
           runCli({"control", "--plant", dir.filePath("anfis.json"), "--kp", "-0.5", "--ki", "-3",
-                  "--setpoint", "200", "--limit", "33%", "--anti-windup", mode, "--duration", "20",
-                  "--json", "--out", dir.filePath(QString("check_%1.csv").arg(mode))});
+                  "--setpoint", "200", "--limit", "-716:-650", "--anti-windup", mode, "--duration",
+                  "20", "--json", "--out", dir.filePath(QString("check_%1.csv").arg(mode))});
       QVERIFY2(r.exitCode == 0, r.err.constData());
       const QJsonObject cli = QJsonDocument::fromJson(r.out).object();
       for (const char* key : {"overshoot_percent", "iae", "itae", "max_abs_u", "u_min", "u_max"})
