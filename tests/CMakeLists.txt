@@ -70,3 +70,12 @@ add_test(NAME clang_format
          COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${AIRMOTOR_CLANG_FORMAT}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 set_tests_properties(clang_format PROPERTIES LABELS "style")
+
+# The unity-build rule (cmake/unity_build.cmake) checked on every file at once, whatever the
+# batches are: no two files of one library may define the same file-local name.
+add_test(NAME unity_names COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py
+                                  ${PROJECT_SOURCE_DIR})
+set_tests_properties(unity_names PROPERTIES LABELS "style")
+add_test(NAME unity_names_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py --self-test)
+set_tests_properties(unity_names_self_test PROPERTIES LABELS "style")

@@ -3,28 +3,84 @@
 #include <QCoreApplication>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/commands.h"
 
 namespace {
 
-const char* kUsage =
-    R"(usage: airmotor COMMAND [OPTIONS]   (airmotor COMMAND --help for its options)
+using Run = int (*)(const std::vector<std::string>&, std::ostream&, std::ostream&);
 
-Commands:
-  excite    write an excitation signal (PRBS, APRBS, step, multisine) as CSV
-  acquire   run an excitation through the simulated air motor and record t,u,y
-  train     fit a NARX model (MLP, Elman, ARX, ANFIS) to a record and save it as JSON
-  search    fit every candidate structure (lags, hidden sizes), pick the best held-out free run
-  validate  OSA and free-run metrics and the five correlation tests of a model on a record
-  control   a PI step response (anti-windup, limits, auto-tuning) on the simulator or a model
-  export    write an ANFIS model as a MATLAB/Octave .fis file
-  paper     the study end to end: data, three models, validation, PI, report (PDF/HTML)
+struct Command {
+  const char* name;
+  const char* summary;  ///< one line of the top-level help
+  Run run;
+};
 
-Every command accepts --json (one JSON object on stdout). Exit codes: 0 success, 1 failure at
-run time (bad file, numerical failure), 2 usage error (unknown option, bad value).
-)";
+// Every command: the dispatch and the top-level help are made from this table, so that the help
+// cannot leave one out (issue 20).
+const Command kCommands[] = {
+    {"excite", "write an excitation signal (PRBS, multi-level PRBS, APRBS, step, multisine) as CSV",
+     airmotor::cli::runExcite},
+    {"acquire",
+     "run an excitation through the simulated air motor or a rig (Modbus TCP/RTU, Firmata) and "
+     "record t,u,y",
+     airmotor::cli::runAcquire},
+    {"train", "fit a NARX model (MLP, Elman, ARX, ANFIS) to a record and save it as JSON",
+     airmotor::cli::runTrain},
+    {"search",
+     "fit every candidate structure (lags, hidden sizes), pick the best free run over the "
+     "estimation part",
+     airmotor::cli::runSearch},
+    {"validate", "OSA and free-run metrics and the five correlation tests of a model on a record",
+     airmotor::cli::runValidate},
+    {"control",
+     "a PI step response (anti-windup, limits, auto-tuning) on the simulator, a model or a rig",
+     airmotor::cli::runControl},
+    {"export",
+     "write an ANFIS model as a MATLAB/Octave .fis file, a model as a C header (--c), or a data "
+     "set as a MATLAB .mat file (--data)",
+     airmotor::cli::runExport},
+    {"paper", "the study end to end: data, three models, validation, PI, report (PDF/HTML)",
+     airmotor::cli::runPaper},
+};
+
+// The top-level help: the table's commands, each summary wrapped at 96 columns under its name.
+std::string usage() {
+  std::string text =
+      "usage: airmotor COMMAND [OPTIONS]   (airmotor COMMAND --help for its "
+      "options)\n\nCommands:\n";
+  constexpr std::size_t kIndent = 12, kWidth = 96;
+  for (const Command& c : kCommands) {
+    std::string line = "  " + std::string(c.name);
+    line.resize(kIndent, ' ');
+    std::size_t column = kIndent;
+    std::string_view rest = c.summary;
+    while (!rest.empty()) {
+      const std::size_t space = rest.find(' ');
+      const std::string_view word = rest.substr(0, space);
+      if (column > kIndent && column + 1 + word.size() > kWidth) {
+        text += line + "\n";
+        line = std::string(kIndent, ' ');
+        column = kIndent;
+      }
+      if (column > kIndent) {
+        line += ' ';
+        ++column;
+      }
+      line += word;
+      column += word.size();
+      rest = space == std::string_view::npos ? std::string_view{} : rest.substr(space + 1);
+    }
+    text += line + "\n";
+  }
+  text +=
+      "\nEvery command accepts --json (one JSON object on stdout). Exit codes: 0 success, 1 "
+      "failure "
+      "at\nrun time (bad file, numerical failure), 2 usage error (unknown option, bad value).\n";
+  return text;
+}
 
 }  // namespace
 
@@ -39,22 +95,17 @@ int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    std::cerr << kUsage;
+    std::cerr << usage();
     return airmotor::cli::kUsage;
   }
   const std::string command = args.front();
   args.erase(args.begin());
   if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
+    std::cout << usage();
     return airmotor::cli::kSuccess;
   }
-  if (command == "excite") return airmotor::cli::runExcite(args, std::cout, std::cerr);
-  if (command == "acquire") return airmotor::cli::runAcquire(args, std::cout, std::cerr);
-  if (command == "train") return airmotor::cli::runTrain(args, std::cout, std::cerr);
-  if (command == "search") return airmotor::cli::runSearch(args, std::cout, std::cerr);
-  if (command == "validate") return airmotor::cli::runValidate(args, std::cout, std::cerr);
-  if (command == "control") return airmotor::cli::runControl(args, std::cout, std::cerr);
-  if (command == "export") return airmotor::cli::runExport(args, std::cout, std::cerr);
+  for (const Command& c : kCommands)
+    if (command == c.name) return c.run(args, std::cout, std::cerr);
   std::cerr << "airmotor: unknown command '" << command << "' (airmotor --help lists them)\n";
   return airmotor::cli::kUsage;
 }

@@ -72,10 +72,6 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-QString q(const std::string& s) {
-  return QString::fromStdString(s);
-}
-
 Identified named(std::string key, QString label, QString training) {
   Identified id;
   id.key = std::move(key);
@@ -84,7 +80,7 @@ Identified named(std::string key, QString label, QString training) {
   return id;
 }
 
-QJsonValue number(double v) {
+QJsonValue jsonNumber(double v) {
   return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
@@ -93,7 +89,7 @@ QJsonObject table2Entry(const ErrorMetrics& m) {
   return {{"itae", m.itae},   {"iae", m.iae},
           {"ise", m.ise},     {"sse", m.sse},
           {"mse", m.mse},     {"rmse", m.rmse},
-          {"n", double(m.n)}, {"fit_percent", number(m.fitPercent)}};
+          {"n", double(m.n)}, {"fit_percent", jsonNumber(m.fitPercent)}};
 }
 
 QJsonObject stepJson(const ClosedLoopRun& run, const InputRange& limits, AntiWindup mode) {

@@ -18,10 +18,6 @@
 namespace airmotor::cli::paper {
 namespace {
 
-QString q(const std::string& s) {
-  return QString::fromStdString(s);
-}
-
 std::vector<double> concat(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   std::vector<double> v(a.data(), a.data() + a.size());
   v.insert(v.end(), b.data(), b.data() + b.size());

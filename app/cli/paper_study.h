@@ -36,6 +36,11 @@ inline constexpr const char* kLimit = "-716:-650";
 inline constexpr double kStudyOvershootNone = 44.0, kStudyOvershootWith = 11.0;  // %
 inline const QSize kFigure(640, 400);  // layout pixels of a figure
 
+/// A std::string as a QString (UTF-8), for the paper's files and report.
+inline QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
 /// One trained and validated model.
 struct Identified {
   std::string key;   ///< "mlp", "elman", "anfis": its files' stem

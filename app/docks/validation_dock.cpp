@@ -36,11 +36,11 @@ namespace airmotor {
 namespace {
 
 // The table's numeric columns: header and the value of one prediction's metrics.
-struct Column {
+struct MetricColumn {
   const char* header;
   double (*value)(const PredictionValidation&);
 };
-const Column kColumns[] = {
+const MetricColumn kColumns[] = {
     {QT_TRANSLATE_NOOP("airmotor::ValidationDock", "ITAE"),
      [](const auto& p) { return p.metrics.itae; }},
     {QT_TRANSLATE_NOOP("airmotor::ValidationDock", "IAE"),
@@ -157,7 +157,7 @@ ValidationDock::ValidationDock(QWidget* parent)
   auto* metricsLayout = new QVBoxLayout(metrics);
   metricsLayout->setContentsMargins(0, 0, 0, 0);
   QStringList headers{tr("Model"), tr("Part"), tr("Prediction")};
-  for (const Column& c : kColumns)
+  for (const MetricColumn& c : kColumns)
     headers << tr(c.header);
   headers << tr("Tests passed");
   table_->setColumnCount(int(headers.size()));
@@ -466,7 +466,7 @@ void ValidationDock::fillTable() {
       table_->setItem(row, 2, new QTableWidgetItem(tr(r.kind)));
       int column = kLeadColumns;
       const double nan = std::numeric_limits<double>::quiet_NaN();
-      for (const Column& c : kColumns)
+      for (const MetricColumn& c : kColumns)
         table_->setItem(row, column++, new NumberItem(r.p->ok() ? c.value(*r.p) : nan));
       int passed = 0;
       for (const CorrelationTest& t : r.p->tests.tests)

@@ -1,5 +1,7 @@
 #include "io/firmata_backend.h"
 
+#include "common/numbers.h"
+
 #include <QEventLoop>
 #include <QSerialPort>
 #include <QThread>
@@ -12,11 +14,6 @@
 namespace airmotor {
 
 namespace {
-
-std::string formatNumber(double v) {
-  if (v == std::round(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  return std::to_string(v);
-}
 
 int elapsedMs(std::chrono::steady_clock::time_point since) {
   return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -290,7 +287,7 @@ Status FirmataBackend::handshake() {
                                   long(kMinSamplingIntervalMs), long(kMaxSamplingIntervalMs)));
   if (samplingMs_ < 10 && firmware_ &&
       (firmware_->major < 2 || (firmware_->major == 2 && firmware_->minor < 5))) {
-    notes_.push_back("ts " + formatNumber(tsMs) + " ms: the firmware " + firmware_->name + " " +
+    notes_.push_back("ts " + messageNumber(tsMs) + " ms: the firmware " + firmware_->name + " " +
                      std::to_string(firmware_->major) + "." + std::to_string(firmware_->minor) +
                      " (before StandardFirmata 2.5) reports no faster than every 10 ms");
   }
@@ -366,10 +363,10 @@ Result<double> FirmataBackend::read() {
   const double lo = std::min(s.raw[0], s.raw[1]), hi = std::max(s.raw[0], s.raw[1]);
   if (raw < lo || raw > hi) {
     ++stats_.outOfRange;
-    return Error{fail("raw value " + formatNumber(raw) + " of analog channel A" +
+    return Error{fail("raw value " + messageNumber(raw) + " of analog channel A" +
                       std::to_string(profile_.firmata.speedChannel) +
-                      " is outside the rig profile's range " + formatNumber(lo) + ".." +
-                      formatNumber(hi))};
+                      " is outside the rig profile's range " + messageNumber(lo) + ".." +
+                      messageNumber(hi))};
   }
   return s.rawToUnits(raw);
 }

@@ -78,7 +78,7 @@ std::string cat(std::initializer_list<std::string_view> parts) {
   return out;
 }
 
-std::string joined(const std::vector<std::string>& names) {
+std::string variableList(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) {
     if (!out.empty()) out.append(", ");
@@ -566,7 +566,8 @@ Result<TimeSeries> readMat(const QString& path, const CsvReadOptions& options) {
         return Error{cat({file, ": variable '", name, "' selected twice (as ", roleNames[otherRole],
                           " and as ", roleNames[role], ")"})};
     if (!open.find(name))
-      return Error{cat({file, ": no variable '", name, "' (it has: ", joined(open.names()), ")"})};
+      return Error{
+          cat({file, ": no variable '", name, "' (it has: ", variableList(open.names()), ")"})};
     chosen.emplace_back(name, role);
     return {};
   };

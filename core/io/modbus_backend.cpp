@@ -1,5 +1,7 @@
 #include "io/modbus_backend.h"
 
+#include "common/numbers.h"
+
 #include <QEventLoop>
 #include <QModbusDataUnit>
 #include <QModbusReply>
@@ -29,11 +31,6 @@ std::string deviceMessage(const QString& text) {
   if (s.isEmpty()) return "unknown error";
   if (s.size() > 1 && s[0].isUpper() && !s[1].isUpper()) s[0] = s[0].toLower();
   return s.toStdString();
-}
-
-std::string formatNumber(double v) {
-  if (v == std::round(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  return std::to_string(v);
 }
 
 }  // namespace
@@ -280,9 +277,9 @@ Result<double> ModbusBackend::read() {
   const double lo = std::min(s.raw[0], s.raw[1]), hi = std::max(s.raw[0], s.raw[1]);
   if (raw < lo || raw > hi) {
     ++stats_.outOfRange;
-    return Error{fail("raw value " + formatNumber(raw) + " of " + modbusRegisterName(reg) +
-                      " is outside the rig profile's range " + formatNumber(lo) + ".." +
-                      formatNumber(hi))};
+    return Error{fail("raw value " + messageNumber(raw) + " of " + modbusRegisterName(reg) +
+                      " is outside the rig profile's range " + messageNumber(lo) + ".." +
+                      messageNumber(hi))};
   }
   return s.rawToUnits(raw);
 }

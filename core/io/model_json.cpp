@@ -1,5 +1,7 @@
 #include "io/model_json.h"
 
+#include "io/json_text.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -37,7 +39,7 @@ QJsonArray scalings(const std::vector<MinMaxScaling>& list) {
 }
 
 // Readers of one field each; they fail with "FILE: 'path' ...".
-struct Reader {
+struct ModelReader {
   std::string file;
 
   Error fail(const std::string& path, const std::string& what) const {
@@ -245,11 +247,11 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
 }
 
 Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName) {
-  const Reader r{fileName};
+  const ModelReader r{fileName};
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    const int line = 1 + static_cast<int>(json.left(parseError.offset).count('\n'));
+    const int line = jsonErrorLine(json, parseError.offset);
     return Error{fileName + ":" + std::to_string(line) + ": " +
                  parseError.errorString().toStdString()};
   }

@@ -1,5 +1,7 @@
 #include "io/rig_profile.h"
 
+#include "io/json_text.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -20,10 +22,6 @@ constexpr int kMaxAddress = 65535;
 constexpr int kMaxFirmataPin = 127;
 constexpr int kMaxFirmataChannel = 15;
 constexpr int kMaxFirmataValue = 0x3FFF;  // 14 bits: an analog message's value
-
-int lineOf(const QByteArray& text, int offset) {
-  return 1 + static_cast<int>(text.left(offset).count('\n'));
-}
 
 // y on the line through (a0, b0) and (a1, b1); exact at both points when b0 = 0.
 double mapLinear(double x, const std::array<double, 2>& a, const std::array<double, 2>& b) {
@@ -102,9 +100,9 @@ std::string join(const std::string& prefix, const char* key) {
 }
 
 // Reads fields, keeping the first failure ("FILE: 'path' what"); later reads are no-ops.
-class Reader {
+class ProfileReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit ProfileReader(std::string file) : file_(std::move(file)) {}
 
   const std::optional<Error>& error() const { return error_; }
 
@@ -388,7 +386,7 @@ Result<RigProfile> rigProfileFromJson(const QByteArray& json, const std::string&
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    return Error{fileName + ":" + std::to_string(lineOf(json, parseError.offset)) + ": " +
+    return Error{fileName + ":" + std::to_string(jsonErrorLine(json, parseError.offset)) + ": " +
                  parseError.errorString().toStdString()};
   }
   if (!doc.isObject()) return Error{fileName + ": expected a JSON object"};
@@ -418,7 +416,7 @@ Result<RigProfile> rigProfileFromJson(const QByteArray& json, const std::string&
                  " profile"};
   }
 
-  Reader r(fileName);
+  ProfileReader r(fileName);
   r.onlyKeys(root, "",
              {"format", "version", "kind", "name", "description", "ts", "input", "output",
               "scaling", "bridge", isModbus ? "modbus" : "firmata"});

@@ -1,5 +1,7 @@
 #include "io/sim_preset_json.h"
 
+#include "io/json_text.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -14,10 +16,6 @@ namespace {
 
 constexpr const char* kPresetFormat = "airmotor-rig";
 constexpr int kPresetVersion = 1;
-
-int lineOf(const QByteArray& text, int offset) {
-  return 1 + static_cast<int>(text.left(offset).count('\n'));
-}
 
 }  // namespace
 
@@ -48,7 +46,7 @@ Result<SimPreset> simPresetFromJson(const QByteArray& json, const std::string& f
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    return Error{fileName + ":" + std::to_string(lineOf(json, parseError.offset)) + ": " +
+    return Error{fileName + ":" + std::to_string(jsonErrorLine(json, parseError.offset)) + ": " +
                  parseError.errorString().toStdString()};
   }
   if (!doc.isObject()) return fail("expected a JSON object");

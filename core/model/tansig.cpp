@@ -6,12 +6,12 @@ namespace airmotor {
 
 namespace {
 
-constexpr Eigen::Index kChunk = 64;  // elements per step: the temporaries stay on the stack
-using Chunk = Eigen::Array<double, Eigen::Dynamic, 1, 0, kChunk, 1>;
+constexpr Eigen::Index kTanhChunk = 64;  // elements per step: the temporaries stay on the stack
+using Chunk = Eigen::Array<double, Eigen::Dynamic, 1, 0, kTanhChunk, 1>;
 
 void tansigContiguous(double* x, Eigen::Index n) {
-  for (Eigen::Index i = 0; i < n; i += kChunk) {
-    Eigen::Map<Eigen::ArrayXd> v(x + i, std::min(kChunk, n - i));
+  for (Eigen::Index i = 0; i < n; i += kTanhChunk) {
+    Eigen::Map<Eigen::ArrayXd> v(x + i, std::min(kTanhChunk, n - i));
     const Chunk magnitude = v.abs();
     const Chunk t = (-2.0 * magnitude).exp();
     const Chunk square = v * v;

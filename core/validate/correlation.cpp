@@ -17,7 +17,7 @@ constexpr double kConstantTolerance = 1e-9;
 
 // Samples per chunk: the unit of work of one thread, and of the order of summation (partial
 // sums per chunk, added in chunk order), so that the result is the same for any thread count.
-constexpr Eigen::Index kChunk = 1 << 16;
+constexpr Eigen::Index kLagChunk = 1 << 16;
 // Samples per block inside a chunk (at least): the derived series of a block and its margins are
 // formed in small buffers that stay in the L1/L2 cache while every lag of every test runs over
 // them. Nothing of the size of the record is allocated: on a 1,000,000-sample record fresh
@@ -139,14 +139,14 @@ std::vector<double> runJobs(const Eigen::VectorXd& e, const Eigen::VectorXd& u, 
                             int maxLag, const std::vector<Job>& jobs, std::size_t values,
                             int threads) {
   const Eigen::Index n = e.size();
-  const auto chunks = static_cast<std::size_t>((n + kChunk - 1) / kChunk);
+  const auto chunks = static_cast<std::size_t>((n + kLagChunk - 1) / kLagChunk);
   std::vector<double> partial(chunks * values, 0.0);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     Accumulator accumulator(e, u, m, maxLag, jobs);
     for (std::size_t c = next++; c < chunks; c = next++) {
-      const Eigen::Index begin = static_cast<Eigen::Index>(c) * kChunk;
-      accumulator.run(begin, std::min(n, begin + kChunk), partial.data() + c * values);
+      const Eigen::Index begin = static_cast<Eigen::Index>(c) * kLagChunk;
+      accumulator.run(begin, std::min(n, begin + kLagChunk), partial.data() + c * values);
     }
   };
   const std::size_t workers = std::min<std::size_t>(

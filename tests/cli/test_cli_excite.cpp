@@ -29,6 +29,27 @@ class TestCliExcite : public QObject {
   Q_OBJECT
 
  private slots:
+  // The top-level help is made from the command table that dispatches (issue 20): every command
+  // it lists answers --help with its own usage, and an unlisted name is unknown.
+  void everyCommandInTheHelpHasItsUsage() {
+    Run r = runCli({"--help"});
+    QCOMPARE(r.exitCode, 0);
+    const QString help = QString::fromUtf8(r.out);
+    const QString commands = help.section(QStringLiteral("Commands:\n"), 1).section("\n\n", 0, 0);
+    QStringList names;
+    for (const QString& line : commands.split('\n'))
+      if (line.startsWith(QStringLiteral("  ")) && line.size() > 2 && line[2] != ' ')
+        names << line.mid(2).section(' ', 0, 0);
+    QCOMPARE(names, (QStringList{"excite", "acquire", "train", "search", "validate", "control",
+                                 "export", "paper"}));
+    for (const QString& name : names) {
+      Run h = runCli({name, "--help"});
+      QVERIFY2(h.exitCode == 0, qPrintable(name));
+      QVERIFY2(h.out.startsWith(("usage: airmotor " + name).toUtf8()), qPrintable(name));
+    }
+    QCOMPARE(runCli({"bogus"}).exitCode, 2);
+  }
+
   void helpListsExcite() {
     Run r = runCli({"--help"});
     QCOMPARE(r.exitCode, 0);
