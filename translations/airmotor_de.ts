@@ -197,7 +197,17 @@
         <translation>Die Sprungantworten (oben) und Stellgrößen (unten) aller Läufe.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <source>%1 on %2: %3 %</source>
+        <translation>%1 auf %2: %3 %</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Share of each run on a model spent outside the model&apos;s training data (its input or output outside the range it was trained on, or in a part of it that held under 1 % of the training samples), where the model&apos;s response is no evidence of the plant&apos;s: %1.</source>
+        <translation>Anteil jedes Laufs auf einem Modell außerhalb der Trainingsdaten des Modells (sein Eingang oder Ausgang außerhalb des Bereichs, auf dem es trainiert wurde, oder in einem Teil davon mit weniger als 1 % der Trainingsdaten), wo die Antwort des Modells nichts über die Strecke aussagt: %1.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Air Motor Workbench report</source>
         <translation>Bericht der Air Motor Workbench</translation>
     </message>

@@ -196,7 +196,17 @@
         <translation>每次运行的阶跃响应（上）与控制量（下）。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <source>%1 on %2: %3 %</source>
+        <translation>%1（%2）：%3 %</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Share of each run on a model spent outside the model&apos;s training data (its input or output outside the range it was trained on, or in a part of it that held under 1 % of the training samples), where the model&apos;s response is no evidence of the plant&apos;s: %1.</source>
+        <translation>每次在模型上运行时处于模型训练数据之外的比例（其输入或输出超出训练范围，或落在训练样本不足 1 % 的区间内）；在这些地方模型的响应不能说明被控对象的行为：%1。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Air Motor Workbench report</source>
         <translation>气动马达工作台报告</translation>
     </message>

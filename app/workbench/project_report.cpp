@@ -205,6 +205,21 @@ void addControl(ReportDocument& doc, const MainWindow& window) {
                 Text::tr("The step responses (above) and control signals (below) of every run."),
                 QStringLiteral("control"), QSize(800, 700));
   addWideTable(doc, *c->metricsTable(), Text::tr("Table 4: step metrics of each run"), 1, 6);
+  // A run on a model is evidence about the plant only where the model had training data
+  // (issue 19): the share of each such run spent elsewhere.
+  QStringList outside;
+  for (const ControlDock::RunRecord& run : c->runs())
+    if (std::isfinite(run.outsideTrainingShare))
+      outside << Text::tr("%1 on %2: %3 %")
+                     .arg(run.name, run.plant,
+                          QString::number(100.0 * run.outsideTrainingShare, 'f', 1));
+  if (!outside.isEmpty())
+    doc.addParagraph(
+        Text::tr("Share of each run on a model spent outside the model's training data (its input "
+                 "or output outside the range it was trained on, or in a part of it that held "
+                 "under 1 % of the training samples), where the model's response is no evidence "
+                 "of the plant's: %1.")
+            .arg(outside.join(QStringLiteral("; "))));
 }
 
 }  // namespace

@@ -35,6 +35,7 @@
 #include "plot/step_metrics_table.h"
 #include "simulator_record.h"
 #include "workbench/main_window.h"
+#include "workbench/project_report.h"
 
 using namespace airmotor;
 using airmotor::test::simulatorRecord;
@@ -306,6 +307,36 @@ class TestProject : public QObject {
     QVERIFY(!reopened.centreWidget()->isAncestorOf(again->table()));  // not switched to them
     reopened.showCentre(MainWindow::Centre::Validation);              // View > Validation results
     QVERIFY(reopened.centreWidget()->isAncestorOf(again->table()));
+  }
+
+  // Issue 19: the report gives the share of a run on a model spent outside the model's training
+  // data, as the Control dock measured it; a run on the simulator has none.
+  void theReportSaysWhereARunLeftTheModelsData() {
+    MainWindow window;
+    window.showDataSet(simulatorRecord(600), "sim.csv");
+    trainMlpAndArx(window);
+    if (QTest::currentTestFailed()) return;
+    ControlDock* control = window.controlDock();
+    QVERIFY(control->setPlant(window.trainingDock()->models()[1].name));
+    control->setPaced(false);
+    control->setGains(-1.5, -8.0);
+    control->setSetpoint(200.0);
+    control->setLimit("780");
+    control->setDuration(5.0);
+    QSignalSpy ran(control, &ControlDock::runFinished);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(waitFor(ran, 1));
+    const double share = control->runs().front().outsideTrainingShare;
+    QVERIFY2(std::isfinite(share), "a model plant's run has a share");
+    QTemporaryDir dir;
+    const QString html = projectReport(window).html(dir.filePath("files"));
+    QVERIFY2(html.contains(QStringLiteral("outside the model's training data")), qPrintable(html));
+    QVERIFY(html.contains(QString::number(100.0 * share, 'f', 1) + QStringLiteral(" %")));
+
+    QVERIFY(control->setPlant("sim:low"));
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(waitFor(ran, 2));
+    QVERIFY(!std::isfinite(control->runs().back().outsideTrainingShare));
   }
 
   // File > Export report: a PDF whose pages render, with vector figures and the numbers of the
