@@ -22,7 +22,7 @@ struct RtuPeer {
         p->waitForFinished(5000);
       }
   }
-  /// Empty when it runs; else why not (then the test skips: socat or pymodbus missing).
+  /// Empty when it runs; else why not: socat or pymodbus missing, which scripts/setup.sh installs.
   QString start() {
     QProcess probe;
     probe.start("/usr/bin/python3", {"-c", "import pymodbus.server.async_io, serial_asyncio"});

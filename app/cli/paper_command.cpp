@@ -40,22 +40,29 @@
 namespace airmotor::cli {
 
 std::string paperUsage() {
-  return R"(usage: airmotor paper --out DIR [--seed K | --seeds A..B] [--json]
+  return R"(usage: airmotor paper --out DIR [--seed K | --seeds A..B] [--scenario feasible|study]
+                      [--json]
 
 The study (Modelling, simulation and PI control of a pneumatic motor) end to end, headless and
-deterministic for a seed: a PRBS record of the simulated air motor in the low-speed region
-(sim:low, -850/-650 counts, Ts 0.055 s, 110 s), split in halves; the NARX MLP (ny 2, nu 2, 15
-tansig, Levenberg-Marquardt, 500 epochs), the Elman network (15, 500 epochs, early stopping on
-the last quarter of the estimation half) and ANFIS (2 gbell MFs per regressor, hybrid, 100
-epochs); OSA and MPO validation with the five correlation tests; Table 2 (ITAE, IAE, ISE, SSE,
-MSE); the PI loop (Kp -0.5, Ki -3, setpoint 200 rev/min, the study's 33 % limit of the
--850 .. -650 travel, -716 .. -650 counts, 20 s) on the ANFIS model
-without anti-windup and with clamping; the report and every figure.
+deterministic for a seed: a record of the simulated air motor in the low-speed region (sim:low,
+-850 .. -650 counts, Ts 0.055 s), split in halves; the NARX MLP (ny 2, nu 2, 15 tansig,
+Levenberg-Marquardt), the Elman network (15, early stopping on the last quarter of the
+estimation half) and ANFIS; OSA and MPO validation with the five correlation tests; Table 2
+(ITAE, IAE, ISE, SSE, MSE); a PI loop on the ANFIS model without anti-windup and with clamping;
+the report and every figure.
+  --scenario  feasible (default): a 5-level PRBS (a level every 1.98 s, 220 s), the MLP and
+              ANFIS stopped on a hold-out as `airmotor train` does, ANFIS ny 1, nu 2 with 2
+              Gaussian MFs, Kp -1, Ki -4, setpoint 200 rev/min, a 38 % limit (-778 .. 778
+              counts on the model as on the motor): feasible on the motor, and a test bed on
+              any seed; study: the study as written (its PRBS, a bit every 5 samples, 110 s;
+              MLP 500 epochs; ANFIS 2 gbell MFs, 100 epochs; Kp -0.5, Ki -3 and its 33 % limit
+              of the trained travel, -716 .. -650 counts), which the motor cannot follow
+              (docs/paper.md)
   --out DIR   where everything goes (created): data.csv, mlp.json, elman.json, anfis.json,
               MODEL_validation.json, MODEL_residuals.csv, table2.csv, pi_none.csv,
               pi_clamp.csv, figNN_*.png and .pdf, report.pdf, report.html (+ report_files/),
               paper.json
-  --seed K    seeds the plant's noise, the PRBS and the trainers (default 2)
+  --seed K    seeds the plant's noise, the excitation and the trainers (default 2)
   --seeds A..B  the study once per seed, each in DIR/seed-K, and a summary of whether the
               study's result holds on each (DIR/seeds.csv, DIR/seeds.json): both PI runs reach
               the setpoint, the windup overshoot without anti-windup is at least 20 % and at
@@ -84,6 +91,11 @@ QJsonValue jsonNumber(double v) {
   return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
+// A gain or a setpoint as the progress line and the CSV head show it ("-0.5", "200").
+std::string jsonText(double v) {
+  return QString::number(v, 'g', 12).toStdString();
+}
+
 // The metrics of Table 2 (and a little more) of one prediction.
 QJsonObject table2Entry(const ErrorMetrics& m) {
   return {{"itae", m.itae},   {"iae", m.iae},
@@ -92,10 +104,11 @@ QJsonObject table2Entry(const ErrorMetrics& m) {
           {"n", double(m.n)}, {"fit_percent", jsonNumber(m.fitPercent)}};
 }
 
-QJsonObject stepJson(const ClosedLoopRun& run, const InputRange& limits, AntiWindup mode) {
+QJsonObject stepJson(const ClosedLoopRun& run, const InputRange& limits, AntiWindup mode,
+                     double setpoint) {
   QJsonObject o = stepMetricsToJson(run.metrics);
   o.insert("anti_windup", antiWindupName(mode));
-  o.insert("setpoint_reached", setpointReached(run));
+  o.insert("setpoint_reached", setpointReached(run, setpoint));
   o.insert("u_min", limits.min);
   o.insert("u_max", limits.max);
   o.insert("samples", double(run.loop.samples));
@@ -145,8 +158,8 @@ SeedVerdict verdictOf(const QJsonObject& paper, long long seed) {
 }  // namespace
 
 // --seeds A..B: the study once per seed, then the summary.
-int runPaperSeeds(const std::string& outDir, long long first, long long last, bool json,
-                  std::ostream& out, std::ostream& err) {
+int runPaperSeeds(const std::string& outDir, long long first, long long last,
+                  const std::string& scenario, bool json, std::ostream& out, std::ostream& err) {
   const auto fail = [&err](const std::string& message) {
     err << "airmotor paper: " << message << '\n';
     return kFailure;
@@ -157,8 +170,9 @@ int runPaperSeeds(const std::string& outDir, long long first, long long last, bo
   for (long long seed = first; seed <= last; ++seed) {
     const QString sub = dir.absoluteFilePath(QStringLiteral("seed-%1").arg(seed));
     std::ostringstream quiet;
-    const int code =
-        runPaper({"--out", sub.toStdString(), "--seed", std::to_string(seed)}, quiet, err);
+    const int code = runPaper(
+        {"--out", sub.toStdString(), "--seed", std::to_string(seed), "--scenario", scenario}, quiet,
+        err);
     if (code != kSuccess) return code;
     QFile f(sub + QStringLiteral("/paper.json"));
     if (!f.open(QIODevice::ReadOnly)) return fail(sub.toStdString() + "/paper.json cannot be read");
@@ -191,7 +205,8 @@ int runPaperSeeds(const std::string& outDir, long long first, long long last, bo
                             {"anfis_test_mpo_fit_percent", v.mpoFit[2]},
                             {"holds", v.holds()}});
   }
-  const QJsonObject summary{{"seeds", rows},
+  const QJsonObject summary{{"scenario", QString::fromStdString(scenario)},
+                            {"seeds", rows},
                             {"holding", holding},
                             {"of", int(verdicts.size())},
                             {"criteria",
@@ -226,7 +241,7 @@ int runPaperSeeds(const std::string& outDir, long long first, long long last, bo
 
 int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   const auto started = std::chrono::steady_clock::now();
-  const OptionSpec spec{{"out", "seed", "seeds"}, {"json", "help"}};
+  const OptionSpec spec{{"out", "seed", "seeds", "scenario"}, {"json", "help"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor paper: " << message << '\n';
     return kUsage;
@@ -249,6 +264,12 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
   Result<std::string> outDir = args.required("out");
   if (!outDir) return usageError(outDir.message());
+  const std::string scenarioName = args.value("scenario").value_or(kFeasible.name);
+  const Scenario* scenario = scenarioName == kFeasible.name ? &kFeasible
+                             : scenarioName == kStudy.name  ? &kStudy
+                                                            : nullptr;
+  if (!scenario)
+    return usageError("--scenario: expected feasible or study, got '" + scenarioName + "'");
   if (std::optional<std::string> seeds = args.value("seeds")) {
     if (args.has("seed")) return usageError("give either --seed or --seeds");
     const std::size_t dots = seeds->find("..");
@@ -260,7 +281,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
         last - first >= 1000)
       return usageError("--seeds: expected a range like 1..10 (at most 1000 seeds), got '" +
                         *seeds + "'");
-    return runPaperSeeds(*outDir, first, last, args.flag("json"), out, err);
+    return runPaperSeeds(*outDir, first, last, scenarioName, args.flag("json"), out, err);
   }
   Result<long long> seedOption = args.integer("seed", 2, 0, 9'007'199'254'740'991LL);
   if (!seedOption) return usageError(seedOption.message());
@@ -277,6 +298,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   // ---- 1. The record: a PRBS through the simulator in the low-speed region -----------------
   StudyRun study;
   study.seed = seed;
+  study.scenario = scenario;
   study.plantSpec = "sim:low";
   const std::string& plantSpec = study.plantSpec;
   Result<PlantPreset> preset = describePlant(plantSpec);
@@ -285,12 +307,13 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (!sim) return failure(sim.message());
   if (Status st = (*sim)->setTs(kTs); !st) return failure(st.message());
   ExcitationSpec excitation;
-  excitation.kind = SignalKind::Prbs;
+  excitation.kind = scenario->signal;
+  excitation.levels = scenario->levels;
   excitation.min = preset->uMin;
   excitation.max = preset->uMax;
-  excitation.clockPeriod = kClock;
+  excitation.clockPeriod = scenario->clock;
   excitation.ts = kTs;
-  excitation.samples = static_cast<Eigen::Index>(std::floor(kDuration / kTs + 1e-9));
+  excitation.samples = static_cast<Eigen::Index>(std::floor(scenario->duration / kTs + 1e-9));
   excitation.seed = seed;
   progress("simulating " + plantSpec + ": PRBS " + std::to_string(int(preset->uMin)) + " / " +
            std::to_string(int(preset->uMax)) + " counts, " + std::to_string(excitation.samples) +
@@ -315,7 +338,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   study.preset = *preset;
   study.record = withActuatorOf(*layout, **sim)
                      .withMetadata("plant", plantSpec)
-                     .withMetadata("signal", "prbs")
+                     .withMetadata("signal", std::string(signalKindName(scenario->signal)))
                      .withMetadata("seed", std::to_string(seed))
                      .withMetadata("source", "airmotor paper --seed " + std::to_string(seed));
   const TimeSeries& record = study.record;
@@ -369,8 +392,17 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     mlp.algorithm = Algorithm::Lm;
     mlp.hidden = {15};
     mlp.epochs = 500;
-    Identified id = named("mlp", QStringLiteral("NARX MLP"),
-                          QStringLiteral("ny 2, nu 2, 15 tansig, Levenberg-Marquardt, 500 epochs"));
+    if (scenario->trainDefaults) {  // as `airmotor train --model mlp` (cli/fit_options.cpp)
+      mlp.holdout = kDefaultHoldout;
+      mlp.freeRunChecks = true;
+    }
+    Identified id = named(
+        "mlp", QStringLiteral("NARX MLP"),
+        scenario->trainDefaults
+            ? QStringLiteral("ny 2, nu 2, 15 tansig, Levenberg-Marquardt, up to 500 epochs, "
+                             "stopped on the free run of the last 20 % of the estimation half "
+                             "(the best epoch kept)")
+            : QStringLiteral("ny 2, nu 2, 15 tansig, Levenberg-Marquardt, 500 epochs"));
     if (Status st = identify(std::move(id), mlp, estimation, nullptr); !st)
       return failure(st.message());
   }
@@ -396,12 +428,31 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     FitOptions anfis;
     anfis.model = ModelKind::Anfis;
     anfis.algorithm = Algorithm::Hybrid;
+    anfis.structure.ny = scenario->anfisNy;
+    anfis.structure.nu = scenario->anfisNu;
     anfis.mfs = 2;
-    anfis.mf = MembershipKind::GBell;
-    anfis.epochs = 100;
-    Identified id = named("anfis", QStringLiteral("ANFIS"),
-                          QStringLiteral("ny 2, nu 2, 2 gbell MFs per regressor (16 rules), hybrid "
-                                         "learning, 100 epochs"));
+    anfis.mf = scenario->anfisMf;
+    anfis.epochs = scenario->anfisEpochs;
+    if (scenario->trainDefaults) {  // as `airmotor train --model anfis` (cli/fit_options.cpp)
+      anfis.holdout = kDefaultHoldout;
+      anfis.autoRidge = true;
+      anfis.freeRunChecks = true;
+    }
+    const int rules = 1 << (scenario->anfisNy + scenario->anfisNu);
+    Identified id = named(
+        "anfis", QStringLiteral("ANFIS"),
+        QStringLiteral("ny %1, nu %2, 2 %3 MFs per regressor (%4 rules), hybrid learning, %5 "
+                       "epochs%6")
+            .arg(scenario->anfisNy)
+            .arg(scenario->anfisNu)
+            .arg(scenario->anfisMf == MembershipKind::Gauss ? QStringLiteral("Gaussian")
+                                                            : QStringLiteral("gbell"))
+            .arg(rules)
+            .arg(scenario->anfisEpochs)
+            .arg(scenario->trainDefaults
+                     ? QStringLiteral(", checked on the last 20 % of the estimation half (the "
+                                      "best epoch kept, the ridge chosen there)")
+                     : QString()));
     if (Status st = identify(std::move(id), anfis, estimation, nullptr); !st)
       return failure(st.message());
   }
@@ -430,8 +481,9 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
 
   // ---- 3. PI control on the ANFIS model as the plant ---------------------------------------
-  progress("PI control on the ANFIS model: Kp -0.5, Ki -3, setpoint 200 rev/min, limit " +
-           std::string(kLimit) + " counts");
+  progress("PI control on the ANFIS model: Kp " + jsonText(scenario->kp) + ", Ki " +
+           jsonText(scenario->ki) + ", setpoint " + jsonText(scenario->setpoint) +
+           " rev/min, limit " + scenario->limit);
   study.runs.push_back(
       {AntiWindup::None, QStringLiteral("without anti-windup"), QStringLiteral("pi_none.csv"), {}});
   study.runs.push_back({AntiWindup::Clamp,
@@ -447,16 +499,16 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     if (!plant) return failure(plant.message());
     plantInput = (*plant)->input();
     plantOutput = (*plant)->output();
-    Result<InputRange> limit = parseLimit(kLimit, plantInput, (*plant)->safeInput());
+    Result<InputRange> limit = parseLimit(scenario->limit, plantInput, (*plant)->safeInput());
     if (!limit) return failure(limit.message());
     limits = *limit;
     (*plant)->reset(seed);
-    PiOptions pi = loopPiOptions(**plant, kKp, kKi, limits, c.mode);
+    PiOptions pi = loopPiOptions(**plant, scenario->kp, scenario->ki, limits, c.mode);
     if (std::string e = pi.validate(); !e.empty()) return failure(e);
     PiController controller(pi);
     ClosedLoopOptions loop;
     loop.duration = kRunSeconds;
-    loop.setpoint = [](double) { return kSetpoint; };
+    loop.setpoint = [setpoint = scenario->setpoint](double) { return setpoint; };
     c.run = runClosedLoop(**plant, controller, loop);
     if (c.run.loop.end != LoopEnd::Completed) return failure("PI loop: " + c.run.loop.message);
     Result<TimeSeries> columns =
@@ -468,8 +520,8 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     const TimeSeries written =
         columns->withMetadata("source", "airmotor paper --seed " + std::to_string(seed))
             .withMetadata("plant", (*plant)->name())
-            .withMetadata("kp", std::to_string(kKp))
-            .withMetadata("ki", std::to_string(kKi))
+            .withMetadata("kp", jsonText(scenario->kp))
+            .withMetadata("ki", jsonText(scenario->ki))
             .withMetadata("anti_windup", antiWindupName(c.mode))
             .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max));
     if (Status st = writeCsv(path(c.file), written); !st) return failure(st.message());
@@ -505,7 +557,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
   QJsonObject runsJson;
   for (const ControlRun& c : runs) {
-    QJsonObject o = stepJson(c.run, limits, c.mode);
+    QJsonObject o = stepJson(c.run, limits, c.mode, scenario->setpoint);
     o.insert("file", c.file);
     o.insert("study_overshoot_percent",
              c.mode == AntiWindup::None ? kStudyOvershootNone : kStudyOvershootWith);
@@ -517,11 +569,13 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
       {"format", "airmotor-paper"},
       {"version", 1},
       {"seed", double(seed)},
+      {"scenario", scenario->name},
       {"data", QJsonObject{{"plant", q(plantSpec)},
-                           {"signal", "prbs"},
+                           {"signal", QString::fromUtf8(signalKindName(scenario->signal).data())},
+                           {"levels", scenario->signal == SignalKind::Prbs ? 2 : scenario->levels},
                            {"u_min", preset->uMin},
                            {"u_max", preset->uMax},
-                           {"clock", kClock},
+                           {"clock", scenario->clock},
                            {"ts", kTs},
                            {"samples", double(record.size())},
                            {"estimation_samples", double(estimation.size())},
@@ -532,10 +586,10 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
       {"table2", table2},
       {"control",
        QJsonObject{{"plant", "anfis.json"},
-                   {"kp", kKp},
-                   {"ki", kKi},
-                   {"setpoint", kSetpoint},
-                   {"limit", kLimit},
+                   {"kp", scenario->kp},
+                   {"ki", scenario->ki},
+                   {"setpoint", scenario->setpoint},
+                   {"limit", scenario->limit},
                    {"u_min", limits.min},
                    {"u_max", limits.max},
                    {"duration", kRunSeconds},

@@ -87,10 +87,10 @@ QString verdict(const CorrelationTest& t) {
 
 }  // namespace
 
-bool setpointReached(const ClosedLoopRun& run) {
+bool setpointReached(const ClosedLoopRun& run, double setpoint) {
   if (run.y.size() == 0) return false;
-  const double band = 0.02 * std::abs(kSetpoint - run.y[0]);
-  return ((run.y.array() - kSetpoint).abs() <= band).any();
+  const double band = 0.02 * std::abs(setpoint - run.y[0]);
+  return ((run.y.array() - setpoint).abs() <= band).any();
 }
 
 Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
@@ -111,6 +111,7 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
   const InputRange& limits = run.limits;
   const SignalInfo& plantInput = run.plantInput;
   const SignalInfo& plantOutput = run.plantOutput;
+  const Scenario& scenario = *run.scenario;
   const std::string yUnit = record.outputs().front().unit, uUnit = record.inputs().front().unit;
   QStringList files;
   ReportDocument doc(
@@ -126,8 +127,8 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
   doc.addHeading(QStringLiteral("1. Experiment"));
   doc.addParagraph(
       QStringLiteral(
-          "The simulated air motor at its low-speed preset (%1) was excited with a pseudo-random "
-          "binary sequence between %2 and %3 %4 (one bit every %5 samples), sampled every %6 s "
+          "The simulated air motor at its low-speed preset (%1) was excited with a %11 "
+          "between %2 and %3 %4 (a new level every %5 samples), sampled every %6 s "
           "for %7 s (%8 samples, seed %9), as the study excites its rig. The first half of the "
           "record (%10 samples) is the estimation set, the second half the test set that no "
           "model sees in training.")
@@ -135,12 +136,18 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
           .arg(preset->uMin)
           .arg(preset->uMax)
           .arg(q(uUnit))
-          .arg(kClock)
+          .arg(scenario.clock)
           .arg(kTs)
-          .arg(kDuration)
+          .arg(scenario.duration)
           .arg(record.size())
           .arg(seed)
-          .arg(estimation.size()));
+          .arg(estimation.size())
+          .arg(scenario.signal == SignalKind::Prbs
+                   ? QStringLiteral("pseudo-random binary sequence, as the study does,")
+                   : QStringLiteral("%1-level pseudo-random sequence (a maximum-length sequence "
+                                    "that visits every level equally often; the study's binary "
+                                    "one leaves the amplitudes between its two levels unseen)")
+                         .arg(scenario.levels)));
   {
     TimeSeriesPlot plot;
     plot.setSeries(record, QStringLiteral("Identification record, sim:low, PRBS"));
@@ -327,17 +334,23 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
           "As in the study, the ANFIS model of the low-speed region served as the test bed: a "
           "PI controller (position form, Kp %1, Ki %2 per s; negative because the speed rises "
           "as the command falls) stepped the setpoint to %3 %4 from rest, with the control "
-          "signal limited to 33 % of the travel the model was trained on, from rest at its end "
-          "nearest zero (%5 .. %6 %7), for %8 s, "
+          "signal limited to %9 (%5 .. %6 %7), for %8 s, "
           "once without anti-windup and once with it (conditional integration).")
-          .arg(kKp)
-          .arg(kKi)
-          .arg(kSetpoint)
+          .arg(scenario.kp)
+          .arg(scenario.ki)
+          .arg(scenario.setpoint)
           .arg(q(yUnit))
           .arg(limits.min)
           .arg(limits.max)
           .arg(q(uUnit))
-          .arg(kRunSeconds));
+          .arg(kRunSeconds)
+          .arg(scenario.signal == SignalKind::Prbs
+                   ? QStringLiteral("the study's 33 % of the travel the model was trained on")
+                   : QStringLiteral(
+                         "38 % of the motor's travel from rest, on the model as on the motor "
+                         "(the study's Kp -0.5, Ki -3 and 33 % are not feasible on the simulated "
+                         "motor: 33 % of its travel lies in its dead band, and 33 % of the "
+                         "trained travel does not reach 200 rev/min; docs/paper.md)")));
   {
     ReportTable t;
     t.caption = QStringLiteral(
@@ -361,7 +374,8 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
            m.iae, m.timeSaturated});
     }
     doc.addTable(t);
-    const bool reached = setpointReached(runs[0].run) && setpointReached(runs[1].run);
+    const bool reached = setpointReached(runs[0].run, scenario.setpoint) &&
+                         setpointReached(runs[1].run, scenario.setpoint);
     if (!reached) progress("note: the setpoint is out of reach of this seed's ANFIS model");
     doc.addParagraph(
         reached
@@ -376,7 +390,8 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
                   "one run (see the steady-state error): the model's static gain at the limit is "
                   "too low or too high, so the overshoots do not measure windup here. A PRBS "
                   "visits only the two ends of the input range, and how the model behaves at "
-                  "constant inputs between them is left to extrapolation; the default seed (2) "
+                  "constant inputs between them is left to extrapolation; `--scenario study --seed "
+                  "2` "
                   "reproduces the study's scenario (docs/paper.md)."));
   }
   {

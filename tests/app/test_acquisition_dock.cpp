@@ -1,5 +1,6 @@
 // The Acquisition dock drives the simulated air motor off the GUI thread.
 #include <qcustomplot.h>
+#include <QElapsedTimer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -60,16 +61,27 @@ class TestAcquisitionDock : public QObject {
     dock->setTiming(0.055, 600.0, true);
     QSignalSpy live(dock, &AcquisitionDock::liveRecord);
     QSignalSpy finished(dock, &AcquisitionDock::recordFinished);
+    QElapsedTimer clock;
+    clock.start();
     QVERIFY2(dock->start(), qPrintable(dock->statusText()));
     QVERIFY(dock->isRunning());
-    QTest::qWait(700);
-    QVERIFY(live.count() >= 3);
+    // Wait on state, not on the clock (issue 20, item 6): the live record has grown to 8
+    // samples, shown at least 3 times on the way.
+    const auto liveSamples = [&live] {
+      return live.isEmpty() ? Eigen::Index(0) : live.last().at(0).value<TimeSeries>().size();
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(live.count() >= 3 && liveSamples() >= 8, 30000);
     QVERIFY(window.dataPlot()->graph("y"));  // the live plot
     dock->stop();
     QVERIFY(finished.wait(5000));
+    const double seconds = double(clock.elapsed()) / 1000.0;
     QVERIFY(!dock->isRunning());
     const auto record = finished.first().at(0).value<TimeSeries>();
-    QVERIFY(record.size() >= 8 && record.size() < 40);
+    // What was shown is kept, and the run was paced (never ahead of 55 ms a sample) and
+    // stopped long before its 600 s.
+    QVERIFY(record.size() >= 8);
+    QVERIFY2(double(record.size()) <= seconds / 0.055 + 2,
+             qPrintable(QString("%1 samples in %2 s").arg(record.size()).arg(seconds)));
     QCOMPARE(window.data().size(), record.size());
     QCOMPARE(window.dataPlot()->graph("y")->data()->size(), int(record.size()));
     QCOMPARE(readCsv(finished.first().at(1).toString())->size(), record.size());

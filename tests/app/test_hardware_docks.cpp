@@ -296,8 +296,10 @@ class TestHardwareDocks : public QObject {
   void acquiresOverModbusRtu() {
     QTemporaryDir dir;
     RtuPeer peer;
+    // socat and pymodbus are what scripts/setup.sh installs: without them the test fails (issue
+    // 20, item 6: CI must not pass by skipping it).
     const QString why = peer.start();
-    if (!why.isEmpty()) QSKIP(qPrintable(why));
+    QVERIFY2(why.isEmpty(), qPrintable(why + " (scripts/setup.sh installs it)"));
     AcquisitionDock dock;
     QCOMPARE(connectAcquisition(dock, dir.path(), peer.uri), HardwarePanel::State::Connected);
     HardwarePanel* panel = dock.hardwarePanel();

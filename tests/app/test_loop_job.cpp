@@ -1,4 +1,5 @@
 // Running a loop off the GUI thread (app/workbench/loop_job.h).
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -54,18 +55,27 @@ class TestLoopJob : public QObject {
     options.samples = 100000;
     options.realtime = true;  // 0.01 s per sample: 1000 s if nobody stops it
     const QString path = dir.filePath("run.csv");
+    QElapsedTimer clock;
+    clock.start();
     QVERIFY(job.start(std::make_unique<FirstOrderPlant>(), playSignal(Eigen::VectorXd::Ones(1)),
                       options, path)
                 .ok());
-    QTest::qWait(300);
+    // Wait on state, not on the clock (issue 20, item 6): 30 samples in, and the GUI told.
+    QTRY_VERIFY_WITH_TIMEOUT(job.samplesDone() >= 30 && updated.count() >= 1, 30000);
     job.stop();
     QVERIFY(finished.wait(5000));
+    const double seconds = double(clock.elapsed()) / 1000.0;
     const auto record = finished.first().at(0).value<TimeSeries>();
     QCOMPARE(finished.first().at(1).value<SampleLoopSummary>().end, LoopEnd::Cancelled);
-    QVERIFY(record.size() > 5 && record.size() < 100);
+    QVERIFY(record.size() >= 30);  // what was recorded before the stop is kept
+    // Paced: never ahead of 0.01 s a sample, however late the machine; so the stop ended it.
+    QVERIFY2(double(record.size()) <= seconds / 0.01 + 2,
+             qPrintable(QString("%1 samples in %2 s").arg(record.size()).arg(seconds)));
     QCOMPARE(readCsv(path)->size(), record.size());
-    // The GUI hears at most ~20 times a second however fast the samples come.
-    QVERIFY2(updated.count() <= 12, qPrintable(QString::number(updated.count())));
+    // The GUI hears at most ~20 times a second however fast the samples come (100 a second
+    // here): against the time it ran, a Qt coarse timer firing up to 5 % early.
+    QVERIFY2(updated.count() <= seconds * 20 / 0.95 + 2,
+             qPrintable(QString("%1 updates in %2 s").arg(updated.count()).arg(seconds)));
   }
 
   void aSecondStartWhileRunningIsRefused() {

@@ -8,6 +8,10 @@
 #include <QTableWidget>
 #include <QtTest>
 #include <cmath>
+#include <memory>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
@@ -16,8 +20,10 @@
 #include "plant/static_map.h"
 #include "plot/static_map_plot.h"
 #include "plot/validation_plots.h"
+#include "signal/split.h"
 #include "simulator_record.h"
 #include "train/fit.h"
+#include "validate/validation.h"
 #include "workbench/main_window.h"
 
 using namespace airmotor;
@@ -61,6 +67,92 @@ bool samePoints(const std::vector<StaticMapPoint>& a, const std::vector<StaticMa
   return true;
 }
 
+// The verdict cell validateModel's result gives for one prediction (docs/validation.md section
+// 3): a diverged run's badge, or how many of the five tests ran and passed.
+QString expectedVerdict(const PredictionValidation& p) {
+  if (p.diverged) return "diverged";
+  if (!p.ok()) return "not computed";
+  int passed = 0;
+  for (const CorrelationTest& t : p.tests.tests)
+    passed += t.pass && t.notApplicable.empty();
+  return QString("%1 of 5").arg(passed);
+}
+
+// Issue 20, item 6: every number of the metrics table against validateModel computed here on the
+// dock's split (the first `fraction` of `data` for estimation) at maxLag `lags`. The table prints
+// 5 significant digits ('g', 5), so a cell may differ from the value by half a unit of its 5th
+// digit: 5e-5 relative. Rows are matched by model, part and prediction, so the table may be
+// sorted. Empty when all agree, else the first difference.
+QString tableDiffersFromValidateModel(
+    const QTableWidget& table, const TimeSeries& data, double fraction, int lags,
+    const std::vector<std::pair<QString, std::shared_ptr<const Model>>>& models) {
+  using Metric = double (*)(const ErrorMetrics&);
+  const std::pair<QString, Metric> metrics[] = {
+      {"ITAE", [](const ErrorMetrics& m) { return m.itae; }},
+      {"IAE", [](const ErrorMetrics& m) { return m.iae; }},
+      {"ISE", [](const ErrorMetrics& m) { return m.ise; }},
+      {"SSE", [](const ErrorMetrics& m) { return m.sse; }},
+      {"MSE", [](const ErrorMetrics& m) { return m.mse; }},
+      {"RMSE", [](const ErrorMetrics& m) { return m.rmse; }},
+      {"NDEI", [](const ErrorMetrics& m) { return m.ndei; }},
+      {"Fit %", [](const ErrorMetrics& m) { return m.fitPercent; }},
+      {"R²", [](const ErrorMetrics& m) { return m.r2; }},
+      {"max |e|", [](const ErrorMetrics& m) { return m.maxAbsError; }},
+  };
+  QStringList headers;
+  for (int c = 0; c < table.columnCount(); ++c)
+    headers << table.horizontalHeaderItem(c)->text();
+  QStringList expectedHeaders{"Model", "Part", "Prediction"};
+  for (const auto& [name, metric] : metrics)
+    expectedHeaders << name;
+  expectedHeaders << "Tests passed";
+  if (headers != expectedHeaders) return "columns: " + headers.join(", ");
+
+  const DataSplit split = splitByFraction(data, fraction).value();
+  ValidationOptions options;
+  options.correlation.maxLag = lags;
+  int rowsChecked = 0;
+  for (const auto& [name, model] : models) {
+    const ModelValidation v = validateModel(*model, split.estimation, split.test, options).value();
+    const std::tuple<QString, QString, const PredictionValidation*> predictions[] = {
+        {"estimation", "OSA", &v.estimation.osa},
+        {"estimation", "MPO", &v.estimation.mpo},
+        {"test", "OSA", &v.test.osa},
+        {"test", "MPO", &v.test.mpo}};
+    for (const auto& [part, kind, p] : predictions) {
+      const QString where = QString("%1 %2 %3").arg(name, part, kind);
+      int row = -1;
+      for (int r = 0; r < table.rowCount(); ++r)
+        if (table.item(r, 0)->text() == name && table.item(r, 1)->text() == part &&
+            table.item(r, 2)->text() == kind) {
+          if (row >= 0) return where + ": two rows";
+          row = r;
+        }
+      if (row < 0) return where + ": no row";
+      for (int m = 0; m < int(std::size(metrics)); ++m) {
+        const QString text = table.item(row, 3 + m)->text();
+        const double expected = p->ok() ? metrics[m].second(p->metrics) : std::nan("");
+        if (!std::isfinite(expected)) {
+          if (text != "—") return QString("%1 %2: %3, expected —").arg(where, headers[3 + m], text);
+          continue;
+        }
+        bool ok = false;
+        const double shown = text.toDouble(&ok);
+        if (!ok || std::abs(shown - expected) > 5e-5 * std::abs(expected))
+          return QString("%1 %2: %3, validateModel %4")
+              .arg(where, headers[3 + m], text, QString::number(expected, 'g', 17));
+      }
+      const QString verdict = table.item(row, table.columnCount() - 1)->text();
+      if (verdict != expectedVerdict(*p))
+        return QString("%1 verdict: %2, expected %3").arg(where, verdict, expectedVerdict(*p));
+      ++rowsChecked;
+    }
+  }
+  if (rowsChecked != table.rowCount())
+    return QString("%1 rows, %2 expected").arg(table.rowCount()).arg(rowsChecked);
+  return {};
+}
+
 }  // namespace
 
 class TestValidationDock : public QObject {
@@ -79,8 +171,10 @@ class TestValidationDock : public QObject {
     QVERIFY(dock.statusText().contains("data"));
     dock.setData(data, "sim.csv");
     QVERIFY(!dock.validate());  // no model yet
-    dock.addModel("mlp", fit(estimation, ModelKind::Mlp));
-    dock.addModel("arx", fit(estimation, ModelKind::Arx));
+    const std::shared_ptr<const Model> mlp = fit(estimation, ModelKind::Mlp);
+    const std::shared_ptr<const Model> arx = fit(estimation, ModelKind::Arx);
+    dock.addModel("mlp", mlp);
+    dock.addModel("arx", arx);
     QCOMPARE(dock.modelCount(), 2);
     QSignalSpy done(&dock, &ValidationDock::validationFinished);
     QVERIFY(dock.validate());
@@ -88,7 +182,9 @@ class TestValidationDock : public QObject {
     QVERIFY(done.count() == 1 || done.wait(30000));
     QCOMPARE(done.takeFirst().at(0).toBool(), true);
 
-    // Table 2 style: a row per model, part and prediction, every metric a number.
+    // Table 2 style: a row per model, part and prediction, every metric a number, each the one
+    // validateModel gives on the dock's default split (half) and lags (20), and the verdict its
+    // count of passed tests.
     QTableWidget* table = dock.table();
     QCOMPARE(table->rowCount(), 8);
     for (int r = 0; r < table->rowCount(); ++r) {
@@ -97,8 +193,10 @@ class TestValidationDock : public QObject {
         table->item(r, c)->text().toDouble(&ok);
         QVERIFY2(ok, qPrintable(table->item(r, c)->text()));
       }
-      QVERIFY(table->item(r, table->columnCount() - 1)->text().endsWith("of 5"));
     }
+    const QString differs =
+        tableDiffersFromValidateModel(*table, data, 0.5, 20, {{"mlp", mlp}, {"arx", arx}});
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
     // Sorting by MSE (column 7) orders the rows by value.
     table->sortItems(7, Qt::AscendingOrder);
     for (int r = 1; r < table->rowCount(); ++r)
@@ -116,13 +214,24 @@ class TestValidationDock : public QObject {
       QVERIFY(!plot->customPlot()->yAxis->label().isEmpty());
       QVERIFY(plot->customPlot()->legend->visible());
     }
-    // Five correlation plots: 41 stems at L = 20 (21 for the one-sided e(eu) test), a badge.
+    // Five correlation plots: 41 stems at L = 20 (21 for the one-sided e(eu) test), and the
+    // badge of validateModel's test: the first model's residuals in the dock's order (estimation
+    // OSA, test OSA, estimation MPO, test MPO).
+    const DataSplit split = splitByFraction(data, 0.5).value();
+    const ModelValidation v = validateModel(*mlp, split.estimation, split.test).value();
+    const PredictionValidation* residuals[] = {&v.estimation.osa, &v.test.osa, &v.estimation.mpo,
+                                               &v.test.mpo};
     for (int residual = 0; residual < 4; ++residual) {
       dock.showCorrelations(0, residual);
       for (int i = 0; i < 5; ++i) {
         CorrelationPlot* p = dock.correlationPlot(i);
         QCOMPARE(p->stemCount(), i == 4 ? 21 : 41);
-        QVERIFY(p->verdict() == "PASS" || p->verdict() == "FAIL" || p->verdict() == "n/a");
+        const CorrelationTest& t = residuals[residual]->tests.tests[std::size_t(i)];
+        const QString expected = !t.failedBecause.empty()   ? "FAIL"
+                                 : !t.notApplicable.empty() ? "n/a"
+                                 : t.pass                   ? "PASS"
+                                                            : "FAIL";
+        QCOMPARE(p->verdict(), expected);
         QVERIFY(!p->customPlot()->xAxis->label().isEmpty());
       }
     }
@@ -141,8 +250,10 @@ class TestValidationDock : public QObject {
     dock.resize(900, 900);
     dock.show();
     dock.setData(data, "sim.csv");
-    dock.addModel("good", fit(estimation, ModelKind::Arx));
-    dock.addModel("runaway", std::make_shared<ArxModel>(*unstable));
+    const std::shared_ptr<const Model> good = fit(estimation, ModelKind::Arx);
+    const auto runaway = std::make_shared<const ArxModel>(*unstable);
+    dock.addModel("good", good);
+    dock.addModel("runaway", runaway);
     QSignalSpy done(&dock, &ValidationDock::validationFinished);
     QVERIFY(dock.validate());
     QVERIFY(done.count() == 1 || done.wait(30000));
@@ -167,6 +278,10 @@ class TestValidationDock : public QObject {
       }
     }
     QCOMPARE(badges, 2);
+    // The diverged rows keep the numbers of the run (validation.h), like the others.
+    const QString differs = tableDiffersFromValidateModel(*table, data, 0.5, 20,
+                                                          {{"good", good}, {"runaway", runaway}});
+    QVERIFY2(differs.isEmpty(), qPrintable(differs));
     const QStringList warnings = dock.warnings();
     QCOMPARE(warnings.size(), 3);  // two diverged free runs, one unstable model
     QVERIFY(dock.warningShown());

@@ -2,6 +2,7 @@
 // What the CLI tests of the virtual rig share, whichever endpoint (Modbus TCP, Firmata) they use.
 
 #include <QByteArray>
+#include <QFile>
 #include <QProcess>
 #include <QStringList>
 #include <QTemporaryDir>
@@ -19,15 +20,37 @@ inline QStringList rigAcquireArgs(const QString& uri, const QString& out, const 
           duration,  "--realtime", "--json", "--out",    out};
 }
 
-/// Kills `rig` 2 s into a 20 s acquisition from `uri`: the CLI must exit 1 with a message that
-/// names the URI and the file, and the file must hold exactly the samples the message reports.
+/// The complete sample rows a CSV record being written holds so far (comments, the header and a
+/// row not yet ended left out); 0 while the file does not exist.
+inline int samplesWritten(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return 0;
+  int rows = 0;
+  bool header = true;
+  while (!f.atEnd()) {
+    const QByteArray line = f.readLine();
+    if (!line.endsWith('\n') || line.startsWith('#')) continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    ++rows;
+  }
+  return rows;
+}
+
+/// Kills `rig` once a 20 s acquisition from `uri` has written 20 samples (about 1.1 s in): the CLI
+/// must exit 1 with a message that names the URI and the file, and the file must hold exactly the
+/// samples the message reports.
 inline void checkAKilledRigKeepsEverySample(RigProcess& rig, const QString& uri) {
   QTemporaryDir dir;
   const QString out = dir.filePath("killed.csv");
   QProcess cli;
   cli.start(QStringLiteral(AIRMOTOR_CLI), rigAcquireArgs(uri, out, "20"));
   QVERIFY(cli.waitForStarted(10000));
-  QTest::qWait(2000);
+  // Wait on state, not on the clock (issue 20, item 6): samples on disk, then the kill.
+  QTRY_VERIFY_WITH_TIMEOUT(samplesWritten(out) >= 20 || cli.state() == QProcess::NotRunning, 30000);
+  QVERIFY2(cli.state() != QProcess::NotRunning, cli.readAllStandardError().constData());
   rig.kill();
   QVERIFY(cli.waitForFinished(20000));
   QCOMPARE(cli.exitCode(), 1);
@@ -38,7 +61,8 @@ inline void checkAKilledRigKeepsEverySample(RigProcess& rig, const QString& uri)
   const qsizetype at = err.indexOf(" after ");
   QVERIFY2(at > 0, err.constData());
   const int reported = err.mid(at + 7).split(' ').front().toInt();
-  QVERIFY2(reported > 0 && reported < 364, err.constData());  // killed before the 20 s end
+  // At least what was on disk at the kill, and before the 20 s end.
+  QVERIFY2(reported >= 20 && reported < 364, err.constData());
   Result<TimeSeries> d = readCsv(out);
   QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
   QCOMPARE(d->size(), Eigen::Index(reported));

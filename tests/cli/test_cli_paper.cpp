@@ -111,6 +111,9 @@ class TestCliPaper : public QObject {
     // It runs as `--seeds 2..2` (issue 19's summary over seeds), which writes seed 2's study in
     // seed-2/ and the summary beside it.
     second_.start(QStringLiteral(AIRMOTOR_CLI), {"paper", "--out", b_.path(), "--seeds", "2..2"});
+    // And the study as written, beside them too.
+    study_.start(QStringLiteral(AIRMOTOR_CLI),
+                 {"paper", "--out", c_.path(), "--scenario", "study", "--seed", "2", "--json"});
     QElapsedTimer timer;
     timer.start();
     const Run r = runPaper({"--out", a_.path(), "--seed", "2", "--json"});
@@ -177,7 +180,8 @@ class TestCliPaper : public QObject {
     QTemporaryDir out;
     const int code = QProcess::execute(
         "pdftoppm", {"-r", "40", "-png", dir.filePath("report.pdf"), out.filePath("page")});
-    if (code == -2) QSKIP("pdftoppm (poppler-utils) is not installed");
+    // scripts/setup.sh installs poppler-utils: without it the test fails, not skips (issue 20).
+    QVERIFY2(code != -2, "pdftoppm (poppler-utils) is not installed");
     QCOMPARE(code, 0);
     QCOMPARE(int(QDir(out.path()).entryList({"page*.png"}).size()), pages);
     // Figures as vector drawing: the report embeds no raster image.
@@ -269,48 +273,157 @@ class TestCliPaper : public QObject {
   }
 
   // The overshoots recomputed from the control CSVs, and `airmotor control` on the saved ANFIS
-  // model gives the same run; with anti-windup the overshoot is well below (the study: 44 % and
-  // 11 %).
-  void controlAgreesWithTheFilesAndTheStudy() {
+  // model with the settings paper.json states gives the same run; with anti-windup the overshoot
+  // is well below (the study's figures are checked against its text in
+  // studyOvershootsAreThoseOfItsText). The settings themselves (kp, ki, setpoint, limit) are not
+  // compared with literals: the study's text gives none of them, and a literal here would only
+  // repeat the code's constant (issue 20, item 6); what is checked is that they are the ones the
+  // written runs were made with.
+  void controlAgreesWithTheFiles() {
     const QDir dir(a_.path());
     const QJsonObject control = paper_["control"].toObject();
-    QCOMPARE(control["kp"].toDouble(), -0.5);
-    QCOMPARE(control["ki"].toDouble(), -3.0);
-    QCOMPARE(control["setpoint"].toDouble(), 200.0);
-    QCOMPARE(at(control, {"study_overshoot_percent", "none"}).toDouble(), 44.0);
-    QCOMPARE(at(control, {"study_overshoot_percent", "with"}).toDouble(), 11.0);
+    const double setpoint = control["setpoint"].toDouble();
     std::map<QString, double> overshoot;
     for (const char* mode : {"none", "clamp"}) {
       const QJsonObject run = at(control, {"runs", mode}).toObject();
-      QVERIFY(run["setpoint_reached"].toBool());  // the default seed's model reaches 200
+      QVERIFY(run["setpoint_reached"].toBool());  // the default seed's model reaches it
       auto columns = readColumns(dir.filePath(run["file"].toString()));
       QCOMPARE(int(columns.size()), 5);
       for (const char* column : {"t", "r", "y", "u", "u_unsat"})
         QVERIFY2(columns.count(column) == 1, column);
-      const std::vector<double> y = numbers(columns["y"]), u = numbers(columns["u"]);
-      QCOMPARE(int(y.size()), 364);  // round(20 / 0.055)
+      const std::vector<double> r = numbers(columns["r"]), y = numbers(columns["y"]),
+                                u = numbers(columns["u"]);
+      const double ts = at(paper_, {"data", "ts"}).toDouble();
+      QCOMPARE(double(y.size()), std::round(control["duration"].toDouble() / ts));
       double peak = y[0];
       for (std::size_t k = 0; k < y.size(); ++k) {
+        QCOMPARE(r[k], setpoint);  // the CSV's reference is the setpoint paper.json states
         peak = std::max(peak, y[k]);
         QVERIFY(u[k] >= control["u_min"].toDouble() - 1e-9);
         QVERIFY(u[k] <= control["u_max"].toDouble() + 1e-9);
       }
-      const double recomputed = std::max(0.0, (peak - 200.0) / (200.0 - y[0])) * 100.0;
+      const double recomputed = std::max(0.0, (peak - setpoint) / (setpoint - y[0])) * 100.0;
       overshoot[mode] = run["overshoot_percent"].toDouble();
       QVERIFY2(close(overshoot[mode], recomputed, 1e-9), qPrintable(QString::number(recomputed)));
 
-      const Run r =
-          runCli({"control", "--plant", dir.filePath("anfis.json"), "--kp", "-0.5", "--ki", "-3",
-                  "--setpoint", "200", "--limit", "-716:-650", "--anti-windup", mode, "--duration",
-                  "20", "--json", "--out", dir.filePath(QString("check_%1.csv").arg(mode))});
-      QVERIFY2(r.exitCode == 0, r.err.constData());
-      const QJsonObject cli = QJsonDocument::fromJson(r.out).object();
+      const auto number = [&control](const char* key) {
+        return QString::number(control[key].toDouble(), 'g', 17);
+      };
+      const Run cliRun = runCli({"control", "--plant", dir.filePath(control["plant"].toString()),
+                                 "--kp", number("kp"), "--ki", number("ki"), "--setpoint",
+                                 number("setpoint"), "--limit", control["limit"].toString(),
+                                 "--anti-windup", mode, "--duration", number("duration"), "--json",
+                                 "--out", dir.filePath(QString("check_%1.csv").arg(mode))});
+      QVERIFY2(cliRun.exitCode == 0, cliRun.err.constData());
+      const QJsonObject cli = QJsonDocument::fromJson(cliRun.out).object();
       for (const char* key : {"overshoot_percent", "iae", "itae", "max_abs_u", "u_min", "u_max"})
         QVERIFY2(close(cli[key].toDouble(), run[key].toDouble(), 1e-12), key);
     }
-    QVERIFY2(overshoot["none"] > 30.0, qPrintable(QString::number(overshoot["none"])));
-    QVERIFY2(overshoot["clamp"] < 0.5 * overshoot["none"],
+    // Issue 19's criteria for the study's qualitative result: a windup overshoot of at least
+    // 20 %, at least halved with anti-windup.
+    QVERIFY2(overshoot["none"] >= 20.0, qPrintable(QString::number(overshoot["none"])));
+    QVERIFY2(overshoot["clamp"] <= 0.5 * overshoot["none"],
              qPrintable(QString::number(overshoot["clamp"])));
+  }
+
+  // The default scenario is feasible on the plant itself (issue 19): the same PI, with the same
+  // limit in counts, on the simulated motor reaches the setpoint, and anti-windup at least halves
+  // a windup overshoot of at least 20 % there too.
+  void theScenarioHoldsOnTheMotorItself() {
+    const QJsonObject control = paper_["control"].toObject();
+    QCOMPARE(paper_["scenario"].toString(), QStringLiteral("feasible"));
+    const auto number = [&control](const char* key) {
+      return QString::number(control[key].toDouble(), 'g', 17);
+    };
+    std::map<QString, QJsonObject> runs;
+    for (const char* mode : {"none", "clamp"}) {
+      const Run r =
+          runCli({"control", "--plant", "sim:low", "--kp", number("kp"), "--ki", number("ki"),
+                  "--setpoint", number("setpoint"), "--limit", control["limit"].toString(),
+                  "--anti-windup", mode, "--duration", number("duration"), "--json", "--out",
+                  QDir(a_.path()).filePath(QString("motor_%1.csv").arg(mode))});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      runs[mode] = QJsonDocument::fromJson(r.out).object();
+      // The same counts on the motor as on its model (the record's actuator).
+      QCOMPARE(runs[mode]["u_min"].toDouble(), control["u_min"].toDouble());
+      QCOMPARE(runs[mode]["u_max"].toDouble(), control["u_max"].toDouble());
+      QVERIFY2(std::abs(runs[mode]["steady_state_error"].toDouble()) <
+                   0.05 * control["setpoint"].toDouble(),
+               mode);
+    }
+    const double none = runs["none"]["overshoot_percent"].toDouble();
+    QVERIFY2(none >= 20.0, qPrintable(QString::number(none)));
+    QVERIFY2(runs["clamp"]["overshoot_percent"].toDouble() <= 0.5 * none,
+             qPrintable(QString::number(runs["clamp"]["overshoot_percent"].toDouble())));
+  }
+
+  // `--scenario study` is the study as written: its PRBS and its limit of the trained travel
+  // in counts; on seed 2 its ANFIS test bed gives the study's windup overshoot (44 % in its text)
+  // within 1 point, and at least halved with anti-windup.
+  void theStudyScenarioIsTheStudysText() {
+    if (study_.state() != QProcess::NotRunning) QVERIFY(study_.waitForFinished(300000));
+    QCOMPARE(study_.exitCode(), 0);
+    const QJsonObject paper = QJsonDocument::fromJson(study_.readAllStandardOutput()).object();
+    QCOMPARE(paper["scenario"].toString(), QStringLiteral("study"));
+    QCOMPARE(at(paper, {"data", "signal"}).toString(), QStringLiteral("prbs"));
+    QCOMPARE(at(paper, {"data", "levels"}).toInt(), 2);
+    const QJsonObject runs = at(paper, {"control", "runs"}).toObject();
+    const double none = runs["none"].toObject()["overshoot_percent"].toDouble();
+    const double clamp = runs["clamp"].toObject()["overshoot_percent"].toDouble();
+    const double studyNone = at(paper, {"control", "study_overshoot_percent", "none"}).toDouble();
+    QVERIFY2(std::abs(none - studyNone) < 1.0, qPrintable(QString::number(none)));
+    QVERIFY2(clamp <= 0.5 * none, qPrintable(QString::number(clamp)));
+    QCOMPARE(at(paper, {"control", "u_min"}).toDouble(), -716.0);
+    QCOMPARE(at(paper, {"control", "u_max"}).toDouble(), -650.0);
+  }
+
+  // The study's overshoots (its section IV: "the overshoot magnitude for the without anti-windup
+  // is 44%, ... 'with anti-wind up' is 11%"), read from the study's own text, are the ones
+  // paper.json and the report quote (issue 20, item 6: not a literal copied from the code). The
+  // text lives beside the repository (docs/paper.md: ../shared/study/); without it the test fails
+  // rather than skips, so that a run without the study cannot pass for one with it.
+  void studyOvershootsAreThoseOfItsText() {
+    QFile study(QStringLiteral(AIRMOTOR_SOURCE_DIR "/../shared/study/000_5a67fe83bff65233.txt"));
+    QVERIFY2(study.open(QIODevice::ReadOnly),
+             qPrintable(study.fileName() + ": the study's text is not there"));
+    const QString text = QString::fromUtf8(study.readAll());
+    const QRegularExpressionMatch none =
+        QRegularExpression("overshoot magnitude for the without anti-windup is (\\d+(?:\\.\\d+)?)%")
+            .match(text);
+    const QRegularExpressionMatch with =
+        QRegularExpression("overshoot magnitude for 'with anti-wind up' is (\\d+(?:\\.\\d+)?)%")
+            .match(text);
+    QVERIFY2(none.hasMatch() && with.hasMatch(), "the study's text no longer says its overshoots");
+    const QString noneText = none.captured(1), withText = with.captured(1);
+    const double studyNone = noneText.toDouble(), studyWith = withText.toDouble();
+
+    const QJsonObject control = paper_["control"].toObject();
+    QCOMPARE(at(control, {"study_overshoot_percent", "none"}).toDouble(), studyNone);
+    QCOMPARE(at(control, {"study_overshoot_percent", "with"}).toDouble(), studyWith);
+    QCOMPARE(at(control, {"runs", "none", "study_overshoot_percent"}).toDouble(), studyNone);
+    QCOMPARE(at(control, {"runs", "clamp", "study_overshoot_percent"}).toDouble(), studyWith);
+
+    // The report: Table 5's caption, its "Study (%)" column and the paragraph after it.
+    QFile f(QDir(a_.path()).filePath("report.html"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString html = QString::fromUtf8(f.readAll());
+    const QString caption = QString(
+                                "Table 5: the step responses (the study: %1 % overshoot without "
+                                "anti-windup, %2 % with it).")
+                                .arg(noneText, withText);
+    QVERIFY2(html.contains(caption), qPrintable(caption));
+    const QRegularExpression row(
+        "<tr><td>(with(?:out)? anti-windup[^<]*)</td><td "
+        "class=\"num\">[^<]*</td><td class=\"num\">([^<]*)</td>");
+    int rows = 0;
+    for (auto it = row.globalMatch(html); it.hasNext(); ++rows) {
+      const QRegularExpressionMatch m = it.next();
+      const double expected = m.captured(1).startsWith("without") ? studyNone : studyWith;
+      QVERIFY2(m.captured(2).toDouble() == expected,
+               qPrintable(m.captured(1) + ": " + m.captured(2)));
+    }
+    QCOMPARE(rows, 2);
+    QVERIFY(html.contains(QString("The study reports %1 % and %2 %.").arg(noneText, withText)));
   }
 
   // The same seed, the same study: paper.json agrees to the last digit apart from timings, and
@@ -364,6 +477,9 @@ class TestCliPaper : public QObject {
     QCOMPARE(runPaper({"--out", b_.filePath("x"), "--epochs", "3"}).exitCode, 2);
     QCOMPARE(runPaper({"--out", b_.filePath("x"), "--seeds", "3..1"}).exitCode, 2);
     QCOMPARE(runPaper({"--out", b_.filePath("x"), "--seeds", "1..2", "--seed", "1"}).exitCode, 2);
+    const Run scenario = runPaper({"--out", b_.filePath("x"), "--scenario", "paperless"});
+    QCOMPARE(scenario.exitCode, 2);
+    QVERIFY(scenario.err.contains("--scenario"));
     QVERIFY(!QDir(b_.filePath("x")).exists());  // nothing written on a usage error
     const Run help = runPaper({"--help"});
     QCOMPARE(help.exitCode, 0);
@@ -372,7 +488,8 @@ class TestCliPaper : public QObject {
 
  private:
   QTemporaryDir a_, b_;
-  QProcess second_;
+  QProcess second_, study_;
+  QTemporaryDir c_;
   QJsonObject stdout_, paper_;
 };
 

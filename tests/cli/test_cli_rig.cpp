@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 #include <memory>
 
 #include "cli/cli_runner.h"
@@ -84,17 +85,32 @@ class TestCliRig : public QObject {
     QVERIFY(command.ok() && reader.ok());
     QVERIFY((*command)->open().ok());
     QVERIFY((*reader)->open().ok());
+    // The clock starts before the write, so the rig heard it after: its watchdog cannot fire
+    // before 500 ms on this clock.
     QElapsedTimer since;
-    QVERIFY((*command)->write(-800).ok());
     since.start();
+    QVERIFY((*command)->write(-800).ok());
     QCOMPARE(*(*reader)->read(), -800.0);
-    QTest::qWait(200);
-    // Still held before the 500 ms watchdog (checked only when the machine kept up: a loaded
-    // CI machine may let more than the watchdog time pass here).
-    const double held = *(*reader)->read();
-    if (since.elapsed() < 400) QCOMPARE(held, -800.0);
-    QTest::qWait(800);
-    QCOMPARE(*(*reader)->read(), 0.0);
+    // Wait on state, not on the clock (issue 20, item 6): read until the watchdog has put the
+    // command to 0. Every read that ended before 500 ms reads the command back; the first 0
+    // comes after them, however late a loaded machine is.
+    qint64 safeAfterMs = -1;
+    QString unexpected;
+    const auto safe = [&] {
+      const Result<double> v = (*reader)->read();
+      const qint64 t = since.elapsed();
+      if (v.ok() && std::abs(*v) < 1e-6) {
+        safeAfterMs = t;
+        return true;
+      }
+      if (!v.ok() || std::abs(*v + 800.0) > 1e-6)
+        unexpected = v.ok() ? QString::number(*v) : QString::fromStdString(v.message());
+      return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(safe() || !unexpected.isEmpty(), 10000);
+    QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected));
+    QVERIFY2(safeAfterMs >= 500, qPrintable(QString("safe after %1 ms").arg(safeAfterMs)));
+    QCOMPARE(*(*reader)->read(), 0.0);  // and stays so
   }
 
   void acquiresFromTheRigInRealTime() {

@@ -17,7 +17,8 @@
 // checks below, each with its reasoning; the measured figures are printed (qInfo).
 //
 // Wall time: every rig run is 5.5 s, and the four (acquire and control, Modbus and Firmata)
-// run at once against two rigs; the sim runs are unpaced (milliseconds each).
+// run at once against two rigs (again, up to three times in all, when a closed loop ran more
+// than a sample late); the sim runs are unpaced (milliseconds each).
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -53,6 +54,9 @@ constexpr int kSeeds = 8;                 // sim runs 3..10
 /// The rig's timer tick (rig/firmata_rig.cpp, rig/rig_server.cpp): on time, a command written
 /// reaches the simulator at most this late, and the speed read is at most this old.
 constexpr double kRigTick = 0.002;
+/// How often the rig runs are made before a closed loop that was more than a sample late fails
+/// the control checks.
+constexpr int kRigAttempts = 3;
 /// A PI step of the low region (on the simulator it settles within 5 % in about 2.4 s).
 const QStringList kControl = {"--kp", "-1.2",    "--ki",   "-2.2",          "--setpoint",
                               "250",  "--limit", "-900:0", "--anti-windup", "clamp"};
@@ -278,6 +282,7 @@ class TestCliRigEquivalence : public QObject {
   QJsonObject mbAcquireJson_, fmAcquireJson_, mbControlJson_, fmControlJson_;
   // How late each rig run's simulator steps were at most, ms (the rigs' exit lines).
   double mbAcquireRigLate_ = 0, fmAcquireRigLate_ = 0, mbControlRigLate_ = 0, fmControlRigLate_ = 0;
+  int rigAttempts_ = 0;   ///< the rig runs made, kRigAttempts at most
   double unoGain_ = 0.0;  ///< d(speed)/d(command) at the PRBS's upper level, rev/min per count
   RigProfile uno_, virtualModbus_;
   struct LinkRuns {
@@ -286,6 +291,13 @@ class TestCliRigEquivalence : public QObject {
   std::vector<LinkRuns> linkRuns_[2];  ///< the link model's runs: [0] Modbus, [1] Firmata (Uno)
 
   QString path(const QString& name) const { return dir_.filePath(name); }
+  /// The experiments, without the plant or backend and the output file.
+  QStringList acquireArgs() const {
+    return {"acquire", "--input", input_, "--ts", kTsText, "--duration", kDuration, "--json"};
+  }
+  static QStringList controlArgs() {
+    return QStringList{"control"} + kControl + QStringList{"--duration", kDuration, "--json"};
+  }
 
  private slots:
   void initTestCase() {
@@ -302,51 +314,21 @@ class TestCliRigEquivalence : public QObject {
                          "-850", "--max", "-650", "--seed", "3", "--out", input_});
     QVERIFY2(excite.exitCode == 0, excite.err.constData());
 
-    // The rig runs first, all four at once (5.5 s of wall time): acquire and control over Modbus
-    // TCP and over Firmata with the Arduino Uno's profile (10-bit A/D, 8-bit PWM), on two rigs
-    // (one simulator per endpoint and run).
-    airmotor::test::RigProcess acquireRig, controlRig;
-    const QStringList endpoints = {"--modbus-tcp", "127.0.0.1:0", "--firmata-pty", "--rig",
-                                   unoProfile()};
-    for (auto* rig : {&acquireRig, &controlRig}) {
-      const QString why = rig->start(QStringLiteral(AIRMOTOR_RIG), endpoints);
-      QVERIFY2(why.isEmpty(), qPrintable(why));
+    // The rig runs first (5.5 s of wall time each attempt). A closed loop more than a sample
+    // late is another loop, which the link model below does not cover: such an attempt is run
+    // again, and when none of kRigAttempts kept real time the control checks fail (issue 20,
+    // item 6: a late machine must not pass by skipping them).
+    for (int attempt = 1; attempt <= kRigAttempts; ++attempt) {
+      runOnRigs();
+      if (QTest::currentTestFailed()) return;
+      const double late = std::max(timingAllowance(mbControlJson_, mbControlRigLate_),
+                                   timingAllowance(fmControlJson_, fmControlRigLate_));
+      rigAttempts_ = attempt;
+      if (late <= kTs) break;
+      qWarning("rig attempt %d of %d was up to %.1f ms late in closed loop (more than ts)", attempt,
+               kRigAttempts, late * 1e3);
     }
-    const QStringList acquire = {"acquire", "--input",    input_,    "--ts",
-                                 kTsText,   "--duration", kDuration, "--json"};
-    const QStringList control =
-        QStringList{"control"} + kControl + QStringList{"--duration", kDuration, "--json"};
-    const QStringList uno = {"--rig", unoProfile()};
-    const QStringList args[4] = {acquire + QStringList{"--backend", acquireRig.modbusUri},
-                                 acquire + QStringList{"--backend", acquireRig.firmataUri} + uno,
-                                 control + QStringList{"--plant", controlRig.modbusUri},
-                                 control + QStringList{"--plant", controlRig.firmataUri} + uno};
-    const QString outs[4] = {path("mb-acquire.csv"), path("fm-acquire.csv"), path("mb-control.csv"),
-                             path("fm-control.csv")};
-    QProcess jobs[4];
-    for (int i = 0; i < 4; ++i)
-      jobs[i].start(QStringLiteral(AIRMOTOR_CLI), args[i] + QStringList{"--out", outs[i]});
-    for (QProcess& p : jobs) {
-      QVERIFY(p.waitForFinished(60000));
-      QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
-    }
-    using airmotor::test::RigProcess;
-    const QByteArray acquireRigEnd = acquireRig.stop(), controlRigEnd = controlRig.stop();
-    qInfo("rigs: %s%s", acquireRigEnd.constData(), controlRigEnd.constData());
-    mbAcquireRigLate_ = RigProcess::maxLatenessMs(acquireRigEnd, "modbus-tcp");
-    fmAcquireRigLate_ = RigProcess::maxLatenessMs(acquireRigEnd, "firmata");
-    mbControlRigLate_ = RigProcess::maxLatenessMs(controlRigEnd, "modbus-tcp");
-    fmControlRigLate_ = RigProcess::maxLatenessMs(controlRigEnd, "firmata");
-    for (double late : {mbAcquireRigLate_, fmAcquireRigLate_, mbControlRigLate_, fmControlRigLate_})
-      QVERIFY2(late >= 0.0, (acquireRigEnd + controlRigEnd).constData());
-    mbAcquireJson_ = jsonOf(jobs[0].readAllStandardOutput());
-    fmAcquireJson_ = jsonOf(jobs[1].readAllStandardOutput());
-    mbControlJson_ = jsonOf(jobs[2].readAllStandardOutput());
-    fmControlJson_ = jsonOf(jobs[3].readAllStandardOutput());
-    mbAcquire_ = readRecord(outs[0], false);
-    fmAcquire_ = readRecord(outs[1], false);
-    mbControl_ = readRecord(outs[2], true);
-    fmControl_ = readRecord(outs[3], true);
+    const QStringList acquire = acquireArgs(), control = controlArgs();
 
     // The same experiments on --plant sim, seeds 3..10 (the first is the rig's seed).
     for (int seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
@@ -468,6 +450,52 @@ class TestCliRigEquivalence : public QObject {
       QTest::newRow(kMetrics[i].name) << i;
   }
 
+  /// The four rig runs, all at once: acquire and control over Modbus TCP and over Firmata with
+  /// the Arduino Uno's profile (10-bit A/D, 8-bit PWM), on two rigs (one simulator per endpoint
+  /// and run). Their records, --json and the rigs' lateness go to the members; a failure is
+  /// the current test's (QVERIFY).
+  void runOnRigs() {
+    airmotor::test::RigProcess acquireRig, controlRig;
+    const QStringList endpoints = {"--modbus-tcp", "127.0.0.1:0", "--firmata-pty", "--rig",
+                                   unoProfile()};
+    for (auto* rig : {&acquireRig, &controlRig}) {
+      const QString why = rig->start(QStringLiteral(AIRMOTOR_RIG), endpoints);
+      QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+    const QStringList acquire = acquireArgs(), control = controlArgs();
+    const QStringList uno = {"--rig", unoProfile()};
+    const QStringList args[4] = {acquire + QStringList{"--backend", acquireRig.modbusUri},
+                                 acquire + QStringList{"--backend", acquireRig.firmataUri} + uno,
+                                 control + QStringList{"--plant", controlRig.modbusUri},
+                                 control + QStringList{"--plant", controlRig.firmataUri} + uno};
+    const QString outs[4] = {path("mb-acquire.csv"), path("fm-acquire.csv"), path("mb-control.csv"),
+                             path("fm-control.csv")};
+    QProcess jobs[4];
+    for (int i = 0; i < 4; ++i)
+      jobs[i].start(QStringLiteral(AIRMOTOR_CLI), args[i] + QStringList{"--out", outs[i]});
+    for (QProcess& p : jobs) {
+      QVERIFY(p.waitForFinished(60000));
+      QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    }
+    using airmotor::test::RigProcess;
+    const QByteArray acquireRigEnd = acquireRig.stop(), controlRigEnd = controlRig.stop();
+    qInfo("rigs: %s%s", acquireRigEnd.constData(), controlRigEnd.constData());
+    mbAcquireRigLate_ = RigProcess::maxLatenessMs(acquireRigEnd, "modbus-tcp");
+    fmAcquireRigLate_ = RigProcess::maxLatenessMs(acquireRigEnd, "firmata");
+    mbControlRigLate_ = RigProcess::maxLatenessMs(controlRigEnd, "modbus-tcp");
+    fmControlRigLate_ = RigProcess::maxLatenessMs(controlRigEnd, "firmata");
+    for (double late : {mbAcquireRigLate_, fmAcquireRigLate_, mbControlRigLate_, fmControlRigLate_})
+      QVERIFY2(late >= 0.0, (acquireRigEnd + controlRigEnd).constData());
+    mbAcquireJson_ = jsonOf(jobs[0].readAllStandardOutput());
+    fmAcquireJson_ = jsonOf(jobs[1].readAllStandardOutput());
+    mbControlJson_ = jsonOf(jobs[2].readAllStandardOutput());
+    fmControlJson_ = jsonOf(jobs[3].readAllStandardOutput());
+    mbAcquire_ = readRecord(outs[0], false);
+    fmAcquire_ = readRecord(outs[1], false);
+    mbControl_ = readRecord(outs[2], true);
+    fmControl_ = readRecord(outs[3], true);
+  }
+
   /// `late`: the run's timing allowance, s.
   void checkControl(const Record& rigRun, double late, const RigProfile* uno) {
     QFETCH(int, metric);
@@ -475,9 +503,13 @@ class TestCliRigEquivalence : public QObject {
     // Beyond a sample late the loop is another loop, and the link model ends (lags and ages of
     // at most ts).
     if (late > kTs)
-      QSKIP(qPrintable(QStringLiteral("the machine did not keep real time (timing allowance "
-                                      "%1 ms)")
-                           .arg(late * 1e3)));
+      QFAIL(qPrintable(QStringLiteral("the machine did not keep real time in %1 rig attempt(s): "
+                                      "the closed loop was up to %2 ms late, more than a sample "
+                                      "(%3 ms), which the link model does not cover; run the "
+                                      "test on a less loaded machine")
+                           .arg(rigAttempts_)
+                           .arg(late * 1e3)
+                           .arg(kTs * 1e3)));
     std::vector<double> sim;
     for (const Record& r : simControl_.runs)
       sim.push_back(m.get(metricsOf(r)));

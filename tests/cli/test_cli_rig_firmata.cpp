@@ -158,21 +158,37 @@ class TestCliRigFirmata : public QObject {
           encodeSetPinMode(5, PinMode::Output), encodeAnalogWrite(9, 800),
           encodeDigitalPortWrite(0, 0b0001'1000)})  // pins 3 and 4: reverse
       setup.insert(setup.end(), b->begin(), b->end());
-    QVERIFY(h.send(setup));
+    // The clock starts before the writes, so the rig heard them after: its watchdog cannot
+    // fire before 500 ms on this clock.
     QElapsedTimer since;
     since.start();
-    const std::optional<PinStateResponse> held = h.pinState(9);
-    const bool inTime = since.elapsed() < 400;  // a loaded machine may take longer
-    QVERIFY(held.has_value());
-    QCOMPARE(held->mode, std::optional<PinMode>(PinMode::Pwm));
-    if (inTime) QCOMPARE(held->state, std::uint32_t(800));
-    const std::optional<PinStateResponse> valve = h.pinState(3);
-    QVERIFY(valve.has_value());
-    if (since.elapsed() < 400) QCOMPARE(valve->state, std::uint32_t(1));
-    QTest::qWait(1000);
-    const std::optional<PinStateResponse> safe = h.pinState(9);
-    QVERIFY(safe.has_value());
-    QCOMPARE(safe->state, std::uint32_t(0));
+    QVERIFY(h.send(setup));
+    const std::optional<PinStateResponse> first = h.pinState(9);
+    QVERIFY(first.has_value());
+    QCOMPARE(first->mode, std::optional<PinMode>(PinMode::Pwm));
+    // Wait on state, not on the clock (issue 20, item 6): query until the watchdog has put the
+    // PWM to 0. Every answer that came before 500 ms holds the command and the reverse valve;
+    // the first 0 comes after them, however late a loaded machine is.
+    qint64 safeAfterMs = -1;
+    QString unexpected;
+    const auto safe = [&] {
+      const std::optional<PinStateResponse> pwm = h.pinState(9);
+      const std::optional<PinStateResponse> valve = h.pinState(3);
+      const qint64 t = since.elapsed();
+      if (!pwm || !valve) {
+        unexpected = "no pin state";
+      } else if (pwm->state == 0) {
+        safeAfterMs = t;
+        return true;
+      } else if (pwm->state != 800 || (t < 500 && valve->state != 1)) {
+        unexpected = QString("at %1 ms: PWM %2, valve %3").arg(t).arg(pwm->state).arg(valve->state);
+      }
+      return false;
+    };
+    if (first->state != 800) unexpected = QString("PWM %1 at once").arg(first->state);
+    QTRY_VERIFY_WITH_TIMEOUT(!unexpected.isEmpty() || safe(), 10000);
+    QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected));
+    QVERIFY2(safeAfterMs >= 500, qPrintable(QString("safe after %1 ms").arg(safeAfterMs)));
     for (int pin : {2, 3, 4, 5}) {
       const std::optional<PinStateResponse> v = h.pinState(pin);
       QVERIFY(v.has_value());
