@@ -3,8 +3,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
+#include <utility>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -35,6 +38,9 @@ also reports its poles (the roots of A(q)) and whether it is stable (every |pole
   --residuals FILE  write t,set,u,y,osa,mpo,e_osa,e_mpo
   --json            print {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, M with
                     "diverged" (and "verdict"); ARX adds "poles": [{"re", "im"}] and "stable"
+A model file that records where its training data lay (data.coverage) also gets, per set, the
+share of the free run's samples whose input or output lay outside it ("outside_training_share"
+in each set's "mpo"; a line in the text): there the model is extrapolating.
 )";
 }
 
@@ -129,8 +135,32 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
         !st)
       return failure(st.message());
   }
+  // Where the free run drove the model outside its training data (issue 19): input as recorded,
+  // output the model's own.
+  Result<ModelData> data = readModelData(QString::fromStdString(*modelPath));
+  if (!data) return failure(data.message());
+  const auto outside = [&data](const TimeSeries& set, const PredictionValidation& mpo) {
+    return data->coverage.empty() || mpo.prediction.size() != set.size()
+               ? std::numeric_limits<double>::quiet_NaN()
+               : data->coverage.outsideShare(set.inputMatrix(), mpo.prediction);
+  };
+  const double outsideEstimation = outside(parts->estimation, v->estimation.mpo);
+  const double outsideTest = outside(parts->test, v->test.mpo);
   if (args.flag("json")) {
-    out << QJsonDocument(validationToJson(*v)).toJson(QJsonDocument::Compact).toStdString() << '\n';
+    QJsonObject json = validationToJson(*v);
+    if (std::isfinite(outsideEstimation) || std::isfinite(outsideTest)) {
+      QJsonObject sets = json["sets"].toObject();
+      for (const auto& [name, share] :
+           {std::pair{"estimation", outsideEstimation}, std::pair{"test", outsideTest}}) {
+        QJsonObject set = sets[name].toObject();
+        QJsonObject mpo = set["mpo"].toObject();
+        mpo.insert("outside_training_share", share);
+        set.insert("mpo", mpo);
+        sets.insert(name, set);
+      }
+      json.insert("sets", sets);
+    }
+    out << QJsonDocument(json).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
     out << (*model)->type() << " model " << *modelPath << ", " << (*model)->parameterCount()
         << " parameters\n";
@@ -139,6 +169,9 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
     printPrediction(out, "test", "OSA", v->test.osa);
     printPrediction(out, "test", "MPO", v->test.mpo);
     if (v->poles) printPoles(out, *v->poles);
+    if (std::isfinite(outsideTest))
+      out << "free run outside the training data: " << 100.0 * outsideEstimation
+          << " % of the estimation part, " << 100.0 * outsideTest << " % of the test part\n";
   }
   return kSuccess;
 }

@@ -11,6 +11,7 @@
 
 #include "cli/cli_runner.h"
 #include "common/random.h"
+#include "io/csv.h"
 
 using airmotor::Random;
 using airmotor::test::Run;
@@ -195,6 +196,54 @@ class TestCliValidate : public QObject {
     r = runCli({"validate", "--model", model, "--data", data_});
     QVERIFY(r.out.contains(": stable (every |pole| < 1)"));
     QVERIFY(!r.out.contains("DIVERGED"));
+  }
+
+  // Issue 19: a free run on data outside the model's training data says so. A test record held
+  // at an input far outside the training record's range is outside on every sample (share 1);
+  // a model file without data.coverage has no share.
+  void freeRunOutsideTheTrainingDataIsMeasured() {
+    const airmotor::TimeSeries train = airmotor::readCsv(data_).value();
+    const double lo = train.u().minCoeff(), hi = train.u().maxCoeff();
+    const QString far = dir_.filePath("far.csv");
+    {
+      QFile f(far);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      QByteArray text = "t,u,y\n";
+      for (int k = 0; k < 200; ++k)
+        text += QByteArray::number(0.05 * k, 'g', 17) + "," +
+                QByteArray::number(hi + 10 * (hi - lo), 'g', 17) + ",0\n";
+      f.write(text);
+    }
+    Run r = runCli({"validate", "--model", model_, "--data", data_, "--validation", far, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject sets = QJsonDocument::fromJson(r.out).object()["sets"].toObject();
+    const auto share = [&sets](const char* set) {
+      return sets[set].toObject()["mpo"].toObject()["outside_training_share"];
+    };
+    QCOMPARE(share("test").toDouble(), 1.0);
+    QVERIFY(share("estimation").toDouble() >= 0.0 && share("estimation").toDouble() < 0.5);
+    Run text = runCli({"validate", "--model", model_, "--data", data_, "--validation", far});
+    QVERIFY2(text.out.contains("100 % of the test part"), text.out.constData());
+
+    // Without the data block: no share.
+    QFile in(model_);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QJsonObject json = QJsonDocument::fromJson(in.readAll()).object();
+    json.remove("data");
+    const QString bare = dir_.filePath("bare.json");
+    QFile out(bare);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QJsonDocument(json).toJson());
+    out.close();
+    r = runCli({"validate", "--model", bare, "--data", data_, "--validation", far, "--json", "--ts",
+                "0.05"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(!QJsonDocument::fromJson(r.out)
+                 .object()["sets"]
+                 .toObject()["test"]
+                 .toObject()["mpo"]
+                 .toObject()
+                 .contains("outside_training_share"));
   }
 
   void humanReadableSummary() {
