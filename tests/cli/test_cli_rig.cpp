@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include "cli/cli_runner.h"
@@ -179,6 +180,30 @@ class TestCliRig : public QObject {
     QVERIFY(d->size() >= 90);
     QVERIFY(d->u().minCoeff() >= -900.0 && d->u().maxCoeff() <= 0.0);
     QVERIFY(!QFile::exists(out + ".partial"));
+  }
+
+  // Issue 19: one actuator, one meaning of a limit: `--limit 33%` is the same counts on the rig
+  // as on the simulator (and, with the record's actuator, on a model of it: test_cli_control),
+  // and the run's file carries the rig's actuator.
+  void theSameLimitOnTheRigAsOnTheSimulator() {
+    Rig rig;
+    const QString why = rig.start();
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    QTemporaryDir dir;
+    std::map<QString, QJsonObject> json;
+    for (const QString& plant : {rig.uri, QStringLiteral("sim:low")}) {
+      const QString out = dir.filePath(plant == rig.uri ? "rig.csv" : "sim.csv");
+      Run r = runCli({"control", "--plant", plant, "--kp", "-0.5", "--ki", "-3", "--setpoint",
+                      "150", "--limit", "33%", "--duration", "1", "--json", "--out", out});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      json[plant] = QJsonDocument::fromJson(r.out).object();
+      Result<TimeSeries> d = readCsv(out);
+      QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
+      QCOMPARE(QString::fromStdString(d->metadata().at("actuator.min")), QStringLiteral("-2048"));
+      QCOMPARE(QString::fromStdString(d->metadata().at("actuator.max")), QStringLiteral("2047"));
+    }
+    for (const char* key : {"u_min", "u_max"})
+      QCOMPARE(json[rig.uri][key].toDouble(), json["sim:low"][key].toDouble());
   }
 
   void hardwareOptionsAreChecked() {
