@@ -13,17 +13,12 @@ Result<std::unique_ptr<Plant>> openModelPlant(const std::string& path, double ts
   if (!model) return model.error();
   Result<ModelData> data = readModelData(file);
   if (!data) return data.error();
-  ModelPlantOptions o;
-  o.ts = tsOption > 0.0 ? tsOption : data->ts;
+  ModelPlantOptions o = modelPlantOptionsOf(*data);
+  if (tsOption > 0.0) o.ts = tsOption;
   // std::string::append, not operator+: GCC 12 warns falsely (-Wrestrict) on the chains here.
   if (!(o.ts > 0.0))
     return Error{
         std::string(path).append(": the model does not record its sample time; give --ts")};
-  o.input.unit = data->inputUnit;
-  o.output.unit = data->outputUnit;
-  // The actuator of the plant the training record came from (issue 19): a limit then means the
-  // same counts here as on that plant. Without one, the training input range (ModelPlant).
-  if (data->actuator) o.setActuator(*data->actuator);
   o.name = std::string("model ").append(path);
   Result<ModelPlant> plant = ModelPlant::create(std::move(model).value(), o);
   if (!plant) return Error{std::string(path).append(": ").append(plant.message())};

@@ -25,6 +25,7 @@
 #include "cli/model_plant_file.h"
 #include "cli/paper_study.h"
 #include "cli/signal_options.h"
+#include "common/numbers.h"
 #include "control/closed_loop.h"
 #include "io/csv.h"
 #include "io/model_json.h"
@@ -89,11 +90,6 @@ Identified named(std::string key, QString label, QString training) {
 
 QJsonValue jsonNumber(double v) {
   return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
-// A gain or a setpoint as the progress line and the CSV head show it ("-0.5", "200").
-std::string jsonText(double v) {
-  return QString::number(v, 'g', 12).toStdString();
 }
 
 // The metrics of Table 2 (and a little more) of one prediction.
@@ -481,8 +477,8 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   }
 
   // ---- 3. PI control on the ANFIS model as the plant ---------------------------------------
-  progress("PI control on the ANFIS model: Kp " + jsonText(scenario->kp) + ", Ki " +
-           jsonText(scenario->ki) + ", setpoint " + jsonText(scenario->setpoint) +
+  progress("PI control on the ANFIS model: Kp " + messageNumber(scenario->kp) + ", Ki " +
+           messageNumber(scenario->ki) + ", setpoint " + messageNumber(scenario->setpoint) +
            " rev/min, limit " + scenario->limit);
   study.runs.push_back(
       {AntiWindup::None, QStringLiteral("without anti-windup"), QStringLiteral("pi_none.csv"), {}});
@@ -520,8 +516,8 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     const TimeSeries written =
         columns->withMetadata("source", "airmotor paper --seed " + std::to_string(seed))
             .withMetadata("plant", (*plant)->name())
-            .withMetadata("kp", jsonText(scenario->kp))
-            .withMetadata("ki", jsonText(scenario->ki))
+            .withMetadata("kp", messageNumber(scenario->kp))
+            .withMetadata("ki", messageNumber(scenario->ki))
             .withMetadata("anti_windup", antiWindupName(c.mode))
             .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max));
     if (Status st = writeCsv(path(c.file), written); !st) return failure(st.message());

@@ -303,13 +303,7 @@ bool ControlDock::offer(PlantEntry entry) {
 bool ControlDock::addModel(const QString& name, std::shared_ptr<const Model> model,
                            const ModelData& data) {
   if (!model) return false;
-  ModelPlantOptions options;
-  options.ts = data.ts;
-  options.input.unit = data.inputUnit;
-  options.output.unit = data.outputUnit;
-  // The actuator of the plant the data came from (issue 19), so that the dock's limit means the
-  // same counts on the model as on that plant; without one, the model's training input range.
-  if (data.actuator) options.setActuator(*data.actuator);
+  ModelPlantOptions options = modelPlantOptionsOf(data);
   options.name = "model " + name.toStdString();
   PlantEntry e;
   e.label = tr("Model: %1").arg(name);

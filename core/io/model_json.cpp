@@ -103,6 +103,15 @@ ModelData modelDataOf(const TimeSeries& record) {
   return d;
 }
 
+ModelPlantOptions modelPlantOptionsOf(const ModelData& data) {
+  ModelPlantOptions o;
+  o.ts = data.ts;
+  o.input.unit = data.inputUnit;
+  o.output.unit = data.outputUnit;
+  if (data.actuator) o.setActuator(*data.actuator);
+  return o;
+}
+
 namespace {
 
 QJsonObject coverageChannel(const ChannelCoverage& c) {
@@ -149,13 +158,8 @@ Result<Actuator> readActuatorBlock(const QJsonValue& v, const std::string& name)
       return Error{name + ": field 'data.actuator." + key + "' must be a finite number"};
     *target = o.value(key).toDouble();
   }
-  if (!(a.min < a.max))
-    return Error{name + ": field 'data.actuator.min' must be below 'data.actuator.max' (" +
-                 messageNumber(a.min) + " >= " + messageNumber(a.max) + ")"};
-  if (a.rest < a.min || a.rest > a.max)
-    return Error{name + ": field 'data.actuator.rest' " + messageNumber(a.rest) +
-                 " must lie in [min, max] = [" + messageNumber(a.min) + ", " +
-                 messageNumber(a.max) + "]"};
+  if (std::string what = actuatorProblem(a, "data.actuator."); !what.empty())
+    return Error{name + ": field " + what};
   return a;
 }
 

@@ -9,6 +9,7 @@
 #include "common/result.h"
 #include "model/model.h"
 #include "plant/actuator.h"
+#include "plant/model_plant.h"
 #include "signal/coverage.h"
 #include "train/training.h"
 
@@ -39,6 +40,11 @@ struct ModelData {
 /// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
 /// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
+
+/// A model plant's options from what a model's data recorded: its ts, the units, and the
+/// actuator of the plant the data came from when known (issue 19: a limit then means the same
+/// counts as on that plant; without one ModelPlant takes the training input range).
+ModelPlantOptions modelPlantOptionsOf(const ModelData& data);
 
 /// The model as JSON; `training` (may be null) is summarised under "training", `data` (may be
 /// null) under "data".

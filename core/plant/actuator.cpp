@@ -8,26 +8,22 @@
 
 namespace airmotor {
 
-namespace {
-
-// What is wrong with `a`, and the key of the field at fault; an empty message when it is valid.
-std::pair<const char*, std::string> problem(const Actuator& a) {
-  for (auto [key, value] :
-       {std::pair{kActuatorMinKey, a.min}, {kActuatorMaxKey, a.max}, {kActuatorRestKey, a.rest}}) {
-    if (!std::isfinite(value)) return {key, std::string(key) + " must be a finite number"};
+std::string actuatorProblem(const Actuator& a, const std::string& prefix, std::string* field) {
+  const auto at = [&](const char* name, const std::string& what) {
+    if (field) *field = prefix + name;
+    return prefix + name + what;
+  };
+  for (auto [name, value] : {std::pair{"min", a.min}, {"max", a.max}, {"rest", a.rest}}) {
+    if (!std::isfinite(value)) return at(name, " must be a finite number");
   }
   if (!(a.min < a.max))
-    return {kActuatorMinKey, std::string(kActuatorMinKey) + " " + shortestNumber(a.min) +
-                                 " must lie below " + kActuatorMaxKey + " " +
-                                 shortestNumber(a.max)};
+    return at("min", " " + shortestNumber(a.min) + " must lie below " + prefix + "max " +
+                         shortestNumber(a.max));
   if (a.rest < a.min || a.rest > a.max)
-    return {kActuatorRestKey, std::string(kActuatorRestKey) + " " + shortestNumber(a.rest) +
-                                  " lies outside [" + shortestNumber(a.min) + ", " +
-                                  shortestNumber(a.max) + "]"};
-  return {nullptr, {}};
+    return at("rest", " " + shortestNumber(a.rest) + " lies outside [" + shortestNumber(a.min) +
+                          ", " + shortestNumber(a.max) + "]");
+  return {};
 }
-
-}  // namespace
 
 Actuator actuatorOf(const Plant& plant) {
   const SignalInfo in = plant.input();
@@ -73,10 +69,8 @@ Result<std::optional<Actuator>> readActuator(const std::map<std::string, std::st
   if (missing)
     return fail(missing, std::string(" is missing: ") + kActuatorMinKey + ", " + kActuatorMaxKey +
                              " and " + kActuatorRestKey + " go together");
-  if (auto [key, what] = problem(a); !what.empty()) {
-    if (faultyKey) *faultyKey = key;
+  if (std::string what = actuatorProblem(a, "actuator.", faultyKey); !what.empty())
     return Error{"metadata: " + what};
-  }
   return std::optional<Actuator>(a);
 }
 

@@ -24,6 +24,13 @@ struct Actuator {
   bool operator==(const Actuator&) const = default;
 };
 
+/// What is wrong with `a`, naming its fields as `prefix` + "min", "max", "rest" (the metadata's
+/// "actuator.", a model file's "data.actuator."): "actuator.min 5 must lie below actuator.max
+/// 1", "actuator.rest 3000 lies outside [-2048, 2047]"; empty when every value is finite,
+/// min < max and min <= rest <= max. `field` gets the name of the field at fault.
+std::string actuatorProblem(const Actuator& a, const std::string& prefix,
+                            std::string* field = nullptr);
+
 /// The metadata keys of a record's actuator.
 inline constexpr const char* kActuatorMinKey = "actuator.min";
 inline constexpr const char* kActuatorMaxKey = "actuator.max";

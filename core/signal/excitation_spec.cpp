@@ -31,29 +31,35 @@ std::optional<SignalKind> parseSignalKind(std::string_view name) {
 
 namespace {
 
+PrbsOptions prbsOptionsOf(const ExcitationSpec& spec) {
+  PrbsOptions o;
+  o.samples = spec.samples;
+  o.registerLength = spec.registerLength;
+  o.clockPeriod = spec.clockPeriod;
+  o.low = spec.min;
+  o.high = spec.max;
+  o.seed = spec.seed;
+  return o;
+}
+
+MultilevelPrbsOptions multilevelPrbsOptionsOf(const ExcitationSpec& spec) {
+  MultilevelPrbsOptions o;
+  o.samples = spec.samples;
+  o.levels = spec.levels;
+  o.registerLength = spec.registerLength;
+  o.clockPeriod = spec.clockPeriod;
+  o.low = spec.min;
+  o.high = spec.max;
+  o.seed = spec.seed;
+  return o;
+}
+
 Result<Eigen::VectorXd> generateValues(const ExcitationSpec& spec) {
   switch (spec.kind) {
-    case SignalKind::Prbs: {
-      PrbsOptions o;
-      o.samples = spec.samples;
-      o.registerLength = spec.registerLength;
-      o.clockPeriod = spec.clockPeriod;
-      o.low = spec.min;
-      o.high = spec.max;
-      o.seed = spec.seed;
-      return prbs(o);
-    }
-    case SignalKind::MultilevelPrbs: {
-      MultilevelPrbsOptions o;
-      o.samples = spec.samples;
-      o.levels = spec.levels;
-      o.registerLength = spec.registerLength;
-      o.clockPeriod = spec.clockPeriod;
-      o.low = spec.min;
-      o.high = spec.max;
-      o.seed = spec.seed;
-      return multilevelPrbs(o);
-    }
+    case SignalKind::Prbs:
+      return prbs(prbsOptionsOf(spec));
+    case SignalKind::MultilevelPrbs:
+      return multilevelPrbs(multilevelPrbsOptionsOf(spec));
     case SignalKind::Aprbs: {
       AprbsOptions o;
       o.samples = spec.samples;
@@ -94,19 +100,10 @@ Result<Eigen::VectorXd> generateValues(const ExcitationSpec& spec) {
 
 PrbsPeriod prbsPeriod(const ExcitationSpec& spec) {
   if (spec.kind == SignalKind::MultilevelPrbs) {
-    MultilevelPrbsOptions m;
-    m.samples = spec.samples;
-    m.levels = spec.levels;
-    m.registerLength = spec.registerLength;
-    m.clockPeriod = spec.clockPeriod;
-    const int n = multilevelPrbsRegisterLength(m);
+    const int n = multilevelPrbsRegisterLength(multilevelPrbsOptionsOf(spec));
     return {n, (std::pow(double(spec.levels), n) - 1.0) * spec.clockPeriod};
   }
-  PrbsOptions o;
-  o.samples = spec.samples;
-  o.registerLength = spec.registerLength;
-  o.clockPeriod = spec.clockPeriod;
-  const int n = prbsRegisterLength(o);
+  const int n = prbsRegisterLength(prbsOptionsOf(spec));
   return {n, static_cast<double>((std::uint64_t{1} << n) - 1) * spec.clockPeriod};
 }
 

@@ -98,6 +98,15 @@ void trainMlpAndArx(MainWindow& window) {
   QCOMPARE(int(training->models().size()), 2);
 }
 
+// The Control dock's step of these tests: unpaced, Kp -1.5, Ki -8, 200 rev/min, |u| <= 780, 5 s.
+void setStep(ControlDock& control) {
+  control.setPaced(false);
+  control.setGains(-1.5, -8.0);
+  control.setSetpoint(200.0);
+  control.setLimit("780");
+  control.setDuration(5.0);
+}
+
 // Builds a window holding every kind of object: two data sets, an MLP and an ARX, two control
 // runs (one with a gain change while it ran), changed control settings and a hidden dock.
 void fill(MainWindow& window) {
@@ -108,11 +117,7 @@ void fill(MainWindow& window) {
 
   ControlDock* control = window.controlDock();
   QVERIFY(control->setPlant("sim:low"));
-  control->setPaced(false);
-  control->setGains(-1.5, -8.0);
-  control->setSetpoint(200.0);
-  control->setLimit("780");
-  control->setDuration(5.0);
+  setStep(*control);
   QSignalSpy ran(control, &ControlDock::runFinished);
   QVERIFY2(control->start(), qPrintable(control->statusText()));
   QVERIFY(waitFor(ran, 1));
@@ -318,11 +323,7 @@ class TestProject : public QObject {
     if (QTest::currentTestFailed()) return;
     ControlDock* control = window.controlDock();
     QVERIFY(control->setPlant(window.trainingDock()->models()[1].name));
-    control->setPaced(false);
-    control->setGains(-1.5, -8.0);
-    control->setSetpoint(200.0);
-    control->setLimit("780");
-    control->setDuration(5.0);
+    setStep(*control);
     QSignalSpy ran(control, &ControlDock::runFinished);
     QVERIFY2(control->start(), qPrintable(control->statusText()));
     QVERIFY(waitFor(ran, 1));

@@ -155,13 +155,13 @@ class TestModelJson : public QObject {
     QTest::newRow("rest NaN as text") << QByteArray(R"({"min": 0, "max": 1, "rest": "nan"})")
                                       << "'data.actuator.rest' must be a finite number";
     QTest::newRow("min = max") << QByteArray(R"({"min": 1, "max": 1, "rest": 1})")
-                               << "'data.actuator.min' must be below 'data.actuator.max'";
+                               << "data.actuator.min 1 must lie below data.actuator.max 1";
     QTest::newRow("min > max") << QByteArray(R"({"min": 2, "max": 1, "rest": 1})")
-                               << "'data.actuator.min' must be below";
+                               << "data.actuator.min 2 must lie below";
     QTest::newRow("rest above") << QByteArray(R"({"min": -2048, "max": 2047, "rest": 3000})")
-                                << "'data.actuator.rest' 3000 must lie in [min, max]";
+                                << "data.actuator.rest 3000 lies outside [";
     QTest::newRow("rest below") << QByteArray(R"({"min": -2048, "max": 2047, "rest": -2049})")
-                                << "'data.actuator.rest' -2049";
+                                << "data.actuator.rest -2049 lies outside";
   }
   void aBadActuatorNamesTheField() {
     QFETCH(QByteArray, actuator);
