@@ -116,7 +116,12 @@ Status ModbusBackend::open() {
 Status ModbusBackend::connectClient() {
   if (client_ != nullptr) {
     client_->disconnect();
-    client_->deleteLater();
+    if (client_->thread() == QThread::currentThread()) {
+      client_->disconnectDevice();  // frees the serial port for the new client
+      delete client_;
+    } else {
+      client_->deleteLater();
+    }
     client_ = nullptr;
   }
   if (endpoint_.transport == ModbusEndpoint::Transport::Tcp) {
@@ -229,7 +234,10 @@ Status ModbusBackend::transact(QModbusDataUnit& unit, bool write, const std::str
     const QModbusDataUnit result = reply->result();
     const QString errorText = reply->errorString();
     reply->disconnect();
-    reply->deleteLater();
+    // An unfinished request is still in the client's queue, and deleting its reply there is not
+    // safe: Qt 6.4's RTU client dereferences the queued reply when a late or garbled response
+    // arrives (a crash seen under load). Such a reply goes with its client (it is its child).
+    if (finished) reply->deleteLater();
 
     if (finished && error == QModbusDevice::NoError) {
       if (!write && result.valueCount() != unit.valueCount()) {
@@ -246,7 +254,12 @@ Status ModbusBackend::transact(QModbusDataUnit& unit, bool write, const std::str
     if (lost || error == QModbusDevice::ConnectionError ||
         client_->state() != QModbusDevice::ConnectedState)
       return Error{fail("the connection was closed (" + what + ")")};
-    if (!finished || error == QModbusDevice::TimeoutError) {
+    if (!finished) {  // the backstop ended the wait: a new client takes the next attempt
+      ++stats_.timeouts;
+      if (Status st = connectClient(); !st) return st;
+      continue;
+    }
+    if (error == QModbusDevice::TimeoutError) {
       ++stats_.timeouts;
       continue;
     }

@@ -53,3 +53,7 @@ add_dependencies(test_cli_rtu airmotor)
 set_tests_properties(test_cli_paper PROPERTIES COST 40)
 set_tests_properties(test_cli_rig test_cli_rig_firmata test_cli_rig_equivalence test_cli_safe_stop
                      PROPERTIES COST 12)
+# The equivalence test compares closed loops paced in real time with the simulator: a loop more
+# than a sample late is another loop. With other tests beside it on two cores (and under the
+# sanitizers) every attempt was late, so it runs alone.
+set_tests_properties(test_cli_rig_equivalence PROPERTIES RUN_SERIAL TRUE)
