@@ -1,7 +1,14 @@
+# The study's scenarios as data (app/study): `airmotor paper` runs them, the workbench's Tools >
+# Set up the study puts them into its docks. Only the engine below it.
+add_library(airmotor_study STATIC study/study_scenario.h study/study_scenario.cpp)
+target_include_directories(airmotor_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(airmotor_study PUBLIC airmotor_core PRIVATE airmotor_warnings)
+
 # The workbench's window and actions live in a library so tests/app can drive them; the
 # executables are thin.
 add_library(airmotor_workbench_lib STATIC
   workbench/main_window.h workbench/main_window.cpp workbench/main_window_project.cpp
+  workbench/main_window_study.cpp
   workbench/project_session.h workbench/project_session.cpp
   workbench/project_report.h workbench/project_report.cpp
   workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
@@ -26,7 +33,7 @@ add_library(airmotor_workbench_lib STATIC
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets Qt6::Concurrent)
+target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets airmotor_study Qt6::Concurrent)
 airmotor_unity(airmotor_workbench_lib)
 airmotor_pch(airmotor_workbench_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore}
              ${airmotor_pch_eigen} ${airmotor_pch_std})
@@ -56,7 +63,7 @@ add_library(airmotor_cli_lib STATIC
   cli/paper_command.cpp cli/paper_study.h cli/paper_report.cpp cli/model_plant_file.h cli/model_plant_file.cpp
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io airmotor_widgets)  # widgets: paper
+target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io airmotor_widgets airmotor_study)  # widgets: paper
 airmotor_unity(airmotor_cli_lib)
 airmotor_pch(airmotor_cli_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore} ${airmotor_pch_eigen}
              ${airmotor_pch_std})

@@ -419,7 +419,7 @@
         <translation>Anregung für die Messung</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+136"/>
         <source>%1 from %2 to %3</source>
         <translation>%1 von %2 bis %3</translation>
     </message>
@@ -959,7 +959,7 @@
         <translation>Sein Eingang wird auf den Bereich begrenzt, auf dem es trainiert wurde, %1 .. %2, bevor er in das Modell geht.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+22"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
@@ -1930,12 +1930,22 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>In der Fenstermitte zeigen</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+7"/>
+        <source>Set up the s&amp;tudy</source>
+        <translation>S&amp;tudie einrichten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The settings airmotor paper uses, in every dock: the record, the three models&apos; training and the PI test on the ANFIS model</source>
+        <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
+    </message>
+    <message>
+        <location line="+110"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
     <message>
-        <location line="-134"/>
+        <location line="-140"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -1970,7 +1980,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Statisches Kennfeld des Druckluftmotors...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>Open data</source>
         <translation>Daten öffnen</translation>
     </message>
@@ -2317,6 +2327,11 @@ Als Datensätze öffnen?</translation>
         <location line="+8"/>
         <source>&amp;About</source>
         <translation>Ü&amp;ber</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
+        <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
+        <translation>Die Studie ist eingerichtet (Startwert %1, wie airmotor paper --seed %1): Erfassung starten; das NARX-MLP trainieren, dann im Training-Dock Studie &gt; Elman-Netz und Studie &gt; ANFIS; validieren; den PI am ANFIS-Modell ohne und mit Anti-Windup laufen lassen.</translation>
     </message>
 </context>
 <context>
@@ -3622,7 +3637,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+50"/>
+        <location filename="../app/docks/training_dock.cpp" line="+52"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -3637,7 +3652,7 @@ Als Datensätze öffnen?</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
@@ -3653,26 +3668,29 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+92"/>
         <source>NARX MLP</source>
         <translation>NARX-MLP</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-91"/>
+        <location line="+92"/>
         <source>Elman network</source>
         <translation>Elman-Netz</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-91"/>
         <source>Linear ARX</source>
         <translation>Lineares ARX</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+91"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS (TSK erster Ordnung)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-86"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS: Zugehörigkeitsfunktionen pro Regressor auf einem Raster über seinen Bereich; Regeln = ZF^Regressoren (2 bei 4 Regressoren: 16 Regeln)</translation>
     </message>
@@ -3722,12 +3740,12 @@ Als Datensätze öffnen?</translation>
         <translation>Trainings aus verschiedenen zufälligen Startgewichten; behalten wird das, dessen freie Simulation den zurückgehaltenen Teil am besten trifft</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="-30"/>
         <source>Search...</source>
         <translation>Suchen...</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>Anteil des Schätzteils, der vom Training zurückgehalten wird (seine letzten Abtastwerte): Das Training stoppt, wenn sich der Fehler darauf eine Weile nicht verbessert hat, und behält die besten Gewichte; die Neustarts werden an seiner freien Simulation verglichen. Der Testteil wird nie verwendet. 0 = auf dem ganzen Schätzteil trainieren</translation>
     </message>
@@ -3813,12 +3831,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+139"/>
+        <location line="+155"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-137"/>
+        <location line="-153"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3860,6 +3878,16 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+8"/>
+        <source>Study</source>
+        <translation>Studie</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The study&apos;s settings for one of its models, as airmotor paper trains it: the estimation half, the lags, neurons or membership functions, the epochs and the hold-out, from the seed below</source>
+        <translation>Die Einstellungen der Studie für eines ihrer Modelle, wie airmotor paper es trainiert: die Schätzhälfte, die Verzögerungen, Neuronen oder Zugehörigkeitsfunktionen, die Epochen und der zurückgehaltene Anteil, mit dem Startwert unten</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
@@ -3945,7 +3973,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+112"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>

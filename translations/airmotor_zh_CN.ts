@@ -418,7 +418,7 @@
         <translation>采集用激励信号</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+136"/>
         <source>%1 from %2 to %3</source>
         <translation>%1，从 %2 到 %3</translation>
     </message>
@@ -956,7 +956,7 @@
         <translation>其输入在进入模型之前被限制在训练时的范围 %1 .. %2 内。</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+22"/>
         <source>Model: %1</source>
         <translation>模型：%1</translation>
     </message>
@@ -1926,12 +1926,22 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>在窗口中央显示</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+7"/>
+        <source>Set up the s&amp;tudy</source>
+        <translation>设置研究(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The settings airmotor paper uses, in every dock: the record, the three models&apos; training and the PI test on the ANFIS model</source>
+        <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
+    </message>
+    <message>
+        <location line="+110"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
     <message>
-        <location line="-134"/>
+        <location line="-140"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -1966,7 +1976,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>气动马达静态特性(&amp;S)...</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>Open data</source>
         <translation>打开数据</translation>
     </message>
@@ -2312,6 +2322,11 @@ Open them as data sets?</source>
         <location line="+8"/>
         <source>&amp;About</source>
         <translation>关于(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
+        <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
+        <translation>研究已设置（种子 %1，与 airmotor paper --seed %1 相同）：开始采集；训练 NARX MLP，然后在训练停靠窗口中选择 研究 &gt; Elman 网络 和 研究 &gt; ANFIS；验证；在 ANFIS 模型上分别不带和带抗饱和运行 PI。</translation>
     </message>
 </context>
 <context>
@@ -3615,7 +3630,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+50"/>
+        <location filename="../app/docks/training_dock.cpp" line="+52"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
@@ -3630,7 +3645,7 @@ Open them as data sets?</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
@@ -3646,26 +3661,29 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+92"/>
         <source>NARX MLP</source>
         <translation>NARX MLP</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-91"/>
+        <location line="+92"/>
         <source>Elman network</source>
         <translation>Elman 网络</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-91"/>
         <source>Linear ARX</source>
         <translation>线性 ARX</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+91"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS（一阶 TSK）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-86"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS：每个回归量在其范围内按网格划分的隶属函数个数；规则数 = 隶属函数数^回归量数（4 个回归量各 2 个：16 条规则）</translation>
     </message>
@@ -3715,12 +3733,12 @@ Open them as data sets?</source>
         <translation>从不同的随机初始权重多次训练；保留自由运行最贴合留出部分的那一次</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="-30"/>
         <source>Search...</source>
         <translation>搜索...</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>从训练中留出的辨识部分比例（其最后的样本）：当其上的误差一段时间未改善时停止训练并保留最佳权重，各次重启按其上的自由运行比较。从不使用测试部分。0 = 使用全部辨识部分训练</translation>
     </message>
@@ -3806,12 +3824,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+139"/>
+        <location line="+155"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-137"/>
+        <location line="-153"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3853,6 +3871,16 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+8"/>
+        <source>Study</source>
+        <translation>研究</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The study&apos;s settings for one of its models, as airmotor paper trains it: the estimation half, the lags, neurons or membership functions, the epochs and the hold-out, from the seed below</source>
+        <translation>研究中某个模型的设置，与 airmotor paper 的训练方式相同：估计半段、滞后、神经元或隶属函数、训练轮数和保留部分，使用下方的种子</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
@@ -3938,7 +3966,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+112"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>

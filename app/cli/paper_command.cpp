@@ -80,6 +80,18 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+QString studyModelLabel(study::StudyModel m) {
+  switch (m) {
+    case study::StudyModel::Mlp:
+      return QStringLiteral("NARX MLP");
+    case study::StudyModel::Elman:
+      return QStringLiteral("Elman");
+    case study::StudyModel::Anfis:
+      return QStringLiteral("ANFIS");
+  }
+  return {};
+}
+
 Identified named(std::string key, QString label, QString training) {
   Identified id;
   id.key = std::move(key);
@@ -261,11 +273,9 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   Result<std::string> outDir = args.required("out");
   if (!outDir) return usageError(outDir.message());
   const std::string scenarioName = args.value("scenario").value_or(kFeasible.name);
-  const Scenario* scenario = scenarioName == kFeasible.name ? &kFeasible
-                             : scenarioName == kStudy.name  ? &kStudy
-                                                            : nullptr;
+  const Scenario* scenario = study::findScenario(scenarioName);
   if (!scenario)
-    return usageError("--scenario: expected feasible or study, got '" + scenarioName + "'");
+    return usageError("--scenario: expected feasible or studyRun, got '" + scenarioName + "'");
   if (std::optional<std::string> seeds = args.value("seeds")) {
     if (args.has("seed")) return usageError("give either --seed or --seeds");
     const std::size_t dots = seeds->find("..");
@@ -292,25 +302,17 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   QStringList files;
 
   // ---- 1. The record: a PRBS through the simulator in the low-speed region -----------------
-  StudyRun study;
-  study.seed = seed;
-  study.scenario = scenario;
-  study.plantSpec = "sim:low";
-  const std::string& plantSpec = study.plantSpec;
+  StudyRun studyRun;
+  studyRun.seed = seed;
+  studyRun.scenario = scenario;
+  studyRun.plantSpec = study::kPlant;
+  const std::string& plantSpec = studyRun.plantSpec;
   Result<PlantPreset> preset = describePlant(plantSpec);
   if (!preset) return failure(preset.message());
   Result<std::unique_ptr<Plant>> sim = openPlant(plantSpec, seed);
   if (!sim) return failure(sim.message());
   if (Status st = (*sim)->setTs(kTs); !st) return failure(st.message());
-  ExcitationSpec excitation;
-  excitation.kind = scenario->signal;
-  excitation.levels = scenario->levels;
-  excitation.min = preset->uMin;
-  excitation.max = preset->uMax;
-  excitation.clockPeriod = scenario->clock;
-  excitation.ts = kTs;
-  excitation.samples = static_cast<Eigen::Index>(std::floor(scenario->duration / kTs + 1e-9));
-  excitation.seed = seed;
+  const ExcitationSpec excitation = study::excitation(*scenario, preset->uMin, preset->uMax, seed);
   progress("simulating " + plantSpec + ": PRBS " + std::to_string(int(preset->uMin)) + " / " +
            std::to_string(int(preset->uMax)) + " counts, " + std::to_string(excitation.samples) +
            " samples");
@@ -331,32 +333,29 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
                  Eigen::Map<Eigen::VectorXd>(us.data(), Eigen::Index(us.size())),
                  Eigen::Map<Eigen::VectorXd>(ys.data(), Eigen::Index(ys.size())));
   if (!layout) return failure(layout.message());
-  study.preset = *preset;
-  study.record = withActuatorOf(*layout, **sim)
-                     .withMetadata("plant", plantSpec)
-                     .withMetadata("signal", std::string(signalKindName(scenario->signal)))
-                     .withMetadata("seed", std::to_string(seed))
-                     .withMetadata("source", "airmotor paper --seed " + std::to_string(seed));
-  const TimeSeries& record = study.record;
+  studyRun.preset = *preset;
+  studyRun.record = withActuatorOf(*layout, **sim)
+                        .withMetadata("plant", plantSpec)
+                        .withMetadata("signal", std::string(signalKindName(scenario->signal)))
+                        .withMetadata("seed", std::to_string(seed))
+                        .withMetadata("source", "airmotor paper --seed " + std::to_string(seed));
+  const TimeSeries& record = studyRun.record;
   if (Status st = writeCsv(path("data.csv"), record); !st) return failure(st.message());
   files << QStringLiteral("data.csv");
-  Result<DataSplit> split = splitByFraction(record, 0.5);
+  Result<DataSplit> split = splitByFraction(record, study::kSplit);
   if (!split) return failure(split.message());
-  study.split = std::move(split).value();
-  const TimeSeries& estimation = study.split.estimation;
-  const TimeSeries& test = study.split.test;
+  studyRun.split = std::move(split).value();
+  const TimeSeries& estimation = studyRun.split.estimation;
+  const TimeSeries& test = studyRun.split.test;
   const ModelData modelData = modelDataOf(estimation);
 
   // ---- 2. The three models ------------------------------------------------------------------
-  std::vector<Identified>& models = study.models;
-  const auto identify = [&](Identified id, FitOptions o, const TimeSeries& data,
-                            const TimeSeries* validation) -> Status {
-    o.structure.inputs = 1;
-    o.seed = seed;
+  std::vector<Identified>& models = studyRun.models;
+  const auto identify = [&](Identified id, const FitOptions& o, const TimeSeries& data) -> Status {
     if (std::string e = o.validate(); !e.empty()) return Error{id.key + ": " + e};
     progress("training " + id.key + " (" + id.training.toStdString() + ")");
     const auto start = std::chrono::steady_clock::now();
-    Result<FitResult> fit = fitModel(data, validation, o);
+    Result<FitResult> fit = fitModel(data, nullptr, o);
     id.trainSeconds = seconds(start);
     if (!fit) return Error{id.key + ": " + fit.message()};
     if (trainingFailed(fit->summary.reason))
@@ -382,74 +381,10 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
     models.push_back(std::move(id));
     return {};
   };
-  {
-    FitOptions mlp;
-    mlp.model = ModelKind::Mlp;
-    mlp.algorithm = Algorithm::Lm;
-    mlp.hidden = {15};
-    mlp.epochs = 500;
-    if (scenario->trainDefaults) {  // as `airmotor train --model mlp` (cli/fit_options.cpp)
-      mlp.holdout = kDefaultHoldout;
-      mlp.freeRunChecks = true;
-    }
-    Identified id = named(
-        "mlp", QStringLiteral("NARX MLP"),
-        scenario->trainDefaults
-            ? QStringLiteral("ny 2, nu 2, 15 tansig, Levenberg-Marquardt, up to 500 epochs, "
-                             "stopped on the free run of the last 20 % of the estimation half "
-                             "(the best epoch kept)")
-            : QStringLiteral("ny 2, nu 2, 15 tansig, Levenberg-Marquardt, 500 epochs"));
-    if (Status st = identify(std::move(id), mlp, estimation, nullptr); !st)
-      return failure(st.message());
-  }
-  {
-    // Early stopping, as the study suggests for the Elman network's generalisation: the last
-    // quarter of the estimation half checks, the best checking epoch is kept.
-    Result<DataSplit> checking = splitByFraction(estimation, 0.75);
-    if (!checking) return failure(checking.message());
-    FitOptions elman;
-    elman.model = ModelKind::Elman;
-    elman.algorithm = Algorithm::Lm;
-    elman.hidden = {15};
-    elman.epochs = 500;
+  for (const study::StudyModel m : study::kStudyModels) {
     Identified id =
-        named("elman", QStringLiteral("Elman"),
-              QStringLiteral("ny 2, nu 2, 15 recurrent tansig, Levenberg-Marquardt, 500 "
-                             "epochs, early stopping on the last quarter of the estimation "
-                             "half"));
-    if (Status st = identify(std::move(id), elman, checking->estimation, &checking->test); !st)
-      return failure(st.message());
-  }
-  {
-    FitOptions anfis;
-    anfis.model = ModelKind::Anfis;
-    anfis.algorithm = Algorithm::Hybrid;
-    anfis.structure.ny = scenario->anfisNy;
-    anfis.structure.nu = scenario->anfisNu;
-    anfis.mfs = 2;
-    anfis.mf = scenario->anfisMf;
-    anfis.epochs = scenario->anfisEpochs;
-    if (scenario->trainDefaults) {  // as `airmotor train --model anfis` (cli/fit_options.cpp)
-      anfis.holdout = kDefaultHoldout;
-      anfis.autoRidge = true;
-      anfis.freeRunChecks = true;
-    }
-    const int rules = 1 << (scenario->anfisNy + scenario->anfisNu);
-    Identified id = named(
-        "anfis", QStringLiteral("ANFIS"),
-        QStringLiteral("ny %1, nu %2, 2 %3 MFs per regressor (%4 rules), hybrid learning, %5 "
-                       "epochs%6")
-            .arg(scenario->anfisNy)
-            .arg(scenario->anfisNu)
-            .arg(scenario->anfisMf == MembershipKind::Gauss ? QStringLiteral("Gaussian")
-                                                            : QStringLiteral("gbell"))
-            .arg(rules)
-            .arg(scenario->anfisEpochs)
-            .arg(scenario->trainDefaults
-                     ? QStringLiteral(", checked on the last 20 % of the estimation half (the "
-                                      "best epoch kept, the ridge chosen there)")
-                     : QString()));
-    if (Status st = identify(std::move(id), anfis, estimation, nullptr); !st)
+        named(study::modelKey(m), studyModelLabel(m), q(study::trainingText(*scenario, m)));
+    if (Status st = identify(std::move(id), study::fitOptions(*scenario, m, seed), estimation); !st)
       return failure(st.message());
   }
 
@@ -480,15 +415,15 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   progress("PI control on the ANFIS model: Kp " + messageNumber(scenario->kp) + ", Ki " +
            messageNumber(scenario->ki) + ", setpoint " + messageNumber(scenario->setpoint) +
            " rev/min, limit " + scenario->limit);
-  study.runs.push_back(
+  studyRun.runs.push_back(
       {AntiWindup::None, QStringLiteral("without anti-windup"), QStringLiteral("pi_none.csv"), {}});
-  study.runs.push_back({AntiWindup::Clamp,
-                        QStringLiteral("with anti-windup (clamp)"),
-                        QStringLiteral("pi_clamp.csv"),
-                        {}});
-  std::vector<ControlRun>& runs = study.runs;
-  InputRange& limits = study.limits;
-  SignalInfo &plantInput = study.plantInput, &plantOutput = study.plantOutput;
+  studyRun.runs.push_back({AntiWindup::Clamp,
+                           QStringLiteral("with anti-windup (clamp)"),
+                           QStringLiteral("pi_clamp.csv"),
+                           {}});
+  std::vector<ControlRun>& runs = studyRun.runs;
+  InputRange& limits = studyRun.limits;
+  SignalInfo &plantInput = studyRun.plantInput, &plantOutput = studyRun.plantOutput;
   for (ControlRun& c : runs) {
     Result<std::unique_ptr<Plant>> plant =
         openModelPlant(path(QStringLiteral("anfis.json")).toStdString(), 0.0);
@@ -527,7 +462,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   // ---- 4. The report and the figures -------------------------------------------------------
   progress("figures and report");
   const auto figuresStart = std::chrono::steady_clock::now();
-  Result<ReportFiles> report = writeStudyReport(study, dir, progress);
+  Result<ReportFiles> report = writeStudyReport(studyRun, dir, progress);
   if (!report) return failure(report.message());
   files << report->files;
   const double figureSeconds = seconds(figuresStart);

@@ -21,51 +21,18 @@
 #include "model/model.h"
 #include "signal/excitation_spec.h"
 #include "signal/split.h"
+#include "study/study_scenario.h"
 #include "train/training.h"
 #include "validate/validation.h"
 
 namespace airmotor::cli::paper {
 
-inline constexpr double kTs = 0.055;  // s
-inline constexpr double kRunSeconds = 20.0;
+using study::kFeasible;
+using study::kRunSeconds;
+using study::kStudy;
+using study::kTs;
+using study::Scenario;
 
-/// The experiment, the ANFIS test bed and the PI scenario of a run of the paper (docs/paper.md).
-struct Scenario {
-  const char* name;  ///< --scenario NAME
-  SignalKind signal;
-  int levels;       ///< of a multi-level PRBS
-  int clock;        ///< samples per bit (per level)
-  double duration;  ///< s of record
-  /// The ANFIS test bed: lags, membership functions, epochs; `trainDefaults` takes the rest as
-  /// `airmotor train` does (hold-out 0.2 for checking, ridge chosen on it, free-run checks),
-  /// else the study's (no hold-out, 100 epochs).
-  int anfisNy, anfisNu;
-  MembershipKind anfisMf;
-  int anfisEpochs;
-  bool trainDefaults;
-  double kp, ki, setpoint;
-  const char* limit;  ///< as `airmotor control --limit`
-};
-
-/// The default: feasible on the simulated motor and a test bed on any seed (issue 19): a 5-level
-/// PRBS, each level held 1.98 s, 220 s; ANFIS ny 1, nu 2, 2 Gaussian MFs per regressor, trained
-/// as `airmotor train` does; Kp -1, Ki -4 and a 38 % limit (-778 .. 778 counts on the motor and
-/// on every model of it).
-inline constexpr Scenario kFeasible{"feasible", SignalKind::MultilevelPrbs,
-                                    5,          36,
-                                    220.0,      1,
-                                    2,          MembershipKind::Gauss,
-                                    500,        true,
-                                    -1.0,       -4.0,
-                                    200.0,      "38%"};
-/// The study as written: its PRBS (-850 / -650, a bit every 5 samples, 110 s); ANFIS ny 2, nu 2,
-/// 2 gbell MFs, 100 epochs; Kp -0.5, Ki -3 and its 33 % limit of the -850 .. -650 travel its
-/// model was trained on, in counts (the record carries the motor's actuator, on which "33%" is
-/// -676 .. 675, inside the dead band). Infeasible on the motor itself: at -716 counts it does not
-/// reach 200 rev/min.
-inline constexpr Scenario kStudy{
-    "study", SignalKind::Prbs, 2, 5, 110.0, 2, 2, MembershipKind::GBell, 100, false, -0.5, -3.0,
-    200.0,   "-716:-650"};
 inline constexpr double kStudyOvershootNone = 44.0, kStudyOvershootWith = 11.0;  // %
 inline const QSize kFigure(640, 400);  // layout pixels of a figure
 

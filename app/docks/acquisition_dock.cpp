@@ -180,6 +180,10 @@ void AcquisitionDock::setTiming(double ts, double duration, bool realtime) {
   realtime_->setChecked(realtime);
 }
 
+void AcquisitionDock::setSeed(int seed) {
+  seed_->setValue(seed);
+}
+
 QString AcquisitionDock::statusText() const {
   return status_->text();
 }

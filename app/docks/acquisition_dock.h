@@ -55,6 +55,8 @@ class AcquisitionDock : public QWidget {
   void editParameters();
   QString plant() const;
   void setTiming(double ts, double duration, bool realtime);
+  /// The simulator's seed (its noise and supply fluctuation).
+  void setSeed(int seed);
   ExcitationDesigner* excitationDesigner() const { return designer_; }
   QString statusText() const;
   /// Folder where records are written as they arrive (default: the user's data folder).

@@ -11,10 +11,12 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <chrono>
 
@@ -65,6 +67,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       train_(new QPushButton(tr("Train"))),
       cancel_(new QPushButton(tr("Cancel"))),
       search_(new QPushButton(tr("Search..."))),
+      study_(new QToolButton),
       status_(new QLabel),
       plot_(new TrainingPlot),
       list_(new QListWidget),
@@ -159,7 +162,23 @@ TrainingDock::TrainingDock(QWidget* parent)
   testRow->addWidget(testFile);
   testRow->addWidget(testClear_);
   form->addRow(tr("Test data"), testRow);
-  form->addRow(tr("Model"), model_);
+  study_->setText(tr("Study"));
+  study_->setPopupMode(QToolButton::InstantPopup);
+  study_->setToolTip(
+      tr("The study's settings for one of its models, as airmotor paper trains it: the "
+         "estimation half, the lags, neurons or membership functions, the epochs and the "
+         "hold-out, from the seed below"));
+  auto* studyMenu = new QMenu(study_);
+  for (const auto& [m, label] :
+       {std::pair{study::StudyModel::Mlp, tr("NARX MLP")},
+        std::pair{study::StudyModel::Elman, tr("Elman network")},
+        std::pair{study::StudyModel::Anfis, tr("ANFIS (first-order TSK)")}})
+    studyMenu->addAction(label, this, [this, m = m] { applyStudySettings(m); });
+  study_->setMenu(studyMenu);
+  auto* modelRow = new QHBoxLayout;
+  modelRow->addWidget(model_, 1);
+  modelRow->addWidget(study_);
+  form->addRow(tr("Model"), modelRow);
   form->addRow(tr("Lags"), lags);
   form->addRow(tr("Hidden neurons"), hidden_);
   auto* anfisRow = new QHBoxLayout;
@@ -343,6 +362,11 @@ double TrainingDock::split() const {
 void TrainingDock::setSplit(double fraction) {
   split_->setValue(fraction);
 }
+void TrainingDock::applyStudySettings(study::StudyModel model) {
+  setSplit(study::kSplit);
+  setOptions(study::fitOptions(study::kFeasible, model, std::uint64_t(seed_->value())));
+}
+
 double TrainingDock::holdout() const {
   return holdout_->value();
 }

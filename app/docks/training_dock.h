@@ -10,6 +10,7 @@
 
 #include "io/model_json.h"
 #include "signal/split.h"
+#include "study/study_scenario.h"
 #include "train/fit.h"
 
 class QComboBox;
@@ -18,6 +19,7 @@ class QLabel;
 class QListWidget;
 class QPushButton;
 class QSpinBox;
+class QToolButton;
 
 namespace airmotor {
 
@@ -61,6 +63,10 @@ class TrainingDock : public QWidget {
   /// The share of the estimation part held out of training (FitOptions::holdout; default 0.2).
   double holdout() const;
   void setHoldout(double share);
+  /// Puts the study's settings for `model` into the dock (the *Study* menu): its estimation
+  /// half, the model and how `airmotor paper` trains it (study/study_scenario.h), from the
+  /// dock's seed.
+  void applyStudySettings(study::StudyModel model);
 
   /// Starts a fit with the dock's settings; false (reason in statusText()) when there is no
   /// data, the settings are invalid or a fit is running.
@@ -138,6 +144,7 @@ class TrainingDock : public QWidget {
   QPushButton* train_;
   QPushButton* cancel_;
   QPushButton* search_;
+  QToolButton* study_;  ///< the study's settings for one of its models (a menu)
   StructureSearchDialog* searchDialog_ = nullptr;
   QLabel* status_;
   TrainingPlot* plot_;

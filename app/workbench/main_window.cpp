@@ -268,6 +268,12 @@ void MainWindow::createMenus() {
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("&Excitation designer..."), this, &MainWindow::showExcitationDesigner);
   tools->addAction(tr("&Static map of the air motor..."), this, &MainWindow::showStaticMap);
+  tools->addSeparator();
+  QAction* studySetup = tools->addAction(tr("Set up the s&tudy"), this, [this] { setUpStudy(); });
+  studySetup->setObjectName(QStringLiteral("setUpStudyAction"));
+  studySetup->setToolTip(
+      tr("The settings airmotor paper uses, in every dock: the record, the three models' "
+         "training and the PI test on the ANFIS model"));
   addSettingsAction(tools, *this);
   addRunMenu(*this);
   addHelpMenu(*this);

@@ -3,6 +3,7 @@
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "io/csv.h"
 #include "io/project_store.h"
 #include "signal/time_series.h"
+#include "study/study_scenario.h"
 
 class QDockWidget;
 class QMenu;
@@ -121,6 +123,11 @@ class MainWindow : public QMainWindow {
   /// The static map tool (Tools > Static map), created on first use.
   StaticMapDialog* staticMapDialog();
   void showStaticMap();
+  /// Tools > Set up the study: the Acquisition, Training and Control docks get the settings
+  /// `airmotor paper --seed SEED` uses (study/study_scenario.h: the 5-level PRBS record of
+  /// sim:low, the NARX MLP's training, the PI test); false (the reason in the status bar) when
+  /// the simulator preset is missing.
+  bool setUpStudy(std::uint64_t seed = study::kDefaultSeed);
 
  signals:
   void dataLoaded(const QString& path);

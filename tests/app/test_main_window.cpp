@@ -9,7 +9,10 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
@@ -18,6 +21,7 @@
 #include "docks/validation_dock.h"
 #include "plot/time_series_plot.h"
 #include "simulator_record.h"
+#include "study/study_scenario.h"
 #include "train/fit.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
@@ -176,6 +180,91 @@ class TestMainWindow : public QObject {
     QVERIFY(!control->setPlant("anfis 16 rules"));
     QCOMPARE(control->plantCount(), plants - 1);
     QVERIFY(control->setPlant("arx"));
+  }
+
+  // The README's "Five minutes with the study", through the docks as a user clicks it: Tools >
+  // Set up the study, Start, Train, Study > Elman and Study > ANFIS, Validate, then the PI on the
+  // ANFIS model without and with anti-windup. It must give what the README promises (issue 19,
+  // item 5): every model's free run fits the test half by at least 70 %, both runs reach the
+  // setpoint, the windup overshoot is at least 20 % and anti-windup at least halves it, and the
+  // 38 % limit is -778 .. 778 counts, as on the motor.
+  void theReadmeWalkthroughGivesTheStudysResult() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    MainWindow window;
+    auto* setUp = window.findChild<QAction*>(QStringLiteral("setUpStudyAction"));
+    QVERIFY(setUp);
+    setUp->trigger();
+
+    AcquisitionDock* acquisition = window.acquisitionDock();
+    acquisition->setRecordFolder(dir.path());
+    QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
+    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
+    QVERIFY(recorded.wait(120000));
+    const Eigen::Index samples =
+        Eigen::Index(std::floor(study::kFeasible.duration / study::kTs + 1e-9));
+    QCOMPARE(window.data().size(), samples);
+
+    TrainingDock* training = window.trainingDock();
+    QCOMPARE(training->split(), study::kSplit);
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    auto* studyButton = training->findChild<QToolButton*>();
+    QVERIFY(studyButton && studyButton->menu());
+    const QList<QAction*> studyModels = studyButton->menu()->actions();
+    QCOMPARE(studyModels.size(), 3);
+    for (int m = 0; m < 3; ++m) {
+      if (m > 0) studyModels[m]->trigger();  // the set-up chose the NARX MLP
+      QVERIFY2(training->train(), qPrintable(training->statusText()));
+      QVERIFY(trained.wait(240000));
+      QVERIFY2(trained.last()[0].toBool(), qPrintable(training->statusText()));
+    }
+    QCOMPARE(int(training->models().size()), 3);
+    QCOMPARE(training->models()[2].summary.epochs > 0, true);
+
+    ValidationDock* validation = window.validationDock();
+    QSignalSpy validated(validation, &ValidationDock::validationFinished);
+    QVERIFY2(validation->validate(), qPrintable(validation->statusText()));
+    QVERIFY(validated.wait(120000));
+    for (int m = 0; m < 3; ++m) {
+      const double fit = validation->validationJson(m)["sets"]
+                             .toObject()["test"]
+                             .toObject()["mpo"]
+                             .toObject()["fit_percent"]
+                             .toDouble();
+      QVERIFY2(fit >= 70.0, qPrintable(QStringLiteral("model %1: free-run test fit %2 %")
+                                           .arg(training->models()[std::size_t(m)].name)
+                                           .arg(fit)));
+    }
+
+    ControlDock* control = window.controlDock();
+    QVERIFY(control->setPlant(training->models()[2].name));  // the ANFIS model
+    QSignalSpy ran(control, &ControlDock::runFinished);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(ran.wait(60000));
+    control->setAntiWindup(AntiWindup::Clamp);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(ran.wait(60000));
+    QCOMPARE(control->runCount(), 2);
+    const auto reached = [](const ClosedLoopRun& run, double r) {
+      return (run.y.array() - r).abs().minCoeff() <= 0.02 * std::abs(r);
+    };
+    const ControlDock::RunRecord &none = control->runs()[0], &clamp = control->runs()[1];
+    for (const ControlDock::RunRecord* run : {&none, &clamp}) {
+      QCOMPARE(run->result.loop.end, LoopEnd::Completed);
+      QVERIFY2(reached(run->result, study::kFeasible.setpoint), qPrintable(run->name));
+      QCOMPARE(std::lround(run->limits.min), -778L);
+      QCOMPARE(std::lround(run->limits.max), 778L);
+      QVERIFY(run->result.u.minCoeff() >= run->limits.min - 1e-9);
+      QVERIFY(run->result.u.maxCoeff() <= run->limits.max + 1e-9);
+    }
+    const double without = none.result.metrics.overshootPercent;
+    const double with = clamp.result.metrics.overshootPercent;
+    qInfo("seed %d: overshoot %.2f %% without anti-windup, %.2f %% with it",
+          int(study::kDefaultSeed), without, with);
+    QVERIFY2(without >= 20.0 && with <= 0.5 * without,
+             qPrintable(QStringLiteral("overshoot %1 % without anti-windup, %2 % with it")
+                            .arg(without)
+                            .arg(with)));
   }
 
   void excitationDesignerIsReachable() {
