@@ -72,7 +72,7 @@ include(cmake/unity_build.cmake)
 
 # Dependency direction: app -> widgets -> io -> core. Each library exposes only its own
 # include root, so an include against the arrow is a build error.
-add_subdirectory(core)
+add_subdirectory(core/engine)
 add_subdirectory(core/io)
 add_subdirectory(widgets)
 add_subdirectory(app)

@@ -16,13 +16,13 @@ import sys
 
 # Library -> its source folders (what each add_library compiles; tests are not unity builds).
 LIBRARIES = {
-    "airmotor_core": ["core"],
+    "airmotor_core": ["core/engine"],
     "airmotor_io": ["core/io"],
     "airmotor_widgets": ["widgets"],
     "airmotor_cli_lib": ["app/cli"],
     "airmotor_workbench_lib": ["app/docks", "app/workbench", "app/jobs", "app/dialogs"],
 }
-EXCLUDE = {"core/io"}  # a folder of its own library, inside core/
+EXCLUDE: set = set()  # folders of another library inside a listed one
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|R"(?P<d>[^(]*)\(.*?\)(?P=d)"|"(?:\\.|[^"\\\n])*"|'
                    r"'(?:\\.|[^'\\\n])*'", re.S)

@@ -76,6 +76,14 @@ set_tests_properties(clang_format PROPERTIES LABELS "style")
 add_test(NAME unity_names COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py
                                   ${PROJECT_SOURCE_DIR})
 set_tests_properties(unity_names PROPERTIES LABELS "style")
+# The engine cannot include io (issue 20, item 2): with airmotor_core's own include path (and
+# Eigen's), "model/model.h" compiles and "io/csv.h" is not found.
+add_test(NAME layering_core_cannot_include_io
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=$<TARGET_PROPERTY:airmotor_core,INCLUDE_DIRECTORIES>;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+                 -DALLOWED=model/model.h -DFORBIDDEN=io/csv.h
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering_core_cannot_include_io PROPERTIES LABELS "style")
 add_test(NAME unity_names_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py --self-test)
 set_tests_properties(unity_names_self_test PROPERTIES LABELS "style")

@@ -5,7 +5,7 @@
 namespace airmotor {
 namespace {
 
-// The built-in presets' descriptions as core/plant/air_motor.cpp writes them, for lupdate; a
+// The built-in presets' descriptions as core/engine/plant/air_motor.cpp writes them, for lupdate; a
 // description that differs (edited there, or read from a preset file) is shown as it is.
 [[maybe_unused]] const char* const kPresetDescriptions[] = {
     QT_TRANSLATE_NOOP("airmotor::DisplayNames",

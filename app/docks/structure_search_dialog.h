@@ -26,10 +26,10 @@ class TrainingDock;
 /// Training dock > *Search...*: fits every candidate structure (ny, nu, nk in from..to ranges
 /// and, for the MLP and Elman network, a list of hidden sizes) with the dock's other settings on
 /// the dock's estimation part -- never its test part -- and scores each on the free run of the
-/// dock's hold-out share (core/train/structure_search.h). The search runs on a worker thread;
-/// the table fills as candidates finish, the best so far in bold with a star, and *Add selected
-/// (★) to models* puts the selected model into the dock's list. Non-modal; closing it while a
-/// search runs cancels the search and waits for the fits running.
+/// dock's hold-out share (core/engine/train/structure_search.h). The search runs on a worker
+/// thread; the table fills as candidates finish, the best so far in bold with a star, and *Add
+/// selected (★) to models* puts the selected model into the dock's list. Non-modal; closing it
+/// while a search runs cancels the search and waits for the fits running.
 class StructureSearchDialog : public QDialog {
   Q_OBJECT
 

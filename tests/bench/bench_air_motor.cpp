@@ -1,7 +1,7 @@
-// Benchmark of the built-in air-motor simulator (core/plant/air_motor.h): one hour of rig time at
-// the default ("low") preset, driven by the study's PRBS between -850 and -650 counts (a bit held
-// 10 samples). The target is at most 3.6 s of wall time on one core (realtime factor >= 1000).
-// Prints one JSON line; best of 3 runs.
+// Benchmark of the built-in air-motor simulator (core/engine/plant/air_motor.h): one hour of rig
+// time at the default ("low") preset, driven by the study's PRBS between -850 and -650 counts (a
+// bit held 10 samples). The target is at most 3.6 s of wall time on one core (realtime factor >=
+// 1000). Prints one JSON line; best of 3 runs.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

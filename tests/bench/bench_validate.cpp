@@ -1,4 +1,4 @@
-// Benchmark of model validation (core/validate): the five residual correlation tests at
+// Benchmark of model validation (core/engine/validate): the five residual correlation tests at
 // L = 20 and the error metrics, each on a 1,000,000-sample random residual and input. Prints
 // one JSON line per case, best and median of 7 runs. The target for the correlation tests is
 // under 0.1 s; the exit code is 1 when the median misses it.

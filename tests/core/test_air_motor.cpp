@@ -1,8 +1,8 @@
-// Tests of the simulated rig (core/plant/air_motor.h) against physics: breakaway and monotone
-// steady state, hysteresis, mirror symmetry of the H-bridge, braking, the free-speed bound, no
-// torque without a pressure difference, A/D quantisation, convergence of the integrator, seeding,
-// parameter validation, input clamping and the calibration of the default ("low") preset to the
-// study's low-speed region (issue 3).
+// Tests of the simulated rig (core/engine/plant/air_motor.h) against physics: breakaway and
+// monotone steady state, hysteresis, mirror symmetry of the H-bridge, braking, the free-speed
+// bound, no torque without a pressure difference, A/D quantisation, convergence of the integrator,
+// seeding, parameter validation, input clamping and the calibration of the default ("low") preset
+// to the study's low-speed region (issue 3).
 
 #include <QTest>
 #include <algorithm>

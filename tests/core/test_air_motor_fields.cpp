@@ -1,4 +1,5 @@
-// The parameter table that preset files and the GUI editor use (core/plant/air_motor_fields.h).
+// The parameter table that preset files and the GUI editor use
+// (core/engine/plant/air_motor_fields.h).
 #include <QtTest>
 #include <set>
 

@@ -1,6 +1,6 @@
-// Tests of the first-order TSK ANFIS (core/model/anfis.h) and its hybrid learning
-// (core/train/anfis_training.h) against finite differences, independent solves, hand values and
-// Jang's published Mackey-Glass result.
+// Tests of the first-order TSK ANFIS (core/engine/model/anfis.h) and its hybrid learning
+// (core/engine/train/anfis_training.h) against finite differences, independent solves, hand values
+// and Jang's published Mackey-Glass result.
 #include <QtTest>
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
-// Fitting end to end (core/train/fit.h): a teacher network is re-learned, ARX is solved, runs
-// are deterministic and cancellable.
+// Fitting end to end (core/engine/train/fit.h): a teacher network is re-learned, ARX is solved,
+// runs are deterministic and cancellable.
 #include <QtTest>
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tests of LinearPlant (core/plant/linear_plant.h) against independent closed forms: the
+// Tests of LinearPlant (core/engine/plant/linear_plant.h) against independent closed forms: the
 // first-order ZOH step response, a second-order recursion by hand, steady states, an identified
 // ARX model's own free run, and the errors bad coefficients give.
 

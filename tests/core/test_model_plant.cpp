@@ -1,4 +1,4 @@
-// Tests of ModelPlant (core/plant/model_plant.h): the timing against an ARX's own difference
+// Tests of ModelPlant (core/engine/plant/model_plant.h): the timing against an ARX's own difference
 // equation, clamping to the limits and clipping to the training range, the rest state as a fixed
 // point for every model kind, the default ranges, seeded noise, and the errors a user can cause.
 

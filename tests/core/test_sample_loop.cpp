@@ -1,4 +1,4 @@
-// The sampled loop that acquisition and control run on (core/plant/sample_loop.h).
+// The sampled loop that acquisition and control run on (core/engine/plant/sample_loop.h).
 #include <QtTest>
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The static map sweep (core/plant/static_map.h) on a plant with a known steady state.
+// The static map sweep (core/engine/plant/static_map.h) on a plant with a known steady state.
 #include <QtTest>
 
 #include "plant/static_map.h"

@@ -1,5 +1,6 @@
 # airmotor_core: the engine. C++20, Eigen and the standard library only -- no Qt on its
-# include path, so a Qt include here is a build error.
+# include path, so a Qt include here is a build error; and its include root is core/engine, not
+# core/, so an io include ("io/csv.h") is one too (CTest layering_core_cannot_include_io).
 add_library(airmotor_core STATIC
   common/result.h
   common/random.h
