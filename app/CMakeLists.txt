@@ -12,7 +12,10 @@ add_library(airmotor_workbench_lib STATIC
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp
   docks/validation_dock.h docks/validation_dock.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp
-  docks/control_dock.h docks/control_dock.cpp
+  docks/control_dock.h docks/control_dock.cpp docks/control_dock_settings.cpp docks/control_dock_runs.cpp
+  docks/control_plant_catalogue.h docks/control_plant_catalogue.cpp
+  docks/control_loop.h docks/control_loop.cpp
+  docks/control_run_history.h docks/control_run_history.cpp
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
   docks/display_names.h docks/display_names.cpp

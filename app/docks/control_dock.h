@@ -2,20 +2,17 @@
 
 #include <QJsonObject>
 #include <QString>
-#include <QThread>
-#include <QTimer>
 #include <QWidget>
-#include <functional>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <stop_token>
-#include <thread>
 #include <vector>
 
 #include "control/closed_loop.h"
 #include "control/tuning.h"
+#include "docks/control_loop.h"
+#include "docks/control_plant_catalogue.h"
+#include "docks/control_run_history.h"
 #include "docks/control_tuning_panel.h"
 #include "io/model_json.h"
 #include "plant/plant.h"
@@ -35,7 +32,6 @@ class QSplitter;
 
 namespace airmotor {
 
-class CsvStreamWriter;
 class HardwarePanel;
 class Model;
 
@@ -58,32 +54,10 @@ class ControlDock : public QWidget {
   using PlantFactory = ControlTuningPanel::PlantFactory;
 
   /// A change of the running loop's settings, as it was applied: at sample k (time t, s).
-  struct LiveChange {
-    Eigen::Index k = 0;
-    double t = 0.0;
-    double kp = 0.0;
-    double ki = 0.0;
-    double setpoint = 0.0;
-    AntiWindup antiWindup = AntiWindup::None;
-    double tt = 0.0;
-  };
+  using LiveChange = ControlLiveChange;
   /// A finished run: its settings at the start, every sample with its metrics, the changes made
   /// while it ran, and the file that holds it.
-  struct RunRecord {
-    QString name;   ///< the legend's name: "Run 1: Kp -1.5, Ki -8, none"
-    QString plant;  ///< the plant's label
-    double kp = 0.0, ki = 0.0, setpoint = 0.0, tt = 0.0;
-    AntiWindup antiWindup = AntiWindup::None;
-    InputRange limits;
-    SignalInfo input, output;
-    double ts = 0.0;
-    ClosedLoopRun result;  ///< t, r, y, u, u_unsat, metrics and how the loop ended
-    std::vector<LiveChange> changes;
-    QString recordPath;
-    /// A model plant whose training coverage is known: the share of the run's samples where u
-    /// or y lay outside it (signal/coverage.h); NaN otherwise.
-    double outsideTrainingShare = std::numeric_limits<double>::quiet_NaN();
-  };
+  using RunRecord = ControlRunRecord;
 
   explicit ControlDock(QWidget* parent = nullptr);
   /// Stops a run and a tuning and waits for them.
@@ -147,8 +121,8 @@ class ControlDock : public QWidget {
   /// The changes applied to the running loop so far (the live run's; empty between runs).
   std::vector<LiveChange> liveChanges() const;
 
-  int runCount() const { return int(runs_.size()); }
-  const std::vector<RunRecord>& runs() const { return runs_; }
+  int runCount() const { return runs_.count(); }
+  const std::vector<RunRecord>& runs() const { return runs_.runs(); }
   void clearRuns();
   /// Withdraws every model plant (addModel, loadModel); the simulator presets and the hardware
   /// stay. Refused (false) while a run goes.
@@ -173,13 +147,13 @@ class ControlDock : public QWidget {
   /// Suggests gains for the current plant, setpoint, limit, anti-windup and duration on a worker
   /// thread; suggestionFinished follows. False (reason in statusText()) when one is running or
   /// the settings are invalid.
-  bool suggestGains(TuningMethod method);
-  void cancelSuggestion();
-  bool isSuggesting() const;
+  bool suggestGains(TuningMethod method) { return tuning_->suggestGains(method); }
+  void cancelSuggestion() { tuning_->cancelSuggestion(); }
+  bool isSuggesting() const { return tuning_->isSuggesting(); }
   /// The last successful suggestion.
-  const std::optional<TuningResult>& suggestion() const;
+  const std::optional<TuningResult>& suggestion() const { return tuning_->suggestion(); }
   /// Copies the suggested gains into Kp and Ki.
-  void applySuggestion();
+  void applySuggestion() { tuning_->applySuggestion(); }
 
   /// The plot and the metrics table leave the dock, for a larger place (the main window's
   /// centre); the dock keeps driving them. Call once.
@@ -205,44 +179,30 @@ class ControlDock : public QWidget {
   void compareFinished(double fitPercent);
 
  private:
-  struct PlantEntry {
-    QString label;
-    QString key;  // the spec ("sim:low") or the model's name
-    bool simulator = false;
-    bool hardware = false;
-    bool model = false;                   // an identified model (addModel)
-    std::shared_ptr<const Model> source;  // the model (addModel), and its training record's
-    ModelData data;                       // ts, units, coverage (may be empty) and actuator
-    PlantFactory open;
-    SignalInfo input, output;
-    double rest = 0.0;
-    double ts = 0.0;
-    QString description;
-    double suggestedSetpoint = 0.0;  // NaN: keep the user's
-  };
-  struct Settings {
-    double kp = 0.0, ki = 0.0, setpoint = 0.0, tt = 0.0;
-    AntiWindup antiWindup = AntiWindup::None;
+  using Settings = ControlLoopSettings;
+  // A comparison under way: the run it refers to and the settings to restore.
+  struct Comparison {
+    int reference = -1;
+    QString plant, limit;
+    Settings settings;
+    bool paced = false;
   };
 
-  bool offer(PlantEntry entry);
-  const PlantEntry* currentEntry() const;
+  bool offer(ControlPlantEntry entry);
   void plantChanged();
   void updateLimitPreview();
   Result<InputRange> currentLimits() const;
   Settings currentSettings() const;
   void settingsEdited();
-  void poll();
-  void finishRun();
-  void addTableRow(const RunRecord& run);
+  void samplesArrived(const std::vector<StepResponsePlot::Sample>& fresh, Eigen::Index recorded);
+  void finishRun(const ClosedLoopRun& run, const std::vector<LiveChange>& changes);
   ControlTuningPanel::Setup tuningSetup() const;
   void setRunning(bool running);
   void loadModelInteractively();
   void offerHardware();
-  QString runName(int number, const Settings& start, const Settings& end) const;
+  void comparisonEnded(int index);
+  void restoreSettings(const Comparison& c);
 
-  std::vector<PlantEntry> plants_;
-  std::vector<RunRecord> runs_;
   QString runFolder_;
 
   QComboBox* plant_;
@@ -270,32 +230,14 @@ class ControlDock : public QWidget {
   StepResponsePlot* plot_;
   QSplitter* view_;
 
-  // The running loop. Shared with its thread under mutex_: samples_, pending_, applied_, done_,
-  // result_. The rest is the GUI thread's.
-  mutable std::mutex mutex_;
-  std::vector<StepResponsePlot::Sample> samples_;
-  std::optional<Settings> pending_;
-  std::vector<LiveChange> applied_;
-  std::optional<ClosedLoopRun> result_;
-  std::size_t shown_ = 0;  // samples handed to the plot
-  // A QThread: a hardware backend waits for its device in a local event loop there.
-  std::unique_ptr<QThread> thread_;
-  std::stop_source stopSource_;
-  QTimer poll_;
+  ControlPlantCatalogue plants_;  // the items of plant_
+  ControlRunHistory runs_;        // drawn in plot_, listed in table_
+  ControlLoop loop_;              // the running loop
   bool running_ = false;
   bool plantPending_ = false;  // the plant changed during a run (plantChanged)
-  // A comparison under way: the run it refers to and the settings to restore.
-  struct Comparison {
-    int reference = -1;
-    QString plant, limit;
-    Settings settings;
-    bool paced = false;
-  };
   std::optional<Comparison> comparison_;
   TrainingCoverage liveCoverage_;  // the running model plant's, when known
   double lastFit_ = std::numeric_limits<double>::quiet_NaN();
-  void comparisonEnded(int index);
-  void restoreSettings(const Comparison& c);
   RunRecord live_;
   Settings startSettings_;
   Eigen::Index plannedSamples_ = 0;

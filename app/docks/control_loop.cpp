@@ -1,0 +1,155 @@
+// The Control dock's running loop: the PI loop's thread, its sample buffer and its record file.
+#include "docks/control_loop.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <string>
+
+#include "io/csv_stream.h"
+#include "plant/actuator.h"
+
+namespace airmotor {
+
+Result<ControlRunFile> openControlRunFile(const QString& folder, int number, const Plant& plant,
+                                          const ControlLoopSettings& s, const InputRange& limits) {
+  const SignalInfo in = plant.input(), out = plant.output();
+  Result<TimeSeries> layout =
+      TimeSeries::create(plant.ts(), {{"r", out.unit, {}}},
+                         {{"y", out.unit, {}}, {"u", in.unit, {}}, {"u_unsat", in.unit, {}}});
+  if (!layout) return layout.error();
+  QDir().mkpath(folder);
+  const QString path = QDir(folder).filePath(
+      QStringLiteral("control-%1-run%2.csv")
+          .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")))
+          .arg(number));
+  Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
+      path, withActuatorOf(layout->withMetadata("source", "airmotor-workbench control dock")
+                               .withMetadata("plant", plant.name())
+                               .withMetadata("kp", std::to_string(s.kp))
+                               .withMetadata("ki", std::to_string(s.ki))
+                               .withMetadata("anti_windup", antiWindupName(s.antiWindup))
+                               .withMetadata("limit", std::to_string(limits.min) + ":" +
+                                                          std::to_string(limits.max)),
+                           plant));
+  if (!writer) return writer.error();
+  return ControlRunFile{path, std::move(writer).value()};
+}
+
+ControlLoop::ControlLoop(QObject* parent) : QObject(parent) {
+  connect(&poll_, &QTimer::timeout, this, &ControlLoop::poll);
+}
+
+ControlLoop::~ControlLoop() {
+  stopAndWait();
+}
+
+void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamWriter> writer,
+                        const PiOptions& pi, ClosedLoopOptions loop, const ControlLoopSettings& s,
+                        Eigen::Index expectedSamples) {
+  Q_ASSERT(!poll_.isActive());
+  {
+    std::lock_guard lock(mutex_);
+    samples_.clear();
+    samples_.reserve(std::size_t(std::max<Eigen::Index>(expectedSamples, 0)));
+    pending_.reset();
+    applied_.clear();
+    result_.reset();
+  }
+  shown_ = 0;
+  stopSource_ = std::stop_source();
+  thread_.reset(QThread::create([this, plant = std::move(plant), writer = std::move(writer), pi,
+                                 loop, s, stop = stopSource_.get_token()]() mutable {
+    PiController controller(pi);
+    ControlLoopSettings current = s;
+    // On the loop's thread, before each sample: the GUI's newest settings, if any.
+    loop.beforeSample = [this, &current](Eigen::Index k, double t, PiController& c, double& r) {
+      std::optional<ControlLoopSettings> next;
+      {
+        std::lock_guard lock(mutex_);
+        next.swap(pending_);
+      }
+      if (next) {
+        if (next->kp != current.kp || next->ki != current.ki) c.setGains(next->kp, next->ki);
+        if (next->antiWindup != current.antiWindup || next->tt != current.tt)
+          c.setAntiWindup(next->antiWindup, next->tt);
+        if (next->kp != current.kp || next->ki != current.ki ||
+            next->setpoint != current.setpoint || next->antiWindup != current.antiWindup ||
+            next->tt != current.tt) {
+          current = *next;
+          std::lock_guard lock(mutex_);
+          applied_.push_back(
+              {k, t, current.kp, current.ki, current.setpoint, current.antiWindup, current.tt});
+        }
+      }
+      r = current.setpoint;
+    };
+    loop.sink = [this, &writer](double t, double r, double y, double u, double uUnsat) -> Status {
+      const double row[] = {r, y, u, uUnsat};
+      if (Status st = writer->append(t, row); !st) return st;
+      std::lock_guard lock(mutex_);
+      samples_.push_back({t, r, y, u, uUnsat});
+      return {};
+    };
+    ClosedLoopRun run = runClosedLoop(*plant, controller, loop, stop);
+    if (Status st = writer->close(); !st && run.loop.end == LoopEnd::Completed) {
+      run.loop.end = LoopEnd::Failed;
+      run.loop.message = st.message();
+    }
+    plant.reset();
+    std::lock_guard lock(mutex_);
+    result_ = std::move(run);
+  }));
+  thread_->start();
+  poll_.start(40);  // 25 updates a second, however fast the loop runs
+}
+
+void ControlLoop::stop() {
+  stopSource_.request_stop();
+}
+
+void ControlLoop::stopAndWait() {
+  if (!thread_) return;
+  poll_.stop();
+  stopSource_.request_stop();
+  thread_->wait();
+}
+
+void ControlLoop::setPending(const ControlLoopSettings& settings) {
+  std::lock_guard lock(mutex_);
+  pending_ = settings;
+}
+
+std::vector<ControlLiveChange> ControlLoop::liveChanges() const {
+  std::lock_guard lock(mutex_);
+  return applied_;
+}
+
+// Reports the new samples; ends the run once the loop's result is in.
+void ControlLoop::poll() {
+  std::vector<StepResponsePlot::Sample> fresh;
+  bool done = false;
+  {
+    std::lock_guard lock(mutex_);
+    fresh.assign(samples_.begin() + std::ptrdiff_t(shown_), samples_.end());
+    shown_ = samples_.size();
+    done = result_.has_value();
+  }
+  emit samplesArrived(fresh, Eigen::Index(shown_));
+  if (!done) return;
+  poll_.stop();
+  thread_->wait();
+  ClosedLoopRun run;
+  std::vector<ControlLiveChange> changes;
+  {
+    std::lock_guard lock(mutex_);
+    run = std::move(*result_);
+    result_.reset();
+    changes = std::move(applied_);
+    applied_.clear();
+    pending_.reset();
+    samples_.clear();
+  }
+  emit finished(run, changes);
+}
+
+}  // namespace airmotor

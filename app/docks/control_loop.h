@@ -1,0 +1,110 @@
+// The Control dock's running loop: a PI loop around one plant on a thread of its own, its
+// samples buffered for the GUI and written to a CSV file as they happen.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QThread>
+#include <QTimer>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stop_token>
+#include <vector>
+
+#include "common/result.h"
+#include "control/closed_loop.h"
+#include "plant/plant.h"
+#include "plot/step_response_plot.h"
+
+namespace airmotor {
+
+class CsvStreamWriter;
+
+/// The controller settings a run starts with and that may change while it runs.
+struct ControlLoopSettings {
+  double kp = 0.0, ki = 0.0, setpoint = 0.0, tt = 0.0;
+  AntiWindup antiWindup = AntiWindup::None;
+};
+
+/// A change of the running loop's settings, as it was applied: at sample k (time t, s).
+struct ControlLiveChange {
+  Eigen::Index k = 0;
+  double t = 0.0;
+  double kp = 0.0;
+  double ki = 0.0;
+  double setpoint = 0.0;
+  AntiWindup antiWindup = AntiWindup::None;
+  double tt = 0.0;
+};
+
+/// A run's record file, created and open for writing.
+struct ControlRunFile {
+  QString path;
+  std::unique_ptr<CsvStreamWriter> writer;
+};
+
+/// Creates the record of run `number` in `folder` (made when missing): control-TIME-runN.csv
+/// with the columns t,r,y,u,u_unsat in the plant's units (as `airmotor control` writes), the
+/// run's settings and limits and the plant's actuator in its metadata. The error when it cannot
+/// be created.
+Result<ControlRunFile> openControlRunFile(const QString& folder, int number, const Plant& plant,
+                                          const ControlLoopSettings& settings,
+                                          const InputRange& limits);
+
+/// Runs a PI loop around a plant on a thread of its own. Gains, setpoint and anti-windup changed
+/// while it runs reach it through a pending change that the loop applies before its next sample
+/// (the GUI never touches the controller); the samples come back through a buffer polled 25 times
+/// a second (samplesArrived), and finished follows once the loop's thread is done. Every sample is
+/// also written to the run's file as it happens.
+class ControlLoop : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ControlLoop(QObject* parent = nullptr);
+  /// Stops a running loop and waits for its thread.
+  ~ControlLoop() override;
+
+  /// Starts the loop: `plant` under a PI controller of `pi`, starting from `settings`, for
+  /// `options` (its setpoint, beforeSample and sink are the job's), every sample appended to
+  /// `writer`, which is closed at the end. `expectedSamples` sizes the buffer. The job owns the
+  /// plant and the writer until it finishes. Only while no loop runs.
+  void start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamWriter> writer,
+             const PiOptions& pi, ClosedLoopOptions options, const ControlLoopSettings& settings,
+             Eigen::Index expectedSamples);
+  /// Asks the loop to stop after its current sample; finished follows. Never blocks.
+  void stop();
+  /// Stops the loop, if one runs, and waits for its thread (no finished follows).
+  void stopAndWait();
+  /// The newest settings, applied before the loop's next sample (a later call replaces them).
+  void setPending(const ControlLoopSettings& settings);
+  /// The changes applied to the running loop so far (empty between runs).
+  std::vector<ControlLiveChange> liveChanges() const;
+
+ signals:
+  /// Samples recorded since the last report, and how many the run has recorded in all.
+  void samplesArrived(const std::vector<airmotor::StepResponsePlot::Sample>& fresh,
+                      Eigen::Index recorded);
+  /// The loop ended (completed, stopped or failed; a record file that does not close makes a
+  /// completed run failed) and its thread is done: the run and the changes applied while it ran.
+  void finished(const airmotor::ClosedLoopRun& run,
+                const std::vector<airmotor::ControlLiveChange>& changes);
+
+ private:
+  void poll();
+
+  // Shared with the loop's thread under mutex_: samples_, pending_, applied_, result_. The rest
+  // is the GUI thread's.
+  mutable std::mutex mutex_;
+  std::vector<StepResponsePlot::Sample> samples_;
+  std::optional<ControlLoopSettings> pending_;
+  std::vector<ControlLiveChange> applied_;
+  std::optional<ClosedLoopRun> result_;
+  std::size_t shown_ = 0;  // samples reported by samplesArrived
+  // A QThread: a hardware backend waits for its device in a local event loop there.
+  std::unique_ptr<QThread> thread_;
+  std::stop_source stopSource_;
+  QTimer poll_;
+};
+
+}  // namespace airmotor
