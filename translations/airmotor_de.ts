@@ -735,7 +735,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+69"/>
+        <location filename="../app/docks/control_dock.cpp" line="+54"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
@@ -765,7 +765,7 @@
         <translation>Vergleich</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Add a model saved as JSON or .fis as a plant</source>
         <translation>Ein als JSON oder .fis gespeichertes Modell als Strecke hinzufügen</translation>
     </message>
@@ -949,17 +949,17 @@
         </translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location filename="../app/docks/control_plant_catalogue.cpp" line="+107"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Its input is clipped to the range it was trained on, %1 .. %2, before it enters the model.</source>
         <translation>Sein Eingang wird auf den Bereich begrenzt, auf dem es trainiert wurde, %1 .. %2, bevor er in das Modell geht.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="-71"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
@@ -974,7 +974,7 @@
         <translation>Identifiziertes %1-Modell bei Ts %2 s; seine Daten verzeichnen kein Stellglied, daher ist sein Stellbereich der Eingangsbereich, auf dem es trainiert wurde.</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location filename="../app/docks/control_dock.cpp" line="+93"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -996,30 +996,30 @@ Sample time (s):</source>
 Abtastzeit (s):</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location filename="../app/docks/control_plant_catalogue.cpp" line="+13"/>
         <source>Hardware…</source>
         <translation>Hardware…</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+28"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s; u in %2 .. %3 %4 (in Ruhe %5); y in %6 .. %7 %8. %9</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../app/docks/control_dock.cpp" line="+51"/>
         <source>The plant in the loop: the simulated air motor at a preset, or an identified model (trained in the Training dock or loaded from a file) run as a plant.
 %1</source>
         <translation>Die Strecke im Regelkreis: der simulierte Druckluftmotor mit einer Voreinstellung oder ein identifiziertes Modell (im Training-Dock trainiert oder aus einer Datei geladen), das als Strecke läuft.
 %1</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location line="+91"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+31"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="-82"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+9"/>
         <source>%1 .. %2 %3</source>
         <translation>%1 .. %2 %3</translation>
     </message>
@@ -1034,33 +1034,33 @@ Abtastzeit (s):</translation>
         <translation>ungültig</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location filename="../app/docks/control_run_history.cpp" line="+97"/>
         <source>Run %1: Kp %2, Ki %3, %4</source>
         <translation>Lauf %1: Kp %2, Ki %3, %4</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <location line="+395"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
+        <location line="+129"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-125"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+43"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+48"/>
         <source>The run recorded nothing: %1</source>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location filename="../app/docks/control_run_history.cpp" line="+14"/>
         <source>%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5</source>
         <translation>%1 abgeschlossen: Überschwingen %2 %, ITAE %3; %4 Abtastwerte in %5</translation>
     </message>
@@ -1070,7 +1070,7 @@ Abtastzeit (s):</translation>
         <translation>%1 nach %2 s gestoppt; die Strecke blieb in sicherem Zustand. %3 Abtastwerte in %4</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>%1 failed: %2. The plant was left safe; the %3 samples before it are in %4</source>
         <translation>%1 fehlgeschlagen: %2. Die Strecke blieb in sicherem Zustand; die %3 Abtastwerte davor liegen in %4</translation>
     </message>
@@ -1080,7 +1080,7 @@ Abtastzeit (s):</translation>
         <translation>Warnung: %1 % des Laufs trieben das Modell dorthin, wo seine Trainingsdaten nicht waren (außerhalb ihres Bereichs oder wo die Daten kaum hinkamen): seine Antwort dort ist eine Vermutung. %2</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="-72"/>
         <source>Run %1</source>
         <translation>Lauf %1</translation>
     </message>
@@ -1107,17 +1107,17 @@ Aufgezeichnet in %2</translation>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+26"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>Läufe gelöscht; ihre Aufzeichnungen bleiben in %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+98"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>Verstärkungen werden für eine simulierte Strecke oder ein Modell vorgeschlagen, nicht für den Prüfstand; den Simulator oder ein identifiziertes Modell davon wählen.</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+9"/>
         <source>Run the loop once first: the comparison repeats it.</source>
         <translation>Zuerst den Regelkreis einmal laufen lassen: der Vergleich wiederholt ihn.</translation>
     </message>
@@ -1127,7 +1127,7 @@ Aufgezeichnet in %2</translation>
         <translation>Keine Strecke %1 zum Vergleichen.</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+39"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
     </message>

@@ -733,7 +733,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+69"/>
+        <location filename="../app/docks/control_dock.cpp" line="+54"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
@@ -763,7 +763,7 @@
         <translation>比较对象</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Add a model saved as JSON or .fis as a plant</source>
         <translation>将以 JSON 或 .fis 保存的模型添加为被控对象</translation>
     </message>
@@ -946,17 +946,17 @@
         </translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location filename="../app/docks/control_plant_catalogue.cpp" line="+107"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>Its input is clipped to the range it was trained on, %1 .. %2, before it enters the model.</source>
         <translation>其输入在进入模型之前被限制在训练时的范围 %1 .. %2 内。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="-71"/>
         <source>Model: %1</source>
         <translation>模型：%1</translation>
     </message>
@@ -971,7 +971,7 @@
         <translation>在 Ts %2 s 下辨识得到的 %1 模型；其数据未记录执行器，因此其执行器范围即训练时的输入范围。</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location filename="../app/docks/control_dock.cpp" line="+93"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -993,30 +993,30 @@ Sample time (s):</source>
 采样时间 (s)：</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location filename="../app/docks/control_plant_catalogue.cpp" line="+13"/>
         <source>Hardware…</source>
         <translation>硬件…</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+28"/>
         <source>Ts %1 s; u in %2 .. %3 %4 (at rest %5); y in %6 .. %7 %8. %9</source>
         <translation>Ts %1 s；u 在 %2 .. %3 %4 之间（静止时 %5）；y 在 %6 .. %7 %8 之间。%9</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../app/docks/control_dock.cpp" line="+51"/>
         <source>The plant in the loop: the simulated air motor at a preset, or an identified model (trained in the Training dock or loaded from a file) run as a plant.
 %1</source>
         <translation>回路中的被控对象：预设参数下的仿真气动马达，或作为被控对象运行的辨识模型（在训练面板中训练或从文件加载）。
 %1</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location line="+91"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+31"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="-82"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+9"/>
         <source>%1 .. %2 %3</source>
         <translation>%1 .. %2 %3</translation>
     </message>
@@ -1031,33 +1031,33 @@ Sample time (s):</source>
         <translation>无效</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location filename="../app/docks/control_run_history.cpp" line="+97"/>
         <source>Run %1: Kp %2, Ki %3, %4</source>
         <translation>运行 %1：Kp %2，Ki %3，%4</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <location line="+395"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
+        <location line="+129"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-125"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+43"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+48"/>
         <source>The run recorded nothing: %1</source>
         <translation>本次运行未记录任何数据：%1</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location filename="../app/docks/control_run_history.cpp" line="+14"/>
         <source>%1 completed: overshoot %2 %, ITAE %3; %4 samples in %5</source>
         <translation>%1 已完成：超调量 %2 %，ITAE %3；%4 个样本保存在 %5</translation>
     </message>
@@ -1067,7 +1067,7 @@ Sample time (s):</source>
         <translation>%1 在 %2 s 后停止；被控对象保持安全。%3 个样本保存在 %4</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>%1 failed: %2. The plant was left safe; the %3 samples before it are in %4</source>
         <translation>%1 失败：%2。被控对象保持安全；此前的 %3 个样本保存在 %4</translation>
     </message>
@@ -1077,7 +1077,7 @@ Sample time (s):</source>
         <translation>警告：运行的 %1 % 将模型驱动到其训练数据未覆盖之处（超出其范围，或数据几乎未到达之处）：模型在那里的响应只是猜测。%2</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="-72"/>
         <source>Run %1</source>
         <translation>运行 %1</translation>
     </message>
@@ -1104,17 +1104,17 @@ Recorded in %2</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+26"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>已清除运行；其记录仍保存在 %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+98"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>增益建议仅适用于仿真被控对象或模型，不适用于试验台；请选择仿真器或其辨识模型。</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+9"/>
         <source>Run the loop once first: the comparison repeats it.</source>
         <translation>请先运行一次回路：比较会重复该运行。</translation>
     </message>
@@ -1124,7 +1124,7 @@ Recorded in %2</source>
         <translation>没有可比较的对象 %1。</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+39"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
     </message>
