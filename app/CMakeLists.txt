@@ -63,7 +63,7 @@ add_library(airmotor_cli_lib STATIC
   cli/export_command.cpp
   cli/export_data_command.cpp
   cli/hardware_options.h cli/hardware_options.cpp
-  cli/paper_command.cpp cli/paper_study.h cli/paper_report.cpp cli/model_plant_file.h cli/model_plant_file.cpp
+  cli/paper_command.cpp cli/paper_steps.cpp cli/paper_study.h cli/paper_report.cpp cli/model_plant_file.h cli/model_plant_file.cpp
 )
 target_include_directories(airmotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor_cli_lib PUBLIC airmotor_io airmotor_widgets airmotor_study)  # widgets: paper

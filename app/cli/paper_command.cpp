@@ -15,28 +15,13 @@
 #include <QString>
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <sstream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/model_plant_file.h"
 #include "cli/paper_study.h"
-#include "cli/signal_options.h"
-#include "common/numbers.h"
-#include "control/closed_loop.h"
-#include "io/csv.h"
-#include "io/model_json.h"
-#include "io/plant_spec.h"
-#include "io/step_metrics_json.h"
-#include "io/validation_json.h"
-#include "plant/actuator.h"
-#include "plant/sample_loop.h"
-#include "signal/split.h"
-#include "train/fit.h"
-#include "validate/validation.h"
 
 namespace airmotor::cli {
 
@@ -78,49 +63,6 @@ using namespace paper;
 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-QString studyModelLabel(study::StudyModel m) {
-  switch (m) {
-    case study::StudyModel::Mlp:
-      return QStringLiteral("NARX MLP");
-    case study::StudyModel::Elman:
-      return QStringLiteral("Elman");
-    case study::StudyModel::Anfis:
-      return QStringLiteral("ANFIS");
-  }
-  return {};
-}
-
-Identified named(std::string key, QString label, QString training) {
-  Identified id;
-  id.key = std::move(key);
-  id.label = std::move(label);
-  id.training = std::move(training);
-  return id;
-}
-
-QJsonValue jsonNumber(double v) {
-  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
-// The metrics of Table 2 (and a little more) of one prediction.
-QJsonObject table2Entry(const ErrorMetrics& m) {
-  return {{"itae", m.itae},   {"iae", m.iae},
-          {"ise", m.ise},     {"sse", m.sse},
-          {"mse", m.mse},     {"rmse", m.rmse},
-          {"n", double(m.n)}, {"fit_percent", jsonNumber(m.fitPercent)}};
-}
-
-QJsonObject stepJson(const ClosedLoopRun& run, const InputRange& limits, AntiWindup mode,
-                     double setpoint) {
-  QJsonObject o = stepMetricsToJson(run.metrics);
-  o.insert("anti_windup", antiWindupName(mode));
-  o.insert("setpoint_reached", setpointReached(run, setpoint));
-  o.insert("u_min", limits.min);
-  o.insert("u_max", limits.max);
-  o.insert("samples", double(run.loop.samples));
-  return o;
 }
 
 // The offscreen platform's note on every shown widget says nothing about the run.
@@ -298,247 +240,27 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   QDir dir(q(*outDir));
   if (!dir.mkpath(QStringLiteral("."))) return failure(*outDir + ": the folder cannot be created");
   dir.setPath(dir.absolutePath());
-  const auto path = [&dir](const QString& name) { return dir.filePath(name); };
-  QStringList files;
-
-  // ---- 1. The record: a PRBS through the simulator in the low-speed region -----------------
+  PaperOutput output{dir, {}, progress};
   StudyRun studyRun;
   studyRun.seed = seed;
   studyRun.scenario = scenario;
-  studyRun.plantSpec = study::kPlant;
-  const std::string& plantSpec = studyRun.plantSpec;
-  Result<PlantPreset> preset = describePlant(plantSpec);
-  if (!preset) return failure(preset.message());
-  Result<std::unique_ptr<Plant>> sim = openPlant(plantSpec, seed);
-  if (!sim) return failure(sim.message());
-  if (Status st = (*sim)->setTs(kTs); !st) return failure(st.message());
-  const ExcitationSpec excitation = study::excitation(*scenario, preset->uMin, preset->uMax, seed);
-  progress("simulating " + plantSpec + ": PRBS " + std::to_string(int(preset->uMin)) + " / " +
-           std::to_string(int(preset->uMax)) + " counts, " + std::to_string(excitation.samples) +
-           " samples");
-  Result<TimeSeries> signal = generateSignal(excitation, "u", "");
-  if (!signal) return failure(signal.message());
-  std::vector<double> us, ys;
-  SampleLoopOptions loopOptions;
-  loopOptions.samples = excitation.samples;
-  loopOptions.sink = [&us, &ys](const LoopSample& s) {
-    us.push_back(s.u);
-    ys.push_back(s.y);
-    return Status{};
-  };
-  const SampleLoopSummary recorded = runSampleLoop(**sim, playSignal(signal->u()), loopOptions);
-  if (recorded.end != LoopEnd::Completed) return failure("simulation: " + recorded.message);
-  Result<TimeSeries> layout =
-      loopRecord(kTs, (*sim)->input(), (*sim)->output(),
-                 Eigen::Map<Eigen::VectorXd>(us.data(), Eigen::Index(us.size())),
-                 Eigen::Map<Eigen::VectorXd>(ys.data(), Eigen::Index(ys.size())));
-  if (!layout) return failure(layout.message());
-  studyRun.preset = *preset;
-  studyRun.record = withActuatorOf(*layout, **sim)
-                        .withMetadata("plant", plantSpec)
-                        .withMetadata("signal", std::string(signalKindName(scenario->signal)))
-                        .withMetadata("seed", std::to_string(seed))
-                        .withMetadata("source", "airmotor paper --seed " + std::to_string(seed));
-  const TimeSeries& record = studyRun.record;
-  if (Status st = writeCsv(path("data.csv"), record); !st) return failure(st.message());
-  files << QStringLiteral("data.csv");
-  Result<DataSplit> split = splitByFraction(record, study::kSplit);
-  if (!split) return failure(split.message());
-  studyRun.split = std::move(split).value();
-  const TimeSeries& estimation = studyRun.split.estimation;
-  const TimeSeries& test = studyRun.split.test;
-  const ModelData modelData = modelDataOf(estimation);
+  for (Status (*step)(StudyRun&, PaperOutput&) :
+       {&recordStudy, &identifyStudyModels, &runStudyControl})
+    if (Status st = step(studyRun, output); !st) return failure(st.message());
 
-  // ---- 2. The three models ------------------------------------------------------------------
-  std::vector<Identified>& models = studyRun.models;
-  const auto identify = [&](Identified id, const FitOptions& o, const TimeSeries& data) -> Status {
-    if (std::string e = o.validate(); !e.empty()) return Error{id.key + ": " + e};
-    progress("training " + id.key + " (" + id.training.toStdString() + ")");
-    const auto start = std::chrono::steady_clock::now();
-    Result<FitResult> fit = fitModel(data, nullptr, o);
-    id.trainSeconds = seconds(start);
-    if (!fit) return Error{id.key + ": " + fit.message()};
-    if (trainingFailed(fit->summary.reason))
-      return Error{id.key + ": " + stopReasonName(fit->summary.reason) + ": " +
-                   fit->summary.message};
-    id.model = std::move(fit->model);
-    id.summary = fit->summary;
-    const QString file = q(id.key + ".json");
-    if (Status st = writeModelJson(path(file), *id.model, id.summary, &modelData); !st) return st;
-    files << file;
-    Result<ModelValidation> v = validateModel(*id.model, estimation, test);
-    if (!v) return Error{id.key + ": " + v.message()};
-    id.validation = std::move(v).value();
-    const QString residuals = q(id.key + "_residuals.csv");
-    if (Status st = writeResidualsCsv(path(residuals), estimation, test, id.validation); !st)
-      return st;
-    const QString validationFile = q(id.key + "_validation.json");
-    QSaveFile vf(path(validationFile));
-    if (!vf.open(QIODevice::WriteOnly) ||
-        vf.write(QJsonDocument(validationToJson(id.validation)).toJson()) < 0 || !vf.commit())
-      return Error{path(validationFile).toStdString() + ": cannot be written"};
-    files << residuals << validationFile;
-    models.push_back(std::move(id));
-    return {};
-  };
-  for (const study::StudyModel m : study::kStudyModels) {
-    Identified id =
-        named(study::modelKey(m), studyModelLabel(m), q(study::trainingText(*scenario, m)));
-    if (Status st = identify(std::move(id), study::fitOptions(*scenario, m, seed), estimation); !st)
-      return failure(st.message());
-  }
-
-  // Table 2 as CSV: the test half, one row per model and prediction.
-  {
-    QString csv = QStringLiteral("model,prediction,set,itae,iae,ise,sse,mse,fit_percent\n");
-    for (const Identified& id : models)
-      for (const auto& [set, sv] : {std::pair{"estimation", &id.validation.estimation},
-                                    std::pair{"test", &id.validation.test}})
-        for (const auto& [kind, p] : {std::pair{"osa", &sv->osa}, std::pair{"mpo", &sv->mpo}}) {
-          const ErrorMetrics& m = p->metrics;
-          csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9\n")
-                     .arg(q(id.key), QLatin1String(kind), QLatin1String(set))
-                     .arg(m.itae, 0, 'g', 17)
-                     .arg(m.iae, 0, 'g', 17)
-                     .arg(m.ise, 0, 'g', 17)
-                     .arg(m.sse, 0, 'g', 17)
-                     .arg(m.mse, 0, 'g', 17)
-                     .arg(m.fitPercent, 0, 'g', 17);
-        }
-    QSaveFile f(path(QStringLiteral("table2.csv")));
-    if (!f.open(QIODevice::WriteOnly) || f.write(csv.toUtf8()) < 0 || !f.commit())
-      return failure(path(QStringLiteral("table2.csv")).toStdString() + ": cannot be written");
-    files << QStringLiteral("table2.csv");
-  }
-
-  // ---- 3. PI control on the ANFIS model as the plant ---------------------------------------
-  progress("PI control on the ANFIS model: Kp " + messageNumber(scenario->kp) + ", Ki " +
-           messageNumber(scenario->ki) + ", setpoint " + messageNumber(scenario->setpoint) +
-           " rev/min, limit " + scenario->limit);
-  studyRun.runs.push_back(
-      {AntiWindup::None, QStringLiteral("without anti-windup"), QStringLiteral("pi_none.csv"), {}});
-  studyRun.runs.push_back({AntiWindup::Clamp,
-                           QStringLiteral("with anti-windup (clamp)"),
-                           QStringLiteral("pi_clamp.csv"),
-                           {}});
-  std::vector<ControlRun>& runs = studyRun.runs;
-  InputRange& limits = studyRun.limits;
-  SignalInfo &plantInput = studyRun.plantInput, &plantOutput = studyRun.plantOutput;
-  for (ControlRun& c : runs) {
-    Result<std::unique_ptr<Plant>> plant =
-        openModelPlant(path(QStringLiteral("anfis.json")).toStdString(), 0.0);
-    if (!plant) return failure(plant.message());
-    plantInput = (*plant)->input();
-    plantOutput = (*plant)->output();
-    Result<InputRange> limit = parseLimit(scenario->limit, plantInput, (*plant)->safeInput());
-    if (!limit) return failure(limit.message());
-    limits = *limit;
-    (*plant)->reset(seed);
-    PiOptions pi = loopPiOptions(**plant, scenario->kp, scenario->ki, limits, c.mode);
-    if (std::string e = pi.validate(); !e.empty()) return failure(e);
-    PiController controller(pi);
-    ClosedLoopOptions loop;
-    loop.duration = kRunSeconds;
-    loop.setpoint = [setpoint = scenario->setpoint](double) { return setpoint; };
-    c.run = runClosedLoop(**plant, controller, loop);
-    if (c.run.loop.end != LoopEnd::Completed) return failure("PI loop: " + c.run.loop.message);
-    Result<TimeSeries> columns =
-        TimeSeries::create((*plant)->ts(), {{"r", plantOutput.unit, c.run.r}},
-                           {{"y", plantOutput.unit, c.run.y},
-                            {"u", plantInput.unit, c.run.u},
-                            {"u_unsat", plantInput.unit, c.run.uUnsat}});
-    if (!columns) return failure(columns.message());
-    const TimeSeries written =
-        columns->withMetadata("source", "airmotor paper --seed " + std::to_string(seed))
-            .withMetadata("plant", (*plant)->name())
-            .withMetadata("kp", messageNumber(scenario->kp))
-            .withMetadata("ki", messageNumber(scenario->ki))
-            .withMetadata("anti_windup", antiWindupName(c.mode))
-            .withMetadata("limit", std::to_string(limits.min) + ":" + std::to_string(limits.max));
-    if (Status st = writeCsv(path(c.file), written); !st) return failure(st.message());
-    files << c.file;
-  }
-
-  // ---- 4. The report and the figures -------------------------------------------------------
   progress("figures and report");
   const auto figuresStart = std::chrono::steady_clock::now();
   Result<ReportFiles> report = writeStudyReport(studyRun, dir, progress);
   if (!report) return failure(report.message());
-  files << report->files;
-  const double figureSeconds = seconds(figuresStart);
-
-  // ---- 5. paper.json: every number the report prints ---------------------------------------
-  QJsonObject modelsJson, table2;
-  for (const Identified& id : models) {
-    modelsJson.insert(q(id.key), QJsonObject{{"type", q(id.model->type())},
-                                             {"training", id.training},
-                                             {"parameters", double(id.model->parameterCount())},
-                                             {"epochs", id.summary.epochs},
-                                             {"best_epoch", id.summary.bestEpoch},
-                                             {"stop_reason", stopReasonName(id.summary.reason)},
-                                             {"train_seconds", id.trainSeconds},
-                                             {"file", q(id.key + ".json")},
-                                             {"validation", validationToJson(id.validation)}});
-    QJsonObject sets;
-    for (const auto& [set, sv] : {std::pair{"estimation", &id.validation.estimation},
-                                  std::pair{"test", &id.validation.test}})
-      sets.insert(QLatin1String(set), QJsonObject{{"osa", table2Entry(sv->osa.metrics)},
-                                                  {"mpo", table2Entry(sv->mpo.metrics)}});
-    table2.insert(q(id.key), sets);
-  }
-  QJsonObject runsJson;
-  for (const ControlRun& c : runs) {
-    QJsonObject o = stepJson(c.run, limits, c.mode, scenario->setpoint);
-    o.insert("file", c.file);
-    o.insert("study_overshoot_percent",
-             c.mode == AntiWindup::None ? kStudyOvershootNone : kStudyOvershootWith);
-    runsJson.insert(c.mode == AntiWindup::None ? QStringLiteral("none") : QStringLiteral("clamp"),
-                    o);
-  }
-  files << QStringLiteral("paper.json");
-  QJsonObject paper{
-      {"format", "airmotor-paper"},
-      {"version", 1},
-      {"seed", double(seed)},
-      {"scenario", scenario->name},
-      {"data", QJsonObject{{"plant", q(plantSpec)},
-                           {"signal", QString::fromUtf8(signalKindName(scenario->signal).data())},
-                           {"levels", scenario->signal == SignalKind::Prbs ? 2 : scenario->levels},
-                           {"u_min", preset->uMin},
-                           {"u_max", preset->uMax},
-                           {"clock", scenario->clock},
-                           {"ts", kTs},
-                           {"samples", double(record.size())},
-                           {"estimation_samples", double(estimation.size())},
-                           {"test_samples", double(test.size())},
-                           {"split_time", test.t0()},
-                           {"file", "data.csv"}}},
-      {"models", modelsJson},
-      {"table2", table2},
-      {"control",
-       QJsonObject{{"plant", "anfis.json"},
-                   {"kp", scenario->kp},
-                   {"ki", scenario->ki},
-                   {"setpoint", scenario->setpoint},
-                   {"limit", scenario->limit},
-                   {"u_min", limits.min},
-                   {"u_max", limits.max},
-                   {"duration", kRunSeconds},
-                   {"runs", runsJson},
-                   {"study_overshoot_percent",
-                    QJsonObject{{"none", kStudyOvershootNone}, {"with", kStudyOvershootWith}}}}},
-      {"figures", report->figures},
-      {"files", QJsonArray::fromStringList(files)},
-      {"report",
-       QJsonObject{{"pdf", "report.pdf"}, {"html", "report.html"}, {"pages", report->pages}}},
-      {"figures_seconds", figureSeconds},
-      {"total_seconds", seconds(started)}};
-  const QByteArray json = QJsonDocument(paper).toJson(QJsonDocument::Indented);
-  {
-    QSaveFile f(path(QStringLiteral("paper.json")));
-    if (!f.open(QIODevice::WriteOnly) || f.write(json) < 0 || !f.commit())
-      return failure(path(QStringLiteral("paper.json")).toStdString() + ": cannot be written");
-  }
+  output.files << report->files;
+  const QJsonObject paper = paperJson(studyRun, *report, output.files + QStringList{"paper.json"},
+                                      seconds(figuresStart), seconds(started));
+  if (Status st = output.write(QStringLiteral("paper.json"),
+                               QJsonDocument(paper).toJson(QJsonDocument::Indented));
+      !st)
+    return failure(st.message());
+  const QStringList& files = output.files;
+  const std::vector<ControlRun>& runs = studyRun.runs;
   progress("done: " + dir.absolutePath().toStdString());
   if (args.flag("json"))
     out << QJsonDocument(paper).toJson(QJsonDocument::Compact).toStdString() << '\n';

@@ -85,45 +85,17 @@ QString verdict(const CorrelationTest& t) {
   return QStringLiteral("FAIL (%1 out)").arg(t.outside.size());
 }
 
-}  // namespace
-
-bool setpointReached(const ClosedLoopRun& run, double setpoint) {
-  if (run.y.size() == 0) return false;
-  const double band = 0.02 * std::abs(setpoint - run.y[0]);
-  return ((run.y.array() - setpoint).abs() <= band).any();
-}
-
-Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
-                                     const std::function<void(const std::string&)>& progress) {
-  const auto failure = [](const std::string& message) { return Error{message}; };
-  const auto path = [&dir](const QString& name) { return dir.filePath(name); };
+// Section 1: the experiment, and the record (Figure 1).
+Status reportExperiment(const StudyRun& run, ReportDocument& doc, Figures& figures) {
   const std::uint64_t seed = run.seed;
   const std::string& plantSpec = run.plantSpec;
   const PlantPreset* preset = &run.preset;
   const TimeSeries& record = run.record;
   const TimeSeries& estimation = run.split.estimation;
-  const TimeSeries& test = run.split.test;
-  const std::vector<Identified>& models = run.models;
-  const Identified& mlp = models[0];
-  const Identified& elman = models[1];
-  const Identified& anfis = models[2];
-  const std::vector<ControlRun>& runs = run.runs;
-  const InputRange& limits = run.limits;
-  const SignalInfo& plantInput = run.plantInput;
-  const SignalInfo& plantOutput = run.plantOutput;
   const Scenario& scenario = *run.scenario;
-  const std::string yUnit = record.outputs().front().unit, uUnit = record.inputs().front().unit;
-  QStringList files;
-  ReportDocument doc(
-      {QStringLiteral("Modelling, simulation and PI control of a pneumatic motor"),
-       QStringLiteral("The study reproduced on the simulated air motor (seed %1)").arg(seed),
-       QStringLiteral("Identification of the low-speed region with NARX MLP, "
-                      "Elman and ANFIS models; PI control with anti-windup"),
-       QDate::currentDate()});
-  Figures figures(dir, doc);
-  const QString yLabel = QStringLiteral("Speed (%1)").arg(q(yUnit));
-  const double splitTime = test.t0();
-
+  const std::string& uUnit = run.record.inputs().front().unit;
+  const double splitTime = run.split.test.t0();
+  const auto failure = [](const std::string& message) { return Error{message}; };
   doc.addHeading(QStringLiteral("1. Experiment"));
   doc.addParagraph(
       QStringLiteral(
@@ -162,7 +134,22 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
         !st)
       return failure(st.message());
   }
+  return {};
+}
 
+// Section 2: the models and their training (Table 1), and Figures 2-5: the MLP's training,
+// its predictions, the Elman network on the test half, ANFIS's predictions.
+Status reportIdentification(const StudyRun& run, ReportDocument& doc, Figures& figures) {
+  const TimeSeries& estimation = run.split.estimation;
+  const TimeSeries& test = run.split.test;
+  const std::vector<Identified>& models = run.models;
+  const Identified& mlp = run.models[0];
+  const Identified& elman = run.models[1];
+  const Identified& anfis = run.models[2];
+  const std::string& yUnit = run.record.outputs().front().unit;
+  const QString yLabel = QStringLiteral("Speed (%1)").arg(q(run.record.outputs().front().unit));
+  const double splitTime = run.split.test.t0();
+  const auto failure = [](const std::string& message) { return Error{message}; };
   doc.addHeading(QStringLiteral("2. Identification"));
   doc.addParagraph(QStringLiteral(
       "Three NARX models of the speed y(k) from y(k-1), y(k-2), u(k-1) and u(k-2) were fitted "
@@ -243,7 +230,15 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
                           QStringLiteral("ANFIS: actual and predicted output"));
       !st)
     return failure(st.message());
+  return {};
+}
 
+// Section 3: Tables 2-4 (the errors on both halves, the correlation tests), a warning for a
+// free run that diverged, and Figures 6-10: the MLP's five correlation tests.
+Status reportValidation(const StudyRun& run, ReportDocument& doc, Figures& figures) {
+  const std::vector<Identified>& models = run.models;
+  const Identified& mlp = run.models[0];
+  const auto failure = [](const std::string& message) { return Error{message}; };
   doc.addHeading(QStringLiteral("3. Validation"));
   doc.addParagraph(QStringLiteral(
       "Each model was run one step ahead (OSA: measured outputs in the regressor) and in free "
@@ -327,7 +322,21 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
         return failure(st.message());
     }
   }
+  return {};
+}
 
+// Section 4: the PI runs on the ANFIS model (Table 5, Figures 11-12); `progress` hears when
+// the setpoint is out of the model's reach.
+Status reportControl(const StudyRun& run, ReportDocument& doc, Figures& figures,
+                     const std::function<void(const std::string&)>& progress) {
+  const std::vector<ControlRun>& runs = run.runs;
+  const InputRange& limits = run.limits;
+  const SignalInfo& plantInput = run.plantInput;
+  const SignalInfo& plantOutput = run.plantOutput;
+  const Scenario& scenario = *run.scenario;
+  const std::string& yUnit = run.record.outputs().front().unit;
+  const std::string& uUnit = run.record.inputs().front().unit;
+  const auto failure = [](const std::string& message) { return Error{message}; };
   doc.addHeading(QStringLiteral("4. PI control"));
   doc.addParagraph(
       QStringLiteral(
@@ -427,6 +436,33 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
         !st)
       return failure(st.message());
   }
+  return {};
+}
+
+}  // namespace
+
+bool setpointReached(const ClosedLoopRun& run, double setpoint) {
+  if (run.y.size() == 0) return false;
+  const double band = 0.02 * std::abs(setpoint - run.y[0]);
+  return ((run.y.array() - setpoint).abs() <= band).any();
+}
+
+Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
+                                     const std::function<void(const std::string&)>& progress) {
+  const auto path = [&dir](const QString& name) { return dir.filePath(name); };
+  const std::uint64_t seed = run.seed;
+  QStringList files;
+  ReportDocument doc(
+      {QStringLiteral("Modelling, simulation and PI control of a pneumatic motor"),
+       QStringLiteral("The study reproduced on the simulated air motor (seed %1)").arg(seed),
+       QStringLiteral("Identification of the low-speed region with NARX MLP, "
+                      "Elman and ANFIS models; PI control with anti-windup"),
+       QDate::currentDate()});
+  Figures figures(dir, doc);
+  for (Status (*section)(const StudyRun&, ReportDocument&, Figures&) :
+       {&reportExperiment, &reportIdentification, &reportValidation})
+    if (Status st = section(run, doc, figures); !st) return Error{st.message()};
+  if (Status st = reportControl(run, doc, figures, progress); !st) return Error{st.message()};
   doc.addHeading(QStringLiteral("5. Files"));
   doc.addParagraph(
       QStringLiteral("Everything above is in %1: the record (data.csv), the models as JSON, "
@@ -437,10 +473,9 @@ Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
           .arg(dir.absolutePath())
           .arg(seed));
   files << figures.files();
-  if (Status st = doc.writePdf(path(QStringLiteral("report.pdf"))); !st)
-    return failure(st.message());
+  if (Status st = doc.writePdf(path(QStringLiteral("report.pdf"))); !st) return Error{st.message()};
   if (Status st = doc.writeHtml(path(QStringLiteral("report.html"))); !st)
-    return failure(st.message());
+    return Error{st.message()};
   files << QStringLiteral("report.pdf") << QStringLiteral("report.html");
   return ReportFiles{figures.list(), files, doc.pageCount()};
 }

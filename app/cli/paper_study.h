@@ -3,8 +3,10 @@
 // the report written from that. paper_command.cpp runs the study; paper_report.cpp writes the
 // report and the figures.
 
+#include <QByteArray>
 #include <QDir>
 #include <QJsonArray>
+#include <QJsonObject>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -93,5 +95,28 @@ struct ReportFiles {
 /// file that cannot be written.
 Result<ReportFiles> writeStudyReport(const StudyRun& run, const QDir& dir,
                                      const std::function<void(const std::string&)>& progress);
+
+/// The output folder of a run: the files written into it so far (names relative to it, in
+/// order, as paper.json lists them) and where each step's progress line goes.
+struct PaperOutput {
+  QDir dir;
+  QStringList files;
+  std::function<void(const std::string&)> progress;
+  QString path(const QString& name) const { return dir.filePath(name); }
+  /// Writes `bytes` to `name` atomically and lists it; fails naming the file.
+  Status write(const QString& name, const QByteArray& bytes);
+};
+
+/// The steps of a run (paper_steps.cpp), each failing with its message. 1: the scenario's
+/// excitation through the simulator (data.csv) and the record's halves.
+Status recordStudy(StudyRun& run, PaperOutput& out);
+/// 2: the NARX MLP, the Elman network and ANFIS trained on the estimation half, written and
+/// validated (NAME.json, NAME_residuals.csv, NAME_validation.json), and table2.csv.
+Status identifyStudyModels(StudyRun& run, PaperOutput& out);
+/// 3: the PI runs on the ANFIS model without and with anti-windup (pi_none.csv, pi_clamp.csv).
+Status runStudyControl(StudyRun& run, PaperOutput& out);
+/// 5 (after the report, 4): paper.json, every number the report prints.
+QJsonObject paperJson(const StudyRun& run, const ReportFiles& report, const QStringList& files,
+                      double figureSeconds, double totalSeconds);
 
 }  // namespace airmotor::cli::paper
