@@ -472,18 +472,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+79"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+48"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+578"/>
+        <location line="+405"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-577"/>
+        <location line="-404"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -499,12 +499,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+442"/>
+        <location line="+321"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-437"/>
+        <location line="-317"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -564,7 +564,103 @@
         <translation>Zu laufende Epochen des hybriden Trainings (kleinste Quadrate und Gradient)</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+86"/>
+        <source>Training...</source>
+        <translation>Training...</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Training: epoch %1...</source>
+        <translation>Training: Epoche %1...</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>Hybrid training, %n epoch(s)</source>
+        <translation>
+            <numerusform>Hybrides Training, %n Epoche</numerusform>
+            <numerusform>Hybrides Training, %n Epochen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Training: %1 (best checking epoch %2).</source>
+        <translation>Training: %1 (beste Prüfepoche %2).</translation>
+    </message>
+    <message>
+        <location line="+126"/>
+        <source>input %1</source>
+        <translation>Eingang %1</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1 rules. Open or record a data set to see the fit.</source>
+        <translation>%1 Regeln. Einen Datensatz öffnen oder aufzeichnen, um die Anpassung zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>diverges</source>
+        <translation>divergiert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 rules. Fit on the test part: one step ahead %2, free run %3.</source>
+        <translation>%1 Regeln. Anpassung auf dem Testteil: Einschrittprädiktion %2, freie Simulation %3.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Drag MF %1 of input %2</source>
+        <translation>ZF %1 von Eingang %2 ziehen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Not a valid value: %1</source>
+        <translation>Kein gültiger Wert: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>type a number</source>
+        <translation>eine Zahl eingeben</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Edit MF %1 of input %2</source>
+        <translation>ZF %1 von Eingang %2 bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Save ANFIS</source>
+        <translation>ANFIS speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fuzzy inference system (*.fis)</source>
+        <translation>Fuzzy-Inferenzsystem (*.fis)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load ANFIS</source>
+        <translation>ANFIS laden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ANFIS models (*.fis *.json)</source>
+        <translation>ANFIS-Modelle (*.fis *.json)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is not an ANFIS model.</source>
+        <translation>%1 ist kein ANFIS-Modell.</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::AnfisTables</name>
+    <message>
+        <location filename="../widgets/anfis/anfis_tables.cpp" line="+17"/>
         <source>Input</source>
         <translation>Eingang</translation>
     </message>
@@ -609,7 +705,7 @@
         <translation>Tabelle als CSV speichern...</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Membership functions</source>
         <translation>Zugehörigkeitsfunktionen</translation>
     </message>
@@ -619,40 +715,7 @@
         <translation>Regeln</translation>
     </message>
     <message>
-        <location line="+67"/>
-        <source>Training...</source>
-        <translation>Training...</translation>
-    </message>
-    <message>
-        <location line="+46"/>
-        <source>Training: epoch %1...</source>
-        <translation>Training: Epoche %1...</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+16"/>
-        <source>Hybrid training, %n epoch(s)</source>
-        <translation>
-            <numerusform>Hybrides Training, %n Epoche</numerusform>
-            <numerusform>Hybrides Training, %n Epochen</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Training: %1 (best checking epoch %2).</source>
-        <translation>Training: %1 (beste Prüfepoche %2).</translation>
-    </message>
-    <message>
-        <location line="+96"/>
-        <source>Membership (–)</source>
-        <translation>Zugehörigkeit (–)</translation>
-    </message>
-    <message>
-        <location line="+53"/>
-        <source>input %1</source>
-        <translation>Eingang %1</translation>
-    </message>
-    <message>
-        <location line="+71"/>
+        <location line="+39"/>
         <source>in%1 MF</source>
         <translation>Eing%1 ZF</translation>
     </message>
@@ -665,71 +728,6 @@
         <location line="+1"/>
         <source>r</source>
         <translation>r</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>%1 rules. Open or record a data set to see the fit.</source>
-        <translation>%1 Regeln. Einen Datensatz öffnen oder aufzeichnen, um die Anpassung zu sehen.</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>diverges</source>
-        <translation>divergiert</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 rules. Fit on the test part: one step ahead %2, free run %3.</source>
-        <translation>%1 Regeln. Anpassung auf dem Testteil: Einschrittprädiktion %2, freie Simulation %3.</translation>
-    </message>
-    <message>
-        <location line="+75"/>
-        <source>Drag MF %1 of input %2</source>
-        <translation>ZF %1 von Eingang %2 ziehen</translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <source>Not a valid value: %1</source>
-        <translation>Kein gültiger Wert: %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>type a number</source>
-        <translation>eine Zahl eingeben</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Edit MF %1 of input %2</source>
-        <translation>ZF %1 von Eingang %2 bearbeiten</translation>
-    </message>
-    <message>
-        <location line="+24"/>
-        <source>Save ANFIS</source>
-        <translation>ANFIS speichern</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Fuzzy inference system (*.fis)</source>
-        <translation>Fuzzy-Inferenzsystem (*.fis)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Load ANFIS</source>
-        <translation>ANFIS laden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>ANFIS models (*.fis *.json)</source>
-        <translation>ANFIS-Modelle (*.fis *.json)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 is not an ANFIS model.</source>
-        <translation>%1 ist kein ANFIS-Modell.</translation>
     </message>
 </context>
 <context>
@@ -2332,6 +2330,14 @@ Als Datensätze öffnen?</translation>
         <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
         <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
         <translation>Die Studie ist eingerichtet (Startwert %1, wie airmotor paper --seed %1): Erfassung starten; das NARX-MLP trainieren, dann im Training-Dock Studie &gt; Elman-Netz und Studie &gt; ANFIS; validieren; den PI am ANFIS-Modell ohne und mit Anti-Windup laufen lassen.</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::MembershipEditor</name>
+    <message>
+        <location filename="../widgets/anfis/membership_editor.cpp" line="+68"/>
+        <source>Membership (–)</source>
+        <translation>Zugehörigkeit (–)</translation>
     </message>
 </context>
 <context>

@@ -471,18 +471,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+79"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+48"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+578"/>
+        <location line="+405"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-577"/>
+        <location line="-404"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -498,12 +498,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+442"/>
+        <location line="+321"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-437"/>
+        <location line="-317"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -563,7 +563,102 @@
         <translation>要运行的混合训练轮数（最小二乘与梯度）</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+86"/>
+        <source>Training...</source>
+        <translation>正在训练...</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Training: epoch %1...</source>
+        <translation>训练：第 %1 轮...</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>Hybrid training, %n epoch(s)</source>
+        <translation>
+            <numerusform>混合训练，%n 轮</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Training: %1 (best checking epoch %2).</source>
+        <translation>训练：%1（最佳检验轮次 %2）。</translation>
+    </message>
+    <message>
+        <location line="+126"/>
+        <source>input %1</source>
+        <translation>输入 %1</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1 rules. Open or record a data set to see the fit.</source>
+        <translation>%1 条规则。打开或记录一个数据集以查看拟合效果。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>diverges</source>
+        <translation>发散</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 rules. Fit on the test part: one step ahead %2, free run %3.</source>
+        <translation>%1 条规则。测试部分上的拟合：一步预测 %2，自由运行 %3。</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Drag MF %1 of input %2</source>
+        <translation>拖动输入 %2 的隶属函数 %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Not a valid value: %1</source>
+        <translation>无效的数值：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>type a number</source>
+        <translation>请输入一个数字</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Edit MF %1 of input %2</source>
+        <translation>编辑输入 %2 的隶属函数 %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Save ANFIS</source>
+        <translation>保存 ANFIS</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fuzzy inference system (*.fis)</source>
+        <translation>模糊推理系统 (*.fis)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load ANFIS</source>
+        <translation>加载 ANFIS</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ANFIS models (*.fis *.json)</source>
+        <translation>ANFIS 模型 (*.fis *.json)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is not an ANFIS model.</source>
+        <translation>%1 不是 ANFIS 模型。</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::AnfisTables</name>
+    <message>
+        <location filename="../widgets/anfis/anfis_tables.cpp" line="+17"/>
         <source>Input</source>
         <translation>输入</translation>
     </message>
@@ -608,7 +703,7 @@
         <translation>将表格保存为 CSV...</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Membership functions</source>
         <translation>隶属函数</translation>
     </message>
@@ -618,39 +713,7 @@
         <translation>规则</translation>
     </message>
     <message>
-        <location line="+67"/>
-        <source>Training...</source>
-        <translation>正在训练...</translation>
-    </message>
-    <message>
-        <location line="+46"/>
-        <source>Training: epoch %1...</source>
-        <translation>训练：第 %1 轮...</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+16"/>
-        <source>Hybrid training, %n epoch(s)</source>
-        <translation>
-            <numerusform>混合训练，%n 轮</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Training: %1 (best checking epoch %2).</source>
-        <translation>训练：%1（最佳检验轮次 %2）。</translation>
-    </message>
-    <message>
-        <location line="+96"/>
-        <source>Membership (–)</source>
-        <translation>隶属度（–）</translation>
-    </message>
-    <message>
-        <location line="+53"/>
-        <source>input %1</source>
-        <translation>输入 %1</translation>
-    </message>
-    <message>
-        <location line="+71"/>
+        <location line="+39"/>
         <source>in%1 MF</source>
         <translation>输入%1 隶属函数</translation>
     </message>
@@ -663,71 +726,6 @@
         <location line="+1"/>
         <source>r</source>
         <translation>r</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>%1 rules. Open or record a data set to see the fit.</source>
-        <translation>%1 条规则。打开或记录一个数据集以查看拟合效果。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>diverges</source>
-        <translation>发散</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 rules. Fit on the test part: one step ahead %2, free run %3.</source>
-        <translation>%1 条规则。测试部分上的拟合：一步预测 %2，自由运行 %3。</translation>
-    </message>
-    <message>
-        <location line="+75"/>
-        <source>Drag MF %1 of input %2</source>
-        <translation>拖动输入 %2 的隶属函数 %1</translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <source>Not a valid value: %1</source>
-        <translation>无效的数值：%1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>type a number</source>
-        <translation>请输入一个数字</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Edit MF %1 of input %2</source>
-        <translation>编辑输入 %2 的隶属函数 %1</translation>
-    </message>
-    <message>
-        <location line="+24"/>
-        <source>Save ANFIS</source>
-        <translation>保存 ANFIS</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Fuzzy inference system (*.fis)</source>
-        <translation>模糊推理系统 (*.fis)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Saved %1</source>
-        <translation>已保存 %1</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Load ANFIS</source>
-        <translation>加载 ANFIS</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>ANFIS models (*.fis *.json)</source>
-        <translation>ANFIS 模型 (*.fis *.json)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 is not an ANFIS model.</source>
-        <translation>%1 不是 ANFIS 模型。</translation>
     </message>
 </context>
 <context>
@@ -2327,6 +2325,14 @@ Open them as data sets?</source>
         <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
         <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
         <translation>研究已设置（种子 %1，与 airmotor paper --seed %1 相同）：开始采集；训练 NARX MLP，然后在训练停靠窗口中选择 研究 &gt; Elman 网络 和 研究 &gt; ANFIS；验证；在 ANFIS 模型上分别不带和带抗饱和运行 PI。</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::MembershipEditor</name>
+    <message>
+        <location filename="../widgets/anfis/membership_editor.cpp" line="+68"/>
+        <source>Membership (–)</source>
+        <translation>隶属度（–）</translation>
     </message>
 </context>
 <context>

@@ -12,6 +12,8 @@ add_library(airmotor_widgets STATIC
   plot/value_text.h
   report/report_document.h report/report_document.cpp
   excitation/excitation_designer.h excitation/excitation_designer.cpp
+  anfis/membership_editor.h anfis/membership_editor.cpp
+  anfis/anfis_tables.h anfis/anfis_tables.cpp
 )
 set_target_properties(airmotor_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(airmotor_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

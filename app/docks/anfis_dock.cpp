@@ -1,62 +1,31 @@
 #include "docks/anfis_dock.h"
 
-#include <qcustomplot.h>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
-#include <QMenu>
-#include <QMouseEvent>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QVBoxLayout>
-#include <cmath>
 
+#include "anfis/anfis_tables.h"
+#include "anfis/membership_editor.h"
 #include "io/fis.h"
 #include "io/model_json.h"
 #include "model/narx.h"
-#include "plot/plot_export.h"
-#include "plot/table_export.h"
 #include "train/anfis_training.h"
 #include "validate/metrics.h"
 
 namespace airmotor {
 
 namespace {
-
-constexpr double kHalfWidth = 1.1774100225154747;  // sqrt(2 ln 2): a Gaussian is 0.5 there
-constexpr double kSlopeAt = 1.5;                   // the bell's slope handle sits at c + 1.5 a
-constexpr double kGrab = 12.0;                     // pixels within which a handle is grabbed
-
-const QColor kColours[] = {QColor(0, 114, 178),   QColor(213, 94, 0),   QColor(0, 158, 115),
-                           QColor(204, 121, 167), QColor(86, 180, 233), QColor(230, 159, 0)};
-
-// The handles of a membership function: (x, y) in data coordinates.
-std::vector<QPointF> handlesOf(const Membership& m) {
-  switch (m.kind) {
-    case MembershipKind::GBell: {
-      const double a = m.p[0], c = m.p[2];
-      return {{c, 1.0}, {c + a, 0.5}, {c + kSlopeAt * a, m.value(c + kSlopeAt * a)}};
-    }
-    case MembershipKind::Gauss:
-      return {{m.p[1], 1.0}, {m.p[1] + kHalfWidth * m.p[0], 0.5}};
-    case MembershipKind::Triangle:
-      return {{m.p[0], 0.0}, {m.p[1], 1.0}, {m.p[2], 0.0}};
-    case MembershipKind::Trapezoid:
-      return {{m.p[0], 0.0}, {m.p[1], 1.0}, {m.p[2], 1.0}, {m.p[3], 0.0}};
-  }
-  return {};
-}
 
 class EditCommand : public QUndoCommand {
  public:
@@ -82,9 +51,8 @@ AnfisDock::AnfisDock(QWidget* parent)
       redoButton_(new QPushButton(tr("Redo"))),
       save_(new QPushButton(tr("Save as .fis..."))),
       fit_(new QLabel(tr("Train an ANFIS model (Training dock) or load one."))),
-      plotLayout_(new QVBoxLayout),
-      parameters_(new QTableWidget),
-      rules_(new QTableWidget),
+      editor_(new MembershipEditor),
+      tables_(new AnfisTables),
       undo_(new QUndoStack(this)),
       continue_(new QPushButton(tr("Continue hybrid training"))),
       cancel_(new QPushButton(tr("Cancel"))),
@@ -121,42 +89,9 @@ AnfisDock::AnfisDock(QWidget* parent)
   training->addWidget(epochs_);
   training->addWidget(cancel_);
 
-  auto* plotsHost = new QWidget;
-  plotsHost->setLayout(plotLayout_);
-  auto* scroll = new QScrollArea;
-  scroll->setWidgetResizable(true);
-  scroll->setWidget(plotsHost);
-  parameters_->setColumnCount(6);
-  parameters_->setHorizontalHeaderLabels(
-      {tr("Input"), tr("MF"), tr("p1"), tr("p2"), tr("p3"), tr("p4")});
-  parameters_->setToolTip(
-      tr("gbellmf: a (width), b (slope), c (centre); gaussmf: sigma, c; "
-         "trimf: a, b, c; trapmf: a, b, c, d. Type to edit."));
-  parameters_->verticalHeader()->setVisible(false);
-  rules_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  rules_->verticalHeader()->setVisible(false);
-  rules_->setToolTip(tr("If input 1 is MF i1 and ... then y = p . [x, 1]"));
-  // Both tables save as CSV from their context menu.
-  for (QTableWidget* table : {parameters_, rules_}) {
-    table->setContextMenuPolicy(Qt::CustomContextMenu);
-    connect(table, &QWidget::customContextMenuRequested, this, [this, table](const QPoint& pos) {
-      QMenu menu(this);
-      menu.addAction(tr("Save table as CSV..."), this, [this, table] {
-        saveTableInteractively(*table,
-                               table == parameters_ ? QStringLiteral("anfis-mfs.csv")
-                                                    : QStringLiteral("anfis-rules.csv"),
-                               this);
-      });
-      menu.exec(table->viewport()->mapToGlobal(pos));
-    });
-  }
-  auto* tables = new QTabWidget;
-  tables->addTab(parameters_, tr("Membership functions"));
-  tables->addTab(rules_, tr("Rules"));
   splitter_ = new QSplitter(Qt::Vertical);
-  editor_ = scroll;
-  splitter_->addWidget(scroll);
-  splitter_->addWidget(tables);
+  splitter_->addWidget(editor_);
+  splitter_->addWidget(tables_);
   splitter_->setStretchFactor(0, 3);
   splitter_->setStretchFactor(1, 2);
 
@@ -175,7 +110,12 @@ AnfisDock::AnfisDock(QWidget* parent)
   connect(save_, &QPushButton::clicked, this, &AnfisDock::saveFis);
   connect(undo_, &QUndoStack::canUndoChanged, undoButton_, &QWidget::setEnabled);
   connect(undo_, &QUndoStack::canRedoChanged, redoButton_, &QWidget::setEnabled);
-  connect(parameters_, &QTableWidget::cellChanged, this, &AnfisDock::tableEdited);
+  connect(tables_, &AnfisTables::parameterTyped, this, &AnfisDock::parameterTyped);
+  connect(editor_, &MembershipEditor::dragStarted, this, [this] {
+    if (edited_) dragBefore_ = edited_->parameters();
+  });
+  connect(editor_, &MembershipEditor::membershipEdited, this, &AnfisDock::membershipDragged);
+  connect(editor_, &MembershipEditor::dragFinished, this, &AnfisDock::dragFinished);
   connect(continue_, &QPushButton::clicked, this, [this] { continueTraining(epochs_->value()); });
   connect(cancel_, &QPushButton::clicked, this, &AnfisDock::cancelTraining);
   connect(poll_, &QTimer::timeout, this, &AnfisDock::pollTraining);
@@ -216,7 +156,7 @@ bool AnfisDock::continueTraining(int epochs) {
   const Eigen::MatrixXd Xc = narxRegressors(s, split_.test.inputMatrix(), split_.test.y());
   const Eigen::VectorXd tc = narxTargets(s, split_.test.y());
   for (QWidget* w : std::initializer_list<QWidget*>{continue_, refit_, undoButton_, redoButton_,
-                                                    chooser_, load_, parameters_})
+                                                    chooser_, load_, tables_->membershipTable()})
     w->setEnabled(false);
   cancel_->setEnabled(true);
   fit_->setText(tr("Training..."));
@@ -263,8 +203,7 @@ void AnfisDock::pollTraining() {
   }
   if (p.size() == edited_->parameterCount()) {
     edited_->setParameters(p);
-    for (int j = 0; j < int(plots_.size()); ++j)
-      drawInput(j);
+    drawMemberships();
     fit_->setText(tr("Training: epoch %1...").arg(epoch));
   }
   if (done) finishTraining();
@@ -274,8 +213,8 @@ void AnfisDock::finishTraining() {
   poll_->stop();
   if (worker_.joinable()) worker_.join();
   edited_->setParameters(latest_);
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{continue_, refit_, chooser_, load_, parameters_})
+  for (QWidget* w : std::initializer_list<QWidget*>{continue_, refit_, chooser_, load_,
+                                                    tables_->membershipTable()})
     w->setEnabled(true);
   undoButton_->setEnabled(undo_->canUndo());
   redoButton_->setEnabled(undo_->canRedo());
@@ -368,60 +307,37 @@ void AnfisDock::select(int index) {
 }
 
 QCustomPlot* AnfisDock::plot(int input) const {
-  return plots_[std::size_t(input)];
+  return editor_->plot(input);
+}
+
+int AnfisDock::plotCount() const {
+  return editor_->plotCount();
 }
 
 void AnfisDock::rebuild() {
-  for (QCustomPlot* p : plots_)
-    p->deleteLater();
-  plots_.clear();
-  if (edited_) {
-    const Anfis& a = edited_->anfis();
-    for (int j = 0; j < a.inputCount(); ++j) {
-      auto* p = new QCustomPlot;
-      p->setMinimumHeight(170);
-      p->yAxis->setRange(-0.05, 1.1);
-      p->yAxis->setLabel(tr("Membership (–)"));
-      p->legend->setVisible(true);
-      p->legend->setFont(QFont(QStringLiteral("sans"), 7));
-      p->setContextMenuPolicy(Qt::CustomContextMenu);
-      connect(p, &QWidget::customContextMenuRequested, this, [this, p](const QPoint& pos) {
-        QMenu menu(this);
-        addExportActions(menu, p, this);
-        menu.exec(p->mapToGlobal(pos));
-      });
-      connect(p, &QCustomPlot::mousePress, this, [this, j](QMouseEvent* e) { press(j, e); });
-      connect(p, &QCustomPlot::mouseMove, this, [this, j](QMouseEvent* e) { move(j, e); });
-      connect(p, &QCustomPlot::mouseRelease, this, [this, j](QMouseEvent* e) { release(j, e); });
-      plotLayout_->addWidget(p);
-      plots_.push_back(p);
-    }
-  }
+  editor_->setInputCount(edited_ ? edited_->anfis().inputCount() : 0);
   refresh();
 }
 
 void AnfisDock::refresh() {
-  for (int j = 0; j < int(plots_.size()); ++j)
-    drawInput(j);
+  drawMemberships();
   fillTables();
   updateFit();
   for (QPushButton* b : {refit_, save_})
     b->setEnabled(edited_ != nullptr);
 }
 
-void AnfisDock::drawInput(int input) {
-  QCustomPlot* p = plots_[std::size_t(input)];
-  p->clearGraphs();
-  p->clearItems();
+void AnfisDock::drawMemberships() {
+  for (int j = 0; j < editor_->plotCount(); ++j)
+    editor_->setInput(j, membershipInput(j));
+}
+
+MembershipInput AnfisDock::membershipInput(int input) const {
   const Anfis& a = edited_->anfis();
-  const auto& mfs = a.memberships()[std::size_t(input)];
-  // The range: the input's own (the training data's), else the MFs' extent.
-  double lo = a.rangeLow()(input), hi = a.rangeHigh()(input);
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {
-    lo = mfs.front().p[0] - 1.0;
-    hi = mfs.back().p[2] + 1.0;
-  }
-  const double margin = 0.05 * (hi - lo);
+  MembershipInput in;
+  in.memberships = a.memberships()[std::size_t(input)];
+  in.low = a.rangeLow()(input);
+  in.high = a.rangeHigh()(input);
   // The regressor's name and the unit of its channel (output, or input (j - ny) / nu).
   const NarxStructure& st = edited_->structure();
   const std::vector<std::string> names = narxRegressorNames(st);
@@ -435,90 +351,22 @@ void AnfisDock::drawInput(int input) {
   const QString label = input < int(names.size())
                             ? QString::fromStdString(names[std::size_t(input)])
                             : tr("input %1").arg(input + 1);
-  p->xAxis->setLabel(unit && !unit->unit.empty()
-                         ? QStringLiteral("%1 (%2)").arg(label, QString::fromStdString(unit->unit))
-                         : label);
-  for (std::size_t k = 0; k < mfs.size(); ++k) {
-    QVector<double> xs, ys;
-    for (int i = 0; i <= 300; ++i) {
-      const double x = lo - margin + (hi - lo + 2 * margin) * i / 300.0;
-      xs << x;
-      ys << mfs[k].value(x);
-    }
-    QCPGraph* g = p->addGraph();
-    g->setName(
-        QStringLiteral("MF%1 %2").arg(k + 1).arg(QLatin1String(membershipKindName(mfs[k].kind))));
-    g->setData(xs, ys, true);
-    const QColor colour = kColours[k % std::size(kColours)];
-    g->setPen(QPen(colour, 1.8));
-    for (const QPointF& h : handlesOf(mfs[k])) {
-      // A handle: a circle of fixed pixel size at data coordinates.
-      auto* dot = new QCPItemTracer(p);
-      dot->setStyle(QCPItemTracer::tsCircle);
-      dot->setSize(10);
-      dot->setPen(QPen(colour.darker(130), 1.4));
-      dot->setBrush(QColor(255, 255, 255, 230));
-      dot->position->setCoords(h.x(), h.y());
-    }
-  }
-  p->xAxis->setRange(lo - margin, hi + margin);
-  p->replot();
+  in.label = unit && !unit->unit.empty()
+                 ? QStringLiteral("%1 (%2)").arg(label, QString::fromStdString(unit->unit))
+                 : label;
+  return in;
 }
 
 QPointF AnfisDock::handlePosition(int input, int mf, int handle) const {
-  const QCustomPlot* p = plots_[std::size_t(input)];
-  const QPointF h = handlesOf(
-      edited_->anfis().memberships()[std::size_t(input)][std::size_t(mf)])[std::size_t(handle)];
-  return {p->xAxis->coordToPixel(h.x()), p->yAxis->coordToPixel(h.y())};
+  return editor_->handlePosition(input, mf, handle);
 }
 
 void AnfisDock::fillTables() {
-  filling_ = true;
-  parameters_->setRowCount(0);
-  rules_->setRowCount(0);
-  if (!edited_) {
-    filling_ = false;
-    return;
-  }
-  const Anfis& a = edited_->anfis();
-  for (int j = 0; j < a.inputCount(); ++j) {
-    for (std::size_t k = 0; k < a.memberships()[std::size_t(j)].size(); ++k) {
-      const Membership& m = a.memberships()[std::size_t(j)][k];
-      const int row = parameters_->rowCount();
-      parameters_->insertRow(row);
-      auto* in = new QTableWidgetItem(QString::number(j + 1));
-      auto* kind =
-          new QTableWidgetItem(QStringLiteral("%1 %2").arg(k + 1).arg(membershipKindName(m.kind)));
-      for (QTableWidgetItem* it : {in, kind})
-        it->setFlags(it->flags() & ~Qt::ItemIsEditable);
-      parameters_->setItem(row, 0, in);
-      parameters_->setItem(row, 1, kind);
-      for (int i = 0; i < 4; ++i) {
-        auto* v = new QTableWidgetItem(
-            i < m.parameterCount() ? QString::number(m.p[std::size_t(i)], 'g', 6) : QString());
-        if (i >= m.parameterCount()) v->setFlags(v->flags() & ~Qt::ItemIsEditable);
-        parameters_->setItem(row, 2 + i, v);
-      }
-    }
-  }
-  const int n = a.inputCount();
-  rules_->setColumnCount(2 * n + 1);
-  QStringList headers;
-  for (int j = 0; j < n; ++j)
-    headers << tr("in%1 MF").arg(j + 1);
-  for (int j = 0; j < n; ++j)
-    headers << tr("p%1").arg(j + 1);
-  headers << tr("r");
-  rules_->setHorizontalHeaderLabels(headers);
-  for (int r = 0; r < a.ruleCount(); ++r) {
-    rules_->insertRow(r);
-    const Anfis::Rule& rule = a.rules()[std::size_t(r)];
-    for (int j = 0; j < n; ++j)
-      rules_->setItem(r, j, new QTableWidgetItem(QString::number(rule.mf[std::size_t(j)] + 1)));
-    for (int i = 0; i <= n; ++i)
-      rules_->setItem(r, n + i, new QTableWidgetItem(QString::number(rule.consequent(i), 'g', 5)));
-  }
-  filling_ = false;
+  tables_->setAnfis(edited_ ? &edited_->anfis() : nullptr);
+}
+
+QTableWidget* AnfisDock::parameterTable() const {
+  return tables_->membershipTable();
 }
 
 void AnfisDock::updateFit() {
@@ -557,79 +405,27 @@ void AnfisDock::pushEdit(const QString& text, const Eigen::VectorXd& before) {
   undo_->push(new EditCommand(this, text, before, edited_->parameters()));
 }
 
-void AnfisDock::press(int input, QMouseEvent* event) {
-  if (!edited_ || event->button() != Qt::LeftButton) return;
-  const auto& mfs = edited_->anfis().memberships()[std::size_t(input)];
-  double best = kGrab;
-  drag_ = {};
-  for (std::size_t k = 0; k < mfs.size(); ++k) {
-    const std::vector<QPointF> hs = handlesOf(mfs[k]);
-    for (std::size_t h = 0; h < hs.size(); ++h) {
-      const QPointF at = handlePosition(input, int(k), int(h));
-      const double d = std::hypot(at.x() - event->position().x(), at.y() - event->position().y());
-      if (d < best) {
-        best = d;
-        drag_ = {input, int(k), int(h), edited_->parameters()};
-      }
-    }
-  }
-  // While a handle is held the plot must not pan.
-  plots_[std::size_t(input)]->setInteractions(drag_.input >= 0 ? QCP::Interactions()
-                                                               : QCP::iRangeDrag);
-}
-
-void AnfisDock::move(int input, QMouseEvent* event) {
-  if (drag_.input != input) return;
-  const QCustomPlot* p = plots_[std::size_t(input)];
-  const double x = p->xAxis->pixelToCoord(event->position().x());
-  const double y = p->yAxis->pixelToCoord(event->position().y());
-  Anfis& a = edited_->anfis();
-  Membership& m = a.membership(input, drag_.mf);
-  switch (m.kind) {
-    case MembershipKind::GBell:
-      if (drag_.handle == 0) m.p[2] = x;
-      if (drag_.handle == 1) m.p[0] = std::abs(x - m.p[2]);
-      if (drag_.handle == 2) {
-        // The value at c + 1.5 a follows the pointer: 1 / (1 + 1.5^(2b)) = y.
-        const double v = std::clamp(y, 0.01, 0.99);
-        m.p[1] = std::log(1.0 / v - 1.0) / (2.0 * std::log(kSlopeAt));
-      }
-      break;
-    case MembershipKind::Gauss:
-      if (drag_.handle == 0) m.p[1] = x;
-      if (drag_.handle == 1) m.p[0] = std::abs(x - m.p[1]) / kHalfWidth;
-      break;
-    case MembershipKind::Triangle:
-    case MembershipKind::Trapezoid:
-      m.p[std::size_t(drag_.handle)] = x;
-      break;
-  }
-  m.constrain(1e-9 * std::max(1.0, std::abs(m.p[2])));
-  drawInput(input);
+void AnfisDock::membershipDragged(int input, int mf, const Membership& m) {
+  if (!edited_) return;
+  edited_->anfis().membership(input, mf) = m;
   updateFit();
 }
 
-void AnfisDock::release(int input, QMouseEvent*) {
-  if (drag_.input != input) return;
-  plots_[std::size_t(input)]->setInteractions(QCP::iRangeDrag);
-  if (edited_->parameters() != drag_.before)
-    pushEdit(tr("Drag MF %1 of input %2").arg(drag_.mf + 1).arg(input + 1), drag_.before);
-  drag_ = {};
+void AnfisDock::dragFinished(int input, int mf) {
+  if (!edited_ || dragBefore_.size() != edited_->parameterCount()) return;
+  if (edited_->parameters() != dragBefore_)
+    pushEdit(tr("Drag MF %1 of input %2").arg(mf + 1).arg(input + 1), dragBefore_);
+  dragBefore_.resize(0);
   fillTables();
 }
 
-void AnfisDock::tableEdited(int row, int column) {
-  if (filling_ || !edited_ || column < 2) return;
-  int j = 0, k = row;
-  const Anfis& a = edited_->anfis();
-  while (j < a.inputCount() && k >= int(a.memberships()[std::size_t(j)].size()))
-    k -= int(a.memberships()[std::size_t(j++)].size());
-  if (j >= a.inputCount()) return;
+void AnfisDock::parameterTyped(int j, int k, int parameter, const QString& text) {
+  if (!edited_ || j >= edited_->anfis().inputCount()) return;
   bool ok = false;
-  const double v = parameters_->item(row, column)->text().toDouble(&ok);
+  const double v = text.toDouble(&ok);
   const Eigen::VectorXd before = edited_->parameters();
-  Membership m = a.memberships()[std::size_t(j)][std::size_t(k)];
-  m.p[std::size_t(column - 2)] = v;
+  Membership m = edited_->anfis().memberships()[std::size_t(j)][std::size_t(k)];
+  m.p[std::size_t(parameter)] = v;
   if (!ok || !m.validate().empty()) {
     fit_->setText(tr("Not a valid value: %1")
                       .arg(ok ? QString::fromStdString(m.validate()) : tr("type a number")));

@@ -16,22 +16,25 @@
 class QComboBox;
 class QCustomPlot;
 class QLabel;
-class QMouseEvent;
 class QPushButton;
 class QSplitter;
 class QSpinBox;
 class QTimer;
 class QTableWidget;
 class QUndoStack;
-class QVBoxLayout;
 
 namespace airmotor {
 
+class AnfisTables;
+class MembershipEditor;
+struct MembershipInput;
+
 /// The ANFIS dock: edit an ANFIS model's membership functions by dragging handles on one plot per
-/// input (a bell's or Gaussian's centre and width, a triangle's or trapezoid's corners) or by
-/// typing into the parameter table; see the rules; refit the consequents by least squares on the
-/// estimation part; every edit is undoable (QUndoStack) and updates the model's one-step-ahead
-/// and free-run fit on the test part at once. Save the edited model as .fis.
+/// input (a bell's or Gaussian's centre and width, a triangle's or trapezoid's corners: the
+/// MembershipEditor widget) or by typing into the parameter table; see the rules (both tables:
+/// AnfisTables); refit the consequents by least squares on the estimation part; every edit is
+/// undoable (QUndoStack) and updates the model's one-step-ahead and free-run fit on the test part
+/// at once. Save the edited model as .fis.
 class AnfisDock : public QWidget {
   Q_OBJECT
 
@@ -56,7 +59,7 @@ class AnfisDock : public QWidget {
   const NarxAnfis* model() const { return edited_.get(); }
   QUndoStack* undoStack() const { return undo_; }
   QCustomPlot* plot(int input) const;
-  int plotCount() const { return int(plots_.size()); }
+  int plotCount() const;
   /// Where handle `handle` of MF `mf` of input `input` is drawn, in the plot's pixels.
   QPointF handlePosition(int input, int mf, int handle) const;
   /// Least-squares consequents for the premises as edited (undoable); false without data.
@@ -69,9 +72,10 @@ class AnfisDock : public QWidget {
   void cancelTraining();
   bool isTraining() const;
   QString fitText() const;
-  QTableWidget* parameterTable() const { return parameters_; }
-  /// The membership-function plots leave the dock for a larger place (the main window's
-  /// centre); the dock keeps driving them. Call once.
+  /// The table of the membership functions' parameters (AnfisTables's; the dock owns it).
+  QTableWidget* parameterTable() const;
+  /// The membership-function plots (the MembershipEditor) leave the dock for a larger place (the
+  /// main window's centre); the dock keeps driving them. Call once.
   QWidget* takeEditor();
 
  signals:
@@ -81,23 +85,16 @@ class AnfisDock : public QWidget {
   void trainingFinished(bool succeeded);
 
  private:
-  struct Drag {
-    int input = -1;
-    int mf = -1;
-    int handle = -1;
-    Eigen::VectorXd before;
-  };
   void select(int index);
   void rebuild();
   void refresh();
-  void drawInput(int input);
+  void drawMemberships();
+  MembershipInput membershipInput(int input) const;
   void fillTables();
   void updateFit();
-  void press(int input, QMouseEvent* event);
-  void move(int input, QMouseEvent* event);
-  void release(int input, QMouseEvent* event);
-  void applyHandle(int input, int mf, int handle, double x);
-  void tableEdited(int row, int column);
+  void membershipDragged(int input, int mf, const Membership& m);
+  void dragFinished(int input, int mf);
+  void parameterTyped(int input, int mf, int parameter, const QString& text);
   void saveFis();
   void loadModel();
   void pollTraining();
@@ -115,8 +112,7 @@ class AnfisDock : public QWidget {
   std::unique_ptr<NarxAnfis> edited_;
   DataSplit split_;
   bool haveData_ = false;
-  Drag drag_;
-  bool filling_ = false;
+  Eigen::VectorXd dragBefore_;  ///< the parameters when the editor's drag started
 
   QComboBox* chooser_;
   QPushButton* load_;
@@ -125,12 +121,9 @@ class AnfisDock : public QWidget {
   QPushButton* redoButton_;
   QPushButton* save_;
   QLabel* fit_;
-  QVBoxLayout* plotLayout_;
   QSplitter* splitter_ = nullptr;
-  QWidget* editor_ = nullptr;
-  std::vector<QCustomPlot*> plots_;
-  QTableWidget* parameters_;
-  QTableWidget* rules_;
+  MembershipEditor* editor_;
+  AnfisTables* tables_;
   QUndoStack* undo_;
   QPushButton* continue_;
   QPushButton* cancel_;
