@@ -13,6 +13,7 @@ add_library(airmotor_workbench_lib STATIC
   workbench/project_report.h workbench/project_report.cpp
   workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
   workbench/settings.h
+  jobs/job.h jobs/job.cpp
   workbench/loop_job.h workbench/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   docks/training_dock.h docks/training_dock.cpp

@@ -56,8 +56,7 @@ AnfisDock::AnfisDock(QWidget* parent)
       undo_(new QUndoStack(this)),
       continue_(new QPushButton(tr("Continue hybrid training"))),
       cancel_(new QPushButton(tr("Cancel"))),
-      epochs_(new QSpinBox),
-      poll_(new QTimer(this)) {
+      epochs_(new QSpinBox) {
   epochs_->setRange(1, 100000);
   epochs_->setValue(100);
   epochs_->setSuffix(tr(" epochs"));
@@ -118,22 +117,18 @@ AnfisDock::AnfisDock(QWidget* parent)
   connect(editor_, &MembershipEditor::dragFinished, this, &AnfisDock::dragFinished);
   connect(continue_, &QPushButton::clicked, this, [this] { continueTraining(epochs_->value()); });
   connect(cancel_, &QPushButton::clicked, this, &AnfisDock::cancelTraining);
-  connect(poll_, &QTimer::timeout, this, &AnfisDock::pollTraining);
+  connect(&job_, &Job::progressed, this, &AnfisDock::showTrainingProgress);
+  connect(&job_, &Job::finished, this, &AnfisDock::finishTraining);
   undoButton_->setEnabled(false);
   redoButton_->setEnabled(false);
   cancel_->setEnabled(false);
   refresh();
 }
 
-AnfisDock::~AnfisDock() {
-  if (worker_.joinable()) {
-    worker_.request_stop();
-    worker_.join();
-  }
-}
+AnfisDock::~AnfisDock() = default;  // job_ stops a training and waits for it
 
 bool AnfisDock::isTraining() const {
-  return worker_.joinable() && poll_->isActive();
+  return job_.isRunning();
 }
 
 bool AnfisDock::continueTraining(int epochs) {
@@ -142,14 +137,9 @@ bool AnfisDock::continueTraining(int epochs) {
   if (!checkNarxData(s, edited_->normalisation(), split_.estimation).empty() ||
       !checkNarxData(s, edited_->normalisation(), split_.test).empty())
     return false;
-  if (worker_.joinable()) worker_.join();
   beforeTraining_ = edited_->parameters();
-  {
-    std::lock_guard lock(mutex_);
-    latest_.resize(0);
-    latestEpoch_ = -1;
-    done_ = false;
-  }
+  latest_.resize(0);
+  latestEpoch_ = -1;
   const Eigen::MatrixXd X =
       narxRegressors(s, split_.estimation.inputMatrix(), split_.estimation.y());
   const Eigen::VectorXd t = narxTargets(s, split_.estimation.y());
@@ -160,58 +150,47 @@ bool AnfisDock::continueTraining(int epochs) {
     w->setEnabled(false);
   cancel_->setEnabled(true);
   fit_->setText(tr("Training..."));
-  worker_ = std::jthread(
-      [this, anfis = edited_->anfis(), X, t, Xc, tc, epochs](std::stop_token stop) mutable {
-        AnfisTrainingOptions o;
-        o.maxEpochs = epochs;
-        // Each epoch's parameters for the plots (the record holds the model as it is then).
-        Anfis* live = &anfis;
-        TrainingSummary summary = trainAnfis(
-            anfis, X, t, &Xc, &tc, o,
-            [this, live](const EpochRecord& e) {
-              std::lock_guard lock(mutex_);
-              Eigen::VectorXd p(live->premiseCount() + live->consequentCount());
-              p << live->premiseParameters(), live->consequentParameters();
-              latest_ = std::move(p);
-              latestEpoch_ = e.epoch;
-            },
-            stop);
-        Eigen::VectorXd p(anfis.premiseCount() + anfis.consequentCount());
-        p << anfis.premiseParameters(), anfis.consequentParameters();
-        std::lock_guard lock(mutex_);
-        latest_ = std::move(p);
-        result_ = std::move(summary);
-        done_ = true;
-      });
-  poll_->start(50);
+  job_.start([this, anfis = edited_->anfis(), X, t, Xc, tc, epochs](std::stop_token stop) mutable {
+    AnfisTrainingOptions o;
+    o.maxEpochs = epochs;
+    const auto parameters = [](const Anfis& a) {
+      Eigen::VectorXd p(a.premiseCount() + a.consequentCount());
+      p << a.premiseParameters(), a.consequentParameters();
+      return p;
+    };
+    // Each epoch's parameters for the plots (the record holds the model as it is then).
+    const Anfis* live = &anfis;
+    TrainingSummary summary = trainAnfis(
+        anfis, X, t, &Xc, &tc, o,
+        [&](const EpochRecord& e) {
+          job_.post([this, p = parameters(*live), epoch = e.epoch] {
+            latest_ = p;
+            latestEpoch_ = epoch;
+          });
+        },
+        stop);
+    job_.post([this, p = parameters(anfis), summary = std::move(summary)] {
+      latest_ = p;
+      result_ = summary;
+    });
+    return Status{};
+  });
   return true;
 }
 
 void AnfisDock::cancelTraining() {
-  if (worker_.joinable()) worker_.request_stop();
+  job_.requestStop();
 }
 
-void AnfisDock::pollTraining() {
-  Eigen::VectorXd p;
-  int epoch = -1;
-  bool done = false;
-  {
-    std::lock_guard lock(mutex_);
-    p = latest_;
-    epoch = latestEpoch_;
-    done = done_;
-  }
-  if (p.size() == edited_->parameterCount()) {
-    edited_->setParameters(p);
-    drawMemberships();
-    fit_->setText(tr("Training: epoch %1...").arg(epoch));
-  }
-  if (done) finishTraining();
+// After each batch of epochs, the latest parameters are drawn (not every epoch's).
+void AnfisDock::showTrainingProgress() {
+  if (!job_.isRunning() || latest_.size() != edited_->parameterCount()) return;
+  edited_->setParameters(latest_);
+  drawMemberships();
+  fit_->setText(tr("Training: epoch %1...").arg(latestEpoch_));
 }
 
 void AnfisDock::finishTraining() {
-  poll_->stop();
-  if (worker_.joinable()) worker_.join();
   edited_->setParameters(latest_);
   for (QWidget* w : std::initializer_list<QWidget*>{continue_, refit_, chooser_, load_,
                                                     tables_->membershipTable()})

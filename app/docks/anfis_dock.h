@@ -4,10 +4,9 @@
 #include <QString>
 #include <QWidget>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
+#include "jobs/job.h"
 #include "model/narx_anfis.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
@@ -97,7 +96,7 @@ class AnfisDock : public QWidget {
   void parameterTyped(int input, int mf, int parameter, const QString& text);
   void saveFis();
   void loadModel();
-  void pollTraining();
+  void showTrainingProgress();
   void finishTraining();
 
  public:
@@ -128,15 +127,12 @@ class AnfisDock : public QWidget {
   QPushButton* continue_;
   QPushButton* cancel_;
   QSpinBox* epochs_;
-  QTimer* poll_;
-  // Training on a worker thread: the latest parameters it reported, under the mutex.
-  std::jthread worker_;
-  std::mutex mutex_;
+  // Training on the job: the latest parameters it reported, and its summary at the end.
   Eigen::VectorXd latest_;
   int latestEpoch_ = -1;
-  bool done_ = false;
   TrainingSummary result_;
   Eigen::VectorXd beforeTraining_;
+  Job job_;  // last: destroyed (stopped and waited for) before what its deliveries use
 };
 
 }  // namespace airmotor

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "docks/hardware_panel.h"
+#include "io/csv_stream.h"
 #include "plot/value_text.h"
 
 namespace airmotor {

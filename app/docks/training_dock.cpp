@@ -233,16 +233,11 @@ TrainingDock::TrainingDock(QWidget* parent)
       item->setText(models_[std::size_t(row)].name);  // refused: the old name stays
     }
   });
-  connect(&poll_, &QTimer::timeout, this, &TrainingDock::poll);
+  connect(&job_, &Job::finished, this, &TrainingDock::finish);
   updateControls();
 }
 
-TrainingDock::~TrainingDock() {
-  if (thread_.joinable()) {
-    thread_.request_stop();
-    thread_.join();
-  }
-}
+TrainingDock::~TrainingDock() = default;  // job_ stops the fit and waits for it
 
 void TrainingDock::setData(const TimeSeries& data, const QString& name) {
   dataSet_ = data;
@@ -412,66 +407,42 @@ bool TrainingDock::train() {
     status_->setText(QString::fromStdString(e));
     return false;
   }
-  if (thread_.joinable()) thread_.join();
   plot_->clear();
   plot_->setStepLabel(o.algorithm == Algorithm::Lm || o.algorithm == Algorithm::Br ? tr("mu")
                       : o.algorithm == Algorithm::Hybrid                           ? tr("step size")
                                                          : tr("learning rate"));
-  {
-    std::lock_guard lock(mutex_);
-    pending_.clear();
-    result_.reset();
-    test_ = parts->test;
-  }
+  test_ = parts->test;
+  result_.reset();
   training_ = true;
   started_ = now();
   updateControls();
   status_->setText(tr("Training..."));
   // The test part stays unseen: a hold-out of the estimation part drives the training.
-  thread_ = std::jthread([this, o, estimation = parts->estimation](std::stop_token stop) {
-    Result<FitResult> fit = fitModel(
+  job_.start([this, o, estimation = parts->estimation](std::stop_token stop) {
+    auto fit = std::make_shared<Result<FitResult>>(fitModel(
         estimation, nullptr, o,
-        [this](const EpochRecord& e) {
-          std::lock_guard lock(mutex_);
-          pending_.push_back(e);
-        },
-        stop);
-    std::lock_guard lock(mutex_);
-    result_.emplace(std::move(fit));
+        [this](const EpochRecord& e) { job_.post([this, e] { showEpoch(e); }); }, stop));
+    job_.post([this, fit] { result_ = fit; });
+    return Status{};
   });
-  poll_.start(50);
   return true;
 }
 
 void TrainingDock::cancel() {
-  if (training_) thread_.request_stop();
+  if (training_) job_.requestStop();
 }
 
-void TrainingDock::poll() {
-  std::vector<EpochRecord> epochs;
-  bool done = false;
-  {
-    std::lock_guard lock(mutex_);
-    epochs.swap(pending_);
-    done = result_.has_value();
-  }
-  for (const EpochRecord& e : epochs)
-    plot_->addEpoch(e);
-  if (!epochs.empty()) {
-    const EpochRecord& last = epochs.back();
-    status_->setText(tr("Epoch %1, training MSE %2, %3 s")
-                         .arg(last.epoch)
-                         .arg(last.trainMse, 0, 'g', 4)
-                         .arg(now() - started_, 0, 'f', 1));
-  }
-  if (done) finish();
+void TrainingDock::showEpoch(const EpochRecord& e) {
+  plot_->addEpoch(e);
+  status_->setText(tr("Epoch %1, training MSE %2, %3 s")
+                       .arg(e.epoch)
+                       .arg(e.trainMse, 0, 'g', 4)
+                       .arg(now() - started_, 0, 'f', 1));
 }
 
 void TrainingDock::finish() {
-  poll_.stop();
-  thread_.join();
   training_ = false;
-  Result<FitResult> fit = std::move(*result_);
+  Result<FitResult> fit = result_ ? std::move(*result_) : Result<FitResult>(Error{"no result"});
   result_.reset();
   if (!fit) {
     status_->setText(tr("Training failed: %1").arg(QString::fromStdString(fit.message())));

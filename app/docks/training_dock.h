@@ -1,14 +1,12 @@
 #pragma once
 
 #include <QString>
-#include <QTimer>
 #include <QWidget>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include "io/model_json.h"
+#include "jobs/job.h"
 #include "signal/split.h"
 #include "study/study_scenario.h"
 #include "train/fit.h"
@@ -115,7 +113,7 @@ class TrainingDock : public QWidget {
   void settingsChanged();
 
  private:
-  void poll();
+  void showEpoch(const EpochRecord& e);
   void finish();
   /// A list entry as train() makes it: testMse the OSA MSE on `test`, an empty name made
   /// "<type> <data set> #n".
@@ -156,19 +154,16 @@ class TrainingDock : public QWidget {
   QString dataName_;
   std::vector<TrainedModel> models_;
 
-  // Shared with the worker thread under mutex_.
-  std::mutex mutex_;
-  std::vector<EpochRecord> pending_;
-  std::optional<Result<FitResult>> result_;
-  TimeSeries test_;
+  TimeSeries test_;  ///< the running fit's test part
   QString testFile_;
   TimeSeries testData_;
   QLabel* testSource_;
   QPushButton* testClear_;
-  QTimer poll_;
-  std::jthread thread_;
   bool training_ = false;
   double started_ = 0.0;
+  /// The running fit's result, posted by its job (jobs/job.h).
+  std::shared_ptr<Result<FitResult>> result_;
+  Job job_;  // last: destroyed (stopped and waited for) before the widgets its deliveries use
 };
 
 }  // namespace airmotor

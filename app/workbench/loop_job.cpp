@@ -7,20 +7,15 @@ namespace airmotor {
 LoopJob::LoopJob(QObject* parent) : QObject(parent) {
   qRegisterMetaType<TimeSeries>();
   qRegisterMetaType<SampleLoopSummary>();
-  connect(&timer_, &QTimer::timeout, this, &LoopJob::poll);
+  connect(&job_, &Job::progressed, this, [this] { emit updated(samplesDone(), total_); });
+  connect(&job_, &Job::finished, this, &LoopJob::complete);
 }
 
-LoopJob::~LoopJob() {
-  if (thread_) {
-    stop_.request_stop();
-    thread_->wait();
-  }
-}
+LoopJob::~LoopJob() = default;  // job_ stops the loop and waits for its thread
 
 Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLoopOptions options,
                       const QString& recordPath, double updateHz, const std::string& recordName) {
-  if (running_) return Error{"a run is already in progress"};
-  if (thread_) thread_->wait();
+  if (job_.isRunning()) return Error{"a run is already in progress"};
   input_ = plant->input();
   output_ = plant->output();
   ts_ = plant->ts();
@@ -44,20 +39,21 @@ Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLo
     std::lock_guard lock(mutex_);
     samples_.clear();
     samples_.reserve(static_cast<std::size_t>(total_));
-    done_ = false;
   }
   // The sink runs on the loop's thread: the sample goes to disk first, then to the GUI's buffer.
   options.sink = [this](const LoopSample& s) -> Status {
     const double row[] = {s.u, s.y};
     if (Status st = writer_->append(s.t, row); !st) return st;
-    std::lock_guard lock(mutex_);
-    samples_.push_back(s);
+    {
+      std::lock_guard lock(mutex_);
+      samples_.push_back(s);
+    }
+    job_.notify();
     return {};
   };
-  running_ = true;
-  stop_ = std::stop_source();
-  thread_.reset(QThread::create([this, source = std::move(source), options,
-                                 stop = stop_.get_token(), project, recordLayout, recordName] {
+  job_.setInterval(static_cast<int>(1000.0 / updateHz));
+  job_.start([this, source = std::move(source), options, project, recordLayout,
+              recordName](std::stop_token stop) {
     SampleLoopSummary summary;
     if (project) {
       Result<std::unique_ptr<RecordWriter>> writer =
@@ -68,8 +64,7 @@ Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLo
         plant_->makeSafe();
         std::lock_guard lock(mutex_);
         summary_ = summary;
-        done_ = true;
-        return;
+        return Status{};
       }
       writer_ = std::move(writer).value();
     }
@@ -84,15 +79,13 @@ Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLo
     }
     std::lock_guard lock(mutex_);
     summary_ = summary;
-    done_ = true;
-  }));
-  thread_->start();
-  timer_.start(static_cast<int>(1000.0 / updateHz));
+    return Status{};
+  });
   return {};
 }
 
 void LoopJob::stop() {
-  if (running_) stop_.request_stop();
+  job_.requestStop();
 }
 
 Eigen::Index LoopJob::samplesDone() const {
@@ -113,20 +106,8 @@ TimeSeries LoopJob::recordSoFar() const {
   return withActuator(record->withMetadata("source", plantName_), actuator_);
 }
 
-void LoopJob::poll() {
-  bool done = false;
-  {
-    std::lock_guard lock(mutex_);
-    done = done_;
-  }
-  emit updated(samplesDone(), total_);
-  if (done) complete();
-}
-
 void LoopJob::complete() {
-  timer_.stop();
-  thread_->wait();
-  running_ = false;
+  emit updated(samplesDone(), total_);
   plant_.reset();
   writer_.reset();
   emit finished(recordSoFar(), summary_);

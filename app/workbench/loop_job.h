@@ -2,13 +2,12 @@
 
 #include <QObject>
 #include <QString>
-#include <QThread>
-#include <QTimer>
 #include <memory>
 #include <mutex>
 #include <stop_token>
 #include <vector>
 
+#include "jobs/job.h"
 #include "plant/actuator.h"
 #include "plant/sample_loop.h"
 #include "signal/time_series.h"
@@ -40,7 +39,7 @@ class LoopJob : public QObject {
                const std::string& recordName = {});
   /// Asks the loop to stop after the current sample; `finished` follows.
   void stop();
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return job_.isRunning(); }
 
   /// The samples recorded so far (t, u, y), safe to call at any time from the GUI thread.
   TimeSeries recordSoFar() const;
@@ -55,13 +54,11 @@ class LoopJob : public QObject {
   void finished(const airmotor::TimeSeries& record, const airmotor::SampleLoopSummary& summary);
 
  private:
-  void poll();
   void complete();
 
   mutable std::mutex mutex_;
   std::vector<LoopSample> samples_;  // guarded by mutex_
   SampleLoopSummary summary_;        // written by the thread before done_ is set
-  bool done_ = false;                // guarded by mutex_
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<RecordWriter> writer_;
   SignalInfo input_, output_;
@@ -70,12 +67,9 @@ class LoopJob : public QObject {
   Actuator actuator_;  // the plant's, recorded with the data (issue 19)
   Eigen::Index total_ = 0;
   QString recordPath_;
-  QTimer timer_;
-  // A QThread, not a std::thread: a hardware backend waits for its device in a local event
-  // loop on the thread that opened it (the loop's), which needs Qt's event dispatcher there.
-  std::unique_ptr<QThread> thread_;
-  std::stop_source stop_;
-  bool running_ = false;
+  // On a QThread (jobs/job.h): a hardware backend waits for its device in a local event loop on
+  // the thread that opened it (the loop's), which needs Qt's event dispatcher there.
+  Job job_;
 };
 
 }  // namespace airmotor

@@ -1,9 +1,15 @@
-// Running a loop off the GUI thread (app/workbench/loop_job.h).
+// Background jobs (app/jobs/job.h) and the sampled loop on one (app/workbench/loop_job.h).
+#include <QAbstractEventDispatcher>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
 
 #include "io/csv.h"
+#include "jobs/job.h"
 #include "test_plants.h"
 #include "workbench/loop_job.h"
 
@@ -14,6 +20,114 @@ class TestLoopJob : public QObject {
   Q_OBJECT
 
  private slots:
+  // Job: what the work posts runs on the GUI thread, in order and all of it, before finished;
+  // the work runs on a thread with Qt's event dispatcher (what a hardware backend needs).
+  void aJobDeliversEverythingInOrderBeforeItFinishes() {
+    Job job(nullptr, 20);
+    QSignalSpy finished(&job, &Job::finished), failed(&job, &Job::failed);
+    std::vector<int> seen;
+    bool deliveredOnGuiThread = true, finishedAfterAll = false;
+    std::atomic<bool> dispatcher{false}, offGuiThread{false};
+    connect(&job, &Job::finished, this, [&] { finishedAfterAll = seen.size() == 1000; });
+    QVERIFY(job.start([&](std::stop_token) {
+      dispatcher = QAbstractEventDispatcher::instance() != nullptr;
+      offGuiThread = QThread::currentThread() != qApp->thread();
+      for (int i = 0; i < 1000; ++i)
+        job.post([&, i] {
+          deliveredOnGuiThread = deliveredOnGuiThread && QThread::currentThread() == qApp->thread();
+          seen.push_back(i);
+        });
+      return Status{};
+    }));
+    QVERIFY(job.isRunning());
+    QVERIFY(!job.start([](std::stop_token) { return Status{}; }));  // one at a time
+    QVERIFY(finished.wait(10000));
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(failed.count(), 0);
+    QVERIFY(!job.isRunning());
+    QVERIFY(finishedAfterAll);
+    QVERIFY(deliveredOnGuiThread);
+    QVERIFY(dispatcher);
+    QVERIFY(offGuiThread);
+    for (int i = 0; i < 1000; ++i)
+      QCOMPARE(seen[std::size_t(i)], i);
+  }
+
+  // Progress comes in batches at most every interval, however often the work posts.
+  void aJobReportsAtABoundedRate() {
+    Job job(nullptr, 100);
+    QSignalSpy progressed(&job, &Job::progressed), finished(&job, &Job::finished);
+    int delivered = 0;
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(job.start([&](std::stop_token) {
+      const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+      while (std::chrono::steady_clock::now() < end) {
+        job.post([&] { ++delivered; });
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+      return Status{};
+    }));
+    QVERIFY(finished.wait(10000));
+    const double elapsedMs = double(clock.elapsed());
+    // One batch per 100 ms tick while it ran, and the last one at its end.
+    QVERIFY2(
+        progressed.count() <= int(elapsedMs / 100.0) + 2,
+        qPrintable(QStringLiteral("%1 batches in %2 ms").arg(progressed.count()).arg(elapsedMs)));
+    QVERIFY(progressed.count() >= 2);
+    QVERIFY(delivered > progressed.count());  // many posts to a batch
+  }
+
+  // A work that fails reports its message once, and no finished.
+  void aFailingJobReportsItsMessage() {
+    Job job;
+    QSignalSpy finished(&job, &Job::finished), failed(&job, &Job::failed);
+    QVERIFY(job.start([](std::stop_token) { return Status{Error{"the device went away"}}; }));
+    QVERIFY(failed.wait(10000));
+    QCOMPARE(failed.count(), 1);
+    QCOMPARE(failed.first().at(0).toString(), QStringLiteral("the device went away"));
+    QCOMPARE(finished.count(), 0);
+    QVERIFY(!job.isRunning());
+    // And the job can run again.
+    QVERIFY(job.start([](std::stop_token) { return Status{}; }));
+    QVERIFY(finished.wait(10000));
+  }
+
+  // The destructor asks the work to stop and waits for it: the work sees its stop token and
+  // nothing it posts runs afterwards.
+  void destroyingAJobStopsAndWaitsForIt() {
+    std::atomic<bool> sawStop{false}, ended{false};
+    {
+      Job job;
+      QVERIFY(job.start([&](std::stop_token stop) {
+        while (!stop.stop_requested())
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        sawStop = true;
+        job.post([] { QFAIL("a delivery ran after the job was destroyed"); });
+        ended = true;
+        return Status{};
+      }));
+      QTest::qWait(30);
+    }
+    QVERIFY(sawStop);
+    QVERIFY(ended);  // the destructor returned only after the work had
+    QCoreApplication::processEvents();
+  }
+
+  // requestStop ends a work that honours its token, and finished follows.
+  void aStoppedJobFinishes() {
+    Job job;
+    QSignalSpy finished(&job, &Job::finished);
+    QVERIFY(job.start([](std::stop_token stop) {
+      while (!stop.stop_requested())
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return Status{};
+    }));
+    job.requestStop();
+    QVERIFY(finished.wait(10000));
+    QVERIFY(!job.isRunning());
+  }
+
   void recordsEverySampleToMemoryAndDisk() {
     QTemporaryDir dir;
     LoopJob job;
