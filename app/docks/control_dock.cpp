@@ -245,8 +245,8 @@ ControlDock::ControlDock(QWidget* parent)
 }
 
 ControlDock::~ControlDock() {
-  loop_.stopAndWait();
-  // The tuning panel, a child, stops and waits for its tuning as it goes.
+  // loop_ (its job) stops the loop and waits for it; the tuning panel, a child, stops and waits
+  // for its tuning as it goes.
 }
 
 // ---- Plants ---------------------------------------------------------------------------------

@@ -36,17 +36,14 @@ Result<ControlRunFile> openControlRunFile(const QString& folder, int number, con
 }
 
 ControlLoop::ControlLoop(QObject* parent) : QObject(parent) {
-  connect(&poll_, &QTimer::timeout, this, &ControlLoop::poll);
-}
-
-ControlLoop::~ControlLoop() {
-  stopAndWait();
+  connect(&job_, &Job::progressed, this, &ControlLoop::report);
+  connect(&job_, &Job::finished, this, &ControlLoop::finish);
 }
 
 void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamWriter> writer,
                         const PiOptions& pi, ClosedLoopOptions loop, const ControlLoopSettings& s,
                         Eigen::Index expectedSamples) {
-  Q_ASSERT(!poll_.isActive());
+  Q_ASSERT(!job_.isRunning());
   {
     std::lock_guard lock(mutex_);
     samples_.clear();
@@ -56,9 +53,11 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
     result_.reset();
   }
   shown_ = 0;
-  stopSource_ = std::stop_source();
-  thread_.reset(QThread::create([this, plant = std::move(plant), writer = std::move(writer), pi,
-                                 loop, s, stop = stopSource_.get_token()]() mutable {
+  // Shared, so that the work can be copied into a std::function; only the loop's thread uses them.
+  std::shared_ptr<Plant> plantShared = std::move(plant);
+  std::shared_ptr<CsvStreamWriter> writerShared = std::move(writer);
+  job_.start([this, plant = std::move(plantShared), writer = std::move(writerShared), pi, loop,
+              s](std::stop_token stop) mutable {
     PiController controller(pi);
     ControlLoopSettings current = s;
     // On the loop's thread, before each sample: the GUI's newest settings, if any.
@@ -86,8 +85,11 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
     loop.sink = [this, &writer](double t, double r, double y, double u, double uUnsat) -> Status {
       const double row[] = {r, y, u, uUnsat};
       if (Status st = writer->append(t, row); !st) return st;
-      std::lock_guard lock(mutex_);
-      samples_.push_back({t, r, y, u, uUnsat});
+      {
+        std::lock_guard lock(mutex_);
+        samples_.push_back({t, r, y, u, uUnsat});
+      }
+      job_.notify();
       return {};
     };
     ClosedLoopRun run = runClosedLoop(*plant, controller, loop, stop);
@@ -96,22 +98,15 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
       run.loop.message = st.message();
     }
     plant.reset();
+    writer.reset();
     std::lock_guard lock(mutex_);
     result_ = std::move(run);
-  }));
-  thread_->start();
-  poll_.start(40);  // 25 updates a second, however fast the loop runs
+    return Status{};
+  });
 }
 
 void ControlLoop::stop() {
-  stopSource_.request_stop();
-}
-
-void ControlLoop::stopAndWait() {
-  if (!thread_) return;
-  poll_.stop();
-  stopSource_.request_stop();
-  thread_->wait();
+  job_.requestStop();
 }
 
 void ControlLoop::setPending(const ControlLoopSettings& settings) {
@@ -124,20 +119,19 @@ std::vector<ControlLiveChange> ControlLoop::liveChanges() const {
   return applied_;
 }
 
-// Reports the new samples; ends the run once the loop's result is in.
-void ControlLoop::poll() {
+void ControlLoop::report() {
   std::vector<StepResponsePlot::Sample> fresh;
-  bool done = false;
   {
     std::lock_guard lock(mutex_);
     fresh.assign(samples_.begin() + std::ptrdiff_t(shown_), samples_.end());
     shown_ = samples_.size();
-    done = result_.has_value();
   }
   emit samplesArrived(fresh, Eigen::Index(shown_));
-  if (!done) return;
-  poll_.stop();
-  thread_->wait();
+}
+
+// The loop's thread has ended: the last samples, then the run.
+void ControlLoop::finish() {
+  report();
   ClosedLoopRun run;
   std::vector<ControlLiveChange> changes;
   {

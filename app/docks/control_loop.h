@@ -4,8 +4,6 @@
 
 #include <QObject>
 #include <QString>
-#include <QThread>
-#include <QTimer>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -14,6 +12,7 @@
 
 #include "common/result.h"
 #include "control/closed_loop.h"
+#include "jobs/job.h"
 #include "plant/plant.h"
 #include "plot/step_response_plot.h"
 
@@ -52,18 +51,18 @@ Result<ControlRunFile> openControlRunFile(const QString& folder, int number, con
                                           const ControlLoopSettings& settings,
                                           const InputRange& limits);
 
-/// Runs a PI loop around a plant on a thread of its own. Gains, setpoint and anti-windup changed
-/// while it runs reach it through a pending change that the loop applies before its next sample
-/// (the GUI never touches the controller); the samples come back through a buffer polled 25 times
-/// a second (samplesArrived), and finished follows once the loop's thread is done. Every sample is
-/// also written to the run's file as it happens.
+/// Runs a PI loop around a plant on a job of its own (jobs/job.h). Gains, setpoint and
+/// anti-windup changed while it runs reach it through a pending change that the loop applies
+/// before its next sample (the GUI never touches the controller); the samples come back through
+/// a buffer reported at most 25 times a second (samplesArrived), and finished follows once the
+/// loop's thread is done. Every sample is also written to the run's file as it happens.
 class ControlLoop : public QObject {
   Q_OBJECT
 
  public:
   explicit ControlLoop(QObject* parent = nullptr);
-  /// Stops a running loop and waits for its thread.
-  ~ControlLoop() override;
+  /// Stops a running loop and waits for its thread (the job does).
+  ~ControlLoop() override = default;
 
   /// Starts the loop: `plant` under a PI controller of `pi`, starting from `settings`, for
   /// `options` (its setpoint, beforeSample and sink are the job's), every sample appended to
@@ -74,8 +73,6 @@ class ControlLoop : public QObject {
              Eigen::Index expectedSamples);
   /// Asks the loop to stop after its current sample; finished follows. Never blocks.
   void stop();
-  /// Stops the loop, if one runs, and waits for its thread (no finished follows).
-  void stopAndWait();
   /// The newest settings, applied before the loop's next sample (a later call replaces them).
   void setPending(const ControlLoopSettings& settings);
   /// The changes applied to the running loop so far (empty between runs).
@@ -91,7 +88,9 @@ class ControlLoop : public QObject {
                 const std::vector<airmotor::ControlLiveChange>& changes);
 
  private:
-  void poll();
+  /// Reports the samples recorded since the last report.
+  void report();
+  void finish();
 
   // Shared with the loop's thread under mutex_: samples_, pending_, applied_, result_. The rest
   // is the GUI thread's.
@@ -101,10 +100,9 @@ class ControlLoop : public QObject {
   std::vector<ControlLiveChange> applied_;
   std::optional<ClosedLoopRun> result_;
   std::size_t shown_ = 0;  // samples reported by samplesArrived
-  // A QThread: a hardware backend waits for its device in a local event loop there.
-  std::unique_ptr<QThread> thread_;
-  std::stop_source stopSource_;
-  QTimer poll_;
+  // Last: destroyed first, so the loop's thread has ended before the buffers go. A QThread: a
+  // hardware backend waits for its device in a local event loop there.
+  Job job_{nullptr, 40};  // 25 reports a second, however fast the loop runs
 };
 
 }  // namespace airmotor
