@@ -86,15 +86,14 @@ StaticMapDialog::StaticMapDialog(QWidget* parent)
 
   connect(run_, &QPushButton::clicked, this, &StaticMapDialog::run);
   connect(stop_, &QPushButton::clicked, this, &StaticMapDialog::stop);
+  connect(&job_, &Job::finished, this, [this] {
+    finish(result_ ? std::move(*result_) : Result<std::vector<StaticMapPoint>>(Error{"no result"}));
+    result_.reset();
+  });
   plot_->setMap({}, tr("Command |u| (counts)"), tr("Steady speed (rev/min)"));
 }
 
-StaticMapDialog::~StaticMapDialog() {
-  if (thread_.joinable()) {
-    thread_.request_stop();
-    thread_.join();
-  }
-}
+StaticMapDialog::~StaticMapDialog() = default;  // job_ stops a sweep and waits for it
 
 QString StaticMapDialog::statusText() const {
   return status_->text();
@@ -127,32 +126,26 @@ bool StaticMapDialog::run() {
     status_->setText(QString::fromStdString(plant.message()));
     return false;
   }
-  if (thread_.joinable()) thread_.join();
   running_ = true;
   run_->setEnabled(false);
   stop_->setEnabled(true);
   progress_->setValue(0);
   status_->setText(tr("Sweeping..."));
-  // Results come back to the GUI thread as queued calls; the destructor joins the thread first,
-  // so `self` outlives every call the thread makes.
-  StaticMapDialog* self = this;
-  thread_ = std::jthread([self, options, plant = std::shared_ptr<Plant>(std::move(plant).value())](
-                             std::stop_token stop) {
-    auto progress = [self](double fraction) {
-      QMetaObject::invokeMethod(
-          self, [self, fraction] { self->progress_->setValue(int(1000 * fraction)); },
-          Qt::QueuedConnection);
+  job_.start([this, options,
+              plant = std::shared_ptr<Plant>(std::move(plant).value())](std::stop_token stop) {
+    auto progress = [this](double fraction) {
+      job_.post([this, fraction] { progress_->setValue(int(1000 * fraction)); });
     };
-    Result<std::vector<StaticMapPoint>> result = sweepStaticMap(*plant, options, progress, stop);
-    QMetaObject::invokeMethod(
-        self, [self, result = std::move(result)]() mutable { self->finish(std::move(result)); },
-        Qt::QueuedConnection);
+    auto result = std::make_shared<Result<std::vector<StaticMapPoint>>>(
+        sweepStaticMap(*plant, options, progress, stop));
+    job_.post([this, result] { result_ = result; });
+    return Status{};
   });
   return true;
 }
 
 void StaticMapDialog::stop() {
-  if (running_) thread_.request_stop();
+  if (running_) job_.requestStop();
 }
 
 void StaticMapDialog::finish(Result<std::vector<StaticMapPoint>> result) {

@@ -2,9 +2,10 @@
 
 #include <QDialog>
 #include <atomic>
-#include <thread>
+#include <memory>
 #include <vector>
 
+#include "jobs/job.h"
 #include "plant/static_map.h"
 
 class QComboBox;
@@ -20,7 +21,7 @@ class StaticMapPlot;
 
 /// Tools > Static map: sweeps the command of the simulated air motor slowly up and down and
 /// plots steady speed against |command| -- the dead zone, the three speed regions and the
-/// hysteresis, the plot a lab starts with. The sweep runs on a thread of its own.
+/// hysteresis, the plot a lab starts with. The sweep runs on a job of its own (jobs/job.h).
 class StaticMapDialog : public QDialog {
   Q_OBJECT
 
@@ -56,8 +57,9 @@ class StaticMapDialog : public QDialog {
   QLabel* status_;
   StaticMapPlot* plot_;
   std::vector<StaticMapPoint> points_;
-  std::jthread thread_;
   bool running_ = false;
+  std::shared_ptr<Result<std::vector<StaticMapPoint>>> result_;  ///< posted by the sweep's job
+  Job job_;  // last: destroyed (stopped and waited for) before the widgets its deliveries use
 };
 
 }  // namespace airmotor
