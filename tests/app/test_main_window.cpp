@@ -19,12 +19,15 @@
 #include "docks/control_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "io/plant_spec.h"
+#include "plant/static_map.h"
 #include "plot/time_series_plot.h"
 #include "simulator_record.h"
 #include "study/study_scenario.h"
 #include "train/fit.h"
 #include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
+#include "workbench/static_map_dialog.h"
 
 using namespace airmotor;
 
@@ -265,6 +268,34 @@ class TestMainWindow : public QObject {
              qPrintable(QStringLiteral("overshoot %1 % without anti-windup, %2 % with it")
                             .arg(without)
                             .arg(with)));
+  }
+
+  // Tools > Static map sweeps the simulator on its job and hands back what the engine's sweep
+  // gives for the same plant (the sweep itself is tested in tests/core/test_static_map.cpp).
+  void staticMapDialogSweepsOnItsJob() {
+    MainWindow window;
+    StaticMapDialog* dialog = window.staticMapDialog();
+    StaticMapOptions o;
+    o.from = -700;
+    o.to = -900;
+    o.levels = 3;
+    o.settle = 1.0;
+    o.average = 0.5;
+    dialog->setSweep(o);
+    QSignalSpy finished(dialog, &StaticMapDialog::sweepFinished);
+    QVERIFY2(dialog->run(), qPrintable(dialog->statusText()));
+    QVERIFY(dialog->isRunning());
+    QVERIFY(finished.wait(60000));
+    QVERIFY(!dialog->isRunning());
+    Result<std::unique_ptr<Plant>> plant = openPlant(simulatorPresets().front().spec);
+    QVERIFY(plant.ok());
+    Result<std::vector<StaticMapPoint>> truth = sweepStaticMap(**plant, o);
+    QVERIFY(truth.ok());
+    QCOMPARE(dialog->points().size(), truth->size());
+    for (std::size_t i = 0; i < truth->size(); ++i) {
+      QCOMPARE(dialog->points()[i].u, (*truth)[i].u);
+      QCOMPARE(dialog->points()[i].y, (*truth)[i].y);
+    }
   }
 
   void excitationDesignerIsReachable() {
