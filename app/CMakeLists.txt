@@ -11,10 +11,10 @@ add_library(airmotor_workbench_lib STATIC
   workbench/main_window_study.cpp
   workbench/project_session.h workbench/project_session.cpp
   workbench/project_report.h workbench/project_report.cpp
-  workbench/csv_import_dialog.h workbench/csv_import_dialog.cpp
+  dialogs/csv_import_dialog.h dialogs/csv_import_dialog.cpp
   workbench/settings.h
   jobs/job.h jobs/job.cpp
-  workbench/loop_job.h workbench/loop_job.cpp
+  jobs/loop_job.h jobs/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   docks/training_dock.h docks/training_dock.cpp
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp
@@ -27,13 +27,13 @@ add_library(airmotor_workbench_lib STATIC
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
   docks/display_names.h docks/display_names.cpp
-  workbench/static_map_dialog.h workbench/static_map_dialog.cpp
-  workbench/plant_parameters_dialog.h workbench/plant_parameters_dialog.cpp
+  dialogs/static_map_dialog.h dialogs/static_map_dialog.cpp
+  dialogs/plant_parameters_dialog.h dialogs/plant_parameters_dialog.cpp
   workbench/language.h workbench/language.cpp
   workbench/settings_dialog.h workbench/settings_dialog.cpp
-  workbench/user_guide_dialog.h workbench/user_guide_dialog.cpp
+  dialogs/user_guide_dialog.h dialogs/user_guide_dialog.cpp
   workbench/workbench_menus.h workbench/workbench_menus.cpp
-  workbench/rig_profile_dialog.h workbench/rig_profile_dialog.cpp workbench/rig_scaling_editor.h workbench/rig_scaling_editor.cpp workbench/rig_device_editor.h workbench/rig_device_editor.cpp
+  dialogs/rig_profile_dialog.h dialogs/rig_profile_dialog.cpp dialogs/rig_scaling_editor.h dialogs/rig_scaling_editor.cpp dialogs/rig_device_editor.h dialogs/rig_device_editor.cpp
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -84,6 +84,12 @@ add_test(NAME layering_core_cannot_include_io
                  -DALLOWED=model/model.h -DFORBIDDEN=io/csv.h
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering_core_cannot_include_io PROPERTIES LABELS "style")
+# The app folders' include direction (docs/developer.md): no cycles between them.
+add_test(NAME app_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_app_layers.py
+                                 ${PROJECT_SOURCE_DIR})
+add_test(NAME app_layers_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_app_layers.py --self-test)
+set_tests_properties(app_layers app_layers_self_test PROPERTIES LABELS "style")
 add_test(NAME unity_names_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py --self-test)
 set_tests_properties(unity_names_self_test PROPERTIES LABELS "style")

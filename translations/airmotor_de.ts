@@ -478,12 +478,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+405"/>
+        <location line="+384"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-404"/>
+        <location line="-383"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -499,12 +499,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+321"/>
+        <location line="+300"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-317"/>
+        <location line="-296"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -514,7 +514,7 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source> epochs</source>
         <translation> Epochen</translation>
     </message>
@@ -564,17 +564,17 @@
         <translation>Zu laufende Epochen des hybriden Trainings (kleinste Quadrate und Gradient)</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+77"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+38"/>
         <source>Training: epoch %1...</source>
         <translation>Training: Epoche %1...</translation>
     </message>
     <message numerus="yes">
-        <location line="+16"/>
+        <location line="+12"/>
         <source>Hybrid training, %n epoch(s)</source>
         <translation>
             <numerusform>Hybrides Training, %n Epoche</numerusform>
@@ -1011,7 +1011,7 @@ Abtastzeit (s):</translation>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+31"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+32"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
@@ -1261,105 +1261,6 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
             <numerusform>: %n Verschiebung außerhalb</numerusform>
             <numerusform>: %n Verschiebungen außerhalb</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::CsvImportDialog</name>
-    <message>
-        <location filename="../app/workbench/csv_import_dialog.cpp" line="+68"/>
-        <source>Resample to a regular grid (linear interpolation)</source>
-        <translation>Auf ein regelmäßiges Raster umtasten (lineare Interpolation)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Open data: %1</source>
-        <translation>Daten öffnen: %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>(none: regular samples)</source>
-        <translation>(keine: gleichmäßige Abtastung)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>from the file</source>
-        <translation>aus der Datei</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Real loggers jitter: accept an irregular time column by interpolating it onto a regular grid at the median step (or the sample time given).</source>
-        <translation>Echte Datenlogger schwanken: eine unregelmäßige Zeitspalte akzeptieren, indem sie auf ein regelmäßiges Raster mit dem Median-Schritt (oder der angegebenen Abtastzeit) interpoliert wird.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The column holding the time in seconds, or none for regular samples</source>
-        <translation>Die Spalte mit der Zeit in Sekunden, oder keine bei gleichmäßiger Abtastung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time in seconds; 0 takes it from the time column</source>
-        <translation>Abtastzeit in Sekunden; 0 übernimmt sie aus der Zeitspalte</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The columns to use as inputs u (check one or more)</source>
-        <translation>Die Spalten, die als Eingänge u dienen (eine oder mehrere ankreuzen)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The columns to use as outputs y (check one or more)</source>
-        <translation>Die Spalten, die als Ausgänge y dienen (eine oder mehrere ankreuzen)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Time column</source>
-        <translation>Zeitspalte</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time</source>
-        <translation>Abtastzeit</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Inputs</source>
-        <translation>Eingänge</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Outputs</source>
-        <translation>Ausgänge</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>First lines of %1:</source>
-        <translation>Erste Zeilen von %1:</translation>
-    </message>
-    <message>
-        <location line="+37"/>
-        <source>Choose at least one input or output column.</source>
-        <translation>Mindestens eine Eingangs- oder Ausgangsspalte wählen.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Column &apos;%1&apos; cannot be both an input and an output.</source>
-        <translation>Spalte &apos;%1&apos; kann nicht zugleich Eingang und Ausgang sein.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <location line="+4"/>
-        <source>Column &apos;%1&apos; is the time column.</source>
-        <translation>Spalte &apos;%1&apos; ist die Zeitspalte.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Without a time column, give the sample time (the file has no &apos;# ts=&apos; line).</source>
-        <translation>Ohne Zeitspalte die Abtastzeit angeben (die Datei hat keine Zeile &apos;# ts=&apos;).</translation>
     </message>
 </context>
 <context>
@@ -2359,466 +2260,6 @@ Als Datensätze öffnen?</translation>
     </message>
 </context>
 <context>
-    <name>airmotor::PlantParametersDialog</name>
-    <message>
-        <location filename="../app/workbench/plant_parameters_dialog.cpp" line="+40"/>
-        <source>Simulated air motor: parameters</source>
-        <translation>Simulierter Druckluftmotor: Parameter</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Parameter</source>
-        <translation>Parameter</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Value</source>
-        <translation>Wert</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Unit</source>
-        <translation>Einheit</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Meaning</source>
-        <translation>Bedeutung</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Name under which the edited parameters are saved as a preset</source>
-        <translation>Name, unter dem die bearbeiteten Parameter als Voreinstellung gespeichert werden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time of the simulated rig, in seconds</source>
-        <translation>Abtastzeit des simulierten Prüfstands in Sekunden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Lowest DAC command of the excitation, in counts</source>
-        <translation>Niedrigster DAC-Befehl der Anregung, in Counts</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Highest DAC command of the excitation, in counts</source>
-        <translation>Höchster DAC-Befehl der Anregung, in Counts</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The simulator&apos;s physical parameters: edit the Value column</source>
-        <translation>Die physikalischen Parameter des Simulators: die Spalte Wert bearbeiten</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Preset name</source>
-        <translation>Name der Voreinstellung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time</source>
-        <translation>Abtastzeit</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Excitation low level (counts)</source>
-        <translation>Unterer Anregungspegel (Counts)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Excitation high level (counts)</source>
-        <translation>Oberer Anregungspegel (Counts)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Open preset...</source>
-        <translation>Voreinstellung öffnen...</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Save as preset and use it...</source>
-        <translation>Als Voreinstellung speichern und verwenden...</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Load the parameters of a preset saved as JSON</source>
-        <translation>Die Parameter einer als JSON gespeicherten Voreinstellung laden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Save the parameters as a preset and use it for the next acquisition</source>
-        <translation>Die Parameter als Voreinstellung speichern und für die nächste Messung verwenden</translation>
-    </message>
-    <message>
-        <location line="+73"/>
-        <source>Save simulator preset</source>
-        <translation>Simulator-Voreinstellung speichern</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+11"/>
-        <source>Simulator presets (*.json)</source>
-        <translation>Simulator-Voreinstellungen (*.json)</translation>
-    </message>
-    <message>
-        <location line="-1"/>
-        <source>Open simulator preset</source>
-        <translation>Simulator-Voreinstellung öffnen</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigDeviceEditor</name>
-    <message>
-        <location filename="../app/workbench/rig_device_editor.cpp" line="+38"/>
-        <source>input register</source>
-        <translation>Eingangsregister</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>holding register</source>
-        <translation>Halteregister</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>coils</source>
-        <translation>Coils</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>signed (16-bit)</source>
-        <translation>vorzeichenbehaftet (16 Bit)</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <location line="+2"/>
-        <source> ms</source>
-        <translation> ms</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Unit id</source>
-        <translation>Unit-ID</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Timeout per request</source>
-        <translation>Zeitlimit pro Anfrage</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Retries after a timeout</source>
-        <translation>Wiederholungen nach Zeitüberschreitung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Server watchdog (0: none)</source>
-        <translation>Server-Watchdog (0: keiner)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Speed</source>
-        <translation>Drehzahl</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PCV command</source>
-        <translation>PCV-Stellbefehl</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Valves V1..V4</source>
-        <translation>Ventile V1..V4</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>address</source>
-        <translation>Adresse</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source> baud</source>
-        <translation> Baud</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Baud rate</source>
-        <translation>Baudrate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Speed: analog channel</source>
-        <translation>Drehzahl: Analogkanal</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PCV: PWM pin</source>
-        <translation>PCV: PWM-Pin</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PWM full scale (pwm_max)</source>
-        <translation>PWM-Vollausschlag (pwm_max)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Valve pins</source>
-        <translation>Ventil-Pins</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigProfileDialog</name>
-    <message>
-        <location filename="../app/workbench/rig_profile_dialog.cpp" line="+38"/>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Rig profile</source>
-        <translation>Prüfstandsprofil</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Modbus (registers and coils)</source>
-        <translation>Modbus (Register und Coils)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Firmata (Arduino pins)</source>
-        <translation>Firmata (Arduino-Pins)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The sample time in seconds (&gt; 0); 0.055 is the study&apos;s</source>
-        <translation>Die Abtastzeit in Sekunden (&gt; 0); 0,055 ist die der Studie</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Signals and scaling</source>
-        <translation>Signale und Skalierung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>H-bridge valves</source>
-        <translation>H-Brücken-Ventile</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Device</source>
-        <translation>Gerät</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Kind</source>
-        <translation>Art</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Description</source>
-        <translation>Beschreibung</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Sample time</source>
-        <translation>Abtastzeit</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Load...</source>
-        <translation>Laden...</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Save as...</source>
-        <translation>Speichern unter...</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Write the profile to a JSON file (a built-in profile is saved as a copy)</source>
-        <translation>Das Profil in eine JSON-Datei schreiben (ein eingebautes Profil wird als Kopie gespeichert)</translation>
-    </message>
-    <message>
-        <location line="+50"/>
-        <source>Written when the rig is made safe (stop, error, lost device)</source>
-        <translation>Wird geschrieben, wenn der Prüfstand in den sicheren Zustand geht (Stopp, Fehler, verlorenes Gerät)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>unit</source>
-        <translation>Einheit</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>min</source>
-        <translation>min</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>max</source>
-        <translation>max</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>safe</source>
-        <translation>sicher</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Command (input)</source>
-        <translation>Stellgröße (Eingang)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Speed (output)</source>
-        <translation>Drehzahl (Ausgang)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>PWM or register</source>
-        <translation>PWM oder Register</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A/D or register</source>
-        <translation>A/D oder Register</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&lt;b&gt;Command scaling&lt;/b&gt;: |u| to the pressure control valve</source>
-        <translation>&lt;b&gt;Skalierung der Stellgröße&lt;/b&gt;: |u| zum Druckregelventil</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&lt;b&gt;Speed scaling&lt;/b&gt;: the F2V reading to the speed</source>
-        <translation>&lt;b&gt;Skalierung der Drehzahl&lt;/b&gt;: der F2V-Messwert zur Drehzahl</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>forward (u &gt; 0)</source>
-        <translation>vorwärts (u &gt; 0)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>reverse (u &lt; 0)</source>
-        <translation>rückwärts (u &lt; 0)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>stop (u = 0)</source>
-        <translation>Stopp (u = 0)</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Checked: V%1 energised</source>
-        <translation>Angehakt: V%1 bestromt</translation>
-    </message>
-    <message>
-        <location line="+87"/>
-        <source>|u| up to %1 %2 -&gt; %3 V -&gt; raw %4</source>
-        <translation>|u| bis %1 %2 -&gt; %3 V -&gt; roh %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source> (beyond pwm_max %1: clamped)</source>
-        <translation> (über pwm_max %1: begrenzt)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>; speed %1..%2 %3 reads raw %4..%5</source>
-        <translation>; Drehzahl %1..%2 %3 liest roh %4..%5</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>u &gt; 0 energises %1; u &lt; 0 energises %2; u = 0 and the safe value (%3 %4) energise %5</source>
-        <translation>u &gt; 0 bestromt %1; u &lt; 0 bestromt %2; u = 0 und der sichere Wert (%3 %4) bestromen %5</translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>%1 is a built-in profile: save a copy to a file</source>
-        <translation>%1 ist ein eingebautes Profil: eine Kopie in eine Datei speichern</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Load rig profile</source>
-        <translation>Prüfstandsprofil laden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+10"/>
-        <source>Rig profiles (*.json)</source>
-        <translation>Prüfstandsprofile (*.json)</translation>
-    </message>
-    <message>
-        <location line="-1"/>
-        <source>Save rig profile</source>
-        <translation>Prüfstandsprofil speichern</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigScalingEditor</name>
-    <message>
-        <location filename="../app/workbench/rig_scaling_editor.cpp" line="+33"/>
-        <source>point 1</source>
-        <translation>Punkt 1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>point 2</source>
-        <translation>Punkt 2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>raw (%1)</source>
-        <translation>roh (%1)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>volts (V)</source>
-        <translation>Volt (V)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>%1.%2[%3]: the two points must differ on every scale</source>
-        <translation>%1.%2[%3]: die beiden Punkte müssen sich auf jeder Skala unterscheiden</translation>
-    </message>
-    <message>
-        <location line="+38"/>
-        <source>units (%1)</source>
-        <translation>Einheiten (%1)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>raw %1 -&gt; %2 V -&gt; %3 %4 (one raw step = %5 %4)</source>
-        <translation>roh %1 -&gt; %2 V -&gt; %3 %4 (ein Rohschritt = %5 %4)</translation>
-    </message>
-</context>
-<context>
     <name>airmotor::SettingsDialog</name>
     <message>
         <location filename="../app/workbench/settings_dialog.cpp" line="+14"/>
@@ -2844,153 +2285,6 @@ Als Datensätze öffnen?</translation>
         <location line="+3"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::StaticMapDialog</name>
-    <message>
-        <location filename="../app/workbench/static_map_dialog.cpp" line="+35"/>
-        <location line="+1"/>
-        <source> counts</source>
-        <translation> Counts</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Run sweep</source>
-        <translation>Durchlauf starten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stop</source>
-        <translation>Stopp</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Static map: steady speed against command</source>
-        <translation>Statisches Kennfeld: stationäre Drehzahl über dem Stellbefehl</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Reverse (negative counts, as the study)</source>
-        <translation>Rückwärts (negative Counts, wie in der Studie)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forward (positive counts)</source>
-        <translation>Vorwärts (positive Counts)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The simulated air motor to sweep</source>
-        <translation>Der zu durchfahrende simulierte Druckluftmotor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The sign of the commands: the air motor turns one way or the other</source>
-        <translation>Das Vorzeichen der Befehle: der Druckluftmotor dreht in die eine oder andere Richtung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest command magnitude of the sweep, in DAC counts</source>
-        <translation>Kleinster Befehlsbetrag des Durchlaufs, in DAC-Counts</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest command magnitude of the sweep, in DAC counts</source>
-        <translation>Größter Befehlsbetrag des Durchlaufs, in DAC-Counts</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Number of command levels between From and To</source>
-        <translation>Anzahl der Befehlsstufen zwischen Von und Bis</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time the speed is left to settle at each level, in seconds</source>
-        <translation>Zeit, in der sich die Drehzahl auf jeder Stufe einschwingt, in Sekunden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time over which the steady speed is averaged, in seconds</source>
-        <translation>Zeit, über die die stationäre Drehzahl gemittelt wird, in Sekunden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Step through the levels and plot the steady speed in rev/min</source>
-        <translation>Die Stufen durchlaufen und die stationäre Drehzahl in rev/min auftragen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stop the sweep; the levels measured so far are kept</source>
-        <translation>Den Durchlauf stoppen; die bisher gemessenen Stufen bleiben erhalten</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Plant</source>
-        <translation>Strecke</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Direction</source>
-        <translation>Richtung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>From |u|</source>
-        <translation>Von |u|</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>To |u|</source>
-        <translation>Bis |u|</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Levels</source>
-        <translation>Stufen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Settle at each level</source>
-        <translation>Einschwingen je Stufe</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Average over</source>
-        <translation>Mitteln über</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <location line="+85"/>
-        <source>Command |u| (counts)</source>
-        <translation>Befehl |u| (Counts)</translation>
-    </message>
-    <message>
-        <location line="-85"/>
-        <location line="+85"/>
-        <source>Steady speed (rev/min)</source>
-        <translation>Stationäre Drehzahl (rev/min)</translation>
-    </message>
-    <message>
-        <location line="-39"/>
-        <source>Sweeping...</source>
-        <translation>Durchlauf...</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>Sweep failed: %1</source>
-        <translation>Durchlauf fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>%1 levels measured</source>
-        <translation>%1 Stufen gemessen</translation>
     </message>
 </context>
 <context>
@@ -3837,12 +3131,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
+        <location line="+150"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-153"/>
+        <location line="-148"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3953,7 +3247,7 @@ Als Datensätze öffnen?</translation>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+36"/>
         <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
@@ -3979,7 +3273,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+111"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3994,17 +3288,17 @@ Als Datensätze öffnen?</translation>
         <translation>Lernrate</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+18"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>Epoche %1, Trainings-MSE %2, %3 s</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+11"/>
         <source>Training failed: %1</source>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
@@ -4085,44 +3379,6 @@ Als Datensätze öffnen?</translation>
         <location line="+1"/>
         <source>Gradient norm</source>
         <translation>Gradientennorm</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::UserGuideDialog</name>
-    <message>
-        <location filename="../app/workbench/user_guide_dialog.cpp" line="+18"/>
-        <source>User guide</source>
-        <translation>Benutzerhandbuch</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>&amp;Back</source>
-        <translation>&amp;Zurück</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;Contents</source>
-        <translation>&amp;Inhalt</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Go back to the previous page</source>
-        <translation>Zur vorigen Seite zurück</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Go to the first page of the user guide</source>
-        <translation>Zur ersten Seite des Benutzerhandbuchs</translation>
-    </message>
-    <message>
-        <location line="+21"/>
-        <source>&lt;p&gt;&lt;b&gt;Air Motor Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Identification, simulation and PI control of a pneumatic vane air motor.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL version 3; QCustomPlot under the GNU GPL version 3.&lt;/p&gt;&lt;p&gt;Documentation: &lt;a href=&quot;qrc:/docs/user-guide.md&quot;&gt;user guide&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/control.md&quot;&gt;PI control&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/validation.md&quot;&gt;validation&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/formats.md&quot;&gt;file formats&lt;/a&gt;.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;Air Motor Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Identifikation, Simulation und PI-Regelung eines pneumatischen Lamellen-Druckluftmotors.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 (läuft mit Qt %3), verwendet unter der GNU LGPL Version 3; QCustomPlot unter der GNU GPL Version 3.&lt;/p&gt;&lt;p&gt;Dokumentation (englisch): &lt;a href=&quot;qrc:/docs/user-guide.md&quot;&gt;Benutzerhandbuch&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/control.md&quot;&gt;PI-Regelung&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/validation.md&quot;&gt;Validierung&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/formats.md&quot;&gt;Dateiformate&lt;/a&gt;.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>About Air Motor Workbench</source>
-        <translation>Über Air Motor Workbench</translation>
     </message>
 </context>
 <context>

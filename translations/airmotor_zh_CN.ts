@@ -477,12 +477,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+405"/>
+        <location line="+384"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-404"/>
+        <location line="-383"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -498,12 +498,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+321"/>
+        <location line="+300"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-317"/>
+        <location line="-296"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -513,7 +513,7 @@
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source> epochs</source>
         <translation> 轮</translation>
     </message>
@@ -563,17 +563,17 @@
         <translation>要运行的混合训练轮数（最小二乘与梯度）</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+77"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+38"/>
         <source>Training: epoch %1...</source>
         <translation>训练：第 %1 轮...</translation>
     </message>
     <message numerus="yes">
-        <location line="+16"/>
+        <location line="+12"/>
         <source>Hybrid training, %n epoch(s)</source>
         <translation>
             <numerusform>混合训练，%n 轮</numerusform>
@@ -1008,7 +1008,7 @@ Sample time (s):</source>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+31"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+32"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
@@ -1257,105 +1257,6 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>
             <numerusform>：%n 个滞后超出</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::CsvImportDialog</name>
-    <message>
-        <location filename="../app/workbench/csv_import_dialog.cpp" line="+68"/>
-        <source>Resample to a regular grid (linear interpolation)</source>
-        <translation>重采样到等间隔网格（线性插值）</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Open data: %1</source>
-        <translation>打开数据：%1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>(none: regular samples)</source>
-        <translation>（无：等间隔采样）</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>from the file</source>
-        <translation>取自文件</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Real loggers jitter: accept an irregular time column by interpolating it onto a regular grid at the median step (or the sample time given).</source>
-        <translation>实际记录仪存在时间抖动：将不规则的时间列插值到以中位步长（或给定采样时间）为间隔的等间隔网格上后接受。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>The column holding the time in seconds, or none for regular samples</source>
-        <translation>以秒为单位的时间列；等间隔采样时可选无</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time in seconds; 0 takes it from the time column</source>
-        <translation>采样时间，单位为秒；0 表示从时间列获取</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The columns to use as inputs u (check one or more)</source>
-        <translation>用作输入 u 的列（勾选一个或多个）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The columns to use as outputs y (check one or more)</source>
-        <translation>用作输出 y 的列（勾选一个或多个）</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Time column</source>
-        <translation>时间列</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time</source>
-        <translation>采样时间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Inputs</source>
-        <translation>输入</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Outputs</source>
-        <translation>输出</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>First lines of %1:</source>
-        <translation>%1 的前几行：</translation>
-    </message>
-    <message>
-        <location line="+37"/>
-        <source>Choose at least one input or output column.</source>
-        <translation>请至少选择一个输入列或输出列。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Column &apos;%1&apos; cannot be both an input and an output.</source>
-        <translation>列“%1”不能同时作为输入和输出。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <location line="+4"/>
-        <source>Column &apos;%1&apos; is the time column.</source>
-        <translation>列“%1”是时间列。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Without a time column, give the sample time (the file has no &apos;# ts=&apos; line).</source>
-        <translation>没有时间列时请给出采样时间（文件中没有“# ts=”行）。</translation>
     </message>
 </context>
 <context>
@@ -2354,466 +2255,6 @@ Open them as data sets?</source>
     </message>
 </context>
 <context>
-    <name>airmotor::PlantParametersDialog</name>
-    <message>
-        <location filename="../app/workbench/plant_parameters_dialog.cpp" line="+40"/>
-        <source>Simulated air motor: parameters</source>
-        <translation>仿真气动马达：参数</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Parameter</source>
-        <translation>参数</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Value</source>
-        <translation>数值</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Unit</source>
-        <translation>单位</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Meaning</source>
-        <translation>含义</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Name under which the edited parameters are saved as a preset</source>
-        <translation>编辑后的参数保存为预设时使用的名称</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time of the simulated rig, in seconds</source>
-        <translation>仿真试验台的采样时间，单位为秒</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Lowest DAC command of the excitation, in counts</source>
-        <translation>激励信号的最低 DAC 指令，单位为计数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Highest DAC command of the excitation, in counts</source>
-        <translation>激励信号的最高 DAC 指令，单位为计数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The simulator&apos;s physical parameters: edit the Value column</source>
-        <translation>仿真器的物理参数：在“数值”列中编辑</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Preset name</source>
-        <translation>预设名称</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sample time</source>
-        <translation>采样时间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Excitation low level (counts)</source>
-        <translation>激励低电平（计数）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Excitation high level (counts)</source>
-        <translation>激励高电平（计数）</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Open preset...</source>
-        <translation>打开预设...</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Save as preset and use it...</source>
-        <translation>保存为预设并使用...</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Load the parameters of a preset saved as JSON</source>
-        <translation>加载以 JSON 保存的预设参数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Save the parameters as a preset and use it for the next acquisition</source>
-        <translation>将参数保存为预设，并用于下一次采集</translation>
-    </message>
-    <message>
-        <location line="+73"/>
-        <source>Save simulator preset</source>
-        <translation>保存仿真器预设</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+11"/>
-        <source>Simulator presets (*.json)</source>
-        <translation>仿真器预设 (*.json)</translation>
-    </message>
-    <message>
-        <location line="-1"/>
-        <source>Open simulator preset</source>
-        <translation>打开仿真器预设</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigDeviceEditor</name>
-    <message>
-        <location filename="../app/workbench/rig_device_editor.cpp" line="+38"/>
-        <source>input register</source>
-        <translation>输入寄存器</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>holding register</source>
-        <translation>保持寄存器</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>coils</source>
-        <translation>线圈</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>signed (16-bit)</source>
-        <translation>有符号（16 位）</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <location line="+2"/>
-        <source> ms</source>
-        <translation> ms</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Unit id</source>
-        <translation>单元 ID</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Timeout per request</source>
-        <translation>每次请求的超时</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Retries after a timeout</source>
-        <translation>超时后重试次数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Server watchdog (0: none)</source>
-        <translation>服务器看门狗（0：无）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Speed</source>
-        <translation>转速</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PCV command</source>
-        <translation>PCV 控制量</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Valves V1..V4</source>
-        <translation>阀门 V1..V4</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>address</source>
-        <translation>地址</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source> baud</source>
-        <translation> 波特</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Baud rate</source>
-        <translation>波特率</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Speed: analog channel</source>
-        <translation>转速：模拟通道</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PCV: PWM pin</source>
-        <translation>PCV：PWM 引脚</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PWM full scale (pwm_max)</source>
-        <translation>PWM 满量程 (pwm_max)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Valve pins</source>
-        <translation>阀门引脚</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigProfileDialog</name>
-    <message>
-        <location filename="../app/workbench/rig_profile_dialog.cpp" line="+38"/>
-        <source>none</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Rig profile</source>
-        <translation>试验台配置</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Modbus (registers and coils)</source>
-        <translation>Modbus（寄存器和线圈）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Firmata (Arduino pins)</source>
-        <translation>Firmata（Arduino 引脚）</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The sample time in seconds (&gt; 0); 0.055 is the study&apos;s</source>
-        <translation>采样时间，单位秒（&gt; 0）；0.055 为论文所用</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Signals and scaling</source>
-        <translation>信号与标定</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>H-bridge valves</source>
-        <translation>H 桥阀门</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Device</source>
-        <translation>设备</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Kind</source>
-        <translation>类型</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Name</source>
-        <translation>名称</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Description</source>
-        <translation>说明</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Sample time</source>
-        <translation>采样时间</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Load...</source>
-        <translation>加载...</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Save as...</source>
-        <translation>另存为...</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Write the profile to a JSON file (a built-in profile is saved as a copy)</source>
-        <translation>将配置写入 JSON 文件（内置配置保存为副本）</translation>
-    </message>
-    <message>
-        <location line="+50"/>
-        <source>Written when the rig is made safe (stop, error, lost device)</source>
-        <translation>试验台进入安全状态时写入（停止、出错、设备丢失）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>name</source>
-        <translation>名称</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>unit</source>
-        <translation>单位</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>min</source>
-        <translation>最小</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>max</source>
-        <translation>最大</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>safe</source>
-        <translation>安全</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Command (input)</source>
-        <translation>控制量（输入）</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Speed (output)</source>
-        <translation>转速（输出）</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>PWM or register</source>
-        <translation>PWM 或寄存器</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A/D or register</source>
-        <translation>A/D 或寄存器</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&lt;b&gt;Command scaling&lt;/b&gt;: |u| to the pressure control valve</source>
-        <translation>&lt;b&gt;控制量标定&lt;/b&gt;：|u| 到压力控制阀</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&lt;b&gt;Speed scaling&lt;/b&gt;: the F2V reading to the speed</source>
-        <translation>&lt;b&gt;转速标定&lt;/b&gt;：F2V 读数到转速</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>forward (u &gt; 0)</source>
-        <translation>正转 (u &gt; 0)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>reverse (u &lt; 0)</source>
-        <translation>反转 (u &lt; 0)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>stop (u = 0)</source>
-        <translation>停止 (u = 0)</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Checked: V%1 energised</source>
-        <translation>勾选：V%1 通电</translation>
-    </message>
-    <message>
-        <location line="+87"/>
-        <source>|u| up to %1 %2 -&gt; %3 V -&gt; raw %4</source>
-        <translation>|u| 至 %1 %2 -&gt; %3 V -&gt; 原始值 %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source> (beyond pwm_max %1: clamped)</source>
-        <translation>（超过 pwm_max %1：被限幅）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>; speed %1..%2 %3 reads raw %4..%5</source>
-        <translation>；转速 %1..%2 %3 对应原始值 %4..%5</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>u &gt; 0 energises %1; u &lt; 0 energises %2; u = 0 and the safe value (%3 %4) energise %5</source>
-        <translation>u &gt; 0 时 %1 通电；u &lt; 0 时 %2 通电；u = 0 及安全值（%3 %4）时 %5 通电</translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>%1 is a built-in profile: save a copy to a file</source>
-        <translation>%1 是内置配置：请将副本保存到文件</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Load rig profile</source>
-        <translation>加载试验台配置</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+10"/>
-        <source>Rig profiles (*.json)</source>
-        <translation>试验台配置 (*.json)</translation>
-    </message>
-    <message>
-        <location line="-1"/>
-        <source>Save rig profile</source>
-        <translation>保存试验台配置</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::RigScalingEditor</name>
-    <message>
-        <location filename="../app/workbench/rig_scaling_editor.cpp" line="+33"/>
-        <source>point 1</source>
-        <translation>点 1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>point 2</source>
-        <translation>点 2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>raw (%1)</source>
-        <translation>原始值 (%1)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>volts (V)</source>
-        <translation>电压 (V)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>%1.%2[%3]: the two points must differ on every scale</source>
-        <translation>%1.%2[%3]：两个点在每个刻度上都必须不同</translation>
-    </message>
-    <message>
-        <location line="+38"/>
-        <source>units (%1)</source>
-        <translation>工程单位 (%1)</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>none</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>raw %1 -&gt; %2 V -&gt; %3 %4 (one raw step = %5 %4)</source>
-        <translation>原始值 %1 -&gt; %2 V -&gt; %3 %4（一个原始步长 = %5 %4）</translation>
-    </message>
-</context>
-<context>
     <name>airmotor::SettingsDialog</name>
     <message>
         <location filename="../app/workbench/settings_dialog.cpp" line="+14"/>
@@ -2839,153 +2280,6 @@ Open them as data sets?</source>
         <location line="+3"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::StaticMapDialog</name>
-    <message>
-        <location filename="../app/workbench/static_map_dialog.cpp" line="+35"/>
-        <location line="+1"/>
-        <source> counts</source>
-        <translation> 计数</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source> s</source>
-        <translation> s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Run sweep</source>
-        <translation>运行扫描</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stop</source>
-        <translation>停止</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Static map: steady speed against command</source>
-        <translation>静态特性：稳态转速与指令的关系</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Reverse (negative counts, as the study)</source>
-        <translation>反向（负计数，与研究一致）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forward (positive counts)</source>
-        <translation>正向（正计数）</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The simulated air motor to sweep</source>
-        <translation>要扫描的仿真气动马达</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The sign of the commands: the air motor turns one way or the other</source>
-        <translation>指令的符号：决定气动马达的旋转方向</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest command magnitude of the sweep, in DAC counts</source>
-        <translation>扫描的最小指令幅值，单位为 DAC 计数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest command magnitude of the sweep, in DAC counts</source>
-        <translation>扫描的最大指令幅值，单位为 DAC 计数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Number of command levels between From and To</source>
-        <translation>从起点到终点之间的指令级数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time the speed is left to settle at each level, in seconds</source>
-        <translation>每一级上等待转速稳定的时间，单位为秒</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time over which the steady speed is averaged, in seconds</source>
-        <translation>稳态转速的平均时间，单位为秒</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Step through the levels and plot the steady speed in rev/min</source>
-        <translation>逐级扫描并绘制稳态转速（rev/min）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stop the sweep; the levels measured so far are kept</source>
-        <translation>停止扫描；保留已测量的各级</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Plant</source>
-        <translation>被控对象</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Direction</source>
-        <translation>方向</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>From |u|</source>
-        <translation>起点 |u|</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>To |u|</source>
-        <translation>终点 |u|</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Levels</source>
-        <translation>级数</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Settle at each level</source>
-        <translation>每级稳定时间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Average over</source>
-        <translation>平均时间</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <location line="+85"/>
-        <source>Command |u| (counts)</source>
-        <translation>指令 |u|（计数）</translation>
-    </message>
-    <message>
-        <location line="-85"/>
-        <location line="+85"/>
-        <source>Steady speed (rev/min)</source>
-        <translation>稳态转速 (rev/min)</translation>
-    </message>
-    <message>
-        <location line="-39"/>
-        <source>Sweeping...</source>
-        <translation>正在扫描...</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>Sweep failed: %1</source>
-        <translation>扫描失败：%1</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>%1 levels measured</source>
-        <translation>已测量 %1 级</translation>
     </message>
 </context>
 <context>
@@ -3830,12 +3124,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
+        <location line="+150"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-153"/>
+        <location line="-148"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3946,7 +3240,7 @@ Open them as data sets?</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+36"/>
         <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
@@ -3972,7 +3266,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+111"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3987,17 +3281,17 @@ Open them as data sets?</source>
         <translation>学习率</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+18"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>第 %1 轮，训练 MSE %2，%3 s</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+11"/>
         <source>Training failed: %1</source>
         <translation>训练失败：%1</translation>
     </message>
@@ -4078,44 +3372,6 @@ Open them as data sets?</source>
         <location line="+1"/>
         <source>Gradient norm</source>
         <translation>梯度范数</translation>
-    </message>
-</context>
-<context>
-    <name>airmotor::UserGuideDialog</name>
-    <message>
-        <location filename="../app/workbench/user_guide_dialog.cpp" line="+18"/>
-        <source>User guide</source>
-        <translation>用户指南</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>&amp;Back</source>
-        <translation>后退(&amp;B)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;Contents</source>
-        <translation>目录(&amp;C)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Go back to the previous page</source>
-        <translation>返回上一页</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Go to the first page of the user guide</source>
-        <translation>转到用户指南的第一页</translation>
-    </message>
-    <message>
-        <location line="+21"/>
-        <source>&lt;p&gt;&lt;b&gt;Air Motor Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Identification, simulation and PI control of a pneumatic vane air motor.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL version 3; QCustomPlot under the GNU GPL version 3.&lt;/p&gt;&lt;p&gt;Documentation: &lt;a href=&quot;qrc:/docs/user-guide.md&quot;&gt;user guide&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/control.md&quot;&gt;PI control&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/validation.md&quot;&gt;validation&lt;/a&gt;, &lt;a href=&quot;qrc:/docs/formats.md&quot;&gt;file formats&lt;/a&gt;.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;气动马达工作台&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;叶片式气动马达的辨识、仿真与 PI 控制。&lt;/p&gt;&lt;p&gt;基于 Qt %2 构建（运行于 Qt %3），依 GNU LGPL 第 3 版使用；QCustomPlot 依 GNU GPL 第 3 版使用。&lt;/p&gt;&lt;p&gt;文档（英文）：&lt;a href=&quot;qrc:/docs/user-guide.md&quot;&gt;用户指南&lt;/a&gt;、&lt;a href=&quot;qrc:/docs/control.md&quot;&gt;PI 控制&lt;/a&gt;、&lt;a href=&quot;qrc:/docs/validation.md&quot;&gt;验证&lt;/a&gt;、&lt;a href=&quot;qrc:/docs/formats.md&quot;&gt;文件格式&lt;/a&gt;。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>About Air Motor Workbench</source>
-        <translation>关于气动马达工作台</translation>
     </message>
 </context>
 <context>

@@ -19,11 +19,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dialogs/plant_parameters_dialog.h"
 #include "docks/display_names.h"
 #include "docks/hardware_panel.h"
 #include "excitation/excitation_designer.h"
-#include "workbench/loop_job.h"
-#include "workbench/plant_parameters_dialog.h"
+#include "jobs/loop_job.h"
 
 namespace airmotor {
 

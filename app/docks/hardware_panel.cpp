@@ -12,9 +12,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dialogs/rig_profile_dialog.h"
 #include "io/backend_uri.h"
 #include "io/hardware_plant.h"
-#include "workbench/rig_profile_dialog.h"
 
 namespace airmotor {
 namespace {

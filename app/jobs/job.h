@@ -1,7 +1,7 @@
 #pragma once
 // The workbench's one background-job type (issue 20, item 1): work off the GUI thread, with a
 // stop token, its progress delivered to the GUI thread at a bounded rate, and an end reported
-// once. The Training and ANFIS docks and the sampled loops (workbench/loop_job.h) run on it.
+// once. The Training and ANFIS docks and the sampled loops (jobs/loop_job.h) run on it.
 
 #include <QObject>
 #include <QString>

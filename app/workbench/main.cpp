@@ -9,6 +9,7 @@
 
 #include <QDockWidget>
 
+#include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
 #include "docks/hardware_panel.h"
@@ -17,7 +18,6 @@
 #include "io/stop_signals.h"
 #include "workbench/language.h"
 #include "workbench/main_window.h"
-#include "workbench/static_map_dialog.h"
 
 namespace {
 

@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "dialogs/csv_import_dialog.h"
+#include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
@@ -30,9 +32,7 @@
 #include "io/mat_file.h"
 #include "plot/plot_export.h"
 #include "plot/time_series_plot.h"
-#include "workbench/csv_import_dialog.h"
 #include "workbench/settings.h"
-#include "workbench/static_map_dialog.h"
 #include "workbench/workbench_menus.h"
 
 namespace airmotor {

@@ -5,13 +5,13 @@
 #include <QMenu>
 #include <QMenuBar>
 
+#include "dialogs/user_guide_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/settings_dialog.h"
-#include "workbench/user_guide_dialog.h"
 
 namespace airmotor {
 namespace {

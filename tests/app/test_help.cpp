@@ -9,10 +9,10 @@
 #include <QTextBrowser>
 #include <QtTest>
 
+#include "dialogs/user_guide_dialog.h"
 #include "workbench/language.h"
 #include "workbench/main_window.h"
 #include "workbench/settings_dialog.h"
-#include "workbench/user_guide_dialog.h"
 
 using namespace airmotor;
 

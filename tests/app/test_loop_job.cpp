@@ -1,4 +1,4 @@
-// Background jobs (app/jobs/job.h) and the sampled loop on one (app/workbench/loop_job.h).
+// Background jobs (app/jobs/job.h) and the sampled loop on one (app/jobs/loop_job.h).
 #include <QAbstractEventDispatcher>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -10,8 +10,8 @@
 
 #include "io/csv.h"
 #include "jobs/job.h"
+#include "jobs/loop_job.h"
 #include "test_plants.h"
-#include "workbench/loop_job.h"
 
 using namespace airmotor;
 using airmotor::test::FirstOrderPlant;

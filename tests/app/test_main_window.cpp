@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dialogs/csv_import_dialog.h"
+#include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
@@ -25,9 +27,7 @@
 #include "simulator_record.h"
 #include "study/study_scenario.h"
 #include "train/fit.h"
-#include "workbench/csv_import_dialog.h"
 #include "workbench/main_window.h"
-#include "workbench/static_map_dialog.h"
 
 using namespace airmotor;
 

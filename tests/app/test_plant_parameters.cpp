@@ -4,9 +4,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "dialogs/plant_parameters_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "io/sim_preset_json.h"
-#include "workbench/plant_parameters_dialog.h"
 
 using namespace airmotor;
 

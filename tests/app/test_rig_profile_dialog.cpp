@@ -12,10 +12,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "dialogs/rig_profile_dialog.h"
+#include "dialogs/rig_scaling_editor.h"
 #include "docks/hardware_panel.h"
 #include "io/rig_profile.h"
-#include "workbench/rig_profile_dialog.h"
-#include "workbench/rig_scaling_editor.h"
 
 using namespace airmotor;
 

@@ -1,4 +1,4 @@
-#include "workbench/user_guide_dialog.h"
+#include "dialogs/user_guide_dialog.h"
 
 #include <QCoreApplication>
 #include <QDialogButtonBox>

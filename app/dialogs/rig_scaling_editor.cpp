@@ -1,4 +1,4 @@
-#include "workbench/rig_scaling_editor.h"
+#include "dialogs/rig_scaling_editor.h"
 
 #include <QGridLayout>
 #include <QLabel>

@@ -1,4 +1,4 @@
-#include "workbench/static_map_dialog.h"
+#include "dialogs/static_map_dialog.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

@@ -1,4 +1,4 @@
-#include "workbench/csv_import_dialog.h"
+#include "dialogs/csv_import_dialog.h"
 
 #include <QCheckBox>
 #include <QComboBox>

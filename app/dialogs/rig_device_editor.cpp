@@ -1,4 +1,4 @@
-#include "workbench/rig_device_editor.h"
+#include "dialogs/rig_device_editor.h"
 
 #include <QCheckBox>
 #include <QComboBox>

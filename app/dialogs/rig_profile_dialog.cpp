@@ -1,4 +1,4 @@
-#include "workbench/rig_profile_dialog.h"
+#include "dialogs/rig_profile_dialog.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -18,8 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "workbench/rig_device_editor.h"
-#include "workbench/rig_scaling_editor.h"
+#include "dialogs/rig_device_editor.h"
+#include "dialogs/rig_scaling_editor.h"
 
 namespace airmotor {
 namespace {

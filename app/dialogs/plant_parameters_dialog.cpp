@@ -1,4 +1,4 @@
-#include "workbench/plant_parameters_dialog.h"
+#include "dialogs/plant_parameters_dialog.h"
 
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>

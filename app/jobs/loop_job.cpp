@@ -1,4 +1,4 @@
-#include "workbench/loop_job.h"
+#include "jobs/loop_job.h"
 
 #include "io/record_writer.h"
 
