@@ -16,7 +16,7 @@ add_library(airmotor_workbench_lib STATIC
   jobs/job.h jobs/job.cpp
   jobs/loop_job.h jobs/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
-  docks/training_dock.h docks/training_dock.cpp
+  docks/training_dock.h docks/training_dock.cpp docks/training_dock_models.cpp
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp
   docks/validation_dock.h docks/validation_dock.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp
