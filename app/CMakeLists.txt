@@ -16,8 +16,8 @@ add_library(airmotor_workbench_lib STATIC
   workbench/loop_job.h workbench/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   docks/training_dock.h docks/training_dock.cpp
-  docks/structure_search_dialog.h docks/structure_search_dialog.cpp
-  docks/validation_dock.h docks/validation_dock.cpp docks/validation_static_map.h docks/validation_static_map.cpp
+  docks/structure_search_dialog.h docks/structure_search_dialog.cpp docks/structure_search_form.h docks/structure_search_form.cpp docks/structure_search_table.h docks/structure_search_table.cpp
+  docks/validation_dock.h docks/validation_dock.cpp docks/validation_results.h docks/validation_results.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp
   docks/control_dock.h docks/control_dock.cpp docks/control_dock_settings.cpp docks/control_dock_runs.cpp
   docks/control_plant_catalogue.h docks/control_plant_catalogue.cpp

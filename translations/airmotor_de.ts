@@ -3269,37 +3269,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StructureSearchDialog</name>
     <message>
-        <location filename="../app/docks/structure_search_dialog.cpp" line="+67"/>
-        <source>Smallest number of past outputs in the regressor</source>
-        <translation>Kleinste Anzahl vergangener Ausgänge im Regressor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest number of past outputs in the regressor</source>
-        <translation>Größte Anzahl vergangener Ausgänge im Regressor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest number of past inputs in the regressor</source>
-        <translation>Kleinste Anzahl vergangener Eingänge im Regressor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest number of past inputs in the regressor</source>
-        <translation>Größte Anzahl vergangener Eingänge im Regressor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest input delay, in samples</source>
-        <translation>Kleinste Eingangsverzögerung, in Abtastschritten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest input delay, in samples</source>
-        <translation>Größte Eingangsverzögerung, in Abtastschritten</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location filename="../app/docks/structure_search_dialog.cpp" line="+27"/>
         <source>Search</source>
         <translation>Suchen</translation>
     </message>
@@ -3319,17 +3289,7 @@ Als Datensätze öffnen?</translation>
         <translation>Struktursuche</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>the Training dock&apos;s</source>
-        <translation>die des Training-Docks</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
-        <translation>MLP und Elman-Netz: die zu probierenden Größen der verdeckten Schicht, eine Liste (5,10,15) oder ein Bereich (5..20); leer: die des Training-Docks</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Stop the search after the fits running; the candidates so far are kept</source>
         <translation>Die Suche nach den laufenden Anpassungen beenden; die bisherigen Kandidaten bleiben erhalten</translation>
     </message>
@@ -3339,37 +3299,7 @@ Als Datensätze öffnen?</translation>
         <translation>%v von %m</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>to</source>
-        <translation>bis</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Candidates</source>
-        <translation>Kandidaten</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>ny (output lags)</source>
-        <translation>ny (Ausgangsverzögerungen)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nu (input lags)</source>
-        <translation>nu (Eingangsverzögerungen)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nk (input delay)</source>
-        <translation>nk (Totzeit)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Hidden sizes</source>
-        <translation>Größen der verdeckten Schicht</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+8"/>
         <source>From the Training dock</source>
         <translation>Aus dem Training-Dock</translation>
     </message>
@@ -3404,7 +3334,171 @@ Als Datensätze öffnen?</translation>
         <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+75"/>
+        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
+        <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
+    </message>
+    <message>
+        <location line="+144"/>
+        <source>%1; best so far (★): %2, MPO MSE %3</source>
+        <translation>%1; bisher bester (★): %2, MSE MPO %3</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
+        <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil; %3 von %4 Kandidaten in %5 s%6</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-171"/>
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n Kandidat</numerusform>
+            <numerusform>%n Kandidaten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-118"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
+        <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+97"/>
+        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
+        <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+72"/>
+        <source>Searching %n candidate(s)...</source>
+        <translation>
+            <numerusform>Suche %n Kandidat...</numerusform>
+            <numerusform>Suche %n Kandidaten...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Cancelling: waiting for the fits running...</source>
+        <translation>Abbruch: warte auf die laufenden Anpassungen...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny %1 nu %2 nk %3 h %4</source>
+        <translation>ny %1 nu %2 nk %3 h %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ny %1 nu %2 nk %3</source>
+        <translation>ny %1 nu %2 nk %3</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1 of %2 candidates fitted, %3 s</source>
+        <translation>%1 von %2 Kandidaten angepasst, %3 s</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The search ended without a model: %1</source>
+        <translation>Die Suche endete ohne Modell: %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source> (cancelled: not every candidate was fitted)</source>
+        <translation> (abgebrochen: nicht jeder Kandidat wurde angepasst)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
+        <translation>Suche: %1 ny%2 nu%3 nk%4 h%5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>search: %1 ny%2 nu%3 nk%4</source>
+        <translation>Suche: %1 ny%2 nu%3 nk%4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
+        <translation>„%1“ zu den Modellen des Training-Docks hinzugefügt: Einschritt-Test-MSE %2</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::StructureSearchForm</name>
+    <message>
+        <location filename="../app/docks/structure_search_form.cpp" line="+32"/>
+        <source>Candidates</source>
+        <translation>Kandidaten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past outputs in the regressor</source>
+        <translation>Kleinste Anzahl vergangener Ausgänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past outputs in the regressor</source>
+        <translation>Größte Anzahl vergangener Ausgänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past inputs in the regressor</source>
+        <translation>Kleinste Anzahl vergangener Eingänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past inputs in the regressor</source>
+        <translation>Größte Anzahl vergangener Eingänge im Regressor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest input delay, in samples</source>
+        <translation>Kleinste Eingangsverzögerung, in Abtastschritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest input delay, in samples</source>
+        <translation>Größte Eingangsverzögerung, in Abtastschritten</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the Training dock&apos;s</source>
+        <translation>die des Training-Docks</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
+        <translation>MLP und Elman-Netz: die zu probierenden Größen der verdeckten Schicht, eine Liste (5,10,15) oder ein Bereich (5..20); leer: die des Training-Docks</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>ny (output lags)</source>
+        <translation>ny (Ausgangsverzögerungen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nu (input lags)</source>
+        <translation>nu (Eingangsverzögerungen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nk (input delay)</source>
+        <translation>nk (Totzeit)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hidden sizes</source>
+        <translation>Größen der verdeckten Schicht</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>%1: the range&apos;s start is above its end</source>
         <translation>%1: Der Anfang des Bereichs liegt über seinem Ende</translation>
     </message>
@@ -3413,13 +3507,11 @@ Als Datensätze öffnen?</translation>
         <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
         <translation>Größen der verdeckten Schicht: erwartet wird eine Liste wie 5,10,15 oder ein Bereich wie 5..20 (0 bis 10000), nicht „%1“</translation>
     </message>
+</context>
+<context>
+    <name>airmotor::StructureSearchTable</name>
     <message>
-        <location line="+43"/>
-        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
-        <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
-    </message>
-    <message>
-        <location line="+17"/>
+        <location filename="../app/docks/structure_search_table.cpp" line="+73"/>
         <source>(output units)²</source>
         <translation>(Ausgangseinheit)²</translation>
     </message>
@@ -3471,32 +3563,17 @@ Als Datensätze öffnen?</translation>
         <translation>Neuronen in der verdeckten Schicht (MLP, Elman-Netz)</translation>
     </message>
     <message>
-        <location line="+145"/>
-        <source>%1; best so far (★): %2, MPO MSE %3</source>
-        <translation>%1; bisher bester (★): %2, MSE MPO %3</translation>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
+        <translation>MSE der freien Simulation (MPO) über den ganzen Schätzteil, Training und Hold-out: die Bewertung, der kleinste wird gewählt</translation>
     </message>
     <message>
-        <location line="+40"/>
-        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
-        <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil; %3 von %4 Kandidaten in %5 s%6</translation>
-    </message>
-    <message>
-        <location line="+42"/>
-        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
-        <translation>sein linearer Teil hat einen Pol außerhalb des Einheitskreises: er divergiert außerhalb seiner Trainingsdaten, nicht gewählt</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>Selected: the least free-run MSE over the estimation part</source>
-        <translation>Gewählt: kleinster MSE der freien Simulation über den Schätzteil</translation>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
+        <translation>MSE der freien Simulation (MPO) nur auf dem Hold-out des Schätzteils</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>The least free-run MSE over the estimation part so far</source>
-        <translation>Bisher kleinster MSE der freien Simulation über den Schätzteil</translation>
-    </message>
-    <message>
-        <location line="-251"/>
         <source>One-step-ahead (OSA) MSE on the hold-out</source>
         <translation>MSE der Einschrittprädiktion (OSA) auf dem Hold-out</translation>
     </message>
@@ -3515,84 +3592,13 @@ Als Datensätze öffnen?</translation>
         <source>Time the candidate&apos;s fit took, in seconds</source>
         <translation>Dauer der Anpassung des Kandidaten, in Sekunden</translation>
     </message>
-    <message numerus="yes">
-        <location line="-25"/>
-        <source>%n candidate(s)</source>
-        <translation>
-            <numerusform>%n Kandidat</numerusform>
-            <numerusform>%n Kandidaten</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="-187"/>
-        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
-        <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
-    </message>
-    <message>
-        <location line="+166"/>
-        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
-        <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
-        <translation>MSE der freien Simulation (MPO) über den ganzen Schätzteil, Training und Hold-out: die Bewertung, der kleinste wird gewählt</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
-        <translation>MSE der freien Simulation (MPO) nur auf dem Hold-out des Schätzteils</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
         <translation>Warum die Anpassung des Kandidaten fehlschlug oder dass seine freie Simulation den um seine Spannweite erweiterten Ausgangsbereich des Schätzteils verlässt (dann wird er nicht gewählt)</translation>
     </message>
-    <message numerus="yes">
-        <location line="+60"/>
-        <source>Searching %n candidate(s)...</source>
-        <translation>
-            <numerusform>Suche %n Kandidat...</numerusform>
-            <numerusform>Suche %n Kandidaten...</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+22"/>
-        <source>Cancelling: waiting for the fits running...</source>
-        <translation>Abbruch: warte auf die laufenden Anpassungen...</translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>ny %1 nu %2 nk %3 h %4</source>
-        <translation>ny %1 nu %2 nk %3 h %4</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>ny %1 nu %2 nk %3</source>
-        <translation>ny %1 nu %2 nk %3</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>%1 of %2 candidates fitted, %3 s</source>
-        <translation>%1 von %2 Kandidaten angepasst, %3 s</translation>
-    </message>
-    <message>
-        <location line="+24"/>
-        <source>The search ended without a model: %1</source>
-        <translation>Die Suche endete ohne Modell: %1</translation>
-    </message>
-    <message>
-        <location line="+26"/>
-        <source> (cancelled: not every candidate was fitted)</source>
-        <translation> (abgebrochen: nicht jeder Kandidat wurde angepasst)</translation>
-    </message>
-    <message>
-        <location line="+34"/>
+        <location line="+33"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -3602,19 +3608,19 @@ Als Datensätze öffnen?</translation>
         <translation>divergiert in freier Simulation auf dem Schätzteil: nicht gewählt</translation>
     </message>
     <message>
-        <location line="+44"/>
-        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
-        <translation>Suche: %1 ny%2 nu%3 nk%4 h%5</translation>
+        <location line="+1"/>
+        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
+        <translation>sein linearer Teil hat einen Pol außerhalb des Einheitskreises: er divergiert außerhalb seiner Trainingsdaten, nicht gewählt</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>search: %1 ny%2 nu%3 nk%4</source>
-        <translation>Suche: %1 ny%2 nu%3 nk%4</translation>
+        <location line="+29"/>
+        <source>Selected: the least free-run MSE over the estimation part</source>
+        <translation>Gewählt: kleinster MSE der freien Simulation über den Schätzteil</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
-        <translation>„%1“ zu den Modellen des Training-Docks hinzugefügt: Einschritt-Test-MSE %2</translation>
+        <location line="+1"/>
+        <source>The least free-run MSE over the estimation part so far</source>
+        <translation>Bisher kleinster MSE der freien Simulation über den Schätzteil</translation>
     </message>
 </context>
 <context>
@@ -4128,7 +4134,142 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+44"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <source>No data set yet: open or record one.</source>
+        <translation>Noch kein Datensatz: einen öffnen oder aufzeichnen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load model...</source>
+        <translation>Modell laden...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Validate</source>
+        <translation>Validieren</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Share of the record that is the estimation part; the rest is test</source>
+        <translation>Anteil der Aufzeichnung, der Schätzteil ist; der Rest ist Test</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correlation tests at lags -L..L</source>
+        <translation>Korrelationstests bei Verschiebungen -L..L</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Models to validate: trained ones join here; tick the ones to compare</source>
+        <translation>Zu validierende Modelle: trainierte kommen hier hinzu; die zu vergleichenden ankreuzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a model saved as JSON or .fis</source>
+        <translation>Ein als JSON oder .fis gespeichertes Modell hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Validate the ticked models on the data set (OSA and free run; Ctrl+Shift+V)</source>
+        <translation>Die angekreuzten Modelle auf dem Datensatz validieren (Einschritt und freie Simulation; Ctrl+Shift+V)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lags</source>
+        <translation>Verzögerungen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimation share</source>
+        <translation>Schätzanteil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Models</source>
+        <translation>Modelle</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>%1 (%n sample(s))</source>
+        <translation>
+            <numerusform>%1 (%n Abtastwert)</numerusform>
+            <numerusform>%1 (%n Abtastwerte)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+94"/>
+        <source>Open or record a data set with inputs and an output first.</source>
+        <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Train a model or load one, and tick it.</source>
+        <translation>Ein Modell trainieren oder laden und ankreuzen.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+14"/>
+        <source>Validating %n model(s)...</source>
+        <translation>
+            <numerusform>Validiere %n Modell...</numerusform>
+            <numerusform>Validiere %n Modelle...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+31"/>
+        <source>Validated %n model(s) on %1.</source>
+        <translation>
+            <numerusform>%n Modell auf %1 validiert.</numerusform>
+            <numerusform>%n Modelle auf %1 validiert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
+        <translation>%1: Die freie Simulation ist auf dem Teil „%2“ DIVERGIERT (nicht endlich oder außerhalb des um seine Spannweite erweiterten Ausgangsbereichs des Schätzteils): Sie ist keine Prädiktion, und jeder Korrelationstest schlägt fehl.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
+        <translation>%1 ist INSTABIL: Ein Pol von A(q) liegt auf oder außerhalb des Einheitskreises (größter |Pol| %2).</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>estimation</source>
+        <translation>Schätzung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>test</source>
+        <translation>Test</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-178"/>
+        <source>Copied the table (%n row(s)).</source>
+        <translation>
+            <numerusform>Tabelle kopiert (%n Zeile).</numerusform>
+            <numerusform>Tabelle kopiert (%n Zeilen).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+249"/>
+        <source>Load model</source>
+        <translation>Modell laden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Models (*.json *.fis)</source>
+        <translation>Modelle (*.json *.fis)</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ValidationResults</name>
+    <message>
+        <location filename="../app/docks/validation_results.cpp" line="+33"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4178,67 +4319,27 @@ Als Datensätze öffnen?</translation>
         <translation>max |e|</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <source>No data set yet: open or record one.</source>
-        <translation>Noch kein Datensatz: einen öffnen oder aufzeichnen.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Load model...</source>
-        <translation>Modell laden...</translation>
+        <location line="+46"/>
+        <source>Predictions</source>
+        <translation>Prädiktionen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Validate</source>
-        <translation>Validieren</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Share of the record that is the estimation part; the rest is test</source>
-        <translation>Anteil der Aufzeichnung, der Schätzteil ist; der Rest ist Test</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Correlation tests at lags -L..L</source>
-        <translation>Korrelationstests bei Verschiebungen -L..L</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Models to validate: trained ones join here; tick the ones to compare</source>
-        <translation>Zu validierende Modelle: trainierte kommen hier hinzu; die zu vergleichenden ankreuzen</translation>
+        <source>Metrics</source>
+        <translation>Fehlermaße</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Add a model saved as JSON or .fis</source>
-        <translation>Ein als JSON oder .fis gespeichertes Modell hinzufügen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Validate the ticked models on the data set (OSA and free run; Ctrl+Shift+V)</source>
-        <translation>Die angekreuzten Modelle auf dem Datensatz validieren (Einschritt und freie Simulation; Ctrl+Shift+V)</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Data</source>
-        <translation>Daten</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Lags</source>
-        <translation>Verzögerungen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Estimation share</source>
-        <translation>Schätzanteil</translation>
+        <source>Correlation tests</source>
+        <translation>Korrelationstests</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Models</source>
-        <translation>Modelle</translation>
+        <source>Static map</source>
+        <translation>Statisches Kennfeld</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
@@ -4293,7 +4394,7 @@ Als Datensätze öffnen?</translation>
         <translation>Die Tabelle in eine CSV-Datei schreiben</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+21"/>
         <source>OSA residual, estimation part</source>
         <translation>Einschritt-Residuen, Schätzteil</translation>
     </message>
@@ -4323,71 +4424,7 @@ Als Datensätze öffnen?</translation>
         <translation>Welche Residuen die Tests zeigen</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>Predictions</source>
-        <translation>Prädiktionen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Metrics</source>
-        <translation>Fehlermaße</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correlation tests</source>
-        <translation>Korrelationstests</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Static map</source>
-        <translation>Statisches Kennfeld</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+34"/>
-        <source>%1 (%n sample(s))</source>
-        <translation>
-            <numerusform>%1 (%n Abtastwert)</numerusform>
-            <numerusform>%1 (%n Abtastwerte)</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+100"/>
-        <source>Open or record a data set with inputs and an output first.</source>
-        <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Train a model or load one, and tick it.</source>
-        <translation>Ein Modell trainieren oder laden und ankreuzen.</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+14"/>
-        <source>Validating %n model(s)...</source>
-        <translation>
-            <numerusform>Validiere %n Modell...</numerusform>
-            <numerusform>Validiere %n Modelle...</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location line="+29"/>
-        <source>Validated %n model(s) on %1.</source>
-        <translation>
-            <numerusform>%n Modell auf %1 validiert.</numerusform>
-            <numerusform>%n Modelle auf %1 validiert.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+29"/>
-        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
-        <translation>%1: Die freie Simulation ist auf dem Teil „%2“ DIVERGIERT (nicht endlich oder außerhalb des um seine Spannweite erweiterten Ausgangsbereichs des Schätzteils): Sie ist keine Prädiktion, und jeder Korrelationstest schlägt fehl.</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
-        <translation>%1 ist INSTABIL: Ein Pol von A(q) liegt auf oder außerhalb des Einheitskreises (größter |Pol| %2).</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location line="+44"/>
         <source>y&apos;s unit</source>
         <translation>Einheit von y</translation>
     </message>
@@ -4397,8 +4434,7 @@ Als Datensätze öffnen?</translation>
         <translation>Fehler im Maßstab des Ausgangs: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, SSE und MSE in (%1)², RMSE und max |e| in %1; NDEI, Fit % und R² sind einheitenlos. Bestandene Tests: von den fünf Korrelationstests auf dem 95-%-Niveau.</translation>
     </message>
     <message>
-        <location line="-25"/>
-        <location line="+37"/>
+        <location line="+12"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>Schätzung</translation>
@@ -4418,19 +4454,13 @@ Als Datensätze öffnen?</translation>
         <translation>Frei (MPO)</translation>
     </message>
     <message>
-        <location line="-98"/>
-        <location line="+38"/>
+        <location line="-60"/>
         <location line="+1"/>
         <source>test</source>
         <translation>Test</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <source>%1 of 5</source>
-        <translation>%1 von 5</translation>
-    </message>
-    <message>
-        <location line="-11"/>
+        <location line="+17"/>
         <source>diverged</source>
         <translation>divergiert</translation>
     </message>
@@ -4440,7 +4470,12 @@ Als Datensätze öffnen?</translation>
         <translation>nicht berechnet</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+3"/>
+        <source>%1 of 5</source>
+        <translation>%1 von 5</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
@@ -4453,24 +4488,6 @@ Als Datensätze öffnen?</translation>
         <location line="+0"/>
         <source>Free-run prediction (MPO)</source>
         <translation>Freie Simulation (MPO)</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+66"/>
-        <source>Copied the table (%n row(s)).</source>
-        <translation>
-            <numerusform>Tabelle kopiert (%n Zeile).</numerusform>
-            <numerusform>Tabelle kopiert (%n Zeilen).</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Load model</source>
-        <translation>Modell laden</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Models (*.json *.fis)</source>
-        <translation>Modelle (*.json *.fis)</translation>
     </message>
 </context>
 <context>

@@ -3264,37 +3264,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StructureSearchDialog</name>
     <message>
-        <location filename="../app/docks/structure_search_dialog.cpp" line="+67"/>
-        <source>Smallest number of past outputs in the regressor</source>
-        <translation>回归向量中过去输出个数的最小值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest number of past outputs in the regressor</source>
-        <translation>回归向量中过去输出个数的最大值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest number of past inputs in the regressor</source>
-        <translation>回归向量中过去输入个数的最小值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest number of past inputs in the regressor</source>
-        <translation>回归向量中过去输入个数的最大值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Smallest input delay, in samples</source>
-        <translation>输入延迟的最小值（采样点数）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Largest input delay, in samples</source>
-        <translation>输入延迟的最大值（采样点数）</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location filename="../app/docks/structure_search_dialog.cpp" line="+27"/>
         <source>Search</source>
         <translation>搜索</translation>
     </message>
@@ -3314,17 +3284,7 @@ Open them as data sets?</source>
         <translation>结构搜索</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>the Training dock&apos;s</source>
-        <translation>训练面板的设置</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
-        <translation>MLP 与 Elman 网络：要尝试的隐含层大小，列表（5,10,15）或范围（5..20）；留空：采用训练面板的设置</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Stop the search after the fits running; the candidates so far are kept</source>
         <translation>在正在进行的拟合结束后停止搜索；保留已完成的候选结构</translation>
     </message>
@@ -3334,37 +3294,7 @@ Open them as data sets?</source>
         <translation>%v / %m</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>to</source>
-        <translation>至</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Candidates</source>
-        <translation>候选结构</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>ny (output lags)</source>
-        <translation>ny（输出阶次）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nu (input lags)</source>
-        <translation>nu（输入阶次）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nk (input delay)</source>
-        <translation>nk（输入延迟）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Hidden sizes</source>
-        <translation>隐含层大小</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+8"/>
         <source>From the Training dock</source>
         <translation>来自训练面板</translation>
     </message>
@@ -3399,7 +3329,169 @@ Open them as data sets?</source>
         <translation>关闭对话框；正在进行的搜索将被取消</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+75"/>
+        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
+        <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
+    </message>
+    <message>
+        <location line="+144"/>
+        <source>%1; best so far (★): %2, MPO MSE %3</source>
+        <translation>%1；目前最佳（★）：%2，MPO MSE %3</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
+        <translation>已选中（★）：%1，辨识部分上 MPO MSE %2；%4 个候选中的 %3 个，用时 %5 秒%6</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-171"/>
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n 个候选结构</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-118"/>
+        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
+        <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
+        <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
+    </message>
+    <message>
+        <location line="+97"/>
+        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
+        <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+72"/>
+        <source>Searching %n candidate(s)...</source>
+        <translation>
+            <numerusform>正在搜索 %n 个候选结构...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Cancelling: waiting for the fits running...</source>
+        <translation>正在取消：等待进行中的拟合结束...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny %1 nu %2 nk %3 h %4</source>
+        <translation>ny %1 nu %2 nk %3 h %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ny %1 nu %2 nk %3</source>
+        <translation>ny %1 nu %2 nk %3</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1 of %2 candidates fitted, %3 s</source>
+        <translation>已拟合 %1 / %2 个候选结构，%3 s</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The search ended without a model: %1</source>
+        <translation>搜索结束，未得到模型：%1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source> (cancelled: not every candidate was fitted)</source>
+        <translation>（已取消：并非所有候选结构都已拟合）</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
+        <translation>搜索：%1 ny%2 nu%3 nk%4 h%5</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>search: %1 ny%2 nu%3 nk%4</source>
+        <translation>搜索：%1 ny%2 nu%3 nk%4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
+        <translation>已将“%1”加入训练面板的模型：一步预测测试 MSE %2</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::StructureSearchForm</name>
+    <message>
+        <location filename="../app/docks/structure_search_form.cpp" line="+32"/>
+        <source>Candidates</source>
+        <translation>候选结构</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past outputs in the regressor</source>
+        <translation>回归向量中过去输出个数的最小值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past outputs in the regressor</source>
+        <translation>回归向量中过去输出个数的最大值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest number of past inputs in the regressor</source>
+        <translation>回归向量中过去输入个数的最小值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest number of past inputs in the regressor</source>
+        <translation>回归向量中过去输入个数的最大值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest input delay, in samples</source>
+        <translation>输入延迟的最小值（采样点数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest input delay, in samples</source>
+        <translation>输入延迟的最大值（采样点数）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the Training dock&apos;s</source>
+        <translation>训练面板的设置</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MLP and Elman network: the hidden layer sizes to try, a list (5,10,15) or a range (5..20); empty: the Training dock&apos;s</source>
+        <translation>MLP 与 Elman 网络：要尝试的隐含层大小，列表（5,10,15）或范围（5..20）；留空：采用训练面板的设置</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>ny (output lags)</source>
+        <translation>ny（输出阶次）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nu (input lags)</source>
+        <translation>nu（输入阶次）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nk (input delay)</source>
+        <translation>nk（输入延迟）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hidden sizes</source>
+        <translation>隐含层大小</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>%1: the range&apos;s start is above its end</source>
         <translation>%1：范围的起点大于终点</translation>
     </message>
@@ -3408,13 +3500,11 @@ Open them as data sets?</source>
         <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
         <translation>隐含层大小：应为列表（如 5,10,15）或范围（如 5..20，0 至 10000），而输入的是“%1”</translation>
     </message>
+</context>
+<context>
+    <name>airmotor::StructureSearchTable</name>
     <message>
-        <location line="+43"/>
-        <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
-        <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
-    </message>
-    <message>
-        <location line="+17"/>
+        <location filename="../app/docks/structure_search_table.cpp" line="+73"/>
         <source>(output units)²</source>
         <translation>（输出单位）²</translation>
     </message>
@@ -3466,32 +3556,17 @@ Open them as data sets?</source>
         <translation>隐含层神经元数（MLP、Elman 网络）</translation>
     </message>
     <message>
-        <location line="+145"/>
-        <source>%1; best so far (★): %2, MPO MSE %3</source>
-        <translation>%1；目前最佳（★）：%2，MPO MSE %3</translation>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
+        <translation>整个辨识部分（训练与留出）上的自由运行（MPO）MSE：评分，最小者被选中</translation>
     </message>
     <message>
-        <location line="+40"/>
-        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
-        <translation>已选中（★）：%1，辨识部分上 MPO MSE %2；%4 个候选中的 %3 个，用时 %5 秒%6</translation>
-    </message>
-    <message>
-        <location line="+42"/>
-        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
-        <translation>其线性部分有单位圆外的极点：在训练数据之外会发散，不予选中</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>Selected: the least free-run MSE over the estimation part</source>
-        <translation>已选中：整个辨识部分上自由运行 MSE 最小者</translation>
+        <location line="+2"/>
+        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
+        <translation>仅在辨识部分的留出部分上的自由运行（MPO）MSE</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>The least free-run MSE over the estimation part so far</source>
-        <translation>目前整个辨识部分上自由运行 MSE 最小者</translation>
-    </message>
-    <message>
-        <location line="-251"/>
         <source>One-step-ahead (OSA) MSE on the hold-out</source>
         <translation>留出部分上的一步预测（OSA）MSE</translation>
     </message>
@@ -3510,82 +3585,13 @@ Open them as data sets?</source>
         <source>Time the candidate&apos;s fit took, in seconds</source>
         <translation>该候选结构拟合所用时间（秒）</translation>
     </message>
-    <message numerus="yes">
-        <location line="-25"/>
-        <source>%n candidate(s)</source>
-        <translation>
-            <numerusform>%n 个候选结构</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="-187"/>
-        <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
-        <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
-    </message>
-    <message>
-        <location line="+166"/>
-        <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
-        <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>Free-run (MPO) MSE over the whole estimation part, training and hold-out: the score, the least is selected</source>
-        <translation>整个辨识部分（训练与留出）上的自由运行（MPO）MSE：评分，最小者被选中</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Free-run (MPO) MSE on the hold-out of the estimation part alone</source>
-        <translation>仅在辨识部分的留出部分上的自由运行（MPO）MSE</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>Why the candidate&apos;s fit failed, or that its free run leaves the estimation record&apos;s output range widened by its span (then it is not selected)</source>
         <translation>该候选结构拟合失败的原因，或其自由运行超出辨识部分输出范围向两侧各扩展一个跨度后的区间（此时不会被选中）</translation>
     </message>
-    <message numerus="yes">
-        <location line="+60"/>
-        <source>Searching %n candidate(s)...</source>
-        <translation>
-            <numerusform>正在搜索 %n 个候选结构...</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+22"/>
-        <source>Cancelling: waiting for the fits running...</source>
-        <translation>正在取消：等待进行中的拟合结束...</translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>ny %1 nu %2 nk %3 h %4</source>
-        <translation>ny %1 nu %2 nk %3 h %4</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>ny %1 nu %2 nk %3</source>
-        <translation>ny %1 nu %2 nk %3</translation>
-    </message>
-    <message>
-        <location line="+28"/>
-        <source>%1 of %2 candidates fitted, %3 s</source>
-        <translation>已拟合 %1 / %2 个候选结构，%3 s</translation>
-    </message>
-    <message>
-        <location line="+24"/>
-        <source>The search ended without a model: %1</source>
-        <translation>搜索结束，未得到模型：%1</translation>
-    </message>
-    <message>
-        <location line="+26"/>
-        <source> (cancelled: not every candidate was fitted)</source>
-        <translation>（已取消：并非所有候选结构都已拟合）</translation>
-    </message>
-    <message>
-        <location line="+34"/>
+        <location line="+33"/>
         <source>cancelled</source>
         <translation>已取消</translation>
     </message>
@@ -3595,19 +3601,19 @@ Open them as data sets?</source>
         <translation>在辨识部分上自由运行发散：不予选中</translation>
     </message>
     <message>
-        <location line="+44"/>
-        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
-        <translation>搜索：%1 ny%2 nu%3 nk%4 h%5</translation>
+        <location line="+1"/>
+        <source>its linear part has a pole outside the unit circle: it diverges outside its training data, not selected</source>
+        <translation>其线性部分有单位圆外的极点：在训练数据之外会发散，不予选中</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>search: %1 ny%2 nu%3 nk%4</source>
-        <translation>搜索：%1 ny%2 nu%3 nk%4</translation>
+        <location line="+29"/>
+        <source>Selected: the least free-run MSE over the estimation part</source>
+        <translation>已选中：整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
-        <translation>已将“%1”加入训练面板的模型：一步预测测试 MSE %2</translation>
+        <location line="+1"/>
+        <source>The least free-run MSE over the estimation part so far</source>
+        <translation>目前整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
 </context>
 <context>
@@ -4121,7 +4127,138 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+44"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <source>No data set yet: open or record one.</source>
+        <translation>尚无数据集：请打开或记录一个。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load model...</source>
+        <translation>加载模型...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Validate</source>
+        <translation>验证</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Share of the record that is the estimation part; the rest is test</source>
+        <translation>记录中作为辨识部分的比例；其余为测试部分</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correlation tests at lags -L..L</source>
+        <translation>在滞后 -L..L 上进行相关性检验</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Models to validate: trained ones join here; tick the ones to compare</source>
+        <translation>待验证的模型：训练好的模型会加入此处；勾选要比较的模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a model saved as JSON or .fis</source>
+        <translation>添加以 JSON 或 .fis 保存的模型</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Validate the ticked models on the data set (OSA and free run; Ctrl+Shift+V)</source>
+        <translation>在数据集上验证勾选的模型（一步预测与自由运行；Ctrl+Shift+V）</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lags</source>
+        <translation>阶次/延迟</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimation share</source>
+        <translation>辨识比例</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Models</source>
+        <translation>模型</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>%1 (%n sample(s))</source>
+        <translation>
+            <numerusform>%1（%n 个样本）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+94"/>
+        <source>Open or record a data set with inputs and an output first.</source>
+        <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Train a model or load one, and tick it.</source>
+        <translation>训练或加载一个模型，并勾选它。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+14"/>
+        <source>Validating %n model(s)...</source>
+        <translation>
+            <numerusform>正在验证 %n 个模型...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+31"/>
+        <source>Validated %n model(s) on %1.</source>
+        <translation>
+            <numerusform>已在 %1 上验证 %n 个模型。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
+        <translation>%1：自由运行在%2部分已发散（非有限值，或超出辨识部分输出范围向两侧各扩展一个跨度后的区间）：它不是预测，所有相关性检验均不通过。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
+        <translation>%1 不稳定：A(q) 的一个极点位于单位圆上或单位圆外（最大 |极点| %2）。</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>estimation</source>
+        <translation>辨识</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>test</source>
+        <translation>测试</translation>
+    </message>
+    <message numerus="yes">
+        <location line="-178"/>
+        <source>Copied the table (%n row(s)).</source>
+        <translation>
+            <numerusform>已复制表格（%n 行）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+249"/>
+        <source>Load model</source>
+        <translation>加载模型</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Models (*.json *.fis)</source>
+        <translation>模型 (*.json *.fis)</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ValidationResults</name>
+    <message>
+        <location filename="../app/docks/validation_results.cpp" line="+33"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4171,67 +4308,27 @@ Open them as data sets?</source>
         <translation>max |e|</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <source>No data set yet: open or record one.</source>
-        <translation>尚无数据集：请打开或记录一个。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Load model...</source>
-        <translation>加载模型...</translation>
+        <location line="+46"/>
+        <source>Predictions</source>
+        <translation>预测</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Validate</source>
-        <translation>验证</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Share of the record that is the estimation part; the rest is test</source>
-        <translation>记录中作为辨识部分的比例；其余为测试部分</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Correlation tests at lags -L..L</source>
-        <translation>在滞后 -L..L 上进行相关性检验</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Models to validate: trained ones join here; tick the ones to compare</source>
-        <translation>待验证的模型：训练好的模型会加入此处；勾选要比较的模型</translation>
+        <source>Metrics</source>
+        <translation>误差指标</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Add a model saved as JSON or .fis</source>
-        <translation>添加以 JSON 或 .fis 保存的模型</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Validate the ticked models on the data set (OSA and free run; Ctrl+Shift+V)</source>
-        <translation>在数据集上验证勾选的模型（一步预测与自由运行；Ctrl+Shift+V）</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Data</source>
-        <translation>数据</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Lags</source>
-        <translation>阶次/延迟</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Estimation share</source>
-        <translation>辨识比例</translation>
+        <source>Correlation tests</source>
+        <translation>相关性检验</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Models</source>
-        <translation>模型</translation>
+        <source>Static map</source>
+        <translation>静态特性</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
@@ -4286,7 +4383,7 @@ Open them as data sets?</source>
         <translation>将表格写入 CSV 文件</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+21"/>
         <source>OSA residual, estimation part</source>
         <translation>一步预测残差，辨识部分</translation>
     </message>
@@ -4316,68 +4413,7 @@ Open them as data sets?</source>
         <translation>检验显示哪种残差</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>Predictions</source>
-        <translation>预测</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Metrics</source>
-        <translation>误差指标</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correlation tests</source>
-        <translation>相关性检验</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Static map</source>
-        <translation>静态特性</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+34"/>
-        <source>%1 (%n sample(s))</source>
-        <translation>
-            <numerusform>%1（%n 个样本）</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+100"/>
-        <source>Open or record a data set with inputs and an output first.</source>
-        <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Train a model or load one, and tick it.</source>
-        <translation>训练或加载一个模型，并勾选它。</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+14"/>
-        <source>Validating %n model(s)...</source>
-        <translation>
-            <numerusform>正在验证 %n 个模型...</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location line="+29"/>
-        <source>Validated %n model(s) on %1.</source>
-        <translation>
-            <numerusform>已在 %1 上验证 %n 个模型。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+29"/>
-        <source>%1: the free run DIVERGED on the %2 part (not finite, or outside the estimation output&apos;s range widened by its span): it is no prediction, and every correlation test fails.</source>
-        <translation>%1：自由运行在%2部分已发散（非有限值，或超出辨识部分输出范围向两侧各扩展一个跨度后的区间）：它不是预测，所有相关性检验均不通过。</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>%1 is UNSTABLE: a pole of A(q) lies on or outside the unit circle (largest |pole| %2).</source>
-        <translation>%1 不稳定：A(q) 的一个极点位于单位圆上或单位圆外（最大 |极点| %2）。</translation>
-    </message>
-    <message>
-        <location line="+11"/>
+        <location line="+44"/>
         <source>y&apos;s unit</source>
         <translation>y 的单位</translation>
     </message>
@@ -4387,8 +4423,7 @@ Open them as data sets?</source>
         <translation>误差以输出的量纲表示：IAE 单位为 %1·s，ITAE 为 %1·s²，ISE 为 (%1)²·s，SSE 和 MSE 为 (%1)²，RMSE 和 max |e| 为 %1；NDEI、拟合度 % 和 R² 无单位。通过的检验：在 95 % 置信水平下五项相关性检验中通过的项数。</translation>
     </message>
     <message>
-        <location line="-25"/>
-        <location line="+37"/>
+        <location line="+12"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>辨识</translation>
@@ -4408,19 +4443,13 @@ Open them as data sets?</source>
         <translation>自由运行</translation>
     </message>
     <message>
-        <location line="-98"/>
-        <location line="+38"/>
+        <location line="-60"/>
         <location line="+1"/>
         <source>test</source>
         <translation>测试</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <source>%1 of 5</source>
-        <translation>%1 / 5</translation>
-    </message>
-    <message>
-        <location line="-11"/>
+        <location line="+17"/>
         <source>diverged</source>
         <translation>已发散</translation>
     </message>
@@ -4430,7 +4459,12 @@ Open them as data sets?</source>
         <translation>未计算</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+3"/>
+        <source>%1 of 5</source>
+        <translation>%1 / 5</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
@@ -4443,23 +4477,6 @@ Open them as data sets?</source>
         <location line="+0"/>
         <source>Free-run prediction (MPO)</source>
         <translation>自由运行预测（MPO）</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+66"/>
-        <source>Copied the table (%n row(s)).</source>
-        <translation>
-            <numerusform>已复制表格（%n 行）。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Load model</source>
-        <translation>加载模型</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Models (*.json *.fis)</source>
-        <translation>模型 (*.json *.fis)</translation>
     </message>
 </context>
 <context>

@@ -8,16 +8,15 @@
 #include <thread>
 #include <vector>
 
+#include "docks/structure_search_form.h"
+#include "docks/structure_search_table.h"
 #include "signal/split.h"
 #include "train/structure_search.h"
 
 class QLabel;
-class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
 class QTableWidget;
-class QTableWidgetItem;
 
 namespace airmotor {
 
@@ -29,30 +28,17 @@ class TrainingDock;
 /// dock's hold-out share (core/engine/train/structure_search.h). The search runs on a worker
 /// thread; the table fills as candidates finish, the best so far in bold with a star, and *Add
 /// selected (★) to models* puts the selected model into the dock's list. Non-modal; closing it
-/// while a search runs cancels the search and waits for the fits running.
+/// while a search runs cancels the search and waits for the fits running. The ranges are a
+/// StructureSearchForm (docks/structure_search_form.h), the table a StructureSearchTable
+/// (docks/structure_search_table.h).
 class StructureSearchDialog : public QDialog {
   Q_OBJECT
 
  public:
-  /// The table's columns. Number cells hold their value in Qt::UserRole (NaN when not scored),
-  /// which is also what they sort by; the Index cell holds the candidate's 0-based index in
-  /// SearchResult::candidates.
-  enum Column {
-    Index,
-    Ny,
-    Nu,
-    Nk,
-    Hidden,
-    Parameters,
-    EstimationMpo,
-    HoldoutMpo,
-    HoldoutOsa,
-    Aic,
-    Fpe,
-    Seconds,
-    ErrorText,
-    ColumnCount
-  };
+  /// The table's columns, StructureSearchDialog::Index and so on: StructureSearchTable::Column says
+  /// what their cells hold.
+  using Column = StructureSearchTable::Column;
+  using enum StructureSearchTable::Column;
 
   /// `dock` gives the data, the settings and the model list; it is the dialog's parent.
   explicit StructureSearchDialog(TrainingDock* dock);
@@ -100,12 +86,8 @@ class StructureSearchDialog : public QDialog {
 
   void poll();
   void finish();
-  void showCandidate(int index, const SearchCandidate& c);
-  void markBest(int index, bool final);
   /// The dock's settings and data into the labels and the candidate count (not while searching).
   void refreshSettings();
-  /// Column titles, the errors' in `unit` squared ("" for unknown).
-  void setHeaders(const QString& unit);
   void updateControls();
   int indexOf(const SearchCandidate& c) const;
   QString describe(const SearchCandidate& c) const;
@@ -114,25 +96,16 @@ class StructureSearchDialog : public QDialog {
   QLabel* family_;
   QLabel* holdout_;
   QLabel* data_;
-  QSpinBox* nyFrom_;
-  QSpinBox* nyTo_;
-  QSpinBox* nuFrom_;
-  QSpinBox* nuTo_;
-  QSpinBox* nkFrom_;
-  QSpinBox* nkTo_;
-  QLineEdit* hidden_;
-  QLabel* count_;
+  StructureSearchForm* form_;
   QPushButton* search_;
   QPushButton* cancel_;
   QProgressBar* progress_;
   QLabel* status_;
-  QTableWidget* table_;
+  StructureSearchTable* table_;  // its rows and the best so far are the running search's
   QPushButton* add_;
 
   // The running or last search, GUI thread only.
   std::vector<SearchCandidate> grid_;      // its candidates in SearchResult's order
-  std::vector<QTableWidgetItem*> rows_;    // each candidate's Index cell, null until reported
-  int best_ = -1;                          // the best candidate so far
   DataSplit parts_;                        // the data it ran on; the test part stays here
   ModelKind familyKind_ = ModelKind::Mlp;  // its family, for the model's name
   std::optional<SearchResult> result_;

@@ -5,23 +5,18 @@
 #include <QString>
 #include <QStringList>
 #include <QWidget>
-#include <array>
 #include <memory>
 #include <vector>
 
-#include "common/result.h"
-#include "docks/validation_static_map.h"
+#include "docks/validation_results.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
-#include "validate/validation.h"
 
-class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
 class QSpinBox;
-class QTabWidget;
 class QTableWidget;
 
 namespace airmotor {
@@ -38,7 +33,8 @@ class OverlayPlot;
 /// diverged (validate/validation.h) gets a red "diverged" badge in the table, and it and an
 /// unstable ARX model are named in a red warning under the status line. A Static map tab sweeps
 /// the chosen model's steady output against constant input, and the plant's beside it when the
-/// data came from the simulator, once the tab is shown (docks/validation_static_map.h).
+/// data came from the simulator, once the tab is shown (docks/validation_static_map.h). The
+/// result tabs are a ValidationResults (docks/validation_results.h).
 class ValidationDock : public QWidget {
   Q_OBJECT
 
@@ -85,10 +81,10 @@ class ValidationDock : public QWidget {
   /// The metrics table as lines of cells separated by `separator` ('\t' or ','), header first.
   QString tableText(QChar separator) const;
 
-  QTableWidget* table() const { return table_; }
+  QTableWidget* table() const { return results_->table(); }
   /// The models of the last validation, in the order validated (showCorrelations' `model`),
   /// and whether each succeeded.
-  int outcomeCount() const { return int(outcomes_.size()); }
+  int outcomeCount() const { return int(outcomes().size()); }
   QString outcomeName(int model) const;
   bool outcomeOk(int model) const;
   /// The models of the last validation that succeeded, in the order validated.
@@ -96,16 +92,16 @@ class ValidationDock : public QWidget {
   /// Model `index` of validatedModels(): its validation as `airmotor validate --json` prints it
   /// (io/validation_json.h), empty when there is none.
   QJsonObject validationJson(int index) const;
-  OverlayPlot* osaPlot() const { return osaPlot_; }
-  OverlayPlot* mpoPlot() const { return mpoPlot_; }
-  CorrelationPlot* correlationPlot(int test) const { return correlation_[std::size_t(test)]; }
+  OverlayPlot* osaPlot() const { return results_->osaPlot(); }
+  OverlayPlot* mpoPlot() const { return results_->mpoPlot(); }
+  CorrelationPlot* correlationPlot(int test) const { return results_->correlationPlot(test); }
   /// Which model (index into the validated ones) and residual the correlation plots show:
   /// residual 0 = OSA estimation, 1 = OSA test, 2 = MPO estimation, 3 = MPO test.
   void showCorrelations(int model, int residual);
   /// The correlations of the model and residual the dock's choosers show.
   void showSelectedCorrelations();
   /// The Static map tab; its model follows the model list's current row.
-  ValidationStaticMap* staticMap() const { return staticMap_; }
+  ValidationStaticMap* staticMap() const { return results_->staticMap(); }
   /// Shows the tab "predictions", "metrics", "correlations" or "static-map"; false for another
   /// name.
   bool showTab(const QString& name);
@@ -118,22 +114,15 @@ class ValidationDock : public QWidget {
 
  private:
   using Entry = NamedModel;
-  struct Outcome {
-    QString name;
-    std::shared_ptr<const Model> model;
-    Result<ModelValidation> result = Error{""};
-  };
+  using Outcome = ValidationOutcome;
+  const std::vector<Outcome>& outcomes() const { return results_->outcomes(); }
   void finish();
   void fillWarnings();
-  void fillTable();
-  void fillOverlays();
   void loadModelInteractively();
-  void copyTable(QChar separator);
 
   TimeSeries data_;
   QString dataName_;
   std::vector<Entry> models_;
-  std::vector<Outcome> outcomes_;
   bool restoring_ = false;
   double validatedSplit_ = 0.0, runSplit_ = 0.0;  // of the results shown; of the running one
   int validatedLags_ = 0, runLags_ = 0;
@@ -149,15 +138,7 @@ class ValidationDock : public QWidget {
   QLabel* status_;
   QLabel* warning_;  // red, hidden when warnings_ is empty
   QStringList warnings_;
-  QTabWidget* tabs_;
-  OverlayPlot* osaPlot_;
-  OverlayPlot* mpoPlot_;
-  QTableWidget* table_;
-  QLabel* units_;
-  QComboBox* shownModel_;
-  QComboBox* shownResidual_;
-  std::array<CorrelationPlot*, 5> correlation_{};
-  ValidationStaticMap* staticMap_;
+  ValidationResults* results_;  // the last validation's outcomes; takeResults() moves it away
 };
 
 }  // namespace airmotor
