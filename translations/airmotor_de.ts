@@ -3309,17 +3309,17 @@ Als Datensätze öffnen?</translation>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location filename="../app/docks/training_dock.cpp" line="+11"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+33"/>
         <source>No such model.</source>
         <translation>Kein solches Modell.</translation>
     </message>

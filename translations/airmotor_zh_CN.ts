@@ -3302,17 +3302,17 @@ Open them as data sets?</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location filename="../app/docks/training_dock.cpp" line="+11"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+33"/>
         <source>No such model.</source>
         <translation>没有该模型。</translation>
     </message>
