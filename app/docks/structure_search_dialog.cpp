@@ -83,17 +83,13 @@ StructureSearchDialog::StructureSearchDialog(TrainingDock* dock)
   connect(close, &QPushButton::clicked, this, &StructureSearchDialog::reject);
   connect(form_, &StructureSearchForm::changed, this, &StructureSearchDialog::refreshSettings);
   connect(dock_, &TrainingDock::settingsChanged, this, &StructureSearchDialog::refreshSettings);
-  connect(&poll_, &QTimer::timeout, this, &StructureSearchDialog::poll);
+  connect(&job_, &Job::progressed, this, &StructureSearchDialog::showProgress);
+  connect(&job_, &Job::finished, this, &StructureSearchDialog::finish);
   refreshSettings();
   updateControls();
 }
 
-StructureSearchDialog::~StructureSearchDialog() {
-  if (thread_.joinable()) {
-    thread_.request_stop();
-    thread_.join();
-  }
-}
+StructureSearchDialog::~StructureSearchDialog() = default;  // job_ stops a search and waits
 
 void StructureSearchDialog::setGrid(const SearchOptions& grid) {
   form_->setGrid(grid);
@@ -121,9 +117,8 @@ void StructureSearchDialog::showEvent(QShowEvent* event) {
 void StructureSearchDialog::reject() {
   if (searching_) {
     // The fits watch the stop token every epoch, so this waits an epoch of each, not a search.
-    thread_.request_stop();
-    thread_.join();
-    poll();  // the last rows and the result
+    cancelling_ = true;
+    job_.stopAndWait();  // the last rows and the result
   }
   QDialog::reject();
 }
@@ -187,7 +182,6 @@ bool StructureSearchDialog::search() {
       return false;
     }
   }
-  if (thread_.joinable()) thread_.join();
   grid_ = searchCandidates(*o);
   table_->reset(grid_.size());
   result_.reset();
@@ -195,11 +189,9 @@ bool StructureSearchDialog::search() {
   parts_ = std::move(parts).value();
   table_->setHeaders(QString::fromStdString(parts_.estimation.outputs().front().unit));
   familyKind_ = o->fit.model;
-  {
-    std::lock_guard lock(mutex_);
-    pending_.clear();
-    done_.reset();
-  }
+  done_.reset();
+  fitted_ = total_ = 0;
+  cancelling_ = false;
   progress_->setRange(0, int(grid_.size()));
   progress_->setValue(0);
   searching_ = true;
@@ -207,25 +199,26 @@ bool StructureSearchDialog::search() {
   updateControls();
   status_->setText(tr("Searching %n candidate(s)...", "", int(grid_.size())));
   // The worker gets the estimation part only: the test part never reaches the search.
-  thread_ =
-      std::jthread([this, options = *o, estimation = parts_.estimation](std::stop_token stop) {
-        Result<SearchResult> r = searchStructure(
-            estimation, options,
-            [this](const SearchCandidate& c, int finished, int total) {
-              std::lock_guard lock(mutex_);
-              pending_.push_back({c, finished, total});
-            },
-            stop);
-        std::lock_guard lock(mutex_);
-        done_.emplace(std::move(r));
-      });
-  poll_.start(50);
+  job_.start([this, options = *o, estimation = parts_.estimation](std::stop_token stop) {
+    auto r = std::make_shared<Result<SearchResult>>(searchStructure(
+        estimation, options,
+        [this](const SearchCandidate& c, int finished, int total) {
+          job_.post([this, c, finished, total] {
+            total_ = total;
+            showReport(c, finished);
+          });
+        },
+        stop));
+    job_.post([this, r] { done_ = r; });
+    return Status{};
+  });
   return true;
 }
 
 void StructureSearchDialog::cancel() {
   if (!searching_) return;
-  thread_.request_stop();
+  cancelling_ = true;
+  job_.requestStop();
   cancel_->setEnabled(false);
   status_->setText(tr("Cancelling: waiting for the fits running..."));
 }
@@ -250,56 +243,43 @@ QString StructureSearchDialog::describe(const SearchCandidate& c) const {
              : tr("ny %1 nu %2 nk %3").arg(c.structure.ny).arg(c.structure.nu).arg(c.structure.nk);
 }
 
-void StructureSearchDialog::poll() {
-  std::vector<Report> reports;
-  bool done = false;
-  {
-    std::lock_guard lock(mutex_);
-    reports.swap(pending_);
-    done = done_.has_value();
-  }
-  for (const Report& r : reports) {
-    const int i = indexOf(r.candidate);
-    progress_->setValue(r.finished);
-    if (i < 0) continue;
-    grid_[std::size_t(i)] = r.candidate;
-    table_->showCandidate(i, r.candidate);
-    const SearchCandidate& c = r.candidate;
-    // The core's rule: the least score of the selectable ones, the first in order on a tie.
-    const SearchScore score = SearchOptions{}.score;
-    const int best = table_->best();
-    if (selectable(c, score) &&
-        (best < 0 || scoreOf(c, score) < scoreOf(grid_[std::size_t(best)], score) ||
-         (scoreOf(c, score) == scoreOf(grid_[std::size_t(best)], score) && i < best)))
-      table_->markBest(i, false);
-    else if (i == best)
-      table_->markBest(i, false);  // its cells were made anew
-  }
-  if (!reports.empty() && !thread_.get_stop_token().stop_requested()) {
-    const QString fitted = tr("%1 of %2 candidates fitted, %3 s")
-                               .arg(reports.back().finished)
-                               .arg(reports.back().total)
-                               .arg(started_.elapsed() / 1000.0, 0, 'f', 1);
-    const int best = table_->best();
-    status_->setText(best < 0
-                         ? fitted
-                         : tr("%1; best so far (★): %2, MPO MSE %3")
-                               .arg(fitted, describe(grid_[std::size_t(best)]),
-                                    searchScoreText(grid_[std::size_t(best)].estimationMpoMse)));
-  }
-  if (done) finish();
+void StructureSearchDialog::showReport(const SearchCandidate& candidate, int finished) {
+  fitted_ = finished;
+  progress_->setValue(finished);
+  const int i = indexOf(candidate);
+  if (i < 0) return;
+  grid_[std::size_t(i)] = candidate;
+  table_->showCandidate(i, candidate);
+  const SearchCandidate& c = candidate;
+  // The core's rule: the least score of the selectable ones, the first in order on a tie.
+  const SearchScore score = SearchOptions{}.score;
+  const int best = table_->best();
+  if (selectable(c, score) &&
+      (best < 0 || scoreOf(c, score) < scoreOf(grid_[std::size_t(best)], score) ||
+       (scoreOf(c, score) == scoreOf(grid_[std::size_t(best)], score) && i < best)))
+    table_->markBest(i, false);
+  else if (i == best)
+    table_->markBest(i, false);  // its cells were made anew
+}
+
+void StructureSearchDialog::showProgress() {
+  if (cancelling_ || total_ == 0) return;
+  const QString fitted = tr("%1 of %2 candidates fitted, %3 s")
+                             .arg(fitted_)
+                             .arg(total_)
+                             .arg(started_.elapsed() / 1000.0, 0, 'f', 1);
+  const int best = table_->best();
+  status_->setText(best < 0 ? fitted
+                            : tr("%1; best so far (★): %2, MPO MSE %3")
+                                  .arg(fitted, describe(grid_[std::size_t(best)]),
+                                       searchScoreText(grid_[std::size_t(best)].estimationMpoMse)));
 }
 
 void StructureSearchDialog::finish() {
-  poll_.stop();
-  if (thread_.joinable()) thread_.join();
   searching_ = false;
-  Result<SearchResult> r = [this] {
-    std::lock_guard lock(mutex_);
-    Result<SearchResult> out = std::move(*done_);
-    done_.reset();
-    return out;
-  }();
+  Result<SearchResult> r =
+      done_ ? std::move(*done_) : Result<SearchResult>(Error{"the search returned nothing"});
+  done_.reset();
   if (!r) {
     status_->setText(
         tr("The search ended without a model: %1").arg(QString::fromStdString(r.message())));

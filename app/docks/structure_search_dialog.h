@@ -10,6 +10,7 @@
 
 #include "docks/structure_search_form.h"
 #include "docks/structure_search_table.h"
+#include "jobs/job.h"
 #include "signal/split.h"
 #include "train/structure_search.h"
 
@@ -78,13 +79,10 @@ class StructureSearchDialog : public QDialog {
   void reject() override;
 
  private:
-  struct Report {
-    SearchCandidate candidate;
-    int finished = 0;
-    int total = 0;
-  };
-
-  void poll();
+  /// One candidate fitted (the worker's report, on the GUI thread).
+  void showReport(const SearchCandidate& candidate, int finished);
+  /// After each batch of reports: the status line.
+  void showProgress();
   void finish();
   /// The dock's settings and data into the labels and the candidate count (not while searching).
   void refreshSettings();
@@ -113,12 +111,10 @@ class StructureSearchDialog : public QDialog {
   bool searching_ = false;
   QElapsedTimer started_;
 
-  // Shared with the worker thread under mutex_.
-  std::mutex mutex_;
-  std::vector<Report> pending_;
-  std::optional<Result<SearchResult>> done_;
-  QTimer poll_;
-  std::jthread thread_;
+  int fitted_ = 0, total_ = 0;  // the last report's counts
+  bool cancelling_ = false;
+  std::shared_ptr<Result<SearchResult>> done_;  // posted by the search's job
+  Job job_;  // last: destroyed (stopped and waited for) before what its deliveries use
 };
 
 }  // namespace airmotor

@@ -33,8 +33,15 @@ bool Job::start(Work work) {
     std::lock_guard lock(mutex_);
     result_ = std::move(status);
   }));
-  // Emitted on the worker's thread as it ends; complete() runs on this object's thread.
-  connect(thread_.get(), &QThread::finished, this, &Job::complete, Qt::QueuedConnection);
+  // Emitted on the worker's thread as it ends; complete() runs on this object's thread. An end
+  // that stopAndWait() already reported stays queued: the generation tells it from this run's.
+  const quint64 generation = ++generation_;
+  connect(
+      thread_.get(), &QThread::finished, this,
+      [this, generation] {
+        if (generation == generation_) complete();
+      },
+      Qt::QueuedConnection);
   running_ = true;
   timer_.start();
   thread_->start();
@@ -43,6 +50,12 @@ bool Job::start(Work work) {
 
 void Job::requestStop() {
   stop_.request_stop();
+}
+
+void Job::stopAndWait() {
+  if (!running_) return;
+  requestStop();
+  complete();
 }
 
 void Job::post(std::function<void()> deliver) {

@@ -38,6 +38,9 @@ class Job : public QObject {
   bool start(Work work);
   /// Asks the work to stop (its stop token); `finished` or `failed` follows when it returns.
   void requestStop();
+  /// Asks the work to stop, waits for it, and reports its end now: what it posted runs, then
+  /// `finished` or `failed`, before this returns (a dialog closing on its running job).
+  void stopAndWait();
   /// Whether a job was started and has not reported its end yet.
   bool isRunning() const { return running_; }
   /// From the worker, any number of times: `deliver` runs on the GUI thread at the next batch.
@@ -66,6 +69,7 @@ class Job : public QObject {
   std::stop_source stop_;
   QTimer timer_;
   bool running_ = false;
+  quint64 generation_ = 0;  ///< which start() the thread's end belongs to
 };
 
 }  // namespace airmotor

@@ -128,6 +128,35 @@ class TestLoopJob : public QObject {
     QVERIFY(!job.isRunning());
   }
 
+  // stopAndWait: the work's end is reported before it returns (what it posted, then finished).
+  void stopAndWaitReportsTheEndAtOnce() {
+    Job job;
+    QSignalSpy finished(&job, &Job::finished);
+    bool delivered = false;
+    QVERIFY(job.start([&](std::stop_token stop) {
+      while (!stop.stop_requested())
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      job.post([&] { delivered = true; });
+      return Status{};
+    }));
+    job.stopAndWait();
+    QVERIFY(delivered);
+    QCOMPARE(finished.count(), 1);
+    QVERIFY(!job.isRunning());
+    // The thread's queued end is not reported again, not even once a second run has started.
+    QVERIFY(job.start([](std::stop_token stop) {
+      while (!stop.stop_requested())
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return Status{};
+    }));
+    QCoreApplication::processEvents();
+    QCOMPARE(finished.count(), 1);
+    QVERIFY(job.isRunning());
+    job.requestStop();
+    QVERIFY(finished.wait(10000));
+    QCOMPARE(finished.count(), 2);
+  }
+
   void recordsEverySampleToMemoryAndDisk() {
     QTemporaryDir dir;
     LoopJob job;
