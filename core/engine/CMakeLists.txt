@@ -5,6 +5,7 @@ add_library(airmotor_core STATIC
   common/result.h
   common/random.h
   common/numbers.h
+  common/overloaded.h
   signal/coverage.h signal/coverage.cpp
   signal/time_series.h signal/time_series.cpp
   signal/excitation.h signal/excitation.cpp

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <variant>
 #include <vector>
 
+#include "common/overloaded.h"
 #include "model/arx.h"
 #include "model/elman.h"
 #include "model/narx.h"
@@ -727,18 +729,11 @@ Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& option
   if (!model.parameters().allFinite())
     return Error{"The " + model.type() +
                  " model has parameters that are not finite numbers; it has no C form."};
-  Body body;
-  if (const auto* mlp = dynamic_cast<const NarxMlp*>(&model)) {
-    body = mlpBody(*mlp);
-  } else if (const auto* elman = dynamic_cast<const ElmanModel*>(&model)) {
-    body = elmanBody(*elman);
-  } else if (const auto* arx = dynamic_cast<const ArxModel*>(&model)) {
-    body = arxBody(*arx);
-  } else if (const auto* anfis = dynamic_cast<const NarxAnfis*>(&model)) {
-    body = anfisBody(*anfis);
-  } else {
-    return Error{"A " + model.type() + " model has no C header form."};
-  }
+  const Body body = std::visit(Overloaded{[](const NarxMlp* m) { return mlpBody(*m); },
+                                          [](const ElmanModel* m) { return elmanBody(*m); },
+                                          [](const ArxModel* m) { return arxBody(*m); },
+                                          [](const NarxAnfis* m) { return anfisBody(*m); }},
+                               model.concrete());
   if (body.scaled) {
     const Normalisation& n = model.normalisation();
     const bool ok = std::all_of(n.inputs.begin(), n.inputs.end(), finite) && !n.outputs.empty() &&

@@ -36,8 +36,7 @@ struct CHeaderOptions {
 /// (first-order TSK with gbell, gauss, triangle or trapezoid MFs and input clipping) and ARX.
 /// The functions reproduce Model::predictOsa (PREFIX_osa), Model::simulate and
 /// ModelStepper (PREFIX_start / PREFIX_init, then PREFIX_step) to rounding. Fails, with a
-/// sentence, for an invalid prefix, a model type the header cannot express, or a parameter that
-/// is not finite.
+/// sentence, for an invalid prefix or a parameter that is not finite.
 Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& options);
 
 /// Writes cHeaderText() to `path` atomically (temporary file, then rename). Fails as

@@ -8,9 +8,12 @@
 #include <QJsonObject>
 #include <QSaveFile>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <variant>
 
 #include "common/numbers.h"
+#include "common/overloaded.h"
 #include "io/fis.h"
 #include "model/arx.h"
 #include "model/elman.h"
@@ -163,6 +166,52 @@ Result<Actuator> readActuatorBlock(const QJsonValue& v, const std::string& name)
   return a;
 }
 
+// "network" of a NARX MLP: its layers, activations and bypass.
+QJsonObject mlpNetworkJson(const NarxMlp& model) {
+  QJsonArray hidden;
+  for (int h : model.mlp().hiddenSizes())
+    hidden.append(h);
+  QJsonObject network{{"hidden", hidden},
+                      {"hidden_activation", "tansig"},
+                      {"output", outputActivationName(model.mlp().outputActivation())}};
+  if (model.mlp().hasBypass()) network.insert("bypass", true);
+  return network;
+}
+
+// "anfis" of an ANFIS: the shape (MF kinds per input, the rules' antecedents) and the input
+// ranges; the numbers are in "parameters": premises input by input, MF by MF, then the
+// consequents rule by rule.
+QJsonObject anfisJson(const NarxAnfis& model) {
+  QJsonArray inputs;
+  for (const auto& mfs : model.anfis().memberships()) {
+    QJsonArray kinds;
+    for (const Membership& m : mfs)
+      kinds.append(QString::fromLatin1(membershipKindName(m.kind)));
+    inputs.append(kinds);
+  }
+  QJsonArray rules;
+  for (const Anfis::Rule& r : model.anfis().rules()) {
+    QJsonArray mf;
+    for (int k : r.mf)
+      mf.append(k);
+    rules.append(mf);
+  }
+  // Input ranges (inputs are clipped to them); null for an unbounded end.
+  QJsonArray ranges;
+  const auto end = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+  for (int j = 0; j < model.anfis().inputCount(); ++j) {
+    QJsonArray pair;
+    pair.append(end(model.anfis().rangeLow()(j)));
+    pair.append(end(model.anfis().rangeHigh()(j)));
+    ranges.append(pair);
+  }
+  return QJsonObject{{"memberships", inputs},
+                     {"rules", rules},
+                     {"ranges", ranges},
+                     {"and", "prod"},
+                     {"defuzz", "wtaver"}};
+}
+
 }  // namespace
 
 QByteArray modelToJson(const Model& model, const TrainingSummary* training, const ModelData* data) {
@@ -176,53 +225,18 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
       {"normalisation", QJsonObject{{"inputs", scalings(model.normalisation().inputs)},
                                     {"outputs", scalings(model.normalisation().outputs)}}},
       {"parameters", toArray(model.parameters())}};
-  if (const auto* mlp = dynamic_cast<const NarxMlp*>(&model)) {
-    QJsonArray hidden;
-    for (int h : mlp->mlp().hiddenSizes())
-      hidden.append(h);
-    QJsonObject network{{"hidden", hidden},
-                        {"hidden_activation", "tansig"},
-                        {"output", outputActivationName(mlp->mlp().outputActivation())}};
-    if (mlp->mlp().hasBypass()) network.insert("bypass", true);
-    root.insert("network", network);
-  } else if (const auto* elman = dynamic_cast<const ElmanModel*>(&model)) {
-    root.insert("network", QJsonObject{{"hidden", elman->network().hiddenCount()},
-                                       {"hidden_activation", "tansig"},
-                                       {"output", "linear"}});
-  } else if (const auto* anfis = dynamic_cast<const NarxAnfis*>(&model)) {
-    // The shape (MF kinds per input, the rules' antecedents); the numbers are in "parameters":
-    // premises input by input, MF by MF, then the consequents rule by rule.
-    QJsonArray inputs;
-    for (const auto& mfs : anfis->anfis().memberships()) {
-      QJsonArray kinds;
-      for (const Membership& m : mfs)
-        kinds.append(QString::fromLatin1(membershipKindName(m.kind)));
-      inputs.append(kinds);
-    }
-    QJsonArray rules;
-    for (const Anfis::Rule& r : anfis->anfis().rules()) {
-      QJsonArray mf;
-      for (int k : r.mf)
-        mf.append(k);
-      rules.append(mf);
-    }
-    // Input ranges (inputs are clipped to them); null for an unbounded end.
-    QJsonArray ranges;
-    const auto end = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
-    for (int j = 0; j < anfis->anfis().inputCount(); ++j) {
-      QJsonArray pair;
-      pair.append(end(anfis->anfis().rangeLow()(j)));
-      pair.append(end(anfis->anfis().rangeHigh()(j)));
-      ranges.append(pair);
-    }
-    root.insert("anfis", QJsonObject{{"memberships", inputs},
-                                     {"rules", rules},
-                                     {"ranges", ranges},
-                                     {"and", "prod"},
-                                     {"defuzz", "wtaver"}});
-  } else {
-    root.insert("network", QJsonObject{{"constant", true}});
-  }
+  // The kind's own block: "network" (the ARX model's says it has none), or "anfis".
+  std::visit(Overloaded{[&](const NarxMlp* m) { root.insert("network", mlpNetworkJson(*m)); },
+                        [&](const ElmanModel* m) {
+                          root.insert("network", QJsonObject{{"hidden", m->network().hiddenCount()},
+                                                             {"hidden_activation", "tansig"},
+                                                             {"output", "linear"}});
+                        },
+                        [&](const ArxModel*) {
+                          root.insert("network", QJsonObject{{"constant", true}});
+                        },
+                        [&](const NarxAnfis* m) { root.insert("anfis", anfisJson(*m)); }},
+             model.concrete());
   if (training) {
     root.insert("training", QJsonObject{{"stop_reason", stopReasonName(training->reason)},
                                         {"message", QString::fromStdString(training->message)},
@@ -249,6 +263,165 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
   }
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
+
+namespace {
+
+// What every kind's reader gets: the fields all model files share, already checked, and the
+// file's "network" and root objects.
+struct ModelParts {
+  NarxStructure structure;
+  Normalisation scaling;
+  Eigen::VectorXd parameters;
+  QJsonObject network;
+  QJsonObject root;
+};
+
+// "type": "narx-mlp"
+Result<std::unique_ptr<Model>> readMlpJson(const ModelReader& r, const ModelParts& p) {
+  MlpOptions options;
+  options.hidden.clear();
+  const QJsonArray hidden = p.network.value("hidden").toArray();
+  for (int i = 0; i < hidden.size(); ++i) {
+    if (!hidden[i].isDouble() || hidden[i].toInt() < 1)
+      return r.fail("network.hidden", "must be an array of neuron counts");
+    options.hidden.push_back(hidden[i].toInt());
+  }
+  const std::optional<OutputActivation> output =
+      parseOutputActivation(p.network.value("output").toString().toStdString());
+  if (!output) return r.fail("network.output", "must be \"linear\" or \"satlin\"");
+  options.output = *output;
+  const QJsonValue bypass = p.network.value("bypass");
+  if (!bypass.isUndefined() && !bypass.isBool())
+    return r.fail("network.bypass", "must be true or false");
+  options.bypass = bypass.toBool(false);
+  if (options.bypass && options.hidden.empty())
+    return r.fail("network.bypass", "needs a hidden layer (without one the network is linear)");
+  if (std::string e = options.validate(); !e.empty()) return r.fail("network", e);
+  Mlp mlp(p.structure.regressorSize(), options);
+  if (mlp.parameterCount() != p.parameters.size()) {
+    return r.fail("parameters", "must have " + std::to_string(mlp.parameterCount()) +
+                                    " values for this network, has " +
+                                    std::to_string(p.parameters.size()));
+  }
+  mlp.setParameters(p.parameters);
+  Result<NarxMlp> m = NarxMlp::fromParts(p.structure, p.scaling, std::move(mlp));
+  if (!m) return Error{r.file + ": " + m.message()};
+  return std::unique_ptr<Model>(std::make_unique<NarxMlp>(std::move(m).value()));
+}
+
+// "type": "elman"
+Result<std::unique_ptr<Model>> readElmanJson(const ModelReader& r, const ModelParts& p) {
+  Result<int> hidden = r.whole(p.network, "hidden", "network.hidden");
+  if (!hidden) return hidden.error();
+  if (*hidden < 1) return r.fail("network.hidden", "must be at least 1");
+  Result<ElmanModel> m = ElmanModel::create(p.structure, *hidden, p.scaling, 0);
+  if (!m) return Error{r.file + ": " + m.message()};
+  if (m->parameterCount() != p.parameters.size()) {
+    return r.fail("parameters", "must have " + std::to_string(m->parameterCount()) +
+                                    " values for this network, has " +
+                                    std::to_string(p.parameters.size()));
+  }
+  m->setParameters(p.parameters);
+  return std::unique_ptr<Model>(std::make_unique<ElmanModel>(std::move(m).value()));
+}
+
+// "type": "arx"
+Result<std::unique_ptr<Model>> readArxJson(const ModelReader& r, const ModelParts& p) {
+  Result<ArxModel> m = ArxModel::fromParts(p.structure, p.scaling, p.parameters);
+  if (!m) return Error{r.file + ": " + m.message()};
+  return std::unique_ptr<Model>(std::make_unique<ArxModel>(std::move(m).value()));
+}
+
+// "type": "anfis"
+Result<std::unique_ptr<Model>> readAnfisJson(const ModelReader& r, const ModelParts& p) {
+  const QJsonObject ao = p.root.value("anfis").toObject();
+  const QJsonArray inputs = ao.value("memberships").toArray();
+  std::vector<std::vector<Membership>> mfs;
+  // The shape from "memberships" and "rules", the numbers from "parameters" (premises in
+  // shape order, then the consequents rule by rule), so fromParts() validates real values.
+  const QJsonArray ruleList = ao.value("rules").toArray();
+  Eigen::Index used = 0;
+  auto take = [&](Eigen::Index count) -> const double* {
+    if (used + count > p.parameters.size()) return nullptr;
+    const double* at = p.parameters.data() + used;
+    used += count;
+    return at;
+  };
+  const auto tooFew = [&] {
+    return r.fail("parameters", "has too few values for this ANFIS (" +
+                                    std::to_string(p.parameters.size()) + ")");
+  };
+  for (int j = 0; j < inputs.size(); ++j) {
+    std::vector<Membership> list;
+    for (const QJsonValue kind : inputs[j].toArray()) {
+      const std::optional<MembershipKind> k = parseMembershipKind(kind.toString().toStdString());
+      if (!k)
+        return r.fail("anfis.memberships",
+                      "must name gbellmf, gaussmf, trimf or trapmf for every function");
+      Membership m{*k, {}};
+      const double* values = take(m.parameterCount());
+      if (!values) return tooFew();
+      std::copy(values, values + m.parameterCount(), m.p.begin());
+      list.push_back(m);
+    }
+    mfs.push_back(std::move(list));
+  }
+  std::vector<Anfis::Rule> rules;
+  for (const QJsonValue rule : ruleList) {
+    Anfis::Rule rr;
+    for (const QJsonValue k : rule.toArray())
+      rr.mf.push_back(k.toInt(-1));
+    const auto width = Eigen::Index(mfs.size()) + 1;
+    const double* c = take(width);
+    if (!c) return tooFew();
+    rr.consequent = Eigen::Map<const Eigen::VectorXd>(c, width);
+    rules.push_back(std::move(rr));
+  }
+  if (used != p.parameters.size())
+    return r.fail("parameters", "must have " + std::to_string(used) +
+                                    " values for this ANFIS, has " +
+                                    std::to_string(p.parameters.size()));
+  Result<Anfis> shape = Anfis::fromParts(std::move(mfs), std::move(rules));
+  if (!shape) return r.fail("anfis", shape.message());
+  const QJsonArray ranges = ao.value("ranges").toArray();
+  if (ranges.size() != shape->inputCount())
+    return r.fail("anfis.ranges", "must give [lo, hi] for every input");
+  Eigen::VectorXd lo(shape->inputCount()), hi(shape->inputCount());
+  for (int j = 0; j < shape->inputCount(); ++j) {
+    const QJsonArray pair = ranges[j].toArray();
+    if (pair.size() != 2) return r.fail("anfis.ranges", "must give [lo, hi] for every input");
+    lo(j) = pair[0].isDouble() ? pair[0].toDouble() : -std::numeric_limits<double>::infinity();
+    hi(j) = pair[1].isDouble() ? pair[1].toDouble() : std::numeric_limits<double>::infinity();
+  }
+  if (Status st = shape->setRanges(lo, hi); !st) return r.fail("anfis.ranges", st.message());
+  Result<NarxAnfis> m = NarxAnfis::create(p.structure, std::move(shape).value());
+  if (!m) return Error{r.file + ": " + m.message()};
+  return std::unique_ptr<Model>(std::make_unique<NarxAnfis>(std::move(m).value()));
+}
+
+// The reader of every model kind, by its "type" (Model::type()).
+struct ModelKindJson {
+  const char* type;
+  Result<std::unique_ptr<Model>> (*read)(const ModelReader&, const ModelParts&);
+};
+constexpr ModelKindJson kModelKindsJson[] = {{"narx-mlp", readMlpJson},
+                                             {"elman", readElmanJson},
+                                             {"arx", readArxJson},
+                                             {"anfis", readAnfisJson}};
+static_assert(std::size(kModelKindsJson) == std::variant_size_v<ConcreteModel>,
+              "every model kind (ConcreteModel) needs its reader here");
+
+// The "type" values read: "\"narx-mlp\", \"elman\", \"arx\" or \"anfis\"".
+std::string modelTypeChoices() {
+  std::string list;
+  for (std::size_t i = 0; i < std::size(kModelKindsJson); ++i) {
+    if (i > 0) list += i + 1 == std::size(kModelKindsJson) ? " or " : ", ";
+    list += std::string("\"") + kModelKindsJson[i].type + "\"";
+  }
+  return list;
+}
+
+}  // namespace
 
 Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName) {
   const ModelReader r{fileName};
@@ -284,124 +457,11 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
   scaling.outputs = std::move(out).value();
   Result<Eigen::VectorXd> parameters = r.vector(root.value("parameters"), "parameters");
   if (!parameters) return parameters.error();
-  const QJsonObject network = root.value("network").toObject();
-
-  std::unique_ptr<Model> model;
-  if (type == QLatin1String("narx-mlp")) {
-    MlpOptions options;
-    options.hidden.clear();
-    const QJsonArray hidden = network.value("hidden").toArray();
-    for (int i = 0; i < hidden.size(); ++i) {
-      if (!hidden[i].isDouble() || hidden[i].toInt() < 1)
-        return r.fail("network.hidden", "must be an array of neuron counts");
-      options.hidden.push_back(hidden[i].toInt());
-    }
-    const std::optional<OutputActivation> output =
-        parseOutputActivation(network.value("output").toString().toStdString());
-    if (!output) return r.fail("network.output", "must be \"linear\" or \"satlin\"");
-    options.output = *output;
-    const QJsonValue bypass = network.value("bypass");
-    if (!bypass.isUndefined() && !bypass.isBool())
-      return r.fail("network.bypass", "must be true or false");
-    options.bypass = bypass.toBool(false);
-    if (options.bypass && options.hidden.empty())
-      return r.fail("network.bypass", "needs a hidden layer (without one the network is linear)");
-    if (std::string e = options.validate(); !e.empty()) return r.fail("network", e);
-    Mlp mlp(st.regressorSize(), options);
-    if (mlp.parameterCount() != parameters->size()) {
-      return r.fail("parameters", "must have " + std::to_string(mlp.parameterCount()) +
-                                      " values for this network, has " +
-                                      std::to_string(parameters->size()));
-    }
-    mlp.setParameters(*parameters);
-    Result<NarxMlp> m = NarxMlp::fromParts(st, scaling, std::move(mlp));
-    if (!m) return Error{fileName + ": " + m.message()};
-    model = std::make_unique<NarxMlp>(std::move(m).value());
-  } else if (type == QLatin1String("elman")) {
-    Result<int> hidden = r.whole(network, "hidden", "network.hidden");
-    if (!hidden) return hidden.error();
-    if (*hidden < 1) return r.fail("network.hidden", "must be at least 1");
-    Result<ElmanModel> m = ElmanModel::create(st, *hidden, scaling, 0);
-    if (!m) return Error{fileName + ": " + m.message()};
-    if (m->parameterCount() != parameters->size()) {
-      return r.fail("parameters", "must have " + std::to_string(m->parameterCount()) +
-                                      " values for this network, has " +
-                                      std::to_string(parameters->size()));
-    }
-    m->setParameters(*parameters);
-    model = std::make_unique<ElmanModel>(std::move(m).value());
-  } else if (type == QLatin1String("arx")) {
-    Result<ArxModel> m = ArxModel::fromParts(st, scaling, *parameters);
-    if (!m) return Error{fileName + ": " + m.message()};
-    model = std::make_unique<ArxModel>(std::move(m).value());
-  } else if (type == QLatin1String("anfis")) {
-    const QJsonObject ao = root.value("anfis").toObject();
-    const QJsonArray inputs = ao.value("memberships").toArray();
-    std::vector<std::vector<Membership>> mfs;
-    // The shape from "memberships" and "rules", the numbers from "parameters" (premises in
-    // shape order, then the consequents rule by rule), so fromParts() validates real values.
-    const QJsonArray ruleList = ao.value("rules").toArray();
-    Eigen::Index used = 0;
-    auto take = [&](Eigen::Index count) -> const double* {
-      if (used + count > parameters->size()) return nullptr;
-      const double* p = parameters->data() + used;
-      used += count;
-      return p;
-    };
-    const auto tooFew = [&] {
-      return r.fail("parameters", "has too few values for this ANFIS (" +
-                                      std::to_string(parameters->size()) + ")");
-    };
-    for (int j = 0; j < inputs.size(); ++j) {
-      std::vector<Membership> list;
-      for (const QJsonValue kind : inputs[j].toArray()) {
-        const std::optional<MembershipKind> k = parseMembershipKind(kind.toString().toStdString());
-        if (!k)
-          return r.fail("anfis.memberships",
-                        "must name gbellmf, gaussmf, trimf or trapmf for every function");
-        Membership m{*k, {}};
-        const double* p = take(m.parameterCount());
-        if (!p) return tooFew();
-        std::copy(p, p + m.parameterCount(), m.p.begin());
-        list.push_back(m);
-      }
-      mfs.push_back(std::move(list));
-    }
-    std::vector<Anfis::Rule> rules;
-    for (const QJsonValue rule : ruleList) {
-      Anfis::Rule rr;
-      for (const QJsonValue k : rule.toArray())
-        rr.mf.push_back(k.toInt(-1));
-      const auto width = Eigen::Index(mfs.size()) + 1;
-      const double* c = take(width);
-      if (!c) return tooFew();
-      rr.consequent = Eigen::Map<const Eigen::VectorXd>(c, width);
-      rules.push_back(std::move(rr));
-    }
-    if (used != parameters->size())
-      return r.fail("parameters", "must have " + std::to_string(used) +
-                                      " values for this ANFIS, has " +
-                                      std::to_string(parameters->size()));
-    Result<Anfis> shape = Anfis::fromParts(std::move(mfs), std::move(rules));
-    if (!shape) return r.fail("anfis", shape.message());
-    const QJsonArray ranges = ao.value("ranges").toArray();
-    if (ranges.size() != shape->inputCount())
-      return r.fail("anfis.ranges", "must give [lo, hi] for every input");
-    Eigen::VectorXd lo(shape->inputCount()), hi(shape->inputCount());
-    for (int j = 0; j < shape->inputCount(); ++j) {
-      const QJsonArray pair = ranges[j].toArray();
-      if (pair.size() != 2) return r.fail("anfis.ranges", "must give [lo, hi] for every input");
-      lo(j) = pair[0].isDouble() ? pair[0].toDouble() : -std::numeric_limits<double>::infinity();
-      hi(j) = pair[1].isDouble() ? pair[1].toDouble() : std::numeric_limits<double>::infinity();
-    }
-    if (Status st = shape->setRanges(lo, hi); !st) return r.fail("anfis.ranges", st.message());
-    Result<NarxAnfis> m = NarxAnfis::create(st, std::move(shape).value());
-    if (!m) return Error{fileName + ": " + m.message()};
-    model = std::make_unique<NarxAnfis>(std::move(m).value());
-  } else {
-    return r.fail("type", "must be \"narx-mlp\", \"elman\", \"arx\" or \"anfis\"");
-  }
-  return model;
+  const ModelParts parts{st, std::move(scaling), std::move(parameters).value(),
+                         root.value("network").toObject(), root};
+  for (const ModelKindJson& kind : kModelKindsJson)
+    if (type == QLatin1String(kind.type)) return kind.read(r, parts);
+  return r.fail("type", "must be " + modelTypeChoices());
 }
 
 Result<std::unique_ptr<Model>> readModelJson(const QString& path) {

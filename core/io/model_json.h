@@ -16,7 +16,7 @@
 namespace airmotor {
 
 // Model files (DESIGN.md section 5; docs/formats.md):
-//   {"format": "airmotor-model", "version": 1, "type": "narx-mlp" | "elman" | "arx",
+//   {"format": "airmotor-model", "version": 1, "type": "narx-mlp" | "elman" | "arx" | "anfis",
 //    "structure": {"ny", "nu", "nk", "inputs"}, "network": {...type-specific...},
 //    "normalisation": {"inputs": [{"x_min", "x_max", "y_min", "y_max"}], "outputs": [...]},
 //    "parameters": [...], "training": {"stop_reason", "epochs", "seconds", ...}}

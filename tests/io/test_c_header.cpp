@@ -104,25 +104,6 @@ std::unique_ptr<Model> mixedAnfis() {
   return std::make_unique<NarxAnfis>(NarxAnfis::create(s, std::move(anfis).value()).value());
 }
 
-// A model kind the generator does not know.
-class UnknownModel : public Model {
- public:
-  std::string type() const override { return "unknown"; }
-  const NarxStructure& structure() const override { return structure_; }
-  const Normalisation& normalisation() const override { return normalisation_; }
-  Eigen::VectorXd predictOsa(const TimeSeries& data) const override { return data.y(0); }
-  Eigen::VectorXd simulate(const TimeSeries& data) const override { return data.y(0); }
-  Eigen::VectorXd parameters() const override { return Eigen::VectorXd::Zero(1); }
-  void setParameters(const Eigen::VectorXd&) override {}
-  Eigen::Index parameterCount() const override { return 1; }
-  std::unique_ptr<Model> clone() const override { return std::make_unique<UnknownModel>(); }
-  std::unique_ptr<ModelStepper> stepper() const override { return nullptr; }
-
- private:
-  NarxStructure structure_;
-  Normalisation normalisation_;
-};
-
 struct Case {
   std::function<std::unique_ptr<Model>(const TimeSeries&)> make;
   int inputs = 1;
@@ -504,10 +485,8 @@ class TestCHeader : public QObject {
     Result<std::string> text = cHeaderText(*model, o);
     QVERIFY(!text.ok());
     QVERIFY(text.message().find("not finite") != std::string::npos);
-    // A kind it cannot express is refused, not written wrongly.
-    Result<std::string> unknown = cHeaderText(UnknownModel(), o);
-    QVERIFY(!unknown.ok());
-    QVERIFY(unknown.message().find("unknown model has no C header form") != std::string::npos);
+    // (A model kind without a C form cannot be made: cHeaderText visits Model::concrete(), and
+    // a kind it lacks does not compile.)
     // A write failure names the file.
     model->setParameters(Eigen::VectorXd::Zero(p.size()));
     const Status st = writeCHeader(dir_.filePath("no/such/dir/m.h"), *model, o);

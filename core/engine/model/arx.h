@@ -21,7 +21,7 @@ namespace airmotor {
 /// covariance()): the regressor order of fillNarxRegressor() followed by the constant,
 ///   [a_1 .. a_ny, b_11 .. b_1nu, b_21 .. b_2nu, ..., b_m1 .. b_mnu, c],
 /// regressorSize() + 1 values.
-class ArxModel : public Model {
+class ArxModel final : public Model {
  public:
   /// Fits the normalisation on `estimation` (which must have structure.inputs input channels
   /// and at least one output; the model uses output 0), then the coefficients by least squares
@@ -37,6 +37,8 @@ class ArxModel : public Model {
                                     Eigen::VectorXd coefficients);
 
   std::string type() const override { return "arx"; }
+  ConcreteModel concrete() const override { return this; }
+  MutableConcreteModel concrete() override { return this; }
   const NarxStructure& structure() const override { return structure_; }
   const Normalisation& normalisation() const override { return normalisation_; }
 

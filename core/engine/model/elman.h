@@ -91,7 +91,7 @@ class ElmanNetwork {
 /// In predictOsa the y lags are the measured outputs; in simulate the model's own (with ny = 0
 /// both are the same). Data passed to predictOsa / simulate must pass checkNarxData (model/narx.h;
 /// programmer error otherwise); output channel 0 is modelled.
-class ElmanModel : public Model {
+class ElmanModel final : public Model {
  public:
   /// A model with seeded random parameters (ElmanNetwork::initialise on Random(seed)). Fails,
   /// with a message, when the structure is invalid, hidden < 1, or the normalisation does not
@@ -100,6 +100,8 @@ class ElmanModel : public Model {
                                    const Normalisation& normalisation, std::uint64_t seed);
 
   std::string type() const override { return "elman"; }
+  ConcreteModel concrete() const override { return this; }
+  MutableConcreteModel concrete() override { return this; }
   const NarxStructure& structure() const override { return structure_; }
   const Normalisation& normalisation() const override { return normalisation_; }
   const ElmanNetwork& network() const { return network_; }

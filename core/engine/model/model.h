@@ -4,12 +4,27 @@
 #include <complex>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "signal/normalisation.h"
 #include "signal/time_series.h"
 
 namespace airmotor {
+
+class NarxMlp;
+class ElmanModel;
+class ArxModel;
+class NarxAnfis;
+
+/// Every kind of model, as a pointer (never null) to the model: what Model::concrete() returns,
+/// for std::visit with an Overloaded set of one function per kind (common/overloaded.h). A new
+/// kind is one more alternative here, and then every visit without a function for it fails to
+/// compile (docs/developer.md, "Adding a model kind").
+using ConcreteModel =
+    std::variant<const NarxMlp*, const ElmanModel*, const ArxModel*, const NarxAnfis*>;
+/// ConcreteModel for a model that the visit may change (training).
+using MutableConcreteModel = std::variant<NarxMlp*, ElmanModel*, ArxModel*, NarxAnfis*>;
 
 /// The lags of a NARX model: y(k) = f(y(k-1..k-ny), u_j(k-nk..k-nk-nu+1) for every input j).
 /// ny = 0, nu = 1, nk = 0 is a static map y(k) = f(u_1(k)..u_m(k)).
@@ -70,8 +85,12 @@ class Model {
  public:
   virtual ~Model() = default;
 
-  /// "narx-mlp", "elman" or "arx" (the `type` of the model JSON).
+  /// "narx-mlp", "elman", "arx" or "anfis" (the `type` of the model JSON).
   virtual std::string type() const = 0;
+  /// This model as its kind, for std::visit instead of a chain of dynamic_casts. Every kind is a
+  /// final class returning `this`.
+  virtual ConcreteModel concrete() const = 0;
+  virtual MutableConcreteModel concrete() = 0;
   virtual const NarxStructure& structure() const = 0;
   virtual const Normalisation& normalisation() const = 0;
 

@@ -16,13 +16,15 @@ namespace airmotor {
 /// y(k) = anfis(regressor of k) with the regressor of fillNarxRegressor() in engineering units.
 /// normalisation() is the identity (one scaling per input and the output), kept for the Model
 /// contract. parameters(): the premises, then the consequents (Anfis's orders).
-class NarxAnfis : public Model {
+class NarxAnfis final : public Model {
  public:
   /// Fails when the structure is invalid or the ANFIS does not have structure.regressorSize()
   /// inputs or is invalid.
   static Result<NarxAnfis> create(const NarxStructure& structure, Anfis anfis);
 
   std::string type() const override { return "anfis"; }
+  ConcreteModel concrete() const override { return this; }
+  MutableConcreteModel concrete() override { return this; }
   const NarxStructure& structure() const override { return structure_; }
   const Normalisation& normalisation() const override { return identity_; }
   const Anfis& anfis() const { return anfis_; }

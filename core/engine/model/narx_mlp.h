@@ -18,7 +18,7 @@ namespace airmotor {
 /// y(k) = unscale(mlp(scaled regressor of k)): the network works in the normalised units of
 /// `normalisation()` (inputs and output 0 mapped to [-1, 1] on the estimation data); every
 /// public call takes and returns engineering units. parameters() are the network's (Mlp layout).
-class NarxMlp : public Model {
+class NarxMlp final : public Model {
  public:
   /// A network of structure.regressorSize() inputs, initialised from `seed` (Mlp::create).
   /// `normalisation` is fitted by the caller on the estimation data. Fails when the structure
@@ -32,6 +32,8 @@ class NarxMlp : public Model {
                                    const Normalisation& normalisation, Mlp mlp);
 
   std::string type() const override { return "narx-mlp"; }
+  ConcreteModel concrete() const override { return this; }
+  MutableConcreteModel concrete() override { return this; }
   const NarxStructure& structure() const override { return structure_; }
   const Normalisation& normalisation() const override { return normalisation_; }
   const Mlp& mlp() const { return mlp_; }

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
+#include <variant>
 
 #include "common/numbers.h"
+#include "common/overloaded.h"
 #include "model/narx_anfis.h"
 
 namespace airmotor {
@@ -35,16 +37,25 @@ Range anfisRange(const Anfis& anfis, int first, int count) {
   return r;
 }
 
+// The input ranges a model keeps of its own training data (an ANFIS clips its regressors to
+// them); null for a model whose normalisation was fitted on that data and holds its ranges.
+const Anfis* ownRanges(const Model& model) {
+  return std::visit(Overloaded{[](const NarxMlp*) -> const Anfis* { return nullptr; },
+                               [](const ElmanModel*) -> const Anfis* { return nullptr; },
+                               [](const ArxModel*) -> const Anfis* { return nullptr; },
+                               [](const NarxAnfis* m) { return &m->anfis(); }},
+                    model.concrete());
+}
+
 Range trainingInputRange(const Model& model) {
-  if (const auto* anfis = dynamic_cast<const NarxAnfis*>(&model))
-    return anfisRange(anfis->anfis(), model.structure().ny, model.structure().nu);
+  if (const Anfis* anfis = ownRanges(model))
+    return anfisRange(*anfis, model.structure().ny, model.structure().nu);
   const MinMaxScaling& s = model.normalisation().inputs[0];
   return {s.xMin, s.xMax};
 }
 
 Range trainingOutputRange(const Model& model) {
-  if (const auto* anfis = dynamic_cast<const NarxAnfis*>(&model))
-    return anfisRange(anfis->anfis(), 0, model.structure().ny);
+  if (const Anfis* anfis = ownRanges(model)) return anfisRange(*anfis, 0, model.structure().ny);
   const MinMaxScaling& s = model.normalisation().outputs[0];
   return {s.xMin, s.xMax};
 }

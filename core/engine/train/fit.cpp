@@ -1,12 +1,15 @@
 #include "train/fit.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <variant>
 
+#include "common/overloaded.h"
 #include "model/arx.h"
 #include "model/elman.h"
 #include "model/narx.h"
@@ -169,26 +172,27 @@ struct Start {
   std::string error;
 };
 
+// The least-squares problem of one of `data`'s training passes: the model's one-step-ahead
+// error, on which it is trained in place. Null, with `error` set, when it fails or when the kind is
+// not trained iteratively (ARX and ANFIS are fitted by fitModel itself).
 std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries& data,
                                                  std::string& error) {
-  if (auto* mlp = dynamic_cast<NarxMlp*>(&model)) {
-    Result<NarxMlpProblem> p = NarxMlpProblem::create(*mlp, data);
-    if (!p) {
-      error = p.message();
+  const auto made = [&error]<class P>(Result<P> problem) -> std::unique_ptr<LeastSquaresProblem> {
+    if (!problem) {
+      error = problem.message();
       return nullptr;
     }
-    return std::make_unique<NarxMlpProblem>(std::move(p).value());
-  }
-  if (auto* elman = dynamic_cast<ElmanModel*>(&model)) {
-    Result<ElmanProblem> p = ElmanProblem::create(*elman, data);
-    if (!p) {
-      error = p.message();
-      return nullptr;
-    }
-    return std::make_unique<ElmanProblem>(std::move(p).value());
-  }
-  error = "the model type cannot be trained iteratively";
-  return nullptr;
+    return std::make_unique<P>(std::move(problem).value());
+  };
+  const auto notIterative = [&error]() -> std::unique_ptr<LeastSquaresProblem> {
+    error = "the model type cannot be trained iteratively";
+    return nullptr;
+  };
+  return std::visit(Overloaded{[&](NarxMlp* m) { return made(NarxMlpProblem::create(*m, data)); },
+                               [&](ElmanModel* m) { return made(ElmanProblem::create(*m, data)); },
+                               [&](ArxModel*) { return notIterative(); },
+                               [&](NarxAnfis*) { return notIterative(); }},
+                    model.concrete());
 }
 
 // The linear bypass's start: the ARX least-squares fit of the same regressors (on the same
@@ -244,31 +248,44 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
                const Normalisation& scaling, std::uint64_t seed, const ProgressCallback& progress,
                std::stop_token stop) {
   Start start;
-  if (o.model == ModelKind::Mlp) {
-    MlpOptions mlp;
-    mlp.hidden = o.hidden;
-    mlp.output = o.saturatedOutput ? OutputActivation::SatLin : OutputActivation::Linear;
-    mlp.init = o.init;
-    mlp.bypass = o.linear;
-    Result<NarxMlp> m = NarxMlp::create(o.structure, mlp, scaling, seed);
-    if (!m) {
-      start.error = m.message();
-      return start;
-    }
-    if (o.linear) {
-      if (Status st = startFromArx(*m, estimation); !st) {
-        start.error = st.message();
+  NarxMlp* mlp = nullptr;  // start.model when it is a NARX MLP (free-run checks and epochs)
+  switch (o.model) {
+    case ModelKind::Mlp: {
+      MlpOptions network;
+      network.hidden = o.hidden;
+      network.output = o.saturatedOutput ? OutputActivation::SatLin : OutputActivation::Linear;
+      network.init = o.init;
+      network.bypass = o.linear;
+      Result<NarxMlp> m = NarxMlp::create(o.structure, network, scaling, seed);
+      if (!m) {
+        start.error = m.message();
         return start;
       }
+      if (o.linear) {
+        if (Status st = startFromArx(*m, estimation); !st) {
+          start.error = st.message();
+          return start;
+        }
+      }
+      auto owned = std::make_unique<NarxMlp>(std::move(m).value());
+      mlp = owned.get();
+      start.model = std::move(owned);
+      break;
     }
-    start.model = std::make_unique<NarxMlp>(std::move(m).value());
-  } else {
-    Result<ElmanModel> m = ElmanModel::create(o.structure, o.hidden.front(), scaling, seed);
-    if (!m) {
-      start.error = m.message();
+    case ModelKind::Elman: {
+      Result<ElmanModel> m = ElmanModel::create(o.structure, o.hidden.front(), scaling, seed);
+      if (!m) {
+        start.error = m.message();
+        return start;
+      }
+      start.model = std::make_unique<ElmanModel>(std::move(m).value());
+      break;
+    }
+    case ModelKind::Arx:  // fitted by fitModel in one go, without starts
+    case ModelKind::Anfis:
+      assert(false && "runStart is for the iteratively trained kinds");
+      start.error = "the model type cannot be trained iteratively";
       return start;
-    }
-    start.model = std::make_unique<ElmanModel>(std::move(m).value());
   }
   // Segments: consecutive parts of the estimation record, each trained for `epochs` epochs in
   // turn, the weights carried from one to the next (the study: 10 segments x 30 epochs).
@@ -277,7 +294,6 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
   if (validation) {
     // A NARX MLP with output lags is checked on its free run of the validation data (what it is
     // for: an epoch whose one-step error improves while its free run drifts is not kept).
-    auto* mlp = dynamic_cast<NarxMlp*>(start.model.get());
     if (mlp && o.freeRunChecks && o.structure.ny > 0) {
       Result<NarxMlpFreeRunProblem> p = NarxMlpFreeRunProblem::create(*mlp, *validation);
       if (!p) {
@@ -325,16 +341,17 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
   const bool freeRun = o.freeRunEpochs > 0 && start.summary.reason != StopReason::Cancelled &&
                        !trainingFailed(start.summary.reason);
   if (freeRun) {
-    // The final epochs on the free-run error, from the one-step-ahead weights.
-    auto& mlp = dynamic_cast<NarxMlp&>(*start.model);
-    Result<NarxMlpFreeRunProblem> problem = NarxMlpFreeRunProblem::create(mlp, estimation);
+    // The final epochs on the free-run error, from the one-step-ahead weights (an MLP's alone:
+    // FitOptions::validate).
+    assert(mlp);
+    Result<NarxMlpFreeRunProblem> problem = NarxMlpFreeRunProblem::create(*mlp, estimation);
     if (!problem) {
       start.error = "Free-run training: " + problem.message();
       return start;
     }
     std::optional<NarxMlpFreeRunProblem> check;
     if (validation) {
-      Result<NarxMlpFreeRunProblem> v = NarxMlpFreeRunProblem::create(mlp, *validation);
+      Result<NarxMlpFreeRunProblem> v = NarxMlpFreeRunProblem::create(*mlp, *validation);
       if (!v) {
         start.error = "Free-run training, validation data: " + v.message();
         return start;
@@ -352,7 +369,7 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     }
     TrainingSummary phase =
         trainProblem(*problem, check ? &*check : nullptr, o, o.freeRunEpochs, 1, shifted, stop);
-    mlp.setParameters(problem->parameters());
+    mlp->setParameters(problem->parameters());
     phase.message = "Free-run phase: " + phase.message;
     appendTraining(start.summary, std::move(phase));
   }

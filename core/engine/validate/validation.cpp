@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
+#include <variant>
 
+#include "common/overloaded.h"
 #include "model/arx.h"
 #include "model/narx.h"
 
@@ -173,7 +176,12 @@ Result<ModelValidation> validateModel(const Model& model, const TimeSeries& esti
   if (!t) return Error{"Test part: " + t.message()};
   v.estimation = std::move(e).value();
   v.test = std::move(t).value();
-  if (const auto* arx = dynamic_cast<const ArxModel*>(&model)) v.poles = poleVerdict(*arx);
+  // Poles for a model whose dynamics are an output polynomial A(q): ARX's alone.
+  v.poles = std::visit(Overloaded{[](const NarxMlp*) { return std::optional<PoleVerdict>(); },
+                                  [](const ElmanModel*) { return std::optional<PoleVerdict>(); },
+                                  [](const ArxModel* m) { return std::optional(poleVerdict(*m)); },
+                                  [](const NarxAnfis*) { return std::optional<PoleVerdict>(); }},
+                       model.concrete());
   return v;
 }
 
