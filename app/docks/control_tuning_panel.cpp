@@ -4,7 +4,6 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 #include <utility>
 
@@ -50,14 +49,10 @@ ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
       suggestGains(TuningMethod(method_->currentData().toInt()));
   });
   connect(apply_, &QPushButton::clicked, this, &ControlTuningPanel::applySuggestion);
-  connect(&tuning_, &QFutureWatcher<Outcome>::finished, this,
-          &ControlTuningPanel::finishSuggestion);
+  connect(&tuning_, &Job::finished, this, &ControlTuningPanel::finishSuggestion);
 }
 
-ControlTuningPanel::~ControlTuningPanel() {
-  tuningStop_.request_stop();
-  tuning_.waitForFinished();
-}
+ControlTuningPanel::~ControlTuningPanel() = default;  // tuning_ stops a tuning and waits for it
 
 bool ControlTuningPanel::suggestGains(TuningMethod method) {
   const auto fail = [this](const QString& message) {
@@ -77,13 +72,15 @@ bool ControlTuningPanel::suggestGains(TuningMethod method) {
   request.antiWindup = setup.antiWindup;
   request.tt = setup.tt;
   request.seed = setup.seed;
-  tuningStop_ = std::stop_source();
   inputUnit_ = unitText(setup.input);
   outputUnit_ = unitText(setup.output);
   const auto makePlant = [open = setup.open, seed = request.seed] { return open(seed); };
-  tuning_.setFuture(QtConcurrent::run([makePlant, request, stop = tuningStop_.get_token()] {
-    return Outcome{suggestPiGains(makePlant, request, stop)};
-  }));
+  outcome_.reset();
+  tuning_.start([this, makePlant, request](std::stop_token stop) {
+    auto outcome = std::make_shared<Result<TuningResult>>(suggestPiGains(makePlant, request, stop));
+    tuning_.post([this, outcome] { outcome_ = outcome; });
+    return Status{};
+  });
   suggest_->setText(tr("Cancel"));
   suggest_->setToolTip(tr("Stop the tuning"));
   apply_->setEnabled(false);
@@ -94,13 +91,14 @@ bool ControlTuningPanel::suggestGains(TuningMethod method) {
 }
 
 void ControlTuningPanel::cancelSuggestion() {
-  tuningStop_.request_stop();
+  tuning_.requestStop();
 }
 
 void ControlTuningPanel::finishSuggestion() {
   suggest_->setText(tr("Suggest gains"));
   suggest_->setToolTip(tr("Suggest Kp and Ki for this plant, setpoint and limit"));
-  const Result<TuningResult> outcome = tuning_.result().result;
+  const Result<TuningResult> outcome =
+      outcome_ ? *outcome_ : Result<TuningResult>(Error{"the tuning returned nothing"});
   if (!outcome) {
     suggestion_.reset();
     apply_->setEnabled(false);

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <QFutureWatcher>
 #include <QGroupBox>
 #include <QString>
 #include <cstdint>
@@ -12,6 +11,7 @@
 #include "common/result.h"
 #include "control/closed_loop.h"
 #include "control/tuning.h"
+#include "jobs/job.h"
 #include "plant/plant.h"
 
 class QComboBox;
@@ -72,10 +72,6 @@ class ControlTuningPanel : public QGroupBox {
   void refused(const QString& reason);
 
  private:
-  struct Outcome {
-    Result<TuningResult> result = Error{""};
-  };
-
   void finishSuggestion();
 
   SetupSource source_;
@@ -84,10 +80,10 @@ class ControlTuningPanel : public QGroupBox {
   QLabel* suggestionText_;
   QPushButton* apply_;
 
-  QFutureWatcher<Outcome> tuning_;
-  std::stop_source tuningStop_;
   std::optional<TuningResult> suggestion_;
-  QString inputUnit_, outputUnit_;  // of the plant being tuned, kept from the start
+  QString inputUnit_, outputUnit_;                 // of the plant being tuned, kept from the start
+  std::shared_ptr<Result<TuningResult>> outcome_;  ///< posted by the tuning's job
+  Job tuning_;  // last: destroyed (stopped and waited for) before what its delivery uses
 };
 
 }  // namespace airmotor

@@ -12,7 +12,6 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -81,17 +80,14 @@ ValidationDock::ValidationDock(QWidget* parent)
   connect(results_, &ValidationResults::tableCopied, this, [this](int rows) {
     status_->setText(tr("Copied the table (%n row(s)).", nullptr, rows));
   });
-  connect(&watcher_, &QFutureWatcher<std::vector<Outcome>>::finished, this,
-          &ValidationDock::finish);
+  connect(&job_, &Job::finished, this, &ValidationDock::finish);
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row >= 0 && row < int(models_.size()))
       staticMap()->selectModel(models_[std::size_t(row)].name);
   });
 }
 
-ValidationDock::~ValidationDock() {
-  watcher_.waitForFinished();
-}
+ValidationDock::~ValidationDock() = default;  // job_ waits for a validation
 
 void ValidationDock::setData(const TimeSeries& data, const QString& name) {
   data_ = data;
@@ -163,7 +159,7 @@ int ValidationDock::modelCount() const {
 }
 
 bool ValidationDock::isRunning() const {
-  return watcher_.isRunning();
+  return job_.isRunning();
 }
 
 QString ValidationDock::statusText() const {
@@ -212,19 +208,22 @@ bool ValidationDock::validate() {
   options.correlation.maxLag = lags_->value();
   run_->setEnabled(false);
   status_->setText(tr("Validating %n model(s)...", nullptr, int(chosen.size())));
-  watcher_.setFuture(QtConcurrent::run([chosen, split = split_, options] {
-    std::vector<Outcome> outcomes;
+  outcomes_.clear();
+  job_.start([this, chosen, split = split_, options](std::stop_token) {
+    auto outcomes = std::make_shared<std::vector<Outcome>>();
     for (const Entry& e : chosen)
-      outcomes.push_back(
+      outcomes->push_back(
           {e.name, e.model, validateModel(*e.model, split.estimation, split.test, options)});
-    return outcomes;
-  }));
+    job_.post([this, outcomes] { outcomes_ = std::move(*outcomes); });
+    return Status{};
+  });
   return true;
 }
 
 void ValidationDock::finish() {
   run_->setEnabled(true);
-  std::vector<Outcome> outcomes = watcher_.result();
+  std::vector<Outcome> outcomes = std::move(outcomes_);
+  outcomes_.clear();
   validatedSplit_ = runSplit_;
   validatedLags_ = runLags_;
   QStringList problems;

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <QFutureWatcher>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "docks/validation_results.h"
+#include "jobs/job.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
 
@@ -127,7 +127,6 @@ class ValidationDock : public QWidget {
   double validatedSplit_ = 0.0, runSplit_ = 0.0;  // of the results shown; of the running one
   int validatedLags_ = 0, runLags_ = 0;
   DataSplit split_;
-  QFutureWatcher<std::vector<Outcome>> watcher_;
 
   QLabel* dataLabel_;
   QDoubleSpinBox* splitBox_;
@@ -138,7 +137,9 @@ class ValidationDock : public QWidget {
   QLabel* status_;
   QLabel* warning_;  // red, hidden when warnings_ is empty
   QStringList warnings_;
-  ValidationResults* results_;  // the last validation's outcomes; takeResults() moves it away
+  ValidationResults* results_;     // the last validation's outcomes; takeResults() moves it away
+  std::vector<Outcome> outcomes_;  ///< the running validation's, posted by its job
+  Job job_;                        // last: destroyed (waited for) before what its delivery uses
 };
 
 }  // namespace airmotor
