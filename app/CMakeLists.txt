@@ -80,7 +80,7 @@ endif()
 
 # The virtual rig: the simulator served in real time as a Modbus TCP server (DESIGN.md section 7).
 add_executable(airmotor-rig rig/main.cpp rig/rig_server.h rig/rig_server.cpp rig/firmata_rig.h
-               rig/firmata_rig.cpp)
+               rig/firmata_rig.cpp rig/firmata_host_decoder.h rig/firmata_host_decoder.cpp)
 target_include_directories(airmotor-rig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airmotor-rig PRIVATE airmotor_io Qt6::SerialBus Qt6::Network airmotor_warnings)
 
