@@ -7,7 +7,6 @@
 #include <QProgressBar>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -172,11 +171,7 @@ ValidationStaticMap::ValidationStaticMap(QWidget* parent)
   refresh();
 }
 
-ValidationStaticMap::~ValidationStaticMap() {
-  stop_.request_stop();
-  for (QFuture<void>& task : tasks_)
-    task.waitForFinished();
-}
+ValidationStaticMap::~ValidationStaticMap() = default;  // job_ stops a sweep and waits for it
 
 void ValidationStaticMap::setData(const TimeSeries& data) {
   data_ = data.slice(0, 0);  // the sweeps need its sample time, units and metadata only
@@ -273,40 +268,36 @@ void ValidationStaticMap::refresh() {
 }
 
 void ValidationStaticMap::start(const NamedModel& target) {
-  stop_ = std::stop_source();
+  // A cancelled sweep stops at its next sample; its result, delivered now, is dropped (its run
+  // number is old).
+  job_.stopAndWait();
   running_ = true;
   runningKey_ = {target.model, dataGeneration_};
   const int run = ++run_;
-  std::erase_if(tasks_, [](const QFuture<void>& t) { return t.isFinished(); });
   shown_.reset();
   draw();
   progress_->setValue(0);
   progress_->show();
   status_->setText(
       tr("Sweeping %1 over %n level(s) up and down...", nullptr, options_.levels).arg(target.name));
-  // Results come back as queued calls, dropped when a newer sweep started meanwhile; the
-  // destructor waits for every task, so `this` outlives the calls they make.
-  tasks_.push_back(QtConcurrent::run([this, run, model = target.model, data = data_,
-                                      options = options_, stop = stop_.get_token()] {
-    if (stop.stop_requested()) return;
-    auto progress = [this, run](double fraction) {
-      QMetaObject::invokeMethod(
-          this,
-          [this, run, fraction] {
+  // Results come back through the job, dropped when a newer sweep started meanwhile.
+  job_.start(
+      [this, run, model = target.model, data = data_, options = options_](std::stop_token stop) {
+        auto progress = [this, run](double fraction) {
+          job_.post([this, run, fraction] {
             if (run == run_) progress_->setValue(int(std::lround(1000 * fraction)));
-          },
-          Qt::QueuedConnection);
-    };
-    Result<StaticMapComparison> result = compareStaticMaps(*model, data, options, progress, stop);
-    QMetaObject::invokeMethod(
-        this, [this, run, result = std::move(result)]() mutable { finish(run, std::move(result)); },
-        Qt::QueuedConnection);
-  }));
+          });
+        };
+        auto result = std::make_shared<Result<StaticMapComparison>>(
+            compareStaticMaps(*model, data, options, progress, stop));
+        job_.post([this, run, result] { finish(run, std::move(*result)); });
+        return Status{};
+      });
 }
 
 void ValidationStaticMap::cancel() {
   if (!running_) return;
-  stop_.request_stop();
+  job_.requestStop();
   running_ = false;
   runningKey_ = {};
   ++run_;  // its result, when it comes, is dropped

@@ -3,7 +3,6 @@
 // beside the static map of the plant its data came from, over the model's training input range,
 // so that a student sees whether the test bed holds between the levels it was trained at.
 
-#include <QFuture>
 #include <QString>
 #include <QWidget>
 #include <cstdint>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "jobs/job.h"
 #include "plant/static_map.h"
 #include "signal/time_series.h"
 
@@ -164,8 +164,6 @@ class ValidationStaticMap : public QWidget {
   Key runningKey_;  // of the sweep running
   bool running_ = false;
   int run_ = 0;  // the current sweep's number: the results of older ones are dropped
-  std::stop_source stop_;
-  std::vector<QFuture<void>> tasks_;  // every sweep not known to have ended, cancelled or not
 
   QComboBox* model_;
   QProgressBar* progress_;
@@ -173,6 +171,7 @@ class ValidationStaticMap : public QWidget {
   StaticMapPlot* plot_;
   QLabel* plant_;
   QLabel* difference_;
+  Job job_;  // last: destroyed (stopped and waited for) before what its deliveries use
 };
 
 }  // namespace airmotor
