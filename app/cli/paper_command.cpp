@@ -61,10 +61,6 @@ namespace {
 
 using namespace paper;
 
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 // The offscreen platform's note on every shown widget says nothing about the run.
 QtMessageHandler previousHandler = nullptr;
 void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
@@ -202,7 +198,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   };
   const auto progress = [&err, started](const std::string& step) {
     char at[32];
-    std::snprintf(at, sizeof at, "[%6.1f s] ", seconds(started));
+    std::snprintf(at, sizeof at, "[%6.1f s] ", secondsSince(started));
     err << "airmotor paper: " << at << step << '\n' << std::flush;
   };
   Result<Args> parsed = Args::parse(arguments, spec);
@@ -254,7 +250,7 @@ int runPaper(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (!report) return failure(report.message());
   output.files << report->files;
   const QJsonObject paper = paperJson(studyRun, *report, output.files + QStringList{"paper.json"},
-                                      seconds(figuresStart), seconds(started));
+                                      secondsSince(figuresStart), secondsSince(started));
   if (Status st = output.write(QStringLiteral("paper.json"),
                                QJsonDocument(paper).toJson(QJsonDocument::Indented));
       !st)

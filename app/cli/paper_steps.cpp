@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cli/fit_options.h"
 #include "cli/model_plant_file.h"
 #include "cli/paper_study.h"
 #include "cli/signal_options.h"
@@ -23,10 +24,6 @@
 namespace airmotor::cli::paper {
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 QString studyModelLabel(study::StudyModel m) {
   switch (m) {
     case study::StudyModel::Mlp:
@@ -37,10 +34,6 @@ QString studyModelLabel(study::StudyModel m) {
       return QStringLiteral("ANFIS");
   }
   return {};
-}
-
-QJsonValue finiteOrNull(double v) {
-  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
 // The metrics of Table 2 (and a little more) of one prediction.

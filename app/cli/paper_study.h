@@ -10,6 +10,7 @@
 #include <QSize>
 #include <QString>
 #include <QStringList>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -37,6 +38,11 @@ using study::Scenario;
 
 inline constexpr double kStudyOvershootNone = 44.0, kStudyOvershootWith = 11.0;  // %
 inline const QSize kFigure(640, 400);  // layout pixels of a figure
+
+/// Seconds of wall time since `since`.
+inline double secondsSince(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
 
 /// A std::string as a QString (UTF-8), for the paper's files and report.
 inline QString q(const std::string& s) {
