@@ -25,7 +25,7 @@ if(AIRMOTOR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Gui Widgets Svg PrintSupport Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
 find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)  # translations/: lrelease
 # The hardware backends: Modbus TCP/RTU (QtSerialBus) and serial ports (QtSerialPort); the
 # project file (Sql, QSQLITE).

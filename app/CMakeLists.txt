@@ -37,7 +37,7 @@ add_library(airmotor_workbench_lib STATIC
 )
 set_target_properties(airmotor_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(airmotor_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets airmotor_study Qt6::Concurrent)
+target_link_libraries(airmotor_workbench_lib PUBLIC airmotor_widgets airmotor_study)
 airmotor_unity(airmotor_workbench_lib)
 airmotor_pch(airmotor_workbench_lib ${airmotor_pch_qtwidgets} ${airmotor_pch_qtcore}
              ${airmotor_pch_eigen} ${airmotor_pch_std})

@@ -6,11 +6,11 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "dialogs/rig_profile_dialog.h"
 #include "io/backend_uri.h"
@@ -139,7 +139,6 @@ HardwarePanel::HardwarePanel(QWidget* parent)
       connect_(new QPushButton(tr("Connect"))),
       indicator_(new QLabel),
       counters_(new QLabel),
-      probe_(new QFutureWatcher<HardwareProbe>(this)),
       monitor_(std::make_shared<HardwareMonitor>()) {
   setObjectName(QStringLiteral("hardwarePanel"));
   uri_->setEditable(true);
@@ -193,7 +192,6 @@ HardwarePanel::HardwarePanel(QWidget* parent)
   });
   connect(browse_, &QPushButton::clicked, this, &HardwarePanel::browseProfile);
   connect(edit_, &QPushButton::clicked, this, &HardwarePanel::editProfile);
-  connect(probe_, &QFutureWatcher<HardwareProbe>::finished, this, &HardwarePanel::probeFinished);
   // Another device or profile is not the one that was checked.
   connect(uri_, &QComboBox::currentTextChanged, this, [this] {
     if (state_ == State::Connected || state_ == State::Error) disconnectRig();
@@ -206,10 +204,7 @@ HardwarePanel::HardwarePanel(QWidget* parent)
   setState(State::Disconnected, {});
 }
 
-HardwarePanel::~HardwarePanel() {
-  // A check still running finishes on its own (it holds nothing of the panel).
-  probe_->disconnect(this);
-}
+HardwarePanel::~HardwarePanel() = default;
 
 QString HardwarePanel::uri() const {
   return uri_->currentText().trimmed();
@@ -276,29 +271,40 @@ void HardwarePanel::connectRig() {
   probedUri_ = uri;
   outputUnit_ = profile->output.unit;
   setState(State::Connecting, tr("connecting to %1...").arg(uri));
-  // Opened, read and closed on one worker thread: the GUI never waits for the device.
+  // An earlier check still waiting for its device: this one starts when it ends.
+  if (probe_.isRunning()) {
+    probeAgain_ = true;
+    return;
+  }
+  // Opened, read and closed on the job's thread: the GUI never waits for the device.
   std::shared_ptr<Backend> backend(std::move(made).value().release());
-  probe_->setFuture(QtConcurrent::run([backend]() {
-    HardwareProbe probe;
-    if (Status st = backend->open(); !st) {
-      probe.message = st.message();
-      return probe;
-    }
-    Result<double> y = backend->read();
-    backend->close();
-    if (!y) {
-      probe.message = y.message();
-      return probe;
-    }
-    probe.ok = true;
-    probe.reading = *y;
-    return probe;
-  }));
+  startTask(
+      probe_,
+      [backend]() {
+        HardwareProbe probe;
+        if (Status st = backend->open(); !st) {
+          probe.message = st.message();
+          return probe;
+        }
+        Result<double> y = backend->read();
+        backend->close();
+        if (!y) {
+          probe.message = y.message();
+          return probe;
+        }
+        probe.ok = true;
+        probe.reading = *y;
+        return probe;
+      },
+      [this](const HardwareProbe& probe) { probeFinished(probe); });
 }
 
-void HardwarePanel::probeFinished() {
+void HardwarePanel::probeFinished(const HardwareProbe& probe) {
+  if (std::exchange(probeAgain_, false)) {
+    if (state_ == State::Connecting) connectRig();  // the check asked for last
+    return;
+  }
   if (state_ != State::Connecting) return;  // disconnected meanwhile
-  const HardwareProbe probe = probe_->result();
   if (!probe.ok) {
     setState(State::Error, QString::fromStdString(probe.message));
     return;

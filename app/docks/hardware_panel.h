@@ -1,6 +1,5 @@
 #pragma once
 
-#include <QFutureWatcher>
 #include <QString>
 #include <QWidget>
 #include <memory>
@@ -10,6 +9,7 @@
 #include "common/result.h"
 #include "io/backend.h"
 #include "io/rig_profile.h"
+#include "jobs/job.h"
 #include "plant/plant.h"
 #include "plant/sample_loop.h"
 
@@ -103,7 +103,7 @@ class HardwarePanel : public QWidget {
 
  private:
   void setState(State state, const QString& text);
-  void probeFinished();
+  void probeFinished(const HardwareProbe& probe);
   void browseProfile();
   void editProfile();
   QString countersLine(const HardwareCounters& c, Eigen::Index recorded,
@@ -121,8 +121,11 @@ class HardwarePanel : public QWidget {
   QString stateText_;
   QString probedUri_;
   std::string outputUnit_;
-  QFutureWatcher<HardwareProbe>* probe_;
   std::shared_ptr<HardwareMonitor> monitor_;
+  bool probeAgain_ = false;  ///< Connect pressed again while an earlier check still runs
+  /// The connection check; last, so that its destructor waits for a check still running (at
+  /// most the backend's own timeouts, as the application's exit would anyway).
+  Job probe_;
 };
 
 }  // namespace airmotor

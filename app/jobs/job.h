@@ -1,7 +1,8 @@
 #pragma once
 // The workbench's one background-job type (issue 20, item 1): work off the GUI thread, with a
 // stop token, its progress delivered to the GUI thread at a bounded rate, and an end reported
-// once. The Training and ANFIS docks and the sampled loops (jobs/loop_job.h) run on it.
+// once. Every long operation of the workbench runs on it: training, the sampled loops
+// (jobs/loop_job.h), validation, file reading and writing (startTask below).
 
 #include <QObject>
 #include <QString>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <stop_token>
+#include <type_traits>
 #include <vector>
 
 #include "common/result.h"
@@ -71,5 +73,24 @@ class Job : public QObject {
   bool running_ = false;
   quint64 generation_ = 0;  ///< which start() the thread's end belongs to
 };
+
+/// The one-shot form (reading or writing a file, checking a device): runs `compute()` on the
+/// job's thread, then `done(value)` on the GUI thread as the job ends (from `finished`, so the
+/// job is free again and `done` may start it anew); false when the job is running. `compute`
+/// gets no stop token: a file half written is worse than a wait, so the destructor and
+/// stopAndWait() wait for it, and stopAndWait() still delivers its value.
+template <class Compute, class Done>
+bool startTask(Job& job, Compute compute, Done done) {
+  using Value = std::invoke_result_t<Compute&>;
+  if (job.isRunning()) return false;
+  auto value = std::make_shared<std::optional<Value>>();
+  QObject::connect(
+      &job, &Job::finished, &job, [value, done] { done(std::move(**value)); },
+      Qt::SingleShotConnection);
+  return job.start([value, compute = std::move(compute)](std::stop_token) {
+    value->emplace(compute());
+    return Status{};
+  });
+}
 
 }  // namespace airmotor

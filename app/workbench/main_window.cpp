@@ -16,7 +16,6 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cstring>
@@ -109,13 +108,6 @@ MainWindow::MainWindow(QWidget* parent)
 
   createDocks();
   createMenus();
-  connect(&loader_, &QFutureWatcher<Result<TimeSeries>>::finished, this, &MainWindow::finishLoad);
-  connect(&projectReader_, &QFutureWatcher<Result<ProjectContents>>::finished, this,
-          &MainWindow::finishProjectRead);
-  connect(&projectWriter_, &QFutureWatcher<Status>::finished, this, &MainWindow::finishProjectSave);
-  connect(&reportWriter_, &QFutureWatcher<Status>::finished, this, &MainWindow::finishReport);
-  connect(&recordReader_, &QFutureWatcher<RecordRead>::finished, this,
-          &MainWindow::finishRecordRead);
   connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
   autosaveTimer_.start(60'000);
   connect(training_, &TrainingDock::modelAdded, this, [this] { setModified(true); });
@@ -124,13 +116,8 @@ MainWindow::MainWindow(QWidget* parent)
   restoreWindowState();
 }
 
-MainWindow::~MainWindow() {
-  loader_.waitForFinished();
-  projectReader_.waitForFinished();
-  projectWriter_.waitForFinished();
-  reportWriter_.waitForFinished();
-  recordReader_.waitForFinished();
-}
+// The jobs' destructors wait for a file being read or written.
+MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
   for (const DockSpec& spec : kDocks) {
@@ -327,16 +314,16 @@ void MainWindow::openDataFile(const QString& path) {
 }
 
 void MainWindow::loadData(const QString& path, const CsvReadOptions& options) {
-  if (loader_.isRunning()) loader_.waitForFinished();
+  loader_.stopAndWait();  // a file still being read is opened first
   loadingPath_ = path;
   dataInfo_->setText(tr("Reading %1...").arg(QDir::toNativeSeparators(path)));
-  loader_.setFuture(QtConcurrent::run([path, options] {
-    return isMatPath(path) ? readMat(path, options) : readCsv(path, options);
-  }));
+  startTask(
+      loader_,
+      [path, options] { return isMatPath(path) ? readMat(path, options) : readCsv(path, options); },
+      [this](Result<TimeSeries> read) { finishLoad(std::move(read)); });
 }
 
-void MainWindow::finishLoad() {
-  Result<TimeSeries> result = loader_.result();
+void MainWindow::finishLoad(Result<TimeSeries> result) {
   if (!result) {
     const QString message = QString::fromStdString(result.message());
     dataInfo_->setText(tr("Could not read %1").arg(QFileInfo(loadingPath_).fileName()));

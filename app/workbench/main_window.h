@@ -1,6 +1,5 @@
 #pragma once
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
 #include <cstdint>
@@ -11,6 +10,7 @@
 #include "common/result.h"
 #include "io/csv.h"
 #include "io/project_store.h"
+#include "jobs/job.h"
 #include "signal/time_series.h"
 #include "study/study_scenario.h"
 
@@ -146,16 +146,17 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void openDataInteractively();
   void exportPlot(const QString& suffix);
-  void finishLoad();
+  using RecordRead = std::vector<std::pair<QString, Result<TimeSeries>>>;
+  void finishLoad(Result<TimeSeries> result);
   void saveDataInteractively();
   void saveWindowState() const;
   void restoreWindowState();
   void createProjectMenu(QMenu* file);
   void openProjectInteractively();
   void saveProjectInteractively(bool askForName);
-  void finishProjectRead();
-  void finishProjectSave();
-  void finishReport();
+  void finishProjectRead(Result<ProjectContents> read);
+  void finishProjectSave(const Status& st);
+  void finishReport(const Status& st);
   void setProjectPath(const QString& path);
   void setModified(bool modified);
   void updateRecentMenu();
@@ -166,7 +167,7 @@ class MainWindow : public QMainWindow {
   void forgetRecords(const QStringList& paths);
   void forgetFinishedRecords();
   void offerRecords(QStringList paths);
-  void finishRecordRead();
+  void finishRecordRead(RecordRead read);
 
   QStackedWidget* centre_;
   TimeSeriesPlot* plot_;
@@ -187,7 +188,7 @@ class MainWindow : public QMainWindow {
   TimeSeries data_;
   QString dataName_;
   QString loadingPath_;
-  QFutureWatcher<Result<TimeSeries>> loader_;
+  Job loader_;
   // The project.
   std::vector<ProjectSeries> dataSets_;
   std::vector<ProjectDocument> keptDocuments_;
@@ -195,9 +196,9 @@ class MainWindow : public QMainWindow {
   bool modified_ = false;
   QString readingPath_, savingPath_;
   bool savingAutosave_ = false;
-  QFutureWatcher<Result<ProjectContents>> projectReader_;
-  QFutureWatcher<Status> projectWriter_;
-  QFutureWatcher<Status> reportWriter_;
+  Job projectReader_;
+  Job projectWriter_;
+  Job reportWriter_;
   QString reportPath_;
   QMenu* recentMenu_ = nullptr;
   QTimer autosaveTimer_;
@@ -207,8 +208,7 @@ class MainWindow : public QMainWindow {
   QString runningRecord_;
   QStringList savingRecords_;
   QStringList recoveredRecords_;
-  using RecordRead = std::vector<std::pair<QString, Result<TimeSeries>>>;
-  QFutureWatcher<RecordRead> recordReader_;
+  Job recordReader_;
 };
 
 }  // namespace airmotor

@@ -11,7 +11,6 @@
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <utility>
 
@@ -164,11 +163,12 @@ void MainWindow::openProject(const QString& path) {
   if (projectReader_.isRunning()) return;
   readingPath_ = path;
   statusBar()->showMessage(tr("Reading %1...").arg(QDir::toNativeSeparators(path)));
-  projectReader_.setFuture(QtConcurrent::run([path] { return readProject(path); }));
+  startTask(
+      projectReader_, [path] { return readProject(path); },
+      [this](Result<ProjectContents> read) { finishProjectRead(std::move(read)); });
 }
 
-void MainWindow::finishProjectRead() {
-  Result<ProjectContents> read = projectReader_.result();
+void MainWindow::finishProjectRead(Result<ProjectContents> read) {
   const QString path = readingPath_;
   const bool recovering = path == autosavePath();
   if (!read) {
@@ -261,8 +261,10 @@ void MainWindow::saveProjectAs(const QString& path) {
   savingRecords_ = recordsHeldBy(contents);
   contents.name = QFileInfo(path).completeBaseName().toStdString();
   statusBar()->showMessage(tr("Saving %1...").arg(QDir::toNativeSeparators(path)));
-  projectWriter_.setFuture(QtConcurrent::run(
-      [path, contents = std::move(contents)] { return saveProject(path, contents); }));
+  startTask(
+      projectWriter_,
+      [path, contents = std::move(contents)] { return saveProject(path, contents); },
+      [this](const Status& st) { finishProjectSave(st); });
 }
 
 void MainWindow::autosave() {
@@ -273,13 +275,14 @@ void MainWindow::autosave() {
   ProjectContents contents = collectProject(*this);
   contents.state[kAutosaveOf] = projectPath_.toUtf8();
   savingRecords_ = recordsHeldBy(contents);
-  projectWriter_.setFuture(QtConcurrent::run([path = savingPath_, contents = std::move(contents)] {
-    return saveProject(path, contents);
-  }));
+  startTask(
+      projectWriter_,
+      [path = savingPath_, contents = std::move(contents)] { return saveProject(path, contents); },
+      [this](const Status& st) { finishProjectSave(st); });
 }
 
 void MainWindow::keepUnsavedWork() {
-  projectWriter_.waitForFinished();
+  projectWriter_.stopAndWait();  // its end reported: a project it saved is no longer modified
   if (!modified_) {
     QFile::remove(autosavePath());
     forgetFinishedRecords();  // nothing unsaved: a saved project holds them
@@ -294,8 +297,7 @@ void MainWindow::keepUnsavedWork() {
     forgetRecords(recordsHeldBy(contents));
 }
 
-void MainWindow::finishProjectSave() {
-  const Status st = projectWriter_.result();
+void MainWindow::finishProjectSave(const Status& st) {
   if (st) forgetRecords(std::exchange(savingRecords_, {}));
   if (savingAutosave_) return;  // quietly; the next tick tries again
   if (!st) {
@@ -325,14 +327,16 @@ void MainWindow::exportReport(const QString& pdfPath) {
   const QString htmlPath = info.dir().filePath(info.completeBaseName() + QStringLiteral(".html"));
   statusBar()->showMessage(tr("Writing the report %1...").arg(QDir::toNativeSeparators(pdfPath)));
   ReportDocument report = projectReport(*this);
-  reportWriter_.setFuture(QtConcurrent::run([report = std::move(report), pdfPath, htmlPath] {
-    if (Status st = report.writePdf(pdfPath); !st) return st;
-    return report.writeHtml(htmlPath);
-  }));
+  startTask(
+      reportWriter_,
+      [report = std::move(report), pdfPath, htmlPath] {
+        if (Status st = report.writePdf(pdfPath); !st) return st;
+        return report.writeHtml(htmlPath);
+      },
+      [this](const Status& st) { finishReport(st); });
 }
 
-void MainWindow::finishReport() {
-  const Status st = reportWriter_.result();
+void MainWindow::finishReport(const Status& st) {
   if (!st) {
     const QString message = QString::fromStdString(st.message());
     statusBar()->showMessage(message, 15000);
@@ -429,19 +433,21 @@ void MainWindow::offerRecords(QStringList paths) {
     return;
   }
   statusBar()->showMessage(tr("Reading %n record(s)...", nullptr, int(paths.size())));
-  recordReader_.setFuture(QtConcurrent::run([paths] {
-    RecordRead read;
-    for (const QString& path : paths) {
-      Result<CsvHeader> head = readCsvHeader(path);
-      read.emplace_back(path, head ? readCsv(path, guessColumns(*head))
-                                   : Result<TimeSeries>(Error{head.message()}));
-    }
-    return read;
-  }));
+  startTask(
+      recordReader_,
+      [paths] {
+        RecordRead read;
+        for (const QString& path : paths) {
+          Result<CsvHeader> head = readCsvHeader(path);
+          read.emplace_back(path, head ? readCsv(path, guessColumns(*head))
+                                       : Result<TimeSeries>(Error{head.message()}));
+        }
+        return read;
+      },
+      [this](RecordRead read) { finishRecordRead(std::move(read)); });
 }
 
-void MainWindow::finishRecordRead() {
-  RecordRead read = recordReader_.result();
+void MainWindow::finishRecordRead(RecordRead read) {
   QStringList problems, failed;
   for (auto& [path, series] : read) {
     if (!series) {

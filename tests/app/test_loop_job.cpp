@@ -96,10 +96,11 @@ class TestLoopJob : public QObject {
   // The destructor asks the work to stop and waits for it: the work sees its stop token and
   // nothing it posts runs afterwards.
   void destroyingAJobStopsAndWaitsForIt() {
-    std::atomic<bool> sawStop{false}, ended{false};
+    std::atomic<bool> started{false}, sawStop{false}, ended{false};
     {
       Job job;
       QVERIFY(job.start([&](std::stop_token stop) {
+        started = true;
         while (!stop.stop_requested())
           std::this_thread::sleep_for(std::chrono::milliseconds(1));
         sawStop = true;
@@ -107,7 +108,7 @@ class TestLoopJob : public QObject {
         ended = true;
         return Status{};
       }));
-      QTest::qWait(30);
+      QTRY_VERIFY(started);
     }
     QVERIFY(sawStop);
     QVERIFY(ended);  // the destructor returned only after the work had
@@ -155,6 +156,74 @@ class TestLoopJob : public QObject {
     job.requestStop();
     QVERIFY(finished.wait(10000));
     QCOMPARE(finished.count(), 2);
+  }
+
+  // startTask: the value computed on the job's thread reaches `done` on this thread once, as
+  // the job ends, with the job free again (done may start the next task).
+  void aTaskDeliversItsValueAsTheJobEnds() {
+    Job job;
+    QSignalSpy finished(&job, &Job::finished);
+    std::vector<int> got;
+    Qt::HANDLE worker = nullptr;
+    QVERIFY(startTask(
+        job,
+        [&] {
+          worker = QThread::currentThreadId();
+          return 41;
+        },
+        [&](int v) {
+          QVERIFY(!job.isRunning());
+          QCOMPARE(QThread::currentThread(), QCoreApplication::instance()->thread());
+          got.push_back(v);
+          if (got.size() == 1)
+            QVERIFY(startTask(
+                job, [] { return 42; }, [&](int w) { got.push_back(w); }));
+        }));
+    QTRY_COMPARE(got.size(), std::size_t(2));
+    QCOMPARE(got, (std::vector<int>{41, 42}));
+    QVERIFY(worker != QThread::currentThreadId());
+    QCOMPARE(finished.count(), 2);
+    QVERIFY(!job.isRunning());
+  }
+
+  // A task refused because the job is busy never delivers, not even when the running one ends.
+  void aRefusedTaskNeverDelivers() {
+    Job job;
+    std::atomic<bool> release{false};
+    int first = 0, second = 0;
+    QVERIFY(startTask(
+        job,
+        [&] {
+          while (!release)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          return 1;
+        },
+        [&](int) { ++first; }));
+    QVERIFY(!startTask(
+        job, [] { return 2; }, [&](int) { ++second; }));
+    release = true;
+    QTRY_COMPARE(first, 1);
+    QCoreApplication::processEvents();
+    QCOMPARE(second, 0);
+    QCOMPARE(first, 1);
+  }
+
+  // stopAndWait waits for a task (it has no stop token) and delivers its value before returning.
+  void stopAndWaitDeliversATasksValue() {
+    Job job;
+    std::atomic<bool> started{false};
+    QString got;
+    QVERIFY(startTask(
+        job,
+        [&] {
+          started = true;
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          return QStringLiteral("written");
+        },
+        [&](const QString& v) { got = v; }));
+    QTRY_VERIFY(started);
+    job.stopAndWait();
+    QCOMPARE(got, QStringLiteral("written"));
   }
 
   void recordsEverySampleToMemoryAndDisk() {
