@@ -24,6 +24,7 @@ add_library(airmotor_workbench_lib STATIC
   docks/control_plant_catalogue.h docks/control_plant_catalogue.cpp
   docks/control_loop.h docks/control_loop.cpp
   docks/control_run_history.h docks/control_run_history.cpp
+  docks/control_run_series.h docks/control_run_series.cpp
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
   docks/display_names.h docks/display_names.cpp

@@ -220,7 +220,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+79"/>
+        <location filename="../app/workbench/main_window.cpp" line="+78"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1011,7 +1011,7 @@ Abtastzeit (s):</translation>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+32"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
@@ -1038,17 +1038,22 @@ Abtastzeit (s):</translation>
     </message>
     <message>
         <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
-        <location line="+129"/>
+        <location line="+143"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-139"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+33"/>
+        <source>%1 (control run &apos;%2&apos;)</source>
+        <translation>%1 (Regellauf &apos;%2&apos;)</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
@@ -1110,12 +1115,12 @@ Aufgezeichnet in %2</translation>
         <translation>Läufe gelöscht; ihre Aufzeichnungen bleiben in %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+98"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+101"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>Verstärkungen werden für eine simulierte Strecke oder ein Modell vorgeschlagen, nicht für den Prüfstand; den Simulator oder ein identifiziertes Modell davon wählen.</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+9"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+10"/>
         <source>Run the loop once first: the comparison repeats it.</source>
         <translation>Zuerst den Regelkreis einmal laufen lassen: der Vergleich wiederholt ihn.</translation>
     </message>
@@ -1138,18 +1143,18 @@ Aufgezeichnet in %2</translation>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+16"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+15"/>
         <source>Tuning</source>
         <translation>Einstellung</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+82"/>
+        <location line="+80"/>
         <source>Suggest gains</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-78"/>
         <source>Apply</source>
         <translation>Übernehmen</translation>
     </message>
@@ -1170,12 +1175,12 @@ Aufgezeichnet in %2</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+72"/>
+        <location line="+70"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>Kp und Ki für diese Strecke, diesen Sollwert und diese Begrenzung vorschlagen</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-67"/>
         <source>No suggestion yet.</source>
         <translation>Noch kein Vorschlag.</translation>
     </message>
@@ -1185,7 +1190,7 @@ Aufgezeichnet in %2</translation>
         <translation>Die vorgeschlagenen Verstärkungen in Kp und Ki übernehmen</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+30"/>
         <source>A suggestion is being worked out.</source>
         <translation>Ein Vorschlag wird berechnet.</translation>
     </message>
@@ -1195,7 +1200,7 @@ Aufgezeichnet in %2</translation>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -1210,7 +1215,7 @@ Aufgezeichnet in %2</translation>
         <translation>%1-Verstärkungen für %2 bei %3 %4 werden berechnet...</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>No suggestion: %1</source>
         <translation>Kein Vorschlag: %1</translation>
     </message>
@@ -1584,23 +1589,23 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+205"/>
+        <location line="+211"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location line="-191"/>
+        <location line="-198"/>
         <source>The rig&apos;s backend: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 or firmata:///dev/ttyACM0?baud=57600. The virtual rig (airmotor-rig --modbus-tcp 127.0.0.1:1502) serves the simulator.</source>
         <translation>Das Backend des Prüfstands: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 oder firmata:///dev/ttyACM0?baud=57600. Der virtuelle Prüfstand (airmotor-rig --modbus-tcp 127.0.0.1:1502) stellt den Simulator bereit.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+47"/>
+        <location line="+46"/>
         <source>default for the URI&apos;s scheme</source>
         <translation>Standard für das Schema der URI</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-44"/>
         <source>A rig profile (JSON: channels, scaling, limits, safe value, sample time); empty takes the virtual rig&apos;s profile for the URI&apos;s scheme</source>
         <translation>Ein Prüfstandsprofil (JSON: Kanäle, Skalierung, Grenzen, sicherer Wert, Abtastzeit); leer nimmt das Profil des virtuellen Prüfstands für das Schema der URI</translation>
     </message>
@@ -1631,7 +1636,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+78"/>
+        <location line="+74"/>
         <source>Rig profile</source>
         <translation>Prüfstandsprofil</translation>
     </message>
@@ -1651,7 +1656,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Verbinde mit %1...</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+39"/>
         <source>%1 %2 at %3</source>
         <translation>%1 %2 bei %3</translation>
     </message>
@@ -1769,12 +1774,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+150"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+50"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
@@ -1912,7 +1917,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+140"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+148"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -1938,7 +1943,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-274"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-284"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -1998,7 +2003,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+43"/>
         <source>%1 - Air Motor Workbench</source>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
@@ -2008,7 +2013,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Could not open %1</source>
         <translation>%1 konnte nicht geöffnet werden</translation>
     </message>
@@ -2061,9 +2066,14 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1: ein Speichervorgang läuft bereits</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>%1: an acquisition is recording into %2; save when it has finished</source>
         <translation>%1: eine Messung zeichnet in %2 auf; nach ihrem Ende speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: a control run is recording into %2; save when it has finished</source>
+        <translation>%1: ein Regellauf zeichnet in %2 auf; nach seinem Ende speichern</translation>
     </message>
     <message>
         <location line="+11"/>
@@ -2071,7 +2081,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Speichere %1...</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+59"/>
         <source>%1: a report is already being written</source>
         <translation>%1: ein Bericht wird bereits geschrieben</translation>
     </message>
@@ -2081,7 +2091,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Schreibe den Bericht %1...</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Report not written</source>
         <translation>Bericht nicht geschrieben</translation>
     </message>
@@ -2127,7 +2137,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Cannot open records</source>
         <translation>Aufzeichnungen können nicht geöffnet werden</translation>
     </message>
@@ -2152,7 +2162,7 @@ Als Datensätze öffnen?</translation>
         <translation>Messung s&amp;toppen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-387"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-401"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2628,22 +2638,22 @@ Als Datensätze öffnen?</translation>
         <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+70"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+136"/>
         <source>%1; best so far (★): %2, MPO MSE %3</source>
         <translation>%1; bisher bester (★): %2, MSE MPO %3</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+31"/>
         <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
         <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil; %3 von %4 Kandidaten in %5 s%6</translation>
     </message>
     <message numerus="yes">
-        <location line="-171"/>
+        <location line="-156"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n Kandidat</numerusform>
@@ -2651,7 +2661,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-113"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
     </message>
@@ -2661,12 +2671,12 @@ Als Datensätze öffnen?</translation>
         <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+92"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
     </message>
     <message numerus="yes">
-        <location line="+72"/>
+        <location line="+69"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>Suche %n Kandidat...</numerusform>
@@ -2674,7 +2684,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Cancelling: waiting for the fits running...</source>
         <translation>Abbruch: warte auf die laufenden Anpassungen...</translation>
     </message>
@@ -2689,12 +2699,12 @@ Als Datensätze öffnen?</translation>
         <translation>ny %1 nu %2 nk %3</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+24"/>
         <source>%1 of %2 candidates fitted, %3 s</source>
         <translation>%1 von %2 Kandidaten angepasst, %3 s</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+18"/>
         <source>The search ended without a model: %1</source>
         <translation>Die Suche endete ohne Modell: %1</translation>
     </message>
@@ -3390,7 +3400,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+27"/>
         <source>No data set yet: open or record one.</source>
         <translation>Noch kein Datensatz: einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -3450,7 +3460,7 @@ Als Datensätze öffnen?</translation>
         <translation>Modelle</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+30"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1 (%n Abtastwert)</numerusform>
@@ -3476,7 +3486,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+31"/>
+        <location line="+34"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>%n Modell auf %1 validiert.</numerusform>
@@ -3749,7 +3759,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationStaticMap</name>
     <message>
-        <location filename="../app/docks/validation_static_map.cpp" line="+140"/>
+        <location filename="../app/docks/validation_static_map.cpp" line="+139"/>
         <source>The model whose static map is swept beside the plant&apos;s</source>
         <translation>Das Modell, dessen statisches Kennfeld neben dem der Strecke durchfahren wird</translation>
     </message>
@@ -3769,7 +3779,7 @@ Als Datensätze öffnen?</translation>
         <translation>Modell</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+96"/>
         <source>Open or record a data set with an input and an output to see a model&apos;s static map beside the plant&apos;s.</source>
         <translation>Einen Datensatz mit einem Eingang und einem Ausgang öffnen oder aufzeichnen, um das statische Kennfeld eines Modells neben dem der Strecke zu sehen.</translation>
     </message>
@@ -3779,7 +3789,7 @@ Als Datensätze öffnen?</translation>
         <translation>Ein Modell trainieren oder laden, um sein statisches Kennfeld zu sehen.</translation>
     </message>
     <message numerus="yes">
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Sweeping %1 over %n level(s) up and down...</source>
         <translation>
             <numerusform>Durchfahre %1 über %n Stufe auf- und abwärts...</numerusform>
@@ -3787,7 +3797,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+34"/>
         <source>No static map of %1: %2</source>
         <translation>Kein statisches Kennfeld von %1: %2</translation>
     </message>

@@ -219,7 +219,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+79"/>
+        <location filename="../app/workbench/main_window.cpp" line="+78"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1008,7 +1008,7 @@ Sample time (s):</source>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+32"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
@@ -1035,17 +1035,22 @@ Sample time (s):</source>
     </message>
     <message>
         <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
-        <location line="+129"/>
+        <location line="+143"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-139"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+33"/>
+        <source>%1 (control run &apos;%2&apos;)</source>
+        <translation>%1（控制运行 &apos;%2&apos;）</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
@@ -1107,12 +1112,12 @@ Recorded in %2</source>
         <translation>已清除运行；其记录仍保存在 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+98"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+101"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>增益建议仅适用于仿真被控对象或模型，不适用于试验台；请选择仿真器或其辨识模型。</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+9"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+10"/>
         <source>Run the loop once first: the comparison repeats it.</source>
         <translation>请先运行一次回路：比较会重复该运行。</translation>
     </message>
@@ -1135,18 +1140,18 @@ Recorded in %2</source>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+16"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+15"/>
         <source>Tuning</source>
         <translation>整定</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+82"/>
+        <location line="+80"/>
         <source>Suggest gains</source>
         <translation>建议增益</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-78"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
@@ -1167,12 +1172,12 @@ Recorded in %2</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+72"/>
+        <location line="+70"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>针对该被控对象、设定值和限幅建议 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-67"/>
         <source>No suggestion yet.</source>
         <translation>暂无建议。</translation>
     </message>
@@ -1182,7 +1187,7 @@ Recorded in %2</source>
         <translation>将建议的增益复制到 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+30"/>
         <source>A suggestion is being worked out.</source>
         <translation>正在计算建议值。</translation>
     </message>
@@ -1192,7 +1197,7 @@ Recorded in %2</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -1207,7 +1212,7 @@ Recorded in %2</source>
         <translation>正在为 %2 计算 %1 增益（%3 %4）...</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>No suggestion: %1</source>
         <translation>无建议：%1</translation>
     </message>
@@ -1580,23 +1585,23 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+205"/>
+        <location line="+211"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-191"/>
+        <location line="-198"/>
         <source>The rig&apos;s backend: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 or firmata:///dev/ttyACM0?baud=57600. The virtual rig (airmotor-rig --modbus-tcp 127.0.0.1:1502) serves the simulator.</source>
         <translation>试验台后端：modbus-tcp://HOST:PORT[?unit=N]、modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 或 firmata:///dev/ttyACM0?baud=57600。虚拟试验台（airmotor-rig --modbus-tcp 127.0.0.1:1502）提供仿真器服务。</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+47"/>
+        <location line="+46"/>
         <source>default for the URI&apos;s scheme</source>
         <translation>URI 方案的默认值</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-44"/>
         <source>A rig profile (JSON: channels, scaling, limits, safe value, sample time); empty takes the virtual rig&apos;s profile for the URI&apos;s scheme</source>
         <translation>试验台配置文件（JSON：通道、缩放、限值、安全值、采样时间）；留空则使用该 URI 方案对应的虚拟试验台配置</translation>
     </message>
@@ -1627,7 +1632,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+78"/>
+        <location line="+74"/>
         <source>Rig profile</source>
         <translation>试验台配置</translation>
     </message>
@@ -1647,7 +1652,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>正在连接 %1...</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+39"/>
         <source>%1 %2 at %3</source>
         <translation>%1 %2，位于 %3</translation>
     </message>
@@ -1765,12 +1770,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+150"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+50"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
@@ -1908,7 +1913,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+140"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+148"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -1934,7 +1939,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-274"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-284"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -1994,7 +1999,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+43"/>
         <source>%1 - Air Motor Workbench</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
@@ -2004,7 +2009,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>打开项目</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Could not open %1</source>
         <translation>无法打开 %1</translation>
     </message>
@@ -2057,9 +2062,14 @@ Keep the samples they have?</source>
         <translation>%1：保存已在进行中</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>%1: an acquisition is recording into %2; save when it has finished</source>
         <translation>%1：正在采集并记录到 %2；请在其结束后保存</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: a control run is recording into %2; save when it has finished</source>
+        <translation>%1：控制运行正在记录到 %2；请在其结束后保存</translation>
     </message>
     <message>
         <location line="+11"/>
@@ -2067,7 +2077,7 @@ Keep the samples they have?</source>
         <translation>正在保存 %1...</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+59"/>
         <source>%1: a report is already being written</source>
         <translation>%1：报告正在写入中</translation>
     </message>
@@ -2077,7 +2087,7 @@ Keep the samples they have?</source>
         <translation>正在写入报告 %1...</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Report not written</source>
         <translation>报告未写入</translation>
     </message>
@@ -2122,7 +2132,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Cannot open records</source>
         <translation>无法打开记录</translation>
     </message>
@@ -2147,7 +2157,7 @@ Open them as data sets?</source>
         <translation>停止采集(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-387"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-401"/>
         <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
@@ -2623,29 +2633,29 @@ Open them as data sets?</source>
         <translation>关闭对话框；正在进行的搜索将被取消</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+70"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+136"/>
         <source>%1; best so far (★): %2, MPO MSE %3</source>
         <translation>%1；目前最佳（★）：%2，MPO MSE %3</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+31"/>
         <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
         <translation>已选中（★）：%1，辨识部分上 MPO MSE %2；%4 个候选中的 %3 个，用时 %5 秒%6</translation>
     </message>
     <message numerus="yes">
-        <location line="-171"/>
+        <location line="-156"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n 个候选结构</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-113"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
@@ -2655,19 +2665,19 @@ Open them as data sets?</source>
         <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+92"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
     </message>
     <message numerus="yes">
-        <location line="+72"/>
+        <location line="+69"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>正在搜索 %n 个候选结构...</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Cancelling: waiting for the fits running...</source>
         <translation>正在取消：等待进行中的拟合结束...</translation>
     </message>
@@ -2682,12 +2692,12 @@ Open them as data sets?</source>
         <translation>ny %1 nu %2 nk %3</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+24"/>
         <source>%1 of %2 candidates fitted, %3 s</source>
         <translation>已拟合 %1 / %2 个候选结构，%3 s</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+18"/>
         <source>The search ended without a model: %1</source>
         <translation>搜索结束，未得到模型：%1</translation>
     </message>
@@ -3383,7 +3393,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+27"/>
         <source>No data set yet: open or record one.</source>
         <translation>尚无数据集：请打开或记录一个。</translation>
     </message>
@@ -3443,7 +3453,7 @@ Open them as data sets?</source>
         <translation>模型</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+30"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1（%n 个样本）</numerusform>
@@ -3467,7 +3477,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+31"/>
+        <location line="+34"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>已在 %1 上验证 %n 个模型。</numerusform>
@@ -3738,7 +3748,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationStaticMap</name>
     <message>
-        <location filename="../app/docks/validation_static_map.cpp" line="+140"/>
+        <location filename="../app/docks/validation_static_map.cpp" line="+139"/>
         <source>The model whose static map is swept beside the plant&apos;s</source>
         <translation>要扫描其静态特性、并与被控对象的静态特性并列显示的模型</translation>
     </message>
@@ -3758,7 +3768,7 @@ Open them as data sets?</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+96"/>
         <source>Open or record a data set with an input and an output to see a model&apos;s static map beside the plant&apos;s.</source>
         <translation>打开或记录一个包含输入和输出的数据集，以查看模型的静态特性与被控对象的静态特性并列对比。</translation>
     </message>
@@ -3768,14 +3778,14 @@ Open them as data sets?</source>
         <translation>训练或加载一个模型以查看其静态特性。</translation>
     </message>
     <message numerus="yes">
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Sweeping %1 over %n level(s) up and down...</source>
         <translation>
             <numerusform>正在扫描 %1，共 %n 级，先递增后递减...</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+34"/>
         <source>No static map of %1: %2</source>
         <translation>无法得到 %1 的静态特性：%2</translation>
     </message>

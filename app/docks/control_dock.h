@@ -100,6 +100,9 @@ class ControlDock : public QWidget {
   void setPaced(bool paced);
   /// Folder where runs are written as they happen (default: the user's data folder).
   void setRunFolder(const QString& folder);
+  /// A project file to stream runs into instead (each run a control run of the project,
+  /// committed every 0.1 s, as docs/formats.md says); empty: CSV files in the run folder.
+  void setProjectFile(const QString& path);
 
   QDoubleSpinBox* kpBox() const { return kp_; }
   QDoubleSpinBox* kiBox() const { return ki_; }
@@ -204,6 +207,7 @@ class ControlDock : public QWidget {
   void restoreSettings(const Comparison& c);
 
   QString runFolder_;
+  QString projectFile_;
 
   QComboBox* plant_;
   QPushButton* load_;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "docks/control_run_series.h"
 #include "docks/hardware_panel.h"
 #include "io/csv_stream.h"
 #include "plot/value_text.h"
@@ -42,12 +43,7 @@ bool ControlDock::start() {
   const PiOptions pi = loopPiOptions(plant, s.kp, s.ki, *limits, s.antiWindup, s.tt);
   if (std::string e = pi.validate(); !e.empty()) return fail(QString::fromStdString(e));
 
-  // Every sample goes to disk as it happens (t,r,y,u,u_unsat, as `airmotor control` writes).
   const int number = runs_.count() + 1;
-  Result<ControlRunFile> file = openControlRunFile(runFolder_, number, plant, s, *limits);
-  if (!file) return fail(QString::fromStdString(file.message()));
-  const QString path = file->path;
-
   const SignalInfo in = plant.input(), out = plant.output();
   live_ = RunRecord{};
   liveCoverage_ = entry->data.coverage;
@@ -61,8 +57,26 @@ bool ControlDock::start() {
   live_.input = in;
   live_.output = out;
   live_.ts = plant.ts();
-  live_.recordPath = path;
   live_.name = ControlRunHistory::runName(number, s, s);
+
+  // Every sample goes to disk as it happens: into the project file when there is one, else a
+  // CSV file in the run folder (t,r,y,u,u_unsat, as `airmotor control` writes).
+  ControlRunFile file;
+  QString path;
+  if (!projectFile_.isEmpty()) {
+    const std::string name = "run " + std::to_string(number);
+    path = tr("%1 (control run '%2')").arg(projectFile_, QString::fromStdString(name));
+    live_.recordPath = path;
+    Result<TimeSeries> layout = runStreamLayout(live_, plant);
+    if (!layout) return fail(QString::fromStdString(layout.message()));
+    file = projectControlRun(projectFile_, std::move(layout).value(), name);
+  } else {
+    Result<ControlRunFile> csv = openControlRunFile(runFolder_, number, plant, s, *limits);
+    if (!csv) return fail(QString::fromStdString(csv.message()));
+    file = std::move(csv).value();
+    path = file.path;
+    live_.recordPath = path;
+  }
   startSettings_ = s;
   plannedSamples_ = std::llround(duration_->value() / plant.ts());
 
@@ -72,7 +86,7 @@ bool ControlDock::start() {
   loop.realtime = entry->hardware || paced_->isChecked();
   plot_->setSignals(in, out);
   const int index = plot_->beginRun(live_.name, loop.duration, limits->min, limits->max);
-  loop_.start(std::move(opened).value(), std::move(file->writer), pi, loop, s, plannedSamples_);
+  loop_.start(std::move(opened).value(), std::move(file), pi, loop, s, plannedSamples_);
   setRunning(true);
   status_->setText(tr("%1 on %2; recording to %3")
                        .arg(live_.name, entry->label, QDir::toNativeSeparators(path)));
@@ -148,7 +162,8 @@ void ControlDock::clearRuns() {
   runs_.clear();
   compare_->setEnabled(false);
   status_->setText(
-      tr("Cleared the runs; their records stay in %1").arg(QDir::toNativeSeparators(runFolder_)));
+      tr("Cleared the runs; their records stay in %1")
+          .arg(QDir::toNativeSeparators(projectFile_.isEmpty() ? runFolder_ : projectFile_)));
 }
 
 bool ControlDock::compareWithPlant(const QString& spec) {

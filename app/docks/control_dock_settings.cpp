@@ -61,6 +61,9 @@ void ControlDock::setPaced(bool paced) {
 void ControlDock::setRunFolder(const QString& folder) {
   runFolder_ = folder;
 }
+void ControlDock::setProjectFile(const QString& path) {
+  projectFile_ = path;
+}
 QString ControlDock::statusText() const {
   return status_->text();
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/csv_stream.h"
+#include "io/record_writer.h"
 #include "plant/actuator.h"
 
 namespace airmotor {
@@ -32,7 +33,11 @@ Result<ControlRunFile> openControlRunFile(const QString& folder, int number, con
                                                           std::to_string(limits.max)),
                            plant));
   if (!writer) return writer.error();
-  return ControlRunFile{path, std::move(writer).value()};
+  return ControlRunFile{path, std::move(writer).value(), {}, {}};
+}
+
+ControlRunFile projectControlRun(const QString& project, TimeSeries layout, std::string name) {
+  return ControlRunFile{project, nullptr, std::move(layout), std::move(name)};
 }
 
 ControlLoop::ControlLoop(QObject* parent) : QObject(parent) {
@@ -40,8 +45,8 @@ ControlLoop::ControlLoop(QObject* parent) : QObject(parent) {
   connect(&job_, &Job::finished, this, &ControlLoop::finish);
 }
 
-void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamWriter> writer,
-                        const PiOptions& pi, ClosedLoopOptions loop, const ControlLoopSettings& s,
+void ControlLoop::start(std::unique_ptr<Plant> plant, ControlRunFile file, const PiOptions& pi,
+                        ClosedLoopOptions loop, const ControlLoopSettings& s,
                         Eigen::Index expectedSamples) {
   Q_ASSERT(!job_.isRunning());
   {
@@ -55,9 +60,25 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
   shown_ = 0;
   // Shared, so that the work can be copied into a std::function; only the loop's thread uses them.
   std::shared_ptr<Plant> plantShared = std::move(plant);
-  std::shared_ptr<CsvStreamWriter> writerShared = std::move(writer);
-  job_.start([this, plant = std::move(plantShared), writer = std::move(writerShared), pi, loop,
-              s](std::stop_token stop) mutable {
+  std::shared_ptr<RecordWriter> writerShared = std::move(file.writer);
+  const bool project = !writerShared;
+  job_.start([this, plant = std::move(plantShared), writer = std::move(writerShared), pi, loop, s,
+              project, path = file.path, layout = std::move(file.layout),
+              name = std::move(file.name)](std::stop_token stop) mutable {
+    if (project) {
+      Result<std::unique_ptr<RecordWriter>> opened =
+          openRecordWriter(path, layout, name, 0.1, RecordKind::ControlRun);
+      if (!opened) {
+        ClosedLoopRun failed;
+        failed.loop.safeStop = plant->makeSafe();
+        failed.loop.end = LoopEnd::Failed;
+        failed.loop.message = opened.message();
+        std::lock_guard lock(mutex_);
+        result_ = std::move(failed);
+        return Status{};
+      }
+      writer = std::move(opened).value();
+    }
     PiController controller(pi);
     ControlLoopSettings current = s;
     // On the loop's thread, before each sample: the GUI's newest settings, if any.
@@ -82,9 +103,12 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
       }
       r = current.setpoint;
     };
-    loop.sink = [this, &writer](double t, double r, double y, double u, double uUnsat) -> Status {
-      const double row[] = {r, y, u, uUnsat};
-      if (Status st = writer->append(t, row); !st) return st;
+    loop.sink = [this, &writer, project](double t, double r, double y, double u,
+                                         double uUnsat) -> Status {
+      // The layout's order: a CSV file's columns are t,r,y,u,u_unsat (as `airmotor control`
+      // writes), a project's control run has the inputs r, u, u_unsat before the output y.
+      const double csvRow[] = {r, y, u, uUnsat}, projectRow[] = {r, u, uUnsat, y};
+      if (Status st = writer->append(t, project ? projectRow : csvRow); !st) return st;
       {
         std::lock_guard lock(mutex_);
         samples_.push_back({t, r, y, u, uUnsat});
@@ -98,7 +122,7 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamW
       run.loop.message = st.message();
     }
     plant.reset();
-    writer.reset();
+    writer.reset();  // on this thread, where a project's SQL connection lives
     std::lock_guard lock(mutex_);
     result_ = std::move(run);
     return Status{};

@@ -1,5 +1,5 @@
 // The Control dock's running loop: a PI loop around one plant on a thread of its own, its
-// samples buffered for the GUI and written to a CSV file as they happen.
+// samples buffered for the GUI and written as they happen to a CSV file or into the project.
 #pragma once
 
 #include <QObject>
@@ -18,7 +18,7 @@
 
 namespace airmotor {
 
-class CsvStreamWriter;
+class RecordWriter;
 
 /// The controller settings a run starts with and that may change while it runs.
 struct ControlLoopSettings {
@@ -37,10 +37,14 @@ struct ControlLiveChange {
   double tt = 0.0;
 };
 
-/// A run's record file, created and open for writing.
+/// Where a run's samples go: a CSV file, created and open for writing, or a control run in a
+/// project file, which the loop's thread opens (a project's SQL connection belongs to the
+/// thread that writes it).
 struct ControlRunFile {
-  QString path;
-  std::unique_ptr<CsvStreamWriter> writer;
+  QString path;                          ///< the CSV file, or the project file
+  std::unique_ptr<RecordWriter> writer;  ///< the CSV file's; null for a project
+  TimeSeries layout;  ///< a project's run: channels r, u, u_unsat, y; the settings as metadata
+  std::string name;   ///< a project's run: its series name (made unique when taken)
 };
 
 /// Creates the record of run `number` in `folder` (made when missing): control-TIME-runN.csv
@@ -51,11 +55,16 @@ Result<ControlRunFile> openControlRunFile(const QString& folder, int number, con
                                           const ControlLoopSettings& settings,
                                           const InputRange& limits);
 
+/// A run streamed into the project file `project` as the control run `name`, laid out as
+/// `layout` (runStreamLayout, docks/control_run_series.h).
+ControlRunFile projectControlRun(const QString& project, TimeSeries layout, std::string name);
+
 /// Runs a PI loop around a plant on a job of its own (jobs/job.h). Gains, setpoint and
 /// anti-windup changed while it runs reach it through a pending change that the loop applies
 /// before its next sample (the GUI never touches the controller); the samples come back through
 /// a buffer reported at most 25 times a second (samplesArrived), and finished follows once the
-/// loop's thread is done. Every sample is also written to the run's file as it happens.
+/// loop's thread is done. Every sample is also written to the run's file (or into the project)
+/// as it happens.
 class ControlLoop : public QObject {
   Q_OBJECT
 
@@ -66,10 +75,11 @@ class ControlLoop : public QObject {
 
   /// Starts the loop: `plant` under a PI controller of `pi`, starting from `settings`, for
   /// `options` (its setpoint, beforeSample and sink are the job's), every sample appended to
-  /// `writer`, which is closed at the end. `expectedSamples` sizes the buffer. The job owns the
-  /// plant and the writer until it finishes. Only while no loop runs.
-  void start(std::unique_ptr<Plant> plant, std::unique_ptr<CsvStreamWriter> writer,
-             const PiOptions& pi, ClosedLoopOptions options, const ControlLoopSettings& settings,
+  /// `file`, which is closed at the end. A project that cannot be opened fails the run before
+  /// its first sample, with the plant made safe. `expectedSamples` sizes the buffer. The job
+  /// owns the plant and the writer until it finishes. Only while no loop runs.
+  void start(std::unique_ptr<Plant> plant, ControlRunFile file, const PiOptions& pi,
+             ClosedLoopOptions options, const ControlLoopSettings& settings,
              Eigen::Index expectedSamples);
   /// Asks the loop to stop after its current sample; finished follows. Never blocks.
   void stop();

@@ -90,8 +90,10 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::setProjectPath(const QString& path) {
   projectPath_ = path;
-  // Acquisitions record into the project file from now on (nothing is lost in a crash).
+  // Acquisitions and control runs record into the project file from now on (nothing is lost
+  // in a crash).
   acquisition_->setProjectFile(path);
+  control_->setProjectFile(path);
   if (!path.isEmpty()) {
     QStringList recent = kRecent.get();
     recent.removeAll(path);
@@ -248,9 +250,14 @@ void MainWindow::saveProjectAs(const QString& path) {
     emit projectFailed(tr("%1: a save is already in progress").arg(path));
     return;
   }
-  if (acquisition_->isRunning() && !projectPath_.isEmpty()) {
-    const QString message = tr("%1: an acquisition is recording into %2; save when it has finished")
-                                .arg(path, projectPath_);
+  // A save renames a new file over the project: a run recording into it would lose its samples.
+  if ((acquisition_->isRunning() || control_->isRunning()) && !projectPath_.isEmpty()) {
+    const QString message =
+        acquisition_->isRunning()
+            ? tr("%1: an acquisition is recording into %2; save when it has finished")
+                  .arg(path, projectPath_)
+            : tr("%1: a control run is recording into %2; save when it has finished")
+                  .arg(path, projectPath_);
     statusBar()->showMessage(message, 15000);
     emit projectFailed(message);
     return;

@@ -7,31 +7,16 @@
 
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
+#include "docks/control_run_series.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "io/model_json.h"
 #include "io/rig_profile.h"
-#include "io/step_metrics_json.h"
 #include "workbench/main_window.h"
 
 namespace airmotor {
 namespace {
-
-// Numbers kept as metadata text are written with 17 significant digits: they read back exact.
-std::string exact(double v) {
-  return QString::number(v, 'g', 17).toStdString();
-}
-
-double number(const std::map<std::string, std::string>& m, const char* key) {
-  const auto it = m.find(key);
-  return it == m.end() ? 0.0 : QString::fromStdString(it->second).toDouble();
-}
-
-std::string text(const std::map<std::string, std::string>& m, const char* key) {
-  const auto it = m.find(key);
-  return it == m.end() ? std::string() : it->second;
-}
 
 // ---- Models: the model JSON carries the summary's headline; the rest goes in "history". ----
 
@@ -72,105 +57,6 @@ void trainingFromJson(const QByteArray& json, TrainingDock::TrainedModel& m) {
     m.summary.history.push_back({a[0].toInt(), a[1].toDouble(), a[2].toDouble(), a[3].toDouble(),
                                  a[4].toDouble(), a[5].toDouble()});
   }
-}
-
-// ---- Control runs: samples as a series (inputs r, u, u_unsat; output y), the rest as text. ---
-
-Result<ProjectSeries> runToSeries(const ControlDock::RunRecord& run, int index) {
-  const ClosedLoopRun& r = run.result;
-  const std::string in = run.input.unit, out = run.output.unit;
-  Result<TimeSeries> s =
-      TimeSeries::create(run.ts, {{"r", out, r.r}, {"u", in, r.u}, {"u_unsat", in, r.uUnsat}},
-                         {{"y", out, r.y}}, r.t.size() > 0 ? r.t[0] : 0.0);
-  if (!s) return Error{s.message()};
-  QJsonArray changes;
-  for (const ControlDock::LiveChange& c : run.changes) {
-    changes.append(QJsonObject{{"k", double(c.k)},
-                               {"t", c.t},
-                               {"kp", c.kp},
-                               {"ki", c.ki},
-                               {"setpoint", c.setpoint},
-                               {"anti_windup", QString::fromLatin1(antiWindupName(c.antiWindup))},
-                               {"tt", c.tt}});
-  }
-  const std::pair<const char*, std::string> fields[] = {
-      {"name", run.name.toStdString()},
-      {"plant", run.plant.toStdString()},
-      {"kp", exact(run.kp)},
-      {"ki", exact(run.ki)},
-      {"setpoint", exact(run.setpoint)},
-      {"tt", exact(run.tt)},
-      {"anti_windup", antiWindupName(run.antiWindup)},
-      {"limit_min", exact(run.limits.min)},
-      {"limit_max", exact(run.limits.max)},
-      {"input_name", run.input.name},
-      {"input_min", exact(run.input.min)},
-      {"input_max", exact(run.input.max)},
-      {"output_name", run.output.name},
-      {"output_min", exact(run.output.min)},
-      {"output_max", exact(run.output.max)},
-      {"end", r.loop.end == LoopEnd::Completed   ? "completed"
-              : r.loop.end == LoopEnd::Cancelled ? "cancelled"
-                                                 : "failed"},
-      {"message", r.loop.message},
-      {"metrics",
-       QJsonDocument(stepMetricsToJson(r.metrics)).toJson(QJsonDocument::Compact).toStdString()},
-      {"changes", QJsonDocument(changes).toJson(QJsonDocument::Compact).toStdString()},
-      {"record", run.recordPath.toStdString()},
-  };
-  TimeSeries data = *s;
-  for (const auto& [key, value] : fields)
-    data = data.withMetadata(key, value);
-  return ProjectSeries{"run " + std::to_string(index + 1), std::move(data), true};
-}
-
-ControlDock::RunRecord runFromSeries(const ProjectSeries& s) {
-  const auto& m = s.data.metadata();
-  ControlDock::RunRecord run;
-  run.name = QString::fromStdString(text(m, "name"));
-  run.plant = QString::fromStdString(text(m, "plant"));
-  run.kp = number(m, "kp");
-  run.ki = number(m, "ki");
-  run.setpoint = number(m, "setpoint");
-  run.tt = number(m, "tt");
-  run.antiWindup = parseAntiWindup(text(m, "anti_windup")).value_or(AntiWindup::None);
-  run.limits = {number(m, "limit_min"), number(m, "limit_max")};
-  const TimeSeries& d = s.data;
-  const auto channel = [&d](const char* name) {
-    const Channel* c = d.find(name);
-    return c ? c->values : Eigen::VectorXd(Eigen::VectorXd::Zero(d.size()));
-  };
-  const Channel* y = d.find("y");
-  run.input = {text(m, "input_name"), d.find("u") ? d.find("u")->unit : "", number(m, "input_min"),
-               number(m, "input_max")};
-  run.output = {text(m, "output_name"), y ? y->unit : "", number(m, "output_min"),
-                number(m, "output_max")};
-  run.ts = d.ts();
-  run.result.t = d.timeVector();
-  run.result.r = channel("r");
-  run.result.y = channel("y");
-  run.result.u = channel("u");
-  run.result.uUnsat = channel("u_unsat");
-  run.result.metrics = stepMetricsFromJson(
-      QJsonDocument::fromJson(QByteArray::fromStdString(text(m, "metrics"))).object());
-  const std::string end = text(m, "end");
-  run.result.loop.end = end == "cancelled" ? LoopEnd::Cancelled
-                        : end == "failed"  ? LoopEnd::Failed
-                                           : LoopEnd::Completed;
-  run.result.loop.message = text(m, "message");
-  run.result.loop.samples = d.size();
-  for (const QJsonValue& v :
-       QJsonDocument::fromJson(QByteArray::fromStdString(text(m, "changes"))).array()) {
-    const QJsonObject c = v.toObject();
-    run.changes.push_back({Eigen::Index(c.value("k").toDouble()), c.value("t").toDouble(),
-                           c.value("kp").toDouble(), c.value("ki").toDouble(),
-                           c.value("setpoint").toDouble(),
-                           parseAntiWindup(c.value("anti_windup").toString().toStdString())
-                               .value_or(AntiWindup::None),
-                           c.value("tt").toDouble()});
-  }
-  run.recordPath = QString::fromStdString(text(m, "record"));
-  return run;
 }
 
 constexpr int kLayoutVersion = 1;
@@ -300,8 +186,10 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   }
   window.setKeptDocuments(std::move(kept));
   if (!validated.isEmpty()) window.validationDock()->restore(validated, split, lags);
-  for (const ProjectSeries& s : c.controlRuns)
-    control->addRun(runFromSeries(s));
+  for (const ProjectSeries& s : c.controlRuns) {
+    // A run streamed in that recorded nothing (it failed at once) is not a run.
+    if (s.data.size() > 0) control->addRun(runFromSeries(s));
+  }
 
   const auto layout = c.state.find("window/layout");
   if (layout != c.state.end()) window.restoreState(layout->second, kLayoutVersion);

@@ -11,11 +11,24 @@ namespace airmotor {
 
 using project::Db;
 
+namespace {
+
+const char* seriesKind(RecordKind kind) {
+  return kind == RecordKind::ControlRun ? "control_run" : "dataset";
+}
+
+const char* seriesNoun(RecordKind kind) {
+  return kind == RecordKind::ControlRun ? "control run" : "data set";
+}
+
+}  // namespace
+
 ProjectRecorder::ProjectRecorder(std::unique_ptr<Db> db, qint64 id, std::string name,
-                                 std::size_t columns, double flushInterval)
+                                 std::size_t columns, double flushInterval, RecordKind kind)
     : db_(std::move(db)),
       id_(id),
       name_(std::move(name)),
+      kind_(kind),
       columns_(columns),
       flushInterval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(flushInterval))),
@@ -24,7 +37,8 @@ ProjectRecorder::ProjectRecorder(std::unique_ptr<Db> db, qint64 id, std::string 
 Result<std::unique_ptr<ProjectRecorder>> ProjectRecorder::open(const QString& path,
                                                                const TimeSeries& layout,
                                                                const std::string& name,
-                                                               double flushInterval) {
+                                                               double flushInterval,
+                                                               RecordKind kind) {
   Result<std::unique_ptr<Db>> db =
       QFileInfo::exists(path) ? Db::open(path, Db::Mode::ReadWrite)
                               : Db::create(path, QFileInfo(path).completeBaseName().toStdString());
@@ -33,18 +47,19 @@ Result<std::unique_ptr<ProjectRecorder>> ProjectRecorder::open(const QString& pa
   std::string unique = name;
   for (int n = 2;; ++n) {
     Result<std::unique_ptr<QSqlQuery>> taken =
-        (*db)->query("SELECT count(*) FROM series WHERE kind = 'dataset' AND name = ?",
-                     {QString::fromStdString(unique)});
+        (*db)->query("SELECT count(*) FROM series WHERE kind = ? AND name = ?",
+                     {QString::fromLatin1(seriesKind(kind)), QString::fromStdString(unique)});
     if (!taken) return Error{taken.message()};
     (*taken)->next();
     if ((*taken)->value(0).toInt() == 0) break;
     unique = name + " (" + std::to_string(n) + ")";
   }
-  Result<qint64> id = project::insertSeries(**db, "dataset", unique, layout.slice(0, 0), false);
+  Result<qint64> id =
+      project::insertSeries(**db, seriesKind(kind), unique, layout.slice(0, 0), false);
   if (!id) return Error{id.message()};
   const std::size_t columns = layout.inputs().size() + layout.outputs().size();
   return std::unique_ptr<ProjectRecorder>(
-      new ProjectRecorder(std::move(*db), *id, std::move(unique), columns, flushInterval));
+      new ProjectRecorder(std::move(*db), *id, std::move(unique), columns, flushInterval, kind));
 }
 
 ProjectRecorder::~ProjectRecorder() {
@@ -54,15 +69,17 @@ ProjectRecorder::~ProjectRecorder() {
 }
 
 QString ProjectRecorder::destination() const {
-  return db_ ? db_->path() + QStringLiteral(" (data set '%1')").arg(QString::fromStdString(name_))
+  return db_ ? db_->path() +
+                   QStringLiteral(" (%1 '%2')")
+                       .arg(QLatin1String(seriesNoun(kind_)), QString::fromStdString(name_))
              : QStringLiteral("(closed project record)");
 }
 
 Status ProjectRecorder::append(double, std::span<const double> values) {
   if (!db_) return Error{"the project record '" + name_ + "' is closed"};
   if (values.size() != columns_) {
-    return db_->fail("a row of data set '" + name_ + "' needs " + std::to_string(columns_) +
-                     " values, got " + std::to_string(values.size()));
+    return db_->fail(std::string("a row of ") + seriesNoun(kind_) + " '" + name_ + "' needs " +
+                     std::to_string(columns_) + " values, got " + std::to_string(values.size()));
   }
   const qsizetype at = pending_.size();
   pending_.resize(at + static_cast<qsizetype>(values.size_bytes()));
@@ -107,10 +124,10 @@ bool isProjectPath(const QString& path) {
 Result<std::unique_ptr<RecordWriter>> openRecordWriter(const QString& path,
                                                        const TimeSeries& layout,
                                                        const std::string& name,
-                                                       double flushInterval) {
+                                                       double flushInterval, RecordKind kind) {
   if (isProjectPath(path)) {
     Result<std::unique_ptr<ProjectRecorder>> r =
-        ProjectRecorder::open(path, layout, name, flushInterval);
+        ProjectRecorder::open(path, layout, name, flushInterval, kind);
     if (!r) return Error{r.message()};
     return std::unique_ptr<RecordWriter>(std::move(*r));
   }

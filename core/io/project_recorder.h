@@ -11,19 +11,22 @@ namespace project {
 class Db;
 }
 
-/// Appends an acquisition to a project file as a data set while it runs: the data set is
+/// Appends an acquisition (or a control run) to a project file as a data set (a control run)
+/// while it runs: the series is
 /// created with `complete = false`, rows are committed in small transactions at least every
 /// flush interval (WAL, so a crash, kill -9 or power cut loses at most that interval), and
 /// close() marks the data set complete. A record that never reaches close() stays in the file
 /// as an interrupted record (interruptedRecords(), project_store.h).
 class ProjectRecorder final : public RecordWriter {
  public:
-  /// Opens or creates the project at `path` and adds a data set named `name` (made unique when
-  /// taken) with the layout's channels, units and metadata.
+  /// Opens or creates the project at `path` and adds a data set (a control run, `kind`) named
+  /// `name` (made unique among its kind when taken) with the layout's channels, units and
+  /// metadata.
   static Result<std::unique_ptr<ProjectRecorder>> open(const QString& path,
                                                        const TimeSeries& layout,
                                                        const std::string& name,
-                                                       double flushInterval = 0.1);
+                                                       double flushInterval = 0.1,
+                                                       RecordKind kind = RecordKind::DataSet);
   ~ProjectRecorder() override;
 
   Status append(double t, std::span<const double> values) override;
@@ -37,11 +40,12 @@ class ProjectRecorder final : public RecordWriter {
 
  private:
   ProjectRecorder(std::unique_ptr<project::Db> db, qint64 id, std::string name, std::size_t columns,
-                  double flushInterval);
+                  double flushInterval, RecordKind kind);
 
   std::unique_ptr<project::Db> db_;
   qint64 id_;
   std::string name_;
+  RecordKind kind_;
   std::size_t columns_;
   std::chrono::steady_clock::duration flushInterval_;
   std::chrono::steady_clock::time_point lastFlush_;

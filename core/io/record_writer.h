@@ -31,16 +31,20 @@ class RecordWriter {
   virtual long long rows() const = 0;
 };
 
+/// What a record in a project file is: a data set (an acquisition) or a control run.
+enum class RecordKind { DataSet, ControlRun };
+
 /// True when `path` names a project file (.airmotor).
 bool isProjectPath(const QString& path);
 
-/// Opens the writer `path` calls for: a new data set named `name` in the project file (created
-/// when missing; `name` made unique with " (2)", " (3)" ... when taken) for a .airmotor path,
-/// else a CSV file (created or truncated; `name` unused). `layout` gives the sample time,
-/// channels, units and metadata.
+/// Opens the writer `path` calls for: a new data set (or control run, `kind`) named `name` in
+/// the project file (created when missing; `name` made unique among its kind with " (2)",
+/// " (3)" ... when taken) for a .airmotor path, else a CSV file (created or truncated; `name`
+/// and `kind` unused). `layout` gives the sample time, channels, units and metadata.
 Result<std::unique_ptr<RecordWriter>> openRecordWriter(const QString& path,
                                                        const TimeSeries& layout,
                                                        const std::string& name,
-                                                       double flushInterval = 0.1);
+                                                       double flushInterval = 0.1,
+                                                       RecordKind kind = RecordKind::DataSet);
 
 }  // namespace airmotor

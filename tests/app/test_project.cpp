@@ -31,6 +31,7 @@
 #include "io/model_json.h"
 #include "io/project_recorder.h"
 #include "io/project_store.h"
+#include "io/record_writer.h"
 #include "io/rig_profile.h"
 #include "plot/step_metrics_table.h"
 #include "simulator_record.h"
@@ -503,6 +504,95 @@ class TestProject : public QObject {
     QCOMPARE(file->dataSets[0].data.size(), Eigen::Index(200));
     QCOMPARE(window.currentDataName(), acquisition->recordName());
     QVERIFY(sameBits(window.data().y(), file->dataSets[0].data.y()));
+  }
+
+  // With a project file, a control run streams into it as it runs (a control run of the
+  // project, its samples bit for bit the run's), a save waits until it has ended, and a run
+  // the workbench never saw end reads back as failed with the samples it had.
+  void controlRunsRecordIntoTheProjectFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    MainWindow window;
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    window.saveProjectAs(path);
+    QVERIFY(waitFor(saved, 1));
+    ControlDock* control = window.controlDock();
+    QVERIFY(control->setPlant("sim:low"));
+    setStep(*control);
+    QSignalSpy ran(control, &ControlDock::runFinished);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(waitFor(ran, 1));
+    QCOMPARE(control->runCount(), 1);
+    const ControlDock::RunRecord& run = control->runs()[0];
+    QVERIFY(run.recordPath.startsWith(path));
+
+    Result<ProjectContents> file = readProject(path);
+    QVERIFY2(file.ok(), file.ok() ? "" : file.message().c_str());
+    QCOMPARE(file->controlRuns.size(), std::size_t(1));
+    const ProjectSeries& streamed = file->controlRuns[0];
+    QVERIFY(streamed.complete);
+    QCOMPARE(streamed.name, std::string("run 1"));
+    QCOMPARE(streamed.data.size(), run.result.y.size());
+    QVERIFY(sameBits(streamed.data.find("r")->values, run.result.r));
+    QVERIFY(sameBits(streamed.data.find("y")->values, run.result.y));
+    QVERIFY(sameBits(streamed.data.find("u")->values, run.result.u));
+    QVERIFY(sameBits(streamed.data.find("u_unsat")->values, run.result.uUnsat));
+    QCOMPARE(streamed.data.metadata().at("kp"), std::string("-1.5"));
+
+    // Never saved with its end: a second window reads the run from its samples.
+    {
+      MainWindow reader;
+      QSignalSpy opened(&reader, &MainWindow::projectOpened);
+      reader.openProject(path);
+      QVERIFY(waitFor(opened, 1));
+      QCOMPARE(reader.controlDock()->runCount(), 1);
+      const ControlDock::RunRecord& back = reader.controlDock()->runs()[0];
+      QCOMPARE(back.kp, -1.5);
+      QCOMPARE(back.ki, -8.0);
+      QVERIFY(back.result.loop.end == LoopEnd::Completed);
+      QCOMPARE(back.result.metrics.overshootPercent, run.result.metrics.overshootPercent);
+      QCOMPARE(back.result.metrics.iae, run.result.metrics.iae);
+    }
+
+    // A save while a run records into the file is refused (it would rename a new file over it).
+    control->setPaced(true);
+    control->setDuration(30.0);
+    QSignalSpy failed(&window, &MainWindow::projectFailed);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    window.saveProjectAs(path);
+    QCOMPARE(failed.count(), 1);
+    QVERIFY2(failed[0][0].toString().contains("control run is recording"),
+             qPrintable(failed[0][0].toString()));
+    control->stop();
+    QVERIFY(waitFor(ran, 2));
+
+    // A run cut short by a crash: rows committed, never closed.
+    {
+      Result<TimeSeries> layout = TimeSeries::create(
+          0.055, {{"r", "rpm", {}}, {"u", "counts", {}}, {"u_unsat", "counts", {}}},
+          {{"y", "rpm", {}}});
+      QVERIFY(layout.ok());
+      auto recorder = openRecordWriter(path, layout->withMetadata("kp", "-2"), "run 3", 0.1,
+                                       RecordKind::ControlRun);
+      QVERIFY2(recorder.ok(), recorder.ok() ? "" : recorder.message().c_str());
+      for (int k = 0; k < 20; ++k) {
+        const double row[] = {200.0, -700.0, -700.0, 10.0 * k};
+        QVERIFY((*recorder)->append(0.055 * k, row).ok());
+      }
+      QVERIFY((*recorder)->closeInterrupted().ok());
+    }
+    MainWindow reader;
+    QSignalSpy opened(&reader, &MainWindow::projectOpened);
+    reader.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    // The stopped run is kept when it recorded a sample (it may not have, stopped at once).
+    QCOMPARE(reader.controlDock()->runCount(), control->runCount() + 1);
+    const ControlDock::RunRecord& cut = reader.controlDock()->runs().back();
+    QCOMPARE(cut.kp, -2.0);
+    QCOMPARE(cut.result.y.size(), Eigen::Index(20));
+    QVERIFY(cut.result.loop.end == LoopEnd::Failed);
+    QVERIFY2(QString::fromStdString(cut.result.loop.message).contains("interrupted"),
+             cut.result.loop.message.c_str());
   }
 
   // An untitled project's acquisition goes to a CSV file from its first sample on. Until a save
