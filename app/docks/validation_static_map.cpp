@@ -15,16 +15,10 @@
 #include "model/model.h"
 #include "plant/model_plant.h"
 #include "plot/static_map_plot.h"
+#include "plot/time_series_plot.h"
 
 namespace airmotor {
 namespace {
-
-// "u (counts)", or the name alone without a unit.
-QString channelLabel(const Channel& c) {
-  const QString name = QString::fromStdString(c.name);
-  return c.unit.empty() ? name
-                        : QStringLiteral("%1 (%2)").arg(name, QString::fromStdString(c.unit));
-}
 
 QString levelText(double v) {
   return QString::number(v, 'g', 6);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "io/csv_text.h"
+#include "io/csv_timing.h"
 #include "io/time_steps.h"
 #include "plant/actuator.h"
 #include "signal/resample.h"
@@ -359,14 +360,9 @@ Result<Fields> readStruct(OpenMat& open, const char* name, const std::string& fi
 }
 
 // ---------------------------------------------------------------------------------------------
-// Timing, as the CSV reader derives it from a time column (csv_timing.cpp), with elements
-// instead of lines.
-
-struct Timing {
-  double ts = 0.0;
-  double t0 = 0.0;
-  bool resample = false;
-};
+// Timing, as the CSV reader derives it from a time column (csv_timing.cpp, whose Timing it
+// returns), with elements instead of lines.
+using csv_detail::Timing;
 
 Result<Timing> timingFromVector(const std::string& file, const CsvReadOptions& options,
                                 const std::string& name, const std::string& unit,
