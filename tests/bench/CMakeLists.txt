@@ -3,7 +3,7 @@
 # run does not use them, and CI's time is the test run's): build them with that target before
 # `ctest -L bench`, which runs them as CTest tests labelled "bench".
 set(AIRMOTOR_BENCHES bench_csv bench_air_motor bench_narx bench_validate bench_anfis
-  bench_control)
+  bench_control bench_gui)
 
 add_executable(bench_csv EXCLUDE_FROM_ALL bench_csv.cpp)
 target_link_libraries(bench_csv PRIVATE airmotor_io airmotor_warnings)
@@ -24,6 +24,9 @@ target_compile_definitions(bench_anfis PRIVATE AIRMOTOR_SOURCE_DIR="${PROJECT_SO
 
 add_executable(bench_control EXCLUDE_FROM_ALL bench_control.cpp)
 target_link_libraries(bench_control PRIVATE airmotor_core airmotor_warnings)
+
+add_executable(bench_gui EXCLUDE_FROM_ALL bench_gui.cpp)
+target_link_libraries(bench_gui PRIVATE airmotor_workbench_lib Qt6::Test airmotor_warnings)
 
 add_custom_target(bench)
 foreach(b IN LISTS AIRMOTOR_BENCHES)

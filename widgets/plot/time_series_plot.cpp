@@ -84,7 +84,8 @@ QCPAxisRect* TimeSeriesPlot::addPanel(const std::vector<Channel>& channels, cons
     QCPGraph* g = plot_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     g->setName(channelLabel(c));
     g->setProperty("channel", QString::fromStdString(c.name));
-    g->setPen(QPen(kPalette[colorIndex++ % std::size(kPalette)], 1.2));
+    // 1 px: the raster engine's fast path (a 1.2 px pen took 2.7 s to redraw 10,000 samples).
+    g->setPen(QPen(kPalette[colorIndex++ % std::size(kPalette)], 1.0));
     g->setData(keys, QVector<double>(c.values.data(), c.values.data() + c.values.size()), true);
     g->removeFromLegend();
     g->addToLegend(legend);

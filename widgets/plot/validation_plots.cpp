@@ -80,11 +80,12 @@ void OverlayPlot::setLines(const std::vector<Line>& lines, const QString& title,
   for (std::size_t i = 0; i < lines.size(); ++i) {
     QCPGraph* g = plot_->addGraph();
     g->setName(lines[i].name);
-    // The predictions wide and coloured, the measured output thin and black on top of them, so
-    // that where they agree both stay visible.
+    // The predictions coloured, the measured output black on top of them. Both 1 px wide: the
+    // raster engine draws a 1 px antialiased line on its fast path, and a wider one through its
+    // stroker, 10-20x slower on a 10,000-sample record (tests/bench/bench_gui.cpp).
     const QColor colour =
         i == 0 ? QColor(Qt::black) : kPredictionColours[(i - 1) % std::size(kPredictionColours)];
-    g->setPen(QPen(colour, i == 0 ? 0.9 : 2.0));
+    g->setPen(QPen(colour, 1.0));
     QVector<double> t(lines[i].t.begin(), lines[i].t.end());
     QVector<double> v(lines[i].values.begin(), lines[i].values.end());
     g->setData(t, v, true);
