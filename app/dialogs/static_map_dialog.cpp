@@ -86,6 +86,7 @@ StaticMapDialog::StaticMapDialog(QWidget* parent)
 
   connect(run_, &QPushButton::clicked, this, &StaticMapDialog::run);
   connect(stop_, &QPushButton::clicked, this, &StaticMapDialog::stop);
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&job_, &Job::finished, this, [this] {
     finish(result_ ? std::move(*result_) : Result<std::vector<StaticMapPoint>>(Error{"no result"}));
     result_.reset();

@@ -117,6 +117,7 @@ AnfisDock::AnfisDock(QWidget* parent)
   connect(editor_, &MembershipEditor::dragFinished, this, &AnfisDock::dragFinished);
   connect(continue_, &QPushButton::clicked, this, [this] { continueTraining(epochs_->value()); });
   connect(cancel_, &QPushButton::clicked, this, &AnfisDock::cancelTraining);
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&job_, &Job::progressed, this, &AnfisDock::showTrainingProgress);
   connect(&job_, &Job::finished, this, &AnfisDock::finishTraining);
   undoButton_->setEnabled(false);

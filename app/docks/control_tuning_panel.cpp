@@ -49,6 +49,7 @@ ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
       suggestGains(TuningMethod(method_->currentData().toInt()));
   });
   connect(apply_, &QPushButton::clicked, this, &ControlTuningPanel::applySuggestion);
+  tuning_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&tuning_, &Job::finished, this, &ControlTuningPanel::finishSuggestion);
 }
 

@@ -83,6 +83,7 @@ StructureSearchDialog::StructureSearchDialog(TrainingDock* dock)
   connect(close, &QPushButton::clicked, this, &StructureSearchDialog::reject);
   connect(form_, &StructureSearchForm::changed, this, &StructureSearchDialog::refreshSettings);
   connect(dock_, &TrainingDock::settingsChanged, this, &StructureSearchDialog::refreshSettings);
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&job_, &Job::progressed, this, &StructureSearchDialog::showProgress);
   connect(&job_, &Job::finished, this, &StructureSearchDialog::finish);
   refreshSettings();

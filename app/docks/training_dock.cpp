@@ -233,6 +233,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       item->setText(models_[std::size_t(row)].name);  // refused: the old name stays
     }
   });
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&job_, &Job::finished, this, &TrainingDock::finish);
   updateControls();
 }

@@ -80,6 +80,7 @@ ValidationDock::ValidationDock(QWidget* parent)
   connect(results_, &ValidationResults::tableCopied, this, [this](int rows) {
     status_->setText(tr("Copied the table (%n row(s)).", nullptr, rows));
   });
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   connect(&job_, &Job::finished, this, &ValidationDock::finish);
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row >= 0 && row < int(models_.size()))

@@ -275,6 +275,7 @@ void ValidationStaticMap::start(const NamedModel& target) {
   status_->setText(
       tr("Sweeping %1 over %n level(s) up and down...", nullptr, options_.levels).arg(target.name));
   // Results come back through the job, dropped when a newer sweep started meanwhile.
+  job_.setPriority(Job::Priority::Background);  // computation: the window first
   job_.start(
       [this, run, model = target.model, data = data_, options = options_](std::stop_token stop) {
         auto progress = [this, run](double fraction) {

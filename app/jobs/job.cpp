@@ -2,7 +2,25 @@
 
 #include <utility>
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace airmotor {
+namespace {
+
+// Lowers the calling thread's scheduling priority for good (raising it again needs a
+// privilege): on Linux its nice value, which the threads it creates inherit; elsewhere Qt's.
+void lowerThisThread() {
+#if defined(__linux__)
+  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+#else
+  QThread::currentThread()->setPriority(QThread::LowPriority);
+#endif
+}
+
+}  // namespace
 
 Job::Job(QObject* parent, int intervalMs) : QObject(parent) {
   timer_.setInterval(intervalMs);
@@ -28,7 +46,9 @@ bool Job::start(Work work) {
     notified_ = false;
     result_.reset();
   }
-  thread_.reset(QThread::create([this, work = std::move(work), stop = stop_.get_token()] {
+  thread_.reset(QThread::create([this, work = std::move(work), stop = stop_.get_token(),
+                                 background = priority_ == Priority::Background] {
+    if (background) lowerThisThread();
     Status status = work(stop);
     std::lock_guard lock(mutex_);
     result_ = std::move(status);

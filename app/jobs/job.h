@@ -32,6 +32,12 @@ class Job : public QObject {
 
  public:
   using Work = std::function<Status(std::stop_token)>;
+  /// How the work's thread competes for the cores. Background (computation: training,
+  /// validation, sweeps) runs at a lower scheduling priority than the GUI thread, as do the
+  /// threads it starts (Linux: nice +10 for the thread, which its threads inherit), so that
+  /// the window stays responsive on shared cores. Normal for sampled loops (acquisition,
+  /// control), whose samples are due on time, and for file work.
+  enum class Priority { Normal, Background };
 
   explicit Job(QObject* parent = nullptr, int intervalMs = 50);
   ~Job() override;
@@ -52,6 +58,9 @@ class Job : public QObject {
   void notify();
   /// The longest wait between batches, ms (before start()).
   void setInterval(int ms) { timer_.setInterval(ms); }
+  /// The next start()'s priority (Normal until set).
+  void setPriority(Priority priority) { priority_ = priority; }
+  Priority priority() const { return priority_; }
 
  signals:
   void progressed();
@@ -71,6 +80,7 @@ class Job : public QObject {
   std::stop_source stop_;
   QTimer timer_;
   bool running_ = false;
+  Priority priority_ = Priority::Normal;
   quint64 generation_ = 0;  ///< which start() the thread's end belongs to
 };
 

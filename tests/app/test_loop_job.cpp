@@ -4,6 +4,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <atomic>
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -224,6 +228,36 @@ class TestLoopJob : public QObject {
     QTRY_VERIFY(started);
     job.stopAndWait();
     QCOMPARE(got, QStringLiteral("written"));
+  }
+
+  // A background job's thread runs at a lower priority than the GUI (Linux: nice +10), and so
+  // do the threads it starts (the training's worker team); a normal job's at the process's.
+  void aBackgroundJobYieldsTheCores() {
+#if defined(__linux__)
+    const int base = getpriority(PRIO_PROCESS, 0);
+    auto niceOfJob = [](Job::Priority priority) {
+      Job job;
+      job.setPriority(priority);
+      std::atomic<int> own{-100}, child{-100};
+      QSignalSpy finished(&job, &Job::finished);
+      job.start([&](std::stop_token) {
+        own = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+        std::thread([&] { child = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())); }).join();
+        return Status{};
+      });
+      finished.wait(10000);
+      return std::pair<int, int>(own, child);
+    };
+    const auto [normal, normalChild] = niceOfJob(Job::Priority::Normal);
+    QCOMPARE(normal, base);
+    QCOMPARE(normalChild, base);
+    const auto [background, backgroundChild] = niceOfJob(Job::Priority::Background);
+    QCOMPARE(background, std::min(base + 10, 19));
+    QCOMPARE(backgroundChild, background);
+    QCOMPARE(getpriority(PRIO_PROCESS, 0), base);  // the GUI thread keeps its own
+#else
+    QSKIP("thread priorities are checked on Linux");
+#endif
   }
 
   void recordsEverySampleToMemoryAndDisk() {
