@@ -8,5 +8,8 @@ preset=release
 [ "${1:-}" = "--preset" ] && preset=${2:?--preset needs a value}
 bash scripts/setup.sh --preset "$preset"
 export QT_QPA_PLATFORM=offscreen
+# Everything is installed now: a test that would skip for a missing tool or package fails
+# instead (tests/test_skip.h).
+export AIRMOTOR_NO_SKIP=1
 # Two tests per core: the real-time rig tests spend most of their 12 s asleep between samples.
 ctest --preset "$preset" -j "$((2 * $(nproc)))"

@@ -52,7 +52,8 @@ class TestAnfisDock : public QObject {
 
     // Drag the centre of input 1's first bell 40 pixels to the right.
     QCustomPlot* plot = dock.plot(0);
-    QTest::qWait(50);
+    // The plot laid out with the handle on it (issue 20, item 6: a state, not a sleep).
+    QTRY_VERIFY(plot->axisRect()->rect().contains(dock.handlePosition(0, 0, 0).toPoint()));
     const double c0 = dock.model()->anfis().memberships()[0][0].p[2];
     const QPointF from = dock.handlePosition(0, 0, 0);
     const QPointF to = from + QPointF(40, 0);
@@ -78,10 +79,12 @@ class TestAnfisDock : public QObject {
     QCOMPARE(dock.model()->anfis().memberships()[0][0].p[2], c1);
 
     // Typing a width into the table, then refitting the consequents: both undoable.
+    const QString fitBeforeTyping = dock.fitText();
     dock.parameterTable()->item(1, 2)->setText("5");
-    QTest::qWait(20);
     QCOMPARE(dock.model()->anfis().memberships()[0][1].p[0], 5.0);
     QCOMPARE(dock.undoStack()->count(), 2);
+    // The fit follows the typed width (the dock refreshes on its next event-loop turn).
+    QTRY_VERIFY(dock.fitText() != fitBeforeTyping);
     const Eigen::VectorXd consequents = dock.model()->anfis().consequentParameters();
     QVERIFY(dock.refitConsequents());
     QVERIFY(dock.model()->anfis().consequentParameters() != consequents);
@@ -90,8 +93,11 @@ class TestAnfisDock : public QObject {
     QVERIFY(dock.model()->anfis().consequentParameters() == consequents);
     // An invalid width is refused and changes nothing.
     dock.parameterTable()->item(1, 2)->setText("-1");
-    QTest::qWait(20);
     QCOMPARE(dock.model()->anfis().memberships()[0][1].p[0], 5.0);
+    QCOMPARE(dock.undoStack()->count(), 2);
+    QVERIFY2(dock.fitText().startsWith("Not a valid value"), qPrintable(dock.fitText()));
+    // The table takes the refused text back on the next event-loop turn.
+    QTRY_COMPARE(dock.parameterTable()->item(1, 2)->text().toDouble(), 5.0);
 
     // Continue hybrid training on a worker thread: the GUI stays live, the result is one edit.
     const Eigen::VectorXd beforeTraining = dock.model()->parameters();

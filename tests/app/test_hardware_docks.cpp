@@ -46,12 +46,9 @@ void studyPrbs(AcquisitionDock& dock) {
   dock.excitationDesigner()->setSpec(s);
 }
 
-// Waits (event loop running) until the panel leaves "connecting".
+// Waits (event loop running) until the panel leaves "connecting", at most 30 s.
 HardwarePanel::State settle(HardwarePanel* panel) {
-  QElapsedTimer clock;
-  clock.start();
-  while (panel->state() == HardwarePanel::State::Connecting && clock.elapsed() < 30000)
-    QTest::qWait(20);
+  QTest::qWaitFor([panel] { return panel->state() != HardwarePanel::State::Connecting; }, 30000);
   return panel->state();
 }
 

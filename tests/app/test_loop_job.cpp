@@ -217,6 +217,8 @@ class TestLoopJob : public QObject {
         job,
         [&] {
           started = true;
+          // Work that takes a while, so that stopAndWait has a running task to wait for (the
+          // sleeps in the other works here are their pace between looks at a stop token).
           std::this_thread::sleep_for(std::chrono::milliseconds(20));
           return QStringLiteral("written");
         },

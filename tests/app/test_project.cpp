@@ -34,6 +34,7 @@
 #include "io/rig_profile.h"
 #include "plot/step_metrics_table.h"
 #include "simulator_record.h"
+#include "test_skip.h"
 #include "workbench/main_window.h"
 #include "workbench/project_report.h"
 
@@ -362,7 +363,7 @@ class TestProject : public QObject {
     const QString pdftoppm = QStandardPaths::findExecutable("pdftoppm");
     const QString pdfimages = QStandardPaths::findExecutable("pdfimages");
     if (pdftotext.isEmpty() || pdftoppm.isEmpty() || pdfimages.isEmpty())
-      QSKIP("poppler-utils is not installed");
+      AIRMOTOR_SKIP("poppler-utils is not installed");
     QProcess text;
     text.start(pdftotext, {"-layout", pdf, "-"});
     QVERIFY(text.waitForFinished(30000));

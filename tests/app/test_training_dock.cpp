@@ -142,7 +142,10 @@ class TestTrainingDock : public QObject {
     dock.setOptions(o);
     QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
     QVERIFY(dock.train());
-    QTest::qWait(300);
+    // Cancel once training demonstrably runs (issue 20, item 6: not after a sleep): epoch 0 and
+    // at least one trained epoch are on the plot.
+    QTRY_VERIFY_WITH_TIMEOUT(dock.plot()->trainGraph()->data()->size() >= 2, 30000);
+    QVERIFY(dock.isTraining());
     dock.cancel();
     QVERIFY(finished.wait(10000));
     QVERIFY(!dock.isTraining());

@@ -12,6 +12,7 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include "test_skip.h"
 #include "workbench/language.h"
 #include "workbench/main_window.h"
 
@@ -251,7 +252,7 @@ class TestTranslations : public QObject {
   void qtBaseTranslationWhenInstalled() {
     const QString dir = QLibraryInfo::path(QLibraryInfo::TranslationsPath);
     if (!QFile::exists(dir + QStringLiteral("/qtbase_de.qm")))
-      QSKIP("qt6-translations-l10n is not installed");
+      AIRMOTOR_SKIP("qt6-translations-l10n is not installed");
     QVERIFY(!installTranslators(QStringLiteral("de")).isEmpty());
     QCOMPARE(QCoreApplication::instance()->findChildren<QTranslator*>().size(), 2);
     QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Abbrechen"));

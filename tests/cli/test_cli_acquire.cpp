@@ -161,7 +161,7 @@ class TestCliAcquire : public QObject {
       }
       lastSeen = rows;
       if (firstRows > 0 && clock.elapsed() - firstAt > 1500) break;
-      QTest::qWait(50);
+      QTest::qWait(50);  // the pace of a poll on the project's rows, not a wait for a result
     }
     QVERIFY2(firstRows > 0, "no rows reached the project within 20 s");
     const qint64 killedAt = clock.elapsed();

@@ -9,6 +9,7 @@
 #include <QtTest>
 
 #include "cli/cli_runner.h"
+#include "test_skip.h"
 
 using airmotor::test::Run;
 using airmotor::test::runCli;
@@ -67,7 +68,7 @@ class TestCliMat : public QObject {
     const QString mat = dir_.filePath("same" + version + ".mat");
     Run r = runCli({"export", "--data", csv_, "--mat", mat, "--mat-version", version});
     if (version == "7.3" && r.exitCode == 1 && r.err.contains("HDF5"))
-      QSKIP("matio without HDF5 here");
+      AIRMOTOR_SKIP("this matio has no HDF5 (MAT v7.3); Debian's libmatio-dev has");
     QVERIFY2(r.exitCode == 0, r.err.constData());
 
     const QString fromCsv = dir_.filePath("csv" + version + ".json");

@@ -136,6 +136,8 @@ class TestCliRigFirmata : public QObject {
         QVERIFY2(y.ok(), y.ok() ? "" : y.message().c_str());
         QVERIFY(*y >= 0.0 && *y <= 750.0);
         QVERIFY(b.write(-700).ok());
+        // The host's pace, one sample time (ts = 55 ms) between exchanges as a loop drives the
+        // board; nothing is asserted on the clock, so this is pacing, not a wait for a result.
         QTest::qWait(55);
       }
       QVERIFY(b.stats().malformed == 0);

@@ -3,7 +3,8 @@
 // pseudo-terminal pair at 19200 baud; the CLI opens the other end. The server's speed register
 // is fixed (input register 0 = 2048: 375 rev/min under virtual-modbus, the default profile for
 // modbus-rtu://) and it logs every write, so the test sees the CSV and every command that
-// reached the line, the safe value last. Skips when socat or pymodbus is missing.
+// reached the line, the safe value last. Skips when socat or pymodbus is missing (fails instead
+// under scripts/test.sh, which installs them: tests/test_skip.h).
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -14,6 +15,7 @@
 #include "io/csv.h"
 #include "io/rig_profile.h"
 #include "rtu_peer.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 using airmotor::test::RtuPeer;
@@ -46,7 +48,7 @@ class TestCliRtu : public QObject {
     QFETCH(bool, coils);
     RtuPeer peer;
     const QString why = peer.start();
-    if (!why.isEmpty()) QSKIP(qPrintable(why));
+    if (!why.isEmpty()) AIRMOTOR_SKIP(why);
     QTemporaryDir dir;
     const QString out = dir.filePath("rtu.csv");
     // 1 s at 55 ms: 18 samples, paced (a rig is always paced).
@@ -106,7 +108,7 @@ class TestCliRtu : public QObject {
   void aUnitNobodyAnswersFails() {
     RtuPeer peer;
     const QString why = peer.start();
-    if (!why.isEmpty()) QSKIP(qPrintable(why));
+    if (!why.isEmpty()) AIRMOTOR_SKIP(why);
     QTemporaryDir dir;
     const QString out = dir.filePath("none.csv");
     QString uri = peer.uri;

@@ -48,6 +48,17 @@ bool driven(const ModbusProxy& proxy) {
   return w && w->values.front() != 0;
 }
 
+/// How many commands other than the safe value have reached the device: one a sample.
+int drivingCommands(const ModbusProxy& proxy) {
+  int n = 0;
+  for (const ModbusProxy::Write& w : proxy.writes())
+    n += !w.coils && w.address == kCommandRegister && !w.values.empty() && w.values.front() != 0;
+  return n;
+}
+
+/// Samples into the run before a fault is injected, so that a record exists to be kept.
+constexpr int kSamplesBeforeFault = 5;
+
 }  // namespace
 
 class TestCliSafeStop : public QObject {
@@ -72,8 +83,9 @@ class TestCliSafeStop : public QObject {
     QProcess cli;
     cli.start(QStringLiteral(AIRMOTOR_CLI), args);
     QVERIFY(cli.waitForStarted(10000));
-    QTRY_VERIFY_WITH_TIMEOUT(driven(bench.proxy), 15000);
-    QTest::qWait(300);  // a few samples into the run
+    // A few samples into the run, counted on the device's side (issue 20, item 6: not a sleep),
+    // and the device driven at that moment.
+    QTRY_VERIFY_WITH_TIMEOUT(drivingCommands(bench.proxy) >= kSamplesBeforeFault, 15000);
     QVERIFY(driven(bench.proxy));
     const qint64 faultAt = bench.proxy.elapsedMs();
     inject(cli);
@@ -177,8 +189,8 @@ class TestCliSafeStop : public QObject {
     workbench.start(QStringLiteral(AIRMOTOR_WORKBENCH),
                     {"--acquire", "--backend", bench.proxy.uri()});
     QVERIFY(workbench.waitForStarted(10000));
-    QTRY_VERIFY_WITH_TIMEOUT(driven(bench.proxy), 20000);
-    QTest::qWait(300);
+    QTRY_VERIFY_WITH_TIMEOUT(drivingCommands(bench.proxy) >= kSamplesBeforeFault, 20000);
+    QVERIFY(driven(bench.proxy));
     const qint64 faultAt = bench.proxy.elapsedMs();
     ::kill(pid_t(workbench.processId()), SIGTERM);
     QVERIFY(workbench.waitForFinished(10000));

@@ -226,6 +226,8 @@ void TestModelStepper::allocatesNothingPerStep_data() {
 
 void TestModelStepper::allocatesNothingPerStep() {
 #ifndef AIRMOTOR_COUNT_MALLOC
+  // A plain QSKIP, not AIRMOTOR_SKIP (tests/test_skip.h): nothing is missing from the machine;
+  // the asan preset, which scripts/test.sh also runs, replaces malloc itself.
   QSKIP("Counting allocations needs glibc without a sanitizer.");
 #else
   QFETCH(Kind, kind);

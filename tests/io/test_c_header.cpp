@@ -20,6 +20,7 @@
 #include "model/elman.h"
 #include "model/narx_anfis.h"
 #include "model/narx_mlp.h"
+#include "test_skip.h"
 #include "train/fit.h"
 
 using namespace airmotor;
@@ -323,7 +324,7 @@ class TestCHeader : public QObject {
   }
 
   void matchesTheWorkbench() {
-    if (cc_.isEmpty()) QSKIP("no C compiler (cc) on PATH");
+    if (cc_.isEmpty()) AIRMOTOR_SKIP("no C compiler (cc) on PATH");
     QFETCH(QString, name);
     const Case c = cases().at(name.toStdString());
     const TimeSeries data = record(160, c.inputs, 3 + std::uint64_t(c.inputs), c.constantLast);
@@ -425,7 +426,7 @@ class TestCHeader : public QObject {
   // Every header also compiles as C++17 (extern "C", no C-only constructs), all in one
   // translation unit: different prefixes do not collide.
   void compilesAsCxx() {
-    if (cxx_.isEmpty()) QSKIP("no C++ compiler (c++) on PATH");
+    if (cxx_.isEmpty()) AIRMOTOR_SKIP("no C++ compiler (c++) on PATH");
     QVERIFY(!headers_.isEmpty());
     QByteArray source;
     for (const QString& h : headers_)

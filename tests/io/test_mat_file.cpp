@@ -24,6 +24,7 @@
 #include "io/csv.h"
 #include "io/mat_file.h"
 #include "plant/actuator.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -229,7 +230,7 @@ class TestMatFile : public QObject {
   // (a) scipy.savemat's file, with double, int16, single and logical variables as row and column
   // vectors, reads to exactly the values scipy was given.
   void readsScipyFile() {
-    if (!haveScipy_) QSKIP("scipy is not installed for /usr/bin/python3");
+    if (!haveScipy_) AIRMOTOR_SKIP("scipy is not installed for /usr/bin/python3");
     const QString path = dir_.filePath("scipy.mat");
     const int n = 1000;
     const Peer peer = runPeer({"write", path, QString::number(n)});
@@ -275,7 +276,7 @@ class TestMatFile : public QObject {
     QTest::newRow("uncompressed") << false;
   }
   void scipyReadsOurFile() {
-    if (!haveScipy_) QSKIP("scipy is not installed for /usr/bin/python3");
+    if (!haveScipy_) AIRMOTOR_SKIP("scipy is not installed for /usr/bin/python3");
     QFETCH(bool, compress);
     // A metadata key that is not a MATLAB name is written as one; the actuator's (issue 19)
     // come back under their own names.
@@ -334,7 +335,8 @@ class TestMatFile : public QObject {
     MatWriteOptions options;
     options.version = MatVersion::V7_3;
     const Status st = writeMat(path, series, options);
-    if (!st && st.message().find("HDF5") != std::string::npos) QSKIP("matio without HDF5 here");
+    if (!st && st.message().find("HDF5") != std::string::npos)
+      AIRMOTOR_SKIP("this matio has no HDF5 (MAT v7.3); Debian's libmatio-dev has");
     QVERIFY2(st.ok(), st.message().c_str());
     QFile file(path);
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -518,7 +520,7 @@ class TestMatFile : public QObject {
   void readErrorsV73() {
     const QString path = dir_.filePath("bad73.mat");
     if (!writeRaw(path, {dbl("u", ramp(10)), dbl("y", ramp(9))}, MAT_FT_MAT73))
-      QSKIP("matio without HDF5 here");
+      AIRMOTOR_SKIP("this matio has no HDF5 (MAT v7.3); Debian's libmatio-dev has");
     Result<TimeSeries> r = readMat(path, columns({"u"}, {"y"}, "", 1.0));
     QVERIFY(!r.ok());
     QCOMPARE(r.message(), path.toStdString() + ": variable 'y' has 9 elements, 'u' has 10");
@@ -559,7 +561,7 @@ class TestMatFile : public QObject {
 
   // Sparse, cell and struct variables, as scipy writes them, refused by name.
   void scipyFixturesRefused() {
-    if (!haveScipy_) QSKIP("scipy is not installed for /usr/bin/python3");
+    if (!haveScipy_) AIRMOTOR_SKIP("scipy is not installed for /usr/bin/python3");
     const Peer peer = runPeer({"fixtures", dir_.path()});
     QVERIFY2(peer.exitCode == 0, peer.err.constData());
     const std::vector<std::array<std::string, 3>> cases{{"sparse.mat", "sp", "a sparse matrix"},

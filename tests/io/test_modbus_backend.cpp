@@ -11,6 +11,7 @@
 
 #include "io/backend_uri.h"
 #include "io/modbus_backend.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -117,7 +118,8 @@ class TestModbusBackend : public QObject {
     QProcess probe;
     probe.start(kPython, {"-c", "import pymodbus.server.async_io"});
     if (!probe.waitForFinished(30000) || probe.exitCode() != 0)
-      QSKIP("python3-pymodbus (with python3-serial-asyncio) is not installed for /usr/bin/python3");
+      AIRMOTOR_SKIP(
+          "python3-pymodbus (with python3-serial-asyncio) is not installed for /usr/bin/python3");
     peer_.start(kPython, {AIRMOTOR_MODBUS_PEER, "0"});
     QVERIFY2(peer_.waitForStarted(10000), "cannot start the pymodbus peer");
     QByteArray line;
@@ -329,7 +331,7 @@ class TestModbusBackend : public QObject {
 
   // Modbus RTU: the same register map through a serial line (19200 baud, 8N1).
   void rtuReadsTheSpeedScaledByTheProfile() {
-    if (!rtuSkip_.isEmpty()) QSKIP(qPrintable(rtuSkip_));
+    if (!rtuSkip_.isEmpty()) AIRMOTOR_SKIP(rtuSkip_);
     {
       auto b = backendFor(rtuUri_, virtualProfile());
       Status st = b->open();
@@ -359,7 +361,7 @@ class TestModbusBackend : public QObject {
   }
 
   void rtuWritesTheCommandsExactRegisterValues() {
-    if (!rtuSkip_.isEmpty()) QSKIP(qPrintable(rtuSkip_));
+    if (!rtuSkip_.isEmpty()) AIRMOTOR_SKIP(rtuSkip_);
     {
       auto b = backendFor(rtuUri_, virtualProfile());
       QVERIFY(b->open().ok());
@@ -387,7 +389,7 @@ class TestModbusBackend : public QObject {
   }
 
   void rtuAnExceptionReplyIsNamed() {
-    if (!rtuSkip_.isEmpty()) QSKIP(qPrintable(rtuSkip_));
+    if (!rtuSkip_.isEmpty()) AIRMOTOR_SKIP(rtuSkip_);
     RigProfile p = virtualProfile();
     p.modbus.speed.address = 100;
     auto b = backendFor(rtuUri_, p);
@@ -401,7 +403,7 @@ class TestModbusBackend : public QObject {
 
   // A unit nobody on the line answers (the peer serves unit 1 only): every request times out.
   void rtuAnUnansweredUnitTimesOut() {
-    if (!rtuSkip_.isEmpty()) QSKIP(qPrintable(rtuSkip_));
+    if (!rtuSkip_.isEmpty()) AIRMOTOR_SKIP(rtuSkip_);
     RigProfile p = virtualProfile();
     p.modbus.timeoutMs = 100;
     p.modbus.retries = 1;

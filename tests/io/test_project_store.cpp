@@ -18,6 +18,7 @@
 #include "io/project_recorder.h"
 #include "io/project_store.h"
 #include "plant/actuator.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -154,7 +155,7 @@ class TestProjectStore : public QObject {
   // The layout docs/formats.md describes, read by another SQLite client: Python's sqlite3.
   void anotherReaderSeesTheDocumentedLayout() {
     const QString python = QStringLiteral("/usr/bin/python3");
-    if (!QFile::exists(python)) QSKIP("no /usr/bin/python3");
+    if (!QFile::exists(python)) AIRMOTOR_SKIP("no /usr/bin/python3");
     QTemporaryDir dir;
     const QString path = dir.filePath("lab.airmotor");
     ProjectContents c;

@@ -16,6 +16,7 @@
 #include "plot/plot_export.h"
 #include "plot/step_response_plot.h"
 #include "plot/table_export.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -87,7 +88,7 @@ class TestPlotExport : public QObject {
     fillPlot(plot);
     QVERIFY(exportPlot(&plot, dir.filePath("p.pdf"), 500, 250, 300).ok());
     const QSizeF page = pdfPageSize(dir.filePath("p.pdf"));
-    if (page.isEmpty()) QSKIP("pdfinfo (poppler-utils) is not installed");
+    if (page.isEmpty()) AIRMOTOR_SKIP("pdfinfo (poppler-utils) is not installed");
     QCOMPARE(page.width(), 500.0);
     QCOMPARE(page.height(), 250.0);
     QVERIFY(exportPlot(&plot, dir.filePath("p.svg"), 500, 250).ok());
@@ -114,7 +115,7 @@ class TestPlotExport : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("t.csv");
     QVERIFY(saveTableCsv(table, path).ok());
-    if (!QFile::exists("/usr/bin/python3")) QSKIP("no /usr/bin/python3");
+    if (!QFile::exists("/usr/bin/python3")) AIRMOTOR_SKIP("no /usr/bin/python3");
     QProcess p;
     p.start(
         "/usr/bin/python3",

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "report/report_document.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -184,7 +185,8 @@ class TestReportDocument : public QObject {
     const QByteArray bytes = f.readAll();
     QVERIFY(bytes.startsWith("%PDF-"));
     QVERIFY(!bytes.contains("/Subtype /Image"));  // nothing rasterised
-    if (!hasTool("pdftotext") || !hasTool("pdfimages")) QSKIP("poppler-utils not installed");
+    if (!hasTool("pdftotext") || !hasTool("pdfimages"))
+      AIRMOTOR_SKIP("poppler-utils is not installed");
     const QString info = run("pdfinfo", {pdf});
     QVERIFY2(info.contains(QRegularExpression(QString("Pages:\\s+%1\\b").arg(doc.pageCount()))),
              qPrintable(info));
