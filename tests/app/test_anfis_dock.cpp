@@ -94,7 +94,8 @@ class TestAnfisDock : public QObject {
     // An invalid width is refused and changes nothing.
     dock.parameterTable()->item(1, 2)->setText("-1");
     QCOMPARE(dock.model()->anfis().memberships()[0][1].p[0], 5.0);
-    QCOMPARE(dock.undoStack()->count(), 2);
+    QCOMPARE(dock.undoStack()->index(), 2);  // no edit pushed: the undone refit is still redoable
+    QCOMPARE(dock.undoStack()->count(), 3);
     QVERIFY2(dock.fitText().startsWith("Not a valid value"), qPrintable(dock.fitText()));
     // The table takes the refused text back on the next event-loop turn.
     QTRY_COMPARE(dock.parameterTable()->item(1, 2)->text().toDouble(), 5.0);

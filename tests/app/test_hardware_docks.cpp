@@ -48,7 +48,9 @@ void studyPrbs(AcquisitionDock& dock) {
 
 // Waits (event loop running) until the panel leaves "connecting", at most 30 s.
 HardwarePanel::State settle(HardwarePanel* panel) {
-  QTest::qWaitFor([panel] { return panel->state() != HardwarePanel::State::Connecting; }, 30000);
+  // Its result is the state returned: Connecting after 30 s is the caller's failure.
+  (void)QTest::qWaitFor([panel] { return panel->state() != HardwarePanel::State::Connecting; },
+                        30000);
   return panel->state();
 }
 

@@ -150,6 +150,13 @@ class TestTrainingDock : public QObject {
     QVERIFY(finished.wait(10000));
     QVERIFY(!dock.isTraining());
     QVERIFY2(dock.statusText().contains("cancelled"), qPrintable(dock.statusText()));
+    // The weights so far are kept as a model that says it was cancelled, and the plot shows
+    // every epoch it ran.
+    QCOMPARE(finished.first().first().toBool(), true);
+    QCOMPARE(int(dock.models().size()), 1);
+    const TrainingSummary& s = dock.models().front().summary;
+    QCOMPARE(s.reason, StopReason::Cancelled);
+    QCOMPARE(dock.plot()->trainGraph()->data()->size(), int(s.history.size()));
   }
 
   // A separate test file, as `airmotor train --validation`: the whole record estimates, and the
