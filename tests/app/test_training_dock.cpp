@@ -142,11 +142,21 @@ class TestTrainingDock : public QObject {
     dock.setOptions(o);
     QSignalSpy finished(&dock, &TrainingDock::trainingFinished);
     QVERIFY(dock.train());
-    QTest::qWait(300);
+    // Cancel once training demonstrably runs (issue 20, item 6: not after a sleep): epoch 0 and
+    // at least one trained epoch are on the plot.
+    QTRY_VERIFY_WITH_TIMEOUT(dock.plot()->trainGraph()->data()->size() >= 2, 30000);
+    QVERIFY(dock.isTraining());
     dock.cancel();
     QVERIFY(finished.wait(10000));
     QVERIFY(!dock.isTraining());
     QVERIFY2(dock.statusText().contains("cancelled"), qPrintable(dock.statusText()));
+    // The weights so far are kept as a model that says it was cancelled, and the plot shows
+    // every epoch it ran.
+    QCOMPARE(finished.first().first().toBool(), true);
+    QCOMPARE(int(dock.models().size()), 1);
+    const TrainingSummary& s = dock.models().front().summary;
+    QCOMPARE(s.reason, StopReason::Cancelled);
+    QCOMPARE(dock.plot()->trainGraph()->data()->size(), int(s.history.size()));
   }
 
   // A separate test file, as `airmotor train --validation`: the whole record estimates, and the
