@@ -30,7 +30,8 @@ add_library(airmotor_core STATIC
   model/tansig.h model/tansig.cpp
   model/narx_mlp.h model/narx_mlp.cpp
   model/arx.h model/arx.cpp
-  model/anfis.h model/anfis.cpp
+  model/membership.h model/membership.cpp
+  model/anfis.h model/anfis.cpp model/anfis_init.cpp
   model/narx_anfis.h model/narx_anfis.cpp
   train/training.h train/training_support.h train/training.cpp
   train/levenberg_marquardt.h train/levenberg_marquardt.cpp
