@@ -11,6 +11,9 @@ add_library(airmotor_widgets STATIC
   plot/step_metrics_table.h plot/step_metrics_table.cpp
   plot/value_text.h
   report/report_document.h report/report_document.cpp
+  report/report_layout.h report/report_layout.cpp
+  report/report_pdf.cpp
+  report/report_html.cpp
   excitation/excitation_designer.h excitation/excitation_designer.cpp
   anfis/membership_editor.h anfis/membership_editor.cpp
   anfis/anfis_tables.h anfis/anfis_tables.cpp
