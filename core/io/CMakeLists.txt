@@ -25,7 +25,10 @@ add_library(airmotor_io STATIC
   step_metrics_json.h step_metrics_json.cpp
   fis.h fis.cpp
   # MATLAB .mat data files through matio.
-  mat_file.h mat_file.cpp
+  mat_file.h mat_detail.h mat_file.cpp
+  mat_variables.cpp
+  mat_read.cpp
+  mat_write.cpp
   rig_profile.h rig_profile.cpp
   hardware_plant.h hardware_plant.cpp
   modbus_backend.h modbus_backend.cpp
@@ -39,7 +42,7 @@ target_include_directories(airmotor_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(airmotor_io PUBLIC airmotor_core Qt6::Core PRIVATE Qt6::Sql)
 airmotor_unity(airmotor_io)
 airmotor_pch(airmotor_io ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor_pch_std})
-# MATLAB .mat files (mat_file.cpp): Debian's libmatio-dev.
+# MATLAB .mat files (mat_*.cpp): Debian's libmatio-dev.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 target_link_libraries(airmotor_io PRIVATE PkgConfig::MATIO)

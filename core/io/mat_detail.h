@@ -1,0 +1,113 @@
+#pragma once
+// Internal to airmotor_io (the MAT-file reader and writer, mat_*.cpp; the public API is
+// io/mat_file.h): matio's plumbing, messages, and the directory and values of a file's
+// variables. Do not include it elsewhere.
+
+#include <matio.h>
+
+#include <Eigen/Core>
+#include <QString>
+#include <cstddef>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "common/result.h"
+
+namespace airmotor::mat_detail {
+
+// ---------------------------------------------------------------------------------------------
+// matio plumbing (mat_file.cpp)
+
+/// Routes matio's log into a per-thread message instead of stderr, and clears it: call before
+/// the matio calls whose failure matioDetail() then explains.
+void quietMatio();
+/// " (what matio said)", or "" when it said nothing.
+std::string matioDetail();
+
+struct MatCloser {
+  void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct VarFreer {
+  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+using MatFile = std::unique_ptr<mat_t, MatCloser>;
+using MatVar = std::unique_ptr<matvar_t, VarFreer>;
+
+/// The parts appended in order (not chained with operator+, which GCC 12 wrongly flags with
+/// -Wrestrict).
+std::string cat(std::initializer_list<std::string_view> parts);
+
+/// `key` as a MATLAB name: other characters become '_', a name not starting with a letter gets
+/// an 'x' in front, and it is cut at 63 characters.
+std::string matlabName(const std::string& key);
+
+/// Name-value pairs of a struct variable's fields (units, metadata), in file order.
+using Fields = std::vector<std::pair<std::string, std::string>>;
+
+// ---------------------------------------------------------------------------------------------
+// Variables (mat_variables.cpp)
+
+// What the directory of a file says about one variable, before its data is read.
+struct VarInfo {
+  std::string name;
+  matio_classes cls = MAT_C_EMPTY;
+  std::vector<std::size_t> dims;
+  bool complex = false;
+  bool logical = false;
+
+  std::size_t elements() const {
+    std::size_t n = 1;
+    for (std::size_t d : dims)
+      n *= d;
+    return dims.empty() ? 0 : n;
+  }
+  bool isVector() const {
+    int big = 0;
+    for (std::size_t d : dims)
+      big += d != 1;
+    return big <= 1;
+  }
+};
+
+// An open file and the directory of its variables.
+struct OpenMat {
+  MatFile mat;
+  std::vector<VarInfo> vars;
+
+  const VarInfo* find(const std::string& name) const {
+    const auto it =
+        std::find_if(vars.begin(), vars.end(), [&](const VarInfo& v) { return v.name == name; });
+    return it == vars.end() ? nullptr : &*it;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const VarInfo& v : vars)
+      out.push_back(v.name);
+    return out;
+  }
+};
+
+/// Opens `path` (named `file` in messages) and reads the directory of its variables.
+Result<OpenMat> openMat(const QString& path, const std::string& file);
+
+/// Why variable `v` cannot be a signal, or nothing. `scalar`: it must hold exactly one value.
+std::optional<std::string> refusal(const VarInfo& v, bool scalar);
+
+/// Reads the data of variable `v` as doubles; checks that every value is finite.
+Result<Eigen::VectorXd> readValues(OpenMat& open, const VarInfo& v, const std::string& file);
+
+/// A scalar variable (ts, t0), or nothing when the file has none; `positive`: it must be > 0.
+Result<std::optional<double>> readScalar(OpenMat& open, const std::string& name,
+                                         const std::string& file, bool positive);
+
+/// The fields of the 1x1 struct variable `name` (units, metadata) as text, in file order; empty
+/// when the file has no struct of that name (a variable of another class is the user's own
+/// data). A field must be text or a real scalar (written as its shortest round-trip number).
+Result<Fields> readStruct(OpenMat& open, const char* name, const std::string& file);
+
+}  // namespace airmotor::mat_detail
