@@ -82,8 +82,11 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
       if (range->contains(v.prediction(k))) continue;
       const std::string& unit = data.outputs().front().unit;
       v.diverged = true;
-      v.verdict = std::string("The ") + what + " prediction leaves " +
-                  withUnit("[" + number(range->low) + ", " + number(range->high) + "]", unit) +
+      // The bounds appended, not "[" + ...: GCC 12 flags that chain with a false
+      // -Wstringop-overflow in some unity batches.
+      std::string bounds(1, '[');
+      bounds.append(number(range->low)).append(", ").append(number(range->high)).push_back(']');
+      v.verdict = std::string("The ") + what + " prediction leaves " + withUnit(bounds, unit) +
                   " (the estimation part's measured output range widened by its span on either "
                   "side) at sample " +
                   std::to_string(k) + " (t = " + number(data.time(k)) + " s) and spans " +
