@@ -1,7 +1,6 @@
 #pragma once
 
-// Internal to airmotor_io (see csv_text.h): the sample time of a CSV file from
-// its time column.
+// Internal to airmotor_io (see csv_text.h): the sample time of a CSV file from its time column.
 
 #include <Eigen/Core>
 #include <string>
@@ -16,15 +15,13 @@ namespace airmotor::csv_detail {
 /// The time grid of a series (the MAT reader's too).
 using io_detail::Timing;
 
-/// Derives the timing from the time column `t` (header column `col`, row 0 on
-/// line `firstLine`): converts `t` to seconds in place (its unit from
-/// columnUnit), checks that it increases strictly and that its steps are
-/// regular within options.jitterTolerance and agree with options.ts or the
-/// file's '# ts=' / '# t0=' lines (io_detail::judgeSteps); with
-/// options.resample an irregular or disagreeing column asks for resampling
-/// instead of failing.
-Result<Timing> timingFromColumn(const Head &head, const std::string &file,
-                                const CsvReadOptions &options, int col,
-                                Eigen::VectorXd &t, int firstLine);
+/// Derives the timing from the time column `t` (header column `col`, row 0 on line `firstLine`):
+/// converts `t` to seconds in place (its unit from columnUnit), checks that it increases strictly
+/// and that its steps are regular within options.jitterTolerance and agree with options.ts or
+/// the file's '# ts=' / '# t0=' lines (io_detail::judgeSteps); with options.resample an
+/// irregular or disagreeing column asks for resampling instead of failing.
+Result<Timing> timingFromColumn(const Head& head, const std::string& file,
+                                const CsvReadOptions& options, int col, Eigen::VectorXd& t,
+                                int firstLine);
 
-} // namespace airmotor::csv_detail
+}  // namespace airmotor::csv_detail

@@ -1,13 +1,12 @@
-// A report's blocks as they are added, and what its PDF and HTML share
-// (report_document.h); the layout is report_layout.cpp, the outputs
-// report_pdf.cpp and report_html.cpp.
+// A report's blocks as they are added, and what its PDF and HTML share (report_document.h); the
+// layout is report_layout.cpp, the outputs report_pdf.cpp and report_html.cpp.
 #include "report/report_document.h"
 
+#include <qcustomplot.h>
 #include <QPainter>
 #include <QPicture>
 #include <algorithm>
 #include <cmath>
-#include <qcustomplot.h>
 
 #include "report/report_layout.h"
 
@@ -15,16 +14,14 @@ namespace airmotor {
 
 namespace report_detail {
 
-bool numericColumn(const ReportTable &t, std::size_t column) {
-  if (t.rows.empty())
-    return false;
-  for (const auto &row : t.rows)
-    if (!row[column].numeric)
-      return false;
+bool numericColumn(const ReportTable& t, std::size_t column) {
+  if (t.rows.empty()) return false;
+  for (const auto& row : t.rows)
+    if (!row[column].numeric) return false;
   return true;
 }
 
-void drawPicture(QPainter &p, const QPicture &picture) {
+void drawPicture(QPainter& p, const QPicture& picture) {
   p.save();
   p.scale(double(picture.logicalDpiX()) / p.device()->logicalDpiX(),
           double(picture.logicalDpiY()) / p.device()->logicalDpiY());
@@ -32,39 +29,31 @@ void drawPicture(QPainter &p, const QPicture &picture) {
   p.restore();
 }
 
-} // namespace report_detail
+}  // namespace report_detail
 
 ReportCell::ReportCell(double value, int significant)
     : text(ReportDocument::formatNumber(value, significant)), numeric(true) {}
 
 QString ReportDocument::formatNumber(double v, int significant) {
-  if (std::isnan(v))
-    return QStringLiteral("-");
-  if (std::isinf(v))
-    return v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
+  if (std::isnan(v)) return QStringLiteral("-");
+  if (std::isinf(v)) return v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
   significant = std::clamp(significant, 1, 17);
   const double a = std::abs(v);
-  if (a == 0.0)
-    return QStringLiteral("0");
-  if (a < 1e-3 || a >= 1e6)
-    return QString::number(v, 'e', significant - 1);
-  if (v == std::round(v))
-    return QString::number(v, 'f', 0); // counts stay whole
+  if (a == 0.0) return QStringLiteral("0");
+  if (a < 1e-3 || a >= 1e6) return QString::number(v, 'e', significant - 1);
+  if (v == std::round(v)) return QString::number(v, 'f', 0);  // counts stay whole
   const int magnitude = int(std::floor(std::log10(a)));
   const int decimals = std::max(0, significant - 1 - magnitude);
   QString s = QString::number(v, 'f', decimals);
-  if (s == QLatin1String("-0"))
-    s = QStringLiteral("0");
+  if (s == QLatin1String("-0")) s = QStringLiteral("0");
   return s;
 }
 
-ReportDocument::ReportDocument(ReportTitlePage title)
-    : title_(std::move(title)) {
-  if (!title_.date.isValid())
-    title_.date = QDate::currentDate();
+ReportDocument::ReportDocument(ReportTitlePage title) : title_(std::move(title)) {
+  if (!title_.date.isValid()) title_.date = QDate::currentDate();
 }
 
-void ReportDocument::addHeading(const QString &text, int level) {
+void ReportDocument::addHeading(const QString& text, int level) {
   Block b;
   b.kind = Block::Heading;
   b.text = text;
@@ -72,15 +61,15 @@ void ReportDocument::addHeading(const QString &text, int level) {
   blocks_.push_back(std::move(b));
 }
 
-void ReportDocument::addParagraph(const QString &text) {
+void ReportDocument::addParagraph(const QString& text) {
   Block b;
   b.kind = Block::Paragraph;
   b.text = text;
   blocks_.push_back(std::move(b));
 }
 
-void ReportDocument::addTable(const ReportTable &table) {
-  for (const auto &row : table.rows)
+void ReportDocument::addTable(const ReportTable& table) {
+  for (const auto& row : table.rows)
     Q_ASSERT(row.size() == std::size_t(table.header.size()));
   Block b;
   b.kind = Block::Table;
@@ -88,9 +77,8 @@ void ReportDocument::addTable(const ReportTable &table) {
   blocks_.push_back(std::move(b));
 }
 
-void ReportDocument::addFigure(const QList<QCustomPlot *> &plots,
-                               const QString &caption, const QString &name,
-                               QSize size) {
+void ReportDocument::addFigure(const QList<QCustomPlot*>& plots, const QString& caption,
+                               const QString& name, QSize size) {
   Block b;
   b.kind = Block::Figure;
   b.text = caption;
@@ -116,4 +104,4 @@ void ReportDocument::addFigure(const QList<QCustomPlot *> &plots,
   blocks_.push_back(std::move(b));
 }
 
-} // namespace airmotor
+}  // namespace airmotor

@@ -1,6 +1,5 @@
-// The first-order TSK model (model/anfis.h): its parts, parameters, evaluation
-// and premise gradient. Membership functions are model/membership.cpp, the
-// initial models anfis_init.cpp.
+// The first-order TSK model (model/anfis.h): its parts, parameters, evaluation and premise
+// gradient. Membership functions are model/membership.cpp, the initial models anfis_init.cpp.
 #include "model/anfis.h"
 
 #include <algorithm>
@@ -12,15 +11,13 @@ namespace airmotor {
 
 namespace {
 
-constexpr double kNoFiring =
-    1e-300; // sum of firing strengths below which no rule fires
+constexpr double kNoFiring = 1e-300;  // sum of firing strengths below which no rule fires
 
-} // namespace
+}  // namespace
 
 std::string Anfis::validate() const {
   std::ostringstream msg;
-  if (mfs_.empty())
-    return "An ANFIS needs at least one input.";
+  if (mfs_.empty()) return "An ANFIS needs at least one input.";
   for (std::size_t j = 0; j < mfs_.size(); ++j) {
     if (mfs_[j].empty()) {
       msg << "Input " << j + 1 << " has no membership function.";
@@ -28,61 +25,53 @@ std::string Anfis::validate() const {
     }
     for (std::size_t k = 0; k < mfs_[j].size(); ++k) {
       if (std::string e = mfs_[j][k].validate(); !e.empty()) {
-        msg << "Input " << j + 1 << ", membership function " << k + 1 << ": "
-            << e << '.';
+        msg << "Input " << j + 1 << ", membership function " << k + 1 << ": " << e << '.';
         return msg.str();
       }
     }
   }
-  if (rules_.empty())
-    return "An ANFIS needs at least one rule.";
+  if (rules_.empty()) return "An ANFIS needs at least one rule.";
   for (std::size_t r = 0; r < rules_.size(); ++r) {
-    const Rule &rule = rules_[r];
+    const Rule& rule = rules_[r];
     if (rule.mf.size() != mfs_.size()) {
-      msg << "Rule " << r + 1 << " has " << rule.mf.size()
-          << " antecedents for " << mfs_.size() << " inputs.";
+      msg << "Rule " << r + 1 << " has " << rule.mf.size() << " antecedents for " << mfs_.size()
+          << " inputs.";
       return msg.str();
     }
     for (std::size_t j = 0; j < mfs_.size(); ++j) {
       if (rule.mf[j] < 0 || rule.mf[j] >= int(mfs_[j].size())) {
-        msg << "Rule " << r + 1 << " names membership function "
-            << rule.mf[j] + 1 << " of input " << j + 1 << ", which has "
-            << mfs_[j].size() << ".";
+        msg << "Rule " << r + 1 << " names membership function " << rule.mf[j] + 1 << " of input "
+            << j + 1 << ", which has " << mfs_[j].size() << ".";
         return msg.str();
       }
     }
-    if (rule.consequent.size() != Eigen::Index(mfs_.size()) + 1 ||
-        !rule.consequent.allFinite()) {
-      msg << "Rule " << r + 1 << " needs " << mfs_.size() + 1
-          << " finite consequent coefficients.";
+    if (rule.consequent.size() != Eigen::Index(mfs_.size()) + 1 || !rule.consequent.allFinite()) {
+      msg << "Rule " << r + 1 << " needs " << mfs_.size() + 1 << " finite consequent coefficients.";
       return msg.str();
     }
   }
   return {};
 }
 
-Result<Anfis> Anfis::fromParts(std::vector<std::vector<Membership>> mfs,
-                               std::vector<Rule> rules) {
+Result<Anfis> Anfis::fromParts(std::vector<std::vector<Membership>> mfs, std::vector<Rule> rules) {
   Anfis a;
   a.mfs_ = std::move(mfs);
   a.rules_ = std::move(rules);
-  if (std::string e = a.validate(); !e.empty())
-    return Error{e};
+  if (std::string e = a.validate(); !e.empty()) return Error{e};
   const auto n = Eigen::Index(a.mfs_.size());
-  a.lo_ =
-      Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  a.lo_ = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
   a.hi_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   return a;
 }
 
-Status Anfis::setRanges(const Eigen::VectorXd &lo, const Eigen::VectorXd &hi) {
+Status Anfis::setRanges(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   if (lo.size() != inputCount() || hi.size() != inputCount())
     return Error{"give a range for every input"};
   for (int j = 0; j < inputCount(); ++j) {
     if (!(lo(j) < hi(j))) {
       std::ostringstream msg;
-      msg << "Input " << j + 1 << "'s range must have lo < hi, got " << lo(j)
-          << " .. " << hi(j) << ".";
+      msg << "Input " << j + 1 << "'s range must have lo < hi, got " << lo(j) << " .. " << hi(j)
+          << ".";
       return Error{msg.str()};
     }
   }
@@ -91,21 +80,21 @@ Status Anfis::setRanges(const Eigen::VectorXd &lo, const Eigen::VectorXd &hi) {
   return {};
 }
 
-Eigen::MatrixXd Anfis::clipped(const Eigen::MatrixXd &X) const {
+Eigen::MatrixXd Anfis::clipped(const Eigen::MatrixXd& X) const {
   Eigen::MatrixXd c(X.rows(), X.cols());
   for (Eigen::Index j = 0; j < X.cols(); ++j)
     c.col(j) = X.col(j).cwiseMax(lo_(j)).cwiseMin(hi_(j));
   return c;
 }
 
-void Anfis::setConsequent(int rule, const Eigen::VectorXd &c) {
+void Anfis::setConsequent(int rule, const Eigen::VectorXd& c) {
   rules_[std::size_t(rule)].consequent = c;
 }
 
 Eigen::Index Anfis::premiseCount() const {
   Eigen::Index n = 0;
-  for (const auto &input : mfs_)
-    for (const Membership &m : input)
+  for (const auto& input : mfs_)
+    for (const Membership& m : input)
       n += m.parameterCount();
   return n;
 }
@@ -113,17 +102,17 @@ Eigen::Index Anfis::premiseCount() const {
 Eigen::VectorXd Anfis::premiseParameters() const {
   Eigen::VectorXd p(premiseCount());
   Eigen::Index at = 0;
-  for (const auto &input : mfs_)
-    for (const Membership &m : input)
+  for (const auto& input : mfs_)
+    for (const Membership& m : input)
       for (int i = 0; i < m.parameterCount(); ++i)
         p(at++) = m.p[std::size_t(i)];
   return p;
 }
 
-void Anfis::setPremiseParameters(const Eigen::VectorXd &p) {
+void Anfis::setPremiseParameters(const Eigen::VectorXd& p) {
   Eigen::Index at = 0;
-  for (auto &input : mfs_)
-    for (Membership &m : input)
+  for (auto& input : mfs_)
+    for (Membership& m : input)
       for (int i = 0; i < m.parameterCount(); ++i)
         m.p[std::size_t(i)] = p(at++);
 }
@@ -136,19 +125,19 @@ Eigen::VectorXd Anfis::consequentParameters() const {
   return c;
 }
 
-void Anfis::setConsequentParameters(const Eigen::VectorXd &c) {
+void Anfis::setConsequentParameters(const Eigen::VectorXd& c) {
   const Eigen::Index width = inputCount() + 1;
   for (std::size_t r = 0; r < rules_.size(); ++r)
     rules_[r].consequent = c.segment(Eigen::Index(r) * width, width);
 }
 
 void Anfis::constrain(double minWidth) {
-  for (auto &input : mfs_)
-    for (Membership &m : input)
+  for (auto& input : mfs_)
+    for (Membership& m : input)
       m.constrain(minWidth);
 }
 
-Eigen::MatrixXd Anfis::normalisedStrengths(const Eigen::MatrixXd &input) const {
+Eigen::MatrixXd Anfis::normalisedStrengths(const Eigen::MatrixXd& input) const {
   const Eigen::MatrixXd X = clipped(input);
   const Eigen::Index rows = X.rows();
   const int n = inputCount();
@@ -176,14 +165,13 @@ Eigen::MatrixXd Anfis::normalisedStrengths(const Eigen::MatrixXd &input) const {
   return w;
 }
 
-Eigen::MatrixXd Anfis::consequentDesign(const Eigen::MatrixXd &input) const {
+Eigen::MatrixXd Anfis::consequentDesign(const Eigen::MatrixXd& input) const {
   Eigen::MatrixXd A;
   consequentDesign(input, A);
   return A;
 }
 
-void Anfis::consequentDesign(const Eigen::MatrixXd &input,
-                             Eigen::MatrixXd &A) const {
+void Anfis::consequentDesign(const Eigen::MatrixXd& input, Eigen::MatrixXd& A) const {
   const Eigen::MatrixXd X = clipped(input);
   const Eigen::MatrixXd w = normalisedStrengths(X);
   const int n = inputCount();
@@ -195,9 +183,8 @@ void Anfis::consequentDesign(const Eigen::MatrixXd &input,
   }
 }
 
-Eigen::VectorXd Anfis::evaluate(const Eigen::MatrixXd &input) const {
-  // sum_r wbar_r (c_r . [x, 1]) without the rows x (rules * (inputs + 1))
-  // design matrix.
+Eigen::VectorXd Anfis::evaluate(const Eigen::MatrixXd& input) const {
+  // sum_r wbar_r (c_r . [x, 1]) without the rows x (rules * (inputs + 1)) design matrix.
   const Eigen::MatrixXd X = clipped(input);
   const Eigen::MatrixXd w = normalisedStrengths(X);
   const int n = inputCount();
@@ -212,9 +199,9 @@ Eigen::VectorXd Anfis::evaluate(const Eigen::MatrixXd &input) const {
   return w.cwiseProduct(f).rowwise().sum();
 }
 
-double Anfis::evaluate(const double *input) const {
-  // One row without matrices (a free run calls this once per sample): the
-  // memberships once per MF, then every rule's strength and output.
+double Anfis::evaluate(const double* input) const {
+  // One row without matrices (a free run calls this once per sample): the memberships once per
+  // MF, then every rule's strength and output.
   const int n = inputCount();
   thread_local std::vector<double> x;
   thread_local std::vector<std::vector<double>> mu;
@@ -227,7 +214,7 @@ double Anfis::evaluate(const double *input) const {
       mu[std::size_t(j)][k] = mfs_[std::size_t(j)][k].value(x[std::size_t(j)]);
   }
   double sum = 0.0, weighted = 0.0, mean = 0.0;
-  for (const Rule &r : rules_) {
+  for (const Rule& r : rules_) {
     double w = 1.0;
     double f = r.consequent(n);
     for (int j = 0; j < n; ++j) {
@@ -241,9 +228,8 @@ double Anfis::evaluate(const double *input) const {
   return sum > kNoFiring ? weighted / sum : mean / double(rules_.size());
 }
 
-double Anfis::premiseGradient(const Eigen::MatrixXd &input,
-                              const Eigen::VectorXd &t,
-                              Eigen::VectorXd &gradient) const {
+double Anfis::premiseGradient(const Eigen::MatrixXd& input, const Eigen::VectorXd& t,
+                              Eigen::VectorXd& gradient) const {
   const Eigen::MatrixXd X = clipped(input);
   const int n = inputCount();
   const Eigen::Index rows = X.rows();
@@ -251,7 +237,7 @@ double Anfis::premiseGradient(const Eigen::MatrixXd &input,
   std::vector<std::vector<Eigen::Index>> offset(mfs_.size());
   Eigen::Index at = 0;
   for (std::size_t j = 0; j < mfs_.size(); ++j)
-    for (const Membership &m : mfs_[j]) {
+    for (const Membership& m : mfs_[j]) {
       offset[j].push_back(at);
       at += m.parameterCount();
     }
@@ -261,8 +247,8 @@ double Anfis::premiseGradient(const Eigen::MatrixXd &input,
     mu[j].resize(mfs_[j].size());
     dmu[j].resize(mfs_[j].size());
   }
-  std::vector<double> w(rules_.size()), f(rules_.size()),
-      prefix(std::size_t(n) + 1), suffix(std::size_t(n) + 1);
+  std::vector<double> w(rules_.size()), f(rules_.size()), prefix(std::size_t(n) + 1),
+      suffix(std::size_t(n) + 1);
   double d[4];
   double sse = 0.0;
   for (Eigen::Index i = 0; i < rows; ++i) {
@@ -276,7 +262,7 @@ double Anfis::premiseGradient(const Eigen::MatrixXd &input,
       double s = 1.0;
       for (int j = 0; j < n; ++j)
         s *= mu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])];
-      const Eigen::VectorXd &c = rules_[r].consequent;
+      const Eigen::VectorXd& c = rules_[r].consequent;
       double fr = c(n);
       for (int j = 0; j < n; ++j)
         fr += c(j) * X(i, j);
@@ -286,8 +272,7 @@ double Anfis::premiseGradient(const Eigen::MatrixXd &input,
       weighted += s * fr;
     }
     if (!(sum > kNoFiring)) {
-      // No rule fires: the output is the mean of the rules' outputs, flat in
-      // the premises.
+      // No rule fires: the output is the mean of the rules' outputs, flat in the premises.
       double mean = 0.0;
       for (double fr : f)
         mean += fr / double(f.size());
@@ -297,40 +282,34 @@ double Anfis::premiseGradient(const Eigen::MatrixXd &input,
     const double out = weighted / sum;
     const double e = out - t(i);
     sse += e * e;
-    // d out / d mu_jk = sum over the rules using it of (f_r - out) / sum * prod
-    // of the rule's other memberships (prefix and suffix products: no division
-    // by a zero membership).
+    // d out / d mu_jk = sum over the rules using it of (f_r - out) / sum * prod of the rule's
+    // other memberships (prefix and suffix products: no division by a zero membership).
     for (std::size_t r = 0; r < rules_.size(); ++r) {
       const double scale = e * (f[r] - out) / sum;
-      if (scale == 0.0)
-        continue;
+      if (scale == 0.0) continue;
       prefix[0] = 1.0;
       for (int j = 0; j < n; ++j)
         prefix[std::size_t(j) + 1] =
-            prefix[std::size_t(j)] *
-            mu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])];
+            prefix[std::size_t(j)] * mu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])];
       suffix[std::size_t(n)] = 1.0;
       for (int j = n - 1; j >= 0; --j)
-        suffix[std::size_t(j)] =
-            suffix[std::size_t(j) + 1] *
-            mu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])];
+        suffix[std::size_t(j)] = suffix[std::size_t(j) + 1] *
+                                 mu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])];
       for (int j = 0; j < n; ++j)
         dmu[std::size_t(j)][std::size_t(rules_[r].mf[std::size_t(j)])] +=
             scale * prefix[std::size_t(j)] * suffix[std::size_t(j) + 1];
     }
     for (int j = 0; j < n; ++j) {
       for (std::size_t k = 0; k < mfs_[std::size_t(j)].size(); ++k) {
-        if (dmu[std::size_t(j)][k] == 0.0)
-          continue;
-        const Membership &m = mfs_[std::size_t(j)][k];
+        if (dmu[std::size_t(j)][k] == 0.0) continue;
+        const Membership& m = mfs_[std::size_t(j)][k];
         m.gradient(X(i, j), d);
         for (int q = 0; q < m.parameterCount(); ++q)
-          gradient(offset[std::size_t(j)][k] + q) +=
-              dmu[std::size_t(j)][k] * d[q];
+          gradient(offset[std::size_t(j)][k] + q) += dmu[std::size_t(j)][k] * d[q];
       }
     }
   }
   return sse;
 }
 
-} // namespace airmotor
+}  // namespace airmotor
