@@ -29,4 +29,68 @@ TimeSteps timeSteps(const Eigen::VectorXd& t) {
   return s;
 }
 
+bool toSeconds(const std::string& unit, Eigen::VectorXd& t) {
+  if (unit.empty() || unit == "s") return true;
+  if (unit == "ms")
+    t /= 1e3;
+  else if (unit == "us" || unit == "\xC2\xB5s")
+    t /= 1e6;
+  else if (unit == "ns")
+    t /= 1e9;
+  else if (unit == "min")
+    t *= 60.0;
+  else if (unit == "h")
+    t *= 3600.0;
+  else
+    return false;
+  return true;
+}
+
+Eigen::Index firstNotAfter(const Eigen::VectorXd& t) {
+  for (Eigen::Index k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1])) return k;
+  return 0;
+}
+
+StepJudgement judgeSteps(const Eigen::VectorXd& t, double declared, std::optional<double> t0,
+                         double tolerance, bool resample) {
+  StepJudgement j;
+  j.timing.t0 = t[0];
+  if (t.size() < 2) {
+    if (declared <= 0.0)
+      j.problem = StepJudgement::NoSampleTime;
+    else
+      j.timing.ts = declared;
+    return j;
+  }
+  j.steps = timeSteps(t);
+  // On a regular grid the mean step equals the median step, but the mean is not biased by the
+  // rounding of printed times (it only sees the first and last), so it is the sample time.
+  const double mean = j.steps.mean;
+  const bool irregular = j.steps.worstDeviation > tolerance;
+  const bool disagrees = declared > 0.0 && std::abs(declared - mean) > tolerance * mean;
+  if (resample && (irregular || disagrees)) {
+    j.timing.ts = declared > 0.0 ? declared : j.steps.median;
+    j.timing.resample = true;
+    return j;
+  }
+  if (irregular) {
+    j.problem = StepJudgement::Irregular;
+    return j;
+  }
+  if (disagrees) {
+    j.problem = StepJudgement::Disagrees;
+    return j;
+  }
+  j.timing.ts = declared > 0.0 ? declared : mean;
+  if (t0) {
+    if (std::abs(*t0 - j.timing.t0) > tolerance * j.timing.ts) {
+      j.problem = StepJudgement::FirstTimeDiffers;
+      return j;
+    }
+    j.timing.t0 = *t0;
+  }
+  return j;
+}
+
 }  // namespace airmotor::io_detail

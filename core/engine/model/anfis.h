@@ -4,44 +4,13 @@
 // strengths, linear consequents, weighted average.
 
 #include <Eigen/Core>
-#include <array>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "common/result.h"
+#include "model/membership.h"
 
 namespace airmotor {
-
-enum class MembershipKind {
-  GBell,      ///< 1 / (1 + |(x - c) / a|^(2b)): params {a, b, c} (MATLAB gbellmf)
-  Gauss,      ///< exp(-(x - c)^2 / (2 sigma^2)): params {sigma, c} (gaussmf)
-  Triangle,   ///< feet a, peak b, foot c, a <= b <= c (trimf)
-  Trapezoid,  ///< feet a, d, shoulders b, c, a <= b <= c <= d (trapmf)
-};
-
-/// "gbellmf", "gaussmf", "trimf", "trapmf" (MATLAB's names, as in .fis files).
-const char* membershipKindName(MembershipKind kind);
-std::optional<MembershipKind> parseMembershipKind(std::string_view name);
-
-/// One membership function. Parameters in MATLAB's order for its kind.
-struct Membership {
-  MembershipKind kind = MembershipKind::GBell;
-  std::array<double, 4> p{1.0, 2.0, 0.0, 0.0};
-
-  /// Number of parameters: 3, 2, 3, 4.
-  int parameterCount() const;
-  double value(double x) const;
-  /// d value / d p_i for i < parameterCount() into d (the kinks of triangles and trapezoids
-  /// take the derivative of the right-hand piece).
-  void gradient(double x, double* d) const;
-  /// Keeps the function valid: widths and slopes at least minWidth (gbell a, b; gauss sigma),
-  /// feet and shoulders in order (triangle, trapezoid).
-  void constrain(double minWidth);
-  /// Empty when valid (finite, positive widths and slopes, ordered feet), else why not.
-  std::string validate() const;
-};
 
 /// A first-order TSK model of `inputs` inputs: mfs[j] are input j's membership functions;
 /// rule r fires with w_r = prod_j mfs[j][mf_rj](x_j) and proposes f_r = c_r . [x, 1]; the output
