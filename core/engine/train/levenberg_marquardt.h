@@ -113,7 +113,7 @@ class LmDamping {
 /// during epoch e ends the run with epochs = e - 1 (the last completed one); one requested from
 /// the callback of epoch e ends it with epochs = e. A non-finite SSE, J'r or J'J ends the run with
 /// NumericalFailure and the last parameters at which they were finite (the start's when there
-/// were none). Invalid options (validate() not empty) end it at once, with NumericalFailure and
+/// were none). Invalid options (validate() not empty) end it at once, with InvalidOptions and
 /// the reason in the message.
 TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquaresProblem* validation,
                                         const LevenbergMarquardtOptions& options,
