@@ -17,3 +17,9 @@ airmotor_add_test(test_rig_profile_dialog SOURCES test_rig_profile_dialog.cpp LI
 
 # Rigs paced in real time: started early (see tests/cli/CMakeLists.txt).
 set_tests_properties(test_hardware_docks PROPERTIES COST 12)
+# The event loop's longest stall under the window's own work (issue 21, item 4). Alone, and not
+# under the sanitizers, whose instrumented code would measure them instead of the window.
+if(NOT AIRMOTOR_SANITIZE)
+  airmotor_add_test(test_event_loop SOURCES test_event_loop.cpp LIBS airmotor_workbench_lib LABEL app)
+  set_tests_properties(test_event_loop PROPERTIES RUN_SERIAL TRUE)
+endif()

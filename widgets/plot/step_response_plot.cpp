@@ -226,19 +226,19 @@ int StepResponsePlot::beginRun(const QString& name, double duration, double uMin
   run.yMin = run.uMin = run.wMin = kInf;
   run.yMax = run.uMax = run.wMax = -kInf;
   run.y = top_->addGraph();
-  run.y->setPen(QPen(run.colour, 1.8));
+  run.y->setPen(QPen(run.colour, 1.0));
   run.y->setName(name);
   run.r = top_->addGraph();
-  run.r->setPen(QPen(run.colour.darker(130), 1.2, Qt::DashLine));
+  run.r->setPen(QPen(run.colour.darker(130), 1.0, Qt::DashLine));
   run.r->setName(tr("Setpoint, %1").arg(name));
   run.r->setLineStyle(QCPGraph::lsStepLeft);
   run.uUnsat = bottom_->addGraph();
-  run.uUnsat->setPen(QPen(run.colour, 1.2, Qt::DotLine));
+  run.uUnsat->setPen(QPen(run.colour, 1.0, Qt::DotLine));
   run.uUnsat->setName(tr("Before the limit, %1").arg(name));
   run.uUnsat->setLineStyle(QCPGraph::lsStepLeft);
   run.uUnsat->setVisible(showUnlimited_);
   run.u = bottom_->addGraph();
-  run.u->setPen(QPen(run.colour, 1.8));
+  run.u->setPen(QPen(run.colour, 1.0));
   run.u->setName(tr("Applied u, %1").arg(name));
   run.u->setLineStyle(QCPGraph::lsStepLeft);  // held for a sample (zero-order hold)
   for (auto [graph, level] : {std::pair{&run.lower, uMin}, {&run.upper, uMax}}) {
@@ -442,10 +442,10 @@ void StepResponsePlot::rebuildLegends() {
     plot->legend->addItem(new KeyLegendItem(plot->legend, text, pen, brush));
   };
   if (!runs_.empty()) {
-    key(top_, tr("Setpoint r (dashed)"), QPen(grey, 1.2, Qt::DashLine));
-    key(bottom_, tr("Applied u"), QPen(grey, 1.8));
+    key(top_, tr("Setpoint r (dashed)"), QPen(grey, 1.0, Qt::DashLine));
+    key(bottom_, tr("Applied u"), QPen(grey, 1.0));
     if (showUnlimited_)
-      key(bottom_, tr("Controller output before the limit (dotted)"), QPen(grey, 1.2, Qt::DotLine));
+      key(bottom_, tr("Controller output before the limit (dotted)"), QPen(grey, 1.0, Qt::DotLine));
     key(bottom_, tr("Limits (dash-dot)"), QPen(grey, 1.0, Qt::DashDotLine));
     key(bottom_, tr("Saturated (shaded)"), Qt::NoPen, translucent(grey, 70));
   }
