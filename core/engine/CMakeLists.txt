@@ -44,6 +44,7 @@ add_library(airmotor_core STATIC
   validate/metrics.h validate/metrics.cpp
   validate/correlation.h validate/correlation.cpp
   validate/validation.h validate/validation.cpp
+  validate/prediction.h validate/prediction.cpp
   control/pi_controller.h control/pi_controller.cpp
   control/step_metrics.h control/step_metrics.cpp
   control/closed_loop.h control/closed_loop.cpp

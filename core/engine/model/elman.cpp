@@ -53,17 +53,29 @@ class ElmanStepper : public ModelStepper {
   void reset(const TimeSeries& data, Eigen::Index k) override {
     history_.reset(data, k);
     // Zero at sample maxLag, as simulate() starts it, then carried over the record's own
-    // regressors up to sample k (with ny = 0 this is simulate's run itself).
-    h_.setZero();
+    // regressors up to sample k (with ny = 0 this is simulate's run itself). A reset on the
+    // record of the previous one at a later sample (a k-step prediction resets at every sample
+    // in turn) carries on from there instead of from maxLag: the same arithmetic, in order.
     const Eigen::Index first = structure_.maxLag();
-    if (k < first) return;
-    const Eigen::MatrixXd u = normalisedInputs(normalisation_, data);
-    const Eigen::VectorXd y = normalisedOutput(normalisation_, data);
+    if (k < first) {
+      h_.setZero();
+      return;
+    }
+    if (&data != carriedData_ || data.size() != carriedU_.rows() || k < carriedK_) {
+      carriedData_ = &data;
+      carriedU_ = normalisedInputs(normalisation_, data);
+      carriedY_ = normalisedOutput(normalisation_, data);
+      carriedH_.setZero(h_.size());
+      carriedK_ = first - 1;
+    }
+    h_ = carriedH_;
     Eigen::VectorXd x(structure_.regressorSize());
-    for (Eigen::Index i = first; i <= k; ++i) {
-      fillNarxRegressor(structure_, u, y, i, x.data());
+    for (Eigen::Index i = carriedK_ + 1; i <= k; ++i) {
+      fillNarxRegressor(structure_, carriedU_, carriedY_, i, x.data());
       hidden(Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()));
     }
+    carriedH_ = h_;
+    carriedK_ = k;
   }
   double step(const double* u, const double* next) override {
     hidden(Eigen::Map<const Eigen::VectorXd>(history_.regressor(u, next), network_.inputCount()));
@@ -94,6 +106,13 @@ class ElmanStepper : public ModelStepper {
   Eigen::VectorXd h_;
   Eigen::VectorXd a_;
   Eigen::VectorXd context_;
+  // The state carried over a record by reset(data, k): the record (identity only: a reset on
+  // the same object unchanged since), its normalised channels, and the state at sample carriedK_.
+  const TimeSeries* carriedData_ = nullptr;
+  Eigen::MatrixXd carriedU_;
+  Eigen::VectorXd carriedY_;
+  Eigen::VectorXd carriedH_;
+  Eigen::Index carriedK_ = 0;
 };
 
 }  // namespace

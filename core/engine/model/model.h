@@ -65,7 +65,9 @@ class ModelStepper {
   /// maxLag, as simulate starts it, and carried over the record's samples maxLag .. k with the
   /// measured outputs. `data` must pass checkNarxData and max(maxLag - 1, 0) <= k < data.size()
   /// (programmer errors otherwise). From k = max(maxLag - 1, 0), step(u(k), u(k+1)) gives
-  /// simulate(data)'s y(k+1).
+  /// simulate(data)'s y(k+1). Resets at increasing k on one record (the same object, unchanged)
+  /// may reuse what the previous one carried (Elman), so that resetting at every sample in turn
+  /// costs the record once (validate/prediction.h).
   virtual void reset(const TimeSeries& data, Eigen::Index k) = 0;
 
   /// y(k+1) for the inputs u(k) (one per channel, engineering units), the input held for nk = 0;
