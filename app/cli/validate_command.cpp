@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -15,6 +16,7 @@
 #include "io/model_json.h"
 #include "io/validation_json.h"
 #include "signal/split.h"
+#include "validate/prediction.h"
 #include "validate/validation.h"
 
 namespace airmotor::cli {
@@ -23,7 +25,7 @@ std::string validateUsage() {
   return R"(usage: airmotor validate --model MODEL.json|MODEL.fis --data FILE.csv
                          [--validation FILE.csv | --split 0.5] [--lags 20] [--skip N]
                          [--u COL[,COL]] [--y COL] [--t COL] [--ts S]
-                         [--residuals FILE.csv] [--json]
+                         [--residuals FILE.csv] [--horizons 1,5,10,mpo] [--json]
 
 Runs the model one step ahead (OSA) and in free run (MPO) over the estimation part (the first
 --split of --data, or all of it with --validation) and the test part, and reports ITAE, IAE, ISE,
@@ -36,6 +38,10 @@ also reports its poles (the roots of A(q)) and whether it is stable (every |pole
   --lags L          correlation lags (default 20)
   --skip N          leave out N samples after the model's initial conditions
   --residuals FILE  write t,set,u,y,osa,mpo,e_osa,e_mpo
+  --horizons LIST   also k-step-ahead predictions: each y(t) predicted from the measured outputs
+                    up to y(t-k), the model running on its own for k samples (1 = OSA, mpo = the
+                    free run); the same report per horizon, in the JSON under each set's
+                    "horizons" by name ("1", "10", "mpo")
   --json            print {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, M with
                     "diverged" (and "verdict"); ARX adds "poles": [{"re", "im"}] and "stable"
 A model file that records where its training data lay (data.coverage) also gets, per set, the
@@ -92,7 +98,7 @@ void printPoles(std::ostream& out, const PoleVerdict& v) {
 }  // namespace
 
 int runValidate(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{{"model", "data", "validation", "split", "lags", "skip", "residuals"},
+  OptionSpec spec{{"model", "data", "validation", "split", "lags", "skip", "residuals", "horizons"},
                   {"json", "help"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
@@ -120,6 +126,11 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   Result<long long> skip = args.integer("skip", 0, 0, 1'000'000'000LL);
   if (!skip) return usageError(skip.message());
   options.skip = static_cast<Eigen::Index>(*skip);
+  if (std::optional<std::string> horizons = args.value("horizons")) {
+    Result<std::vector<int>> parsedHorizons = parseHorizons(*horizons);
+    if (!parsedHorizons) return usageError("--horizons: " + parsedHorizons.message());
+    options.horizons = std::move(parsedHorizons).value();
+  }
 
   Result<std::unique_ptr<Model>> model = readModelFile(QString::fromStdString(*modelPath));
   if (!model) return failure(model.message());
@@ -168,6 +179,14 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
     printPrediction(out, "estimation", "MPO", v->estimation.mpo);
     printPrediction(out, "test", "OSA", v->test.osa);
     printPrediction(out, "test", "MPO", v->test.mpo);
+    for (const auto& [name, set] :
+         {std::pair{"estimation", &v->estimation}, std::pair{"test", &v->test}}) {
+      for (const HorizonValidation& h : set->horizons) {
+        const std::string label =
+            h.horizon == kFreeRunHorizon ? std::string("mpo") : horizonName(h.horizon) + "-step";
+        printPrediction(out, name, label.c_str(), h.prediction);
+      }
+    }
     if (v->poles) printPoles(out, *v->poles);
     if (std::isfinite(outsideTest))
       out << "free run outside the training data: " << 100.0 * outsideEstimation

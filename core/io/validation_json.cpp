@@ -8,6 +8,8 @@
 #include <string>
 #include <tuple>
 
+#include "validate/prediction.h"
+
 namespace airmotor {
 
 namespace {
@@ -47,7 +49,16 @@ QJsonObject testsToJson(const CorrelationSuite& suite) {
 }
 
 QJsonObject setToJson(const SetValidation& set) {
-  return {{"osa", predictionToJson(set.osa)}, {"mpo", predictionToJson(set.mpo)}};
+  QJsonObject o{{"osa", predictionToJson(set.osa)}, {"mpo", predictionToJson(set.mpo)}};
+  if (!set.horizons.empty()) {
+    // By the horizon's name: "1", "10", "mpo".
+    QJsonObject horizons;
+    for (const HorizonValidation& h : set.horizons)
+      horizons.insert(QString::fromStdString(horizonName(h.horizon)),
+                      predictionToJson(h.prediction));
+    o.insert("horizons", horizons);
+  }
+  return o;
 }
 
 }  // namespace

@@ -116,6 +116,35 @@ class TestCliValidate : public QObject {
 
   // Issue 18, item 2: y(k) = 1.2 y(k-1) + b u(k-1) + c (normalised units) has the pole 1.2; its
   // free run leaves the estimation output's range widened by one span, and says so.
+  // --horizons: each horizon's report under "horizons" by name; horizon 1 is the OSA report
+  // and "mpo" the free run's (to rounding: computed one step at a time), the horizons between
+  // them in between; a bad list is a usage error naming the option and the item.
+  void horizonsBetweenOneStepAndTheFreeRun() {
+    Run r =
+        runCli({"validate", "--model", model_, "--data", data_, "--horizons", "1,5,mpo", "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject sets = QJsonDocument::fromJson(r.out).object()["sets"].toObject();
+    for (const QString set : {"estimation", "test"}) {
+      const QJsonObject s = sets[set].toObject();
+      const QJsonObject h = s["horizons"].toObject();
+      QCOMPARE(h.keys(), QStringList({"1", "5", "mpo"}));
+      const auto rmse = [](const QJsonObject& m) { return m["rmse"].toDouble(); };
+      const auto close = [](double a, double b) {
+        return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+      };
+      QVERIFY(close(rmse(h["1"].toObject()), rmse(s["osa"].toObject())));
+      QVERIFY(close(rmse(h["mpo"].toObject()), rmse(s["mpo"].toObject())));
+      QCOMPARE(h["5"].toObject()["n"], s["osa"].toObject()["n"]);
+      QVERIFY(h["5"].toObject()["tests"].toObject().contains("ee"));
+    }
+    Run text = runCli({"validate", "--model", model_, "--data", data_, "--horizons", "3"});
+    QVERIFY2(text.exitCode == 0, text.err.constData());
+    QVERIFY2(text.out.contains("test       3-step n="), text.out.constData());
+    Run bad = runCli({"validate", "--model", model_, "--data", data_, "--horizons", "1,0"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("--horizons") && bad.err.contains("'0'"), bad.err.constData());
+  }
+
   void unstableArxIsFlagged() {
     const QString stable = arxWithPole(1.2, "unstable.json", nullptr);
     QVERIFY(!stable.isEmpty());

@@ -10,6 +10,7 @@
 #include "common/overloaded.h"
 #include "model/arx.h"
 #include "model/narx.h"
+#include "validate/prediction.h"
 
 namespace airmotor {
 
@@ -34,6 +35,14 @@ std::string ValidationOptions::validate() const {
   if (skip < 0) return "skip must be >= 0 samples, got " + std::to_string(skip) + ".";
   if (freeRunRange && !(freeRunRange->low <= freeRunRange->high))
     return "The free-run range freeRunRange must have low <= high (and no NaN).";
+  for (std::size_t i = 0; i < horizons.size(); ++i) {
+    if (horizons[i] < 0)
+      return "horizons must be >= 1 sample (or the free run), got " + std::to_string(horizons[i]) +
+             ".";
+    if (std::find(horizons.begin(), horizons.begin() + std::ptrdiff_t(i), horizons[i]) !=
+        horizons.begin() + std::ptrdiff_t(i))
+      return "horizons holds " + horizonName(horizons[i]) + " twice.";
+  }
   return {};
 }
 
@@ -164,6 +173,18 @@ Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
   set.osa = evaluate(model.predictOsa(data), data, set.from, options.correlation, "one-step-ahead",
                      nullptr);
   set.mpo = evaluate(model.simulate(data), data, set.from, options.correlation, "free-run", &range);
+  if (!options.horizons.empty()) {
+    Result<Eigen::MatrixXd> ahead = predictAhead(model, data, options.horizons);
+    if (!ahead) return ahead.error();
+    for (std::size_t c = 0; c < options.horizons.size(); ++c) {
+      const int h = options.horizons[c];
+      const std::string what =
+          h == kFreeRunHorizon ? std::string("free-run") : horizonName(h) + "-step-ahead";
+      set.horizons.push_back(
+          {h, evaluate(ahead->col(Eigen::Index(c)), data, set.from, options.correlation,
+                       what.c_str(), h == 1 ? nullptr : &range)});
+    }
+  }
   return set;
 }
 

@@ -40,6 +40,9 @@ struct ValidationOptions {
   /// The range a free run must stay inside. Unset: validateModel takes the estimation part's,
   /// OutputRange::widenedOf(estimation y), for both parts; validateSet alone that of its record.
   std::optional<OutputRange> freeRunRange;
+  /// k-step-ahead horizons to evaluate besides OSA and MPO (validate/prediction.h: k >= 1
+  /// samples, or kFreeRunHorizon), each once; empty: none.
+  std::vector<int> horizons;
 
   /// Empty when valid, else a sentence naming the field.
   std::string validate() const;
@@ -67,11 +70,20 @@ struct PredictionValidation {
   bool ok() const { return error.empty(); }
 };
 
-/// OSA and MPO of one record.
+/// The k-step-ahead prediction of one record at one horizon.
+struct HorizonValidation {
+  int horizon = 1;  ///< samples ahead, or kFreeRunHorizon
+  PredictionValidation prediction;
+};
+
+/// OSA and MPO of one record, and the k-step-ahead predictions asked for.
 struct SetValidation {
   Eigen::Index from = 0;  ///< first evaluated sample: maxLag + skip
   PredictionValidation osa;
   PredictionValidation mpo;
+  /// One per ValidationOptions::horizons, in that order; judged as the free run is (a
+  /// prediction more than one step ahead that leaves the range has diverged).
+  std::vector<HorizonValidation> horizons;
 };
 
 /// The poles of a model with an output polynomial A(q) (ARX) and what they say.
