@@ -87,21 +87,30 @@ std::string MlpOptions::validate() const {
   return {};
 }
 
-// Scratch matrices of one batch call, allocated once for blocks of up to kBlockRows rows.
+// Scratch matrices of batch calls for blocks of up to kBlockRows rows: one per thread, kept
+// from call to call (prepared for each network's shape), so that a training epoch allocates
+// none. Allocated afresh per call, these ~90 KB went back to the kernel at every free while
+// glibc's trim threshold was still at its initial 128 KiB (the first fit in a process: every
+// `airmotor train`), and each call paid its page faults again.
 struct Mlp::Workspace {
   std::vector<Eigen::MatrixXd> activations;  // per hidden layer, kBlockRows x n_l
   Eigen::MatrixXd delta;                     // kBlockRows x widest
   Eigen::MatrixXd deltaBelow;                // kBlockRows x widest
   Eigen::VectorXd z;                         // net input of the output neuron
 
-  explicit Workspace(const Mlp& mlp, bool backward) {
-    for (int n : mlp.hidden_)
-      activations.emplace_back(kBlockRows, n);
-    z.resize(kBlockRows);
+  // This thread's workspace, sized for `mlp` (the backward pass's buffers when `backward`).
+  // The contents are scratch: runBlock writes every entry it reads.
+  static Workspace& of(const Mlp& mlp, bool backward) {
+    thread_local Workspace ws;
+    ws.activations.resize(mlp.hidden_.size());
+    for (std::size_t l = 0; l < mlp.hidden_.size(); ++l)
+      ws.activations[l].resize(kBlockRows, mlp.hidden_[l]);
+    ws.z.resize(kBlockRows);
     if (backward) {
-      delta.resize(kBlockRows, mlp.widest_);
-      deltaBelow.resize(kBlockRows, mlp.widest_);
+      ws.delta.resize(kBlockRows, mlp.widest_);
+      ws.deltaBelow.resize(kBlockRows, mlp.widest_);
     }
+    return ws;
   }
 };
 
@@ -197,7 +206,7 @@ void Mlp::evaluate(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index en
                    Eigen::VectorXd& out) const {
   assert(X.cols() == inputs_ && 0 <= begin && begin <= end && end <= X.rows());
   out.resize(end - begin);
-  Workspace ws(*this, false);
+  Workspace& ws = Workspace::of(*this, false);
   for (Eigen::Index r = begin; r < end; r += kBlockRows) {
     const Eigen::Index count = std::min(kBlockRows, end - r);
     runBlock(X, r, count, out.data() + (r - begin), nullptr, 0, ws);
@@ -284,7 +293,7 @@ void Mlp::jacobian(const Eigen::MatrixXd& X, Eigen::Index begin, Eigen::Index en
   assert(X.cols() == inputs_ && 0 <= begin && begin <= end && end <= X.rows());
   out.resize(end - begin);
   J.resize(end - begin, parameterCount());
-  Workspace ws(*this, true);
+  Workspace& ws = Workspace::of(*this, true);
   for (Eigen::Index r = begin; r < end; r += kBlockRows) {
     const Eigen::Index count = std::min(kBlockRows, end - r);
     runBlock(X, r, count, out.data() + (r - begin), &J, r - begin, ws);

@@ -147,7 +147,13 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   };
   log.add({0, a.sse / rows, valMse, gradientOf(a).norm(), trustRegion ? 0.0 : damping.mu(), 0.0});
 
+  // Buffers every epoch reuses (a P x P matrix allocated and freed per epoch goes back to the
+  // kernel while glibc's trim threshold is at its initial 128 KiB, as in the first fit of a
+  // process, and every epoch then pays its page faults again): the damped matrix and its
+  // factor, and the next epoch's sums, swapped with a's.
   Eigen::MatrixXd lhs;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Accumulation next;
   for (;;) {
     const double mse = a.sse / rows;
     const double gradient = gradientOf(a).norm();
@@ -204,7 +210,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
           lhs = a.jtj;
           lhs.diagonal().array() += damping.mu();
         }
-        const Eigen::LLT<Eigen::MatrixXd> llt(lhs);
+        llt.compute(lhs);
         if (llt.info() == Eigen::Success) {
           Eigen::VectorXd dx = llt.solve(-gradientOf(a));
           if (refine && dx.allFinite()) refineStep(llt, a.jtr, damping.mu(), *refine, dx);
@@ -230,7 +236,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
                        " without a step that lowers the error.");
     }
 
-    Accumulation next = accumulator.accumulate(train, Accumulate::NormalEquations, stop);
+    accumulator.accumulate(train, Accumulate::NormalEquations, next, stop);
     if (next.cancelled) return end(StopReason::Cancelled, cancelled);
     if (!next.finite())
       return end(StopReason::NumericalFailure,
@@ -244,7 +250,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
     }
     // The epoch is complete: commit it.
     w = std::move(trial);
-    a = std::move(next);
+    std::swap(a, next);
     ++epoch;
     if (options.bayesian) reestimate(a);
     if (validation) checks.observe(epoch, valMse, w);

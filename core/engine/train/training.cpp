@@ -214,6 +214,16 @@ void resetSums(Accumulation& a, Accumulate what, Eigen::Index params) {
     a.jtj.resize(0, 0);
 }
 
+// A partition's sums, zeroed for `what` without giving up the buffers that another kind of
+// sums needs (a residuals-only call between two of J'J would else free and reallocate each
+// partition's P x P matrix); only the sums of `what` are read from it.
+void resetPart(Accumulation& a, Accumulate what, Eigen::Index params) {
+  a.sse = 0.0;
+  a.cancelled = false;
+  if (what != Accumulate::Sse) a.jtr.setZero(params);
+  if (what == Accumulate::NormalEquations) a.jtj.setZero(params, params);
+}
+
 }  // namespace
 
 Eigen::MatrixXd& RowAccumulator::Scratch::jacobian(Eigen::Index rows, Eigen::Index cols) {
@@ -277,9 +287,15 @@ Eigen::Index RowAccumulator::blocksIn(Eigen::Index rows, Eigen::Index count, Eig
 
 Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accumulate what,
                                         std::stop_token stop) {
+  Accumulation total;
+  accumulate(problem, what, total, stop);
+  return total;
+}
+
+void RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accumulate what,
+                                Accumulation& total, std::stop_token stop) {
   const Eigen::Index rows = problem.residualCount();
   const Eigen::Index params = problem.parameterCount();
-  Accumulation total;
   resetSums(total, what, params);
   // The Jacobian of normal equations is kept when it fits (the blocks keep their buffers from
   // call to call, so keeping costs no allocation after the first).
@@ -295,7 +311,8 @@ Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accu
   }
 
   if (!problem.rowsIndependent()) {
-    if (keep) kept_.blocks.assign(1, std::vector<Eigen::MatrixXd>(1));
+    if (keep && (kept_.blocks.size() != 1 || kept_.blocks[0].size() != 1))
+      kept_.blocks.assign(1, std::vector<Eigen::MatrixXd>(1));
     if (stop.stop_requested())
       total.cancelled = true;
     else if (rows > 0)
@@ -313,7 +330,7 @@ Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accu
     // Each partition has its own sums, whichever member computes it.
     forPartitions(count, [&](int member, Eigen::Index p) {
       Accumulation& sums = parts_[static_cast<std::size_t>(p)];
-      resetSums(sums, what, params);
+      resetPart(sums, what, params);
       const Eigen::Index first = rows * p / count, last = rows * (p + 1) / count;
       std::size_t block = 0;
       for (Eigen::Index b = first; b < last; b += blockRows_, ++block) {
@@ -342,7 +359,6 @@ Accumulation RowAccumulator::accumulate(const LeastSquaresProblem& problem, Accu
       for (Eigen::Index i = 0; i < c; ++i)
         total.jtj(i, c) = total.jtj(c, i);
   }
-  return total;
 }
 
 Eigen::VectorXd RowAccumulator::normalProduct(const LeastSquaresProblem& problem,

@@ -97,6 +97,10 @@ class RowAccumulator {
   /// in kKeptJacobianBytes.
   Accumulation accumulate(const LeastSquaresProblem& problem, Accumulate what,
                           std::stop_token stop = {});
+  /// The same sums into `sums`, reusing its buffers when they have the size (an epoch's J'J
+  /// then allocates nothing).
+  void accumulate(const LeastSquaresProblem& problem, Accumulate what, Accumulation& sums,
+                  std::stop_token stop = {});
 
   /// J'(J d) at the problem's current parameters, formed from the Jacobian itself and not from
   /// J'J: its rounding is of the order of eps * cond(J), where J'J d carries eps * cond(J)^2 (the

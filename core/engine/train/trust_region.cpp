@@ -9,6 +9,13 @@ namespace airmotor {
 
 LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double delta,
                             double par, const NormalProduct* product) {
+  LevenbergWorkspace workspace;
+  return levenbergStep(jtj, jtr, delta, par, product, workspace);
+}
+
+LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double delta,
+                            double par, const NormalProduct* product,
+                            LevenbergWorkspace& workspace) {
   constexpr double dwarf = std::numeric_limits<double>::min();
   LevenbergStep out;
   // The solve of J'J + par I errs by at most eps * cond(J'J + par I) <= eps * (trace + par) /
@@ -20,7 +27,7 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
   // Its Cholesky factor also gives the lower bound of par (Moré's eq. 5.6).
   double parLow = 0.0;
   double fp = std::numeric_limits<double>::max();  // phi = ||d|| - delta of the last solve
-  const Eigen::LLT<Eigen::MatrixXd> gaussNewton(jtj);
+  const Eigen::LLT<Eigen::MatrixXd>& gaussNewton = workspace.gaussNewton.compute(jtj);
   if (gaussNewton.info() == Eigen::Success) {
     Eigen::VectorXd d = gaussNewton.solve(-jtr);
     if (d.allFinite()) {
@@ -42,12 +49,12 @@ LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& j
   par = std::clamp(par, parLow, parHigh);
   if (par == 0.0) par = gradient / delta;
 
-  Eigen::MatrixXd lhs;
+  Eigen::MatrixXd& lhs = workspace.lhs;
   for (int iteration = 1; iteration <= 10; ++iteration) {
     if (par == 0.0) par = std::max(dwarf, 1e-3 * parHigh);
     lhs = jtj;
     lhs.diagonal().array() += par;
-    const Eigen::LLT<Eigen::MatrixXd> llt(lhs);
+    const Eigen::LLT<Eigen::MatrixXd>& llt = workspace.damped.compute(lhs);
     Eigen::VectorXd d;
     if (llt.info() == Eigen::Success) d = llt.solve(-jtr);
     if (d.size() == 0 || !d.allFinite()) {
@@ -85,7 +92,7 @@ const LevenbergStep& TrustRegion::propose(const Eigen::MatrixXd& jtj, const Eige
     delta_ = factor_ * w.norm();
     if (delta_ == 0.0) delta_ = factor_;
   }
-  step_ = levenbergStep(jtj, jtr, delta_, parStart_, product);
+  step_ = levenbergStep(jtj, jtr, delta_, parStart_, product, workspace_);
   if (!started_ && step_.ok) {
     delta_ = std::min(delta_, step_.step.norm());
     started_ = true;

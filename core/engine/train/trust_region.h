@@ -6,6 +6,7 @@
 // the Levenberg parameter that makes ||dx|| about delta, and grows or shrinks delta by how well
 // the linear model predicted the actual reduction of the error.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <functional>
 
@@ -42,6 +43,18 @@ struct LevenbergStep {
 };
 LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double delta,
                             double par, const NormalProduct* product = nullptr);
+
+/// The matrices levenbergStep() factors, kept by a caller that solves many steps of one size, so
+/// that a step allocates no P x P matrix (TrustRegion keeps one).
+struct LevenbergWorkspace {
+  Eigen::LLT<Eigen::MatrixXd> gaussNewton;
+  Eigen::LLT<Eigen::MatrixXd> damped;
+  Eigen::MatrixXd lhs;
+};
+/// levenbergStep() in `workspace`'s matrices: the same step, the same bits.
+LevenbergStep levenbergStep(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double delta,
+                            double par, const NormalProduct* product,
+                            LevenbergWorkspace& workspace);
 
 /// Moré's radius update. Use: at each epoch call propose() with the normal equations at the
 /// current parameters w, evaluate the SSE at w + step, then judge(); repeat propose/judge while
@@ -82,6 +95,7 @@ class TrustRegion {
   bool started_ = false;
   double ratio_ = 0.0;
   LevenbergStep step_;
+  LevenbergWorkspace workspace_;
 };
 
 }  // namespace airmotor
