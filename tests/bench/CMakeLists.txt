@@ -3,7 +3,7 @@
 # run does not use them, and CI's time is the test run's): build them with that target before
 # `ctest -L bench`, which runs them as CTest tests labelled "bench".
 set(AIRMOTOR_BENCHES bench_csv bench_air_motor bench_narx bench_validate bench_anfis
-  bench_control)
+  bench_control bench_user_path)
 
 add_executable(bench_csv EXCLUDE_FROM_ALL bench_csv.cpp)
 target_link_libraries(bench_csv PRIVATE airmotor_io airmotor_warnings)
@@ -14,6 +14,14 @@ target_link_libraries(bench_air_motor PRIVATE airmotor_core airmotor_warnings)
 add_executable(bench_narx EXCLUDE_FROM_ALL bench_narx.cpp)
 target_link_libraries(bench_narx PRIVATE airmotor_io airmotor_warnings)
 target_compile_definitions(bench_narx PRIVATE AIRMOTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The engine, the Training dock (its Job, and the dock itself) and the `airmotor train` process
+# on bench_narx's problem.
+add_executable(bench_user_path EXCLUDE_FROM_ALL bench_user_path.cpp)
+target_link_libraries(bench_user_path PRIVATE airmotor_workbench_lib Qt6::Test airmotor_warnings)
+target_compile_definitions(bench_user_path PRIVATE AIRMOTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           AIRMOTOR_CLI="$<TARGET_FILE:airmotor>")
+add_dependencies(bench_user_path airmotor)
 
 add_executable(bench_validate EXCLUDE_FROM_ALL bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE airmotor_core airmotor_warnings)
