@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double holdout = argc > 4 ? std::atof(argv[4]) : 0.0;
-  const QString cli = argc > 5 ? QString::fromLocal8Bit(argv[5]) : QStringLiteral(AIRMOTOR_CLI);
+  const QString program = argc > 5 ? QString::fromLocal8Bit(argv[5]) : QStringLiteral(AIRMOTOR_CLI);
   Result<TimeSeries> data = readCsv(path);
   if (!data) {
     std::fprintf(stderr, "bench_user_path: %s\n", data.message().c_str());
@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
     runs[0].mse = osaTrainMse(*engine, parts->estimation);
     Result<Run> job = onJob(parts->estimation, o);
     Result<Run> docked = onDock(dock, o, parts->estimation);
-    Result<Run> cli = onCli(cli, path, scratch.filePath("model.json"), o);
+    Result<Run> cli = onCli(program, path, scratch.filePath("model.json"), o);
     for (const Result<Run>* r : {&job, &docked, &cli}) {
       if (!*r) {
         std::fprintf(stderr, "bench_user_path: %s\n", r->message().c_str());
@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
       "\"job_wall_seconds\":%.6g,\"dock_wall_seconds\":%.6g,\"cli_train_seconds\":%.6g,"
       "\"cli_process_seconds\":%.6g,\"job_over_engine\":%.4g,\"dock_wall_over_engine\":%.4g,"
       "\"cli_over_engine\":%.4g,\"cli_process_over_engine\":%.4g,\"same_results\":%s}\n",
-      lmStrategyName(*strategy), holdout, path.toUtf8().constData(), cli.toUtf8().constData(),
+      lmStrategyName(*strategy), holdout, path.toUtf8().constData(), program.toUtf8().constData(),
       seeds, median(seconds[0]), median(seconds[1]), median(wall[1]), median(wall[2]),
       median(seconds[3]), median(wall[3]), median(jobRatio), median(dockRatio), median(cliRatio),
       median(processRatio), same ? "true" : "false");
