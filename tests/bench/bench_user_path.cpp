@@ -13,8 +13,9 @@
 //           train_seconds, and the wall time of the whole process (start-up, reading the CSV,
 //           writing the model, exit).
 // One JSON line per seed and case, then one with the medians and the ratios to the engine's
-// (the median over seeds of each seed's ratio: the three runs of a seed follow one another).
-// The engine's fit of seed 0 is the first fit in this process ("first_fit": true).
+// (the median over seeds of each seed's ratio: the four runs of a seed follow one another, in
+// an order that rotates from seed to seed). The engine's fit of seed 0 is the first fit in
+// this process ("first_fit": true).
 //   bench_user_path [DATASET.csv] [SEEDS] [trainlm|trust-region] [HOLDOUT] [AIRMOTOR]
 //   (default ../shared/bench/data/narendra_1k.csv, 5 seeds, trust-region, holdout 0 as bench_narx,
 //   the airmotor built beside it; another AIRMOTOR, e.g. an older build, is timed in its place)
@@ -213,29 +214,33 @@ int main(int argc, char** argv) {
     o.epochs = 500;
     o.seed = static_cast<std::uint64_t>(seed);
     o.holdout = holdout;
+    // The cases in turn, the first one moving on by one each seed: the fit that follows
+    // another process or fit runs measurably faster or slower than the next (by ~10 % here),
+    // and rotating the order spreads that over all four cases.
+    const auto onEngine = [&]() -> Result<Run> {
+      const auto start = Clock::now();
+      Result<FitResult> fit = fitModel(parts->estimation, nullptr, o);
+      if (!fit) return fit.error();
+      Run run;
+      run.wall = secondsSince(start);
+      run.seconds = fit->seconds;
+      run.epochs = fit->summary.epochs;
+      run.mse = osaTrainMse(*fit, parts->estimation);
+      return run;
+    };
     Run runs[kCases];
-    const auto start = Clock::now();
-    Result<FitResult> engine = fitModel(parts->estimation, nullptr, o);
-    if (!engine) {
-      std::fprintf(stderr, "bench_user_path: %s\n", engine.message().c_str());
-      return 1;
-    }
-    runs[0].wall = secondsSince(start);
-    runs[0].seconds = engine->seconds;
-    runs[0].epochs = engine->summary.epochs;
-    runs[0].mse = osaTrainMse(*engine, parts->estimation);
-    Result<Run> job = onJob(parts->estimation, o);
-    Result<Run> docked = onDock(dock, o, parts->estimation);
-    Result<Run> cli = onCli(program, path, scratch.filePath("model.json"), o);
-    for (const Result<Run>* r : {&job, &docked, &cli}) {
-      if (!*r) {
-        std::fprintf(stderr, "bench_user_path: %s\n", r->message().c_str());
+    for (int i = 0; i < kCases; ++i) {
+      const int c = (i + seed) % kCases;
+      Result<Run> r = c == 0   ? onEngine()
+                      : c == 1 ? onJob(parts->estimation, o)
+                      : c == 2 ? onDock(dock, o, parts->estimation)
+                               : onCli(program, path, scratch.filePath("model.json"), o);
+      if (!r) {
+        std::fprintf(stderr, "bench_user_path: %s: %s\n", names[c], r.message().c_str());
         return 1;
       }
+      runs[c] = *r;
     }
-    runs[1] = *job;
-    runs[2] = *docked;
-    runs[3] = *cli;
     for (int c = 0; c < kCases; ++c) {
       // The CLI prints 17 significant digits: the same training MSE is the same double.
       const bool match = runs[c].mse == runs[0].mse && runs[c].epochs == runs[0].epochs;
