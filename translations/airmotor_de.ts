@@ -478,12 +478,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+384"/>
+        <location line="+385"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-384"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -499,12 +499,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+300"/>
+        <location line="+301"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="-297"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -564,7 +564,7 @@
         <translation>Zu laufende Epochen des hybriden Trainings (kleinste Quadrate und Gradient)</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+78"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
@@ -1149,12 +1149,12 @@ Aufgezeichnet in %2</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>Suggest gains</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-79"/>
         <source>Apply</source>
         <translation>Übernehmen</translation>
     </message>
@@ -1175,12 +1175,12 @@ Aufgezeichnet in %2</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+70"/>
+        <location line="+71"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>Kp und Ki für diese Strecke, diesen Sollwert und diese Begrenzung vorschlagen</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-68"/>
         <source>No suggestion yet.</source>
         <translation>Noch kein Vorschlag.</translation>
     </message>
@@ -1190,7 +1190,7 @@ Aufgezeichnet in %2</translation>
         <translation>Die vorgeschlagenen Verstärkungen in Kp und Ki übernehmen</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>A suggestion is being worked out.</source>
         <translation>Ein Vorschlag wird berechnet.</translation>
     </message>
@@ -1230,7 +1230,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+146"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+147"/>
         <source>Lag τ (samples)</source>
         <translation>Verschiebung τ (Abtastschritte)</translation>
     </message>
@@ -1703,6 +1703,29 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <location line="+15"/>
         <source>samples %1 · dropped %2 · overruns %3 · timeouts %4 · retries %5 · latency %6 ms (max %7 ms)</source>
         <translation>Abtastwerte %1 · verworfen %2 · Überläufe %3 · Zeitüberschreitungen %4 · Wiederholungen %5 · Latenz %6 ms (max. %7 ms)</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::HorizonPlot</name>
+    <message>
+        <location filename="../widgets/plot/horizon_plot.cpp" line="+40"/>
+        <source>Prediction horizon (samples ahead)</source>
+        <translation>Vorhersagehorizont (Abtastschritte voraus)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit (%)</source>
+        <translation>Anpassung (%)</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>free run</source>
+        <translation>Freilauf</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
     </message>
 </context>
 <context>
@@ -2254,7 +2277,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-177"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-178"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2264,7 +2287,7 @@ Als Datensätze öffnen?</translation>
         <translation>Schätzung | Test</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+62"/>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -2638,7 +2661,7 @@ Als Datensätze öffnen?</translation>
         <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+71"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
@@ -2661,7 +2684,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-114"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
     </message>
@@ -2671,7 +2694,7 @@ Als Datensätze öffnen?</translation>
         <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+93"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
     </message>
@@ -2930,7 +2953,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TimeSeriesPlot</name>
     <message>
-        <location filename="../widgets/plot/time_series_plot.cpp" line="+106"/>
+        <location filename="../widgets/plot/time_series_plot.cpp" line="+107"/>
         <source>Outputs</source>
         <translation>Ausgänge</translation>
     </message>
@@ -3147,12 +3170,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+150"/>
+        <location line="+151"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-149"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3263,7 +3286,7 @@ Als Datensätze öffnen?</translation>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
@@ -3400,7 +3423,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+27"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
         <source>No data set yet: open or record one.</source>
         <translation>Noch kein Datensatz: einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -3460,7 +3483,7 @@ Als Datensätze öffnen?</translation>
         <translation>Modelle</translation>
     </message>
     <message numerus="yes">
-        <location line="+30"/>
+        <location line="+31"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1 (%n Abtastwert)</numerusform>
@@ -3478,7 +3501,7 @@ Als Datensätze öffnen?</translation>
         <translation>Ein Modell trainieren oder laden und ankreuzen.</translation>
     </message>
     <message numerus="yes">
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>Validiere %n Modell...</numerusform>
@@ -3514,7 +3537,7 @@ Als Datensätze öffnen?</translation>
         <translation>Test</translation>
     </message>
     <message numerus="yes">
-        <location line="-178"/>
+        <location line="-181"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Zeile).</numerusform>
@@ -3522,7 +3545,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+249"/>
+        <location line="+252"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -3535,7 +3558,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+34"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3585,7 +3608,7 @@ Als Datensätze öffnen?</translation>
         <translation>max |e|</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+47"/>
         <source>Predictions</source>
         <translation>Prädiktionen</translation>
     </message>
@@ -3598,6 +3621,16 @@ Als Datensätze öffnen?</translation>
         <location line="+1"/>
         <source>Correlation tests</source>
         <translation>Korrelationstests</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizons</source>
+        <translation>Horizonte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit k samples ahead, from one step ahead to the free run</source>
+        <translation>Anpassung k Schritte voraus, von einem Schritt bis zum Freilauf</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3690,7 +3723,22 @@ Als Datensätze öffnen?</translation>
         <translation>Welche Residuen die Tests zeigen</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+55"/>
+        <source>%1, test part</source>
+        <translation>%1, Testteil</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1, estimation part</source>
+        <translation>%1, Schätzteil</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Fit k samples ahead (1 = one step ahead)</source>
+        <translation>Anpassung k Schritte voraus (1 = ein Schritt voraus)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>y&apos;s unit</source>
         <translation>Einheit von y</translation>
     </message>
@@ -3759,7 +3807,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationStaticMap</name>
     <message>
-        <location filename="../app/docks/validation_static_map.cpp" line="+139"/>
+        <location filename="../app/docks/validation_static_map.cpp" line="+133"/>
         <source>The model whose static map is swept beside the plant&apos;s</source>
         <translation>Das Modell, dessen statisches Kennfeld neben dem der Strecke durchfahren wird</translation>
     </message>
@@ -3797,7 +3845,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>No static map of %1: %2</source>
         <translation>Kein statisches Kennfeld von %1: %2</translation>
     </message>

@@ -477,12 +477,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+384"/>
+        <location line="+385"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-384"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -498,12 +498,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+300"/>
+        <location line="+301"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="-297"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -563,7 +563,7 @@
         <translation>要运行的混合训练轮数（最小二乘与梯度）</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+78"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
@@ -1146,12 +1146,12 @@ Recorded in %2</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>Suggest gains</source>
         <translation>建议增益</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-79"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
@@ -1172,12 +1172,12 @@ Recorded in %2</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+70"/>
+        <location line="+71"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>针对该被控对象、设定值和限幅建议 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-68"/>
         <source>No suggestion yet.</source>
         <translation>暂无建议。</translation>
     </message>
@@ -1187,7 +1187,7 @@ Recorded in %2</source>
         <translation>将建议的增益复制到 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>A suggestion is being worked out.</source>
         <translation>正在计算建议值。</translation>
     </message>
@@ -1227,7 +1227,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+146"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+147"/>
         <source>Lag τ (samples)</source>
         <translation>滞后 τ（采样步）</translation>
     </message>
@@ -1699,6 +1699,29 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <location line="+15"/>
         <source>samples %1 · dropped %2 · overruns %3 · timeouts %4 · retries %5 · latency %6 ms (max %7 ms)</source>
         <translation>样本 %1 · 丢弃 %2 · 超时运行 %3 · 超时 %4 · 重试 %5 · 延迟 %6 ms（最大 %7 ms）</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::HorizonPlot</name>
+    <message>
+        <location filename="../widgets/plot/horizon_plot.cpp" line="+40"/>
+        <source>Prediction horizon (samples ahead)</source>
+        <translation>预测步长（超前采样数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit (%)</source>
+        <translation>拟合度 (%)</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>free run</source>
+        <translation>自由运行</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
     </message>
 </context>
 <context>
@@ -2249,7 +2272,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-177"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-178"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -2259,7 +2282,7 @@ Open them as data sets?</source>
         <translation>辨识 | 测试</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+62"/>
         <source>Reset view</source>
         <translation>重置视图</translation>
     </message>
@@ -2633,7 +2656,7 @@ Open them as data sets?</source>
         <translation>关闭对话框；正在进行的搜索将被取消</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+71"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
@@ -2655,7 +2678,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-114"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
@@ -2665,7 +2688,7 @@ Open them as data sets?</source>
         <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+93"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
     </message>
@@ -2923,7 +2946,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TimeSeriesPlot</name>
     <message>
-        <location filename="../widgets/plot/time_series_plot.cpp" line="+106"/>
+        <location filename="../widgets/plot/time_series_plot.cpp" line="+107"/>
         <source>Outputs</source>
         <translation>输出</translation>
     </message>
@@ -3140,12 +3163,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+150"/>
+        <location line="+151"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-149"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3256,7 +3279,7 @@ Open them as data sets?</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <location line="+36"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
@@ -3393,7 +3416,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+27"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
         <source>No data set yet: open or record one.</source>
         <translation>尚无数据集：请打开或记录一个。</translation>
     </message>
@@ -3453,7 +3476,7 @@ Open them as data sets?</source>
         <translation>模型</translation>
     </message>
     <message numerus="yes">
-        <location line="+30"/>
+        <location line="+31"/>
         <source>%1 (%n sample(s))</source>
         <translation>
             <numerusform>%1（%n 个样本）</numerusform>
@@ -3470,7 +3493,7 @@ Open them as data sets?</source>
         <translation>训练或加载一个模型，并勾选它。</translation>
     </message>
     <message numerus="yes">
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>正在验证 %n 个模型...</numerusform>
@@ -3504,14 +3527,14 @@ Open them as data sets?</source>
         <translation>测试</translation>
     </message>
     <message numerus="yes">
-        <location line="-178"/>
+        <location line="-181"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 行）。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+249"/>
+        <location line="+252"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -3524,7 +3547,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+34"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3574,7 +3597,7 @@ Open them as data sets?</source>
         <translation>max |e|</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+47"/>
         <source>Predictions</source>
         <translation>预测</translation>
     </message>
@@ -3587,6 +3610,16 @@ Open them as data sets?</source>
         <location line="+1"/>
         <source>Correlation tests</source>
         <translation>相关性检验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizons</source>
+        <translation>预测步长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit k samples ahead, from one step ahead to the free run</source>
+        <translation>超前 k 步的拟合度，从一步超前到自由运行</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3679,7 +3712,22 @@ Open them as data sets?</source>
         <translation>检验显示哪种残差</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+55"/>
+        <source>%1, test part</source>
+        <translation>%1，测试部分</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1, estimation part</source>
+        <translation>%1，估计部分</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Fit k samples ahead (1 = one step ahead)</source>
+        <translation>超前 k 步的拟合度（1 = 一步超前）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>y&apos;s unit</source>
         <translation>y 的单位</translation>
     </message>
@@ -3748,7 +3796,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationStaticMap</name>
     <message>
-        <location filename="../app/docks/validation_static_map.cpp" line="+139"/>
+        <location filename="../app/docks/validation_static_map.cpp" line="+133"/>
         <source>The model whose static map is swept beside the plant&apos;s</source>
         <translation>要扫描其静态特性、并与被控对象的静态特性并列显示的模型</translation>
     </message>
@@ -3785,7 +3833,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>No static map of %1: %2</source>
         <translation>无法得到 %1 的静态特性：%2</translation>
     </message>

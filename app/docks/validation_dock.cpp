@@ -19,6 +19,7 @@
 #include "io/model_json.h"
 #include "io/validation_json.h"
 #include "model/model.h"
+#include "validate/prediction.h"
 
 namespace airmotor {
 
@@ -207,6 +208,8 @@ bool ValidationDock::validate() {
   runLags_ = lags_->value();
   ValidationOptions options;
   options.correlation.maxLag = lags_->value();
+  // The Horizons tab: from one step ahead to the free run (N x 100 model steps a model and part).
+  options.horizons = {1, 2, 5, 10, 20, 50, 100, kFreeRunHorizon};
   run_->setEnabled(false);
   status_->setText(tr("Validating %n model(s)...", nullptr, int(chosen.size())));
   outcomes_.clear();

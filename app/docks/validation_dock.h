@@ -22,6 +22,7 @@ class QTableWidget;
 namespace airmotor {
 
 class CorrelationPlot;
+class HorizonPlot;
 class Model;
 class OverlayPlot;
 
@@ -93,6 +94,8 @@ class ValidationDock : public QWidget {
   /// (io/validation_json.h), empty when there is none.
   QJsonObject validationJson(int index) const;
   OverlayPlot* osaPlot() const { return results_->osaPlot(); }
+  /// The Horizons tab: each model's fit 1, 2, 5, 10, 20, 50 and 100 samples ahead and free.
+  HorizonPlot* horizonPlot() const { return results_->horizonPlot(); }
   OverlayPlot* mpoPlot() const { return results_->mpoPlot(); }
   CorrelationPlot* correlationPlot(int test) const { return results_->correlationPlot(test); }
   /// Which model (index into the validated ones) and residual the correlation plots show:

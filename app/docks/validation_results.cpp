@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 
+#include "plot/horizon_plot.h"
 #include "plot/table_export.h"
 #include "plot/validation_plots.h"
 
@@ -93,10 +94,13 @@ ValidationResults::ValidationResults(QWidget* parent)
       units_(new QLabel),
       shownModel_(new QComboBox),
       shownResidual_(new QComboBox),
+      horizonPlot_(new HorizonPlot),
       staticMap_(new ValidationStaticMap) {
   addTab(makePredictionsTab(), tr("Predictions"));
   addTab(makeMetricsTab(), tr("Metrics"));
   addTab(makeCorrelationsTab(), tr("Correlation tests"));
+  addTab(horizonPlot_, tr("Horizons"));
+  setTabToolTip(3, tr("Fit k samples ahead, from one step ahead to the free run"));
   addTab(staticMap_, tr("Static map"));
 }
 
@@ -177,6 +181,7 @@ void ValidationResults::setOutcomes(std::vector<ValidationOutcome> outcomes, con
   outcomes_ = std::move(outcomes);
   fillTable(data);
   fillOverlays(split, data);
+  fillHorizons();
   {
     const QSignalBlocker block(shownModel_);
     shownModel_->clear();
@@ -192,8 +197,35 @@ void ValidationResults::clearOutcomes() {
   table_->setRowCount(0);
   osaPlot_->clear();
   mpoPlot_->clear();
+  horizonPlot_->clear();
   for (CorrelationPlot* p : correlation_)
     p->clear();
+}
+
+// Each model's fit k samples ahead, test part solid and estimation part dashed; no point where
+// the prediction diverged or failed.
+void ValidationResults::fillHorizons() {
+  std::vector<HorizonPlot::Curve> curves;
+  for (std::size_t m = 0; m < outcomes_.size(); ++m) {
+    const ValidationOutcome& o = outcomes_[m];
+    if (!o.result) continue;
+    for (const auto& [set, test] :
+         {std::pair{&o.result->test, true}, std::pair{&o.result->estimation, false}}) {
+      if (set->horizons.empty()) continue;
+      HorizonPlot::Curve c;
+      c.name = test ? tr("%1, test part").arg(o.name) : tr("%1, estimation part").arg(o.name);
+      c.model = int(m);
+      c.test = test;
+      for (const HorizonValidation& h : set->horizons) {
+        c.horizons.push_back(h.horizon);
+        const PredictionValidation& p = h.prediction;
+        c.fitPercent.push_back(p.ok() && !p.diverged ? p.metrics.fitPercent
+                                                     : std::numeric_limits<double>::quiet_NaN());
+      }
+      curves.push_back(std::move(c));
+    }
+  }
+  horizonPlot_->setCurves(curves, tr("Fit k samples ahead (1 = one step ahead)"));
 }
 
 void ValidationResults::fillTable(const TimeSeries& data) {
@@ -301,7 +333,8 @@ void ValidationResults::showCorrelations(int model, int residual) {
 
 bool ValidationResults::showTab(const QString& name) {
   const QStringList names{QStringLiteral("predictions"), QStringLiteral("metrics"),
-                          QStringLiteral("correlations"), QStringLiteral("static-map")};
+                          QStringLiteral("correlations"), QStringLiteral("horizons"),
+                          QStringLiteral("static-map")};
   const int index = int(names.indexOf(name));
   if (index < 0) return false;
   setCurrentIndex(index);

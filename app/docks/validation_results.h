@@ -21,6 +21,7 @@ class QTableWidget;
 namespace airmotor {
 
 class CorrelationPlot;
+class HorizonPlot;
 class Model;
 class OverlayPlot;
 
@@ -35,7 +36,8 @@ struct ValidationOutcome {
 /// The results of one validation, in tabs: the measured output against the OSA and the free-run
 /// predictions with the split marked, the metrics of every model in one sortable table (copy as
 /// text or CSV, save as CSV; a diverged free run gets a red "diverged" badge), the five
-/// correlation tests of a chosen model and residual, and the Static map tab
+/// correlation tests of a chosen model and residual, the fit against the prediction horizon
+/// (from one step ahead to the free run), and the Static map tab
 /// (docks/validation_static_map.h), which the dock feeds with its models and data.
 class ValidationResults : public QTabWidget {
   Q_OBJECT
@@ -57,8 +59,8 @@ class ValidationResults : public QTabWidget {
   void showCorrelations(int model, int residual);
   /// The correlations of the model and residual the choosers show.
   void showSelectedCorrelations();
-  /// Shows the tab "predictions", "metrics", "correlations" or "static-map"; false for another
-  /// name.
+  /// Shows the tab "predictions", "metrics", "correlations", "horizons" or "static-map"; false
+  /// for another name.
   bool showTab(const QString& name);
 
   /// The metrics table as lines of cells separated by `separator` ('\t' or ','), header first.
@@ -68,6 +70,8 @@ class ValidationResults : public QTabWidget {
   OverlayPlot* mpoPlot() const { return mpoPlot_; }
   CorrelationPlot* correlationPlot(int test) const { return correlation_[std::size_t(test)]; }
   ValidationStaticMap* staticMap() const { return staticMap_; }
+  /// Fit against the prediction horizon (the outcomes' SetValidation::horizons).
+  HorizonPlot* horizonPlot() const { return horizonPlot_; }
 
  signals:
   /// The table went to the clipboard (Copy as text / as CSV); `rows` without the header.
@@ -79,6 +83,7 @@ class ValidationResults : public QTabWidget {
   QWidget* makeCorrelationsTab();
   void fillTable(const TimeSeries& data);
   void fillOverlays(const DataSplit& split, const TimeSeries& data);
+  void fillHorizons();
   void copyTable(QChar separator);
 
   std::vector<ValidationOutcome> outcomes_;
@@ -89,6 +94,7 @@ class ValidationResults : public QTabWidget {
   QComboBox* shownModel_;
   QComboBox* shownResidual_;
   std::array<CorrelationPlot*, 5> correlation_{};
+  HorizonPlot* horizonPlot_;
   ValidationStaticMap* staticMap_;
 };
 

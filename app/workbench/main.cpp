@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption validate(
       QStringLiteral("validate"),
       QStringLiteral("With --train: validate the model once trained (Validation dock) and show "
-                     "TAB (predictions, metrics, correlations or static-map)."),
+                     "TAB (predictions, metrics, correlations, horizons or static-map)."),
       QStringLiteral("TAB"));
   const QCommandLineOption trainModel(
       QStringLiteral("train-model"),

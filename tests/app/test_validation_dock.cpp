@@ -18,6 +18,7 @@
 #include "docks/validation_static_map.h"
 #include "model/arx.h"
 #include "plant/static_map.h"
+#include "plot/horizon_plot.h"
 #include "plot/static_map_plot.h"
 #include "plot/validation_plots.h"
 #include "signal/split.h"
@@ -235,6 +236,30 @@ class TestValidationDock : public QObject {
         QVERIFY(!p->customPlot()->xAxis->label().isEmpty());
       }
     }
+
+    // Horizons: per model, the test and the estimation part; one step ahead is the OSA fit,
+    // the free run (the last point) the MPO fit, 10 samples ahead validateModel's at 10.
+    HorizonPlot* horizons = dock.horizonPlot();
+    QCOMPARE(horizons->curveCount(), 4);
+    QVERIFY(!horizons->customPlot()->xAxis->label().isEmpty());
+    QVERIFY(!horizons->customPlot()->yAxis->label().isEmpty());
+    ValidationOptions ten;
+    ten.horizons = {10};
+    const ModelValidation v10 = validateModel(*mlp, split.estimation, split.test, ten).value();
+    const auto near = [](double a, double b) {
+      return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+    };
+    for (const auto& [curve, set, set10] :
+         {std::tuple{0, &v.test, &v10.test}, std::tuple{1, &v.estimation, &v10.estimation}}) {
+      const std::vector<std::pair<double, double>> points = horizons->points(curve);
+      QCOMPARE(points.size(), std::size_t(8));  // 1, 2, 5, 10, 20, 50, 100 and the free run
+      QCOMPARE(points.front().first, 1.0);
+      QVERIFY(near(points.front().second, set->osa.metrics.fitPercent));
+      QVERIFY(near(points.back().second, set->mpo.metrics.fitPercent));
+      QCOMPARE(points[3].first, 10.0);
+      QVERIFY(near(points[3].second, set10->horizons[0].prediction.metrics.fitPercent));
+    }
+    QVERIFY(dock.showTab("horizons"));
   }
 
   // Issue 18, item 2: a free run that diverged gets a red badge in the table, and it and an
