@@ -3,11 +3,13 @@
 
 #include <QTest>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <stop_token>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "least_squares_problems.h"
@@ -708,11 +710,25 @@ void TestLevenbergMarquardt::deterministic() {
     w = p.parameters();
     return s;
   };
-  Eigen::VectorXd w1, w2, w3;
+  Eigen::VectorXd w1, w2, w3, w4;
   const TrainingSummary a = run(2, w1), b = run(2, w2), c = run(1, w3);
   QVERIFY(a.history.back().trainMse < 0.1 * a.history.front().trainMse);
   QVERIFY(sameBits(w1, w2));
   QVERIFY(sameBits(w1, w3));  // the thread count does not change a bit
+  {
+    // With more runnable threads than cores the team's caller does every member's part in turn
+    // (training.cpp, coresToSpare): the same bits again.
+    std::atomic<bool> busy{true};
+    std::vector<std::jthread> load;
+    for (unsigned i = 0; i < std::max(1u, std::thread::hardware_concurrency()) + 2; ++i)
+      load.emplace_back([&busy] {
+        while (busy.load(std::memory_order_relaxed)) {
+        }
+      });
+    run(2, w4);
+    busy = false;
+  }
+  QVERIFY(sameBits(w1, w4));
   QCOMPARE(a.history.size(), c.history.size());
   for (std::size_t i = 0; i < a.history.size(); ++i) {
     QVERIFY(a.history[i].trainMse == b.history[i].trainMse);

@@ -72,9 +72,31 @@ inline void cpuRelax() {
 #endif
 }
 
-// Polls `done` for up to kSpinTime; whether it became true.
+// How often the team looks again at whether the machine has cores to spare.
+constexpr auto kLoadCheckInterval = std::chrono::milliseconds(20);
+
+// Whether the machine has a core for each runnable thread: Linux's count of runnable threads
+// (/proc/loadavg's fourth field, "running/total") against the cores, with one thread of slack
+// while the team polls (its polling member is one of them), none while it does not, so that a
+// single other program that runs now and then does not make it switch back and forth. Without
+// a core to spare, a polling member takes the core that the member it waits for (or another
+// program) needs (issue 21, item 3). True where there is no such count.
+bool coresToSpare(bool polling) {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  if (!f) return true;
+  double one = 0.0, five = 0.0, fifteen = 0.0;
+  int running = 0, total = 0;
+  const int got = std::fscanf(f, "%lf %lf %lf %d/%d", &one, &five, &fifteen, &running, &total);
+  std::fclose(f);
+  if (got != 5) return true;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return running <= cores + (polling ? 1 : 0);
+}
+
+// Polls `done` for up to kSpinTime (not at all when `poll` is false); whether it became true.
 template <typename Predicate>
-bool spinUntil(Predicate done) {
+bool spinUntil(Predicate done, bool poll = true) {
+  if (!poll) return done();
   const auto deadline = std::chrono::steady_clock::now() + kSpinTime;
   for (;;) {
     for (int i = 0; i < 64; ++i) {
@@ -97,6 +119,11 @@ struct WorkerTeam::State {
   std::atomic<std::uint64_t> generation{0};
   std::atomic<int> pending{0};
   std::atomic<bool> quit{false};
+  // Whether members and the caller poll before they sleep, and members take part at all: off
+  // while the machine has more runnable threads than cores (coresToSpare), looked at again
+  // every kLoadCheckInterval by the caller.
+  std::atomic<bool> poll{true};
+  std::chrono::steady_clock::time_point loadChecked{};
   std::exception_ptr error;
   std::vector<std::thread> threads;
 
@@ -109,7 +136,7 @@ struct WorkerTeam::State {
     std::uint64_t seen = 0;
     for (;;) {
       auto ready = [&] { return quit.load() || generation.load() != seen; };
-      if (!spinUntil(ready)) {
+      if (!spinUntil(ready, poll.load(std::memory_order_relaxed))) {
         std::unique_lock lock(mutex);
         start.wait(lock, ready);
       }
@@ -150,6 +177,22 @@ WorkerTeam::~WorkerTeam() {
 }
 
 void WorkerTeam::run(const std::function<void(int)>& task) {
+  if (size_ > 1) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - state_->loadChecked >= kLoadCheckInterval) {
+      state_->poll.store(coresToSpare(state_->poll.load(std::memory_order_relaxed)),
+                         std::memory_order_relaxed);
+      state_->loadChecked = now;
+    }
+    // No core to spare: the caller does every member's part itself, in turn, rather than wake
+    // members that would wait for a core (the parts are independent, and the sums are reduced
+    // in partition order afterwards, so the result is the same bit for bit).
+    if (!state_->poll.load(std::memory_order_relaxed)) {
+      for (int member = 0; member < size_; ++member)
+        task(member);
+      return;
+    }
+  }
   {
     std::lock_guard lock(state_->mutex);
     state_->task = &task;
@@ -164,7 +207,7 @@ void WorkerTeam::run(const std::function<void(int)>& task) {
     state_->keep(std::current_exception());
   }
   auto finished = [&] { return state_->pending.load() == 0; };
-  if (!spinUntil(finished)) {
+  if (!spinUntil(finished, state_->poll.load(std::memory_order_relaxed))) {
     std::unique_lock lock(state_->mutex);
     state_->done.wait(lock, finished);
   }
