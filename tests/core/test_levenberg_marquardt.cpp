@@ -339,7 +339,8 @@ void TestLevenbergMarquardt::accumulationMatchesOneBlock() {
 
 void TestLevenbergMarquardt::accumulationUsesTheTeam() {
   TanhSum p(5000);
-  RowAccumulator accumulator(256, 2);
+  // Always: the members run even when the machine is busy (the test run's other tests).
+  RowAccumulator accumulator(256, 2, TeamSharing::Always);
   QCOMPARE(accumulator.threads(), 2);
   (void)accumulator.accumulate(p, Accumulate::NormalEquations);
   QCOMPARE(p.threadsSeen(), std::size_t(2));

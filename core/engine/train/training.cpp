@@ -160,8 +160,8 @@ struct WorkerTeam::State {
   }
 };
 
-WorkerTeam::WorkerTeam(int threads)
-    : size_(std::max(1, threads)), state_(std::make_unique<State>()) {
+WorkerTeam::WorkerTeam(int threads, TeamSharing sharing)
+    : size_(std::max(1, threads)), sharing_(sharing), state_(std::make_unique<State>()) {
   for (int member = 1; member < size_; ++member)
     state_->threads.emplace_back([this, member] { state_->serve(member); });
 }
@@ -177,7 +177,7 @@ WorkerTeam::~WorkerTeam() {
 }
 
 void WorkerTeam::run(const std::function<void(int)>& task) {
-  if (size_ > 1) {
+  if (size_ > 1 && sharing_ == TeamSharing::Adaptive) {
     const auto now = std::chrono::steady_clock::now();
     if (now - state_->loadChecked >= kLoadCheckInterval) {
       state_->poll.store(coresToSpare(state_->poll.load(std::memory_order_relaxed)),
@@ -278,9 +278,9 @@ Eigen::MatrixXd& RowAccumulator::Scratch::jacobian(Eigen::Index rows, Eigen::Ind
   return j;
 }
 
-RowAccumulator::RowAccumulator(Eigen::Index blockRows, int threads)
+RowAccumulator::RowAccumulator(Eigen::Index blockRows, int threads, TeamSharing sharing)
     : blockRows_(std::max<Eigen::Index>(1, blockRows)),
-      team_(threads),
+      team_(threads, sharing),
       scratch_(static_cast<std::size_t>(team_.size())) {}
 
 void RowAccumulator::addRows(const LeastSquaresProblem& problem, Accumulate what,

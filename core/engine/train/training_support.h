@@ -34,10 +34,16 @@ std::string formatValue(double value);
 /// A fork-join team: run() executes a task on every member and returns when all are done. The
 /// calling thread is member 0; the others are threads that wait between runs, so a run costs a
 /// wake-up, not a thread start (it matters for small data sets, where an epoch takes < 1 ms).
+/// Whether a team's members take part when the machine has no core to spare for them.
+enum class TeamSharing {
+  Adaptive,  ///< no: the caller then does every member's part in turn (the same result)
+  Always,    ///< yes, whatever the load (tests that check the members really run)
+};
+
 class WorkerTeam {
  public:
   /// `threads` members (>= 1); 1 means run() calls the task on the calling thread only.
-  explicit WorkerTeam(int threads);
+  explicit WorkerTeam(int threads, TeamSharing sharing = TeamSharing::Adaptive);
   ~WorkerTeam();
   WorkerTeam(const WorkerTeam&) = delete;
   WorkerTeam& operator=(const WorkerTeam&) = delete;
@@ -50,6 +56,7 @@ class WorkerTeam {
  private:
   struct State;
   int size_ = 1;
+  TeamSharing sharing_ = TeamSharing::Adaptive;
   std::unique_ptr<State> state_;
 };
 
@@ -88,7 +95,7 @@ constexpr int kMaxPartitions = 8;
 class RowAccumulator {
  public:
   /// Blocks of `blockRows` (>= 1) rows, on `threads` (>= 1) threads including the caller's.
-  RowAccumulator(Eigen::Index blockRows, int threads);
+  RowAccumulator(Eigen::Index blockRows, int threads, TeamSharing sharing = TeamSharing::Adaptive);
 
   int threads() const { return team_.size(); }
   /// The sums for `problem`, which must be thread-safe for disjoint blocks when
