@@ -3007,29 +3007,29 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+92"/>
+        <location line="+95"/>
         <source>NARX MLP</source>
         <translation>NARX-MLP</translation>
     </message>
     <message>
-        <location line="-91"/>
-        <location line="+92"/>
+        <location line="-94"/>
+        <location line="+95"/>
         <source>Elman network</source>
         <translation>Elman-Netz</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-94"/>
         <source>Linear ARX</source>
         <translation>Lineares ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+91"/>
+        <location line="+94"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS (TSK erster Ordnung)</translation>
     </message>
     <message>
-        <location line="-86"/>
+        <location line="-89"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS: Zugehörigkeitsfunktionen pro Regressor auf einem Raster über seinen Bereich; Regeln = ZF^Regressoren (2 bei 4 Regressoren: 16 Regeln)</translation>
     </message>
@@ -3139,9 +3139,9 @@ Als Datensätze öffnen?</translation>
         <translation>Gradientenabstieg, adaptive Rate</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>trainlm: mu x10 / x0.1 as MATLAB (the study&apos;s). Trust region: Moré&apos;s rule as MINPACK, which usually reaches lower errors in the same epochs</source>
-        <translation>trainlm: mu x10 / x0.1 wie MATLAB (das der Studie). Trust-Region: Morés Regel wie MINPACK, die meist in denselben Epochen kleinere Fehler erreicht</translation>
+        <location line="+6"/>
+        <source>Trust region (the default): Moré&apos;s rule as MINPACK, which reaches MINPACK&apos;s minima. trainlm: mu x10 / x0.1 as MATLAB (the study&apos;s)</source>
+        <translation>Vertrauensbereich (Standard): Morés Regel wie MINPACK, die MINPACKs Minima erreicht. trainlm: mu x10 / x0.1 wie MATLAB (das der Studie)</translation>
     </message>
     <message>
         <location line="+8"/>

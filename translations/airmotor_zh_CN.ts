@@ -3000,29 +3000,29 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+92"/>
+        <location line="+95"/>
         <source>NARX MLP</source>
         <translation>NARX MLP</translation>
     </message>
     <message>
-        <location line="-91"/>
-        <location line="+92"/>
+        <location line="-94"/>
+        <location line="+95"/>
         <source>Elman network</source>
         <translation>Elman 网络</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-94"/>
         <source>Linear ARX</source>
         <translation>线性 ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+91"/>
+        <location line="+94"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS（一阶 TSK）</translation>
     </message>
     <message>
-        <location line="-86"/>
+        <location line="-89"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS：每个回归量在其范围内按网格划分的隶属函数个数；规则数 = 隶属函数数^回归量数（4 个回归量各 2 个：16 条规则）</translation>
     </message>
@@ -3132,9 +3132,9 @@ Open them as data sets?</source>
         <translation>梯度下降，自适应学习率</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>trainlm: mu x10 / x0.1 as MATLAB (the study&apos;s). Trust region: Moré&apos;s rule as MINPACK, which usually reaches lower errors in the same epochs</source>
-        <translation>trainlm：与 MATLAB 相同的 mu x10 / x0.1（研究中使用）。信赖域：与 MINPACK 相同的 Moré 规则，通常在相同轮数内达到更小的误差</translation>
+        <location line="+6"/>
+        <source>Trust region (the default): Moré&apos;s rule as MINPACK, which reaches MINPACK&apos;s minima. trainlm: mu x10 / x0.1 as MATLAB (the study&apos;s)</source>
+        <translation>信赖域（默认）：与 MINPACK 相同的 Moré 规则，可达到 MINPACK 的极小值。trainlm：与 MATLAB 相同的 mu x10 / x0.1（研究所用）</translation>
     </message>
     <message>
         <location line="+8"/>

@@ -38,7 +38,14 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
   if (!alg)
     return Error{"--algorithm: expected lm, br, gd, gda or hybrid, got '" + algorithm + "'"};
   o.algorithm = *alg;
-  const std::string strategy = args.value("lm-strategy").value_or("trainlm");
+  // The trust region by default: from the same starts it reaches MINPACK's minima, and over
+  // seeds 0-19 of narendra_1k its median test MSE is 0.97x scipy-lm's against trainlm's 1.16x
+  // (tests/bench/README.md). Bayesian regularisation and weight decay are defined on trainlm's
+  // rule, so they keep it unless told otherwise (and refuse the trust region if told).
+  const Result<double> decayGiven = args.number("weight-decay", 0.0);  // checked below
+  const bool trainlmOnly = o.algorithm == Algorithm::Br || (decayGiven && *decayGiven > 0.0);
+  const std::string strategy =
+      args.value("lm-strategy").value_or(trainlmOnly ? "trainlm" : "trust-region");
   const std::optional<LmStrategy> lmStrategy = parseLmStrategy(strategy);
   if (!lmStrategy)
     return Error{"--lm-strategy: expected trainlm or trust-region, got '" + strategy + "'"};

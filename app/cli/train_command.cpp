@@ -44,8 +44,9 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 stop it), gd: gradient descent, gda: adaptive rate, hybrid: Jang's hybrid
                 learning (ANFIS, its default)
   --weight-decay L  lm: minimise SSE + L ||w||^2 (normalised units; default 0)
-  --lm-strategy trainlm: mu x10 / x0.1 as MATLAB's trainlm (default, the study's);
-                trust-region: Moré's trust region as MINPACK (usually better minima)
+  --lm-strategy trust-region: Moré's trust region as MINPACK (default: MINPACK's minima);
+                trainlm: mu x10 / x0.1 as MATLAB's trainlm (the study's; the default with
+                --algorithm br or --weight-decay, which take it)
   --init        MLP initial weights: nguyen-widrow (the 1990 paper's, default) or initnw
                 (MATLAB's: twice the row length, evenly spread biases); ANFIS: grid (default)
                 or subclust (subtractive clustering, one rule per cluster, --radius 0.5)

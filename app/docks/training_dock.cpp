@@ -123,9 +123,12 @@ TrainingDock::TrainingDock(QWidget* parent)
   algorithm_->addItem(tr("Gradient descent"), algorithmCode(Algorithm::Gd, LmStrategy::Trainlm));
   algorithm_->addItem(tr("Gradient descent, adaptive rate"),
                       algorithmCode(Algorithm::Gda, LmStrategy::Trainlm));
+  // The trust region first, as `airmotor train` defaults to it (cli/fit_options.cpp).
+  algorithm_->setCurrentIndex(
+      algorithm_->findData(algorithmCode(Algorithm::Lm, LmStrategy::TrustRegion)));
   algorithm_->setToolTip(
-      tr("trainlm: mu x10 / x0.1 as MATLAB (the study's). Trust region: Moré's rule as MINPACK, "
-         "which usually reaches lower errors in the same epochs"));
+      tr("Trust region (the default): Moré's rule as MINPACK, which reaches MINPACK's minima. "
+         "trainlm: mu x10 / x0.1 as MATLAB (the study's)"));
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   cancel_->setEnabled(false);

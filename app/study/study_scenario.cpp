@@ -31,6 +31,7 @@ FitOptions fitOptions(const Scenario& s, StudyModel model, std::uint64_t seed) {
     case StudyModel::Mlp:
       o.model = ModelKind::Mlp;
       o.algorithm = Algorithm::Lm;
+      o.lmStrategy = LmStrategy::Trainlm;  // the study's (MATLAB's trainlm), whatever the default
       o.hidden = {15};
       o.epochs = 500;
       if (s.trainDefaults) {  // as `airmotor train --model mlp` (cli/fit_options.cpp)
@@ -43,6 +44,7 @@ FitOptions fitOptions(const Scenario& s, StudyModel model, std::uint64_t seed) {
       // quarter of the estimation half checks, the best checking epoch is kept.
       o.model = ModelKind::Elman;
       o.algorithm = Algorithm::Lm;
+      o.lmStrategy = LmStrategy::Trainlm;
       o.hidden = {15};
       o.epochs = 500;
       o.holdout = 0.25;

@@ -94,6 +94,24 @@ class TestCliTrain : public QObject {
     QCOMPARE(r.exitCode, 2);
   }
 
+  // Issue 21, item 2: Levenberg-Marquardt defaults to the trust region (the same model, bit for
+  // bit, as asking for it), and trainlm is another model; br and weight decay keep trainlm.
+  void theTrustRegionIsTheDefault() {
+    const auto train = [this](QStringList extra) {
+      const QString out = dir_.filePath("lm.json");
+      Run r = runCli(QStringList{"train", "--data", data_, "--model", "mlp", "--hidden", "4",
+                                 "--epochs", "15", "--holdout", "0", "--json", "--out", out} +
+                     extra);
+      return std::pair(r.exitCode,
+                       QJsonDocument::fromJson(r.out).object().value("osa_mse_train").toDouble());
+    };
+    const auto [code, byDefault] = train({});
+    QCOMPARE(code, 0);
+    QCOMPARE(train({"--lm-strategy", "trust-region"}).second, byDefault);
+    QVERIFY(train({"--lm-strategy", "trainlm"}).second != byDefault);
+    QCOMPARE(train({"--weight-decay", "0.001"}).first, 0);  // takes trainlm, not refused
+  }
+
   // Issue 18: an ANFIS with more parameters than half the training samples is refused (exit 1,
   // the way out named) unless --force; its ridge is chosen on the hold-out unless given;
   // --progress reports on stderr.
