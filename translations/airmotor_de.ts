@@ -1230,7 +1230,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+147"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
         <source>Lag τ (samples)</source>
         <translation>Verschiebung τ (Abtastschritte)</translation>
     </message>
@@ -1708,7 +1708,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::HorizonPlot</name>
     <message>
-        <location filename="../widgets/plot/horizon_plot.cpp" line="+40"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+29"/>
         <source>Prediction horizon (samples ahead)</source>
         <translation>Vorhersagehorizont (Abtastschritte voraus)</translation>
     </message>
@@ -1718,12 +1718,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Anpassung (%)</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+51"/>
         <source>free run</source>
         <translation>Freilauf</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+28"/>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -2277,7 +2277,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-178"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -3558,7 +3558,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+34"/>
+        <location filename="../app/docks/validation_results.cpp" line="+33"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>

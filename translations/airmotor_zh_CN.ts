@@ -1227,7 +1227,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+147"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
         <source>Lag τ (samples)</source>
         <translation>滞后 τ（采样步）</translation>
     </message>
@@ -1704,7 +1704,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::HorizonPlot</name>
     <message>
-        <location filename="../widgets/plot/horizon_plot.cpp" line="+40"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+29"/>
         <source>Prediction horizon (samples ahead)</source>
         <translation>预测步长（超前采样数）</translation>
     </message>
@@ -1714,12 +1714,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>拟合度 (%)</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+51"/>
         <source>free run</source>
         <translation>自由运行</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+28"/>
         <source>Reset view</source>
         <translation>重置视图</translation>
     </message>
@@ -2272,7 +2272,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-178"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -3547,7 +3547,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+34"/>
+        <location filename="../app/docks/validation_results.cpp" line="+33"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>

@@ -7,7 +7,6 @@ add_library(airmotor_widgets STATIC
   plot/static_map_plot.h plot/static_map_plot.cpp
   plot/training_plot.h plot/training_plot.cpp
   plot/validation_plots.h plot/validation_plots.cpp
-  plot/horizon_plot.h plot/horizon_plot.cpp
   plot/step_response_plot.h plot/step_response_plot.cpp
   plot/step_metrics_table.h plot/step_metrics_table.cpp
   plot/value_text.h

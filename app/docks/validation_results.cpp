@@ -17,7 +17,6 @@
 #include <cmath>
 #include <limits>
 
-#include "plot/horizon_plot.h"
 #include "plot/table_export.h"
 #include "plot/validation_plots.h"
 

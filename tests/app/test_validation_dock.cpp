@@ -18,7 +18,6 @@
 #include "docks/validation_static_map.h"
 #include "model/arx.h"
 #include "plant/static_map.h"
-#include "plot/horizon_plot.h"
 #include "plot/static_map_plot.h"
 #include "plot/validation_plots.h"
 #include "signal/split.h"

@@ -164,10 +164,9 @@ class TestPrediction : public QObject {
       QVERIFY2(!r.ok(), bad);
     }
     QVERIFY(QString::fromStdString(parseHorizons("1,x").message()).contains("'x'"));
-    QVERIFY(!predictAhead(*makeModel(Kind::Arx, NarxStructure{},
-                                     plantRecord(*std::make_unique<Random>(1), 50, 1), 1),
-                          plantRecord(*std::make_unique<Random>(1), 50, 1), {-2})
-                 .ok());
+    Random random(1);
+    const TimeSeries data = plantRecord(random, 50, 1);
+    QVERIFY(!predictAhead(*makeModel(Kind::Arx, NarxStructure{}, data, 1), data, {-2}).ok());
   }
 };
 

@@ -1,10 +1,12 @@
 #pragma once
 // The plots of model validation: measured output against predictions over a record with the
-// estimation/test split marked, and one residual correlation test as a stem plot with its 95 %
-// band shaded and the verdict in the title.
+// estimation/test split marked, one residual correlation test as a stem plot with its 95 %
+// band shaded and the verdict in the title, and the fit against the prediction horizon (issue
+// 22, item 6).
 
 #include <QString>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
 #include "validate/correlation.h"
@@ -70,6 +72,36 @@ class CorrelationPlot : public QWidget {
   void showContextMenu(const QPoint& pos);
   QCustomPlot* plot_;
   QString verdict_;
+};
+
+/// Fit (%) against the prediction horizon in samples, on a logarithmic axis, the free run at its
+/// right end (tick "free run"). A curve per model and part: the test part solid, the estimation
+/// part dashed, a model's two in one colour. A horizon whose prediction diverged or failed has
+/// no point (a gap). Legend, zoom/pan, double-click resets, context menu exports PNG/PDF/SVG.
+class HorizonPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  struct Curve {
+    QString name;                    ///< the legend's text
+    int model = 0;                   ///< the colour: curves of one model share it
+    bool test = true;                ///< solid (test part) or dashed (estimation part)
+    std::vector<int> horizons;       ///< samples ahead, 0 for the free run (validate/prediction.h)
+    std::vector<double> fitPercent;  ///< NaN where there is no prediction
+  };
+
+  explicit HorizonPlot(QWidget* parent = nullptr);
+  void setCurves(const std::vector<Curve>& curves, const QString& title);
+  void clear();
+  int curveCount() const;
+  /// The points of curve i, as (x on the plot's axis, fit %); x of the free run is past the
+  /// largest horizon.
+  std::vector<std::pair<double, double>> points(int curve) const;
+  QCustomPlot* customPlot() const { return plot_; }
+
+ private:
+  void showContextMenu(const QPoint& pos);
+  QCustomPlot* plot_;
 };
 
 }  // namespace airmotor

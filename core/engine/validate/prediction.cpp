@@ -63,11 +63,9 @@ Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
     out.col(c).head(std::min(lags, n)) = y.head(std::min(lags, n));
   if (lags >= n || longest == 0) return out;
 
-  const int inputs = model.structure().inputs;
-  Eigen::MatrixXd u(n, inputs);  // row k: the inputs at sample k, contiguous for step()
-  for (int j = 0; j < inputs; ++j)
-    u.col(j) = data.inputs()[std::size_t(j)].values;
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = u;
+  // Row k: the inputs at sample k, contiguous for step().
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows =
+      data.inputMatrix();
   std::unique_ptr<ModelStepper> stepper = model.stepper();
   // From start s, step j predicts y(s + j) at horizon j; from the first start, at every horizon
   // of at least j too (the runs that would start earlier start there).
