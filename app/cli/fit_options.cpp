@@ -9,11 +9,11 @@ namespace airmotor::cli {
 
 const std::set<std::string>& fitOptionNames() {
   static const std::set<std::string> names{
-      "model",       "ny",          "nu",       "nk",       "hidden",
-      "algorithm",   "lm-strategy", "init",     "epochs",   "seed",
-      "restarts",    "lr",          "momentum", "segments", "free-run-epochs",
-      "mfs",         "mf",          "ridge",    "radius",   "holdout",
-      "weight-decay"};
+      "model",        "ny",          "nu",       "nk",       "hidden",
+      "algorithm",    "lm-strategy", "init",     "epochs",   "seed",
+      "restarts",     "lr",          "momentum", "segments", "free-run-epochs",
+      "mfs",          "mf",          "ridge",    "radius",   "holdout",
+      "weight-decay", "patience"};
   return names;
 }
 
@@ -132,6 +132,10 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
     return Error{"--holdout: expected a share of the estimation part in [0, 1)"};
   o.holdout = *holdout;
   o.freeRunChecks = !args.flag("osa-checks");
+  Result<double> patience = args.number("patience", kDefaultPatience);
+  if (!patience || !(*patience >= 0.0 && *patience <= 1e6))
+    return Error{"--patience: expected a number in [0, 1e6] (0 = stop after 6 checks)"};
+  o.patience = *patience;
   return {};
 }
 

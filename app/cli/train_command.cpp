@@ -61,6 +61,9 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 free-run error; the test part is never seen. --holdout 0 trains on all of it.
                 A NARX MLP (ny >= 1) is checked on its free run of the hold-out (the best
                 free-run epoch kept); --osa-checks checks its one-step error instead
+  --patience R  lm, gd, gda: stop once the held-out error has not improved for max(6, R x the
+                best epoch) epochs (default 2: run to at least 3x the best epoch); 0 stops
+                after 6, as MATLAB's max_fail
   --progress    a line on stderr at most every second: epoch, training and held-out MSE,
                 elapsed time and an estimate of the time left
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",

@@ -326,6 +326,7 @@ FitOptions TrainingDock::options() const {
   o.seed = static_cast<std::uint64_t>(seed_->value());
   o.holdout = o.model == ModelKind::Arx ? 0.0 : holdout_->value();
   o.freeRunChecks = true;  // a NARX MLP is checked on its held-out free run (train's default)
+  o.patience = kDefaultPatience;
   if (o.model == ModelKind::Anfis) {
     // Jang's hybrid learning; a deterministic grid start, so no restarts.
     o.algorithm = Algorithm::Hybrid;

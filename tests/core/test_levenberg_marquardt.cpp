@@ -99,6 +99,8 @@ class TestLevenbergMarquardt : public QObject {
   void goalAndMinGradientStop();
 
   void validationStopRestoresBest();
+  void validationPatience();
+  void validationTrackerPatience();
   void cancelFromCallback();
   void cancelDuringEpoch();
   void deterministic();
@@ -655,6 +657,49 @@ void TestLevenbergMarquardt::validationStopRestoresBest() {
   QVERIFY(sameBits(train.parameters(), weights[best]));
   QVERIFY(sameBits(validation.parameters(), weights[best]));
   QVERIFY(isSentence(s.message));
+}
+
+void TestLevenbergMarquardt::validationPatience() {
+  // The problem of validationStopRestoresBest: with patience 3 the run goes on to epoch
+  // best + max(maxFail, ceil(3 best)) (the error never falls again) and still keeps the best.
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2, 2);
+  LinearProblem train(identity, vec({1, 1}), Eigen::VectorXd::Zero(2));
+  LinearProblem validation(identity, vec({0.05, 0.05}), Eigen::VectorXd::Zero(2));
+  LevenbergMarquardtOptions o;
+  o.mu = 100.0;
+  o.muDecrease = 0.9;  // slower still, so that the best epoch is late enough to count
+  o.minGradient = 0.0;
+  o.patience = 3.0;
+  std::vector<Eigen::VectorXd> weights;
+  const TrainingSummary s = trainLevenbergMarquardt(
+      train, &validation, o, [&](const EpochRecord&) { weights.push_back(train.parameters()); });
+
+  QCOMPARE(s.reason, StopReason::ValidationChecks);
+  QVERIFY2(3 * s.bestEpoch > o.maxFail, qPrintable(QString::number(s.bestEpoch)));
+  QCOMPARE(s.epochs, s.bestEpoch + static_cast<int>(std::ceil(3.0 * s.bestEpoch)));
+  QVERIFY(sameBits(train.parameters(), weights[static_cast<std::size_t>(s.bestEpoch)]));
+  QVERIFY(isSentence(s.message));
+}
+
+void TestLevenbergMarquardt::validationTrackerPatience() {
+  // A held-out error that stalls after epoch 10 and falls again at epoch 29: after 6 checks
+  // (MATLAB) the run ends at 16; with patience 1 it waits max(6, 10) epochs and misses the
+  // fall too; with patience 2 it waits 20, sees the fall and then waits 2 x 29 = 58 more.
+  const Eigen::VectorXd w = Eigen::VectorXd::Zero(1);
+  auto run = [&](double patience) {
+    ValidationTracker checks(6, patience);
+    int epoch = 0;
+    for (; epoch <= 200 && !checks.exhausted(); ++epoch)
+      checks.observe(epoch,
+                     epoch <= 10  ? 1.0 / (epoch + 1)
+                     : epoch < 29 ? 0.5
+                                  : 0.01 + 1e-5 * (epoch - 29),
+                     w);
+    return std::pair{epoch - 1, checks.bestEpoch()};
+  };
+  QCOMPARE(run(0.0), std::make_pair(16, 10));
+  QCOMPARE(run(1.0), std::make_pair(20, 10));
+  QCOMPARE(run(2.0), std::make_pair(29 + 58, 29));
 }
 
 void TestLevenbergMarquardt::cancelFromCallback() {

@@ -116,6 +116,7 @@ std::string FitOptions::validate() const {
   if (threads < 0) return "threads must be >= 0 (0 = every core)";
   if (!(holdout >= 0.0 && holdout < 1.0))
     return "holdout: the held-out share of the estimation data must be in [0, 1)";
+  if (!(patience >= 0.0 && patience <= 1e6)) return "patience must be in [0, 1e6]";
   return {};
 }
 
@@ -231,12 +232,14 @@ TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* 
     lm.bayesian = o.algorithm == Algorithm::Br;
     lm.maxEpochs = epochs;
     lm.goal = o.goal;
+    lm.patience = o.patience;
     lm.threads = threads;
     return trainLevenbergMarquardt(problem, validation, lm, progress, stop);
   }
   GradientDescentOptions gd;
   gd.maxEpochs = epochs;
   gd.goal = o.goal;
+  gd.patience = o.patience;
   gd.learningRate = o.learningRate;
   gd.momentum = o.momentum;
   gd.adaptive = o.algorithm == Algorithm::Gda;

@@ -35,6 +35,9 @@ std::optional<LmStrategy> parseLmStrategy(std::string_view name);
 /// The share of the estimation data that `airmotor train`, `airmotor search` and the Training
 /// dock hold out by default (FitOptions::holdout; train and the dock hold none out for ARX).
 inline constexpr double kDefaultHoldout = 0.2;
+/// The validation checks' patience that `airmotor train`, `airmotor search` and the Training dock
+/// use (FitOptions::patience): a run continues to at least three times its best held-out epoch.
+inline constexpr double kDefaultPatience = 2.0;
 
 /// Everything `airmotor train` and the Training dock choose about a fit.
 struct FitOptions {
@@ -88,6 +91,12 @@ struct FitOptions {
   /// With validation data (a hold-out): a NARX MLP with output lags is checked on its free-run
   /// error there (the best free-run epoch kept), not on its one-step error.
   bool freeRunChecks = false;
+  /// With validation data, LM and GD/GDA (the networks) stop once the held-out error has not
+  /// improved for max(6, patience * best epoch) epochs (LevenbergMarquardtOptions::patience):
+  /// 0 = after 6, MATLAB's max_fail. A network's held-out error often stalls for tens of epochs
+  /// before it falls again, by an order of magnitude, so the CLI and the dock use
+  /// kDefaultPatience.
+  double patience = 0.0;
   std::uint64_t seed = 1;
   /// Threads the fit may use: 0 = every core (restarts side by side, or one start's row
   /// accumulation); 1 = only the calling thread (a structure search runs fits side by side).

@@ -23,6 +23,8 @@ std::string GradientDescentOptions::validate() const {
     return "maxErrorRatio must be finite and >= 1";
   if (!(momentum >= 0.0 && momentum < 1.0)) return "momentum must lie in [0, 1)";
   if (maxFail < 1) return "maxFail must be at least 1, got " + std::to_string(maxFail);
+  if (!(patience >= 0.0 && patience <= 1e6))
+    return "patience must be in [0, 1e6], got " + std::to_string(patience);
   if (blockRows < 1) return "blockRows must be at least 1, got " + std::to_string(blockRows);
   if (threads < 0) return "threads must be >= 0 (0 = automatic), got " + std::to_string(threads);
   return {};
@@ -39,7 +41,7 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
     return log.finish(StopReason::NumericalFailure, "The training set has no residuals.", 0);
 
   RowAccumulator accumulator(options.blockRows, usefulThreads(options.threads, train, validation));
-  ValidationTracker checks(options.maxFail);
+  ValidationTracker checks(options.maxFail, options.patience);
   Eigen::VectorXd w = train.parameters();  // the last kept (finite) parameters
   Eigen::VectorXd velocity = Eigen::VectorXd::Zero(w.size());
   double rate = options.learningRate;
@@ -96,9 +98,9 @@ TrainingSummary trainGradientDescent(LeastSquaresProblem& train, LeastSquaresPro
                                               formatValue(options.minGradient) + ".");
     if (validation && checks.exhausted())
       return end(StopReason::ValidationChecks,
-                 "The validation error rose " + std::to_string(options.maxFail) +
-                     " epochs in a row; the parameters of epoch " +
-                     std::to_string(checks.bestEpoch()) + " are kept.");
+                 "The validation error has not improved for " + std::to_string(checks.failures()) +
+                     " epochs; the parameters of epoch " + std::to_string(checks.bestEpoch()) +
+                     " are kept.");
 
     Eigen::VectorXd step =
         options.momentum * velocity - ((1.0 - options.momentum) * rate) * gradient;

@@ -14,15 +14,16 @@ namespace airmotor {
 /// Settings of trainGradientDescent(); the defaults are MATLAB traingd's / traingda's.
 struct GradientDescentOptions {
   int maxEpochs = 1000;
-  double goal = 0.0;              ///< stop when the training MSE is <= goal (problem's units^2)
-  double minGradient = 1e-5;      ///< stop when ||grad MSE|| = 2 ||J'r|| / N <= minGradient
-  double learningRate = 0.01;     ///< initial learning rate, on the MSE objective
-  bool adaptive = false;          ///< traingda: adapt the learning rate, reject bad steps
-  double rateIncrease = 1.05;     ///< adaptive: rate *= rateIncrease after a lowering step
-  double rateDecrease = 0.7;      ///< adaptive: rate *= rateDecrease after a rejected step
-  double maxErrorRatio = 1.04;    ///< adaptive: reject a step that raises the MSE above this ratio
-  double momentum = 0.0;          ///< momentum constant mc in [0, 1); 0 = none
-  int maxFail = 6;                ///< validation checks: consecutive validation-error increases
+  double goal = 0.0;            ///< stop when the training MSE is <= goal (problem's units^2)
+  double minGradient = 1e-5;    ///< stop when ||grad MSE|| = 2 ||J'r|| / N <= minGradient
+  double learningRate = 0.01;   ///< initial learning rate, on the MSE objective
+  bool adaptive = false;        ///< traingda: adapt the learning rate, reject bad steps
+  double rateIncrease = 1.05;   ///< adaptive: rate *= rateIncrease after a lowering step
+  double rateDecrease = 0.7;    ///< adaptive: rate *= rateDecrease after a rejected step
+  double maxErrorRatio = 1.04;  ///< adaptive: reject a step that raises the MSE above this ratio
+  double momentum = 0.0;        ///< momentum constant mc in [0, 1); 0 = none
+  int maxFail = 6;              ///< validation checks: consecutive validation-error increases
+  double patience = 0.0;  ///< checks grow with the best epoch (LevenbergMarquardtOptions::patience)
   Eigen::Index blockRows = 2048;  ///< rows per Jacobian block: memory O(blockRows * P)
   int threads = 0;                ///< 0 = automatic (see resolveThreads())
 

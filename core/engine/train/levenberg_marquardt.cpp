@@ -27,6 +27,8 @@ std::string LevenbergMarquardtOptions::validate() const {
   if (!(muIncrease > 1.0) || !finite(muIncrease)) return "muIncrease must be finite and > 1";
   if (!(muMax >= mu) || !finite(muMax)) return "muMax must be finite and >= mu";
   if (maxFail < 1) return "maxFail must be at least 1, got " + std::to_string(maxFail);
+  if (!(patience >= 0.0 && patience <= 1e6))
+    return "patience must be in [0, 1e6], got " + std::to_string(patience);
   if (!(radiusFactor > 0.0) || !finite(radiusFactor))
     return "radiusFactor must be finite and positive";
   if (!(stepTolerance >= 0.0) || !finite(stepTolerance))
@@ -56,7 +58,7 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
   LmDamping damping(options);
   TrustRegion region(options.radiusFactor, options.stepTolerance);
   auto currentMu = [&] { return trustRegion ? region.par() : damping.mu(); };
-  ValidationTracker checks(options.maxFail);
+  ValidationTracker checks(options.maxFail, options.patience);
   Eigen::VectorXd w = train.parameters();  // the last accepted (finite) parameters
   // J'(J d) at w, for refining the steps.
   const NormalProduct product = [&](const Eigen::VectorXd& d) {
@@ -171,9 +173,9 @@ TrainingSummary trainLevenbergMarquardt(LeastSquaresProblem& train, LeastSquares
                                               formatValue(options.minGradient) + ".");
     if (validation && !options.bayesian && checks.exhausted())
       return end(StopReason::ValidationChecks,
-                 "The validation error rose " + std::to_string(options.maxFail) +
-                     " epochs in a row; the parameters of epoch " +
-                     std::to_string(checks.bestEpoch()) + " are kept.");
+                 "The validation error has not improved for " + std::to_string(checks.failures()) +
+                     " epochs; the parameters of epoch " + std::to_string(checks.bestEpoch()) +
+                     " are kept.");
 
     Eigen::VectorXd trial;
     if (trustRegion) {

@@ -29,15 +29,19 @@ struct LevenbergMarquardtOptions {
   /// the initial one and every trial step, accepted or not: MINPACK's maxfev, scipy's max_nfev.
   /// An epoch is one Jacobian; a budget of evaluations compares like with like against lmder.
   int maxEvaluations = 0;
-  double goal = 0.0;              ///< stop when the training MSE is <= goal (problem's units^2)
-  double minGradient = 1e-7;      ///< stop when ||J'r|| <= minGradient
-  double mu = 1e-3;               ///< initial damping
-  double muDecrease = 0.1;        ///< mu *= muDecrease after an accepted step (0 < . < 1)
-  double muIncrease = 10.0;       ///< mu *= muIncrease after a rejected step (> 1)
-  double muMax = 1e10;            ///< stop (MaxMu) when mu exceeds it
-  double radiusFactor = 100.0;    ///< TrustRegion: initial radius = radiusFactor * ||w0||
-  double stepTolerance = 1e-8;    ///< TrustRegion: stop (MinStep) when radius <= this * ||w||
-  int maxFail = 6;                ///< validation checks: consecutive validation-error increases
+  double goal = 0.0;            ///< stop when the training MSE is <= goal (problem's units^2)
+  double minGradient = 1e-7;    ///< stop when ||J'r|| <= minGradient
+  double mu = 1e-3;             ///< initial damping
+  double muDecrease = 0.1;      ///< mu *= muDecrease after an accepted step (0 < . < 1)
+  double muIncrease = 10.0;     ///< mu *= muIncrease after a rejected step (> 1)
+  double muMax = 1e10;          ///< stop (MaxMu) when mu exceeds it
+  double radiusFactor = 100.0;  ///< TrustRegion: initial radius = radiusFactor * ||w0||
+  double stepTolerance = 1e-8;  ///< TrustRegion: stop (MinStep) when radius <= this * ||w||
+  int maxFail = 6;              ///< validation checks: consecutive validation-error increases
+  /// Validation checks grow with the best epoch: training stops once the validation error has
+  /// not improved for max(maxFail, patience * best epoch) epochs (0 = maxFail alone, as MATLAB;
+  /// 1 = run to at least twice the best epoch, the "patience increase" of Bengio 2012).
+  double patience = 0.0;
   Eigen::Index blockRows = 2048;  ///< rows per Jacobian block: memory O(P^2 + blockRows * P)
   int threads = 0;                ///< 0 = automatic (see resolveThreads())
   /// Refine every step once through the Jacobian itself (refineStep in train/trust_region.h),

@@ -4,6 +4,7 @@
 // bookkeeping; and segmented training. Implemented in training.cpp.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <functional>
@@ -161,12 +162,16 @@ class RowAccumulator {
 /// (or a non-finite one) counts a failure, an equal one changes nothing.
 class ValidationTracker {
  public:
-  explicit ValidationTracker(int maxFail) : maxFail_(maxFail) {}
+  /// Exhausted after max(maxFail, patience * best epoch) epochs without improvement.
+  explicit ValidationTracker(int maxFail, double patience = 0.0)
+      : maxFail_(maxFail), patience_(patience) {}
 
   /// Records the validation MSE of `epoch`, reached with parameters `w`.
   void observe(int epoch, double mse, const Eigen::VectorXd& w);
-  /// Whether maxFail failures in a row have been counted.
-  bool exhausted() const { return failures_ >= maxFail_; }
+  /// Whether enough failures in a row have been counted.
+  bool exhausted() const {
+    return failures_ >= std::max(static_cast<double>(maxFail_), patience_ * bestEpoch_);
+  }
   int failures() const { return failures_; }
   int bestEpoch() const { return bestEpoch_; }
   double bestMse() const { return bestMse_; }
@@ -174,6 +179,7 @@ class ValidationTracker {
 
  private:
   int maxFail_;
+  double patience_;
   int failures_ = 0;
   int bestEpoch_ = -1;
   double bestMse_ = 0.0;
