@@ -1,5 +1,7 @@
 #include "cli/data_options.h"
 
+#include <limits>
+
 #include <QString>
 
 #include "io/csv.h"
@@ -52,6 +54,12 @@ Result<DataSplit> readDataParts(const Args& args, bool& usage) {
   Result<TimeSeries> test = readDataOption(args, "validation");
   if (!test) return test.error();
   return splitByRecords(*data, *test);
+}
+
+double splitShareOf(const Args& args) {
+  if (args.has("validation")) return std::numeric_limits<double>::quiet_NaN();
+  Result<double> split = args.number("split", 0.5);
+  return split ? *split : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace airmotor::cli

@@ -26,4 +26,8 @@ Result<TimeSeries> readDataOption(const Args& args, const std::string& option);
 /// 2: both given, a bad fraction, a bad column option) or a file (exit 1).
 Result<DataSplit> readDataParts(const Args& args, bool& usage);
 
+/// The share of --data that readDataParts() took as the estimation part (--split, default 0.5);
+/// NaN with --validation (a model file records it: ModelData::split).
+double splitShareOf(const Args& args);
+
 }  // namespace airmotor::cli

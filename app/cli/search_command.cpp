@@ -185,7 +185,9 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
   const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
   if (outPath) {
-    const ModelData data = modelDataOf(parts->estimation);
+    ModelData data = modelDataOf(parts->estimation);
+    data.split = splitShareOf(args);
+    data.holdout = search.fit.holdout;
     if (Status st = writeModelJson(QString::fromStdString(*outPath), m, result->summary, &data);
         !st)
       return failure(st.message());

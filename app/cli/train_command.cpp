@@ -140,7 +140,9 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       predictionMse(parts->estimation.y(), m.predictOsa(parts->estimation), lag);
   const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
   const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
-  const ModelData data = modelDataOf(parts->estimation);
+  ModelData data = modelDataOf(parts->estimation);
+  data.split = splitShareOf(args);
+  data.holdout = o.holdout;
   if (Status st = writeModelJson(QString::fromStdString(*outPath), m, fit->summary, &data); !st)
     return failure(st.message());
 

@@ -103,6 +103,14 @@ ModelData modelDataOf(const TimeSeries& record) {
   if (!record.outputs().empty()) d.outputUnit = record.outputs().front().unit;
   if (record.size() > 0 && !record.outputs().empty()) d.coverage = TrainingCoverage::of(record);
   d.actuator = actuatorOf(record);
+  for (const Channel& c : record.inputs()) {
+    d.inputColumns.push_back(c.name);
+    d.inputUnits.push_back(c.unit);
+  }
+  for (const Channel& c : record.outputs()) {
+    d.outputColumns.push_back(c.name);
+    d.outputUnits.push_back(c.unit);
+  }
   return d;
 }
 
@@ -259,6 +267,23 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
     if (const std::optional<Actuator>& a = data->actuator) {
       block.insert("actuator", QJsonObject{{"min", a->min}, {"max", a->max}, {"rest", a->rest}});
     }
+    auto strings = [](const std::vector<std::string>& list) {
+      QJsonArray a;
+      for (const std::string& text : list)
+        a.append(QString::fromStdString(text));
+      return a;
+    };
+    if (!data->inputColumns.empty()) {
+      block.insert("input_columns", strings(data->inputColumns));
+      block.insert("input_units", strings(data->inputUnits));
+    }
+    if (!data->outputColumns.empty()) {
+      block.insert("output_columns", strings(data->outputColumns));
+      block.insert("output_units", strings(data->outputUnits));
+    }
+    block.insert("split", std::isfinite(data->split) ? QJsonValue(data->split)
+                                                     : QJsonValue(QJsonValue::Null));
+    block.insert("holdout", data->holdout);
     root.insert("data", block);
   }
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
@@ -537,6 +562,37 @@ Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& n
     Result<Actuator> a = readActuatorBlock(o.value("actuator"), name);
     if (!a) return a.error();
     d.actuator = *a;
+  }
+  for (auto [key, target] : {std::pair{"input_columns", &d.inputColumns},
+                             {"input_units", &d.inputUnits},
+                             {"output_columns", &d.outputColumns},
+                             {"output_units", &d.outputUnits}}) {
+    if (!o.contains(key)) continue;
+    const QJsonValue v = o.value(key);
+    const std::string field = std::string("data.") + key;
+    if (!v.isArray() || v.toArray().size() > 1000)
+      return Error{name + ": field '" + field + "' must be a list of at most 1000 names"};
+    for (const QJsonValue& item : v.toArray()) {
+      if (!item.isString()) return Error{name + ": field '" + field + "' must list strings"};
+      target->push_back(item.toString().toStdString());
+    }
+  }
+  if (d.inputUnits.size() != d.inputColumns.size() ||
+      d.outputUnits.size() != d.outputColumns.size())
+    return Error{name +
+                 ": fields 'data.input_units' and 'data.output_units' must have one unit "
+                 "per column of 'data.input_columns' and 'data.output_columns'"};
+  if (o.contains("split") && !o.value("split").isNull()) {
+    const double split = o.value("split").toDouble(-1.0);
+    if (!(split > 0.0 && split <= 1.0))
+      return Error{name + ": field 'data.split' must be a share in (0, 1] or null"};
+    d.split = split;
+  }
+  if (o.contains("holdout")) {
+    const double holdout = o.value("holdout").toDouble(-1.0);
+    if (!(holdout >= 0.0 && holdout < 1.0))
+      return Error{name + ": field 'data.holdout' must be a share in [0, 1)"};
+    d.holdout = holdout;
   }
   return d;
 }

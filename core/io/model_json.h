@@ -2,9 +2,11 @@
 
 #include <QByteArray>
 #include <QString>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "model/model.h"
@@ -36,6 +38,16 @@ struct ModelData {
   /// as a plant takes its range and rest value, so that a limit means the same counts on the
   /// model as on that plant. nullopt when the record did not carry one.
   std::optional<Actuator> actuator;
+  /// The record's column names and units (issue 22: validate, control and export default to
+  /// them and warn when the data differ); empty when not recorded (older model files).
+  std::vector<std::string> inputColumns;
+  std::vector<std::string> inputUnits;
+  std::vector<std::string> outputColumns;
+  std::vector<std::string> outputUnits;
+  /// How the estimation part was cut from its file: the share `--split` took (NaN when a
+  /// separate test file was given, or unknown), and the held-out share of it (0 = none).
+  double split = std::numeric_limits<double>::quiet_NaN();
+  double holdout = 0.0;
 };
 /// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
 /// the actuator its metadata records (plant/actuator.h; none when absent or malformed).

@@ -1,9 +1,11 @@
 // Model files (io/model_json.h): a saved and reloaded model predicts bit for bit the same.
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <limits>
 
 #include "io/model_json.h"
 #include "model/arx.h"
@@ -142,6 +144,53 @@ class TestModelJson : public QObject {
     Result<ModelData> old = modelDataFromJson(plain, "m.json");
     QVERIFY(old.ok());
     QVERIFY(!old->actuator);
+  }
+
+  // Issue 22: the record's columns, units and split travel with the model (validate, control
+  // and export default to them); a file without them (older) reads back without them.
+  void theDataBlockKeepsColumnsUnitsAndSplit() {
+    const TimeSeries data = record(300, 1);
+    std::unique_ptr<Model> model = makeModel("arx", data);
+    ModelData meta = modelDataOf(data);
+    QCOMPARE(meta.inputColumns, std::vector<std::string>{"u"});
+    QCOMPARE(meta.inputUnits, std::vector<std::string>{"counts"});
+    QCOMPARE(meta.outputColumns, std::vector<std::string>{"y"});
+    QCOMPARE(meta.outputUnits, std::vector<std::string>{"rev/min"});
+    QVERIFY(std::isnan(meta.split));
+    meta.split = 0.6;
+    meta.holdout = 0.2;
+    const QByteArray json = modelToJson(*model, nullptr, &meta);
+    const QJsonObject written = QJsonDocument::fromJson(json).object().value("data").toObject();
+    QCOMPARE(written.value("input_columns").toArray(), QJsonArray({"u"}));
+    QCOMPARE(written.value("output_units").toArray(), QJsonArray({"rev/min"}));
+    QCOMPARE(written.value("split").toDouble(), 0.6);
+    QCOMPARE(written.value("holdout").toDouble(), 0.2);
+    Result<ModelData> back = modelDataFromJson(json, "m.json");
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(back->inputColumns, meta.inputColumns);
+    QCOMPARE(back->inputUnits, meta.inputUnits);
+    QCOMPARE(back->outputColumns, meta.outputColumns);
+    QCOMPARE(back->outputUnits, meta.outputUnits);
+    QCOMPARE(back->split, 0.6);
+    QCOMPARE(back->holdout, 0.2);
+
+    meta.split = std::numeric_limits<double>::quiet_NaN();  // a separate test file
+    const QByteArray separate = modelToJson(*model, nullptr, &meta);
+    QVERIFY(QJsonDocument::fromJson(separate).object()["data"].toObject()["split"].isNull());
+    QVERIFY(std::isnan(modelDataFromJson(separate, "m.json")->split));
+
+    Result<ModelData> old = modelDataFromJson(R"({"data": {"ts": 0.055}})", "m.json");
+    QVERIFY(old.ok());
+    QVERIFY(old->inputColumns.empty() && old->outputColumns.empty());
+
+    for (const char* bad : {R"({"data": {"input_columns": "u", "input_units": []}})",
+                            R"({"data": {"input_columns": ["u", 3], "input_units": ["", ""]}})",
+                            R"({"data": {"input_columns": ["u"], "input_units": []}})",
+                            R"({"data": {"split": 1.5}})", R"({"data": {"holdout": 1}})"}) {
+      Result<ModelData> d = modelDataFromJson(bad, "m.json");
+      QVERIFY2(!d.ok(), bad);
+      QVERIFY2(d.message().rfind("m.json: field", 0) == 0, d.message().c_str());
+    }
   }
 
   void aBadActuatorNamesTheField_data() {
