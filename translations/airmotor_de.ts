@@ -2016,6 +2016,11 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Be&amp;richt exportieren (PDF, HTML)...</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>Export report</source>
         <translation>Bericht exportieren</translation>
@@ -2165,7 +2170,7 @@ Als Datensätze öffnen?</translation>
         <translation>Aufzeichnungen können nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+29"/>
+        <location filename="../app/workbench/workbench_menus.cpp" line="+30"/>
         <source>&amp;Run</source>
         <translation>A&amp;usführen</translation>
     </message>
@@ -2185,13 +2190,12 @@ Als Datensätze öffnen?</translation>
         <translation>Messung s&amp;toppen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-401"/>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
+        <location line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+3"/>
+        <location line="+3"/>
         <source>&amp;Train model</source>
         <translation>Modell &amp;trainieren</translation>
     </message>
@@ -2241,7 +2245,17 @@ Als Datensätze öffnen?</translation>
         <translation>Shift+F5</translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>Stop &amp;everything</source>
+        <translation>&amp;Alles stoppen</translation>
+    </message>
+    <message>
         <location line="+7"/>
+        <source>Stop the acquisition, the control run and the training (Esc)</source>
+        <translation>Messung, Regelungslauf und Training stoppen (Esc)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Se&amp;ttings...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
@@ -3312,7 +3326,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+112"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>

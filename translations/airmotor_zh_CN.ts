@@ -2012,6 +2012,11 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>导出报告(&amp;R)（PDF、HTML）...</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>Export report</source>
         <translation>导出报告</translation>
@@ -2160,7 +2165,7 @@ Open them as data sets?</source>
         <translation>无法打开记录</translation>
     </message>
     <message>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+29"/>
+        <location filename="../app/workbench/workbench_menus.cpp" line="+30"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
@@ -2180,13 +2185,12 @@ Open them as data sets?</source>
         <translation>停止采集(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-401"/>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+0"/>
+        <location line="+0"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../app/workbench/workbench_menus.cpp" line="+3"/>
+        <location line="+3"/>
         <source>&amp;Train model</source>
         <translation>训练模型(&amp;T)</translation>
     </message>
@@ -2236,7 +2240,17 @@ Open them as data sets?</source>
         <translation>Shift+F5</translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>Stop &amp;everything</source>
+        <translation>全部停止(&amp;E)</translation>
+    </message>
+    <message>
         <location line="+7"/>
+        <source>Stop the acquisition, the control run and the training (Esc)</source>
+        <translation>停止采集、控制运行和训练 (Esc)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Se&amp;ttings...</source>
         <translation>设置(&amp;T)...</translation>
     </message>
@@ -3305,7 +3319,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+112"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>

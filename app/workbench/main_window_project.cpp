@@ -67,7 +67,7 @@ void MainWindow::createProjectMenu(QMenu* file) {
   file->addAction(tr("Save project &as..."), QKeySequence::SaveAs, this,
                   [this] { saveProjectInteractively(true); });
   file->addAction(
-      tr("Export &report (PDF, HTML)..."), QKeySequence(tr("Ctrl+Shift+R")), this, [this] {
+      tr("Export &report (PDF, HTML)..."), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export report"),
             QDir(kProjectDir.get()).filePath(projectName() + QStringLiteral(".pdf")),

@@ -1,5 +1,6 @@
 #include "workbench/workbench_menus.h"
 
+#include <QAction>
 #include <QDockWidget>
 #include <QKeySequence>
 #include <QMenu>
@@ -54,6 +55,18 @@ void addRunMenu(MainWindow& window) {
   });
   run->addAction(MainWindow::tr("St&op control run"), QKeySequence(MainWindow::tr("Shift+F5")), w,
                  [w] { w->controlDock()->stop(); });
+  run->addSeparator();
+  // One key that stops every loop at once, the same in every language (issue 23): a rig run is
+  // left at its safe value, the samples so far are kept, a training keeps its best epoch.
+  QAction* stopAll =
+      run->addAction(MainWindow::tr("Stop &everything"), QKeySequence(Qt::Key_Escape), w, [w] {
+        w->acquisitionDock()->stop();
+        w->controlDock()->stop();
+        w->trainingDock()->cancel();
+      });
+  stopAll->setObjectName(QStringLiteral("stopEverythingAction"));
+  stopAll->setToolTip(
+      MainWindow::tr("Stop the acquisition, the control run and the training (Esc)"));
 }
 
 void addSettingsAction(QMenu* tools, MainWindow& window) {

@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
+#include <QTranslator>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -191,6 +192,61 @@ class TestMainWindow : public QObject {
   // item 5): every model's free run fits the test half by at least 70 %, both runs reach the
   // setpoint, the windup overshoot is at least 20 % and anti-windup at least halves it, and the
   // 38 % limit is -778 .. 778 counts, as on the motor.
+  // Issue 23: no key is bound to two actions, in English nor in either translation (a
+  // translator may move a shortcut), and Esc is one of them.
+  void noKeyIsBoundTwice_data() {
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QString();
+    QTest::newRow("de") << QStringLiteral("de");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+  }
+  void noKeyIsBoundTwice() {
+    QFETCH(QString, language);
+    QTranslator translator;
+    if (!language.isEmpty()) {
+      QVERIFY(translator.load(QLocale(language), QStringLiteral("airmotor"), QStringLiteral("_"),
+                              QStringLiteral(":/i18n")));
+      QVERIFY(QCoreApplication::installTranslator(&translator));
+    }
+    QStringList bound;
+    {
+      MainWindow window;
+      QHash<QString, QString> owner;  // key -> the action's text
+      for (QAction* a : window.findChildren<QAction*>()) {
+        for (const QKeySequence& key : a->shortcuts()) {
+          const QString k = key.toString(QKeySequence::PortableText);
+          QVERIFY2(
+              !owner.contains(k),
+              qPrintable(QStringLiteral("%1: '%2' and '%3'").arg(k, owner.value(k), a->text())));
+          owner.insert(k, a->text());
+        }
+      }
+      bound = owner.keys();
+    }
+    QCoreApplication::removeTranslator(&translator);
+    for (const char* key : {"Esc", "Ctrl+R", "Ctrl+Shift+R", "Ctrl+Shift+E", "F5", "Shift+F5"})
+      QVERIFY2(bound.contains(QString::fromLatin1(key)), key);
+  }
+
+  // Issue 23: Esc (Run > Stop everything) stops an acquisition and a control run at once.
+  void escapeStopsEveryLoop() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    MainWindow window;
+    QAction* stopAll = window.findChild<QAction*>(QStringLiteral("stopEverythingAction"));
+    QVERIFY(stopAll);
+    QCOMPARE(stopAll->shortcut(), QKeySequence(Qt::Key_Escape));
+    AcquisitionDock* acquisition = window.acquisitionDock();
+    acquisition->setRecordFolder(dir.path());
+    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
+    ControlDock* control = window.controlDock();
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(acquisition->isRunning());
+    QVERIFY(control->isRunning());
+    stopAll->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!acquisition->isRunning() && !control->isRunning(), 10000);
+  }
+
   void theReadmeWalkthroughGivesTheStudysResult() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
