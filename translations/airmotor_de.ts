@@ -220,7 +220,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+78"/>
+        <location filename="../app/workbench/main_window.cpp" line="+80"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1802,12 +1802,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+64"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+82"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1832,7 +1832,17 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Den angezeigten Datensatz als CSV oder als MATLAB-.mat-Datei schreiben</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+13"/>
+        <source>&amp;Reset layout</source>
+        <translation>Layout &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every dock back in its first place, and the window fitted to the screen</source>
+        <translation>Jedes Dock zurück an seinen ersten Platz, das Fenster an den Bildschirm angepasst</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Data plot</source>
         <translation>&amp;Datenplot</translation>
     </message>
@@ -1872,7 +1882,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-142"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -1892,7 +1902,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>

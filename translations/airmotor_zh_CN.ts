@@ -219,7 +219,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+78"/>
+        <location filename="../app/workbench/main_window.cpp" line="+80"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1798,12 +1798,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+64"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+82"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1828,7 +1828,17 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将当前显示的数据集写为 CSV 或 MATLAB .mat 文件</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+13"/>
+        <source>&amp;Reset layout</source>
+        <translation>重置布局(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every dock back in its first place, and the window fitted to the screen</source>
+        <translation>所有停靠窗口回到初始位置，窗口适应屏幕</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Data plot</source>
         <translation>数据图(&amp;D)</translation>
     </message>
@@ -1868,7 +1878,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-142"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -1888,7 +1898,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>

@@ -13,6 +13,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -119,6 +121,20 @@ MainWindow::MainWindow(QWidget* parent)
 // The jobs' destructors wait for a file being read or written.
 MainWindow::~MainWindow() = default;
 
+namespace {
+
+// A dock's content in a scroll area, so that the window fits screens smaller than the docks'
+// own minimum sizes (1366 x 768 projectors; issue 23): the dock scrolls instead.
+QScrollArea* scrollable(QWidget* content) {
+  auto* area = new QScrollArea;
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setWidget(content);
+  return area;
+}
+
+}  // namespace
+
 void MainWindow::createDocks() {
   for (const DockSpec& spec : kDocks) {
     auto* dock = new QDockWidget(tr(spec.title), this);
@@ -126,23 +142,23 @@ void MainWindow::createDocks() {
     if (std::strcmp(spec.objectName, "AcquisitionDock") == 0) {
       acquisition_ = new AcquisitionDock;
       acquisition_->setToolTip(tr(spec.purpose));
-      dock->setWidget(acquisition_);
+      dock->setWidget(scrollable(acquisition_));
     } else if (std::strcmp(spec.objectName, "TrainingDock") == 0) {
       training_ = new TrainingDock;
       training_->setToolTip(tr(spec.purpose));
-      dock->setWidget(training_);
+      dock->setWidget(scrollable(training_));
     } else if (std::strcmp(spec.objectName, "AnfisDock") == 0) {
       anfis_ = new AnfisDock;
       anfis_->setToolTip(tr(spec.purpose));
-      dock->setWidget(anfis_);
+      dock->setWidget(scrollable(anfis_));
     } else if (std::strcmp(spec.objectName, "ValidationDock") == 0) {
       validation_ = new ValidationDock;
       validation_->setToolTip(tr(spec.purpose));
-      dock->setWidget(validation_);
+      dock->setWidget(scrollable(validation_));
     } else if (std::strcmp(spec.objectName, "ControlDock") == 0) {
       control_ = new ControlDock;
       control_->setToolTip(tr(spec.purpose));
-      dock->setWidget(control_);
+      dock->setWidget(scrollable(control_));
     } else {
       auto* label = new QLabel(tr(spec.purpose));
       label->setWordWrap(true);
@@ -217,6 +233,22 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);  // Control sits under the centre
   addDockWidget(Qt::BottomDockWidgetArea, docks_[4]);
   docks_[1]->raise();
+  defaultState_ = saveState(kStateVersion);
+}
+
+void MainWindow::fitToScreen() {
+  QSize size(1400, 860);
+  if (const QScreen* s = screen()) size = size.boundedTo(s->availableGeometry().size());
+  resize(size);
+}
+
+void MainWindow::resetLayout() {
+  if (isMaximized() || isFullScreen()) showNormal();
+  restoreState(defaultState_, kStateVersion);
+  for (QDockWidget* dock : docks_)
+    dock->show();
+  docks_[1]->raise();
+  fitToScreen();
 }
 
 void MainWindow::createMenus() {
@@ -240,6 +272,8 @@ void MainWindow::createMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_)
     view->addAction(dock->toggleViewAction());
+  view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout)
+      ->setToolTip(tr("Every dock back in its first place, and the window fitted to the screen"));
   view->addSeparator();
   const std::pair<Centre, QString> centres[] = {{Centre::Data, tr("&Data plot")},
                                                 {Centre::Validation, tr("&Validation results")},
@@ -433,7 +467,7 @@ void MainWindow::saveWindowState() const {
 
 void MainWindow::restoreWindowState() {
   const QByteArray geometry = kGeometry.get();
-  if (geometry.isEmpty() || !restoreGeometry(geometry)) resize(1400, 860);
+  if (geometry.isEmpty() || !restoreGeometry(geometry)) fitToScreen();
   restoreState(kState.get(), kStateVersion);
 }
 

@@ -116,6 +116,9 @@ class MainWindow : public QMainWindow {
   /// the docks switch it themselves when they have news (a validation, a run started).
   enum class Centre { Data, Validation, Anfis, Control };
   void showCentre(Centre what);
+  /// View > Reset layout: every dock back where the workbench first puts it, shown, and the
+  /// window sized to the screen it is on (at most 1400 x 860).
+  void resetLayout();
   /// The widget the centre shows now (dataPlot(), the Validation dock's results, ...).
   QWidget* centreWidget() const;
   /// Shows the excitation designer window (Tools > Excitation designer).
@@ -151,6 +154,8 @@ class MainWindow : public QMainWindow {
   void saveDataInteractively();
   void saveWindowState() const;
   void restoreWindowState();
+  /// The first size on a screen: 1400 x 860, or the screen's available area when smaller.
+  void fitToScreen();
   void createProjectMenu(QMenu* file);
   void openProjectInteractively();
   void saveProjectInteractively(bool askForName);
@@ -170,6 +175,7 @@ class MainWindow : public QMainWindow {
   void finishRecordRead(RecordRead read);
 
   QStackedWidget* centre_;
+  QByteArray defaultState_;  ///< the docks as createDocks() arranged them (resetLayout())
   TimeSeriesPlot* plot_;
   QLabel* dataInfo_;
   QDialog* designerDialog_ = nullptr;

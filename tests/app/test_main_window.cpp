@@ -4,6 +4,8 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -36,6 +38,12 @@ namespace {
 
 const QString kTanks = QStringLiteral(AIRMOTOR_SHARED_DATA "/cascaded-tanks/estimation.csv");
 
+// What a dock shows inside its scroll area.
+QWidget* content(QDockWidget* dock) {
+  auto* area = dock ? qobject_cast<QScrollArea*>(dock->widget()) : nullptr;
+  return area ? area->widget() : nullptr;
+}
+
 // Accepts the import dialog as soon as it is shown (it is modal).
 void acceptImportDialogSoon() {
   QTimer::singleShot(0, [] {
@@ -61,14 +69,42 @@ class TestMainWindow : public QObject {
   void hasTheFiveWorkflowDocks() {
     MainWindow window;
     QVERIFY(window.dock("AcquisitionDock"));
-    QCOMPARE(window.dock("AcquisitionDock")->widget(), window.acquisitionDock());
+    QCOMPARE(content(window.dock("AcquisitionDock")), window.acquisitionDock());
     QVERIFY(window.dock("TrainingDock"));
-    QCOMPARE(window.dock("TrainingDock")->widget(), window.trainingDock());
+    QCOMPARE(content(window.dock("TrainingDock")), window.trainingDock());
     QVERIFY(window.dock("ValidationDock"));
-    QCOMPARE(window.dock("ValidationDock")->widget(), window.validationDock());
-    QCOMPARE(window.dock("AnfisDock")->widget(), window.anfisDock());
+    QCOMPARE(content(window.dock("ValidationDock")), window.validationDock());
+    QCOMPARE(content(window.dock("AnfisDock")), window.anfisDock());
     QVERIFY(window.dock("ControlDock"));
-    QCOMPARE(window.dock("ControlDock")->widget(), window.controlDock());
+    QCOMPARE(content(window.dock("ControlDock")), window.controlDock());
+  }
+
+  // Issue 23: the window fits a projector's 1280 x 768 (its docks scroll), and View > Reset
+  // layout brings every dock back and fits the window to the screen.
+  void fitsSmallScreensAndResetsItsLayout() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QSize least = window.minimumSizeHint().expandedTo(window.minimumSize());
+    QVERIFY2(least.width() <= 1280 && least.height() <= 768,
+             qPrintable(QStringLiteral("%1 x %2").arg(least.width()).arg(least.height())));
+    window.resize(1280, 768);
+    QTRY_COMPARE(window.size(), QSize(1280, 768));
+
+    window.dock("ControlDock")->hide();
+    window.dock("AcquisitionDock")->setFloating(true);
+    QAction* reset = nullptr;
+    for (QAction* a : window.findChildren<QAction*>())
+      if (a->text() == QStringLiteral("&Reset layout")) reset = a;
+    QVERIFY(reset);
+    reset->trigger();
+    QVERIFY(window.dock("ControlDock")->isVisible());
+    QVERIFY(!window.dock("AcquisitionDock")->isFloating());
+    QCOMPARE(window.dockWidgetArea(window.dock("AcquisitionDock")), Qt::LeftDockWidgetArea);
+    QCOMPARE(window.dockWidgetArea(window.dock("ControlDock")), Qt::BottomDockWidgetArea);
+    const QSize screen = window.screen()->availableGeometry().size();
+    QTRY_VERIFY(window.width() <= std::max(screen.width(), least.width()) &&
+                window.height() <= std::max(screen.height(), least.height()));
   }
 
   // Issue 2: File > Open data plots the cascaded-tanks estimation record, all 1024 points.
