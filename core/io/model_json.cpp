@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <sstream>
 #include <variant>
 
 #include "common/numbers.h"
@@ -112,6 +113,46 @@ ModelData modelDataOf(const TimeSeries& record) {
     d.outputUnits.push_back(c.unit);
   }
   return d;
+}
+
+std::vector<std::string> dataMismatches(const ModelData& model, const TimeSeries& record,
+                                        const std::string& what) {
+  std::vector<std::string> found;
+  if (model.ts > 0.0 && std::abs(record.ts() - model.ts) > 1e-3 * model.ts) {
+    std::ostringstream line;
+    line << what << " is sampled every " << record.ts() << " s, the model's data every " << model.ts
+         << " s";
+    found.push_back(line.str());
+  }
+  const auto join = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& n : names)
+      text += (text.empty() ? "" : ", ") + n;
+    return text;
+  };
+  const auto compare = [&](const char* role, const std::vector<Channel>& channels,
+                           const std::vector<std::string>& names,
+                           const std::vector<std::string>& units) {
+    if (names.empty()) return;
+    std::vector<std::string> have, haveUnits;
+    for (const Channel& c : channels) {
+      have.push_back(c.name);
+      haveUnits.push_back(c.unit);
+    }
+    if (have != names) {
+      found.push_back(what + "'s " + role + " columns are " + join(have) + ", the model's " +
+                      join(names));
+      return;
+    }
+    for (std::size_t j = 0; j < have.size() && j < units.size(); ++j) {
+      if (!units[j].empty() && !haveUnits[j].empty() && units[j] != haveUnits[j])
+        found.push_back(what + "'s column " + have[j] + " is in " + haveUnits[j] +
+                        ", the model's in " + units[j]);
+    }
+  };
+  compare("input", record.inputs(), model.inputColumns, model.inputUnits);
+  compare("output", record.outputs(), model.outputColumns, model.outputUnits);
+  return found;
 }
 
 ModelPlantOptions modelPlantOptionsOf(const ModelData& data) {

@@ -53,6 +53,13 @@ struct ModelData {
 /// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
 
+/// How `record` differs from the data a model was trained on (issue 22): one sentence each for
+/// a sample time that differs by more than 0.1 %, input or output columns of other names (in
+/// order) and units that differ where both are known; `what` names the record in them ("val.csv").
+/// Empty when nothing differs or the model's file does not say (older files).
+std::vector<std::string> dataMismatches(const ModelData& model, const TimeSeries& record,
+                                        const std::string& what);
+
 /// A model plant's options from what a model's data recorded: its ts, the units, and the
 /// actuator of the plant the data came from when known (issue 19: a limit then means the same
 /// counts as on that plant; without one ModelPlant takes the training input range).

@@ -193,6 +193,35 @@ class TestModelJson : public QObject {
     }
   }
 
+  // Issue 22: what differs between a record and the model's data, one sentence each.
+  void dataMismatchesAreNamed() {
+    const TimeSeries data = record(300, 1);
+    const ModelData meta = modelDataOf(data);
+    QVERIFY(dataMismatches(meta, data, "val.csv").empty());
+    QVERIFY(dataMismatches(ModelData{}, data, "val.csv").empty());  // an older file says nothing
+
+    const TimeSeries slower =
+        TimeSeries::create(0.1, {{"u", "counts", data.u()}}, {{"y", "rev/min", data.y()}}).value();
+    std::vector<std::string> m = dataMismatches(meta, slower, "val.csv");
+    QCOMPARE(int(m.size()), 1);
+    QCOMPARE(m[0], std::string("val.csv is sampled every 0.1 s, the model's data every 0.055 s"));
+    const TimeSeries within =  // 0.05 % off: a rounded ts is no mismatch
+        TimeSeries::create(0.055 * 1.0005, {{"u", "counts", data.u()}},
+                           {{"y", "rev/min", data.y()}})
+            .value();
+    QVERIFY(dataMismatches(meta, within, "val.csv").empty());
+
+    const TimeSeries renamed =
+        TimeSeries::create(0.055, {{"u_V", "V", data.u()}}, {{"y", "rpm", data.y()}}).value();
+    m = dataMismatches(meta, renamed, "val.csv");
+    QCOMPARE(int(m.size()), 2);
+    QCOMPARE(m[0], std::string("val.csv's input columns are u_V, the model's u"));
+    QCOMPARE(m[1], std::string("val.csv's column y is in rpm, the model's in rev/min"));
+    const TimeSeries unitless =
+        TimeSeries::create(0.055, {{"u", "", data.u()}}, {{"y", "", data.y()}}).value();
+    QVERIFY(dataMismatches(meta, unitless, "val.csv").empty());  // unknown units say nothing
+  }
+
   void aBadActuatorNamesTheField_data() {
     QTest::addColumn<QByteArray>("actuator");
     QTest::addColumn<QString>("field");
