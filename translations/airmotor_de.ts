@@ -1797,7 +1797,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+150"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
@@ -1882,7 +1882,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
     <message>
-        <location line="-142"/>
+        <location line="+55"/>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <location line="-197"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -1950,7 +1955,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+148"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -1976,7 +1981,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-284"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -1991,17 +1996,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Neues Projekt</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Discard the unsaved changes to %1?</source>
-        <translation>Die ungespeicherten Änderungen an %1 verwerfen?</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>&amp;Open project...</source>
         <translation>Projekt ö&amp;ffnen...</translation>
     </message>
@@ -2099,7 +2099,17 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
+        <source>Save the changes to %1?</source>
+        <translation>Die Änderungen an %1 speichern?</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Discarded changes cannot be recovered.</source>
+        <translation>Verworfene Änderungen lassen sich nicht wiederherstellen.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>%1: a save is already in progress</source>
         <translation>%1: ein Speichervorgang läuft bereits</translation>
     </message>
@@ -2119,7 +2129,7 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>Speichere %1...</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+67"/>
         <source>%1: a report is already being written</source>
         <translation>%1: ein Bericht wird bereits geschrieben</translation>
     </message>

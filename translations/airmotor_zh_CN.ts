@@ -1793,7 +1793,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+150"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
@@ -1878,7 +1878,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
     <message>
-        <location line="-142"/>
+        <location line="+55"/>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <location line="-197"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -1946,7 +1951,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+148"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -1972,7 +1977,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-284"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -1987,17 +1992,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>新建项目(&amp;N)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>New project</source>
         <translation>新建项目</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Discard the unsaved changes to %1?</source>
-        <translation>放弃对 %1 的未保存更改？</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>&amp;Open project...</source>
         <translation>打开项目(&amp;O)...</translation>
     </message>
@@ -2095,7 +2095,17 @@ Keep the samples they have?</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
+        <source>Save the changes to %1?</source>
+        <translation>保存对 %1 的更改吗？</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Discarded changes cannot be recovered.</source>
+        <translation>放弃的更改无法恢复。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>%1: a save is already in progress</source>
         <translation>%1：保存已在进行中</translation>
     </message>
@@ -2115,7 +2125,7 @@ Keep the samples they have?</source>
         <translation>正在保存 %1...</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+67"/>
         <source>%1: a report is already being written</source>
         <translation>%1：报告正在写入中</translation>
     </message>

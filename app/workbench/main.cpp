@@ -130,6 +130,9 @@ int main(int argc, char** argv) {
                        "airmotor-workbench: %s: stopping every run with the actuator at its safe "
                        "value, then quitting\n",
                        airmotor::stopSignalName(signal).c_str());
+          for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* window = qobject_cast<airmotor::MainWindow*>(top))
+              window->closeKeepingUnsavedWork();  // no one is there to answer a question
           QApplication::closeAllWindows();
           QApplication::exit(128 + signal);
         },

@@ -455,8 +455,19 @@ void MainWindow::exportPlot(const QString& suffix) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (modified_ && !keepOnClose_ && !closeSettled_) {
+    // Asked first (issue 23); the close follows a successful save or a discard.
+    event->ignore();
+    settleUnsavedChanges(tr("Close"), [this] {
+      closeSettled_ = true;
+      QTimer::singleShot(0, this, [this] { close(); });
+    });
+    return;
+  }
   saveWindowState();
+  if (closeSettled_ && modified_) setModified(false);  // discarded: no autosave is kept
   keepUnsavedWork();
+  closeSettled_ = keepOnClose_ = false;
   QMainWindow::closeEvent(event);
 }
 

@@ -3,6 +3,7 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -81,7 +82,8 @@ class MainWindow : public QMainWindow {
   void openProject(const QString& path);
   /// Writes the project to `path` off the GUI thread (atomically); projectSaved or
   /// projectFailed follows. Refused while an acquisition records into the project file.
-  void saveProjectAs(const QString& path);
+  /// True when the save started (its end is reported by projectSaved or projectFailed).
+  bool saveProjectAs(const QString& path);
   /// How to answer "keep the interrupted records?" without asking (tests); nullopt = ask.
   void setInterruptedRecordAnswer(std::optional<bool> keep) { interruptedAnswer_ = keep; }
   /// After a crash: offers the autosaved project, if there is one, and the records of
@@ -101,6 +103,10 @@ class MainWindow : public QMainWindow {
   /// On closing: unsaved changes go to the autosave (offered at the next start); with none,
   /// the autosave is removed.
   void keepUnsavedWork();
+  /// Closes without asking about unsaved changes, which go to the autosave (keepUnsavedWork):
+  /// for a close no one can answer, a SIGTERM or a shutdown. An interactive close (File > Quit,
+  /// the window's close button) asks first: Save, Discard or Cancel (issue 23).
+  void closeKeepingUnsavedWork();
   /// The data set on display (empty before the first load).
   const TimeSeries& data() const { return data_; }
   TimeSeriesPlot* dataPlot() const { return plot_; }
@@ -158,7 +164,11 @@ class MainWindow : public QMainWindow {
   void fitToScreen();
   void createProjectMenu(QMenu* file);
   void openProjectInteractively();
-  void saveProjectInteractively(bool askForName);
+  bool saveProjectInteractively(bool askForName);
+  /// Unsaved changes before `action` (closing, a new project): asks Save, Discard or Cancel.
+  /// Save starts a save and runs `then` once it has succeeded (never when it fails or the file
+  /// dialog is cancelled); Discard runs `then` now; Cancel does nothing.
+  void settleUnsavedChanges(const QString& action, std::function<void()> then);
   void finishProjectRead(Result<ProjectContents> read);
   void finishProjectSave(const Status& st);
   void finishReport(const Status& st);
@@ -200,6 +210,9 @@ class MainWindow : public QMainWindow {
   std::vector<ProjectDocument> keptDocuments_;
   QString projectPath_;
   bool modified_ = false;
+  std::function<void()> afterSave_;  ///< settleUnsavedChanges()'s action, after the save
+  bool closeSettled_ = false;        ///< the next close neither asks nor keeps the changes
+  bool keepOnClose_ = false;         ///< closeKeepingUnsavedWork()
   QString readingPath_, savingPath_;
   bool savingAutosave_ = false;
   Job projectReader_;

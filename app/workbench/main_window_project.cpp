@@ -52,12 +52,11 @@ QString MainWindow::projectName() const {
 
 void MainWindow::createProjectMenu(QMenu* file) {
   file->addAction(tr("&New project"), QKeySequence::New, this, [this] {
-    if (modified_ &&
-        QMessageBox::question(this, tr("New project"),
-                              tr("Discard the unsaved changes to %1?").arg(projectName())) !=
-            QMessageBox::Yes)
+    if (!modified_) {
+      newProject();
       return;
-    newProject();
+    }
+    settleUnsavedChanges(tr("New project"), [this] { newProject(); });
   });
   file->addAction(tr("&Open project..."), QKeySequence::Open, this,
                   &MainWindow::openProjectInteractively);
@@ -231,24 +230,42 @@ void MainWindow::finishProjectRead(Result<ProjectContents> read) {
   if (recovering) offerRecords(std::exchange(recoveredRecords_, {}));
 }
 
-void MainWindow::saveProjectInteractively(bool askForName) {
+bool MainWindow::saveProjectInteractively(bool askForName) {
   QString path = projectPath_;
   if (askForName || path.isEmpty()) {
     path = QFileDialog::getSaveFileName(
         this, tr("Save project"),
         QDir(kProjectDir.get()).filePath(projectName() + QStringLiteral(".airmotor")),
         fileFilter());
-    if (path.isEmpty()) return;
+    if (path.isEmpty()) return false;
     if (!path.endsWith(QStringLiteral(".airmotor"))) path += QStringLiteral(".airmotor");
     kProjectDir.set(QFileInfo(path).absolutePath());
   }
-  saveProjectAs(path);
+  return saveProjectAs(path);
 }
 
-void MainWindow::saveProjectAs(const QString& path) {
+void MainWindow::settleUnsavedChanges(const QString& action, std::function<void()> then) {
+  QMessageBox box(QMessageBox::Question, action, tr("Save the changes to %1?").arg(projectName()),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setInformativeText(tr("Discarded changes cannot be recovered."));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      afterSave_ = std::move(then);
+      if (!saveProjectInteractively(false)) afterSave_ = {};
+      return;
+    case QMessageBox::Discard:
+      then();
+      return;
+    default:
+      return;
+  }
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
   if (projectWriter_.isRunning()) {
     emit projectFailed(tr("%1: a save is already in progress").arg(path));
-    return;
+    return false;
   }
   // A save renames a new file over the project: a run recording into it would lose its samples.
   if ((acquisition_->isRunning() || control_->isRunning()) && !projectPath_.isEmpty()) {
@@ -260,7 +277,7 @@ void MainWindow::saveProjectAs(const QString& path) {
                   .arg(path, projectPath_);
     statusBar()->showMessage(message, 15000);
     emit projectFailed(message);
-    return;
+    return false;
   }
   savingPath_ = path;
   savingAutosave_ = false;
@@ -272,6 +289,7 @@ void MainWindow::saveProjectAs(const QString& path) {
       projectWriter_,
       [path, contents = std::move(contents)] { return saveProject(path, contents); },
       [this](const Status& st) { finishProjectSave(st); });
+  return true;
 }
 
 void MainWindow::autosave() {
@@ -307,6 +325,7 @@ void MainWindow::keepUnsavedWork() {
 void MainWindow::finishProjectSave(const Status& st) {
   if (st) forgetRecords(std::exchange(savingRecords_, {}));
   if (savingAutosave_) return;  // quietly; the next tick tries again
+  std::function<void()> then = std::exchange(afterSave_, {});
   if (!st) {
     const QString message = QString::fromStdString(st.message());
     statusBar()->showMessage(message, 15000);
@@ -322,6 +341,12 @@ void MainWindow::finishProjectSave(const Status& st) {
   QFile::remove(autosavePath());
   statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(savingPath_)), 10000);
   emit projectSaved(savingPath_);
+  if (then) then();
+}
+
+void MainWindow::closeKeepingUnsavedWork() {
+  keepOnClose_ = true;
+  close();
 }
 
 void MainWindow::exportReport(const QString& pdfPath) {

@@ -652,19 +652,20 @@ class TestProject : public QObject {
     QVERIFY(MainWindow::unsavedRecords().isEmpty());
 
     QVERIFY(!recordOnce(window, dir.path()).isEmpty());
-    window.close();  // the autosave keeps the unsaved record
+    window.closeKeepingUnsavedWork();  // as on a SIGTERM: the autosave keeps the record
     QVERIFY(QFile::exists(MainWindow::autosavePath()));
     QVERIFY(MainWindow::unsavedRecords().isEmpty());
   }
 
-  // Closing with unsaved changes keeps them in the autosave, offered at the next start.
+  // Closing with unsaved changes where no one can answer (a signal, a shutdown) keeps them in
+  // the autosave, offered at the next start.
   void unsavedWorkIsOfferedAtTheNextStart() {
     QTemporaryDir dir;
     {
       MainWindow window;
       window.show();
       window.showDataSet(simulatorRecord(300), "unsaved.csv");
-      window.close();
+      window.closeKeepingUnsavedWork();
     }
     QVERIFY(QFile::exists(MainWindow::autosavePath()));
     MainWindow window;
@@ -681,6 +682,50 @@ class TestProject : public QObject {
     window.newProject();
     window.close();
     QVERIFY(!QFile::exists(MainWindow::autosavePath()));
+  }
+
+  // Issue 23: closing, or a new project, with unsaved changes asks Save, Discard or Cancel.
+  void unsavedChangesAreAskedAbout() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.showDataSet(simulatorRecord(300), "first.csv");
+    QVERIFY(window.isProjectModified());
+
+    answerNextQuestion(QMessageBox::Cancel);
+    QVERIFY(!window.close());
+    QVERIFY(window.isVisible());
+    QVERIFY(window.isProjectModified());
+
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    QVERIFY(window.saveProjectAs(path));
+    QVERIFY(waitFor(saved, 1));
+    window.showDataSet(simulatorRecord(200), "second.csv");
+    QVERIFY(window.isProjectModified());
+    answerNextQuestion(QMessageBox::Save);  // saves into lab.airmotor, then closes
+    QVERIFY(!window.close());
+    QVERIFY(waitFor(saved, 2));
+    QTRY_VERIFY(!window.isVisible());
+    QVERIFY(!window.isProjectModified());
+    QVERIFY(!QFile::exists(MainWindow::autosavePath()));
+    {
+      MainWindow reopened;
+      QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+      reopened.openProject(path);
+      QVERIFY(waitFor(opened, 1));
+      QCOMPARE(reopened.currentDataName(), QStringLiteral("second.csv"));
+
+      reopened.show();
+      reopened.showDataSet(simulatorRecord(100), "third.csv");
+      reopened.autosave();
+      QTRY_VERIFY(QFile::exists(MainWindow::autosavePath()));
+      answerNextQuestion(QMessageBox::Discard);
+      QVERIFY(!reopened.close());
+      QTRY_VERIFY(!reopened.isVisible());
+      QVERIFY(!QFile::exists(MainWindow::autosavePath()));  // discarded, not kept
+    }
   }
 };
 
