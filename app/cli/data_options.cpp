@@ -1,55 +1,196 @@
 #include "cli/data_options.h"
 
 #include <QString>
+#include <algorithm>
+#include <vector>
 
-#include "io/csv.h"
 #include "io/mat_file.h"
 
 namespace airmotor::cli {
 
-const std::set<std::string>& dataOptionNames() {
-  static const std::set<std::string> names{"u", "y", "t", "ts"};
-  return names;
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
-Result<TimeSeries> readDataOption(const Args& args, const std::string& option) {
-  Result<std::string> path = args.required(option);
-  if (!path) return path.error();
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The read options as the command line gives them; a role it leaves open stays empty (the time
+// column "" either way: the reader's default).
+Result<CsvReadOptions> givenOptions(const Args& args) {
   CsvReadOptions read;
   read.inputColumns.clear();
-  const std::string inputs = args.value("u").value_or("u");
-  for (std::size_t start = 0; start <= inputs.size();) {
-    const std::size_t comma = std::min(inputs.find(',', start), inputs.size());
-    if (comma == start) return Error{"--u: an empty column name in '" + inputs + "'"};
-    read.inputColumns.push_back(inputs.substr(start, comma - start));
-    start = comma + 1;
+  read.outputColumns.clear();
+  if (std::optional<std::string> inputs = args.value("u")) {
+    for (std::size_t start = 0; start <= inputs->size();) {
+      const std::size_t comma = std::min(inputs->find(',', start), inputs->size());
+      if (comma == start) return Error{"--u: an empty column name in '" + *inputs + "'"};
+      read.inputColumns.push_back(inputs->substr(start, comma - start));
+      start = comma + 1;
+    }
   }
-  read.outputColumns = {args.value("y").value_or("y")};
+  if (std::optional<std::string> output = args.value("y")) read.outputColumns = {*output};
   read.timeColumn = args.value("t").value_or("");
   Result<double> ts = args.number("ts", 0.0);
   if (!ts) return ts.error();
   if (args.has("ts") && *ts <= 0) return Error{"--ts: expected a positive number of seconds"};
   read.ts = *ts;
-  // A .mat file (by its suffix) is read with the same column options as a CSV file.
-  const QString file = QString::fromStdString(*path);
-  return isMatPath(file) ? readMat(file, read) : readCsv(file, read);
+  if (std::optional<std::string> rule = args.value("resample")) {
+    if (*rule == "linear")
+      read.resample = Resampling::Linear;
+    else if (*rule == "zoh")
+      read.resample = Resampling::ZeroOrderHold;
+    else
+      return Error{"--resample: expected linear or zoh, got '" + *rule + "'"};
+  }
+  return read;
 }
 
-Result<DataSplit> readDataParts(const Args& args, bool& usage) {
+// "the input could be any of a, b (give --u COL[,COL...])", or that none is left.
+std::string unsure(const char* role, const ColumnGuess& guess, const char* option) {
+  if (guess.candidates.empty())
+    return std::string("no column is left for the ") + role + " (give " + option + ")";
+  return std::string("the ") + role + " could be any of " + joined(guess.candidates) + " (give " +
+         option + ")";
+}
+
+}  // namespace
+
+const std::set<std::string>& dataOptionNames() {
+  static const std::set<std::string> names{"u", "y", "t", "ts", "resample"};
+  return names;
+}
+
+Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, std::string& notice,
+                                   bool& usage) {
+  notice.clear();
+  usage = true;
+  Result<CsvReadOptions> given = givenOptions(args);
+  if (!given) return given.error();
+  CsvReadOptions read = std::move(given).value();
+  if (args.has("u") && args.has("y") && args.has("t")) return read;
+
+  const QString file = QString::fromStdString(path);
+  Result<CsvHeader> header = isMatPath(file) ? readMatHeader(file) : readCsvHeader(file);
+  if (!header) {
+    usage = false;
+    return header.error();
+  }
+  const std::vector<std::string>& columns = header->columns;
+  // The roles still open are guessed among the columns no option took.
+  CsvHeader rest = *header;
+  rest.columns.clear();
+  for (const std::string& c : columns)
+    if (!contains(read.inputColumns, c) && !contains(read.outputColumns, c) && c != read.timeColumn)
+      rest.columns.push_back(c);
+  const ColumnRoles roles = guessColumnRoles(rest);
+
+  bool guessed = false;
+  std::vector<std::string> problems;
+  const bool neitherNamed = !args.has("u") && !args.has("y") && roles.input.byPosition &&
+                            roles.input.candidates == roles.output.candidates &&
+                            !roles.input.sure() && !contains(rest.columns, "u") &&
+                            !contains(rest.columns, "y");
+  if (neitherNamed)
+    problems.push_back(
+        "no column is named as an input or an output (u..., y..., ...input..., "
+        "...output...), and the input and the output could be any of " +
+        joined(roles.input.candidates) + " (give --u COL[,COL...] and --y COL)");
+  if (!args.has("u") && !neitherNamed) {
+    if (contains(rest.columns, "u")) {
+      read.inputColumns = {"u"};
+    } else if (roles.input.sure()) {
+      read.inputColumns = {roles.input.column};
+      guessed = true;
+    } else {
+      problems.push_back(unsure("input", roles.input, "--u COL[,COL...]"));
+    }
+  }
+  if (!args.has("y") && !neitherNamed) {
+    if (contains(rest.columns, "y")) {
+      read.outputColumns = {"y"};
+    } else if (roles.output.sure()) {
+      read.outputColumns = {roles.output.column};
+      guessed = true;
+    } else {
+      problems.push_back(unsure("output", roles.output, "--y COL"));
+    }
+  }
+  // The time column is optional: none found leaves the sample time to --ts or the file; the
+  // reader takes "t" itself when the file has it.
+  if (!args.has("t") && !contains(rest.columns, "t") && !roles.time.column.empty()) {
+    if (roles.time.sure()) {
+      read.timeColumn = roles.time.column;
+      guessed = true;
+    } else {
+      problems.push_back(unsure("time column", roles.time, "--t COL"));
+    }
+  }
+  if (!problems.empty()) {
+    std::string message = path + ": cannot tell which columns to take: ";
+    for (std::size_t i = 0; i < problems.size(); ++i)
+      message += (i ? "; " : "") + problems[i];
+    return Error{message + "; the header has: " + joined(columns)};
+  }
+  if (guessed) {
+    const std::string time = !read.timeColumn.empty()      ? read.timeColumn
+                             : contains(rest.columns, "t") ? std::string("t")
+                                                           : std::string();
+    notice = path + ": using " + joined(read.inputColumns) +
+             (read.inputColumns.size() == 1 ? " as input, " : " as inputs, ") +
+             joined(read.outputColumns) + " as output, " +
+             (time.empty() ? std::string("no time column") : time + " as time");
+  }
+  usage = false;
+  return read;
+}
+
+Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
+                                  std::ostream& notices, bool& usage) {
+  usage = true;
+  Result<std::string> path = args.required(option);
+  if (!path) return path.error();
+  std::string notice;
+  Result<CsvReadOptions> read = dataColumns(args, *path, notice, usage);
+  if (!read) return read.error();
+  if (!notice.empty()) notices << notice << '\n';
+  // A .mat file (by its suffix) is read with the same column options as a CSV file.
+  const QString file = QString::fromStdString(*path);
+  return isMatPath(file) ? readMat(file, *read) : readCsv(file, *read);
+}
+
+Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage) {
   usage = true;
   if (args.has("validation") && args.has("split"))
     return Error{"give --validation FILE or --split F, not both"};
   Result<double> split = args.number("split", 0.5);
   if (!split || *split <= 0 || *split >= 1)
     return Error{"--split: expected a fraction between 0 and 1"};
-  Result<TimeSeries> data = readDataOption(args, "data");
-  if (!data) {
-    usage = data.message().rfind("--", 0) == 0;
-    return data.error();
-  }
-  usage = false;
+  Result<std::string> path = args.required("data");
+  if (!path) return path.error();
+  std::string notice;
+  Result<CsvReadOptions> read = dataColumns(args, *path, notice, usage);
+  if (!read) return read.error();
+  if (!notice.empty()) notices << notice << '\n';
+  const auto readFile = [&read](const std::string& name) {
+    const QString file = QString::fromStdString(name);
+    return isMatPath(file) ? readMat(file, *read) : readCsv(file, *read);
+  };
+  Result<TimeSeries> data = readFile(*path);
+  if (!data) return data.error();
   if (!args.has("validation")) return splitByFraction(*data, *split);
-  Result<TimeSeries> test = readDataOption(args, "validation");
+  Result<std::string> validation = args.required("validation");
+  if (!validation) {
+    usage = true;
+    return validation.error();
+  }
+  Result<TimeSeries> test = readFile(*validation);
   if (!test) return test.error();
   return splitByRecords(*data, *test);
 }

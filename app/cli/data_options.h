@@ -1,29 +1,47 @@
 #pragma once
 
+#include <ostream>
 #include <set>
 #include <string>
 
 #include "cli/args.h"
 #include "common/result.h"
+#include "io/csv.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
 
 namespace airmotor::cli {
 
 /// The column options of every command that reads a data file (DESIGN.md section 6): --u
-/// COL[,COL...] (inputs, default u), --y COL (output, default y), --t COL (time column) and
-/// --ts S (sample time when the file has neither a time column nor a '# ts=' line).
+/// COL[,COL...] (inputs), --y COL (output), --t COL (time column), --ts S (sample time when the
+/// file has neither a time column nor a '# ts=' line) and --resample linear|zoh (an irregular
+/// time column put onto a regular grid at --ts, else the median step).
 const std::set<std::string>& dataOptionNames();
 
-/// Reads the file named by option `option` ("data", "validation") with those column options: a
-/// MATLAB file when its name ends in .mat (readMat, the columns being variables), else CSV.
-/// Errors are the reader's (file, line, column or variable) or name the option.
-Result<TimeSeries> readDataOption(const Args& args, const std::string& option);
+/// The read options for the data file `path` (CSV, or MATLAB when its name ends in .mat, the
+/// columns being variables): the column options as given; for a role they leave open, the
+/// literal default (u, y, and t for time) when the file has it, else the sure guess of
+/// guessColumnRoles on the file's header (the import dialog's rules). `notice` becomes one line
+/// "FILE: using A as input, B as output, C as time" when a role was guessed, else is emptied.
+/// Fails, `usage` set (exit 2), on a bad option value or when a guess is not sure: the message
+/// names the file, the candidate columns of each such role and the option to give; `usage`
+/// clear (exit 1) when the header cannot be read.
+Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, std::string& notice,
+                                   bool& usage);
+
+/// Reads the file named by option `option` ("data", "validation") with dataColumns' options,
+/// writing its notice (when there is one) on `notices` before anything else. On failure `usage`
+/// says whether an option is at fault (exit 2) or the file (exit 1); errors are the reader's
+/// (file, line, column or variable) or name the option.
+Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
+                                  std::ostream& notices, bool& usage);
 
 /// The estimation and test parts of the commands that take --data [--validation FILE |
 /// --split F]: --validation's file is the test part (all of --data estimates), else the first
-/// --split (default 0.5) of --data. On failure `usage` says whether an option is at fault (exit
-/// 2: both given, a bad fraction, a bad column option) or a file (exit 1).
-Result<DataSplit> readDataParts(const Args& args, bool& usage);
+/// --split (default 0.5) of --data. The columns are chosen on --data's file (dataColumns, its
+/// notice on `notices`) and --validation's is read with the same. On failure `usage` says
+/// whether an option is at fault (exit 2: both given, a bad fraction, a bad column option, a
+/// guess that is not sure) or a file (exit 1).
+Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage);
 
 }  // namespace airmotor::cli

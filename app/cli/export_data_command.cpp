@@ -55,12 +55,9 @@ int runExportData(const std::vector<std::string>& arguments, std::ostream& out, 
   } else {
     return usageError("--mat-version: expected 5 or 7.3, got '" + version + "'");
   }
-  Result<TimeSeries> data = readDataOption(args, "data");
-  if (!data) {
-    // Errors of the column options name the option; the others name the file.
-    if (data.message().rfind("--", 0) == 0) return usageError(data.message());
-    return failure(data.message());
-  }
+  bool usage = false;
+  Result<TimeSeries> data = readDataOption(args, "data", err, usage);
+  if (!data) return usage ? usageError(data.message()) : failure(data.message());
   if (Status st = writeMat(QString::fromStdString(*matPath), *data, write); !st)
     return failure(st.message());
 

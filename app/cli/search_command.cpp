@@ -145,7 +145,7 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   if (std::string e = search.validate(); !e.empty()) return usageError(e);
 
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, usage);
+  Result<DataSplit> parts = readDataParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
   search.fit.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
   {

@@ -98,7 +98,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (!outPath) return usageError(outPath.message());
 
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, usage);
+  Result<DataSplit> parts = readDataParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
   o.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
   if (std::string e = o.validate(); !e.empty()) return usageError(e);

@@ -135,7 +135,7 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   Result<std::unique_ptr<Model>> model = readModelFile(QString::fromStdString(*modelPath));
   if (!model) return failure(model.message());
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, usage);
+  Result<DataSplit> parts = readDataParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
 
   Result<ModelValidation> v = validateModel(**model, parts->estimation, parts->test, options);

@@ -121,7 +121,7 @@ CsvReadOptions CsvImportDialog::options() const {
   o.inputColumns = checked(inputs_);
   o.outputColumns = checked(outputs_);
   o.ts = ts_->value();
-  o.resample = resample_->isChecked();
+  o.resample = resample_->isChecked() ? Resampling::Linear : Resampling::Off;
   return o;
 }
 
@@ -131,7 +131,7 @@ void CsvImportDialog::setOptions(const CsvReadOptions& o) {
   check(inputs_, o.inputColumns);
   check(outputs_, o.outputColumns);
   ts_->setValue(o.ts);
-  resample_->setChecked(o.resample);
+  resample_->setChecked(o.resample != Resampling::Off);
   updateState();
 }
 

@@ -11,6 +11,13 @@
 
 namespace airmotor {
 
+/// How an irregular time column becomes a regular series (CsvReadOptions::resample).
+enum class Resampling {
+  Off,           ///< refuse it (the error names the line and the flag that resamples)
+  Linear,        ///< interpolate linearly between samples (interpolateOnGrid)
+  ZeroOrderHold  ///< hold each sample until the next (holdOnGrid): steps stay steps
+};
+
 /// How a CSV data file becomes a TimeSeries (docs/formats.md describes the format).
 struct CsvReadOptions {
   /// Time column (seconds, or the unit its name or a '# unit.COL=' line gives: ms, us, min, h).
@@ -24,9 +31,10 @@ struct CsvReadOptions {
   double ts = 0.0;
   /// Largest accepted deviation of a time step from the sample time, as a fraction of it.
   double jitterTolerance = 0.01;
-  /// Irregular time column: interpolate linearly onto a regular grid (at `ts` if given, else a
-  /// '# ts=' line's, else the median step) instead of failing. Time must still increase.
-  bool resample = false;
+  /// Irregular time column (or one disagreeing with `ts`): put the channels onto a regular grid
+  /// (at `ts` if given, else a '# ts=' line's, else the median step) by this rule instead of
+  /// failing. Time must still increase. A regular column is read unchanged whatever the rule.
+  Resampling resample = Resampling::Off;
 };
 
 /// What the head of a CSV file declares, for choosing columns before reading (import dialogs).
@@ -37,11 +45,36 @@ struct CsvHeader {
   int headerLine = 1;  ///< 1-based line number of the header row
 };
 
+/// How a guess of one role's column (time, input, output) came about.
+struct ColumnGuess {
+  std::string column;  ///< the guess; empty: no column fits the role
+  /// Every column that fits the role as well as the guess does, the guess among them, in header
+  /// order: one when the guess is sure, several when it is only the first (or last) of equals.
+  std::vector<std::string> candidates;
+  /// The guess came from the column's position alone, not from its name.
+  bool byPosition = false;
+  /// Exactly one column fits the role: a caller without a human to ask may take it.
+  bool sure() const { return candidates.size() == 1; }
+};
+
+/// The guesses for the three roles of a header (guessColumnRoles).
+struct ColumnRoles {
+  ColumnGuess time, input, output;
+};
+
 /// Best guesses of time, input and output columns for a header whose names are not t, u, y
 /// (case-insensitive): exact names first (t/time, u, y), then prefixes ("t_s", "time_ms", "u_V",
 /// "y_V"), then names containing "input" / "output"; else the input is the first and the output
 /// the last column left, index columns (k, n, i, idx, index, sample) skipped. The time column is
-/// only guessed by name: none found leaves timeColumn empty.
+/// only guessed by name: none found leaves its guess empty. Each role takes its guess at the
+/// first of those rules that any column not yet taken satisfies, and records every column that
+/// satisfies it as a candidate: two columns u1 and u2 make the input's guess u1, not sure; so do
+/// three columns left for position alone (the output's candidates then include the input's
+/// guess, which was no better than they).
+ColumnRoles guessColumnRoles(const CsvHeader& header);
+
+/// guessColumnRoles' guesses as read options (one input, one output; the time column empty when
+/// none was guessed), for a dialog that shows them to the user to correct.
 CsvReadOptions guessColumns(const CsvHeader& header);
 
 /// Unit of a column: its '# unit.NAME=' metadata, else a known unit suffix of the name after

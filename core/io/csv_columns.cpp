@@ -113,61 +113,89 @@ Result<Selection> selectColumns(const Head& head, const std::string& file,
 
 }  // namespace csv_detail
 
-CsvReadOptions guessColumns(const CsvHeader& header) {
+ColumnRoles guessColumnRoles(const CsvHeader& header) {
   const std::vector<std::string>& cols = header.columns;
   std::vector<bool> used(cols.size(), false);
+  ColumnRoles roles;
+  // Gives `guess` the first (or last) unused column satisfying `match`, with every unused column
+  // satisfying it as a candidate; false, `guess` untouched, when none does.
+  auto take = [&](ColumnGuess& guess, const std::function<bool(const std::string&)>& match,
+                  bool fromBack = false) {
+    std::vector<std::size_t> fits;
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (!used[i] && match(cols[i])) fits.push_back(i);
+    if (fits.empty()) return false;
+    const std::size_t chosen = fromBack ? fits.back() : fits.front();
+    used[chosen] = true;
+    guess.column = cols[chosen];
+    for (std::size_t i : fits)
+      guess.candidates.push_back(cols[i]);
+    return true;
+  };
+  auto exact = [](std::initializer_list<const char*> names) {
+    return [names](const std::string& c) {
+      const std::string l = lower(c);
+      return std::any_of(names.begin(), names.end(), [&](const char* n) { return l == n; });
+    };
+  };
+  auto prefix = [](std::initializer_list<const char*> prefixes) {
+    return [prefixes](const std::string& c) {
+      const std::string l = lower(c);
+      return std::any_of(prefixes.begin(), prefixes.end(),
+                         [&](const char* p) { return l.rfind(p, 0) == 0; });
+    };
+  };
+  auto containing = [](const char* word) {
+    return [word](const std::string& c) { return lower(c).find(word) != std::string::npos; };
+  };
   auto isIndex = [](const std::string& name) {
     const std::string l = lower(name);
     return l == "k" || l == "n" || l == "i" || l == "idx" || l == "index" || l == "sample";
   };
-  // The first unused column satisfying `match`, or -1.
-  auto find = [&](const std::function<bool(const std::string&)>& match, bool fromBack = false) {
-    for (std::size_t j = 0; j < cols.size(); ++j) {
-      const std::size_t i = fromBack ? cols.size() - 1 - j : j;
-      if (!used[i] && match(cols[i])) {
-        used[i] = true;
-        return static_cast<int>(i);
-      }
-    }
-    return -1;
-  };
-  auto exact = [&](std::initializer_list<const char*> names) {
-    return find([names](const std::string& c) {
-      const std::string l = lower(c);
-      return std::any_of(names.begin(), names.end(), [&](const char* n) { return l == n; });
-    });
-  };
-  auto prefix = [&](std::initializer_list<const char*> prefixes) {
-    return find([prefixes](const std::string& c) {
-      const std::string l = lower(c);
-      return std::any_of(prefixes.begin(), prefixes.end(),
-                         [&](const char* p) { return l.rfind(p, 0) == 0; });
-    });
-  };
-  auto containing = [&](const char* word) {
-    return find([word](const std::string& c) { return lower(c).find(word) != std::string::npos; });
-  };
 
-  int t = exact({"t", "time"});
-  int u = exact({"u"});
-  int y = exact({"y"});
-  if (t < 0) t = prefix({"t_", "time"});
-  if (u < 0) u = prefix({"u"});
-  if (y < 0) y = prefix({"y"});
-  if (u < 0) u = containing("input");
-  if (y < 0) y = containing("output");
+  ColumnGuess& t = roles.time;
+  ColumnGuess& u = roles.input;
+  ColumnGuess& y = roles.output;
+  const bool tByName = take(t, exact({"t", "time"}));
+  bool uByName = take(u, exact({"u"}));
+  bool yByName = take(y, exact({"y"}));
+  if (!tByName) take(t, prefix({"t_", "time"}));
+  if (!uByName) uByName = take(u, prefix({"u"}));
+  if (!yByName) yByName = take(y, prefix({"y"}));
+  if (!uByName) uByName = take(u, containing("input"));
+  if (!yByName) yByName = take(y, containing("output"));
   // Positional fallbacks, skipping index columns (k, n, ...): input the first column left,
   // output the last one. Time is never guessed from position alone: a wrong guess would fail.
   auto notIndex = [&](const std::string& c) { return !isIndex(c); };
-  if (u < 0) u = find(notIndex);
-  if (y < 0) y = find(notIndex, true);
+  if (!uByName && !yByName) {
+    // Neither named: the columns left are candidates for both, and no better one than another.
+    std::vector<std::size_t> left;
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (!used[i] && notIndex(cols[i])) left.push_back(i);
+    for (std::size_t i : left) {
+      u.candidates.push_back(cols[i]);
+      if (left.size() >= 2) y.candidates.push_back(cols[i]);
+    }
+    if (!left.empty()) u.column = cols[left.front()];
+    if (left.size() >= 2) y.column = cols[left.back()];
+    u.byPosition = !left.empty();
+    y.byPosition = left.size() >= 2;
+  } else if (!uByName) {
+    u.byPosition = take(u, notIndex);
+  } else if (!yByName) {
+    y.byPosition = take(y, notIndex, true);
+  }
+  return roles;
+}
 
+CsvReadOptions guessColumns(const CsvHeader& header) {
+  const ColumnRoles roles = guessColumnRoles(header);
   CsvReadOptions options;
-  options.timeColumn = t >= 0 ? cols[static_cast<std::size_t>(t)] : std::string();
+  options.timeColumn = roles.time.column;
   options.inputColumns.clear();
   options.outputColumns.clear();
-  if (u >= 0) options.inputColumns.push_back(cols[static_cast<std::size_t>(u)]);
-  if (y >= 0) options.outputColumns.push_back(cols[static_cast<std::size_t>(y)]);
+  if (!roles.input.column.empty()) options.inputColumns.push_back(roles.input.column);
+  if (!roles.output.column.empty()) options.outputColumns.push_back(roles.output.column);
   return options;
 }
 

@@ -77,7 +77,9 @@ Result<TimeSeries> parseCsv(std::string_view text, const std::string& fileName,
     Eigen::MatrixXd values(table->rows, slotCount - 1);
     for (int j = 0; j + 1 < slotCount; ++j)
       values.col(j) = data[static_cast<std::size_t>(j)];
-    Result<Eigen::MatrixXd> grid = interpolateOnGrid(data.back(), values, timing.ts);
+    Result<Eigen::MatrixXd> grid = options.resample == Resampling::ZeroOrderHold
+                                       ? holdOnGrid(data.back(), values, timing.ts)
+                                       : interpolateOnGrid(data.back(), values, timing.ts);
     if (!grid)
       return Error{at(fileName, head.header.headerLine) + "cannot resample: " + grid.message()};
     for (int j = 0; j + 1 < slotCount; ++j)

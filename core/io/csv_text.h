@@ -92,6 +92,10 @@ std::string shown(std::string_view cell);
 /// "tab" or the separator in quotes.
 std::string sepName(char sep);
 
+/// A header name as written: on one line, quoted when it holds a separator, a quote, surrounding
+/// space or a leading '#' (which would make the header a metadata line) (csv_write.cpp).
+std::string headerName(const std::string& raw);
+
 /// "FILE:LINE: ", or "FILE: " when `line` is 0.
 std::string at(const std::string& file, int line);
 

@@ -46,7 +46,7 @@ Result<Timing> timingFromColumn(const Head& head, const std::string& file,
   }
   const double tol = options.jitterTolerance;
   const io_detail::StepJudgement judged =
-      io_detail::judgeSteps(t, declared, head.t0, tol, options.resample);
+      io_detail::judgeSteps(t, declared, head.t0, tol, options.resample != Resampling::Off);
   const io_detail::TimeSteps& steps = judged.steps;
   switch (judged.problem) {
     case io_detail::StepJudgement::None:
@@ -62,8 +62,9 @@ Result<Timing> timingFromColumn(const Head& head, const std::string& file,
                    number(steps.median) + " s; the worst, on line " + std::to_string(line) +
                    ", deviates from the median by " + percent(steps.worstDeviation) +
                    " (tolerance " + percent(tol) +
-                   "). To read it, resample onto a regular grid: set CsvReadOptions::resample, "
-                   "or tick \"Resample to a regular grid\" in the Open dialog"};
+                   "). To read it, resample it onto a regular grid: give --resample linear "
+                   "(interpolate) or --resample zoh (hold each sample) on the command line, or "
+                   "tick \"Resample to a regular grid\" in the Open dialog"};
     }
     case io_detail::StepJudgement::Disagrees:
       return Error{declaredWhere + ref + declaredWhat +

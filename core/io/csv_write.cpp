@@ -24,8 +24,10 @@ std::string oneLine(std::string s) {
   return s;
 }
 
-// A header name as written: quoted when it holds a separator, a quote, surrounding space or a
-// leading '#' (which would make the header a metadata line).
+}  // namespace
+
+namespace csv_detail {
+
 std::string headerName(const std::string& raw) {
   const std::string name = oneLine(raw);
   const bool quote =
@@ -39,10 +41,6 @@ std::string headerName(const std::string& raw) {
   }
   return out + "\"";
 }
-
-}  // namespace
-
-namespace csv_detail {
 
 void appendCsvHead(std::string& out, const TimeSeries& series) {
   std::vector<const Channel*> channels;

@@ -65,7 +65,7 @@ Result<Timing> timingFromVector(const std::string& file, const CsvReadOptions& o
   }
   const double tol = options.jitterTolerance;
   const io_detail::StepJudgement judged =
-      io_detail::judgeSteps(t, declared, fileT0, tol, options.resample);
+      io_detail::judgeSteps(t, declared, fileT0, tol, options.resample != Resampling::Off);
   const io_detail::TimeSteps& steps = judged.steps;
   switch (judged.problem) {
     case io_detail::StepJudgement::None:
@@ -80,8 +80,9 @@ Result<Timing> timingFromVector(const std::string& file, const CsvReadOptions& o
                         " s; the worst, ending at element ", std::to_string(steps.worst + 2),
                         ", deviates from the median by ", percent(steps.worstDeviation),
                         " (tolerance ", percent(tol),
-                        "). To read it, resample onto a regular grid (CsvReadOptions::resample, "
-                        "or \"Resample to a regular grid\" in the Open dialog)"})};
+                        "). To read it, resample it onto a regular grid: give --resample linear "
+                        "(interpolate) or --resample zoh (hold each sample) on the command line, "
+                        "or tick \"Resample to a regular grid\" in the Open dialog"})};
     case io_detail::StepJudgement::Disagrees:
       return Error{
           cat({where, declaredWhat, " disagrees with the time variable, whose step is ",
@@ -240,7 +241,9 @@ Result<TimeSeries> readMat(const QString& path, const CsvReadOptions& options) {
     Eigen::MatrixXd values(time.size(), static_cast<Eigen::Index>(all.size()));
     for (std::size_t j = 0; j < all.size(); ++j)
       values.col(static_cast<Eigen::Index>(j)) = all[j]->values;
-    Result<Eigen::MatrixXd> grid = interpolateOnGrid(time, values, timing.ts);
+    Result<Eigen::MatrixXd> grid = options.resample == Resampling::ZeroOrderHold
+                                       ? holdOnGrid(time, values, timing.ts)
+                                       : interpolateOnGrid(time, values, timing.ts);
     if (!grid) return Error{cat({file, ": cannot resample: ", grid.message()})};
     for (std::size_t j = 0; j < all.size(); ++j)
       all[j]->values = grid->col(static_cast<Eigen::Index>(j));

@@ -14,7 +14,7 @@ namespace airmotor::io_detail {
 struct Timing {
   double ts = 0.0;        ///< sample time in s
   double t0 = 0.0;        ///< time of the first sample in s
-  bool resample = false;  ///< interpolate onto the grid t0 + k ts
+  bool resample = false;  ///< put the values onto the grid t0 + k ts
 };
 
 struct TimeSteps {

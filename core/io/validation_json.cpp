@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <string>
 #include <tuple>
+#include <utility>
 
+#include "io/csv_text.h"
 #include "validate/prediction.h"
 
 namespace airmotor {
@@ -48,6 +50,21 @@ QJsonObject testsToJson(const CorrelationSuite& suite) {
   return tests;
 }
 
+// [{"input": NAME, "tests": {...}}, ...], or {"input", "error"} for an input whose tests could
+// not be computed.
+QJsonArray testsByInputToJson(const std::vector<InputCorrelation>& byInput) {
+  QJsonArray out;
+  for (const InputCorrelation& c : byInput) {
+    QJsonObject o{{"input", QString::fromStdString(c.input)}};
+    if (c.error.empty())
+      o.insert("tests", testsToJson(c.tests));
+    else
+      o.insert("error", QString::fromStdString(c.error));
+    out.append(o);
+  }
+  return out;
+}
+
 QJsonObject setToJson(const SetValidation& set) {
   QJsonObject o{{"osa", predictionToJson(set.osa)}, {"mpo", predictionToJson(set.mpo)}};
   if (!set.horizons.empty()) {
@@ -69,6 +86,7 @@ QJsonObject predictionToJson(const PredictionValidation& p) {
     if (p.diverged) {
       o.insert("verdict", QString::fromStdString(p.verdict));
       o.insert("tests", testsToJson(p.tests));
+      if (!p.testsByInput.empty()) o.insert("tests_by_input", testsByInputToJson(p.testsByInput));
     }
     return o;
   }
@@ -85,6 +103,7 @@ QJsonObject predictionToJson(const PredictionValidation& p) {
                 {"r2", jsonNumber(m.r2)},
                 {"max_abs_error", jsonNumber(m.maxAbsError)},
                 {"tests", testsToJson(p.tests)},
+                {"tests_by_input", testsByInputToJson(p.testsByInput)},
                 {"diverged", p.diverged}};
   if (p.diverged) o.insert("verdict", QString::fromStdString(p.verdict));
   return o;
@@ -111,7 +130,21 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
     return Error{path.toStdString() + ": cannot " + what + ": " + file.errorString().toStdString()};
   };
   if (!file.open(QIODevice::WriteOnly)) return failed("write");
-  std::string text = "t,set,u,y,osa,mpo,e_osa,e_mpo\n";
+  // The first columns as they always were (scripts read them by position too), then scored and
+  // every channel of the record: in_<input>..., out_<output>....
+  std::string text = "t,set,u,y,osa,mpo,e_osa,e_mpo,scored";
+  // Appended piece by piece, not "," + ...: GCC 12 flags that chain with a false
+  // -Wstringop-overflow.
+  for (const auto& [channels, prefix] :
+       {std::pair{&estimation.inputs(), "in_"}, std::pair{&estimation.outputs(), "out_"}}) {
+    for (const Channel& c : *channels) {
+      std::string name(prefix);
+      name.append(c.name);
+      text.push_back(',');
+      text.append(csv_detail::headerName(name));
+    }
+  }
+  text.push_back('\n');
   // Written in chunks of about 1 MB; false (the file cancelled) when a write fails.
   const auto flush = [&file, &text] {
     if (file.write(text.data(), static_cast<qint64>(text.size())) !=
@@ -120,7 +153,11 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
     text.clear();
     return true;
   };
-  char line[256];
+  char number[32];
+  const auto append = [&text, &number](double v) {
+    std::snprintf(number, sizeof number, ",%.17g", v);
+    text += number;
+  };
   for (const auto& [data, set, name] :
        {std::tuple<const TimeSeries&, const SetValidation&, const char*>{
             estimation, validation.estimation, "estimation"},
@@ -131,9 +168,17 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
     for (Eigen::Index k = 0; k < data.size(); ++k) {
       const double osa = set.osa.prediction(k);
       const double mpo = set.mpo.prediction(k);
-      std::snprintf(line, sizeof line, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t(k), name,
-                    u(k), y(k), osa, mpo, y(k) - osa, y(k) - mpo);
-      text += line;
+      std::snprintf(number, sizeof number, "%.17g", t(k));
+      text += number;
+      text.append(",").append(name);
+      for (double v : {u(k), y(k), osa, mpo, y(k) - osa, y(k) - mpo})
+        append(v);
+      text += k >= set.from ? ",1" : ",0";
+      for (const Channel& c : data.inputs())
+        append(c.values(k));
+      for (const Channel& c : data.outputs())
+        append(c.values(k));
+      text += '\n';
       if (text.size() > (std::size_t{1} << 20) && !flush()) {
         Error e = failed("write");
         file.cancelWriting();

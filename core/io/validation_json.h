@@ -12,7 +12,10 @@
 namespace airmotor {
 
 /// {"n", "itae", "iae", "ise", "sse", "mse", "rmse", "ndei", "fit_percent", "r2",
-/// "max_abs_error", "tests": {"ee", "ue", "u2e", "u2e2", "eeu"}, "diverged"} of one prediction;
+/// "max_abs_error", "tests": {"ee", "ue", "u2e", "u2e2", "eeu"}, "tests_by_input": [{"input":
+/// NAME, "tests": {...}}, ...], "diverged"} of one prediction ("tests" against the first input,
+/// "tests_by_input" against each input in order, {"input", "error"} for one whose tests could not
+/// be computed);
 /// each test {"lags", "values", "band", "pass", "outside", "allowed_outside", "limit"} (plus
 /// "not_applicable" with the reason when it could not be computed, and "reason" when it was
 /// failed whatever its values; the verdict rules are in docs/validation.md). "diverged" is the
@@ -28,10 +31,12 @@ QJsonObject predictionToJson(const PredictionValidation& prediction);
 /// ny = 0), "stable": every |pole| < 1, and when not stable "stability", a sentence.
 QJsonObject validationToJson(const ModelValidation& validation);
 
-/// Writes the columns t,set,u,y,osa,mpo,e_osa,e_mpo for every sample of both parts (t each
-/// record's own time, as a split keeps it; `set` is "estimation" or "test", u the first input, e =
-/// y - prediction; 0 for the initial conditions), atomically (write, then rename). Fails with the
-/// file named.
+/// Writes the columns t,set,u,y,osa,mpo,e_osa,e_mpo,scored, then in_<name> for every input and
+/// out_<name> for every output channel, for every sample of both parts (t each record's own
+/// time, as a split keeps it; `set` is "estimation" or "test", u the first input, y the first
+/// output, e = y - prediction, 0 for the initial conditions; scored 1 for the samples the metrics
+/// and tests count, from SetValidation::from on, else 0), atomically (write, then rename). The
+/// parts must have the same channels. Fails with the file named (docs/formats.md).
 Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, const TimeSeries& test,
                          const ModelValidation& validation);
 

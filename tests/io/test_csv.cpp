@@ -254,7 +254,10 @@ void TestCsv::irregularTimeMessage() {
   QVERIFY2(msg.contains("on line 6"), qPrintable(msg));
   QVERIFY2(msg.contains("by 50 %"), qPrintable(msg));
   QVERIFY2(msg.contains("tolerance 1 %"), qPrintable(msg));
-  QVERIFY2(msg.contains("CsvReadOptions::resample"), qPrintable(msg));
+  // The flags that read it (issue 22, item 1), not the internal option's name.
+  QVERIFY2(msg.contains("--resample linear"), qPrintable(msg));
+  QVERIFY2(msg.contains("--resample zoh"), qPrintable(msg));
+  QVERIFY2(!msg.contains("CsvReadOptions"), qPrintable(msg));
   QVERIFY2(msg.contains("Resample to a regular grid"), qPrintable(msg));
 }
 
@@ -531,7 +534,7 @@ void TestCsv::resampleIrregular() {
   QVERIFY(!parseCsv(text, "irregular.csv").ok());
 
   CsvReadOptions options;
-  options.resample = true;
+  options.resample = Resampling::Linear;
   Result<TimeSeries> r = parseCsv(text, "irregular.csv", options);
   QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
   QVERIFY(near(r->ts(), 0.9, 1e-12));  // the median step

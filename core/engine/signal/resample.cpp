@@ -29,42 +29,46 @@ std::vector<Channel> withValues(const std::vector<Channel>& channels, const Eige
   return out;
 }
 
-}  // namespace
-
-Result<Eigen::MatrixXd> interpolateOnGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values,
-                                          double ts) {
-  if (!std::isfinite(ts) || ts <= 0.0) return badSampleTime(ts);
+// Checks the arguments of interpolateOnGrid and holdOnGrid; an empty message when they are valid.
+std::string gridArgumentsError(const Eigen::VectorXd& t, const Eigen::MatrixXd& values, double ts) {
+  if (!std::isfinite(ts) || ts <= 0.0) return badSampleTime(ts).message;
   const Eigen::Index n = t.size();
+  std::ostringstream msg;
   if (n < 2) {
-    std::ostringstream msg;
-    msg << "Interpolation needs at least two samples in the time vector t; got " << n << '.';
-    return Error{msg.str()};
+    msg << "Putting values on a grid needs at least two samples in the time vector t; got " << n
+        << '.';
+    return msg.str();
   }
   if (values.rows() != n) {
-    std::ostringstream msg;
     msg << "The values have " << values.rows() << " rows, but the time vector t has " << n
         << " samples.";
-    return Error{msg.str()};
+    return msg.str();
   }
   for (Eigen::Index k = 0; k < n; ++k) {
     if (!std::isfinite(t(k))) {
-      std::ostringstream msg;
       msg << "The time vector t is not finite at sample " << k << " (" << t(k) << ").";
-      return Error{msg.str()};
+      return msg.str();
     }
     if (k > 0 && !(t(k) > t(k - 1))) {
-      std::ostringstream msg;
       msg.precision(17);
       msg << "The time vector t must be strictly increasing, but t(" << k << ") = " << t(k)
           << " s follows t(" << k - 1 << ") = " << t(k - 1) << " s.";
-      return Error{msg.str()};
+      return msg.str();
     }
   }
+  return {};
+}
 
+enum class GridRule { Linear, Hold };
+
+Result<Eigen::MatrixXd> onGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values, double ts,
+                               GridRule rule) {
+  if (std::string e = gridArgumentsError(t, values, ts); !e.empty()) return Error{e};
+  const Eigen::Index n = t.size();
   const double steps = (t(n - 1) - t(0)) / ts;
   const auto count = static_cast<Eigen::Index>(std::floor(steps * (1.0 + kRelativeTolerance))) + 1;
   Eigen::MatrixXd out(count, values.cols());
-  Eigen::Index j = 0;  // segment [t(j), t(j+1)] holding the current grid time
+  Eigen::Index j = 0;  // segment [t(j), t(j+1)) holding the current grid time
   for (Eigen::Index k = 0; k < count; ++k) {
     const double tk = t(0) + static_cast<double>(k) * ts;
     if (tk >= t(n - 1)) {
@@ -74,10 +78,26 @@ Result<Eigen::MatrixXd> interpolateOnGrid(const Eigen::VectorXd& t, const Eigen:
     }
     while (t(j + 1) <= tk)
       ++j;
-    const double w = (tk - t(j)) / (t(j + 1) - t(j));
-    out.row(k) = values.row(j) + w * (values.row(j + 1) - values.row(j));
+    if (rule == GridRule::Hold) {
+      out.row(k) = values.row(j);
+    } else {
+      const double w = (tk - t(j)) / (t(j + 1) - t(j));
+      out.row(k) = values.row(j) + w * (values.row(j + 1) - values.row(j));
+    }
   }
   return out;
+}
+
+}  // namespace
+
+Result<Eigen::MatrixXd> interpolateOnGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values,
+                                          double ts) {
+  return onGrid(t, values, ts, GridRule::Linear);
+}
+
+Result<Eigen::MatrixXd> holdOnGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values,
+                                   double ts) {
+  return onGrid(t, values, ts, GridRule::Hold);
 }
 
 Result<TimeSeries> resample(const TimeSeries& series, double ts) {

@@ -16,6 +16,13 @@ namespace airmotor {
 Result<Eigen::MatrixXd> interpolateOnGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values,
                                           double ts);
 
+/// The same grid as interpolateOnGrid, each grid time taking the values of the last sample at or
+/// before it (zero-order hold: a sampled command held until the next sample, as a DAC holds it),
+/// so a step stays a step and no value appears that was not recorded. Fails as
+/// interpolateOnGrid does.
+Result<Eigen::MatrixXd> holdOnGrid(const Eigen::VectorXd& t, const Eigen::MatrixXd& values,
+                                   double ts);
+
 /// The series resampled to a new sample time by linear interpolation between samples; the new
 /// record starts at the same t0 and ends at or before the old last sample. When ts is longer than
 /// the old one, low-pass the channels first (filters.h) to avoid aliasing.

@@ -1,6 +1,7 @@
 #include "validate/validation.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -81,6 +82,8 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
       v.verdict = v.error;
       v.tests.failAll(std::string("The ") + what + " prediction diverged: it is not finite from " +
                       "sample " + std::to_string(k) + " on, so there is no residual to test.");
+      for (const Channel& input : data.inputs())
+        v.testsByInput.push_back({input.name, v.tests, {}});
       return v;
     }
   }
@@ -107,11 +110,14 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
     }
   }
   const auto judge = [&v, what] {
-    if (v.diverged)
-      v.tests.failAll(std::string("The ") + what +
-                      " prediction diverged: it leaves the estimation part's output range "
-                      "widened by one span on either side, so its residual is no prediction's "
-                      "to judge.");
+    if (!v.diverged) return;
+    const std::string reason = std::string("The ") + what +
+                               " prediction diverged: it leaves the estimation part's output "
+                               "range widened by one span on either side, so its residual is no "
+                               "prediction's to judge.";
+    v.tests.failAll(reason);
+    for (InputCorrelation& c : v.testsByInput)
+      c.tests.failAll(reason);
   };
   v.residual = y.tail(n) - v.prediction.tail(n);
   Result<ErrorMetrics> metrics = errorMetrics(y, v.prediction, data.ts(), SampleRange{from, -1});
@@ -121,14 +127,27 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
     return v;
   }
   v.metrics = *metrics;
-  const Eigen::VectorXd u = data.inputs().front().values.tail(n);
-  Result<CorrelationSuite> tests = correlationTests(v.residual, u, options);
-  if (!tests) {
-    v.error = std::string("Correlation tests of the ") + what + " residual: " + tests.message();
+  // Every input's tests (issue 22); the first input's are `tests`, and their failure the error.
+  std::string firstFailure;
+  for (const Channel& input : data.inputs()) {
+    Result<CorrelationSuite> tests = correlationTests(v.residual, input.values.tail(n), options);
+    InputCorrelation c{input.name, {}, {}};
+    if (tests) {
+      c.tests = std::move(tests).value();
+    } else {
+      if (v.testsByInput.empty()) firstFailure = tests.message();
+      c.error = std::string("Correlation tests of the ") + what + " residual against input '" +
+                input.name + "': " + tests.message();
+    }
+    v.testsByInput.push_back(std::move(c));
+  }
+  assert(!v.testsByInput.empty());  // checkNarxData: a model has at least one input
+  if (!v.testsByInput.front().error.empty()) {
+    v.error = std::string("Correlation tests of the ") + what + " residual: " + firstFailure;
     judge();
     return v;
   }
-  v.tests = std::move(tests).value();
+  v.tests = v.testsByInput.front().tests;
   judge();
   return v;
 }

@@ -58,11 +58,22 @@ struct ValidationOptions {
 /// no prediction, `verdict` says so in a sentence, and every correlation test fails with the
 /// reason (CorrelationTest::failedBecause). The metrics of a finite diverged run are kept (they
 /// are what the numbers are), but say nothing about the model.
+/// The five correlation tests of a residual against one input (ue, u2e, u2e2, eeu use it; ee
+/// does not, and is the same for every input).
+struct InputCorrelation {
+  std::string input;       ///< the input channel's name
+  CorrelationSuite tests;  ///< failed all with the reason when the prediction diverged
+  std::string error;       ///< empty when the tests ran; else why not (a constant input)
+};
+
 struct PredictionValidation {
   Eigen::VectorXd prediction;  ///< one value per sample (model.h's convention)
   Eigen::VectorXd residual;    ///< y - prediction for samples from .. N-1
   ErrorMetrics metrics;
-  CorrelationSuite tests;
+  CorrelationSuite tests;  ///< against the first input (testsByInput[0].tests)
+  /// The tests against every input, in the record's order (issue 22); the first is `tests`,
+  /// whose failure is `error`. Empty when the metrics could not be computed.
+  std::vector<InputCorrelation> testsByInput;
   std::string error;
   bool diverged = false;
   std::string verdict;  ///< empty unless diverged: from which sample, and how far it went
@@ -107,11 +118,12 @@ struct ModelValidation {
 };
 
 /// Runs the model over `data` both ways and evaluates both predictions from sample maxLag + skip
-/// on: metrics with the record's sample time, correlation tests of the residual against the first
-/// input, and the verdict (PredictionValidation) against options.freeRunRange, or when that is
-/// unset against OutputRange::widenedOf(data's output). Fails, with a sentence naming what is
-/// wrong, when the data does not fit the model (inputs, normalisation), has too few samples for
-/// the lags, or the options are invalid. A prediction that diverged is a result, not a failure.
+/// on: metrics with the record's sample time, correlation tests of the residual against every
+/// input (`tests` the first's), and the verdict (PredictionValidation) against
+/// options.freeRunRange, or when that is unset against OutputRange::widenedOf(data's output).
+/// Fails, with a sentence naming what is wrong, when the data does not fit the model (inputs,
+/// normalisation), has too few samples for the lags, or the options are invalid. A prediction that
+/// diverged is a result, not a failure.
 Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
                                   const ValidationOptions& options = {});
 
