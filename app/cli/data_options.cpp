@@ -67,6 +67,21 @@ const std::set<std::string>& dataOptionNames() {
   return names;
 }
 
+std::string dataOptionsUsage() {
+  return R"(Columns: --u COL[,COL...] inputs, --y COL output, --t COL time column, --ts S sample time
+(needed when the file has neither a time column nor a '# ts=' line). Without them the columns
+u, y and t are taken when the file has them, else those the import dialog guesses (u_V, y_V,
+t_s, ...), and a line on stderr says which ("FILE: using u_V as input, y_V as output, t_s as
+time"); when the names do not tell (several candidates for a role, or none), the command
+stops with exit code 2, listing the candidates and the option to give. A .mat file's
+variables are chosen the same way. With --validation, its file is read with the columns
+chosen on --data.
+  --resample R  an irregular time column (or one disagreeing with --ts) put onto a regular grid
+                at --ts, else at the median step: linear (interpolated) or zoh (each sample
+                held until the next); without it such a file is refused
+)";
+}
+
 Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, std::string& notice,
                                    bool& usage) {
   notice.clear();

@@ -18,6 +18,9 @@ namespace airmotor::cli {
 /// time column put onto a regular grid at --ts, else the median step).
 const std::set<std::string>& dataOptionNames();
 
+/// The paragraph of a command's usage text that explains those options and the guessing.
+std::string dataOptionsUsage();
+
 /// The read options for the data file `path` (CSV, or MATLAB when its name ends in .mat, the
 /// columns being variables): the column options as given; for a role they leave open, the
 /// literal default (u, y, and t for time) when the file has it, else the sure guess of

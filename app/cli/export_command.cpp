@@ -29,7 +29,9 @@ std::string exportUsage() {
   --json            print {"out", "type", "format": "fis", "rules", "inputs"} or
                     {"out", "type", "format": "c", "prefix", "parameters", "inputs", "ny",
                     "nu", "nk"}
-)";
+
+A data set as a .mat file instead:
+)" + exportDataUsage();
 }
 
 int runExport(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {

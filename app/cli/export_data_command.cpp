@@ -14,14 +14,14 @@ namespace airmotor::cli {
 
 std::string exportDataUsage() {
   return R"(usage: airmotor export --data FILE.csv|FILE.mat [--u COL[,COL]] [--y COL] [--t COL] [--ts S]
-                       --mat OUT.mat [--mat-version 5|7.3] [--json]
+                       [--resample linear|zoh] --mat OUT.mat [--mat-version 5|7.3] [--json]
 
 Writes a data set as a MATLAB .mat file: the time vector t, one double column vector per input
 and output named by its column, and the scalar sample time ts (in s), which MATLAB's load,
 Octave and scipy.io.loadmat read, and every airmotor command reads back (--data OUT.mat).
   --mat-version V   5 (default, compressed) or 7.3 (HDF5)
   --json            print {"out", "version", "samples", "ts", "inputs", "outputs"}
-)";
+)" + dataOptionsUsage();
 }
 
 int runExportData(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {

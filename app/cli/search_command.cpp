@@ -25,7 +25,8 @@ std::string searchUsage() {
                        --model mlp|elman|arx|anfis [--linear] [--ny 1..4] [--nu 1..4]
                        [--nk 1] [--hidden 5,10,15] [--holdout 0.2] [--restarts R]
                        [--score estimation|holdout]
-                       [--u COL[,COL]] [--y COL] [--t COL] [--json] [--out BEST.json]
+                       [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
+                       [--json] [--out BEST.json]
 
 Fits every candidate structure -- each combination of --ny, --nu, --nk and (MLP, Elman)
 --hidden -- to the estimation part with train's options (each stopping early on the held-out
@@ -52,7 +53,7 @@ done; Ctrl-C stops the search after the fits running and keeps the best so far.
                 "selected" (the index of the selected candidate), "osa_mse_test",
                 "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
                 "cancelled", "out"}
-)";
+)" + dataOptionsUsage();
 }
 
 namespace {

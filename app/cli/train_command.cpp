@@ -21,7 +21,8 @@ std::string trainUsage() {
                       [--algorithm lm|gd|gda|hybrid] [--lm-strategy trainlm|trust-region]
                       [--mfs 2] [--mf gbell|gauss|trimf|trapmf]
                       [--init nguyen-widrow|initnw] [--epochs 500] [--seed K] [--restarts R]
-                      [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--json] --out MODEL.json
+                      [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
+                      [--json] --out MODEL.json
 
 Fits a NARX model y(k) = f(y(k-1..k-ny), u(k-nk..k-nk-nu+1)) to the estimation part of the data
 and writes it as JSON. The estimation part is the first --split of --data (default 0.5), or all of
@@ -68,7 +69,7 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 "holdout_mpo_mse", "selected_restart", "effective_parameters", "ridge"} (errors in
                 output units^2; effective_parameters br's gamma, ridge ANFIS's, else null; the
                 hold-out's null without one; selected_restart counts from 0: seed + it)
-)";
+)" + dataOptionsUsage();
 }
 
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {

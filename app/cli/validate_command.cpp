@@ -24,7 +24,7 @@ namespace airmotor::cli {
 std::string validateUsage() {
   return R"(usage: airmotor validate --model MODEL.json|MODEL.fis --data FILE.csv
                          [--validation FILE.csv | --split 0.5] [--lags 20] [--skip N]
-                         [--u COL[,COL]] [--y COL] [--t COL] [--ts S]
+                         [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                          [--residuals FILE.csv] [--horizons 1,5,10,mpo] [--json]
 
 Runs the model one step ahead (OSA) and in free run (MPO) over the estimation part (the first
@@ -37,17 +37,21 @@ on either side has DIVERGED: it is no prediction, and its correlation tests fail
 also reports its poles (the roots of A(q)) and whether it is stable (every |pole| < 1).
   --lags L          correlation lags (default 20)
   --skip N          leave out N samples after the model's initial conditions
-  --residuals FILE  write t,set,u,y,osa,mpo,e_osa,e_mpo
+  --residuals FILE  write t,set,u,y,osa,mpo,e_osa,e_mpo,scored,in_<input>...,out_<output>...
+                    for every sample of both parts (u the first input; scored 1 for the samples
+                    counted in n, from the model's initial conditions and --skip on)
   --horizons LIST   also k-step-ahead predictions: each y(t) predicted from the measured outputs
                     up to y(t-k), the model running on its own for k samples (1 = OSA, mpo = the
                     free run); the same report per horizon, in the JSON under each set's
                     "horizons" by name ("1", "10", "mpo")
   --json            print {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, M with
-                    "diverged" (and "verdict"); ARX adds "poles": [{"re", "im"}] and "stable"
+                    "diverged" (and "verdict"), "tests" against the first input and
+                    "tests_by_input": [{"input", "tests"}] against each; ARX adds "poles":
+                    [{"re", "im"}] and "stable"
 A model file that records where its training data lay (data.coverage) also gets, per set, the
 share of the free run's samples whose input or output lay outside it ("outside_training_share"
 in each set's "mpo"; a line in the text): there the model is extrapolating.
-)";
+)" + dataOptionsUsage();
 }
 
 namespace {

@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "cli/cli_runner.h"
 #include "common/random.h"
@@ -84,12 +86,13 @@ class TestCliValidate : public QObject {
     // The residuals file, read back independently: MSE, IAE and fit % of the test part's OSA.
     QFile f(residuals);
     QVERIFY(f.open(QIODevice::ReadOnly));
-    QCOMPARE(f.readLine().trimmed(), QByteArray("t,set,u,y,osa,mpo,e_osa,e_mpo"));
+    // The first eight columns as before issue 22, then scored and the record's channels.
+    QCOMPARE(f.readLine().trimmed(), QByteArray("t,set,u,y,osa,mpo,e_osa,e_mpo,scored,in_u,out_y"));
     std::vector<double> y, e;
     int rows = 0;
     while (!f.atEnd()) {
       const QList<QByteArray> c = f.readLine().trimmed().split(',');
-      QCOMPARE(c.size(), 8);
+      QCOMPARE(c.size(), 11);
       ++rows;
       if (c[1] != "test") continue;
       QCOMPARE(c[6].toDouble(), c[3].toDouble() - c[4].toDouble());
@@ -273,6 +276,147 @@ class TestCliValidate : public QObject {
                  .toObject()["mpo"]
                  .toObject()
                  .contains("outside_training_share"));
+  }
+
+  // Issue 22, item 5: the residuals file of a two-input ARX model whose parameters the test sets
+  // (identity normalisation), so that the one-step prediction is computed here independently:
+  // y^(k) = a1 y(k-1) + a2 y(k-2) + b11 u1(k-1) + b12 u1(k-2) + b21 u2(k-1) + b22 u2(k-2) + c.
+  // The scored rows are exactly those from maxLag (+ --skip) on, as many as the reported n; every
+  // input and the output are written; and the tests against the second input (tests_by_input)
+  // are phi_u2'e' recomputed from the file.
+  void residualsMarkScoredRowsAndEveryChannel_data() {
+    QTest::addColumn<int>("skip");
+    QTest::newRow("no skip") << 0;
+    QTest::newRow("skip 3") << 3;
+  }
+  void residualsMarkScoredRowsAndEveryChannel() {
+    QFETCH(int, skip);
+    const QString data = dir_.filePath("two_inputs.csv");
+    {
+      QFile f(data);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("t,u1,u2,y\n");
+      Random random(22);
+      double y1 = 0, y2 = 0, u1p = 0, u2p = 0;
+      for (int k = 0; k < 400; ++k) {
+        const double u1 = random.uniform(-1, 1), u2 = random.uniform(-1, 1);
+        const double y = 0.6 * y1 - 0.2 * y2 + 0.5 * std::tanh(u1p) + 0.3 * u2p * u2p +
+                         random.uniform(-0.05, 0.05);
+        f.write(QByteArray::number(0.1 * k, 'g', 17) + "," + QByteArray::number(u1, 'g', 17) + "," +
+                QByteArray::number(u2, 'g', 17) + "," + QByteArray::number(y, 'g', 17) + "\n");
+        y2 = y1;
+        y1 = y;
+        u1p = u1;
+        u2p = u2;
+      }
+    }
+    const QString model = dir_.filePath("two_inputs.json");
+    Run r = runCli({"train", "--data", data, "--u", "u1,u2", "--model", "arx", "--ny", "2", "--nu",
+                    "2", "--out", model});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const double p[] = {0.5, -0.25, 0.4, 0.1, -0.3, 0.2, 0.05};  // a1 a2 b11 b12 b21 b22 c
+    {
+      QFile f(model);
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      QJsonObject m = QJsonDocument::fromJson(f.readAll()).object();
+      f.close();
+      const QJsonObject identity{{"x_min", -1}, {"x_max", 1}, {"y_min", -1}, {"y_max", 1}};
+      m["normalisation"] = QJsonObject{{"inputs", QJsonArray{identity, identity}},
+                                       {"outputs", QJsonArray{identity}}};
+      QJsonArray parameters;
+      for (double v : p)
+        parameters.append(v);
+      QCOMPARE(m["parameters"].toArray().size(), parameters.size());
+      m["parameters"] = parameters;
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(QJsonDocument(m).toJson());
+    }
+    const QString residuals = dir_.filePath("two_inputs_residuals.csv");
+    r = runCli({"validate", "--model", model, "--data", data, "--u", "u1,u2", "--skip",
+                QString::number(skip), "--residuals", residuals, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject sets = QJsonDocument::fromJson(r.out).object()["sets"].toObject();
+
+    QFile f(residuals);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readLine().trimmed(),
+             QByteArray("t,set,u,y,osa,mpo,e_osa,e_mpo,scored,in_u1,in_u2,out_y"));
+    struct Row {
+      double t, u, y, osa, eOsa, u1, u2, yOut;
+      bool scored;
+    };
+    std::map<QString, std::vector<Row>> bySet;
+    while (!f.atEnd()) {
+      const QList<QByteArray> c = f.readLine().trimmed().split(',');
+      QCOMPARE(c.size(), 12);
+      QVERIFY(c[8] == "1" || c[8] == "0");
+      bySet[QString(c[1])].push_back({c[0].toDouble(), c[2].toDouble(), c[3].toDouble(),
+                                      c[4].toDouble(), c[6].toDouble(), c[9].toDouble(),
+                                      c[10].toDouble(), c[11].toDouble(), c[8] == "1"});
+    }
+    QCOMPARE(bySet.size(), std::size_t{2});
+    const int from = 2 + skip;  // maxLag = max(ny, nk + nu - 1) = 2
+    for (const auto& [set, rows] : bySet) {
+      QCOMPARE(rows.size(), std::size_t{200});
+      int scored = 0;
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const Row& w = rows[k];
+        QCOMPARE(w.scored, int(k) >= from);
+        scored += w.scored;
+        QCOMPARE(w.u, w.u1);  // u is the first input
+        QCOMPARE(w.y, w.yOut);
+        if (k < 2) continue;
+        const Row &p1 = rows[k - 1], &p2 = rows[k - 2];
+        const double yhat = p[0] * p1.y + p[1] * p2.y + p[2] * p1.u1 + p[3] * p2.u1 + p[4] * p1.u2 +
+                            p[5] * p2.u2 + p[6];
+        QVERIFY2(std::abs(w.osa - yhat) <= 1e-12, qPrintable(QString::number(w.osa - yhat)));
+        QVERIFY(std::abs(w.eOsa - (w.y - yhat)) <= 1e-12);
+      }
+      const QJsonObject osa = sets[set].toObject()["osa"].toObject();
+      QCOMPARE(osa["n"].toDouble(), double(scored));
+
+      // tests_by_input: u1's are "tests"; u2's ue is phi_u2'e' of the scored rows.
+      const QJsonArray byInput = osa["tests_by_input"].toArray();
+      QCOMPARE(byInput.size(), 2);
+      QCOMPARE(byInput[0].toObject()["input"].toString(), QString("u1"));
+      QCOMPARE(byInput[1].toObject()["input"].toString(), QString("u2"));
+      QCOMPARE(byInput[0].toObject()["tests"].toObject(), osa["tests"].toObject());
+      const QJsonObject ue = byInput[1].toObject()["tests"].toObject()["ue"].toObject();
+      std::vector<double> e, u;
+      for (const Row& w : rows)
+        if (w.scored) {
+          e.push_back(w.eOsa);
+          u.push_back(w.u2);
+        }
+      const auto centred = [](std::vector<double> v) {
+        double mean = 0;
+        for (double x : v)
+          mean += x / double(v.size());
+        for (double& x : v)
+          x -= mean;
+        return v;
+      };
+      e = centred(e);
+      u = centred(u);
+      double see = 0, suu = 0;
+      for (std::size_t k = 0; k < e.size(); ++k) {
+        see += e[k] * e[k];
+        suu += u[k] * u[k];
+      }
+      const QJsonArray lags = ue["lags"].toArray(), values = ue["values"].toArray();
+      QCOMPARE(lags.size(), 41);
+      for (int i = 0; i < lags.size(); ++i) {
+        const int tau = lags[i].toInt();
+        double sum = 0;
+        for (int k = 0; k < int(e.size()); ++k)
+          if (k + tau >= 0 && k + tau < int(e.size()))
+            sum += u[std::size_t(k)] * e[std::size_t(k + tau)];
+        QVERIFY2(std::abs(values[i].toDouble() - sum / std::sqrt(see * suu)) <= 1e-9,
+                 qPrintable(QString("lag %1").arg(tau)));
+      }
+      // Against u2 the values differ from those against u1: it is another test.
+      QVERIFY(byInput[1].toObject()["tests"].toObject()["ue"] != osa["tests"].toObject()["ue"]);
+    }
   }
 
   void humanReadableSummary() {

@@ -16,6 +16,7 @@ using airmotor::test::kEps;
 using airmotor::test::vec;
 
 using airmotor::Channel;
+using airmotor::holdOnGrid;
 using airmotor::interpolateOnGrid;
 using airmotor::Random;
 using airmotor::resample;
@@ -50,6 +51,9 @@ class TestResample : public QObject {
   void sineWithinInterpolationBound();
   void interpolateRejects_data();
   void interpolateRejects();
+  void holdKeepsTheLastSample();
+  void holdRejects_data();
+  void holdRejects();
 
   void resampleKeepsDescription();
   void resampleToSameSampleTime();
@@ -193,6 +197,64 @@ void TestResample::interpolateRejects() {
   QFETCH(double, ts);
   QFETCH(QString, expected);
   auto grid = interpolateOnGrid(t, Eigen::MatrixXd::Zero(rows, 2), ts);
+  QVERIFY(!grid.ok());
+  QVERIFY2(QString::fromStdString(grid.message()).contains(expected), grid.message().c_str());
+  QVERIFY(isSentence(grid.message()));
+}
+
+// Zero-order hold on a jittered clock (issue 22, item 1): at each grid time the value of the last
+// sample at or before it, in closed form for a ramp (2 + 3 t_j at that sample's time t_j) and a
+// step (1 from the first sample after the switch); linear interpolation of the same ramp is the
+// ramp itself, so the two differ exactly by 3 (t - t_j).
+void TestResample::holdKeepsTheLastSample() {
+  Random random(22);
+  Eigen::VectorXd t(300);
+  for (Eigen::Index k = 0; k < t.size(); ++k)
+    t(k) = 0.05 * static_cast<double>(k) + (k == 0 ? 0.0 : random.uniform(-0.01, 0.01));
+  const double tSwitch = 7.0;  // the step's samples: 1 from the first t >= 7 s
+  Eigen::MatrixXd values(t.size(), 2);
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    values(k, 0) = 2.0 + 3.0 * t(k);
+    values(k, 1) = t(k) >= tSwitch ? 1.0 : 0.0;
+  }
+  const double ts = 0.033;
+  auto held = holdOnGrid(t, values, ts);
+  auto linear = interpolateOnGrid(t, values, ts);
+  QVERIFY(held.ok() && linear.ok());
+  QCOMPARE(held->rows(), linear->rows());
+  QCOMPARE(held->rows(), static_cast<Eigen::Index>(std::floor((t(t.size() - 1) - t(0)) / ts)) + 1);
+  for (Eigen::Index k = 0; k < held->rows(); ++k) {
+    const double tk = t(0) + static_cast<double>(k) * ts;
+    Eigen::Index j = 0;
+    while (j + 1 < t.size() && t(j + 1) <= tk)
+      ++j;
+    QCOMPARE((*held)(k, 0), 2.0 + 3.0 * t(j));
+    QCOMPARE((*held)(k, 1), t(j) >= tSwitch ? 1.0 : 0.0);
+    QVERIFY(std::abs((*linear)(k, 0) - (*held)(k, 0) - 3.0 * (tk - t(j))) <= 1e-12);
+  }
+  // Samples on the grid come back unchanged, as with interpolation.
+  const Eigen::VectorXd grid = vec({0.0, 0.5, 1.0, 1.5});
+  Eigen::MatrixXd v(4, 1);
+  v << 3.0, -1.0, 4.0, 1.0;
+  auto same = holdOnGrid(grid, v, 0.5);
+  QVERIFY(same.ok() && *same == v);
+  auto finer = holdOnGrid(grid, v, 0.25);
+  QVERIFY(finer.ok());
+  Eigen::VectorXd expected(7);
+  expected << 3.0, 3.0, -1.0, -1.0, 4.0, 4.0, 1.0;
+  QVERIFY(*finer == Eigen::MatrixXd(expected));
+}
+
+void TestResample::holdRejects_data() {
+  interpolateRejects_data();
+}
+
+void TestResample::holdRejects() {
+  QFETCH(Eigen::VectorXd, t);
+  QFETCH(qlonglong, rows);
+  QFETCH(double, ts);
+  QFETCH(QString, expected);
+  auto grid = holdOnGrid(t, Eigen::MatrixXd::Zero(rows, 2), ts);
   QVERIFY(!grid.ok());
   QVERIFY2(QString::fromStdString(grid.message()).contains(expected), grid.message().c_str());
   QVERIFY(isSentence(grid.message()));

@@ -89,6 +89,9 @@ class TestCsv : public QObject {
   void writeReplacesAndFails();
   void guessColumns_data();
   void guessColumns();
+  void guessColumnRoles_data();
+  void guessColumnRoles();
+  void resampleHolding();
   void optionsChecked();
   void missingFile();
   void cascadedTanks();
@@ -692,6 +695,82 @@ void TestCsv::guessColumns() {
   QCOMPARE(QString::fromStdString(o.timeColumn), time);
   QCOMPARE(o.inputColumns, std::vector<std::string>{input.toStdString()});
   QCOMPARE(o.outputColumns, std::vector<std::string>{output.toStdString()});
+}
+
+// Issue 22, item 1: which guesses are sure (one candidate) and which only the first of equals,
+// with every candidate; guessColumns (the import dialog's) guesses as before in every case.
+void TestCsv::guessColumnRoles_data() {
+  QTest::addColumn<QString>("header");
+  QTest::addColumn<QString>("time");  // candidates, '|'-separated; "" none
+  QTest::addColumn<QString>("input");
+  QTest::addColumn<QString>("output");
+  const auto row = [](const char* tag, const char* header, const char* time, const char* input,
+                      const char* output) {
+    QTest::newRow(tag) << QString(header) << QString(time) << QString(input) << QString(output);
+  };
+  row("t,u,y", "y,u,t", "t", "u", "y");
+  row("cascaded tanks", "k,t_s,u_V,y_V", "t_s", "u_V", "y_V");
+  row("silverbox", "k,t_s,V1_input_V,V2_output_V", "t_s", "V1_input_V", "V2_output_V");
+  row("electric drives", "k,t_s,u11,z11_pulley_speed", "t_s", "u11", "z11_pulley_speed");
+  row("two inputs", "t,u1,u2,y", "t", "u1|u2", "y");
+  row("two outputs", "t,u,y_V,y_raw", "t", "u", "y_V|y_raw");
+  row("two times", "t_s,time_ms,u,y", "t_s|time_ms", "u", "y");
+  row("exact beats prefix", "t,t_s,u,u_V,y", "t", "u", "y");
+  row("cylinder", "time_ms,laser_V,pressure_V,force_N", "time_ms", "laser_V|pressure_V|force_N",
+      "laser_V|pressure_V|force_N");
+  row("mackey-glass", "x1,x2,x3", "", "x1|x2|x3", "x1|x2|x3");
+  row("positional pair", "k,a,b", "", "a|b", "a|b");
+  row("single column", "a", "", "a", "");
+  row("input named, output left", "u,a,b", "", "u", "a|b");
+}
+
+void TestCsv::guessColumnRoles() {
+  QFETCH(QString, header);
+  QFETCH(QString, time);
+  QFETCH(QString, input);
+  QFETCH(QString, output);
+  CsvHeader parsed;
+  parsed.columns = toStd(header.split(','));
+  const ColumnRoles roles = airmotor::guessColumnRoles(parsed);
+  const auto check = [](const ColumnGuess& g, const QString& expected, bool fromBack) {
+    const std::vector<std::string> candidates =
+        expected.isEmpty() ? std::vector<std::string>{} : toStd(expected.split('|'));
+    if (g.candidates != candidates) return false;
+    if (g.sure() != (candidates.size() == 1)) return false;
+    // The guess is the first candidate (the output's positional guess the last).
+    const std::string first = candidates.empty() ? std::string() : candidates.front();
+    const std::string last = candidates.empty() ? std::string() : candidates.back();
+    return g.column == (fromBack && g.byPosition ? last : first);
+  };
+  QVERIFY(check(roles.time, time, false));
+  QVERIFY(check(roles.input, input, false));
+  QVERIFY(check(roles.output, output, true));
+  QVERIFY(!roles.time.byPosition);
+  // guessColumns is the same guess.
+  const CsvReadOptions o = airmotor::guessColumns(parsed);
+  QCOMPARE(o.timeColumn, roles.time.column);
+  QCOMPARE(o.inputColumns.empty() ? std::string() : o.inputColumns.front(), roles.input.column);
+  QCOMPARE(o.outputColumns.empty() ? std::string() : o.outputColumns.front(), roles.output.column);
+}
+
+// Zero-order hold (--resample zoh): every grid time takes the last sample at or before it, so a
+// step stays a step; the same record linearly resampled blends across the step.
+void TestCsv::resampleHolding() {
+  const std::string text = "t,u,y\n0,0,10\n0.9,0,11\n2.1,1,12\n3,1,13\n4.2,1,14\n5,1,15\n";
+  CsvReadOptions options;
+  options.resample = Resampling::ZeroOrderHold;
+  options.ts = 1.0;
+  Result<TimeSeries> r = parseCsv(text, "irregular.csv", options);
+  QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
+  QCOMPARE(r->ts(), 1.0);
+  // Grid 0..5: the samples at or before are t = 0, 0.9, 0.9, 3, 3, 5.
+  QVERIFY(equals(r->u(), {0, 0, 0, 1, 1, 1}));
+  QVERIFY(equals(r->y(), {10, 11, 11, 13, 13, 15}));
+  options.resample = Resampling::Linear;
+  r = parseCsv(text, "irregular.csv", options);
+  QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
+  QVERIFY(std::abs(r->u()[2] - (2.0 - 0.9) / (2.1 - 0.9)) < 1e-12);  // between the samples
+  QVERIFY(std::abs(r->y()[4] - (13.0 + 1.0 / 1.2)) < 1e-12);
 }
 
 void TestCsv::optionsChecked() {
