@@ -1,6 +1,8 @@
 #include "cli/data_options.h"
 
+#include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <QString>
 #include <algorithm>
@@ -85,13 +87,21 @@ chosen on --data.
 }
 
 Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, std::string& notice,
-                                   bool& usage) {
+                                   bool& usage, const ModelDefaults& model) {
   notice.clear();
   usage = true;
   Result<CsvReadOptions> given = givenOptions(args);
   if (!given) return given.error();
   CsvReadOptions read = std::move(given).value();
-  if (args.has("u") && args.has("y") && args.has("t")) return read;
+  // The model's own columns stand in for --u and --y it was not given.
+  const bool modelInputs = model.data && !args.has("u") && !model.data->inputColumns.empty();
+  const bool modelOutputs = model.data && !args.has("y") && !model.data->outputColumns.empty();
+  if (modelInputs) read.inputColumns = model.data->inputColumns;
+  if (modelOutputs) read.outputColumns = model.data->outputColumns;
+  const bool hasU = args.has("u") || modelInputs;
+  const bool hasY = args.has("y") || modelOutputs;
+  const bool modelTs = model.data && !args.has("ts") && model.data->ts > 0.0;
+  if (hasU && hasY && args.has("t") && !modelTs) return read;
 
   const QString file = QString::fromStdString(path);
   Result<CsvHeader> header = isMatPath(file) ? readMatHeader(file) : readCsvHeader(file);
@@ -100,6 +110,16 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
     return header.error();
   }
   const std::vector<std::string>& columns = header->columns;
+  for (const auto& [taken, names, role, option] :
+       {std::tuple{modelInputs, &read.inputColumns, "an input", "--u COL[,COL...]"},
+        std::tuple{modelOutputs, &read.outputColumns, "the output", "--y COL"}}) {
+    if (!taken) continue;
+    for (const std::string& c : *names)
+      if (!contains(columns, c))
+        return Error{path + ": has no column '" + c + "', " + role + " of the data " + model.file +
+                     " was trained on (give " + option +
+                     " to take another); the header has: " + joined(columns)};
+  }
   // The roles still open are guessed among the columns no option took.
   CsvHeader rest = *header;
   rest.columns.clear();
@@ -110,7 +130,7 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
 
   bool guessed = false;
   std::vector<std::string> problems;
-  const bool neitherNamed = !args.has("u") && !args.has("y") && roles.input.byPosition &&
+  const bool neitherNamed = !hasU && !hasY && roles.input.byPosition &&
                             roles.input.candidates == roles.output.candidates &&
                             !roles.input.sure() && !contains(rest.columns, "u") &&
                             !contains(rest.columns, "y");
@@ -119,7 +139,7 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
         "no column is named as an input or an output (u..., y..., ...input..., "
         "...output...), and the input and the output could be any of " +
         joined(roles.input.candidates) + " (give --u COL[,COL...] and --y COL)");
-  if (!args.has("u") && !neitherNamed) {
+  if (!hasU && !neitherNamed) {
     if (contains(rest.columns, "u")) {
       read.inputColumns = {"u"};
     } else if (roles.input.sure()) {
@@ -129,7 +149,7 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
       problems.push_back(unsure("input", roles.input, "--u COL[,COL...]"));
     }
   }
-  if (!args.has("y") && !neitherNamed) {
+  if (!hasY && !neitherNamed) {
     if (contains(rest.columns, "y")) {
       read.outputColumns = {"y"};
     } else if (roles.output.sure()) {
@@ -155,14 +175,17 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
       message += (i ? "; " : "") + problems[i];
     return Error{message + "; the header has: " + joined(columns)};
   }
-  if (guessed) {
-    const std::string time = !read.timeColumn.empty()      ? read.timeColumn
-                             : contains(rest.columns, "t") ? std::string("t")
-                                                           : std::string();
+  const std::string time = !read.timeColumn.empty()      ? read.timeColumn
+                           : contains(rest.columns, "t") ? std::string("t")
+                                                         : std::string();
+  // The model's sample time where the file gives none (neither a time column nor '# ts=').
+  if (modelTs && time.empty() && !header->metadata.count("ts")) read.ts = model.data->ts;
+  if (guessed || modelInputs || modelOutputs) {
     notice = path + ": using " + joined(read.inputColumns) +
              (read.inputColumns.size() == 1 ? " as input, " : " as inputs, ") +
              joined(read.outputColumns) + " as output, " +
-             (time.empty() ? std::string("no time column") : time + " as time");
+             (time.empty() ? std::string("no time column") : time + " as time") +
+             (modelInputs || modelOutputs ? " (the columns of " + model.file + ")" : "");
   }
   usage = false;
   return read;
@@ -182,17 +205,20 @@ Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
   return isMatPath(file) ? readMat(file, *read) : readCsv(file, *read);
 }
 
-Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage) {
+Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage,
+                                const ModelDefaults& model) {
   usage = true;
   if (args.has("validation") && args.has("split"))
     return Error{"give --validation FILE or --split F, not both"};
-  Result<double> split = args.number("split", 0.5);
+  const double modelSplit =
+      model.data && std::isfinite(model.data->split) ? model.data->split : 0.5;
+  Result<double> split = args.number("split", modelSplit);
   if (!split || *split <= 0 || *split >= 1)
     return Error{"--split: expected a fraction between 0 and 1"};
   Result<std::string> path = args.required("data");
   if (!path) return path.error();
   std::string notice;
-  Result<CsvReadOptions> read = dataColumns(args, *path, notice, usage);
+  Result<CsvReadOptions> read = dataColumns(args, *path, notice, usage, model);
   if (!read) return read.error();
   if (!notice.empty()) notices << notice << '\n';
   const auto readFile = [&read](const std::string& name) {

@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "common/result.h"
 #include "io/csv.h"
+#include "io/model_json.h"
 #include "signal/split.h"
 #include "signal/time_series.h"
 
@@ -21,6 +22,16 @@ const std::set<std::string>& dataOptionNames();
 /// The paragraph of a command's usage text that explains those options and the guessing.
 std::string dataOptionsUsage();
 
+/// What a model file says about the data it was trained on (issue 22), as defaults of the data
+/// options of the commands that take --model: its input and output columns for --u and --y
+/// (refused, naming the file, the column and the model, when the data has no such column), its
+/// sample time for --ts when the file gives none (no time column, no '# ts=' line), and its
+/// --split for validate.
+struct ModelDefaults {
+  const ModelData* data = nullptr;
+  std::string file;  ///< the model file, named in messages
+};
+
 /// The read options for the data file `path` (CSV, or MATLAB when its name ends in .mat, the
 /// columns being variables): the column options as given; for a role they leave open, the
 /// literal default (u, y, and t for time) when the file has it, else the sure guess of
@@ -30,7 +41,7 @@ std::string dataOptionsUsage();
 /// names the file, the candidate columns of each such role and the option to give; `usage`
 /// clear (exit 1) when the header cannot be read.
 Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, std::string& notice,
-                                   bool& usage);
+                                   bool& usage, const ModelDefaults& model = {});
 
 /// Reads the file named by option `option` ("data", "validation") with dataColumns' options,
 /// writing its notice (when there is one) on `notices` before anything else. On failure `usage`
@@ -45,7 +56,8 @@ Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
 /// notice on `notices`) and --validation's is read with the same. On failure `usage` says
 /// whether an option is at fault (exit 2: both given, a bad fraction, a bad column option, a
 /// guess that is not sure) or a file (exit 1).
-Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage);
+Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage,
+                                const ModelDefaults& model = {});
 
 /// The share of --data that readDataParts() took as the estimation part (--split, default 0.5);
 /// NaN with --validation (a model file records it: ModelData::split).

@@ -75,7 +75,7 @@ int runExport(const std::vector<std::string>& arguments, std::ostream& out, std:
     if (!data) return failure(data.message());
     // A model file without a "data" block reads as all empty: then the header says so.
     const bool hasData = data->ts > 0 || !data->plant.empty() || !data->inputUnit.empty() ||
-                         !data->outputUnit.empty();
+                         !data->outputUnit.empty() || !data->inputColumns.empty();
     options.source = QFileInfo(modelFile).fileName().toStdString();
     options.data = hasData ? &data.value() : nullptr;
     const Model& m = **model;

@@ -139,8 +139,19 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   Result<std::unique_ptr<Model>> model = readModelFile(QString::fromStdString(*modelPath));
   if (!model) return failure(model.message());
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, err, usage);
+  // The model's data block: its columns, sample time and split are the data options' defaults
+  // (issue 22), and where the data differ from it the user is told.
+  Result<ModelData> data = readModelData(QString::fromStdString(*modelPath));
+  if (!data) return failure(data.message());
+  Result<DataSplit> parts = readDataParts(args, err, usage, ModelDefaults{&*data, *modelPath});
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
+  for (const auto& [set, file] :
+       {std::pair{&parts->estimation, *args.value("data")},
+        std::pair{&parts->test, args.value("validation").value_or(*args.value("data"))}}) {
+    if (set == &parts->test && !args.has("validation")) continue;  // the same record
+    for (const std::string& mismatch : dataMismatches(*data, *set, file))
+      err << "airmotor validate: warning: " << mismatch << " (" << *modelPath << ")\n";
+  }
 
   Result<ModelValidation> v = validateModel(**model, parts->estimation, parts->test, options);
   if (!v) return failure(*modelPath + " on " + *args.value("data") + ": " + v.message());
@@ -152,8 +163,6 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   }
   // Where the free run drove the model outside its training data (issue 19): input as recorded,
   // output the model's own.
-  Result<ModelData> data = readModelData(QString::fromStdString(*modelPath));
-  if (!data) return failure(data.message());
   const auto outside = [&data](const TimeSeries& set, const PredictionValidation& mpo) {
     return data->coverage.empty() || mpo.prediction.size() != set.size()
                ? std::numeric_limits<double>::quiet_NaN()

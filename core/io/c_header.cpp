@@ -533,9 +533,24 @@ std::string topComment(const Model& model, const CHeaderOptions& options, const 
   if (const ModelData* d = options.data) {
     c << " * Data the model was identified on:";
     if (d->ts > 0) c << " sample time " << shortest(d->ts) << " s;";
-    c << " input" << (s.inputs > 1 ? " 1" : "") << " unit "
-      << (d->inputUnit.empty() ? "(none given)" : commentSafe(d->inputUnit)) << "; output unit "
-      << (d->outputUnit.empty() ? "(none given)" : commentSafe(d->outputUnit));
+    const auto columns = [](const std::vector<std::string>& names,
+                            const std::vector<std::string>& units) {
+      std::string text;
+      for (std::size_t j = 0; j < names.size(); ++j)
+        text += (j ? ", " : "") + commentSafe(names[j]) + " (" +
+                (j < units.size() && !units[j].empty() ? commentSafe(units[j]) : "no unit") + ")";
+      return text;
+    };
+    if (!d->inputColumns.empty() && !d->outputColumns.empty()) {
+      // The record's columns in the order of u[] and y (issue 22).
+      c << " input" << (d->inputColumns.size() > 1 ? "s u[] = " : " u = ")
+        << columns(d->inputColumns, d->inputUnits)
+        << "; output y = " << columns(d->outputColumns, d->outputUnits);
+    } else {
+      c << " input" << (s.inputs > 1 ? " 1" : "") << " unit "
+        << (d->inputUnit.empty() ? "(none given)" : commentSafe(d->inputUnit)) << "; output unit "
+        << (d->outputUnit.empty() ? "(none given)" : commentSafe(d->outputUnit));
+    }
     if (!d->plant.empty()) c << "; plant " << commentSafe(d->plant);
     c << ".\n";
   } else {

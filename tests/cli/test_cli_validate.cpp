@@ -419,6 +419,79 @@ class TestCliValidate : public QObject {
     }
   }
 
+  // Issue 22, item 4: validate takes the columns, sample time and split the model file records,
+  // refuses data without its columns (naming the file, the column and the model), and warns
+  // where the data's sample time or columns differ.
+  void theModelsDataAreTheDefaults() {
+    const airmotor::TimeSeries record = airmotor::readCsv(data_).value();
+    const auto write = [this, &record](const QString& name, const QByteArray& head, bool withTime,
+                                       double ts) {
+      const QString path = dir_.filePath(name);
+      QFile f(path);
+      if (!f.open(QIODevice::WriteOnly)) return QString();
+      QByteArray text = head;
+      for (Eigen::Index k = 0; k < record.size(); ++k)
+        text += (withTime ? QByteArray::number(ts * double(k), 'g', 17) + "," : QByteArray()) +
+                QByteArray::number(record.u()[k], 'g', 17) + "," +
+                QByteArray::number(record.y()[k], 'g', 17) + "\n";
+      f.write(text);
+      return path;
+    };
+    const QString named = write("named.csv", "time_s,valve,speed\n", true, 0.05);
+    const QString model = dir_.filePath("named.json");
+    Run r = runCli({"train", "--data", named, "--u", "valve", "--y", "speed", "--t", "time_s",
+                    "--model", "arx", "--split", "0.6", "--out", model});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QFile modelFile(model);
+    QVERIFY(modelFile.open(QIODevice::ReadOnly));
+    const QJsonObject block =
+        QJsonDocument::fromJson(modelFile.readAll()).object()["data"].toObject();
+    QCOMPARE(block["input_columns"].toArray(), QJsonArray({"valve"}));
+    QCOMPARE(block["split"].toDouble(), 0.6);
+
+    // No column options: the model's; its split too (the estimation part is 60 % of the rows).
+    r = runCli({"validate", "--model", model, "--data", named, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("using valve as input, speed as output") &&
+                 r.err.contains("the columns of " + model.toUtf8()),
+             r.err.constData());
+    QVERIFY2(!r.err.contains("warning"), r.err.constData());
+    const int estimationRows = QJsonDocument::fromJson(r.out)
+                                   .object()["sets"]
+                                   .toObject()["estimation"]
+                                   .toObject()["osa"]
+                                   .toObject()["n"]
+                                   .toInt();
+    QCOMPARE(estimationRows, int(std::floor(0.6 * double(record.size()))) - 2);  // lags 2
+
+    // Without a time column or a '# ts=' line, the model's sample time.
+    const QString bare = write("bare.csv", "valve,speed\n", false, 0.0);
+    r = runCli({"validate", "--model", model, "--data", bare, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(!r.err.contains("warning"), r.err.constData());
+
+    // Another sample time: validated, with a warning.
+    const QString slow = write("slow.csv", "time_s,valve,speed\n", true, 0.1);
+    r = runCli({"validate", "--model", model, "--data", slow, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("warning: " + slow.toUtf8() +
+                            " is sampled every 0.1 s, the model's data every 0.05 s"),
+             r.err.constData());
+
+    // The model's input missing: refused, naming the file, the column and the model.
+    const QString renamed = write("renamed.csv", "time_s,valve_V,speed\n", true, 0.05);
+    r = runCli({"validate", "--model", model, "--data", renamed, "--json"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(renamed.toUtf8() + ": has no column 'valve', an input of the data " +
+                            model.toUtf8() + " was trained on"),
+             r.err.constData());
+    QVERIFY(r.out.isEmpty());
+    // ... unless another is given, which is then compared with the model's.
+    r = runCli({"validate", "--model", model, "--data", renamed, "--u", "valve_V", "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("input columns are valve_V, the model's valve"), r.err.constData());
+  }
+
   void humanReadableSummary() {
     Run r = runCli({"validate", "--model", model_, "--data", data_});
     QVERIFY2(r.exitCode == 0, r.err.constData());

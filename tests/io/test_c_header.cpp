@@ -4,6 +4,7 @@
 // the record and a free run from rest; each must match the workbench's Model::predictOsa,
 // Model::simulate and ModelStepper to 1e-9 relative. All headers are also compiled as C++17.
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -454,7 +455,19 @@ class TestCHeader : public QObject {
     QVERIFY(t.contains("airmotor_model_step("));
     QVERIFY(t.contains("linear ARX model"));
     QVERIFY(t.contains("sample time 0.055 s"));
-    QVERIFY(t.contains("output unit rev/min"));
+    // The record's columns in the order of u[] and y, with their units (issue 22); a model
+    // file without them still gives the units.
+    const QString unwrapped = QString(t).replace(QRegularExpression("\\n \\*\\s+"), " ");
+    QVERIFY2(unwrapped.contains(QString::fromStdString(
+                 "input u = " + info.inputColumns[0] + " (" + info.inputUnits[0] +
+                 "); output y = " + info.outputColumns[0] + " (rev/min)")),
+             qPrintable(t.left(1200)));
+    ModelData unitsOnly = info;
+    unitsOnly.inputColumns.clear();
+    unitsOnly.outputColumns.clear();
+    o.data = &unitsOnly;
+    QVERIFY(QString::fromStdString(*cHeaderText(*model, o)).contains("output unit rev/min"));
+    o.data = &info;
     QVERIFY(!t.contains("#include <stdlib.h>"));
     // Every coefficient printed with 17 digits reads back as the same double.
     const auto* arx = dynamic_cast<const ArxModel*>(model.get());
