@@ -939,7 +939,7 @@
         <translation>Die Sprungkennwerte aller Läufe in eine CSV-Datei schreiben</translation>
     </message>
     <message numerus="yes">
-        <location line="+31"/>
+        <location line="+34"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Lauf).</numerusform>
@@ -3376,12 +3376,17 @@ Als Datensätze öffnen?</translation>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source> (cancelled after epoch %1)</source>
+        <translation> (abgebrochen nach Epoche %1)</translation>
+    </message>
+    <message>
         <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+11"/>
+        <location filename="../app/docks/training_dock.cpp" line="+3"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>

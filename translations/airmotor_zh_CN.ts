@@ -937,7 +937,7 @@
         <translation>将所有运行的阶跃指标写入 CSV 文件</translation>
     </message>
     <message numerus="yes">
-        <location line="+31"/>
+        <location line="+34"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 次运行）。</numerusform>
@@ -3369,12 +3369,17 @@ Open them as data sets?</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source> (cancelled after epoch %1)</source>
+        <translation>（第 %1 轮后取消）</translation>
+    </message>
+    <message>
         <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+11"/>
+        <location filename="../app/docks/training_dock.cpp" line="+3"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>

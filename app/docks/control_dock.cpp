@@ -212,6 +212,9 @@ ControlDock::ControlDock(QWidget* parent)
   connect(limit_, &QLineEdit::textChanged, this, &ControlDock::updateLimitPreview);
   for (QDoubleSpinBox* b : {kp_, ki_, setpoint_, tt_})
     connect(b, &QDoubleSpinBox::valueChanged, this, &ControlDock::settingsEdited);
+  connect(setpoint_, &QDoubleSpinBox::valueChanged, this, [this] {
+    if (!suggesting_) setpointChosen_ = true;
+  });
   connect(antiWindup_, &QComboBox::currentIndexChanged, this, &ControlDock::settingsEdited);
   connect(start_, &QPushButton::clicked, this, &ControlDock::start);
   connect(stop_, &QPushButton::clicked, this, &ControlDock::stop);
@@ -378,11 +381,17 @@ void ControlDock::plantChanged() {
                          .arg(info));
   status_->setText(info);
   setpoint_->setSuffix(out.isEmpty() ? QString() : QLatin1Char(' ') + out);
+  // The user's setpoint stays when the new plant can reach it; a preset's suggestion otherwise.
+  const double chosen = setpoint_->value();
+  suggesting_ = true;
   if (e->output.min < e->output.max && std::isfinite(e->output.min) && std::isfinite(e->output.max))
     setpoint_->setRange(e->output.min, e->output.max);
   else
     setpoint_->setRange(-1e6, 1e6);
-  if (std::isfinite(e->suggestedSetpoint)) setpoint_->setValue(e->suggestedSetpoint);
+  const bool fits = chosen >= setpoint_->minimum() && chosen <= setpoint_->maximum();
+  if (std::isfinite(e->suggestedSetpoint) && (!setpointChosen_ || !fits))
+    setpoint_->setValue(e->suggestedSetpoint);
+  suggesting_ = false;
   paced_->setChecked(e->simulator || e->hardware);
   paced_->setEnabled(!e->hardware);  // a rig is always paced
   seed_->setEnabled(!e->hardware);

@@ -239,6 +239,10 @@ class ControlDock : public QWidget {
   ControlLoop loop_;              // the running loop
   bool running_ = false;
   bool plantPending_ = false;  // the plant changed during a run (plantChanged)
+  // The user (or setSetpoint) chose the setpoint: a change of plant keeps it (issue 23) unless
+  // it lies outside the new plant's range; until then a preset's suggestion is taken.
+  bool setpointChosen_ = false;
+  bool suggesting_ = false;  // plantChanged() is setting the suggestion
   std::optional<Comparison> comparison_;
   TrainingCoverage liveCoverage_;  // the running model plant's, when known
   double lastFit_ = std::numeric_limits<double>::quiet_NaN();

@@ -459,6 +459,9 @@ void TrainingDock::finish() {
   Result<DataSplit> parts = dataParts();
   TrainedModel entry = entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary,
                                test_, modelDataOf(parts ? parts->estimation : dataSet_), {});
+  // A cancelled training's weights are kept, marked as such in the list (issue 23).
+  if (fit->summary.reason == StopReason::Cancelled)
+    entry.name += tr(" (cancelled after epoch %1)").arg(fit->summary.epochs);
   const double testMse = entry.testMse;
   appendModel(std::move(entry));
   status_->setText(tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")

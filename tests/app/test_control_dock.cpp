@@ -527,6 +527,24 @@ class TestControlDock : public QObject {
     QVERIFY(centre->currentWidget()->isAncestorOf(dock->plot()));
   }
 
+  // Issue 23: a preset's suggested setpoint follows the plant until the user chooses one; then a
+  // change of plant keeps it (when the new plant can reach it).
+  void aChosenSetpointSurvivesAChangeOfPlant() {
+    ControlDock dock;
+    QVERIFY(dock.setPlant("sim:low"));
+    const double low = dock.setpointBox()->value();
+    QVERIFY(dock.setPlant("sim:medium"));
+    const double medium = dock.setpointBox()->value();
+    QVERIFY2(medium != low, qPrintable(QStringLiteral("%1 %2").arg(low).arg(medium)));
+    const double chosen = low + 10.0;
+    QVERIFY(chosen >= dock.setpointBox()->minimum() && chosen <= dock.setpointBox()->maximum());
+    dock.setSetpoint(chosen);
+    QVERIFY(dock.setPlant("sim:low"));
+    QCOMPARE(dock.setpointBox()->value(), chosen);
+    QVERIFY(dock.setPlant("sim:medium"));
+    QCOMPARE(dock.setpointBox()->value(), chosen);
+  }
+
   // SIMC on the simulator, off the GUI thread; Apply copies the gains. A tuning can be cancelled.
   void suggestsGainsAndAppliesThem() {
     ControlDock dock;

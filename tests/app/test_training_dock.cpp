@@ -156,6 +156,9 @@ class TestTrainingDock : public QObject {
     QCOMPARE(int(dock.models().size()), 1);
     const TrainingSummary& s = dock.models().front().summary;
     QCOMPARE(s.reason, StopReason::Cancelled);
+    // ... and says so in its name (issue 23): "narx-mlp sim.csv #1 (cancelled after epoch 7)".
+    QCOMPARE(dock.models().front().name,
+             QStringLiteral("narx-mlp sim.csv #1 (cancelled after epoch %1)").arg(s.epochs));
     QCOMPARE(dock.plot()->trainGraph()->data()->size(), int(s.history.size()));
   }
 
