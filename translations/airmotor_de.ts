@@ -2374,7 +2374,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+60"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+62"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>Sprungkennwerte aller Läufe, gemessen von y(0) bis zum endgültigen Sollwert</translation>
     </message>
@@ -2475,6 +2475,11 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Warning</source>
+        <translation>Warnung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>End</source>
         <translation>Ende</translation>
     </message>
@@ -2487,6 +2492,11 @@ Als Datensätze öffnen?</translation>
         <location line="+2"/>
         <source>Time during which the limit stage changed u</source>
         <translation>Zeit, in der die Begrenzungsstufe u verändert hat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A run that never moved, or one that did not settle but oscillates</source>
+        <translation>Ein Lauf, der sich nie bewegt hat, oder einer, der nicht einschwingt, sondern schwingt</translation>
     </message>
     <message>
         <location line="+20"/>
@@ -2510,6 +2520,16 @@ Als Datensätze öffnen?</translation>
         <location line="+2"/>
         <source>·s²</source>
         <translation>·s²</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>never reached 10 % of the step (at most %1 %)</source>
+        <translation>nie 10 % des Sprungs erreicht (höchstens %1 %)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>sustained oscillation of ±%1 %2, period %3 s</source>
+        <translation>Dauerschwingung von ±%1 %2, Periode %3 s</translation>
     </message>
 </context>
 <context>

@@ -2369,7 +2369,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+60"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+62"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>每次运行的阶跃指标，从 y(0) 到最终设定值测量</translation>
     </message>
@@ -2470,6 +2470,11 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>End</source>
         <translation>结束</translation>
     </message>
@@ -2482,6 +2487,11 @@ Open them as data sets?</source>
         <location line="+2"/>
         <source>Time during which the limit stage changed u</source>
         <translation>限幅环节改变 u 的时间</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A run that never moved, or one that did not settle but oscillates</source>
+        <translation>从未动作的运行，或未稳定而持续振荡的运行</translation>
     </message>
     <message>
         <location line="+20"/>
@@ -2505,6 +2515,16 @@ Open them as data sets?</source>
         <location line="+2"/>
         <source>·s²</source>
         <translation>·s²</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>never reached 10 % of the step (at most %1 %)</source>
+        <translation>从未达到阶跃的 10 %（最多 %1 %）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>sustained oscillation of ±%1 %2, period %3 s</source>
+        <translation>持续振荡 ±%1 %2，周期 %3 s</translation>
     </message>
 </context>
 <context>

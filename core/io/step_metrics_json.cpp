@@ -20,6 +20,9 @@ constexpr std::pair<const char*, double StepMetrics::*> kMetrics[] = {
     {"max_abs_u", &StepMetrics::maxAbsU},
     {"time_saturated", &StepMetrics::timeSaturated},
     {"total_variation", &StepMetrics::totalVariation},
+    {"peak_response_percent", &StepMetrics::peakResponsePercent},
+    {"oscillation_amplitude", &StepMetrics::oscillationAmplitude},
+    {"oscillation_period", &StepMetrics::oscillationPeriod},
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "common/random.h"
 #include "control/closed_loop.h"
 #include "control/pi_controller.h"
 #include "control/step_metrics.h"
@@ -357,6 +358,52 @@ class TestPiController : public QObject {
     QVERIFY(std::isnan(n.settlingTime));
     QVERIFY(std::isnan(n.riseTime));
     QCOMPARE(n.overshootPercent, 0.0);
+  }
+
+  // Issue 23: a limit cycle is found and measured; a damped ringing, noise inside the settling
+  // band and a settled response are not oscillations; a response that never moves says so.
+  void sustainedOscillationIsNamed() {
+    const double ts = 0.01, amplitude = 15.0, period = 1.3;  // 200 rev/min step, +-15, 1.3 s
+    const Eigen::Index n = 3000;                             // 30 s
+    Eigen::VectorXd r = Eigen::VectorXd::Constant(n, 200.0), y(n), u = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * ts;
+      y(k) = 200.0 * (1.0 - std::exp(-t / 0.5)) + amplitude * std::sin(2.0 * M_PI * t / period);
+    }
+    StepMetrics m = stepMetrics(r, y, u, u, ts);
+    QVERIFY2(std::abs(m.oscillationAmplitude - amplitude) < 0.05,
+             qPrintable(QString::number(m.oscillationAmplitude)));
+    QVERIFY2(std::abs(m.oscillationPeriod - period) < 2 * ts,
+             qPrintable(QString::number(m.oscillationPeriod)));
+    QVERIFY(std::isnan(m.settlingTime));
+    std::vector<std::string> verdicts = stepVerdicts(m);
+    QCOMPARE(int(verdicts.size()), 1);
+    QCOMPARE(verdicts[0], std::string("sustained oscillation of +-15 with a period of 1.3 s"));
+
+    // Ringing that dies out (time constant 2 s): its last 40 % swings far less than the first.
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * ts;
+      y(k) = 200.0 - 100.0 * std::exp(-t / 2.0) * std::cos(2.0 * M_PI * t / period);
+    }
+    m = stepMetrics(r, y, u, u, ts);
+    QCOMPARE(m.oscillationAmplitude, 0.0);
+    QVERIFY(std::isnan(m.oscillationPeriod));
+    // Noise of +-1 rev/min (inside the 2 % band of 4 rev/min) about the setpoint.
+    Random random(3);
+    for (Eigen::Index k = 0; k < n; ++k)
+      y(k) = k < 100 ? 2.0 * double(k) : 200.0 + random.uniform(-1.0, 1.0);
+    m = stepMetrics(r, y, u, u, ts);
+    QCOMPARE(m.oscillationAmplitude, 0.0);
+    QVERIFY(stepVerdicts(m).empty());
+    // A motor that never moves: 0.5 % of the step at most.
+    for (Eigen::Index k = 0; k < n; ++k)
+      y(k) = 1.0 - std::exp(-static_cast<double>(k) * ts);
+    m = stepMetrics(r, y, u, u, ts);
+    QVERIFY(std::abs(m.peakResponsePercent - 100.0 * y(n - 1) / 200.0) < 1e-12);
+    QCOMPARE(m.overshootPercent, 0.0);
+    verdicts = stepVerdicts(m);
+    QCOMPARE(int(verdicts.size()), 1);
+    QCOMPARE(verdicts[0], std::string("never reached 10 % of the step (at most 0.5 %)"));
   }
 
   void realtimeRunReportsJitter() {

@@ -54,6 +54,21 @@ class TestStepMetricsTable : public QObject {
     QCOMPARE(table.item(1, column("Kp"))->text(), QString("-0.5"));
     QCOMPARE(table.item(0, column("Limits"))->text(), QString("-716 .. -650"));
 
+    // The Warning column (issue 23): empty for these rows; a run that never moved and one that
+    // oscillates say so.
+    const int warning = column("Warning");
+    QVERIFY(warning >= 0);
+    QCOMPARE(table.item(0, warning)->text(), QString());
+    row.name = "Run 3";
+    row.metrics.peakResponsePercent = 0.4;
+    row.metrics.oscillationAmplitude = 48.5;
+    row.metrics.oscillationPeriod = 1.25;
+    table.addRun(row);
+    QCOMPARE(table.item(2, warning)->text(),
+             QString("never reached 10 % of the step (at most 0.4 %); sustained oscillation of "
+                     "±48.5 rev/min, period 1.25 s"));
+    table.removeRow(2);
+
     const QStringList lines = table.text().split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 3);
     QCOMPARE(lines[0].split('\t').size(), table.columnCount());

@@ -1,5 +1,6 @@
 #include "plot/step_metrics_table.h"
 
+#include <QColor>
 #include <QHeaderView>
 #include <QStringList>
 #include <cmath>
@@ -27,6 +28,7 @@ enum Column {
   kItaeColumn,
   kMaxUColumn,
   kSaturatedColumn,
+  kWarningColumn,
   kEndColumn,
   kColumnCount
 };
@@ -84,12 +86,15 @@ void StepMetricsTable::setUnits(const SignalInfo& input, const SignalInfo& outpu
   h[kItaeColumn] = tr("ITAE (%1·s²)").arg(y);
   h[kMaxUColumn] = tr("max |u| (%1)").arg(u);
   h[kSaturatedColumn] = tr("Saturated (s)");
+  h[kWarningColumn] = tr("Warning");
   h[kEndColumn] = tr("End");
   setHorizontalHeaderLabels(h);
   horizontalHeaderItem(kSettlingColumn)
       ->setToolTip(tr("Within 2 % of the step for good; — when it never settled"));
   horizontalHeaderItem(kSaturatedColumn)
       ->setToolTip(tr("Time during which the limit stage changed u"));
+  horizontalHeaderItem(kWarningColumn)
+      ->setToolTip(tr("A run that never moved, or one that did not settle but oscillates"));
 }
 
 void StepMetricsTable::addRun(const StepMetricsRow& run) {
@@ -119,10 +124,24 @@ void StepMetricsTable::addRun(const StepMetricsRow& run) {
   setItem(row, kItaeColumn, numberItem(m.itae, y + tr("·s²")));
   setItem(row, kMaxUColumn, numberItem(m.maxAbsU, u));
   setItem(row, kSaturatedColumn, numberItem(m.timeSaturated, tr("s")));
+  auto* warning = new QTableWidgetItem(warningText(m, y));
+  if (!warning->text().isEmpty()) warning->setForeground(QColor(0xb0, 0x00, 0x20));
+  setItem(row, kWarningColumn, warning);
   auto* end = new QTableWidgetItem(run.end);
   end->setToolTip(run.endToolTip);
   setItem(row, kEndColumn, end);
   scrollToBottom();
+}
+
+QString StepMetricsTable::warningText(const StepMetrics& m, const QString& unit) {
+  QStringList parts;
+  if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0)
+    parts << tr("never reached 10 % of the step (at most %1 %)")
+                 .arg(shortNumber(m.peakResponsePercent));
+  if (m.oscillationAmplitude > 0.0)
+    parts << tr("sustained oscillation of ±%1 %2, period %3 s")
+                 .arg(shortNumber(m.oscillationAmplitude), unit, shortNumber(m.oscillationPeriod));
+  return parts.join(QStringLiteral("; "));
 }
 
 void StepMetricsTable::clearRuns() {

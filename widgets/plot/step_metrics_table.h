@@ -50,6 +50,9 @@ class StepMetricsTable : public QTableWidget {
   void clearRuns();
   /// The table as lines of tab-separated cells, header first, each line ended by '\n'.
   QString text() const;
+  /// The Warning cell of a run, translated: it never reached 10 % of the step, or it oscillates
+  /// (StepMetrics::oscillationAmplitude, in `unit`); empty when there is nothing to warn of.
+  static QString warningText(const StepMetrics& metrics, const QString& unit);
 
  private:
   SignalInfo input_;
