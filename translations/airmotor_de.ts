@@ -478,12 +478,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+385"/>
+        <location line="+389"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-384"/>
+        <location line="-388"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -499,12 +499,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+301"/>
+        <location line="+305"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-297"/>
+        <location line="-301"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -592,7 +592,7 @@
         <translation>Eingang %1</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+30"/>
         <source>%1 rules. Open or record a data set to see the fit.</source>
         <translation>%1 Regeln. Einen Datensatz öffnen oder aufzeichnen, um die Anpassung zu sehen.</translation>
     </message>
@@ -660,7 +660,59 @@
 <context>
     <name>airmotor::AnfisTables</name>
     <message>
-        <location filename="../widgets/anfis/anfis_tables.cpp" line="+17"/>
+        <location filename="../widgets/anfis/anfis_tables.cpp" line="+20"/>
+        <source>a (half width)</source>
+        <translation>a (halbe Breite)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>b (slope)</source>
+        <translation>b (Steigung)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source>c (centre)</source>
+        <translation>c (Mitte)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>sigma (width)</source>
+        <translation>sigma (Breite)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <source>a (left foot)</source>
+        <translation>a (linker Fuß)</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>b (peak)</source>
+        <translation>b (Spitze)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>c (right foot)</source>
+        <translation>c (rechter Fuß)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>b (left shoulder)</source>
+        <translation>b (linke Schulter)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>c (right shoulder)</source>
+        <translation>c (rechte Schulter)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>d (right foot)</source>
+        <translation>d (rechter Fuß)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Input</source>
         <translation>Eingang</translation>
     </message>
@@ -705,7 +757,12 @@
         <translation>Tabelle als CSV speichern...</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
+        <source>The rules as sentences: each rule&apos;s premise and its linear consequent</source>
+        <translation>Die Regeln als Sätze: Prämisse und lineare Konklusion jeder Regel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Membership functions</source>
         <translation>Zugehörigkeitsfunktionen</translation>
     </message>
@@ -715,19 +772,29 @@
         <translation>Regeln</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <source>in%1 MF</source>
-        <translation>Eing%1 ZF</translation>
+        <location line="+1"/>
+        <source>Rules as text</source>
+        <translation>Regeln als Text</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 MF</source>
+        <translation>%1 ZF</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>p%1</source>
-        <translation>p%1</translation>
+        <source>× %1</source>
+        <translation>× %1</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>r</source>
-        <translation>r</translation>
+        <source>r (constant)</source>
+        <translation>r (Konstante)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Rule %1: %2</source>
+        <translation>Regel %1: %2</translation>
     </message>
 </context>
 <context>

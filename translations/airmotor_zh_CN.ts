@@ -477,12 +477,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+385"/>
+        <location line="+389"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-384"/>
+        <location line="-388"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -498,12 +498,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+301"/>
+        <location line="+305"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-297"/>
+        <location line="-301"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -590,7 +590,7 @@
         <translation>输入 %1</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+30"/>
         <source>%1 rules. Open or record a data set to see the fit.</source>
         <translation>%1 条规则。打开或记录一个数据集以查看拟合效果。</translation>
     </message>
@@ -658,7 +658,59 @@
 <context>
     <name>airmotor::AnfisTables</name>
     <message>
-        <location filename="../widgets/anfis/anfis_tables.cpp" line="+17"/>
+        <location filename="../widgets/anfis/anfis_tables.cpp" line="+20"/>
+        <source>a (half width)</source>
+        <translation>a（半宽）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>b (slope)</source>
+        <translation>b（斜率）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+3"/>
+        <source>c (centre)</source>
+        <translation>c（中心）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>sigma (width)</source>
+        <translation>sigma（宽度）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <source>a (left foot)</source>
+        <translation>a（左脚）</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>b (peak)</source>
+        <translation>b（峰值）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>c (right foot)</source>
+        <translation>c（右脚）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>b (left shoulder)</source>
+        <translation>b（左肩）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>c (right shoulder)</source>
+        <translation>c（右肩）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>d (right foot)</source>
+        <translation>d（右脚）</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Input</source>
         <translation>输入</translation>
     </message>
@@ -703,7 +755,12 @@
         <translation>将表格保存为 CSV...</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
+        <source>The rules as sentences: each rule&apos;s premise and its linear consequent</source>
+        <translation>以句子表示的规则：每条规则的前件及其线性后件</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Membership functions</source>
         <translation>隶属函数</translation>
     </message>
@@ -713,19 +770,29 @@
         <translation>规则</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <source>in%1 MF</source>
-        <translation>输入%1 隶属函数</translation>
+        <location line="+1"/>
+        <source>Rules as text</source>
+        <translation>规则文本</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 MF</source>
+        <translation>%1 隶属函数</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>p%1</source>
-        <translation>p%1</translation>
+        <source>× %1</source>
+        <translation>× %1</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>r</source>
-        <translation>r</translation>
+        <source>r (constant)</source>
+        <translation>r（常数）</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Rule %1: %2</source>
+        <translation>规则 %1：%2</translation>
     </message>
 </context>
 <context>

@@ -342,7 +342,11 @@ QPointF AnfisDock::handlePosition(int input, int mf, int handle) const {
 }
 
 void AnfisDock::fillTables() {
-  tables_->setAnfis(edited_ ? &edited_->anfis() : nullptr);
+  if (!edited_) {
+    tables_->setAnfis(nullptr);
+    return;
+  }
+  tables_->setAnfis(&edited_->anfis(), narxRegressorNames(edited_->structure()), "y(k)");
 }
 
 QTableWidget* AnfisDock::parameterTable() const {

@@ -8,6 +8,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "anfis/anfis_tables.h"
 #include "docks/anfis_dock.h"
 #include "simulator_record.h"
 #include "train/fit.h"
@@ -46,6 +47,17 @@ class TestAnfisDock : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
     QCOMPARE(dock.plotCount(), 4);
     QCOMPARE(dock.parameterTable()->rowCount(), 8);  // 2 MFs on each of 4 regressors
+    // Issue 23: the regressors by name, each parameter named, the rules as sentences.
+    QCOMPARE(dock.parameterTable()->item(0, 0)->text(), QStringLiteral("y(k-1)"));
+    QCOMPARE(dock.parameterTable()->item(0, 2)->toolTip(), QStringLiteral("a (half width)"));
+    auto* tables = dock.findChild<AnfisTables*>();
+    QVERIFY(tables);
+    const QStringList rules = tables->rulesText().split('\n');
+    QCOMPARE(rules.size(), 16);
+    QVERIFY2(rules[0].startsWith("Rule 1: If y(k-1) is MF1 and y(k-2) is MF1 and u(k-1) is MF1 "
+                                 "and u(k-2) is MF1 then y(k) = "),
+             qPrintable(rules[0]));
+    QCOMPARE(tables->ruleTable()->horizontalHeaderItem(4)->text(), QStringLiteral("× y(k-1)"));
     QVERIFY(dock.plot(0)->graphCount() == 2 && !dock.plot(0)->xAxis->label().isEmpty());
     QVERIFY(dock.fitText().contains("one step ahead"));
     const QString fitBefore = dock.fitText();

@@ -62,6 +62,34 @@ class TestAnfis : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23: the rules as sentences, with the regressors' names, signs and zero terms left out.
+  void rulesAsText() {
+    Anfis a =
+        Anfis::grid({2, 2}, MembershipKind::GBell, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1))
+            .value();
+    a.setConsequent(0, Eigen::Vector3d(0.92, -0.0031, 1.2));
+    a.setConsequent(1, Eigen::Vector3d(0.0, 2.0, -3.5));
+    a.setConsequent(2, Eigen::Vector3d(-1.0, 0.0, 0.0));
+    // Rule 3 keeps its zero consequent: y = 0.
+    const std::vector<std::string> t = a.ruleTexts({"y(k-1)", "u(k-1)"}, "y(k)");
+    QCOMPARE(int(t.size()), 4);
+    QCOMPARE(a.rules()[0].mf, (std::vector<int>{0, 0}));
+    QCOMPARE(t[0], std::string("If y(k-1) is MF1 and u(k-1) is MF1 then y(k) = 0.92 y(k-1) - "
+                               "0.0031 u(k-1) + 1.2"));
+    const std::string second = "If y(k-1) is MF" + std::to_string(a.rules()[1].mf[0] + 1) +
+                               " and u(k-1) is MF" + std::to_string(a.rules()[1].mf[1] + 1) +
+                               " then y(k) = 2 u(k-1) - 3.5";
+    QCOMPARE(t[1], second);
+    const auto endsWith = [](const std::string& text, const std::string& end) {
+      return text.size() >= end.size() &&
+             text.compare(text.size() - end.size(), end.size(), end) == 0;
+    };
+    QVERIFY2(endsWith(t[2], " then y(k) = -1 y(k-1)"), t[2].c_str());
+    QVERIFY2(endsWith(t[3], " then y(k) = 0"), t[3].c_str());
+    // Too few names: x1, x2.
+    QVERIFY(a.ruleTexts({}).front().rfind("If x1 is MF1 and x2 is MF1 then y = ", 0) == 0);
+  }
+
   void membershipValuesByHand() {
     // gbell a = 2, b = 3, c = 1 at x = 3: 1 / (1 + 1^6) = 0.5; at x = 5: 1 / (1 + 2^6).
     const Membership bell = mf(MembershipKind::GBell, {2, 3, 1, 0});

@@ -4,14 +4,43 @@
 
 #include <QHeaderView>
 #include <QMenu>
+#include <QPlainTextEdit>
 #include <QTableWidget>
 
 #include "plot/table_export.h"
 
 namespace airmotor {
 
+namespace {
+
+// The name of parameter i (0 = p1) of an MF of `kind`, as MATLAB's documentation names it.
+QString parameterName(MembershipKind kind, int i) {
+  switch (kind) {
+    case MembershipKind::GBell:
+      return QStringList{AnfisTables::tr("a (half width)"), AnfisTables::tr("b (slope)"),
+                         AnfisTables::tr("c (centre)")}
+          .value(i);
+    case MembershipKind::Gauss:
+      return QStringList{AnfisTables::tr("sigma (width)"), AnfisTables::tr("c (centre)")}.value(i);
+    case MembershipKind::Triangle:
+      return QStringList{AnfisTables::tr("a (left foot)"), AnfisTables::tr("b (peak)"),
+                         AnfisTables::tr("c (right foot)")}
+          .value(i);
+    case MembershipKind::Trapezoid:
+      return QStringList{AnfisTables::tr("a (left foot)"), AnfisTables::tr("b (left shoulder)"),
+                         AnfisTables::tr("c (right shoulder)"), AnfisTables::tr("d (right foot)")}
+          .value(i);
+  }
+  return {};
+}
+
+}  // namespace
+
 AnfisTables::AnfisTables(QWidget* parent)
-    : QTabWidget(parent), memberships_(new QTableWidget), rules_(new QTableWidget) {
+    : QTabWidget(parent),
+      memberships_(new QTableWidget),
+      rules_(new QTableWidget),
+      text_(new QPlainTextEdit) {
   memberships_->setColumnCount(6);
   memberships_->setHorizontalHeaderLabels(
       {tr("Input"), tr("MF"), tr("p1"), tr("p2"), tr("p3"), tr("p4")});
@@ -36,28 +65,38 @@ AnfisTables::AnfisTables(QWidget* parent)
       menu.exec(table->viewport()->mapToGlobal(pos));
     });
   }
+  text_->setReadOnly(true);
+  text_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  text_->setToolTip(tr("The rules as sentences: each rule's premise and its linear consequent"));
   addTab(memberships_, tr("Membership functions"));
   addTab(rules_, tr("Rules"));
+  addTab(text_, tr("Rules as text"));
   connect(memberships_, &QTableWidget::cellChanged, this, &AnfisTables::cellEdited);
 }
 
-void AnfisTables::setAnfis(const Anfis* anfis) {
+void AnfisTables::setAnfis(const Anfis* anfis, const std::vector<std::string>& inputNames,
+                           const std::string& output) {
   filling_ = true;
   memberships_->setRowCount(0);
   rules_->setRowCount(0);
+  text_->clear();
   mfCounts_.clear();
   if (!anfis) {
     filling_ = false;
     return;
   }
   const Anfis& a = *anfis;
+  const auto inputName = [&inputNames](int j) {
+    return j < int(inputNames.size()) ? QString::fromStdString(inputNames[std::size_t(j)])
+                                      : QString::number(j + 1);
+  };
   for (int j = 0; j < a.inputCount(); ++j) {
     mfCounts_.push_back(int(a.memberships()[std::size_t(j)].size()));
     for (std::size_t k = 0; k < a.memberships()[std::size_t(j)].size(); ++k) {
       const Membership& m = a.memberships()[std::size_t(j)][k];
       const int row = memberships_->rowCount();
       memberships_->insertRow(row);
-      auto* in = new QTableWidgetItem(QString::number(j + 1));
+      auto* in = new QTableWidgetItem(inputName(j));
       auto* kind =
           new QTableWidgetItem(QStringLiteral("%1 %2").arg(k + 1).arg(membershipKindName(m.kind)));
       for (QTableWidgetItem* it : {in, kind})
@@ -68,6 +107,7 @@ void AnfisTables::setAnfis(const Anfis* anfis) {
         auto* v = new QTableWidgetItem(
             i < m.parameterCount() ? QString::number(m.p[std::size_t(i)], 'g', 6) : QString());
         if (i >= m.parameterCount()) v->setFlags(v->flags() & ~Qt::ItemIsEditable);
+        v->setToolTip(parameterName(m.kind, i));
         memberships_->setItem(row, 2 + i, v);
       }
     }
@@ -76,10 +116,10 @@ void AnfisTables::setAnfis(const Anfis* anfis) {
   rules_->setColumnCount(2 * n + 1);
   QStringList headers;
   for (int j = 0; j < n; ++j)
-    headers << tr("in%1 MF").arg(j + 1);
+    headers << tr("%1 MF").arg(inputName(j));
   for (int j = 0; j < n; ++j)
-    headers << tr("p%1").arg(j + 1);
-  headers << tr("r");
+    headers << tr("× %1").arg(inputName(j));
+  headers << tr("r (constant)");
   rules_->setHorizontalHeaderLabels(headers);
   for (int r = 0; r < a.ruleCount(); ++r) {
     rules_->insertRow(r);
@@ -89,7 +129,19 @@ void AnfisTables::setAnfis(const Anfis* anfis) {
     for (int i = 0; i <= n; ++i)
       rules_->setItem(r, n + i, new QTableWidgetItem(QString::number(rule.consequent(i), 'g', 5)));
   }
+  std::vector<std::string> names;
+  for (int j = 0; j < n; ++j)
+    names.push_back(inputName(j).toStdString());
+  QStringList lines;
+  const std::vector<std::string> texts = a.ruleTexts(names, output);
+  for (std::size_t r = 0; r < texts.size(); ++r)
+    lines << tr("Rule %1: %2").arg(r + 1).arg(QString::fromStdString(texts[r]));
+  text_->setPlainText(lines.join(QLatin1Char('\n')));
   filling_ = false;
+}
+
+QString AnfisTables::rulesText() const {
+  return text_->toPlainText();
 }
 
 void AnfisTables::cellEdited(int row, int column) {

@@ -4,17 +4,21 @@
 
 #include <QString>
 #include <QTabWidget>
+#include <string>
 #include <vector>
 
 #include "model/anfis.h"
 
+class QPlainTextEdit;
 class QTableWidget;
 
 namespace airmotor {
 
-/// Two tabs: "Membership functions", one row per MF (input, number and kind, then its parameters
-/// p1..p4 in MATLAB's order, which the user may type into), and "Rules", one row per rule (each
-/// input's MF, then the consequent's coefficients p1..pn and r). Both tables save as CSV from
+/// Three tabs: "Membership functions", one row per MF (input, number and kind, then its
+/// parameters p1..p4 in MATLAB's order, each cell's tooltip naming it, which the user may type
+/// into), "Rules", one row per rule (each input's MF, then the consequent's coefficient of each
+/// input and the constant r), and "Rules as text" ("If y(k-1) is MF1 and ... then y(k) = ...",
+/// as MATLAB's showrule). Both tables save as CSV from
 /// their context menu. A typed parameter is only reported (parameterTyped()); the owner decides
 /// whether it is valid and shows the model again with setAnfis().
 class AnfisTables : public QTabWidget {
@@ -24,8 +28,12 @@ class AnfisTables : public QTabWidget {
   explicit AnfisTables(QWidget* parent = nullptr);
 
   /// Shows `anfis`'s MFs and rules, or empty tables for null (not kept: a copy of what is
-  /// shown). Emits no parameterTyped().
-  void setAnfis(const Anfis* anfis);
+  /// shown), its inputs named `inputNames` ("y(k-1)", ...; "1", "2", ... when there are too
+  /// few) and its output `output`. Emits no parameterTyped().
+  void setAnfis(const Anfis* anfis, const std::vector<std::string>& inputNames = {},
+                const std::string& output = "y");
+  /// The rules as sentences (Anfis::ruleTexts), one per line: the third tab.
+  QString rulesText() const;
   /// The table of the membership functions (owned by this widget).
   QTableWidget* membershipTable() const { return memberships_; }
   /// The table of the rules (owned by this widget; read only).
@@ -40,6 +48,7 @@ class AnfisTables : public QTabWidget {
 
   QTableWidget* memberships_;
   QTableWidget* rules_;
+  QPlainTextEdit* text_;
   std::vector<int> mfCounts_;  ///< MFs per input, as shown
   bool filling_ = false;
 };

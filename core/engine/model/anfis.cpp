@@ -312,4 +312,42 @@ double Anfis::premiseGradient(const Eigen::MatrixXd& input, const Eigen::VectorX
   return sse;
 }
 
+std::vector<std::string> Anfis::ruleTexts(const std::vector<std::string>& inputNames,
+                                          const std::string& output, int digits) const {
+  const int n = inputCount();
+  const auto name = [&](int j) {
+    if (j < int(inputNames.size())) return inputNames[std::size_t(j)];
+    std::ostringstream s;
+    s << 'x' << j + 1;
+    return s.str();
+  };
+  const auto number = [digits](double v) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    return s.str();
+  };
+  std::vector<std::string> texts;
+  for (const Rule& rule : rules_) {
+    std::ostringstream text;
+    text << "If ";
+    for (int j = 0; j < n; ++j)
+      text << (j ? " and " : "") << name(j) << " is MF" << rule.mf[std::size_t(j)] + 1;
+    text << " then " << output << " =";
+    bool first = true;
+    for (int i = 0; i <= n; ++i) {
+      const double c = rule.consequent(i);
+      if (c == 0.0 && !(i == n && first)) continue;  // a zero term says nothing (but y = 0 does)
+      if (first)
+        text << ' ' << number(c);
+      else
+        text << (c < 0 ? " - " : " + ") << number(std::abs(c));
+      if (i < n) text << ' ' << name(i);
+      first = false;
+    }
+    texts.push_back(text.str());
+  }
+  return texts;
+}
+
 }  // namespace airmotor

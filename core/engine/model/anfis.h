@@ -75,6 +75,13 @@ class Anfis {
   void setConsequentParameters(const Eigen::VectorXd& c);
   Eigen::Index consequentCount() const { return Eigen::Index(rules_.size()) * (inputCount() + 1); }
 
+  /// The rules as sentences, one per rule (issue 23, as MATLAB's showrule in its verbose form):
+  /// "If y(k-1) is MF1 and u(k-1) is MF2 then y(k) = 0.92 y(k-1) - 0.0031 u(k-1) + 1.2", the
+  /// inputs named by `inputNames` (input j+1 is "x<j+1>" when there are too few), the output by
+  /// `output`, the coefficients with `digits` significant digits; a zero coefficient is left out.
+  std::vector<std::string> ruleTexts(const std::vector<std::string>& inputNames,
+                                     const std::string& output = "y", int digits = 4) const;
+
   double evaluate(const double* x) const;
   /// Outputs for every row of X (rows x inputCount()).
   Eigen::VectorXd evaluate(const Eigen::MatrixXd& X) const;
