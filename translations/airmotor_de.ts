@@ -472,18 +472,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+48"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+50"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+389"/>
+        <location line="+406"/>
         <source>Refit consequents</source>
         <translation>Neu anpassen</translation>
     </message>
     <message>
-        <location line="-388"/>
+        <location line="-405"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -499,12 +499,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+305"/>
+        <location line="+322"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>Ein ANFIS-Modell trainieren (Training-Dock) oder eines laden.</translation>
     </message>
     <message>
-        <location line="-301"/>
+        <location line="-316"/>
         <source>Continue hybrid training</source>
         <translation>Weitertrainieren</translation>
     </message>
@@ -564,7 +564,17 @@
         <translation>Zu laufende Epochen des hybriden Trainings (kleinste Quadrate und Gradient)</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+16"/>
+        <source>Membership functions</source>
+        <translation>Zugehörigkeitsfunktionen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Surface</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <location line="+63"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
@@ -587,7 +597,7 @@
         <translation>Training: %1 (beste Prüfepoche %2).</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+139"/>
         <source>input %1</source>
         <translation>Eingang %1</translation>
     </message>
@@ -655,6 +665,54 @@
         <location line="+8"/>
         <source>%1 is not an ANFIS model.</source>
         <translation>%1 ist kein ANFIS-Modell.</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::AnfisSurface</name>
+    <message>
+        <location filename="../widgets/anfis/anfis_surface.cpp" line="+23"/>
+        <source>The input along the horizontal axis</source>
+        <translation>Der Eingang entlang der waagerechten Achse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The input along the vertical axis</source>
+        <translation>Der Eingang entlang der senkrechten Achse</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Across</source>
+        <translation>Waagerecht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Up</source>
+        <translation>Senkrecht</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The model&apos;s output over two inputs, the others at the middle of their ranges</source>
+        <translation>Die Ausgabe des Modells über zwei Eingängen, die übrigen in der Mitte ihrer Bereiche</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>input %1</source>
+        <translation>Eingang %1</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>one input: its membership functions tell it all</source>
+        <translation>ein Eingang: seine Zugehörigkeitsfunktionen sagen alles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>choose two different inputs</source>
+        <translation>zwei verschiedene Eingänge wählen</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Other inputs held at the middle of their ranges: %1</source>
+        <translation>Übrige Eingänge in der Mitte ihrer Bereiche gehalten: %1</translation>
     </message>
 </context>
 <context>

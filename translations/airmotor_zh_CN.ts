@@ -471,18 +471,18 @@
 <context>
     <name>airmotor::AnfisDock</name>
     <message>
-        <location filename="../app/docks/anfis_dock.cpp" line="+48"/>
+        <location filename="../app/docks/anfis_dock.cpp" line="+50"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+389"/>
+        <location line="+406"/>
         <source>Refit consequents</source>
         <translation>重新拟合结论参数</translation>
     </message>
     <message>
-        <location line="-388"/>
+        <location line="-405"/>
         <source>Undo</source>
         <translation>撤销</translation>
     </message>
@@ -498,12 +498,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+305"/>
+        <location line="+322"/>
         <source>Train an ANFIS model (Training dock) or load one.</source>
         <translation>训练一个 ANFIS 模型（训练面板）或加载一个。</translation>
     </message>
     <message>
-        <location line="-301"/>
+        <location line="-316"/>
         <source>Continue hybrid training</source>
         <translation>继续混合训练</translation>
     </message>
@@ -563,7 +563,17 @@
         <translation>要运行的混合训练轮数（最小二乘与梯度）</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+16"/>
+        <source>Membership functions</source>
+        <translation>隶属函数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Surface</source>
+        <translation>曲面</translation>
+    </message>
+    <message>
+        <location line="+63"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
@@ -585,7 +595,7 @@
         <translation>训练：%1（最佳检验轮次 %2）。</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+139"/>
         <source>input %1</source>
         <translation>输入 %1</translation>
     </message>
@@ -653,6 +663,54 @@
         <location line="+8"/>
         <source>%1 is not an ANFIS model.</source>
         <translation>%1 不是 ANFIS 模型。</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::AnfisSurface</name>
+    <message>
+        <location filename="../widgets/anfis/anfis_surface.cpp" line="+23"/>
+        <source>The input along the horizontal axis</source>
+        <translation>沿横轴的输入</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The input along the vertical axis</source>
+        <translation>沿纵轴的输入</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Across</source>
+        <translation>横轴</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Up</source>
+        <translation>纵轴</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The model&apos;s output over two inputs, the others at the middle of their ranges</source>
+        <translation>模型输出随两个输入的变化，其余输入取其范围中点</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>input %1</source>
+        <translation>输入 %1</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>one input: its membership functions tell it all</source>
+        <translation>只有一个输入：其隶属函数已说明一切</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>choose two different inputs</source>
+        <translation>请选择两个不同的输入</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Other inputs held at the middle of their ranges: %1</source>
+        <translation>其余输入保持在其范围中点：%1</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@ add_library(airmotor_widgets STATIC
   excitation/excitation_designer.h excitation/excitation_designer.cpp
   anfis/membership_editor.h anfis/membership_editor.cpp
   anfis/anfis_tables.h anfis/anfis_tables.cpp
+  anfis/anfis_surface.h anfis/anfis_surface.cpp
 )
 set_target_properties(airmotor_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(airmotor_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

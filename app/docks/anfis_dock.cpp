@@ -9,12 +9,14 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "anfis/anfis_surface.h"
 #include "anfis/anfis_tables.h"
 #include "anfis/membership_editor.h"
 #include "io/fis.h"
@@ -52,6 +54,8 @@ AnfisDock::AnfisDock(QWidget* parent)
       save_(new QPushButton(tr("Save as .fis..."))),
       fit_(new QLabel(tr("Train an ANFIS model (Training dock) or load one."))),
       editor_(new MembershipEditor),
+      surface_(new AnfisSurface),
+      views_(new QTabWidget),
       tables_(new AnfisTables),
       undo_(new QUndoStack(this)),
       continue_(new QPushButton(tr("Continue hybrid training"))),
@@ -88,8 +92,10 @@ AnfisDock::AnfisDock(QWidget* parent)
   training->addWidget(epochs_);
   training->addWidget(cancel_);
 
+  views_->addTab(editor_, tr("Membership functions"));
+  views_->addTab(surface_, tr("Surface"));
   splitter_ = new QSplitter(Qt::Vertical);
-  splitter_->addWidget(editor_);
+  splitter_->addWidget(views_);
   splitter_->addWidget(tables_);
   splitter_->setStretchFactor(0, 3);
   splitter_->setStretchFactor(1, 2);
@@ -274,8 +280,8 @@ bool AnfisDock::removeModel(const QString& name) {
 }
 
 QWidget* AnfisDock::takeEditor() {
-  editor_->setParent(nullptr);
-  return editor_;
+  views_->setParent(nullptr);
+  return views_;
 }
 
 void AnfisDock::select(int index) {
@@ -308,8 +314,21 @@ void AnfisDock::refresh() {
 }
 
 void AnfisDock::drawMemberships() {
-  for (int j = 0; j < editor_->plotCount(); ++j)
-    editor_->setInput(j, membershipInput(j));
+  QStringList labels;
+  for (int j = 0; j < editor_->plotCount(); ++j) {
+    const MembershipInput in = membershipInput(j);
+    labels << in.label;
+    editor_->setInput(j, in);
+  }
+  if (!edited_) {
+    surface_->setAnfis(nullptr, {}, {});
+    return;
+  }
+  const std::string unit =
+      split_.estimation.outputs().empty() ? std::string() : split_.estimation.outputs()[0].unit;
+  surface_->setAnfis(&edited_->anfis(), labels,
+                     unit.empty() ? QStringLiteral("y(k)")
+                                  : QStringLiteral("y(k) (%1)").arg(QString::fromStdString(unit)));
 }
 
 MembershipInput AnfisDock::membershipInput(int input) const {

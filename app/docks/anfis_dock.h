@@ -20,11 +20,13 @@ class QSplitter;
 class QSpinBox;
 class QTimer;
 class QTableWidget;
+class QTabWidget;
 class QUndoStack;
 
 namespace airmotor {
 
 class AnfisTables;
+class AnfisSurface;
 class MembershipEditor;
 struct MembershipInput;
 
@@ -122,6 +124,8 @@ class AnfisDock : public QWidget {
   QLabel* fit_;
   QSplitter* splitter_ = nullptr;
   MembershipEditor* editor_;
+  AnfisSurface* surface_;
+  QTabWidget* views_;  ///< the editor and the surface: the centre of the window (takeEditor)
   AnfisTables* tables_;
   QUndoStack* undo_;
   QPushButton* continue_;

@@ -8,6 +8,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "anfis/anfis_surface.h"
 #include "anfis/anfis_tables.h"
 #include "docks/anfis_dock.h"
 #include "simulator_record.h"
@@ -58,6 +59,32 @@ class TestAnfisDock : public QObject {
                                  "and u(k-2) is MF1 then y(k) = "),
              qPrintable(rules[0]));
     QCOMPARE(tables->ruleTable()->horizontalHeaderItem(4)->text(), QStringLiteral("× y(k-1)"));
+    // The surface (issue 23): the output over y(k-1) and y(k-2), u(k-1) and u(k-2) at the middle
+    // of their ranges, cell by cell the model's own evaluate().
+    auto* surface = dock.findChild<AnfisSurface*>();
+    QVERIFY(surface);
+    QCOMPARE(surface->across(), 0);
+    QCOMPARE(surface->up(), 1);
+    QVERIFY(surface->plot()->xAxis->label().startsWith("y(k-1)"));
+    QCOMPARE(surface->map()->data()->keySize(), AnfisSurface::kGrid);
+    {
+      const Anfis& a = dock.model()->anfis();
+      double x[4];
+      for (int k = 0; k < 4; ++k)
+        x[k] = 0.5 * (a.rangeLow()(k) + a.rangeHigh()(k));
+      surface->setInputs(2, 0);  // u(k-1) across, y(k-1) up
+      QVERIFY2(surface->heldText().contains("y(k-2)") && surface->heldText().contains("u(k-2)") &&
+                   !surface->heldText().contains("u(k-1)"),
+               qPrintable(surface->heldText()));
+      QVERIFY(surface->plot()->yAxis->label().startsWith("y(k-1)"));
+      x[2] =
+          a.rangeLow()(2) + 10.0 / (AnfisSurface::kGrid - 1) * (a.rangeHigh()(2) - a.rangeLow()(2));
+      x[0] =
+          a.rangeLow()(0) + 50.0 / (AnfisSurface::kGrid - 1) * (a.rangeHigh()(0) - a.rangeLow()(0));
+      QVERIFY(std::abs(surface->map()->data()->cell(10, 50) - a.evaluate(x)) <=
+              1e-9 * (1.0 + std::abs(a.evaluate(x))));
+      QVERIFY(surface->map()->data()->cell(10, 50) != surface->map()->data()->cell(50, 10));
+    }
     QVERIFY(dock.plot(0)->graphCount() == 2 && !dock.plot(0)->xAxis->label().isEmpty());
     QVERIFY(dock.fitText().contains("one step ahead"));
     const QString fitBefore = dock.fitText();
