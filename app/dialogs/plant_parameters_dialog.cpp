@@ -13,6 +13,7 @@
 
 #include "io/sim_preset_json.h"
 #include "plant/air_motor_fields.h"
+#include "plot/value_text.h"
 
 namespace airmotor {
 namespace {
@@ -94,7 +95,7 @@ void PlantParametersDialog::load(const SimPreset& preset) {
       return item;
     };
     table_->setItem(row, kKey, fixed(QString::fromStdString(f.key)));
-    table_->setItem(row, kValue, new QTableWidgetItem(QString::number(f.get(), 'g', 17)));
+    table_->setItem(row, kValue, new QTableWidgetItem(exactNumber(f.get())));
     table_->setItem(row, kUnit, fixed(QString::fromStdString(f.unit)));
     table_->setItem(row, kDescription, fixed(QString::fromStdString(f.description)));
   }

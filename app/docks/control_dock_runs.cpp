@@ -183,7 +183,7 @@ bool ControlDock::compareWithPlant(const QString& spec) {
   const RunRecord& ref = runs_.runs().back();
   if (!setPlant(target)) return fail(tr("No plant %1 to compare with.").arg(target));
   // The reference run's controller, its limits in counts.
-  setLimit(QStringLiteral("%1:%2").arg(ref.limits.min, 0, 'g', 17).arg(ref.limits.max, 0, 'g', 17));
+  setLimit(QStringLiteral("%1:%2").arg(exactNumber(ref.limits.min), exactNumber(ref.limits.max)));
   setGains(ref.kp, ref.ki);
   setSetpoint(ref.setpoint);
   setAntiWindup(ref.antiWindup, ref.tt);

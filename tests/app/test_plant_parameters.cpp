@@ -34,6 +34,14 @@ class TestPlantParameters : public QObject {
     const int load = rowOf(table, "motor.loadTorque");
     QVERIFY(load >= 0);
     QCOMPARE(table->item(load, 2)->text(), QString("N m"));
+    // Every value as the shortest text that reads back exactly (issue 23: 293.15, not
+    // 293.14999999999998), so that saving untouched values changes none of them.
+    for (int r = 0; r < table->rowCount(); ++r) {
+      const QString text = table->item(r, 1)->text();
+      QVERIFY2(text.size() <= 12 || text.contains('e'), qPrintable(text));
+    }
+    QCOMPARE(table->item(rowOf(table, "supply.temperature"), 1)->text(),
+             QString::number(simPreset("low")->motor.supply.temperature));
     table->item(load, 1)->setText("3.5");
     const QString path = dir.filePath("loaded.json");
     QCOMPARE(dialog.saveTo(path), QString());
