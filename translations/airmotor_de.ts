@@ -3940,19 +3940,19 @@ Als Datensätze öffnen?</translation>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+60"/>
+        <location line="+65"/>
         <source>OSA</source>
         <translation>Einschritt</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-66"/>
         <location line="+2"/>
-        <location line="+59"/>
+        <location line="+64"/>
         <source>MPO</source>
         <translation>Frei (MPO)</translation>
     </message>
     <message>
-        <location line="-60"/>
+        <location line="-65"/>
         <location line="+1"/>
         <source>test</source>
         <translation>Test</translation>
@@ -3978,7 +3978,12 @@ Als Datensätze öffnen?</translation>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+8"/>
+        <source>, test fit %1 %</source>
+        <translation>, Testgüte %1 %</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>One-step-ahead prediction (OSA)</source>
         <translation>Einschrittprädiktion (OSA)</translation>
     </message>

@@ -3929,19 +3929,19 @@ Open them as data sets?</source>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+60"/>
+        <location line="+65"/>
         <source>OSA</source>
         <translation>一步预测</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-66"/>
         <location line="+2"/>
-        <location line="+59"/>
+        <location line="+64"/>
         <source>MPO</source>
         <translation>自由运行</translation>
     </message>
     <message>
-        <location line="-60"/>
+        <location line="-65"/>
         <location line="+1"/>
         <source>test</source>
         <translation>测试</translation>
@@ -3967,7 +3967,12 @@ Open them as data sets?</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+8"/>
+        <source>, test fit %1 %</source>
+        <translation>，测试拟合度 %1 %</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>One-step-ahead prediction (OSA)</source>
         <translation>一步预测（OSA）</translation>
     </message>

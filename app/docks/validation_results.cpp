@@ -304,7 +304,12 @@ void ValidationResults::fillOverlays(const DataSplit& split, const TimeSeries& d
       if (!o.result) continue;
       const SetValidation& e = o.result->estimation;
       const SetValidation& s = o.result->test;
-      lines.push_back({QStringLiteral("%1 %2").arg(o.name, osa ? tr("OSA") : tr("MPO")), t,
+      // The test part's fit in the legend (issue 23), where a student reads it off the figure.
+      const PredictionValidation& scored = osa ? s.osa : s.mpo;
+      const QString fit = scored.ok() && std::isfinite(scored.metrics.fitPercent)
+                              ? tr(", test fit %1 %").arg(scored.metrics.fitPercent, 0, 'f', 1)
+                              : QString();
+      lines.push_back({QStringLiteral("%1 %2%3").arg(o.name, osa ? tr("OSA") : tr("MPO"), fit), t,
                        join(osa ? e.osa.prediction : e.mpo.prediction,
                             osa ? s.osa.prediction : s.mpo.prediction)});
     }

@@ -197,6 +197,17 @@ class TestValidationDock : public QObject {
     const QString differs =
         tableDiffersFromValidateModel(*table, data, 0.5, 20, {{"mlp", mlp}, {"arx", arx}});
     QVERIFY2(differs.isEmpty(), qPrintable(differs));
+    // The legends carry each model's test fit (issue 23), as validateModel gives it.
+    {
+      ValidationOptions o;
+      const Result<DataSplit> parts = splitByFraction(data, 0.5);
+      const Result<ModelValidation> v = validateModel(*arx, parts->estimation, parts->test, o);
+      QVERIFY(v.ok());
+      const QStringList legend = legendNames(*dock.mpoPlot()->customPlot());
+      const QString expected =
+          QStringLiteral("arx MPO, test fit %1 %").arg(v->test.mpo.metrics.fitPercent, 0, 'f', 1);
+      QVERIFY2(legend.contains(expected), qPrintable(legend.join(" | ") + " / " + expected));
+    }
     // Sorting by MSE (column 7) orders the rows by value.
     table->sortItems(7, Qt::AscendingOrder);
     for (int r = 1; r < table->rowCount(); ++r)
