@@ -17,6 +17,7 @@ add_library(airmotor_workbench_lib STATIC
   jobs/loop_job.h jobs/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp
   docks/training_dock.h docks/training_dock.cpp docks/training_dock_models.cpp
+  docks/training_dock_settings.cpp
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp docks/structure_search_form.h docks/structure_search_form.cpp docks/structure_search_table.h docks/structure_search_table.cpp
   docks/validation_dock.h docks/validation_dock.cpp docks/validation_results.h docks/validation_results.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp

@@ -188,6 +188,62 @@ QString AcquisitionDock::statusText() const {
   return status_->text();
 }
 
+QJsonObject AcquisitionDock::settingsJson() const {
+  const ExcitationSpec e = designer_->spec();
+  const std::string_view kind = signalKindName(e.kind);
+  const QJsonObject excitation{
+      {"signal", QString::fromUtf8(kind.data(), qsizetype(kind.size()))},
+      {"min", e.min},
+      {"max", e.max},
+      {"hold_min", e.holdMin},
+      {"hold_max", e.holdMax},
+      {"step_time", e.stepTime},
+      {"register_length", e.registerLength},
+      {"clock", e.clockPeriod},
+      {"levels", e.levels},
+      {"f_min", e.fMin},
+      {"f_max", e.fMax},
+      {"seed", double(e.seed)},
+  };
+  return QJsonObject{{"plant", plant()},  // the key: labels are translated
+                     {"ts", ts_->value()},
+                     {"duration", duration_->value()},
+                     {"realtime", realtime_->isChecked()},
+                     {"seed", seed_->value()},
+                     {"excitation", excitation}};
+}
+
+void AcquisitionDock::applySettingsJson(const QJsonObject& o) {
+  const QString spec = o.value("plant").toString();
+  if (!spec.isEmpty() && plant_->findData(spec) < 0 && spec.startsWith(QLatin1String("sim:")))
+    addPlant(spec);  // a preset file of the user's; refused (status says why) when it is gone
+  if (plant_->findData(spec) >= 0) setPlant(spec);
+  setTiming(o.value("ts").toDouble(ts_->value()), o.value("duration").toDouble(duration_->value()),
+            o.value("realtime").toBool(realtime_->isChecked()));
+  if (o.value("seed").isDouble()) setSeed(o.value("seed").toInt());
+  if (!o.value("excitation").isObject()) return;
+  const QJsonObject x = o.value("excitation").toObject();
+  ExcitationSpec e = designer_->spec();
+  if (std::optional<SignalKind> kind = parseSignalKind(x.value("signal").toString().toStdString()))
+    e.kind = *kind;
+  for (const auto& [key, target] : {std::pair{"min", &e.min},
+                                    {"max", &e.max},
+                                    {"hold_min", &e.holdMin},
+                                    {"hold_max", &e.holdMax},
+                                    {"step_time", &e.stepTime},
+                                    {"f_min", &e.fMin},
+                                    {"f_max", &e.fMax}}) {
+    if (x.value(QLatin1String(key)).isDouble()) *target = x.value(QLatin1String(key)).toDouble();
+  }
+  for (const auto& [key, target] : {std::pair{"register_length", &e.registerLength},
+                                    {"clock", &e.clockPeriod},
+                                    {"levels", &e.levels}}) {
+    if (x.value(QLatin1String(key)).isDouble()) *target = x.value(QLatin1String(key)).toInt();
+  }
+  if (x.value("seed").isDouble()) e.seed = std::uint64_t(x.value("seed").toDouble());
+  designer_->setSpec(e);
+}
+
 void AcquisitionDock::setRecordFolder(const QString& folder) {
   recordFolder_ = folder;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QJsonObject>
 #include <QWidget>
 
 #include "io/plant_spec.h"
@@ -59,6 +60,11 @@ class AcquisitionDock : public QWidget {
   void setSeed(int seed);
   ExcitationDesigner* excitationDesigner() const { return designer_; }
   QString statusText() const;
+  /// The dock's settings for a project file (issue 23): the plant, sample time, duration, pacing,
+  /// the simulator's seed and the excitation (docs/formats.md); applySettingsJson() takes what
+  /// it finds of them (a plant no longer available, or a malformed value, is left as it is).
+  QJsonObject settingsJson() const;
+  void applySettingsJson(const QJsonObject& o);
   /// Folder where records are written as they arrive (default: the user's data folder).
   void setRecordFolder(const QString& folder);
   /// A project file to record into instead (each run a new data set, committed every 0.1 s);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QJsonObject>
 #include <QString>
 #include <QWidget>
 #include <memory>
@@ -60,6 +61,13 @@ class TrainingDock : public QWidget {
   /// row, best-validation weights kept) instead of running all epochs.
   /// The share of the estimation part held out of training (FitOptions::holdout; default 0.2).
   double holdout() const;
+  /// The dock's settings for a project file (issue 23: kept with the data): the model, lags,
+  /// hidden neurons, algorithm, epochs, restarts, free-run epochs, seed, hold-out, MFs and the
+  /// estimation share, keyed as `airmotor train`'s options (docs/formats.md).
+  QJsonObject settingsJson() const;
+  /// Takes what `o` holds of settingsJson()'s keys (a missing or malformed one leaves its
+  /// setting as it is).
+  void applySettingsJson(const QJsonObject& o);
   void setHoldout(double share);
   /// Puts the study's settings for `model` into the dock (the *Study* menu): its estimation
   /// half, the model and how `airmotor paper` trains it (study/study_scenario.h), from the

@@ -100,6 +100,13 @@ ProjectContents collectProject(const MainWindow& window) {
   c.documents.push_back(
       {"controller", "settings",
        QJsonDocument(window.controlDock()->settingsJson()).toJson(QJsonDocument::Compact)});
+  // Every dock's settings (issue 23), the controller's as before.
+  c.documents.push_back(
+      {"acquisition", "settings",
+       QJsonDocument(window.acquisitionDock()->settingsJson()).toJson(QJsonDocument::Compact)});
+  c.documents.push_back(
+      {"training", "settings",
+       QJsonDocument(window.trainingDock()->settingsJson()).toJson(QJsonDocument::Compact)});
   c.documents.push_back(
       {"hardware", "acquisition", hardwareToJson(*window.acquisitionDock()->hardwarePanel())});
   c.documents.push_back(
@@ -118,8 +125,8 @@ ProjectContents collectProject(const MainWindow& window) {
     c.documents.push_back({"validation", name, QJsonDocument(o).toJson(QJsonDocument::Compact)});
   }
   for (const ProjectDocument& d : window.keptDocuments()) {
-    if (d.kind == "controller" || d.kind == "hardware" ||
-        (d.kind == "validation" && validated.count(d.name)))
+    if (d.kind == "controller" || d.kind == "hardware" || d.kind == "acquisition" ||
+        d.kind == "training" || (d.kind == "validation" && validated.count(d.name)))
       continue;
     c.documents.push_back(d);
   }
@@ -156,6 +163,10 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   for (const ProjectDocument& d : c.documents) {
     if (d.kind == "controller" && d.name == "settings") {
       control->applySettingsJson(QJsonDocument::fromJson(d.json).object());
+    } else if (d.kind == "acquisition" && d.name == "settings") {
+      window.acquisitionDock()->applySettingsJson(QJsonDocument::fromJson(d.json).object());
+    } else if (d.kind == "training" && d.name == "settings") {
+      window.trainingDock()->applySettingsJson(QJsonDocument::fromJson(d.json).object());
     } else if (d.kind == "hardware" && (d.name == "acquisition" || d.name == "control")) {
       HardwarePanel* panel = d.name == "acquisition" ? window.acquisitionDock()->hardwarePanel()
                                                      : control->hardwarePanel();

@@ -28,6 +28,7 @@
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "excitation/excitation_designer.h"
 #include "io/model_json.h"
 #include "io/project_recorder.h"
 #include "io/project_store.h"
@@ -682,6 +683,55 @@ class TestProject : public QObject {
     window.newProject();
     window.close();
     QVERIFY(!QFile::exists(MainWindow::autosavePath()));
+  }
+
+  // Issue 23: the Acquisition and Training docks' settings are kept in the project, as the
+  // Control dock's were, and come back as they were saved.
+  void everyDocksSettingsComeBack() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("settings.airmotor");
+    QJsonObject acquisition, training;
+    {
+      MainWindow window;
+      window.showDataSet(simulatorRecord(300), "a.csv");
+      AcquisitionDock* a = window.acquisitionDock();
+      a->setPlant("sim:medium");
+      a->setTiming(0.02, 33.0, true);
+      a->setSeed(7);
+      ExcitationSpec e = a->excitationDesigner()->spec();
+      e.kind = SignalKind::Aprbs;
+      e.min = -800.0;
+      e.max = -700.0;
+      e.holdMin = 0.5;
+      e.holdMax = 2.5;
+      e.seed = 11;
+      a->excitationDesigner()->setSpec(e);
+      TrainingDock* t = window.trainingDock();
+      FitOptions o = t->options();
+      o.model = ModelKind::Elman;
+      o.structure.ny = 3;
+      o.structure.nu = 1;
+      o.hidden = {9};
+      o.epochs = 77;
+      o.seed = 5;
+      o.holdout = 0.3;
+      t->setOptions(o);
+      t->setSplit(0.6);
+      acquisition = a->settingsJson();
+      training = t->settingsJson();
+      QCOMPARE(acquisition["plant"].toString(), QStringLiteral("sim:medium"));
+      QCOMPARE(training["model"].toString(), QStringLiteral("elman"));
+      QSignalSpy saved(&window, &MainWindow::projectSaved);
+      QVERIFY(window.saveProjectAs(path));
+      QVERIFY(waitFor(saved, 1));
+    }
+    MainWindow reopened;
+    QCOMPARE(reopened.trainingDock()->settingsJson()["model"].toString(), QStringLiteral("mlp"));
+    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+    reopened.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    QCOMPARE(reopened.acquisitionDock()->settingsJson(), acquisition);
+    QCOMPARE(reopened.trainingDock()->settingsJson(), training);
   }
 
   // Issue 23: closing, or a new project, with unsaved changes asks Save, Discard or Cancel.
