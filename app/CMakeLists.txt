@@ -12,7 +12,6 @@ add_library(airmotor_workbench_lib STATIC
   workbench/project_session.h workbench/project_session.cpp
   workbench/project_report.h workbench/project_report.cpp
   dialogs/csv_import_dialog.h dialogs/csv_import_dialog.cpp
-  workbench/settings.h
   jobs/job.h jobs/job.cpp
   jobs/loop_job.h jobs/loop_job.cpp
   docks/acquisition_dock.h docks/acquisition_dock.cpp

@@ -10,6 +10,7 @@ add_library(airmotor_widgets STATIC
   plot/step_response_plot.h plot/step_response_plot.cpp
   plot/step_metrics_table.h plot/step_metrics_table.cpp
   plot/value_text.h
+  settings/preference.h
   report/report_document.h report/report_document.cpp
   report/report_layout.h report/report_layout.cpp
   report/report_pdf.cpp

@@ -3,7 +3,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "workbench/settings.h"
+#include "settings/preference.h"
 
 namespace airmotor {
 

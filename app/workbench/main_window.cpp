@@ -33,7 +33,7 @@
 #include "io/mat_file.h"
 #include "plot/plot_export.h"
 #include "plot/time_series_plot.h"
-#include "workbench/settings.h"
+#include "settings/preference.h"
 #include "workbench/workbench_menus.h"
 
 namespace airmotor {

@@ -23,7 +23,7 @@
 #include "workbench/main_window.h"
 #include "workbench/project_report.h"
 #include "workbench/project_session.h"
-#include "workbench/settings.h"
+#include "settings/preference.h"
 
 namespace airmotor {
 namespace {

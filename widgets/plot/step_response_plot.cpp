@@ -3,15 +3,8 @@
 #include "plot/plot_export.h"
 
 #include <qcustomplot.h>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QImage>
 #include <QMenu>
-#include <QMessageBox>
-#include <QPageSize>
-#include <QPdfWriter>
 #include <QSplitter>
-#include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -114,14 +107,16 @@ QCPRange padded(double lo, double hi, double share) {
   return QCPRange(lo - pad, hi + pad);
 }
 
-// As many legend entries side by side as fit the plot's width; the rest wrap to more rows.
-void wrapLegend(QCustomPlot* plot) {
+// As many legend entries side by side as fit `width` (0: the plot's own); the rest wrap to more
+// rows.
+void wrapLegend(QCustomPlot* plot, int width = 0) {
   QCPLegend* legend = plot->legend;
   int widest = 1;
   for (int i = 0; i < legend->itemCount(); ++i)
     if (QCPAbstractLegendItem* item = legend->item(i))  // the grid may hold empty cells
       widest = std::max(widest, item->minimumOuterSizeHint().width());
-  const int available = plot->width() - legend->margins().left() - legend->margins().right();
+  const int available =
+      (width > 0 ? width : plot->width()) - legend->margins().left() - legend->margins().right();
   const int columns =
       std::max(1, (available + legend->columnSpacing()) / (widest + legend->columnSpacing()));
   if (columns != legend->wrap()) {
@@ -501,87 +496,36 @@ void StepResponsePlot::replotBoth() {
   bottom_->replot(QCustomPlot::rpQueuedReplot);
 }
 
-Status StepResponsePlot::exportTo(const QString& path, int width, int height, double dpi) const {
-  if (!(dpi >= 24.0 && dpi <= 2400.0))
-    return Error{QStringLiteral("%1: a resolution of %2 dpi is outside 24..2400")
-                     .arg(path)
-                     .arg(dpi)
-                     .toStdString()};
-  if (width <= 0) width = std::max(this->width(), 320);
-  if (height <= 0) height = std::max(this->height(), 280);
-  // The plots keep their share of the height.
-  const int shown = std::max(1, top_->height() + bottom_->height());
-  const int topHeight = std::clamp(height * top_->height() / shown, height / 5, height * 4 / 5);
-  const auto fail = [&path] {
-    return Error{QStringLiteral("%1: cannot be written").arg(path).toStdString()};
-  };
-  const auto render = [&](QCPPainter& painter) {
-    top_->toPainter(&painter, width, topHeight);
+FigurePainter StepResponsePlot::figurePainter() const {
+  return [this](QCPPainter& painter, QSize size) {
+    // The plots keep their share of the height; each legend wraps for the export's width.
+    const int shown = std::max(1, top_->height() + bottom_->height());
+    const int height = size.height();
+    const int topHeight = std::clamp(height * top_->height() / shown, height / 5, height * 4 / 5);
+    for (QCustomPlot* plot : {top_, bottom_})
+      wrapLegend(plot, size.width());
+    top_->toPainter(&painter, size.width(), topHeight);
     painter.save();
     painter.translate(0, topHeight);
-    bottom_->toPainter(&painter, width, height - topHeight);
+    bottom_->toPainter(&painter, size.width(), height - topHeight);
     painter.restore();
+    // The screen's layout again.
+    for (QCustomPlot* plot : {top_, bottom_})
+      wrapLegend(plot);
+    top_->replot(QCustomPlot::rpQueuedReplot);
+    bottom_->replot(QCustomPlot::rpQueuedReplot);
   };
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix == QLatin1String("png")) {
-    const double scale = dpi / 96.0;
-    QImage image(int(std::lround(width * scale)), int(std::lround(height * scale)),
-                 QImage::Format_ARGB32);
-    image.fill(Qt::white);
-    const int dotsPerMeter = int(std::lround(dpi / 0.0254));
-    image.setDotsPerMeterX(dotsPerMeter);
-    image.setDotsPerMeterY(dotsPerMeter);
-    QCPPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.scale(scale, scale);
-    render(painter);
-    painter.end();
-    if (!image.save(path, "PNG")) return fail();
-  } else if (suffix == QLatin1String("pdf")) {
-    QPdfWriter writer(path);
-    writer.setCreator(QStringLiteral("Air Motor Workbench"));
-    writer.setTitle(tr("Step response"));
-    writer.setPageSize(
-        QPageSize(QSizeF(width, height), QPageSize::Point, QString(), QPageSize::ExactMatch));
-    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
-    writer.setResolution(72);  // one point per pixel of the layout
-    QCPPainter painter;
-    if (!painter.begin(&writer)) return fail();
-    painter.setMode(QCPPainter::pmVectorized);
-    painter.setMode(QCPPainter::pmNoCaching);
-    render(painter);
-    painter.end();
-  } else if (suffix == QLatin1String("svg")) {
-    QSvgGenerator generator;
-    generator.setFileName(path);
-    generator.setSize(QSize(width, height));
-    generator.setViewBox(QRect(0, 0, width, height));
-    generator.setTitle(tr("Step response"));
-    generator.setDescription(QStringLiteral("Air Motor Workbench plot"));
-    QCPPainter painter;
-    if (!painter.begin(&generator)) return fail();
-    render(painter);
-    painter.end();
-  } else {
-    return Error{QStringLiteral("%1: unknown export format '%2' (use .png, .pdf or .svg)")
-                     .arg(path, suffix)
-                     .toStdString()};
-  }
-  if (!QFileInfo(path).isFile() || QFileInfo(path).size() == 0) return fail();
-  return {};
 }
 
-void StepResponsePlot::exportInteractively(const QString& suffix) {
-  const QString filter = tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix);
-  QString path = QFileDialog::getSaveFileName(
-      this, tr("Export plot"), QStringLiteral("step-response.%1").arg(suffix), filter);
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + suffix;
-  const std::optional<PlotExportSize> size =
-      askExportSize(suffix, QSize(std::max(width(), 320), std::max(height(), 280)), this);
-  if (!size) return;
-  if (Status s = exportTo(path, size->width, size->height, size->dpi); !s)
-    QMessageBox::warning(this, tr("Export failed"), QString::fromStdString(s.message()));
+QSize StepResponsePlot::exportSize() const {
+  return {std::max(width(), 320), std::max(height(), 280)};
+}
+
+Status StepResponsePlot::exportTo(const QString& path, int width, int height, double dpi) const {
+  const QSize natural = exportSize();
+  return exportFigure(figurePainter(), path,
+                      QSize(width > 0 ? width : natural.width(), height > 0 ? height : natural.height()),
+                      dpi, tr("Step response"));
 }
 
 void StepResponsePlot::showContextMenu(QCustomPlot* plot, const QPoint& pos) {
@@ -592,11 +536,7 @@ void StepResponsePlot::showContextMenu(QCustomPlot* plot, const QPoint& pos) {
   unlimited->setChecked(showUnlimited_);
   connect(unlimited, &QAction::toggled, this, &StepResponsePlot::setShowUnlimited);
   menu.addSeparator();
-  for (const char* suffix : {"png", "pdf", "svg"}) {
-    const QString s = QString::fromLatin1(suffix);
-    menu.addAction(tr("Export as %1...").arg(s.toUpper()), this,
-                   [this, s] { exportInteractively(s); });
-  }
+  addFigureActions(menu, figurePainter(), exportSize(), QStringLiteral("step-response"), this);
   menu.exec(plot->mapToGlobal(pos));
 }
 

@@ -10,6 +10,7 @@
 
 #include "common/result.h"
 #include "plant/plant.h"
+#include "plot/plot_export.h"
 
 class QCustomPlot;
 class QCPGraph;
@@ -99,6 +100,11 @@ class StepResponsePlot : public QWidget {
   /// = the widget's size; a PNG is rendered at `dpi` (as exportPlot, plot_export.h). Fails
   /// naming the file when the format is unknown, the dpi out of range or it cannot be written.
   Status exportTo(const QString& path, int width = 0, int height = 0, double dpi = 96.0) const;
+  /// What draws both plots, stacked, into an export's size (plot_export.h); each plot's legend
+  /// wraps for that width. The plots on screen are laid out again afterwards.
+  FigurePainter figurePainter() const;
+  /// The size exportTo uses for width/height 0: the widget's, at least 320 x 280.
+  QSize exportSize() const;
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -131,7 +137,6 @@ class StepResponsePlot : public QWidget {
   void fitAxes();
   void replotBoth();
   void showContextMenu(QCustomPlot* plot, const QPoint& pos);
-  void exportInteractively(const QString& suffix);
 
   QCustomPlot* top_;
   QCustomPlot* bottom_;
