@@ -59,7 +59,6 @@ QSizeF pdfPageSize(const QString& path) {
   return m.hasMatch() ? QSizeF(m.captured(1).toDouble(), m.captured(2).toDouble()) : QSizeF();
 }
 
-
 // ---- Text inside its room -------------------------------------------------------------------
 // Every text of a plot is drawn in one colour no line uses; after an export, the plot's layout
 // (left as the export made it) says where each text may go: a title's text rect, a legend
@@ -78,7 +77,8 @@ void colourText(QCPLayoutElement* element) {
   if (auto* legend = qobject_cast<QCPLegend*>(element)) {
     legend->setTextColor(kTextColour);
     for (int i = 0; i < legend->itemCount(); ++i)
-      legend->item(i)->setTextColor(kTextColour);
+      if (QCPAbstractLegendItem* item = legend->item(i))  // the grid may hold empty cells
+        item->setTextColor(kTextColour);
     return;
   }
   if (auto* rect = qobject_cast<QCPAxisRect*>(element)) {
@@ -108,9 +108,8 @@ void allowedTextRects(QCPLayoutElement* element, QList<QRectF>& out) {
       if (auto* p = qobject_cast<QCPPlottableLegendItem*>(item)) {
         // As QCPPlottableLegendItem::draw places it.
         const QSize icon = legend->iconSize();
-        const QRect text = QFontMetrics(p->font()).boundingRect(0, 0, 0, icon.height(),
-                                                                Qt::TextDontClip,
-                                                                p->plottable()->name());
+        const QRect text = QFontMetrics(p->font()).boundingRect(
+            0, 0, 0, icon.height(), Qt::TextDontClip, p->plottable()->name());
         out << QRectF(p->rect().x() + icon.width() + legend->iconTextPadding(), p->rect().y(),
                       text.width(), std::max(text.height(), icon.height()));
       } else {
@@ -134,15 +133,19 @@ void allowedTextRects(QCPLayoutElement* element, QList<QRectF>& out) {
 }
 
 // Text pixels of `image` (the figure at `scale` device pixels per logical pixel) outside the
-// allowed rects (in logical pixels, 1.5 px of slack for antialiasing and glyph overhang) or on
-// the image's edge: "x,y" of the first few, and how many.
-QString misplacedText(const QImage& image, double scale, const QList<QRectF>& allowed) {
+// allowed rects (in logical pixels, 1.5 px of slack for antialiasing and glyph overhang, and
+// `widthSlack` of a rect's width either side) or on the image's edge: "x,y" of the first few,
+// and how many.
+QString misplacedText(const QImage& image, double scale, const QList<QRectF>& allowed,
+                      double widthSlack = 0.0) {
   QStringList where;
   int count = 0;
   int textPixels = 0;
   const auto inside = [&](double x, double y) {
     for (const QRectF& r : allowed)
-      if (r.adjusted(-1.5, -1.5, 1.5, 1.5).contains(x, y)) return true;
+      if (const double dx = 1.5 + widthSlack * r.width();
+          r.adjusted(-dx, -1.5, dx, 1.5).contains(x, y))
+        return true;
     return false;
   };
   const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
@@ -305,7 +308,11 @@ QList<QRectF> allowedAfterExport(const Figure& f) {
     allowedTextRects(p->plotLayout(), own);
     for (const QRectF& r : own)
       allowed << r.translated(0.0, top);
-    top += p->plotLayout()->outerRect().height();
+    // The layout's own rect is the plot's viewport again; its rows are where the export put them.
+    double bottom = 0.0;
+    for (QCPLayoutElement* e : p->plotLayout()->elements(false))
+      if (e) bottom = std::max(bottom, double(e->outerRect().bottom()));
+    top += bottom;
   }
   return allowed;
 }
@@ -454,7 +461,12 @@ class TestPlotExport : public QObject {
       image.load(dir.filePath("page.png"));
     }
     QVERIFY(!image.isNull());
-    const QString problem = misplacedText(image, scale, allowed);
+    // An SVG's text is set by the viewer's own engine, unhinted: a few percent wider or narrower
+    // than the layout measured, and nothing clips it.
+    const QString problem = misplacedText(image, scale, allowed, format == "svg" ? 0.03 : 0.0);
+    if (qEnvironmentVariableIsSet("AIRMOTOR_DEBUG_TEXT"))
+      for (const QRectF& r : allowed)
+        qInfo() << r;
     if (!problem.isEmpty()) image.save(QDir::temp().filePath("airmotor-cut-text.png"));
     QVERIFY2(problem.isEmpty(), qPrintable(problem + " (image in the temp folder, "
                                                      "airmotor-cut-text.png)"));

@@ -27,8 +27,7 @@ namespace {
 
 const Preference<QSize> kExportSize{QStringLiteral("PlotExport/size")};
 const Preference<double> kExportDpi{QStringLiteral("PlotExport/dpi"), 150.0};
-const Preference<QString> kExportFormat{QStringLiteral("PlotExport/format"),
-                                        QStringLiteral("png")};
+const Preference<QString> kExportFormat{QStringLiteral("PlotExport/format"), QStringLiteral("png")};
 const Preference<QString> kExportDirectory{QStringLiteral("PlotExport/directory")};
 
 // The resolution QCustomPlot measures text at: QFontMetrics(font) without a device uses the
@@ -48,8 +47,10 @@ Error cannotWrite(const QString& path) {
 
 std::optional<Error> checkResolution(const QString& path, double dpi) {
   if (dpi >= 24.0 && dpi <= 2400.0) return std::nullopt;
-  return Error{
-      QStringLiteral("%1: a resolution of %2 dpi is outside 24..2400").arg(path).arg(dpi).toStdString()};
+  return Error{QStringLiteral("%1: a resolution of %2 dpi is outside 24..2400")
+                   .arg(path)
+                   .arg(dpi)
+                   .toStdString()};
 }
 
 // Paints the figure on an active painter whose device has layoutDpi(), scaled by `scale`
@@ -66,8 +67,7 @@ void paintScaled(QCPPainter& painter, const FigurePainter& paint, QSize size, do
   paint(painter, size);
 }
 
-Status writePdf(const FigurePainter& paint, const QString& path, QSize size,
-                const QString& title) {
+Status writePdf(const FigurePainter& paint, const QString& path, QSize size, const QString& title) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) return cannotWrite(path);
   {
@@ -75,15 +75,14 @@ Status writePdf(const FigurePainter& paint, const QString& path, QSize size,
     writer.setCreator(QStringLiteral("Air Motor Workbench"));
     writer.setTitle(title);
     // One point per logical pixel; the device at the layout's resolution.
-    writer.setPageSize(
-        QPageSize(QSizeF(size), QPageSize::Point, QString(), QPageSize::ExactMatch));
+    writer.setPageSize(QPageSize(QSizeF(size), QPageSize::Point, QString(), QPageSize::ExactMatch));
     writer.setPageMargins(QMarginsF(0, 0, 0, 0));
     writer.setResolution(layoutDpi());
     QCPPainter painter;
     if (!painter.begin(&writer)) return cannotWrite(path);
-    painter.fillRect(QRectF(0, 0, size.width() * layoutDpi() / 72.0,
-                            size.height() * layoutDpi() / 72.0),
-                     Qt::white);
+    painter.fillRect(
+        QRectF(0, 0, size.width() * layoutDpi() / 72.0, size.height() * layoutDpi() / 72.0),
+        Qt::white);
     paintScaled(painter, paint, size, layoutDpi() / 72.0, true);
     if (!painter.end()) return cannotWrite(path);
   }
@@ -172,8 +171,8 @@ Status exportFigure(const FigurePainter& paint, const QString& path, QSize size,
 Status exportPlot(QCustomPlot* plot, const QString& path, int width, int height, double dpi) {
   if (width <= 0) width = plot->width();
   if (height <= 0) height = plot->height();
-  const Status s = exportFigure(plotPainter(plot), path, QSize(width, height), dpi,
-                                plot->windowTitle());
+  const Status s =
+      exportFigure(plotPainter(plot), path, QSize(width, height), dpi, plot->windowTitle());
   // The layout on screen again (toPainter left the export's in place).
   plot->replot(QCustomPlot::rpQueuedReplot);
   return s;
@@ -277,8 +276,7 @@ QString exportFigureInteractively(const FigurePainter& paint, QSize natural, con
   }
   const std::optional<PlotExportSize> size = askExportSize(chosenFormat, natural, parent);
   if (!size) return {};
-  if (Status s = exportFigure(paint, path, QSize(size->width, size->height), size->dpi, stem);
-      !s) {
+  if (Status s = exportFigure(paint, path, QSize(size->width, size->height), size->dpi, stem); !s) {
     QMessageBox::warning(parent, QObject::tr("Export failed"), QString::fromStdString(s.message()));
     return {};
   }
@@ -302,8 +300,9 @@ void copyFigureToClipboard(const FigurePainter& paint, QSize natural, const QStr
 
 void addFigureActions(QMenu& menu, const FigurePainter& paint, QSize natural, const QString& stem,
                       QWidget* parent) {
-  QAction* copy = menu.addAction(QObject::tr("Copy figure"), parent,
-                                 [paint, natural, stem] { copyFigureToClipboard(paint, natural, stem); });
+  QAction* copy = menu.addAction(QObject::tr("Copy figure"), parent, [paint, natural, stem] {
+    copyFigureToClipboard(paint, natural, stem);
+  });
   copy->setToolTip(QObject::tr(
       "Copy the figure as an image and as SVG, at the size and resolution of the last export"));
   menu.addAction(QObject::tr("Export figure..."), parent, [paint, natural, stem, parent] {

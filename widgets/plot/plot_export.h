@@ -50,8 +50,7 @@ Status exportPlot(QCustomPlot* plot, const QString& path, int width = 0, int hei
 
 /// The clipboard's content for a figure: the image (at `dpi`), the same as "image/png" and the
 /// vector drawing as "image/svg+xml". The caller owns the result.
-QMimeData* figureMimeData(const FigurePainter& paint, QSize size, double dpi,
-                          const QString& title);
+QMimeData* figureMimeData(const FigurePainter& paint, QSize size, double dpi, const QString& title);
 
 /// The size of an export the user chose.
 struct PlotExportSize {

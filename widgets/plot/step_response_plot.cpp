@@ -523,9 +523,10 @@ QSize StepResponsePlot::exportSize() const {
 
 Status StepResponsePlot::exportTo(const QString& path, int width, int height, double dpi) const {
   const QSize natural = exportSize();
-  return exportFigure(figurePainter(), path,
-                      QSize(width > 0 ? width : natural.width(), height > 0 ? height : natural.height()),
-                      dpi, tr("Step response"));
+  return exportFigure(
+      figurePainter(), path,
+      QSize(width > 0 ? width : natural.width(), height > 0 ? height : natural.height()), dpi,
+      tr("Step response"));
 }
 
 void StepResponsePlot::showContextMenu(QCustomPlot* plot, const QPoint& pos) {
