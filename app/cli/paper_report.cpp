@@ -127,7 +127,7 @@ Status reportExperiment(const StudyRun& run, ReportDocument& doc, Figures& figur
     roomForLegend(plot.customPlot());
     if (Status st = figures.add(
             plot.customPlot(), QStringLiteral("fig00_record"),
-            QStringLiteral("Figure 1: the identification record: measured speed (above) and the "
+            QStringLiteral("The identification record: measured speed (above) and the "
                            "PRBS valve command (below). The study's experiment of section III; "
                            "estimation half 0-%1 s, test half after.")
                 .arg(splitTime));
@@ -173,7 +173,7 @@ Status reportIdentification(const StudyRun& run, ReportDocument& doc, Figures& f
       plot.addEpoch(e);
     layOut(plot, kFigure);
     if (Status st = figures.add(plot.customPlot(), QStringLiteral("fig04_mlp_training_mse"),
-                                QStringLiteral("Figure 2 (the study's Fig. 4, mean square "
+                                QStringLiteral("(the study's Fig. 4, mean square "
                                                "error): the NARX MLP's training MSE per epoch "
                                                "of Levenberg-Marquardt (normalised), with mu "
                                                "and the gradient norm below."));
@@ -195,7 +195,7 @@ Status reportIdentification(const StudyRun& run, ReportDocument& doc, Figures& f
     return figures.add(plot.customPlot(), name, caption);
   };
   if (Status st = overlay(mlp, QStringLiteral("fig05_mlp_actual_predicted"),
-                          QStringLiteral("Figure 3 (the study's Fig. 5, actual and predicted "
+                          QStringLiteral("(the study's Fig. 5, actual and predicted "
                                          "output): measured speed and the NARX MLP's one-step-"
                                          "ahead (OSA) and free-run (MPO) predictions over both "
                                          "halves; the dashed line marks the test half."),
@@ -217,14 +217,14 @@ Status reportIdentification(const StudyRun& run, ReportDocument& doc, Figures& f
     roomForLegend(plot.customPlot());
     if (Status st = figures.add(
             plot.customPlot(), QStringLiteral("fig12_elman_generalisation"),
-            QStringLiteral("Figure 4 (the study's Fig. 12, generalisation capability): the "
+            QStringLiteral("(the study's Fig. 12, generalisation capability): the "
                            "Elman network's free-run output against the measured speed on the "
                            "test half, which it never saw, and the error between them below."));
         !st)
       return failure(st.message());
   }
   if (Status st = overlay(anfis, QStringLiteral("fig15_anfis_prediction"),
-                          QStringLiteral("Figure 5 (the study's Fig. 15, adaptation using "
+                          QStringLiteral("(the study's Fig. 15, adaptation using "
                                          "ANFIS): measured speed and the ANFIS model's OSA and "
                                          "MPO predictions over both halves."),
                           QStringLiteral("ANFIS: actual and predicted output"));
@@ -309,10 +309,9 @@ Status reportValidation(const StudyRun& run, ReportDocument& doc, Figures& figur
       layOut(plot, size);
       if (Status st =
               figures.add(plot.customPlot(), QLatin1String(names[i]),
-                          QStringLiteral("Figure %1 (the study's Fig. %2, %3): %4 of the "
+                          QStringLiteral("(the study's Fig. %1, %2): %3 of the "
                                          "NARX MLP's OSA residuals on the test half, "
                                          "with the 95 % band.")
-                              .arg(6 + i)
                               .arg(6 + i)
                               .arg(QLatin1String(study[i]),
                                    CorrelationPlot::testLabel(
@@ -420,17 +419,17 @@ Status reportControl(const StudyRun& run, ReportDocument& doc, Figures& figures,
     plot.outputPlot()->xAxis->setTickLabels(true);
     plot.outputPlot()->xAxis->setLabel(QStringLiteral("Time (s)"));
     if (Status st = figures.add(plot.outputPlot(), QStringLiteral("fig17_pi_response"),
-                                QStringLiteral("Figure 11 (the study's Fig. 17, system "
+                                QStringLiteral("(the study's Fig. 17, system "
                                                "response): the speed with and without "
                                                "anti-windup and the setpoint (dashed)."),
                                 QSize(640, 340));
         !st)
       return failure(st.message());
     if (Status st = figures.add(plot.controlPlot(), QStringLiteral("fig18_pi_control_signal"),
-                                QStringLiteral("Figure 12 (the study's Fig. 18, control "
+                                QStringLiteral("(the study's Fig. 18, control "
                                                "signal): the applied command (solid) and the "
                                                "controller's request before the 33 % limit "
-                                               "(dotted), colours as in Figure 11; shaded: "
+                                               "(dotted), colours as in the figure above; shaded: "
                                                "time in saturation."),
                                 QSize(640, 340));
         !st)

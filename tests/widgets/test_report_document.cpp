@@ -133,8 +133,8 @@ class TestReportDocument : public QObject {
     QVERIFY(perPage > 10);
     ReportDocument doc({"Figures", "test", "", QDate(2026, 1, 2)});
     doc.addTable(tallTable(perPage - 2));
-    doc.addFigure({&plot}, "Figure 1: a sine", "fig01");
-    doc.addFigure({&plot, &plot}, "Figure 2: a tall one", "fig02", QSize(400, 1600));
+    doc.addFigure({&plot}, "a sine", "fig01");
+    doc.addFigure({&plot, &plot}, "a tall one", "fig02", QSize(400, 1600));
     const QList<ReportPlacement> places = doc.layout();
     QRectF lastRow;
     int lastRowPage = 0;
@@ -176,7 +176,7 @@ class TestReportDocument : public QObject {
     ReportDocument doc({"Vector report", "test project", "a subtitle", QDate(2026, 1, 2)});
     doc.addHeading("Results");
     doc.addParagraph("Some text & <symbols>.");
-    doc.addFigure({&plot}, "Figure 1: a sine", "fig01");
+    doc.addFigure({&plot}, "a sine", "fig01");
     doc.addTable(tallTable(80));
     const QString pdf = dir.filePath("report.pdf");
     QVERIFY2(doc.writePdf(pdf).ok(), "writePdf");
@@ -204,6 +204,72 @@ class TestReportDocument : public QObject {
     QVERIFY(QProcess::execute("pdftoppm", {"-r", "30", "-png", "-f", "2", "-l", "2", pdf,
                                            dir.filePath("page")}) == 0);
     QVERIFY(!QDir(dir.path()).entryList({"page*.png"}).isEmpty());
+  }
+
+  // Issue 23: the figures are numbered in order, in the HTML and in the PDF's text.
+  void figuresAreNumberedInOrder() {
+    QCustomPlot plot;
+    fillPlot(plot);
+    ReportDocument doc({"Numbers", "test", "", QDate(2026, 1, 2)});
+    doc.addHeading("Data");
+    QCOMPARE(doc.addFigure({&plot}, "the record", "a"), 1);
+    doc.addParagraph("Between the figures.");
+    QCOMPARE(doc.addFigure({&plot}, "the model", "b"), 2);
+    QCOMPARE(doc.addFigure({&plot}, QString(), "c"), 3);
+    QCOMPARE(doc.figureCount(), 3);
+    const QString html = doc.html("files");
+    const QRegularExpression caption("<figcaption>Figure (\\d+)(: [^<]*)?</figcaption>");
+    QStringList numbers;
+    for (auto it = caption.globalMatch(html); it.hasNext();)
+      numbers << it.next().captured(1);
+    QCOMPARE(numbers, QStringList({"1", "2", "3"}));
+    QVERIFY(html.contains("<figcaption>Figure 1: the record</figcaption>"));
+    QVERIFY(html.contains("<figure id=\"figure-2\">"));
+    QVERIFY(html.contains("<figcaption>Figure 3</figcaption>"));
+    if (!hasTool("pdftotext")) AIRMOTOR_SKIP("pdftotext (poppler-utils) is not installed");
+    QTemporaryDir dir;
+    QVERIFY(doc.writePdf(dir.filePath("r.pdf")).ok());
+    const QString text = run("pdftotext", {dir.filePath("r.pdf"), "-"});
+    const int one = text.indexOf("Figure 1: the record"), two = text.indexOf("Figure 2: the model");
+    QVERIFY2(one >= 0 && two > one && text.indexOf("Figure 3", two) > two, qPrintable(text));
+  }
+
+  // Issue 23: "3.<newline>916": a table too wide for the page breaks its text, never a number.
+  // Every row of numbers stays one line high in the PDF layout, and the HTML keeps them whole.
+  void numbersDoNotBreak() {
+    ReportTable t;
+    t.caption = "Table 1: a wide table";
+    for (int c = 0; c < 14; ++c)
+      t.header << QString("MSE%1 (rev/min)^2").arg(c);
+    for (int r = 0; r < 4; ++r) {
+      std::vector<ReportCell> row;
+      for (int c = 0; c < 14; ++c)
+        row.push_back(ReportCell(3.916123 * std::pow(10.0, (c % 7) - 3) + r));
+      t.rows.push_back(row);
+    }
+    ReportDocument doc({"Wide", "test", "", QDate(2026, 1, 2)});
+    doc.addTable(t);
+    ReportDocument one({"Wide", "test", "", QDate(2026, 1, 2)});
+    ReportTable single;
+    single.header = {"x"};
+    single.rows.push_back({ReportCell(3.916)});
+    one.addTable(single);
+    double lineRow = 0.0;
+    for (const ReportPlacement& p : one.layout())
+      if (p.kind == ReportPlacement::TableRow) lineRow = p.rect.height();
+    QVERIFY(lineRow > 0.0);
+    int rows = 0;
+    for (const ReportPlacement& p : doc.layout()) {
+      if (p.kind != ReportPlacement::TableRow) continue;
+      ++rows;
+      QVERIFY2(p.rect.height() < 1.5 * lineRow,
+               qPrintable(QString("row %1 is %2 pt high, one line is %3 pt")
+                              .arg(p.row)
+                              .arg(p.rect.height())
+                              .arg(lineRow)));
+    }
+    QCOMPARE(rows, 4);
+    QVERIFY(doc.html("files").contains("td.num { white-space: nowrap; }"));
   }
 
   // HTML: text is escaped, tables are <table>s, figures are SVG files in the folder beside it.
@@ -235,7 +301,7 @@ class TestReportDocument : public QObject {
     QCOMPARE(html.count("<table>"), 1);
     QCOMPARE(html.count("<tr>"), 4);
     QVERIFY(html.contains("<td class=\"num\">2.469</td>"));
-    QVERIFY(html.contains("Figure &quot;1&quot; &lt;caption&gt;"));
+    QVERIFY(html.contains("Figure 1: Figure &quot;1&quot; &lt;caption&gt;"));
     // Every referenced file exists and is an SVG with the plot's labels in it.
     const QRegularExpression src("src=\"([^\"]+)\"");
     int refs = 0;

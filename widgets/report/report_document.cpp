@@ -3,6 +3,7 @@
 #include "report/report_document.h"
 
 #include <qcustomplot.h>
+#include <QCoreApplication>
 #include <QPainter>
 #include <QPicture>
 #include <algorithm>
@@ -77,10 +78,17 @@ void ReportDocument::addTable(const ReportTable& table) {
   blocks_.push_back(std::move(b));
 }
 
-void ReportDocument::addFigure(const QList<QCustomPlot*>& plots, const QString& caption,
-                               const QString& name, QSize size) {
+QString ReportDocument::Block::label() const {
+  //: a figure's caption in a report, e.g. "Figure 3: the step responses"
+  const QString figure = QCoreApplication::translate("ReportDocument", "Figure %1").arg(number);
+  return text.isEmpty() ? figure : QStringLiteral("%1: %2").arg(figure, text);
+}
+
+int ReportDocument::addFigure(const QList<QCustomPlot*>& plots, const QString& caption,
+                              const QString& name, QSize size) {
   Block b;
   b.kind = Block::Figure;
+  b.number = ++figures_;
   b.text = caption;
   b.name = name;
   b.size = size.isValid() && !size.isEmpty() ? size : QSize(800, 450);
@@ -102,6 +110,7 @@ void ReportDocument::addFigure(const QList<QCustomPlot*>& plots, const QString& 
     painter.end();
   }
   blocks_.push_back(std::move(b));
+  return figures_;
 }
 
 }  // namespace airmotor

@@ -67,10 +67,13 @@ class ReportDocument {
   void addTable(const ReportTable& table);
   /// A figure of `plots` stacked top to bottom (each its share of `size`, in layout pixels),
   /// rendered now as vector drawing commands: the plots may change or go away afterwards. `name`
-  /// is the stem of its file in the HTML folder ("fig04"); `caption` is drawn under it. A figure
-  /// never splits; one taller than a page is scaled down to fit.
-  void addFigure(const QList<QCustomPlot*>& plots, const QString& caption, const QString& name,
-                 QSize size = QSize(800, 450));
+  /// is the stem of its file in the HTML folder ("fig04"); the figures are numbered in adding
+  /// order and "Figure N: caption" is drawn under it (the caption without a number). A figure
+  /// never splits; one taller than a page is scaled down to fit. Returns N, from 1.
+  int addFigure(const QList<QCustomPlot*>& plots, const QString& caption, const QString& name,
+                QSize size = QSize(800, 450));
+  /// Figures added so far.
+  int figureCount() const { return figures_; }
 
   int blockCount() const { return int(blocks_.size()); }
 
@@ -103,11 +106,15 @@ class ReportDocument {
     QPicture picture;
     QSize size;
     QString name;
+    int number = 0;  // figure number, from 1
+    // What is drawn under a figure: "Figure N: caption".
+    QString label() const;
   };
   class Layout;
 
   ReportTitlePage title_;
   std::vector<Block> blocks_;
+  int figures_ = 0;
 };
 
 }  // namespace airmotor

@@ -42,6 +42,7 @@ QString ReportDocument::html(const QString& filesFolder) const {
       "thead th { background: #e6ecf2; border-top: 1px solid #777; border-bottom: 1px solid "
       "#777; }\n"
       "td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; }\n"
+      "td.num { white-space: nowrap; }\n"
       "tbody tr:nth-child(even) { background: #f6f6f6; }\n"
       "</style>\n</head>\n<body>\n<header>\n");
   h += QStringLiteral("<h1>%1</h1>\n").arg(escape(title_.title));
@@ -83,11 +84,12 @@ QString ReportDocument::html(const QString& filesFolder) const {
       }
       case Block::Figure:
         h += QStringLiteral(
-                 "<figure>\n<img src=\"%1/%2.svg\" alt=\"%3\" width=\"%4\" height=\"%5\">\n"
-                 "<figcaption>%3</figcaption>\n</figure>\n")
-                 .arg(escape(filesFolder), escape(b.name), escape(b.text))
+                 "<figure id=\"figure-%6\">\n<img src=\"%1/%2.svg\" alt=\"%3\" width=\"%4\" "
+                 "height=\"%5\">\n<figcaption>%3</figcaption>\n</figure>\n")
+                 .arg(escape(filesFolder), escape(b.name), escape(b.label()))
                  .arg(b.size.width())
-                 .arg(b.size.height());
+                 .arg(b.size.height())
+                 .arg(b.number);
         break;
     }
   }
@@ -108,7 +110,7 @@ Status ReportDocument::writeHtml(const QString& path) const {
     svg.setFileName(file);
     svg.setSize(b.size);
     svg.setViewBox(QRect(QPoint(0, 0), b.size));
-    svg.setTitle(b.text.toHtmlEscaped());  // written into the XML as it is
+    svg.setTitle(b.label().toHtmlEscaped());  // written into the XML as it is
     QPainter p;
     if (!p.begin(&svg))
       return Error{QStringLiteral("%1: cannot be written").arg(file).toStdString()};

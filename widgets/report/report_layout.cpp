@@ -115,32 +115,47 @@ ReportDocument::Layout::Layout(const ReportDocument& doc, QPaintDevice* device)
 
 std::vector<double> ReportDocument::Layout::columnWidths(const ReportTable& t) const {
   const std::size_t columns = std::size_t(t.header.size());
-  std::vector<double> natural(columns, 0.0), minimal(columns, 0.0);
+  // natural: the longest cell on one line; minimal: the longest word, or the whole cell for a
+  // number, which never breaks (issue 23: "3.<newline>916"); fixed: the widest number.
+  std::vector<double> natural(columns, 0.0), minimal(columns, 0.0), fixed(columns, 0.0);
   const QFontMetricsF header(tableHeaderFont(), device_), body(tableFont(), device_);
-  const auto measure = [&](std::size_t c, const QString& text, const QFontMetricsF& fm) {
-    natural[c] = std::max(natural[c], fm.horizontalAdvance(text));
+  const auto measure = [&](std::size_t c, const QString& text, bool number,
+                           const QFontMetricsF& fm) {
+    const double whole = fm.horizontalAdvance(text);
+    natural[c] = std::max(natural[c], whole);
+    if (number) {
+      fixed[c] = std::max(fixed[c], whole);
+      minimal[c] = std::max(minimal[c], whole);
+      return;
+    }
     for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts))
       minimal[c] = std::max(minimal[c], fm.horizontalAdvance(word));
   };
   for (std::size_t c = 0; c < columns; ++c) {
-    measure(c, t.header[int(c)], header);
+    measure(c, t.header[int(c)], false, header);
     for (const auto& row : t.rows)
-      measure(c, row[c].text, body);
+      measure(c, row[c].text, row[c].numeric, body);
   }
   const double slack = 2 * kCellPad + 3.0;  // padding, and room for rounding in the layout
-  double naturalTotal = 0.0, minimalTotal = 0.0;
+  double naturalTotal = 0.0, minimalTotal = 0.0, fixedTotal = 0.0;
   for (std::size_t c = 0; c < columns; ++c) {
     natural[c] += slack;
     minimal[c] = std::min(minimal[c] + slack, natural[c]);
+    if (fixed[c] > 0.0) fixed[c] += slack;
     naturalTotal += natural[c];
     minimalTotal += minimal[c];
+    fixedTotal += fixed[c];
   }
   if (naturalTotal <= content_.width()) return natural;
   std::vector<double> widths = minimal;
   const double extra = content_.width() - minimalTotal;
-  if (extra <= 0.0) {  // not even the words fit: shrink everything alike
-    for (double& w : widths)
-      w *= content_.width() / minimalTotal;
+  if (extra <= 0.0) {
+    // Not even the words fit: the numbers keep their width, the rest shrinks alike (its text
+    // breaks inside words).
+    const double room = std::max(0.0, content_.width() - fixedTotal);
+    const double shrinkable = minimalTotal - fixedTotal;
+    for (std::size_t c = 0; c < columns; ++c)
+      if (fixed[c] <= 0.0 && shrinkable > 0.0) widths[c] *= room / shrinkable;
     return widths;
   }
   for (std::size_t c = 0; c < columns; ++c)
@@ -168,7 +183,7 @@ std::vector<QString> ReportDocument::Layout::texts(const QStringList& header) {
 }
 
 QSizeF ReportDocument::Layout::figureSize(const Block& b, double& captionHeight) const {
-  captionHeight = wrappedHeight(b.text, captionFont(), content_.width(), device_) + 4.0;
+  captionHeight = wrappedHeight(b.label(), captionFont(), content_.width(), device_) + 4.0;
   const double aspect = double(b.size.height()) / std::max(1, b.size.width());
   double w = content_.width();
   double h = w * aspect;

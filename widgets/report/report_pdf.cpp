@@ -165,7 +165,7 @@ Status ReportDocument::writePdf(const QString& path) const {
         case ReportPlacement::Caption: {
           const Block& b = blocks_[std::size_t(piece.place.block)];
           p.setPen(QColor(40, 40, 40));
-          drawWrapped(p, b.text, captionFont(), r, Qt::AlignLeft);
+          drawWrapped(p, b.label(), captionFont(), r, Qt::AlignLeft);
           break;
         }
       }
