@@ -225,7 +225,7 @@
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../widgets/plot/plot_export.cpp" line="+67"/>
+        <location filename="../widgets/plot/plot_export.cpp" line="+216"/>
         <source>Export size</source>
         <translation>Exportgröße</translation>
     </message>
@@ -270,22 +270,37 @@
         <translation>Auflösung:</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+20"/>
         <source>%1 files (*.%2)</source>
         <translation>%1-Dateien (*.%2)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>Export failed</source>
         <translation>Export fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+23"/>
+        <source>Copy figure</source>
+        <translation>Abbildung kopieren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Copy the figure as an image and as SVG, at the size and resolution of the last export</source>
+        <translation>Die Abbildung als Bild und als SVG kopieren, in Größe und Auflösung des letzten Exports</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export figure...</source>
+        <translation>Abbildung exportieren...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Export as %1...</source>
         <translation>Als %1 exportieren...</translation>
     </message>
@@ -303,6 +318,15 @@
         <location line="+4"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>ReportDocument</name>
+    <message>
+        <location filename="../widgets/report/report_document.cpp" line="+83"/>
+        <source>Figure %1</source>
+        <extracomment>a figure&apos;s caption in a report, e.g. &quot;Figure 3: the step responses&quot;</extracomment>
+        <translation>Abbildung %1</translation>
     </message>
 </context>
 <context>
@@ -2515,7 +2539,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StepResponsePlot</name>
     <message>
-        <location filename="../widgets/plot/step_response_plot.cpp" line="+160"/>
+        <location filename="../widgets/plot/step_response_plot.cpp" line="+155"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2591,25 +2615,9 @@ Als Datensätze öffnen?</translation>
         <translation>In Begrenzung (schattiert)</translation>
     </message>
     <message>
-        <location line="+93"/>
-        <location line="+16"/>
+        <location line="+84"/>
         <source>Step response</source>
         <translation>Sprungantwort</translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <source>%1 files (*.%2)</source>
-        <translation>%1-Dateien (*.%2)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Export plot</source>
-        <translation>Diagramm exportieren</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Export failed</source>
-        <translation>Export fehlgeschlagen</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -2620,11 +2628,6 @@ Als Datensätze öffnen?</translation>
         <location line="+1"/>
         <source>Show the controller output before the limit</source>
         <translation>Den Reglerausgang vor der Begrenzung anzeigen</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Export as %1...</source>
-        <translation>Als %1 exportieren...</translation>
     </message>
 </context>
 <context>

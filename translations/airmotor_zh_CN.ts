@@ -224,7 +224,7 @@
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../widgets/plot/plot_export.cpp" line="+67"/>
+        <location filename="../widgets/plot/plot_export.cpp" line="+216"/>
         <source>Export size</source>
         <translation>导出尺寸</translation>
     </message>
@@ -269,22 +269,37 @@
         <translation>分辨率：</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+20"/>
         <source>%1 files (*.%2)</source>
         <translation>%1 文件 (*.%2)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Export plot</source>
         <translation>导出图表</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>Export failed</source>
         <translation>导出失败</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+23"/>
+        <source>Copy figure</source>
+        <translation>复制图形</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Copy the figure as an image and as SVG, at the size and resolution of the last export</source>
+        <translation>以上次导出的尺寸和分辨率，将图形复制为图像和 SVG</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export figure...</source>
+        <translation>导出图形...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Export as %1...</source>
         <translation>导出为 %1...</translation>
     </message>
@@ -302,6 +317,15 @@
         <location line="+4"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
+    </message>
+</context>
+<context>
+    <name>ReportDocument</name>
+    <message>
+        <location filename="../widgets/report/report_document.cpp" line="+83"/>
+        <source>Figure %1</source>
+        <extracomment>a figure&apos;s caption in a report, e.g. &quot;Figure 3: the step responses&quot;</extracomment>
+        <translation>图 %1</translation>
     </message>
 </context>
 <context>
@@ -2510,7 +2534,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StepResponsePlot</name>
     <message>
-        <location filename="../widgets/plot/step_response_plot.cpp" line="+160"/>
+        <location filename="../widgets/plot/step_response_plot.cpp" line="+155"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -2586,25 +2610,9 @@ Open them as data sets?</source>
         <translation>饱和（阴影）</translation>
     </message>
     <message>
-        <location line="+93"/>
-        <location line="+16"/>
+        <location line="+84"/>
         <source>Step response</source>
         <translation>阶跃响应</translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <source>%1 files (*.%2)</source>
-        <translation>%1 文件 (*.%2)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Export plot</source>
-        <translation>导出图表</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Export failed</source>
-        <translation>导出失败</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -2615,11 +2623,6 @@ Open them as data sets?</source>
         <location line="+1"/>
         <source>Show the controller output before the limit</source>
         <translation>显示限幅前的控制器输出</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Export as %1...</source>
-        <translation>导出为 %1...</translation>
     </message>
 </context>
 <context>
