@@ -4,7 +4,7 @@
 <context>
     <name>ProjectReport</name>
     <message>
-        <location filename="../app/workbench/project_report.cpp" line="+66"/>
+        <location filename="../app/workbench/project_report.cpp" line="+69"/>
         <source>%1 (continued)</source>
         <translation>%1 (Fortsetzung)</translation>
     </message>
@@ -127,6 +127,16 @@
         <location line="+19"/>
         <source>Training of %1: mean square error per epoch (normalised units) above, the step size (mu or the learning rate) and the gradient norm below.</source>
         <translation>Training von %1: mittlerer quadratischer Fehler je Epoche (normierte Einheiten) oben, die Schrittweite (mu oder die Lernrate) und die Gradientennorm unten.</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>input %1</source>
+        <translation>Eingang %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Membership functions of %1, one plot per regressor over the range it was trained on.</source>
+        <translation>Zugehörigkeitsfunktionen von %1, ein Diagramm je Regressor über den Bereich, auf dem trainiert wurde.</translation>
     </message>
     <message>
         <location line="+8"/>

@@ -4,7 +4,7 @@
 <context>
     <name>ProjectReport</name>
     <message>
-        <location filename="../app/workbench/project_report.cpp" line="+66"/>
+        <location filename="../app/workbench/project_report.cpp" line="+69"/>
         <source>%1 (continued)</source>
         <translation>%1（续）</translation>
     </message>
@@ -127,6 +127,16 @@
         <location line="+19"/>
         <source>Training of %1: mean square error per epoch (normalised units) above, the step size (mu or the learning rate) and the gradient norm below.</source>
         <translation>%1 的训练：上图为每轮均方误差（归一化单位），下图为步长（mu 或学习率）与梯度范数。</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>input %1</source>
+        <translation>输入 %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Membership functions of %1, one plot per regressor over the range it was trained on.</source>
+        <translation>%1 的隶属函数：每个回归量一幅图，范围为其训练范围。</translation>
     </message>
     <message>
         <location line="+8"/>

@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anfis/membership_editor.h"
 #include "docks/control_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "model/narx.h"
+#include "model/narx_anfis.h"
 #include "plot/step_metrics_table.h"
 #include "plot/step_response_plot.h"
 #include "plot/time_series_plot.h"
@@ -106,6 +109,50 @@ void addDataSets(ReportDocument& doc, const MainWindow& window) {
   }
 }
 
+// The unit of regressor `input` of a NARX model (the output's for y(k-i), else its input
+// channel's), from the record it was trained on; empty when not recorded.
+std::string regressorUnit(const NarxStructure& st, const ModelData& data, int input) {
+  if (input < st.ny) return data.outputUnits.empty() ? data.outputUnit : data.outputUnits.front();
+  const auto channel = std::size_t((input - st.ny) / std::max(1, st.nu));
+  if (channel < data.inputUnits.size()) return data.inputUnits[channel];
+  return data.inputUnit;
+}
+
+// Every ANFIS model's membership functions: one plot per regressor, over its training range
+// (issue 23).
+void addAnfisFigures(ReportDocument& doc, const MainWindow& window) {
+  int figure = 1;
+  for (const TrainingDock::TrainedModel& m : window.trainingDock()->models()) {
+    const auto* anfis = dynamic_cast<const NarxAnfis*>(m.model.get());
+    if (!anfis || anfis->anfis().inputCount() == 0) continue;
+    const Anfis& a = anfis->anfis();
+    const NarxStructure& st = anfis->structure();
+    const std::vector<std::string> names = narxRegressorNames(st);
+    MembershipEditor editor;
+    editor.setInputCount(a.inputCount());
+    QList<QCustomPlot*> plots;
+    for (int j = 0; j < a.inputCount(); ++j) {
+      MembershipInput in;
+      in.memberships = a.memberships()[std::size_t(j)];
+      in.low = a.rangeLow()(j);
+      in.high = a.rangeHigh()(j);
+      const QString name = j < int(names.size()) ? QString::fromStdString(names[std::size_t(j)])
+                                                 : Text::tr("input %1").arg(j + 1);
+      const std::string unit = regressorUnit(st, m.data, j);
+      in.label =
+          unit.empty() ? name : QStringLiteral("%1 (%2)").arg(name, QString::fromStdString(unit));
+      editor.setInput(j, in);
+      editor.plot(j)->resize(800, 220);
+      plots << editor.plot(j);
+    }
+    doc.addFigure(plots,
+                  Text::tr("Membership functions of %1, one plot per regressor over the range it "
+                           "was trained on.")
+                      .arg(m.name),
+                  QStringLiteral("anfis%1").arg(figure++), QSize(800, 220 * a.inputCount()));
+  }
+}
+
 void addModels(ReportDocument& doc, const MainWindow& window) {
   doc.addHeading(Text::tr("Models"));
   const auto& models = window.trainingDock()->models();
@@ -144,6 +191,7 @@ void addModels(ReportDocument& doc, const MainWindow& window) {
                       .arg(m.name),
                   QStringLiteral("training%1").arg(figure++), QSize(800, 420));
   }
+  addAnfisFigures(doc, window);
 }
 
 void addValidation(ReportDocument& doc, MainWindow& window) {

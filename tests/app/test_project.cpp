@@ -343,12 +343,22 @@ class TestProject : public QObject {
   }
 
   // File > Export report: a PDF whose pages render, with vector figures and the numbers of the
-  // tables, and an HTML version whose figures exist.
+  // tables, and an HTML version whose figures exist, numbered in order, an ANFIS model's
+  // membership functions among them (issue 23).
   void exportsAReport() {
     QTemporaryDir dir;
     MainWindow window;
     window.show();
     fill(window);
+    TrainingDock* training = window.trainingDock();
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    FitOptions anfis;
+    anfis.model = ModelKind::Anfis;
+    anfis.epochs = 3;
+    training->setOptions(anfis);
+    QVERIFY(training->train());
+    QVERIFY(waitFor(trained, 1));
+    const QString anfisName = training->models().back().name;
     ValidationDock* validation = window.validationDock();
     QSignalSpy validated(validation, &ValidationDock::validationFinished);
     QVERIFY(validation->validate());
@@ -400,7 +410,16 @@ class TestProject : public QObject {
     int figures = 0;
     for (auto it = src.globalMatch(page); it.hasNext(); ++figures)
       QVERIFY(QFile::exists(dir.filePath(it.next().captured(1))));
-    QVERIFY(figures >= 6);
+    QVERIFY(figures >= 7);
+    // Every figure's caption carries its number, 1, 2, 3, ... in the page's order.
+    const QRegularExpression caption(QStringLiteral("<figcaption>Figure (\\d+): "));
+    int expected = 1;
+    for (auto it = caption.globalMatch(page); it.hasNext(); ++expected)
+      QCOMPARE(it.next().captured(1).toInt(), expected);
+    QCOMPARE(expected - 1, figures);
+    QVERIFY2(page.contains(QStringLiteral("Membership functions of %1").arg(anfisName)),
+             qPrintable(anfisName));
+    QVERIFY(body.contains(QStringLiteral("Membership functions of")));
   }
 
   void aFileThatCannotBeReadChangesNothing_data() {
