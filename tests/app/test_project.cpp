@@ -378,9 +378,13 @@ class TestProject : public QObject {
     QProcess text;
     text.start(pdftotext, {"-layout", pdf, "-"});
     QVERIFY(text.waitForFinished(30000));
-    const QString body = QString::fromUtf8(text.readAllStandardOutput());
+    // pdftotext gives the font's ligatures as they are ("anﬁs").
+    const QString body = QString::fromUtf8(text.readAllStandardOutput())
+                             .replace(QChar(0xFB01), QLatin1String("fi"))
+                             .replace(QChar(0xFB02), QLatin1String("fl"));
     for (const TrainingDock::TrainedModel& m : window.trainingDock()->models())
-      QVERIFY2(body.contains(m.name), qPrintable(m.name));
+      QVERIFY2(body.contains(m.name),
+               qPrintable(m.name + "\n" + body.mid(body.indexOf("Table 2"), 1500)));
     for (const char* heading : {"Data sets", "Models", "Validation", "PI control"})
       QVERIFY2(body.contains(QLatin1String(heading)), heading);
     // A number of the validation table and one of the step metrics table, as shown.
