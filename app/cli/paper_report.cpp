@@ -48,13 +48,14 @@ class Figures {
   // Adds the figure to the report and writes NAME.png and NAME.pdf.
   Status add(QCustomPlot* plot, const QString& name, const QString& caption, QSize size = kFigure) {
     plot->replot();
-    doc_.addFigure({plot}, caption, name, size);
+    const int number = doc_.addFigure({plot}, caption, name, size);
     for (const char* suffix : {".png", ".pdf"}) {
       const QString path = dir_.filePath(name + QLatin1String(suffix));
       if (Status st = exportPlot(plot, path, size.width(), size.height()); !st) return st;
       files_.append(name + QLatin1String(suffix));
     }
     list_.append(QJsonObject{{"name", name},
+                             {"number", number},
                              {"caption", caption},
                              {"png", name + QStringLiteral(".png")},
                              {"pdf", name + QStringLiteral(".pdf")}});

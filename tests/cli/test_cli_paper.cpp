@@ -165,10 +165,13 @@ class TestCliPaper : public QObject {
       if (f.endsWith(".png")) QVERIFY2(head.startsWith("\x89PNG"), qPrintable(f));
       if (f.endsWith(".pdf")) QVERIFY2(head.startsWith("%PDF-"), qPrintable(f));
     }
+    int number = 0;
     for (const QJsonValue& fig : paper_["figures"].toArray()) {
       const QString caption = fig["caption"].toString();
       QVERIFY2(caption.contains("the study's") || fig["name"].toString() == "fig00_record",
                qPrintable(caption));
+      QCOMPARE(fig["number"].toInt(), ++number);  // numbered by the report, in order
+      QVERIFY2(!caption.startsWith("Figure"), qPrintable(caption));
     }
   }
 
