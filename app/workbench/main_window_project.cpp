@@ -20,10 +20,10 @@
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "plot/time_series_plot.h"
+#include "settings/preference.h"
 #include "workbench/main_window.h"
 #include "workbench/project_report.h"
 #include "workbench/project_session.h"
-#include "settings/preference.h"
 
 namespace airmotor {
 namespace {
