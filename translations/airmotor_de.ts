@@ -59,7 +59,7 @@
         <translation>Datensatz %1: seine Eingänge (unten) und Ausgänge (oben).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+50"/>
         <source>Models</source>
         <translation>Modelle</translation>
     </message>
@@ -129,7 +129,7 @@
         <translation>Training von %1: mittlerer quadratischer Fehler je Epoche (normierte Einheiten) oben, die Schrittweite (mu oder die Lernrate) und die Gradientennorm unten.</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="-49"/>
         <source>input %1</source>
         <translation>Eingang %1</translation>
     </message>
@@ -139,7 +139,7 @@
         <translation>Zugehörigkeitsfunktionen von %1, ein Diagramm je Regressor über den Bereich, auf dem trainiert wurde.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+49"/>
         <source>Validation</source>
         <translation>Validierung</translation>
     </message>
@@ -453,7 +453,7 @@
         <translation>Anregung für die Messung</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+192"/>
         <source>%1 from %2 to %3</source>
         <translation>%1 von %2 bis %3</translation>
     </message>

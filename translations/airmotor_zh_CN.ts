@@ -59,7 +59,7 @@
         <translation>数据集 %1：输入（下）与输出（上）。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+50"/>
         <source>Models</source>
         <translation>模型</translation>
     </message>
@@ -129,7 +129,7 @@
         <translation>%1 的训练：上图为每轮均方误差（归一化单位），下图为步长（mu 或学习率）与梯度范数。</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="-49"/>
         <source>input %1</source>
         <translation>输入 %1</translation>
     </message>
@@ -139,7 +139,7 @@
         <translation>%1 的隶属函数：每个回归量一幅图，范围为其训练范围。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+49"/>
         <source>Validation</source>
         <translation>验证</translation>
     </message>
@@ -452,7 +452,7 @@
         <translation>采集用激励信号</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+192"/>
         <source>%1 from %2 to %3</source>
         <translation>%1，从 %2 到 %3</translation>
     </message>
