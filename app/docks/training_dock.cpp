@@ -326,7 +326,7 @@ FitOptions TrainingDock::options() const {
   o.seed = static_cast<std::uint64_t>(seed_->value());
   o.holdout = o.model == ModelKind::Arx ? 0.0 : holdout_->value();
   o.freeRunChecks = true;  // a NARX MLP is checked on its held-out free run (train's default)
-  o.patience = kDefaultPatience;
+  o.patience = patience_;
   if (o.model == ModelKind::Anfis) {
     // Jang's hybrid learning; a deterministic grid start, so no restarts.
     o.algorithm = Algorithm::Hybrid;
@@ -354,6 +354,7 @@ void TrainingDock::setOptions(const FitOptions& o) {
   seed_->setValue(static_cast<int>(o.seed));
   mfs_->setValue(o.mfs);
   mfKind_->setCurrentIndex(mfKind_->findData(int(o.mf)));
+  patience_ = o.patience;
 }
 
 double TrainingDock::split() const {

@@ -168,6 +168,9 @@ class TrainingDock : public QWidget {
   QLabel* testSource_;
   QPushButton* testClear_;
   bool training_ = false;
+  /// The validation checks' patience (FitOptions::patience): the CLI's default, or what
+  /// setOptions() was given (the study's set-up gives MATLAB's rule, as `paper`).
+  double patience_ = kDefaultPatience;
   double started_ = 0.0;
   /// The running fit's result, posted by its job (jobs/job.h).
   std::shared_ptr<Result<FitResult>> result_;

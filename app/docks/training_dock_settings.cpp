@@ -24,6 +24,7 @@ QJsonObject TrainingDock::settingsJson() const {
       {"free_run_epochs", o.freeRunEpochs},
       {"seed", double(o.seed)},
       {"holdout", holdout()},  // the dock's, also while ARX (which trains on all of it) is chosen
+      {"patience", o.patience},
       {"mfs", o.mfs},
       {"mf", QString::fromLatin1(membershipKindName(o.mf))},
       {"split", split()},
@@ -52,6 +53,7 @@ void TrainingDock::applySettingsJson(const QJsonObject& json) {
   integer("free_run_epochs", o.freeRunEpochs);
   if (json.value("seed").isDouble()) o.seed = std::uint64_t(json.value("seed").toDouble());
   if (json.value("holdout").isDouble()) o.holdout = json.value("holdout").toDouble();
+  if (json.value("patience").isDouble()) o.patience = json.value("patience").toDouble();
   integer("mfs", o.mfs);
   if (std::optional<MembershipKind> mf =
           parseMembershipKind(json.value("mf").toString().toStdString()))
