@@ -3504,7 +3504,17 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+115"/>
+        <source>normalised</source>
+        <translation>normiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>output units²</source>
+        <translation>Ausgangseinheiten²</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3583,8 +3593,14 @@ Als Datensätze öffnen?</translation>
     <name>airmotor::TrainingPlot</name>
     <message>
         <location filename="../widgets/plot/training_plot.cpp" line="+57"/>
-        <source>MSE (normalised)</source>
-        <translation>MSE (normiert)</translation>
+        <location line="+27"/>
+        <source>MSE (%1)</source>
+        <translation>MSE (%1)</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>normalised</source>
+        <translation>normiert</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -3497,7 +3497,17 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+115"/>
+        <source>normalised</source>
+        <translation>归一化</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>output units²</source>
+        <translation>输出单位²</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>mu</source>
         <translation>mu</translation>
     </message>
@@ -3576,8 +3586,14 @@ Open them as data sets?</source>
     <name>airmotor::TrainingPlot</name>
     <message>
         <location filename="../widgets/plot/training_plot.cpp" line="+57"/>
-        <source>MSE (normalised)</source>
-        <translation>MSE（归一化）</translation>
+        <location line="+27"/>
+        <source>MSE (%1)</source>
+        <translation>MSE（%1）</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>normalised</source>
+        <translation>归一化</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -414,6 +414,11 @@ bool TrainingDock::train() {
     return false;
   }
   plot_->clear();
+  // ANFIS trains in engineering units, the networks in normalised ones.
+  const std::string unit = dataSet_.outputs().empty() ? std::string() : dataSet_.outputs()[0].unit;
+  plot_->setErrorUnit(o.model != ModelKind::Anfis ? tr("normalised")
+                      : unit.empty()              ? tr("output units²")
+                                     : QStringLiteral("(%1)²").arg(QString::fromStdString(unit)));
   plot_->setStepLabel(o.algorithm == Algorithm::Lm || o.algorithm == Algorithm::Br ? tr("mu")
                       : o.algorithm == Algorithm::Hybrid                           ? tr("step size")
                                                          : tr("learning rate"));

@@ -76,6 +76,8 @@ class TestTrainingDock : public QObject {
     QCOMPARE(m.model->parameterCount(), Eigen::Index(24 + 80));
     QCOMPARE(dock.plot()->trainGraph()->data()->size(), int(m.summary.history.size()));
     QCOMPARE(m.summary.epochs, 20);
+    // Its error is in the output's unit squared, not normalised (issue 23).
+    QCOMPARE(dock.plot()->trainGraph()->valueAxis()->label(), QStringLiteral("MSE ((rev/min)²)"));
     QTemporaryDir dir;
     QCOMPARE(dock.saveModel(0, dir.filePath("a.json")), QString());
     QVERIFY(readModelJson(dir.filePath("a.json")).ok());

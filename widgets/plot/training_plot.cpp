@@ -54,7 +54,7 @@ TrainingPlot::TrainingPlot(QWidget* parent) : QWidget(parent), plot_(new QCustom
     r->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     makeLog(r->axis(QCPAxis::atLeft));
   }
-  top->axis(QCPAxis::atLeft)->setLabel(tr("MSE (normalised)"));
+  top->axis(QCPAxis::atLeft)->setLabel(tr("MSE (%1)").arg(tr("normalised")));
   top->axis(QCPAxis::atBottom)->setTickLabels(false);
   bottom->axis(QCPAxis::atLeft)->setLabel(tr("mu, gradient"));
   bottom->axis(QCPAxis::atBottom)->setLabel(tr("Epoch"));
@@ -77,6 +77,11 @@ void TrainingPlot::clear() {
     r->axis(QCPAxis::atBottom)->setRange(0, 10);
     r->axis(QCPAxis::atLeft)->setRange(1e-6, 1);
   }
+  plot_->replot();
+}
+
+void TrainingPlot::setErrorUnit(const QString& unit) {
+  train_->keyAxis()->axisRect()->axis(QCPAxis::atLeft)->setLabel(tr("MSE (%1)").arg(unit));
   plot_->replot();
 }
 

@@ -25,6 +25,9 @@ class TrainingPlot : public QWidget {
   void addEpoch(const EpochRecord& epoch);
   /// "mu" for Levenberg-Marquardt, "learning rate" for gradient descent (the lower legend).
   void setStepLabel(const QString& label);
+  /// The error axis's unit: "normalised" for the networks (their MSE is in normalised units),
+  /// the output's unit squared for ANFIS, which trains in engineering units (issue 23).
+  void setErrorUnit(const QString& unit);
 
   QCustomPlot* customPlot() const { return plot_; }
   QCPGraph* trainGraph() const { return train_; }
