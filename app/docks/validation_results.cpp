@@ -2,6 +2,8 @@
 // verdict badges, and the correlation tests with their choosers.
 #include "docks/validation_results.h"
 
+#include <qcustomplot.h>
+
 #include <QApplication>
 #include <QClipboard>
 #include <QColor>
@@ -16,6 +18,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "plot/table_export.h"
 #include "plot/validation_plots.h"
@@ -109,6 +112,17 @@ QWidget* ValidationResults::makePredictionsTab() {
   predictionsLayout->setContentsMargins(0, 0, 0, 0);
   predictionsLayout->addWidget(osaPlot_);
   predictionsLayout->addWidget(mpoPlot_);
+  // One time axis (issue 23): zooming or dragging either plot moves the other with it.
+  QCPAxis* osaTime = osaPlot_->customPlot()->xAxis;
+  QCPAxis* mpoTime = mpoPlot_->customPlot()->xAxis;
+  for (auto [from, to] : {std::pair{osaTime, mpoTime}, std::pair{mpoTime, osaTime}}) {
+    connect(from, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), to,
+            [to](const QCPRange& range) {
+              if (to->range() == range) return;
+              to->setRange(range);
+              to->parentPlot()->replot(QCustomPlot::rpQueuedReplot);
+            });
+  }
   return predictions;
 }
 

@@ -197,6 +197,12 @@ class TestValidationDock : public QObject {
     const QString differs =
         tableDiffersFromValidateModel(*table, data, 0.5, 20, {{"mlp", mlp}, {"arx", arx}});
     QVERIFY2(differs.isEmpty(), qPrintable(differs));
+    // One time axis for both prediction plots (issue 23).
+    dock.osaPlot()->customPlot()->xAxis->setRange(3.0, 7.5);
+    QCOMPARE(dock.mpoPlot()->customPlot()->xAxis->range().lower, 3.0);
+    QCOMPARE(dock.mpoPlot()->customPlot()->xAxis->range().upper, 7.5);
+    dock.mpoPlot()->customPlot()->xAxis->setRange(1.0, 2.0);
+    QCOMPARE(dock.osaPlot()->customPlot()->xAxis->range().upper, 2.0);
     // The legends carry each model's test fit (issue 23), as validateModel gives it.
     {
       ValidationOptions o;
