@@ -11,9 +11,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "common/numbers.h"
 #include "io/sim_preset_json.h"
 #include "plant/air_motor_fields.h"
-#include "plot/value_text.h"
 
 namespace airmotor {
 namespace {
@@ -95,7 +95,8 @@ void PlantParametersDialog::load(const SimPreset& preset) {
       return item;
     };
     table_->setItem(row, kKey, fixed(QString::fromStdString(f.key)));
-    table_->setItem(row, kValue, new QTableWidgetItem(exactNumber(f.get())));
+    table_->setItem(row, kValue,
+                    new QTableWidgetItem(QString::fromStdString(shortestNumber(f.get()))));
     table_->setItem(row, kUnit, fixed(QString::fromStdString(f.unit)));
     table_->setItem(row, kDescription, fixed(QString::fromStdString(f.description)));
   }

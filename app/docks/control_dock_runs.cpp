@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/numbers.h"
 #include "docks/control_run_series.h"
 #include "docks/hardware_panel.h"
 #include "io/csv_stream.h"
@@ -183,7 +184,8 @@ bool ControlDock::compareWithPlant(const QString& spec) {
   const RunRecord& ref = runs_.runs().back();
   if (!setPlant(target)) return fail(tr("No plant %1 to compare with.").arg(target));
   // The reference run's controller, its limits in counts.
-  setLimit(QStringLiteral("%1:%2").arg(exactNumber(ref.limits.min), exactNumber(ref.limits.max)));
+  setLimit(QStringLiteral("%1:%2").arg(QString::fromStdString(shortestNumber(ref.limits.min)),
+                                       QString::fromStdString(shortestNumber(ref.limits.max))));
   setGains(ref.kp, ref.ki);
   setSetpoint(ref.setpoint);
   setAntiWindup(ref.antiWindup, ref.tt);

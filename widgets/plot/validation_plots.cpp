@@ -35,6 +35,14 @@ void setUp(QCustomPlot* plot, QWidget* owner) {
   titleOf(plot);
 }
 
+// A double-click shows all of the plot's data again (after a zoom or a drag).
+void rescaleOnDoubleClick(QCustomPlot* plot) {
+  QObject::connect(plot, &QCustomPlot::mouseDoubleClick, plot, [plot] {
+    plot->rescaleAxes();
+    plot->replot();
+  });
+}
+
 // Where the free run sits on the horizon axis: a factor past the largest finite horizon.
 double freeRunPosition(const std::vector<HorizonPlot::Curve>& curves) {
   int largest = 1;
@@ -68,10 +76,7 @@ OverlayPlot::OverlayPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPl
   splitLabel_->setColor(QColor(70, 70, 70));
   splitLabel_->setBrush(QColor(255, 255, 255, 200));
   splitLabel_->setVisible(false);
-  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
-    plot_->rescaleAxes();
-    plot_->replot();
-  });
+  rescaleOnDoubleClick(plot_);
   connect(plot_, &QWidget::customContextMenuRequested, this, &OverlayPlot::showContextMenu);
   clear();
 }
@@ -263,10 +268,7 @@ HorizonPlot::HorizonPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPl
   plot_->legend->setVisible(true);
   plot_->legend->setBrush(QColor(255, 255, 255, 210));
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
-  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
-    plot_->rescaleAxes();
-    plot_->replot();
-  });
+  rescaleOnDoubleClick(plot_);
   connect(plot_, &QWidget::customContextMenuRequested, this, &HorizonPlot::showContextMenu);
   clear();
 }

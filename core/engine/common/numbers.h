@@ -10,12 +10,17 @@ namespace airmotor {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// `x` with 12 significant digits, as messages show a value.
-inline std::string messageNumber(double x) {
+/// `x` with `digits` significant digits (as printf's %g), for sentences and labels.
+inline std::string roundedNumber(double x, int digits) {
   std::ostringstream s;
-  s.precision(12);
+  s.precision(digits);
   s << x;
   return s.str();
+}
+
+/// `x` with 12 significant digits, as messages show a value.
+inline std::string messageNumber(double x) {
+  return roundedNumber(x, 12);
 }
 
 /// `x` with 17 significant digits, so that it reads back as the same double (file headers).

@@ -4,7 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <sstream>
+
+#include "common/numbers.h"
 
 namespace airmotor {
 
@@ -47,23 +48,16 @@ void findOscillation(const Eigen::VectorXd& y, Eigen::Index from, const StepMetr
                         static_cast<double>(turns.size() - 1) * ts;
 }
 
-std::string shortText(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::vector<std::string> stepVerdicts(const StepMetrics& m) {
   std::vector<std::string> verdicts;
   if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0)
     verdicts.push_back("never reached 10 % of the step (at most " +
-                       shortText(m.peakResponsePercent) + " %)");
+                       roundedNumber(m.peakResponsePercent, 3) + " %)");
   if (m.oscillationAmplitude > 0.0)
-    verdicts.push_back("sustained oscillation of +-" + shortText(m.oscillationAmplitude) +
-                       " with a period of " + shortText(m.oscillationPeriod) + " s");
+    verdicts.push_back("sustained oscillation of +-" + roundedNumber(m.oscillationAmplitude, 3) +
+                       " with a period of " + roundedNumber(m.oscillationPeriod, 3) + " s");
   return verdicts;
 }
 

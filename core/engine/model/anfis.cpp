@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "common/numbers.h"
+
 namespace airmotor {
 
 namespace {
@@ -321,12 +323,6 @@ std::vector<std::string> Anfis::ruleTexts(const std::vector<std::string>& inputN
     s << 'x' << j + 1;
     return s.str();
   };
-  const auto number = [digits](double v) {
-    std::ostringstream s;
-    s.precision(digits);
-    s << v;
-    return s.str();
-  };
   std::vector<std::string> texts;
   for (const Rule& rule : rules_) {
     std::ostringstream text;
@@ -339,9 +335,9 @@ std::vector<std::string> Anfis::ruleTexts(const std::vector<std::string>& inputN
       const double c = rule.consequent(i);
       if (c == 0.0 && !(i == n && first)) continue;  // a zero term says nothing (but y = 0 does)
       if (first)
-        text << ' ' << number(c);
+        text << ' ' << roundedNumber(c, digits);
       else
-        text << (c < 0 ? " - " : " + ") << number(std::abs(c));
+        text << (c < 0 ? " - " : " + ") << roundedNumber(std::abs(c), digits);
       if (i < n) text << ' ' << name(i);
       first = false;
     }
