@@ -62,6 +62,9 @@ FitOptions fitOptions(const Scenario& s, StudyModel model, std::uint64_t seed) {
         o.autoRidge = true;
         o.freeRunChecks = true;
       }
+      // The study as written trained with MATLAB's anfis, which steps the gbell slopes in the
+      // same raw units as the widths and centres.
+      o.anfisRangeScaledSlopes = s.trainDefaults;
       break;
   }
   return o;

@@ -240,6 +240,61 @@ class TestAnfis : public QObject {
         qPrintable(QString("%1 -> %2").arg(s.history[1].trainMse).arg(s.history.back().trainMse)));
   }
 
+  // Hybrid learning is equivariant to the inputs' units (issue 18): training on k x with the
+  // step k kappa gives widths and centres k times as large, the same gbell slopes and the same
+  // errors epoch by epoch. MATLAB's raw step (rangeScaledSlopes false) is not: on inputs of
+  // hundreds of units the dimensionless slopes took nearly the whole step and collapsed to the
+  // floor (a flat 0.5 membership), which this test also shows.
+  void hybridLearningIsEquivariantToTheInputUnits() {
+    const Anfis teacher = smallModel(MembershipKind::GBell, 21);
+    Random random(22);
+    const Eigen::MatrixXd X = randomRows(random, 200, 2, 0, 1);
+    const Eigen::VectorXd t = teacher.evaluate(X);
+    const double k = 400.0;
+    Anfis unit =
+        Anfis::grid({2, 2}, MembershipKind::GBell, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1))
+            .value();
+    Anfis wide =
+        Anfis::grid({2, 2}, MembershipKind::GBell, Eigen::Vector2d(0, 0), Eigen::Vector2d(k, k))
+            .value();
+    AnfisTrainingOptions o;
+    o.maxEpochs = 200;
+    o.stepSize = 0.05;
+    const TrainingSummary su = trainAnfis(unit, X, t, nullptr, nullptr, o);
+    AnfisTrainingOptions ok = o;
+    ok.stepSize = k * o.stepSize;
+    const Eigen::MatrixXd kX = k * X;
+    const TrainingSummary sk = trainAnfis(wide, kX, t, nullptr, nullptr, ok);
+    QCOMPARE(sk.history.size(), su.history.size());
+    for (std::size_t e = 0; e < su.history.size(); ++e)
+      QVERIFY2(std::abs(sk.history[e].trainMse - su.history[e].trainMse) <=
+                   1e-9 * su.history[e].trainMse,
+               qPrintable(QString("epoch %1: %2 against %3")
+                              .arg(e)
+                              .arg(sk.history[e].trainMse)
+                              .arg(su.history[e].trainMse)));
+    const Eigen::VectorXd pu = unit.premiseParameters();
+    const Eigen::VectorXd pk = wide.premiseParameters();
+    for (Eigen::Index i = 0; i < pu.size(); ++i) {
+      const double expected = i % 3 == 1 ? pu(i) : k * pu(i);  // (a, b, c): b is a slope
+      QVERIFY2(std::abs(pk(i) - expected) <= 1e-8 * std::max(1.0, std::abs(expected)),
+               qPrintable(QString("premise %1: %2 against %3").arg(i).arg(pk(i)).arg(expected)));
+    }
+    // MATLAB's raw steps on the wide inputs, from the same start and the same step: the slopes
+    // take the step and end far from the equivariant ones.
+    Anfis raw =
+        Anfis::grid({2, 2}, MembershipKind::GBell, Eigen::Vector2d(0, 0), Eigen::Vector2d(k, k))
+            .value();
+    AnfisTrainingOptions matlab = ok;
+    matlab.rangeScaledSlopes = false;
+    trainAnfis(raw, kX, t, nullptr, nullptr, matlab);
+    const Eigen::VectorXd pr = raw.premiseParameters();
+    double slopeGap = 0.0;
+    for (Eigen::Index i = 1; i < pr.size(); i += 3)
+      slopeGap = std::max(slopeGap, std::abs(pr(i) - pu(i)));
+    QVERIFY2(slopeGap > 0.1, qPrintable(QString::number(slopeGap)));
+  }
+
   void gridPartitionAndItsSize() {
     Anfis a =
         Anfis::grid({2, 3}, MembershipKind::GBell, Eigen::Vector2d(0, -1), Eigen::Vector2d(1, 1))

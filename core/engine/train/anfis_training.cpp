@@ -66,6 +66,26 @@ double mseOf(const Anfis& model, const Eigen::MatrixXd& X, const Eigen::VectorXd
   return (model.evaluate(X) - t).squaredNorm() / static_cast<double>(t.size());
 }
 
+// Per premise parameter, the unit its step is measured in: 1 (the input's own unit) for widths,
+// centres and feet; 1 / the input's range (the model's where finite, else the data's) for the
+// dimensionless gbell slopes.
+Eigen::VectorXd premiseScales(const Anfis& model, const Eigen::MatrixXd& X) {
+  Eigen::VectorXd s(model.premiseCount());
+  Eigen::Index at = 0;
+  for (int j = 0; j < model.inputCount(); ++j) {
+    double range = 0.0;
+    if (model.rangeLow().size() == model.inputCount())
+      range = model.rangeHigh()(j) - model.rangeLow()(j);
+    if (!(std::isfinite(range) && range > 0.0) && X.rows() > 0)
+      range = X.col(j).maxCoeff() - X.col(j).minCoeff();
+    if (!(std::isfinite(range) && range > 0.0)) range = 1.0;
+    for (const Membership& m : model.memberships()[std::size_t(j)])
+      for (int i = 0; i < m.parameterCount(); ++i)
+        s(at++) = m.kind == MembershipKind::GBell && i == 1 ? 1.0 / range : 1.0;
+  }
+  return s;
+}
+
 // Jang's step-size rule on the history of training errors.
 double adaptStep(const std::vector<double>& errors, double step, const AnfisTrainingOptions& o) {
   const std::size_t n = errors.size();
@@ -101,6 +121,9 @@ TrainingSummary trainAnfis(Anfis& model, const Eigen::MatrixXd& X, const Eigen::
   double step = options.stepSize;
   Eigen::VectorXd gradient;
   Eigen::MatrixXd design;  // the least-squares design matrix, one buffer for every epoch
+  const Eigen::VectorXd scale = options.rangeScaledSlopes
+                                    ? premiseScales(model, X)
+                                    : Eigen::VectorXd::Ones(model.premiseCount());
 
   auto record = [&](int epoch, double trainMse, double gradientNorm) {
     double checkMse = -1.0;
@@ -125,7 +148,7 @@ TrainingSummary trainAnfis(Anfis& model, const Eigen::MatrixXd& X, const Eigen::
   double sse = model.premiseGradient(X, t, gradient);
   if (!std::isfinite(sse))
     return end(StopReason::NumericalFailure, "The initial error is not finite.", 0);
-  record(0, sse / rows, gradient.norm());
+  record(0, sse / rows, gradient.cwiseProduct(scale).norm());
   for (int epoch = 1; epoch <= options.maxEpochs; ++epoch) {
     if (stop.stop_requested())
       return end(StopReason::Cancelled, "Training was cancelled.", epoch - 1);
@@ -146,6 +169,8 @@ TrainingSummary trainAnfis(Anfis& model, const Eigen::MatrixXd& X, const Eigen::
                  "The error became non-finite at epoch " + std::to_string(epoch) +
                      "; the parameters of epoch " + std::to_string(epoch - 1) + " are kept.",
                  epoch - 1);
+    // The gradient in the step's coordinates p_i / s_i.
+    gradient.array() *= scale.array();
     const double norm = std::sqrt(gradient.squaredNorm() + consequentGradient.squaredNorm());
     errors.push_back(std::sqrt(sse / rows));
     step = adaptStep(errors, step, options);
@@ -156,7 +181,8 @@ TrainingSummary trainAnfis(Anfis& model, const Eigen::MatrixXd& X, const Eigen::
     if (norm == 0.0) return end(StopReason::MinGradient, "The gradient vanished.", epoch);
     if (epoch == options.maxEpochs) break;
     // Jang's premise update: a step of length `step` against the gradient.
-    model.setPremiseParameters(model.premiseParameters() - (step / norm) * gradient);
+    model.setPremiseParameters(model.premiseParameters() -
+                               (step / norm) * gradient.cwiseProduct(scale));
     if (!options.hybrid)
       model.setConsequentParameters(model.consequentParameters() -
                                     (step / norm) * consequentGradient);

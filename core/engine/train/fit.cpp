@@ -437,6 +437,7 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
   ao.goal = o.goal;
   ao.hybrid = o.algorithm == Algorithm::Hybrid;
   ao.ridge = o.ridge;
+  ao.rangeScaledSlopes = o.anfisRangeScaledSlopes;
   if (o.autoRidge && validation) {
     // The ridge whose initial consequents free-run best on the checking data.
     double best = std::numeric_limits<double>::infinity();

@@ -61,6 +61,9 @@ struct FitOptions {
   /// free-run MSE on it; without, `ridge`. The CLI and the Training dock do this unless a ridge
   /// is given.
   bool autoRidge = false;
+  /// ANFIS: gbell slopes stepped in units of 1 / their input's range (AnfisTrainingOptions::
+  /// rangeScaledSlopes); false steps them as MATLAB's anfis does (the study as written).
+  bool anfisRangeScaledSlopes = true;
   /// ANFIS: fit even when the parameters exceed half the training samples (else refused).
   bool force = false;
   /// ANFIS: the initial structure, a grid partition (mfs per regressor) or subtractive clustering
