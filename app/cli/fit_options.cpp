@@ -18,7 +18,8 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin", "linear", "force", "osa-checks"};
+  static const std::set<std::string> names{"satlin", "linear", "force", "osa-checks",
+                                           "matlab-steps"};
   return names;
 }
 
@@ -124,6 +125,7 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
   o.ridge = *ridge;
   o.autoRidge = !args.has("ridge");  // chosen on the hold-out unless given
   o.force = args.flag("force");
+  o.anfisRangeScaledSlopes = !args.flag("matlab-steps");
   // The hold-out: the last share of the estimation part, for early stopping and the choice
   // among restarts; the test part stays unseen.
   Result<double> holdout =

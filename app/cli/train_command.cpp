@@ -34,7 +34,9 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 --ridge X regularises its least-squares consequents (default: the one of
                 1e-9, 1e-7, 1e-5, 1e-3, 1e-1 whose first fit free-runs best on the hold-out;
                 1e-9 without a hold-out); an ANFIS with more parameters than half the training
-                samples is refused unless --force (use --init subclust or fewer --mfs)
+                samples is refused unless --force (use --init subclust or fewer --mfs); its
+                gbell slopes step in units of 1 / their regressor's range, so that training is
+                the same in any unit; --matlab-steps steps them as MATLAB's anfis does
   --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers; --hidden 0
                 an MLP without hidden layers (one linear neuron)
   --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part

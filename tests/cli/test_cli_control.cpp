@@ -65,7 +65,7 @@ class TestCliControl : public QObject {
     // Trained as the study trains it: on the whole estimation half, the study's ridge (no
     // hold-out: the held-out training of issue 18 gives another model, issue 19's subject).
     r = runCli({"train", "--data", data_, "--model", "anfis", "--epochs", "100", "--holdout", "0",
-                "--ridge", "1e-9", "--out", model_});
+                "--ridge", "1e-9", "--matlab-steps", "--out", model_});
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 
@@ -201,9 +201,11 @@ class TestCliControl : public QObject {
       QVERIFY(std::abs(o["steady_state_error"].toDouble()) < 2.0);
       overshoot[i++] = o["overshoot_percent"].toDouble();
     }
-    // The study: 44 % without anti-windup, 11 % with it.
-    QVERIFY2(overshoot[0] > 30.0, qPrintable(QString::number(overshoot[0])));
+    // The study: 44 % without anti-windup, 11 % with it; docs/user-guide.md quotes 44 % and 8 %
+    // for these commands.
+    QVERIFY2(std::abs(overshoot[0] - 44.0) < 1.0, qPrintable(QString::number(overshoot[0])));
     QVERIFY2(overshoot[1] < 0.5 * overshoot[0], qPrintable(QString::number(overshoot[1])));
+    QVERIFY2(std::abs(overshoot[1] - 8.0) < 1.0, qPrintable(QString::number(overshoot[1])));
   }
 
   // Issue 19, one actuator: a record acquired from sim:low carries the simulator's actuator, a

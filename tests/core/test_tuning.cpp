@@ -3,8 +3,10 @@
 // FOPDT.
 #include <QtTest>
 #include <cmath>
+#include <complex>
 #include <deque>
 #include <memory>
+#include <numbers>
 
 #include "control/tuning.h"
 
@@ -49,6 +51,57 @@ std::function<Result<std::unique_ptr<Plant>>()> maker(double a, double b, int d,
   return [=]() -> Result<std::unique_ptr<Plant>> {
     return std::unique_ptr<Plant>(std::make_unique<DelayedFirstOrder>(a, b, d, ts));
   };
+}
+
+// The same plant behind a dead band: inputs with |u| < band do nothing (a motor below breakaway).
+class DeadBandFirstOrder : public DelayedFirstOrder {
+ public:
+  DeadBandFirstOrder(double a, double b, double band, double ts)
+      : DelayedFirstOrder(a, b, 0, ts), band_(band) {}
+  double step(double u) override { return DelayedFirstOrder::step(std::abs(u) < band_ ? 0.0 : u); }
+
+ private:
+  double band_;
+};
+
+// The margins by brute force, independently of piMargins' closed-form magnitude and phase:
+// L(jw) in complex arithmetic on a fine log grid, its phase unwrapped from w -> 0.
+LoopMargins marginsByComplexSweep(const Fopdt& m, const PiGains& g, double ts) {
+  const double theta = m.deadTime + 0.5 * ts;
+  const std::complex<double> j(0.0, 1.0);
+  const auto L = [&](double w) {
+    return (g.kp + g.ki / (j * w)) * m.gain * std::exp(-j * w * theta) /
+           (j * w * m.timeConstant + 1.0);
+  };
+  LoopMargins out;
+  out.gainMargin = std::numeric_limits<double>::infinity();
+  double previousPhase = std::arg(L(1e-6)), unwrapped = previousPhase;
+  double previousW = 1e-6, previousMag = std::abs(L(1e-6));
+  bool crossed = false, phaseCrossed = false;
+  for (double w = 1e-6; w < 1e4; w *= 1.0 + 1e-5) {
+    const std::complex<double> l = L(w);
+    double d = std::arg(l) - previousPhase;
+    if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const double before = unwrapped;
+    unwrapped += d;
+    previousPhase = std::arg(l);
+    if (!crossed && previousMag > 1.0 && std::abs(l) <= 1.0) {
+      out.crossoverFrequency = w;
+      out.phaseMargin = 180.0 + unwrapped * 180.0 / std::numbers::pi;
+      crossed = true;
+    }
+    if (!phaseCrossed && before > -std::numbers::pi && unwrapped <= -std::numbers::pi) {
+      out.phaseCrossoverFrequency = w;
+      out.gainMargin = 1.0 / std::abs(l);
+      phaseCrossed = true;
+    }
+    previousMag = std::abs(l);
+    previousW = w;
+    if (crossed && phaseCrossed) break;
+  }
+  (void)previousW;
+  return out;
 }
 
 }  // namespace
@@ -147,6 +200,100 @@ class TestTuning : public QObject {
       QVERIFY2(itae->itae <= simc->itae,
                (std::to_string(itae->itae) + " vs " + std::to_string(simc->itae)).c_str());
     QVERIFY(itae->evaluations <= request.maxEvaluations + 3);
+  }
+
+  // Issue 23, item 5: the margins a PID tuner shows. Ti = tau cancels the plant's pole and
+  // leaves L = kp K e^(-theta s) / (tau s): crossover kp K / tau, phase margin 90 deg - theta wc,
+  // gain margin pi tau / (2 theta kp K). SIMC's tight rule (tauC = theta) then gives Skogestad's
+  // published 3.14 and 61.4 deg.
+  void marginsMatchTheClosedForm() {
+    const Fopdt model{2.0, 3.0, 0.5, 0.0};
+    const double kp = 0.7;
+    Result<LoopMargins> m = piMargins(model, {kp, kp / 3.0}, 0.0);
+    QVERIFY2(m, m ? "" : m.error().message.c_str());
+    const double wc = kp * 2.0 / 3.0;
+    QVERIFY(std::abs(m->crossoverFrequency / wc - 1) < 1e-12);
+    QVERIFY(std::abs(m->phaseMargin - (90.0 - 0.5 * wc * 180.0 / std::numbers::pi)) < 1e-9);
+    QVERIFY(std::abs(m->phaseCrossoverFrequency / (std::numbers::pi / (2 * 0.5)) - 1) < 1e-12);
+    QVERIFY(std::abs(m->gainMargin / (std::numbers::pi * 3.0 / (2 * 0.5 * kp * 2.0)) - 1) < 1e-12);
+    // SIMC tight on an FOPDT with tau <= 8 theta (so Ti = tau); negative gain as the motor's.
+    const Fopdt motorLike{-1.5, 2.0, 0.4, 0.0};
+    const PiGains simc = simcPi(motorLike, 0.0, 0.0);
+    Result<LoopMargins> s = piMargins(motorLike, simc, 0.0);
+    QVERIFY(s);
+    QVERIFY2(std::abs(s->gainMargin - std::numbers::pi) < 1e-9,
+             std::to_string(s->gainMargin).c_str());
+    QVERIFY2(std::abs(s->phaseMargin - (90.0 - 90.0 / std::numbers::pi)) < 1e-9,
+             std::to_string(s->phaseMargin).c_str());  // 61.35 deg
+  }
+
+  // Without the cancellation the phase is not monotone; the margins equal a brute-force sweep
+  // of L(jw) in complex arithmetic (to the sweep's resolution).
+  void marginsMatchAComplexSweep_data() {
+    QTest::addColumn<double>("kp");
+    QTest::addColumn<double>("ki");
+    QTest::addColumn<double>("ts");
+    QTest::newRow("slow integral") << 0.3 << 0.02 << 0.0;
+    QTest::newRow("fast integral") << 0.2 << 0.6 << 0.05;
+    QTest::newRow("tight, sampled") << 1.1 << 0.9 << 0.1;
+  }
+  void marginsMatchAComplexSweep() {
+    QFETCH(double, kp);
+    QFETCH(double, ki);
+    QFETCH(double, ts);
+    const Fopdt model{1.8, 1.2, 0.15, 0.0};
+    Result<LoopMargins> m = piMargins(model, {kp, ki}, ts);
+    QVERIFY2(m, m ? "" : m.error().message.c_str());
+    const LoopMargins sweep = marginsByComplexSweep(model, {kp, ki}, ts);
+    QVERIFY2(std::abs(m->crossoverFrequency / sweep.crossoverFrequency - 1) < 1e-4,
+             qPrintable(QString("%1 %2").arg(m->crossoverFrequency).arg(sweep.crossoverFrequency)));
+    QVERIFY2(std::abs(m->phaseMargin - sweep.phaseMargin) < 1e-2,
+             qPrintable(QString("%1 %2").arg(m->phaseMargin).arg(sweep.phaseMargin)));
+    QVERIFY2(std::abs(m->gainMargin / sweep.gainMargin - 1) < 1e-4,
+             qPrintable(QString("%1 %2").arg(m->gainMargin).arg(sweep.gainMargin)));
+  }
+
+  void marginsRefusePositiveFeedbackAndNeedADelayForAGainMargin() {
+    QVERIFY(!piMargins({2.0, 1.0, 0.1, 0.0}, {-0.5, -0.2}, 0.0));  // kp K < 0
+    Result<LoopMargins> noDelay = piMargins({2.0, 1.0, 0.0, 0.0}, {0.5, 0.2}, 0.0);
+    QVERIFY(noDelay);
+    QVERIFY(std::isinf(noDelay->gainMargin) && std::isinf(noDelay->phaseCrossoverFrequency));
+    QVERIFY(noDelay->phaseMargin > 0.0 && noDelay->phaseMargin < 180.0);
+  }
+
+  // The preview is the loop on the plant itself: its metrics are a run's, and a limit inside
+  // the plant's dead band is named before anything is applied.
+  void previewRunsTheLoopAndNamesALimitBelowBreakaway() {
+    const double ts = 0.02, a = std::exp(-ts / 0.5), b = 3.0 * (1 - a);
+    TuningRequest request;
+    request.setpoint = 6.0;
+    request.duration = 4.0;
+    request.limits = {-10.0, 10.0};
+    Result<TuningResult> r = suggestPiGains(maker(a, b, 5, ts), request);
+    QVERIFY(r);
+    QCOMPARE(r->ts, ts);
+    Result<GainPreview> p = previewPiGains(maker(a, b, 5, ts), request, r->gains, r->model, r->ts);
+    QVERIFY2(p, p ? "" : p.error().message.c_str());
+    QCOMPARE(p->run.y.size(), Eigen::Index(200));
+    QVERIFY2(std::abs(p->run.metrics.itae - r->itae) <= 1e-12 * r->itae,
+             qPrintable(QString("%1 %2").arg(p->run.metrics.itae).arg(r->itae)));
+    QVERIFY(p->margins);
+    QVERIFY2(p->warnings.empty(), p->warnings.empty() ? "" : p->warnings.front().c_str());
+    // The same gains with |u| <= 3 on a plant that needs |u| >= 5 to move.
+    const auto deadBand = [=]() -> Result<std::unique_ptr<Plant>> {
+      return std::unique_ptr<Plant>(std::make_unique<DeadBandFirstOrder>(a, b, 5.0, ts));
+    };
+    request.limits = {-3.0, 3.0};
+    Result<GainPreview> stuck = previewPiGains(deadBand, request, r->gains, r->model, r->ts);
+    QVERIFY(stuck);
+    QVERIFY(!stuck->warnings.empty());
+    QVERIFY2(stuck->warnings.front().find("breakaway") != std::string::npos,
+             stuck->warnings.front().c_str());
+    // And the suggestion itself says so instead of a bare "cannot be reached".
+    Result<TuningResult> none = suggestPiGains(deadBand, request);
+    QVERIFY(!none);
+    QVERIFY2(none.error().message.find("breakaway") != std::string::npos,
+             none.error().message.c_str());
   }
 
   void unreachableSetpointIsAnError() {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -172,6 +173,59 @@ PiGains simcPi(const Fopdt& model, double tauC, double ts) {
   return {kc, kc / ti};
 }
 
+Result<LoopMargins> piMargins(const Fopdt& model, const PiGains& gains, double ts) {
+  const double tau = model.timeConstant;
+  const double theta = model.deadTime + 0.5 * std::max(ts, 0.0);
+  if (!(std::isfinite(model.gain) && std::isfinite(tau) && tau > 0.0 && std::isfinite(theta) &&
+        theta >= 0.0))
+    return Error{"The margins need a finite first-order model with a positive time constant."};
+  const double a = gains.kp * model.gain, b = gains.ki * model.gain;
+  if (!(std::isfinite(a) && std::isfinite(b)) || !(a > 0.0) || b < 0.0)
+    return Error{"The gains Kp " + format(gains.kp) + ", Ki " + format(gains.ki) +
+                 " do not oppose the plant's gain " + format(model.gain) +
+                 ": the loop feeds back positively and has no margins."};
+  const auto magnitude = [&](double w) {
+    return std::sqrt(a * a + b * b / (w * w)) / std::sqrt(1.0 + w * w * tau * tau);
+  };
+  const auto phase = [&](double w) {  // rad
+    return -std::atan2(b, a * w) - std::atan(w * tau) - w * theta;
+  };
+  // The root of a continuous f on [lo, hi] (f(lo) > 0 >= f(hi)) by bisection on log w.
+  const auto bisect = [](const auto& f, double lo, double hi) {
+    for (int i = 0; i < 200 && hi / lo > 1.0 + 1e-15; ++i) {
+      const double mid = std::sqrt(lo * hi);
+      (f(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return std::sqrt(lo * hi);
+  };
+  LoopMargins m;
+  const double slowest = tau + theta;
+  const double fastest = theta > 0.0 ? std::min(tau, theta) : tau;
+  // Gain crossover: |L| falls from a (or +inf with integral action) at w -> 0 to 0.
+  const auto aboveOne = [&](double w) { return magnitude(w) - 1.0; };
+  double lo = 1e-9 / slowest, hi = 1e9 / fastest;
+  if (aboveOne(lo) <= 0.0) {
+    m.crossoverFrequency = 0.0;  // |L| < 1 at every frequency
+    m.phaseMargin = std::numeric_limits<double>::infinity();
+  } else {
+    m.crossoverFrequency = bisect(aboveOne, lo, hi);
+    m.phaseMargin = 180.0 + phase(m.crossoverFrequency) * 180.0 / std::numbers::pi;
+  }
+  // Phase crossover: the first frequency on the grid where arg L passes -180 deg.
+  const auto abovePi = [&](double w) { return phase(w) + std::numbers::pi; };
+  m.phaseCrossoverFrequency = std::numeric_limits<double>::infinity();
+  m.gainMargin = std::numeric_limits<double>::infinity();
+  const double step = std::pow(10.0, 1.0 / 200.0);
+  for (double w = lo; w < hi; w *= step) {
+    if (abovePi(w) > 0.0 && abovePi(w * step) <= 0.0) {
+      m.phaseCrossoverFrequency = bisect(abovePi, w, w * step);
+      m.gainMargin = 1.0 / magnitude(m.phaseCrossoverFrequency);
+      break;
+    }
+  }
+  return m;
+}
+
 const char* tuningMethodName(TuningMethod method) {
   return method == TuningMethod::Itae ? "itae" : "simc";
 }
@@ -195,6 +249,7 @@ Result<TuningResult> suggestPiGains(
   const SignalInfo out = (*probe)->output();
   const double rest = std::clamp((*probe)->safeInput(), lo, hi);
   TuningResult result;
+  result.ts = ts;
 
   // 1. The static map on 9 levels from the rest end of the range to the other: where does the
   //    settled output meet the setpoint?
@@ -225,6 +280,12 @@ Result<TuningResult> suggestPiGains(
   }
   if (!found) {
     const auto [mn, mx] = std::minmax_element(settled.begin(), settled.end());
+    const double span = std::max(std::abs(out.max - out.min), 1e-12);
+    if (*mx - *mn <= 1e-3 * span)
+      return Error{"The output does not move anywhere within the limits " + format(lo) + " .. " +
+                   format(hi) + " (it settles at " + format(*mn) + " " + out.unit +
+                   " at every input): the limit lies below the plant's breakaway or inside its "
+                   "dead band. Widen the limit."};
     return Error{"The setpoint " + format(request.setpoint) + " " + out.unit +
                  " cannot be reached within the limits " + format(lo) + " .. " + format(hi) +
                  ": the settled output spans " + format(*mn) + " .. " + format(*mx) + " " +
@@ -339,6 +400,47 @@ Result<TuningResult> suggestPiGains(
     << out.unit << ": overshoot " << result.overshootPercent << " %, ITAE " << result.itae << ".";
   result.summary = s.str();
   return result;
+}
+
+Result<GainPreview> previewPiGains(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
+                                   const TuningRequest& request, const PiGains& gains,
+                                   const Fopdt& model, double ts, std::stop_token stop) {
+  if (!(request.duration > 0.0)) return Error{"The preview needs a positive duration."};
+  Result<std::unique_ptr<Plant>> made = makePlant();
+  if (!made) return made.error();
+  Plant& plant = **made;
+  plant.reset(request.seed);
+  const PiOptions options =
+      loopPiOptions(plant, gains.kp, gains.ki, request.limits, request.antiWindup, request.tt);
+  if (std::string e = options.validate(); !e.empty()) return Error{"The preview's PI: " + e};
+  PiController pi(options);
+  ClosedLoopOptions o;
+  o.duration = request.duration;
+  const double r = request.setpoint;
+  o.setpoint = [r](double) { return r; };
+  GainPreview p;
+  p.gains = gains;
+  p.run = runClosedLoop(plant, pi, o, stop);
+  if (p.run.loop.end == LoopEnd::Cancelled) return Error{"The preview was cancelled."};
+  if (p.run.loop.end != LoopEnd::Completed) return Error{"The preview's loop failed."};
+  p.margins = piMargins(model, gains, ts);
+  const StepMetrics& m = p.run.metrics;
+  if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0 &&
+      m.timeSaturated > 0.5 * request.duration)
+    p.warnings.push_back(
+        "the actuator sits at its limit and the output hardly moves: the limit "
+        "lies below the plant's breakaway or inside its dead band");
+  for (std::string& v : stepVerdicts(m))
+    p.warnings.push_back(std::move(v));
+  if (p.margins && (p.margins->gainMargin < 1.7 || p.margins->phaseMargin < 30.0))
+    p.warnings.push_back("small stability margins (gain margin " +
+                         roundedNumber(p.margins->gainMargin, 3) + ", phase margin " +
+                         roundedNumber(p.margins->phaseMargin, 3) +
+                         " deg): the loop is close to oscillating");
+  if (!std::isfinite(m.settlingTime))
+    p.warnings.push_back("does not settle within the " + roundedNumber(request.duration, 3) +
+                         " s of the run");
+  return p;
 }
 
 }  // namespace airmotor

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "control/closed_loop.h"
@@ -38,6 +39,24 @@ struct PiGains {
 };
 PiGains simcPi(const Fopdt& model, double tauC = 0.0, double ts = 0.0);
 
+/// Stability margins of the loop L(s) = (kp + ki / s) K e^(-theta s) / (tau s + 1), theta the
+/// model's dead time + ts / 2 (the hold, as simcPi), as a PID tuner shows them.
+struct LoopMargins {
+  /// 1 / |L| where the phase of L is -180 deg; +infinity when it never gets there (no delay).
+  double gainMargin = 0.0;
+  double phaseMargin = 0.0;              ///< 180 + arg L (deg) where |L| = 1
+  double crossoverFrequency = 0.0;       ///< rad/s, |L| = 1; 0 when |L| < 1 everywhere
+  double phaseCrossoverFrequency = 0.0;  ///< rad/s, arg L = -180 deg; +infinity when none
+};
+/// Fails when the gains do not oppose the plant (kp K <= 0 or ki K < 0: positive feedback, whose
+/// margins mean nothing) or the model is not a finite FOPDT with tau > 0. |L| falls
+/// monotonically (one gain crossover); the phase need not (the PI's zero lifts it), so the phase
+/// crossover is the first one on a grid of 200 points per decade; both are then refined by
+/// bisection on log frequency to rounding. With Ti = tau (ki = kp / tau) it is the closed form L =
+/// kp K e^(-theta s) / (tau s): crossover kp K / tau, phase margin 90 deg - theta wc, gain margin
+/// pi tau / (2 theta kp K); SIMC's tight tuning gives 3.14 and 61.4 deg (Skogestad 2003).
+Result<LoopMargins> piMargins(const Fopdt& model, const PiGains& gains, double ts = 0.0);
+
 enum class TuningMethod { Simc, Itae };
 const char* tuningMethodName(TuningMethod method);  ///< "simc", "itae" (--auto-tune values)
 std::optional<TuningMethod> parseTuningMethod(const std::string& name);
@@ -59,6 +78,7 @@ struct TuningRequest {
 /// The suggestion, with how it was found.
 struct TuningResult {
   PiGains gains;
+  double ts = 0.0;                ///< the plant's sample time, s (simcPi's hold)
   Fopdt model;                    ///< the FOPDT of the step test (both methods start from SIMC)
   double operatingInput = 0.0;    ///< u where the static output meets the setpoint
   double itae = 0.0;              ///< of the suggested gains' closed-loop step
@@ -76,5 +96,21 @@ struct TuningResult {
 Result<TuningResult> suggestPiGains(
     const std::function<Result<std::unique_ptr<Plant>>()>& makePlant, const TuningRequest& request,
     std::stop_token stop = {});
+
+/// What gains would do before they are applied (issue 23, as MATLAB's PID Tuner): their
+/// closed-loop step on the plant itself (the request's setpoint, duration, limits, anti-windup
+/// and seed), its metrics, the margins on the FOPDT, and the warnings they call for.
+struct GainPreview {
+  PiGains gains;
+  ClosedLoopRun run;                        ///< the step on a fresh plant, from rest
+  Result<LoopMargins> margins = Error{""};  ///< on the FOPDT, or why there are none
+  /// One sentence each (English): stepVerdicts of the run (never moved: the limit below the
+  /// plant's breakaway or inside its dead band; a sustained oscillation), margins below a gain
+  /// margin of 1.7 or a phase margin of 30 deg, a loop that does not settle within the run.
+  std::vector<std::string> warnings;
+};
+Result<GainPreview> previewPiGains(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
+                                   const TuningRequest& request, const PiGains& gains,
+                                   const Fopdt& model, double ts, std::stop_token stop = {});
 
 }  // namespace airmotor
