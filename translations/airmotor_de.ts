@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+80"/>
+        <location filename="../app/workbench/main_window.cpp" line="+81"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1131,7 +1131,7 @@
         <translation>Identifiziertes %1-Modell bei Ts %2 s; seine Daten verzeichnen kein Stellglied, daher ist sein Stellbereich der Eingangsbereich, auf dem es trainiert wurde.</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+93"/>
+        <location filename="../app/docks/control_dock.cpp" line="+103"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -1163,14 +1163,14 @@ Abtastzeit (s):</translation>
         <translation>Ts %1 s; u in %2 .. %3 %4 (in Ruhe %5); y in %6 .. %7 %8. %9</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+51"/>
+        <location filename="../app/docks/control_dock.cpp" line="+52"/>
         <source>The plant in the loop: the simulated air motor at a preset, or an identified model (trained in the Training dock or loaded from a file) run as a plant.
 %1</source>
         <translation>Die Strecke im Regelkreis: der simulierte Druckluftmotor mit einer Voreinstellung oder ein identifiziertes Modell (im Training-Dock trainiert oder aus einer Datei geladen), das als Strecke läuft.
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
@@ -1289,7 +1289,7 @@ Aufgezeichnet in %2</translation>
         <translation>Keine Strecke %1 zum Vergleichen.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
     </message>
@@ -1302,23 +1302,23 @@ Aufgezeichnet in %2</translation>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+15"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+18"/>
         <source>Tuning</source>
         <translation>Einstellung</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+81"/>
+        <location line="+140"/>
         <source>Suggest gains</source>
         <translation>Vorschlagen</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-138"/>
         <source>Apply</source>
         <translation>Übernehmen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>SIMC</source>
         <translation>SIMC</translation>
     </message>
@@ -1334,22 +1334,118 @@ Aufgezeichnet in %2</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+71"/>
+        <location line="+126"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>Kp und Ki für diese Strecke, diesen Sollwert und diese Begrenzung vorschlagen</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-123"/>
         <source>No suggestion yet.</source>
         <translation>Noch kein Vorschlag.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Copy the suggested gains into Kp and Ki</source>
-        <translation>Die vorgeschlagenen Verstärkungen in Kp und Ki übernehmen</translation>
+        <source>Copy the previewed gains into Kp and Ki</source>
+        <translation>Die in der Vorschau gezeigten Verstärkungen in Kp und Ki übernehmen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+8"/>
+        <source>Robust (left) to fast (right): SIMC&apos;s closed-loop time constant τc from 8 θ to θ / 4. The middle is the suggestion itself. The preview follows; Apply applies what it shows</source>
+        <translation>Robust (links) bis schnell (rechts): die Zeitkonstante τc des geschlossenen Kreises nach SIMC von 8 θ bis θ / 4. Die Mitte ist der Vorschlag selbst. Die Vorschau folgt; Übernehmen übernimmt, was sie zeigt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Response: robust to fast</source>
+        <translation>Antwort: robust bis schnell</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Robust</source>
+        <translation>Robust</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fast</source>
+        <translation>Schnell</translation>
+    </message>
+    <message>
+        <location line="+131"/>
+        <location line="+63"/>
+        <source>No preview: %1</source>
+        <translation>Keine Vorschau: %1</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <source>Previewing Kp %1, Ki %2...</source>
+        <translation>Vorschau für Kp %1, Ki %2 ...</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The suggestion: Kp %1, Ki %2.</source>
+        <translation>Der Vorschlag: Kp %1, Ki %2.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SIMC with τc = %1 s (θ = %2 s): Kp %3, Ki %4.</source>
+        <translation>SIMC mit τc = %1 s (θ = %2 s): Kp %3, Ki %4.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Preview on %1: overshoot %2 %, settling %3.</source>
+        <translation>Vorschau auf %1: Überschwingen %2 %, Ausregelzeit %3.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none within the run</source>
+        <translation>keine innerhalb des Laufs</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gain margin %1, phase margin %2° (on the FOPDT).</source>
+        <translation>Amplitudenreserve %1, Phasenreserve %2° (am PT1-Totzeit-Modell).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>infinite</source>
+        <translation>unendlich</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No margins: %1</source>
+        <translation>Keine Reserven: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the actuator sits at its limit and the output hardly moves: the limit lies below the plant&apos;s breakaway or inside its dead band</source>
+        <translation>das Stellglied sitzt an seiner Grenze und der Ausgang bewegt sich kaum: die Begrenzung liegt unter dem Losbrechpunkt der Strecke oder in ihrer Totzone</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>small stability margins: the loop is close to oscillating</source>
+        <translation>kleine Stabilitätsreserven: der Regelkreis ist nahe am Schwingen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it does not settle within the run</source>
+        <translation>er schwingt innerhalb des Laufs nicht ein</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Warning: %1.</source>
+        <translation>Warnung: %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Preview (not applied): Kp %1, Ki %2</source>
+        <translation>Vorschau (nicht übernommen): Kp %1, Ki %2</translation>
+    </message>
+    <message>
+        <location line="-206"/>
         <source>A suggestion is being worked out.</source>
         <translation>Ein Vorschlag wird berechnet.</translation>
     </message>
@@ -1359,7 +1455,7 @@ Aufgezeichnet in %2</translation>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+36"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -1369,12 +1465,12 @@ Aufgezeichnet in %2</translation>
         <translation>Die Einstellung stoppen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>Working out %1 gains for %2 at %3 %4...</source>
         <translation>%1-Verstärkungen für %2 bei %3 %4 werden berechnet...</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+22"/>
         <source>No suggestion: %1</source>
         <translation>Kein Vorschlag: %1</translation>
     </message>
@@ -1389,7 +1485,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
         <source>Lag τ (samples)</source>
         <translation>Verschiebung τ (Abtastschritte)</translation>
     </message>
@@ -1877,7 +1973,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Anpassung (%)</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+48"/>
         <source>free run</source>
         <translation>Freilauf</translation>
     </message>
@@ -1966,7 +2062,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+85"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2470,7 +2566,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2480,7 +2576,7 @@ Als Datensätze öffnen?</translation>
         <translation>Schätzung | Test</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+59"/>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -2724,7 +2820,7 @@ Als Datensätze öffnen?</translation>
         <translation>Stellgröße (%1)</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <location line="+93"/>
         <source>Setpoint, %1</source>
         <translation>Sollwert, %1</translation>
@@ -2745,7 +2841,7 @@ Als Datensätze öffnen?</translation>
         <translation>Grenze %1, %2</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+222"/>
         <source>Setpoint r (dashed)</source>
         <translation>Sollwert r (gestrichelt)</translation>
     </message>
@@ -3771,7 +3867,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+36"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3851,7 +3947,7 @@ Als Datensätze öffnen?</translation>
         <translation>Statisches Kennfeld</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>

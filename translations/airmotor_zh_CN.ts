@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+80"/>
+        <location filename="../app/workbench/main_window.cpp" line="+81"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1128,7 +1128,7 @@
         <translation>在 Ts %2 s 下辨识得到的 %1 模型；其数据未记录执行器，因此其执行器范围即训练时的输入范围。</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+93"/>
+        <location filename="../app/docks/control_dock.cpp" line="+103"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -1160,14 +1160,14 @@ Sample time (s):</source>
         <translation>Ts %1 s；u 在 %2 .. %3 %4 之间（静止时 %5）；y 在 %6 .. %7 %8 之间。%9</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+51"/>
+        <location filename="../app/docks/control_dock.cpp" line="+52"/>
         <source>The plant in the loop: the simulated air motor at a preset, or an identified model (trained in the Training dock or loaded from a file) run as a plant.
 %1</source>
         <translation>回路中的被控对象：预设参数下的仿真气动马达，或作为被控对象运行的辨识模型（在训练面板中训练或从文件加载）。
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
@@ -1286,7 +1286,7 @@ Recorded in %2</source>
         <translation>没有可比较的对象 %1。</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
     </message>
@@ -1299,23 +1299,23 @@ Recorded in %2</source>
 <context>
     <name>airmotor::ControlTuningPanel</name>
     <message>
-        <location filename="../app/docks/control_tuning_panel.cpp" line="+15"/>
+        <location filename="../app/docks/control_tuning_panel.cpp" line="+18"/>
         <source>Tuning</source>
         <translation>整定</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+81"/>
+        <location line="+140"/>
         <source>Suggest gains</source>
         <translation>建议增益</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location line="-138"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>SIMC</source>
         <translation>SIMC</translation>
     </message>
@@ -1331,22 +1331,118 @@ Recorded in %2</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+71"/>
+        <location line="+126"/>
         <source>Suggest Kp and Ki for this plant, setpoint and limit</source>
         <translation>针对该被控对象、设定值和限幅建议 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-123"/>
         <source>No suggestion yet.</source>
         <translation>暂无建议。</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Copy the suggested gains into Kp and Ki</source>
-        <translation>将建议的增益复制到 Kp 和 Ki</translation>
+        <source>Copy the previewed gains into Kp and Ki</source>
+        <translation>将预览中的增益复制到 Kp 和 Ki</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+8"/>
+        <source>Robust (left) to fast (right): SIMC&apos;s closed-loop time constant τc from 8 θ to θ / 4. The middle is the suggestion itself. The preview follows; Apply applies what it shows</source>
+        <translation>从鲁棒（左）到快速（右）：SIMC 的闭环时间常数 τc 从 8 θ 到 θ / 4。中间位置即建议本身。预览随之更新；“应用”应用预览所示的增益</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Response: robust to fast</source>
+        <translation>响应：从鲁棒到快速</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Robust</source>
+        <translation>鲁棒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fast</source>
+        <translation>快速</translation>
+    </message>
+    <message>
+        <location line="+131"/>
+        <location line="+63"/>
+        <source>No preview: %1</source>
+        <translation>无预览：%1</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <source>Previewing Kp %1, Ki %2...</source>
+        <translation>正在预览 Kp %1, Ki %2...</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The suggestion: Kp %1, Ki %2.</source>
+        <translation>建议：Kp %1, Ki %2。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SIMC with τc = %1 s (θ = %2 s): Kp %3, Ki %4.</source>
+        <translation>SIMC，τc = %1 s（θ = %2 s）：Kp %3, Ki %4。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Preview on %1: overshoot %2 %, settling %3.</source>
+        <translation>在 %1 上的预览：超调 %2 %，调节时间 %3。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none within the run</source>
+        <translation>运行期间未稳定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gain margin %1, phase margin %2° (on the FOPDT).</source>
+        <translation>增益裕度 %1，相位裕度 %2°（基于一阶加纯滞后模型）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>infinite</source>
+        <translation>无穷大</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No margins: %1</source>
+        <translation>无裕度：%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the actuator sits at its limit and the output hardly moves: the limit lies below the plant&apos;s breakaway or inside its dead band</source>
+        <translation>执行器停在限幅处而输出几乎不动：限幅低于对象的起动点或位于其死区内</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>small stability margins: the loop is close to oscillating</source>
+        <translation>稳定裕度小：回路接近振荡</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it does not settle within the run</source>
+        <translation>运行期间未能稳定</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Warning: %1.</source>
+        <translation>警告：%1。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Preview (not applied): Kp %1, Ki %2</source>
+        <translation>预览（未应用）：Kp %1, Ki %2</translation>
+    </message>
+    <message>
+        <location line="-206"/>
         <source>A suggestion is being worked out.</source>
         <translation>正在计算建议值。</translation>
     </message>
@@ -1356,7 +1452,7 @@ Recorded in %2</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+36"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -1366,12 +1462,12 @@ Recorded in %2</source>
         <translation>停止整定</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>Working out %1 gains for %2 at %3 %4...</source>
         <translation>正在为 %2 计算 %1 增益（%3 %4）...</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+22"/>
         <source>No suggestion: %1</source>
         <translation>无建议：%1</translation>
     </message>
@@ -1386,7 +1482,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
         <source>Lag τ (samples)</source>
         <translation>滞后 τ（采样步）</translation>
     </message>
@@ -1873,7 +1969,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>拟合度 (%)</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+48"/>
         <source>free run</source>
         <translation>自由运行</translation>
     </message>
@@ -1962,7 +2058,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+85"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2465,7 +2561,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -2475,7 +2571,7 @@ Open them as data sets?</source>
         <translation>辨识 | 测试</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+59"/>
         <source>Reset view</source>
         <translation>重置视图</translation>
     </message>
@@ -2719,7 +2815,7 @@ Open them as data sets?</source>
         <translation>控制量 (%1)</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <location line="+93"/>
         <source>Setpoint, %1</source>
         <translation>设定值，%1</translation>
@@ -2740,7 +2836,7 @@ Open them as data sets?</source>
         <translation>限幅 %1，%2</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+222"/>
         <source>Setpoint r (dashed)</source>
         <translation>设定值 r（虚线）</translation>
     </message>
@@ -3760,7 +3856,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+36"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3840,7 +3936,7 @@ Open them as data sets?</source>
         <translation>静态特性</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>

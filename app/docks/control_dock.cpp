@@ -228,6 +228,16 @@ ControlDock::ControlDock(QWidget* parent)
   connect(tuning_, &ControlTuningPanel::gainsApplied, this, &ControlDock::setGains);
   connect(tuning_, &ControlTuningPanel::refused, status_, &QLabel::setText);
   connect(tuning_, &ControlTuningPanel::suggestionFinished, this, &ControlDock::suggestionFinished);
+  // The preview of suggested gains, drawn with the runs until the next run (or Apply) replaces it.
+  connect(tuning_, &ControlTuningPanel::previewReady, this,
+          [this](const QString& name, const ClosedLoopRun& run, double uMin, double uMax) {
+            if (running_) return;
+            std::vector<StepResponsePlot::Sample> samples(std::size_t(run.t.size()));
+            for (Eigen::Index k = 0; k < run.t.size(); ++k)
+              samples[std::size_t(k)] = {run.t(k), run.r(k), run.y(k), run.u(k), run.uUnsat(k)};
+            plot_->setPreview(name, samples, uMin, uMax);
+          });
+  connect(tuning_, &ControlTuningPanel::previewCleared, plot_, &StepResponsePlot::clearPreview);
   connect(&loop_, &ControlLoop::samplesArrived, this, &ControlDock::samplesArrived);
   connect(&loop_, &ControlLoop::finished, this, &ControlDock::finishRun);
 
@@ -372,6 +382,7 @@ void ControlDock::plantChanged() {
     return;
   }
   plantPending_ = false;
+  plot_->clearPreview();  // a preview is of the plant it was worked out for
   if (!e) return;
   const QString out = unitText(e->output);
   const QString info = ControlPlantCatalogue::infoText(*e);

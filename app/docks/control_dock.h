@@ -157,6 +157,7 @@ class ControlDock : public QWidget {
   const std::optional<TuningResult>& suggestion() const { return tuning_->suggestion(); }
   /// Copies the suggested gains into Kp and Ki.
   void applySuggestion() { tuning_->applySuggestion(); }
+  ControlTuningPanel* tuningPanel() const { return tuning_; }
 
   /// The plot and the metrics table leave the dock, for a larger place (the main window's
   /// centre); the dock keeps driving them. Call once.

@@ -4,9 +4,12 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSlider>
+#include <QTimer>
 #include <cmath>
 #include <utility>
 
+#include "plot/step_metrics_table.h"
 #include "plot/value_text.h"
 
 namespace airmotor {
@@ -17,7 +20,11 @@ ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
       method_(new QComboBox),
       suggest_(new QPushButton(tr("Suggest gains"))),
       suggestionText_(new QLabel),
-      apply_(new QPushButton(tr("Apply"))) {
+      apply_(new QPushButton(tr("Apply"))),
+      response_(new QSlider(Qt::Horizontal)),
+      responseText_(new QLabel),
+      previewText_(new QLabel),
+      previewTimer_(new QTimer(this)) {
   method_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   method_->setMinimumContentsLength(6);
   method_->addItem(tr("SIMC"), int(TuningMethod::Simc));
@@ -30,15 +37,35 @@ ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
   suggestionText_->setWordWrap(true);
   suggestionText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   suggestionText_->setText(tr("No suggestion yet."));
-  apply_->setToolTip(tr("Copy the suggested gains into Kp and Ki"));
+  apply_->setToolTip(tr("Copy the previewed gains into Kp and Ki"));
   apply_->setEnabled(false);
+  response_->setRange(kRobust, kFast);
+  response_->setValue(0);
+  response_->setPageStep(2);
+  response_->setTickPosition(QSlider::TicksBelow);
+  response_->setEnabled(false);
+  response_->setToolTip(
+      tr("Robust (left) to fast (right): SIMC's closed-loop time constant τc from 8 θ to θ / 4. "
+         "The middle is the suggestion itself. The preview follows; Apply applies what it shows"));
+  response_->setAccessibleName(tr("Response: robust to fast"));
+  responseText_->setWordWrap(true);
+  previewText_->setWordWrap(true);
+  previewText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  previewTimer_->setSingleShot(true);
+  previewTimer_->setInterval(150);
 
   auto* tune = new QGridLayout;
   tune->addWidget(method_, 0, 0);
   tune->addWidget(suggest_, 0, 1);
   tune->addWidget(apply_, 0, 2);
-  tune->addWidget(suggestionText_, 1, 0, 2, 3, Qt::AlignTop);
+  tune->addWidget(suggestionText_, 1, 0, 1, 3, Qt::AlignTop);
+  tune->addWidget(new QLabel(tr("Robust")), 2, 0, Qt::AlignLeft);
+  tune->addWidget(response_, 2, 1);
+  tune->addWidget(new QLabel(tr("Fast")), 2, 2, Qt::AlignLeft);
+  tune->addWidget(responseText_, 3, 0, 1, 3);
+  tune->addWidget(previewText_, 4, 0, 1, 3, Qt::AlignTop);
   tune->setColumnStretch(0, 1);
+  tune->setColumnStretch(1, 2);
   setLayout(tune);
 
   // One button: Suggest gains, and Cancel while a suggestion is being worked out.
@@ -49,8 +76,19 @@ ControlTuningPanel::ControlTuningPanel(SetupSource source, QWidget* parent)
       suggestGains(TuningMethod(method_->currentData().toInt()));
   });
   connect(apply_, &QPushButton::clicked, this, &ControlTuningPanel::applySuggestion);
+  connect(response_, &QSlider::valueChanged, this, [this] {
+    preview_.reset();
+    showPreview();
+    previewTimer_->start();
+  });
+  connect(previewTimer_, &QTimer::timeout, this, &ControlTuningPanel::startPreview);
   tuning_.setPriority(Job::Priority::Background);  // computation: the window first
-  connect(&tuning_, &Job::finished, this, &ControlTuningPanel::finishSuggestion);
+  connect(&tuning_, &Job::finished, this, [this] {
+    if (previewing_)
+      finishPreview();
+    else
+      finishSuggestion();
+  });
 }
 
 ControlTuningPanel::~ControlTuningPanel() = default;  // tuning_ stops a tuning and waits for it
@@ -76,15 +114,39 @@ bool ControlTuningPanel::suggestGains(TuningMethod method) {
   inputUnit_ = unitText(setup.input);
   outputUnit_ = unitText(setup.output);
   const auto makePlant = [open = setup.open, seed = request.seed] { return open(seed); };
+  makePlant_ = makePlant;
+  request_ = request;
+  plantName_ = setup.plant;
   outcome_.reset();
+  previewOutcome_.reset();
+  previewing_ = false;
+  previewPending_ = false;
+  previewTimer_->stop();
+  preview_.reset();
+  emit previewCleared();
   tuning_.start([this, makePlant, request](std::stop_token stop) {
     auto outcome = std::make_shared<Result<TuningResult>>(suggestPiGains(makePlant, request, stop));
-    tuning_.post([this, outcome] { outcome_ = outcome; });
+    // The suggestion's own preview, in the same job: its step on the plant, and the margins.
+    std::shared_ptr<Result<GainPreview>> preview;
+    if (*outcome)
+      preview = std::make_shared<Result<GainPreview>>(previewPiGains(
+          makePlant, request, (*outcome)->gains, (*outcome)->model, (*outcome)->ts, stop));
+    tuning_.post([this, outcome, preview] {
+      outcome_ = outcome;
+      previewOutcome_ = preview;
+    });
     return Status{};
   });
   suggest_->setText(tr("Cancel"));
   suggest_->setToolTip(tr("Stop the tuning"));
   apply_->setEnabled(false);
+  response_->setEnabled(false);
+  {
+    const QSignalBlocker quiet(response_);
+    response_->setValue(0);  // a new suggestion is previewed as it is
+  }
+  responseText_->clear();
+  previewText_->clear();
   suggestionText_->setText(tr("Working out %1 gains for %2 at %3 %4...")
                                .arg(method_->itemText(method_->findData(int(method))), setup.plant,
                                     shortNumber(request.setpoint), unitText(setup.output)));
@@ -103,6 +165,9 @@ void ControlTuningPanel::finishSuggestion() {
   if (!outcome) {
     suggestion_.reset();
     apply_->setEnabled(false);
+    response_->setEnabled(false);
+    previewText_->clear();
+    responseText_->clear();
     suggestionText_->setText(
         tr("No suggestion: %1").arg(QString::fromStdString(outcome.message())));
     emit suggestionFinished(false);
@@ -122,11 +187,127 @@ void ControlTuningPanel::finishSuggestion() {
                                .arg(shortNumber(s.itae), shortNumber(s.overshootPercent)));
   suggestionText_->setToolTip(QString::fromStdString(s.summary));
   apply_->setEnabled(true);
+  response_->setEnabled(true);
+  if (previewOutcome_ && *previewOutcome_) preview_ = **previewOutcome_;
+  showPreview();
+  if (previewOutcome_ && !*previewOutcome_)
+    previewText_->setText(
+        tr("No preview: %1").arg(QString::fromStdString(previewOutcome_->message())));
   emit suggestionFinished(true);
 }
 
 void ControlTuningPanel::applySuggestion() {
-  if (suggestion_) emit gainsApplied(suggestion_->gains.kp, suggestion_->gains.ki);
+  if (std::optional<PiGains> g = previewGains()) emit gainsApplied(g->kp, g->ki);
+}
+
+void ControlTuningPanel::setResponsePosition(int position) {
+  response_->setValue(position);
+}
+
+int ControlTuningPanel::responsePosition() const {
+  return response_->value();
+}
+
+std::optional<PiGains> ControlTuningPanel::previewGains() const {
+  if (!suggestion_) return std::nullopt;
+  if (response_->value() == 0) return suggestion_->gains;
+  const double theta = suggestion_->model.deadTime + 0.5 * suggestion_->ts;
+  const double tauC = theta * std::exp2(-0.5 * response_->value());
+  return simcPi(suggestion_->model, tauC, suggestion_->ts);
+}
+
+QString ControlTuningPanel::previewText() const {
+  return previewText_->text();
+}
+
+void ControlTuningPanel::startPreview() {
+  const std::optional<PiGains> gains = previewGains();
+  if (!gains || !makePlant_) return;
+  if (tuning_.isRunning()) {
+    previewPending_ = true;  // the next one starts when this one is in
+    if (previewing_) tuning_.requestStop();
+    return;
+  }
+  previewPending_ = false;
+  previewing_ = true;
+  previewOutcome_.reset();
+  tuning_.start([this, makePlant = makePlant_, request = request_, gains = *gains,
+                 model = suggestion_->model, ts = suggestion_->ts](std::stop_token stop) {
+    auto preview = std::make_shared<Result<GainPreview>>(
+        previewPiGains(makePlant, request, gains, model, ts, stop));
+    tuning_.post([this, preview] { previewOutcome_ = preview; });
+    return Status{};
+  });
+  previewText_->setText(
+      tr("Previewing Kp %1, Ki %2...").arg(shortNumber(gains->kp), shortNumber(gains->ki)));
+}
+
+void ControlTuningPanel::finishPreview() {
+  previewing_ = false;
+  if (previewPending_) {
+    startPreview();
+    return;
+  }
+  const std::optional<PiGains> gains = previewGains();
+  if (previewOutcome_ && *previewOutcome_ && gains && (*previewOutcome_)->gains.kp == gains->kp &&
+      (*previewOutcome_)->gains.ki == gains->ki)
+    preview_ = **previewOutcome_;
+  showPreview();
+  if (previewOutcome_ && !*previewOutcome_)
+    previewText_->setText(
+        tr("No preview: %1").arg(QString::fromStdString(previewOutcome_->message())));
+}
+
+// The slider's words, the preview's metrics, margins and warnings, and the plot's preview run.
+void ControlTuningPanel::showPreview() {
+  const std::optional<PiGains> gains = previewGains();
+  if (!suggestion_ || !gains) return;
+  const double theta = suggestion_->model.deadTime + 0.5 * suggestion_->ts;
+  if (response_->value() == 0)
+    responseText_->setText(
+        tr("The suggestion: Kp %1, Ki %2.").arg(shortNumber(gains->kp), shortNumber(gains->ki)));
+  else
+    responseText_->setText(tr("SIMC with τc = %1 s (θ = %2 s): Kp %3, Ki %4.")
+                               .arg(shortNumber(theta * std::exp2(-0.5 * response_->value())),
+                                    shortNumber(theta), shortNumber(gains->kp),
+                                    shortNumber(gains->ki)));
+  if (!preview_) {
+    emit previewCleared();
+    return;
+  }
+  const GainPreview& p = *preview_;
+  const StepMetrics& m = p.run.metrics;
+  const QString& y = outputUnit_;
+  QStringList lines;
+  lines << tr("Preview on %1: overshoot %2 %, settling %3.")
+               .arg(plantName_, shortNumber(m.overshootPercent),
+                    std::isfinite(m.settlingTime) ? tr("%1 s").arg(shortNumber(m.settlingTime))
+                                                  : tr("none within the run"));
+  if (p.margins)
+    lines << tr("Gain margin %1, phase margin %2° (on the FOPDT).")
+                 .arg(std::isfinite(p.margins->gainMargin) ? shortNumber(p.margins->gainMargin)
+                                                           : tr("infinite"),
+                      shortNumber(p.margins->phaseMargin));
+  else
+    lines << tr("No margins: %1").arg(QString::fromStdString(p.margins.message()));
+  QStringList warnings;
+  if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0 &&
+      m.timeSaturated > 0.5 * request_.duration)
+    warnings << tr(
+        "the actuator sits at its limit and the output hardly moves: the limit lies "
+        "below the plant's breakaway or inside its dead band");
+  if (const QString w = StepMetricsTable::warningText(m, y); !w.isEmpty()) warnings << w;
+  if (p.margins && (p.margins->gainMargin < 1.7 || p.margins->phaseMargin < 30.0))
+    warnings << tr("small stability margins: the loop is close to oscillating");
+  if (!std::isfinite(m.settlingTime)) warnings << tr("it does not settle within the run");
+  QString text = lines.join(QLatin1Char(' ')).toHtmlEscaped();
+  if (!warnings.isEmpty())
+    text += QStringLiteral("<br><span style=\"color:#b00020\">%1</span>")
+                .arg(tr("Warning: %1.").arg(warnings.join(QStringLiteral("; "))).toHtmlEscaped());
+  previewText_->setText(text);
+  emit previewReady(tr("Preview (not applied): Kp %1, Ki %2")
+                        .arg(shortNumber(p.gains.kp), shortNumber(p.gains.ki)),
+                    p.run, request_.limits.min, request_.limits.max);
 }
 
 }  // namespace airmotor

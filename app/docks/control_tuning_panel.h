@@ -17,14 +17,20 @@
 class QComboBox;
 class QLabel;
 class QPushButton;
+class QSlider;
+class QTimer;
 
 namespace airmotor {
 
 /// The Control dock's "Tuning" group: a method (SIMC or ITAE), one button that suggests PI gains
-/// and cancels while they are being worked out, the suggestion in words, and Apply. The tuning
-/// runs on a worker thread (suggestPiGains with a stop token); the panel reads what it tunes for
-/// from its owner through a SetupSource when Suggest is pressed, and hands the gains back through
-/// gainsApplied().
+/// and cancels while they are being worked out, the suggestion in words, a preview of what the
+/// gains would do before they are applied (issue 23, as MATLAB's PID Tuner: their step on the
+/// plant itself with the margins on the FOPDT, predicted overshoot and settling, and warnings),
+/// a robust-to-fast slider (SIMC's closed-loop time constant tauC from 8 theta to theta / 4;
+/// the middle is the suggestion itself), and Apply, which applies the gains previewed. The
+/// tuning and every preview run on a worker thread (with a stop token); the panel reads what it
+/// tunes for from its owner through a SetupSource when Suggest is pressed, hands the preview to
+/// it through previewReady() and the gains through gainsApplied().
 class ControlTuningPanel : public QGroupBox {
   Q_OBJECT
 
@@ -61,28 +67,60 @@ class ControlTuningPanel : public QGroupBox {
   bool isSuggesting() const { return tuning_.isRunning(); }
   /// The last successful suggestion.
   const std::optional<TuningResult>& suggestion() const { return suggestion_; }
-  /// Emits gainsApplied with the suggested gains (nothing without a suggestion).
+  /// Emits gainsApplied with the gains previewed (the suggestion's, or the slider's; nothing
+  /// without a suggestion).
   void applySuggestion();
+  /// The slider: 0 the suggestion itself; otherwise SIMC with tauC = theta 2^(-position / 2),
+  /// from kRobust (tauC = 8 theta, slow and robust) to kFast (theta / 4). A new preview follows.
+  static constexpr int kRobust = -6;
+  static constexpr int kFast = 4;
+  void setResponsePosition(int position);
+  int responsePosition() const;
+  /// The gains the preview shows and Apply applies (those of the suggestion until the slider
+  /// moves); empty without a suggestion.
+  std::optional<PiGains> previewGains() const;
+  /// The last preview, when it is for previewGains(); empty while one is being worked out.
+  const std::optional<GainPreview>& preview() const { return preview_; }
+  /// The preview's text (metrics, margins, warnings), as shown.
+  QString previewText() const;
 
  signals:
   /// Apply was pressed (or applySuggestion() called): Kp and Ki to use.
   void gainsApplied(double kp, double ki);
   void suggestionFinished(bool succeeded);
+  /// A preview is in: its step from rest, named for the legend, with its limit stage's range.
+  void previewReady(const QString& name, const ClosedLoopRun& run, double uMin, double uMax);
+  /// The preview is gone (a new suggestion is being worked out, or it failed).
+  void previewCleared();
   /// suggestGains() refused to start, for this reason.
   void refused(const QString& reason);
 
  private:
   void finishSuggestion();
+  void finishPreview();
+  void startPreview();
+  void showPreview();
 
   SetupSource source_;
   QComboBox* method_;
   QPushButton* suggest_;
   QLabel* suggestionText_;
   QPushButton* apply_;
+  QSlider* response_;
+  QLabel* responseText_;
+  QLabel* previewText_;
+  QTimer* previewTimer_;  // starts a preview once the slider rests
 
   std::optional<TuningResult> suggestion_;
-  QString inputUnit_, outputUnit_;                 // of the plant being tuned, kept from the start
-  std::shared_ptr<Result<TuningResult>> outcome_;  ///< posted by the tuning's job
+  std::optional<GainPreview> preview_;
+  std::function<Result<std::unique_ptr<Plant>>()> makePlant_;  // of the suggestion
+  TuningRequest request_;                                      // of the suggestion
+  QString plantName_;
+  bool previewing_ = false;         // the job works out a preview (not a suggestion)
+  bool previewPending_ = false;     // the slider moved while a preview was being worked out
+  QString inputUnit_, outputUnit_;  // of the plant being tuned, kept from the start
+  std::shared_ptr<Result<TuningResult>> outcome_;        ///< posted by the tuning's job
+  std::shared_ptr<Result<GainPreview>> previewOutcome_;  ///< posted by the job with either
   Job tuning_;  // last: destroyed (stopped and waited for) before what its delivery uses
 };
 

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include <QDockWidget>
 
+#include "control/tuning.h"
 #include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
@@ -100,13 +102,19 @@ int main(int argc, char** argv) {
                      "study's scenario: Kp -0.5, Ki -3, 200 rev/min, its 33 % limit in counts, "
                      "-716:-650), else on the simulated air motor (sim:low) with the dock's "
                      "settings."));
+  const QCommandLineOption tune(
+      QStringLiteral("tune"),
+      QStringLiteral("Open the Control dock on the simulated air motor (its settings) and "
+                     "suggest PI gains by METHOD (simc or itae), previewed before they are "
+                     "applied."),
+      QStringLiteral("METHOD"));
   const QCommandLineOption language(
       QStringLiteral("language"),
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
                      "chosen in Tools > Settings, else the system's)."),
       QStringLiteral("LANG"));
   parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend, train,
-                     validate, trainModel, control, language});
+                     validate, trainModel, control, tune, language});
   parser.process(app);
 
   // The translators go in before any window exists, so every tr() sees them.
@@ -213,6 +221,20 @@ int main(int argc, char** argv) {
     } else {
       QTimer::singleShot(0, &window, compare);
     }
+  }
+  if (parser.isSet(tune)) {
+    const std::optional<airmotor::TuningMethod> method =
+        airmotor::parseTuningMethod(parser.value(tune).toStdString());
+    if (!method) {
+      std::fprintf(stderr, "--tune: expected simc or itae, not %s\n",
+                   qPrintable(parser.value(tune)));
+      return 2;
+    }
+    QTimer::singleShot(0, &window, [&window, method] {
+      window.dock(QStringLiteral("ControlDock"))->show();
+      window.dock(QStringLiteral("ControlDock"))->raise();
+      window.controlDock()->suggestGains(*method);
+    });
   }
   const QString file =
       parser.positionalArguments().isEmpty() ? QString() : parser.positionalArguments().first();

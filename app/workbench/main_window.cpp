@@ -27,6 +27,7 @@
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
+#include "docks/control_tuning_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "excitation/excitation_designer.h"
@@ -204,6 +205,9 @@ void MainWindow::createDocks() {
   controlView_ = control_->takeView();
   centre_->addWidget(controlView_);
   connect(control_, &ControlDock::runStarted, this,
+          [this] { centre_->setCurrentWidget(controlView_); });
+  // A preview of suggested gains is drawn with the runs: show it.
+  connect(control_->tuningPanel(), &ControlTuningPanel::previewReady, this,
           [this] { centre_->setCurrentWidget(controlView_); });
   connect(training_, &TrainingDock::modelAdded, this, [this](int index) {
     const TrainingDock::TrainedModel& m = training_->models()[std::size_t(index)];

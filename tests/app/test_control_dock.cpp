@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QHeaderView>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QStackedWidget>
@@ -17,7 +18,9 @@
 
 #include "control/closed_loop.h"
 #include "control/step_metrics.h"
+#include "control/tuning.h"
 #include "docks/control_dock.h"
+#include "docks/control_tuning_panel.h"
 #include "docks/training_dock.h"
 #include "io/csv.h"
 #include "io/plant_spec.h"
@@ -562,6 +565,40 @@ class TestControlDock : public QObject {
     qInfo("%s", dock.suggestion()->summary.c_str());
     QVERIFY2(gains.kp < 0.0 && gains.ki < 0.0,
              qPrintable(QStringLiteral("%1 %2").arg(gains.kp).arg(gains.ki)));
+    // Issue 23, item 5: the suggestion's preview is in with it -- its step on the plant (the
+    // very loop the tuning scored), drawn with the runs, with its margins.
+    ControlTuningPanel* panel = dock.tuningPanel();
+    QVERIFY(panel->preview().has_value());
+    QVERIFY2(std::abs(panel->preview()->run.metrics.itae - dock.suggestion()->itae) <=
+                 1e-9 * dock.suggestion()->itae,
+             qPrintable(QString::number(panel->preview()->run.metrics.itae)));
+    QVERIFY(dock.plot()->hasPreview());
+    QCOMPARE(dock.plot()->runCount(), 1);
+    QVERIFY(dock.plot()->runName(0).contains(QStringLiteral("Preview")));
+    QVERIFY2(panel->previewText().contains(QStringLiteral("Gain margin")),
+             qPrintable(panel->previewText()));
+    // The slider to its robust end: SIMC with tauC = 8 theta, previewed before it is applied.
+    QSignalSpy previewed(panel, &ControlTuningPanel::previewReady);
+    panel->setResponsePosition(ControlTuningPanel::kRobust);
+    QVERIFY(previewed.wait(30000));
+    const PiGains robust = panel->previewGains().value();
+    const double theta = dock.suggestion()->model.deadTime + 0.5 * dock.suggestion()->ts;
+    const PiGains expected = simcPi(dock.suggestion()->model, 8.0 * theta, dock.suggestion()->ts);
+    QCOMPARE(robust.kp, expected.kp);
+    QCOMPARE(robust.ki, expected.ki);
+    QVERIFY(std::abs(robust.kp) < std::abs(gains.kp));
+    QVERIFY(panel->preview().has_value());
+    QCOMPARE(panel->preview()->gains.kp, robust.kp);
+    QVERIFY(panel->preview()->margins);
+    QVERIFY(panel->preview()->margins->phaseMargin >
+            piMargins(dock.suggestion()->model, gains, dock.suggestion()->ts)->phaseMargin);
+    QCOMPARE(dock.plot()->runCount(), 1);  // the new preview replaced the old one
+    // Apply applies what the preview shows.
+    dock.applySuggestion();
+    QVERIFY(std::abs(dock.kpBox()->value() - robust.kp) < 1e-4);
+    QVERIFY(std::abs(dock.kiBox()->value() - robust.ki) < 1e-4);
+    panel->setResponsePosition(0);
+    QVERIFY(previewed.wait(30000));
     dock.applySuggestion();
     QVERIFY(std::abs(dock.kpBox()->value() - gains.kp) < 1e-4);
     QVERIFY(std::abs(dock.kiBox()->value() - gains.ki) < 1e-4);
@@ -571,6 +608,25 @@ class TestControlDock : public QObject {
     dock.cancelSuggestion();
     QVERIFY(done.count() == 1 || done.wait(20000));
     QCOMPARE(done.first().at(0).toBool(), false);
+  }
+
+  // A limit inside the motor's dead band (the study's 33 % of the actuator, |u| <= 675 counts):
+  // the suggestion says that the limit lies below the breakaway, before anything runs.
+  void aLimitBelowBreakawayIsNamedBeforeARun() {
+    ControlDock dock;
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setSetpoint(200.0);
+    dock.setLimit("33%");
+    dock.setDuration(10.0);
+    QSignalSpy done(&dock, &ControlDock::suggestionFinished);
+    QVERIFY(dock.suggestGains(TuningMethod::Simc));
+    QVERIFY(done.count() == 1 || done.wait(60000));
+    QCOMPARE(done.first().at(0).toBool(), false);
+    bool named = false;
+    for (const QLabel* l : dock.tuningPanel()->findChildren<QLabel*>())
+      named = named || l->text().contains(QStringLiteral("breakaway"));
+    QVERIFY(named);
+    QVERIFY(!dock.plot()->hasPreview());
   }
 };
 

@@ -214,6 +214,7 @@ void StepResponsePlot::setSignals(const SignalInfo& input, const SignalInfo& out
 
 int StepResponsePlot::beginRun(const QString& name, double duration, double uMin, double uMax) {
   if (live_) finishRun();
+  clearPreview();  // a preview never outlives the next run
   Run run;
   run.name = name;
   run.colour = kRunColours[std::size_t(nextColour_++) % std::size(kRunColours)];
@@ -329,6 +330,10 @@ void StepResponsePlot::finishRun(const QString& name) {
 void StepResponsePlot::discardLiveRun() {
   if (!live_) return;
   live_ = false;
+  removeLastRun();
+}
+
+void StepResponsePlot::removeLastRun() {
   Run& run = runs_.back();
   for (QCPGraph* g : {run.y, run.r})
     top_->removeGraph(g);
@@ -342,12 +347,33 @@ void StepResponsePlot::discardLiveRun() {
   fitAxes();
 }
 
+void StepResponsePlot::setPreview(const QString& name, std::span<const Sample> samples, double uMin,
+                                  double uMax) {
+  if (live_) return;
+  clearPreview();
+  beginRun(name, 0.0, uMin, uMax);
+  appendSamples(samples);
+  finishRun(name);
+  Run& run = runs_.back();
+  run.y->setPen(QPen(run.colour, 2.0, Qt::DashLine));
+  run.u->setPen(QPen(run.colour, 1.0, Qt::DashLine));
+  preview_ = true;
+  replotBoth();
+}
+
+void StepResponsePlot::clearPreview() {
+  if (!preview_) return;
+  preview_ = false;
+  removeLastRun();
+}
+
 void StepResponsePlot::clearRuns() {
   top_->clearGraphs();
   bottom_->clearGraphs();
   bottom_->clearItems();
   runs_.clear();
   live_ = false;
+  preview_ = false;
   follow_ = true;
   nextColour_ = 0;
   rebuildLegends();

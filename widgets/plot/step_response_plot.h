@@ -61,8 +61,14 @@ class StepResponsePlot : public QWidget {
   void finishRun(const QString& name = {});
   /// Drops the live run (one that recorded nothing worth keeping).
   void discardLiveRun();
-  /// Removes every run.
+  /// Removes every run (and the preview).
   void clearRuns();
+  /// Shows what gains would do before they are applied: `samples` as a run named `name`, its
+  /// output dashed, kept last (run index runCount() - 1 while shown) and replacing an earlier
+  /// preview. beginRun(), clearRuns() and clearPreview() remove it. Nothing while a run is live.
+  void setPreview(const QString& name, std::span<const Sample> samples, double uMin, double uMax);
+  void clearPreview();
+  bool hasPreview() const { return preview_; }
 
   int runCount() const { return int(runs_.size()); }
   bool hasLiveRun() const { return live_; }
@@ -133,6 +139,7 @@ class StepResponsePlot : public QWidget {
 
   const Run* run(int index) const;
   void extendLimits(Run& run);
+  void removeLastRun();
   void rebuildLegends();
   void fitAxes();
   void replotBoth();
@@ -142,6 +149,7 @@ class StepResponsePlot : public QWidget {
   QCustomPlot* bottom_;
   std::vector<Run> runs_;
   bool live_ = false;
+  bool preview_ = false;  // the last run is a preview
   bool follow_ = true;
   bool showUnlimited_ = true;
   int nextColour_ = 0;
