@@ -27,6 +27,7 @@ add_library(airmotor_workbench_lib STATIC
   docks/control_run_series.h docks/control_run_series.cpp
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
+  docks/data_board.h docks/data_board.cpp
   docks/display_names.h docks/display_names.cpp
   dialogs/static_map_dialog.h dialogs/static_map_dialog.cpp
   dialogs/plant_parameters_dialog.h dialogs/plant_parameters_dialog.cpp

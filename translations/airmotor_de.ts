@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+81"/>
+        <location filename="../app/workbench/main_window.cpp" line="+86"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -328,6 +328,11 @@
         <location line="+4"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/project_session.cpp" line="+147"/>
+        <source>The test data set %1 could not be used again.</source>
+        <translation>Der Testdatensatz %1 konnte nicht wieder verwendet werden.</translation>
     </message>
 </context>
 <context>
@@ -1524,6 +1529,89 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
 </context>
 <context>
+    <name>airmotor::DataBoard</name>
+    <message>
+        <location filename="../app/docks/data_board.cpp" line="+29"/>
+        <source>Data set</source>
+        <translation>Datensatz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role</source>
+        <translation>Rolle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ts (s)</source>
+        <translation>Ts (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length (s)</source>
+        <translation>Länge (s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Inputs</source>
+        <translation>Eingänge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Outputs</source>
+        <translation>Ausgänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit a name to rename the data set</source>
+        <translation>Einen Namen bearbeiten, um den Datensatz umzubenennen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
+        <translation>Schätzung: der angezeigte Datensatz, den Training und Validierung verwenden (sein erster Anteil schätzt). Test: wird statt des Rests des Schätzdatensatzes zum Testen verwendet</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
+        <translation>Noch kein Datensatz: einen öffnen (Datei &gt; Daten öffnen) oder einen aufzeichnen (Erfassung).</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Double-click a row to show it; edit the name to rename it</source>
+        <translation>Doppelklick auf eine Zeile zeigt sie an; den Namen bearbeiten, um umzubenennen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An interrupted record: its samples up to the interruption</source>
+        <translation>Eine unterbrochene Aufzeichnung: ihre Abtastwerte bis zur Unterbrechung</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Estimation</source>
+        <translation>Schätzung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Test</source>
+        <translation>Test</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Role of %1</source>
+        <translation>Rolle von %1</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::DisplayNames</name>
     <message>
         <location filename="../app/docks/display_names.cpp" line="+11"/>
@@ -1986,7 +2074,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="-24"/>
+        <location filename="../app/workbench/main_window.cpp" line="-28"/>
         <source>Acquisition</source>
         <translation>Messung</translation>
     </message>
@@ -2036,7 +2124,17 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>PI-Regelung mit Begrenzung und Anti-Windup um eine Strecke oder ein Modell.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+2"/>
+        <source>Data sets</source>
+        <translation>Datensätze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The project&apos;s data sets: their length, sample time and channels, which one estimates and which one tests; rename one by editing its name.</source>
+        <translation>Die Datensätze des Projekts: Länge, Abtastzeit und Kanäle, welcher schätzt und welcher testet; einen umbenennen, indem man seinen Namen bearbeitet.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>%1 samples, Ts %2 s, %3 s long; inputs: %4; outputs: %5</source>
         <translation>%1 Abtastwerte, Ts %2 s, %3 s lang; Eingänge: %4; Ausgänge: %5</translation>
     </message>
@@ -2057,12 +2155,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+68"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+94"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2132,7 +2230,32 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+143"/>
+        <source>%1 estimates; choose another data set to test on.</source>
+        <translation>%1 schätzt; einen anderen Datensatz zum Testen wählen.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>There is no data set %1.</source>
+        <translation>Es gibt keinen Datensatz %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A data set needs a name.</source>
+        <translation>Ein Datensatz braucht einen Namen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is already a data set %1.</source>
+        <translation>Es gibt bereits einen Datensatz %1.</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Renamed %1 to %2.</source>
+        <translation>%1 in %2 umbenannt.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
@@ -2142,7 +2265,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location line="-197"/>
+        <location line="-286"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -2194,7 +2317,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+17"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+23"/>
         <source>Reading %1...</source>
         <translation>Lese %1...</translation>
     </message>
@@ -2204,7 +2327,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 konnte nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+131"/>
         <source>Save data</source>
         <translation>Daten speichern</translation>
     </message>
@@ -2236,7 +2359,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-309"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2301,7 +2424,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+47"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -3458,12 +3581,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+151"/>
+        <location line="+185"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-183"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3575,27 +3698,38 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+37"/>
-        <location line="+36"/>
+        <location line="+32"/>
+        <location line="+25"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-45"/>
         <source>Open or record a data set first: the test file is read with its channels.</source>
         <translation>Zuerst einen Datensatz öffnen oder aufzeichnen: die Testdatei wird mit dessen Kanälen gelesen.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+26"/>
+        <source>Open or record a data set first.</source>
+        <translation>Zuerst einen Datensatz öffnen oder aufzeichnen.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 has other channels than the data set %2: it cannot test its models.</source>
+        <translation>%1 hat andere Kanäle als der Datensatz %2: damit lassen sich seine Modelle nicht testen.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1: its sample time %2 s is not the data set&apos;s %3 s</source>
         <translation>%1: ihre Abtastzeit %2 s ist nicht die des Datensatzes (%3 s)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+10"/>
         <source>Testing on %1; the whole data set estimates.</source>
         <translation>Test auf %1; der ganze Datensatz dient der Schätzung.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>

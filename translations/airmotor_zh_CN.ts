@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+81"/>
+        <location filename="../app/workbench/main_window.cpp" line="+86"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -327,6 +327,11 @@
         <location line="+4"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/project_session.cpp" line="+147"/>
+        <source>The test data set %1 could not be used again.</source>
+        <translation>无法再次使用测试数据集 %1。</translation>
     </message>
 </context>
 <context>
@@ -1520,6 +1525,89 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
 </context>
 <context>
+    <name>airmotor::DataBoard</name>
+    <message>
+        <location filename="../app/docks/data_board.cpp" line="+29"/>
+        <source>Data set</source>
+        <translation>数据集</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role</source>
+        <translation>角色</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ts (s)</source>
+        <translation>Ts (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length (s)</source>
+        <translation>时长 (s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Inputs</source>
+        <translation>输入</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Outputs</source>
+        <translation>输出</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit a name to rename the data set</source>
+        <translation>编辑名称以重命名数据集</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
+        <translation>估计：当前显示的数据集，训练和验证使用它（其前一部分用于估计）。测试：代替估计记录的其余部分用于测试</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
+        <translation>尚无数据集：打开一个（文件 &gt; 打开数据）或录制一个（采集）。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Double-click a row to show it; edit the name to rename it</source>
+        <translation>双击一行以显示；编辑名称以重命名</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An interrupted record: its samples up to the interruption</source>
+        <translation>中断的记录：包含中断前的样本</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Estimation</source>
+        <translation>估计</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Test</source>
+        <translation>测试</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Role of %1</source>
+        <translation>%1 的角色</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::DisplayNames</name>
     <message>
         <location filename="../app/docks/display_names.cpp" line="+11"/>
@@ -1982,7 +2070,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="-24"/>
+        <location filename="../app/workbench/main_window.cpp" line="-28"/>
         <source>Acquisition</source>
         <translation>数据采集</translation>
     </message>
@@ -2032,7 +2120,17 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>针对被控对象或模型的带限幅和抗积分饱和的 PI 控制。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+2"/>
+        <source>Data sets</source>
+        <translation>数据集</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The project&apos;s data sets: their length, sample time and channels, which one estimates and which one tests; rename one by editing its name.</source>
+        <translation>项目的数据集：时长、采样时间和通道，哪个用于估计、哪个用于测试；编辑名称即可重命名。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>%1 samples, Ts %2 s, %3 s long; inputs: %4; outputs: %5</source>
         <translation>%1 个样本，Ts %2 s，时长 %3 s；输入：%4；输出：%5</translation>
     </message>
@@ -2053,12 +2151,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+68"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+94"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2128,7 +2226,32 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+143"/>
+        <source>%1 estimates; choose another data set to test on.</source>
+        <translation>%1 用于估计；请选择另一个数据集进行测试。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>There is no data set %1.</source>
+        <translation>没有数据集 %1。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A data set needs a name.</source>
+        <translation>数据集需要一个名称。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is already a data set %1.</source>
+        <translation>已存在数据集 %1。</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Renamed %1 to %2.</source>
+        <translation>已将 %1 重命名为 %2。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>CSV data (*.csv);;MATLAB data (*.mat)</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
@@ -2138,7 +2261,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location line="-197"/>
+        <location line="-286"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -2190,7 +2313,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+17"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+23"/>
         <source>Reading %1...</source>
         <translation>正在读取 %1...</translation>
     </message>
@@ -2200,7 +2323,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+131"/>
         <source>Save data</source>
         <translation>保存数据</translation>
     </message>
@@ -2232,7 +2355,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-309"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2297,7 +2420,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+47"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
@@ -3451,12 +3574,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+151"/>
+        <location line="+185"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-183"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3568,27 +3691,38 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+37"/>
-        <location line="+36"/>
+        <location line="+32"/>
+        <location line="+25"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-45"/>
         <source>Open or record a data set first: the test file is read with its channels.</source>
         <translation>请先打开或记录一个数据集：测试文件按其通道读取。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+26"/>
+        <source>Open or record a data set first.</source>
+        <translation>请先打开或录制一个数据集。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 has other channels than the data set %2: it cannot test its models.</source>
+        <translation>%1 的通道与数据集 %2 不同：无法用它测试其模型。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1: its sample time %2 s is not the data set&apos;s %3 s</source>
         <translation>%1：其采样时间 %2 s 与数据集的 %3 s 不同</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+10"/>
         <source>Testing on %1; the whole data set estimates.</source>
         <translation>在 %1 上测试；整个数据集用于估计。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>

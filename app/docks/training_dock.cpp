@@ -247,8 +247,10 @@ void TrainingDock::setData(const TimeSeries& data, const QString& name) {
   dataSet_ = data;
   dataName_ = name;
   data_->setText(tr("%1 (%2 samples)").arg(name).arg(data.size()));
-  // A test file is read again with the new data set's channels (or dropped if it does not fit).
+  // A test file is read again with the new data set's channels (or dropped if it does not fit);
+  // a test data set is checked against them again.
   if (!testFile_.isEmpty() && !setTestFile(testFile_)) clearTestFile();
+  if (!testName_.isEmpty() && !setTestData(testData_, testName_)) clearTestFile();
   updateControls();
   emit settingsChanged();
 }
@@ -273,25 +275,57 @@ bool TrainingDock::setTestFile(const QString& path) {
     status_->setText(QString::fromStdString(test.message()));
     return false;
   }
-  if (std::abs(test->ts() - dataSet_.ts()) > 1e-9 * dataSet_.ts()) {
+  if (!useTest(std::move(test).value(), path)) return false;
+  testFile_ = path;
+  testName_.clear();
+  testSource_->setText(tr("%1 (%2 samples)").arg(QFileInfo(path).fileName()).arg(testData_.size()));
+  return true;
+}
+
+bool TrainingDock::setTestData(const TimeSeries& data, const QString& name) {
+  if (dataSet_.empty()) {
+    status_->setText(tr("Open or record a data set first."));
+    return false;
+  }
+  const auto names = [](const std::vector<Channel>& channels) {
+    std::vector<std::string> list;
+    for (const Channel& c : channels)
+      list.push_back(c.name);
+    return list;
+  };
+  if (names(data.inputs()) != names(dataSet_.inputs()) ||
+      names(data.outputs()) != names(dataSet_.outputs())) {
+    status_->setText(tr("%1 has other channels than the data set %2: it cannot test its models.")
+                         .arg(name, dataName_));
+    return false;
+  }
+  TimeSeries copy = data;  // (data may be testData_ itself)
+  if (!useTest(std::move(copy), name)) return false;
+  testFile_.clear();
+  testName_ = name;
+  testSource_->setText(tr("%1 (%2 samples)").arg(name).arg(testData_.size()));
+  return true;
+}
+
+bool TrainingDock::useTest(TimeSeries test, const QString& label) {
+  if (std::abs(test.ts() - dataSet_.ts()) > 1e-9 * dataSet_.ts()) {
     status_->setText(tr("%1: its sample time %2 s is not the data set's %3 s")
-                         .arg(path)
-                         .arg(test->ts())
+                         .arg(label)
+                         .arg(test.ts())
                          .arg(dataSet_.ts()));
     return false;
   }
-  testFile_ = path;
-  testData_ = std::move(test).value();
-  testSource_->setText(tr("%1 (%2 samples)").arg(QFileInfo(path).fileName()).arg(testData_.size()));
+  testData_ = std::move(test);
   testClear_->setEnabled(true);
   updateControls();
   emit settingsChanged();
-  status_->setText(tr("Testing on %1; the whole data set estimates.").arg(path));
+  status_->setText(tr("Testing on %1; the whole data set estimates.").arg(label));
   return true;
 }
 
 void TrainingDock::clearTestFile() {
   testFile_.clear();
+  testName_.clear();
   testData_ = TimeSeries();
   testSource_->setText(tr("the rest of the record"));
   testClear_->setEnabled(false);
@@ -302,7 +336,7 @@ void TrainingDock::clearTestFile() {
 Result<DataSplit> TrainingDock::dataParts() const {
   if (dataSet_.empty() || dataSet_.outputs().empty() || dataSet_.inputs().empty())
     return Error{tr("Open or record a data set with inputs and an output first.").toStdString()};
-  if (!testFile_.isEmpty()) return DataSplit{dataSet_, testData_};
+  if (hasSeparateTest()) return DataSplit{dataSet_, testData_};
   return splitByFraction(dataSet_, split_->value());
 }
 
@@ -385,7 +419,7 @@ void TrainingDock::updateControls() {
     w->setEnabled(!training_ && !arx);
   for (QWidget* w : std::initializer_list<QWidget*>{model_, ny_, nu_, nk_})
     w->setEnabled(!training_);
-  split_->setEnabled(!training_ && testFile_.isEmpty());
+  split_->setEnabled(!training_ && !hasSeparateTest());
   freeRun_->setEnabled(!training_ && model_->currentData().toInt() == int(ModelKind::Mlp));
   const bool anfis = model_->currentData().toInt() == int(ModelKind::Anfis);
   for (QWidget* w : std::initializer_list<QWidget*>{mfs_, mfKind_})

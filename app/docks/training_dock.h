@@ -54,8 +54,18 @@ class TrainingDock : public QWidget {
   /// False, with the reader's message in statusText(), when it cannot be used.
   bool setTestFile(const QString& path);
   void clearTestFile();
-  /// The test file in use ("" when the test part is the rest of the record).
+  // Takes `test` as the test data, shown as `label`, after the channel and sample-time checks.
+  bool useTest(TimeSeries test, const QString& label);
+  /// The test file in use ("" when the test part is the rest of the record or a data set).
   const QString& testFile() const { return testFile_; }
+  /// A data set of the project as the test data (the data board's *test* role), under `name`:
+  /// the same as a test file, checked the same way (the data set's channels and sample time).
+  /// False, with the reason in statusText(), when it does not fit.
+  bool setTestData(const TimeSeries& data, const QString& name);
+  /// The test data set's name ("" for none: a file or the rest of the record).
+  const QString& testDataName() const { return testName_; }
+  /// Whether the test part is a file or a data set (not the rest of the record).
+  bool hasSeparateTest() const { return !testData_.empty(); }
   void setSplit(double fraction);
   /// Whether training stops on validation checks against the test part (MATLAB's 6 rises in a
   /// row, best-validation weights kept) instead of running all epochs.
@@ -164,6 +174,7 @@ class TrainingDock : public QWidget {
 
   TimeSeries test_;  ///< the running fit's test part
   QString testFile_;
+  QString testName_;  // the test data set's, when it is one of the project's
   TimeSeries testData_;
   QLabel* testSource_;
   QPushButton* testClear_;

@@ -10,6 +10,8 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -28,6 +30,7 @@
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
 #include "docks/control_tuning_panel.h"
+#include "docks/data_board.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "excitation/excitation_designer.h"
@@ -71,6 +74,10 @@ const DockSpec kDocks[] = {
     {"ControlDock", QT_TRANSLATE_NOOP("airmotor::MainWindow", "Control"),
      QT_TRANSLATE_NOOP("airmotor::MainWindow",
                        "PI control with saturation and anti-windup around a plant or a model.")},
+    {"DataDock", QT_TRANSLATE_NOOP("airmotor::MainWindow", "Data sets"),
+     QT_TRANSLATE_NOOP("airmotor::MainWindow",
+                       "The project's data sets: their length, sample time and channels, which "
+                       "one estimates and which one tests; rename one by editing its name.")},
 };
 
 QString describe(const TimeSeries& s) {
@@ -160,6 +167,10 @@ void MainWindow::createDocks() {
       control_ = new ControlDock;
       control_->setToolTip(tr(spec.purpose));
       dock->setWidget(scrollable(control_));
+    } else if (std::strcmp(spec.objectName, "DataDock") == 0) {
+      board_ = new DataBoard;
+      board_->setToolTip(tr(spec.purpose));
+      dock->setWidget(scrollable(board_));
     } else {
       auto* label = new QLabel(tr(spec.purpose));
       label->setWordWrap(true);
@@ -230,7 +241,16 @@ void MainWindow::createDocks() {
     anfis_->removeModel(name);
     control_->removeModel(name);
   });
+  connect(board_, &DataBoard::showRequested, this, &MainWindow::showDataSetNamed);
+  connect(board_, &DataBoard::testRequested, this, &MainWindow::setTestDataSet);
+  connect(board_, &DataBoard::renameRequested, this, &MainWindow::renameDataSet);
+  connect(training_, &TrainingDock::settingsChanged, this, [this] {
+    // The dock's Clear button drops a test data set too.
+    if (board_) refreshBoard();
+  });
   addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
+  tabifyDockWidget(docks_[0], docks_[5]);  // the data board beside the acquisition
+  docks_[0]->raise();
   addDockWidget(Qt::RightDockWidgetArea, docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);
   tabifyDockWidget(docks_[2], docks_[3]);
@@ -401,6 +421,95 @@ void MainWindow::showCurrent(const ProjectSeries& series) {
   training_->setData(data_, name);
   validation_->setData(data_, name);
   anfis_->setData(data_, training_->split());
+  refreshBoard();
+}
+
+void MainWindow::refreshBoard() {
+  std::vector<DataBoard::Row> rows;
+  const auto labels = [](const std::vector<Channel>& channels) {
+    QStringList list;
+    for (const Channel& c : channels)
+      list << channelLabel(c);
+    return list.join(QStringLiteral(", "));
+  };
+  for (const ProjectSeries& s : dataSets_)
+    rows.push_back({QString::fromStdString(s.name), static_cast<long long>(s.data.size()),
+                    s.data.ts(), labels(s.data.inputs()), labels(s.data.outputs()), s.complete});
+  board_->setRows(std::move(rows), dataName_, training_->testDataName());
+}
+
+bool MainWindow::showDataSetNamed(const QString& name) {
+  const std::string key = name.toStdString();
+  const auto it = std::find_if(dataSets_.begin(), dataSets_.end(),
+                               [&key](const ProjectSeries& s) { return s.name == key; });
+  if (it == dataSets_.end()) return false;
+  if (training_->testDataName() == name) training_->clearTestFile();  // one role each
+  showCurrent(*it);
+  return true;
+}
+
+bool MainWindow::setTestDataSet(const QString& name) {
+  if (name.isEmpty()) {
+    if (!training_->testDataName().isEmpty()) training_->clearTestFile();
+    refreshBoard();
+    return true;
+  }
+  const std::string key = name.toStdString();
+  const auto it = std::find_if(dataSets_.begin(), dataSets_.end(),
+                               [&key](const ProjectSeries& s) { return s.name == key; });
+  bool ok = it != dataSets_.end() && name != dataName_ && training_->setTestData(it->data, name);
+  if (!ok && it != dataSets_.end())
+    statusBar()->showMessage(name == dataName_
+                                 ? tr("%1 estimates; choose another data set to test on.").arg(name)
+                                 : training_->statusText(),
+                             10000);
+  if (ok) setModified(true);
+  refreshBoard();
+  return ok;
+}
+
+bool MainWindow::renameDataSet(const QString& from, const QString& to) {
+  const std::string oldKey = from.toStdString(), newKey = to.trimmed().toStdString();
+  const auto named = [this](const std::string& key) {
+    return std::find_if(dataSets_.begin(), dataSets_.end(),
+                        [&key](const ProjectSeries& s) { return s.name == key; });
+  };
+  const auto it = named(oldKey);
+  QString refusal;
+  if (it == dataSets_.end())
+    refusal = tr("There is no data set %1.").arg(from);
+  else if (newKey.empty())
+    refusal = tr("A data set needs a name.");
+  else if (newKey != oldKey && named(newKey) != dataSets_.end())
+    refusal = tr("There is already a data set %1.").arg(to.trimmed());
+  if (!refusal.isEmpty()) {
+    statusBar()->showMessage(refusal, 10000);
+    refreshBoard();  // the old name back in the board
+    return false;
+  }
+  const QString name = QString::fromStdString(newKey);
+  it->name = newKey;
+  // The validation results kept with the project name the data set they were made on.
+  for (ProjectDocument& d : keptDocuments_) {
+    if (d.kind != "validation") continue;
+    QJsonObject o = QJsonDocument::fromJson(d.json).object();
+    if (o.value(QStringLiteral("data")).toString() != from) continue;
+    o.insert(QStringLiteral("data"), name);
+    d.json = QJsonDocument(o).toJson(QJsonDocument::Compact);
+  }
+  if (training_->testDataName() == from) training_->setTestData(it->data, name);
+  if (dataName_ == from) {
+    dataName_ = name;
+    plot_->setSeries(data_, name);
+    dataInfo_->setText(QStringLiteral("%1: %2").arg(name, describe(data_)));
+    training_->setData(data_, name);
+    validation_->setData(data_, name);
+    updateTitle();
+  }
+  setModified(true);
+  refreshBoard();
+  statusBar()->showMessage(tr("Renamed %1 to %2.").arg(from, name), 10000);
+  return true;
 }
 
 void MainWindow::saveDataInteractively() {

@@ -24,6 +24,7 @@ namespace airmotor {
 
 class AcquisitionDock;
 class TrainingDock;
+class DataBoard;
 class ValidationDock;
 class AnfisDock;
 class ControlDock;
@@ -61,6 +62,16 @@ class MainWindow : public QMainWindow {
   /// Replaces the data sets and shows the one named `current` (else the first).
   void setDataSets(std::vector<ProjectSeries> dataSets, const QString& current);
   const QString& currentDataName() const { return dataName_; }
+  /// Shows the data set `name` of the project (the data board's *estimation* role); false when
+  /// there is none of that name.
+  bool showDataSetNamed(const QString& name);
+  /// Renames a data set everywhere it is named: the docks, the validation results kept with the
+  /// project, the test role. False (nothing changed, the reason in the status bar) for an empty
+  /// name or one another data set has.
+  bool renameDataSet(const QString& from, const QString& to);
+  /// The data set `name` as the Training dock's test data ("" for the rest of the record).
+  bool setTestDataSet(const QString& name);
+  DataBoard* dataBoard() const { return board_; }
   /// Documents of the opened project the window does not show (validation results of an earlier
   /// session, say); saved again with the project unless replaced.
   const std::vector<ProjectDocument>& keptDocuments() const { return keptDocuments_; }
@@ -177,6 +188,7 @@ class MainWindow : public QMainWindow {
   void updateRecentMenu();
   void updateTitle();
   void showCurrent(const ProjectSeries& series);
+  void refreshBoard();
   void noteRecord(const QString& path);
   QStringList recordsHeldBy(const ProjectContents& contents) const;
   void forgetRecords(const QStringList& paths);
@@ -193,6 +205,7 @@ class MainWindow : public QMainWindow {
   QList<QDockWidget*> docks_;
   AcquisitionDock* acquisition_ = nullptr;
   TrainingDock* training_ = nullptr;
+  DataBoard* board_ = nullptr;
   ValidationDock* validation_ = nullptr;
   AnfisDock* anfis_ = nullptr;
   ControlDock* control_ = nullptr;

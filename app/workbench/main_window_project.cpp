@@ -150,6 +150,12 @@ void MainWindow::setDataSets(std::vector<ProjectSeries> dataSets, const QString&
     saveData_->setEnabled(false);
     updateTitle();
   }
+  // A test data set the project no longer has is dropped.
+  const std::string test = training_->testDataName().toStdString();
+  if (!test.empty() && std::none_of(dataSets_.begin(), dataSets_.end(),
+                                    [&test](const auto& s) { return s.name == test; }))
+    training_->clearTestFile();
+  refreshBoard();
 }
 
 void MainWindow::openProjectInteractively() {

@@ -132,6 +132,8 @@ ProjectContents collectProject(const MainWindow& window) {
   }
   c.state["window/layout"] = window.saveState(kLayoutVersion);
   c.state["data/current"] = window.currentDataName().toUtf8();
+  if (const QString& test = window.trainingDock()->testDataName(); !test.isEmpty())
+    c.state["data/test"] = test.toUtf8();
   return c;
 }
 
@@ -140,6 +142,10 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   const auto current = c.state.find("data/current");
   window.setDataSets(c.dataSets,
                      current == c.state.end() ? QString() : QString::fromUtf8(current->second));
+  if (const auto test = c.state.find("data/test"); test != c.state.end())
+    if (!window.setTestDataSet(QString::fromUtf8(test->second)))
+      problems << QObject::tr("The test data set %1 could not be used again.")
+                      .arg(QString::fromUtf8(test->second));
 
   TrainingDock* training = window.trainingDock();
   window.forgetModels();

@@ -25,6 +25,7 @@
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
+#include "docks/data_board.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
@@ -279,6 +280,63 @@ class TestProject : public QObject {
   // Validation results kept in the file are shown again after opening it, with the numbers they
   // had (validated anew in the background with the settings they were made with), and the
   // centre of the window stays where the layout put it.
+  // Issue 23, item 2: the data board lists every data set with its length and role; a data set
+  // is shown, chosen as the test data, renamed (everywhere it is named), and its role comes back
+  // with the project.
+  void theDataBoardListsChoosesAndRenamesDataSets() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.showDataSet(simulatorRecord(400), QStringLiteral("run1.csv"));
+    window.showDataSet(simulatorRecord(300), QStringLiteral("run2.csv"));
+    DataBoard* board = window.dataBoard();
+    QCOMPARE(board->rowCount(), 2);
+    QCOMPARE(board->nameAt(0), QStringLiteral("run1.csv"));
+    QCOMPARE(board->roleAt(1), QStringLiteral("estimation"));  // the last one shown
+    QCOMPARE(board->table()->item(0, 2)->text(), QStringLiteral("400"));
+    QCOMPARE(board->table()->item(1, 4)->text(), QStringLiteral("16.5"));  // 300 x 0.055 s
+    // run1 estimates, run2 tests: the Training dock trains on all of run1, tests on run2.
+    board->chooseRole(0, QStringLiteral("estimation"));
+    QCOMPARE(window.currentDataName(), QStringLiteral("run1.csv"));
+    QCOMPARE(window.trainingDock()->dataName(), QStringLiteral("run1.csv"));
+    board->chooseRole(1, QStringLiteral("test"));
+    QCOMPARE(window.trainingDock()->testDataName(), QStringLiteral("run2.csv"));
+    Result<DataSplit> parts = window.trainingDock()->dataParts();
+    QVERIFY(parts);
+    QCOMPARE(parts->estimation.size(), Eigen::Index(400));
+    QCOMPARE(parts->test.size(), Eigen::Index(300));
+    QCOMPARE(board->roleAt(0), QStringLiteral("estimation"));
+    QCOMPARE(board->roleAt(1), QStringLiteral("test"));
+    // A rename reaches the docks and the role; a clash is refused and the old name comes back.
+    board->editName(1, QStringLiteral("second run"));
+    QCOMPARE(window.dataSets()[1].name, std::string("second run"));
+    QCOMPARE(window.trainingDock()->testDataName(), QStringLiteral("second run"));
+    QCOMPARE(board->nameAt(1), QStringLiteral("second run"));
+    board->editName(0, QStringLiteral("second run"));
+    QCOMPARE(window.dataSets()[0].name, std::string("run1.csv"));
+    QCOMPARE(board->table()->item(0, 0)->text(), QStringLiteral("run1.csv"));
+    board->editName(0, QStringLiteral("first run"));
+    QCOMPARE(window.currentDataName(), QStringLiteral("first run"));
+    QCOMPARE(window.trainingDock()->dataName(), QStringLiteral("first run"));
+    // Saved and reopened: the names and the roles.
+    const QString path = dir.filePath("board.airmotor");
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    QVERIFY(window.saveProjectAs(path));
+    QVERIFY(waitFor(saved, 1));
+    MainWindow reopened;
+    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+    reopened.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    QCOMPARE(reopened.dataBoard()->rowCount(), 2);
+    QCOMPARE(reopened.currentDataName(), QStringLiteral("first run"));
+    QCOMPARE(reopened.trainingDock()->testDataName(), QStringLiteral("second run"));
+    QCOMPARE(reopened.dataBoard()->roleAt(1), QStringLiteral("test"));
+    // Choosing the test data set to estimate takes its test role away (one role each).
+    reopened.dataBoard()->chooseRole(1, QStringLiteral("estimation"));
+    QCOMPARE(reopened.currentDataName(), QStringLiteral("second run"));
+    QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
+    QVERIFY(!reopened.trainingDock()->hasSeparateTest());
+  }
+
   void validationResultsComeBack() {
     QTemporaryDir dir;
     const QString path = dir.filePath("validated.airmotor");
