@@ -6,6 +6,7 @@
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <utility>
 
 #include "plot/value_text.h"
@@ -47,6 +48,9 @@ DataBoard::DataBoard(QWidget* parent)
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
+  // Long record names (acquisition-20261224-081739-039.csv) are elided, not widening the table.
+  table_->horizontalHeader()->setSectionResizeMode(kBoardName, QHeaderView::Interactive);
+  table_->setTextElideMode(Qt::ElideMiddle);
   hint_->setWordWrap(true);
   hint_->setText(tr("No data set yet: open one (File > Open data) or record one (Acquisition)."));
   auto* layout = new QVBoxLayout(this);
@@ -111,6 +115,8 @@ void DataBoard::setRows(std::vector<Row> rows, const QString& estimation, const 
   }
   filling_ = false;
   hint_->setVisible(rows_.empty());
+  table_->resizeColumnToContents(kBoardName);
+  table_->setColumnWidth(kBoardName, std::min(table_->columnWidth(kBoardName), 170));
 }
 
 int DataBoard::rowCount() const {
