@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+86"/>
+        <location filename="../app/workbench/main_window.cpp" line="+95"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1531,7 +1531,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::DataBoard</name>
     <message>
-        <location filename="../app/docks/data_board.cpp" line="+29"/>
+        <location filename="../app/docks/data_board.cpp" line="+39"/>
         <source>Data set</source>
         <translation>Datensatz</translation>
     </message>
@@ -1571,12 +1571,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Einen Namen bearbeiten, um den Datensatz umzubenennen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
         <translation>Schätzung: der angezeigte Datensatz, den Training und Validierung verwenden (sein erster Anteil schätzt). Test: wird statt des Rests des Schätzdatensatzes zum Testen verwendet</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
         <translation>Noch kein Datensatz: einen öffnen (Datei &gt; Daten öffnen) oder einen aufzeichnen (Erfassung).</translation>
     </message>
@@ -2155,7 +2155,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+73"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
@@ -2195,6 +2195,21 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Jedes Dock zurück an seinen ersten Platz, das Fenster an den Bildschirm angepasst</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>&amp;Presentation mode</source>
+        <translation>&amp;Präsentationsmodus</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+P</source>
+        <translation>Ctrl+Shift+P</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Larger type and wider plot lines, for a projector and the back row</source>
+        <translation>Größere Schrift und breitere Diagrammlinien, für einen Beamer und die hinteren Reihen</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>&amp;Data plot</source>
         <translation>&amp;Datenplot</translation>
@@ -2230,7 +2245,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+177"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 schätzt; einen anderen Datensatz zum Testen wählen.</translation>
     </message>
@@ -2265,7 +2280,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location line="-286"/>
+        <location line="-325"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -2285,7 +2300,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
@@ -2327,7 +2342,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 konnte nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+165"/>
         <source>Save data</source>
         <translation>Daten speichern</translation>
     </message>

@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+86"/>
+        <location filename="../app/workbench/main_window.cpp" line="+95"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1527,7 +1527,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::DataBoard</name>
     <message>
-        <location filename="../app/docks/data_board.cpp" line="+29"/>
+        <location filename="../app/docks/data_board.cpp" line="+39"/>
         <source>Data set</source>
         <translation>数据集</translation>
     </message>
@@ -1567,12 +1567,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>编辑名称以重命名数据集</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
         <translation>估计：当前显示的数据集，训练和验证使用它（其前一部分用于估计）。测试：代替估计记录的其余部分用于测试</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
         <translation>尚无数据集：打开一个（文件 &gt; 打开数据）或录制一个（采集）。</translation>
     </message>
@@ -2151,7 +2151,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+73"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
@@ -2191,6 +2191,21 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>所有停靠窗口回到初始位置，窗口适应屏幕</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>&amp;Presentation mode</source>
+        <translation>演示模式(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+P</source>
+        <translation>Ctrl+Shift+P</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Larger type and wider plot lines, for a projector and the back row</source>
+        <translation>更大的字体和更粗的曲线，适合投影仪和后排观众</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>&amp;Data plot</source>
         <translation>数据图(&amp;D)</translation>
@@ -2226,7 +2241,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+177"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 用于估计；请选择另一个数据集进行测试。</translation>
     </message>
@@ -2261,7 +2276,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location line="-286"/>
+        <location line="-325"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -2281,7 +2296,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
@@ -2323,7 +2338,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+165"/>
         <source>Save data</source>
         <translation>保存数据</translation>
     </message>

@@ -108,13 +108,17 @@ int main(int argc, char** argv) {
                      "suggest PI gains by METHOD (simc or itae), previewed before they are "
                      "applied."),
       QStringLiteral("METHOD"));
+  const QCommandLineOption presentation(
+      QStringLiteral("presentation"),
+      QStringLiteral("Start in presentation mode (View > Presentation mode: larger type and "
+                     "wider plot lines, for a projector)."));
   const QCommandLineOption language(
       QStringLiteral("language"),
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
                      "chosen in Tools > Settings, else the system's)."),
       QStringLiteral("LANG"));
   parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend, train,
-                     validate, trainModel, control, tune, language});
+                     validate, trainModel, control, tune, presentation, language});
   parser.process(app);
 
   // The translators go in before any window exists, so every tr() sees them.
@@ -222,6 +226,7 @@ int main(int argc, char** argv) {
       QTimer::singleShot(0, &window, compare);
     }
   }
+  if (parser.isSet(presentation)) window.setPresentationMode(true);
   if (parser.isSet(tune)) {
     const std::optional<airmotor::TuningMethod> method =
         airmotor::parseTuningMethod(parser.value(tune).toStdString());

@@ -1,5 +1,7 @@
 #include "workbench/main_window.h"
 
+#include <qcustomplot.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -36,6 +38,7 @@
 #include "excitation/excitation_designer.h"
 #include "io/mat_file.h"
 #include "plot/plot_export.h"
+#include "plot/presentation.h"
 #include "plot/time_series_plot.h"
 #include "settings/preference.h"
 #include "workbench/workbench_menus.h"
@@ -48,6 +51,10 @@ const Preference<QByteArray> kState{QStringLiteral("MainWindow/state")};
 const Preference<QString> kDataDir{QStringLiteral("MainWindow/dataDirectory")};
 // Bumped when the set of docks changes, so an old saved layout is not applied to new docks.
 constexpr int kStateVersion = 1;
+// Presentation mode: the interface's type and the plots' type and lines, times their size.
+constexpr double kPresentationType = 1.4;
+constexpr double kPresentationPlots = 1.6;
+const Preference<bool> kPresentation{QStringLiteral("View/presentation"), false};
 
 struct DockSpec {
   const char* objectName;
@@ -127,7 +134,12 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 // The jobs' destructors wait for a file being read or written.
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  if (presentation_) {  // the application's font back, the choice kept for the next start
+    QApplication::setFont(normalFont_);
+    qApp->removeEventFilter(this);
+  }
+}
 
 namespace {
 
@@ -298,6 +310,11 @@ void MainWindow::createMenus() {
     view->addAction(dock->toggleViewAction());
   view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout)
       ->setToolTip(tr("Every dock back in its first place, and the window fitted to the screen"));
+  presentationAction_ = view->addAction(tr("&Presentation mode"), QKeySequence(tr("Ctrl+Shift+P")),
+                                        this, [this](bool on) { setPresentationMode(on); });
+  presentationAction_->setCheckable(true);
+  presentationAction_->setToolTip(
+      tr("Larger type and wider plot lines, for a projector and the back row"));
   view->addSeparator();
   const std::pair<Centre, QString> centres[] = {{Centre::Data, tr("&Data plot")},
                                                 {Centre::Validation, tr("&Validation results")},
@@ -422,6 +439,40 @@ void MainWindow::showCurrent(const ProjectSeries& series) {
   validation_->setData(data_, name);
   anfis_->setData(data_, training_->split());
   refreshBoard();
+}
+
+void MainWindow::setPresentationMode(bool on) {
+  if (on == presentation_) return;
+  presentation_ = on;
+  kPresentation.set(on);
+  if (presentationAction_) {
+    const QSignalBlocker quiet(presentationAction_);
+    presentationAction_->setChecked(on);
+  }
+  if (on) {
+    normalFont_ = QApplication::font();
+    QFont large = normalFont_;
+    if (large.pointSizeF() > 0.0)
+      large.setPointSizeF(large.pointSizeF() * kPresentationType);
+    else
+      large.setPixelSize(int(std::lround(large.pixelSize() * kPresentationType)));
+    QApplication::setFont(large);
+    qApp->installEventFilter(this);  // plots that appear later are scaled when first shown
+  } else {
+    QApplication::setFont(normalFont_);
+    qApp->removeEventFilter(this);
+  }
+  setPresentation(this, on ? kPresentationPlots : 1.0);
+  for (QWidget* top : QApplication::topLevelWidgets())
+    if (top != this) setPresentation(top, on ? kPresentationPlots : 1.0);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::Show && presentation_)
+    if (auto* plot = qobject_cast<QCustomPlot*>(watched);
+        plot && plotPresentation(plot) != kPresentationPlots)
+      setPlotPresentation(plot, kPresentationPlots);
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::refreshBoard() {
@@ -593,6 +644,7 @@ void MainWindow::restoreWindowState() {
   const QByteArray geometry = kGeometry.get();
   if (geometry.isEmpty() || !restoreGeometry(geometry)) fitToScreen();
   restoreState(kState.get(), kStateVersion);
+  if (kPresentation.get()) setPresentationMode(true);
 }
 
 }  // namespace airmotor

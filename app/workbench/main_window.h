@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QFont>
 #include <QMainWindow>
 #include <QTimer>
 #include <cstdint>
@@ -136,6 +137,11 @@ class MainWindow : public QMainWindow {
   /// View > Reset layout: every dock back where the workbench first puts it, shown, and the
   /// window sized to the screen it is on (at most 1400 x 860).
   void resetLayout();
+  /// View > Presentation mode (issue 23, for projectors): the interface's type 1.4 times and the
+  /// plots' type and lines 1.6 times their size, in every window of the workbench and in plots
+  /// that appear later; off restores them. Remembered for the next start.
+  void setPresentationMode(bool on);
+  bool presentationMode() const { return presentation_; }
   /// The widget the centre shows now (dataPlot(), the Validation dock's results, ...).
   QWidget* centreWidget() const;
   /// Shows the excitation designer window (Tools > Excitation designer).
@@ -189,6 +195,7 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void showCurrent(const ProjectSeries& series);
   void refreshBoard();
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void noteRecord(const QString& path);
   QStringList recordsHeldBy(const ProjectContents& contents) const;
   void forgetRecords(const QStringList& paths);
@@ -206,6 +213,9 @@ class MainWindow : public QMainWindow {
   AcquisitionDock* acquisition_ = nullptr;
   TrainingDock* training_ = nullptr;
   DataBoard* board_ = nullptr;
+  bool presentation_ = false;
+  QFont normalFont_;  // the application's font before presentation mode
+  QAction* presentationAction_ = nullptr;
   ValidationDock* validation_ = nullptr;
   AnfisDock* anfis_ = nullptr;
   ControlDock* control_ = nullptr;

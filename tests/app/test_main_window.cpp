@@ -26,6 +26,7 @@
 #include "docks/validation_dock.h"
 #include "io/plant_spec.h"
 #include "plant/static_map.h"
+#include "plot/presentation.h"
 #include "plot/time_series_plot.h"
 #include "simulator_record.h"
 #include "study/study_scenario.h"
@@ -59,6 +60,36 @@ class TestMainWindow : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23, presentation mode: the interface's type 1.4 times, every plot's 1.6 times (also
+  // one that appears afterwards), remembered, and all of it back when it is switched off.
+  void presentationModeEnlargesEverythingAndRestoresIt() {
+    const QFont before = QApplication::font();
+    {
+      MainWindow window;
+      window.show();
+      QAction* action = nullptr;
+      for (QAction* a : window.findChildren<QAction*>())
+        if (a->text().remove(QLatin1Char('&')) == QStringLiteral("Presentation mode")) action = a;
+      QVERIFY(action && action->isCheckable());
+      action->trigger();
+      QVERIFY(window.presentationMode());
+      QVERIFY(action->isChecked());
+      QCOMPARE(QApplication::font().pointSizeF(), 1.4 * before.pointSizeF());
+      QCOMPARE(plotPresentation(window.dataPlot()->findChild<QCustomPlot*>()), 1.6);
+      auto* later = new QCustomPlot(&window);  // a plot made afterwards, scaled when shown
+      later->show();
+      QCOMPARE(plotPresentation(later), 1.6);
+      QVERIFY(QSettings().value(QStringLiteral("View/presentation")).toBool());
+      action->trigger();
+      QVERIFY(!window.presentationMode());
+      QCOMPARE(QApplication::font(), before);
+      QCOMPARE(plotPresentation(later), 1.0);
+      window.setPresentationMode(true);  // closed in presentation mode: the font comes back
+    }
+    QCOMPARE(QApplication::font(), before);
+    QSettings().remove(QStringLiteral("View/presentation"));
+  }
+
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName("AirMotorWorkbenchTest");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "plot/presentation.h"
 #include "plot/step_response_plot.h"
 
 using namespace airmotor;
@@ -31,6 +32,46 @@ class TestStepResponsePlot : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23, presentation mode: type and lines 1.6 times, in runs drawn later too and in pens
+  // their owner changes; scale 1 gives every size back exactly.
+  void presentationScalesTypeAndLinesAndRestoresThem() {
+    StepResponsePlot plot;
+    plot.setSignals({"u", "counts", -2048, 2047}, {"y", "rev/min", 0, 750});
+    const std::vector<StepResponsePlot::Sample> samples = {
+        {0.0, 200, 0, -700, -700}, {0.1, 200, 50, -720, -800}, {0.2, 200, 120, -720, -760}};
+    plot.beginRun("Run 1", 0.2, -720, 720);
+    plot.appendSamples(samples);
+    plot.finishRun();
+    QCustomPlot* top = plot.outputPlot();
+    const QFont label = top->yAxis->labelFont(), tick = top->xAxis->tickLabelFont();
+    const QFont legend = top->legend->font();
+    const double pen = plot.outputGraph(0)->pen().widthF();
+    setPresentation(&plot, 1.6);
+    QCOMPARE(plotPresentation(top), 1.6);
+    QCOMPARE(top->yAxis->labelFont().pointSizeF(), 1.6 * label.pointSizeF());
+    QCOMPARE(top->xAxis->tickLabelFont().pointSizeF(), 1.6 * tick.pointSizeF());
+    QCOMPARE(top->legend->font().pointSizeF(), 1.6 * legend.pointSizeF());
+    QCOMPARE(plot.outputGraph(0)->pen().widthF(), 1.6 * pen);
+    QCOMPARE(plot.controlGraph(0)->pen().widthF(), 1.6 * pen);
+    // A run drawn now is scaled at its replot; a legend entry made now is not scaled twice.
+    plot.beginRun("Run 2", 0.2, -720, 720);
+    plot.appendSamples(samples);
+    plot.finishRun();
+    top->replot();
+    QCOMPARE(plot.outputGraph(1)->pen().widthF(), 1.6 * pen);
+    QCOMPARE(top->legend->item(1)->font().pointSizeF(), 1.6 * legend.pointSizeF());
+    // A pen its owner set (the preview's 2 px dash) becomes the new base.
+    plot.outputGraph(1)->setPen(QPen(Qt::red, 2.0, Qt::DashLine));
+    top->replot();
+    QCOMPARE(plot.outputGraph(1)->pen().widthF(), 1.6 * 2.0);
+    setPresentation(&plot, 1.0);
+    QCOMPARE(top->yAxis->labelFont(), label);
+    QCOMPARE(top->xAxis->tickLabelFont(), tick);
+    QCOMPARE(top->legend->font().pointSizeF(), legend.pointSizeF());
+    QCOMPARE(plot.outputGraph(0)->pen().widthF(), pen);
+    QCOMPARE(plot.outputGraph(1)->pen().widthF(), 2.0);
+  }
+
   void axesCarryTheUnits() {
     StepResponsePlot plot;
     plot.setSignals({"u", "counts", -2048, 2047}, {"y", "rev/min", 0, 750});
