@@ -109,3 +109,12 @@ set_tests_properties(app_layers app_layers_self_test PROPERTIES LABELS "style")
 add_test(NAME unity_names_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_unity_names.py --self-test)
 set_tests_properties(unity_names_self_test PROPERTIES LABELS "style")
+# Every translation finished, its placeholders and accelerator kept, nothing left in English
+# that is not a proper name (issue 23, item 8).
+add_test(NAME translations_complete
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_translations.py
+                 ${PROJECT_SOURCE_DIR}/translations/airmotor_de.ts
+                 ${PROJECT_SOURCE_DIR}/translations/airmotor_zh_CN.ts)
+add_test(NAME translations_complete_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_translations.py --self-test)
+set_tests_properties(translations_complete translations_complete_self_test PROPERTIES LABELS "style")
