@@ -323,6 +323,29 @@ class TestPlotExport : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23, item 8: the overlay's legend stays off the test part (right of the split).
+  void theOverlayLegendLeavesTheTestPartClear() {
+    OverlayPlot w;
+    std::vector<OverlayPlot::Line> lines;
+    for (const char* name : {"measured", "mlp 6-10-1 OSA, test fit 93.4 %"}) {
+      OverlayPlot::Line l{QString::fromUtf8(name), {}, {}};
+      for (int k = 0; k < 300; ++k) {
+        l.t.push_back(k * 0.05);
+        l.values.push_back(400.0 + 300.0 * std::sin(k * 0.03));
+      }
+      lines.push_back(std::move(l));
+    }
+    w.resize(800, 400);
+    w.setLines(lines, QStringLiteral("One step ahead"), QStringLiteral("Speed (rev/min)"), 7.5);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.customPlot()->replot();
+    const QRect legend = w.customPlot()->legend->outerRect();
+    const double split = w.customPlot()->xAxis->coordToPixel(7.5);
+    QVERIFY2(legend.right() < split,
+             qPrintable(QString("legend to x %1, split at %2").arg(legend.right()).arg(split)));
+  }
+
   void pngAtAResolution_data() {
     QTest::addColumn<double>("dpi");
     QTest::addColumn<int>("pixelsWide");

@@ -116,6 +116,10 @@ void OverlayPlot::setLines(const std::vector<Line>& lines, const QString& title,
     splitLabel_->position->setCoords(splitTime, 0.98);
   }
   splitLabel_->setVisible(std::isfinite(splitTime));
+  // The legend over the estimation part (top left), leaving the test part, which is what a
+  // student judges the model on, in view; top right without a split.
+  plot_->axisRect()->insetLayout()->setInsetAlignment(
+      0, Qt::AlignTop | (std::isfinite(splitTime) ? Qt::AlignLeft : Qt::AlignRight));
   plot_->replot();
 }
 
