@@ -4,6 +4,7 @@ add_library(airmotor_widgets STATIC
   plot/time_series_plot.h plot/time_series_plot.cpp
   plot/plot_export.h plot/plot_export.cpp
   plot/presentation.h plot/presentation.cpp
+  plot/frozen_column.h plot/frozen_column.cpp
   plot/table_export.h plot/table_export.cpp
   plot/static_map_plot.h plot/static_map_plot.cpp
   plot/training_plot.h plot/training_plot.cpp

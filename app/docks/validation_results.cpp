@@ -20,6 +20,7 @@
 #include <limits>
 #include <utility>
 
+#include "plot/frozen_column.h"
 #include "plot/table_export.h"
 #include "plot/validation_plots.h"
 
@@ -141,6 +142,7 @@ QWidget* ValidationResults::makeMetricsTab() {
   table_->verticalHeader()->setVisible(false);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setToolTip(tr("Errors on the output's own scale; click a header to sort"));
+  freezeFirstColumn(table_);  // the model's name stays in view while the metrics scroll
   auto* copyText = new QPushButton(tr("Copy as text"));
   auto* copyCsv = new QPushButton(tr("Copy as CSV"));
   copyText->setToolTip(tr("Tab-separated, for a spreadsheet or a report"));

@@ -2,6 +2,7 @@
 // plant's units, exact values behind the shown digits, a never-reached time as a dash, gains
 // changed during a run as start→end, and the tab-separated copy.
 #include <QApplication>
+#include <QScrollBar>
 #include <QtTest>
 #include <cmath>
 #include <limits>
@@ -14,6 +15,43 @@ class TestStepMetricsTable : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23: the run's name stays in view while the metrics scroll sideways: a view over the
+  // first column, the same rows and selection, its width the column's.
+  void theFirstColumnStaysInViewWhenScrolledSideways() {
+    StepMetricsTable table;
+    table.setUnits({"u", "counts", -2048, 2047}, {"y", "rev/min", 0, 750});
+    for (int i = 1; i <= 30; ++i) {
+      StepMetricsRow row;
+      row.name = QString("Run %1").arg(i);
+      row.plant = "sim:low";
+      row.end = "completed";
+      table.addRun(row);
+    }
+    table.resize(360, 200);
+    table.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&table));
+    auto* frozen = table.findChild<QTableView*>(QStringLiteral("frozenColumn"));
+    QVERIFY(frozen);
+    QVERIFY(frozen->isVisible());
+    QCOMPARE(frozen->model(), table.model());
+    QCOMPARE(frozen->selectionModel(), table.selectionModel());
+    QCOMPARE(frozen->width(), table.columnWidth(0));
+    for (int c = 1; c < table.columnCount(); ++c)
+      QVERIFY(frozen->isColumnHidden(c));
+    // Scrolled to the far right and down: the overlay still shows the first column, at the
+    // table's rows.
+    table.horizontalScrollBar()->setValue(table.horizontalScrollBar()->maximum());
+    table.verticalScrollBar()->setValue(table.verticalScrollBar()->maximum());
+    QVERIFY(table.horizontalScrollBar()->value() > 0);
+    QCOMPARE(frozen->verticalScrollBar()->value(), table.verticalScrollBar()->value());
+    QCOMPARE(frozen->geometry().left(), table.frameWidth());
+    const QModelIndex last = table.model()->index(29, 0);
+    QCOMPARE(frozen->visualRect(last).top(), table.visualRect(last).top());
+    QVERIFY(frozen->viewport()->rect().intersects(frozen->visualRect(last)));
+    table.selectRow(3);
+    QVERIFY(frozen->selectionModel()->isRowSelected(3, {}));
+  }
+
   void rowsAndText() {
     StepMetricsTable table;
     table.setUnits({"u", "counts", -2048, 2047}, {"y", "rev/min", 0, 750});

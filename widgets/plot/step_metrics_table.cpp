@@ -5,6 +5,7 @@
 #include <QStringList>
 #include <cmath>
 
+#include "plot/frozen_column.h"
 #include "plot/value_text.h"
 
 namespace airmotor {
@@ -61,6 +62,7 @@ StepMetricsTable::StepMetricsTable(QWidget* parent) : QTableWidget(parent) {
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   setToolTip(tr("Step metrics of every run, measured from y(0) to the final setpoint"));
   setUnits({}, {});
+  freezeFirstColumn(this);  // the run's name stays in view while the metrics scroll
 }
 
 void StepMetricsTable::setUnits(const SignalInfo& input, const SignalInfo& output) {
