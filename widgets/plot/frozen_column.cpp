@@ -2,6 +2,7 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QPointer>
 #include <QScrollBar>
 #include <QTableView>
 
@@ -12,7 +13,12 @@ namespace {
 // The overlay: follows the table's first column's geometry, rows and selection.
 class FrozenColumn : public QTableView {
  public:
-  explicit FrozenColumn(QTableView* table) : QTableView(table), table_(table) {
+  explicit FrozenColumn(QTableView* table)
+      : QTableView(table),
+        table_(table),
+        across_(table->horizontalHeader()),
+        down_(table->verticalHeader()),
+        viewport_(table->viewport()) {
     setObjectName(QStringLiteral("frozenColumn"));
     setModel(table->model());
     setSelectionModel(table->selectionModel());
@@ -64,6 +70,7 @@ class FrozenColumn : public QTableView {
 
   // Shown over the table's first column, below its header's top edge.
   void place() {
+    if (gone()) return;
     const int left = table_->verticalHeader()->isVisible() ? table_->verticalHeader()->width() : 0;
     setGeometry(table_->frameWidth() + left, table_->frameWidth(), table_->columnWidth(0),
                 table_->viewport()->height() + table_->horizontalHeader()->height());
@@ -80,18 +87,26 @@ class FrozenColumn : public QTableView {
   }
 
  private:
+  // While the table is being destroyed, its children go one by one (its model's reset comes
+  // after its headers have gone): then there is nothing to follow.
+  bool gone() const { return !across_ || !down_ || !viewport_; }
   void columns() {
+    if (gone()) return;
     for (int c = 1; c < model()->columnCount(); ++c)
       setColumnHidden(c, true);
     rows();
   }
   void rows() {
+    if (gone()) return;
     for (int r = 0; r < model()->rowCount(); ++r)
       setRowHeight(r, table_->rowHeight(r));
     place();
   }
 
   QTableView* table_;
+  QPointer<QHeaderView> across_;
+  QPointer<QHeaderView> down_;
+  QPointer<QWidget> viewport_;
 };
 
 }  // namespace

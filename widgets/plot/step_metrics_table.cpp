@@ -20,6 +20,7 @@ enum Column {
   kLimitsColumn,
   kSetpointColumn,
   kOvershootColumn,
+  kWarningColumn,  // beside the overshoot, which reads 0 % for a motor that never moved
   kRiseColumn,
   kSettlingColumn,
   kPeakColumn,
@@ -29,7 +30,6 @@ enum Column {
   kItaeColumn,
   kMaxUColumn,
   kSaturatedColumn,
-  kWarningColumn,
   kEndColumn,
   kColumnCount
 };
