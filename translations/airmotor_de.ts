@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+95"/>
+        <location filename="../app/workbench/main_window.cpp" line="+96"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -1490,7 +1490,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+166"/>
         <source>Lag τ (samples)</source>
         <translation>Verschiebung τ (Abtastschritte)</translation>
     </message>
@@ -1932,23 +1932,23 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+211"/>
+        <location line="+218"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location line="-198"/>
+        <location line="-205"/>
         <source>The rig&apos;s backend: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 or firmata:///dev/ttyACM0?baud=57600. The virtual rig (airmotor-rig --modbus-tcp 127.0.0.1:1502) serves the simulator.</source>
         <translation>Das Backend des Prüfstands: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 oder firmata:///dev/ttyACM0?baud=57600. Der virtuelle Prüfstand (airmotor-rig --modbus-tcp 127.0.0.1:1502) stellt den Simulator bereit.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+46"/>
+        <location line="+49"/>
         <source>default for the URI&apos;s scheme</source>
         <translation>Standard für das Schema der URI</translation>
     </message>
     <message>
-        <location line="-44"/>
+        <location line="-47"/>
         <source>A rig profile (JSON: channels, scaling, limits, safe value, sample time); empty takes the virtual rig&apos;s profile for the URI&apos;s scheme</source>
         <translation>Ein Prüfstandsprofil (JSON: Kanäle, Skalierung, Grenzen, sicherer Wert, Abtastzeit); leer nimmt das Profil des virtuellen Prüfstands für das Schema der URI</translation>
     </message>
@@ -1979,7 +1979,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+74"/>
+        <location line="+79"/>
         <source>Rig profile</source>
         <translation>Prüfstandsprofil</translation>
     </message>
@@ -1994,7 +1994,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Prüfstandsprofile (*.json)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>connecting to %1...</source>
         <translation>Verbinde mit %1...</translation>
     </message>
@@ -2043,7 +2043,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&apos;%1&apos; ist keine Backend-URI</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>samples %1 · dropped %2 · overruns %3 · timeouts %4 · retries %5 · latency %6 ms (max %7 ms)</source>
         <translation>Abtastwerte %1 · verworfen %2 · Überläufe %3 · Zeitüberschreitungen %4 · Wiederholungen %5 · Latenz %6 ms (max. %7 ms)</translation>
     </message>
@@ -2160,7 +2160,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+106"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2704,7 +2704,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-285"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2714,7 +2714,7 @@ Als Datensätze öffnen?</translation>
         <translation>Schätzung | Test</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+63"/>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -2767,12 +2767,12 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+62"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+63"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>Sprungkennwerte aller Läufe, gemessen von y(0) bis zum endgültigen Sollwert</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>y&apos;s unit</source>
         <translation>Einheit von y</translation>
     </message>
@@ -4016,7 +4016,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+36"/>
+        <location filename="../app/docks/validation_results.cpp" line="+37"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4121,7 +4121,7 @@ Als Datensätze öffnen?</translation>
         <translation>Fehler im Maßstab des Ausgangs; zum Sortieren auf eine Kopfzeile klicken</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Copy as text</source>
         <translation>Als Text kopieren</translation>
     </message>

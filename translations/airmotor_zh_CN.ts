@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+95"/>
+        <location filename="../app/workbench/main_window.cpp" line="+96"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -1487,7 +1487,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+166"/>
         <source>Lag τ (samples)</source>
         <translation>滞后 τ（采样步）</translation>
     </message>
@@ -1928,23 +1928,23 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+211"/>
+        <location line="+218"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-198"/>
+        <location line="-205"/>
         <source>The rig&apos;s backend: modbus-tcp://HOST:PORT[?unit=N], modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 or firmata:///dev/ttyACM0?baud=57600. The virtual rig (airmotor-rig --modbus-tcp 127.0.0.1:1502) serves the simulator.</source>
         <translation>试验台后端：modbus-tcp://HOST:PORT[?unit=N]、modbus-rtu:///dev/ttyUSB0?baud=19200&amp;unit=1 或 firmata:///dev/ttyACM0?baud=57600。虚拟试验台（airmotor-rig --modbus-tcp 127.0.0.1:1502）提供仿真器服务。</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+46"/>
+        <location line="+49"/>
         <source>default for the URI&apos;s scheme</source>
         <translation>URI 方案的默认值</translation>
     </message>
     <message>
-        <location line="-44"/>
+        <location line="-47"/>
         <source>A rig profile (JSON: channels, scaling, limits, safe value, sample time); empty takes the virtual rig&apos;s profile for the URI&apos;s scheme</source>
         <translation>试验台配置文件（JSON：通道、缩放、限值、安全值、采样时间）；留空则使用该 URI 方案对应的虚拟试验台配置</translation>
     </message>
@@ -1975,7 +1975,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+74"/>
+        <location line="+79"/>
         <source>Rig profile</source>
         <translation>试验台配置</translation>
     </message>
@@ -1990,7 +1990,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>试验台配置文件 (*.json)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source>connecting to %1...</source>
         <translation>正在连接 %1...</translation>
     </message>
@@ -2039,7 +2039,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>“%1”不是后端 URI</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>samples %1 · dropped %2 · overruns %3 · timeouts %4 · retries %5 · latency %6 ms (max %7 ms)</source>
         <translation>样本 %1 · 丢弃 %2 · 超时运行 %3 · 超时 %4 · 重试 %5 · 延迟 %6 ms（最大 %7 ms）</translation>
     </message>
@@ -2156,7 +2156,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+106"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2699,7 +2699,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-285"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -2709,7 +2709,7 @@ Open them as data sets?</source>
         <translation>辨识 | 测试</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+63"/>
         <source>Reset view</source>
         <translation>重置视图</translation>
     </message>
@@ -2762,12 +2762,12 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StepMetricsTable</name>
     <message>
-        <location filename="../widgets/plot/step_metrics_table.cpp" line="+62"/>
+        <location filename="../widgets/plot/step_metrics_table.cpp" line="+63"/>
         <source>Step metrics of every run, measured from y(0) to the final setpoint</source>
         <translation>每次运行的阶跃指标，从 y(0) 到最终设定值测量</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>y&apos;s unit</source>
         <translation>y 的单位</translation>
     </message>
@@ -4005,7 +4005,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+36"/>
+        <location filename="../app/docks/validation_results.cpp" line="+37"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4110,7 +4110,7 @@ Open them as data sets?</source>
         <translation>误差以输出本身的量纲表示；点击表头排序</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Copy as text</source>
         <translation>复制为文本</translation>
     </message>

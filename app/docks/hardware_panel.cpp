@@ -196,11 +196,16 @@ HardwarePanel::HardwarePanel(QWidget* parent)
   connect(uri_, &QComboBox::currentTextChanged, this, [this] {
     if (state_ == State::Connected || state_ == State::Error) disconnectRig();
   });
+  // What the user chose or typed (not a setUri from a project or a test) is offered on.
+  connect(uri_, &QComboBox::textActivated, this, [this] { emit uriEdited(uri()); });
+  connect(uri_->lineEdit(), &QLineEdit::textEdited, this, [this] { emit uriEdited(uri()); });
   connect(profile_, &QLineEdit::textChanged, this, [this] {
     edited_.reset();
     profile_->setPlaceholderText(tr("default for the URI's scheme"));
     if (state_ == State::Connected || state_ == State::Error) disconnectRig();
   });
+  connect(profile_, &QLineEdit::textEdited, this,
+          [this] { emit profileFileEdited(profileFile()); });
   setState(State::Disconnected, {});
 }
 
@@ -252,7 +257,9 @@ void HardwarePanel::editProfile() {
 void HardwarePanel::browseProfile() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Rig profile"), profileFile(),
                                                     tr("Rig profiles (*.json)"));
-  if (!path.isEmpty()) setProfileFile(path);
+  if (path.isEmpty()) return;
+  setProfileFile(path);
+  emit profileFileEdited(profileFile());
 }
 
 void HardwarePanel::connectRig() {
@@ -383,6 +390,7 @@ Result<std::unique_ptr<Plant>> HardwarePanel::makePlant() {
 }
 
 void HardwarePanel::setRunning(bool running) {
+  running_ = running;
   for (QWidget* w : std::initializer_list<QWidget*>{uri_, profile_, browse_, edit_, connect_})
     w->setEnabled(!running);
   if (running) counters_->setText(countersLine({}, 0, 0));

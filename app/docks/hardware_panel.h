@@ -90,6 +90,7 @@ class HardwarePanel : public QWidget {
 
   /// While a run goes the settings are locked; `recorded` counts the samples in the record.
   void setRunning(bool running);
+  bool isRunning() const { return running_; }
   void showCounters(Eigen::Index recorded);
   /// The run ended: the counters with the loop's own overruns; a failure (a lost device) or a
   /// safe stop that could not be written puts the indicator to the error with its message.
@@ -100,6 +101,9 @@ class HardwarePanel : public QWidget {
 
  signals:
   void stateChanged(airmotor::HardwarePanel::State state);
+  /// The user chose or typed a URI or a profile file (not setUri / setProfileFile).
+  void uriEdited(const QString& uri);
+  void profileFileEdited(const QString& path);
 
  private:
   void setState(State state, const QString& text);
@@ -110,6 +114,7 @@ class HardwarePanel : public QWidget {
                        Eigen::Index overruns) const;
 
   QComboBox* uri_;
+  bool running_ = false;
   QLineEdit* profile_;
   QPushButton* browse_;
   QPushButton* edit_;

@@ -33,6 +33,7 @@
 #include "docks/control_dock.h"
 #include "docks/control_tuning_panel.h"
 #include "docks/data_board.h"
+#include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "excitation/excitation_designer.h"
@@ -253,6 +254,18 @@ void MainWindow::createDocks() {
     anfis_->removeModel(name);
     control_->removeModel(name);
   });
+  // One rig for both docks (issue 23: the URI was typed twice): a URI or profile file chosen in
+  // one is the other's too, unless the other is running a loop on its own.
+  HardwarePanel* rigs[] = {acquisition_->hardwarePanel(), control_->hardwarePanel()};
+  for (int i = 0; i < 2; ++i) {
+    HardwarePanel* other = rigs[1 - i];
+    connect(rigs[i], &HardwarePanel::uriEdited, other, [other](const QString& uri) {
+      if (!other->isRunning() && other->uri() != uri) other->setUri(uri);
+    });
+    connect(rigs[i], &HardwarePanel::profileFileEdited, other, [other](const QString& path) {
+      if (!other->isRunning() && other->profileFile() != path) other->setProfileFile(path);
+    });
+  }
   connect(board_, &DataBoard::showRequested, this, &MainWindow::showDataSetNamed);
   connect(board_, &DataBoard::testRequested, this, &MainWindow::setTestDataSet);
   connect(board_, &DataBoard::renameRequested, this, &MainWindow::renameDataSet);

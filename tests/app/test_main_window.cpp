@@ -1,9 +1,11 @@
 #include <qcustomplot.h>
 #include <QApplication>
+#include <QComboBox>
 #include <QDialog>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -22,6 +24,7 @@
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
+#include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "io/plant_spec.h"
@@ -60,6 +63,27 @@ class TestMainWindow : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 23: the rig's URI is typed once -- what the user types or picks in one dock's
+  // Hardware panel is the other's too; a project's own settings (setUri) stay each dock's.
+  void theRigUriIsTypedOnce() {
+    MainWindow window;
+    HardwarePanel* acquisition = window.acquisitionDock()->hardwarePanel();
+    HardwarePanel* control = window.controlDock()->hardwarePanel();
+    auto* line = acquisition->findChild<QComboBox*>()->lineEdit();
+    QVERIFY(line);
+    line->selectAll();
+    QTest::keyClicks(line, QStringLiteral("modbus-tcp://127.0.0.1:1600"));
+    QCOMPARE(acquisition->uri(), QStringLiteral("modbus-tcp://127.0.0.1:1600"));
+    QCOMPARE(control->uri(), QStringLiteral("modbus-tcp://127.0.0.1:1600"));
+    control->setUri(QStringLiteral("firmata:///dev/ttyACM0"));  // as a project restores it
+    QCOMPARE(acquisition->uri(), QStringLiteral("modbus-tcp://127.0.0.1:1600"));
+    control->setRunning(true);  // a running loop keeps its own
+    line->selectAll();
+    QTest::keyClicks(line, QStringLiteral("modbus-tcp://127.0.0.1:1700"));
+    QCOMPARE(control->uri(), QStringLiteral("firmata:///dev/ttyACM0"));
+    control->setRunning(false);
+  }
+
   // Issue 23, presentation mode: the interface's type 1.4 times, every plot's 1.6 times (also
   // one that appears afterwards), remembered, and all of it back when it is switched off.
   void presentationModeEnlargesEverythingAndRestoresIt() {
