@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+96"/>
+        <location filename="../app/workbench/main_window.cpp" line="+97"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -330,7 +330,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+147"/>
+        <location filename="../app/workbench/project_session.cpp" line="+179"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>Der Testdatensatz %1 konnte nicht wieder verwendet werden.</translation>
     </message>
@@ -2245,7 +2245,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+189"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 schätzt; einen anderen Datensatz zum Testen wählen.</translation>
     </message>
@@ -2280,7 +2280,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location line="-325"/>
+        <location line="-337"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -2342,7 +2342,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 konnte nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+177"/>
         <source>Save data</source>
         <translation>Daten speichern</translation>
     </message>
@@ -3959,7 +3959,7 @@ Als Datensätze öffnen?</translation>
         <translation>Ein Modell trainieren oder laden und ankreuzen.</translation>
     </message>
     <message numerus="yes">
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>Validiere %n Modell...</numerusform>
@@ -3967,7 +3967,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>%n Modell auf %1 validiert.</numerusform>
@@ -3995,7 +3995,7 @@ Als Datensätze öffnen?</translation>
         <translation>Test</translation>
     </message>
     <message numerus="yes">
-        <location line="-181"/>
+        <location line="-183"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Zeile).</numerusform>
@@ -4003,7 +4003,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+252"/>
+        <location line="+254"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>

@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+96"/>
+        <location filename="../app/workbench/main_window.cpp" line="+97"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -329,7 +329,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+147"/>
+        <location filename="../app/workbench/project_session.cpp" line="+179"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>无法再次使用测试数据集 %1。</translation>
     </message>
@@ -2241,7 +2241,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+189"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 用于估计；请选择另一个数据集进行测试。</translation>
     </message>
@@ -2276,7 +2276,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location line="-325"/>
+        <location line="-337"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -2338,7 +2338,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+177"/>
         <source>Save data</source>
         <translation>保存数据</translation>
     </message>
@@ -3951,14 +3951,14 @@ Open them as data sets?</source>
         <translation>训练或加载一个模型，并勾选它。</translation>
     </message>
     <message numerus="yes">
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Validating %n model(s)...</source>
         <translation>
             <numerusform>正在验证 %n 个模型...</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>已在 %1 上验证 %n 个模型。</numerusform>
@@ -3985,14 +3985,14 @@ Open them as data sets?</source>
         <translation>测试</translation>
     </message>
     <message numerus="yes">
-        <location line="-181"/>
+        <location line="-183"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 行）。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+252"/>
+        <location line="+254"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>

@@ -206,6 +206,7 @@ bool ValidationDock::validate() {
   split_ = std::move(parts).value();
   runSplit_ = splitBox_->value();
   runLags_ = lags_->value();
+  runData_ = dataName_;
   ValidationOptions options;
   options.correlation.maxLag = lags_->value();
   // The Horizons tab: from one step ahead to the free run (N x 100 model steps a model and part).
@@ -230,6 +231,7 @@ void ValidationDock::finish() {
   outcomes_.clear();
   validatedSplit_ = runSplit_;
   validatedLags_ = runLags_;
+  validatedData_ = runData_;
   QStringList problems;
   bool ok = !outcomes.empty();
   for (const Outcome& o : outcomes) {
@@ -245,7 +247,7 @@ void ValidationDock::finish() {
   }
   status_->setText(
       problems.isEmpty()
-          ? tr("Validated %n model(s) on %1.", nullptr, int(outcomes.size())).arg(dataName_)
+          ? tr("Validated %n model(s) on %1.", nullptr, int(outcomes.size())).arg(validatedData_)
           : problems.join(QLatin1Char('\n')));
   results_->setOutcomes(std::move(outcomes), split_, data_);
   fillWarnings();

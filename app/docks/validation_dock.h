@@ -70,6 +70,8 @@ class ValidationDock : public QWidget {
   /// The estimation share and lags of the results shown (the last validation finished).
   double validatedSplit() const { return validatedSplit_; }
   int validatedLags() const { return validatedLags_; }
+  /// The data set the results shown were made on (the one on display may be another since).
+  const QString& validatedDataName() const { return validatedData_; }
   bool isRunning() const;
   QString statusText() const;
   /// The last validation's warnings, one sentence each, translated: every free run that
@@ -129,6 +131,7 @@ class ValidationDock : public QWidget {
   bool restoring_ = false;
   double validatedSplit_ = 0.0, runSplit_ = 0.0;  // of the results shown; of the running one
   int validatedLags_ = 0, runLags_ = 0;
+  QString validatedData_, runData_;  // of the results shown; of the running one
   DataSplit split_;
 
   QLabel* dataLabel_;

@@ -42,6 +42,7 @@
 #include "plot/presentation.h"
 #include "plot/time_series_plot.h"
 #include "settings/preference.h"
+#include "workbench/project_session.h"
 #include "workbench/workbench_menus.h"
 
 namespace airmotor {
@@ -508,7 +509,19 @@ bool MainWindow::showDataSetNamed(const QString& name) {
                                [&key](const ProjectSeries& s) { return s.name == key; });
   if (it == dataSets_.end()) return false;
   if (training_->testDataName() == name) training_->clearTestFile();  // one role each
+  // The results shown keep the data set they were made on (in the kept documents, as a save
+  // would write them); those kept for this one come back, validated anew (issue 23, item 2).
+  for (ProjectDocument& d : validationDocuments(*validation_)) {
+    const auto same = std::find_if(
+        keptDocuments_.begin(), keptDocuments_.end(),
+        [&d](const ProjectDocument& k) { return k.kind == d.kind && k.name == d.name; });
+    if (same != keptDocuments_.end())
+      *same = std::move(d);
+    else
+      keptDocuments_.push_back(std::move(d));
+  }
   showCurrent(*it);
+  if (!validation_->isRunning()) restoreValidations(*this);
   return true;
 }
 

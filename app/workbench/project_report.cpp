@@ -206,7 +206,7 @@ void addValidation(ReportDocument& doc, MainWindow& window) {
       Text::tr("One step ahead (OSA: measured outputs in the regressors) and free run (MPO: the "
                "model's own outputs fed back) on the estimation and test parts of %1. Errors are "
                "e = y - prediction on the output's own scale.")
-          .arg(window.currentDataName()));
+          .arg(v->validatedDataName()));
   // Diverged free runs and unstable models, said before the numbers that they invalidate.
   for (const QString& warning : v->warnings())
     doc.addParagraph(Text::tr("Warning: %1").arg(warning));

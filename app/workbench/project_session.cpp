@@ -85,6 +85,45 @@ QString hardwareFromJson(HardwarePanel& panel, const QByteArray& json, const std
 
 }  // namespace
 
+std::vector<ProjectDocument> validationDocuments(const ValidationDock& validation) {
+  std::vector<ProjectDocument> documents;
+  std::set<std::string> named;
+  for (int i = 0; i < validation.outcomeCount(); ++i) {
+    if (!validation.outcomeOk(i)) continue;
+    const std::string name = validation.outcomeName(i).toStdString();
+    if (!named.insert(name).second) continue;
+    QJsonObject o = validation.validationJson(i);
+    o.insert("data", validation.validatedDataName());  // made on it, wherever the window is now
+    o.insert("split", validation.validatedSplit());
+    o.insert("max_lag", validation.validatedLags());
+    documents.push_back({"validation", name, QJsonDocument(o).toJson(QJsonDocument::Compact)});
+  }
+  return documents;
+}
+
+bool restoreValidations(MainWindow& window) {
+  // Validated anew with the settings they were made with, which gives the same numbers; those
+  // of another estimation share or lag count stay in the file, not shown.
+  QStringList validated;
+  double split = 0.0;
+  int lags = 0;
+  for (const ProjectDocument& d : window.keptDocuments()) {
+    if (d.kind != "validation") continue;
+    const QJsonObject o = QJsonDocument::fromJson(d.json).object();
+    if (o.value("data").toString() != window.currentDataName() || !o.contains("split") ||
+        !o.contains("max_lag"))
+      continue;
+    if (validated.isEmpty()) {
+      split = o.value("split").toDouble();
+      lags = o.value("max_lag").toInt();
+    } else if (o.value("split").toDouble() != split || o.value("max_lag").toInt() != lags) {
+      continue;
+    }
+    validated << QString::fromStdString(d.name);
+  }
+  return !validated.isEmpty() && window.validationDock()->restore(validated, split, lags);
+}
+
 ProjectContents collectProject(const MainWindow& window) {
   ProjectContents c;
   c.name = window.projectName().toStdString();
@@ -112,17 +151,10 @@ ProjectContents collectProject(const MainWindow& window) {
   c.documents.push_back(
       {"hardware", "control", hardwareToJson(*window.controlDock()->hardwarePanel())});
   // This session's validation results replace those of the same model kept from the file.
-  const ValidationDock* validation = window.validationDock();
   std::set<std::string> validated;
-  for (int i = 0; i < validation->outcomeCount(); ++i) {
-    if (!validation->outcomeOk(i)) continue;
-    const std::string name = validation->outcomeName(i).toStdString();
-    if (!validated.insert(name).second) continue;
-    QJsonObject o = validation->validationJson(i);
-    o.insert("data", window.currentDataName());
-    o.insert("split", validation->validatedSplit());
-    o.insert("max_lag", validation->validatedLags());
-    c.documents.push_back({"validation", name, QJsonDocument(o).toJson(QJsonDocument::Compact)});
+  for (ProjectDocument& d : validationDocuments(*window.validationDock())) {
+    validated.insert(d.name);
+    c.documents.push_back(std::move(d));
   }
   for (const ProjectDocument& d : window.keptDocuments()) {
     if (d.kind == "controller" || d.kind == "hardware" || d.kind == "acquisition" ||
@@ -182,27 +214,8 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
       kept.push_back(d);
     }
   }
-  // The kept validation results on the current data set are shown again: validated anew with
-  // the settings they were made with, which gives the same numbers.
-  QStringList validated;
-  double split = 0.0;
-  int lags = 0;
-  for (const ProjectDocument& d : kept) {
-    if (d.kind != "validation") continue;
-    const QJsonObject o = QJsonDocument::fromJson(d.json).object();
-    if (o.value("data").toString() != window.currentDataName() || !o.contains("split") ||
-        !o.contains("max_lag"))
-      continue;
-    if (validated.isEmpty()) {
-      split = o.value("split").toDouble();
-      lags = o.value("max_lag").toInt();
-    } else if (o.value("split").toDouble() != split || o.value("max_lag").toInt() != lags) {
-      continue;  // another validation's settings: kept in the file, not shown
-    }
-    validated << QString::fromStdString(d.name);
-  }
   window.setKeptDocuments(std::move(kept));
-  if (!validated.isEmpty()) window.validationDock()->restore(validated, split, lags);
+  restoreValidations(window);
   for (const ProjectSeries& s : c.controlRuns) {
     // A run streamed in that recorded nothing (it failed at once) is not a run.
     if (s.data.size() > 0) control->addRun(runFromSeries(s));

@@ -5,6 +5,7 @@
 namespace airmotor {
 
 class MainWindow;
+class ValidationDock;
 
 /// What the workbench keeps in a project file (docs/formats.md, "Project"), taken from the
 /// window and its docks: the data sets, the trained models with their training history, the
@@ -19,5 +20,11 @@ ProjectContents collectProject(const MainWindow& window);
 /// the messages of what could not be restored (a model that no longer parses, say); the rest is
 /// restored regardless.
 QStringList applyProject(MainWindow& window, const ProjectContents& contents);
+/// The validation results the Validation dock shows, as project documents (one per model, with
+/// the data set, estimation share and lags they were made with).
+std::vector<ProjectDocument> validationDocuments(const ValidationDock& validation);
+/// Shows again the kept validation results (MainWindow::keptDocuments) made on the data set on
+/// display: validated anew with their settings. False when there are none (or it cannot start).
+bool restoreValidations(MainWindow& window);
 
 }  // namespace airmotor

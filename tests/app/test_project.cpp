@@ -277,9 +277,6 @@ class TestProject : public QObject {
     QVERIFY(third.projectPath().isEmpty());
   }
 
-  // Validation results kept in the file are shown again after opening it, with the numbers they
-  // had (validated anew in the background with the settings they were made with), and the
-  // centre of the window stays where the layout put it.
   // Issue 23, item 2: the data board lists every data set with its length and role; a data set
   // is shown, chosen as the test data, renamed (everywhere it is named), and its role comes back
   // with the project.
@@ -335,6 +332,38 @@ class TestProject : public QObject {
     QCOMPARE(reopened.currentDataName(), QStringLiteral("second run"));
     QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
     QVERIFY(!reopened.trainingDock()->hasSeparateTest());
+  }
+
+  // Issue 23, item 2: a validation result keeps the data set it was made on -- in the file and
+  // the report, whichever data set is on display -- and comes back when that data set is chosen
+  // on the board, with its numbers.
+  void validationResultsKeepTheirDataSet() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.showDataSet(simulatorRecord(600), QStringLiteral("a.csv"));
+    trainMlpAndArx(window);
+    ValidationDock* validation = window.validationDock();
+    QSignalSpy validated(validation, &ValidationDock::validationFinished);
+    QVERIFY(validation->validate());
+    QVERIFY(waitFor(validated, 1));
+    const QString table = validation->tableText(QLatin1Char('\t'));
+    window.showDataSet(simulatorRecord(300), QStringLiteral("b.csv"));  // now on display
+    QCOMPARE(validation->validatedDataName(), QStringLiteral("a.csv"));
+    const QString path = dir.filePath("two.airmotor");
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    QVERIFY(window.saveProjectAs(path));
+    QVERIFY(waitFor(saved, 1));
+    MainWindow reopened;
+    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+    reopened.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    QCOMPARE(reopened.currentDataName(), QStringLiteral("b.csv"));
+    QCOMPARE(reopened.validationDock()->outcomeCount(), 0);  // none was made on b.csv
+    QSignalSpy again(reopened.validationDock(), &ValidationDock::validationFinished);
+    reopened.dataBoard()->chooseRole(0, QStringLiteral("estimation"));  // a.csv
+    QVERIFY(waitFor(again, 1));
+    QCOMPARE(reopened.validationDock()->validatedDataName(), QStringLiteral("a.csv"));
+    QCOMPARE(reopened.validationDock()->tableText(QLatin1Char('\t')), table);
   }
 
   void validationResultsComeBack() {
