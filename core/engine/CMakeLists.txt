@@ -13,6 +13,7 @@ add_library(airmotor_core STATIC
   signal/normalisation.h signal/normalisation.cpp
   signal/filters.h signal/filters.cpp
   signal/resample.h signal/resample.cpp
+  signal/records.h signal/records.cpp
   signal/split.h signal/split.cpp
   plant/pneumatics.h plant/pneumatics.cpp
   plant/friction.h plant/friction.cpp
@@ -39,6 +40,7 @@ add_library(airmotor_core STATIC
   train/anfis_training.h train/anfis_training.cpp
   train/gradient_descent.h train/gradient_descent.cpp
   train/least_squares.h
+  train/stacked_problem.h train/stacked_problem.cpp
   train/fit.h train/fit.cpp
   train/structure_search.h train/structure_search.cpp
   validate/metrics.h validate/metrics.cpp

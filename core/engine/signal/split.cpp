@@ -79,4 +79,50 @@ Result<DataSplit> splitByRecords(TimeSeries estimation, TimeSeries test) {
   return DataSplit{std::move(estimation), std::move(test)};
 }
 
+Result<RecordSplit> splitByFraction(const RecordSet& records, double fraction) {
+  if (records.size() == 1) {
+    Result<DataSplit> one = splitByFraction(records.front(), fraction);
+    if (!one) return one.error();
+    const Record& r = records[0];
+    const Eigen::Index cut = one->estimation.size();
+    Result<RecordSet> estimation =
+        RecordSet::create({Record{std::move(one->estimation), r.name, r.first}});
+    Result<RecordSet> test =
+        RecordSet::create({Record{std::move(one->test), r.name, r.first + cut}});
+    return RecordSplit{std::move(estimation).value(), std::move(test).value()};
+  }
+  if (!(fraction > 0.0 && fraction < 1.0)) {
+    std::ostringstream msg;
+    msg << "The estimation fraction must lie strictly between 0 and 1; got " << fraction << '.';
+    return Error{msg.str()};
+  }
+  const Eigen::Index n = records.samples();
+  const auto estimation = static_cast<Eigen::Index>(
+      std::floor(fraction * static_cast<double>(n) * (1.0 + kFractionTolerance)));
+  if (estimation < 1 || estimation >= n) {
+    std::ostringstream msg;
+    msg << "An estimation fraction of " << fraction << " of the " << n << " samples of "
+        << records.size() << " records leaves "
+        << (estimation < 1 ? "no sample for estimation" : "no sample for test") << '.';
+    return Error{msg.str()};
+  }
+  return RecordSplit{records.slice(0, estimation), records.slice(estimation, n - estimation)};
+}
+
+Result<RecordSplit> splitByRecords(RecordSet estimation, RecordSet test) {
+  if (estimation.empty() || test.empty())
+    return Error{"The estimation and the test part each need at least one record."};
+  if (estimation.size() == 1 && test.size() == 1) {
+    Result<DataSplit> one = splitByRecords(estimation.front(), test.front());
+    if (!one) return one.error();
+    return RecordSplit{std::move(estimation), std::move(test)};
+  }
+  // The test records against the estimation records' channels and sample time, as one set's.
+  std::vector<Record> all(estimation.begin(), estimation.end());
+  all.insert(all.end(), test.begin(), test.end());
+  if (Result<RecordSet> together = RecordSet::create(std::move(all)); !together)
+    return together.error();
+  return RecordSplit{std::move(estimation), std::move(test)};
+}
+
 }  // namespace airmotor
