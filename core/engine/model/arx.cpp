@@ -48,16 +48,24 @@ class ArxStepper : public ModelStepper {
 }  // namespace
 
 Result<ArxModel> ArxModel::fit(const NarxStructure& structure, const TimeSeries& estimation) {
-  if (std::string problem = structure.validate(); !problem.empty()) return Error{problem};
-  if (estimation.empty()) return Error{"The estimation data has no samples."};
-  const Normalisation normalisation = Normalisation::fit(estimation);
-  if (std::string problem = checkNarxData(structure, normalisation, estimation); !problem.empty())
-    return Error{problem};
+  return fit(structure, RecordSet(estimation));
+}
 
-  const Eigen::MatrixXd u = normalisedInputs(normalisation, estimation);
-  const Eigen::VectorXd y = normalisedOutput(normalisation, estimation);
-  const Eigen::MatrixXd x = withConstant(narxRegressors(structure, u, y));
-  const Eigen::VectorXd target = narxTargets(structure, y);
+Result<ArxModel> ArxModel::fit(const NarxStructure& structure, const RecordSet& estimation) {
+  if (std::string problem = structure.validate(); !problem.empty()) return Error{problem};
+  if (estimation.empty() || estimation.samples() == 0)
+    return Error{"The estimation data has no samples."};
+  const Normalisation normalisation = Normalisation::fit(estimation.joined());
+  for (std::size_t i = 0; i < estimation.size(); ++i) {
+    if (std::string problem = checkNarxData(structure, normalisation, estimation[i].data);
+        !problem.empty())
+      return Error{estimation.size() == 1 ? problem : estimation.label(i) + ": " + problem};
+  }
+
+  Eigen::MatrixXd regressors;
+  Eigen::VectorXd target;
+  stackedNarxRegressors(structure, estimation, &normalisation, regressors, target);
+  const Eigen::MatrixXd x = withConstant(regressors);
   const Eigen::Index p = x.cols();
   if (x.rows() <= p) {
     std::ostringstream msg;

@@ -30,6 +30,11 @@ class ArxModel final : public Model {
   /// usable samples than coefficients, or the regressors are rank deficient (e.g. a constant
   /// input, or an input that is not rich enough for the lags asked).
   static Result<ArxModel> fit(const NarxStructure& structure, const TimeSeries& estimation);
+  /// The same on several records (issue 22): the normalisation fitted on all their samples, the
+  /// least squares on every record's regressor rows stacked (stackedNarxRegressors: no row
+  /// straddles two records, each record's first maxLag samples only its initial conditions). On
+  /// one record exactly fit(structure, record).
+  static Result<ArxModel> fit(const NarxStructure& structure, const RecordSet& estimation);
   /// A model from its saved parts (model JSON), without covariance. Fails when the structure or
   /// normalisation is invalid or coefficients has not regressorSize() + 1 values.
   static Result<ArxModel> fromParts(const NarxStructure& structure,

@@ -6,6 +6,22 @@
 
 namespace airmotor {
 
+std::vector<Eigen::VectorXd> predictRecordsOsa(const Model& model, const RecordSet& records) {
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(records.size());
+  for (const Record& r : records)
+    out.push_back(model.predictOsa(r.data));
+  return out;
+}
+
+std::vector<Eigen::VectorXd> simulateRecords(const Model& model, const RecordSet& records) {
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(records.size());
+  for (const Record& r : records)
+    out.push_back(model.simulate(r.data));
+  return out;
+}
+
 std::vector<std::complex<double>> outputPolynomialPoles(const Eigen::VectorXd& a) {
   const Eigen::Index n = a.size();
   std::vector<std::complex<double>> roots;

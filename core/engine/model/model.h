@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "signal/normalisation.h"
+#include "signal/records.h"
 #include "signal/time_series.h"
 
 namespace airmotor {
@@ -119,6 +120,12 @@ class Model {
   /// reset.
   virtual std::unique_ptr<ModelStepper> stepper() const = 0;
 };
+
+/// Model::predictOsa / Model::simulate of every record in turn, each from its own measured
+/// initial conditions (a recurrent state starting afresh on each): one vector per record, in
+/// order. Every record must fit the model (checkNarxData; programmer error otherwise).
+std::vector<Eigen::VectorXd> predictRecordsOsa(const Model& model, const RecordSet& records);
+std::vector<Eigen::VectorXd> simulateRecords(const Model& model, const RecordSet& records);
 
 /// The roots of z^n - a_1 z^(n-1) - ... - a_n (the poles of 1 / A(q) for
 /// A(q) = 1 - a_1 q^-1 - ... - a_n q^-n), as the eigenvalues of its companion matrix (first row

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace airmotor {
@@ -61,6 +62,37 @@ Eigen::MatrixXd narxRegressors(const NarxStructure& s, const Eigen::MatrixXd& u,
 Eigen::VectorXd narxTargets(const NarxStructure& s, const Eigen::VectorXd& y) {
   const Eigen::Index lag = s.maxLag();
   return y.tail(std::max<Eigen::Index>(0, y.size() - lag));
+}
+
+void stackedNarxRegressors(const NarxStructure& s, const RecordSet& records,
+                           const Normalisation* scaling, Eigen::MatrixXd& regressors,
+                           Eigen::VectorXd& targets) {
+  // The inputs (N x inputs) and output 0 of a record, scaled or in engineering units.
+  const auto signals = [scaling](const TimeSeries& data) {
+    if (scaling)
+      return std::pair{normalisedInputs(*scaling, data), normalisedOutput(*scaling, data)};
+    return std::pair{data.inputMatrix(), Eigen::VectorXd(data.y(0))};
+  };
+  if (records.size() == 1) {
+    const auto [u, y] = signals(records.front());
+    regressors = narxRegressors(s, u, y);
+    targets = narxTargets(s, y);
+    return;
+  }
+  Eigen::Index rows = 0;
+  for (const Record& r : records)
+    rows += std::max<Eigen::Index>(0, r.data.size() - s.maxLag());
+  regressors.resize(rows, s.regressorSize());
+  targets.resize(rows);
+  Eigen::Index at = 0;
+  for (const Record& r : records) {
+    if (r.data.size() <= s.maxLag()) continue;
+    const auto [u, y] = signals(r.data);
+    const Eigen::MatrixXd x = narxRegressors(s, u, y);
+    regressors.middleRows(at, x.rows()) = x;
+    targets.segment(at, x.rows()) = narxTargets(s, y);
+    at += x.rows();
+  }
 }
 
 Eigen::VectorXd simulateNarx(const NarxStructure& s, const Eigen::MatrixXd& u,

@@ -11,6 +11,7 @@
 
 #include "model/model.h"
 #include "signal/normalisation.h"
+#include "signal/records.h"
 #include "signal/time_series.h"
 
 namespace airmotor {
@@ -37,6 +38,16 @@ Eigen::MatrixXd narxRegressors(const NarxStructure& s, const Eigen::MatrixXd& u,
 
 /// The targets of narxRegressors(): y(maxLag .. N-1) (empty when N <= maxLag).
 Eigen::VectorXd narxTargets(const NarxStructure& s, const Eigen::VectorXd& y);
+
+/// The regressors and targets of every record in turn, stacked: narxRegressors() and
+/// narxTargets() of each record, their rows one after the other (record 0's first). No row
+/// straddles two records: each record's first maxLag samples only seed its own rows, and a record
+/// of at most maxLag samples gives none. The inputs and output 0 are scaled by `scaling` when it
+/// is given, else taken in engineering units. Every record must pass checkNarxData(s, ...)
+/// (programmer error otherwise). On one record, exactly narxRegressors() and narxTargets().
+void stackedNarxRegressors(const NarxStructure& s, const RecordSet& records,
+                           const Normalisation* scaling, Eigen::MatrixXd& regressors,
+                           Eigen::VectorXd& targets);
 
 /// Free run (parallel, MPO): returns N = u.rows() outputs, the first min(N, maxLag) copied from
 /// yInitial (which must hold at least that many values), every later one f(regressor) with the

@@ -109,6 +109,25 @@ Result<NarxMlpProblem> NarxMlpProblem::create(NarxMlp& model, const TimeSeries& 
   return NarxMlpProblem(model.mlp(), narxRegressors(s, u, y), narxTargets(s, y));
 }
 
+Result<NarxMlpProblem> NarxMlpProblem::create(NarxMlp& model, const RecordSet& records) {
+  if (records.size() == 1) return create(model, records.front());
+  const NarxStructure& s = model.structure();
+  for (std::size_t i = 0; i < records.size(); ++i)
+    if (std::string problem = checkNarxData(s, model.normalisation(), records[i].data);
+        !problem.empty())
+      return Error{records.label(i) + ": " + problem};
+  Eigen::MatrixXd x;
+  Eigen::VectorXd t;
+  stackedNarxRegressors(s, records, &model.normalisation(), x, t);
+  if (t.size() == 0) {
+    std::ostringstream msg;
+    msg << "None of the " << records.size() << " records has more than " << s.maxLag()
+        << " samples (the model's largest lag): there is nothing to train on.";
+    return Error{msg.str()};
+  }
+  return NarxMlpProblem(model.mlp(), std::move(x), std::move(t));
+}
+
 NarxMlpProblem::NarxMlpProblem(Mlp& mlp, Eigen::MatrixXd regressors, Eigen::VectorXd targets)
     : mlp_(&mlp), regressors_(std::move(regressors)), targets_(std::move(targets)) {
   assert(regressors_.rows() == targets_.size() && regressors_.cols() == mlp.inputCount());

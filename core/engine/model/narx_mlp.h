@@ -72,6 +72,11 @@ class NarxMlpProblem : public LeastSquaresProblem {
   /// model's normalisation and its regressor matrix built once. Fails when data does not fit
   /// the model (checkNarxData) or has no sample after the first maxLag.
   static Result<NarxMlpProblem> create(NarxMlp& model, const TimeSeries& data);
+  /// The OSA problem on several records (issue 22): every record's regressor rows, stacked
+  /// (stackedNarxRegressors: no row straddles two records; a record of at most maxLag samples
+  /// gives none). On one record exactly create(model, data). Fails as that does, naming the
+  /// record, or when no record has a sample after its first maxLag.
+  static Result<NarxMlpProblem> create(NarxMlp& model, const RecordSet& records);
 
   /// A problem on given rows: regressors (rows x mlp.inputCount()) and targets (rows).
   NarxMlpProblem(Mlp& mlp, Eigen::MatrixXd regressors, Eigen::VectorXd targets);

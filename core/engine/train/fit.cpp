@@ -18,6 +18,7 @@
 #include "signal/normalisation.h"
 #include "train/anfis_training.h"
 #include "train/gradient_descent.h"
+#include "train/stacked_problem.h"
 #include "train/training_support.h"
 
 namespace airmotor {
@@ -133,6 +134,58 @@ Result<HoldoutSplit> splitHoldout(const TimeSeries& estimation, double holdout, 
   return HoldoutSplit{estimation.slice(0, n - held), estimation.slice(n - held, held)};
 }
 
+Result<HoldoutRecords> splitHoldout(const RecordSet& estimation, double holdout, int maxLag) {
+  const Eigen::Index n = estimation.samples();
+  if (estimation.size() == 1) {
+    // One record: the cut and the message of splitHoldout(TimeSeries).
+    Result<HoldoutSplit> one = splitHoldout(estimation.front(), holdout, maxLag);
+    if (!one) return one.error();
+    const Eigen::Index held = one->held.size();
+    return HoldoutRecords{estimation.slice(0, n - held), estimation.slice(n - held, held)};
+  }
+  if (!(holdout > 0.0 && holdout < 1.0))
+    return Error{"holdout: the held-out share must be in (0, 1)"};
+  const auto held = static_cast<Eigen::Index>(std::llround(holdout * static_cast<double>(n)));
+  HoldoutRecords parts{estimation.slice(0, n - held), estimation.slice(n - held, held)};
+  // Each part needs two regressor rows, as one record's parts do (maxLag + 2 samples).
+  const auto rows = [maxLag](const RecordSet& set) {
+    Eigen::Index r = 0;
+    for (const Record& piece : set)
+      r += std::max<Eigen::Index>(0, piece.data.size() - maxLag);
+    return r;
+  };
+  const Eigen::Index trainRows = rows(parts.train), heldRows = rows(parts.held);
+  if (trainRows < 2 || heldRows < 2) {
+    std::ostringstream msg;
+    msg << "holdout " << holdout << ": " << held << " of the " << n << " samples of "
+        << estimation.size() << " records held out leave " << trainRows << " and " << heldRows
+        << " regressor rows (each record's first " << maxLag
+        << " samples are its initial conditions), but each part needs at least 2";
+    return Error{msg.str()};
+  }
+  return parts;
+}
+
+std::string degenerateData(const RecordSet& estimation) {
+  return degenerateData(estimation.joined());
+}
+
+double predictionMse(const RecordSet& data, const std::vector<Eigen::VectorXd>& predictions,
+                     Eigen::Index from) {
+  assert(predictions.size() == data.size());
+  if (data.size() == 1) return predictionMse(data.front().y(), predictions.front(), from);
+  double sse = 0.0;
+  Eigen::Index count = 0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Eigen::VectorXd& y = data[i].data.y();
+    const Eigen::Index n = std::min(y.size(), predictions[i].size()) - from;
+    if (n <= 0) continue;
+    sse += (y.tail(n) - predictions[i].tail(n)).squaredNorm();
+    count += n;
+  }
+  return count > 0 ? sse / static_cast<double>(count) : 0.0;
+}
+
 std::string degenerateData(const TimeSeries& estimation) {
   const auto check = [](const Channel& c, const char* role) -> std::string {
     if (c.values.size() == 0) return {};
@@ -176,7 +229,9 @@ struct Start {
 // The least-squares problem of one of `data`'s training passes: the model's one-step-ahead
 // error, on which it is trained in place. Null, with `error` set, when it fails or when the kind is
 // not trained iteratively (ARX and ANFIS are fitted by fitModel itself).
-std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries& data,
+// On several records: the stacked rows of every record (NarxMlpProblem), or one problem per
+// record that has rows, stacked (Elman: the context starts afresh on each record).
+std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const RecordSet& data,
                                                  std::string& error) {
   const auto made = [&error]<class P>(Result<P> problem) -> std::unique_ptr<LeastSquaresProblem> {
     if (!problem) {
@@ -189,18 +244,68 @@ std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const TimeSeries&
     error = "the model type cannot be trained iteratively";
     return nullptr;
   };
-  return std::visit(Overloaded{[&](NarxMlp* m) { return made(NarxMlpProblem::create(*m, data)); },
-                               [&](ElmanModel* m) { return made(ElmanProblem::create(*m, data)); },
-                               [&](ArxModel*) { return notIterative(); },
-                               [&](NarxAnfis*) { return notIterative(); }},
-                    model.concrete());
+  const auto elman = [&](ElmanModel* m) -> std::unique_ptr<LeastSquaresProblem> {
+    if (data.size() == 1) return made(ElmanProblem::create(*m, data.front()));
+    std::vector<std::unique_ptr<LeastSquaresProblem>> parts;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      if (data[i].data.size() <= m->structure().maxLag()) continue;  // no rows
+      Result<ElmanProblem> p = ElmanProblem::create(*m, data[i].data);
+      if (!p) {
+        error = data.label(i) + ": " + p.message();
+        return nullptr;
+      }
+      parts.push_back(std::make_unique<ElmanProblem>(std::move(p).value()));
+    }
+    if (parts.empty()) {
+      error = "None of the records has more than " + std::to_string(m->structure().maxLag()) +
+              " samples (the model's largest lag): there is nothing to train on.";
+      return nullptr;
+    }
+    return std::make_unique<StackedProblem>(std::move(parts));
+  };
+  return std::visit(
+      Overloaded{[&](NarxMlp* m) { return made(NarxMlpProblem::create(*m, data)); },
+                 [&](ElmanModel* m) { return elman(m); }, [&](ArxModel*) { return notIterative(); },
+                 [&](NarxAnfis*) { return notIterative(); }},
+      model.concrete());
 }
 
 // The linear bypass's start: the ARX least-squares fit of the same regressors (on the same
 // normalisation, fitted by both on `estimation`) in the bypass weights and the output bias, the
 // output neuron's weights zero, so that the network is that ARX model. Without hidden layers the
 // output neuron itself takes the ARX coefficients.
-Status startFromArx(NarxMlp& model, const TimeSeries& estimation) {
+// The free-run problem of an MLP on `data`: one record's, or one per record that has rows,
+// stacked (each free run from its record's own initial conditions). Null with `error` set when
+// it cannot be made.
+std::unique_ptr<LeastSquaresProblem> freeRunProblem(NarxMlp& mlp, const RecordSet& data,
+                                                    std::string& error) {
+  if (data.size() == 1) {
+    Result<NarxMlpFreeRunProblem> p = NarxMlpFreeRunProblem::create(mlp, data.front());
+    if (!p) {
+      error = p.message();
+      return nullptr;
+    }
+    return std::make_unique<NarxMlpFreeRunProblem>(std::move(p).value());
+  }
+  std::vector<std::unique_ptr<LeastSquaresProblem>> parts;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    if (data[i].data.size() <= mlp.structure().maxLag()) continue;  // no rows
+    Result<NarxMlpFreeRunProblem> p = NarxMlpFreeRunProblem::create(mlp, data[i].data);
+    if (!p) {
+      error = data.label(i) + ": " + p.message();
+      return nullptr;
+    }
+    parts.push_back(std::make_unique<NarxMlpFreeRunProblem>(std::move(p).value()));
+  }
+  if (parts.empty()) {
+    error = "none of the records has more than " + std::to_string(mlp.structure().maxLag()) +
+            " samples (the model's largest lag)";
+    return nullptr;
+  }
+  return std::make_unique<StackedProblem>(std::move(parts));
+}
+
+Status startFromArx(NarxMlp& model, const RecordSet& estimation) {
   Result<ArxModel> arx = ArxModel::fit(model.structure(), estimation);
   if (!arx) return Error{"linear bypass: " + arx.message()};
   const Eigen::VectorXd& c = arx->coefficients();  // [regressor coefficients, constant]
@@ -247,7 +352,7 @@ TrainingSummary trainProblem(LeastSquaresProblem& problem, LeastSquaresProblem* 
   return trainGradientDescent(problem, validation, gd, progress, stop);
 }
 
-Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const FitOptions& o,
+Start runStart(const RecordSet& estimation, const RecordSet* validation, const FitOptions& o,
                const Normalisation& scaling, std::uint64_t seed, const ProgressCallback& progress,
                std::stop_token stop) {
   Start start;
@@ -292,18 +397,14 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
   }
   // Segments: consecutive parts of the estimation record, each trained for `epochs` epochs in
   // turn, the weights carried from one to the next (the study: 10 segments x 30 epochs).
-  const Eigen::Index length = estimation.size() / o.segments;
+  const Eigen::Index length = estimation.samples() / o.segments;
   std::unique_ptr<LeastSquaresProblem> validationProblem;
   if (validation) {
     // A NARX MLP with output lags is checked on its free run of the validation data (what it is
     // for: an epoch whose one-step error improves while its free run drifts is not kept).
     if (mlp && o.freeRunChecks && o.structure.ny > 0) {
-      Result<NarxMlpFreeRunProblem> p = NarxMlpFreeRunProblem::create(*mlp, *validation);
-      if (!p) {
-        start.error = p.message();
-        return start;
-      }
-      validationProblem = std::make_unique<NarxMlpFreeRunProblem>(std::move(p).value());
+      validationProblem = freeRunProblem(*mlp, *validation, start.error);
+      if (!validationProblem) return start;
     } else {
       validationProblem = makeProblem(*start.model, *validation, start.error);
       if (!validationProblem) return start;
@@ -313,10 +414,10 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
   // dropped); progress is renumbered the same way as it happens.
   int epochsBefore = 0;
   start.summary = trainInSegments(o.segments, o.epochs, [&](int s, int epochs) {
-    const TimeSeries segment =
+    const RecordSet segment =
         o.segments == 1
             ? estimation
-            : estimation.slice(s * length, s + 1 == o.segments ? estimation.size() : length);
+            : estimation.slice(s * length, s + 1 == o.segments ? estimation.samples() : length);
     std::unique_ptr<LeastSquaresProblem> problem = makeProblem(*start.model, segment, start.error);
     if (!problem) {
       TrainingSummary failed;
@@ -347,19 +448,19 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
     // The final epochs on the free-run error, from the one-step-ahead weights (an MLP's alone:
     // FitOptions::validate).
     assert(mlp);
-    Result<NarxMlpFreeRunProblem> problem = NarxMlpFreeRunProblem::create(*mlp, estimation);
+    std::string error;
+    std::unique_ptr<LeastSquaresProblem> problem = freeRunProblem(*mlp, estimation, error);
     if (!problem) {
-      start.error = "Free-run training: " + problem.message();
+      start.error = "Free-run training: " + error;
       return start;
     }
-    std::optional<NarxMlpFreeRunProblem> check;
+    std::unique_ptr<LeastSquaresProblem> check;
     if (validation) {
-      Result<NarxMlpFreeRunProblem> v = NarxMlpFreeRunProblem::create(*mlp, *validation);
-      if (!v) {
-        start.error = "Free-run training, validation data: " + v.message();
+      check = freeRunProblem(*mlp, *validation, error);
+      if (!check) {
+        start.error = "Free-run training, validation data: " + error;
         return start;
       }
-      check.emplace(std::move(v).value());
     }
     ProgressCallback shifted;
     if (progress) {
@@ -371,29 +472,31 @@ Start runStart(const TimeSeries& estimation, const TimeSeries* validation, const
       };
     }
     TrainingSummary phase =
-        trainProblem(*problem, check ? &*check : nullptr, o, o.freeRunEpochs, 1, shifted, stop);
+        trainProblem(*problem, check.get(), o, o.freeRunEpochs, 1, shifted, stop);
     mlp->setParameters(problem->parameters());
     phase.message = "Free-run phase: " + phase.message;
     appendTraining(start.summary, std::move(phase));
   }
   // Restarts are compared on the free run of the held-out data when there is some (what the
   // model is for), else on the training data's error.
-  const TimeSeries& judge = validation ? *validation : estimation;
-  const Eigen::VectorXd prediction =
-      freeRun || validation ? start.model->simulate(judge) : start.model->predictOsa(judge);
-  start.score = predictionMse(judge.y(), prediction, start.model->structure().maxLag());
+  const RecordSet& judge = validation ? *validation : estimation;
+  const std::vector<Eigen::VectorXd> prediction = freeRun || validation
+                                                      ? simulateRecords(*start.model, judge)
+                                                      : predictRecordsOsa(*start.model, judge);
+  start.score = predictionMse(judge, prediction, start.model->structure().maxLag());
   if (!std::isfinite(start.score)) start.score = std::numeric_limits<double>::infinity();
   return start;
 }
 
 // ANFIS: the grid over the regressors' ranges, hybrid learning with the validation set as
 // checking data.
-Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* validation,
+Result<FitResult> fitAnfis(const RecordSet& estimation, const RecordSet* validation,
                            const FitOptions& o, const ProgressCallback& progress,
                            std::stop_token stop) {
   const NarxStructure& s = o.structure;
-  const Eigen::MatrixXd X = narxRegressors(s, estimation.inputMatrix(), estimation.y());
-  const Eigen::VectorXd t = narxTargets(s, estimation.y());
+  Eigen::MatrixXd X;
+  Eigen::VectorXd t;
+  stackedNarxRegressors(s, estimation, nullptr, X, t);
   const std::vector<int> counts(std::size_t(s.regressorSize()), o.mfs);
   // More parameters than half the samples is an interpolant, not a model: refused before the
   // grid is built (a grid's size is known without building it).
@@ -426,11 +529,11 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
   Eigen::MatrixXd Xc;
   Eigen::VectorXd tc;
   if (validation) {
-    if (int(validation->inputs().size()) != s.inputs || validation->outputs().size() != 1)
-      return Error{"the validation data needs the estimation data's " + std::to_string(s.inputs) +
-                   " input channel(s) and one output"};
-    Xc = narxRegressors(s, validation->inputMatrix(), validation->y());
-    tc = narxTargets(s, validation->y());
+    for (const Record& r : *validation)
+      if (int(r.data.inputs().size()) != s.inputs || r.data.outputs().size() != 1)
+        return Error{"the validation data needs the estimation data's " + std::to_string(s.inputs) +
+                     " input channel(s) and one output"};
+    stackedNarxRegressors(s, *validation, nullptr, Xc, tc);
   }
   AnfisTrainingOptions ao;
   ao.maxEpochs = o.epochs;
@@ -445,7 +548,7 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
       if (!refitConsequents(candidate, X, t, ridge)) continue;
       Result<NarxAnfis> m = NarxAnfis::create(s, std::move(candidate));
       if (!m) continue;
-      double mse = predictionMse(validation->y(), m->simulate(*validation), s.maxLag());
+      double mse = predictionMse(*validation, simulateRecords(*m, *validation), s.maxLag());
       if (!std::isfinite(mse)) mse = std::numeric_limits<double>::infinity();
       if (mse < best) {
         best = mse;
@@ -468,17 +571,28 @@ Result<FitResult> fitAnfis(const TimeSeries& estimation, const TimeSeries* valid
 Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
                            const FitOptions& options, const ProgressCallback& progress,
                            std::stop_token stop) {
+  const RecordSet records(estimation);
+  if (!validation) return fitModel(records, nullptr, options, progress, stop);
+  const RecordSet held(*validation);
+  return fitModel(records, &held, options, progress, stop);
+}
+
+Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validation,
+                           const FitOptions& options, const ProgressCallback& progress,
+                           std::stop_token stop) {
   const Clock::time_point begin = Clock::now();
+  if (estimation.empty()) return Error{"the estimation data has no record"};
+  if (validation && validation->empty()) return Error{"the validation data has no record"};
   FitOptions o = options;
-  o.structure.inputs = static_cast<int>(estimation.inputs().size());
+  o.structure.inputs = static_cast<int>(estimation.front().inputs().size());
   if (std::string e = o.validate(); !e.empty()) return Error{e};
-  if (estimation.outputs().size() != 1)
+  if (estimation.front().outputs().size() != 1)
     return Error{"the estimation data needs exactly one output channel"};
   if (std::string e = degenerateData(estimation); !e.empty()) return Error{e};
   if (o.holdout > 0.0 && validation != nullptr)
     return Error{"give either a hold-out share or a validation set, not both"};
   if (o.holdout > 0.0) {
-    Result<HoldoutSplit> parts = splitHoldout(estimation, o.holdout, o.structure.maxLag());
+    Result<HoldoutRecords> parts = splitHoldout(estimation, o.holdout, o.structure.maxLag());
     if (!parts) return parts.error();
     FitOptions inner = o;
     inner.holdout = 0.0;
@@ -486,7 +600,7 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
     if (fit) fit->seconds = std::chrono::duration<double>(Clock::now() - begin).count();
     return fit;
   }
-  if (estimation.size() / o.segments <= o.structure.maxLag() + 1)
+  if (estimation.samples() / o.segments <= o.structure.maxLag() + 1)
     return Error{"the estimation data is too short for these lags and segments"};
 
   // The kept model's errors on the validation data, when there is some.
@@ -494,10 +608,10 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
     if (validation && result.model) {
       const Eigen::Index lag = result.model->structure().maxLag();
       result.holdoutOsaMse =
-          predictionMse(validation->y(), result.model->predictOsa(*validation), lag);
+          predictionMse(*validation, predictRecordsOsa(*result.model, *validation), lag);
       if (std::isnan(result.holdoutMpoMse))  // the restarts' score already holds it
         result.holdoutMpoMse =
-            predictionMse(validation->y(), result.model->simulate(*validation), lag);
+            predictionMse(*validation, simulateRecords(*result.model, *validation), lag);
     }
     result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
     return result;
@@ -521,7 +635,7 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
     return scored(std::move(anfis).value());
   }
 
-  const Normalisation scaling = Normalisation::fit(estimation);
+  const Normalisation scaling = Normalisation::fit(estimation.joined());
   std::vector<Start> starts(static_cast<std::size_t>(o.restarts));
   // Restarts in parallel, at most one per core (one at a time with threads = 1); the first
   // reports progress.

@@ -13,6 +13,7 @@
 #include "model/anfis.h"
 #include "model/mlp.h"
 #include "model/model.h"
+#include "signal/records.h"
 #include "signal/time_series.h"
 #include "train/levenberg_marquardt.h"
 #include "train/training.h"
@@ -130,6 +131,17 @@ struct HoldoutSplit {
 };
 Result<HoldoutSplit> splitHoldout(const TimeSeries& estimation, double holdout, int maxLag);
 
+/// The hold-out of several records (issue 22): the last `holdout` share of their samples laid
+/// end to end (RecordSet::slice: the last records, and the tail of the one where the cut falls,
+/// each piece with its own initial conditions). On one record exactly splitHoldout(TimeSeries);
+/// on several, each part needs at least two regressor rows in all (a piece gives its samples
+/// past its first maxLag), else it fails with a sentence giving the counts.
+struct HoldoutRecords {
+  RecordSet train;
+  RecordSet held;
+};
+Result<HoldoutRecords> splitHoldout(const RecordSet& estimation, double holdout, int maxLag);
+
 /// Fits a model to `estimation` (normalisation fitted on it; ANFIS works in engineering units on a
 /// grid partition of the regressors' ranges, trained by hybrid learning or, with Gd, plain
 /// backpropagation, its checking data the validation set; goal is then in output units^2). With
@@ -141,6 +153,19 @@ Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* valid
                            const FitOptions& options, const ProgressCallback& progress = {},
                            std::stop_token stop = {});
 
+/// fitModel on several records of one experiment set (issue 22; docs/validation.md section 6),
+/// each with its own initial conditions: the normalisation (and an ANFIS grid) is fitted on all
+/// their samples; the one-step-ahead rows of every record are stacked (no regressor straddles
+/// two records); an Elman network's context and a free run (free-run epochs and checks, the
+/// restarts' and the hold-out's scores) start afresh on every record, from its own first maxLag
+/// samples; the errors are pooled over the rows of all records (SSE over all / rows of all). The
+/// hold-out and --segments cut the records laid end to end (splitHoldout, RecordSet::slice).
+/// On one record exactly fitModel(TimeSeries) (the same bits). The records must share their
+/// channels (RecordSet::create); fails as fitModel does, naming the record where one is at fault.
+Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validation,
+                           const FitOptions& options, const ProgressCallback& progress = {},
+                           std::stop_token stop = {});
+
 /// The largest magnitude a training channel may reach: the normalisation squares spans, and
 /// beyond 1e150 they overflow.
 inline constexpr double kMaxTrainingMagnitude = 1e150;
@@ -149,9 +174,16 @@ inline constexpr double kMaxTrainingMagnitude = 1e150;
 /// (fitModel checks it first): a channel that is constant (nothing to identify), or whose values
 /// exceed kMaxTrainingMagnitude; empty when it can be.
 std::string degenerateData(const TimeSeries& estimation);
+/// The same over all samples of all records.
+std::string degenerateData(const RecordSet& estimation);
 
 /// MSE of a prediction against the measured output from sample `from` on, engineering units.
 double predictionMse(const Eigen::VectorXd& y, const Eigen::VectorXd& prediction,
+                     Eigen::Index from);
+/// The MSE pooled over several records: the squared errors of every record from its sample
+/// `from` on, summed, over their count (predictions[i] is record i's; a record with no sample
+/// past `from` adds none). On one record exactly predictionMse(y, prediction, from).
+double predictionMse(const RecordSet& data, const std::vector<Eigen::VectorXd>& predictions,
                      Eigen::Index from);
 
 }  // namespace airmotor

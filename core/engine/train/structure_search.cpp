@@ -70,27 +70,33 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Akaike's criteria of the OSA fit of `model` on `data` (training part).
-void akaike(const Model& model, const TimeSeries& data, SearchCandidate& c) {
+// Akaike's criteria of the OSA fit of `model` on `data` (training part; N the rows of all its
+// records).
+void akaike(const Model& model, const RecordSet& data, SearchCandidate& c) {
   const Eigen::Index lag = model.structure().maxLag();
-  const double n = static_cast<double>(data.size() - lag);
+  Eigen::Index rows = 0;
+  for (const Record& r : data)
+    rows += std::max<Eigen::Index>(0, r.data.size() - lag);
+  const double n = static_cast<double>(rows);
   const double p = static_cast<double>(model.parameterCount());
-  const double v = predictionMse(data.y(), model.predictOsa(data), lag);
+  const double v = predictionMse(data, predictRecordsOsa(model, data), lag);
   c.aic = v > 0.0 ? n * std::log(v) + 2.0 * p : -std::numeric_limits<double>::infinity();
   c.fpe = p < n ? v * (n + p) / (n - p) : std::numeric_limits<double>::infinity();
 }
 
 // The free run over the whole estimation record (training and held-out parts, from its first
-// samples): its MSE, and whether it stays finite and inside the record's output range widened by
-// its span on either side (the divergence verdict of validation.h).
-void freeRunOnEstimation(const Model& model, const TimeSeries& estimation, SearchCandidate& c) {
-  const Eigen::VectorXd run = model.simulate(estimation);
-  const OutputRange range = OutputRange::widenedOf(estimation.y());
+// samples; each record's from its own): its MSE, and whether it stays finite and inside the
+// records' output range widened by its span on either side (the divergence verdict of
+// validation.h).
+void freeRunOnEstimation(const Model& model, const RecordSet& estimation, SearchCandidate& c) {
+  const std::vector<Eigen::VectorXd> runs = simulateRecords(model, estimation);
+  const OutputRange range = OutputRange::widenedOf(estimation.joined().y());
   const Eigen::Index lag = model.structure().maxLag();
   c.stableOnEstimation = true;
-  for (Eigen::Index k = lag; k < run.size(); ++k)
-    if (!std::isfinite(run(k)) || !range.contains(run(k))) c.stableOnEstimation = false;
-  c.estimationMpoMse = predictionMse(estimation.y(), run, lag);
+  for (const Eigen::VectorXd& run : runs)
+    for (Eigen::Index k = lag; k < run.size(); ++k)
+      if (!std::isfinite(run(k)) || !range.contains(run(k))) c.stableOnEstimation = false;
+  c.estimationMpoMse = predictionMse(estimation, runs, lag);
 }
 
 }  // namespace
@@ -98,7 +104,14 @@ void freeRunOnEstimation(const Model& model, const TimeSeries& estimation, Searc
 Result<SearchResult> searchStructure(
     const TimeSeries& estimation, const SearchOptions& options,
     const std::function<void(const SearchCandidate&, int, int)>& progress, std::stop_token stop) {
+  return searchStructure(RecordSet(estimation), options, progress, stop);
+}
+
+Result<SearchResult> searchStructure(
+    const RecordSet& estimation, const SearchOptions& options,
+    const std::function<void(const SearchCandidate&, int, int)>& progress, std::stop_token stop) {
   const Clock::time_point begin = Clock::now();
+  if (estimation.empty()) return Error{"The search needs at least one estimation record."};
   if (std::string e = options.validate(); !e.empty()) return Error{e};
   SearchResult result;
   result.candidates = searchCandidates(options);
@@ -135,7 +148,7 @@ Result<SearchResult> searchStructure(
         c.parameters = fit->model->parameterCount();
         c.holdoutMpoMse = fit->holdoutMpoMse;
         c.holdoutOsaMse = fit->holdoutOsaMse;
-        const Result<HoldoutSplit> parts =
+        const Result<HoldoutRecords> parts =
             splitHoldout(estimation, o.holdout, fit->model->structure().maxLag());
         if (parts) akaike(*fit->model, parts->train, c);
         freeRunOnEstimation(*fit->model, estimation, c);

@@ -107,4 +107,14 @@ Result<SearchResult> searchStructure(
     const std::function<void(const SearchCandidate& done, int finished, int total)>& progress = {},
     std::stop_token stop = {});
 
+/// The same on several records of one experiment set (issue 22): every fit on them as fitModel
+/// (RecordSet) fits, the hold-out the last share of their samples laid end to end, the free run
+/// over the estimation records each from its own initial conditions, its MSE and AIC/FPE pooled
+/// over the rows of all records, the divergence range that of all their outputs. On one record
+/// exactly searchStructure(TimeSeries).
+Result<SearchResult> searchStructure(
+    const RecordSet& estimation, const SearchOptions& options,
+    const std::function<void(const SearchCandidate& done, int finished, int total)>& progress = {},
+    std::stop_token stop = {});
+
 }  // namespace airmotor
