@@ -242,12 +242,24 @@ std::string CorrelationOptions::validate() const {
 }
 
 Result<CorrelationSuite> correlationTests(const Eigen::VectorXd& e, const Eigen::VectorXd& u,
-                                          CorrelationOptions options) {
+                                          CorrelationOptions options,
+                                          const std::vector<Eigen::Index>& records) {
   if (std::string invalid = options.validate(); !invalid.empty()) return Error{invalid};
   if (e.size() != u.size()) {
     std::ostringstream msg;
     msg << "The residual e and the input u differ in length: " << e.size() << " and " << u.size()
         << " samples.";
+    return Error{msg.str()};
+  }
+  Eigen::Index listed = 0;
+  for (Eigen::Index length : records) {
+    if (length < 0) return Error{"A record length is negative."};
+    listed += length;
+  }
+  if (!records.empty() && listed != e.size()) {
+    std::ostringstream msg;
+    msg << "The record lengths add up to " << listed << " samples, but e and u have " << e.size()
+        << '.';
     return Error{msg.str()};
   }
   const Eigen::Index n = e.size();
@@ -322,7 +334,23 @@ Result<CorrelationSuite> correlationTests(const Eigen::VectorXd& e, const Eigen:
   plan(u2e, kUu, m.sumUu, kE, m.sumE, -maxLag, width);
   plan(u2e2, kUu, m.sumUu, kEe, m.sumEe, -maxLag, width);
   plan(eeu, kEu, m.sumEu, kE, m.sumE, 1, maxLag + 1);
-  const std::vector<double> sums = runJobs(e, u, m, maxLag, jobs, values, options.threads);
+  std::vector<double> sums;
+  if (records.size() <= 1) {
+    sums = runJobs(e, u, m, maxLag, jobs, values, options.threads);
+  } else {
+    // Each record's lag products alone, with the means of all records; added in record order.
+    sums.assign(values, 0.0);
+    Eigen::Index at = 0;
+    for (Eigen::Index length : records) {
+      if (length > 0) {
+        const Eigen::VectorXd er = e.segment(at, length), ur = u.segment(at, length);
+        const std::vector<double> part = runJobs(er, ur, m, maxLag, jobs, values, options.threads);
+        for (std::size_t i = 0; i < values; ++i)
+          sums[i] += part[i];
+      }
+      at += length;
+    }
+  }
 
   for (const Planned& pl : planned) {
     CorrelationTest& t = *pl.test;

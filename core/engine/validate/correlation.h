@@ -97,7 +97,15 @@ struct CorrelationOptions {
 /// N <= maxLag + 1, a value is not finite, or e or u is constant (zero variance, up to a relative
 /// 1e-9 of its largest magnitude). A constant derived series makes only the tests that use it
 /// not applicable (see CorrelationTest::notApplicable).
+///
+/// Several records (issue 22; docs/validation.md section 6): `records` lists the lengths of the
+/// records that e and u hold end to end (they must add up to N; empty: one record). The means
+/// and the sums of squares in the denominators are then those of all N samples, and the sum of
+/// each numerator runs over the pairs of samples that lie in one record: no lag pairs the end of
+/// one record with the start of the next. The band is criticalZ / sqrt(N). With one record (or
+/// none listed) the result is exactly the single record's.
 Result<CorrelationSuite> correlationTests(const Eigen::VectorXd& e, const Eigen::VectorXd& u,
-                                          CorrelationOptions options = {});
+                                          CorrelationOptions options = {},
+                                          const std::vector<Eigen::Index>& records = {});
 
 }  // namespace airmotor

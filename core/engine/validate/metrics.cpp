@@ -15,6 +15,30 @@ Error notFinite(const char* what, Eigen::Index k, double value) {
   return Error{msg.str()};
 }
 
+// MSE, RMSE and the measures normalised by the spread of y, sum (y_k - mean(y))^2, from m.n and
+// m.sse.
+void setNormalisedMeasures(ErrorMetrics& m, double spread) {
+  const double sumSquares = m.sse;
+  m.mse = sumSquares / static_cast<double>(m.n);
+  m.rmse = std::sqrt(m.mse);
+  const auto count = static_cast<double>(m.n);
+  if (spread > 0.0) {
+    m.ndei = m.rmse / std::sqrt(spread / count);
+    m.fitPercent = 100.0 * (1.0 - std::sqrt(sumSquares / spread));
+    m.r2 = 1.0 - sumSquares / spread;
+  } else if (sumSquares == 0.0) {
+    // A constant output predicted exactly: the ratios are 0/0; report the perfect score.
+    m.ndei = 0.0;
+    m.fitPercent = 100.0;
+    m.r2 = 1.0;
+  } else {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    m.ndei = kInf;
+    m.fitPercent = -kInf;
+    m.r2 = -kInf;
+  }
+}
+
 }  // namespace
 
 Result<ErrorMetrics> errorMetrics(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat, double ts,
@@ -75,24 +99,45 @@ Result<ErrorMetrics> errorMetrics(const Eigen::VectorXd& y, const Eigen::VectorX
   m.iae = sumAbs * ts;
   m.ise = sumSquares * ts;
   m.sse = sumSquares;
-  m.mse = sumSquares / count;
-  m.rmse = std::sqrt(m.mse);
   m.maxAbsError = maxAbs;
-  if (spread > 0.0) {
-    m.ndei = m.rmse / std::sqrt(spread / count);
-    m.fitPercent = 100.0 * (1.0 - std::sqrt(sumSquares / spread));
-    m.r2 = 1.0 - sumSquares / spread;
-  } else if (sumSquares == 0.0) {
-    // A constant output predicted exactly: the ratios are 0/0; report the perfect score.
-    m.ndei = 0.0;
-    m.fitPercent = 100.0;
-    m.r2 = 1.0;
-  } else {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    m.ndei = kInf;
-    m.fitPercent = -kInf;
-    m.r2 = -kInf;
+  setNormalisedMeasures(m, spread);
+  return m;
+}
+
+Result<ErrorMetrics> pooledErrorMetrics(const std::vector<MetricsPart>& parts) {
+  if (parts.empty()) return Error{"There is no record to compute metrics over."};
+  std::vector<ErrorMetrics> each;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const MetricsPart& p = parts[i];
+    Result<ErrorMetrics> m = errorMetrics(*p.y, *p.yhat, p.ts, p.range);
+    if (!m) {
+      if (parts.size() == 1) return m;
+      return Error{"Record " + std::to_string(i + 1) + ": " + m.message()};
+    }
+    each.push_back(*m);
   }
+  if (parts.size() == 1) return each.front();
+  ErrorMetrics m;
+  double sumY = 0.0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const ErrorMetrics& e = each[i];
+    m.n += e.n;
+    m.itae += e.itae;
+    m.iae += e.iae;
+    m.ise += e.ise;
+    m.sse += e.sse;
+    m.maxAbsError = std::max(m.maxAbsError, e.maxAbsError);
+    const SampleRange& r = parts[i].range;
+    const Eigen::Index last = r.last == -1 ? parts[i].y->size() : r.last;
+    sumY += parts[i].y->segment(r.first, last - r.first).sum();
+  }
+  const double meanY = sumY / static_cast<double>(m.n);
+  double spread = 0.0;
+  for (const MetricsPart& p : parts) {
+    const Eigen::Index last = p.range.last == -1 ? p.y->size() : p.range.last;
+    spread += (p.y->segment(p.range.first, last - p.range.first).array() - meanY).square().sum();
+  }
+  setNormalisedMeasures(m, spread);
   return m;
 }
 

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "common/result.h"
 
 namespace airmotor {
@@ -40,5 +42,23 @@ struct ErrorMetrics {
 /// finite.
 Result<ErrorMetrics> errorMetrics(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat, double ts,
                                   SampleRange range = {});
+
+/// One record's share of pooled metrics: its measured output, its prediction (same length), its
+/// sample time in s and the range of its samples evaluated. The vectors must outlive the call.
+struct MetricsPart {
+  const Eigen::VectorXd* y = nullptr;
+  const Eigen::VectorXd* yhat = nullptr;
+  double ts = 1.0;
+  SampleRange range;
+};
+
+/// The metrics of several records' predictions pooled (issue 22; docs/validation.md section 6),
+/// as if their ranges were one series but with each record's own clock: n, SSE, ISE, IAE and
+/// the largest error over all their samples; ITAE with t_k the time from the start of the
+/// record's own range (each record is an experiment of its own); MSE and RMSE over all n; NDEI,
+/// fit % and R^2 against the mean and spread of y over all the ranges. On one part exactly
+/// errorMetrics(). Fails as errorMetrics does, for the first part at fault, the message then
+/// prefixed with "Record i: " (1-based).
+Result<ErrorMetrics> pooledErrorMetrics(const std::vector<MetricsPart>& parts);
 
 }  // namespace airmotor

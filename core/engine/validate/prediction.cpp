@@ -83,4 +83,18 @@ Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
   return out;
 }
 
+Result<Eigen::MatrixXd> predictAhead(const Model& model, const RecordSet& data,
+                                     const std::vector<int>& horizons) {
+  if (data.size() == 1) return predictAhead(model, data.front(), horizons);
+  Eigen::MatrixXd out(data.samples(), Eigen::Index(horizons.size()));
+  Eigen::Index at = 0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    Result<Eigen::MatrixXd> part = predictAhead(model, data[i].data, horizons);
+    if (!part) return Error{data.label(i) + ": " + part.message()};
+    out.middleRows(at, part->rows()) = *part;
+    at += part->rows();
+  }
+  return out;
+}
+
 }  // namespace airmotor

@@ -34,4 +34,11 @@ Result<std::vector<int>> parseHorizons(const std::string& text);
 Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
                                      const std::vector<int>& horizons);
 
+/// predictAhead on every record in turn (issue 22), each from its own initial conditions (no run
+/// starts in one record and goes on into the next): the records' rows one after the other, so
+/// that k = 1 is every record's one-step-ahead prediction and k >= its length - maxLag + 1, or
+/// kFreeRunHorizon, its free run. Fails as predictAhead does, naming the record.
+Result<Eigen::MatrixXd> predictAhead(const Model& model, const RecordSet& data,
+                                     const std::vector<int>& horizons);
+
 }  // namespace airmotor

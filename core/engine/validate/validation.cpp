@@ -66,47 +66,78 @@ std::string withUnit(const std::string& value, const std::string& unit) {
   return unit.empty() ? value : value + " " + unit;
 }
 
-PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data, Eigen::Index from,
+// A prediction of several records end to end (one record: the whole of it), evaluated from
+// sample `from` of every record on; `range` (a free run's) judges whether it diverged.
+PredictionValidation evaluate(Eigen::VectorXd prediction, const RecordSet& data, Eigen::Index from,
                               const CorrelationOptions& options, const char* what,
                               const OutputRange* range) {
   PredictionValidation v;
   v.prediction = std::move(prediction);
-  const Eigen::Index n = data.size() - from;
-  const Eigen::VectorXd& y = data.outputs().front().values;
-  for (Eigen::Index k = from; k < data.size(); ++k) {
-    if (!std::isfinite(v.prediction(k))) {
+  const bool several = data.size() > 1;
+  // Where each record starts in the prediction, and how many of its samples are evaluated.
+  std::vector<Eigen::Index> offsets, scored;
+  Eigen::Index total = 0, evaluatedCount = 0;
+  for (const Record& r : data) {
+    offsets.push_back(total);
+    scored.push_back(std::max<Eigen::Index>(0, r.data.size() - from));
+    total += r.data.size();
+    evaluatedCount += scored.back();
+  }
+  // " of NAME" in a sentence about one record of several.
+  const auto ofRecord = [&](std::size_t i) {
+    return several ? std::string(" of ") + data.label(i) : std::string();
+  };
+  const std::vector<Channel>& inputs = data.front().inputs();
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const TimeSeries& record = data[i].data;
+    for (Eigen::Index k = from; k < record.size(); ++k) {
+      if (std::isfinite(v.prediction(offsets[i] + k))) continue;
       v.error = std::string("The ") + what + " prediction is not finite from sample " +
-                std::to_string(k) + " (t = " + std::to_string(static_cast<double>(k) * data.ts()) +
+                std::to_string(k) + ofRecord(i) +
+                " (t = " + std::to_string(static_cast<double>(k) * record.ts()) +
                 " s) on: the model diverges on this record.";
       v.diverged = true;
       v.verdict = v.error;
       v.tests.failAll(std::string("The ") + what + " prediction diverged: it is not finite from " +
-                      "sample " + std::to_string(k) + " on, so there is no residual to test.");
-      for (const Channel& input : data.inputs())
+                      "sample " + std::to_string(k) + ofRecord(i) +
+                      " on, so there is no residual to test.");
+      for (const Channel& input : inputs)
         v.testsByInput.push_back({input.name, v.tests, {}});
       return v;
     }
   }
+  // The evaluated samples of every record end to end: predictions, residuals and inputs.
+  Eigen::VectorXd evaluated(evaluatedCount);
+  v.residual.resize(evaluatedCount);
+  for (std::size_t i = 0, at = 0; i < data.size(); at += std::size_t(scored[i]), ++i) {
+    const Eigen::VectorXd& y = data[i].data.outputs().front().values;
+    evaluated.segment(Eigen::Index(at), scored[i]) =
+        v.prediction.segment(offsets[i] + from, scored[i]);
+    v.residual.segment(Eigen::Index(at), scored[i]) =
+        y.tail(scored[i]) - v.prediction.segment(offsets[i] + from, scored[i]);
+  }
   // The free run's verdict: the first sample outside the range, and how far it went.
-  if (range && n > 0) {
-    const auto evaluated = v.prediction.tail(n);
-    for (Eigen::Index k = from; k < data.size(); ++k) {
-      if (range->contains(v.prediction(k))) continue;
-      const std::string& unit = data.outputs().front().unit;
-      v.diverged = true;
-      // The bounds appended, not "[" + ...: GCC 12 flags that chain with a false
-      // -Wstringop-overflow in some unity batches.
-      std::string bounds(1, '[');
-      bounds.append(number(range->low)).append(", ").append(number(range->high)).push_back(']');
-      v.verdict = std::string("The ") + what + " prediction leaves " + withUnit(bounds, unit) +
-                  " (the estimation part's measured output range widened by its span on either "
-                  "side) at sample " +
-                  std::to_string(k) + " (t = " + number(data.time(k)) + " s) and spans " +
-                  number(evaluated.minCoeff()) + " .. " +
-                  withUnit(number(evaluated.maxCoeff()), unit) +
-                  ": the model diverges on this record, so its errors and correlation tests do "
-                  "not describe a prediction.";
-      break;
+  if (range && evaluatedCount > 0) {
+    for (std::size_t i = 0; i < data.size() && !v.diverged; ++i) {
+      const TimeSeries& record = data[i].data;
+      for (Eigen::Index k = from; k < record.size(); ++k) {
+        if (range->contains(v.prediction(offsets[i] + k))) continue;
+        const std::string& unit = record.outputs().front().unit;
+        v.diverged = true;
+        // The bounds appended, not "[" + ...: GCC 12 flags that chain with a false
+        // -Wstringop-overflow in some unity batches.
+        std::string bounds(1, '[');
+        bounds.append(number(range->low)).append(", ").append(number(range->high)).push_back(']');
+        v.verdict = std::string("The ") + what + " prediction leaves " + withUnit(bounds, unit) +
+                    " (the estimation part's measured output range widened by its span on either "
+                    "side) at sample " +
+                    std::to_string(k) + ofRecord(i) + " (t = " + number(record.time(k)) +
+                    " s) and spans " + number(evaluated.minCoeff()) + " .. " +
+                    withUnit(number(evaluated.maxCoeff()), unit) +
+                    ": the model diverges on this record, so its errors and correlation tests do "
+                    "not describe a prediction.";
+        break;
+      }
     }
   }
   const auto judge = [&v, what] {
@@ -119,8 +150,19 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
     for (InputCorrelation& c : v.testsByInput)
       c.tests.failAll(reason);
   };
-  v.residual = y.tail(n) - v.prediction.tail(n);
-  Result<ErrorMetrics> metrics = errorMetrics(y, v.prediction, data.ts(), SampleRange{from, -1});
+  // The metrics pooled over the records' evaluated samples (one record: its own).
+  std::vector<Eigen::VectorXd> pieces;  // each record's prediction, when there are several
+  std::vector<MetricsPart> parts;
+  if (several) {
+    pieces.reserve(data.size());
+    for (std::size_t i = 0; i < data.size(); ++i)
+      pieces.push_back(v.prediction.segment(offsets[i], data[i].data.size()));
+  }
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (scored[i] > 0)
+      parts.push_back({&data[i].data.outputs().front().values, several ? &pieces[i] : &v.prediction,
+                       data[i].data.ts(), SampleRange{from, -1}});
+  Result<ErrorMetrics> metrics = pooledErrorMetrics(parts);
   if (!metrics) {
     v.error = metrics.message();
     judge();
@@ -128,16 +170,23 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
   }
   v.metrics = *metrics;
   // Every input's tests (issue 22); the first input's are `tests`, and their failure the error.
+  std::vector<Eigen::Index> lengths;  // of the records' evaluated samples, when several
+  if (several)
+    for (Eigen::Index n : scored)
+      if (n > 0) lengths.push_back(n);
   std::string firstFailure;
-  for (const Channel& input : data.inputs()) {
-    Result<CorrelationSuite> tests = correlationTests(v.residual, input.values.tail(n), options);
-    InputCorrelation c{input.name, {}, {}};
+  for (std::size_t j = 0; j < inputs.size(); ++j) {
+    Eigen::VectorXd u(evaluatedCount);
+    for (std::size_t i = 0, at = 0; i < data.size(); at += std::size_t(scored[i]), ++i)
+      u.segment(Eigen::Index(at), scored[i]) = data[i].data.inputs()[j].values.tail(scored[i]);
+    Result<CorrelationSuite> tests = correlationTests(v.residual, u, options, lengths);
+    InputCorrelation c{inputs[j].name, {}, {}};
     if (tests) {
       c.tests = std::move(tests).value();
     } else {
       if (v.testsByInput.empty()) firstFailure = tests.message();
       c.error = std::string("Correlation tests of the ") + what + " residual against input '" +
-                input.name + "': " + tests.message();
+                inputs[j].name + "': " + tests.message();
     }
     v.testsByInput.push_back(std::move(c));
   }
@@ -150,6 +199,43 @@ PredictionValidation evaluate(Eigen::VectorXd prediction, const TimeSeries& data
   v.tests = v.testsByInput.front().tests;
   judge();
   return v;
+}
+
+// One record's share of a prediction: its metrics from sample `from` on, and whether it is not
+// finite there or (range given) leaves the range.
+RecordPrediction recordPrediction(const TimeSeries& record, const Eigen::VectorXd& prediction,
+                                  Eigen::Index from, const OutputRange* range) {
+  RecordPrediction p;
+  if (record.size() <= from) {
+    p.error = "The record has no sample past its " + std::to_string(from) +
+              " initial conditions and skipped samples.";
+    return p;
+  }
+  for (Eigen::Index k = from; k < record.size(); ++k)
+    if (!std::isfinite(prediction(k)) || (range && !range->contains(prediction(k))))
+      p.diverged = true;
+  Result<ErrorMetrics> m =
+      errorMetrics(record.outputs().front().values, prediction, record.ts(), {from, -1});
+  if (m)
+    p.metrics = *m;
+  else
+    p.error = m.message();
+  return p;
+}
+
+// The records' predictions end to end (one record's as it is).
+Eigen::VectorXd endToEnd(std::vector<Eigen::VectorXd> parts) {
+  if (parts.size() == 1) return std::move(parts.front());
+  Eigen::Index n = 0;
+  for (const Eigen::VectorXd& p : parts)
+    n += p.size();
+  Eigen::VectorXd out(n);
+  Eigen::Index at = 0;
+  for (const Eigen::VectorXd& p : parts) {
+    out.segment(at, p.size()) = p;
+    at += p.size();
+  }
+  return out;
 }
 
 PoleVerdict poleVerdict(const ArxModel& arx) {
@@ -176,22 +262,53 @@ PoleVerdict poleVerdict(const ArxModel& arx) {
 
 Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
                                   const ValidationOptions& options) {
+  return validateSet(model, RecordSet(data), options);
+}
+
+Result<SetValidation> validateSet(const Model& model, const RecordSet& data,
+                                  const ValidationOptions& options) {
   if (std::string e = options.validate(); !e.empty()) return Error{e};
-  if (std::string e = checkNarxData(model.structure(), model.normalisation(), data); !e.empty())
-    return Error{e};
+  if (data.empty()) return Error{"There is no record to validate on."};
+  const bool several = data.size() > 1;
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (std::string e = checkNarxData(model.structure(), model.normalisation(), data[i].data);
+        !e.empty())
+      return Error{several ? data.label(i) + ": " + e : e};
   SetValidation set;
   set.from = model.structure().maxLag() + options.skip;
   const Eigen::Index needed = set.from + options.correlation.maxLag + 2;
-  if (data.size() < needed)
-    return Error{"The record has " + std::to_string(data.size()) + " samples; validating needs " +
-                 "at least " + std::to_string(needed) + " (" + std::to_string(set.from) +
-                 " initial conditions and skipped samples, then more than the " +
-                 std::to_string(options.correlation.maxLag) + " correlation lags)."};
+  if (!several && data.front().size() < needed)
+    return Error{"The record has " + std::to_string(data.front().size()) +
+                 " samples; validating needs " + "at least " + std::to_string(needed) + " (" +
+                 std::to_string(set.from) + " initial conditions and skipped samples, then more " +
+                 "than the " + std::to_string(options.correlation.maxLag) + " correlation lags)."};
+  if (several) {
+    Eigen::Index evaluated = 0;
+    for (const Record& r : data)
+      evaluated += std::max<Eigen::Index>(0, r.data.size() - set.from);
+    if (evaluated < options.correlation.maxLag + 2)
+      return Error{"The " + std::to_string(data.size()) + " records have " +
+                   std::to_string(evaluated) + " samples past their " + std::to_string(set.from) +
+                   " initial conditions and skipped samples each; validating needs more than the " +
+                   std::to_string(options.correlation.maxLag) + " correlation lags (at least " +
+                   std::to_string(options.correlation.maxLag + 2) + ")."};
+  }
   const OutputRange range =
-      options.freeRunRange ? *options.freeRunRange : OutputRange::widenedOf(data.y());
-  set.osa = evaluate(model.predictOsa(data), data, set.from, options.correlation, "one-step-ahead",
-                     nullptr);
-  set.mpo = evaluate(model.simulate(data), data, set.from, options.correlation, "free-run", &range);
+      options.freeRunRange ? *options.freeRunRange : OutputRange::widenedOf(data.joined().y());
+  std::vector<Eigen::VectorXd> osa = predictRecordsOsa(model, data);
+  std::vector<Eigen::VectorXd> mpo = simulateRecords(model, data);
+  Eigen::Index offset = 0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Record& r = data[i];
+    set.records.push_back({r.name, r.first, offset, r.data.size(),
+                           recordPrediction(r.data, osa[i], set.from, nullptr),
+                           recordPrediction(r.data, mpo[i], set.from, &range)});
+    offset += r.data.size();
+  }
+  set.osa = evaluate(endToEnd(std::move(osa)), data, set.from, options.correlation,
+                     "one-step-ahead", nullptr);
+  set.mpo =
+      evaluate(endToEnd(std::move(mpo)), data, set.from, options.correlation, "free-run", &range);
   if (!options.horizons.empty()) {
     Result<Eigen::MatrixXd> ahead = predictAhead(model, data, options.horizons);
     if (!ahead) return ahead.error();
@@ -209,10 +326,15 @@ Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
 
 Result<ModelValidation> validateModel(const Model& model, const TimeSeries& estimation,
                                       const TimeSeries& test, const ValidationOptions& options) {
+  return validateModel(model, RecordSet(estimation), RecordSet(test), options);
+}
+
+Result<ModelValidation> validateModel(const Model& model, const RecordSet& estimation,
+                                      const RecordSet& test, const ValidationOptions& options) {
   ModelValidation v;
   ValidationOptions judged = options;
-  if (!judged.freeRunRange && !estimation.outputs().empty())
-    judged.freeRunRange = OutputRange::widenedOf(estimation.y());
+  if (!judged.freeRunRange && !estimation.empty() && !estimation.front().outputs().empty())
+    judged.freeRunRange = OutputRange::widenedOf(estimation.joined().y());
   Result<SetValidation> e = validateSet(model, estimation, judged);
   if (!e) return Error{"Estimation part: " + e.message()};
   Result<SetValidation> t = validateSet(model, test, judged);

@@ -81,15 +81,39 @@ struct PredictionValidation {
   bool ok() const { return error.empty(); }
 };
 
+/// One record's share of a prediction of several records (issue 22): its own metrics.
+struct RecordPrediction {
+  ErrorMetrics metrics;  ///< over the record's evaluated samples
+  /// Not finite, or (a free run) outside the range, on this record.
+  bool diverged = false;
+  std::string error;  ///< why there are no metrics (no sample past the initial conditions, ...)
+  bool ok() const { return error.empty(); }
+};
+
+/// Where one record of a set lies in its SetValidation, and how the predictions did on it.
+struct RecordValidation {
+  std::string name;          ///< Record::name
+  Eigen::Index first = 0;    ///< its sample 0 in the whole record it was cut from (Record::first)
+  Eigen::Index offset = 0;   ///< its sample 0 in the set's predictions (records end to end)
+  Eigen::Index samples = 0;  ///< its samples, initial conditions included
+  RecordPrediction osa;
+  RecordPrediction mpo;
+};
+
 /// The k-step-ahead prediction of one record at one horizon.
 struct HorizonValidation {
   int horizon = 1;  ///< samples ahead, or kFreeRunHorizon
   PredictionValidation prediction;
 };
 
-/// OSA and MPO of one record, and the k-step-ahead predictions asked for.
+/// OSA and MPO of one record, and the k-step-ahead predictions asked for. Of several records
+/// (issue 22), the predictions hold the records' samples end to end, each record run from its
+/// own initial conditions; the residual, the metrics and the tests are pooled over the evaluated
+/// samples of all records (docs/validation.md section 6), and `records` says where each lies.
 struct SetValidation {
-  Eigen::Index from = 0;  ///< first evaluated sample: maxLag + skip
+  Eigen::Index from = 0;  ///< first evaluated sample of every record: maxLag + skip
+  /// One per record, in order (one for a single record).
+  std::vector<RecordValidation> records;
   PredictionValidation osa;
   PredictionValidation mpo;
   /// One per ValidationOptions::horizons, in that order; judged as the free run is (a
@@ -133,5 +157,22 @@ Result<SetValidation> validateSet(const Model& model, const TimeSeries& data,
 Result<ModelValidation> validateModel(const Model& model, const TimeSeries& estimation,
                                       const TimeSeries& test,
                                       const ValidationOptions& options = {});
+
+/// validateSet on several records (issue 22; docs/validation.md section 6): every record run
+/// from its own initial conditions (OSA, MPO and each horizon), evaluated from its sample
+/// maxLag + skip on; the metrics pooled over the evaluated samples of all records
+/// (pooledErrorMetrics), the correlation tests on their residuals with no lag across a record's
+/// end (correlationTests' `records`), the free-run range unless given that of all their outputs;
+/// a prediction that diverges on any record has diverged, the verdict naming the record. Each
+/// record's own metrics are in SetValidation::records. Fails as validateSet does, or when the
+/// evaluated samples of all records are too few for the correlation lags. On one record exactly
+/// validateSet(TimeSeries).
+Result<SetValidation> validateSet(const Model& model, const RecordSet& data,
+                                  const ValidationOptions& options = {});
+
+/// validateModel on several records each side: the free-run range, unless given, that of all the
+/// estimation records' outputs. On one record each exactly validateModel(TimeSeries, ...).
+Result<ModelValidation> validateModel(const Model& model, const RecordSet& estimation,
+                                      const RecordSet& test, const ValidationOptions& options = {});
 
 }  // namespace airmotor
