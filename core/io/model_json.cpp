@@ -115,6 +115,16 @@ ModelData modelDataOf(const TimeSeries& record) {
   return d;
 }
 
+ModelData modelDataOf(const RecordSet& records) {
+  if (records.empty()) return {};
+  if (records.size() == 1) return modelDataOf(records.front());
+  ModelData d = modelDataOf(records.joined());
+  for (const Record& r : records)
+    d.records.push_back(
+        {r.name, static_cast<long long>(r.first), static_cast<long long>(r.data.size())});
+  return d;
+}
+
 std::vector<std::string> dataMismatches(const ModelData& model, const TimeSeries& record,
                                         const std::string& what) {
   std::vector<std::string> found;
@@ -325,6 +335,14 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
     block.insert("split", std::isfinite(data->split) ? QJsonValue(data->split)
                                                      : QJsonValue(QJsonValue::Null));
     block.insert("holdout", data->holdout);
+    if (!data->records.empty()) {
+      QJsonArray records;
+      for (const ModelData::RecordPiece& r : data->records)
+        records.append(QJsonObject{{"name", QString::fromStdString(r.name)},
+                                   {"first", static_cast<double>(r.first)},
+                                   {"samples", static_cast<double>(r.samples)}});
+      block.insert("records", records);
+    }
     root.insert("data", block);
   }
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
@@ -634,6 +652,26 @@ Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& n
     if (!(holdout >= 0.0 && holdout < 1.0))
       return Error{name + ": field 'data.holdout' must be a share in [0, 1)"};
     d.holdout = holdout;
+  }
+  if (o.contains("records")) {
+    const QJsonValue v = o.value("records");
+    if (!v.isArray() || v.toArray().size() > 1'000'000)
+      return Error{name + ": field 'data.records' must be a list of records"};
+    const QJsonArray list = v.toArray();
+    for (qsizetype i = 0; i < list.size(); ++i) {
+      const std::string field = "data.records[" + std::to_string(i) + "]";
+      const QJsonObject r = list[i].toObject();
+      const double first = r.value("first").toDouble(-1.0);
+      const double samples = r.value("samples").toDouble(-1.0);
+      if (!list[i].isObject() || !r.value("name").isString() || !(first >= 0.0) ||
+          first != std::floor(first) || first > 9e15 || !(samples >= 1.0) ||
+          samples != std::floor(samples) || samples > 9e15)
+        return Error{name + ": field '" + field +
+                     "' must be {\"name\": text, \"first\": a sample index >= 0, \"samples\": "
+                     "a count >= 1}"};
+      d.records.push_back({r.value("name").toString().toStdString(), static_cast<long long>(first),
+                           static_cast<long long>(samples)});
+    }
   }
   return d;
 }

@@ -48,10 +48,24 @@ struct ModelData {
   /// separate test file was given, or unknown), and the held-out share of it (0 = none).
   double split = std::numeric_limits<double>::quiet_NaN();
   double holdout = 0.0;
+  /// One piece of the estimation part the model was trained on (issue 22).
+  struct RecordPiece {
+    std::string name;       ///< the record's name: its file on the command line
+    long long first = 0;    ///< its first sample in that record
+    long long samples = 0;  ///< its samples
+  };
+  /// When the data were several records: the pieces of them the estimation part took, in order
+  /// (`data.records` in the file; a split cuts the records laid end to end, so `split` is a share
+  /// of all their samples). Empty for a single record, as in older files.
+  std::vector<RecordPiece> records;
 };
 /// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
 /// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
+/// The same of several records (issue 22): the first record's sample time, plant, units and
+/// columns, the coverage of all their samples, and `records` listing them when there are more
+/// than one. On one record exactly modelDataOf(record).
+ModelData modelDataOf(const RecordSet& records);
 
 /// How `record` differs from the data a model was trained on (issue 22): one sentence each for
 /// a sample time that differs by more than 0.1 %, input or output columns of other names (in

@@ -65,8 +65,38 @@ QJsonArray testsByInputToJson(const std::vector<InputCorrelation>& byInput) {
   return out;
 }
 
+// {"n", "itae", ..., "max_abs_error", "diverged"} of one record's share, or {"error", "diverged"}.
+QJsonObject recordPredictionToJson(const RecordPrediction& p) {
+  if (!p.ok())
+    return QJsonObject{{"error", QString::fromStdString(p.error)}, {"diverged", p.diverged}};
+  const ErrorMetrics& m = p.metrics;
+  return QJsonObject{{"n", static_cast<double>(m.n)},
+                     {"itae", jsonNumber(m.itae)},
+                     {"iae", jsonNumber(m.iae)},
+                     {"ise", jsonNumber(m.ise)},
+                     {"sse", jsonNumber(m.sse)},
+                     {"mse", jsonNumber(m.mse)},
+                     {"rmse", jsonNumber(m.rmse)},
+                     {"ndei", jsonNumber(m.ndei)},
+                     {"fit_percent", jsonNumber(m.fitPercent)},
+                     {"r2", jsonNumber(m.r2)},
+                     {"max_abs_error", jsonNumber(m.maxAbsError)},
+                     {"diverged", p.diverged}};
+}
+
 QJsonObject setToJson(const SetValidation& set) {
   QJsonObject o{{"osa", predictionToJson(set.osa)}, {"mpo", predictionToJson(set.mpo)}};
+  // Several records (issue 22): where each lies and how the predictions did on it.
+  if (set.records.size() > 1) {
+    QJsonArray records;
+    for (const RecordValidation& r : set.records)
+      records.append(QJsonObject{{"name", QString::fromStdString(r.name)},
+                                 {"first", static_cast<double>(r.first)},
+                                 {"samples", static_cast<double>(r.samples)},
+                                 {"osa", recordPredictionToJson(r.osa)},
+                                 {"mpo", recordPredictionToJson(r.mpo)}});
+    o.insert("records", records);
+  }
   if (!set.horizons.empty()) {
     // By the horizon's name: "1", "10", "mpo".
     QJsonObject horizons;
@@ -125,6 +155,11 @@ QJsonObject validationToJson(const ModelValidation& v) {
 
 Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, const TimeSeries& test,
                          const ModelValidation& validation) {
+  return writeResidualsCsv(path, RecordSet(estimation), RecordSet(test), validation);
+}
+
+Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
+                         const ModelValidation& validation) {
   QSaveFile file(path);
   const auto failed = [&path, &file](const char* what) {
     return Error{path.toStdString() + ": cannot " + what + ": " + file.errorString().toStdString()};
@@ -135,8 +170,8 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
   std::string text = "t,set,u,y,osa,mpo,e_osa,e_mpo,scored";
   // Appended piece by piece, not "," + ...: GCC 12 flags that chain with a false
   // -Wstringop-overflow.
-  for (const auto& [channels, prefix] :
-       {std::pair{&estimation.inputs(), "in_"}, std::pair{&estimation.outputs(), "out_"}}) {
+  for (const auto& [channels, prefix] : {std::pair{&estimation.front().inputs(), "in_"},
+                                         std::pair{&estimation.front().outputs(), "out_"}}) {
     for (const Channel& c : *channels) {
       std::string name(prefix);
       name.append(c.name);
@@ -144,6 +179,9 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
       text.append(csv_detail::headerName(name));
     }
   }
+  // Several records (issue 22): which one each sample is of, last (the columns before stay put).
+  const bool several = estimation.size() > 1 || test.size() > 1;
+  if (several) text.append(",record");
   text.push_back('\n');
   // Written in chunks of about 1 MB; false (the file cancelled) when a write fails.
   const auto flush = [&file, &text] {
@@ -158,31 +196,37 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
     std::snprintf(number, sizeof number, ",%.17g", v);
     text += number;
   };
-  for (const auto& [data, set, name] :
-       {std::tuple<const TimeSeries&, const SetValidation&, const char*>{
+  for (const auto& [records, set, name] :
+       {std::tuple<const RecordSet&, const SetValidation&, const char*>{
             estimation, validation.estimation, "estimation"},
         {test, validation.test, "test"}}) {
-    const Eigen::VectorXd t = data.timeVector();
-    const Eigen::VectorXd& u = data.u();
-    const Eigen::VectorXd& y = data.y();
-    for (Eigen::Index k = 0; k < data.size(); ++k) {
-      const double osa = set.osa.prediction(k);
-      const double mpo = set.mpo.prediction(k);
-      std::snprintf(number, sizeof number, "%.17g", t(k));
-      text += number;
-      text.append(",").append(name);
-      for (double v : {u(k), y(k), osa, mpo, y(k) - osa, y(k) - mpo})
-        append(v);
-      text += k >= set.from ? ",1" : ",0";
-      for (const Channel& c : data.inputs())
-        append(c.values(k));
-      for (const Channel& c : data.outputs())
-        append(c.values(k));
-      text += '\n';
-      if (text.size() > (std::size_t{1} << 20) && !flush()) {
-        Error e = failed("write");
-        file.cancelWriting();
-        return e;
+    Eigen::Index offset = 0;  // of the record's samples in the set's predictions
+    for (std::size_t i = 0; i < records.size(); offset += records[i].data.size(), ++i) {
+      const TimeSeries& data = records[i].data;
+      const std::string recordName = csv_detail::headerName(records.label(i));
+      const Eigen::VectorXd t = data.timeVector();
+      const Eigen::VectorXd& u = data.u();
+      const Eigen::VectorXd& y = data.y();
+      for (Eigen::Index k = 0; k < data.size(); ++k) {
+        const double osa = set.osa.prediction(offset + k);
+        const double mpo = set.mpo.prediction(offset + k);
+        std::snprintf(number, sizeof number, "%.17g", t(k));
+        text += number;
+        text.append(",").append(name);
+        for (double v : {u(k), y(k), osa, mpo, y(k) - osa, y(k) - mpo})
+          append(v);
+        text += k >= set.from ? ",1" : ",0";
+        for (const Channel& c : data.inputs())
+          append(c.values(k));
+        for (const Channel& c : data.outputs())
+          append(c.values(k));
+        if (several) text.append(",").append(recordName);
+        text += '\n';
+        if (text.size() > (std::size_t{1} << 20) && !flush()) {
+          Error e = failed("write");
+          file.cancelWriting();
+          return e;
+        }
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include "common/result.h"
+#include "signal/records.h"
 #include "signal/time_series.h"
 #include "validate/validation.h"
 
@@ -26,7 +27,10 @@ namespace airmotor {
 /// (ndei of a constant output) are written as null.
 QJsonObject predictionToJson(const PredictionValidation& prediction);
 
-/// {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}, and for an ARX model
+/// {"sets": {"estimation": {"osa": M, "mpo": M}, "test": {...}}}; a set of several records
+/// (issue 22) adds "records": [{"name", "first", "samples", "osa": R, "mpo": R}], R that
+/// record's {"n", "itae", "iae", "ise", "sse", "mse", "rmse", "ndei", "fit_percent", "r2",
+/// "max_abs_error", "diverged"} (or {"error", "diverged"}); and for an ARX model
 /// (ModelValidation::poles) "poles": [{"re": x, "im": y}, ...] (by decreasing magnitude; [] for
 /// ny = 0), "stable": every |pole| < 1, and when not stable "stability", a sentence.
 QJsonObject validationToJson(const ModelValidation& validation);
@@ -38,6 +42,11 @@ QJsonObject validationToJson(const ModelValidation& validation);
 /// and tests count, from SetValidation::from on, else 0), atomically (write, then rename). The
 /// parts must have the same channels. Fails with the file named (docs/formats.md).
 Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, const TimeSeries& test,
+                         const ModelValidation& validation);
+/// The same for several records each side (issue 22): every record's samples in turn, t its
+/// own time, and with more than one record on either side a last column `record`, the record's
+/// name (RecordSet::label).
+Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
                          const ModelValidation& validation);
 
 }  // namespace airmotor
