@@ -23,7 +23,8 @@ Result<Args> Args::parse(const std::vector<std::string>& arguments, const Option
       continue;
     }
     if (!spec.values.count(name)) return Error{"unknown option --" + name};
-    if (args.values_.count(name)) return Error{"--" + name + " is given twice"};
+    const bool list = spec.lists.count(name) > 0;
+    if (args.values_.count(name) && !list) return Error{"--" + name + " is given twice"};
     if (!inlineValue) {
       // A value never starts with "--" (negative numbers have one dash), so "--ts --out f"
       // reports the missing value of --ts rather than taking "--out" for it.
@@ -31,7 +32,14 @@ Result<Args> Args::parse(const std::vector<std::string>& arguments, const Option
         return Error{"--" + name + " needs a value"};
       inlineValue = arguments[++i];
     }
-    args.values_[name] = *inlineValue;
+    if (!args.values_.count(name)) args.values_[name] = *inlineValue;
+    if (list) {
+      std::vector<std::string>& all = args.lists_[name];
+      all.push_back(*inlineValue);
+      // The shell's expansion of a pattern: the further words up to the next option.
+      while (i + 1 < arguments.size() && arguments[i + 1].rfind("--", 0) != 0)
+        all.push_back(arguments[++i]);
+    }
   }
   return args;
 }
@@ -40,6 +48,12 @@ std::optional<std::string> Args::value(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  if (const auto it = lists_.find(name); it != lists_.end()) return it->second;
+  if (const std::optional<std::string> v = value(name)) return {*v};
+  return {};
 }
 
 Result<double> Args::number(const std::string& name, double fallback) const {

@@ -4,6 +4,9 @@
 #include <limits>
 #include <tuple>
 
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
 #include <QString>
 #include <algorithm>
 #include <vector>
@@ -205,8 +208,114 @@ Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
   return isMatPath(file) ? readMat(file, *read) : readCsv(file, *read);
 }
 
-Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage,
-                                const ModelDefaults& model) {
+Result<std::vector<std::string>> dataFiles(const Args& args, const std::string& option) {
+  std::vector<std::string> files;
+  for (const std::string& value : args.values(option)) {
+    const QString path = QString::fromStdString(value);
+    const QFileInfo info(path);
+    const bool pattern = value.find_first_of("*?[") != std::string::npos;
+    if (info.isDir() || (pattern && !info.exists())) {
+      // The folder's data files, or those of the pattern's folder that match it.
+      const QString folder = info.isDir() ? path : info.path();
+      if (!info.isDir() && folder.contains(QRegularExpression(QStringLiteral("[*?\\[]"))))
+        return Error{"--" + option + " '" + value +
+                     "': a pattern may only stand in the file name, not in a folder's"};
+      const QRegularExpression match =
+          info.isDir() ? QRegularExpression()
+                       : QRegularExpression::fromWildcard(info.fileName(), Qt::CaseSensitive);
+      std::vector<std::string> found;
+      for (const QString& name : QDir(folder).entryList(QDir::Files | QDir::Readable)) {
+        if (info.isDir()) {
+          const QString suffix = QFileInfo(name).suffix().toLower();
+          if (suffix != "csv" && suffix != "tsv" && suffix != "mat") continue;
+        } else if (!match.match(name).hasMatch()) {
+          continue;
+        }
+        // A pattern without a folder names its files without one, as the shell would.
+        const bool bare = !info.isDir() && !value.empty() && value.find('/') == std::string::npos;
+        found.push_back(bare ? name.toStdString() : QDir(folder).filePath(name).toStdString());
+      }
+      std::sort(found.begin(), found.end());
+      if (found.empty())
+        return Error{"--" + option + " '" + value + "': " +
+                     (info.isDir() ? "the folder holds no data file (.csv, .tsv, .mat)"
+                                   : "no file matches the pattern")};
+      files.insert(files.end(), found.begin(), found.end());
+      continue;
+    }
+    files.push_back(value);
+  }
+  return files;
+}
+
+bool severalRecords(const Args& args) {
+  for (const char* option : {"data", "validation"}) {
+    Result<std::vector<std::string>> files = dataFiles(args, option);
+    if (files && files->size() > 1) return true;
+  }
+  return false;
+}
+
+ModelData trainingDataOf(const RecordSet& estimation, bool several) {
+  ModelData data = modelDataOf(estimation);
+  if (several && data.records.empty())
+    for (const Record& r : estimation)
+      data.records.push_back(
+          {r.name, static_cast<long long>(r.first), static_cast<long long>(r.data.size())});
+  return data;
+}
+
+std::string recordOptionsUsage() {
+  return R"(Several records: --data and --validation may be given more than once, each with one or more
+files (--data run1.csv --data run2.csv, or --data run*.csv as the shell expands it), a folder
+(its .csv, .tsv and .mat files in name order) or a quoted pattern ('runs/run*.csv'). They are
+records of one experiment set, each with its own initial conditions: no regressor, free run,
+k-step run or correlation lag crosses from one into the next, and the errors are pooled over
+the scored samples of all of them. --split takes the first share of their samples laid end to
+end (whole records first; the record where the cut falls is cut in two), --holdout the last
+share of the estimation part the same way. Every file is read with the columns chosen on the
+first; a file without them, or with other units or a sample time more than 0.1 % off, is
+refused, naming it (docs/validation.md section 6).
+)";
+}
+
+namespace {
+
+// The records of the files `paths` read with `read`, each named by its path: a file after the
+// first that lacks a chosen column is refused naming it, the column and the first file.
+Result<RecordSet> readRecordFiles(const std::vector<std::string>& paths, const CsvReadOptions& read,
+                                  const std::string& firstFile) {
+  std::vector<Record> records;
+  for (const std::string& name : paths) {
+    const QString file = QString::fromStdString(name);
+    if (name != firstFile) {
+      Result<CsvHeader> header = isMatPath(file) ? readMatHeader(file) : readCsvHeader(file);
+      if (!header) return header.error();
+      for (const auto& [names, role] : {std::pair{&read.inputColumns, "an input"},
+                                        std::pair{&read.outputColumns, "the output"}}) {
+        for (const std::string& c : *names)
+          if (!contains(header->columns, c))
+            return Error{name + ": has no column '" + c + "', " + role + " taken on " + firstFile +
+                         " (the records of one set share their columns); the header has: " +
+                         joined(header->columns)};
+      }
+      if (!read.timeColumn.empty() && !contains(header->columns, read.timeColumn))
+        return Error{name + ": has no column '" + read.timeColumn + "', the time column taken on " +
+                     firstFile + " (the records of one set share their columns); the header has: " +
+                     joined(header->columns)};
+    }
+    Result<TimeSeries> data = isMatPath(file) ? readMat(file, read) : readCsv(file, read);
+    if (!data) return data.error();
+    records.push_back(Record{std::move(data).value(), name, 0});
+  }
+  if (records.size() == 1) return RecordSet(std::move(records.front().data), paths.front());
+  return RecordSet::create(std::move(records));
+}
+
+}  // namespace
+
+Result<RecordSplit> readRecordParts(const Args& args, std::ostream& notices, bool& usage,
+                                    const ModelDefaults& model) {
   usage = true;
   if (args.has("validation") && args.has("split"))
     return Error{"give --validation FILE or --split F, not both"};
@@ -217,25 +326,34 @@ Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& u
     return Error{"--split: expected a fraction between 0 and 1"};
   Result<std::string> path = args.required("data");
   if (!path) return path.error();
+  Result<std::vector<std::string>> files = dataFiles(args, "data");
+  if (!files) return files.error();
+  for (const std::string& f : *files)
+    if (f.empty()) return Error{"--data: the value is empty"};
+  const std::string& first = files->front();
   std::string notice;
-  Result<CsvReadOptions> read = dataColumns(args, *path, notice, usage, model);
+  Result<CsvReadOptions> read = dataColumns(args, first, notice, usage, model);
   if (!read) return read.error();
   if (!notice.empty()) notices << notice << '\n';
-  const auto readFile = [&read](const std::string& name) {
-    const QString file = QString::fromStdString(name);
-    return isMatPath(file) ? readMat(file, *read) : readCsv(file, *read);
-  };
-  Result<TimeSeries> data = readFile(*path);
+  Result<RecordSet> data = readRecordFiles(*files, *read, first);
   if (!data) return data.error();
   if (!args.has("validation")) return splitByFraction(*data, *split);
   Result<std::string> validation = args.required("validation");
-  if (!validation) {
+  Result<std::vector<std::string>> tests =
+      validation ? dataFiles(args, "validation")
+                 : Result<std::vector<std::string>>(validation.error());
+  if (!tests) {
     usage = true;
-    return validation.error();
+    return tests.error();
   }
-  Result<TimeSeries> test = readFile(*validation);
+  for (const std::string& f : *tests)
+    if (f.empty()) {
+      usage = true;
+      return Error{"--validation: the value is empty"};
+    }
+  Result<RecordSet> test = readRecordFiles(*tests, *read, first);
   if (!test) return test.error();
-  return splitByRecords(*data, *test);
+  return splitByRecords(std::move(data).value(), std::move(test).value());
 }
 
 double splitShareOf(const Args& args) {

@@ -50,14 +50,40 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
 Result<TimeSeries> readDataOption(const Args& args, const std::string& option,
                                   std::ostream& notices, bool& usage);
 
-/// The estimation and test parts of the commands that take --data [--validation FILE |
-/// --split F]: --validation's file is the test part (all of --data estimates), else the first
-/// --split (default 0.5) of --data. The columns are chosen on --data's file (dataColumns, its
-/// notice on `notices`) and --validation's is read with the same. On failure `usage` says
+/// The data files a list option (--data, --validation) names, in order (issue 22): a value that
+/// is a file, as it is; a folder, the .csv, .tsv and .mat files in it in name order (byte order,
+/// as the shell sorts in the C locale); a value with *, ? or [ in its last part that is no file,
+/// the files of its folder whose names match it, in name order (a quoted pattern: the shell
+/// expands an unquoted one itself, and Args takes the words it gives). Fails (a usage error),
+/// naming the option and the value, when a folder or a pattern gives no file, or a pattern
+/// stands in a folder's name.
+Result<std::vector<std::string>> dataFiles(const Args& args, const std::string& option);
+
+/// The estimation and test records of the commands that take --data [--validation FILE |
+/// --split F], each option repeatable (dataFiles; issue 22): every --validation file is a test
+/// record (all of --data estimates), else the first --split (default 0.5) of the --data records'
+/// samples laid end to end estimates and the rest tests (splitByFraction(RecordSet)). The
+/// columns are chosen on the first --data file (dataColumns, its notice on `notices`) and every
+/// other file is read with them: a file without one of them is refused, naming it, the column
+/// and the first file; records whose units or sample times (by more than 0.1 %) differ too
+/// (RecordSet::create). Each record is named by its file as given. On one --data file (and at
+/// most one --validation file) exactly what one record always gave. On failure `usage` says
 /// whether an option is at fault (exit 2: both given, a bad fraction, a bad column option, a
-/// guess that is not sure) or a file (exit 1).
-Result<DataSplit> readDataParts(const Args& args, std::ostream& notices, bool& usage,
-                                const ModelDefaults& model = {});
+/// guess that is not sure, a folder or pattern without files) or a file (exit 1).
+Result<RecordSplit> readRecordParts(const Args& args, std::ostream& notices, bool& usage,
+                                    const ModelDefaults& model = {});
+
+/// Whether the command was given several records: more than one --data file, or more than one
+/// --validation file (then its outputs add what concerns each record; with one of each they are
+/// what they always were).
+bool severalRecords(const Args& args);
+
+/// The model file's data block for a model trained on `estimation`: modelDataOf(estimation), and
+/// with `several` (severalRecords) its records listed even when the part is one piece of them.
+ModelData trainingDataOf(const RecordSet& estimation, bool several);
+
+/// The paragraph of a command's usage text on several --data / --validation records.
+std::string recordOptionsUsage();
 
 /// The share of --data that readDataParts() took as the estimation part (--split, default 0.5);
 /// NaN with --validation (a model file records it: ModelData::split).

@@ -1,9 +1,12 @@
 #include "cli/fit_options.h"
 
+#include <QJsonArray>
+#include <QString>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <sstream>
 
 namespace airmotor::cli {
 
@@ -24,6 +27,43 @@ const std::set<std::string>& fitFlagNames() {
 
 QJsonValue finiteOrNull(double value) {
   return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject recordsToJson(const Model& model, const RecordSplit& parts) {
+  const Eigen::Index lag = model.structure().maxLag();
+  QJsonObject out;
+  for (const auto& [name, set] :
+       {std::pair{"estimation", &parts.estimation}, std::pair{"test", &parts.test}}) {
+    QJsonArray list;
+    for (const Record& r : *set) {
+      const bool scored = r.data.size() > lag;
+      const auto mse = [&](const Eigen::VectorXd& prediction) {
+        return scored ? finiteOrNull(predictionMse(r.data.y(), prediction, lag))
+                      : QJsonValue(QJsonValue::Null);
+      };
+      list.append(QJsonObject{{"name", QString::fromStdString(r.name)},
+                              {"first", static_cast<double>(r.first)},
+                              {"samples", static_cast<double>(r.data.size())},
+                              {"osa_mse", mse(model.predictOsa(r.data))},
+                              {"mpo_mse", mse(model.simulate(r.data))}});
+    }
+    out.insert(name, list);
+  }
+  return out;
+}
+
+std::string recordsLine(const RecordSplit& parts) {
+  std::ostringstream line;
+  for (const auto& [name, set] :
+       {std::pair{"estimation", &parts.estimation}, std::pair{"test", &parts.test}}) {
+    line << (set == &parts.test ? "; " : "") << name;
+    for (std::size_t i = 0; i < set->size(); ++i) {
+      const Record& r = (*set)[i];
+      line << (i ? ", " : " ") << set->label(i) << " [" << r.first << ", "
+           << r.first + r.data.size() << ")";
+    }
+  }
+  return line.str();
 }
 
 Status readFitOptions(const Args& args, FitOptions& o, bool structure) {

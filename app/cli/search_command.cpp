@@ -21,7 +21,7 @@
 namespace airmotor::cli {
 
 std::string searchUsage() {
-  return R"(usage: airmotor search --data FILE.csv [--validation FILE.csv | --split 0.5]
+  return R"(usage: airmotor search --data FILE.csv... [--validation FILE.csv... | --split 0.5]
                        --model mlp|elman|arx|anfis [--linear] [--ny 1..4] [--nu 1..4]
                        [--nk 1] [--hidden 5,10,15] [--holdout 0.2] [--restarts R]
                        [--score estimation|holdout]
@@ -52,8 +52,10 @@ done; Ctrl-C stops the search after the fits running and keeps the best so far.
                 "seconds", "stable_on_estimation", "linear_part_stable", "error"}], "score" (estimation|holdout),
                 "selected" (the index of the selected candidate), "osa_mse_test",
                 "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
-                "cancelled", "out"}
-)" + dataOptionsUsage();
+                "cancelled", "out"}; with several records also "records": {"estimation": [R],
+                "test": [R]} as train's (the selected model's errors per record)
+)" + recordOptionsUsage() +
+         dataOptionsUsage();
 }
 
 namespace {
@@ -101,7 +103,8 @@ std::string number(double v) {
 }  // namespace
 
 int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{{"data", "validation", "split", "out", "score"}, {"json", "help"}};
+  OptionSpec spec{
+      {"data", "validation", "split", "out", "score"}, {"json", "help"}, {"data", "validation"}};
   spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
   spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
@@ -146,9 +149,10 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   if (std::string e = search.validate(); !e.empty()) return usageError(e);
 
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, err, usage);
+  Result<RecordSplit> parts = readRecordParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
-  search.fit.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
+  const bool several = severalRecords(args);
+  search.fit.structure.inputs = static_cast<int>(parts->estimation.front().inputs().size());
   {
     FitOptions check = search.fit;
     check.structure.ny = search.ny.front();
@@ -183,10 +187,10 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   if (!result) return failure(result.message());
   const Model& m = *result->model;
   const Eigen::Index lag = m.structure().maxLag();
-  const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
-  const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
+  const double osaTest = predictionMse(parts->test, predictRecordsOsa(m, parts->test), lag);
+  const double mpoTest = predictionMse(parts->test, simulateRecords(m, parts->test), lag);
   if (outPath) {
-    ModelData data = modelDataOf(parts->estimation);
+    ModelData data = trainingDataOf(parts->estimation, several);
     data.split = splitShareOf(args);
     data.holdout = search.fit.holdout;
     if (Status st = writeModelJson(QString::fromStdString(*outPath), m, result->summary, &data);
@@ -222,6 +226,7 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
                   {"search_seconds", result->seconds},
                   {"cancelled", result->cancelled}};
     if (outPath) o.insert("out", QString::fromStdString(*outPath));
+    if (several) o.insert("records", recordsToJson(m, *parts));
     out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
     out << "  ny  nu  nk  hidden  params  estimation MPO MSE  held-out MPO MSE         AIC         "
@@ -249,6 +254,7 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
         << number(mpoTest) << " in " << number(result->seconds) << " s"
         << (result->cancelled ? " (cancelled: not every candidate was fitted)" : "")
         << (outPath ? "; written to " + *outPath : std::string()) << '\n';
+    if (several) out << "records: " << recordsLine(*parts) << '\n';
   }
   return kSuccess;
 }

@@ -16,7 +16,7 @@
 namespace airmotor::cli {
 
 std::string trainUsage() {
-  return R"(usage: airmotor train --data FILE.csv [--validation FILE.csv | --split 0.5]
+  return R"(usage: airmotor train --data FILE.csv... [--validation FILE.csv... | --split 0.5]
                       --model mlp|elman|arx|anfis [--ny 2] [--nu 2] [--nk 1] [--hidden 15]
                       [--algorithm lm|gd|gda|hybrid] [--lm-strategy trainlm|trust-region]
                       [--mfs 2] [--mf gbell|gauss|trimf|trapmf]
@@ -71,12 +71,17 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 "osa_mse_test", "mpo_mse_test", "parameters", "holdout", "holdout_osa_mse",
                 "holdout_mpo_mse", "selected_restart", "effective_parameters", "ridge"} (errors in
                 output units^2; effective_parameters br's gamma, ridge ANFIS's, else null; the
-                hold-out's null without one; selected_restart counts from 0: seed + it)
-)" + dataOptionsUsage();
+                hold-out's null without one; selected_restart counts from 0: seed + it); with
+                several records also "records": {"estimation": [R], "test": [R]}, R = {"name",
+                "first", "samples", "osa_mse", "mpo_mse"} per record, the errors pooled over
+                all records' scored samples in the keys above
+)" + recordOptionsUsage() +
+         dataOptionsUsage();
 }
 
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{{"data", "validation", "split", "out"}, {"json", "help", "progress"}};
+  OptionSpec spec{
+      {"data", "validation", "split", "out"}, {"json", "help", "progress"}, {"data", "validation"}};
   spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
   spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
@@ -102,9 +107,10 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
   if (!outPath) return usageError(outPath.message());
 
   bool usage = false;
-  Result<DataSplit> parts = readDataParts(args, err, usage);
+  Result<RecordSplit> parts = readRecordParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
-  o.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
+  const bool several = severalRecords(args);
+  o.structure.inputs = static_cast<int>(parts->estimation.front().inputs().size());
   if (std::string e = o.validate(); !e.empty()) return usageError(e);
 
   const auto start = std::chrono::steady_clock::now();
@@ -137,34 +143,36 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                    fit->summary.message);
   const Model& m = *fit->model;
   const Eigen::Index lag = m.structure().maxLag();
+  // Pooled over every record's samples from its max lag on (one record: its own).
   const double osaTrain =
-      predictionMse(parts->estimation.y(), m.predictOsa(parts->estimation), lag);
-  const double osaTest = predictionMse(parts->test.y(), m.predictOsa(parts->test), lag);
-  const double mpoTest = predictionMse(parts->test.y(), m.simulate(parts->test), lag);
-  ModelData data = modelDataOf(parts->estimation);
+      predictionMse(parts->estimation, predictRecordsOsa(m, parts->estimation), lag);
+  const double osaTest = predictionMse(parts->test, predictRecordsOsa(m, parts->test), lag);
+  const double mpoTest = predictionMse(parts->test, simulateRecords(m, parts->test), lag);
+  ModelData data = trainingDataOf(parts->estimation, several);
   data.split = splitShareOf(args);
   data.holdout = o.holdout;
   if (Status st = writeModelJson(QString::fromStdString(*outPath), m, fit->summary, &data); !st)
     return failure(st.message());
 
   if (args.flag("json")) {
-    const QJsonObject o2{{"train_seconds", seconds},
-                         {"epochs", fit->summary.epochs},
-                         {"stop_reason", stopReasonName(fit->summary.reason)},
-                         {"osa_mse_train", osaTrain},
-                         {"osa_mse_test", osaTest},
-                         {"mpo_mse_test", mpoTest},
-                         {"parameters", double(m.parameterCount())},
-                         {"model", QString::fromStdString(m.type())},
-                         {"holdout", o.holdout},
-                         {"holdout_osa_mse", finiteOrNull(fit->holdoutOsaMse)},
-                         {"holdout_mpo_mse", finiteOrNull(fit->holdoutMpoMse)},
-                         {"selected_restart", fit->keptStart},
-                         {"ridge", finiteOrNull(fit->ridge)},
-                         {"effective_parameters", fit->summary.effectiveParameters >= 0.0
-                                                      ? QJsonValue(fit->summary.effectiveParameters)
-                                                      : QJsonValue(QJsonValue::Null)},
-                         {"out", QString::fromStdString(*outPath)}};
+    QJsonObject o2{{"train_seconds", seconds},
+                   {"epochs", fit->summary.epochs},
+                   {"stop_reason", stopReasonName(fit->summary.reason)},
+                   {"osa_mse_train", osaTrain},
+                   {"osa_mse_test", osaTest},
+                   {"mpo_mse_test", mpoTest},
+                   {"parameters", double(m.parameterCount())},
+                   {"model", QString::fromStdString(m.type())},
+                   {"holdout", o.holdout},
+                   {"holdout_osa_mse", finiteOrNull(fit->holdoutOsaMse)},
+                   {"holdout_mpo_mse", finiteOrNull(fit->holdoutMpoMse)},
+                   {"selected_restart", fit->keptStart},
+                   {"ridge", finiteOrNull(fit->ridge)},
+                   {"effective_parameters", fit->summary.effectiveParameters >= 0.0
+                                                ? QJsonValue(fit->summary.effectiveParameters)
+                                                : QJsonValue(QJsonValue::Null)},
+                   {"out", QString::fromStdString(*outPath)}};
+    if (several) o2.insert("records", recordsToJson(m, *parts));
     out << QJsonDocument(o2).toJson(QJsonDocument::Compact).toStdString() << '\n';
   } else {
     out << m.type() << ", " << m.parameterCount() << " parameters: " << fit->summary.epochs
@@ -176,6 +184,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                       std::to_string(fit->keptStart + 1) + " of " + std::to_string(o.restarts) +
                       ")")
         << "; written to " << *outPath << '\n';
+    if (several) out << "records: " << recordsLine(*parts) << '\n';
   }
   return kSuccess;
 }

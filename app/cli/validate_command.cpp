@@ -3,6 +3,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -22,8 +23,8 @@
 namespace airmotor::cli {
 
 std::string validateUsage() {
-  return R"(usage: airmotor validate --model MODEL.json|MODEL.fis --data FILE.csv
-                         [--validation FILE.csv | --split 0.5] [--lags 20] [--skip N]
+  return R"(usage: airmotor validate --model MODEL.json|MODEL.fis --data FILE.csv...
+                         [--validation FILE.csv... | --split 0.5] [--lags 20] [--skip N]
                          [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                          [--residuals FILE.csv] [--horizons 1,5,10,mpo] [--json]
 
@@ -51,7 +52,13 @@ also reports its poles (the roots of A(q)) and whether it is stable (every |pole
 A model file that records where its training data lay (data.coverage) also gets, per set, the
 share of the free run's samples whose input or output lay outside it ("outside_training_share"
 in each set's "mpo"; a line in the text): there the model is extrapolating.
-)" + dataOptionsUsage();
+With several records each set's figures are pooled over the scored samples of all its records
+(each record run from its own initial conditions; the correlation lags never cross a record's
+end), each set adds "records": [{"name", "first", "samples", "osa": R, "mpo": R}] (R that
+record's metrics and "diverged"), a line per record in the text, and --residuals a last
+column "record".
+)" + recordOptionsUsage() +
+         dataOptionsUsage();
 }
 
 namespace {
@@ -81,6 +88,23 @@ void printPrediction(std::ostream& out, const char* set, const char* kind,
   if (p.diverged) out << "           DIVERGED: " << p.verdict << " Every correlation test fails.\n";
 }
 
+// "test record B.csv [250, 500): OSA MSE .. fit .. %; MPO MSE .. fit .. %" (DIVERGED marked).
+void printRecord(std::ostream& out, const char* set, const RecordValidation& r) {
+  out << set << " record " << r.name << " [" << r.first << ", " << r.first + r.samples << "):";
+  for (const auto& [kind, p] : {std::pair{"OSA", &r.osa}, std::pair{"MPO", &r.mpo}}) {
+    out << (p == &r.mpo ? ";" : "") << ' ' << kind;
+    if (!p->ok()) {
+      out << ": " << p->error;
+      continue;
+    }
+    char line[96];
+    std::snprintf(line, sizeof line, " MSE %.4g fit %.2f %%", p->metrics.mse,
+                  p->metrics.fitPercent);
+    out << line << (p->diverged ? " DIVERGED" : "");
+  }
+  out << '\n';
+}
+
 // "poles of A(q): 1.2 0.5+0.3i 0.5-0.3i: UNSTABLE: <sentence>" or "...: stable (every |pole| < 1)".
 void printPoles(std::ostream& out, const PoleVerdict& v) {
   out << "poles of A(q):";
@@ -103,7 +127,8 @@ void printPoles(std::ostream& out, const PoleVerdict& v) {
 
 int runValidate(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{{"model", "data", "validation", "split", "lags", "skip", "residuals", "horizons"},
-                  {"json", "help"}};
+                  {"json", "help"},
+                  {"data", "validation"}};
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor validate: " << message << '\n';
@@ -143,14 +168,18 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   // (issue 22), and where the data differ from it the user is told.
   Result<ModelData> data = readModelData(QString::fromStdString(*modelPath));
   if (!data) return failure(data.message());
-  Result<DataSplit> parts = readDataParts(args, err, usage, ModelDefaults{&*data, *modelPath});
+  Result<RecordSplit> parts = readRecordParts(args, err, usage, ModelDefaults{&*data, *modelPath});
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
-  for (const auto& [set, file] :
-       {std::pair{&parts->estimation, *args.value("data")},
-        std::pair{&parts->test, args.value("validation").value_or(*args.value("data"))}}) {
-    if (set == &parts->test && !args.has("validation")) continue;  // the same record
-    for (const std::string& mismatch : dataMismatches(*data, *set, file))
-      err << "airmotor validate: warning: " << mismatch << " (" << *modelPath << ")\n";
+  const bool several = severalRecords(args);
+  // Each file once (a split may cut one into both parts), by the name it was given.
+  std::vector<std::string> warned;
+  for (const RecordSet* set : {&parts->estimation, &parts->test}) {
+    for (const Record& r : *set) {
+      if (std::find(warned.begin(), warned.end(), r.name) != warned.end()) continue;
+      warned.push_back(r.name);
+      for (const std::string& mismatch : dataMismatches(*data, r.data, r.name))
+        err << "airmotor validate: warning: " << mismatch << " (" << *modelPath << ")\n";
+    }
   }
 
   Result<ModelValidation> v = validateModel(**model, parts->estimation, parts->test, options);
@@ -163,10 +192,10 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
   }
   // Where the free run drove the model outside its training data (issue 19): input as recorded,
   // output the model's own.
-  const auto outside = [&data](const TimeSeries& set, const PredictionValidation& mpo) {
-    return data->coverage.empty() || mpo.prediction.size() != set.size()
+  const auto outside = [&data](const RecordSet& set, const PredictionValidation& mpo) {
+    return data->coverage.empty() || mpo.prediction.size() != set.samples()
                ? std::numeric_limits<double>::quiet_NaN()
-               : data->coverage.outsideShare(set.inputMatrix(), mpo.prediction);
+               : data->coverage.outsideShare(set.joined().inputMatrix(), mpo.prediction);
   };
   const double outsideEstimation = outside(parts->estimation, v->estimation.mpo);
   const double outsideTest = outside(parts->test, v->test.mpo);
@@ -199,6 +228,12 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
             h.horizon == kFreeRunHorizon ? std::string("mpo") : horizonName(h.horizon) + "-step";
         printPrediction(out, name, label.c_str(), h.prediction);
       }
+    }
+    if (several) {
+      for (const auto& [name, set] :
+           {std::pair{"estimation", &v->estimation}, std::pair{"test", &v->test}})
+        for (const RecordValidation& r : set->records)
+          printRecord(out, name, r);
     }
     if (v->poles) printPoles(out, *v->poles);
     if (std::isfinite(outsideTest))
