@@ -28,3 +28,4 @@ airmotor_add_test(test_validation SOURCES test_validation.cpp LIBS airmotor_core
 airmotor_add_test(test_pi_controller SOURCES test_pi_controller.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_tuning SOURCES test_tuning.cpp LIBS airmotor_core LABEL core)
 airmotor_add_test(test_prediction SOURCES test_prediction.cpp test_models.h LIBS airmotor_core LABEL core)
+airmotor_add_test(test_records SOURCES test_records.cpp test_models.h LIBS airmotor_core LABEL core)

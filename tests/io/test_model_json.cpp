@@ -193,6 +193,53 @@ class TestModelJson : public QObject {
     }
   }
 
+  // Issue 22, item 2: a model trained on several records lists them under data.records (the
+  // key's name is part of the format); one record writes none, so its file is what it was.
+  void theDataBlockListsSeveralRecords() {
+    const TimeSeries a = record(200, 1);
+    const TimeSeries b = record(120, 2);
+    const RecordSet records =
+        RecordSet::create({Record{a, "run1.csv", 0}, Record{b.slice(20, 100), "run2.csv", 20}})
+            .value();
+    std::unique_ptr<Model> model = makeModel("arx", a);
+    const ModelData meta = modelDataOf(records);
+    QCOMPARE(meta.records.size(), std::size_t(2));
+    QCOMPARE(meta.coverage.output.total(), 300LL);  // of every record's samples
+    const QByteArray json = modelToJson(*model, nullptr, &meta);
+    const QJsonArray written =
+        QJsonDocument::fromJson(json).object()["data"].toObject()["records"].toArray();
+    QCOMPARE(written.size(), 2);
+    QCOMPARE(written[1].toObject(),
+             QJsonObject({{"name", "run2.csv"}, {"first", 20}, {"samples", 100}}));
+    Result<ModelData> back = modelDataFromJson(json, "m.json");
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(back->records.size(), std::size_t(2));
+    QCOMPARE(back->records[1].name, std::string("run2.csv"));
+    QCOMPARE(back->records[1].first, 20LL);
+    QCOMPARE(back->records[1].samples, 100LL);
+
+    const ModelData one = modelDataOf(RecordSet(a, "run1.csv"));
+    QVERIFY(one.records.empty());
+    QVERIFY(!QJsonDocument::fromJson(modelToJson(*model, nullptr, &one))
+                 .object()["data"]
+                 .toObject()
+                 .contains("records"));
+    QCOMPARE(modelToJson(*model, nullptr, &one), [&] {
+      const ModelData single = modelDataOf(a);
+      return modelToJson(*model, nullptr, &single);
+    }());
+
+    for (const char* bad : {R"({"data": {"records": {"name": "a"}}})",
+                            R"({"data": {"records": [{"name": "a", "first": -1, "samples": 3}]}})",
+                            R"({"data": {"records": [{"name": "a", "first": 0, "samples": 0}]}})",
+                            R"({"data": {"records": [{"name": "a", "first": 0.5, "samples": 3}]}})",
+                            R"({"data": {"records": [{"name": 7, "first": 0, "samples": 3}]}})"}) {
+      Result<ModelData> d = modelDataFromJson(bad, "m.json");
+      QVERIFY2(!d.ok(), bad);
+      QVERIFY2(d.message().find("'data.records") != std::string::npos, d.message().c_str());
+    }
+  }
+
   // Issue 22: what differs between a record and the model's data, one sentence each.
   void dataMismatchesAreNamed() {
     const TimeSeries data = record(300, 1);
