@@ -459,7 +459,7 @@ class TestRecords : public QObject {
   }
 
   // A hold-out over the records: the last share of their samples, scored on its own records'
-  // free runs; training stays on the rest.
+  // free runs; training stays on the rest (checked and then trained on free runs too).
   void holdoutScoresTheLastRecordsOwnFreeRun() {
     Random random(8);
     const TimeSeries r = test::plantRecord(random, 200, 1);
@@ -470,6 +470,8 @@ class TestRecords : public QObject {
     o.epochs = 10;
     o.holdout = 0.2;
     o.threads = 1;
+    o.freeRunChecks = true;  // a free-run problem per record, both checks and epochs
+    o.freeRunEpochs = 3;
     Result<FitResult> fit = fitModel(records, nullptr, o);
     QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
     const RecordSet held = records.slice(160, 40);

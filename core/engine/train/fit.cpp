@@ -270,10 +270,6 @@ std::unique_ptr<LeastSquaresProblem> makeProblem(Model& model, const RecordSet& 
       model.concrete());
 }
 
-// The linear bypass's start: the ARX least-squares fit of the same regressors (on the same
-// normalisation, fitted by both on `estimation`) in the bypass weights and the output bias, the
-// output neuron's weights zero, so that the network is that ARX model. Without hidden layers the
-// output neuron itself takes the ARX coefficients.
 // The free-run problem of an MLP on `data`: one record's, or one per record that has rows,
 // stacked (each free run from its record's own initial conditions). Null with `error` set when
 // it cannot be made.
@@ -305,6 +301,10 @@ std::unique_ptr<LeastSquaresProblem> freeRunProblem(NarxMlp& mlp, const RecordSe
   return std::make_unique<StackedProblem>(std::move(parts));
 }
 
+// The linear bypass's start: the ARX least-squares fit of the same regressors (on the same
+// normalisation, fitted by both on `estimation`) in the bypass weights and the output bias, the
+// output neuron's weights zero, so that the network is that ARX model. Without hidden layers the
+// output neuron itself takes the ARX coefficients.
 Status startFromArx(NarxMlp& model, const RecordSet& estimation) {
   Result<ArxModel> arx = ArxModel::fit(model.structure(), estimation);
   if (!arx) return Error{"linear bypass: " + arx.message()};
