@@ -256,15 +256,6 @@ bool severalRecords(const Args& args) {
   return false;
 }
 
-ModelData trainingDataOf(const RecordSet& estimation, bool several) {
-  ModelData data = modelDataOf(estimation);
-  if (several && data.records.empty())
-    for (const Record& r : estimation)
-      data.records.push_back(
-          {r.name, static_cast<long long>(r.first), static_cast<long long>(r.data.size())});
-  return data;
-}
-
 std::string recordOptionsUsage() {
   return R"(Several records: --data and --validation may be given more than once, each with one or more
 files (--data run1.csv --data run2.csv, or --data run*.csv as the shell expands it), a folder

@@ -78,10 +78,6 @@ Result<RecordSplit> readRecordParts(const Args& args, std::ostream& notices, boo
 /// what they always were).
 bool severalRecords(const Args& args);
 
-/// The model file's data block for a model trained on `estimation`: modelDataOf(estimation), and
-/// with `several` (severalRecords) its records listed even when the part is one piece of them.
-ModelData trainingDataOf(const RecordSet& estimation, bool several);
-
 /// The paragraph of a command's usage text on several --data / --validation records.
 std::string recordOptionsUsage();
 

@@ -190,7 +190,7 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   const double osaTest = predictionMse(parts->test, predictRecordsOsa(m, parts->test), lag);
   const double mpoTest = predictionMse(parts->test, simulateRecords(m, parts->test), lag);
   if (outPath) {
-    ModelData data = trainingDataOf(parts->estimation, several);
+    ModelData data = modelDataOf(parts->estimation, several);
     data.split = splitShareOf(args);
     data.holdout = search.fit.holdout;
     if (Status st = writeModelJson(QString::fromStdString(*outPath), m, result->summary, &data);

@@ -148,7 +148,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       predictionMse(parts->estimation, predictRecordsOsa(m, parts->estimation), lag);
   const double osaTest = predictionMse(parts->test, predictRecordsOsa(m, parts->test), lag);
   const double mpoTest = predictionMse(parts->test, simulateRecords(m, parts->test), lag);
-  ModelData data = trainingDataOf(parts->estimation, several);
+  ModelData data = modelDataOf(parts->estimation, several);
   data.split = splitShareOf(args);
   data.holdout = o.holdout;
   if (Status st = writeModelJson(QString::fromStdString(*outPath), m, fit->summary, &data); !st)

@@ -115,9 +115,9 @@ ModelData modelDataOf(const TimeSeries& record) {
   return d;
 }
 
-ModelData modelDataOf(const RecordSet& records) {
+ModelData modelDataOf(const RecordSet& records, bool listRecords) {
   if (records.empty()) return {};
-  if (records.size() == 1) return modelDataOf(records.front());
+  if (records.size() == 1 && !listRecords) return modelDataOf(records.front());
   ModelData d = modelDataOf(records.joined());
   for (const Record& r : records)
     d.records.push_back(

@@ -64,8 +64,10 @@ struct ModelData {
 ModelData modelDataOf(const TimeSeries& record);
 /// The same of several records (issue 22): the first record's sample time, plant, units and
 /// columns, the coverage of all their samples, and `records` listing them when there are more
-/// than one. On one record exactly modelDataOf(record).
-ModelData modelDataOf(const RecordSet& records);
+/// than one, or with `listRecords` always (an estimation part that is one piece of several
+/// records: the command line's several files, a data set group). On one record and without
+/// `listRecords` exactly modelDataOf(record).
+ModelData modelDataOf(const RecordSet& records, bool listRecords = false);
 
 /// How `record` differs from the data a model was trained on (issue 22): one sentence each for
 /// a sample time that differs by more than 0.1 %, input or output columns of other names (in

@@ -218,6 +218,9 @@ class TestModelJson : public QObject {
     QCOMPARE(back->records[1].first, 20LL);
     QCOMPARE(back->records[1].samples, 100LL);
 
+    const ModelData piece = modelDataOf(RecordSet(a, "run1.csv"), true);  // one of several files
+    QCOMPARE(piece.records.size(), std::size_t(1));
+    QCOMPARE(piece.records[0].samples, 200LL);
     const ModelData one = modelDataOf(RecordSet(a, "run1.csv"));
     QVERIFY(one.records.empty());
     QVERIFY(!QJsonDocument::fromJson(modelToJson(*model, nullptr, &one))
