@@ -11,6 +11,7 @@
 #include "cli/signal_options.h"
 #include "io/csv.h"
 #include "io/plant_spec.h"
+#include "io/project_lock.h"
 #include "io/project_recorder.h"
 #include "io/stop_signals.h"
 #include "plant/actuator.h"
@@ -114,6 +115,15 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
   if (!outPath) return usageError(outPath.message());
   Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
   if (!seed) return usageError(seed.message());
+  // A project is recorded into under its lock (issue 17): not while the workbench has it open,
+  // nor by two acquisitions at once. Taken before any device is touched.
+  std::unique_ptr<ProjectLock> lock;
+  if (QString::fromStdString(*outPath).endsWith(QStringLiteral(".airmotor"))) {
+    Result<std::unique_ptr<ProjectLock>> taken =
+        ProjectLock::take(QString::fromStdString(*outPath), QStringLiteral("record into it"));
+    if (!taken) return failure(taken.message());
+    lock = std::move(taken).value();
+  }
 
   // The input: generated, or a column of a file at the same sample time.
   Eigen::VectorXd input;

@@ -38,6 +38,7 @@
 #include "docks/validation_dock.h"
 #include "excitation/excitation_designer.h"
 #include "io/mat_file.h"
+#include "io/project_lock.h"
 #include "plot/plot_export.h"
 #include "plot/presentation.h"
 #include "plot/time_series_plot.h"

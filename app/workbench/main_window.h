@@ -5,6 +5,7 @@
 #include <QTimer>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -26,6 +27,7 @@ namespace airmotor {
 class AcquisitionDock;
 class TrainingDock;
 class DataBoard;
+class ProjectLock;
 class ValidationDock;
 class AnfisDock;
 class ControlDock;
@@ -213,6 +215,11 @@ class MainWindow : public QMainWindow {
   AcquisitionDock* acquisition_ = nullptr;
   TrainingDock* training_ = nullptr;
   DataBoard* board_ = nullptr;
+  // The advisory lock of the open project (issue 17): no `airmotor acquire` records into it, no
+  // other workbench saves over it, while this one has it open. pendingLock_ is the one of a
+  // project being opened or saved as, until that has succeeded.
+  std::unique_ptr<ProjectLock> lock_, pendingLock_;
+  bool takeLock(const QString& path, const QString& doing);
   bool presentation_ = false;
   QFont normalFont_;  // the application's font before presentation mode
   QAction* presentationAction_ = nullptr;

@@ -19,9 +19,11 @@
 #include "docks/control_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "io/project_lock.h"
 #include "plot/time_series_plot.h"
 #include "settings/preference.h"
 #include "workbench/main_window.h"
+
 #include "workbench/project_report.h"
 #include "workbench/project_session.h"
 
@@ -124,6 +126,7 @@ void MainWindow::forgetModels() {
 }
 
 void MainWindow::newProject() {
+  lock_.reset();
   forgetFinishedRecords();  // discarded with the project (the files stay)
   setDataSets({}, {});
   forgetModels();
@@ -166,8 +169,27 @@ void MainWindow::openProjectInteractively() {
   openProject(path);
 }
 
+bool MainWindow::takeLock(const QString& path, const QString& doing) {
+  pendingLock_.reset();
+  if (lock_ && lock_->projectPath() == path) return true;  // it is this window's already
+  Result<std::unique_ptr<ProjectLock>> taken = ProjectLock::take(path, doing);
+  if (!taken) {
+    const QString message = QString::fromStdString(taken.message());
+    statusBar()->showMessage(message, 15000);
+    emit projectFailed(message);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Project in use"), message, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    return false;
+  }
+  pendingLock_ = std::move(taken).value();
+  return true;
+}
+
 void MainWindow::openProject(const QString& path) {
   if (projectReader_.isRunning()) return;
+  if (path != autosavePath() && !takeLock(path, tr("open it"))) return;
   readingPath_ = path;
   statusBar()->showMessage(tr("Reading %1...").arg(QDir::toNativeSeparators(path)));
   startTask(
@@ -179,6 +201,7 @@ void MainWindow::finishProjectRead(Result<ProjectContents> read) {
   const QString path = readingPath_;
   const bool recovering = path == autosavePath();
   if (!read) {
+    pendingLock_.reset();
     const QString message = QString::fromStdString(read.message());
     statusBar()->showMessage(tr("Could not open %1").arg(QDir::toNativeSeparators(path)), 15000);
     emit projectFailed(message);
@@ -225,6 +248,15 @@ void MainWindow::finishProjectRead(Result<ProjectContents> read) {
     original = of == contents.state.end() ? QString() : QString::fromUtf8(of->second);
   }
   const QStringList problems = applyProject(*this, contents);
+  if (!recovering) {
+    if (pendingLock_) lock_ = std::move(pendingLock_);  // (none: this window held it already)
+  } else {
+    lock_.reset();  // the recovered project's own file, if it can be had
+    if (!original.isEmpty())
+      if (Result<std::unique_ptr<ProjectLock>> taken = ProjectLock::take(original, tr("open it"));
+          taken)
+        lock_ = std::move(taken).value();
+  }
   setProjectPath(original);
   setModified(recovering || changed);
   statusBar()->showMessage(problems.isEmpty() ? tr("Opened %1").arg(QDir::toNativeSeparators(path))
@@ -285,6 +317,7 @@ bool MainWindow::saveProjectAs(const QString& path) {
     emit projectFailed(message);
     return false;
   }
+  if (!takeLock(path, tr("save over it"))) return false;
   savingPath_ = path;
   savingAutosave_ = false;
   ProjectContents contents = collectProject(*this);
@@ -332,6 +365,8 @@ void MainWindow::finishProjectSave(const Status& st) {
   if (st) forgetRecords(std::exchange(savingRecords_, {}));
   if (savingAutosave_) return;  // quietly; the next tick tries again
   std::function<void()> then = std::exchange(afterSave_, {});
+  if (!st) pendingLock_.reset();
+  if (st && pendingLock_) lock_ = std::move(pendingLock_);  // the project is this file now
   if (!st) {
     const QString message = QString::fromStdString(st.message());
     statusBar()->showMessage(message, 15000);

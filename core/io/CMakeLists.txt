@@ -17,6 +17,7 @@ add_library(airmotor_io STATIC
   project_store.h project_store.cpp
   project_db.h project_db.cpp
   project_recorder.h project_recorder.cpp
+  project_lock.h project_lock.cpp
   plant_spec.h plant_spec.cpp
   sim_preset_json.h sim_preset_json.cpp
   model_json.h model_json.cpp

@@ -366,6 +366,37 @@ class TestProject : public QObject {
     QCOMPARE(reopened.validationDock()->tableText(QLatin1Char('\t')), table);
   }
 
+  // Issue 17, item 2: while `airmotor acquire` records into a project, the workbench neither
+  // opens it nor saves over it, and says who holds it; once that has finished, it does both.
+  void aProjectInUseByTheCliIsNotOpenedOrSavedOver() {
+    QTemporaryDir dir;
+    const QString project = dir.filePath("shared.airmotor");
+    QProcess cli;
+    cli.start(QStringLiteral(AIRMOTOR_CLI),
+              {"acquire", "--plant", "sim:low", "--signal", "prbs", "--ts", "0.055", "--duration",
+               "60", "--realtime", "--out", project});
+    QVERIFY(cli.waitForStarted());
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(project + ".lock") && QFile::exists(project), 10000);
+    MainWindow window;
+    QSignalSpy failed(&window, &MainWindow::projectFailed);
+    window.openProject(project);
+    QCOMPARE(failed.count(), 1);
+    const QString message = failed.first().at(0).toString();
+    QVERIFY2(message.contains(QString("process %1").arg(cli.processId())), qPrintable(message));
+    QVERIFY(window.projectPath().isEmpty());
+    window.showDataSet(simulatorRecord(100), QStringLiteral("mine.csv"));
+    QVERIFY(!window.saveProjectAs(project));
+    QCOMPARE(failed.count(), 2);
+    cli.terminate();  // SIGTERM: the CLI stops after this sample, safe, and lets the lock go
+    QVERIFY(cli.waitForFinished(20000));
+    QVERIFY(!QFile::exists(project + ".lock"));
+    window.setInterruptedRecordAnswer(true);  // the record SIGTERM cut short: kept
+    QSignalSpy opened(&window, &MainWindow::projectOpened);
+    window.openProject(project);
+    QVERIFY(waitFor(opened, 1));
+    QVERIFY(QFile::exists(project + ".lock"));  // this window's now
+  }
+
   void validationResultsComeBack() {
     QTemporaryDir dir;
     const QString path = dir.filePath("validated.airmotor");

@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
 
 #include "cli/cli_runner.h"
 #include "io/csv.h"
@@ -19,6 +20,32 @@ class TestCliAcquire : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 17, item 2: a project is recorded into under its lock. A second acquisition into it
+  // while the first records is refused, naming the program and the process; a holder killed
+  // with SIGKILL leaves a stale lock that the next one takes over.
+  void aProjectIsRecordedIntoUnderItsLock() {
+    QTemporaryDir dir;
+    const QString project = dir.filePath("lab.airmotor");
+    const QStringList record = {"acquire", "--plant", "sim:low", "--signal", "prbs",
+                                "--ts",    "0.055",   "--out",   project};
+    QProcess first;
+    first.start(QStringLiteral(AIRMOTOR_CLI),
+                record + QStringList{"--duration", "60", "--realtime"});
+    QVERIFY(first.waitForStarted());
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(project + ".lock") && QFile::exists(project), 10000);
+    Run second = runCli(record + QStringList{"--duration", "1"});
+    QCOMPARE(second.exitCode, 1);
+    QVERIFY2(second.err.contains("lab.airmotor is in use by") &&
+                 second.err.contains(QString("process %1").arg(first.processId()).toUtf8()),
+             second.err.constData());
+    ::kill(pid_t(first.processId()), SIGKILL);  // no chance to release it
+    QVERIFY(first.waitForFinished(10000));
+    QVERIFY(QFile::exists(project + ".lock"));
+    Run third = runCli(record + QStringList{"--duration", "1"});
+    QVERIFY2(third.exitCode == 0, third.err.constData());
+    QVERIFY(!QFile::exists(project + ".lock"));  // released at the end
+  }
+
   // Issue 3's "done when": the study's low-speed PRBS on sim:low for 60 s.
   void theStudysLowSpeedExperiment() {
     QTemporaryDir dir;
