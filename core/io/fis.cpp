@@ -28,9 +28,21 @@ QStringList regressorNames(const NarxStructure& s) {
   return names;
 }
 
-// The structure whose regressor names are `names`, when there is one.
-std::optional<NarxStructure> structureFromNames(const QStringList& names) {
+// The most inputs (regressors) a .fis file has: far more than any grid-partitioned ANFIS
+// (2 MFs on 20 inputs are already a million rules), and few enough that what NumInputs sizes
+// before the [InputJ] sections are read stays small (issue 17).
+constexpr int kMaxFisInputs = 1000;
+
+// A regressor's name, y(k-3) or u2(k-1): the signal, and the lag (empty for "(k)").
+const QRegularExpression& regressorPattern() {
   static const QRegularExpression re(QStringLiteral("^(y|u\\d*)\\(k(?:-(\\d+))?\\)$"));
+  return re;
+}
+
+// The structure whose regressor names are `names`, when there is one. Every lag in them must
+// be at most NarxStructure::kMaxLag (checked by the caller), so that it converts to an int.
+std::optional<NarxStructure> structureFromNames(const QStringList& names) {
+  const QRegularExpression& re = regressorPattern();
   NarxStructure s;
   s.ny = 0;
   std::vector<QString> inputs;
@@ -198,7 +210,10 @@ Result<NarxAnfis> parseFis(const QByteArray& text, const std::string& fileName) 
   const auto [inLine, inText] = p.value(QStringLiteral("System"), QStringLiteral("NumInputs"));
   bool ok = false;
   const int inputs = inText.toInt(&ok);
-  if (!ok || inputs < 1) return p.fail(inLine, "NumInputs must be a whole number >= 1");
+  if (!ok || inputs < 1 || inputs > kMaxFisInputs)
+    return p.fail(inLine, "NumInputs must be a whole number from 1 to " +
+                              std::to_string(kMaxFisInputs) + ", is '" + inText.toStdString() +
+                              "'");
   const auto [outLine, outText] = p.value(QStringLiteral("System"), QStringLiteral("NumOutputs"));
   if (outLine != 0 && outText.toInt() != 1) return p.fail(outLine, "NumOutputs must be 1");
 
@@ -211,7 +226,17 @@ Result<NarxAnfis> parseFis(const QByteArray& text, const std::string& fileName) 
     const QString section = QStringLiteral("Input%1").arg(j);
     const auto* entries = p.section(section);
     if (!entries) return p.fail("no [" + section.toStdString() + "] section");
-    names << p.value(section, QStringLiteral("Name")).second;
+    const auto [nameLine, name] = p.value(section, QStringLiteral("Name"));
+    // A regressor's lag beyond a model's longest (issue 17: u(k-2147483647) overflowed the
+    // lag arithmetic): refused rather than read as a static map's input of that name.
+    if (const QRegularExpressionMatch m = regressorPattern().match(name);
+        m.hasMatch() && !m.captured(2).isEmpty() &&
+        (m.captured(2).size() > 9 || m.captured(2).toInt() > NarxStructure::kMaxLag))
+      return p.fail(nameLine, "[" + section.toStdString() + "] Name '" + name.toStdString() +
+                                  "': the lag " + m.captured(2).toStdString() +
+                                  " is beyond the longest a model has, " +
+                                  std::to_string(NarxStructure::kMaxLag));
+    names << name;
     const auto [rangeLine, rangeText] = p.value(section, QStringLiteral("Range"));
     const std::optional<std::vector<double>> range = Parser::vector(rangeText);
     if (!range || range->size() != 2 || !((*range)[0] < (*range)[1]))

@@ -20,11 +20,14 @@
 #include "model/elman.h"
 #include "model/narx_anfis.h"
 #include "model/narx_mlp.h"
+#include "plant/plant.h"
 
 namespace airmotor {
 namespace {
 
 constexpr const char* kModelFormat = "airmotor-model";
+// The longest sample time a model file records, s: a day and more (docs/formats.md).
+constexpr double kMaxModelTs = 1e6;
 constexpr int kModelVersion = 1;
 
 QJsonArray toArray(const Eigen::VectorXd& v) {
@@ -53,11 +56,17 @@ struct ModelReader {
     if (!o.value(key).isDouble()) return fail(path, "must be a number");
     return o.value(key).toDouble();
   }
-  Result<int> whole(const QJsonObject& o, const char* key, const std::string& path) const {
-    const QJsonValue v = o.value(key);
-    if (!v.isDouble() || v.toDouble() != std::floor(v.toDouble()))
-      return fail(path, "must be a whole number");
-    return v.toInt();
+  // A whole number in [min, max], checked as a double before it becomes an int (issue 17: a
+  // count beyond int, or one that would size an allocation beyond reach, is refused here).
+  Result<int> whole(const QJsonValue& v, const std::string& path, int min, int max) const {
+    const double d = v.toDouble(0.5);
+    if (!v.isDouble() || d != std::floor(d) || d < min || d > max) {
+      std::ostringstream what;
+      what << "must be a whole number from " << min << " to " << max;
+      if (v.isDouble()) what << ", is " << messageNumber(d);
+      return fail(path, what.str());
+    }
+    return static_cast<int>(d);
   }
   Result<Eigen::VectorXd> vector(const QJsonValue& value, const std::string& path) const {
     if (!value.isArray()) return fail(path, "must be an array of numbers");
@@ -346,11 +355,14 @@ struct ModelParts {
 Result<std::unique_ptr<Model>> readMlpJson(const ModelReader& r, const ModelParts& p) {
   MlpOptions options;
   options.hidden.clear();
+  if (!p.network.value("hidden").isArray())
+    return r.fail("network.hidden", "must be an array of neuron counts");
   const QJsonArray hidden = p.network.value("hidden").toArray();
   for (int i = 0; i < hidden.size(); ++i) {
-    if (!hidden[i].isDouble() || hidden[i].toInt() < 1)
-      return r.fail("network.hidden", "must be an array of neuron counts");
-    options.hidden.push_back(hidden[i].toInt());
+    Result<int> n =
+        r.whole(hidden[i], "network.hidden[" + std::to_string(i) + "]", 1, MlpOptions::kMaxNeurons);
+    if (!n) return n.error();
+    options.hidden.push_back(*n);
   }
   const std::optional<OutputActivation> output =
       parseOutputActivation(p.network.value("output").toString().toStdString());
@@ -363,12 +375,15 @@ Result<std::unique_ptr<Model>> readMlpJson(const ModelReader& r, const ModelPart
   if (options.bypass && options.hidden.empty())
     return r.fail("network.bypass", "needs a hidden layer (without one the network is linear)");
   if (std::string e = options.validate(); !e.empty()) return r.fail("network", e);
-  Mlp mlp(p.structure.regressorSize(), options);
-  if (mlp.parameterCount() != p.parameters.size()) {
-    return r.fail("parameters", "must have " + std::to_string(mlp.parameterCount()) +
+  // The count before the network: the file must hold every parameter, so nothing is allocated
+  // beyond what it holds.
+  const Eigen::Index count = Mlp::parameterCount(p.structure.regressorSize(), options);
+  if (count != p.parameters.size()) {
+    return r.fail("parameters", "must have " + std::to_string(count) +
                                     " values for this network, has " +
                                     std::to_string(p.parameters.size()));
   }
+  Mlp mlp(p.structure.regressorSize(), options);
   mlp.setParameters(p.parameters);
   Result<NarxMlp> m = NarxMlp::fromParts(p.structure, p.scaling, std::move(mlp));
   if (!m) return Error{r.file + ": " + m.message()};
@@ -377,16 +392,18 @@ Result<std::unique_ptr<Model>> readMlpJson(const ModelReader& r, const ModelPart
 
 // "type": "elman"
 Result<std::unique_ptr<Model>> readElmanJson(const ModelReader& r, const ModelParts& p) {
-  Result<int> hidden = r.whole(p.network, "hidden", "network.hidden");
+  Result<int> hidden =
+      r.whole(p.network.value("hidden"), "network.hidden", 1, ElmanNetwork::kMaxHidden);
   if (!hidden) return hidden.error();
-  if (*hidden < 1) return r.fail("network.hidden", "must be at least 1");
-  Result<ElmanModel> m = ElmanModel::create(p.structure, *hidden, p.scaling, 0);
-  if (!m) return Error{r.file + ": " + m.message()};
-  if (m->parameterCount() != p.parameters.size()) {
-    return r.fail("parameters", "must have " + std::to_string(m->parameterCount()) +
+  // The count before the network, as for the MLP.
+  const Eigen::Index count = ElmanNetwork::parameterCount(p.structure.regressorSize(), *hidden);
+  if (count != p.parameters.size()) {
+    return r.fail("parameters", "must have " + std::to_string(count) +
                                     " values for this network, has " +
                                     std::to_string(p.parameters.size()));
   }
+  Result<ElmanModel> m = ElmanModel::create(p.structure, *hidden, p.scaling, 0);
+  if (!m) return Error{r.file + ": " + m.message()};
   m->setParameters(p.parameters);
   return std::unique_ptr<Model>(std::make_unique<ElmanModel>(std::move(m).value()));
 }
@@ -506,11 +523,19 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
 
   NarxStructure st;
   const QJsonObject so = root.value("structure").toObject();
-  for (auto [key, target] :
-       {std::pair{"ny", &st.ny}, {"nu", &st.nu}, {"nk", &st.nk}, {"inputs", &st.inputs}}) {
-    Result<int> v = r.whole(so, key, std::string("structure.") + key);
+  constexpr int kLag = NarxStructure::kMaxLag;
+  const struct {
+    const char* key;
+    int* target;
+    int min, max;
+  } fields[] = {{"ny", &st.ny, 0, kLag},
+                {"nu", &st.nu, 1, kLag},
+                {"nk", &st.nk, 0, kLag},
+                {"inputs", &st.inputs, 1, NarxStructure::kMaxInputs}};
+  for (const auto& f : fields) {
+    Result<int> v = r.whole(so.value(f.key), std::string("structure.") + f.key, f.min, f.max);
     if (!v) return v.error();
-    *target = *v;
+    *f.target = *v;
   }
   if (std::string e = st.validate(); !e.empty()) return r.fail("structure", "is invalid: " + e);
   Normalisation scaling;
@@ -571,10 +596,17 @@ Result<ModelData> modelDataFromJson(const QByteArray& json, const std::string& n
   if (!root.value("data").isObject()) return Error{name + ": field 'data' must be an object"};
   const QJsonObject o = root.value("data").toObject();
   if (o.contains("ts")) {
+    // 0 for a record whose sample time was not known; else the range a plant runs at (issue
+    // 17: 1e-9 s asked `control` for 1e10 samples).
     const QJsonValue ts = o.value("ts");
-    if (!ts.isDouble() || !(ts.toDouble() >= 0.0))
-      return Error{name + ": field 'data.ts' must be a sample time >= 0 s"};
-    d.ts = ts.toDouble();
+    const double v = ts.toDouble(-1.0);
+    if (!ts.isDouble() || !(v == 0.0 || (v >= kMinPlantTs && v <= kMaxModelTs))) {
+      std::string what = name + ": field 'data.ts' must be 0 (not known) or a sample time from " +
+                         messageNumber(kMinPlantTs) + " to " + messageNumber(kMaxModelTs) + " s";
+      if (ts.isDouble()) what.append(", is ").append(messageNumber(v));
+      return Error{what};
+    }
+    d.ts = v;
   }
   for (auto [key, target] : {std::pair{"plant", &d.plant},
                              {"input_unit", &d.inputUnit},

@@ -119,6 +119,10 @@ class ElmanStepper : public ModelStepper {
 
 // --- ElmanNetwork ---------------------------------------------------------------------------
 
+Eigen::Index ElmanNetwork::parameterCount(int inputs, int hidden) {
+  return Layout(inputs, hidden).count;
+}
+
 ElmanNetwork::ElmanNetwork(int inputs, int hidden)
     : inputs_(inputs),
       hidden_(hidden),
@@ -296,9 +300,9 @@ ElmanModel::ElmanModel(const NarxStructure& structure, const Normalisation& norm
 Result<ElmanModel> ElmanModel::create(const NarxStructure& structure, int hidden,
                                       const Normalisation& normalisation, std::uint64_t seed) {
   if (std::string problem = structure.validate(); !problem.empty()) return Error{problem};
-  if (hidden < 1)
-    return Error{"The Elman network needs at least one hidden neuron, not " +
-                 std::to_string(hidden) + "."};
+  if (hidden < 1 || hidden > ElmanNetwork::kMaxHidden)
+    return Error{"The Elman network needs 1 to " + std::to_string(ElmanNetwork::kMaxHidden) +
+                 " hidden neurons, not " + std::to_string(hidden) + "."};
   if (std::string problem = checkNarxNormalisation(structure, normalisation); !problem.empty())
     return Error{problem};
   ElmanNetwork network(structure.regressorSize(), hidden);

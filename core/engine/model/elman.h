@@ -27,9 +27,18 @@ namespace airmotor {
 /// matrix; every sequence starts from h(-1) = 0. Inputs of the wrong width are programmer errors.
 class ElmanNetwork {
  public:
-  /// R = inputs >= 1 inputs, H = hidden >= 1 neurons, all parameters zero.
+  /// The most hidden neurons an Elman network has (issue 17): its context weights grow as H^2,
+  /// 4 million of them (32 MB) at this size, far beyond the 5 to 30 neurons one is trained with.
+  static constexpr int kMaxHidden = 2000;
+
+  /// R = inputs >= 1 inputs, H = hidden in 1 .. kMaxHidden neurons, all parameters zero.
   ElmanNetwork(int inputs, int hidden);
   ElmanNetwork() : ElmanNetwork(1, 1) {}
+
+  /// The parameter count of a network of R = inputs and H = hidden, H R + H^2 + 2 H + 1, without
+  /// making one (a reader checks a file's count before it allocates); in 64 bits, exact for any
+  /// int arguments >= 0.
+  static Eigen::Index parameterCount(int inputs, int hidden);
 
   int inputCount() const { return inputs_; }
   int hiddenCount() const { return hidden_; }

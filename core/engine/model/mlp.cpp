@@ -18,7 +18,6 @@ using ConstVector = Eigen::Map<const Eigen::VectorXd>;
 // Rows per block of the batch forward and Jacobian: large enough for efficient matrix products,
 // small enough that a block's activations stay in cache.
 constexpr Eigen::Index kBlockRows = 256;
-constexpr int kMaxNeurons = 10000;
 
 // Nguyen-Widrow weights and biases of one layer (MATLAB's calcnw with inputs in [-1, 1]) whose
 // transfer function has the active input range [-halfActive, halfActive], into w (n x m,
@@ -114,6 +113,18 @@ struct Mlp::Workspace {
   }
 };
 
+Eigen::Index Mlp::parameterCount(int inputs, const MlpOptions& options) {
+  Eigen::Index count = 0;
+  Eigen::Index fedBy = inputs;
+  for (int n : options.hidden) {
+    count += Eigen::Index(n) * (fedBy + 1);
+    fedBy = n;
+  }
+  count += fedBy + 1;  // the output neuron
+  if (options.bypass && !options.hidden.empty()) count += inputs;
+  return count;
+}
+
 Mlp::Mlp(int inputs, const MlpOptions& options)
     : inputs_(inputs),
       hidden_(options.hidden),
@@ -127,6 +138,7 @@ Mlp::Mlp(int inputs, const MlpOptions& options)
   }
   bypassOffset_ = count;
   if (bypass_) count += inputs_;
+  assert(count == parameterCount(inputs, options));
   parameters_ = Eigen::VectorXd::Zero(count);
   for (int n : hidden_)
     widest_ = std::max(widest_, n);

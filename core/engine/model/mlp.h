@@ -35,6 +35,9 @@ const char* mlpInitName(MlpInit init);
 std::optional<MlpInit> parseMlpInit(std::string_view name);
 
 struct MlpOptions {
+  /// The most neurons a hidden layer has.
+  static constexpr int kMaxNeurons = 10000;
+
   /// Neurons of each tansig hidden layer, input side first; empty is a single linear neuron.
   std::vector<int> hidden{15};
   OutputActivation output = OutputActivation::Linear;
@@ -45,7 +48,8 @@ struct MlpOptions {
   /// linear in x already, and the option adds nothing.
   bool bypass = false;
 
-  /// Empty when every hidden layer has 1 .. 10000 neurons, else a sentence naming the layer.
+  /// Empty when every hidden layer has 1 .. kMaxNeurons neurons, else a sentence naming the
+  /// layer.
   std::string validate() const;
 };
 
@@ -63,6 +67,11 @@ class Mlp {
   /// all parameters zero.
   Mlp(int inputs, const MlpOptions& options);
   Mlp() : Mlp(1, MlpOptions{}) {}
+
+  /// The parameter count of the network Mlp(inputs, options) would have, without making it (a
+  /// reader checks a file's count before it allocates); in 64 bits, exact for inputs >= 1 and
+  /// valid options.
+  static Eigen::Index parameterCount(int inputs, const MlpOptions& options);
 
   /// A network initialised as MATLAB's initnw for inputs normalised to [-1, 1], drawn from
   /// Random(seed), layer by layer, weights before biases. MlpInit::NguyenWidrow: each tansig

@@ -29,15 +29,24 @@ using MutableConcreteModel = std::variant<NarxMlp*, ElmanModel*, ArxModel*, Narx
 /// The lags of a NARX model: y(k) = f(y(k-1..k-ny), u_j(k-nk..k-nk-nu+1) for every input j).
 /// ny = 0, nu = 1, nk = 0 is a static map y(k) = f(u_1(k)..u_m(k)).
 struct NarxStructure {
-  int ny = 2;      ///< output lags, >= 0
-  int nu = 2;      ///< input lags per input, >= 1
-  int nk = 1;      ///< input delay, >= 0
-  int inputs = 1;  ///< number of input channels, >= 1
+  /// The largest ny, nu and nk a model has (issue 17): far above any lag a user fits (the
+  /// workbench offers 50, `airmotor train` 100), and small enough that nk + nu - 1, the
+  /// regressor size and every buffer sized by them are small ints, whatever a file says.
+  static constexpr int kMaxLag = 10000;
+  /// The most input channels a model has: as many as a model file's data block may name.
+  static constexpr int kMaxInputs = 1000;
+
+  int ny = 2;      ///< output lags, 0 .. kMaxLag
+  int nu = 2;      ///< input lags per input, 1 .. kMaxLag
+  int nk = 1;      ///< input delay, 0 .. kMaxLag
+  int inputs = 1;  ///< number of input channels, 1 .. kMaxInputs
 
   /// Samples needed before the first prediction: max(ny, nk + nu - 1).
   int maxLag() const;
   /// Length of one regressor: ny + nu * inputs.
   int regressorSize() const;
+  /// Empty when every field lies in its range above, else a sentence naming the first that
+  /// does not. maxLag() and regressorSize() are meaningful (no overflow) only when empty.
   std::string validate() const;
 };
 

@@ -17,14 +17,14 @@ int NarxStructure::regressorSize() const {
 
 std::string NarxStructure::validate() const {
   std::ostringstream msg;
-  if (ny < 0) {
-    msg << "The number of output lags ny must be 0 or more, not " << ny << '.';
-  } else if (nu < 1) {
-    msg << "The number of input lags nu must be 1 or more, not " << nu << '.';
-  } else if (nk < 0) {
-    msg << "The input delay nk must be 0 or more, not " << nk << '.';
-  } else if (inputs < 1) {
-    msg << "A NARX model needs at least one input channel, not " << inputs << '.';
+  if (ny < 0 || ny > kMaxLag) {
+    msg << "The number of output lags ny must be 0 to " << kMaxLag << ", not " << ny << '.';
+  } else if (nu < 1 || nu > kMaxLag) {
+    msg << "The number of input lags nu must be 1 to " << kMaxLag << ", not " << nu << '.';
+  } else if (nk < 0 || nk > kMaxLag) {
+    msg << "The input delay nk must be 0 to " << kMaxLag << ", not " << nk << '.';
+  } else if (inputs < 1 || inputs > kMaxInputs) {
+    msg << "A NARX model needs 1 to " << kMaxInputs << " input channels, not " << inputs << '.';
   }
   return msg.str();
 }
