@@ -85,7 +85,9 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
       return usageError("--backend: expected a URI (modbus-tcp://HOST:PORT), got '" + *plantSpec +
                         "'");
     Result<RigProfile> profile = hardwareProfile(*plantSpec, args.value("rig"));
-    if (!profile) return usageError(profile.message());
+    // A profile file that does not read is a bad file (exit 1), a URI without one a bad option.
+    if (!profile)
+      return args.has("rig") ? failure(profile.message()) : usageError(profile.message());
     rig = *profile;
     preset->spec = *plantSpec;
     preset->ts = rig->ts;
@@ -94,7 +96,10 @@ int runAcquire(const std::vector<std::string>& arguments, std::ostream& out, std
                         rig->input.unit + ")");
   } else {
     preset = describePlant(*plantSpec);
-    if (!preset) return usageError("--plant: " + preset.message());
+    if (!preset) {
+      return simPresetFile(*plantSpec).empty() ? usageError("--plant: " + preset.message())
+                                               : failure("--plant: " + preset.message());
+    }
   }
   if (args.has("input") == args.has("signal"))
     return usageError("give either --signal (and its options) or --input FILE.csv");

@@ -76,7 +76,7 @@ using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
 
 /// What opens the plant `spec` names -- a rig's URI (with `rigFile`, or its scheme's profile),
 /// sim[:PRESET] seeded with `seed`, or a model file -- at the sample time `ts` when > 0. Fails
-/// with the rig profile's or the preset's message (a usage error).
+/// with the rig profile's or the preset's message.
 Result<PlantMaker> plantMaker(const std::string& spec, const std::optional<std::string>& rigFile,
                               double ts, std::uint64_t seed) {
   const auto atTs = [ts](Result<std::unique_ptr<Plant>> p) -> Result<std::unique_ptr<Plant>> {
@@ -182,13 +182,21 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   const bool simulator = plantSpec->rfind("sim", 0) == 0;
   const auto seedValue = static_cast<std::uint64_t>(*seed);
   Result<PlantMaker> makePlant = plantMaker(*plantSpec, args.value("rig"), *tsOption, seedValue);
-  if (!makePlant)
-    return usageError(hardware ? makePlant.message() : "--plant: " + makePlant.message());
+  // A rig profile or preset file that does not read is a bad file (exit 1), not a bad option.
+  if (!makePlant) {
+    const std::string message = hardware ? makePlant.message() : "--plant: " + makePlant.message();
+    return (hardware && args.has("rig")) || !simPresetFile(*plantSpec).empty()
+               ? failure(message)
+               : usageError(message);
+  }
   const std::optional<std::string> compare = args.value("compare");
   PlantMaker makeComparePlant;
   if (compare) {
     Result<PlantMaker> maker = plantMaker(*compare, std::nullopt, *tsOption, seedValue);
-    if (!maker) return usageError("--compare: " + maker.message());
+    if (!maker) {
+      const std::string message = "--compare: " + maker.message();
+      return simPresetFile(*compare).empty() ? usageError(message) : failure(message);
+    }
     makeComparePlant = *maker;
   }
   // Ctrl-C, SIGTERM or SIGHUP from here on ends the run after the current sample, the actuator

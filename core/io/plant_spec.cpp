@@ -56,6 +56,10 @@ std::vector<PlantPreset> simulatorPresets() {
   return presets;
 }
 
+std::string simPresetFile(const std::string& spec) {
+  return spec.rfind(kSimPrefix, 0) == 0 ? presetFileOf(spec) : std::string();
+}
+
 Result<SimPreset> simulatorPresetOf(const std::string& spec) {
   return presetOf(spec);
 }

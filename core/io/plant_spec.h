@@ -31,6 +31,10 @@ std::vector<PlantPreset> simulatorPresets();
 /// the file, line and field.
 Result<PlantPreset> describePlant(const std::string& spec);
 
+/// The preset file a "sim:FILE.json" spec names, or "" for any other spec: a spec that fails
+/// because of it is a bad file (the command line's exit code 1), not a bad option.
+std::string simPresetFile(const std::string& spec);
+
 /// The simulator preset a spec names, with all its parameters (for editing).
 Result<SimPreset> simulatorPresetOf(const std::string& spec);
 

@@ -272,7 +272,9 @@ std::string LinearScaling::validate() const {
 
 std::string RigProfile::validate() const {
   if (name.empty()) return "name must not be empty";
-  if (!(ts > 0.0) || !std::isfinite(ts)) return "ts must be positive (seconds)";
+  // From 1 ms (issue 17): Firmata reports on a whole number of ms, and a Modbus request takes
+  // about a millisecond on loopback; up to the air motor's own longest sample time.
+  if (!(ts >= 0.001 && ts <= 60.0)) return "ts must be 0.001 to 60 (seconds)";
 
   if (input.name.empty()) return "input.name must not be empty";
   if (!finite({input.min, input.max}) || !(input.min < input.max))
@@ -300,8 +302,8 @@ std::string RigProfile::validate() const {
     case Kind::Modbus: {
       const ModbusMap& m = modbus;
       if (m.unit < 0 || m.unit > 255) return "modbus.unit must be 0..255";
-      if (m.timeoutMs <= 0) return "modbus.timeout_ms must be positive";
-      if (m.retries < 0) return "modbus.retries must be 0 or more";
+      if (m.timeoutMs <= 0 || m.timeoutMs > 60000) return "modbus.timeout_ms must be 1..60000";
+      if (m.retries < 0 || m.retries > 100) return "modbus.retries must be 0..100";
       if (std::string e = checkRegister(m.speed, "modbus.speed", {Table::Input, Table::Holding}, 1);
           !e.empty())
         return e;
@@ -310,12 +312,13 @@ std::string RigProfile::validate() const {
         return e;
       if (std::string e = checkRegister(m.valves, "modbus.valves", {Table::Coils}, 4); !e.empty())
         return e;
-      if (m.watchdogMs < 0) return "modbus.watchdog_ms must be 0 (none) or more";
+      if (m.watchdogMs < 0 || m.watchdogMs > 60000)
+        return "modbus.watchdog_ms must be 0 (none) to 60000";
       break;
     }
     case Kind::Firmata: {
       const FirmataMap& f = firmata;
-      if (f.baud <= 0) return "firmata.baud must be positive";
+      if (f.baud <= 0 || f.baud > 10000000) return "firmata.baud must be 1..10000000";
       if (f.speedChannel < 0 || f.speedChannel > kMaxFirmataChannel)
         return "firmata.speed_channel must be 0.." + std::to_string(kMaxFirmataChannel);
       if (f.pcvPin < 0 || f.pcvPin > kMaxFirmataPin)

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <set>
 
+#include "common/numbers.h"
 #include "plant/air_motor_fields.h"
+#include "plant/plant.h"
 
 namespace airmotor {
 namespace {
@@ -77,7 +79,10 @@ Result<SimPreset> simPresetFromJson(const QByteArray& json, const std::string& f
                     number(region, "to", "speed_region.to", preset.speedTo)}) {
     if (!st) return Error{st.message()};
   }
-  if (!(preset.ts > 0)) return fail("'ts' must be a positive number of seconds");
+  // The air motor's own range (AirMotor::setTs), checked here to name the field.
+  if (!(preset.ts >= kMinPlantTs && preset.ts <= 60.0))
+    return fail("'ts' must be a sample time from " + messageNumber(kMinPlantTs) + " to 60 s, is " +
+                messageNumber(preset.ts));
 
   const QJsonObject parameters = root.value("parameters").toObject();
   std::set<std::string> known;

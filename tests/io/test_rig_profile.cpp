@@ -292,8 +292,12 @@ class TestRigProfile : public QObject {
     const char* f = "arduino-uno";
     int i = 0;
     QTest::newRow("name") << m << i++ << "name must not be empty";
-    QTest::newRow("ts zero") << m << i++ << "ts must be positive";
-    QTest::newRow("ts nan") << f << i++ << "ts must be positive";
+    QTest::newRow("ts zero") << m << i++ << "ts must be 0.001 to 60 (seconds)";
+    QTest::newRow("ts nan") << f << i++ << "ts must be 0.001 to 60 (seconds)";
+    // Issue 17: a sample time too short for any rig (a fuzzed 1e-9 s asked for 1e9 samples a
+    // second), or too long.
+    QTest::newRow("ts 1e-9") << m << i++ << "ts must be 0.001 to 60 (seconds)";
+    QTest::newRow("ts 61") << f << i++ << "ts must be 0.001 to 60 (seconds)";
     QTest::newRow("input order") << m << i++ << "input.min must be below input.max";
     QTest::newRow("input equal") << f << i++ << "input.min must be below input.max";
     QTest::newRow("safe above") << m << i++ << "input.safe must lie within input.min .. input.max";
@@ -310,8 +314,10 @@ class TestRigProfile : public QObject {
                                         << "bridge.stop must differ from bridge.forward and "
                                            "bridge.reverse";
     QTest::newRow("unit") << m << i++ << "modbus.unit must be 0..255";
-    QTest::newRow("timeout") << m << i++ << "modbus.timeout_ms must be positive";
-    QTest::newRow("retries") << m << i++ << "modbus.retries must be 0 or more";
+    QTest::newRow("timeout") << m << i++ << "modbus.timeout_ms must be 1..60000";
+    QTest::newRow("timeout long") << m << i++ << "modbus.timeout_ms must be 1..60000";
+    QTest::newRow("retries") << m << i++ << "modbus.retries must be 0..100";
+    QTest::newRow("retries many") << m << i++ << "modbus.retries must be 0..100";
     QTest::newRow("speed address") << m << i++ << "modbus.speed.address must be 0..65535";
     QTest::newRow("speed negative") << m << i++ << "modbus.speed.address must be 0..65535";
     QTest::newRow("command address") << m << i++ << "modbus.command.address must be 0..65535";
@@ -320,8 +326,9 @@ class TestRigProfile : public QObject {
                                  << "modbus.speed.table must be \"input\" or \"holding\"";
     QTest::newRow("command table") << m << i++ << "modbus.command.table must be \"holding\"";
     QTest::newRow("valves table") << m << i++ << "modbus.valves.table must be \"coils\"";
-    QTest::newRow("watchdog") << m << i++ << "modbus.watchdog_ms must be 0 (none) or more";
-    QTest::newRow("baud") << f << i++ << "firmata.baud must be positive";
+    QTest::newRow("watchdog") << m << i++ << "modbus.watchdog_ms must be 0 (none) to 60000";
+    QTest::newRow("watchdog long") << m << i++ << "modbus.watchdog_ms must be 0 (none) to 60000";
+    QTest::newRow("baud") << f << i++ << "firmata.baud must be 1..10000000";
     QTest::newRow("channel") << f << i++ << "firmata.speed_channel must be 0..15";
     QTest::newRow("pcv pin") << f << i++ << "firmata.pcv_pin must be 0..127";
     QTest::newRow("valve pins same")
@@ -340,6 +347,8 @@ class TestRigProfile : public QObject {
         [](RigProfile& p) { p.name.clear(); },
         [](RigProfile& p) { p.ts = 0.0; },
         [](RigProfile& p) { p.ts = std::nan(""); },
+        [](RigProfile& p) { p.ts = 1e-9; },
+        [](RigProfile& p) { p.ts = 61.0; },
         [](RigProfile& p) { std::swap(p.input.min, p.input.max); },
         [](RigProfile& p) { p.input.min = p.input.max; },
         [](RigProfile& p) { p.safeInput = 2048; },
@@ -358,7 +367,9 @@ class TestRigProfile : public QObject {
         [](RigProfile& p) { p.bridge.stop = p.bridge.reverse; },  // u = 0 would drive it
         [](RigProfile& p) { p.modbus.unit = 256; },
         [](RigProfile& p) { p.modbus.timeoutMs = 0; },
+        [](RigProfile& p) { p.modbus.timeoutMs = 60001; },
         [](RigProfile& p) { p.modbus.retries = -1; },
+        [](RigProfile& p) { p.modbus.retries = 2000000000; },
         [](RigProfile& p) { p.modbus.speed.address = 65536; },
         [](RigProfile& p) { p.modbus.speed.address = -1; },
         [](RigProfile& p) { p.modbus.command.address = 70000; },
@@ -367,6 +378,7 @@ class TestRigProfile : public QObject {
         [](RigProfile& p) { p.modbus.command.table = ModbusRegister::Table::Input; },
         [](RigProfile& p) { p.modbus.valves.table = ModbusRegister::Table::Holding; },
         [](RigProfile& p) { p.modbus.watchdogMs = -5; },
+        [](RigProfile& p) { p.modbus.watchdogMs = 60001; },
         [](RigProfile& p) { p.firmata.baud = 0; },
         [](RigProfile& p) { p.firmata.speedChannel = 16; },
         [](RigProfile& p) { p.firmata.pcvPin = 128; },
@@ -379,7 +391,7 @@ class TestRigProfile : public QObject {
         [](RigProfile& p) { p.firmata.pcvPin = 4; },
         [](RigProfile& p) { p.firmata.pwmMax = 0; },
     };
-    QCOMPARE(int(changes.size()), 33);
+    QCOMPARE(int(changes.size()), 38);
     RigProfile p = builtin(base.toStdString());
     changes.at(change)(p);
     const QString message = QString::fromStdString(p.validate());

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "common/numbers.h"
+
 namespace airmotor {
 
 namespace {
@@ -65,9 +67,19 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
                             const ClosedLoopOptions& options, std::stop_token stop) {
   ClosedLoopRun run;
   const double ts = plant.ts();
-  const auto samples = static_cast<Eigen::Index>(std::llround(options.duration / ts));
+  const double wanted = std::round(options.duration / ts);
+  if (!(wanted <= double(kMaxLoopSamples))) {
+    run.loop.end = LoopEnd::Failed;
+    run.loop.message = "the duration " + messageNumber(options.duration) + " s at " +
+                       messageNumber(ts) + " s a sample asks for " + messageNumber(wanted) +
+                       " samples; a run holds at most " + std::to_string(kMaxLoopSamples);
+    run.loop.safeStop = plant.makeSafe();
+    return run;
+  }
+  const auto samples = static_cast<Eigen::Index>(wanted);
   std::vector<double> t, r, y, u, uUnsat;
-  t.reserve(static_cast<std::size_t>(std::max<Eigen::Index>(samples, 0)));
+  // Room for the whole run up to a million samples (40 MB); a longer run grows as it goes.
+  t.reserve(static_cast<std::size_t>(std::clamp<Eigen::Index>(samples, 0, 1 << 20)));
   r.reserve(t.capacity());
   y.reserve(t.capacity());
   u.reserve(t.capacity());

@@ -31,8 +31,12 @@ Result<InputRange> parseLimit(const std::string& text, const SignalInfo& input, 
 PiOptions loopPiOptions(const Plant& plant, double kp, double ki, const InputRange& limits,
                         AntiWindup antiWindup, double tt = 0.0);
 
+/// The most samples one closed-loop run holds (its five columns in memory, 400 MB): 6 days at
+/// the study's 55 ms, 2.8 hours at 1 ms. A longer run is refused before it starts (issue 17).
+inline constexpr Eigen::Index kMaxLoopSamples = 10'000'000;
+
 struct ClosedLoopOptions {
-  double duration = 0.0;                     ///< s; the loop runs round(duration / ts) samples
+  double duration = 0.0;  ///< s; the loop runs round(duration / ts) <= kMaxLoopSamples samples
   std::function<double(double t)> setpoint;  ///< r(t), output units (required)
   double rateLimit = 0.0;  ///< largest |du/dt| at the limit stage, input units per s; 0 = none
   bool realtime = false;   ///< pace to the plant's ts (hardware), else as fast as it computes

@@ -110,8 +110,10 @@ Status AirMotorParameters::validate() const {
       {positive(n.timeConstant), "sensor.timeConstant", "must be > 0 s", n.timeConstant},
       {n.adcBits >= 1 && n.adcBits <= 24, "sensor.adcBits", "must be in 1..24", double(n.adcBits)},
       {nonNegative(n.noiseVolts), "sensor.noiseVolts", "must be >= 0 V", n.noiseVolts},
-      {positive(integration.maxStep) && integration.maxStep <= 0.01, "integration.maxStep",
-       "must be in (0, 0.01] s", integration.maxStep},
+      // From 1 us (issue 17): a thousandth of the default 1 ms (55 steps per sample of the
+      // study's 55 ms), and a bound on the steps per sample, ts / maxStep <= 6e7 at ts = 60 s.
+      {finite(integration.maxStep) && integration.maxStep >= 1e-6 && integration.maxStep <= 0.01,
+       "integration.maxStep", "must be in [1e-06, 0.01] s", integration.maxStep},
   };
   for (const Rule& r : rules)
     if (!r.ok) return invalid(r.field, r.rule, r.value);
@@ -191,10 +193,11 @@ std::string AirMotor::name() const {
 }
 
 Status AirMotor::setTs(double ts) {
-  if (!std::isfinite(ts) || ts <= 0.0 || ts > 60.0) {
+  if (!std::isfinite(ts) || ts < kMinPlantTs || ts > 60.0) {
     char text[128];
     std::snprintf(text, sizeof text,
-                  "Invalid sample time ts = %g s for the air motor: must be in (0, 60] s.", ts);
+                  "Invalid sample time ts = %g s for the air motor: must be in [%g, 60] s.", ts,
+                  kMinPlantTs);
     return Error{text};
   }
   ts_ = ts;

@@ -89,11 +89,10 @@ Result<ModelPlant> ModelPlant::create(std::unique_ptr<Model> model, ModelPlantOp
     return Error{"A model plant needs a single-input model; this model has " +
                  std::to_string(model->structure().inputs) + " input channels."};
   }
-  if (!std::isfinite(o.ts) || o.ts <= 0.0)
-    return Error{
-        "The model plant's sample time ts must be positive (the sample time the model "
-        "was identified at), not " +
-        messageNumber(o.ts) + " s."};
+  if (!std::isfinite(o.ts) || o.ts < kMinPlantTs)
+    return Error{"The model plant's sample time ts must be at least " + messageNumber(kMinPlantTs) +
+                 " s (the sample time the model was identified at), not " + messageNumber(o.ts) +
+                 " s."};
   if (!std::isfinite(o.noise) || o.noise < 0.0)
     return Error{"The measurement noise must be 0 or more, not " + messageNumber(o.noise) + "."};
   const bool limitsGiven = o.input.min != 0.0 || o.input.max != 0.0;

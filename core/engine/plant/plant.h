@@ -7,6 +7,13 @@
 
 namespace airmotor {
 
+/// The shortest sample time any plant runs at, s (issue 17): a microsecond, far below what the
+/// air motor's dynamics (time constants of milliseconds to seconds) or any rig for it samples
+/// at, and what keeps a run's sample count, duration / ts, within reach of memory for any
+/// duration a user types. Files that give a sample time (model data, simulator presets) are
+/// checked against it when read.
+inline constexpr double kMinPlantTs = 1e-6;
+
 /// Name, unit and range of a plant's input or output ("u", "counts", -2048, 2047).
 struct SignalInfo {
   std::string name;
