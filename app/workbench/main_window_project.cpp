@@ -226,6 +226,17 @@ void MainWindow::finishProjectRead(Result<ProjectContents> read) {
                                                     .arg(QDir::toNativeSeparators(path),
                                                          problems.join(QStringLiteral("; "))),
                            15000);
+  if (!problems.isEmpty()) {
+    // What was left out is said where it cannot be missed: a save writes the project without it.
+    auto* box = new QMessageBox(
+        QMessageBox::Warning, tr("Parts of the project left out"),
+        tr("These parts of %1 could not be read and are left out; the rest of the project is "
+           "open. Saving the project writes it without them.\n\n%2")
+            .arg(QDir::toNativeSeparators(path), problems.join(QStringLiteral("\n\n"))),
+        QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+  }
   emit projectOpened(path);
   if (recovering) offerRecords(std::exchange(recoveredRecords_, {}));
 }

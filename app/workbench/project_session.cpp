@@ -137,6 +137,8 @@ ProjectContents collectProject(const MainWindow& window) {
 
 QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   QStringList problems;
+  for (const std::string& p : c.problems)  // records the reader left out
+    problems << QString::fromStdString(p);
   const auto current = c.state.find("data/current");
   window.setDataSets(c.dataSets,
                      current == c.state.end() ? QString() : QString::fromUtf8(current->second));

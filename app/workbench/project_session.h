@@ -16,8 +16,8 @@ ProjectContents collectProject(const MainWindow& window);
 
 /// Puts a project's contents into the window: replaces its data sets, models and control runs,
 /// applies the control settings and the dock layout, and shows the current data set. Returns
-/// the messages of what could not be restored (a model that no longer parses, say); the rest is
-/// restored regardless.
+/// the messages of what could not be restored (the records readProject left out, a model that
+/// does not parse); the rest is restored regardless.
 QStringList applyProject(MainWindow& window, const ProjectContents& contents);
 
 }  // namespace airmotor

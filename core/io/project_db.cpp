@@ -1,5 +1,6 @@
 #include "io/project_db.h"
 
+#include <zlib.h>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -7,6 +8,7 @@
 #include <QJsonObject>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cstring>
@@ -21,7 +23,7 @@ static_assert(std::endian::native == std::endian::little,
 
 constexpr const char* kProjectFormat = "airmotor-project";
 
-// Schema version 1 (docs/formats.md). A later version appends its migration to kMigrations.
+// The current schema (docs/formats.md); Db::migrate() brings an older file to it.
 constexpr const char* kSchema[] = {
     "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)",
     "CREATE TABLE series("
@@ -41,6 +43,7 @@ constexpr const char* kSchema[] = {
     " first INTEGER NOT NULL CHECK (first >= 0),"
     " rows INTEGER NOT NULL CHECK (rows > 0),"
     " data BLOB NOT NULL,"
+    " crc32 INTEGER,"  // version 2: CRC-32 of data; NULL in chunks written before
     " PRIMARY KEY (series, first))",
     "CREATE TABLE models("
     " name TEXT PRIMARY KEY,"
@@ -118,6 +121,7 @@ Status Db::checkFormat() {
     return fail("the project's schema version " + std::to_string(number) +
                 " is newer than this workbench's (" + std::to_string(kProjectSchemaVersion) +
                 "); open it with a newer Air Motor Workbench. The file was not changed.");
+  schemaVersion_ = number;
   Result<std::unique_ptr<QSqlQuery>> check = query("PRAGMA quick_check");
   if (!check) return Error{check.message()};
   if (!(*check)->next() || (*check)->value(0).toString() != QLatin1String("ok"))
@@ -133,12 +137,31 @@ Result<std::unique_ptr<Db>> Db::open(const QString& path, Mode mode) {
   if (Status st = db->openConnection(true); !st) return Error{st.message()};
   if (Status st = db->checkFormat(); !st) return Error{st.message()};
   if (mode == Mode::ReadOnly) return db;
+  if (Status st = checkChunkLayout(*db); !st) return Error{st.message()};
   db->db_.close();
   if (Status st = db->openConnection(false); !st) return Error{st.message()};
   if (Status st = db->exec("PRAGMA journal_mode = WAL"); !st) return Error{st.message()};
   if (Status st = db->exec("PRAGMA foreign_keys = ON"); !st) return Error{st.message()};
-  // Schema version 1 is the first; migrations to later versions go here, in one transaction.
+  if (Status st = db->migrate(); !st) return Error{st.message()};
   return db;
+}
+
+Status Db::migrate() {
+  if (schemaVersion_ >= kProjectSchemaVersion) return {};
+  // 1 -> 2: the chunks' CRC-32, NULL for the chunks already there (they stay unchecked).
+  if (Status st = begin(); !st) return st;
+  Status st = exec("ALTER TABLE chunks ADD COLUMN crc32 INTEGER");
+  if (st)
+    st = exec("UPDATE meta SET value = ? WHERE key = 'schema_version'",
+              {QString::number(kProjectSchemaVersion)});
+  if (!st) {
+    rollback();
+    return fail("cannot bring the project to schema version " +
+                std::to_string(kProjectSchemaVersion) + ": " + st.message());
+  }
+  if (st = commit(); !st) return st;
+  schemaVersion_ = kProjectSchemaVersion;
+  return {};
 }
 
 Result<std::unique_ptr<Db>> Db::create(const QString& path, const std::string& name) {
@@ -148,6 +171,7 @@ Result<std::unique_ptr<Db>> Db::create(const QString& path, const std::string& n
   if (Status st = db->exec("PRAGMA journal_mode = WAL"); !st) return Error{st.message()};
   if (Status st = db->exec("PRAGMA foreign_keys = ON"); !st) return Error{st.message()};
   if (Status st = db->createSchema(name); !st) return Error{st.message()};
+  db->schemaVersion_ = kProjectSchemaVersion;
   return db;
 }
 
@@ -272,8 +296,83 @@ Result<qint64> insertSeries(Db& db, const std::string& kind, const std::string& 
 }
 
 Status insertChunk(Db& db, qint64 seriesId, qint64 first, qint64 rows, const QByteArray& data) {
-  return db.exec("INSERT INTO chunks(series, first, rows, data) VALUES (?, ?, ?, ?)",
-                 {seriesId, first, rows, data});
+  return db.exec("INSERT INTO chunks(series, first, rows, data, crc32) VALUES (?, ?, ?, ?, ?)",
+                 {seriesId, first, rows, data, chunkCrc32(data)});
+}
+
+qint64 chunkCrc32(const QByteArray& data) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  const auto* p = reinterpret_cast<const Bytef*>(data.constData());
+  for (qsizetype at = 0; at < data.size();) {
+    const auto n = static_cast<uInt>(std::min<qsizetype>(data.size() - at, 1 << 30));
+    crc = crc32(crc, p + at, n);
+    at += n;
+  }
+  return static_cast<qint64>(crc);
+}
+
+std::string chunkProblem(qint64 expected, qint64 first, qint64 rows, qint64 bytes,
+                         std::size_t width) {
+  if (first != expected)
+    return "its samples jump from row " + std::to_string(expected) + " to " + std::to_string(first);
+  const auto rowBytes = static_cast<qint64>(width * sizeof(double));
+  // Divided, not multiplied: rows x width x 8 overflows for a rows a file may say (2^61).
+  if (rows < 1 || bytes % rowBytes != 0 || bytes / rowBytes != rows)
+    return "the chunk at row " + std::to_string(first) + ": 'rows' says " + std::to_string(rows) +
+           ", but its 'data' hold " + std::to_string(bytes) + " bytes (rows of " +
+           std::to_string(width) + " values, 8 bytes each)";
+  return {};
+}
+
+std::string seriesWhat(const std::string& kind, const std::string& name) {
+  return (kind == "dataset" ? "data set '" : "control run '") + name + "'";
+}
+
+Result<std::vector<ChannelLayout>> parseChannels(const Db& db, const std::string& what,
+                                                 const QString& json) {
+  QJsonParseError error;
+  const QJsonDocument doc = QJsonDocument::fromJson(json.toUtf8(), &error);
+  if (!doc.isArray()) return db.fail(what + ": its channels are not a JSON array");
+  std::vector<ChannelLayout> out;
+  for (const QJsonValue& v : doc.array()) {
+    const QJsonObject o = v.toObject();
+    const QString role = o.value("role").toString();
+    if (!o.value("name").isString() || (role != "input" && role != "output"))
+      return db.fail(what + ": a channel without a name or with a role other than input/output");
+    out.push_back({o.value("name").toString().toStdString(),
+                   o.value("unit").toString().toStdString(), role == "input"});
+  }
+  if (out.empty()) return db.fail(what + ": has no channels");
+  return out;
+}
+
+Status checkChunkLayout(Db& db) {
+  Result<std::unique_ptr<QSqlQuery>> series =
+      db.query("SELECT id, kind, name, channels FROM series ORDER BY kind, position");
+  if (!series) return Error{series.message()};
+  while ((*series)->next()) {
+    const std::string what = seriesWhat((*series)->value(1).toString().toStdString(),
+                                        (*series)->value(2).toString().toStdString());
+    Result<std::vector<ChannelLayout>> layout =
+        parseChannels(db, what, (*series)->value(3).toString());
+    if (!layout) return Error{layout.message() + "; the file was not changed"};
+    // length() of a blob reads no sample.
+    Result<std::unique_ptr<QSqlQuery>> chunks =
+        db.query("SELECT first, rows, length(data) FROM chunks WHERE series = ? ORDER BY first",
+                 {(*series)->value(0)});
+    if (!chunks) return Error{chunks.message()};
+    qint64 total = 0;
+    while ((*chunks)->next()) {
+      const qint64 first = (*chunks)->value(0).toLongLong();
+      const qint64 rows = (*chunks)->value(1).toLongLong();
+      if (std::string problem =
+              chunkProblem(total, first, rows, (*chunks)->value(2).toLongLong(), layout->size());
+          !problem.empty())
+        return db.fail(what + ": " + problem + "; the file was not changed");
+      total += rows;
+    }
+  }
+  return {};
 }
 
 }  // namespace airmotor::project

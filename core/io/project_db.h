@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "signal/time_series.h"
@@ -25,7 +26,9 @@ class Db {
 
   /// Opens an existing project and checks it is one this build reads: an SQLite database whose
   /// meta table says format "airmotor-project" and a schema version <= kProjectSchemaVersion.
-  /// In ReadWrite mode also switches to WAL and migrates an older schema.
+  /// In ReadWrite mode also checks, before anything is written, that every series' chunks add
+  /// up (checkChunkLayout: a file to be appended to must read back whole), then switches to WAL
+  /// and migrates an older schema.
   static Result<std::unique_ptr<Db>> open(const QString& path, Mode mode);
   /// Creates a new project file (it must not exist) with the current schema.
   static Result<std::unique_ptr<Db>> create(const QString& path, const std::string& name);
@@ -35,6 +38,8 @@ class Db {
   Db& operator=(const Db&) = delete;
 
   const QString& path() const { return path_; }
+  /// The file's schema version (after a migration, kProjectSchemaVersion).
+  int schemaVersion() const { return schemaVersion_; }
 
   /// Runs `statement` with positional bindings; the error names the file.
   Status exec(const QString& statement, std::initializer_list<QVariant> bindings = {});
@@ -57,8 +62,10 @@ class Db {
   Status openConnection(bool readOnly);
   Status checkFormat();
   Status createSchema(const std::string& name);
+  Status migrate();
 
   QString path_;
+  int schemaVersion_ = 0;
   QString connection_;
   QSqlDatabase db_;
 };
@@ -73,7 +80,36 @@ void packRows(const TimeSeries& series, Eigen::Index begin, Eigen::Index count, 
 /// Inserts a series row (complete as given, no samples) and returns its id.
 Result<qint64> insertSeries(Db& db, const std::string& kind, const std::string& name,
                             const TimeSeries& layout, bool complete);
-/// Appends one chunk of packed rows starting at row `first`.
+/// Appends one chunk of packed rows starting at row `first`, with its CRC-32.
 Status insertChunk(Db& db, qint64 seriesId, qint64 first, qint64 rows, const QByteArray& data);
+
+/// The CRC-32 of a chunk's data, as zlib's crc32() (and Python's zlib.crc32) computes it.
+qint64 chunkCrc32(const QByteArray& data);
+
+/// Empty when a chunk fits its series: it starts at row `expected` (where the previous one
+/// ended), says it holds `rows` >= 1 rows, and its data are `bytes` = rows x width doubles
+/// (checked without overflow for any value a file holds). Else what is wrong, naming the field
+/// ("the chunk at row 0: 'rows' says 2305843009213693952, but its 'data' hold 0 bytes (rows of
+/// 3 values, 8 bytes each)").
+std::string chunkProblem(qint64 expected, qint64 first, qint64 rows, qint64 bytes,
+                         std::size_t width);
+
+/// "data set 'NAME'" or "control run 'NAME'" for a series of `kind` ("dataset", "control_run").
+std::string seriesWhat(const std::string& kind, const std::string& name);
+
+/// Every series' chunks checked with chunkProblem(), without reading their samples: what a
+/// file must pass before it is written to. Fails naming the file and the record.
+Status checkChunkLayout(Db& db);
+
+/// One channel of a series as its `channels` JSON lists it.
+struct ChannelLayout {
+  std::string name, unit;
+  bool input = true;
+};
+
+/// The channels of a series from its `channels` JSON (a non-empty array of {name, unit, role}),
+/// or an error naming the file and `what`.
+Result<std::vector<ChannelLayout>> parseChannels(const Db& db, const std::string& what,
+                                                 const QString& json);
 
 }  // namespace airmotor::project

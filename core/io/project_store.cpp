@@ -31,30 +31,62 @@ QVariant blob(const QByteArray& b) {
   return b.isEmpty() ? QVariant(QByteArray("", 0)) : QVariant(b);
 }
 
-struct ChannelLayout {
-  std::string name, unit;
-  bool input = true;
-};
+using project::ChannelLayout;
 
-Result<std::vector<ChannelLayout>> parseChannels(const Db& db, const std::string& what,
-                                                 const QString& json) {
-  QJsonParseError error;
-  const QJsonDocument doc = QJsonDocument::fromJson(json.toUtf8(), &error);
-  if (!doc.isArray()) return db.fail(what + ": its channels are not a JSON array");
-  std::vector<ChannelLayout> out;
-  for (const QJsonValue& v : doc.array()) {
-    const QJsonObject o = v.toObject();
-    const QString role = o.value("role").toString();
-    if (!o.value("name").isString() || (role != "input" && role != "output"))
-      return db.fail(what + ": a channel without a name or with a role other than input/output");
-    out.push_back({o.value("name").toString().toStdString(),
-                   o.value("unit").toString().toStdString(), role == "input"});
+// One series row's samples and layout as a TimeSeries, or what makes it unreadable (naming the
+// file, the record and the field; nothing allocated beyond what its chunks hold).
+Result<TimeSeries> readOneSeries(Db& db, const QSqlQuery& s, const std::string& what) {
+  const qint64 id = s.value(0).toLongLong();
+  Result<std::vector<ChannelLayout>> layout =
+      project::parseChannels(db, what, s.value(4).toString());
+  if (!layout) return Error{layout.message()};
+  const std::size_t width = layout->size();
+
+  // The samples, chunk by chunk; each must start where the previous one ended, and match its
+  // CRC-32 where it has one (schema version 2).
+  Result<std::unique_ptr<QSqlQuery>> chunks =
+      db.query(db.schemaVersion() >= 2
+                   ? "SELECT first, rows, data, crc32 FROM chunks WHERE series = ? ORDER BY first"
+                   : "SELECT first, rows, data, NULL FROM chunks WHERE series = ? ORDER BY first",
+               {id});
+  if (!chunks) return Error{chunks.message()};
+  std::vector<double> values;
+  qint64 total = 0;
+  while ((*chunks)->next()) {
+    const qint64 first = (*chunks)->value(0).toLongLong();
+    const qint64 count = (*chunks)->value(1).toLongLong();
+    const QByteArray data = (*chunks)->value(2).toByteArray();
+    if (std::string problem = project::chunkProblem(total, first, count, data.size(), width);
+        !problem.empty())
+      return db.fail(what + ": " + problem);
+    if (const QVariant crc = (*chunks)->value(3);
+        !crc.isNull() && crc.toLongLong() != project::chunkCrc32(data))
+      return db.fail(what + ": the chunk at row " + std::to_string(first) +
+                     ": its 'data' do not match their 'crc32': the samples are damaged");
+    const std::size_t at = values.size();
+    values.resize(at + static_cast<std::size_t>(count) * width);
+    std::memcpy(values.data() + at, data.constData(), static_cast<std::size_t>(data.size()));
+    total += count;
   }
-  if (out.empty()) return db.fail(what + ": has no channels");
-  return out;
+  std::vector<Channel> inputs, outputs;
+  for (std::size_t c = 0; c < width; ++c) {
+    Channel channel{(*layout)[c].name, (*layout)[c].unit, Eigen::VectorXd(total)};
+    for (qint64 k = 0; k < total; ++k)
+      channel.values[k] = values[static_cast<std::size_t>(k) * width + c];
+    ((*layout)[c].input ? inputs : outputs).push_back(std::move(channel));
+  }
+  Result<TimeSeries> data = TimeSeries::create(s.value(2).toDouble(), std::move(inputs),
+                                               std::move(outputs), s.value(3).toDouble());
+  if (!data) return db.fail(what + ": " + data.message());
+  const QJsonObject metadata = QJsonDocument::fromJson(s.value(5).toString().toUtf8()).object();
+  for (auto it = metadata.begin(); it != metadata.end(); ++it)
+    *data = data->withMetadata(it.key().toStdString(), it.value().toString().toStdString());
+  return data;
 }
 
-Result<std::vector<ProjectSeries>> readSeries(Db& db, const std::string& kind) {
+// The series of one kind; a series that cannot be read is left out, its message in `problems`.
+Result<std::vector<ProjectSeries>> readSeries(Db& db, const std::string& kind,
+                                              std::vector<std::string>& problems) {
   Result<std::unique_ptr<QSqlQuery>> rows = db.query(
       "SELECT id, name, ts, t0, channels, metadata, complete FROM series WHERE kind = ? "
       "ORDER BY position",
@@ -63,51 +95,15 @@ Result<std::vector<ProjectSeries>> readSeries(Db& db, const std::string& kind) {
   std::vector<ProjectSeries> out;
   QSqlQuery& s = **rows;
   while (s.next()) {
-    const qint64 id = s.value(0).toLongLong();
     ProjectSeries series;
     series.name = s.value(1).toString().toStdString();
     series.complete = s.value(6).toInt() == 1;
-    const std::string what =
-        (kind == "dataset" ? "data set '" : "control run '") + series.name + "'";
-    Result<std::vector<ChannelLayout>> layout = parseChannels(db, what, s.value(4).toString());
-    if (!layout) return Error{layout.message()};
-    const std::size_t width = layout->size();
-
-    // The samples, chunk by chunk; each must start where the previous one ended.
-    Result<std::unique_ptr<QSqlQuery>> chunks =
-        db.query("SELECT first, rows, data FROM chunks WHERE series = ? ORDER BY first", {id});
-    if (!chunks) return Error{chunks.message()};
-    std::vector<double> values;
-    qint64 total = 0;
-    while ((*chunks)->next()) {
-      const qint64 first = (*chunks)->value(0).toLongLong();
-      const qint64 count = (*chunks)->value(1).toLongLong();
-      const QByteArray data = (*chunks)->value(2).toByteArray();
-      if (first != total)
-        return db.fail(what + ": its samples jump from row " + std::to_string(total) + " to " +
-                       std::to_string(first));
-      if (data.size() != static_cast<qsizetype>(count * width * sizeof(double)))
-        return db.fail(what + ": the chunk at row " + std::to_string(first) + " holds " +
-                       std::to_string(data.size()) + " bytes, not " + std::to_string(count) +
-                       " rows of " + std::to_string(width) + " values");
-      const std::size_t at = values.size();
-      values.resize(at + static_cast<std::size_t>(count) * width);
-      std::memcpy(values.data() + at, data.constData(), static_cast<std::size_t>(data.size()));
-      total += count;
+    const std::string what = project::seriesWhat(kind, series.name);
+    Result<TimeSeries> data = readOneSeries(db, s, what);
+    if (!data) {
+      problems.push_back(data.message() + "; it is left out");
+      continue;
     }
-    std::vector<Channel> inputs, outputs;
-    for (std::size_t c = 0; c < width; ++c) {
-      Channel channel{(*layout)[c].name, (*layout)[c].unit, Eigen::VectorXd(total)};
-      for (qint64 k = 0; k < total; ++k)
-        channel.values[k] = values[static_cast<std::size_t>(k) * width + c];
-      ((*layout)[c].input ? inputs : outputs).push_back(std::move(channel));
-    }
-    Result<TimeSeries> data = TimeSeries::create(s.value(2).toDouble(), std::move(inputs),
-                                                 std::move(outputs), s.value(3).toDouble());
-    if (!data) return db.fail(what + ": " + data.message());
-    const QJsonObject metadata = QJsonDocument::fromJson(s.value(5).toString().toUtf8()).object();
-    for (auto it = metadata.begin(); it != metadata.end(); ++it)
-      *data = data->withMetadata(it.key().toStdString(), it.value().toString().toStdString());
     series.data = std::move(*data);
     out.push_back(std::move(series));
   }
@@ -175,10 +171,10 @@ Result<ProjectContents> readProject(const QString& path) {
   if (Result<std::unique_ptr<QSqlQuery>> q = db.query("SELECT value FROM meta WHERE key = 'name'");
       q && (*q)->next())
     c.name = (*q)->value(0).toString().toStdString();
-  Result<std::vector<ProjectSeries>> dataSets = readSeries(db, "dataset");
+  Result<std::vector<ProjectSeries>> dataSets = readSeries(db, "dataset", c.problems);
   if (!dataSets) return Error{dataSets.message()};
   c.dataSets = std::move(*dataSets);
-  Result<std::vector<ProjectSeries>> runs = readSeries(db, "control_run");
+  Result<std::vector<ProjectSeries>> runs = readSeries(db, "control_run", c.problems);
   if (!runs) return Error{runs.message()};
   c.controlRuns = std::move(*runs);
 

@@ -26,9 +26,10 @@ namespace airmotor {
 ///   `complete = false`, to be recovered.
 
 /// The schema version this build writes; files of a newer version are refused. Version 1 is
-/// the first: a later version adds the migration from the one before it (project_db.cpp) and
-/// its test.
-inline constexpr int kProjectSchemaVersion = 1;
+/// the first; version 2 (issue 17) adds a CRC-32 to every chunk of samples written since, and
+/// opening a version 1 file to write to it migrates it (project_db.cpp). Each later version
+/// adds the migration from the one before it and its test.
+inline constexpr int kProjectSchemaVersion = 2;
 
 /// A series of samples: a data set (an acquisition or an imported record) or a control run.
 struct ProjectSeries {
@@ -57,6 +58,10 @@ struct ProjectDocument {
 
 /// Everything a project holds. Order is kept: each list reads back in the order it was saved.
 struct ProjectContents {
+  /// What readProject() left out, one sentence each naming the file and the record: a data set
+  /// or control run whose samples do not add up or fail their checksum (issue 17). The rest of
+  /// the project reads as if the record were not there. Never saved.
+  std::vector<std::string> problems;
   std::string name;
   std::vector<ProjectSeries> dataSets;
   std::vector<ProjectSeries> controlRuns;
@@ -67,8 +72,11 @@ struct ProjectContents {
 };
 
 /// Reads a whole project. Fails, naming the file, when it is missing, not an SQLite database,
-/// not a workbench project, of a newer schema than kProjectSchemaVersion, or damaged (an
-/// integrity check fails, a series' samples do not add up). Never changes the file.
+/// not a workbench project, of a newer schema than kProjectSchemaVersion, or damaged (SQLite's
+/// integrity check fails). A data set or control run that cannot be read -- its channels are
+/// not a list, its chunks do not add up, a chunk fails its CRC-32 -- is left out and said in
+/// `problems`, naming the record and the field; nothing is allocated for a chunk beyond what
+/// it holds. Never changes the file.
 Result<ProjectContents> readProject(const QString& path);
 
 /// Writes `contents` to `path`: into a new file beside it, then renamed over `path` (atomic on

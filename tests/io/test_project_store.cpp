@@ -48,6 +48,25 @@ TimeSeries randomSeries(int inputs, Eigen::Index n, double ts, double t0, unsign
       .withMetadata("seed", std::to_string(seed));
 }
 
+// Runs SQL statements (separated by "; ") on a project file behind the store's back.
+bool tamper(const QString& path, const QByteArray& sql) {
+  bool ok = true;
+  {
+    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "tamper");
+    db.setDatabaseName(path);
+    ok = db.open();
+    for (const QByteArray& statement : sql.split(';')) {
+      if (!ok || statement.trimmed().isEmpty()) continue;
+      QSqlQuery q(db);
+      ok = q.exec(QString::fromUtf8(statement));
+      if (!ok) qWarning("%s: %s", statement.constData(), qPrintable(q.lastError().text()));
+    }
+    db.close();
+  }
+  QSqlDatabase::removeDatabase("tamper");
+  return ok;
+}
+
 bool sameBits(double a, double b) {
   return std::bit_cast<quint64>(a) == std::bit_cast<quint64>(b);
 }
@@ -211,9 +230,9 @@ class TestProjectStore : public QObject {
     QTest::addColumn<QByteArray>("sql");   // statements run on a valid project, or "bytes:..."
     QTest::addColumn<QString>("message");  // after "PATH: "
     QTest::newRow("newer schema") << QByteArray(
-                                         "UPDATE meta SET value='2' WHERE key='schema_version'")
-                                  << "the project's schema version 2 is newer than this "
-                                     "workbench's (1); open it with a newer Air Motor "
+                                         "UPDATE meta SET value='3' WHERE key='schema_version'")
+                                  << "the project's schema version 3 is newer than this "
+                                     "workbench's (2); open it with a newer Air Motor "
                                      "Workbench. The file was not changed.";
     QTest::newRow("other format") << QByteArray("UPDATE meta SET value='x' WHERE key='format'")
                                   << "not an Air Motor Workbench project (meta format is 'x', "
@@ -223,15 +242,6 @@ class TestProjectStore : public QObject {
                                  << "meta schema_version 'one' is not a version number";
     QTest::newRow("no meta") << QByteArray("DROP TABLE meta")
                              << "not an Air Motor Workbench project (no meta table)";
-    QTest::newRow("missing rows") << QByteArray("DELETE FROM chunks WHERE first = 4096")
-                                  << "data set 'prbs low': its samples jump from row 4096 to 8192";
-    QTest::newRow("short chunk")
-        << QByteArray("UPDATE chunks SET data = substr(data, 1, 16) WHERE first = 0")
-        << "data set 'prbs low': the chunk at row 0 holds 16 bytes, not "
-           "4096 rows of 2 values";
-    QTest::newRow("bad channels") << QByteArray(
-                                         "UPDATE series SET channels = '{}' WHERE name = 'clamp'")
-                                  << "control run 'clamp': its channels are not a JSON array";
     QTest::newRow("not sqlite") << QByteArray("bytes:t,u,y\n0,1,2\n")
                                 << "cannot open: file is not a database";
   }
@@ -246,16 +256,7 @@ class TestProjectStore : public QObject {
       f.write(sql.mid(6));
     } else {
       QVERIFY(saveProject(path, everyKind()).ok());
-      {
-        QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "tamper");
-        db.setDatabaseName(path);
-        QVERIFY(db.open());
-        QSqlQuery q(db);
-        QVERIFY2(q.exec(QString::fromUtf8(sql)), qPrintable(q.lastError().text()));
-        q.finish();
-        db.close();
-      }
-      QSqlDatabase::removeDatabase("tamper");
+      QVERIFY(tamper(path, sql));
     }
     const QByteArray before = fileHash(path);
     Result<ProjectContents> read = readProject(path);
@@ -267,6 +268,145 @@ class TestProjectStore : public QObject {
       QCOMPARE(read.message(), expected);
     QCOMPARE(fileHash(path), before);
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"lab.airmotor"});
+  }
+
+  // A record that cannot be read is left out, named with the field at fault; the rest of the
+  // project reads (issue 17: a chunk saying 2^61 rows aborted the workbench on open), and a
+  // recorder refuses to append to the file.
+  void leavesOutARecordItCannotRead_data() {
+    QTest::addColumn<QByteArray>("sql");   // statements run on a valid project
+    QTest::addColumn<QString>("name");     // the record left out
+    QTest::addColumn<QString>("message");  // after "PATH: "
+    QTest::newRow("missing rows") << QByteArray("DELETE FROM chunks WHERE first = 4096")
+                                  << "prbs low"
+                                  << "data set 'prbs low': its samples jump from row 4096 to 8192";
+    QTest::newRow("short chunk")
+        << QByteArray(
+               "UPDATE chunks SET data = substr(data, 1, 16) WHERE first = 0 AND "
+               "series = (SELECT id FROM series WHERE name = 'prbs low')")
+        << "prbs low"
+        << "data set 'prbs low': the chunk at row 0: 'rows' says 4096, but its 'data' hold 16 "
+           "bytes (rows of 2 values, 8 bytes each)";
+    // rows x 2 values x 8 bytes is 0 modulo 2^64: a multiplied size check passes it.
+    QTest::newRow("rows 2^61") << QByteArray(
+                                      "UPDATE chunks SET rows = 2305843009213693952, data = x'' "
+                                      "WHERE first = 0 AND series = (SELECT id FROM series "
+                                      "WHERE name = 'prbs low')")
+                               << "prbs low"
+                               << "data set 'prbs low': the chunk at row 0: 'rows' says "
+                                  "2305843009213693952, but its 'data' hold 0 bytes (rows of 2 "
+                                  "values, 8 bytes each)";
+    QTest::newRow("bad channels") << QByteArray(
+                                         "UPDATE series SET channels = '{}' WHERE name = 'clamp'")
+                                  << "clamp"
+                                  << "control run 'clamp': its channels are not a JSON array";
+  }
+  void leavesOutARecordItCannotRead() {
+    QFETCH(QByteArray, sql);
+    QFETCH(QString, name);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    const ProjectContents saved = everyKind();
+    QVERIFY(saveProject(path, saved).ok());
+    QVERIFY(tamper(path, sql));
+    const QByteArray before = fileHash(path);
+    Result<ProjectContents> read = readProject(path);
+    QVERIFY2(read.ok(), read.ok() ? "" : read.message().c_str());
+    QCOMPARE(read->problems.size(), std::size_t(1));
+    QCOMPARE(read->problems[0],
+             path.toStdString() + ": " + message.toStdString() + "; it is left out");
+    const auto names = [](const std::vector<ProjectSeries>& list) {
+      QStringList out;
+      for (const ProjectSeries& s : list)
+        out << QString::fromStdString(s.name);
+      return out;
+    };
+    QStringList expected = names(saved.dataSets) + names(saved.controlRuns);
+    expected.removeOne(name);
+    QCOMPARE(names(read->dataSets) + names(read->controlRuns), expected);
+    QCOMPARE(read->models.size(), saved.models.size());
+    // A file with a record that does not add up is not appended to.
+    auto recorder = ProjectRecorder::open(path, randomSeries(1, 0, 0.055, 0.0, 1), "more", 0.0);
+    QVERIFY(!recorder.ok());
+    QVERIFY2(recorder.message().starts_with(path.toStdString() + ": "), recorder.message().c_str());
+    QCOMPARE(fileHash(path), before);
+  }
+
+  // Issue 17, item 2: every chunk carries a CRC-32 of its samples; a chunk whose samples changed
+  // on disk is left out with its record instead of read as if they were right.
+  void aDamagedChunkFailsItsChecksum() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    QVERIFY(saveProject(path, everyKind()).ok());
+    // One byte changed inside the second chunk of 'prbs low', the CRC left as it was.
+    {
+      QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "flip");
+      db.setDatabaseName(path);
+      QVERIFY(db.open());
+      const QString where = QStringLiteral(
+          " WHERE first = 4096 AND series = (SELECT id FROM series WHERE name = 'prbs low')");
+      QSqlQuery q(db);
+      QVERIFY(q.exec("SELECT data FROM chunks" + where) && q.next());
+      QByteArray data = q.value(0).toByteArray();
+      data[100] = char(data[100] ^ 0x5A);
+      QVERIFY(q.prepare("UPDATE chunks SET data = ?" + where));
+      q.addBindValue(data);
+      QVERIFY2(q.exec(), qPrintable(q.lastError().text()));
+      q.finish();
+      db.close();
+    }
+    QSqlDatabase::removeDatabase("flip");
+    Result<ProjectContents> read = readProject(path);
+    QVERIFY(read.ok());
+    QCOMPARE(read->problems.size(), std::size_t(1));
+    QCOMPARE(read->problems[0], path.toStdString() +
+                                    ": data set 'prbs low': the chunk at row 4096: its 'data' do "
+                                    "not match their 'crc32': the samples are damaged; it is "
+                                    "left out");
+    QCOMPARE(read->dataSets.size(), everyKind().dataSets.size() - 1);
+  }
+
+  // A version 1 file (no checksums) still reads; appending to it brings it to version 2: the
+  // old chunks stay unchecked (NULL), the new ones carry their CRC-32.
+  void aVersionOneFileReadsAndMigrates() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    ProjectContents c;
+    c.dataSets.push_back({"old", randomSeries(1, 5000, 0.055, 0.0, 3), true});
+    QVERIFY(saveProject(path, c).ok());
+    QVERIFY(tamper(path,
+                   "ALTER TABLE chunks DROP COLUMN crc32; "
+                   "UPDATE meta SET value = '1' WHERE key = 'schema_version'"));
+    Result<ProjectContents> read = readProject(path);
+    QVERIFY2(read.ok(), read.ok() ? "" : read.message().c_str());
+    QVERIFY(read->problems.empty());
+    QString why;
+    QVERIFY2(identical(read->dataSets[0].data, c.dataSets[0].data, why), qPrintable(why));
+    {
+      auto recorder = ProjectRecorder::open(path, randomSeries(1, 0, 0.055, 0.0, 1), "new", 0.0);
+      QVERIFY2(recorder.ok(), recorder.ok() ? "" : recorder.message().c_str());
+      const double row[] = {1.0, 2.0};
+      QVERIFY((*recorder)->append(0.0, row).ok());
+      QVERIFY((*recorder)->close().ok());
+    }
+    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "inspect");
+    db.setDatabaseName(path);
+    QVERIFY(db.open());
+    {
+      QSqlQuery q(db);
+      QVERIFY(q.exec("SELECT value FROM meta WHERE key = 'schema_version'") && q.next());
+      QCOMPARE(q.value(0).toString(), QStringLiteral("2"));
+      QVERIFY(q.exec("SELECT count(*), count(crc32) FROM chunks") && q.next());
+      QCOMPARE(q.value(0).toInt(), 3);  // two old chunks of 'old', one new
+      QCOMPARE(q.value(1).toInt(), 1);
+    }
+    db.close();
+    db = QSqlDatabase();
+    QSqlDatabase::removeDatabase("inspect");
+    read = readProject(path);
+    QVERIFY(read.ok() && read->problems.empty());
+    QCOMPARE(read->dataSets.size(), std::size_t(2));
   }
 
   void missingFile() {
