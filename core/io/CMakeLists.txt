@@ -26,6 +26,8 @@ add_library(airmotor_io STATIC
   fis.h fis.cpp
   # MATLAB .mat data files through matio.
   mat_file.h mat_detail.h mat_file.cpp
+  mat_check.cpp
+  mat_sandbox.cpp
   mat_variables.cpp
   mat_read.cpp
   mat_write.cpp
@@ -46,6 +48,9 @@ airmotor_pch(airmotor_io ${airmotor_pch_qtcore} ${airmotor_pch_eigen} ${airmotor
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 target_link_libraries(airmotor_io PRIVATE PkgConfig::MATIO)
+# zlib: the project file's chunk checksums (CRC-32) and the check of compressed .mat variables.
+find_package(ZLIB REQUIRED)
+target_link_libraries(airmotor_io PRIVATE ZLIB::ZLIB)
 # SerialBus is public: io/modbus_backend.h names its register types.
 target_link_libraries(airmotor_io PUBLIC Qt6::SerialBus PRIVATE Qt6::SerialPort)
 set_target_properties(airmotor_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

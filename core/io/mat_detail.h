@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <QString>
+#include <QTemporaryDir>
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
@@ -76,6 +77,8 @@ struct VarInfo {
 
 // An open file and the directory of its variables.
 struct OpenMat {
+  /// Where a version 7.3 file's version 5 copy is (convertV73); removed after `mat` closes.
+  std::unique_ptr<QTemporaryDir> scratch;
   MatFile mat;
   std::vector<VarInfo> vars;
 
@@ -92,8 +95,29 @@ struct OpenMat {
   }
 };
 
-/// Opens `path` (named `file` in messages) and reads the directory of its variables.
+/// Opens `path` (named `file` in messages) and reads the directory of its variables: a v4 or
+/// v5 file after checkMatStructure(), a v7.3 file through its version 5 copy (convertV73).
 Result<OpenMat> openMat(const QString& path, const std::string& file);
+
+// ---------------------------------------------------------------------------------------------
+// Files matio is not given unchecked (issue 17)
+
+enum class MatVersion { V4, V5, V73 };
+
+/// The file's version, after checking, for v4 and v5, that every size its tags and headers
+/// declare (names, dimensions, data, fields, elements of cells and structs, compressed
+/// variables inflated as a stream) fits in what holds it, so that matio allocates no more than
+/// the file holds (mat_check.cpp). Fails naming the file, the variable and the part ("rec.mat:
+/// variable 2 ('u'): its name says 3229896704 bytes, where 2400 are left; the file is damaged").
+/// A v7.3 file's HDF5 structure is not checked: see convertV73.
+Result<MatVersion> checkMatStructure(const QString& path, const std::string& file);
+
+/// Converts the v7.3 (HDF5) file `path` to a version 5 file `out` in a forked child process
+/// limited to 0.5 s + 1 s per 20 MB of processor time and (not under AddressSanitizer) 256 MB +
+/// 8 x the file's size of memory beyond the caller's, and ended after ten times that long
+/// (mat_sandbox.cpp). A crash, a runaway loop or an allocation libhdf5 makes on a damaged file
+/// ends the child, not the caller: fails naming the file and what happened.
+Status convertV73(const QString& path, const std::string& file, const QString& out);
 
 /// Why variable `v` cannot be a signal, or nothing. `scalar`: it must hold exactly one value.
 std::optional<std::string> refusal(const VarInfo& v, bool scalar);

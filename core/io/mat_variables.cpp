@@ -147,15 +147,21 @@ std::optional<std::string> refusal(const VarInfo& v, bool scalar) {
 }
 
 Result<OpenMat> openMat(const QString& path, const std::string& file) {
-  {
-    QFile probe(path);
-    if (!probe.open(QIODevice::ReadOnly))
-      return csv_detail::fileError(path, "open", probe.errorString());
-    if (probe.size() == 0) return Error{cat({file, ": the file is empty, not a MATLAB .mat file"})};
+  Result<MatVersion> version = checkMatStructure(path, file);
+  if (!version) return version.error();
+  OpenMat open;
+  QString readFrom = path;
+  if (*version == MatVersion::V73) {
+    open.scratch = std::make_unique<QTemporaryDir>();
+    if (!open.scratch->isValid())
+      return Error{cat({file, ": cannot read a MATLAB 7.3 file: no temporary directory"})};
+    readFrom = open.scratch->filePath(QStringLiteral("v5.mat"));
+    if (Status st = convertV73(path, file, readFrom); !st) return Error{st.message()};
+    // The copy is checked as any version 5 file is (a child gone astray may write anything).
+    if (Result<MatVersion> copy = checkMatStructure(readFrom, file); !copy) return copy.error();
   }
   quietMatio();
-  OpenMat open;
-  open.mat.reset(Mat_Open(QFile::encodeName(path).constData(), MAT_ACC_RDONLY));
+  open.mat.reset(Mat_Open(QFile::encodeName(readFrom).constData(), MAT_ACC_RDONLY));
   if (!open.mat) return Error{cat({file, ": not a MATLAB .mat file (v4, v5/v7 or v7.3)"})};
   while (MatVar var{Mat_VarReadNextInfo(open.mat.get())}) {
     VarInfo info;
