@@ -1170,7 +1170,7 @@ Abtastzeit (s):</translation>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
@@ -1289,7 +1289,7 @@ Aufgezeichnet in %2</translation>
         <translation>Keine Strecke %1 zum Vergleichen.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
     </message>
@@ -1389,7 +1389,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
         <source>Lag τ (samples)</source>
         <translation>Verschiebung τ (Abtastschritte)</translation>
     </message>
@@ -1877,7 +1877,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Anpassung (%)</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+48"/>
         <source>free run</source>
         <translation>Freilauf</translation>
     </message>
@@ -2114,7 +2114,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+179"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -2140,7 +2140,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-314"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2253,7 +2253,21 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1 geöffnet; nicht wiederhergestellt: %2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Parts of the project left out</source>
+        <translation>Teile des Projekts ausgelassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These parts of %1 could not be read and are left out; the rest of the project is open. Saving the project writes it without them.
+
+%2</source>
+        <translation>Diese Teile von %1 konnten nicht gelesen werden und sind ausgelassen; der Rest des Projekts ist geöffnet. Wird das Projekt gespeichert, fehlen sie in der Datei.
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
@@ -2470,7 +2484,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -2480,7 +2494,7 @@ Als Datensätze öffnen?</translation>
         <translation>Schätzung | Test</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+59"/>
         <source>Reset view</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -3771,7 +3785,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+36"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3851,7 +3865,7 @@ Als Datensätze öffnen?</translation>
         <translation>Statisches Kennfeld</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>

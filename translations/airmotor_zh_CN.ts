@@ -1167,7 +1167,7 @@ Sample time (s):</source>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+33"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
         <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
@@ -1286,7 +1286,7 @@ Recorded in %2</source>
         <translation>没有可比较的对象 %1。</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
     </message>
@@ -1386,7 +1386,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::CorrelationPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="+157"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="+162"/>
         <source>Lag τ (samples)</source>
         <translation>滞后 τ（采样步）</translation>
     </message>
@@ -1873,7 +1873,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>拟合度 (%)</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+48"/>
         <source>free run</source>
         <translation>自由运行</translation>
     </message>
@@ -2110,7 +2110,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+179"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -2136,7 +2136,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-303"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-314"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2249,7 +2249,21 @@ Keep the samples they have?</source>
         <translation>已打开 %1；未恢复：%2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Parts of the project left out</source>
+        <translation>项目的部分内容已略去</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These parts of %1 could not be read and are left out; the rest of the project is open. Saving the project writes it without them.
+
+%2</source>
+        <translation>%1 中的以下部分无法读取，已略去；项目的其余部分已打开。保存项目时，文件中将不再包含它们。
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
@@ -2465,7 +2479,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::OverlayPlot</name>
     <message>
-        <location filename="../widgets/plot/validation_plots.cpp" line="-287"/>
+        <location filename="../widgets/plot/validation_plots.cpp" line="-281"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -2475,7 +2489,7 @@ Open them as data sets?</source>
         <translation>辨识 | 测试</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+59"/>
         <source>Reset view</source>
         <translation>重置视图</translation>
     </message>
@@ -3760,7 +3774,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+33"/>
+        <location filename="../app/docks/validation_results.cpp" line="+36"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -3840,7 +3854,7 @@ Open them as data sets?</source>
         <translation>静态特性</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>

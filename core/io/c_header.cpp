@@ -741,6 +741,10 @@ std::string CHeaderOptions::validate() const {
 
 Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& options) {
   if (std::string e = options.validate(); !e.empty()) return Error{e};
+  // Every size macro is a small non-negative int only for lags within NarxStructure's limits
+  // (issue 17: nk = 2^31 - 1 once gave negative ones); a model always has them, checked all
+  // the same as the header is for a compiler that trusts it.
+  if (std::string e = model.structure().validate(); !e.empty()) return Error{e};
   if (!model.parameters().allFinite())
     return Error{"The " + model.type() +
                  " model has parameters that are not finite numbers; it has no C form."};

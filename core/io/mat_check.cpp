@@ -475,7 +475,7 @@ Status checkV4(const unsigned char* data, std::uint64_t size, const std::string&
 
 }  // namespace
 
-Result<MatVersion> checkMatStructure(const QString& path, const std::string& file) {
+Result<MatFormat> checkMatStructure(const QString& path, const std::string& file) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) return csv_detail::fileError(path, "open", f.errorString());
   const qint64 size = f.size();
@@ -489,15 +489,15 @@ Result<MatVersion> checkMatStructure(const QString& path, const std::string& fil
     if (native || swap) {
       const unsigned version =
           swap ? unsigned(data[124]) << 8 | data[125] : unsigned(data[125]) << 8 | data[124];
-      if (version == 0x0200) return MatVersion::V73;
+      if (version == 0x0200) return MatFormat::V73;
       if (version == 0x0100) {
         if (Status st = checkV5(data, std::uint64_t(size), swap, file); !st) return Error{st.message()};
-        return MatVersion::V5;
+        return MatFormat::V5;
       }
     }
   }
   if (Status st = checkV4(data, std::uint64_t(size), file); !st) return Error{st.message()};
-  return MatVersion::V4;
+  return MatFormat::V4;
 }
 
 }  // namespace airmotor::mat_detail

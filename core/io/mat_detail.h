@@ -102,7 +102,8 @@ Result<OpenMat> openMat(const QString& path, const std::string& file);
 // ---------------------------------------------------------------------------------------------
 // Files matio is not given unchecked (issue 17)
 
-enum class MatVersion { V4, V5, V73 };
+/// The file formats matio reads (io/mat_file.h's MatVersion is what the writer writes).
+enum class MatFormat { V4, V5, V73 };
 
 /// The file's version, after checking, for v4 and v5, that every size its tags and headers
 /// declare (names, dimensions, data, fields, elements of cells and structs, compressed
@@ -110,7 +111,7 @@ enum class MatVersion { V4, V5, V73 };
 /// the file holds (mat_check.cpp). Fails naming the file, the variable and the part ("rec.mat:
 /// variable 2 ('u'): its name says 3229896704 bytes, where 2400 are left; the file is damaged").
 /// A v7.3 file's HDF5 structure is not checked: see convertV73.
-Result<MatVersion> checkMatStructure(const QString& path, const std::string& file);
+Result<MatFormat> checkMatStructure(const QString& path, const std::string& file);
 
 /// Converts the v7.3 (HDF5) file `path` to a version 5 file `out` in a forked child process
 /// limited to 0.5 s + 1 s per 20 MB of processor time and (not under AddressSanitizer) 256 MB +

@@ -147,18 +147,18 @@ std::optional<std::string> refusal(const VarInfo& v, bool scalar) {
 }
 
 Result<OpenMat> openMat(const QString& path, const std::string& file) {
-  Result<MatVersion> version = checkMatStructure(path, file);
+  Result<MatFormat> version = checkMatStructure(path, file);
   if (!version) return version.error();
   OpenMat open;
   QString readFrom = path;
-  if (*version == MatVersion::V73) {
+  if (*version == MatFormat::V73) {
     open.scratch = std::make_unique<QTemporaryDir>();
     if (!open.scratch->isValid())
       return Error{cat({file, ": cannot read a MATLAB 7.3 file: no temporary directory"})};
     readFrom = open.scratch->filePath(QStringLiteral("v5.mat"));
     if (Status st = convertV73(path, file, readFrom); !st) return Error{st.message()};
     // The copy is checked as any version 5 file is (a child gone astray may write anything).
-    if (Result<MatVersion> copy = checkMatStructure(readFrom, file); !copy) return copy.error();
+    if (Result<MatFormat> copy = checkMatStructure(readFrom, file); !copy) return copy.error();
   }
   quietMatio();
   open.mat.reset(Mat_Open(QFile::encodeName(readFrom).constData(), MAT_ACC_RDONLY));
