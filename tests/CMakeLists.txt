@@ -2,6 +2,9 @@
 # The shared, measured data sets live next to the repository and are read in place.
 set(AIRMOTOR_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of the shared data sets (cascaded-tanks/, silverbox/, ...)")
+# The malformed files that once crashed or hung the readers (issue 17), also read in place.
+set(AIRMOTOR_SHARED_REPRO "${PROJECT_SOURCE_DIR}/../shared/repro" CACHE PATH
+    "Folder of the reproducers of issue 17 (README.md and one file per case)")
 if(NOT EXISTS "${AIRMOTOR_SHARED_DATA}/cascaded-tanks/estimation.csv")
   message(WARNING "AIRMOTOR_SHARED_DATA=${AIRMOTOR_SHARED_DATA} does not hold the shared data "
                   "sets; the tests that read them will fail. Set it with -DAIRMOTOR_SHARED_DATA=...")
@@ -46,6 +49,7 @@ function(airmotor_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     AIRMOTOR_SHARED_DATA="${AIRMOTOR_SHARED_DATA}"
+    AIRMOTOR_SHARED_REPRO="${AIRMOTOR_SHARED_REPRO}"
     AIRMOTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
     AIRMOTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   list(GET ARG_LIBS 0 primary)

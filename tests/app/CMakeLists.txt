@@ -14,6 +14,7 @@ airmotor_add_test(test_project SOURCES test_project.cpp LIBS airmotor_workbench_
 airmotor_add_test(test_translations SOURCES test_translations.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_help SOURCES test_help.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_rig_profile_dialog SOURCES test_rig_profile_dialog.cpp LIBS airmotor_workbench_lib LABEL app)
+airmotor_add_test(test_repro_files SOURCES test_repro_files.cpp LIBS airmotor_workbench_lib LABEL app)
 
 # Rigs paced in real time: started early (see tests/cli/CMakeLists.txt).
 set_tests_properties(test_hardware_docks PROPERTIES COST 12)
