@@ -175,6 +175,7 @@ class InflateSource : public ByteSource {
 // A data element's tag: its type and byte count, and the data of a small element (at most 4
 // bytes, kept in the tag itself).
 struct Tag {
+  const char* part = "";  // what it is, for messages: "name", "data", ...
   std::uint32_t type = 0;
   std::uint32_t bytes = 0;
   bool small = false;
@@ -213,6 +214,7 @@ class Checker {
   // padding to 8 bytes; a last element may leave its padding out).
   bool tag(ByteSource& s, std::uint64_t& room, Tag& t, const char* part) {
     unsigned char b[8];
+    t.part = part;
     if (room < 8 || !s.read(b, 8)) return fail(cat({"its ", part, " is cut off"}));
     room -= 8;
     const std::uint32_t first = u32(b);
@@ -249,10 +251,11 @@ class Checker {
     } else {
       ok = s.skip(t.bytes);
     }
-    if (!ok) return fail("its data end before the size its tag says");
+    if (!ok) return fail(cat({"the data of its ", t.part, " end before the size its tag says"}));
     room -= t.bytes;
     const std::uint64_t padding = std::min<std::uint64_t>((8 - t.bytes % 8) % 8, room);
-    if (!s.skip(padding)) return fail("its data end before the size its tag says");
+    if (!s.skip(padding))
+      return fail(cat({"the data of its ", t.part, " end before the size its tag says"}));
     room -= padding;
     return true;
   }
@@ -491,7 +494,8 @@ Result<MatFormat> checkMatStructure(const QString& path, const std::string& file
           swap ? unsigned(data[124]) << 8 | data[125] : unsigned(data[125]) << 8 | data[124];
       if (version == 0x0200) return MatFormat::V73;
       if (version == 0x0100) {
-        if (Status st = checkV5(data, std::uint64_t(size), swap, file); !st) return Error{st.message()};
+        if (Status st = checkV5(data, std::uint64_t(size), swap, file); !st)
+          return Error{st.message()};
         return MatFormat::V5;
       }
     }

@@ -533,6 +533,88 @@ class TestMatFile : public QObject {
     QCOMPARE(r.message(), cplx.toStdString() + ": variable 'u' is complex; data must be real");
   }
 
+  // Issue 17: a damaged v4 or v5 file is refused, naming the variable and the part at fault,
+  // before matio allocates what it declares (a name of 3229896704 bytes once took 1.6 GB and
+  // hung). Each row writes u = 0..9 (and y) and changes one 32-bit word at a byte offset
+  // (negative: cuts the file to that many bytes from its end).
+  void damagedFilesAreRefused_data() {
+    QTest::addColumn<int>("kind");  // 4: v4; 5: v5; 6: v5 compressed (writeMat)
+    QTest::addColumn<int>("offset");
+    QTest::addColumn<quint32>("value");
+    QTest::addColumn<QString>("expected");  // after "PATH: "
+    // v5, uncompressed: the tag of u at 128 (miMATRIX, its size at 132), its array flags at
+    // 136, its dimensions' tag at 152 and values at 160, its name (small element) at 168, the
+    // tag of its data at 176 (miDOUBLE, the size at 180).
+    QTest::newRow("v5 element beyond the file")
+        << 5 << 132 << quint32(0x7FFFFFF0)
+        << "variable 1: its tag says 2147483632 bytes, where the file has 264 left; the file is "
+           "damaged";
+    QTest::newRow("v5 negative dimension")
+        << 5 << 160 << quint32(0xFFFFFFFF)
+        << "variable 1: its dimension 1 is negative; the file is damaged";
+    QTest::newRow("v5 name beyond a small element")
+        << 5 << 168 << quint32(0xFFFF0001)
+        << "variable 1: its name says 65535 bytes in a 4-byte small element; the file is damaged";
+    QTest::newRow("v5 data shorter than the dimensions")
+        << 5 << 180 << quint32(72)
+        << "variable 1 ('u'): its data holds 72 bytes for 10 values of 8 bytes; the file is "
+           "damaged";
+    QTest::newRow("v5 dimensions beyond the data")
+        << 5 << 160 << quint32(0x7FFFFFFF)
+        << "variable 1 ('u'): its data holds 80 bytes for 2147483647 values of 8 bytes; the file "
+           "is damaged";
+    QTest::newRow("v5 cut short") << 5 << -200 << quint32(0)
+                                  << "variable 1: its tag says 128 bytes, where the file has 64 "
+                                     "left; the file is damaged";
+    // v5 compressed: variable 1 (t) at 128 is miCOMPRESSED, its size at 132; 20 bytes of its
+    // stream inflate to less than the array its tag announces.
+    QTest::newRow("v5 compressed stream cut")
+        << 6 << 132 << quint32(20)
+        << "variable 1: the data of its dimensions end before the size its tag says; the file is "
+           "damaged";
+    // v4: type, rows, columns, imaginary flag, name length; then the name and the values.
+    QTest::newRow("v4 rows beyond the file")
+        << 4 << 4 << quint32(0x7FFFFFFF)
+        << "variable 1: its header says 2147483647x1 values, where the file has 184 bytes left; "
+           "the file is damaged";
+    QTest::newRow("v4 name length") << 4 << 16 << quint32(100000)
+                                    << "variable 1: its name length is not 1 to 4096; the file is "
+                                       "damaged";
+  }
+  void damagedFilesAreRefused() {
+    QFETCH(int, kind);
+    QFETCH(int, offset);
+    QFETCH(quint32, value);
+    QFETCH(QString, expected);
+    const QString path = dir_.filePath("damaged.mat");
+    QFile::remove(path);
+    if (kind == 6) {
+      Result<TimeSeries> series =
+          TimeSeries::create(0.1, {{"u", "", Eigen::VectorXd::LinSpaced(10, 0, 9)}},
+                             {{"y", "", Eigen::VectorXd::Zero(10)}});
+      QVERIFY(series.ok());
+      QVERIFY(writeMat(path, *series).ok());
+    } else {
+      QVERIFY(writeRaw(path, {dbl("u", ramp(10)), dbl("y", ramp(10))},
+                       kind == 4 ? MAT_FT_MAT4 : MAT_FT_MAT5));
+    }
+    // Read back whole first: the check passes what matio writes.
+    QVERIFY2(readMat(path, columns({"u"}, {"y"}, "", 0.1)).ok(), "the undamaged file");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadWrite));
+    if (offset < 0) {
+      QVERIFY(f.resize(f.size() + offset));
+    } else {
+      QVERIFY(f.seek(offset));
+      QCOMPARE(f.write(reinterpret_cast<const char*>(&value), 4), qint64(4));
+    }
+    f.close();
+    Result<TimeSeries> r = readMat(path, columns({"u"}, {"y"}, "", 0.1));
+    QVERIFY(!r.ok());
+    QCOMPARE(QString::fromStdString(r.message()), path + ": " + expected);
+    QVERIFY(!readMatHeader(path).ok());
+  }
+
   void notAMatFile() {
     const QString text = dir_.filePath("text.mat");
     QFile f(text);

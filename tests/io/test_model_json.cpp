@@ -266,6 +266,56 @@ class TestModelJson : public QObject {
                                  "{\"format\":\"airmotor-model\",\"version\":1,\"type\":\"arx\","
                                  "\"structure\":{\"ny\":1.5,\"nu\":1,\"nk\":1,\"inputs\":1}}")
                           << "'structure.ny'";
+    // Issue 17, item 3: sizes beyond their documented ranges are refused before anything is
+    // allocated for them (docs/formats.md).
+    const QByteArray head = "{\"format\":\"airmotor-model\",\"version\":1,\"type\":\"";
+    const QByteArray scaling =
+        ",\"normalisation\":{\"inputs\":[{\"x_min\":0,\"x_max\":1,\"y_min\":-1,\"y_max\":1}],"
+        "\"outputs\":[{\"x_min\":0,\"x_max\":1,\"y_min\":-1,\"y_max\":1}]},\"parameters\":[]";
+    const auto lags = [&](const char* ny, const char* nu, const char* nk, const char* inputs) {
+      return head + "arx\",\"structure\":{\"ny\":" + ny + ",\"nu\":" + nu + ",\"nk\":" + nk +
+             ",\"inputs\":" + inputs + "}" + scaling + "}";
+    };
+    const QByteArray one = lags("1", "1", "1", "1");
+    QTest::newRow("ny 10001") << lags("10001", "1", "1", "1")
+                              << "'structure.ny' must be a whole number from 0 to 10000, is 10001";
+    QTest::newRow("nu 0") << lags("1", "0", "1", "1")
+                          << "'structure.nu' must be a whole number from 1";
+    QTest::newRow("nk 2^31-1") << lags("1", "1", "2147483647", "1")
+                               << "'structure.nk' must be a whole number from 0 to 10000";
+    QTest::newRow("nk 1e300") << lags("1", "1", "1e300", "1") << "'structure.nk'";
+    QTest::newRow("inputs 1001") << lags("1", "1", "1", "1001")
+                                 << "'structure.inputs' must be a whole number from 1 to 1000";
+    QByteArray elman = one;
+    elman.replace("arx", "elman")
+        .replace("\"parameters\":[]", "\"parameters\":[],\"network\":{\"hidden\":2001}");
+    QTest::newRow("elman hidden 2001")
+        << elman << "'network.hidden' must be a whole number from 1 to 2000, is 2001";
+    elman.replace("2001", "2000");
+    QTest::newRow("elman hidden 2000, no parameters")
+        << elman << "'parameters' must have 4008001 values for this network, has 0";
+    QByteArray mlp = one;
+    mlp.replace("arx", "narx-mlp")
+        .replace("\"parameters\":[]",
+                 "\"parameters\":[],\"network\":{\"hidden\":[10000, 10001],\"output\":\"linear\"}");
+    QTest::newRow("mlp hidden 10001")
+        << mlp << "'network.hidden[1]' must be a whole number from 1 to 10000, is 10001";
+    mlp.replace("10001", "10000");
+    QTest::newRow("mlp hidden 10000 x 10000, no parameters")
+        << mlp << "'parameters' must have 100050001 values for this network, has 0";
+  }
+  // data.ts: 0 (not known) or 1e-6 .. 1e6 s.
+  void theDataBlocksSampleTimeHasARange() {
+    for (const char* ts : {"0", "1e-6", "0.055", "1e6"})
+      QVERIFY2(modelDataFromJson(QByteArray("{\"data\":{\"ts\":") + ts + "}}", "m.json").ok(), ts);
+    for (const char* ts : {"1e-9", "-1", "2e6", "\"0.1\""}) {
+      Result<ModelData> d =
+          modelDataFromJson(QByteArray("{\"data\":{\"ts\":") + ts + "}}", "m.json");
+      QVERIFY2(!d.ok(), ts);
+      QVERIFY2(d.message().starts_with("m.json: field 'data.ts' must be 0 (not known) or a sample "
+                                       "time from 1e-06 to 1000000 s"),
+               d.message().c_str());
+    }
   }
   void badFilesNameTheField() {
     QFETCH(QByteArray, json);
