@@ -132,6 +132,13 @@ class TestFis : public QObject {
                            << "Range=[10 0]" << 17 << "Range";
     QTest::newRow("output index") << "2 1, 2 (1) : 1"
                                   << "2 1, 7 (1) : 1" << 37 << "output MF";
+    // Issue 17, item 3: counts and lags beyond their ranges, before anything is sized by them.
+    QTest::newRow("NumInputs 1e9") << "NumInputs=2"
+                                   << "NumInputs=1000000000" << 6 << "from 1 to 1000";
+    QTest::newRow("lag 10001") << "Name='command'"
+                               << "Name='u(k-10001)'" << 23 << "the lag 10001 is beyond";
+    QTest::newRow("lag beyond int") << "Name='command'"
+                                    << "Name='u(k-99999999999)'" << 23 << "the lag 99999999999";
   }
 
   void badFilesNameTheLine() {
