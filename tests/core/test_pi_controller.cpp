@@ -419,6 +419,23 @@ class TestPiController : public QObject {
     QVERIFY(run.loop.jitter.p99 <= run.loop.jitter.max);
     QVERIFY(run.loop.latency.max == run.loop.maxLatency);
   }
+
+  // Issue 17: a duration that asks for more samples than a run holds (a fuzzed 1e-9 s sample
+  // time once asked for 1e10, reserved up front) is refused before the run, the plant left safe.
+  void aRunBeyondTheSampleLimitIsRefused() {
+    Linear1 plant;
+    plant.ts_ = 1e-6;
+    PiController pi(piOptions(0.5, 1.0, plant.ts_));
+    const ClosedLoopRun run = runClosedLoop(plant, pi, stepTo(1.0, 1e4));
+    QCOMPARE(run.loop.end, LoopEnd::Failed);
+    QCOMPARE(run.loop.message, std::string("the duration 10000 s at 1e-06 s a sample asks for "
+                                           "10000000000 samples; a run holds at most 10000000"));
+    QCOMPARE(run.y.size(), Eigen::Index(0));
+    // A long run below it runs.
+    const ClosedLoopRun longest = runClosedLoop(plant, pi, stepTo(1.0, 1e-6 * 1e5));
+    QCOMPARE(longest.loop.end, LoopEnd::Completed);
+    QCOMPARE(longest.y.size(), Eigen::Index(100000));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestPiController)
