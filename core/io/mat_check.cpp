@@ -192,6 +192,7 @@ class Checker {
   // Variable `index` (1-based) of the file: a miMATRIX element of `bytes` bytes in `s`.
   bool variable(ByteSource& s, std::uint64_t bytes, std::size_t index) {
     where_ = cat({"variable ", std::to_string(index)});
+    name_.clear();
     return matrix(s, bytes, 0);
   }
 
@@ -265,7 +266,6 @@ class Checker {
     if (room == 0) return true;  // an empty element: [] in a struct field or a cell
     if (depth > kMaxDepth)
       return fail(cat({"it nests arrays more than ", std::to_string(kMaxDepth), " deep"}));
-    const std::string outerName = name_;
     Tag flagsTag;
     if (!tag(s, room, flagsTag, "array flags")) return false;
     std::string flags;
@@ -324,7 +324,6 @@ class Checker {
     }
     if (!ok) return false;
     if (!s.skip(room)) return fail("its element ends before the size its tag says");
-    name_ = outerName;
     return true;
   }
 

@@ -355,7 +355,8 @@ struct ModelParts {
 Result<std::unique_ptr<Model>> readMlpJson(const ModelReader& r, const ModelParts& p) {
   MlpOptions options;
   options.hidden.clear();
-  if (!p.network.value("hidden").isArray())
+  // Absent: no hidden layer, as files have always been read.
+  if (p.network.contains("hidden") && !p.network.value("hidden").isArray())
     return r.fail("network.hidden", "must be an array of neuron counts");
   const QJsonArray hidden = p.network.value("hidden").toArray();
   for (int i = 0; i < hidden.size(); ++i) {
