@@ -316,7 +316,7 @@ std::string chunkProblem(qint64 expected, qint64 first, qint64 rows, qint64 byte
   if (first != expected)
     return "its samples jump from row " + std::to_string(expected) + " to " + std::to_string(first);
   const auto rowBytes = static_cast<qint64>(width * sizeof(double));
-  // Divided, not multiplied: rows x width x 8 overflows for a rows a file may say (2^61).
+  // Divided, not multiplied: rows x width x 8 overflows for rows a file may hold (2^61).
   if (rows < 1 || bytes % rowBytes != 0 || bytes / rowBytes != rows)
     return "the chunk at row " + std::to_string(first) + ": 'rows' says " + std::to_string(rows) +
            ", but its 'data' hold " + std::to_string(bytes) + " bytes (rows of " +
