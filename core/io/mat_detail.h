@@ -114,10 +114,10 @@ enum class MatFormat { V4, V5, V73 };
 Result<MatFormat> checkMatStructure(const QString& path, const std::string& file);
 
 /// Converts the v7.3 (HDF5) file `path` to a version 5 file `out` in a forked child process
-/// limited to 0.5 s + 1 s per 2 MB of processor time and (not under AddressSanitizer) 512 MB +
+/// limited to 0.25 s + 1 s per 2 MB of processor time and (not under AddressSanitizer) 512 MB +
 /// 32 x the file's size of memory beyond the caller's, and ended after 10 s plus ten times its
-/// processor time (mat_sandbox.cpp). A crash, a runaway loop or an allocation libhdf5 makes on a damaged file
-/// ends the child, not the caller: fails naming the file and what happened.
+/// processor time (mat_sandbox.cpp). A crash, a runaway loop or an allocation libhdf5 makes on a
+/// damaged file ends the child, not the caller: fails naming the file and what happened.
 Status convertV73(const QString& path, const std::string& file, const QString& out);
 
 /// Why variable `v` cannot be a signal, or nothing. `scalar`: it must hold exactly one value.

@@ -106,11 +106,11 @@ Status convertV73(const QString& path, const std::string& file, const QString& o
   const QByteArray in = QFile::encodeName(path);
   const QByteArray to = QFile::encodeName(out);
   const auto size = static_cast<double>(QFileInfo(path).size());
-  // Half a second of processor time and 1 s per 2 MB of file: libhdf5 reads and inflates at
-  // well over 100 MB/s, so a compressed file up to 50 times its size in data reads within it,
-  // while a damaged one that loops is ended in about half a second. Memory: 512 MB and 32
-  // times the file's size beyond what the process has.
-  const double cpuSeconds = 0.5 + size / 2e6;
+  // A quarter of a second of processor time and 1 s per 2 MB of file: a small file reads in
+  // 20 ms, libhdf5 reads and inflates at well over 100 MB/s, so a compressed file up to 50
+  // times its size in data reads within it, while a damaged one that loops is ended well within
+  // a second. Memory: 512 MB and 32 times the file's size beyond what the process has.
+  const double cpuSeconds = 0.25 + size / 2e6;
   const std::uint64_t base = kSanitized ? 0 : addressSpace();
   const std::uint64_t memoryLimit =
       base == 0 ? 0 : base + (std::uint64_t(512) << 20) + 32 * static_cast<std::uint64_t>(size);
