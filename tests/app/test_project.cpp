@@ -432,7 +432,7 @@ class TestProject : public QObject {
     QTest::addColumn<QString>("expected");
     QTest::newRow("not a project") << QByteArray("t,u,y\n0,1,2\n") << "lab.airmotor: ";
     QTest::newRow("newer") << QByteArray("newer")
-                           << "newer than this workbench's (1); open it with a newer";
+                           << "newer than this workbench's (2); open it with a newer";
   }
   void aFileThatCannotBeReadChangesNothing() {
     QFETCH(QByteArray, content);

@@ -135,7 +135,7 @@ class TestRigProfileDialog : public QObject {
                                              << "input.safe must lie within input.min .. input.max";
     QTest::newRow("not a number") << "ts"
                                   << "0.05.5"
-                                  << "ts must be positive (seconds)";
+                                  << "ts must be 0.001 to 60 (seconds)";
     QTest::newRow("scaling points equal") << "scaling.input.raw1"
                                           << "0"
                                           << "scaling.input.raw: the two points must differ";
