@@ -106,7 +106,9 @@ struct ModelReader {
 
 ModelData modelDataOf(const TimeSeries& record) {
   ModelData d;
-  d.ts = record.ts();
+  // A record sampled outside the range a model file keeps (a data file may have any ts > 0) is
+  // written as not known, so that the file reads back.
+  d.ts = record.ts() >= kMinPlantTs && record.ts() <= kMaxModelTs ? record.ts() : 0.0;
   if (auto it = record.metadata().find("plant"); it != record.metadata().end())
     d.plant = it->second;
   if (!record.inputs().empty()) d.inputUnit = record.inputs().front().unit;
