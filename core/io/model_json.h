@@ -49,8 +49,9 @@ struct ModelData {
   double split = std::numeric_limits<double>::quiet_NaN();
   double holdout = 0.0;
 };
-/// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
-/// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
+/// The data block of a record: its ts (0 when outside the 1e-6 .. 1e6 s a model file keeps),
+/// metadata "plant", the units of u and y, its coverage and the actuator its metadata records
+/// (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
 
 /// How `record` differs from the data a model was trained on (issue 22): one sentence each for
