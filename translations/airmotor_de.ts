@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+97"/>
+        <location filename="../app/workbench/main_window.cpp" line="+98"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -330,7 +330,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+179"/>
+        <location filename="../app/workbench/project_session.cpp" line="+181"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>Der Testdatensatz %1 konnte nicht wieder verwendet werden.</translation>
     </message>
@@ -2150,7 +2150,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+152"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
@@ -2332,7 +2332,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+23"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+42"/>
         <source>Reading %1...</source>
         <translation>Lese %1...</translation>
     </message>
@@ -2348,7 +2348,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+192"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -2374,7 +2374,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-309"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-353"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2439,12 +2439,23 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+15"/>
+        <source>Project in use</source>
+        <translation>Projekt in Gebrauch</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+64"/>
+        <source>open it</source>
+        <translation>es öffnen</translation>
+    </message>
+    <message>
+        <location line="-50"/>
         <source>Could not open %1</source>
         <translation>%1 konnte nicht geöffnet werden</translation>
     </message>
@@ -2477,7 +2488,7 @@ Keep the samples they have?</source>
 Die vorhandenen Abtastwerte behalten?</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
@@ -2487,7 +2498,21 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1 geöffnet; nicht wiederhergestellt: %2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Parts of the project left out</source>
+        <translation>Teile des Projekts ausgelassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These parts of %1 could not be read and are left out; the rest of the project is open. Saving the project writes it without them.
+
+%2</source>
+        <translation>Diese Teile von %1 konnten nicht gelesen werden und sind ausgelassen; der Rest des Projekts ist geöffnet. Wird das Projekt gespeichert, fehlen sie in der Datei.
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
@@ -2517,12 +2542,17 @@ Die vorhandenen Abtastwerte behalten?</translation>
         <translation>%1: ein Regellauf zeichnet in %2 auf; nach seinem Ende speichern</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+6"/>
+        <source>save over it</source>
+        <translation>darüber speichern</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Saving %1...</source>
         <translation>Speichere %1...</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+69"/>
         <source>%1: a report is already being written</source>
         <translation>%1: ein Bericht wird bereits geschrieben</translation>
     </message>

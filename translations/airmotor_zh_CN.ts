@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+97"/>
+        <location filename="../app/workbench/main_window.cpp" line="+98"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -329,7 +329,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+179"/>
+        <location filename="../app/workbench/project_session.cpp" line="+181"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>无法再次使用测试数据集 %1。</translation>
     </message>
@@ -2146,7 +2146,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+149"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+152"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
@@ -2328,7 +2328,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+23"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+42"/>
         <source>Reading %1...</source>
         <translation>正在读取 %1...</translation>
     </message>
@@ -2344,7 +2344,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+168"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+192"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -2370,7 +2370,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-309"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-353"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2435,12 +2435,23 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+15"/>
+        <source>Project in use</source>
+        <translation>项目正在使用中</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+64"/>
+        <source>open it</source>
+        <translation>打开它</translation>
+    </message>
+    <message>
+        <location line="-50"/>
         <source>Could not open %1</source>
         <translation>无法打开 %1</translation>
     </message>
@@ -2473,7 +2484,7 @@ Keep the samples they have?</source>
 保留其中已有的样本吗？</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
@@ -2483,7 +2494,21 @@ Keep the samples they have?</source>
         <translation>已打开 %1；未恢复：%2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+7"/>
+        <source>Parts of the project left out</source>
+        <translation>项目的部分内容已略去</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These parts of %1 could not be read and are left out; the rest of the project is open. Saving the project writes it without them.
+
+%2</source>
+        <translation>%1 中的以下部分无法读取，已略去；项目的其余部分已打开。保存项目时，文件中将不再包含它们。
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
@@ -2513,12 +2538,17 @@ Keep the samples they have?</source>
         <translation>%1：控制运行正在记录到 %2；请在其结束后保存</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+6"/>
+        <source>save over it</source>
+        <translation>覆盖保存</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Saving %1...</source>
         <translation>正在保存 %1...</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+69"/>
         <source>%1: a report is already being written</source>
         <translation>%1：报告正在写入中</translation>
     </message>

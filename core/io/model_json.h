@@ -59,8 +59,9 @@ struct ModelData {
   /// of all their samples). Empty for a single record, as in older files.
   std::vector<RecordPiece> records;
 };
-/// The data block of a record: its ts, metadata "plant", the units of u and y, its coverage and
-/// the actuator its metadata records (plant/actuator.h; none when absent or malformed).
+/// The data block of a record: its ts (0 when outside the 1e-6 .. 1e6 s a model file keeps),
+/// metadata "plant", the units of u and y, its coverage and the actuator its metadata records
+/// (plant/actuator.h; none when absent or malformed).
 ModelData modelDataOf(const TimeSeries& record);
 /// The same of several records (issue 22): the first record's sample time, plant, units and
 /// columns, the coverage of all their samples, and `records` listing them when there are more
