@@ -8,6 +8,7 @@ target_link_libraries(airmotor_study PUBLIC airmotor_core PRIVATE airmotor_warni
 # executables are thin.
 add_library(airmotor_workbench_lib STATIC
   workbench/main_window.h workbench/main_window.cpp workbench/main_window_project.cpp
+  workbench/main_window_data.cpp
   workbench/main_window_study.cpp
   workbench/project_session.h workbench/project_session.cpp
   workbench/project_report.h workbench/project_report.cpp

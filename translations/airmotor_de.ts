@@ -230,7 +230,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+98"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+38"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
@@ -2074,7 +2074,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="-28"/>
+        <location filename="../app/workbench/main_window.cpp" line="+69"/>
         <source>Acquisition</source>
         <translation>Messung</translation>
     </message>
@@ -2134,12 +2134,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Datensätze des Projekts: Länge, Abtastzeit und Kanäle, welcher schätzt und welcher testet; einen umbenennen, indem man seinen Namen bearbeitet.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+2"/>
         <source>%1 samples, Ts %2 s, %3 s long; inputs: %4; outputs: %5</source>
         <translation>%1 Abtastwerte, Ts %2 s, %3 s lang; Eingänge: %4; Ausgänge: %5</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location filename="../app/workbench/main_window.cpp" line="+12"/>
         <source>Air Motor Workbench</source>
         <translation>Air Motor Workbench</translation>
     </message>
@@ -2150,7 +2150,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+152"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+211"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
@@ -2245,7 +2245,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
     </message>
     <message>
-        <location line="+189"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-81"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 schätzt; einen anderen Datensatz zum Testen wählen.</translation>
     </message>
@@ -2275,12 +2275,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>CSV-Daten (*.csv);;MATLAB-Daten (*.mat)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location filename="../app/workbench/main_window.cpp" line="+111"/>
         <source>Close</source>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location line="-337"/>
+        <location line="-148"/>
         <source>&amp;Export plot</source>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
@@ -2315,7 +2315,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Statisches Kennfeld des Druckluftmotors...</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-176"/>
         <source>Open data</source>
         <translation>Daten öffnen</translation>
     </message>
@@ -2332,7 +2332,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+42"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+169"/>
         <source>Reading %1...</source>
         <translation>Lese %1...</translation>
     </message>
@@ -2342,7 +2342,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 konnte nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+143"/>
         <source>Save data</source>
         <translation>Daten speichern</translation>
     </message>
@@ -2359,7 +2359,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../app/workbench/main_window.cpp" line="+76"/>
         <source>Excitation designer</source>
         <translation>Anregungsdesigner</translation>
     </message>
@@ -2374,7 +2374,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-353"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-328"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2439,7 +2439,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+23"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>

@@ -229,7 +229,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+98"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+38"/>
         <source>none</source>
         <translation>无</translation>
     </message>
@@ -2070,7 +2070,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="-28"/>
+        <location filename="../app/workbench/main_window.cpp" line="+69"/>
         <source>Acquisition</source>
         <translation>数据采集</translation>
     </message>
@@ -2130,12 +2130,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>项目的数据集：时长、采样时间和通道，哪个用于估计、哪个用于测试；编辑名称即可重命名。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+2"/>
         <source>%1 samples, Ts %2 s, %3 s long; inputs: %4; outputs: %5</source>
         <translation>%1 个样本，Ts %2 s，时长 %3 s；输入：%4；输出：%5</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location filename="../app/workbench/main_window.cpp" line="+12"/>
         <source>Air Motor Workbench</source>
         <translation>气动马达工作台</translation>
     </message>
@@ -2146,7 +2146,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+152"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+211"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
@@ -2241,7 +2241,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
     </message>
     <message>
-        <location line="+189"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-81"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 用于估计；请选择另一个数据集进行测试。</translation>
     </message>
@@ -2271,12 +2271,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>CSV 数据 (*.csv);;MATLAB 数据 (*.mat)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location filename="../app/workbench/main_window.cpp" line="+111"/>
         <source>Close</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location line="-337"/>
+        <location line="-148"/>
         <source>&amp;Export plot</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
@@ -2311,7 +2311,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>气动马达静态特性(&amp;S)...</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-176"/>
         <source>Open data</source>
         <translation>打开数据</translation>
     </message>
@@ -2328,7 +2328,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+42"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+169"/>
         <source>Reading %1...</source>
         <translation>正在读取 %1...</translation>
     </message>
@@ -2338,7 +2338,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+143"/>
         <source>Save data</source>
         <translation>保存数据</translation>
     </message>
@@ -2355,7 +2355,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../app/workbench/main_window.cpp" line="+76"/>
         <source>Excitation designer</source>
         <translation>激励信号设计器</translation>
     </message>
@@ -2370,7 +2370,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-353"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-328"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2435,7 +2435,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+23"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>

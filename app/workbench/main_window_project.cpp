@@ -136,31 +136,6 @@ void MainWindow::newProject() {
   setModified(false);
 }
 
-void MainWindow::setDataSets(std::vector<ProjectSeries> dataSets, const QString& current) {
-  dataSets_ = std::move(dataSets);
-  const auto it = std::find_if(dataSets_.begin(), dataSets_.end(), [&current](const auto& s) {
-    return s.name == current.toStdString();
-  });
-  if (it != dataSets_.end()) {
-    showCurrent(*it);
-  } else if (!dataSets_.empty()) {
-    showCurrent(dataSets_.front());
-  } else {
-    data_ = TimeSeries();
-    dataName_.clear();
-    centre_->setCurrentIndex(0);
-    dataInfo_->setText(tr("No data set"));
-    saveData_->setEnabled(false);
-    updateTitle();
-  }
-  // A test data set the project no longer has is dropped.
-  const std::string test = training_->testDataName().toStdString();
-  if (!test.empty() && std::none_of(dataSets_.begin(), dataSets_.end(),
-                                    [&test](const auto& s) { return s.name == test; }))
-    training_->clearTestFile();
-  refreshBoard();
-}
-
 void MainWindow::openProjectInteractively() {
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Open project"), kProjectDir.get(), fileFilter());
