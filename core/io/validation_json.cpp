@@ -65,11 +65,8 @@ QJsonArray testsByInputToJson(const std::vector<InputCorrelation>& byInput) {
   return out;
 }
 
-// {"n", "itae", ..., "max_abs_error", "diverged"} of one record's share, or {"error", "diverged"}.
-QJsonObject recordPredictionToJson(const RecordPrediction& p) {
-  if (!p.ok())
-    return QJsonObject{{"error", QString::fromStdString(p.error)}, {"diverged", p.diverged}};
-  const ErrorMetrics& m = p.metrics;
+// {"n", "itae", ..., "max_abs_error"}: the error metrics of a prediction.
+QJsonObject metricsToJson(const ErrorMetrics& m) {
   return QJsonObject{{"n", static_cast<double>(m.n)},
                      {"itae", jsonNumber(m.itae)},
                      {"iae", jsonNumber(m.iae)},
@@ -80,8 +77,16 @@ QJsonObject recordPredictionToJson(const RecordPrediction& p) {
                      {"ndei", jsonNumber(m.ndei)},
                      {"fit_percent", jsonNumber(m.fitPercent)},
                      {"r2", jsonNumber(m.r2)},
-                     {"max_abs_error", jsonNumber(m.maxAbsError)},
-                     {"diverged", p.diverged}};
+                     {"max_abs_error", jsonNumber(m.maxAbsError)}};
+}
+
+// {"n", "itae", ..., "max_abs_error", "diverged"} of one record's share, or {"error", "diverged"}.
+QJsonObject recordPredictionToJson(const RecordPrediction& p) {
+  if (!p.ok())
+    return QJsonObject{{"error", QString::fromStdString(p.error)}, {"diverged", p.diverged}};
+  QJsonObject o = metricsToJson(p.metrics);
+  o.insert("diverged", p.diverged);
+  return o;
 }
 
 QJsonObject setToJson(const SetValidation& set) {
@@ -120,21 +125,10 @@ QJsonObject predictionToJson(const PredictionValidation& p) {
     }
     return o;
   }
-  const ErrorMetrics& m = p.metrics;
-  QJsonObject o{{"n", static_cast<double>(m.n)},
-                {"itae", jsonNumber(m.itae)},
-                {"iae", jsonNumber(m.iae)},
-                {"ise", jsonNumber(m.ise)},
-                {"sse", jsonNumber(m.sse)},
-                {"mse", jsonNumber(m.mse)},
-                {"rmse", jsonNumber(m.rmse)},
-                {"ndei", jsonNumber(m.ndei)},
-                {"fit_percent", jsonNumber(m.fitPercent)},
-                {"r2", jsonNumber(m.r2)},
-                {"max_abs_error", jsonNumber(m.maxAbsError)},
-                {"tests", testsToJson(p.tests)},
-                {"tests_by_input", testsByInputToJson(p.testsByInput)},
-                {"diverged", p.diverged}};
+  QJsonObject o = metricsToJson(p.metrics);
+  o.insert("tests", testsToJson(p.tests));
+  o.insert("tests_by_input", testsByInputToJson(p.testsByInput));
+  o.insert("diverged", p.diverged);
   if (p.diverged) o.insert("verdict", QString::fromStdString(p.verdict));
   return o;
 }
