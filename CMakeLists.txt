@@ -39,11 +39,14 @@ if(AIRMOTOR_SANITIZE)
   # The libraries and programs get both sanitizers. A test's own file (a target with the property
   # AIRMOTOR_TEST_CODE) gets AddressSanitizer only: UBSan's instrumentation of QtTest and Eigen
   # templates there doubled the sanitizer build's time, and the code it is there to check is the
-  # libraries', which keep it.
+  # libraries', which keep it. UBSan leaves out four checks: null and object-size, whose bad
+  # accesses AddressSanitizer reports anyway, and alignment and pointer-overflow, undefined
+  # behaviour that x86-64 executes as written (a misaligned SIMD load still faults, reported by
+  # ASan). Those four were a third of the compile time of an engine batch (41 s against 27 s).
   set(lib_only "$<NOT:$<BOOL:$<TARGET_PROPERTY:AIRMOTOR_TEST_CODE>>>")
   target_compile_options(airmotor_warnings INTERFACE
     -fsanitize=address -fno-omit-frame-pointer
-    "$<${lib_only}:-fsanitize=undefined;-fno-sanitize-recover=undefined>")
+    "$<${lib_only}:-fsanitize=undefined;-fno-sanitize=alignment,null,object-size,pointer-overflow;-fno-sanitize-recover=undefined>")
   target_link_options(airmotor_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

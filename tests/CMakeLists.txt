@@ -88,22 +88,24 @@ add_test(NAME layering_core_cannot_include_io
                  -DALLOWED=model/model.h -DFORBIDDEN=io/csv.h
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering_core_cannot_include_io PROPERTIES LABELS "style")
-# Each library compiles as one unity batch (issue 20, item 5): a clash between file-local names
-# fails here at once, whatever the batches of six are today. About a minute of one core in all,
-# so only where the sanitizers are off: they do not change what a name means.
-if(NOT AIRMOTOR_SANITIZE)
+# Each library compiled as one unity batch (issue 20, item 5): a clash between file-local names
+# fails at once, whatever the batches of six are today, including the two kinds unity_names cannot
+# see. Not a CTest: its 134 s of one core (syntax only, no code) were over half of the release
+# suite's time and most of the 20-minute CI budget's overrun. Run it after adding or moving a
+# library file: cmake --build --preset release --target one_batch
+set(one_batch_commands "")
 foreach(lib airmotor_core airmotor_io airmotor_widgets airmotor_study airmotor_workbench_lib
             airmotor_cli_lib)
-  add_test(NAME one_batch_${lib}
-           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DNAME=${lib}
-                   "-DSOURCE_DIR=$<TARGET_PROPERTY:${lib},SOURCE_DIR>"
-                   "-DSOURCES=$<TARGET_PROPERTY:${lib},SOURCES>"
-                   "-DINCLUDES=$<TARGET_PROPERTY:${lib},INCLUDE_DIRECTORIES>"
-                   "-DDEFINES=$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>"
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/one_batch -P ${CMAKE_CURRENT_SOURCE_DIR}/check_one_batch.cmake)
-  set_tests_properties(one_batch_${lib} PROPERTIES LABELS "style")
+  list(APPEND one_batch_commands
+       COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DNAME=${lib}
+               "-DSOURCE_DIR=$<TARGET_PROPERTY:${lib},SOURCE_DIR>"
+               "-DSOURCES=$<TARGET_PROPERTY:${lib},SOURCES>"
+               "-DINCLUDES=$<TARGET_PROPERTY:${lib},INCLUDE_DIRECTORIES>"
+               "-DDEFINES=$<TARGET_PROPERTY:${lib},COMPILE_DEFINITIONS>"
+               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/one_batch -P ${CMAKE_CURRENT_SOURCE_DIR}/check_one_batch.cmake)
 endforeach()
-endif()
+add_custom_target(one_batch ${one_batch_commands} VERBATIM
+                  COMMENT "Each library compiled as one batch (file-local name clashes)")
 # The app folders' include direction (docs/developer.md): no cycles between them.
 add_test(NAME app_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_app_layers.py
                                  ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,9 @@ airmotor_add_test(test_repro_files SOURCES test_repro_files.cpp LIBS airmotor_wo
 
 # Rigs paced in real time: started early (see tests/cli/CMakeLists.txt).
 set_tests_properties(test_hardware_docks PROPERTIES COST 12)
+# The longest under the sanitizers (67 s and 25 s there): started first, not left alone at the end.
+set_tests_properties(test_main_window PROPERTIES COST 60)
+set_tests_properties(test_project PROPERTIES COST 20)
 # The event loop's longest stall under the window's own work (issue 21, item 4). Alone, and not
 # under the sanitizers, whose instrumented code would measure them instead of the window.
 if(NOT AIRMOTOR_SANITIZE)
