@@ -330,7 +330,12 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+181"/>
+        <location filename="../app/workbench/project_session.cpp" line="+186"/>
+        <source>Not every data set of the estimation group could be used again: %1</source>
+        <translation>Nicht jeder Datensatz der Schätzgruppe konnte wieder verwendet werden: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>Der Testdatensatz %1 konnte nicht wieder verwendet werden.</translation>
     </message>
@@ -1572,16 +1577,16 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
-        <translation>Schätzung: der angezeigte Datensatz, den Training und Validierung verwenden (sein erster Anteil schätzt). Test: wird statt des Rests des Schätzdatensatzes zum Testen verwendet</translation>
+        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Estimation, too: more runs the Training dock estimates on with it, each from its own initial conditions. Test: tested on instead of the rest of the estimation records</source>
+        <translation>Schätzung: der angezeigte Datensatz, den Training und Validierung verwenden (sein erster Anteil schätzt). Auch Schätzung: weitere Läufe, auf denen das Training-Dock mit ihm schätzt, jeder aus seinen eigenen Anfangsbedingungen. Test: getestet statt auf dem Rest der Schätzaufzeichnungen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
         <translation>Noch kein Datensatz: einen öffnen (Datei &gt; Daten öffnen) oder einen aufzeichnen (Erfassung).</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Double-click a row to show it; edit the name to rename it</source>
         <translation>Doppelklick auf eine Zeile zeigt sie an; den Namen bearbeiten, um umzubenennen</translation>
     </message>
@@ -1602,11 +1607,16 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Estimation, too</source>
+        <translation>Auch Schätzung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Test</source>
         <translation>Test</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Role of %1</source>
         <translation>Rolle von %1</translation>
     </message>
@@ -2150,7 +2160,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_data.cpp" line="+211"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+252"/>
         <source>No data set</source>
         <translation>Kein Datensatz</translation>
     </message>
@@ -2160,7 +2170,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+107"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2245,7 +2255,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Die Einstellungen von airmotor paper in allen Docks: die Aufzeichnung, das Training der drei Modelle und der PI-Versuch am ANFIS-Modell</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_data.cpp" line="-81"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-86"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 schätzt; einen anderen Datensatz zum Testen wählen.</translation>
     </message>
@@ -2265,7 +2275,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Es gibt bereits einen Datensatz %1.</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+32"/>
         <source>Renamed %1 to %2.</source>
         <translation>%1 in %2 umbenannt.</translation>
     </message>
@@ -2315,7 +2325,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>&amp;Statisches Kennfeld des Druckluftmotors...</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_data.cpp" line="-176"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-217"/>
         <source>Open data</source>
         <translation>Daten öffnen</translation>
     </message>
@@ -2342,7 +2352,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 konnte nicht gelesen werden</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+184"/>
         <source>Save data</source>
         <translation>Daten speichern</translation>
     </message>
@@ -3116,8 +3126,16 @@ Als Datensätze öffnen?</translation>
         <source>Close the dialog; a running search is cancelled</source>
         <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
     </message>
+    <message numerus="yes">
+        <location line="+74"/>
+        <source>%1 and %n more data set(s)</source>
+        <translation>
+            <numerusform>%1 und %n weiterer Datensatz</numerusform>
+            <numerusform>%1 und %n weitere Datensätze</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+71"/>
+        <location line="+2"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
@@ -3140,7 +3158,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="-114"/>
+        <location line="-119"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
     </message>
@@ -3155,7 +3173,7 @@ Als Datensätze öffnen?</translation>
         <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
     </message>
     <message numerus="yes">
-        <location line="+69"/>
+        <location line="+74"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>Suche %n Kandidat...</numerusform>
@@ -3626,12 +3644,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+185"/>
+        <location line="+247"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-183"/>
+        <location line="-245"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3742,14 +3760,42 @@ Als Datensätze öffnen?</translation>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <location line="+32"/>
+        <location line="+58"/>
+        <source>Open or record a data set first: the others estimate with it.</source>
+        <translation>Zuerst einen Datensatz öffnen oder aufzeichnen: die anderen schätzen mit ihm.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is the data set on display: it estimates already.</source>
+        <translation>%1 ist der angezeigte Datensatz: er schätzt bereits.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot estimate on these data sets together: %1</source>
+        <translation>Auf diesen Datensätzen kann nicht gemeinsam geschätzt werden: %1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <location line="+40"/>
         <location line="+25"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
     </message>
+    <message numerus="yes">
+        <location line="-55"/>
+        <source>%1 and %n more data set(s) (%2 samples in all)</source>
+        <translation>
+            <numerusform>%1 und %n weiterer Datensatz (%2 Abtastwerte insgesamt)</numerusform>
+            <numerusform>%1 und %n weitere Datensätze (%2 Abtastwerte insgesamt)</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="-45"/>
+        <location line="+3"/>
+        <source>Estimated on together, each from its own initial conditions: %1</source>
+        <translation>Gemeinsam geschätzt, jeder aus seinen eigenen Anfangsbedingungen: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Open or record a data set first: the test file is read with its channels.</source>
         <translation>Zuerst einen Datensatz öffnen oder aufzeichnen: die Testdatei wird mit dessen Kanälen gelesen.</translation>
     </message>
@@ -3779,7 +3825,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+125"/>
         <source>normalised</source>
         <translation>normiert</translation>
     </message>
@@ -3819,7 +3865,7 @@ Als Datensätze öffnen?</translation>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source> (cancelled after epoch %1)</source>
         <translation> (abgebrochen nach Epoche %1)</translation>
     </message>

@@ -329,7 +329,12 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+181"/>
+        <location filename="../app/workbench/project_session.cpp" line="+186"/>
+        <source>Not every data set of the estimation group could be used again: %1</source>
+        <translation>估计组中并非每个数据集都能再次使用：%1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>The test data set %1 could not be used again.</source>
         <translation>无法再次使用测试数据集 %1。</translation>
     </message>
@@ -1568,16 +1573,16 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+3"/>
-        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Test: tested on instead of the rest of the estimation record</source>
-        <translation>估计：当前显示的数据集，训练和验证使用它（其前一部分用于估计）。测试：代替估计记录的其余部分用于测试</translation>
+        <source>Estimation: the data set on display, which training and validation use (its first share estimates). Estimation, too: more runs the Training dock estimates on with it, each from its own initial conditions. Test: tested on instead of the rest of the estimation records</source>
+        <translation>估计：当前显示的数据集，训练和验证使用它（其前一部分用于估计）。同时估计：训练面板与它一起估计的更多运行，每个都从自己的初始条件开始。测试：代替估计记录的其余部分用于测试</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>No data set yet: open one (File &gt; Open data) or record one (Acquisition).</source>
         <translation>尚无数据集：打开一个（文件 &gt; 打开数据）或录制一个（采集）。</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Double-click a row to show it; edit the name to rename it</source>
         <translation>双击一行以显示；编辑名称以重命名</translation>
     </message>
@@ -1598,11 +1603,16 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Estimation, too</source>
+        <translation>同时估计</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Test</source>
         <translation>测试</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Role of %1</source>
         <translation>%1 的角色</translation>
     </message>
@@ -2146,7 +2156,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+10"/>
-        <location filename="../app/workbench/main_window_data.cpp" line="+211"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="+252"/>
         <source>No data set</source>
         <translation>无数据集</translation>
     </message>
@@ -2156,7 +2166,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+107"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2241,7 +2251,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>将 airmotor paper 使用的设置放入每个停靠窗口：记录、三个模型的训练以及在 ANFIS 模型上的 PI 试验</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_data.cpp" line="-81"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-86"/>
         <source>%1 estimates; choose another data set to test on.</source>
         <translation>%1 用于估计；请选择另一个数据集进行测试。</translation>
     </message>
@@ -2261,7 +2271,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>已存在数据集 %1。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+32"/>
         <source>Renamed %1 to %2.</source>
         <translation>已将 %1 重命名为 %2。</translation>
     </message>
@@ -2311,7 +2321,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>气动马达静态特性(&amp;S)...</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_data.cpp" line="-176"/>
+        <location filename="../app/workbench/main_window_data.cpp" line="-217"/>
         <source>Open data</source>
         <translation>打开数据</translation>
     </message>
@@ -2338,7 +2348,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+184"/>
         <source>Save data</source>
         <translation>保存数据</translation>
     </message>
@@ -3111,8 +3121,15 @@ Open them as data sets?</source>
         <source>Close the dialog; a running search is cancelled</source>
         <translation>关闭对话框；正在进行的搜索将被取消</translation>
     </message>
+    <message numerus="yes">
+        <location line="+74"/>
+        <source>%1 and %n more data set(s)</source>
+        <translation>
+            <numerusform>%1 及另外 %n 个数据集</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+71"/>
+        <location line="+2"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
@@ -3134,7 +3151,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="-114"/>
+        <location line="-119"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
@@ -3149,7 +3166,7 @@ Open them as data sets?</source>
         <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
     </message>
     <message numerus="yes">
-        <location line="+69"/>
+        <location line="+74"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>正在搜索 %n 个候选结构...</numerusform>
@@ -3619,12 +3636,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+185"/>
+        <location line="+247"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-183"/>
+        <location line="-245"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3735,14 +3752,41 @@ Open them as data sets?</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <location line="+32"/>
+        <location line="+58"/>
+        <source>Open or record a data set first: the others estimate with it.</source>
+        <translation>请先打开或记录一个数据集：其他数据集与它一起估计。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is the data set on display: it estimates already.</source>
+        <translation>%1 是当前显示的数据集：它已在估计中。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot estimate on these data sets together: %1</source>
+        <translation>无法在这些数据集上共同估计：%1</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <location line="+40"/>
         <location line="+25"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
     </message>
+    <message numerus="yes">
+        <location line="-55"/>
+        <source>%1 and %n more data set(s) (%2 samples in all)</source>
+        <translation>
+            <numerusform>%1 及另外 %n 个数据集（共 %2 个样本）</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="-45"/>
+        <location line="+3"/>
+        <source>Estimated on together, each from its own initial conditions: %1</source>
+        <translation>共同估计，每个都从自己的初始条件开始：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Open or record a data set first: the test file is read with its channels.</source>
         <translation>请先打开或记录一个数据集：测试文件按其通道读取。</translation>
     </message>
@@ -3772,7 +3816,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+125"/>
         <source>normalised</source>
         <translation>归一化</translation>
     </message>
@@ -3812,7 +3856,7 @@ Open them as data sets?</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source> (cancelled after epoch %1)</source>
         <translation>（第 %1 轮后取消）</translation>
     </message>

@@ -42,7 +42,9 @@ DataBoard::DataBoard(QWidget* parent)
   table_->horizontalHeaderItem(kBoardRole)
       ->setToolTip(
           tr("Estimation: the data set on display, which training and validation use (its first "
-             "share estimates). Test: tested on instead of the rest of the estimation record"));
+             "share estimates). Estimation, too: more runs the Training dock estimates on with it, "
+             "each from its own initial conditions. Test: tested on instead of the rest of the "
+             "estimation records"));
   table_->verticalHeader()->setVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -62,10 +64,12 @@ DataBoard::DataBoard(QWidget* parent)
   });
 }
 
-void DataBoard::setRows(std::vector<Row> rows, const QString& estimation, const QString& test) {
+void DataBoard::setRows(std::vector<Row> rows, const QString& estimation, const QString& test,
+                        const QStringList& more) {
   rows_ = std::move(rows);
   estimation_ = estimation;
   test_ = test;
+  more_ = more;
   filling_ = true;
   const QSignalBlocker quiet(table_);
   table_->setRowCount(int(rows_.size()));
@@ -88,6 +92,7 @@ void DataBoard::setRows(std::vector<Row> rows, const QString& estimation, const 
       role = new QComboBox;
       role->addItem(tr("—"), QString());
       role->addItem(tr("Estimation"), QStringLiteral("estimation"));
+      role->addItem(tr("Estimation, too"), QStringLiteral("more"));
       role->addItem(tr("Test"), QStringLiteral("test"));
       connect(role, &QComboBox::currentIndexChanged, this, [this, role, r] {
         if (filling_ || r >= int(rows_.size())) return;
@@ -95,19 +100,24 @@ void DataBoard::setRows(std::vector<Row> rows, const QString& estimation, const 
         const QString chosen = role->currentData().toString();
         if (chosen == QLatin1String("estimation"))
           emit showRequested(name);
+        else if (chosen == QLatin1String("more"))
+          emit moreRequested(name, true);
         else if (chosen == QLatin1String("test"))
           emit testRequested(name);
         else if (name == test_)
           emit testRequested(QString());
+        else if (more_.contains(name))
+          emit moreRequested(name, false);
         else if (name == estimation_)  // the data set on display always estimates
           role->setCurrentIndex(role->findData(QStringLiteral("estimation")));
       });
       table_->setCellWidget(r, kBoardRole, role);
     }
     role->setAccessibleName(tr("Role of %1").arg(row.name));
-    const QString now = row.name == estimation_ ? QStringLiteral("estimation")
-                        : row.name == test_     ? QStringLiteral("test")
-                                                : QString();
+    const QString now = row.name == estimation_    ? QStringLiteral("estimation")
+                        : row.name == test_        ? QStringLiteral("test")
+                        : more_.contains(row.name) ? QStringLiteral("more")
+                                                   : QString();
     {
       const QSignalBlocker still(role);
       role->setCurrentIndex(role->findData(now));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <vector>
 
@@ -12,7 +13,9 @@ namespace airmotor {
 /// The project's data sets at a glance (issue 23, item 2, as the System Identification app's
 /// data board): one row per data set with its samples, sample time, length, channels and role --
 /// *estimation* (the data set on display, which the Training, Validation and ANFIS docks use),
-/// *test* (the Training dock's test data instead of the rest of the estimation record) or none.
+/// *estimation, too* (more runs of the same experiment set, which the Training dock and its
+/// search estimate on with it, each from its own initial conditions: issue 22, item 2), *test*
+/// (the Training dock's test data instead of the rest of the estimation records) or none.
 /// A name is renamed by editing it in place. The board shows and asks; its owner holds the data
 /// sets, answers the requests and calls setRows() again with the outcome (a refused rename
 /// comes back with the old name).
@@ -31,11 +34,13 @@ class DataBoard : public QWidget {
 
   explicit DataBoard(QWidget* parent = nullptr);
 
-  /// Shows `rows`; `estimation` and `test` name the data sets in those roles ("" for none).
-  void setRows(std::vector<Row> rows, const QString& estimation, const QString& test);
+  /// Shows `rows`; `estimation` and `test` name the data sets in those roles ("" for none),
+  /// `more` those estimating too.
+  void setRows(std::vector<Row> rows, const QString& estimation, const QString& test,
+               const QStringList& more = {});
   int rowCount() const;
   QString nameAt(int row) const;
-  /// "estimation", "test" or "" (no role).
+  /// "estimation", "more" (estimation, too), "test" or "" (no role).
   QString roleAt(int row) const;
   /// Sets row `row`'s role as the user would with its Role box (the requests follow).
   void chooseRole(int row, const QString& role);
@@ -48,6 +53,8 @@ class DataBoard : public QWidget {
   void showRequested(const QString& name);
   /// Use `name` as the test data ("" for the rest of the estimation record again).
   void testRequested(const QString& name);
+  /// Let `name` estimate with the data set on display (`on`), or no longer.
+  void moreRequested(const QString& name, bool on);
   void renameRequested(const QString& from, const QString& to);
 
  private:
@@ -57,6 +64,7 @@ class DataBoard : public QWidget {
   QLabel* hint_;
   std::vector<Row> rows_;
   QString estimation_, test_;
+  QStringList more_;
   bool filling_ = false;  // setRows() is writing the cells: edits are not requests
 };
 

@@ -132,14 +132,19 @@ void StructureSearchDialog::refreshSettings() {
       tr("%1 of the estimation part, its last samples: the candidates stop early on it and are "
          "scored on their free run over the whole estimation part")
           .arg(dock_->holdout(), 0, 'f', 2));
-  const Result<DataSplit> parts = dock_->dataParts();
+  const Result<RecordSplit> parts = dock_->dataParts();
   QString unit;
   if (parts) {
+    const QStringList more = dock_->moreDataNames();
+    const QString name =
+        more.isEmpty()
+            ? dock_->dataName()
+            : tr("%1 and %n more data set(s)", "", int(more.size())).arg(dock_->dataName());
     data_->setText(tr("%1: %2 estimation samples (the test part's %3 are not used)")
-                       .arg(dock_->dataName())
-                       .arg(parts->estimation.size())
-                       .arg(parts->test.size()));
-    unit = QString::fromStdString(parts->estimation.outputs().front().unit);
+                       .arg(name)
+                       .arg(parts->estimation.samples())
+                       .arg(parts->test.samples()));
+    unit = QString::fromStdString(parts->estimation.front().outputs().front().unit);
   } else {
     data_->setText(QString::fromStdString(parts.message()));
   }
@@ -161,7 +166,7 @@ void StructureSearchDialog::updateControls() {
 bool StructureSearchDialog::search() {
   if (searching_) return false;
   refreshSettings();
-  Result<DataSplit> parts = dock_->dataParts();
+  Result<RecordSplit> parts = dock_->dataParts();
   if (!parts) {
     status_->setText(QString::fromStdString(parts.message()));
     return false;
@@ -171,7 +176,7 @@ bool StructureSearchDialog::search() {
     status_->setText(QString::fromStdString(o.message()));
     return false;
   }
-  o->fit.structure.inputs = static_cast<int>(parts->estimation.inputs().size());
+  o->fit.structure.inputs = static_cast<int>(parts->estimation.front().inputs().size());
   {
     // Refused here, not once per candidate: options wrong whatever the lags.
     FitOptions check = o->fit;
@@ -188,7 +193,7 @@ bool StructureSearchDialog::search() {
   result_.reset();
   added_ = false;
   parts_ = std::move(parts).value();
-  table_->setHeaders(QString::fromStdString(parts_.estimation.outputs().front().unit));
+  table_->setHeaders(QString::fromStdString(parts_.estimation.front().outputs().front().unit));
   familyKind_ = o->fit.model;
   done_.reset();
   fitted_ = total_ = 0;

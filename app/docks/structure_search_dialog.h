@@ -104,7 +104,7 @@ class StructureSearchDialog : public QDialog {
 
   // The running or last search, GUI thread only.
   std::vector<SearchCandidate> grid_;      // its candidates in SearchResult's order
-  DataSplit parts_;                        // the data it ran on; the test part stays here
+  RecordSplit parts_;                      // the data it ran on; the test part stays here
   ModelKind familyKind_ = ModelKind::Mlp;  // its family, for the model's name
   std::optional<SearchResult> result_;
   bool added_ = false;

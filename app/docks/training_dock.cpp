@@ -246,13 +246,75 @@ TrainingDock::~TrainingDock() = default;  // job_ stops the fit and waits for it
 void TrainingDock::setData(const TimeSeries& data, const QString& name) {
   dataSet_ = data;
   dataName_ = name;
-  data_->setText(tr("%1 (%2 samples)").arg(name).arg(data.size()));
   // A test file is read again with the new data set's channels (or dropped if it does not fit);
-  // a test data set is checked against them again.
+  // a test data set is checked against them again, and so is the rest of the estimation group
+  // (the data set itself leaves it: it is the group's first record now).
   if (!testFile_.isEmpty() && !setTestFile(testFile_)) clearTestFile();
   if (!testName_.isEmpty() && !setTestData(testData_, testName_)) clearTestFile();
+  std::vector<std::pair<QString, TimeSeries>> more;
+  for (auto& [moreName, series] : more_) {
+    if (moreName == name) continue;
+    Result<RecordSet> fits = RecordSet::create(
+        {Record{dataSet_, name.toStdString()}, Record{series, moreName.toStdString()}});
+    if (fits) more.emplace_back(moreName, std::move(series));
+  }
+  more_ = std::move(more);
+  showDataLabel();
   updateControls();
   emit settingsChanged();
+}
+
+bool TrainingDock::setMoreData(std::vector<std::pair<QString, TimeSeries>> more) {
+  if (!more.empty()) {
+    if (dataSet_.empty()) {
+      status_->setText(tr("Open or record a data set first: the others estimate with it."));
+      return false;
+    }
+    std::vector<Record> records{Record{dataSet_, dataName_.toStdString()}};
+    for (const auto& [name, series] : more) {
+      if (name == dataName_) {
+        status_->setText(tr("%1 is the data set on display: it estimates already.").arg(name));
+        return false;
+      }
+      records.push_back(Record{series, name.toStdString()});
+    }
+    if (Result<RecordSet> set = RecordSet::create(std::move(records)); !set) {
+      status_->setText(tr("Cannot estimate on these data sets together: %1")
+                           .arg(QString::fromStdString(set.message())));
+      return false;
+    }
+  }
+  more_ = std::move(more);
+  showDataLabel();
+  updateControls();
+  emit settingsChanged();
+  return true;
+}
+
+QStringList TrainingDock::moreDataNames() const {
+  QStringList names;
+  for (const auto& entry : more_)
+    names << entry.first;
+  return names;
+}
+
+void TrainingDock::showDataLabel() {
+  if (more_.empty()) {
+    data_->setText(tr("%1 (%2 samples)").arg(dataName_).arg(dataSet_.size()));
+    data_->setToolTip(QString());
+    return;
+  }
+  Eigen::Index samples = dataSet_.size();
+  QStringList names{dataName_};
+  for (const auto& [name, series] : more_) {
+    samples += series.size();
+    names << name;
+  }
+  data_->setText(tr("%1 and %n more data set(s) (%2 samples in all)", "", int(more_.size()))
+                     .arg(dataName_)
+                     .arg(samples));
+  data_->setToolTip(tr("Estimated on together, each from its own initial conditions: %1")
+                        .arg(names.join(QStringLiteral(", "))));
 }
 
 bool TrainingDock::setTestFile(const QString& path) {
@@ -333,11 +395,21 @@ void TrainingDock::clearTestFile() {
   emit settingsChanged();
 }
 
-Result<DataSplit> TrainingDock::dataParts() const {
+Result<RecordSplit> TrainingDock::dataParts() const {
   if (dataSet_.empty() || dataSet_.outputs().empty() || dataSet_.inputs().empty())
     return Error{tr("Open or record a data set with inputs and an output first.").toStdString()};
-  if (hasSeparateTest()) return DataSplit{dataSet_, testData_};
-  return splitByFraction(dataSet_, split_->value());
+  RecordSet records(dataSet_, dataName_.toStdString());
+  if (!more_.empty()) {
+    std::vector<Record> list{Record{dataSet_, dataName_.toStdString()}};
+    for (const auto& [name, series] : more_)
+      list.push_back(Record{series, name.toStdString()});
+    Result<RecordSet> set = RecordSet::create(std::move(list));
+    if (!set) return set.error();  // setMoreData and setData keep the group valid
+    records = std::move(set).value();
+  }
+  if (hasSeparateTest())
+    return splitByRecords(std::move(records), RecordSet(testData_, testName_.toStdString()));
+  return splitByFraction(records, split_->value());
 }
 
 QString TrainingDock::modelText() const {
@@ -436,7 +508,7 @@ void TrainingDock::updateControls() {
 
 bool TrainingDock::train() {
   if (training_) return false;
-  Result<DataSplit> parts = dataParts();
+  Result<RecordSplit> parts = dataParts();
   if (!parts) {
     status_->setText(QString::fromStdString(parts.message()));
     return false;
@@ -496,9 +568,10 @@ void TrainingDock::finish() {
     return;
   }
   // The data block of the estimation part (its coverage is where the model was trained).
-  Result<DataSplit> parts = dataParts();
-  TrainedModel entry = entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary,
-                               test_, modelDataOf(parts ? parts->estimation : dataSet_), {});
+  Result<RecordSplit> parts = dataParts();
+  TrainedModel entry =
+      entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary, test_,
+              parts ? modelDataOf(parts->estimation, !more_.empty()) : modelDataOf(dataSet_), {});
   // A cancelled training's weights are kept, marked as such in the list (issue 23).
   if (fit->summary.reason == StopReason::Cancelled)
     entry.name += tr(" (cancelled after epoch %1)").arg(fit->summary.epochs);

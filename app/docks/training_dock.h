@@ -2,8 +2,10 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "io/model_json.h"
@@ -40,10 +42,21 @@ class TrainingDock : public QWidget {
   /// The data set to identify from (the first `split` of it is the estimation part).
   void setData(const TimeSeries& data, const QString& name);
   const QString& dataName() const { return dataName_; }
-  /// The estimation and test parts train() uses: the record split at the estimation share, or
-  /// the whole record and the test file. Fails (with a message) without a data set with inputs
-  /// and an output, or when the split leaves a part empty.
-  Result<DataSplit> dataParts() const;
+  /// The estimation and test parts train() and the search use: the data set on display and the
+  /// rest of its estimation group (setMoreData) laid end to end and split at the estimation
+  /// share as `airmotor train --data A --data B --split F` splits them (docs/validation.md
+  /// section 6), or all of them and the test file or data set. On the data set alone exactly its
+  /// single-record split. Fails (with a message) without a data set with inputs and an output, or
+  /// when the split leaves a part empty.
+  Result<RecordSplit> dataParts() const;
+  /// The other data sets of the estimation group (issue 22, item 2; the data board's
+  /// *Estimation, too* role), in order: runs of the same experiment set, each trained on from its
+  /// own initial conditions after the data set on display. False, with the reason in
+  /// statusText() and the group unchanged, when one does not share the data set's channels
+  /// (names and units) and sample time.
+  bool setMoreData(std::vector<std::pair<QString, TimeSeries>> more);
+  /// The names of setMoreData's data sets, in order.
+  QStringList moreDataNames() const;
   FitOptions options() const;
   /// The model family as the Model box names it, in the interface language.
   QString modelText() const;
@@ -105,7 +118,7 @@ class TrainingDock : public QWidget {
   /// adds its own: testMse its OSA MSE on `parts.test`, data that of the estimation part, named
   /// `name` (empty: train()'s "<type> <data set> #n"); listed, selected, modelAdded emitted.
   void addFittedModel(std::unique_ptr<Model> model, const TrainingSummary& summary,
-                      const DataSplit& parts, const QString& name = {});
+                      const RecordSplit& parts, const QString& name = {});
   /// Forgets every model (a new or another project).
   void clearModels();
   /// Renames model `index` (as double-clicking it in the list does): false, with the reason in
@@ -133,10 +146,12 @@ class TrainingDock : public QWidget {
  private:
   void showEpoch(const EpochRecord& e);
   void finish();
-  /// A list entry as train() makes it: testMse the OSA MSE on `test`, an empty name made
-  /// "<type> <data set> #n".
+  /// A list entry as train() makes it: testMse the OSA MSE on `test` (pooled over its records),
+  /// an empty name made "<type> <data set> #n".
   TrainedModel entryOf(std::shared_ptr<const Model> model, const TrainingSummary& summary,
-                       const TimeSeries& test, const ModelData& data, const QString& name) const;
+                       const RecordSet& test, const ModelData& data, const QString& name) const;
+  /// The data label: the data set, and the rest of its group.
+  void showDataLabel();
   void updateControls();
   void appendModel(TrainedModel entry);
   void deleteSelected();
@@ -172,7 +187,8 @@ class TrainingDock : public QWidget {
   QString dataName_;
   std::vector<TrainedModel> models_;
 
-  TimeSeries test_;  ///< the running fit's test part
+  std::vector<std::pair<QString, TimeSeries>> more_;  // the rest of the estimation group
+  RecordSet test_;                                    ///< the running fit's test part
   QString testFile_;
   QString testName_;  // the test data set's, when it is one of the project's
   TimeSeries testData_;

@@ -13,14 +13,14 @@ namespace airmotor {
 
 TrainingDock::TrainedModel TrainingDock::entryOf(std::shared_ptr<const Model> model,
                                                  const TrainingSummary& summary,
-                                                 const TimeSeries& test, const ModelData& data,
+                                                 const RecordSet& test, const ModelData& data,
                                                  const QString& name) const {
   TrainedModel entry;
   entry.model = std::move(model);
   entry.summary = summary;
   entry.data = data;
-  const Eigen::VectorXd osa = entry.model->predictOsa(test);
-  entry.testMse = predictionMse(test.y(), osa, entry.model->structure().maxLag());
+  entry.testMse =
+      predictionMse(test, predictRecordsOsa(*entry.model, test), entry.model->structure().maxLag());
   entry.name = !name.isEmpty() ? name
                                : tr("%1 %2 #%3")
                                      .arg(QString::fromUtf8(entry.model->type().c_str()), dataName_)
@@ -29,10 +29,10 @@ TrainingDock::TrainedModel TrainingDock::entryOf(std::shared_ptr<const Model> mo
 }
 
 void TrainingDock::addFittedModel(std::unique_ptr<Model> model, const TrainingSummary& summary,
-                                  const DataSplit& parts, const QString& name) {
+                                  const RecordSplit& parts, const QString& name) {
   Q_ASSERT(model);
   addModel(entryOf(std::shared_ptr<const Model>(std::move(model)), summary, parts.test,
-                   modelDataOf(parts.estimation), name));
+                   modelDataOf(parts.estimation, !more_.empty()), name));
 }
 
 void TrainingDock::appendModel(TrainedModel entry) {

@@ -255,6 +255,7 @@ void MainWindow::createDocks() {
   }
   connect(board_, &DataBoard::showRequested, this, &MainWindow::showDataSetNamed);
   connect(board_, &DataBoard::testRequested, this, &MainWindow::setTestDataSet);
+  connect(board_, &DataBoard::moreRequested, this, &MainWindow::setMoreDataSet);
   connect(board_, &DataBoard::renameRequested, this, &MainWindow::renameDataSet);
   connect(training_, &TrainingDock::settingsChanged, this, [this] {
     // The dock's Clear button drops a test data set too.

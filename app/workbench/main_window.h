@@ -74,6 +74,14 @@ class MainWindow : public QMainWindow {
   bool renameDataSet(const QString& from, const QString& to);
   /// The data set `name` as the Training dock's test data ("" for the rest of the record).
   bool setTestDataSet(const QString& name);
+  /// Adds the data set `name` to the estimation group (`on`; the data board's *Estimation,
+  /// too*) or takes it out: the Training dock and its search then estimate on the data set on
+  /// display and these, each from its own initial conditions (TrainingDock::setMoreData). False,
+  /// with the reason in the status bar, when there is no such data set or it does not fit.
+  bool setMoreDataSet(const QString& name, bool on);
+  /// The estimation group as `names` (a project's, in order): those the project has and that fit
+  /// are taken. False when any is left out.
+  bool setMoreDataSets(const QStringList& names);
   DataBoard* dataBoard() const { return board_; }
   /// Documents of the opened project the window does not show (validation results of an earlier
   /// session, say); saved again with the project unless replaced.

@@ -73,7 +73,7 @@ void MainWindow::loadData(const QString& path, const CsvReadOptions& options) {
   startTask(
       loader_,
       [path, options] { return isMatPath(path) ? readMat(path, options) : readCsv(path, options); },
-      [this](Result<TimeSeries> read) { finishLoad(std::move(read)); });
+      [this](Result<TimeSeries>&& read) { finishLoad(std::move(read)); });
 }
 
 void MainWindow::finishLoad(Result<TimeSeries> result) {
@@ -130,7 +130,38 @@ void MainWindow::refreshBoard() {
   for (const ProjectSeries& s : dataSets_)
     rows.push_back({QString::fromStdString(s.name), static_cast<long long>(s.data.size()),
                     s.data.ts(), labels(s.data.inputs()), labels(s.data.outputs()), s.complete});
-  board_->setRows(std::move(rows), dataName_, training_->testDataName());
+  board_->setRows(std::move(rows), dataName_, training_->testDataName(),
+                  training_->moreDataNames());
+}
+
+bool MainWindow::setMoreDataSet(const QString& name, bool on) {
+  QStringList names = training_->moreDataNames();
+  names.removeAll(name);
+  if (on) names << name;
+  if (on && training_->testDataName() == name) training_->clearTestFile();  // one role each
+  const bool ok = setMoreDataSets(names);
+  if (!ok) statusBar()->showMessage(training_->statusText(), 10000);
+  if (ok) setModified(true);
+  refreshBoard();
+  return ok;
+}
+
+bool MainWindow::setMoreDataSets(const QStringList& names) {
+  std::vector<std::pair<QString, TimeSeries>> more;
+  bool all = true;
+  for (const QString& name : names) {
+    const std::string key = name.toStdString();
+    const auto it = std::find_if(dataSets_.begin(), dataSets_.end(),
+                                 [&key](const ProjectSeries& s) { return s.name == key; });
+    if (it == dataSets_.end() || name == dataName_) {
+      all = false;
+      continue;
+    }
+    more.emplace_back(name, it->data);
+  }
+  if (!training_->setMoreData(more)) return false;
+  refreshBoard();
+  return all;
 }
 
 bool MainWindow::showDataSetNamed(const QString& name) {
@@ -164,6 +195,11 @@ bool MainWindow::setTestDataSet(const QString& name) {
   const std::string key = name.toStdString();
   const auto it = std::find_if(dataSets_.begin(), dataSets_.end(),
                                [&key](const ProjectSeries& s) { return s.name == key; });
+  if (training_->moreDataNames().contains(name)) {  // one role each
+    QStringList more = training_->moreDataNames();
+    more.removeAll(name);
+    setMoreDataSets(more);
+  }
   bool ok = it != dataSets_.end() && name != dataName_ && training_->setTestData(it->data, name);
   if (!ok && it != dataSets_.end())
     statusBar()->showMessage(name == dataName_
@@ -205,6 +241,11 @@ bool MainWindow::renameDataSet(const QString& from, const QString& to) {
     d.json = QJsonDocument(o).toJson(QJsonDocument::Compact);
   }
   if (training_->testDataName() == from) training_->setTestData(it->data, name);
+  if (QStringList more = training_->moreDataNames(); more.contains(from)) {
+    for (QString& n : more)
+      if (n == from) n = name;
+    setMoreDataSets(more);
+  }
   if (dataName_ == from) {
     dataName_ = name;
     plot_->setSeries(data_, name);
@@ -252,7 +293,8 @@ void MainWindow::setDataSets(std::vector<ProjectSeries> dataSets, const QString&
     saveData_->setEnabled(false);
     updateTitle();
   }
-  // A test data set the project no longer has is dropped.
+  // The estimation group and a test data set the project no longer has are dropped.
+  setMoreDataSets(training_->moreDataNames());
   const std::string test = training_->testDataName().toStdString();
   if (!test.empty() && std::none_of(dataSets_.begin(), dataSets_.end(),
                                     [&test](const auto& s) { return s.name == test; }))

@@ -166,6 +166,9 @@ ProjectContents collectProject(const MainWindow& window) {
   c.state["data/current"] = window.currentDataName().toUtf8();
   if (const QString& test = window.trainingDock()->testDataName(); !test.isEmpty())
     c.state["data/test"] = test.toUtf8();
+  if (const QStringList more = window.trainingDock()->moreDataNames(); !more.isEmpty())
+    c.state["data/more"] =
+        QJsonDocument(QJsonArray::fromStringList(more)).toJson(QJsonDocument::Compact);
   return c;
 }
 
@@ -176,6 +179,14 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   const auto current = c.state.find("data/current");
   window.setDataSets(c.dataSets,
                      current == c.state.end() ? QString() : QString::fromUtf8(current->second));
+  if (const auto more = c.state.find("data/more"); more != c.state.end()) {
+    QStringList names;
+    for (const QJsonValue& v : QJsonDocument::fromJson(more->second).array())
+      names << v.toString();
+    if (!window.setMoreDataSets(names))
+      problems << QObject::tr("Not every data set of the estimation group could be used again: %1")
+                      .arg(names.join(QStringLiteral(", ")));
+  }
   if (const auto test = c.state.find("data/test"); test != c.state.end())
     if (!window.setTestDataSet(QString::fromUtf8(test->second)))
       problems << QObject::tr("The test data set %1 could not be used again.")

@@ -35,7 +35,10 @@
 #include "io/project_store.h"
 #include "io/record_writer.h"
 #include "io/rig_profile.h"
+#include "model/arx.h"
 #include "plot/step_metrics_table.h"
+#include "signal/records.h"
+#include "signal/split.h"
 #include "simulator_record.h"
 #include "test_skip.h"
 #include "workbench/main_window.h"
@@ -297,10 +300,10 @@ class TestProject : public QObject {
     QCOMPARE(window.trainingDock()->dataName(), QStringLiteral("run1.csv"));
     board->chooseRole(1, QStringLiteral("test"));
     QCOMPARE(window.trainingDock()->testDataName(), QStringLiteral("run2.csv"));
-    Result<DataSplit> parts = window.trainingDock()->dataParts();
+    Result<RecordSplit> parts = window.trainingDock()->dataParts();
     QVERIFY(parts);
-    QCOMPARE(parts->estimation.size(), Eigen::Index(400));
-    QCOMPARE(parts->test.size(), Eigen::Index(300));
+    QCOMPARE(parts->estimation.samples(), Eigen::Index(400));
+    QCOMPARE(parts->test.samples(), Eigen::Index(300));
     QCOMPARE(board->roleAt(0), QStringLiteral("estimation"));
     QCOMPARE(board->roleAt(1), QStringLiteral("test"));
     // A rename reaches the docks and the role; a clash is refused and the old name comes back.
@@ -332,6 +335,85 @@ class TestProject : public QObject {
     QCOMPARE(reopened.currentDataName(), QStringLiteral("second run"));
     QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
     QVERIFY(!reopened.trainingDock()->hasSeparateTest());
+  }
+
+  // Issue 22, item 2: more data sets estimate with the one on display, each from its own initial
+  // conditions, as `airmotor train --data A --data B` does: the dock's parts are the engine's
+  // split of the records laid end to end, its ARX is the least-squares fit on them, a data set
+  // of another sample time is refused with the reason, and the group comes back with the project.
+  void anEstimationGroupTrainsOnSeveralDataSets() {
+    QTemporaryDir dir;
+    MainWindow window;
+    const TimeSeries run1 = simulatorRecord(400), run2 = simulatorRecord(300);
+    window.showDataSet(run2, QStringLiteral("run2.csv"));
+    window.showDataSet(run1, QStringLiteral("run1.csv"));  // on display
+    const TimeSeries other = TimeSeries::create(0.1, run1.inputs(), run1.outputs()).value();
+    window.showDataSet(other, QStringLiteral("slow.csv"));
+    QVERIFY(window.showDataSetNamed(QStringLiteral("run1.csv")));
+    DataBoard* board = window.dataBoard();
+    TrainingDock* training = window.trainingDock();
+    board->chooseRole(0, QStringLiteral("more"));  // run2
+    QCOMPARE(training->moreDataNames(), QStringList{QStringLiteral("run2.csv")});
+    QCOMPARE(board->roleAt(0), QStringLiteral("more"));
+    QCOMPARE(board->roleAt(1), QStringLiteral("estimation"));
+    // Another sample time is refused, the reason named, the role box back to none.
+    board->chooseRole(2, QStringLiteral("more"));
+    QCOMPARE(training->moreDataNames(), QStringList{QStringLiteral("run2.csv")});
+    QCOMPARE(board->roleAt(2), QString());
+    QVERIFY2(training->statusText().contains(QLatin1String("sample time")),
+             qPrintable(training->statusText()));
+
+    training->setSplit(0.8);
+    const RecordSet both =
+        RecordSet::create({Record{run1, "run1.csv"}, Record{run2, "run2.csv"}}).value();
+    const RecordSplit expected = splitByFraction(both, 0.8).value();
+    Result<RecordSplit> parts = training->dataParts();
+    QVERIFY(parts);
+    QCOMPARE(parts->estimation.size(), std::size_t(2));  // run1 whole, the first 160 of run2
+    QCOMPARE(parts->estimation.samples(), Eigen::Index(560));
+    QCOMPARE(parts->test.samples(), Eigen::Index(140));
+    QCOMPARE(parts->estimation[1].data.size(), expected.estimation[1].data.size());
+
+    FitOptions o = training->options();
+    o.model = ModelKind::Arx;
+    o.structure = {2, 2, 1, 1};
+    training->setOptions(o);
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    QVERIFY2(training->train(), qPrintable(training->statusText()));
+    QVERIFY(waitFor(trained, 1));
+    QVERIFY(trained.last()[0].toBool());
+    const ArxModel truth = ArxModel::fit(o.structure, expected.estimation).value();
+    const Model& model = *training->models().back().model;
+    QCOMPARE(model.type(), std::string("arx"));
+    QVERIFY(sameBits(model.parameters(), truth.parameters()));
+    // Not the joined record's fit: the rows straddling the join are left out.
+    const TimeSeries joined = splitByFraction(both.joined(), 0.8).value().estimation;
+    QVERIFY(!sameBits(model.parameters(),
+                      ArxModel::fit(o.structure, RecordSet(joined)).value().parameters()));
+    QCOMPARE(training->models().back().data.records.size(), std::size_t(2));
+    QCOMPARE(training->models().back().testMse,
+             predictionMse(expected.test, predictRecordsOsa(truth, expected.test), 2));
+
+    // Saved and reopened, the group comes back; a data set chosen to test leaves it.
+    const QString path = dir.filePath("group.airmotor");
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    QVERIFY(window.saveProjectAs(path));
+    QVERIFY(waitFor(saved, 1));
+    MainWindow reopened;
+    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
+    reopened.openProject(path);
+    QVERIFY(waitFor(opened, 1));
+    QCOMPARE(reopened.trainingDock()->moreDataNames(), QStringList{QStringLiteral("run2.csv")});
+    QCOMPARE(reopened.dataBoard()->roleAt(0), QStringLiteral("more"));
+    reopened.dataBoard()->chooseRole(0, QStringLiteral("test"));
+    QVERIFY(reopened.trainingDock()->moreDataNames().isEmpty());
+    QCOMPARE(reopened.trainingDock()->testDataName(), QStringLiteral("run2.csv"));
+    // Shown, a member of the group leaves it too: it is the data set on display now.
+    reopened.dataBoard()->chooseRole(0, QStringLiteral("more"));
+    QCOMPARE(reopened.trainingDock()->moreDataNames(), QStringList{QStringLiteral("run2.csv")});
+    QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
+    QVERIFY(reopened.showDataSetNamed(QStringLiteral("run2.csv")));
+    QVERIFY(reopened.trainingDock()->moreDataNames().isEmpty());
   }
 
   // Issue 23, item 2: a validation result keeps the data set it was made on -- in the file and

@@ -150,10 +150,12 @@ class TestStructureSearch : public QObject {
     QVERIFY2(m.name.startsWith(o.model == ModelKind::Mlp ? "search: mlp ny" : "search: arx ny"),
              qPrintable(m.name));
     // Its test MSE is the one-step-ahead error on the dock's test part, as train() reports.
-    const Result<DataSplit> parts = dock.dataParts();
+    const Result<RecordSplit> parts = dock.dataParts();
     QVERIFY(parts.ok());
-    const double testMse = predictionMse(parts->test.y(), m.model->predictOsa(parts->test),
-                                         m.model->structure().maxLag());
+    QCOMPARE(parts->test.size(), std::size_t(1));
+    const TimeSeries& test = parts->test.front();
+    const double testMse =
+        predictionMse(test.y(), m.model->predictOsa(test), m.model->structure().maxLag());
     QCOMPARE(m.testMse, testMse);
     QVERIFY(!add->isEnabled());  // one model per search
     QVERIFY(!dialog->addSelectedToModels());

@@ -90,7 +90,9 @@ def main():
         for label, args in cases:
             if not every and label not in SHORT:
                 continue
-            seeds = [1] if args[2] == "arx" else list(range(1, a.seeds + 1))
+            # Seeds 1, 1001, 2001, ...: `--restarts R` starts from seeds s .. s + R - 1, so
+            # consecutive seeds would share all but one start and their spread would be no spread.
+            seeds = [1] if args[2] == "arx" else [1 + 1000 * i for i in range(a.seeds)]
             values, seconds = [], []
             for s in seeds:
                 j = run(a.cli, args + data + ["--seed", str(s), "--json", "--out", out])
