@@ -330,7 +330,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+186"/>
+        <location filename="../app/workbench/project_session.cpp" line="+187"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>Nicht jeder Datensatz der Schätzgruppe konnte wieder verwendet werden: %1</translation>
     </message>
@@ -3127,7 +3127,7 @@ Als Datensätze öffnen?</translation>
         <translation>Den Dialog schließen; eine laufende Suche wird abgebrochen</translation>
     </message>
     <message numerus="yes">
-        <location line="+74"/>
+        <location line="+75"/>
         <source>%1 and %n more data set(s)</source>
         <translation>
             <numerusform>%1 und %n weiterer Datensatz</numerusform>
@@ -3135,7 +3135,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
@@ -3644,12 +3644,13 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+247"/>
+        <location line="+158"/>
+        <location line="+92"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-245"/>
+        <location line="-248"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3775,7 +3776,13 @@ Als Datensätze öffnen?</translation>
         <translation>Auf diesen Datensätzen kann nicht gemeinsam geschätzt werden: %1</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
+        <location line="+92"/>
+        <source>the rest of the records</source>
+        <translation>der Rest der Aufzeichnungen</translation>
+    </message>
+    <message>
+        <location line="-90"/>
         <location line="+40"/>
         <location line="+25"/>
         <source>%1 (%2 samples)</source>
@@ -3820,7 +3827,7 @@ Als Datensätze öffnen?</translation>
         <translation>Test auf %1; der ganze Datensatz dient der Schätzung.</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>

@@ -329,7 +329,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+186"/>
+        <location filename="../app/workbench/project_session.cpp" line="+187"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>估计组中并非每个数据集都能再次使用：%1</translation>
     </message>
@@ -3122,14 +3122,14 @@ Open them as data sets?</source>
         <translation>关闭对话框；正在进行的搜索将被取消</translation>
     </message>
     <message numerus="yes">
-        <location line="+74"/>
+        <location line="+75"/>
         <source>%1 and %n more data set(s)</source>
         <translation>
             <numerusform>%1 及另外 %n 个数据集</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>%1: %2 estimation samples (the test part&apos;s %3 are not used)</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
@@ -3636,12 +3636,13 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+247"/>
+        <location line="+158"/>
+        <location line="+92"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-245"/>
+        <location line="-248"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3767,7 +3768,13 @@ Open them as data sets?</source>
         <translation>无法在这些数据集上共同估计：%1</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
+        <location line="+92"/>
+        <source>the rest of the records</source>
+        <translation>其余记录</translation>
+    </message>
+    <message>
+        <location line="-90"/>
         <location line="+40"/>
         <location line="+25"/>
         <source>%1 (%2 samples)</source>
@@ -3811,7 +3818,7 @@ Open them as data sets?</source>
         <translation>在 %1 上测试；整个数据集用于估计。</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>

@@ -299,6 +299,9 @@ QStringList TrainingDock::moreDataNames() const {
 }
 
 void TrainingDock::showDataLabel() {
+  if (!hasSeparateTest())
+    testSource_->setText(more_.empty() ? tr("the rest of the record")
+                                       : tr("the rest of the records"));
   if (more_.empty()) {
     data_->setText(tr("%1 (%2 samples)").arg(dataName_).arg(dataSet_.size()));
     data_->setToolTip(QString());
@@ -389,7 +392,8 @@ void TrainingDock::clearTestFile() {
   testFile_.clear();
   testName_.clear();
   testData_ = TimeSeries();
-  testSource_->setText(tr("the rest of the record"));
+  testSource_->setText(more_.empty() ? tr("the rest of the record")
+                                     : tr("the rest of the records"));
   testClear_->setEnabled(false);
   updateControls();
   emit settingsChanged();
