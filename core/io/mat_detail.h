@@ -29,6 +29,9 @@ namespace airmotor::mat_detail {
 void quietMatio();
 /// " (what matio said)", or "" when it said nothing.
 std::string matioDetail();
+/// `text` on one line: every run of white space (HDF5's error stacks span lines) one space,
+/// none at either end. An error is one line on stderr (the command line's contract).
+std::string oneLine(std::string_view text);
 
 struct MatCloser {
   void operator()(mat_t* mat) const { Mat_Close(mat); }

@@ -2,6 +2,7 @@
 // mat_variables.cpp) and the writer (mat_write.cpp) share.
 #include "io/mat_file.h"
 
+#include <cctype>
 #include <mutex>
 
 #include "io/mat_detail.h"
@@ -20,10 +21,25 @@ namespace {
 thread_local std::string lastMatioMessage;
 
 void keepMatioMessage(int /*level*/, char* message) {
-  lastMatioMessage = message ? message : "";
+  lastMatioMessage = message ? oneLine(message) : std::string();
 }
 
 }  // namespace
+
+std::string oneLine(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (const char c : text) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out.push_back(' ');
+    space = false;
+    out.push_back(c);
+  }
+  return out;
+}
 
 void quietMatio() {
   static std::once_flag once;

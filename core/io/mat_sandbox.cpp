@@ -151,7 +151,8 @@ Status convertV73(const QString& path, const std::string& file, const QString& o
   char message[sizeof childMessage] = {};
   const ssize_t got = read(pipes[0], message, sizeof message - 1);
   close(pipes[0]);
-  const std::string said = got > 0 ? std::string(message, std::size_t(got)) : std::string();
+  const std::string said =
+      got > 0 ? oneLine(std::string_view(message, std::size_t(got))) : std::string();
 
   const std::string what = cat({file, ": MATLAB 7.3 (HDF5) file: "});
   if (WIFEXITED(status)) {

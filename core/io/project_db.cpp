@@ -124,9 +124,22 @@ Status Db::checkFormat() {
   schemaVersion_ = number;
   Result<std::unique_ptr<QSqlQuery>> check = query("PRAGMA quick_check");
   if (!check) return Error{check.message()};
-  if (!(*check)->next() || (*check)->value(0).toString() != QLatin1String("ok"))
-    return fail("damaged: the SQLite integrity check reports '" +
-                (*check)->value(0).toString().toStdString() + "'");
+  if (!(*check)->next() || (*check)->value(0).toString() != QLatin1String("ok")) {
+    // Its first problem, on one line (SQLite lists one a line, often dozens, under a heading).
+    QStringList lines;
+    for (const QString& line : (*check)->value(0).toString().split(QLatin1Char('\n')))
+      if (!line.trimmed().isEmpty() && !line.startsWith(QLatin1String("***")))
+        lines << line.trimmed();
+    std::string said = "damaged: the SQLite integrity check reports '";
+    said += lines.value(0).toStdString();
+    said += "'";
+    if (lines.size() > 1) {
+      said += " and ";
+      said += std::to_string(lines.size() - 1);
+      said += " more problem(s)";
+    }
+    return fail(said);
+  }
   return {};
 }
 

@@ -117,7 +117,7 @@ class ProfileReader {
       const bool known = std::any_of(keys.begin(), keys.end(),
                                      [&](const char* k) { return it.key() == QLatin1String(k); });
       if (!known)
-        fail(join(prefix, it.key().toStdString().c_str()),
+        fail(join(prefix, keyText(it.key()).c_str()),
              "is not a field of a rig profile (docs/formats.md)");
     }
   }

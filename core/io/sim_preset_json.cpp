@@ -98,7 +98,7 @@ Result<SimPreset> simPresetFromJson(const QByteArray& json, const std::string& f
   }
   for (auto it = parameters.begin(); it != parameters.end(); ++it) {
     if (!known.count(it.key().toStdString()))
-      return fail("'parameters." + it.key().toStdString() +
+      return fail("'parameters." + keyText(it.key()) +
                   "' is not a parameter of the "
                   "simulator (see docs/plant-model.md)");
   }
