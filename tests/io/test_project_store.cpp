@@ -4,6 +4,7 @@
 #include <QCryptographicHash>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -29,7 +30,9 @@ TimeSeries randomSeries(int inputs, Eigen::Index n, double ts, double t0, unsign
   std::uniform_real_distribution<double> value(-1e6, 1e6);
   std::vector<Channel> in, out;
   for (int i = 0; i < inputs; ++i) {
-    Channel c{"u" + std::to_string(i + 1), i == 0 ? "counts" : "bar", Eigen::VectorXd(n)};
+    std::string name = "u";  // appended, not "u" + ...: GCC 12's false -Wstringop-overflow
+    name += std::to_string(i + 1);
+    Channel c{std::move(name), i == 0 ? "counts" : "bar", Eigen::VectorXd(n)};
     for (Eigen::Index k = 0; k < n; ++k)
       c.values[k] = value(rng);
     in.push_back(std::move(c));
@@ -369,6 +372,33 @@ class TestProjectStore : public QObject {
 
   // A version 1 file (no checksums) still reads; appending to it brings it to version 2: the
   // old chunks stay unchecked (NULL), the new ones carry their CRC-32.
+  // A file whose pages are damaged fails SQLite's check, which lists a problem a line: the
+  // refusal names the first and counts the rest, on one line (found by tests/fuzz).
+  void aDamagedFileIsRefusedOnOneLine() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    QVERIFY(saveProject(path, everyKind()).ok());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadWrite));
+    QByteArray bytes = f.readAll();
+    const int page = (quint8(bytes[16]) << 8) | quint8(bytes[17]);  // the header's page size
+    QVERIFY(bytes.size() >= 4 * page);
+    for (int p = 2; p < 4; ++p)  // two b-tree pages, their headers kept
+      for (int i = p * page + 8; i < (p + 1) * page; ++i)
+        bytes[i] = char(0xff);
+    QVERIFY(f.seek(0) && f.write(bytes) == bytes.size());
+    f.close();
+    Result<ProjectContents> read = readProject(path);
+    QVERIFY(!read.ok());
+    const QString message = QString::fromStdString(read.message());
+    QVERIFY2(message.startsWith(path + ": damaged: the SQLite integrity check reports '"),
+             qPrintable(message));
+    QVERIFY2(!message.contains(QLatin1Char('\n')), qPrintable(message));
+    QVERIFY2(
+        message.contains(QRegularExpression(QStringLiteral("' and \\d+ more problem\\(s\\)$"))),
+        qPrintable(message));
+  }
+
   void aVersionOneFileReadsAndMigrates() {
     QTemporaryDir dir;
     const QString path = dir.filePath("lab.airmotor");

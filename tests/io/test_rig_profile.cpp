@@ -483,6 +483,11 @@ class TestRigProfile : public QObject {
                                   << "rig.json: input.safe must lie within input.min .. input.max";
     QTest::newRow("name text") << edited(io, "\"name\": \"modbus-io\"", "\"name\": 7")
                                << "rig.json: 'name' must be a string";
+    // A damaged key's control characters are escaped: the message stays one line (found by
+    // tests/fuzz).
+    QTest::newRow("newline in a key")
+        << edited(io, "\"name\": \"modbus-io\"", "\"na\\nme\": \"modbus-io\"")
+        << "rig.json: 'na\\nme' is not a field of a rig profile";
   }
   void badFilesNameTheFileAndField() {
     QFETCH(QByteArray, json);
@@ -491,6 +496,7 @@ class TestRigProfile : public QObject {
     QVERIFY(!p.ok());
     const QString message = QString::fromStdString(p.message());
     QVERIFY2(message.startsWith(expected), qPrintable(message));
+    QVERIFY2(!message.contains(QLatin1Char('\n')), qPrintable(message));
   }
 
   void descriptionIsOptional() {

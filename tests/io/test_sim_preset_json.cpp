@@ -76,6 +76,11 @@ class TestSimPresetJson : public QObject {
     QTest::newRow("out of range") << withParameter("motor.inertia", "-1") << "motor.inertia";
     QTest::newRow("fraction for bits") << withParameter("sensor.adcBits", "10.5")
                                        << "'parameters.sensor.adcBits' must be a whole number";
+    // A damaged key's control characters are escaped: the message stays one line (found by
+    // tests/fuzz).
+    QTest::newRow("newline in a key")
+        << withParameter("motor.inertia", "0.03, \"motor.tur\\nbo\": 1")
+        << "'parameters.motor.tur\\nbo' is not a parameter";
   }
   void badFilesNameTheFileAndField() {
     QFETCH(QByteArray, json);
@@ -85,6 +90,7 @@ class TestSimPresetJson : public QObject {
     const QString message = QString::fromStdString(p.message());
     QVERIFY2(message.startsWith("rig.json:"), qPrintable(message));
     QVERIFY2(message.contains(expected), qPrintable(message));
+    QVERIFY2(!message.contains(QLatin1Char('\n')), qPrintable(message));
   }
 
   void anEditedPresetFileIsAPlant() {
