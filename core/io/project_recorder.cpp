@@ -26,6 +26,7 @@ const char* seriesNoun(RecordKind kind) {
 ProjectRecorder::ProjectRecorder(std::unique_ptr<Db> db, qint64 id, std::string name,
                                  std::size_t columns, double flushInterval, RecordKind kind)
     : db_(std::move(db)),
+      path_(db_->path()),
       id_(id),
       name_(std::move(name)),
       kind_(kind),
@@ -65,14 +66,15 @@ Result<std::unique_ptr<ProjectRecorder>> ProjectRecorder::open(const QString& pa
 ProjectRecorder::~ProjectRecorder() {
   // Not close(): a recorder destroyed without close() (an error path) leaves the record
   // interrupted, with every row so far committed.
-  if (db_) (void)flush();
+  if (!db_) return;
+  (void)flush();
+  leaveWal();
 }
 
 QString ProjectRecorder::destination() const {
-  return db_ ? db_->path() +
-                   QStringLiteral(" (%1 '%2')")
-                       .arg(QLatin1String(seriesNoun(kind_)), QString::fromStdString(name_))
-             : QStringLiteral("(closed project record)");
+  // Kept after close(): the command line names where the record went once it is closed.
+  return path_ + QStringLiteral(" (%1 '%2')")
+                     .arg(QLatin1String(seriesNoun(kind_)), QString::fromStdString(name_));
 }
 
 Status ProjectRecorder::append(double, std::span<const double> values) {
@@ -106,6 +108,7 @@ Status ProjectRecorder::close() {
   if (!db_) return {};
   Status st = flush();
   if (st) st = db_->exec("UPDATE series SET complete = 1 WHERE id = ?", {id_});
+  leaveWal();
   db_.reset();
   return st;
 }
@@ -113,8 +116,17 @@ Status ProjectRecorder::close() {
 Status ProjectRecorder::closeInterrupted() {
   if (!db_) return {};
   Status st = flush();
+  leaveWal();
   db_.reset();
   return st;
+}
+
+void ProjectRecorder::leaveWal() {
+  // The WAL written back and rollback-journal mode set, as saveProject leaves a file: a closed
+  // project is then one file that opens from read-only media (issue 17, item 2). Every row is
+  // committed already, so when another connection keeps SQLite from it (busy), the file stays
+  // in WAL mode and loses nothing.
+  (void)db_->checkpointToSingleFile();
 }
 
 bool isProjectPath(const QString& path) {

@@ -39,10 +39,12 @@ class ProjectRecorder final : public RecordWriter {
   const std::string& name() const { return name_; }
 
  private:
+  void leaveWal();
   ProjectRecorder(std::unique_ptr<project::Db> db, qint64 id, std::string name, std::size_t columns,
                   double flushInterval, RecordKind kind);
 
   std::unique_ptr<project::Db> db_;
+  QString path_;
   qint64 id_;
   std::string name_;
   RecordKind kind_;

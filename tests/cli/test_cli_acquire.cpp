@@ -44,6 +44,11 @@ class TestCliAcquire : public QObject {
     Run third = runCli(record + QStringList{"--duration", "1"});
     QVERIFY2(third.exitCode == 0, third.err.constData());
     QVERIFY(!QFile::exists(project + ".lock"));  // released at the end
+    // It says where the record went (the project and the data set), and leaves the project one
+    // file, out of WAL mode (tests/io: TestProjectStore::recorderCommitsAsItGoes).
+    QVERIFY2(third.out.contains(QString(" to %1 (data set 'prbs on sim:low").arg(project).toUtf8()),
+             third.out.constData());
+    QVERIFY(!QFile::exists(project + "-wal"));
   }
 
   // Issue 3's "done when": the study's low-speed PRBS on sim:low for 60 s.

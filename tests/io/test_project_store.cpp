@@ -472,6 +472,16 @@ class TestProjectStore : public QObject {
     QVERIFY((*recorder)->append(0, std::vector<double>{1, 2}).message().find("closed") !=
             std::string::npos);
     QVERIFY(interruptedRecords(path)->empty());
+    // Closed, the project is one file in rollback-journal mode -- its header's write and read
+    // versions (bytes 18 and 19) 1, not WAL's 2 (SQLite's file format, section 1.3) -- so that it
+    // opens from read-only media (issue 17, item 2).
+    const auto oneFile = [&path] {
+      QFile head(path);
+      if (QFile::exists(path + "-wal") || !head.open(QIODevice::ReadOnly)) return false;
+      const QByteArray h = head.read(20);
+      return h.size() == 20 && h[18] == 1 && h[19] == 1;
+    };
+    QVERIFY(oneFile());
 
     // A second record of the same name is made unique; one dropped without close() stays
     // interrupted with what it had.
@@ -485,6 +495,7 @@ class TestProjectStore : public QObject {
               std::string::npos);
     }
     QCOMPARE(*interruptedRecords(path), std::vector<std::string>{"run (2)"});
+    QVERIFY(oneFile());  // so is one dropped without close()
     QVERIFY(keepInterruptedRecord(path, "run (2)").ok());
     QVERIFY(interruptedRecords(path)->empty());
     Result<ProjectContents> all = readProject(path);
