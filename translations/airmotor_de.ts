@@ -2342,7 +2342,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+169"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+170"/>
         <source>Reading %1...</source>
         <translation>Lese %1...</translation>
     </message>
@@ -2358,7 +2358,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+192"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+246"/>
         <source>Save failed</source>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
@@ -2384,7 +2384,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-328"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-382"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2460,12 +2460,41 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+64"/>
+        <location line="+118"/>
         <source>open it</source>
         <translation>es öffnen</translation>
     </message>
     <message>
-        <location line="-50"/>
+        <location line="-108"/>
+        <source>Salvaging %1...</source>
+        <translation>%1 wird gerettet...</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not salvage %1</source>
+        <translation>%1 konnte nicht gerettet werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cannot salvage project</source>
+        <translation>Projekt kann nicht gerettet werden</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Salvaged project</source>
+        <translation>Gerettetes Projekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 holds what could be read of %2. Not recovered:
+
+%3</source>
+        <translation>%1 enthält, was von %2 gelesen werden konnte. Nicht wiederhergestellt:
+
+%3</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Could not open %1</source>
         <translation>%1 konnte nicht geöffnet werden</translation>
     </message>
@@ -2475,7 +2504,32 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+5"/>
+        <source>Salvage...</source>
+        <translation>Retten...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save what this project still holds as a new project and open it</source>
+        <translation>Speichert, was dieses Projekt noch enthält, als neues Projekt und öffnet es</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save the salvaged project as</source>
+        <translation>Gerettetes Projekt speichern unter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (salvaged).airmotor</source>
+        <translation> (gerettet).airmotor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Air Motor projects (*.airmotor)</source>
+        <translation>Air-Motor-Projekte (*.airmotor)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 (%2 samples)</source>
         <translation>%1 (%2 Abtastwerte)</translation>
     </message>

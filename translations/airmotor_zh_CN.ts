@@ -2338,7 +2338,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+169"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+170"/>
         <source>Reading %1...</source>
         <translation>正在读取 %1...</translation>
     </message>
@@ -2354,7 +2354,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+192"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+246"/>
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
@@ -2380,7 +2380,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-328"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-382"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2456,12 +2456,41 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+64"/>
+        <location line="+118"/>
         <source>open it</source>
         <translation>打开它</translation>
     </message>
     <message>
-        <location line="-50"/>
+        <location line="-108"/>
+        <source>Salvaging %1...</source>
+        <translation>正在抢救 %1...</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Could not salvage %1</source>
+        <translation>无法抢救 %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cannot salvage project</source>
+        <translation>无法抢救项目</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Salvaged project</source>
+        <translation>已抢救的项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 holds what could be read of %2. Not recovered:
+
+%3</source>
+        <translation>%1 包含从 %2 中能读取的内容。未能恢复：
+
+%3</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Could not open %1</source>
         <translation>无法打开 %1</translation>
     </message>
@@ -2471,7 +2500,32 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+5"/>
+        <source>Salvage...</source>
+        <translation>抢救...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save what this project still holds as a new project and open it</source>
+        <translation>将此项目中仍可读取的内容另存为新项目并打开</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save the salvaged project as</source>
+        <translation>将抢救的项目另存为</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (salvaged).airmotor</source>
+        <translation>（已抢救）.airmotor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Air Motor projects (*.airmotor)</source>
+        <translation>Air Motor 项目 (*.airmotor)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 (%2 samples)</source>
         <translation>%1（%2 个样本）</translation>
     </message>

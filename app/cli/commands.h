@@ -43,6 +43,10 @@ std::string exportUsage();
 int runExportData(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string exportDataUsage();
 
+/// `airmotor salvage`: whatever a damaged project still holds, saved as a new project.
+int runSalvage(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+std::string salvageUsage();
+
 /// `airmotor paper`: the study end to end (data, three models, validation, PI, report) into
 /// --out DIR. Needs a QApplication (its figures are QCustomPlot widgets); main() creates one for
 /// this command only, with QT_QPA_PLATFORM defaulting to offscreen.

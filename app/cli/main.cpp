@@ -44,6 +44,8 @@ const Command kCommands[] = {
      airmotor::cli::runExport},
     {"paper", "the study end to end: data, three models, validation, PI, report (PDF/HTML)",
      airmotor::cli::runPaper},
+    {"salvage", "save whatever a damaged project still holds as a new project",
+     airmotor::cli::runSalvage},
 };
 
 // The top-level help: the table's commands, each summary wrapped at 96 columns under its name.

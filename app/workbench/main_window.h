@@ -102,6 +102,11 @@ class MainWindow : public QMainWindow {
   /// Reads the project off the GUI thread, then shows it; projectOpened or projectFailed
   /// follows. Nothing changes when the file cannot be read (newer, corrupt, missing).
   void openProject(const QString& path);
+  /// Saves what the damaged project `from` still holds as the new project `to` (salvageProject:
+  /// issue 17, item 2), off the GUI thread, then opens it; what could not be recovered is listed
+  /// in a warning. A project that fails to open as damaged offers it (*Salvage...*). False when a
+  /// project is being read or `to` exists; a failure is reported by projectFailed.
+  bool salvageProjectInto(const QString& from, const QString& to);
   /// Writes the project to `path` off the GUI thread (atomically); projectSaved or
   /// projectFailed follows. Refused while an acquisition records into the project file.
   /// True when the save started (its end is reported by projectSaved or projectFailed).

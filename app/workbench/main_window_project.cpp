@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -172,6 +173,47 @@ void MainWindow::openProject(const QString& path) {
       [this](Result<ProjectContents> read) { finishProjectRead(std::move(read)); });
 }
 
+bool MainWindow::salvageProjectInto(const QString& from, const QString& to) {
+  if (projectReader_.isRunning() || QFileInfo::exists(to)) return false;
+  statusBar()->showMessage(tr("Salvaging %1...").arg(QDir::toNativeSeparators(from)));
+  startTask(
+      projectReader_,
+      [from, to]() -> Result<std::vector<std::string>> {
+        Result<ProjectContents> contents = salvageProject(from);
+        if (!contents) return contents.error();
+        if (Status st = saveProject(to, *contents); !st) return Error{st.message()};
+        return contents->problems;
+      },
+      [this, from, to](Result<std::vector<std::string>>&& done) {
+        if (!done) {
+          const QString message = QString::fromStdString(done.message());
+          statusBar()->showMessage(tr("Could not salvage %1").arg(QDir::toNativeSeparators(from)),
+                                   15000);
+          emit projectFailed(message);
+          auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot salvage project"), message,
+                                      QMessageBox::Ok, this);
+          box->setAttribute(Qt::WA_DeleteOnClose);
+          box->open();
+          return;
+        }
+        QStringList lost;
+        for (const std::string& p : *done)
+          lost << QString::fromStdString(p);
+        if (!lost.isEmpty()) {
+          auto* box =
+              new QMessageBox(QMessageBox::Warning, tr("Salvaged project"),
+                              tr("%1 holds what could be read of %2. Not recovered:\n\n%3")
+                                  .arg(QDir::toNativeSeparators(to), QDir::toNativeSeparators(from),
+                                       lost.join(QLatin1Char('\n'))),
+                              QMessageBox::Ok, this);
+          box->setAttribute(Qt::WA_DeleteOnClose);
+          box->open();
+        }
+        openProject(to);
+      });
+  return true;
+}
+
 void MainWindow::finishProjectRead(Result<ProjectContents> read) {
   const QString path = readingPath_;
   const bool recovering = path == autosavePath();
@@ -183,6 +225,19 @@ void MainWindow::finishProjectRead(Result<ProjectContents> read) {
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open project"), message,
                                 QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
+    if (message.contains(QLatin1String(": damaged:")) && !recovering) {
+      // What the file still holds, into a new project: nothing it holds is lost.
+      QPushButton* salvage = box->addButton(tr("Salvage..."), QMessageBox::ActionRole);
+      salvage->setToolTip(tr("Save what this project still holds as a new project and open it"));
+      connect(salvage, &QPushButton::clicked, this, [this, path] {
+        const QFileInfo info(path);
+        const QString to = QFileDialog::getSaveFileName(
+            this, tr("Save the salvaged project as"),
+            info.dir().filePath(info.completeBaseName() + tr(" (salvaged).airmotor")),
+            tr("Air Motor projects (*.airmotor)"));
+        if (!to.isEmpty()) salvageProjectInto(path, to);
+      });
+    }
     box->open();
     if (recovering) offerRecords(std::exchange(recoveredRecords_, {}));
     return;

@@ -138,6 +138,10 @@ Status Db::checkFormat() {
       said += std::to_string(lines.size() - 1);
       said += " more problem(s)";
     }
+    if (salvage_) {
+      damage_ = fail(said).message;
+      return {};
+    }
     return fail(said);
   }
   return {};
@@ -146,10 +150,11 @@ Status Db::checkFormat() {
 Result<std::unique_ptr<Db>> Db::open(const QString& path, Mode mode) {
   if (!QFileInfo(path).isFile()) return Error{path.toStdString() + ": no such project file"};
   std::unique_ptr<Db> db(new Db(path, nextConnectionName()));
+  db->salvage_ = mode == Mode::Salvage;
   // Checked read-only first, so that a file this build refuses is never written to.
   if (Status st = db->openConnection(true); !st) return Error{st.message()};
   if (Status st = db->checkFormat(); !st) return Error{st.message()};
-  if (mode == Mode::ReadOnly) return db;
+  if (mode != Mode::ReadWrite) return db;
   if (Status st = checkChunkLayout(*db); !st) return Error{st.message()};
   db->db_.close();
   if (Status st = db->openConnection(false); !st) return Error{st.message()};

@@ -22,7 +22,9 @@ namespace airmotor::project {
 /// that opened it.
 class Db {
  public:
-  enum class Mode { ReadOnly, ReadWrite };
+  /// Salvage: read-only, and a file that fails SQLite's integrity check is opened anyway, the
+  /// check's report kept in damage() (the format and the schema version are still checked).
+  enum class Mode { ReadOnly, ReadWrite, Salvage };
 
   /// Opens an existing project and checks it is one this build reads: an SQLite database whose
   /// meta table says format "airmotor-project" and a schema version <= kProjectSchemaVersion.
@@ -40,6 +42,9 @@ class Db {
   const QString& path() const { return path_; }
   /// The file's schema version (after a migration, kProjectSchemaVersion).
   int schemaVersion() const { return schemaVersion_; }
+  /// Mode::Salvage: what the integrity check reported, as a refusal would say it ("" when the
+  /// file passed it).
+  const std::string& damage() const { return damage_; }
 
   /// Runs `statement` with positional bindings; the error names the file.
   Status exec(const QString& statement, std::initializer_list<QVariant> bindings = {});
@@ -66,6 +71,8 @@ class Db {
 
   QString path_;
   int schemaVersion_ = 0;
+  bool salvage_ = false;
+  std::string damage_;
   QString connection_;
   QSqlDatabase db_;
 };

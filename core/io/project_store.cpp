@@ -5,10 +5,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSqlError>
 #include <QSqlQuery>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <set>
+#include <tuple>
 
 #include "io/project_db.h"
 
@@ -107,6 +110,10 @@ Result<std::vector<ProjectSeries>> readSeries(Db& db, const std::string& kind,
     series.data = std::move(*data);
     out.push_back(std::move(series));
   }
+  if (s.lastError().isValid())  // a damaged page: the records before it are kept
+    problems.push_back(db.path().toStdString() + ": the " + kind +
+                       " records: reading stopped after " + std::to_string(out.size()) + ": " +
+                       s.lastError().text().toStdString());
   return out;
 }
 
@@ -163,42 +170,83 @@ Status writeAll(Db& db, const ProjectContents& c) {
 
 }  // namespace
 
-Result<ProjectContents> readProject(const QString& path) {
-  Result<std::unique_ptr<Db>> opened = Db::open(path, Db::Mode::ReadOnly);
-  if (!opened) return Error{opened.message()};
-  Db& db = **opened;
+namespace {
+
+// The whole project from an open connection. Reading it (readProject) a table that cannot be
+// read fails; salvaging it, it is said in `problems` and the rest is read, and a table whose
+// rows stop part way (a damaged page) keeps the rows before.
+Result<ProjectContents> readContents(Db& db, bool salvage) {
   ProjectContents c;
+  if (!db.damage().empty()) c.problems.push_back(db.damage());
+  const auto lost = [&](const std::string& what, const std::string& why) -> Status {
+    if (!salvage) return Error{why};
+    c.problems.push_back(db.path().toStdString() + ": " + what + ": " + why);
+    return {};
+  };
+  // Rows read until the query stops; a stop that is an error is lost (salvage) or fails.
+  const auto rows = [&](const QString& sql, const std::string& what,
+                        const std::function<void(QSqlQuery&)>& take) -> Status {
+    Result<std::unique_ptr<QSqlQuery>> q = db.query(sql);
+    if (!q) return lost(what + " could not be read", q.message());
+    std::size_t n = 0;
+    while ((*q)->next()) {
+      take(**q);
+      ++n;
+    }
+    if ((*q)->lastError().isValid())
+      return lost(what + ": reading stopped after " + std::to_string(n),
+                  (*q)->lastError().text().toStdString());
+    return {};
+  };
   if (Result<std::unique_ptr<QSqlQuery>> q = db.query("SELECT value FROM meta WHERE key = 'name'");
       q && (*q)->next())
     c.name = (*q)->value(0).toString().toStdString();
-  Result<std::vector<ProjectSeries>> dataSets = readSeries(db, "dataset", c.problems);
-  if (!dataSets) return Error{dataSets.message()};
-  c.dataSets = std::move(*dataSets);
-  Result<std::vector<ProjectSeries>> runs = readSeries(db, "control_run", c.problems);
-  if (!runs) return Error{runs.message()};
-  c.controlRuns = std::move(*runs);
-
-  Result<std::unique_ptr<QSqlQuery>> models =
-      db.query("SELECT name, json, history FROM models ORDER BY position");
-  if (!models) return Error{models.message()};
-  while ((*models)->next()) {
-    c.models.push_back({(*models)->value(0).toString().toStdString(),
-                        (*models)->value(1).toString().toUtf8(),
-                        (*models)->value(2).toString().toUtf8()});
+  for (const auto& [kind, list, what] :
+       {std::tuple{"dataset", &c.dataSets, "the data sets"},
+        std::tuple{"control_run", &c.controlRuns, "the control runs"}}) {
+    Result<std::vector<ProjectSeries>> series = readSeries(db, kind, c.problems);
+    if (series)
+      *list = std::move(*series);
+    else if (Status st = lost(std::string(what) + " could not be read", series.message()); !st)
+      return Error{st.message()};
   }
-  Result<std::unique_ptr<QSqlQuery>> documents =
-      db.query("SELECT kind, name, json FROM documents ORDER BY position");
-  if (!documents) return Error{documents.message()};
-  while ((*documents)->next()) {
-    c.documents.push_back({(*documents)->value(0).toString().toStdString(),
-                           (*documents)->value(1).toString().toStdString(),
-                           (*documents)->value(2).toString().toUtf8()});
-  }
-  Result<std::unique_ptr<QSqlQuery>> state = db.query("SELECT key, value FROM state");
-  if (!state) return Error{state.message()};
-  while ((*state)->next())
-    c.state[(*state)->value(0).toString().toStdString()] = (*state)->value(1).toByteArray();
+  if (Status st = rows("SELECT name, json, history FROM models ORDER BY position", "the models",
+                       [&c](QSqlQuery& q) {
+                         c.models.push_back({q.value(0).toString().toStdString(),
+                                             q.value(1).toString().toUtf8(),
+                                             q.value(2).toString().toUtf8()});
+                       });
+      !st)
+    return Error{st.message()};
+  if (Status st = rows("SELECT kind, name, json FROM documents ORDER BY position", "the documents",
+                       [&c](QSqlQuery& q) {
+                         c.documents.push_back({q.value(0).toString().toStdString(),
+                                                q.value(1).toString().toStdString(),
+                                                q.value(2).toString().toUtf8()});
+                       });
+      !st)
+    return Error{st.message()};
+  if (Status st = rows("SELECT key, value FROM state", "the window state",
+                       [&c](QSqlQuery& q) {
+                         c.state[q.value(0).toString().toStdString()] = q.value(1).toByteArray();
+                       });
+      !st)
+    return Error{st.message()};
   return c;
+}
+
+}  // namespace
+
+Result<ProjectContents> readProject(const QString& path) {
+  Result<std::unique_ptr<Db>> opened = Db::open(path, Db::Mode::ReadOnly);
+  if (!opened) return Error{opened.message()};
+  return readContents(**opened, false);
+}
+
+Result<ProjectContents> salvageProject(const QString& path) {
+  Result<std::unique_ptr<Db>> opened = Db::open(path, Db::Mode::Salvage);
+  if (!opened) return Error{opened.message()};
+  return readContents(**opened, true);
 }
 
 Status saveProject(const QString& path, const ProjectContents& c) {

@@ -78,6 +78,13 @@ struct ProjectContents {
 /// `problems`, naming the record and the field; nothing is allocated for a chunk beyond what
 /// it holds. Never changes the file.
 Result<ProjectContents> readProject(const QString& path);
+/// Whatever can still be read of a damaged project (issue 17, item 2: nothing is lost that the
+/// file still holds): as readProject, but a file that fails SQLite's integrity check is read
+/// anyway, and a table that cannot be read, or whose rows stop part way, is said in `problems`
+/// (naming the file and the table) with the rows before kept. The integrity check's report is
+/// the first problem. Fails only for a file that is not a project of this build (missing, not
+/// SQLite, no meta table, a newer schema). Never changes the file; save the result elsewhere.
+Result<ProjectContents> salvageProject(const QString& path);
 
 /// Writes `contents` to `path`: into a new file beside it, then renamed over `path` (atomic on
 /// one file system). On failure `path` is untouched and the temporary file removed. Fails when

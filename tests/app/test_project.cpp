@@ -40,6 +40,7 @@
 #include "signal/records.h"
 #include "signal/split.h"
 #include "simulator_record.h"
+#include "support/damage.h"
 #include "test_skip.h"
 #include "workbench/main_window.h"
 #include "workbench/project_report.h"
@@ -414,6 +415,42 @@ class TestProject : public QObject {
     QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
     QVERIFY(reopened.showDataSetNamed(QStringLiteral("run2.csv")));
     QVERIFY(reopened.trainingDock()->moreDataNames().isEmpty());
+  }
+
+  // Issue 17, item 2: a damaged project fails to open with the offer to salvage it; salvaged, what
+  // it held opens from the new file (the reader's truth test: TestProjectStore).
+  void aDamagedProjectIsSalvagedIntoANewOne() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    const QString to = dir.filePath("lab (salvaged).airmotor");
+    ProjectContents c;
+    c.name = "lab";
+    c.dataSets = {{"run1.csv", simulatorRecord(400), true},
+                  {"run2.csv", simulatorRecord(300), true}};
+    c.documents.push_back({"note", "n", "{}"});
+    QVERIFY(saveProject(path, c).ok());
+    QVERIFY(airmotor::test::destroyTablePages(path, QStringLiteral("documents")));
+    MainWindow window;
+    QSignalSpy failed(&window, &MainWindow::projectFailed);
+    window.openProject(path);
+    QVERIFY(failed.wait(20000));
+    QVERIFY2(failed.last()[0].toString().contains(QLatin1String(": damaged:")),
+             qPrintable(failed.last()[0].toString()));
+    auto* box = window.findChild<QMessageBox*>();
+    QVERIFY(box);
+    const QList<QAbstractButton*> buttons = box->buttons();
+    QVERIFY(std::any_of(buttons.begin(), buttons.end(), [](QAbstractButton* b) {
+      return b->text() == QLatin1String("Salvage...");
+    }));
+    box->close();
+    QSignalSpy opened(&window, &MainWindow::projectOpened);
+    QVERIFY(window.salvageProjectInto(path, to));
+    QVERIFY(opened.wait(20000));
+    QCOMPARE(opened.last()[0].toString(), to);
+    QCOMPARE(window.projectPath(), to);
+    QCOMPARE(window.dataSets().size(), std::size_t(2));
+    QCOMPARE(window.dataSets()[1].data.size(), Eigen::Index(300));
+    QVERIFY(!window.salvageProjectInto(path, to));  // never over an existing file
   }
 
   // Issue 23, item 2: a validation result keeps the data set it was made on -- in the file and

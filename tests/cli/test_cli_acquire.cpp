@@ -1,5 +1,6 @@
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -11,6 +12,7 @@
 #include "io/csv.h"
 #include "io/project_store.h"
 #include "plant/actuator.h"
+#include "support/damage.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -49,6 +51,43 @@ class TestCliAcquire : public QObject {
     QVERIFY2(third.out.contains(QString(" to %1 (data set 'prbs on sim:low").arg(project).toUtf8()),
              third.out.constData());
     QVERIFY(!QFile::exists(project + "-wal"));
+  }
+
+  // Issue 17, item 2: `airmotor salvage` saves what a damaged project still holds as a new one
+  // (the reader's truth test: TestProjectStore::aDamagedProjectIsSalvaged), and refuses to
+  // overwrite a file or to read one that is no project.
+  void salvageKeepsWhatADamagedProjectHolds() {
+    QTemporaryDir dir;
+    const QString project = dir.filePath("lab.airmotor"), saved = dir.filePath("saved.airmotor");
+    for (const char* seconds : {"3", "2"})
+      QCOMPARE(runCli({"acquire", "--plant", "sim:low", "--signal", "prbs", "--ts", "0.055",
+                       "--duration", seconds, "--out", project})
+                   .exitCode,
+               0);
+    // The documents table's page destroyed.
+    QVERIFY(airmotor::test::destroyTablePages(project, QStringLiteral("documents")));
+    QVERIFY(!airmotor::readProject(project).ok());
+    Run r = runCli({"salvage", "--project", project, "--out", saved, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(json["data_sets"].toInt(), 2);
+    QVERIFY(!json["problems"].toArray().isEmpty());
+    for (const QJsonValue& p : json["problems"].toArray())
+      QVERIFY2(p.toString().startsWith(project + ": "), qPrintable(p.toString()));
+    Result<airmotor::ProjectContents> back = airmotor::readProject(saved);
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(back->dataSets.size(), std::size_t(2));
+    QCOMPARE(back->dataSets[0].data.size(), Eigen::Index(54));  // 3 s at 0.055 s
+    // Nothing is overwritten; a file that is no project fails.
+    QCOMPARE(runCli({"salvage", "--project", project, "--out", saved}).exitCode, 2);
+    QFile text(dir.filePath("notes.airmotor"));
+    QVERIFY(text.open(QIODevice::WriteOnly) && text.write("not a database\n") > 0);
+    text.close();
+    Run none =
+        runCli({"salvage", "--project", text.fileName(), "--out", dir.filePath("x.airmotor")});
+    QCOMPARE(none.exitCode, 1);
+    QVERIFY2(none.err.contains("notes.airmotor") && none.err.count('\n') == 1,
+             none.err.constData());
   }
 
   // Issue 3's "done when": the study's low-speed PRBS on sim:low for 60 s.

@@ -19,6 +19,7 @@
 #include "io/project_recorder.h"
 #include "io/project_store.h"
 #include "plant/actuator.h"
+#include "support/damage.h"
 #include "test_skip.h"
 
 using namespace airmotor;
@@ -397,6 +398,49 @@ class TestProjectStore : public QObject {
     QVERIFY2(
         message.contains(QRegularExpression(QStringLiteral("' and \\d+ more problem\\(s\\)$"))),
         qPrintable(message));
+  }
+
+  // Issue 17, item 2: a project whose models' pages are destroyed fails the integrity check and
+  // is refused whole; salvaged, every data set and control run comes back bit for bit, and the
+  // documents and the window state, the models' loss named.
+  void aDamagedProjectIsSalvaged() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    const ProjectContents saved = everyKind();
+    QVERIFY(saveProject(path, saved).ok());
+    // The models table's pages destroyed, their headers kept.
+    QVERIFY(airmotor::test::destroyTablePages(path, QStringLiteral("models"), 8));
+    QVERIFY(!readProject(path).ok());
+    Result<ProjectContents> salvaged = salvageProject(path);
+    QVERIFY2(salvaged.ok(), salvaged.ok() ? "" : salvaged.message().c_str());
+    QCOMPARE(salvaged->name, saved.name);
+    QCOMPARE(salvaged->dataSets.size(), saved.dataSets.size());
+    for (std::size_t i = 0; i < saved.dataSets.size(); ++i) {
+      QString why;
+      QVERIFY2(identical(salvaged->dataSets[i].data, saved.dataSets[i].data, why), qPrintable(why));
+    }
+    QCOMPARE(salvaged->controlRuns.size(), saved.controlRuns.size());
+    QCOMPARE(salvaged->documents.size(), saved.documents.size());
+    QVERIFY(salvaged->state == saved.state);
+    QVERIFY(salvaged->models.size() < saved.models.size());
+    // The integrity report first, then the models' table named; every problem on one line.
+    QVERIFY(salvaged->problems.size() >= 2);
+    QVERIFY2(salvaged->problems[0].find("integrity check") != std::string::npos,
+             salvaged->problems[0].c_str());
+    QVERIFY(std::any_of(
+        salvaged->problems.begin(), salvaged->problems.end(),
+        [](const std::string& p) { return p.find("the models") != std::string::npos; }));
+    for (const std::string& p : salvaged->problems) {
+      QVERIFY2(p.find('\n') == std::string::npos, p.c_str());
+      QVERIFY2(p.rfind(path.toStdString(), 0) == 0, p.c_str());
+    }
+    // Saved anew, the salvage is a sound project.
+    const QString again = dir.filePath("salvaged.airmotor");
+    QVERIFY(saveProject(again, *salvaged).ok());
+    Result<ProjectContents> reread = readProject(again);
+    QVERIFY2(reread.ok(), reread.ok() ? "" : reread.message().c_str());
+    QVERIFY(reread->problems.empty());
+    QCOMPARE(reread->dataSets.size(), saved.dataSets.size());
   }
 
   void aVersionOneFileReadsAndMigrates() {
