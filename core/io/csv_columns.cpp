@@ -2,6 +2,8 @@
 // columnUnit (io/csv.h).
 #include "io/csv_columns.h"
 
+#include "io/message_text.h"
+
 #include <algorithm>
 #include <functional>
 #include <initializer_list>
@@ -33,8 +35,10 @@ std::string lower(std::string_view s) {
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
-  for (const std::string& n : names)
-    out += (out.empty() ? "" : ", ") + n;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += printableText(n, 80);  // a damaged header's bytes shown, not echoed
+  }
   return out;
 }
 

@@ -1,6 +1,8 @@
 // The head of a CSV file (csv_head.h), and the public parseCsvHeader / readCsvHeader (io/csv.h).
 #include "io/csv_head.h"
 
+#include "io/message_text.h"
+
 #include <QFile>
 #include <algorithm>
 #include <utility>
@@ -41,8 +43,9 @@ Result<double> metadataNumber(const std::string& file, int line, const std::stri
   std::optional<std::string> problem = cellProblem(value, ',', v);
   if (!problem && positive && !(v > 0.0)) problem = shown(value) + " is not positive";
   if (problem)
-    return Error{at(file, line) + "metadata '" + key + "': bad value in '# " + key + "=" + value +
-                 "': " + *problem + " (" + meaning + ")"};
+    return Error{at(file, line) + "metadata '" + printableText(key, 80) + "': bad value in '# " +
+                 printableText(key, 80) + "=" + printableText(value, 80) + "': " + *problem + " (" +
+                 meaning + ")"};
   return v;
 }
 
@@ -71,8 +74,8 @@ Result<Head> scanHead(std::string_view text, const std::string& file) {
     const std::string value(trim(body.substr(eq + 1)));
     if (key.empty()) return Error{at(file, lines.line()) + "metadata line has no key before '='"};
     if (auto [it, inserted] = head.metadataLine.emplace(key, lines.line()); !inserted)
-      return Error{at(file, lines.line()) + "metadata '" + key + "' given again (first on line " +
-                   std::to_string(it->second) + ")"};
+      return Error{at(file, lines.line()) + "metadata '" + printableText(key, 80) +
+                   "' given again (first on line " + std::to_string(it->second) + ")"};
     head.header.metadata[key] = value;
     if (key == "ts") {
       Result<double> v =

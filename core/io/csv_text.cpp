@@ -1,5 +1,7 @@
 #include "io/csv_text.h"
 
+#include "io/message_text.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -137,11 +139,10 @@ std::string percent(double fraction) {
 }
 
 std::string shown(std::string_view cell) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  out += cell.substr(0, kMax);
-  if (cell.size() > kMax) out += "...";
-  return out + "'";
+  std::string out = "'";  // a damaged file's bytes shown, not echoed
+  out += printableText(cell, 40);
+  out += '\'';
+  return out;
 }
 
 std::string sepName(char sep) {
@@ -153,8 +154,8 @@ std::string at(const std::string& file, int line) {
 }
 
 std::string columnRef(const std::vector<std::string>& columns, int index) {
-  return "column '" + columns[static_cast<std::size_t>(index)] + "' (" + std::to_string(index + 1) +
-         "): ";
+  return "column '" + printableText(columns[static_cast<std::size_t>(index)], 80) + "' (" +
+         std::to_string(index + 1) + "): ";
 }
 
 Error fileError(const QString& path, std::string_view action, const QString& why) {

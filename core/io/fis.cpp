@@ -1,5 +1,7 @@
 #include "io/fis.h"
 
+#include "io/message_text.h"
+
 #include <QFile>
 #include <QRegularExpression>
 #include <QSaveFile>
@@ -84,10 +86,11 @@ class Parser {
     }
   }
 
+  // `what` quotes the file: shown as text, a damaged file's control bytes escaped.
   Error fail(int line, const std::string& what) const {
-    return Error{file_ + ":" + std::to_string(line) + ": " + what};
+    return Error{file_ + ":" + std::to_string(line) + ": " + printableText(what)};
   }
-  Error fail(const std::string& what) const { return Error{file_ + ": " + what}; }
+  Error fail(const std::string& what) const { return Error{file_ + ": " + printableText(what)}; }
 
   struct Entry {
     int line;

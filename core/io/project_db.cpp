@@ -1,5 +1,7 @@
 #include "io/project_db.h"
 
+#include "io/message_text.h"
+
 #include <zlib.h>
 #include <QDateTime>
 #include <QFileInfo>
@@ -61,7 +63,7 @@ constexpr const char* kSchema[] = {
 
 std::string sqlMessage(const QSqlError& e) {
   QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
-  return text.toStdString();
+  return printableText(text.toStdString());  // SQLite quotes a damaged schema's bytes
 }
 
 QString nextConnectionName() {

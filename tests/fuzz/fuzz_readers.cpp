@@ -12,7 +12,8 @@
 //                 [--seed K] [--corpus DIR] [--keep DIR] [--hang S] [--verbose N]
 //
 // Prints one JSON line per target: executions, accepted, refused, unclear (refusals that do not
-// name the file or span lines, the first five kept as KEEP/unclear-TARGET-N), seconds
+// name the file, span lines or hold raw bytes; the first five kept as KEEP/unclear-TARGET-N),
+// seconds
 // (--verbose N: the first N refusals' messages on stderr). A case is written to
 // KEEP/current-TARGET (default: the system's temporary folder) before it runs, so after a crash
 // that file is the reproducer; a case that runs longer than --hang seconds (default 5) is copied
@@ -132,6 +133,17 @@ std::string feedPreset(const QString& path) {
   for (int k = 0; k < 50; ++k)
     (void)(*plant)->step(k % 10 < 5 ? in.min : in.max);
   return {};
+}
+
+// Valid UTF-8 without control characters (a tab aside). A replacement character (what a reader
+// that decodes its file shows for bytes that are not UTF-8) is text.
+bool printable(const std::string& text) {
+  const QByteArray bytes = QByteArray::fromStdString(text);
+  const QString decoded = QString::fromUtf8(bytes);
+  if (decoded.toUtf8() != bytes) return false;
+  return std::none_of(decoded.begin(), decoded.end(), [](QChar c) {
+    return c != QLatin1Char('\t') && (c.unicode() < 0x20 || c.unicode() == 0x7f);
+  });
 }
 
 template <class T>
@@ -452,10 +464,12 @@ int run(int argc, char** argv) {
       if (refusal.empty()) {
         ++accepted;
       } else {
-        // A refusal is one line that names the file (the command line's contract).
+        // A refusal is one line of text that names the file (the command line's contract): no
+        // control character, no byte of the file echoed raw (valid UTF-8 only).
         const bool named = refusal.find(fileName) != std::string::npos;
         const bool oneLine = refusal.find('\n') == std::string::npos;
-        if (!named || !oneLine) {
+        const bool text = printable(refusal);
+        if (!named || !oneLine || !text) {
           if (unclear++ < 5) {
             const QString kept = QDir(keep).filePath(QStringLiteral("unclear-%1-%2%3")
                                                          .arg(QString::fromStdString(t.name))
@@ -464,8 +478,10 @@ int run(int argc, char** argv) {
             QFile::remove(kept);
             QFile::copy(current, kept);
             std::fprintf(stderr, "%s: a refusal %s (kept as %s): %s\n", t.name.c_str(),
-                         !named ? "does not name the file" : "spans lines", qPrintable(kept),
-                         refusal.c_str());
+                         !named     ? "does not name the file"
+                         : !oneLine ? "spans lines"
+                                    : "holds raw bytes",
+                         qPrintable(kept), refusal.c_str());
           }
         }
         if (verbose > 0 && executions - accepted < verbose)

@@ -116,6 +116,11 @@ void TestCsv::badFiles_data() {
       {"cell empty last", "t,u,y\n0,1,\n", 2, "y", "empty cell"},
       {"cell trailing garbage", "t,u,y\n0,1,2\n1,1.5x,2\n", 3, "u", "unexpected 'x'"},
       {"cell inner space", "t,u,y\n0,1 2,3\n", 2, "u", "'1 2' is not a number"},
+      // A damaged file's bytes are shown, never echoed: one line of text (found by tests/fuzz).
+      {"cell raw bytes", QByteArray("t,u,y\n0,0.0\x80\x01,3\n"), 2, "u",
+       "'0.0\\x80\\x01' is not a number"},
+      {"header raw byte", QByteArray("t,u\x07,y\n0,1,3\n"), 1, "u",
+       "no such input column; the header has: t, u\\x07, y"},
       {"cell hex", "t,u,y\n0,0x10,3\n", 2, "u", "not a number"},
       {"cell time malformed", "t,u,y\n0,1,2\nzero,1,2\n", 3, "t", "'zero' is not a number"},
       {"cell decimal comma", "t;u;y\n0;1,5;2\n", 2, "u", "decimal commas"},
@@ -236,6 +241,8 @@ void TestCsv::badFiles() {
   if (!column.isEmpty())
     QVERIFY2(msg.contains("column '" + column + "'"), qPrintable("no column in: " + msg));
   QVERIFY2(msg.contains(what), qPrintable("expected '" + what + "' in: " + msg));
+  QVERIFY2(std::none_of(msg.begin(), msg.end(), [](QChar c) { return c.unicode() < 0x20; }),
+           qPrintable("a control character in: " + msg));
 
   // parseCsv on the same text says the same, with the name it is given.
   const Result<TimeSeries> parsed =
