@@ -11,6 +11,7 @@
 
 #include "io/csv_text.h"
 #include "io/mat_detail.h"
+#include "io/message_text.h"
 
 namespace airmotor::mat_detail {
 namespace {
@@ -199,8 +200,10 @@ class Checker {
   // Fails with "FILE: variable 2 ('u'): what; the file is damaged".
   bool fail(const std::string& what) {
     if (error.empty()) {
-      error = cat({file_, ": ", where_, name_.empty() ? "" : " ('", name_,
-                   name_.empty() ? "" : "')", ": ", what, "; the file is damaged"});
+      // The name as the file holds it, shown as text (a damaged name's bytes escaped).
+      const std::string name = printableText(name_, 80);
+      error = cat({file_, ": ", where_, name.empty() ? "" : " ('", name, name.empty() ? "" : "')",
+                   ": ", what, "; the file is damaged"});
     }
     return false;
   }

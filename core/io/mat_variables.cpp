@@ -6,6 +6,7 @@
 
 #include "io/csv_text.h"
 #include "io/mat_detail.h"
+#include "io/message_text.h"
 
 namespace airmotor::mat_detail {
 namespace {
@@ -176,7 +177,7 @@ Result<OpenMat> openMat(const QString& path, const std::string& file) {
 }
 
 Result<Eigen::VectorXd> readValues(OpenMat& open, const VarInfo& v, const std::string& file) {
-  const std::string where = cat({file, ": variable '", v.name, "'"});
+  const std::string where = cat({file, ": variable '", printableText(v.name, 80), "'"});
   MatVar var{Mat_VarRead(open.mat.get(), v.name.c_str())};
   if (!var || (!var->data && v.elements() > 0))
     return Error{cat({where, " cannot be read", matioDetail(), "; the file may be damaged"})};

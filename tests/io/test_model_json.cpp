@@ -375,6 +375,25 @@ class TestModelJson : public QObject {
     QVERIFY2(QString::fromStdString(m.message()).contains(expected), m.message().c_str());
   }
 
+  // A rule naming the largest int as its membership function is refused, and the message counts
+  // it without overflowing (UBSan found 2147483647 + 1 under tests/fuzz).
+  void aRuleIndexAtTheIntLimitIsRefused() {
+    const TimeSeries data = record(300, 1);
+    std::unique_ptr<Model> model = makeModel("anfis", data);
+    QJsonObject o = QJsonDocument::fromJson(modelToJson(*model)).object();
+    QJsonObject anfis = o["anfis"].toObject();
+    QJsonArray rules = anfis["rules"].toArray();
+    QJsonArray rule = rules[0].toArray();
+    rule[rule.size() - 1] = 2147483647;
+    rules[0] = rule;
+    anfis["rules"] = rules;
+    o["anfis"] = anfis;
+    Result<std::unique_ptr<Model>> m = modelFromJson(QJsonDocument(o).toJson(), "m.json");
+    QVERIFY(!m.ok());
+    QVERIFY2(QString::fromStdString(m.message()).contains("membership function 2147483648"),
+             m.message().c_str());
+  }
+
   void wrongParameterCountIsRefused_data() {
     QTest::addColumn<QString>("type");
     QTest::addColumn<QByteArray>("from");

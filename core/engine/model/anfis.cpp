@@ -42,8 +42,9 @@ std::string Anfis::validate() const {
     }
     for (std::size_t j = 0; j < mfs_.size(); ++j) {
       if (rule.mf[j] < 0 || rule.mf[j] >= int(mfs_[j].size())) {
-        msg << "Rule " << r + 1 << " names membership function " << rule.mf[j] + 1 << " of input "
-            << j + 1 << ", which has " << mfs_[j].size() << ".";
+        msg << "Rule " << r + 1 << " names membership function "
+            << static_cast<long long>(rule.mf[j]) + 1 << " of input " << j + 1 << ", which has "
+            << mfs_[j].size() << ".";
         return msg.str();
       }
     }
