@@ -291,15 +291,14 @@ void ControlTuningPanel::showPreview() {
   else
     lines << tr("No margins: %1").arg(QString::fromStdString(p.margins.message()));
   QStringList warnings;
-  if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0 &&
-      m.timeSaturated > 0.5 * request_.duration)
+  // The engine's conditions (GainPreview), worded in the interface's language.
+  if (p.neverMoved)
     warnings << tr(
         "the actuator sits at its limit and the output hardly moves: the limit lies "
         "below the plant's breakaway or inside its dead band");
   if (const QString w = StepMetricsTable::warningText(m, y); !w.isEmpty()) warnings << w;
-  if (p.margins && (p.margins->gainMargin < 1.7 || p.margins->phaseMargin < 30.0))
-    warnings << tr("small stability margins: the loop is close to oscillating");
-  if (!std::isfinite(m.settlingTime)) warnings << tr("it does not settle within the run");
+  if (p.smallMargins) warnings << tr("small stability margins: the loop is close to oscillating");
+  if (p.unsettled) warnings << tr("it does not settle within the run");
   QString text = lines.join(QLatin1Char(' ')).toHtmlEscaped();
   if (!warnings.isEmpty())
     text += QStringLiteral("<br><span style=\"color:#b00020\">%1</span>")

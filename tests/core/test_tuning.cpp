@@ -279,6 +279,7 @@ class TestTuning : public QObject {
              qPrintable(QString("%1 %2").arg(p->run.metrics.itae).arg(r->itae)));
     QVERIFY(p->margins);
     QVERIFY2(p->warnings.empty(), p->warnings.empty() ? "" : p->warnings.front().c_str());
+    QVERIFY(!p->neverMoved && !p->smallMargins && !p->unsettled);
     // The same gains with |u| <= 3 on a plant that needs |u| >= 5 to move.
     const auto deadBand = [=]() -> Result<std::unique_ptr<Plant>> {
       return std::unique_ptr<Plant>(std::make_unique<DeadBandFirstOrder>(a, b, 5.0, ts));
@@ -289,6 +290,7 @@ class TestTuning : public QObject {
     QVERIFY(!stuck->warnings.empty());
     QVERIFY2(stuck->warnings.front().find("breakaway") != std::string::npos,
              stuck->warnings.front().c_str());
+    QVERIFY(stuck->neverMoved);  // the condition the Control dock words in its language
     // And the suggestion itself says so instead of a bare "cannot be reached".
     Result<TuningResult> none = suggestPiGains(deadBand, request);
     QVERIFY(!none);

@@ -425,19 +425,22 @@ Result<GainPreview> previewPiGains(const std::function<Result<std::unique_ptr<Pl
   if (p.run.loop.end != LoopEnd::Completed) return Error{"The preview's loop failed."};
   p.margins = piMargins(model, gains, ts);
   const StepMetrics& m = p.run.metrics;
-  if (std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0 &&
-      m.timeSaturated > 0.5 * request.duration)
+  p.neverMoved = std::isfinite(m.peakResponsePercent) && m.peakResponsePercent < 10.0 &&
+                 m.timeSaturated > 0.5 * request.duration;
+  p.smallMargins = p.margins && (p.margins->gainMargin < 1.7 || p.margins->phaseMargin < 30.0);
+  p.unsettled = !std::isfinite(m.settlingTime);
+  if (p.neverMoved)
     p.warnings.push_back(
         "the actuator sits at its limit and the output hardly moves: the limit "
         "lies below the plant's breakaway or inside its dead band");
   for (std::string& v : stepVerdicts(m))
     p.warnings.push_back(std::move(v));
-  if (p.margins && (p.margins->gainMargin < 1.7 || p.margins->phaseMargin < 30.0))
+  if (p.smallMargins)
     p.warnings.push_back("small stability margins (gain margin " +
                          roundedNumber(p.margins->gainMargin, 3) + ", phase margin " +
                          roundedNumber(p.margins->phaseMargin, 3) +
                          " deg): the loop is close to oscillating");
-  if (!std::isfinite(m.settlingTime))
+  if (p.unsettled)
     p.warnings.push_back("does not settle within the " + roundedNumber(request.duration, 3) +
                          " s of the run");
   return p;

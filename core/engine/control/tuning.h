@@ -108,6 +108,12 @@ struct GainPreview {
   /// plant's breakaway or inside its dead band; a sustained oscillation), margins below a gain
   /// margin of 1.7 or a phase margin of 30 deg, a loop that does not settle within the run.
   std::vector<std::string> warnings;
+  /// The conditions behind the warnings, for a caller that words them itself (the Control dock,
+  /// in the interface's language), so that the rules live here alone. The oscillation verdict
+  /// is stepVerdicts' (control/step_metrics.h).
+  bool neverMoved = false;    ///< at a limit over half the run with under 10 % of the response
+  bool smallMargins = false;  ///< a gain margin under 1.7 or a phase margin under 30 deg
+  bool unsettled = false;     ///< no settling time within the run
 };
 Result<GainPreview> previewPiGains(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
                                    const TuningRequest& request, const PiGains& gains,
