@@ -13,6 +13,7 @@
 #include <set>
 #include <tuple>
 
+#include "io/message_text.h"
 #include "io/project_db.h"
 
 namespace airmotor {
@@ -111,9 +112,10 @@ Result<std::vector<ProjectSeries>> readSeries(Db& db, const std::string& kind,
     out.push_back(std::move(series));
   }
   if (s.lastError().isValid())  // a damaged page: the records before it are kept
-    problems.push_back(db.path().toStdString() + ": the " + kind +
-                       " records: reading stopped after " + std::to_string(out.size()) + ": " +
-                       s.lastError().text().toStdString());
+    problems.push_back(db.path().toStdString() + ": the " +
+                       (kind == "dataset" ? "data sets" : "control runs") +
+                       ": reading stopped after " + std::to_string(out.size()) + ": " +
+                       printableText(s.lastError().text().toStdString()));
   return out;
 }
 
@@ -195,7 +197,7 @@ Result<ProjectContents> readContents(Db& db, bool salvage) {
     }
     if ((*q)->lastError().isValid())
       return lost(what + ": reading stopped after " + std::to_string(n),
-                  (*q)->lastError().text().toStdString());
+                  printableText((*q)->lastError().text().toStdString()));
     return {};
   };
   if (Result<std::unique_ptr<QSqlQuery>> q = db.query("SELECT value FROM meta WHERE key = 'name'");
