@@ -113,12 +113,13 @@ Status Db::checkFormat() {
     if (key == QLatin1String("schema_version")) version = (*meta)->value(1).toString();
   }
   if (format != QLatin1String(kProjectFormat))
-    return fail("not an Air Motor Workbench project (meta format is '" + format.toStdString() +
-                "', expected '" + kProjectFormat + "')");
+    return fail("not an Air Motor Workbench project (meta format is '" +
+                printableText(format.toStdString(), 80) + "', expected '" + kProjectFormat + "')");
   bool ok = false;
   const int number = version.toInt(&ok);
   if (!ok || number < 1)
-    return fail("meta schema_version '" + version.toStdString() + "' is not a version number");
+    return fail("meta schema_version '" + printableText(version.toStdString(), 80) +
+                "' is not a version number");
   if (number > kProjectSchemaVersion)
     return fail("the project's schema version " + std::to_string(number) +
                 " is newer than this workbench's (" + std::to_string(kProjectSchemaVersion) +

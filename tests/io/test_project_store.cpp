@@ -241,6 +241,11 @@ class TestProjectStore : public QObject {
     QTest::newRow("other format") << QByteArray("UPDATE meta SET value='x' WHERE key='format'")
                                   << "not an Air Motor Workbench project (meta format is 'x', "
                                      "expected 'airmotor-project')";
+    // A damaged format's bytes are shown, never echoed (found by tests/fuzz).
+    QTest::newRow("format with raw bytes")
+        << QByteArray("UPDATE meta SET value=CAST(X'6169726d01' AS TEXT) WHERE key='format'")
+        << "not an Air Motor Workbench project (meta format is 'airm\\x01', expected "
+           "'airmotor-project')";
     QTest::newRow("bad version") << QByteArray(
                                         "UPDATE meta SET value='one' WHERE key='schema_version'")
                                  << "meta schema_version 'one' is not a version number";
@@ -408,8 +413,8 @@ class TestProjectStore : public QObject {
     const QString path = dir.filePath("lab.airmotor");
     const ProjectContents saved = everyKind();
     QVERIFY(saveProject(path, saved).ok());
-    // The models table's pages destroyed, their headers kept.
-    QVERIFY(airmotor::test::destroyTablePages(path, QStringLiteral("models"), 8));
+    // The models table's pages destroyed.
+    QVERIFY(airmotor::test::destroyTablePages(path, QStringLiteral("models")));
     QVERIFY(!readProject(path).ok());
     Result<ProjectContents> salvaged = salvageProject(path);
     QVERIFY2(salvaged.ok(), salvaged.ok() ? "" : salvaged.message().c_str());
