@@ -33,9 +33,11 @@ for reader in "${readers[@]}"; do
            --seed "$seed" --keep "$keep" 2> "$keep/$reader.stderr")
   rc=$?
   set -e
-  if [ $rc -eq 0 ]; then
+  if [ $rc -eq 0 ] || { [ $rc -eq 1 ] && [ -n "$line" ]; }; then
+    # Exit 1 with its line: the cases ran, some refusals were unclear (counted in the line).
     echo "$line"
     total=$(( total + $(echo "$line" | sed 's/.*"executions": \([0-9]*\).*/\1/') ))
+    [ $rc -eq 0 ] || failed=1
   else
     failed=1
     echo "{\"target\": \"$reader\", \"exit\": $rc, \"stderr\": \"$keep/$reader.stderr\"}"
