@@ -9,6 +9,14 @@
 
 namespace airmotor::test {
 
+/// Built with AddressSanitizer: its shadow memory and instrumented code raise the resident size
+/// and the time a case takes, so the bounds the repro tests check are looser there.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 /// How a repro file is run through the command line (the command its README line names).
 enum class ReproRun {
   Validate,        ///< validate --model FILE --data RECORD.csv

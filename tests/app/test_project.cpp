@@ -69,6 +69,19 @@ bool waitFor(QSignalSpy& spy, int count, int ms = 60000) {
   return spy.count() >= count;
 }
 
+// Save as `path` and wait for the save to finish; false when it did not start or end.
+bool saveAndWait(MainWindow& window, const QString& path) {
+  QSignalSpy saved(&window, &MainWindow::projectSaved);
+  return window.saveProjectAs(path) && waitFor(saved, 1);
+}
+
+// Open `path` in `window` and wait for it to be shown; false when it was not.
+bool openAndWait(MainWindow& window, const QString& path) {
+  QSignalSpy opened(&window, &MainWindow::projectOpened);
+  window.openProject(path);
+  return waitFor(opened, 1);
+}
+
 // Clicks `button` of the message box that will be open in 200 ms (the one the next call asks).
 void answerNextQuestion(QMessageBox::StandardButton button) {
   QTimer::singleShot(200, [button] {
@@ -246,9 +259,7 @@ class TestProject : public QObject {
 
     MainWindow reopened;
     reopened.show();
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QCOMPARE(reopened.projectPath(), path);
     QVERIFY(!reopened.isProjectModified());
     compareWindows(window, reopened);
@@ -320,13 +331,9 @@ class TestProject : public QObject {
     QCOMPARE(window.trainingDock()->dataName(), QStringLiteral("first run"));
     // Saved and reopened: the names and the roles.
     const QString path = dir.filePath("board.airmotor");
-    QSignalSpy saved(&window, &MainWindow::projectSaved);
-    QVERIFY(window.saveProjectAs(path));
-    QVERIFY(waitFor(saved, 1));
+    QVERIFY(saveAndWait(window, path));
     MainWindow reopened;
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QCOMPARE(reopened.dataBoard()->rowCount(), 2);
     QCOMPARE(reopened.currentDataName(), QStringLiteral("first run"));
     QCOMPARE(reopened.trainingDock()->testDataName(), QStringLiteral("second run"));
@@ -397,13 +404,9 @@ class TestProject : public QObject {
 
     // Saved and reopened, the group comes back; a data set chosen to test leaves it.
     const QString path = dir.filePath("group.airmotor");
-    QSignalSpy saved(&window, &MainWindow::projectSaved);
-    QVERIFY(window.saveProjectAs(path));
-    QVERIFY(waitFor(saved, 1));
+    QVERIFY(saveAndWait(window, path));
     MainWindow reopened;
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QCOMPARE(reopened.trainingDock()->moreDataNames(), QStringList{QStringLiteral("run2.csv")});
     QCOMPARE(reopened.dataBoard()->roleAt(0), QStringLiteral("more"));
     reopened.dataBoard()->chooseRole(0, QStringLiteral("test"));
@@ -469,13 +472,9 @@ class TestProject : public QObject {
     window.showDataSet(simulatorRecord(300), QStringLiteral("b.csv"));  // now on display
     QCOMPARE(validation->validatedDataName(), QStringLiteral("a.csv"));
     const QString path = dir.filePath("two.airmotor");
-    QSignalSpy saved(&window, &MainWindow::projectSaved);
-    QVERIFY(window.saveProjectAs(path));
-    QVERIFY(waitFor(saved, 1));
+    QVERIFY(saveAndWait(window, path));
     MainWindow reopened;
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QCOMPARE(reopened.currentDataName(), QStringLiteral("b.csv"));
     QCOMPARE(reopened.validationDock()->outcomeCount(), 0);  // none was made on b.csv
     QSignalSpy again(reopened.validationDock(), &ValidationDock::validationFinished);
@@ -536,9 +535,7 @@ class TestProject : public QObject {
     MainWindow reopened;
     ValidationDock* again = reopened.validationDock();
     QSignalSpy revalidated(again, &ValidationDock::validationFinished);
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QVERIFY(waitFor(revalidated, 1));
     QVERIFY(again->restoring());
     QCOMPARE(again->validatedLags(), 12);
@@ -987,9 +984,7 @@ class TestProject : public QObject {
     }
     MainWindow reopened;
     QCOMPARE(reopened.trainingDock()->settingsJson()["model"].toString(), QStringLiteral("mlp"));
-    QSignalSpy opened(&reopened, &MainWindow::projectOpened);
-    reopened.openProject(path);
-    QVERIFY(waitFor(opened, 1));
+    QVERIFY(openAndWait(reopened, path));
     QCOMPARE(reopened.acquisitionDock()->settingsJson(), acquisition);
     QCOMPARE(reopened.trainingDock()->settingsJson(), training);
   }
@@ -1009,7 +1004,7 @@ class TestProject : public QObject {
     QVERIFY(window.isVisible());
     QVERIFY(window.isProjectModified());
 
-    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    QSignalSpy saved(&window, &MainWindow::projectSaved);  // this save and the one on close
     QVERIFY(window.saveProjectAs(path));
     QVERIFY(waitFor(saved, 1));
     window.showDataSet(simulatorRecord(200), "second.csv");

@@ -24,12 +24,6 @@ using namespace airmotor::test;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
 struct Usage {
   double cpuSeconds = 0.0;  // this process, every thread
   long maxRssKb = 0;

@@ -27,12 +27,6 @@ using namespace airmotor::test;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
 constexpr long kMaxRssKb = 100 * 1024;             // 100 MB
 constexpr rlim_t kAddressSpace = rlim_t(1) << 30;  // 1 GB
 constexpr double kMaxCpuSeconds = 1.0;             // "refused within a second"
