@@ -21,13 +21,20 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin", "linear", "force", "osa-checks",
-                                           "matlab-steps"};
+  static const std::set<std::string> names{"satlin",     "linear",      "force",
+                                           "osa-checks", "matlab-steps", "ensemble"};
   return names;
 }
 
 QJsonValue finiteOrNull(double value) {
   return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonArray indexArray(const std::vector<int>& indices) {
+  QJsonArray list;
+  for (int i : indices)
+    list.append(i);
+  return list;
 }
 
 QJsonObject recordsToJson(const Model& model, const RecordSplit& parts) {
@@ -138,6 +145,7 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
     }
   }
   o.linear = args.flag("linear");
+  o.ensemble = args.flag("ensemble");
   o.saturatedOutput = args.flag("satlin");
   if (std::optional<std::string> mf = args.value("mf")) {
     std::optional<MembershipKind> k = parseMembershipKind(*mf);

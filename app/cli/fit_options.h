@@ -2,10 +2,12 @@
 // The fitting options `airmotor train` and `airmotor search` share: model, algorithm, lags,
 // network, ANFIS, hold-out, seeds (train's usage text describes them).
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QJsonValue>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "cli/args.h"
 #include "common/result.h"
@@ -25,6 +27,8 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure = true);
 
 /// A number for the JSON output: null when there is none (NaN) or it is not finite.
 QJsonValue finiteOrNull(double value);
+/// Indices (restarts, members) as a JSON array of numbers.
+QJsonArray indexArray(const std::vector<int>& indices);
 
 /// What `train --json` and `search --json` add with several records (issue 22): {"estimation":
 /// [R...], "test": [R...]}, R = {"name", "first", "samples", "osa_mse", "mpo_mse"} for each

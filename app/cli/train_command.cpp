@@ -21,6 +21,7 @@ std::string trainUsage() {
                       [--algorithm lm|gd|gda|hybrid] [--lm-strategy trainlm|trust-region]
                       [--mfs 2] [--mf gbell|gauss|trimf|trapmf]
                       [--init nguyen-widrow|initnw] [--epochs 500] [--seed K] [--restarts R]
+                      [--ensemble]
                       [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                       [--json] --out MODEL.json
 
@@ -54,6 +55,11 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 (MATLAB's: twice the row length, evenly spread biases); ANFIS: grid (default)
                 or subclust (subtractive clustering, one rule per cluster, --radius 0.5)
   --epochs N    epoch limit (default 500); --restarts R starts from R seeds, keeps the best
+  --ensemble    MLP: combine the --restarts instead of keeping one: the model is the mean of
+                their networks, as one network of R x hidden neurons (a start whose held-out
+                free run is not finite or whose linear part is unstable left out). Its result
+                varies far less from seed to seed than one network's; --linear --restarts 4
+                --ensemble is the repeatable choice on records like the cascaded tanks
   --lr X, --momentum X      gradient descent learning rate (0.01) and momentum (0)
   --segments S  train on S consecutive segments of the estimation data in turn
   --free-run-epochs N  then N more epochs on the free-run (MPO) error (MLP, ny >= 1), so that
@@ -71,9 +77,11 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 elapsed time and an estimate of the time left
   --json        print {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
                 "osa_mse_test", "mpo_mse_test", "parameters", "holdout", "holdout_osa_mse",
-                "holdout_mpo_mse", "selected_restart", "effective_parameters", "ridge"} (errors in
-                output units^2; effective_parameters br's gamma, ridge ANFIS's, else null; the
-                hold-out's null without one; selected_restart counts from 0: seed + it); with
+                "holdout_mpo_mse", "selected_restart", "ensemble_members", "effective_parameters",
+                "ridge"} (errors in output units^2; effective_parameters br's gamma, ridge
+                ANFIS's, else null; the hold-out's null without one; selected_restart counts
+                from 0: seed + it; ensemble_members the restarts an --ensemble combines, [] for
+                one start's model); with
                 several records also "records": {"estimation": [R], "test": [R]}, R = {"name",
                 "first", "samples", "osa_mse", "mpo_mse"} per record, the errors pooled over
                 all records' scored samples in the keys above
@@ -169,6 +177,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
                    {"holdout_osa_mse", finiteOrNull(fit->holdoutOsaMse)},
                    {"holdout_mpo_mse", finiteOrNull(fit->holdoutMpoMse)},
                    {"selected_restart", fit->keptStart},
+                   {"ensemble_members", indexArray(fit->members)},
                    {"ridge", finiteOrNull(fit->ridge)},
                    {"effective_parameters", fit->summary.effectiveParameters >= 0.0
                                                 ? QJsonValue(fit->summary.effectiveParameters)
@@ -180,11 +189,14 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
     out << m.type() << ", " << m.parameterCount() << " parameters: " << fit->summary.epochs
         << " epochs (" << stopReasonName(fit->summary.reason) << ") in " << seconds
         << " s; OSA MSE train " << osaTrain << ", test " << osaTest << "; MPO MSE test " << mpoTest
-        << (std::isnan(fit->holdoutMpoMse)
-                ? std::string()
-                : "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (restart " +
+        << (std::isnan(fit->holdoutMpoMse) ? std::string()
+            : fit->members.empty()
+                ? "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (restart " +
                       std::to_string(fit->keptStart + 1) + " of " + std::to_string(o.restarts) +
-                      ")")
+                      ")"
+                : "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (the mean of " +
+                      std::to_string(fit->members.size()) + " of " + std::to_string(o.restarts) +
+                      " restarts)")
         << "; written to " << *outPath << '\n';
     if (several) out << "records: " << recordsLine(*parts) << '\n';
   }

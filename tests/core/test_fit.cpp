@@ -328,6 +328,73 @@ class TestFit : public QObject {
     QVERIFY(!fitModel(data, nullptr, o).ok());
   }
 
+  // Issue 18's ensembles: the model of `--restarts 3 --ensemble` is the mean of the three
+  // starts, each trained as it is alone (restarts 1 from its own seed): one step ahead the mean
+  // of their predictions, and in free run the mean fed back into every start's output lags,
+  // computed here sample by sample from the starts' one-step predictions on that free run.
+  void anEnsembleIsTheMeanOfItsStarts() {
+    const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 300);
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {4};
+    o.epochs = 15;
+    o.holdout = 0.25;
+    o.restarts = 3;
+    o.ensemble = true;
+    o.seed = 5;
+    const Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    QCOMPARE(fit->members, (std::vector<int>{0, 1, 2}));
+    QCOMPARE(fit->model->parameterCount(), Eigen::Index(3 * (4 * 4 + 4) + 3 * 4 + 1));
+
+    std::vector<std::unique_ptr<Model>> starts;
+    for (int i = 0; i < 3; ++i) {
+      FitOptions one = o;
+      one.restarts = 1;
+      one.ensemble = false;
+      one.seed = o.seed + std::uint64_t(i);
+      Result<FitResult> alone = fitModel(data, nullptr, one);
+      QVERIFY(alone.ok());
+      starts.push_back(std::move(alone->model));
+    }
+    const Eigen::Index lag = 2, n = data.size();
+    Eigen::VectorXd osa = Eigen::VectorXd::Zero(n);
+    for (const auto& m : starts)
+      osa += m->predictOsa(data) / 3.0;
+    const double scale = data.y().cwiseAbs().maxCoeff();
+    const Eigen::VectorXd ensembleOsa = fit->model->predictOsa(data);
+    QVERIFY((ensembleOsa.tail(n - lag) - osa.tail(n - lag)).cwiseAbs().maxCoeff() <=
+            1e-12 * scale);
+
+    Eigen::VectorXd free = data.y();
+    for (Eigen::Index k = lag; k < n; ++k) {
+      const TimeSeries fed = data.withChannels(data.inputs(), {{"y", "", free}}).value();
+      double mean = 0.0;
+      for (const auto& m : starts)
+        mean += m->predictOsa(fed)(k) / 3.0;
+      free(k) = mean;
+    }
+    const Eigen::VectorXd ensembleFree = fit->model->simulate(data);
+    QVERIFY2((ensembleFree - free).cwiseAbs().maxCoeff() <= 1e-10 * scale,
+             qPrintable(QString("largest difference %1")
+                            .arg((ensembleFree - free).cwiseAbs().maxCoeff())));
+    // The held-out figures are the mean's.
+    const HoldoutSplit parts = splitHoldout(data, 0.25, 2).value();
+    QCOMPARE(fit->holdoutMpoMse,
+             predictionMse(parts.held.y(), fit->model->simulate(parts.held), 2));
+
+    // One restart is one network; only MLPs with a linear output are combined.
+    o.restarts = 1;
+    const Result<FitResult> single = fitModel(data, nullptr, o);
+    QVERIFY(single.ok() && single->members.empty());
+    o.restarts = 3;
+    o.saturatedOutput = true;
+    QVERIFY(!fitModel(data, nullptr, o).ok());
+    o.saturatedOutput = false;
+    o.model = ModelKind::Elman;
+    QVERIFY(!fitModel(data, nullptr, o).ok());
+  }
+
   // The linear part a trained bypass network follows far outside its training data, where its
   // tanh neurons saturate (at +-1 by the signs of the lags): started at 1e6 and at 1e9 times the
   // output span with a constant input, its free run y satisfies y(k) - a_1 y(k-1) - a_2 y(k-2)

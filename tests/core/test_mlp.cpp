@@ -97,6 +97,9 @@ class TestMlp : public QObject {
   void singleRowGradientsMatchFiniteDifferences_data();
   void singleRowGradientsMatchFiniteDifferences();
   void problemBlocksAreIndependent();
+  void meanIsTheMembersMean_data();
+  void meanIsTheMembersMean();
+  void meanRefusesWhatIsNotAMean();
 };
 
 void TestMlp::parameterCount_data() {
@@ -480,6 +483,76 @@ void TestMlp::problemBlocksAreIndependent() {
   Eigen::VectorXd residualsOnly;
   problem.evaluate(317, 500, residualsOnly, nullptr);
   QVERIFY((residualsOnly - r2).cwiseAbs().maxCoeff() <= 1e-14);
+}
+
+// Issue 18's ensembles: Mlp::mean of K networks evaluates to the mean of the K networks'
+// outputs, computed one by one, for every shape a NARX MLP takes.
+void TestMlp::meanIsTheMembersMean_data() {
+  QTest::addColumn<std::vector<int>>("hidden");
+  QTest::addColumn<bool>("bypass");
+  QTest::addColumn<int>("count");
+  QTest::newRow("no hidden layer") << std::vector<int>{} << false << 3;
+  QTest::newRow("one layer") << std::vector<int>{5} << false << 4;
+  QTest::newRow("one layer, bypass") << std::vector<int>{5} << true << 3;
+  QTest::newRow("two layers, bypass") << std::vector<int>{4, 3} << true << 3;
+  QTest::newRow("one member") << std::vector<int>{6} << false << 1;
+}
+
+void TestMlp::meanIsTheMembersMean() {
+  QFETCH(std::vector<int>, hidden);
+  QFETCH(bool, bypass);
+  QFETCH(int, count);
+  MlpOptions o = options(hidden);
+  o.bypass = bypass;
+  const int inputs = 5;
+  std::vector<Mlp> members;
+  for (int k = 0; k < count; ++k) {
+    members.push_back(Mlp::create(inputs, o, 100 + std::uint64_t(k)));
+    if (bypass) {  // a bypass starts at zero: give it weights of its own
+      Random random(200 + std::uint64_t(k));
+      Eigen::VectorXd w = members.back().parameters();
+      for (Eigen::Index i = members.back().bypassOffset(); i < w.size(); ++i)
+        w(i) = random.uniform(-1.0, 1.0);
+      members.back().setParameters(w);
+    }
+  }
+  std::vector<const Mlp*> pointers;
+  for (const Mlp& m : members)
+    pointers.push_back(&m);
+  const airmotor::Result<Mlp> mean = Mlp::mean(pointers);
+  QVERIFY2(mean.ok(), mean.ok() ? "" : mean.message().c_str());
+  std::vector<int> widths;
+  for (int n : hidden)
+    widths.push_back(n * count);
+  QCOMPARE(mean->hiddenSizes(), widths);
+  QCOMPARE(mean->hasBypass(), bypass);
+  Random random(5);
+  const Eigen::MatrixXd X = randomMatrix(random, 40, inputs);
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(X.rows());
+  for (const Mlp& m : members)
+    for (Eigen::Index r = 0; r < X.rows(); ++r) {
+      const Eigen::VectorXd x = X.row(r).transpose();
+      expected(r) += m.evaluate(x.data()) / count;
+    }
+  QVERIFY2(maxDifference(mean->evaluate(X), expected) <= 1e-12,
+           qPrintable(QString("largest difference %1")
+                          .arg(maxDifference(mean->evaluate(X), expected))));
+}
+
+void TestMlp::meanRefusesWhatIsNotAMean() {
+  const Mlp a = Mlp::create(3, options({4}), 1);
+  const Mlp b = Mlp::create(3, options({5}), 2);
+  const Mlp c = Mlp::create(4, options({4}), 3);
+  const Mlp clipped = Mlp::create(3, options({4}, OutputActivation::SatLin), 4);
+  const Mlp wide = Mlp::create(3, options({4000}), 5);
+  for (const std::vector<const Mlp*>& refused :
+       {std::vector<const Mlp*>{}, {&a, &b}, {&a, &c}, {&clipped, &clipped},
+        {&wide, &wide, &wide}}) {
+    const airmotor::Result<Mlp> mean = Mlp::mean(refused);
+    QVERIFY(!mean.ok());
+    QVERIFY2(isSentence(mean.message()), mean.message().c_str());
+  }
+  QVERIFY(Mlp::mean({&a, &a}).ok());
 }
 
 QTEST_APPLESS_MAIN(TestMlp)

@@ -173,6 +173,61 @@ Mlp Mlp::create(int inputs, const MlpOptions& options, std::uint64_t seed) {
   return mlp;
 }
 
+Result<Mlp> Mlp::mean(const std::vector<const Mlp*>& members) {
+  if (members.empty()) return Error{"An ensemble needs at least one network."};
+  const Mlp& first = *members.front();
+  for (const Mlp* m : members)
+    if (m->inputs_ != first.inputs_ || m->hidden_ != first.hidden_ || m->bypass_ != first.bypass_)
+      return Error{"The ensemble's networks differ in their inputs, hidden layers or bypass."};
+  if (first.output_ != OutputActivation::Linear)
+    return Error{"An ensemble's networks need a linear output: the mean of satlin outputs is "
+                 "not a satlin network."};
+  const auto count = static_cast<int>(members.size());
+  MlpOptions options;
+  options.output = OutputActivation::Linear;
+  options.bypass = first.bypass_;
+  options.hidden.clear();
+  for (int n : first.hidden_) {
+    if (static_cast<long long>(n) * count > MlpOptions::kMaxNeurons)
+      return Error{"An ensemble of " + std::to_string(count) + " networks of " +
+                   std::to_string(n) + " neurons would exceed " +
+                   std::to_string(MlpOptions::kMaxNeurons) + " neurons in a layer."};
+    options.hidden.push_back(n * count);
+  }
+  Mlp merged(first.inputs_, options);
+  double* p = merged.parameters_.data();
+  const double share = 1.0 / count;
+  for (int l = 0; l < first.layerCount(); ++l) {
+    const bool output = l == first.layerCount() - 1;
+    const int n = first.layerSize(l);   // one member's neurons in layer l
+    const int m = first.layerInputs(l); // ... and the values feeding each
+    const int mergedInputs = merged.layerInputs(l);
+    double* w = p + merged.offsets_[std::size_t(l)];
+    double* b = w + static_cast<std::ptrdiff_t>(merged.layerSize(l)) * mergedInputs;
+    for (int k = 0; k < count; ++k) {
+      const double* mw = members[std::size_t(k)]->parameters_.data() +
+                         members[std::size_t(k)]->offsets_[std::size_t(l)];
+      const double* mb = mw + static_cast<std::ptrdiff_t>(n) * m;
+      // Layer 0 reads the shared inputs; a deeper layer (and the output) member k's block.
+      // Every weight is written once, but for a network without hidden layers: its output
+      // neuron is layer 0, and the members' weights add up there.
+      const int column = l == 0 ? 0 : k * m;
+      for (int i = 0; i < n; ++i) {
+        const int row = output ? 0 : k * n + i;
+        for (int j = 0; j < m; ++j)
+          w[static_cast<std::ptrdiff_t>(row) * mergedInputs + column + j] +=
+              output ? share * mw[static_cast<std::ptrdiff_t>(i) * m + j]
+                     : mw[static_cast<std::ptrdiff_t>(i) * m + j];
+        b[row] += output ? share * mb[i] : mb[i];
+      }
+    }
+  }
+  if (merged.bypass_)
+    for (const Mlp* member : members)
+      merged.parameters_.tail(merged.inputs_) += share * member->parameters_.tail(member->inputs_);
+  return merged;
+}
+
 void Mlp::setParameters(const Eigen::VectorXd& w) {
   assert(w.size() == parameters_.size());
   parameters_ = w;

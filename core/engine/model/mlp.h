@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/result.h"
+
 namespace airmotor {
 
 /// The transfer function of the output neuron.
@@ -85,6 +87,14 @@ class Mlp {
   /// [-1, 1]) a row of length 0.7 and bias 0. A bypass starts at zero (the draws are those of the
   /// same network without one). Same seed, same network.
   static Mlp create(int inputs, const MlpOptions& options, std::uint64_t seed);
+  /// The mean of K networks' outputs as one network (an ensemble, FitOptions::ensemble): their
+  /// hidden layers side by side (layer l holds K x n_l neurons, member k's block k, each fed by
+  /// its own member's layer below alone, the weights from the other blocks zero), the output
+  /// neuron's weights and the bypass's divided by K, its bias the members' mean. Its evaluate()
+  /// is the mean of the members' to rounding. Fails when there is no member, when the members
+  /// differ in inputs, hidden sizes or bypass, when the output is satlin (a mean of clipped
+  /// outputs is not one clipped output), or when a layer would exceed MlpOptions::kMaxNeurons.
+  static Result<Mlp> mean(const std::vector<const Mlp*>& members);
 
   int inputCount() const { return inputs_; }
   /// Neurons of each hidden layer, input side first.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 #include <variant>
 
 #include "common/overloaded.h"
@@ -82,6 +83,15 @@ std::string FitOptions::validate() const {
     return "hidden: an Elman network has one recurrent layer";
   if (epochs < 1) return "epochs must be at least 1";
   if (restarts < 1) return "restarts must be at least 1";
+  if (ensemble && model != ModelKind::Mlp)
+    return "ensemble: only NARX MLPs are combined into one network (--model mlp)";
+  if (ensemble && saturatedOutput)
+    return "ensemble: the networks need a linear output (a mean of satlin outputs is not a "
+           "satlin network)";
+  for (int h : hidden)
+    if (ensemble && static_cast<long long>(h) * restarts > MlpOptions::kMaxNeurons)
+      return "ensemble: restarts x hidden neurons must be at most " +
+             std::to_string(MlpOptions::kMaxNeurons) + " in every layer";
   if (segments < 1) return "segments must be at least 1";
   if (freeRunEpochs < 0) return "freeRunEpochs must be >= 0";
   if (!(weightDecay >= 0.0) || !std::isfinite(weightDecay))
@@ -567,6 +577,57 @@ Result<FitResult> fitAnfis(const RecordSet& estimation, const RecordSet* validat
   return result;
 }
 
+// Whether a model's linear part, the free run far outside its data, is stable (true for none).
+// The largest pole magnitude of a model's linear part, the free run far outside its data: 0
+// for none, infinity when a pole is not a number. Stable below 1.
+double largestLinearPole(const Model& model) {
+  const Eigen::VectorXd a = model.linearOutputLags();
+  const std::vector<std::complex<double>> poles = outputPolynomialPoles(a);
+  double largest = 0.0;
+  for (const std::complex<double>& p : poles) {
+    if (std::isnan(p.real()) || std::isnan(p.imag())) return std::numeric_limits<double>::infinity();
+    largest = std::max(largest, std::abs(p));
+  }
+  return largest;
+}
+
+// The mean of the starts' networks (FitOptions::ensemble): every start whose score is finite,
+// then, while the mean's linear part is unstable, without the start of the largest linear
+// pole; `members` gets the starts used. Null (members empty) when fewer than two are left.
+std::unique_ptr<Model> ensembleOf(const std::vector<Start>& starts, std::vector<int>& members) {
+  std::vector<const NarxMlp*> models(starts.size(), nullptr);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const ConcreteModel kind = std::as_const(*starts[i].model).concrete();
+    if (const auto* const* network = std::get_if<const NarxMlp*>(&kind);
+        network != nullptr && std::isfinite(starts[i].score))
+      models[i] = *network;
+  }
+  for (;;) {
+    members.clear();
+    std::vector<const Mlp*> networks;
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      if (models[i] == nullptr) continue;
+      networks.push_back(&models[i]->mlp());
+      members.push_back(static_cast<int>(i));
+    }
+    if (networks.size() < 2) break;
+    Result<Mlp> mean = Mlp::mean(networks);
+    if (!mean) break;
+    const NarxMlp& first = *models[std::size_t(members.front())];
+    Result<NarxMlp> model =
+        NarxMlp::fromParts(first.structure(), first.normalisation(), std::move(mean).value());
+    if (!model) break;
+    if (largestLinearPole(*model) < 1.0) return std::make_unique<NarxMlp>(std::move(model).value());
+    std::size_t worst = std::size_t(members.front());
+    for (int i : members)
+      if (largestLinearPole(*models[std::size_t(i)]) > largestLinearPole(*models[worst]))
+        worst = std::size_t(i);
+    models[worst] = nullptr;
+  }
+  members.clear();
+  return nullptr;
+}
+
 }  // namespace
 
 Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
@@ -657,9 +718,16 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
     if (starts[i].score < starts[best].score) best = i;
     if (validation) result.startScores.push_back(starts[i].score);
   }
+  result.keptStart = static_cast<int>(best);
+  if (o.ensemble && starts.size() > 1) {
+    if (std::unique_ptr<Model> mean = ensembleOf(starts, result.members)) {
+      result.model = std::move(mean);
+      result.summary = std::move(starts[best].summary);
+      return scored(std::move(result));
+    }
+  }
   result.model = std::move(starts[best].model);
   result.summary = std::move(starts[best].summary);
-  result.keptStart = static_cast<int>(best);
   if (validation) result.holdoutMpoMse = starts[best].score;  // its held-out free-run MSE
   return scored(std::move(result));
 }

@@ -80,6 +80,13 @@ struct FitOptions {
   double learningRate = 0.01;  ///< gradient descent
   double momentum = 0.0;       ///< gradient descent
   int restarts = 1;            ///< independent starts from seeds seed, seed+1, ...; best kept
+  /// MLP: the restarts are combined, not chosen: the model is the mean of the starts' networks
+  /// (Mlp::mean, one network of restarts x hidden neurons), leaving out a start whose held-out
+  /// free run is not finite or whose linear part (Model::linearOutputLags) is unstable; when
+  /// every start is left out, or the mean's own linear part is unstable, the best start is kept
+  /// alone. A mean of networks that each fit varies far less from seed to seed than any one of
+  /// them (tests/bench/README.md, issue 18).
+  bool ensemble = false;
   int segments = 1;            ///< train on this many consecutive segments in turn
   /// MLP with output lags: after the usual (one-step-ahead) training, this many more epochs on
   /// the free-run error (NarxMlpFreeRunProblem), so that the model does not drift in free run;
@@ -113,7 +120,10 @@ struct FitOptions {
 struct FitResult {
   std::unique_ptr<Model> model;
   TrainingSummary summary;  ///< of the start that was kept
-  int keptStart = 0;        ///< which restart (0-based) gave the model
+  int keptStart = 0;        ///< which restart (0-based) gave the model (of an ensemble: the best)
+  /// An ensemble's members: the restarts (0-based, in order) its mean is made of; empty when the
+  /// model is one start's.
+  std::vector<int> members;
   double seconds = 0.0;     ///< the whole fit, all restarts
   /// With a hold-out (or a validation set): the kept model's one-step-ahead and free-run MSE on
   /// it, engineering units^2, from its max lag on; NaN without.
