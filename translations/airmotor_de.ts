@@ -1435,7 +1435,7 @@ Aufgezeichnet in %2</translation>
         <translation>das Stellglied sitzt an seiner Grenze und der Ausgang bewegt sich kaum: die Begrenzung liegt unter dem Losbrechpunkt der Strecke oder in ihrer Totzone</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>small stability margins: the loop is close to oscillating</source>
         <translation>kleine Stabilitätsreserven: der Regelkreis ist nahe am Schwingen</translation>
     </message>
@@ -1455,7 +1455,7 @@ Aufgezeichnet in %2</translation>
         <translation>Vorschau (nicht übernommen): Kp %1, Ki %2</translation>
     </message>
     <message>
-        <location line="-206"/>
+        <location line="-205"/>
         <source>A suggestion is being worked out.</source>
         <translation>Ein Vorschlag wird berechnet.</translation>
     </message>
@@ -3504,12 +3504,12 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+52"/>
+        <location filename="../app/docks/training_dock.cpp" line="+53"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Train</source>
         <translation>Trainieren</translation>
     </message>
@@ -3535,29 +3535,29 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+95"/>
+        <location line="+104"/>
         <source>NARX MLP</source>
         <translation>NARX-MLP</translation>
     </message>
     <message>
-        <location line="-94"/>
-        <location line="+95"/>
+        <location line="-103"/>
+        <location line="+104"/>
         <source>Elman network</source>
         <translation>Elman-Netz</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-103"/>
         <source>Linear ARX</source>
         <translation>Lineares ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+94"/>
+        <location line="+103"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS (TSK erster Ordnung)</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-98"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS: Zugehörigkeitsfunktionen pro Regressor auf einem Raster über seinen Bereich; Regeln = ZF^Regressoren (2 bei 4 Regressoren: 16 Regeln)</translation>
     </message>
@@ -3597,22 +3597,42 @@ Als Datensätze öffnen?</translation>
         <translation>Höchstzahl der Trainingsepochen</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
+        <translation>NARX-MLP: den Mittelwert der Netze der Neustarts behalten, ein Netz aus Neustarts x verdeckten Neuronen, statt des besten (ein Start, dessen freier Lauf auf dem zurückgehaltenen Teil nicht endlich ist oder dessen linearer Teil instabil ist, bleibt außen vor): sein Ergebnis schwankt von Seed zu Seed weniger als das eines einzelnen Netzes</translation>
+    </message>
+    <message>
         <location line="+4"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>Initialisiert die zufälligen Startgewichte, damit ein Training wiederholbar ist</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-11"/>
         <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
         <translation>Trainings aus verschiedenen zufälligen Startgewichten; behalten wird das, dessen freie Simulation den zurückgehaltenen Teil am besten trifft</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-37"/>
+        <source>Linear bypass</source>
+        <translation>Linearer Bypass</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Combine (ensemble)</source>
+        <translation>Kombinieren (Ensemble)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Search...</source>
         <translation>Suchen...</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+33"/>
+        <source>NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the least-squares fit and the network&apos;s output weights from zero, trained together: no start is worse than the linear model</source>
+        <translation>NARX-MLP: y = ARX(Regressoren) + MLP(Regressoren), der ARX-Teil beginnt mit der Kleinste-Quadrate-Lösung und die Ausgangsgewichte des Netzes mit null, beide zusammen trainiert: kein Start ist schlechter als das lineare Modell</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>Anteil des Schätzteils, der vom Training zurückgehalten wird (seine letzten Abtastwerte): Das Training stoppt, wenn sich der Fehler darauf eine Weile nicht verbessert hat, und behält die besten Gewichte; die Neustarts werden an seiner freien Simulation verglichen. Der Testteil wird nie verwendet. 0 = auf dem ganzen Schätzteil trainieren</translation>
     </message>
@@ -3698,13 +3718,13 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+158"/>
+        <location line="+164"/>
         <location line="+92"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-248"/>
+        <location line="-254"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -3765,7 +3785,7 @@ Als Datensätze öffnen?</translation>
         <translation>Verzögerungen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Hidden neurons</source>
         <translation>Verdeckte Neuronen</translation>
     </message>
@@ -3785,7 +3805,7 @@ Als Datensätze öffnen?</translation>
         <translation>Epochen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Restarts</source>
         <translation>Neustarts</translation>
     </message>
@@ -3886,7 +3906,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+125"/>
+        <location line="+131"/>
         <source>normalised</source>
         <translation>normiert</translation>
     </message>

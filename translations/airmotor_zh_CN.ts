@@ -1432,7 +1432,7 @@ Recorded in %2</source>
         <translation>执行器停在限幅处而输出几乎不动：限幅低于对象的起动点或位于其死区内</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>small stability margins: the loop is close to oscillating</source>
         <translation>稳定裕度小：回路接近振荡</translation>
     </message>
@@ -1452,7 +1452,7 @@ Recorded in %2</source>
         <translation>预览（未应用）：Kp %1, Ki %2</translation>
     </message>
     <message>
-        <location line="-206"/>
+        <location line="-205"/>
         <source>A suggestion is being worked out.</source>
         <translation>正在计算建议值。</translation>
     </message>
@@ -3496,12 +3496,12 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+52"/>
+        <location filename="../app/docks/training_dock.cpp" line="+53"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Train</source>
         <translation>训练</translation>
     </message>
@@ -3527,29 +3527,29 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+95"/>
+        <location line="+104"/>
         <source>NARX MLP</source>
         <translation>NARX MLP</translation>
     </message>
     <message>
-        <location line="-94"/>
-        <location line="+95"/>
+        <location line="-103"/>
+        <location line="+104"/>
         <source>Elman network</source>
         <translation>Elman 网络</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-103"/>
         <source>Linear ARX</source>
         <translation>线性 ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+94"/>
+        <location line="+103"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS（一阶 TSK）</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-98"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS：每个回归量在其范围内按网格划分的隶属函数个数；规则数 = 隶属函数数^回归量数（4 个回归量各 2 个：16 条规则）</translation>
     </message>
@@ -3589,22 +3589,42 @@ Open them as data sets?</source>
         <translation>最大训练轮数</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
+        <translation>NARX MLP：保留各次重启网络的平均值（一个由重启次数 x 隐藏神经元组成的网络），而不是最好的一个（保留部分上自由运行不是有限值或线性部分不稳定的起点被排除）：其结果随种子的变化小于单个网络</translation>
+    </message>
+    <message>
         <location line="+4"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>随机初始权值的种子，使训练可以重复</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-11"/>
         <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
         <translation>从不同的随机初始权重多次训练；保留自由运行最贴合留出部分的那一次</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-37"/>
+        <source>Linear bypass</source>
+        <translation>线性旁路</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Combine (ensemble)</source>
+        <translation>组合（集成）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Search...</source>
         <translation>搜索...</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+33"/>
+        <source>NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the least-squares fit and the network&apos;s output weights from zero, trained together: no start is worse than the linear model</source>
+        <translation>NARX MLP：y = ARX(回归量) + MLP(回归量)，ARX 部分从最小二乘解开始，网络的输出权重从零开始，二者一起训练：任何起点都不比线性模型差</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>从训练中留出的辨识部分比例（其最后的样本）：当其上的误差一段时间未改善时停止训练并保留最佳权重，各次重启按其上的自由运行比较。从不使用测试部分。0 = 使用全部辨识部分训练</translation>
     </message>
@@ -3690,13 +3710,13 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+158"/>
+        <location line="+164"/>
         <location line="+92"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-248"/>
+        <location line="-254"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -3757,7 +3777,7 @@ Open them as data sets?</source>
         <translation>阶次/延迟</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Hidden neurons</source>
         <translation>隐含层神经元</translation>
     </message>
@@ -3777,7 +3797,7 @@ Open them as data sets?</source>
         <translation>训练轮数</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Restarts</source>
         <translation>重启次数</translation>
     </message>
@@ -3877,7 +3897,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+125"/>
+        <location line="+131"/>
         <source>normalised</source>
         <translation>归一化</translation>
     </message>

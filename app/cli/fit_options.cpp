@@ -21,7 +21,7 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin",     "linear",      "force",
+  static const std::set<std::string> names{"satlin",     "linear",       "force",
                                            "osa-checks", "matlab-steps", "ensemble"};
   return names;
 }

@@ -192,8 +192,7 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
         << (std::isnan(fit->holdoutMpoMse) ? std::string()
             : fit->members.empty()
                 ? "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (restart " +
-                      std::to_string(fit->keptStart + 1) + " of " + std::to_string(o.restarts) +
-                      ")"
+                      std::to_string(fit->keptStart + 1) + " of " + std::to_string(o.restarts) + ")"
                 : "; held-out MPO MSE " + std::to_string(fit->holdoutMpoMse) + " (the mean of " +
                       std::to_string(fit->members.size()) + " of " + std::to_string(o.restarts) +
                       " restarts)")

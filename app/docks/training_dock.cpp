@@ -2,6 +2,7 @@
 
 #include "docks/structure_search_dialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -61,6 +62,8 @@ TrainingDock::TrainingDock(QWidget* parent)
       algorithm_(new QComboBox),
       epochs_(spin(1, 100000, 500)),
       restarts_(spin(1, 64, 1)),
+      linear_(new QCheckBox(tr("Linear bypass"))),
+      ensemble_(new QCheckBox(tr("Combine (ensemble)"))),
       freeRun_(spin(0, 100000, 0)),
       seed_(spin(0, std::numeric_limits<int>::max(), 1)),
       holdout_(new QDoubleSpinBox),
@@ -98,6 +101,15 @@ TrainingDock::TrainingDock(QWidget* parent)
   restarts_->setToolTip(
       tr("Trainings from different random initial weights; the one whose free run fits the "
          "held-out part best is kept"));
+  linear_->setToolTip(
+      tr("NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the "
+         "least-squares fit and the network's output weights from zero, trained together: no "
+         "start is worse than the linear model"));
+  ensemble_->setToolTip(
+      tr("NARX MLP: keep the mean of the restarts' networks, one network of restarts x hidden "
+         "neurons, instead of the best one (a start whose held-out free run is not finite or "
+         "whose linear part is unstable is left out): its result varies less from seed to "
+         "seed than one network's"));
   seed_->setToolTip(tr("Seeds the random initial weights, so that a training can be repeated"));
   holdout_->setRange(0.0, 0.9);
   holdout_->setSingleStep(0.05);
@@ -183,14 +195,20 @@ TrainingDock::TrainingDock(QWidget* parent)
   modelRow->addWidget(study_);
   form->addRow(tr("Model"), modelRow);
   form->addRow(tr("Lags"), lags);
-  form->addRow(tr("Hidden neurons"), hidden_);
+  auto* hiddenRow = new QHBoxLayout;
+  hiddenRow->addWidget(hidden_, 1);
+  hiddenRow->addWidget(linear_);
+  form->addRow(tr("Hidden neurons"), hiddenRow);
   auto* anfisRow = new QHBoxLayout;
   anfisRow->addWidget(mfs_);
   anfisRow->addWidget(mfKind_, 1);
   form->addRow(tr("MFs per regressor"), anfisRow);
   form->addRow(tr("Algorithm"), algorithm_);
   form->addRow(tr("Epochs"), epochs_);
-  form->addRow(tr("Restarts"), restarts_);
+  auto* restartsRow = new QHBoxLayout;
+  restartsRow->addWidget(restarts_, 1);
+  restartsRow->addWidget(ensemble_);
+  form->addRow(tr("Restarts"), restartsRow);
   form->addRow(tr("Free-run epochs"), freeRun_);
   freeRun_->setToolTip(
       tr("After the one-step-ahead epochs, this many more on the free-run (MPO) error, so that "
@@ -432,6 +450,8 @@ FitOptions TrainingDock::options() const {
   o.lmStrategy = static_cast<LmStrategy>(code % 10);
   o.epochs = epochs_->value();
   o.restarts = restarts_->value();
+  o.linear = o.model == ModelKind::Mlp && linear_->isChecked();
+  o.ensemble = o.model == ModelKind::Mlp && ensemble_->isChecked();
   o.freeRunEpochs = freeRun_->value();
   o.seed = static_cast<std::uint64_t>(seed_->value());
   o.holdout = o.model == ModelKind::Arx ? 0.0 : holdout_->value();
@@ -459,6 +479,8 @@ void TrainingDock::setOptions(const FitOptions& o) {
       o.algorithm, o.algorithm == Algorithm::Lm ? o.lmStrategy : LmStrategy::Trainlm)));
   epochs_->setValue(o.epochs);
   restarts_->setValue(o.restarts);
+  linear_->setChecked(o.linear);
+  ensemble_->setChecked(o.ensemble);
   freeRun_->setValue(o.freeRunEpochs);
   if (o.model != ModelKind::Arx) holdout_->setValue(o.holdout);
   seed_->setValue(static_cast<int>(o.seed));
@@ -496,7 +518,9 @@ void TrainingDock::updateControls() {
   for (QWidget* w : std::initializer_list<QWidget*>{model_, ny_, nu_, nk_})
     w->setEnabled(!training_);
   split_->setEnabled(!training_ && !hasSeparateTest());
-  freeRun_->setEnabled(!training_ && model_->currentData().toInt() == int(ModelKind::Mlp));
+  const bool mlp = model_->currentData().toInt() == int(ModelKind::Mlp);
+  for (QWidget* w : std::initializer_list<QWidget*>{freeRun_, linear_, ensemble_})
+    w->setEnabled(!training_ && mlp);
   const bool anfis = model_->currentData().toInt() == int(ModelKind::Anfis);
   for (QWidget* w : std::initializer_list<QWidget*>{mfs_, mfKind_})
     w->setEnabled(!training_ && anfis);

@@ -14,6 +14,7 @@
 #include "study/study_scenario.h"
 #include "train/fit.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -169,6 +170,8 @@ class TrainingDock : public QWidget {
   QComboBox* algorithm_;
   QSpinBox* epochs_;
   QSpinBox* restarts_;
+  QCheckBox* linear_;    ///< the MLP's linear bypass (FitOptions::linear)
+  QCheckBox* ensemble_;  ///< the restarts combined (FitOptions::ensemble)
   QSpinBox* freeRun_;
   QSpinBox* seed_;
   QDoubleSpinBox* holdout_;

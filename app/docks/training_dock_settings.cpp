@@ -21,6 +21,8 @@ QJsonObject TrainingDock::settingsJson() const {
       {"lm_strategy", QString::fromLatin1(lmStrategyName(o.lmStrategy))},
       {"epochs", o.epochs},
       {"restarts", o.restarts},
+      {"linear", o.linear},
+      {"ensemble", o.ensemble},
       {"free_run_epochs", o.freeRunEpochs},
       {"seed", double(o.seed)},
       {"holdout", holdout()},  // the dock's, also while ARX (which trains on all of it) is chosen
@@ -50,6 +52,8 @@ void TrainingDock::applySettingsJson(const QJsonObject& json) {
     o.lmStrategy = *st;
   integer("epochs", o.epochs);
   integer("restarts", o.restarts);
+  if (json.value("linear").isBool()) o.linear = json.value("linear").toBool();
+  if (json.value("ensemble").isBool()) o.ensemble = json.value("ensemble").toBool();
   integer("free_run_epochs", o.freeRunEpochs);
   if (json.value("seed").isDouble()) o.seed = std::uint64_t(json.value("seed").toDouble());
   if (json.value("holdout").isDouble()) o.holdout = json.value("holdout").toDouble();

@@ -9,6 +9,7 @@
 #include "docks/training_dock.h"
 #include "io/csv.h"
 #include "io/model_json.h"
+#include "model/narx_mlp.h"
 #include "plot/training_plot.h"
 #include "simulator_record.h"
 #include "train/fit.h"
@@ -53,6 +54,44 @@ class TestTrainingDock : public QObject {
     QTemporaryDir dir;
     QCOMPARE(dock->saveModel(0, dir.filePath("m.json")), QString());
     QVERIFY(readModelJson(dir.filePath("m.json")).ok());
+  }
+
+  // Issue 18 from the dock: the linear bypass and the ensemble of the restarts train what the
+  // engine trains with the same options on the same parts (the same bits), a mean of the
+  // members' networks side by side, and both settings go into the project's settings and back.
+  void trainsAnEnsembleOfBypassNetworks() {
+    MainWindow window;
+    window.showDataSet(simulatorRecord(), "sim.csv");
+    TrainingDock* dock = window.trainingDock();
+    FitOptions o = dock->options();
+    o.hidden = {4};
+    o.epochs = 10;
+    o.restarts = 3;
+    o.linear = true;
+    o.ensemble = true;
+    dock->setOptions(o);
+    const QJsonObject settings = dock->settingsJson();
+    QCOMPARE(settings["linear"].toBool(), true);
+    QCOMPARE(settings["ensemble"].toBool(), true);
+    QSignalSpy finished(dock, &TrainingDock::trainingFinished);
+    QVERIFY2(dock->train(), qPrintable(dock->statusText()));
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(int(dock->models().size()), 1);
+    const Model& trained = *dock->models().front().model;
+
+    const RecordSplit parts = dock->dataParts().value();
+    const Result<FitResult> engine = fitModel(parts.estimation, nullptr, dock->options());
+    QVERIFY(engine.ok());
+    QVERIFY(!engine->members.empty());
+    QCOMPARE(trained.parameters(), engine->model->parameters());
+    const auto& network = static_cast<const NarxMlp&>(trained).mlp();
+    QCOMPARE(network.hiddenSizes(), std::vector<int>{4 * int(engine->members.size())});
+    QVERIFY(network.hasBypass());
+
+    MainWindow other;
+    other.trainingDock()->applySettingsJson(settings);
+    QCOMPARE(other.trainingDock()->settingsJson(), settings);
+    QVERIFY(other.trainingDock()->options().ensemble && other.trainingDock()->options().linear);
   }
 
   // ANFIS from the dock: hybrid learning on a grid of 2 gbell MFs per regressor (16 rules on the

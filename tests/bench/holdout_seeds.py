@@ -5,6 +5,7 @@ and each record's search (--linear allowed; ranked on the estimation part's free
 and on the held-out part's alone) against the ARX search of the same lags.
 
     /usr/bin/python3 tests/bench/holdout_seeds.py [--cli build/release/app/airmotor] [--seeds 5]
+        [--first-seed 1] [--only LABEL-PART]
 
 Prints one JSON line per case, then a Markdown table (tests/bench/README.md). The records are read
 in place from ../shared/data; nothing is written to the repository.
@@ -43,7 +44,11 @@ RECORDS = {
 }
 SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
 HOLDOUT = SEARCH + ", --score holdout"
-SHORT = {"mlp ny=nu=3, defaults (hold-out 0.2)", "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, HOLDOUT}
+ENSEMBLE = "mlp ny=nu=3, --restarts 4 --ensemble"
+LINEAR_ENSEMBLE = "mlp ny=nu=3, --linear --restarts 4 --ensemble"
+ENSEMBLE_SEARCH = SEARCH + ", --restarts 4 --ensemble"
+SHORT = {"mlp ny=nu=3, defaults (hold-out 0.2)", "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, HOLDOUT,
+         ENSEMBLE, LINEAR_ENSEMBLE, ENSEMBLE_SEARCH}
 
 
 def run(cli, args):
@@ -62,6 +67,10 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--cli", default=os.path.join(ROOT, "build", "release", "app", "airmotor"))
     p.add_argument("--seeds", type=int, default=5)
+    p.add_argument("--first-seed", type=int, default=1,
+                   help="seeds first, first + 1000, ... (another disjoint set of starts)")
+    p.add_argument("--only", default="", help="run only the cases whose label contains this "
+                   "(the ARX search is always run: the summary compares with it)")
     a = p.parse_args()
     tmp = tempfile.mkdtemp()
     rows = []
@@ -77,6 +86,13 @@ def main():
                                            "--restarts", "4"]),
             ("mlp ny=nu=3, --linear --restarts 4", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
                                                     "--linear", "--restarts", "4"]),
+            (ENSEMBLE, ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--restarts", "4",
+                        "--ensemble"]),
+            (LINEAR_ENSEMBLE, ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--linear",
+                               "--restarts", "4", "--ensemble"]),
+            ("mlp ny=nu=4, --linear --restarts 4 --ensemble",
+             ["train", "--model", "mlp", "--ny", "4", "--nu", "4", "--linear", "--restarts", "4",
+              "--ensemble"]),
             ("mlp ny=nu=3, --algorithm br", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
                                              "--algorithm", "br"]),
             ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
@@ -85,14 +101,18 @@ def main():
                       "--hidden", "5,10"]),
             (HOLDOUT, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
                        "--hidden", "5,10", "--score", "holdout"]),
+            (ENSEMBLE_SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
+                               "--hidden", "5,10", "--restarts", "4", "--ensemble"]),
         ]
         by_label = {}
         for label, args in cases:
             if not every and label not in SHORT:
                 continue
+            if a.only and a.only not in label and label != "search arx ny,nu 1..4":
+                continue
             # Seeds 1, 1001, 2001, ...: `--restarts R` starts from seeds s .. s + R - 1, so
             # consecutive seeds would share all but one start and their spread would be no spread.
-            seeds = [1] if args[2] == "arx" else [1 + 1000 * i for i in range(a.seeds)]
+            seeds = [1] if args[2] == "arx" else [a.first_seed + 1000 * i for i in range(a.seeds)]
             values, seconds = [], []
             for s in seeds:
                 j = run(a.cli, args + data + ["--seed", str(s), "--json", "--out", out])
@@ -109,7 +129,10 @@ def main():
             rows.append(row)
             by_label[label] = values
         arx = by_label["search arx ny,nu 1..4"][0]
-        for label, score in ((SEARCH, "estimation (default)"), (HOLDOUT, "holdout")):
+        for label, score in ((SEARCH, "estimation (default)"), (HOLDOUT, "holdout"),
+                             (ENSEMBLE_SEARCH, "estimation, --restarts 4 --ensemble")):
+            if label not in by_label:
+                continue
             summary.append((name, score, max(by_label[label]) / arx,
                             sum(v < arx for v in by_label[label]), len(by_label[label])))
     print()

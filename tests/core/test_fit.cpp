@@ -363,8 +363,7 @@ class TestFit : public QObject {
       osa += m->predictOsa(data) / 3.0;
     const double scale = data.y().cwiseAbs().maxCoeff();
     const Eigen::VectorXd ensembleOsa = fit->model->predictOsa(data);
-    QVERIFY((ensembleOsa.tail(n - lag) - osa.tail(n - lag)).cwiseAbs().maxCoeff() <=
-            1e-12 * scale);
+    QVERIFY((ensembleOsa.tail(n - lag) - osa.tail(n - lag)).cwiseAbs().maxCoeff() <= 1e-12 * scale);
 
     Eigen::VectorXd free = data.y();
     for (Eigen::Index k = lag; k < n; ++k) {
@@ -375,9 +374,10 @@ class TestFit : public QObject {
       free(k) = mean;
     }
     const Eigen::VectorXd ensembleFree = fit->model->simulate(data);
-    QVERIFY2((ensembleFree - free).cwiseAbs().maxCoeff() <= 1e-10 * scale,
-             qPrintable(QString("largest difference %1")
-                            .arg((ensembleFree - free).cwiseAbs().maxCoeff())));
+    QVERIFY2(
+        (ensembleFree - free).cwiseAbs().maxCoeff() <= 1e-10 * scale,
+        qPrintable(
+            QString("largest difference %1").arg((ensembleFree - free).cwiseAbs().maxCoeff())));
     // The held-out figures are the mean's.
     const HoldoutSplit parts = splitHoldout(data, 0.25, 2).value();
     QCOMPARE(fit->holdoutMpoMse,

@@ -534,9 +534,9 @@ void TestMlp::meanIsTheMembersMean() {
       const Eigen::VectorXd x = X.row(r).transpose();
       expected(r) += m.evaluate(x.data()) / count;
     }
-  QVERIFY2(maxDifference(mean->evaluate(X), expected) <= 1e-12,
-           qPrintable(QString("largest difference %1")
-                          .arg(maxDifference(mean->evaluate(X), expected))));
+  QVERIFY2(
+      maxDifference(mean->evaluate(X), expected) <= 1e-12,
+      qPrintable(QString("largest difference %1").arg(maxDifference(mean->evaluate(X), expected))));
 }
 
 void TestMlp::meanRefusesWhatIsNotAMean() {
@@ -545,9 +545,11 @@ void TestMlp::meanRefusesWhatIsNotAMean() {
   const Mlp c = Mlp::create(4, options({4}), 3);
   const Mlp clipped = Mlp::create(3, options({4}, OutputActivation::SatLin), 4);
   const Mlp wide = Mlp::create(3, options({4000}), 5);
-  for (const std::vector<const Mlp*>& refused :
-       {std::vector<const Mlp*>{}, {&a, &b}, {&a, &c}, {&clipped, &clipped},
-        {&wide, &wide, &wide}}) {
+  for (const std::vector<const Mlp*>& refused : {std::vector<const Mlp*>{},
+                                                 {&a, &b},
+                                                 {&a, &c},
+                                                 {&clipped, &clipped},
+                                                 {&wide, &wide, &wide}}) {
     const airmotor::Result<Mlp> mean = Mlp::mean(refused);
     QVERIFY(!mean.ok());
     QVERIFY2(isSentence(mean.message()), mean.message().c_str());

@@ -180,8 +180,9 @@ Result<Mlp> Mlp::mean(const std::vector<const Mlp*>& members) {
     if (m->inputs_ != first.inputs_ || m->hidden_ != first.hidden_ || m->bypass_ != first.bypass_)
       return Error{"The ensemble's networks differ in their inputs, hidden layers or bypass."};
   if (first.output_ != OutputActivation::Linear)
-    return Error{"An ensemble's networks need a linear output: the mean of satlin outputs is "
-                 "not a satlin network."};
+    return Error{
+        "An ensemble's networks need a linear output: the mean of satlin outputs is "
+        "not a satlin network."};
   const auto count = static_cast<int>(members.size());
   MlpOptions options;
   options.output = OutputActivation::Linear;
@@ -189,9 +190,9 @@ Result<Mlp> Mlp::mean(const std::vector<const Mlp*>& members) {
   options.hidden.clear();
   for (int n : first.hidden_) {
     if (static_cast<long long>(n) * count > MlpOptions::kMaxNeurons)
-      return Error{"An ensemble of " + std::to_string(count) + " networks of " +
-                   std::to_string(n) + " neurons would exceed " +
-                   std::to_string(MlpOptions::kMaxNeurons) + " neurons in a layer."};
+      return Error{"An ensemble of " + std::to_string(count) + " networks of " + std::to_string(n) +
+                   " neurons would exceed " + std::to_string(MlpOptions::kMaxNeurons) +
+                   " neurons in a layer."};
     options.hidden.push_back(n * count);
   }
   Mlp merged(first.inputs_, options);
@@ -199,8 +200,8 @@ Result<Mlp> Mlp::mean(const std::vector<const Mlp*>& members) {
   const double share = 1.0 / count;
   for (int l = 0; l < first.layerCount(); ++l) {
     const bool output = l == first.layerCount() - 1;
-    const int n = first.layerSize(l);   // one member's neurons in layer l
-    const int m = first.layerInputs(l); // ... and the values feeding each
+    const int n = first.layerSize(l);    // one member's neurons in layer l
+    const int m = first.layerInputs(l);  // ... and the values feeding each
     const int mergedInputs = merged.layerInputs(l);
     double* w = p + merged.offsets_[std::size_t(l)];
     double* b = w + static_cast<std::ptrdiff_t>(merged.layerSize(l)) * mergedInputs;

@@ -585,7 +585,8 @@ double largestLinearPole(const Model& model) {
   const std::vector<std::complex<double>> poles = outputPolynomialPoles(a);
   double largest = 0.0;
   for (const std::complex<double>& p : poles) {
-    if (std::isnan(p.real()) || std::isnan(p.imag())) return std::numeric_limits<double>::infinity();
+    if (std::isnan(p.real()) || std::isnan(p.imag()))
+      return std::numeric_limits<double>::infinity();
     largest = std::max(largest, std::abs(p));
   }
   return largest;

@@ -87,7 +87,7 @@ struct FitOptions {
   /// alone. A mean of networks that each fit varies far less from seed to seed than any one of
   /// them (tests/bench/README.md, issue 18).
   bool ensemble = false;
-  int segments = 1;            ///< train on this many consecutive segments in turn
+  int segments = 1;  ///< train on this many consecutive segments in turn
   /// MLP with output lags: after the usual (one-step-ahead) training, this many more epochs on
   /// the free-run error (NarxMlpFreeRunProblem), so that the model does not drift in free run;
   /// restarts are then compared on the free-run MSE. 0 = off.
@@ -124,7 +124,7 @@ struct FitResult {
   /// An ensemble's members: the restarts (0-based, in order) its mean is made of; empty when the
   /// model is one start's.
   std::vector<int> members;
-  double seconds = 0.0;     ///< the whole fit, all restarts
+  double seconds = 0.0;  ///< the whole fit, all restarts
   /// With a hold-out (or a validation set): the kept model's one-step-ahead and free-run MSE on
   /// it, engineering units^2, from its max lag on; NaN without.
   double holdoutOsaMse = std::numeric_limits<double>::quiet_NaN();
