@@ -395,6 +395,41 @@ class TestFit : public QObject {
     QVERIFY(!fitModel(data, nullptr, o).ok());
   }
 
+  // The ensemble's screens, on bypass networks whose linear part is set by hand (a_1, the
+  // bypass's weight on y(k-1)): a start without a finite score is left out; the mean of a_1 =
+  // 0.5, 0.6 and 3.0 has a_1 = 1.37, unstable, so the start of the largest pole (3.0) goes and
+  // the mean of the first two (0.55) is kept; two unstable starts leave one, and no ensemble.
+  void anEnsembleLeavesOutWhatWouldMakeItUnstable() {
+    Normalisation identity;
+    identity.inputs = {MinMaxScaling{-1, 1, -1, 1}};
+    identity.outputs = {MinMaxScaling{-1, 1, -1, 1}};
+    MlpOptions shape;
+    shape.hidden = {2};
+    shape.bypass = true;
+    const auto network = [&](double a1, std::uint64_t seed) {
+      NarxMlp m = NarxMlp::create({1, 1, 1, 1}, shape, identity, seed).value();
+      Eigen::VectorXd w = m.parameters();
+      w(m.mlp().bypassOffset()) = a1;       // y(k-1)
+      w(m.mlp().bypassOffset() + 1) = 0.2;  // u(k-1)
+      m.setParameters(w);
+      return m;
+    };
+    const NarxMlp a = network(0.5, 1), b = network(0.6, 2), c = network(3.0, 3),
+                  d = network(0.4, 4);
+    const auto lags = [](const Model& m) { return m.linearOutputLags()(0); };
+    std::vector<int> members;
+    const std::unique_ptr<Model> mean =
+        ensembleOf({&a, &b, &c, &d}, {1.0, 2.0, 3.0, std::nan("")}, members);
+    QVERIFY(mean);
+    QCOMPARE(members, (std::vector<int>{0, 1}));
+    QVERIFY(std::abs(lags(*mean) - 0.55) <= 1e-15);
+    QVERIFY(std::abs(lags(*ensembleOf({&a, &b, &d}, {1.0, 1.0, 1.0}, members)) - 0.5) <= 1e-15);
+    QCOMPARE(members, (std::vector<int>{0, 1, 2}));
+    const NarxMlp e = network(2.5, 5);
+    QVERIFY(!ensembleOf({&a, &c, &e}, {1.0, 1.0, 1.0}, members));
+    QVERIFY(members.empty());
+  }
+
   // The linear part a trained bypass network follows far outside its training data, where its
   // tanh neurons saturate (at +-1 by the signs of the lags): started at 1e6 and at 1e9 times the
   // output span with a constant input, its free run y satisfies y(k) - a_1 y(k-1) - a_2 y(k-2)

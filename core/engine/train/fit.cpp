@@ -577,7 +577,6 @@ Result<FitResult> fitAnfis(const RecordSet& estimation, const RecordSet* validat
   return result;
 }
 
-// Whether a model's linear part, the free run far outside its data, is stable (true for none).
 // The largest pole magnitude of a model's linear part, the free run far outside its data: 0
 // for none, infinity when a pole is not a number. Stable below 1.
 double largestLinearPole(const Model& model) {
@@ -592,15 +591,15 @@ double largestLinearPole(const Model& model) {
   return largest;
 }
 
-// The mean of the starts' networks (FitOptions::ensemble): every start whose score is finite,
-// then, while the mean's linear part is unstable, without the start of the largest linear
-// pole; `members` gets the starts used. Null (members empty) when fewer than two are left.
-std::unique_ptr<Model> ensembleOf(const std::vector<Start>& starts, std::vector<int>& members) {
+}  // namespace
+
+std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
+                                  const std::vector<double>& scores, std::vector<int>& members) {
   std::vector<const NarxMlp*> models(starts.size(), nullptr);
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    const ConcreteModel kind = std::as_const(*starts[i].model).concrete();
+    const ConcreteModel kind = starts[i]->concrete();
     if (const auto* const* network = std::get_if<const NarxMlp*>(&kind);
-        network != nullptr && std::isfinite(starts[i].score))
+        network != nullptr && i < scores.size() && std::isfinite(scores[i]))
       models[i] = *network;
   }
   for (;;) {
@@ -628,8 +627,6 @@ std::unique_ptr<Model> ensembleOf(const std::vector<Start>& starts, std::vector<
   members.clear();
   return nullptr;
 }
-
-}  // namespace
 
 Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,
                            const FitOptions& options, const ProgressCallback& progress,
@@ -721,7 +718,13 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
   }
   result.keptStart = static_cast<int>(best);
   if (o.ensemble && starts.size() > 1) {
-    if (std::unique_ptr<Model> mean = ensembleOf(starts, result.members)) {
+    std::vector<const Model*> models;
+    std::vector<double> scores;
+    for (const Start& start : starts) {
+      models.push_back(start.model.get());
+      scores.push_back(start.score);
+    }
+    if (std::unique_ptr<Model> mean = ensembleOf(models, scores, result.members)) {
       result.model = std::move(mean);
       result.summary = std::move(starts[best].summary);
       return scored(std::move(result));

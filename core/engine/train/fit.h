@@ -179,6 +179,14 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
                            const FitOptions& options, const ProgressCallback& progress = {},
                            std::stop_token stop = {});
 
+/// FitOptions::ensemble's combination of the starts (NARX MLPs of one shape; others are left
+/// out): the mean of those whose `scores` (their held-out free-run MSE) are finite
+/// (Mlp::mean), then, while the mean's linear part (Model::linearOutputLags) has a pole on or
+/// outside the unit circle, the mean without the start of the largest linear pole. `members`
+/// gets the indices used. Null, and `members` empty, when fewer than two are left.
+std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
+                                  const std::vector<double>& scores, std::vector<int>& members);
+
 /// The largest magnitude a training channel may reach: the normalisation squares spans, and
 /// beyond 1e150 they overflow.
 inline constexpr double kMaxTrainingMagnitude = 1e150;
