@@ -34,6 +34,7 @@ add_library(airmotor_core STATIC
   model/membership.h model/membership.cpp
   model/anfis.h model/anfis.cpp model/anfis_init.cpp
   model/narx_anfis.h model/narx_anfis.cpp
+  model/mimo.h model/mimo.cpp
   train/training.h train/training_support.h train/training.cpp
   train/levenberg_marquardt.h train/levenberg_marquardt.cpp
   train/trust_region.h train/trust_region.cpp
@@ -42,6 +43,7 @@ add_library(airmotor_core STATIC
   train/least_squares.h
   train/stacked_problem.h train/stacked_problem.cpp
   train/fit.h train/fit.cpp
+  train/mimo_fit.h train/mimo_fit.cpp
   train/structure_search.h train/structure_search.cpp
   validate/metrics.h validate/metrics.cpp
   validate/correlation.h validate/correlation.cpp

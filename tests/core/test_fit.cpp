@@ -13,6 +13,7 @@
 #include "model/narx_mlp.h"
 #include "train/anfis_training.h"
 #include "train/fit.h"
+#include "train/mimo_fit.h"
 
 using namespace airmotor;
 
@@ -428,6 +429,82 @@ class TestFit : public QObject {
     const NarxMlp e = network(2.5, 5);
     QVERIFY(!ensembleOf({&a, &c, &e}, {1.0, 1.0, 1.0}, members));
     QVERIFY(members.empty());
+  }
+
+  // Issue 22, item 3: a model of two outputs. ARX members recover two first-order plants
+  // exactly (noise-free data): y1(k) = 0.8 y1(k-1) + 0.5 u1(k-1), and y2(k) = 0.6 y2(k-1) -
+  // 0.3 u2(k-1) + c y1(k-1), decoupled (c = 0: every cross coefficient 0) and coupled (c = 0.4).
+  // The joint free run equals the plants' own recursion, which feeds y1's prediction into y2.
+  void aModelOfTwoOutputsRecoversTwoPlants() {
+    for (const double c : {0.0, 0.4}) {
+      const Eigen::Index n = 400;
+      Random random(3);
+      Eigen::VectorXd u1(n), u2(n), y1 = Eigen::VectorXd::Zero(n), y2 = Eigen::VectorXd::Zero(n);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        u1(k) = k % 9 == 0 || k == 0 ? random.uniform(-1, 1) : u1(k - 1);
+        u2(k) = k % 5 == 0 || k == 0 ? random.uniform(-1, 1) : u2(k - 1);
+      }
+      const auto plants = [&](Eigen::VectorXd& a, Eigen::VectorXd& b, Eigen::Index from) {
+        for (Eigen::Index k = from; k < n; ++k) {
+          a(k) = 0.8 * a(k - 1) + 0.5 * u1(k - 1);
+          b(k) = 0.6 * b(k - 1) - 0.3 * u2(k - 1) + c * a(k - 1);
+        }
+      };
+      y1(0) = 0.3;
+      y2(0) = -0.2;
+      plants(y1, y2, 1);
+      const TimeSeries data = TimeSeries::create(0.1, {{"u1", "V", u1}, {"u2", "V", u2}},
+                                                 {{"y1", "m", y1}, {"y2", "m", y2}})
+                                  .value();
+      FitOptions o;
+      o.model = ModelKind::Arx;
+      o.structure = {1, 1, 1, 1};
+      const Result<MimoFitResult> fit = fitMimo(RecordSet(data), nullptr, o);
+      QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+      QCOMPARE(fit->model->outputCount(), 2);
+      // Member 1 reads y1(k-1), u1, u2, y2; member 2 y2(k-1), u1, u2, y1; then the constant. The
+      // coefficients are on the normalised scale: an output's own lag and a zero are the same
+      // on any scale.
+      const auto& first = static_cast<const ArxModel&>(fit->model->member(0)).coefficients();
+      const auto& second = static_cast<const ArxModel&>(fit->model->member(1)).coefficients();
+      QVERIFY2(std::abs(first(0) - 0.8) <= 1e-9 && std::abs(first(2)) <= 1e-9 &&
+                   std::abs(first(3)) <= 1e-9,
+               qPrintable(QString("c = %1: a %2, u2 %3, y2 %4")
+                              .arg(c)
+                              .arg(first(0))
+                              .arg(first(2))
+                              .arg(first(3))));
+      QVERIFY(std::abs(second(0) - 0.6) <= 1e-9 && std::abs(second(1)) <= 1e-9);
+      QCOMPARE(std::abs(second(3)) <= 1e-9, c == 0.0);
+      // The joint free run from the measured initial condition: the plants' own recursion.
+      const Eigen::MatrixXd run = fit->model->simulate(data);
+      Eigen::VectorXd a = y1, b = y2;
+      plants(a, b, 1);
+      QVERIFY((run.col(0) - a).cwiseAbs().maxCoeff() <= 1e-9);
+      QVERIFY((run.col(1) - b).cwiseAbs().maxCoeff() <= 1e-9);
+      // One step ahead each output reads the measured ones: the plants' equations on them.
+      const Eigen::MatrixXd osa = fit->model->predictOsa(data);
+      for (Eigen::Index k = 1; k < n; ++k) {
+        QVERIFY(std::abs(osa(k, 0) - (0.8 * y1(k - 1) + 0.5 * u1(k - 1))) <= 1e-9);
+        QVERIFY(std::abs(osa(k, 1) - (0.6 * y2(k - 1) - 0.3 * u2(k - 1) + c * y1(k - 1))) <= 1e-9);
+      }
+    }
+  }
+
+  // The refusals of a model of several outputs: one output, nk = 0.
+  void aModelOfSeveralOutputsRefusesWhatItCannotBe() {
+    const TimeSeries one = teacherData(MlpOptions{}, {1, 1, 1, 1}, 100);
+    FitOptions o;
+    o.model = ModelKind::Arx;
+    o.structure = {1, 1, 1, 1};
+    QVERIFY(!fitMimo(RecordSet(one), nullptr, o).ok());
+    const TimeSeries two =
+        one.withOutput({"y2", "", one.y().array().sin().matrix() + one.u()}).value();
+    QVERIFY(fitMimo(RecordSet(two), nullptr, o).ok());
+    o.structure.nk = 0;
+    const Result<MimoFitResult> instant = fitMimo(RecordSet(two), nullptr, o);
+    QVERIFY(!instant.ok());
+    QVERIFY2(instant.message().find("nk >= 1") != std::string::npos, instant.message().c_str());
   }
 
   // The linear part a trained bypass network follows far outside its training data, where its
