@@ -34,15 +34,19 @@ Result<CsvReadOptions> givenOptions(const Args& args) {
   CsvReadOptions read;
   read.inputColumns.clear();
   read.outputColumns.clear();
-  if (std::optional<std::string> inputs = args.value("u")) {
-    for (std::size_t start = 0; start <= inputs->size();) {
-      const std::size_t comma = std::min(inputs->find(',', start), inputs->size());
-      if (comma == start) return Error{"--u: an empty column name in '" + *inputs + "'"};
-      read.inputColumns.push_back(inputs->substr(start, comma - start));
+  // --u a,b and --y a,b: several inputs, several outputs.
+  for (const auto& [option, columns] :
+       {std::pair{"u", &read.inputColumns}, std::pair{"y", &read.outputColumns}}) {
+    const std::optional<std::string> list = args.value(option);
+    if (!list) continue;
+    for (std::size_t start = 0; start <= list->size();) {
+      const std::size_t comma = std::min(list->find(',', start), list->size());
+      if (comma == start)
+        return Error{std::string("--") + option + ": an empty column name in '" + *list + "'"};
+      columns->push_back(list->substr(start, comma - start));
       start = comma + 1;
     }
   }
-  if (std::optional<std::string> output = args.value("y")) read.outputColumns = {*output};
   read.timeColumn = args.value("t").value_or("");
   Result<double> ts = args.number("ts", 0.0);
   if (!ts) return ts.error();
@@ -75,7 +79,8 @@ const std::set<std::string>& dataOptionNames() {
 }
 
 std::string dataOptionsUsage() {
-  return R"(Columns: --u COL[,COL...] inputs, --y COL output, --t COL time column, --ts S sample time
+  return R"(Columns: --u COL[,COL...] inputs, --y COL output (train and validate: --y COL,COL...
+several, a model per output in one file), --t COL time column, --ts S sample time
 (needed when the file has neither a time column nor a '# ts=' line). Without them the columns
 u, y and t are taken when the file has them, else those the import dialog guesses (u_V, y_V,
 t_s, ...), and a line on stderr says which ("FILE: using u_V as input, y_V as output, t_s as
@@ -186,7 +191,8 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
   if (guessed || modelInputs || modelOutputs) {
     notice = path + ": using " + joined(read.inputColumns) +
              (read.inputColumns.size() == 1 ? " as input, " : " as inputs, ") +
-             joined(read.outputColumns) + " as output, " +
+             joined(read.outputColumns) +
+             (read.outputColumns.size() == 1 ? " as output, " : " as outputs, ") +
              (time.empty() ? std::string("no time column") : time + " as time") +
              (modelInputs || modelOutputs ? " (the columns of " + model.file + ")" : "");
   }

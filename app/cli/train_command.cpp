@@ -1,17 +1,21 @@
 // `airmotor train`: fits a NARX model to a data file and writes it as JSON.
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/data_options.h"
 #include "cli/fit_options.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "signal/split.h"
 #include "train/fit.h"
+#include "train/mimo_fit.h"
 
 namespace airmotor::cli {
 
@@ -89,6 +93,87 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
          dataOptionsUsage();
 }
 
+namespace {
+
+// train with several outputs (--y y1,y2; issue 22, item 3): a model per output in one file
+// (io/mimo_json.h); the JSON gives "outputs": [{"name", "osa_mse_train", "osa_mse_test",
+// "mpo_mse_test" (the joint free run), "holdout_osa_mse", "holdout_mpo_mse", "epochs",
+// "stop_reason", "parameters"}].
+int trainSeveralOutputs(const Args& args, const FitOptions& o, const RecordSplit& parts,
+                        bool several, const std::string& outPath, const ProgressCallback& progress,
+                        std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<MimoFitResult> fit = fitMimo(parts.estimation, nullptr, o, progress);
+  if (!fit) {
+    err << "airmotor train: " << fit.message() << '\n';
+    return kFailure;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const MimoModel& m = *fit->model;
+  const Eigen::Index lag = m.maxLag();
+  // Pooled over every record's samples from its max lag on, per output.
+  const auto mse = [&m, lag](const RecordSet& set, int i, bool free) {
+    double sse = 0.0;
+    Eigen::Index n = 0;
+    for (const Record& r : set) {
+      if (r.data.size() <= lag) continue;
+      const Eigen::MatrixXd p = free ? m.simulate(r.data) : m.predictOsa(r.data);
+      const Eigen::Index count = r.data.size() - lag;
+      sse += (r.data.outputMatrix().col(i).tail(count) - p.col(i).tail(count)).squaredNorm();
+      n += count;
+    }
+    return n > 0 ? sse / double(n) : std::numeric_limits<double>::quiet_NaN();
+  };
+  ModelData data = modelDataOf(parts.estimation, several);
+  data.split = splitShareOf(args);
+  data.holdout = o.holdout;
+  std::vector<TrainingSummary> summaries;
+  for (const FitResult& f : fit->members)
+    summaries.push_back(f.summary);
+  if (Status st = writeMimoModelJson(QString::fromStdString(outPath), m, summaries, &data); !st) {
+    err << "airmotor train: " << st.message() << '\n';
+    return kFailure;
+  }
+  const std::vector<Channel>& outputs = parts.estimation.front().outputs();
+  QJsonArray list;
+  double parameters = 0;
+  for (int i = 0; i < m.outputCount(); ++i) {
+    const FitResult& f = fit->members[std::size_t(i)];
+    parameters += double(m.member(i).parameterCount());
+    list.append(QJsonObject{{"name", QString::fromStdString(outputs[std::size_t(i)].name)},
+                            {"osa_mse_train", finiteOrNull(mse(parts.estimation, i, false))},
+                            {"osa_mse_test", finiteOrNull(mse(parts.test, i, false))},
+                            {"mpo_mse_test", finiteOrNull(mse(parts.test, i, true))},
+                            {"holdout_osa_mse", finiteOrNull(f.holdoutOsaMse)},
+                            {"holdout_mpo_mse", finiteOrNull(f.holdoutMpoMse)},
+                            {"epochs", f.summary.epochs},
+                            {"stop_reason", stopReasonName(f.summary.reason)},
+                            {"model", QString::fromStdString(m.member(i).type())},
+                            {"parameters", double(m.member(i).parameterCount())}});
+  }
+  if (args.flag("json")) {
+    const QJsonObject json{{"train_seconds", seconds}, {"model", "mimo"},
+                           {"parameters", parameters}, {"holdout", o.holdout},
+                           {"outputs", list},          {"out", QString::fromStdString(outPath)}};
+    out << QJsonDocument(json).toJson(QJsonDocument::Compact).toStdString() << '\n';
+    return kSuccess;
+  }
+  out << "mimo model of " << m.outputCount() << " outputs, " << parameters << " parameters in "
+      << seconds << " s; written to " << outPath << '\n';
+  for (const QJsonValue& v : list) {
+    const QJsonObject e = v.toObject();
+    out << "output " << e["name"].toString().toStdString() << ": "
+        << e["model"].toString().toStdString() << ", " << e["epochs"].toInt() << " epochs ("
+        << e["stop_reason"].toString().toStdString() << "); OSA MSE train "
+        << e["osa_mse_train"].toDouble() << ", test " << e["osa_mse_test"].toDouble()
+        << "; MPO MSE test " << e["mpo_mse_test"].toDouble() << '\n';
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
 int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{
       {"data", "validation", "split", "out"}, {"json", "help", "progress"}, {"data", "validation"}};
@@ -142,6 +227,8 @@ int runTrain(const std::vector<std::string>& arguments, std::ostream& out, std::
       err << std::endl;
     };
   }
+  if (parts->estimation.front().outputs().size() > 1)
+    return trainSeveralOutputs(args, o, *parts, several, *outPath, progress, out, err);
   Result<FitResult> fit = fitModel(parts->estimation, nullptr, o, progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,6 @@
 // `airmotor validate`: OSA and free-run validation of a saved model on a record, with the error
 // metrics and the five correlation tests (DESIGN.md sections 4 and 6).
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
@@ -14,6 +15,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/data_options.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "io/validation_json.h"
 #include "signal/split.h"
@@ -125,6 +127,65 @@ void printPoles(std::ostream& out, const PoleVerdict& v) {
 
 }  // namespace
 
+namespace {
+
+// validate on a model of several outputs (issue 22, item 3): the figures of each output, in
+// the JSON under "outputs": [{"name", "sets"}] with "sets" as a one-output model's.
+int validateSeveralOutputs(const Args& args, const ValidationOptions& options,
+                           const std::string& modelPath, std::ostream& out, std::ostream& err) {
+  const auto failure = [&err](const std::string& message) {
+    err << "airmotor validate: " << message << '\n';
+    return kFailure;
+  };
+  const auto usageError = [&err](const std::string& message) {
+    err << "airmotor validate: " << message << '\n';
+    return kUsage;
+  };
+  if (args.has("residuals") || !options.horizons.empty())
+    return usageError(
+        "--residuals and --horizons are not made yet for a model of several "
+        "outputs (" +
+        modelPath + ")");
+  Result<MimoModel> model = readMimoModelJson(QString::fromStdString(modelPath));
+  if (!model) return failure(model.message());
+  Result<ModelData> data = readModelData(QString::fromStdString(modelPath));
+  if (!data) return failure(data.message());
+  bool usage = false;
+  Result<RecordSplit> parts = readRecordParts(args, err, usage, ModelDefaults{&*data, modelPath});
+  if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
+  for (const Record& r : parts->estimation)
+    for (const std::string& mismatch : dataMismatches(*data, r.data, r.name))
+      err << "airmotor validate: warning: " << mismatch << " (" << modelPath << ")\n";
+  Result<std::vector<ModelValidation>> v =
+      validateMimo(*model, parts->estimation, parts->test, options);
+  if (!v) return failure(modelPath + " on " + *args.value("data") + ": " + v.message());
+  const std::vector<Channel>& outputs = parts->estimation.front().outputs();
+  if (args.flag("json")) {
+    QJsonArray list;
+    for (std::size_t i = 0; i < v->size(); ++i)
+      list.append(QJsonObject{{"name", QString::fromStdString(outputs[i].name)},
+                              {"sets", validationToJson((*v)[i])["sets"]}});
+    out << QJsonDocument(QJsonObject{{"model", "mimo"}, {"outputs", list}})
+               .toJson(QJsonDocument::Compact)
+               .toStdString()
+        << '\n';
+    return kSuccess;
+  }
+  out << "mimo model " << modelPath << ", " << model->outputCount() << " outputs\n";
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const ModelValidation& m = (*v)[i];
+    out << "output " << outputs[i].name << " (" << model->member(int(i)).type() << ", "
+        << model->member(int(i)).parameterCount() << " parameters)\n";
+    printPrediction(out, "estimation", "OSA", m.estimation.osa);
+    printPrediction(out, "estimation", "MPO", m.estimation.mpo);
+    printPrediction(out, "test", "OSA", m.test.osa);
+    printPrediction(out, "test", "MPO", m.test.mpo);
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
 int runValidate(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   OptionSpec spec{{"model", "data", "validation", "split", "lags", "skip", "residuals", "horizons"},
                   {"json", "help"},
@@ -161,6 +222,8 @@ int runValidate(const std::vector<std::string>& arguments, std::ostream& out, st
     options.horizons = std::move(parsedHorizons).value();
   }
 
+  if (isMimoModelFile(QString::fromStdString(*modelPath)))
+    return validateSeveralOutputs(args, options, *modelPath, out, err);
   Result<std::unique_ptr<Model>> model = readModelFile(QString::fromStdString(*modelPath));
   if (!model) return failure(model.message());
   bool usage = false;

@@ -541,6 +541,10 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
     return r.fail("format", "must be \"airmotor-model\"");
   if (root.value("version").toInt(-1) != kModelVersion) return r.fail("version", "must be 1");
   const QString type = root.value("type").toString();
+  if (type == QLatin1String("mimo"))
+    return r.fail("type",
+                  "is \"mimo\", a model of several outputs (airmotor train --y y1,y2), "
+                  "which airmotor validate takes; this takes a model of one output");
 
   NarxStructure st;
   const QJsonObject so = root.value("structure").toObject();

@@ -1,4 +1,5 @@
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -45,6 +46,68 @@ class TestCliTrain : public QObject {
     Result<std::unique_ptr<Model>> model = readModelJson(out);
     QVERIFY2(model.ok(), model.ok() ? "" : model.message().c_str());
     QCOMPARE((*model)->type(), std::string("narx-mlp"));
+  }
+
+  // Issue 22, item 3: `train --y y1,y2` fits a model per output into one file and `validate`
+  // reports each output. Two first-order plants, y2 fed by y1, in columns with units (the
+  // columns guessed nowhere: given); ARX members recover them, so the joint free run of the
+  // test half is exact. A command of one output refuses the file, naming it.
+  void severalOutputsTrainAndValidate() {
+    const QString data = dir_.filePath("two.csv");
+    {
+      QFile f(data);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      Random random(4);
+      double u1 = 0, u2 = 0, y1 = 0.2, y2 = -0.1;
+      f.write("t_s,u1_V,u2_V,y1_m,y2_m\n");
+      for (int k = 0; k < 400; ++k) {
+        f.write(QString("%1,%2,%3,%4,%5\n")
+                    .arg(k * 0.1)
+                    .arg(u1, 0, 'g', 17)
+                    .arg(u2, 0, 'g', 17)
+                    .arg(y1, 0, 'g', 17)
+                    .arg(y2, 0, 'g', 17)
+                    .toUtf8());
+        const double n1 = 0.8 * y1 + 0.5 * u1, n2 = 0.6 * y2 - 0.3 * u2 + 0.4 * y1;
+        y1 = n1;
+        y2 = n2;
+        if (k % 7 == 0) u1 = random.uniform(-1, 1);
+        if (k % 4 == 0) u2 = random.uniform(-1, 1);
+      }
+    }
+    const QString out = dir_.filePath("two.json");
+    Run r = runCli({"train", "--data", data, "--u", "u1_V,u2_V", "--y", "y1_m,y2_m", "--t", "t_s",
+                    "--model", "arx", "--ny", "1", "--nu", "1", "--json", "--out", out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(json["model"].toString(), QStringLiteral("mimo"));
+    const QJsonArray outputs = json["outputs"].toArray();
+    QCOMPARE(outputs.size(), 2);
+    QCOMPARE(outputs[1].toObject()["name"].toString(), QStringLiteral("y2_m"));
+    for (const QJsonValue& o : outputs)
+      QVERIFY2(o.toObject()["mpo_mse_test"].toDouble() < 1e-20,
+               QJsonDocument(o.toObject()).toJson().constData());
+
+    // validate takes the columns from the model file.
+    r = runCli({"validate", "--model", out, "--data", data, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("y1_m, y2_m as outputs"), r.err.constData());
+    const QJsonArray validated = QJsonDocument::fromJson(r.out).object()["outputs"].toArray();
+    QCOMPARE(validated.size(), 2);
+    for (const QJsonValue& o : validated) {
+      const QJsonObject mpo = o.toObject()["sets"].toObject()["test"].toObject()["mpo"].toObject();
+      QVERIFY(mpo["fit_percent"].toDouble() > 99.9999);
+      QCOMPARE(mpo["diverged"].toBool(), false);
+    }
+    // One output's commands refuse it; nk = 0 is refused with its reason.
+    r = runCli({"export", "--model", out, "--c", dir_.filePath("two.h")});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("\"mimo\"") && r.err.contains("two.json"), r.err.constData());
+    r = runCli({"train", "--data", data, "--u", "u1_V,u2_V", "--y", "y1_m,y2_m", "--t", "t_s",
+                "--model", "arx", "--nk", "0", "--out", dir_.filePath("nk0.json")});
+    QVERIFY(r.exitCode != 0);
+    QVERIFY2(r.err.contains("nk >= 1"), r.err.constData());
+    QVERIFY(!QFile::exists(dir_.filePath("nk0.json")));
   }
 
   // Issue 18: the hold-out (default 0.2 for the networks, 0 for ARX) and what the JSON says of it.

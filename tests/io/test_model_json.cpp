@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/random.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "model/arx.h"
 #include "model/elman.h"
@@ -68,6 +70,56 @@ class TestModelJson : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 22, item 3: a model of two outputs (an MLP and an ARX member, each reading one input
+  // and the other output) goes through its file exactly: the same predictions to the bit, both
+  // ways; a one-output reader refuses it by its type, and a broken member is named.
+  void aModelOfSeveralOutputsRoundTrips() {
+    Random random(2);
+    Eigen::VectorXd u(80), y1(80), y2(80);
+    for (Eigen::Index k = 0; k < 80; ++k) {
+      u(k) = random.uniform(-1, 1);
+      y1(k) = random.uniform(0, 2);
+      y2(k) = random.uniform(-3, 3);
+    }
+    const TimeSeries data =
+        TimeSeries::create(0.1, {{"u", "V", u}}, {{"y1", "m", y1}, {"y2", "bar", y2}}).value();
+    const NarxStructure s{2, 2, 1, 2};
+    std::vector<std::unique_ptr<Model>> members;
+    MlpOptions shape;
+    shape.hidden = {3};
+    const TimeSeries first =
+        data.withChannels({data.inputs()[0], data.outputs()[1]}, {data.outputs()[0]}).value();
+    members.push_back(
+        std::make_unique<NarxMlp>(NarxMlp::create(s, shape, Normalisation::fit(first), 9).value()));
+    const TimeSeries second =
+        data.withChannels({data.inputs()[0], data.outputs()[0]}, {data.outputs()[1]}).value();
+    members.push_back(std::make_unique<ArxModel>(ArxModel::fit(s, RecordSet(second)).value()));
+    const MimoModel model = MimoModel::create(std::move(members), 1).value();
+    const QByteArray json = mimoModelToJson(model, {});
+    QVERIFY(isMimoModelJson(json));
+    const Result<MimoModel> back = mimoModelFromJson(json, "m.json");
+    QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
+    QCOMPARE(back->simulate(data), model.simulate(data));
+    QCOMPARE(back->predictOsa(data), model.predictOsa(data));
+
+    const Result<std::unique_ptr<Model>> one = modelFromJson(json, "m.json");
+    QVERIFY(!one.ok());
+    QVERIFY2(one.message().find("m.json: 'type'") == 0, one.message().c_str());
+    QJsonObject root = QJsonDocument::fromJson(json).object();
+    QJsonArray list = root["members"].toArray();
+    QJsonObject broken = list[1].toObject();
+    broken["parameters"] = QJsonArray{1.0};
+    list[1] = broken;
+    root["members"] = list;
+    const Result<MimoModel> bad = mimoModelFromJson(QJsonDocument(root).toJson(), "m.json");
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.message().find("members[1]") != std::string::npos, bad.message().c_str());
+    root["members"] = QJsonArray{list[0]};
+    const Result<MimoModel> lonely = mimoModelFromJson(QJsonDocument(root).toJson(), "m.json");
+    QVERIFY(!lonely.ok());
+    QVERIFY2(lonely.message().find("'members'") != std::string::npos, lonely.message().c_str());
+  }
+
   void roundTripPredictsIdentically_data() {
     QTest::addColumn<QString>("type");
     QTest::newRow("narx-mlp") << "narx-mlp";

@@ -238,6 +238,52 @@ Eigen::VectorXd endToEnd(std::vector<Eigen::VectorXd> parts) {
   return out;
 }
 
+// Why `data` is too short to validate from sample `from` of each record on with these
+// correlation lags; empty when it is not.
+std::string tooShort(const RecordSet& data, Eigen::Index from, const ValidationOptions& options) {
+  const bool several = data.size() > 1;
+  const Eigen::Index needed = from + options.correlation.maxLag + 2;
+  if (!several && data.front().size() < needed)
+    return "The record has " + std::to_string(data.front().size()) + " samples; validating needs " +
+           "at least " + std::to_string(needed) + " (" + std::to_string(from) +
+           " initial conditions and skipped samples, then more " + "than the " +
+           std::to_string(options.correlation.maxLag) + " correlation lags).";
+  if (several) {
+    Eigen::Index evaluated = 0;
+    for (const Record& r : data)
+      evaluated += std::max<Eigen::Index>(0, r.data.size() - from);
+    if (evaluated < options.correlation.maxLag + 2)
+      return "The " + std::to_string(data.size()) + " records have " + std::to_string(evaluated) +
+             " samples past their " + std::to_string(from) +
+             " initial conditions and skipped samples each; validating needs more than the " +
+             std::to_string(options.correlation.maxLag) + " correlation lags (at least " +
+             std::to_string(options.correlation.maxLag + 2) + ").";
+  }
+  return {};
+}
+
+// A set's validation from its predictions, one per record both ways: each record's metrics, and
+// the pooled metrics, correlation tests and verdicts.
+SetValidation assemble(std::vector<Eigen::VectorXd> osa, std::vector<Eigen::VectorXd> mpo,
+                       const RecordSet& data, Eigen::Index from, const ValidationOptions& options,
+                       const OutputRange& range) {
+  SetValidation set;
+  set.from = from;
+  Eigen::Index offset = 0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Record& r = data[i];
+    set.records.push_back({r.name, r.first, offset, r.data.size(),
+                           recordPrediction(r.data, osa[i], set.from, nullptr),
+                           recordPrediction(r.data, mpo[i], set.from, &range)});
+    offset += r.data.size();
+  }
+  set.osa = evaluate(endToEnd(std::move(osa)), data, set.from, options.correlation,
+                     "one-step-ahead", nullptr);
+  set.mpo =
+      evaluate(endToEnd(std::move(mpo)), data, set.from, options.correlation, "free-run", &range);
+  return set;
+}
+
 PoleVerdict poleVerdict(const ArxModel& arx) {
   PoleVerdict p;
   p.poles = arx.poles();
@@ -274,41 +320,12 @@ Result<SetValidation> validateSet(const Model& model, const RecordSet& data,
     if (std::string e = checkNarxData(model.structure(), model.normalisation(), data[i].data);
         !e.empty())
       return Error{several ? data.label(i) + ": " + e : e};
-  SetValidation set;
-  set.from = model.structure().maxLag() + options.skip;
-  const Eigen::Index needed = set.from + options.correlation.maxLag + 2;
-  if (!several && data.front().size() < needed)
-    return Error{"The record has " + std::to_string(data.front().size()) +
-                 " samples; validating needs " + "at least " + std::to_string(needed) + " (" +
-                 std::to_string(set.from) + " initial conditions and skipped samples, then more " +
-                 "than the " + std::to_string(options.correlation.maxLag) + " correlation lags)."};
-  if (several) {
-    Eigen::Index evaluated = 0;
-    for (const Record& r : data)
-      evaluated += std::max<Eigen::Index>(0, r.data.size() - set.from);
-    if (evaluated < options.correlation.maxLag + 2)
-      return Error{"The " + std::to_string(data.size()) + " records have " +
-                   std::to_string(evaluated) + " samples past their " + std::to_string(set.from) +
-                   " initial conditions and skipped samples each; validating needs more than the " +
-                   std::to_string(options.correlation.maxLag) + " correlation lags (at least " +
-                   std::to_string(options.correlation.maxLag + 2) + ")."};
-  }
+  const Eigen::Index from = model.structure().maxLag() + options.skip;
+  if (std::string e = tooShort(data, from, options); !e.empty()) return Error{e};
   const OutputRange range =
       options.freeRunRange ? *options.freeRunRange : OutputRange::widenedOf(data.joined().y());
-  std::vector<Eigen::VectorXd> osa = predictRecordsOsa(model, data);
-  std::vector<Eigen::VectorXd> mpo = simulateRecords(model, data);
-  Eigen::Index offset = 0;
-  for (std::size_t i = 0; i < data.size(); ++i) {
-    const Record& r = data[i];
-    set.records.push_back({r.name, r.first, offset, r.data.size(),
-                           recordPrediction(r.data, osa[i], set.from, nullptr),
-                           recordPrediction(r.data, mpo[i], set.from, &range)});
-    offset += r.data.size();
-  }
-  set.osa = evaluate(endToEnd(std::move(osa)), data, set.from, options.correlation,
-                     "one-step-ahead", nullptr);
-  set.mpo =
-      evaluate(endToEnd(std::move(mpo)), data, set.from, options.correlation, "free-run", &range);
+  SetValidation set = assemble(predictRecordsOsa(model, data), simulateRecords(model, data), data,
+                               from, options, range);
   if (!options.horizons.empty()) {
     Result<Eigen::MatrixXd> ahead = predictAhead(model, data, options.horizons);
     if (!ahead) return ahead.error();
@@ -348,6 +365,83 @@ Result<ModelValidation> validateModel(const Model& model, const RecordSet& estim
                                   [](const NarxAnfis*) { return std::optional<PoleVerdict>(); }},
                        model.concrete());
   return v;
+}
+
+namespace {
+
+// The records with output i alone (their inputs kept): what output i is validated against.
+Result<RecordSet> outputRecords(const RecordSet& records, int i) {
+  std::vector<Record> out;
+  for (const Record& r : records) {
+    Result<TimeSeries> data =
+        r.data.withChannels(r.data.inputs(), {r.data.outputs()[static_cast<std::size_t>(i)]});
+    if (!data) return data.error();
+    out.push_back(Record{std::move(data).value(), r.name, r.first});
+  }
+  return RecordSet::create(std::move(out));
+}
+
+}  // namespace
+
+Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
+                                                  const RecordSet& estimation,
+                                                  const RecordSet& test,
+                                                  const ValidationOptions& options) {
+  if (std::string e = options.validate(); !e.empty()) return Error{e};
+  if (!options.horizons.empty())
+    return Error{
+        "k-step-ahead predictions of a model of several outputs are not made yet; "
+        "validate it without --horizons."};
+  if (estimation.empty() || test.empty()) return Error{"There is no record to validate on."};
+  for (const RecordSet* set : {&estimation, &test})
+    for (std::size_t r = 0; r < set->size(); ++r) {
+      const TimeSeries& d = (*set)[r].data;
+      if (static_cast<int>(d.inputs().size()) != model.inputCount() ||
+          static_cast<int>(d.outputs().size()) != model.outputCount())
+        return Error{set->label(r) + ": the data have " + std::to_string(d.inputs().size()) +
+                     " inputs and " + std::to_string(d.outputs().size()) + " outputs; the model " +
+                     std::to_string(model.inputCount()) + " and " +
+                     std::to_string(model.outputCount()) + "."};
+      for (int i = 0; i < model.outputCount(); ++i) {
+        const Model& m = model.member(i);
+        if (std::string e =
+                checkNarxData(m.structure(), m.normalisation(), model.memberData(d, i).value());
+            !e.empty())
+          return Error{set->label(r) + ", output " + d.outputs()[std::size_t(i)].name + ": " + e};
+      }
+    }
+  const Eigen::Index from = model.maxLag() + options.skip;
+  for (const auto& [name, set] :
+       {std::pair{"Estimation part: ", &estimation}, std::pair{"Test part: ", &test}})
+    if (std::string e = tooShort(*set, from, options); !e.empty()) return Error{name + e};
+  // Every record's predictions, all outputs at once.
+  const auto run = [&model](const RecordSet& set, bool free) {
+    std::vector<Eigen::MatrixXd> out;
+    for (const Record& r : set)
+      out.push_back(free ? model.simulate(r.data) : model.predictOsa(r.data));
+    return out;
+  };
+  const std::vector<Eigen::MatrixXd> osaE = run(estimation, false), mpoE = run(estimation, true);
+  const std::vector<Eigen::MatrixXd> osaT = run(test, false), mpoT = run(test, true);
+  std::vector<ModelValidation> out;
+  for (int i = 0; i < model.outputCount(); ++i) {
+    Result<RecordSet> e = outputRecords(estimation, i), t = outputRecords(test, i);
+    if (!e) return e.error();
+    if (!t) return t.error();
+    const OutputRange range =
+        options.freeRunRange ? *options.freeRunRange : OutputRange::widenedOf(e->joined().y());
+    const auto column = [i](const std::vector<Eigen::MatrixXd>& runs) {
+      std::vector<Eigen::VectorXd> c;
+      for (const Eigen::MatrixXd& m : runs)
+        c.push_back(m.col(i));
+      return c;
+    };
+    ModelValidation v;
+    v.estimation = assemble(column(osaE), column(mpoE), *e, from, options, range);
+    v.test = assemble(column(osaT), column(mpoT), *t, from, options, range);
+    out.push_back(std::move(v));
+  }
+  return out;
 }
 
 }  // namespace airmotor

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "model/mimo.h"
 #include "model/model.h"
 #include "signal/time_series.h"
 #include "validate/correlation.h"
@@ -174,5 +175,17 @@ Result<SetValidation> validateSet(const Model& model, const RecordSet& data,
 /// estimation records' outputs. On one record each exactly validateModel(TimeSeries, ...).
 Result<ModelValidation> validateModel(const Model& model, const RecordSet& estimation,
                                       const RecordSet& test, const ValidationOptions& options = {});
+
+/// A model of several outputs (issue 22, item 3) on several records each side: for every output
+/// a ModelValidation as validateModel makes it -- one step ahead, the joint free run
+/// (MimoModel::simulate), each record from its own initial conditions, the metrics pooled,
+/// the correlation tests of that output's residual against every input, the free run judged
+/// against that output's estimation range widened by its span -- without poles (the outputs'
+/// dynamics are coupled) and without horizons (refused). Fails as validateModel does, the
+/// message naming the output.
+Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
+                                                  const RecordSet& estimation,
+                                                  const RecordSet& test,
+                                                  const ValidationOptions& options = {});
 
 }  // namespace airmotor

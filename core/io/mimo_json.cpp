@@ -1,0 +1,104 @@
+#include "io/mimo_json.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cmath>
+#include <memory>
+#include <utility>
+
+namespace airmotor {
+
+bool isMimoModelJson(const QByteArray& json) {
+  const QJsonDocument doc = QJsonDocument::fromJson(json);
+  return doc.isObject() && doc.object().value("type").toString() == QLatin1String("mimo");
+}
+
+bool isMimoModelFile(const QString& path) {
+  if (path.endsWith(QLatin1String(".fis"), Qt::CaseInsensitive)) return false;
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) && isMimoModelJson(file.readAll());
+}
+
+QByteArray mimoModelToJson(const MimoModel& model, const std::vector<TrainingSummary>& training,
+                           const ModelData* data) {
+  QJsonArray members;
+  for (int i = 0; i < model.outputCount(); ++i) {
+    const TrainingSummary* summary =
+        static_cast<std::size_t>(i) < training.size() ? &training[std::size_t(i)] : nullptr;
+    members.append(QJsonDocument::fromJson(modelToJson(model.member(i), summary)).object());
+  }
+  QJsonObject root{{"format", "airmotor-model"},
+                   {"version", 1},
+                   {"type", "mimo"},
+                   {"inputs", model.inputCount()},
+                   {"members", members}};
+  if (data) {
+    // The whole model's data block, as a one-output model file writes it.
+    const QJsonObject one =
+        QJsonDocument::fromJson(modelToJson(model.member(0), nullptr, data)).object();
+    root.insert("data", one.value("data"));
+  }
+  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Result<MimoModel> mimoModelFromJson(const QByteArray& json, const std::string& fileName) {
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
+  if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
+    // The one-output reader names the line of a syntax error.
+    Result<std::unique_ptr<Model>> why = modelFromJson(json, fileName);
+    return why ? Error{fileName + ": not a model of several outputs"} : why.error();
+  }
+  const QJsonObject root = doc.object();
+  const auto fail = [&fileName](const std::string& field, const std::string& what) {
+    return Error{fileName + ": '" + field + "' " + what};
+  };
+  if (root.value("format").toString() != QLatin1String("airmotor-model"))
+    return fail("format", "must be \"airmotor-model\"");
+  if (root.value("version").toInt(-1) != 1) return fail("version", "must be 1");
+  if (root.value("type").toString() != QLatin1String("mimo"))
+    return fail("type", "must be \"mimo\"");
+  const QJsonValue inputs = root.value("inputs");
+  if (!inputs.isDouble() || inputs.toDouble() != std::floor(inputs.toDouble()) ||
+      inputs.toDouble() < 1 || inputs.toDouble() > NarxStructure::kMaxInputs)
+    return fail("inputs",
+                "must be a whole number from 1 to " + std::to_string(NarxStructure::kMaxInputs));
+  const QJsonValue list = root.value("members");
+  if (!list.isArray() || list.toArray().size() < 2)
+    return fail("members", "must be a list of a model per output, at least two");
+  std::vector<std::unique_ptr<Model>> members;
+  const QJsonArray array = list.toArray();
+  for (qsizetype i = 0; i < array.size(); ++i) {
+    const std::string field = "members[" + std::to_string(i) + "]";
+    if (!array[i].isObject()) return fail(field, "must be a model object");
+    QJsonObject member = array[i].toObject();
+    Result<std::unique_ptr<Model>> m = modelFromJson(
+        QJsonDocument(member).toJson(QJsonDocument::Compact), fileName + ", " + field);
+    if (!m) return m.error();
+    members.push_back(std::move(m).value());
+  }
+  Result<MimoModel> model = MimoModel::create(std::move(members), inputs.toInt());
+  if (!model) return Error{fileName + ": " + model.message()};
+  return model;
+}
+
+Result<MimoModel> readMimoModelJson(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    return Error{path.toStdString() + ": cannot be read: " + file.errorString().toStdString()};
+  return mimoModelFromJson(file.readAll(), path.toStdString());
+}
+
+Status writeMimoModelJson(const QString& path, const MimoModel& model,
+                          const std::vector<TrainingSummary>& training, const ModelData* data) {
+  QSaveFile file(path);
+  const QByteArray json = mimoModelToJson(model, training, data);
+  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
+    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
+  return {};
+}
+
+}  // namespace airmotor
