@@ -141,11 +141,9 @@ int validateSeveralOutputs(const Args& args, const ValidationOptions& options,
     err << "airmotor validate: " << message << '\n';
     return kUsage;
   };
-  if (args.has("residuals") || !options.horizons.empty())
-    return usageError(
-        "--residuals and --horizons are not made yet for a model of several "
-        "outputs (" +
-        modelPath + ")");
+  if (args.has("residuals"))
+    return usageError("--residuals is not written yet for a model of several outputs (" +
+                      modelPath + ")");
   Result<MimoModel> model = readMimoModelJson(QString::fromStdString(modelPath));
   if (!model) return failure(model.message());
   Result<ModelData> data = readModelData(QString::fromStdString(modelPath));
@@ -180,6 +178,14 @@ int validateSeveralOutputs(const Args& args, const ValidationOptions& options,
     printPrediction(out, "estimation", "MPO", m.estimation.mpo);
     printPrediction(out, "test", "OSA", m.test.osa);
     printPrediction(out, "test", "MPO", m.test.mpo);
+    for (const auto& [name, set] :
+         {std::pair{"estimation", &m.estimation}, std::pair{"test", &m.test}}) {
+      for (const HorizonValidation& h : set->horizons) {
+        const std::string label =
+            h.horizon == kFreeRunHorizon ? std::string("mpo") : horizonName(h.horizon) + "-step";
+        printPrediction(out, name, label.c_str(), h.prediction);
+      }
+    }
   }
   return kSuccess;
 }

@@ -89,7 +89,7 @@ class TestCliTrain : public QObject {
                QJsonDocument(o.toObject()).toJson().constData());
 
     // validate takes the columns from the model file.
-    r = runCli({"validate", "--model", out, "--data", data, "--json"});
+    r = runCli({"validate", "--model", out, "--data", data, "--horizons", "1,10,mpo", "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QVERIFY2(r.err.contains("y1_m, y2_m as outputs"), r.err.constData());
     const QJsonArray validated = QJsonDocument::fromJson(r.out).object()["outputs"].toArray();
@@ -98,6 +98,10 @@ class TestCliTrain : public QObject {
       const QJsonObject mpo = o.toObject()["sets"].toObject()["test"].toObject()["mpo"].toObject();
       QVERIFY(mpo["fit_percent"].toDouble() > 99.9999);
       QCOMPARE(mpo["diverged"].toBool(), false);
+      const QJsonObject horizons =
+          o.toObject()["sets"].toObject()["test"].toObject()["horizons"].toObject();
+      QCOMPARE(horizons.keys(), (QStringList{"1", "10", "mpo"}));
+      QCOMPARE(horizons["mpo"].toObject()["mse"].toDouble(), mpo["mse"].toDouble());
     }
     // One output's commands refuse it; nk = 0 is refused with its reason.
     r = runCli({"export", "--model", out, "--c", dir_.filePath("two.h")});

@@ -14,6 +14,7 @@
 #include "train/anfis_training.h"
 #include "train/fit.h"
 #include "train/mimo_fit.h"
+#include "validate/prediction.h"
 
 using namespace airmotor;
 
@@ -487,6 +488,36 @@ class TestFit : public QObject {
       for (Eigen::Index k = 1; k < n; ++k) {
         QVERIFY(std::abs(osa(k, 0) - (0.8 * y1(k - 1) + 0.5 * u1(k - 1))) <= 1e-9);
         QVERIFY(std::abs(osa(k, 1) - (0.6 * y2(k - 1) - 0.3 * u2(k - 1) + c * y1(k - 1))) <= 1e-9);
+      }
+    }
+  }
+
+  // k steps ahead with several outputs: k = 1 is the one-step-ahead prediction, the free-run
+  // horizon the joint free run, and k = 3 at sample t the joint free run of the record cut to
+  // start maxLag - 1 + 3 samples before t (its measured initial conditions there), its last value.
+  void aModelOfTwoOutputsPredictsKStepsAhead() {
+    const TimeSeries base = teacherData(MlpOptions{}, {2, 2, 1, 1}, 200);
+    const TimeSeries data =
+        base.withOutput({"y2", "", (base.y().array() * 0.7).sin().matrix() + base.u()}).value();
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {3};
+    o.epochs = 5;
+    const Result<MimoFitResult> fit = fitMimo(RecordSet(data), nullptr, o);
+    QVERIFY(fit.ok());
+    const MimoModel& m = *fit->model;
+    const Result<std::vector<Eigen::MatrixXd>> ahead =
+        predictAhead(m, RecordSet(data), {1, 3, kFreeRunHorizon});
+    QVERIFY2(ahead.ok(), ahead.ok() ? "" : ahead.message().c_str());
+    const Eigen::MatrixXd osa = m.predictOsa(data), free = m.simulate(data);
+    const Eigen::Index lag = m.maxLag(), n = data.size();
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::MatrixXd& a = (*ahead)[std::size_t(i)];
+      QVERIFY((a.col(0) - osa.col(i)).cwiseAbs().maxCoeff() <= 1e-12);
+      QCOMPARE(a.col(2), free.col(i));
+      for (Eigen::Index t = lag + 3; t < n; t += 17) {
+        const TimeSeries cut = data.slice(t - 3 - lag + 1, lag + 3);
+        QVERIFY(std::abs(a(t, 1) - m.simulate(cut)(lag + 2, i)) <= 1e-12);
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "model/mimo.h"
 #include "model/model.h"
 #include "signal/time_series.h"
 
@@ -38,6 +39,14 @@ Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
 /// starts in one record and goes on into the next): the records' rows one after the other, so
 /// that k = 1 is every record's one-step-ahead prediction and k >= its length - maxLag + 1, or
 /// kFreeRunHorizon, its free run. Fails as predictAhead does, naming the record.
+/// predictAhead for a model of several outputs (issue 22, item 3), on every record in turn: each
+/// run from sample s the members' joint free run (MimoModel::simulate) from the measured outputs
+/// up to y(s). One matrix per output (rows the records' samples one after the other, a column
+/// per horizon), so that k = 1 is MimoModel::predictOsa and kFreeRunHorizon its simulate, to
+/// rounding. Fails as predictAhead does, naming the record.
+Result<std::vector<Eigen::MatrixXd>> predictAhead(const MimoModel& model, const RecordSet& data,
+                                                  const std::vector<int>& horizons);
+
 Result<Eigen::MatrixXd> predictAhead(const Model& model, const RecordSet& data,
                                      const std::vector<int>& horizons);
 

@@ -388,10 +388,6 @@ Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
                                                   const RecordSet& test,
                                                   const ValidationOptions& options) {
   if (std::string e = options.validate(); !e.empty()) return Error{e};
-  if (!options.horizons.empty())
-    return Error{
-        "k-step-ahead predictions of a model of several outputs are not made yet; "
-        "validate it without --horizons."};
   if (estimation.empty() || test.empty()) return Error{"There is no record to validate on."};
   for (const RecordSet* set : {&estimation, &test})
     for (std::size_t r = 0; r < set->size(); ++r) {
@@ -423,6 +419,27 @@ Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
   };
   const std::vector<Eigen::MatrixXd> osaE = run(estimation, false), mpoE = run(estimation, true);
   const std::vector<Eigen::MatrixXd> osaT = run(test, false), mpoT = run(test, true);
+  std::vector<Eigen::MatrixXd> aheadE, aheadT;
+  if (!options.horizons.empty()) {
+    Result<std::vector<Eigen::MatrixXd>> e = predictAhead(model, estimation, options.horizons);
+    if (!e) return Error{"Estimation part: " + e.message()};
+    Result<std::vector<Eigen::MatrixXd>> t = predictAhead(model, test, options.horizons);
+    if (!t) return Error{"Test part: " + t.message()};
+    aheadE = std::move(e).value();
+    aheadT = std::move(t).value();
+  }
+  // Each horizon's prediction of output i evaluated as validateSet does.
+  const auto horizons = [&options](SetValidation& set, const Eigen::MatrixXd& ahead,
+                                   const RecordSet& data, const OutputRange& range) {
+    for (std::size_t c = 0; c < options.horizons.size(); ++c) {
+      const int h = options.horizons[c];
+      const std::string what =
+          h == kFreeRunHorizon ? std::string("free-run") : horizonName(h) + "-step-ahead";
+      set.horizons.push_back(
+          {h, evaluate(ahead.col(Eigen::Index(c)), data, set.from, options.correlation,
+                       what.c_str(), h == 1 ? nullptr : &range)});
+    }
+  };
   std::vector<ModelValidation> out;
   for (int i = 0; i < model.outputCount(); ++i) {
     Result<RecordSet> e = outputRecords(estimation, i), t = outputRecords(test, i);
@@ -439,6 +456,10 @@ Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
     ModelValidation v;
     v.estimation = assemble(column(osaE), column(mpoE), *e, from, options, range);
     v.test = assemble(column(osaT), column(mpoT), *t, from, options, range);
+    if (!options.horizons.empty()) {
+      horizons(v.estimation, aheadE[std::size_t(i)], *e, range);
+      horizons(v.test, aheadT[std::size_t(i)], *t, range);
+    }
     out.push_back(std::move(v));
   }
   return out;

@@ -180,9 +180,9 @@ Result<ModelValidation> validateModel(const Model& model, const RecordSet& estim
 /// a ModelValidation as validateModel makes it -- one step ahead, the joint free run
 /// (MimoModel::simulate), each record from its own initial conditions, the metrics pooled,
 /// the correlation tests of that output's residual against every input, the free run judged
-/// against that output's estimation range widened by its span -- without poles (the outputs'
-/// dynamics are coupled) and without horizons (refused). Fails as validateModel does, the
-/// message naming the output.
+/// against that output's estimation range widened by its span, and each of options.horizons
+/// (predictAhead(MimoModel)) -- without poles (the outputs' dynamics are coupled). Fails as
+/// validateModel does, the message naming the output.
 Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
                                                   const RecordSet& estimation,
                                                   const RecordSet& test,
