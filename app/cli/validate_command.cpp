@@ -141,9 +141,6 @@ int validateSeveralOutputs(const Args& args, const ValidationOptions& options,
     err << "airmotor validate: " << message << '\n';
     return kUsage;
   };
-  if (args.has("residuals"))
-    return usageError("--residuals is not written yet for a model of several outputs (" +
-                      modelPath + ")");
   Result<MimoModel> model = readMimoModelJson(QString::fromStdString(modelPath));
   if (!model) return failure(model.message());
   Result<ModelData> data = readModelData(QString::fromStdString(modelPath));
@@ -157,6 +154,11 @@ int validateSeveralOutputs(const Args& args, const ValidationOptions& options,
   Result<std::vector<ModelValidation>> v =
       validateMimo(*model, parts->estimation, parts->test, options);
   if (!v) return failure(modelPath + " on " + *args.value("data") + ": " + v.message());
+  if (std::optional<std::string> residuals = args.value("residuals"))
+    if (Status st = writeResidualsCsv(QString::fromStdString(*residuals), parts->estimation,
+                                      parts->test, *v);
+        !st)
+      return failure(st.message());
   const std::vector<Channel>& outputs = parts->estimation.front().outputs();
   if (args.flag("json")) {
     QJsonArray list;

@@ -152,8 +152,13 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
   return writeResidualsCsv(path, RecordSet(estimation), RecordSet(test), validation);
 }
 
-Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
-                         const ModelValidation& validation) {
+namespace {
+
+// writeResidualsCsv of one output (validations: one) or of several (one per output; then the
+// per-output columns after out_<output>...).
+Status writeResiduals(const QString& path, const RecordSet& estimation, const RecordSet& test,
+                      const std::vector<const ModelValidation*>& validations, bool perOutput) {
+  const ModelValidation& validation = *validations.front();
   QSaveFile file(path);
   const auto failed = [&path, &file](const char* what) {
     return Error{path.toStdString() + ": cannot " + what + ": " + file.errorString().toStdString()};
@@ -173,6 +178,15 @@ Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const
       text.append(csv_detail::headerName(name));
     }
   }
+  // Several outputs: each output's predictions and errors, by its name.
+  if (perOutput)
+    for (const Channel& c : estimation.front().outputs())
+      for (const char* prefix : {"osa_", "mpo_", "e_osa_", "e_mpo_"}) {
+        std::string name(prefix);
+        name.append(c.name);
+        text.push_back(',');
+        text.append(csv_detail::headerName(name));
+      }
   // Several records (issue 22): which one each sample is of, last (the columns before stay put).
   const bool several = estimation.size() > 1 || test.size() > 1;
   if (several) text.append(",record");
@@ -194,6 +208,7 @@ Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const
        {std::tuple<const RecordSet&, const SetValidation&, const char*>{
             estimation, validation.estimation, "estimation"},
         {test, validation.test, "test"}}) {
+    const bool isTest = &set == &validation.test;
     Eigen::Index offset = 0;  // of the record's samples in the set's predictions
     for (std::size_t i = 0; i < records.size(); offset += records[i].data.size(), ++i) {
       const TimeSeries& data = records[i].data;
@@ -214,6 +229,15 @@ Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const
           append(c.values(k));
         for (const Channel& c : data.outputs())
           append(c.values(k));
+        if (perOutput)
+          for (std::size_t o = 0; o < validations.size(); ++o) {
+            const SetValidation& each = isTest ? validations[o]->test : validations[o]->estimation;
+            const double measured = data.outputs()[o].values(k);
+            const double osaO = each.osa.prediction(offset + k);
+            const double mpoO = each.mpo.prediction(offset + k);
+            for (double v : {osaO, mpoO, measured - osaO, measured - mpoO})
+              append(v);
+          }
         if (several) text.append(",").append(recordName);
         text += '\n';
         if (text.size() > (std::size_t{1} << 20) && !flush()) {
@@ -231,6 +255,21 @@ Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const
   }
   if (!file.commit()) return failed("write");
   return {};
+}
+
+}  // namespace
+
+Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
+                         const ModelValidation& validation) {
+  return writeResiduals(path, estimation, test, {&validation}, false);
+}
+
+Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
+                         const std::vector<ModelValidation>& outputs) {
+  std::vector<const ModelValidation*> each;
+  for (const ModelValidation& v : outputs)
+    each.push_back(&v);
+  return writeResiduals(path, estimation, test, each, true);
 }
 
 }  // namespace airmotor

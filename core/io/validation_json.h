@@ -48,5 +48,11 @@ Status writeResidualsCsv(const QString& path, const TimeSeries& estimation, cons
 /// name (RecordSet::label).
 Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
                          const ModelValidation& validation);
+/// The same for a model of several outputs (validateMimo; issue 22): the columns as above, u,
+/// y, osa, mpo and the errors those of the first output, then for every output
+/// osa_<name>, mpo_<name>, e_osa_<name>, e_mpo_<name> (before `record`). `outputs` has one
+/// validation per output channel of the records.
+Status writeResidualsCsv(const QString& path, const RecordSet& estimation, const RecordSet& test,
+                         const std::vector<ModelValidation>& outputs);
 
 }  // namespace airmotor

@@ -89,7 +89,9 @@ class TestCliTrain : public QObject {
                QJsonDocument(o.toObject()).toJson().constData());
 
     // validate takes the columns from the model file.
-    r = runCli({"validate", "--model", out, "--data", data, "--horizons", "1,10,mpo", "--json"});
+    const QString residuals = dir_.filePath("two_residuals.csv");
+    r = runCli({"validate", "--model", out, "--data", data, "--horizons", "1,10,mpo", "--json",
+                "--residuals", residuals});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QVERIFY2(r.err.contains("y1_m, y2_m as outputs"), r.err.constData());
     const QJsonArray validated = QJsonDocument::fromJson(r.out).object()["outputs"].toArray();
@@ -103,6 +105,17 @@ class TestCliTrain : public QObject {
       QCOMPARE(horizons.keys(), (QStringList{"1", "10", "mpo"}));
       QCOMPARE(horizons["mpo"].toObject()["mse"].toDouble(), mpo["mse"].toDouble());
     }
+    // The residual file: every output's columns, its errors the measured minus the prediction.
+    const Result<TimeSeries> written = readCsv(residuals, [] {
+      CsvReadOptions o;
+      o.inputColumns = {"out_y2_m", "mpo_y2_m"};
+      o.outputColumns = {"e_mpo_y2_m"};
+      return o;
+    }());
+    QVERIFY2(written.ok(), written.ok() ? "" : written.message().c_str());
+    const Eigen::VectorXd gap =
+        written->inputs()[0].values - written->inputs()[1].values - written->y();
+    QVERIFY(gap.cwiseAbs().maxCoeff() <= 1e-12);
     // One output's commands refuse it; nk = 0 is refused with its reason.
     r = runCli({"export", "--model", out, "--c", dir_.filePath("two.h")});
     QCOMPARE(r.exitCode, 1);
