@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "io/c_header.h"
 #include "io/fis.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "model/narx_anfis.h"
 
@@ -24,7 +25,9 @@ std::string exportUsage() {
   --c FILE.h        any model (narx-mlp, elman, anfis, arx) as a self-contained C99 header (also
                     valid C++; <math.h> only, no allocation, state in a caller-owned struct):
                     its normalisation, lags and parameters, a one-step-ahead function and a
-                    free-run state with init/start/step (docs/formats.md, "Models as C headers")
+                    free-run state with init/start/step (docs/formats.md, "Models as C headers");
+                    a model of several outputs (train --y y1,y2) as its members' headers and a
+                    joint init/step
   --c-prefix NAME   prefix of the header's symbols, a C identifier (default airmotor_model)
   --json            print {"out", "type", "format": "fis", "rules", "inputs"} or
                     {"out", "type", "format": "c", "prefix", "parameters", "inputs", "ny",
@@ -69,8 +72,6 @@ int runExport(const std::vector<std::string>& arguments, std::ostream& out, std:
     options.prefix = *prefix;
     if (std::string e = options.validate(); !e.empty()) return usageError("--c-prefix: " + e);
     const QString modelFile = QString::fromStdString(*modelPath);
-    Result<std::unique_ptr<Model>> model = readModelFile(modelFile);
-    if (!model) return failure(model.message());
     Result<ModelData> data = readModelData(modelFile);
     if (!data) return failure(data.message());
     // A model file without a "data" block reads as all empty: then the header says so.
@@ -78,6 +79,37 @@ int runExport(const std::vector<std::string>& arguments, std::ostream& out, std:
                          !data->outputUnit.empty() || !data->inputColumns.empty();
     options.source = QFileInfo(modelFile).fileName().toStdString();
     options.data = hasData ? &data.value() : nullptr;
+    if (isMimoModelFile(modelFile)) {  // several outputs (issue 22, item 3)
+      Result<MimoModel> mimo = readMimoModelJson(modelFile);
+      if (!mimo) return failure(mimo.message());
+      if (Result<std::string> text = cHeaderText(*mimo, options); !text)
+        return failure(*modelPath + ": " + text.message());
+      if (Status st = writeCHeader(QString::fromStdString(*headerPath), *mimo, options); !st)
+        return failure(st.message());
+      double parameters = 0;
+      for (int i = 0; i < mimo->outputCount(); ++i)
+        parameters += double(mimo->member(i).parameterCount());
+      if (args.flag("json")) {
+        const NarxStructure& s = mimo->member(0).structure();
+        const QJsonObject o{{"out", QString::fromStdString(*headerPath)},
+                            {"type", "mimo"},
+                            {"format", "c"},
+                            {"prefix", QString::fromStdString(options.prefix)},
+                            {"parameters", parameters},
+                            {"inputs", mimo->inputCount()},
+                            {"outputs", mimo->outputCount()},
+                            {"ny", s.ny},
+                            {"nu", s.nu},
+                            {"nk", s.nk}};
+        out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
+      } else {
+        out << "C header of the model of " << mimo->outputCount() << " outputs (" << parameters
+            << " parameters, prefix " << options.prefix << ") written to " << *headerPath << '\n';
+      }
+      return kSuccess;
+    }
+    Result<std::unique_ptr<Model>> model = readModelFile(modelFile);
+    if (!model) return failure(model.message());
     const Model& m = **model;
     // A model the header cannot express is the model file's fault; a failed write the header's.
     if (Result<std::string> text = cHeaderText(m, options); !text)

@@ -22,7 +22,7 @@ add_library(airmotor_io STATIC
   sim_preset_json.h sim_preset_json.cpp
   model_json.h model_json.cpp
   mimo_json.h mimo_json.cpp
-  c_header.h c_header.cpp
+  c_header.h c_header.cpp c_header_mimo.cpp
   validation_json.h validation_json.cpp
   step_metrics_json.h step_metrics_json.cpp
   fis.h fis.cpp

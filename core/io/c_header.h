@@ -8,6 +8,7 @@
 
 #include "common/result.h"
 #include "io/model_json.h"
+#include "model/mimo.h"
 #include "model/model.h"
 
 namespace airmotor {
@@ -38,6 +39,16 @@ struct CHeaderOptions {
 /// ModelStepper (PREFIX_start / PREFIX_init, then PREFIX_step) to rounding. Fails, with a
 /// sentence, for an invalid prefix or a parameter that is not finite.
 Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& options);
+
+/// The C header of a model of several outputs (issue 22, item 3; docs/formats.md): each member's
+/// header under the prefix `prefix_out0`, `prefix_out1`, ... (the member of output i reads the
+/// inputs followed by every other output), then PREFIX_OUTPUTS, PREFIX_INPUTS, PREFIX_MAX_LAG,
+/// a state `prefix_state` holding the members' states and the outputs y(k), `prefix_init`
+/// (every output at rest at y_rest[i], the inputs at u_rest) and `prefix_step` (y(k+1) of every
+/// output into y_next from u(k), the members fed each other's outputs), which reproduce
+/// MimoModel::simulate from rest to rounding. Fails as cHeaderText(Model) does for a member.
+Result<std::string> cHeaderText(const MimoModel& model, const CHeaderOptions& options);
+Status writeCHeader(const QString& path, const MimoModel& model, const CHeaderOptions& options);
 
 /// Writes cHeaderText() to `path` atomically (temporary file, then rename). Fails as
 /// cHeaderText() does, or with a message naming the file when it cannot be written.

@@ -117,7 +117,8 @@ class TestCliTrain : public QObject {
         written->inputs()[0].values - written->inputs()[1].values - written->y();
     QVERIFY(gap.cwiseAbs().maxCoeff() <= 1e-12);
     // One output's commands refuse it; nk = 0 is refused with its reason.
-    r = runCli({"export", "--model", out, "--c", dir_.filePath("two.h")});
+    r = runCli({"control", "--plant", out, "--setpoint", "1", "--kp", "1", "--ki", "1",
+                "--duration", "1", "--out", dir_.filePath("c.csv")});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("\"mimo\"") && r.err.contains("two.json"), r.err.constData());
     r = runCli({"train", "--data", data, "--u", "u1_V,u2_V", "--y", "y1_m,y2_m", "--t", "t_s",

@@ -23,6 +23,7 @@
 #include "model/narx_mlp.h"
 #include "test_skip.h"
 #include "train/fit.h"
+#include "train/mimo_fit.h"
 
 using namespace airmotor;
 
@@ -422,6 +423,87 @@ class TestCHeader : public QObject {
       qInfo("%s %s: max relative difference %.3g over %d samples", qPrintable(name), what.c_str(),
             d.relative, d.compared);
     }
+  }
+
+  // Issue 22, item 3: the header of a model of two outputs (an MLP and an ARX member) runs from
+  // rest as MimoModel::simulate runs a record whose first maxLag samples are that rest: every
+  // output of every sample, to kTolerance.
+  void aModelOfSeveralOutputsMatchesTheWorkbench() {
+    if (cc_.isEmpty()) AIRMOTOR_SKIP("no C compiler (cc) on PATH");
+    const TimeSeries base = record(160, 1, 9, false);
+    const NarxStructure s = lags(2, 2, 1, 1);
+    Eigen::VectorXd u = base.u(0), y1 = base.y(0);
+    Eigen::VectorXd y2 = (y1.array() * 0.01).sin().matrix() + u;
+    for (Eigen::Index k = 0; k < s.maxLag(); ++k) {  // at rest where the free run starts
+      u(k) = u(s.maxLag());
+      y1(k) = y1(s.maxLag());
+      y2(k) = y2(s.maxLag());
+    }
+    const TimeSeries data =
+        TimeSeries::create(base.ts(), {{"u", "V", u}}, {{"y1", "", y1}, {"y2", "", y2}}).value();
+    FitOptions o = options(ModelKind::Mlp, s);
+    o.hidden = {3};
+    o.epochs = 5;
+    Result<MimoFitResult> fit = fitMimo(RecordSet(data), nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    std::vector<std::unique_ptr<Model>> members;
+    members.push_back(fit->model->member(0).clone());
+    const TimeSeries second = fit->model->memberData(data, 1).value();
+    NarxStructure member = s;
+    member.inputs = 2;  // u and the other output
+    members.push_back(std::make_unique<ArxModel>(ArxModel::fit(member, second).value()));
+    const MimoModel model = MimoModel::create(std::move(members), 1).value();
+    CHeaderOptions h;
+    h.prefix = "two";
+    const QString header = dir_.filePath("two.h");
+    const Status written = writeCHeader(header, model, h);
+    QVERIFY2(written.ok(), written.message().c_str());
+    headers_ << "two.h";  // compiled as C++ with the others
+    const QString driver = dir_.filePath("two_driver.c");
+    QVERIFY(writeText(driver, R"(#include <stdio.h>
+#include "two.h"
+static double u[1000], y[1000][2];
+int main(void) {
+  int n = 0;
+  if (scanf("%d", &n) != 1 || n < TWO_MAX_LAG + 1 || n > 1000) return 2;
+  for (int k = 0; k < n; ++k)
+    if (scanf("%lf %lf %lf", &u[k], &y[k][0], &y[k][1]) != 3) return 4;
+  two_state s;
+  double next[2];
+  two_init(&s, y[TWO_MAX_LAG - 1], &u[TWO_MAX_LAG - 1]);
+  for (int k = TWO_MAX_LAG - 1; k + 1 < n; ++k) {
+    two_step(&s, &u[k], next);
+    printf("%d %.17g %.17g\n", k + 1, next[0], next[1]);
+  }
+  return 0;
+}
+)"));
+    const QString exe = dir_.filePath("two_driver");
+    run(cc_, {"-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic", "-Wshadow", "-I",
+              dir_.path(), driver, "-o", exe, "-lm"});
+    QVERIFY2(QFileInfo::exists(exe), "the driver did not compile");
+    std::ostringstream in;
+    in.precision(17);
+    in << data.size() << '\n';
+    for (Eigen::Index k = 0; k < data.size(); ++k)
+      in << u(k) << ' ' << y1(k) << ' ' << y2(k) << '\n';
+    const QByteArray output = run(exe, {}, QByteArray::fromStdString(in.str()));
+    const Eigen::MatrixXd free = model.simulate(data);
+    std::istringstream lines(output.toStdString());
+    Eigen::Index k = 0;
+    double a = 0, b = 0;
+    int compared = 0;
+    while (lines >> k >> a >> b) {
+      for (const auto& [c, value] : {std::pair{0, a}, std::pair{1, b}}) {
+        const double expected = free(k, c);
+        QVERIFY2(
+            std::abs(value - expected) <= kTolerance * std::max(std::abs(expected), 1e-300),
+            qPrintable(
+                QString("y%1(%2): C %3, workbench %4").arg(c + 1).arg(k).arg(value).arg(expected)));
+      }
+      ++compared;
+    }
+    QCOMPARE(compared, int(data.size() - s.maxLag()));
   }
 
   // Every header also compiles as C++17 (extern "C", no C-only constructs), all in one
