@@ -151,6 +151,12 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   bool usage = false;
   Result<RecordSplit> parts = readRecordParts(args, err, usage);
   if (!parts) return usage ? usageError(parts.message()) : failure(parts.message());
+  if (parts->estimation.front().outputs().size() > 1)
+    return usageError(
+        "--y: the search fits models of one output; search each output alone "
+        "(--y " +
+        parts->estimation.front().outputs().front().name +
+        ") and train the model of several outputs with the lags it selects");
   const bool several = severalRecords(args);
   search.fit.structure.inputs = static_cast<int>(parts->estimation.front().inputs().size());
   {

@@ -116,6 +116,11 @@ class TestCliTrain : public QObject {
     const Eigen::VectorXd gap =
         written->inputs()[0].values - written->inputs()[1].values - written->y();
     QVERIFY(gap.cwiseAbs().maxCoeff() <= 1e-12);
+    // The structure search takes one output, and says how to go on.
+    r = runCli({"search", "--data", data, "--u", "u1_V,u2_V", "--y", "y1_m,y2_m", "--t", "t_s",
+                "--model", "arx", "--ny", "1..2", "--nu", "1"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--y y1_m"), r.err.constData());
     // One output's commands refuse it; nk = 0 is refused with its reason.
     r = runCli({"control", "--plant", out, "--setpoint", "1", "--kp", "1", "--ki", "1",
                 "--duration", "1", "--out", dir_.filePath("c.csv")});
