@@ -27,6 +27,7 @@ packages=(
   python3-pymodbus python3-serial-asyncio python3-scipy socat
   libqt6sql6-sqlite libmatio-dev poppler-utils
   xvfb xauth qt6-translations-l10n fonts-noto-cjk
+  nodejs
 )
 
 missing=()
@@ -45,6 +46,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   fi
 fi
 
+# npm: Debian's package beside Debian's nodejs; a nodejs that brings its own (NodeSource's) has it.
+if ! command -v npm > /dev/null; then
+  sudo_=""
+  [ "$(id -u)" -ne 0 ] && sudo_=sudo
+  echo "setup.sh: installing npm"
+  DEBIAN_FRONTEND=noninteractive $sudo_ apt-get install -y -q --no-install-recommends npm
+fi
 [ "$build" -eq 1 ] || exit 0
 if [ ! -f "build/$preset/CMakeCache.txt" ]; then
   cmake --preset "$preset"

@@ -26,9 +26,12 @@ airmotor_add_test(test_cli_rig SOURCES test_cli_rig.cpp LIBS airmotor_io LABEL c
 target_compile_definitions(test_cli_rig PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>"
                            AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>")
 add_dependencies(test_cli_rig airmotor airmotor-rig)
-airmotor_add_test(test_cli_rig_firmata SOURCES test_cli_rig_firmata.cpp LIBS airmotor_io LABEL cli)
+airmotor_add_test(test_cli_rig_firmata SOURCES test_cli_rig_firmata.cpp LIBS airmotor_io
+                  Qt6::Network LABEL cli)
+# The emulated Uno with the genuine StandardFirmata (issue 26): scripts/firmware.sh installs it.
 target_compile_definitions(test_cli_rig_firmata PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>"
-                           AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>")
+                           AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>"
+                           AIRMOTOR_FIRMWARE_DIR="${PROJECT_SOURCE_DIR}/build/firmware")
 add_dependencies(test_cli_rig_firmata airmotor airmotor-rig)
 airmotor_add_test(test_cli_safe_stop SOURCES test_cli_safe_stop.cpp LIBS airmotor_io Qt6::Network
                   LABEL cli)
