@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=build/firmware
 mkdir -p "$out"
-cp tests/firmware/package.json tests/firmware/package-lock.json tests/firmware/uno.mjs "$out/"
+cp tests/firmware/package.json tests/firmware/package-lock.json tests/firmware/uno.mjs \
+  tests/firmware/host.mjs "$out/"
 if [ ! -d "$out/node_modules/avr8js" ] || ! cmp -s tests/firmware/package-lock.json "$out/.installed-lock"; then
   (cd "$out" && npm ci --no-audit --no-fund --loglevel=error)
   cp tests/firmware/package-lock.json "$out/.installed-lock"

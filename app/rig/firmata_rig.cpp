@@ -346,7 +346,10 @@ FirmataBytes FirmataRigServer::capabilityResponse() const {
       const bool pwm = pin == m.pcvPin ||
                        std::find(kUnoPwmPins.begin(), kUnoPwmPins.end(), pin) != kUnoPwmPins.end();
       if (pwm) mode(PinMode::Pwm, pwmBits_);
-      if (!isAnalogPin(pin)) mode(PinMode::Servo, kServoBits);
+      // As the genuine StandardFirmata on the Uno answers (issue 26: firmata.js compared both):
+      // servo on every pin from 2 on, the analog ones too, and I2C on A4 and A5 (SDA, SCL).
+      mode(PinMode::Servo, kServoBits);
+      if (pin == kFirstAnalogPin + 4 || pin == kFirstAnalogPin + 5) mode(PinMode::I2c, 1);
       mode(PinMode::Pullup, 1);
     }
     out.push_back(fm::kNoneMarker);

@@ -139,6 +139,17 @@ struct EmulatedUno {
   }
 };
 
+/// tests/firmware/host.mjs (firmata.js's protocol code) on a serial device: what the board
+/// answered, or an empty object when the host failed.
+QJsonObject independentHost(const QString& device) {
+  const QString node = QStandardPaths::findExecutable(QStringLiteral("node"));
+  QProcess host;
+  host.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  host.start(node, {QStringLiteral(AIRMOTOR_FIRMWARE_DIR "/host.mjs"), device});
+  if (!host.waitForFinished(30000) || host.exitCode() != 0) return {};
+  return QJsonDocument::fromJson(host.readAllStandardOutput()).object();
+}
+
 }  // namespace
 
 class TestCliRigFirmata : public QObject {
@@ -305,6 +316,42 @@ class TestCliRigFirmata : public QObject {
     for (Eigen::Index k = 0; k < d->size(); ++k)
       QVERIFY2(std::abs(d->y()(k) - 375.0) < 0.5, qPrintable(QString::number(d->y()(k))));
     QCOMPARE(d->u().minCoeff(), 1000.0);
+  }
+
+  // Issue 26, item 3: an independent host, firmata.js, completes its own handshake with the
+  // genuine firmware and with airmotor-rig's board, and gets the same answers from both: the
+  // firmware's name and version, every pin's modes, the analog mapping, the pin states after a
+  // PWM and a digital write. Only the resolutions differ, as docs/hardware.md says the rig's do
+  // (12 bits for the simulator's precision, where the Uno has a 10-bit A/D and 8-bit PWM).
+  void anIndependentHostSeesTheRigAsTheGenuineFirmware() {
+    QTemporaryDir dir;
+    EmulatedUno uno;
+    if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
+    QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
+    const QJsonObject genuine = independentHost(uno.device);
+    QVERIFY2(!genuine.isEmpty(), "firmata.js did not finish with the emulated Uno");
+    Rig rig;
+    const QString why = rig.start();
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    const QString device = QString(rig.uri).remove(QStringLiteral("firmata://")).section('?', 0, 0);
+    const QJsonObject emulated = independentHost(device);
+    QVERIFY2(!emulated.isEmpty(), "firmata.js did not finish with airmotor-rig");
+
+    QCOMPARE(genuine["firmware"].toObject()["name"].toString(),
+             QStringLiteral("StandardFirmata.ino"));
+    for (const char* key : {"firmware", "pins", "analogPins", "pin9", "pin2"})
+      QVERIFY2(emulated[key] == genuine[key],
+               qPrintable(QString("%1: rig %2, genuine %3")
+                              .arg(key, QJsonDocument(QJsonObject{{key, emulated[key]}}).toJson(),
+                                   QJsonDocument(QJsonObject{{key, genuine[key]}}).toJson())));
+    QCOMPARE(genuine["pin9"].toObject()["state"].toInt(), 100);
+    QCOMPARE(genuine["pin2"].toObject()["state"].toInt(), 1);
+    QCOMPARE(genuine["resolution"].toObject()["adc"].toInt(), 1023);
+    QCOMPARE(genuine["resolution"].toObject()["pwm"].toInt(), 255);
+    QCOMPARE(emulated["resolution"].toObject()["adc"].toInt(), 4095);
+    // A0 at 2.5 V on the 10-bit A/D.
+    for (const QJsonValue& v : genuine["a0"].toArray())
+      QVERIFY(v.toInt() == 511 || v.toInt() == 512);
   }
 
   void acquiresFromTheRig() {

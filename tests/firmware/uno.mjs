@@ -57,14 +57,18 @@ const portD = new AVRIOPort(cpu, portDConfig);
 void timers;
 void portC;
 
-// The serial line: bytes from stdin wait until the USART can take the next.
+// The serial line: bytes from stdin wait until the USART can take the next and the firmware has
+// read the last one (UCSR0A's RXC0 clear). avr8js's USART has no receive FIFO, so a byte sent
+// while the firmware still had its predecessor unread would overwrite it, where the chip's
+// two-byte buffer keeps both: handing bytes over as the firmware takes them loses none.
+const UCSR0A = 0xc0;
+const RXC0 = 0x80;
 const rx = [];
 let tx = [];
 usart.onByteTransmit = (b) => tx.push(b);
 const feed = () => {
-  if (rx.length > 0 && !usart.rxBusy) usart.writeByte(rx.shift());
+  if (rx.length > 0 && !usart.rxBusy && !(cpu.data[UCSR0A] & RXC0)) usart.writeByte(rx.shift());
 };
-usart.onRxComplete = feed;
 process.stdin.on('data', (chunk) => {
   for (const b of chunk) rx.push(b);
   feed();
@@ -131,9 +135,10 @@ const start = process.hrtime.bigint();
 const run = () => {
   const elapsed = Number(process.hrtime.bigint() - start) / 1e9;
   const target = Math.min(elapsed * FREQ, cpu.cycles + 0.005 * FREQ);
-  while (cpu.cycles < target) {
+  for (let n = 0; cpu.cycles < target; ++n) {
     avrInstruction(cpu);
     cpu.tick();
+    if (rx.length > 0 && (n & 63) === 0) feed();
   }
   if (tx.length > 0) {
     process.stdout.write(Buffer.from(tx));
