@@ -146,7 +146,7 @@ QJsonObject independentHost(const QString& device) {
   QProcess host;
   host.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   host.start(node, {QStringLiteral(AIRMOTOR_FIRMWARE_DIR "/host.mjs"), device});
-  if (!host.waitForFinished(30000) || host.exitCode() != 0) return {};
+  if (!host.waitForFinished(90000) || host.exitCode() != 0) return {};
   return QJsonDocument::fromJson(host.readAllStandardOutput()).object();
 }
 

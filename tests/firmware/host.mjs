@@ -32,6 +32,11 @@ class Device extends EventEmitter {
     this.stream.on('data', (d) => this.emit('data', d));
     this.stream.on('error', (e) => this.emit('error', e));
     setImmediate(() => this.emit('open'));
+    // Ask at once for what a Uno announces when it boots, its version and firmware (airmotor-rig's
+    // board, which does not boot, announces nothing): else firmata.js waits its
+    // reportVersionTimeout and then sends both queries itself, a path that hung about one
+    // handshake in 20 against airmotor-rig (docs/hardware.md).
+    fs.writeSync(this.fd, Buffer.from([0xf9, 0xf0, 0x79, 0xf7]));
   }
   write(buffer, callback) {
     fs.write(this.fd, Buffer.from(buffer), (error) => callback && callback(error));
@@ -42,9 +47,9 @@ const fail = (why) => {
   process.stderr.write('host.mjs: ' + why + '\n');
   process.exit(1);
 };
-setTimeout(() => fail('no answer within 20 s'), 20000).unref();
+setTimeout(() => fail('no answer within 60 s'), 60000).unref();
 
-const board = new Firmata(new Device(device), { reportVersionTimeout: 3000 });
+const board = new Firmata(new Device(device), { reportVersionTimeout: 10000 });
 board.on('error', (e) => fail(String(e)));
 board.on('ready', () => {
   const out = {
