@@ -271,7 +271,7 @@ class TestCliRigFirmata : public QObject {
   // profile: the backend's handshake and pin checks, analog reports of A0 (2.5 V: 511 or 512 of
   // 1023, 374.6 or 375.4 rev/min), the PWM on D9 and the valves on D2..D5 as the firmware drives
   // its pins during the run (1000 counts forward: duty 124 or 125 of 255, V1 and V4 on), and the
-  // safe value on every pin when it ends.
+  // safe value on every pin when it ends; then a PI step over it, within its limit.
   void theGenuineFirmwareOnAnEmulatedUno() {
     QTemporaryDir dir;
     EmulatedUno uno;
@@ -316,6 +316,60 @@ class TestCliRigFirmata : public QObject {
     for (Eigen::Index k = 0; k < d->size(); ++k)
       QVERIFY2(std::abs(d->y()(k) - 375.0) < 0.5, qPrintable(QString::number(d->y()(k))));
     QCOMPARE(d->u().minCoeff(), 1000.0);
+
+    // A PI step over the same Uno (the speed held at A0's 375.4 rev/min, the setpoint 500): the
+    // controller winds to its 780-count limit in reverse, V2 and V3 on (D3, D4), and the PWM the
+    // firmware drives never exceeds the limit's 97.1 of 255 (780 x 255 / 2048); it reaches it.
+    const QString loop = dir.filePath("pi.csv");
+    run.start(QStringLiteral(AIRMOTOR_CLI),
+              {"control",
+               "--plant",
+               "firmata://" + uno.device + "?baud=57600",
+               "--rig",
+               QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/rigs/arduino-uno.json"),
+               "--kp",
+               "-0.5",
+               "--ki",
+               "-3",
+               "--setpoint",
+               "500",
+               "--limit",
+               "780",
+               "--anti-windup",
+               "clamp",
+               "--duration",
+               "3",
+               "--ts",
+               "0.05",
+               "--out",
+               loop});
+    double largest = 0.0;
+    bool reversed = false;
+    while (run.state() != QProcess::NotRunning) {
+      run.waitForFinished(100);
+      pins = uno.ask({{"pins", true}});
+      const QJsonArray level = pins["digital"].toArray();
+      if (level[3].toInt() == 1 && level[4].toInt() == 1) {
+        reversed = true;
+        QCOMPARE(level[2].toInt() + level[5].toInt(), 0);  // never both sides of the bridge
+        largest = std::max(largest, pins["pwm"].toObject()["9"].toDouble() * 255.0);
+      }
+    }
+    QCOMPARE(run.exitCode(), 0);
+    QVERIFY(reversed);
+    QVERIFY2(largest <= 97.6 && largest >= 96.5, qPrintable(QString::number(largest)));
+    pins = uno.ask({{"pins", true}});
+    for (int pin = 2; pin <= 5; ++pin)
+      QCOMPARE(pins["digital"].toArray()[pin].toInt(), 0);
+    QVERIFY(pins["pwm"].toObject()["9"].isNull() || pins["pwm"].toObject()["9"].toDouble() == 0.0);
+    Result<TimeSeries> pi = readCsv(loop, [] {
+      CsvReadOptions o;
+      o.inputColumns = {"u"};
+      return o;
+    }());
+    QVERIFY2(pi.ok(), pi.ok() ? "" : pi.message().c_str());
+    QCOMPARE(pi->u().minCoeff(), -780.0);
+    QVERIFY(pi->u().maxCoeff() < 0.0);
   }
 
   // Issue 26, item 3: an independent host, firmata.js, completes its own handshake with the
