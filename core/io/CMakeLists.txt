@@ -2,6 +2,7 @@
 add_library(airmotor_io STATIC
   # CSV data files: the public API is csv.h; csv_text.h and the other csv_*.h are internal.
   csv.h
+  atomic_file.h
   json_text.h
   csv_text.h csv_text.cpp
   csv_head.h csv_head.cpp

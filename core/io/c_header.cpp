@@ -1,6 +1,6 @@
 #include "io/c_header.h"
+#include "io/atomic_file.h"
 
-#include <QSaveFile>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -781,11 +781,7 @@ Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& option
 Status writeCHeader(const QString& path, const Model& model, const CHeaderOptions& options) {
   Result<std::string> text = cHeaderText(model, options);
   if (!text) return Error{path.toStdString() + ": " + text.message()};
-  QSaveFile file(path);
-  const auto size = static_cast<qint64>(text->size());
-  if (!file.open(QIODevice::WriteOnly) || file.write(text->data(), size) != size || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, QByteArray::fromStdString(*text));
 }
 
 }  // namespace airmotor

@@ -1,8 +1,8 @@
 // The C header of a model of several outputs (io/c_header.h): the members' headers and a joint
 // state that feeds each member the others' outputs.
-#include <QSaveFile>
 #include <sstream>
 
+#include "io/atomic_file.h"
 #include "io/c_header.h"
 
 namespace airmotor {
@@ -66,11 +66,7 @@ Result<std::string> cHeaderText(const MimoModel& model, const CHeaderOptions& op
 Status writeCHeader(const QString& path, const MimoModel& model, const CHeaderOptions& options) {
   Result<std::string> text = cHeaderText(model, options);
   if (!text) return Error{path.toStdString() + ": " + text.message()};
-  QSaveFile file(path);
-  const auto size = static_cast<qint64>(text->size());
-  if (!file.open(QIODevice::WriteOnly) || file.write(text->data(), size) != size || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, QByteArray::fromStdString(*text));
 }
 
 }  // namespace airmotor

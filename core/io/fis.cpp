@@ -1,10 +1,10 @@
 #include "io/fis.h"
+#include "io/atomic_file.h"
 
 #include "io/message_text.h"
 
 #include <QFile>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QStringList>
 #include <cstdio>
 #include <map>
@@ -188,11 +188,7 @@ QByteArray fisText(const NarxAnfis& model, const QString& name) {
 }
 
 Status writeFis(const QString& path, const NarxAnfis& model) {
-  QSaveFile file(path);
-  const QByteArray text = fisText(model);
-  if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, fisText(model));
 }
 
 Result<NarxAnfis> parseFis(const QByteArray& text, const std::string& fileName) {

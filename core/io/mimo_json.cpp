@@ -1,10 +1,10 @@
 #include "io/mimo_json.h"
+#include "io/atomic_file.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <cmath>
 #include <memory>
 #include <utility>
@@ -94,11 +94,7 @@ Result<MimoModel> readMimoModelJson(const QString& path) {
 
 Status writeMimoModelJson(const QString& path, const MimoModel& model,
                           const std::vector<TrainingSummary>& training, const ModelData* data) {
-  QSaveFile file(path);
-  const QByteArray json = mimoModelToJson(model, training, data);
-  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, mimoModelToJson(model, training, data));
 }
 
 }  // namespace airmotor

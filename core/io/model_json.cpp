@@ -1,4 +1,5 @@
 #include "io/model_json.h"
+#include "io/atomic_file.h"
 
 #include "io/json_text.h"
 
@@ -6,7 +7,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -589,11 +589,7 @@ Result<std::unique_ptr<Model>> readModelJson(const QString& path) {
 
 Status writeModelJson(const QString& path, const Model& model, const TrainingSummary& training,
                       const ModelData* data) {
-  QSaveFile file(path);
-  const QByteArray json = modelToJson(model, &training, data);
-  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, modelToJson(model, &training, data));
 }
 
 Result<std::unique_ptr<Model>> readModelFile(const QString& path) {

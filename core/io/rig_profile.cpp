@@ -1,4 +1,5 @@
 #include "io/rig_profile.h"
+#include "io/atomic_file.h"
 
 #include "io/json_text.h"
 
@@ -6,7 +7,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
@@ -482,11 +482,7 @@ Result<RigProfile> readRigProfile(const QString& path) {
 }
 
 Status writeRigProfile(const QString& path, const RigProfile& profile) {
-  QSaveFile file(path);
-  const QByteArray json = rigProfileToJson(profile);
-  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, rigProfileToJson(profile));
 }
 
 std::vector<std::string> builtinRigProfileNames() {

@@ -1,11 +1,11 @@
 #include "io/sim_preset_json.h"
+#include "io/atomic_file.h"
 
 #include "io/json_text.h"
 
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <cmath>
 #include <set>
 
@@ -114,11 +114,7 @@ Result<SimPreset> readSimPreset(const QString& path) {
 }
 
 Status writeSimPreset(const QString& path, const SimPreset& preset) {
-  QSaveFile file(path);
-  const QByteArray json = simPresetToJson(preset);
-  if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit())
-    return Error{path.toStdString() + ": cannot be written: " + file.errorString().toStdString()};
-  return {};
+  return writeFileAtomically(path, simPresetToJson(preset));
 }
 
 }  // namespace airmotor
