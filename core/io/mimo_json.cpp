@@ -28,31 +28,21 @@ QByteArray mimoModelToJson(const MimoModel& model, const std::vector<TrainingSum
   for (int i = 0; i < model.outputCount(); ++i) {
     const TrainingSummary* summary =
         static_cast<std::size_t>(i) < training.size() ? &training[std::size_t(i)] : nullptr;
-    members.append(QJsonDocument::fromJson(modelToJson(model.member(i), summary)).object());
+    members.append(modelJsonObject(model.member(i), summary));
   }
   QJsonObject root{{"format", "airmotor-model"},
                    {"version", 1},
                    {"type", "mimo"},
                    {"inputs", model.inputCount()},
                    {"members", members}};
-  if (data) {
-    // The whole model's data block, as a one-output model file writes it.
-    const QJsonObject one =
-        QJsonDocument::fromJson(modelToJson(model.member(0), nullptr, data)).object();
-    root.insert("data", one.value("data"));
-  }
+  if (data) root.insert("data", modelDataJson(*data));  // the whole model's
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
 Result<MimoModel> mimoModelFromJson(const QByteArray& json, const std::string& fileName) {
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
-  if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
-    // The one-output reader names the line of a syntax error.
-    Result<std::unique_ptr<Model>> why = modelFromJson(json, fileName);
-    return why ? Error{fileName + ": not a model of several outputs"} : why.error();
-  }
-  const QJsonObject root = doc.object();
+  Result<QJsonObject> parsed = parseModelJsonText(json, fileName);
+  if (!parsed) return parsed.error();
+  const QJsonObject& root = *parsed;
   const auto fail = [&fileName](const std::string& field, const std::string& what) {
     return Error{fileName + ": '" + field + "' " + what};
   };
@@ -74,9 +64,8 @@ Result<MimoModel> mimoModelFromJson(const QByteArray& json, const std::string& f
   for (qsizetype i = 0; i < array.size(); ++i) {
     const std::string field = "members[" + std::to_string(i) + "]";
     if (!array[i].isObject()) return fail(field, "must be a model object");
-    QJsonObject member = array[i].toObject();
-    Result<std::unique_ptr<Model>> m = modelFromJson(
-        QJsonDocument(member).toJson(QJsonDocument::Compact), fileName + ", " + field);
+    Result<std::unique_ptr<Model>> m =
+        modelFromJsonObject(array[i].toObject(), fileName + ", " + field);
     if (!m) return m.error();
     members.push_back(std::move(m).value());
   }

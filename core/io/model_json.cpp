@@ -285,6 +285,11 @@ QJsonObject anfisJson(const NarxAnfis& model) {
 }  // namespace
 
 QByteArray modelToJson(const Model& model, const TrainingSummary* training, const ModelData* data) {
+  return QJsonDocument(modelJsonObject(model, training, data)).toJson(QJsonDocument::Indented);
+}
+
+QJsonObject modelJsonObject(const Model& model, const TrainingSummary* training,
+                            const ModelData* data) {
   const NarxStructure& st = model.structure();
   QJsonObject root{
       {"format", kModelFormat},
@@ -314,49 +319,51 @@ QByteArray modelToJson(const Model& model, const TrainingSummary* training, cons
                                         {"best_epoch", training->bestEpoch},
                                         {"seconds", training->seconds}});
   }
-  if (data) {
-    QJsonObject block{{"ts", data->ts},
-                      {"plant", QString::fromStdString(data->plant)},
-                      {"input_unit", QString::fromStdString(data->inputUnit)},
-                      {"output_unit", QString::fromStdString(data->outputUnit)}};
-    if (!data->coverage.empty()) {
-      QJsonArray inputs;
-      for (const ChannelCoverage& c : data->coverage.inputs)
-        inputs.append(coverageChannel(c));
-      block.insert("coverage", QJsonObject{{"inputs", inputs},
-                                           {"output", coverageChannel(data->coverage.output)}});
-    }
-    if (const std::optional<Actuator>& a = data->actuator) {
-      block.insert("actuator", QJsonObject{{"min", a->min}, {"max", a->max}, {"rest", a->rest}});
-    }
-    auto strings = [](const std::vector<std::string>& list) {
-      QJsonArray a;
-      for (const std::string& text : list)
-        a.append(QString::fromStdString(text));
-      return a;
-    };
-    if (!data->inputColumns.empty()) {
-      block.insert("input_columns", strings(data->inputColumns));
-      block.insert("input_units", strings(data->inputUnits));
-    }
-    if (!data->outputColumns.empty()) {
-      block.insert("output_columns", strings(data->outputColumns));
-      block.insert("output_units", strings(data->outputUnits));
-    }
-    block.insert("split", std::isfinite(data->split) ? QJsonValue(data->split)
-                                                     : QJsonValue(QJsonValue::Null));
-    block.insert("holdout", data->holdout);
-    if (!data->records.empty()) {
-      QJsonArray records;
-      for (const ModelData::RecordPiece& r : data->records)
-        records.append(QJsonObject{{"name", QString::fromStdString(r.name)},
-                                   {"first", static_cast<double>(r.first)},
-                                   {"samples", static_cast<double>(r.samples)}});
-      block.insert("records", records);
-    }
-    root.insert("data", block);
+  if (data) root.insert("data", modelDataJson(*data));
+  return root;
+}
+
+QJsonObject modelDataJson(const ModelData& d) {
+  QJsonObject block{{"ts", d.ts},
+                    {"plant", QString::fromStdString(d.plant)},
+                    {"input_unit", QString::fromStdString(d.inputUnit)},
+                    {"output_unit", QString::fromStdString(d.outputUnit)}};
+  if (!d.coverage.empty()) {
+    QJsonArray inputs;
+    for (const ChannelCoverage& c : d.coverage.inputs)
+      inputs.append(coverageChannel(c));
+    block.insert("coverage",
+                 QJsonObject{{"inputs", inputs}, {"output", coverageChannel(d.coverage.output)}});
   }
-  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+  if (const std::optional<Actuator>& a = d.actuator) {
+    block.insert("actuator", QJsonObject{{"min", a->min}, {"max", a->max}, {"rest", a->rest}});
+  }
+  auto strings = [](const std::vector<std::string>& list) {
+    QJsonArray a;
+    for (const std::string& text : list)
+      a.append(QString::fromStdString(text));
+    return a;
+  };
+  if (!d.inputColumns.empty()) {
+    block.insert("input_columns", strings(d.inputColumns));
+    block.insert("input_units", strings(d.inputUnits));
+  }
+  if (!d.outputColumns.empty()) {
+    block.insert("output_columns", strings(d.outputColumns));
+    block.insert("output_units", strings(d.outputUnits));
+  }
+  block.insert("split",
+               std::isfinite(d.split) ? QJsonValue(d.split) : QJsonValue(QJsonValue::Null));
+  block.insert("holdout", d.holdout);
+  if (!d.records.empty()) {
+    QJsonArray records;
+    for (const ModelData::RecordPiece& r : d.records)
+      records.append(QJsonObject{{"name", QString::fromStdString(r.name)},
+                                 {"first", static_cast<double>(r.first)},
+                                 {"samples", static_cast<double>(r.samples)}});
+    block.insert("records", records);
+  }
+  return block;
 }
 
 namespace {
@@ -527,8 +534,7 @@ std::string modelTypeChoices() {
 
 }  // namespace
 
-Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName) {
-  const ModelReader r{fileName};
+Result<QJsonObject> parseModelJsonText(const QByteArray& json, const std::string& fileName) {
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
@@ -536,7 +542,18 @@ Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::
     return Error{fileName + ":" + std::to_string(line) + ": " +
                  parseError.errorString().toStdString()};
   }
-  const QJsonObject root = doc.object();
+  return doc.object();
+}
+
+Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName) {
+  Result<QJsonObject> root = parseModelJsonText(json, fileName);
+  if (!root) return root.error();
+  return modelFromJsonObject(*root, fileName);
+}
+
+Result<std::unique_ptr<Model>> modelFromJsonObject(const QJsonObject& root,
+                                                   const std::string& fileName) {
+  const ModelReader r{fileName};
   if (root.value("format").toString() != QLatin1String(kModelFormat))
     return r.fail("format", "must be \"airmotor-model\"");
   if (root.value("version").toInt(-1) != kModelVersion) return r.fail("version", "must be 1");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QJsonObject>
 #include <QString>
 #include <limits>
 #include <memory>
@@ -86,8 +87,18 @@ ModelPlantOptions modelPlantOptionsOf(const ModelData& data);
 /// null) under "data".
 QByteArray modelToJson(const Model& model, const TrainingSummary* training = nullptr,
                        const ModelData* data = nullptr);
+/// The same as a JSON object (a model of several outputs holds one per output, io/mimo_json.h).
+QJsonObject modelJsonObject(const Model& model, const TrainingSummary* training = nullptr,
+                            const ModelData* data = nullptr);
+/// The "data" block modelToJson writes.
+QJsonObject modelDataJson(const ModelData& data);
 /// Parses a model; errors name `fileName` and the field (or the line for JSON syntax).
 Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName);
+/// The JSON text of a model file as its root object; a syntax error names `fileName` and line.
+Result<QJsonObject> parseModelJsonText(const QByteArray& json, const std::string& fileName);
+/// modelFromJson on the parsed root object; errors name `fileName` and the field.
+Result<std::unique_ptr<Model>> modelFromJsonObject(const QJsonObject& root,
+                                                   const std::string& fileName);
 
 Result<std::unique_ptr<Model>> readModelJson(const QString& path);
 /// A model file of either kind: a .fis file (ANFIS, io/fis.h) by its suffix, else model JSON.
