@@ -112,18 +112,22 @@ int trainSeveralOutputs(const Args& args, const FitOptions& o, const RecordSplit
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const MimoModel& m = *fit->model;
   const Eigen::Index lag = m.maxLag();
-  // Pooled over every record's samples from its max lag on, per output.
-  const auto mse = [&m, lag](const RecordSet& set, int i, bool free) {
-    double sse = 0.0;
-    Eigen::Index n = 0;
-    for (const Record& r : set) {
-      if (r.data.size() <= lag) continue;
-      const Eigen::MatrixXd p = free ? m.simulate(r.data) : m.predictOsa(r.data);
-      const Eigen::Index count = r.data.size() - lag;
-      sse += (r.data.outputMatrix().col(i).tail(count) - p.col(i).tail(count)).squaredNorm();
-      n += count;
-    }
-    return n > 0 ? sse / double(n) : std::numeric_limits<double>::quiet_NaN();
+  // Each set's predictions, once: per record, every output.
+  const auto predict = [&m](const RecordSet& set, bool free) {
+    std::vector<Eigen::MatrixXd> runs;
+    for (const Record& r : set)
+      runs.push_back(free ? m.simulate(r.data) : m.predictOsa(r.data));
+    return runs;
+  };
+  const std::vector<Eigen::MatrixXd> osaTrain = predict(parts.estimation, false),
+                                     osaTest = predict(parts.test, false),
+                                     mpoTest = predict(parts.test, true);
+  // Output i's MSE pooled over every record's samples from its max lag on (fit.h).
+  const auto mse = [lag](const RecordSet& set, const std::vector<Eigen::MatrixXd>& runs, int i) {
+    std::vector<Eigen::VectorXd> column;
+    for (const Eigen::MatrixXd& run : runs)
+      column.push_back(run.col(i));
+    return predictionMse(mimoOutputRecords(set, i).value(), column, lag);
   };
   ModelData data = modelDataOf(parts.estimation, several);
   data.split = splitShareOf(args);
@@ -142,9 +146,9 @@ int trainSeveralOutputs(const Args& args, const FitOptions& o, const RecordSplit
     const FitResult& f = fit->members[std::size_t(i)];
     parameters += double(m.member(i).parameterCount());
     list.append(QJsonObject{{"name", QString::fromStdString(outputs[std::size_t(i)].name)},
-                            {"osa_mse_train", finiteOrNull(mse(parts.estimation, i, false))},
-                            {"osa_mse_test", finiteOrNull(mse(parts.test, i, false))},
-                            {"mpo_mse_test", finiteOrNull(mse(parts.test, i, true))},
+                            {"osa_mse_train", finiteOrNull(mse(parts.estimation, osaTrain, i))},
+                            {"osa_mse_test", finiteOrNull(mse(parts.test, osaTest, i))},
+                            {"mpo_mse_test", finiteOrNull(mse(parts.test, mpoTest, i))},
                             {"holdout_osa_mse", finiteOrNull(f.holdoutOsaMse)},
                             {"holdout_mpo_mse", finiteOrNull(f.holdoutMpoMse)},
                             {"epochs", f.summary.epochs},

@@ -44,10 +44,14 @@ Result<TimeSeries> MimoModel::memberData(const TimeSeries& data, int i) const {
     return Error{"The data have " + std::to_string(data.inputs().size()) + " inputs and " +
                  std::to_string(data.outputs().size()) + " outputs; the model " +
                  std::to_string(inputs_) + " and " + std::to_string(outputCount()) + "."};
-  std::vector<Channel> in = data.inputs();
+  return mimoMemberSeries(data, i);
+}
+
+void MimoModel::memberInputs(int i, const double* u, const double* y, double* out) const {
+  for (int j = 0; j < inputs_; ++j)
+    *out++ = u[j];
   for (int l = 0; l < outputCount(); ++l)
-    if (l != i) in.push_back(data.outputs()[static_cast<std::size_t>(l)]);
-  return data.withChannels(std::move(in), {data.outputs()[static_cast<std::size_t>(i)]});
+    if (l != i) *out++ = y[l];
 }
 
 Eigen::MatrixXd MimoModel::predictOsa(const TimeSeries& data) const {
@@ -60,8 +64,11 @@ Eigen::MatrixXd MimoModel::predictOsa(const TimeSeries& data) const {
 Eigen::MatrixXd MimoModel::simulate(const TimeSeries& data) const {
   const Eigen::Index n = data.size();
   const int p = outputCount();
-  Eigen::MatrixXd y = data.outputMatrix();  // the measured initial conditions, then predictions
-  const Eigen::MatrixXd u = data.inputMatrix();
+  // Row-major: a sample's inputs and outputs contiguous for memberInputs. The outputs are the
+  // measured initial conditions, then the predictions.
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Rows y = data.outputMatrix();
+  const Rows u = data.inputMatrix();
   const Eigen::Index lag = maxLag();
   if (n <= lag) return y;
   const Eigen::Index start = std::max<Eigen::Index>(lag - 1, 0);
@@ -74,16 +81,45 @@ Eigen::MatrixXd MimoModel::simulate(const TimeSeries& data) const {
   Eigen::VectorXd next(p);
   for (Eigen::Index k = start; k + 1 < n; ++k) {
     for (int i = 0; i < p; ++i) {
-      std::size_t c = 0;
-      for (int j = 0; j < inputs_; ++j)
-        in[c++] = u(k, j);
-      for (int l = 0; l < p; ++l)
-        if (l != i) in[c++] = y(k, l);
+      memberInputs(i, u.row(k).data(), y.row(k).data(), in.data());
       next(i) = steppers[static_cast<std::size_t>(i)]->step(in.data());  // nk >= 1: no u(k+1)
     }
     y.row(k + 1) = next.transpose();
   }
   return y;
+}
+
+namespace {
+
+// Every record through f, names and first samples kept.
+template <class F>
+Result<RecordSet> eachRecord(const RecordSet& records, F f) {
+  std::vector<Record> out;
+  for (const Record& r : records) {
+    Result<TimeSeries> data = f(r.data);
+    if (!data) return data.error();
+    out.push_back(Record{std::move(data).value(), r.name, r.first});
+  }
+  return RecordSet::create(std::move(out));
+}
+
+}  // namespace
+
+Result<TimeSeries> mimoMemberSeries(const TimeSeries& data, int i) {
+  std::vector<Channel> in = data.inputs();
+  for (std::size_t l = 0; l < data.outputs().size(); ++l)
+    if (static_cast<int>(l) != i) in.push_back(data.outputs()[l]);
+  return data.withChannels(std::move(in), {data.outputs()[static_cast<std::size_t>(i)]});
+}
+
+Result<RecordSet> mimoMemberRecords(const RecordSet& records, int i) {
+  return eachRecord(records, [i](const TimeSeries& d) { return mimoMemberSeries(d, i); });
+}
+
+Result<RecordSet> mimoOutputRecords(const RecordSet& records, int i) {
+  return eachRecord(records, [i](const TimeSeries& d) {
+    return d.withChannels(d.inputs(), {d.outputs()[static_cast<std::size_t>(i)]});
+  });
 }
 
 }  // namespace airmotor

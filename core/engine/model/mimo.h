@@ -9,6 +9,7 @@
 
 #include "common/result.h"
 #include "model/model.h"
+#include "signal/records.h"
 #include "signal/time_series.h"
 
 namespace airmotor {
@@ -42,6 +43,10 @@ class MimoModel {
   /// the record has other channel counts.
   Result<TimeSeries> memberData(const TimeSeries& data, int i) const;
 
+  /// Member i's inputs at one sample into out[0 .. inputCount() + outputCount() - 1): u[0 ..
+  /// inputCount()), then y[l] for every output l but i (memberData's order).
+  void memberInputs(int i, const double* u, const double* y, double* out) const;
+
   /// One value per sample and output (N x outputCount()), model.h's convention per column: the
   /// first maxLag rows the measured outputs. `data` must have the model's channel counts and
   /// each member's data must fit it (checkNarxData; programmer error otherwise).
@@ -57,5 +62,15 @@ class MimoModel {
   std::vector<std::unique_ptr<Model>> members_;
   int inputs_ = 1;
 };
+
+/// Output i's member data of a record of several outputs: its inputs followed by every other
+/// output (as inputs, names and units kept), and output i alone (MimoModel::memberData without
+/// its channel count check).
+Result<TimeSeries> mimoMemberSeries(const TimeSeries& data, int i);
+/// mimoMemberSeries of every record, names and first samples kept.
+Result<RecordSet> mimoMemberRecords(const RecordSet& records, int i);
+/// Every record with output i alone, its inputs kept: what output i's predictions are scored
+/// and tested against.
+Result<RecordSet> mimoOutputRecords(const RecordSet& records, int i);
 
 }  // namespace airmotor

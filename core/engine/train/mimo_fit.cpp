@@ -6,21 +6,6 @@
 
 namespace airmotor {
 
-Result<RecordSet> mimoMemberRecords(const RecordSet& records, int i) {
-  std::vector<Record> out;
-  for (const Record& r : records) {
-    const auto outputs = static_cast<int>(r.data.outputs().size());
-    std::vector<Channel> in = r.data.inputs();
-    for (int l = 0; l < outputs; ++l)
-      if (l != i) in.push_back(r.data.outputs()[static_cast<std::size_t>(l)]);
-    Result<TimeSeries> data =
-        r.data.withChannels(std::move(in), {r.data.outputs()[static_cast<std::size_t>(i)]});
-    if (!data) return data.error();
-    out.push_back(Record{std::move(data).value(), r.name, r.first});
-  }
-  return RecordSet::create(std::move(out));
-}
-
 Result<MimoFitResult> fitMimo(const RecordSet& estimation, const RecordSet* validation,
                               const FitOptions& options, const ProgressCallback& progress,
                               std::stop_token stop) {

@@ -19,15 +19,11 @@ struct MimoFitResult {
   double seconds = 0.0;            ///< all the fits
 };
 
-/// The records' data for output i of a model of `outputs` outputs: each record's inputs
-/// followed by every other output, and output i (MimoModel::memberData).
-Result<RecordSet> mimoMemberRecords(const RecordSet& records, int i);
-
 /// Fits a MimoModel to records of two or more outputs: for each output in turn fitModel on
-/// mimoMemberRecords (its own normalisation, hold-out and restarts as `options` say), the
-/// validation set likewise. Fails when the records have fewer than two outputs, options'
-/// nk is 0, or a member's fit fails (the message naming the output). Progress reports the epochs
-/// of the first output's fit.
+/// mimoMemberRecords (model/mimo.h; its own normalisation, hold-out and restarts as `options` say),
+/// the validation set likewise. Fails when the records have fewer than two outputs, options' nk is
+/// 0, or a member's fit fails (the message naming the output). Progress reports the epochs of the
+/// first output's fit.
 Result<MimoFitResult> fitMimo(const RecordSet& estimation, const RecordSet* validation,
                               const FitOptions& options, const ProgressCallback& progress = {},
                               std::stop_token stop = {});

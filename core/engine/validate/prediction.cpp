@@ -36,48 +36,74 @@ Result<std::vector<int>> parseHorizons(const std::string& text) {
   return horizons;
 }
 
-Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
-                                     const std::vector<int>& horizons) {
+namespace {
+
+// The runs predictAhead makes on a record of n samples and a model of `lags` initial
+// conditions: one from every sample s >= first, step j of it predicting y(s + j) at horizon j,
+// and from the first start at every horizon of at least j too (the runs that would start
+// earlier start there).
+struct AheadPlan {
+  Eigen::Index first = 0;           // where every run may start
+  std::vector<Eigen::Index> steps;  // each horizon's samples ahead (the free run: the record's)
+  Eigen::Index longest = 0;         // how far the first start runs
+  Eigen::Index longestLater = 0;    // how far the later ones do: a longer horizon's predictions
+                                    // all come from the first start
+
+  // The length of the run from start s on a record of n samples (0: no run).
+  Eigen::Index run(Eigen::Index s, Eigen::Index n) const {
+    return std::min(s == first ? longest : longestLater, n - 1 - s);
+  }
+  // Whether step j of the run from s is horizon c's prediction.
+  bool takes(std::size_t c, Eigen::Index s, Eigen::Index j) const {
+    return steps[c] == j || (s == first && j < steps[c]);
+  }
+};
+
+Result<AheadPlan> planAhead(const std::vector<int>& horizons, Eigen::Index n, Eigen::Index lags) {
   for (int h : horizons)
     if (h < 0) return Error{"horizon " + std::to_string(h) + " is negative"};
+  AheadPlan plan;
+  plan.first = std::max<Eigen::Index>(lags - 1, 0);
+  // The free run is every horizon at or past the record's length.
+  const Eigen::Index whole = std::max<Eigen::Index>(n - plan.first, 1);
+  for (int h : horizons)
+    plan.steps.push_back(h == kFreeRunHorizon ? whole : std::min<Eigen::Index>(h, whole));
+  for (Eigen::Index k : plan.steps) {
+    plan.longest = std::max(plan.longest, k);
+    if (k < whole) plan.longestLater = std::max(plan.longestLater, k);
+  }
+  return plan;
+}
+
+}  // namespace
+
+Result<Eigen::MatrixXd> predictAhead(const Model& model, const TimeSeries& data,
+                                     const std::vector<int>& horizons) {
+  const Eigen::Index n = data.size(), lags = model.structure().maxLag();
+  Result<AheadPlan> plan = planAhead(horizons, n, lags);
+  if (!plan) return plan.error();
   if (std::string e = checkNarxData(model.structure(), model.normalisation(), data); !e.empty())
     return Error{e};
-  const Eigen::Index n = data.size(), lags = model.structure().maxLag();
-  const Eigen::Index first = std::max<Eigen::Index>(lags - 1, 0);  // where every run may start
-  // The free run is every horizon at or past the record's length.
-  const Eigen::Index whole = std::max<Eigen::Index>(n - first, 1);
-  std::vector<Eigen::Index> steps;
-  for (int h : horizons)
-    steps.push_back(h == kFreeRunHorizon ? whole : std::min<Eigen::Index>(h, whole));
-  // The first start runs for the longest horizon; the later ones only for the longest of those
-  // shorter than the record (a longer one's predictions all come from the first start).
-  Eigen::Index longest = 0, longestLater = 0;
-  for (Eigen::Index k : steps) {
-    longest = std::max(longest, k);
-    if (k < whole) longestLater = std::max(longestLater, k);
-  }
 
   Eigen::MatrixXd out(n, Eigen::Index(horizons.size()));
   const Eigen::VectorXd& y = data.y();
   for (Eigen::Index c = 0; c < out.cols(); ++c)
     out.col(c).head(std::min(lags, n)) = y.head(std::min(lags, n));
-  if (lags >= n || longest == 0) return out;
+  if (lags >= n || plan->longest == 0) return out;
 
   // Row k: the inputs at sample k, contiguous for step().
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows =
       data.inputMatrix();
   std::unique_ptr<ModelStepper> stepper = model.stepper();
-  // From start s, step j predicts y(s + j) at horizon j; from the first start, at every horizon
-  // of at least j too (the runs that would start earlier start there).
-  for (Eigen::Index s = first; s < n - 1; ++s) {
+  for (Eigen::Index s = plan->first; s < n - 1; ++s) {
     stepper->reset(data, s);
-    const Eigen::Index run = std::min(s == first ? longest : longestLater, n - 1 - s);
+    const Eigen::Index run = plan->run(s, n);
     if (run == 0) break;
     for (Eigen::Index j = 1; j <= run; ++j) {
       const Eigen::Index t = s + j;
       const double yt = stepper->step(rows.row(t - 1).data(), rows.row(t).data());
-      for (std::size_t c = 0; c < steps.size(); ++c)
-        if (steps[c] == j || (s == first && j < steps[c])) out(t, Eigen::Index(c)) = yt;
+      for (std::size_t c = 0; c < plan->steps.size(); ++c)
+        if (plan->takes(c, s, j)) out(t, Eigen::Index(c)) = yt;
     }
   }
   return out;
@@ -102,8 +128,9 @@ namespace {
 // predictAhead(MimoModel) on one record: out[i] is output i's matrix.
 Result<std::vector<Eigen::MatrixXd>> predictAheadOne(const MimoModel& model, const TimeSeries& data,
                                                      const std::vector<int>& horizons) {
-  for (int h : horizons)
-    if (h < 0) return Error{"horizon " + std::to_string(h) + " is negative"};
+  const Eigen::Index n = data.size(), lags = model.maxLag();
+  Result<AheadPlan> plan = planAhead(horizons, n, lags);
+  if (!plan) return plan.error();
   const int p = model.outputCount();
   std::vector<TimeSeries> parts;
   for (int i = 0; i < p; ++i) {
@@ -114,49 +141,35 @@ Result<std::vector<Eigen::MatrixXd>> predictAheadOne(const MimoModel& model, con
       return Error{"output " + data.outputs()[std::size_t(i)].name + ": " + e};
     parts.push_back(std::move(part).value());
   }
-  const Eigen::Index n = data.size(), lags = model.maxLag();
-  const Eigen::Index first = std::max<Eigen::Index>(lags - 1, 0);
-  const Eigen::Index whole = std::max<Eigen::Index>(n - first, 1);
-  std::vector<Eigen::Index> steps;
-  for (int h : horizons)
-    steps.push_back(h == kFreeRunHorizon ? whole : std::min<Eigen::Index>(h, whole));
-  Eigen::Index longest = 0, longestLater = 0;
-  for (Eigen::Index k : steps) {
-    longest = std::max(longest, k);
-    if (k < whole) longestLater = std::max(longestLater, k);
-  }
-  const Eigen::MatrixXd y = data.outputMatrix();
-  const Eigen::MatrixXd u = data.inputMatrix();
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Rows y = data.outputMatrix();
+  const Rows u = data.inputMatrix();
   std::vector<Eigen::MatrixXd> out(std::size_t(p),
                                    Eigen::MatrixXd(n, Eigen::Index(horizons.size())));
   for (int i = 0; i < p; ++i)
     for (Eigen::Index c = 0; c < Eigen::Index(horizons.size()); ++c)
       out[std::size_t(i)].col(c).head(std::min(lags, n)) = y.col(i).head(std::min(lags, n));
-  if (lags >= n || longest == 0) return out;
+  if (lags >= n || plan->longest == 0) return out;
   std::vector<std::unique_ptr<ModelStepper>> steppers;
   for (int i = 0; i < p; ++i)
     steppers.push_back(model.member(i).stepper());
   std::vector<double> in(std::size_t(model.inputCount() + p - 1));
   Eigen::VectorXd now(p), next(p);
-  for (Eigen::Index s = first; s < n - 1; ++s) {
+  for (Eigen::Index s = plan->first; s < n - 1; ++s) {
     for (int i = 0; i < p; ++i)
       steppers[std::size_t(i)]->reset(parts[std::size_t(i)], s);
-    const Eigen::Index run = std::min(s == first ? longest : longestLater, n - 1 - s);
+    const Eigen::Index run = plan->run(s, n);
     if (run == 0) break;
     now = y.row(s).transpose();  // the outputs of the run's last sample: measured at its start
     for (Eigen::Index j = 1; j <= run; ++j) {
       const Eigen::Index t = s + j;
       for (int i = 0; i < p; ++i) {
-        std::size_t c = 0;
-        for (int k = 0; k < model.inputCount(); ++k)
-          in[c++] = u(t - 1, k);
-        for (int l = 0; l < p; ++l)
-          if (l != i) in[c++] = now(l);
+        model.memberInputs(i, u.row(t - 1).data(), now.data(), in.data());
         next(i) = steppers[std::size_t(i)]->step(in.data());  // nk >= 1
       }
       now = next;
-      for (std::size_t c = 0; c < steps.size(); ++c)
-        if (steps[c] == j || (s == first && j < steps[c]))
+      for (std::size_t c = 0; c < plan->steps.size(); ++c)
+        if (plan->takes(c, s, j))
           for (int i = 0; i < p; ++i)
             out[std::size_t(i)](t, Eigen::Index(c)) = next(i);
     }

@@ -367,22 +367,6 @@ Result<ModelValidation> validateModel(const Model& model, const RecordSet& estim
   return v;
 }
 
-namespace {
-
-// The records with output i alone (their inputs kept): what output i is validated against.
-Result<RecordSet> outputRecords(const RecordSet& records, int i) {
-  std::vector<Record> out;
-  for (const Record& r : records) {
-    Result<TimeSeries> data =
-        r.data.withChannels(r.data.inputs(), {r.data.outputs()[static_cast<std::size_t>(i)]});
-    if (!data) return data.error();
-    out.push_back(Record{std::move(data).value(), r.name, r.first});
-  }
-  return RecordSet::create(std::move(out));
-}
-
-}  // namespace
-
 Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
                                                   const RecordSet& estimation,
                                                   const RecordSet& test,
@@ -442,7 +426,7 @@ Result<std::vector<ModelValidation>> validateMimo(const MimoModel& model,
   };
   std::vector<ModelValidation> out;
   for (int i = 0; i < model.outputCount(); ++i) {
-    Result<RecordSet> e = outputRecords(estimation, i), t = outputRecords(test, i);
+    Result<RecordSet> e = mimoOutputRecords(estimation, i), t = mimoOutputRecords(test, i);
     if (!e) return e.error();
     if (!t) return t.error();
     const OutputRange range =
