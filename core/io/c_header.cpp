@@ -726,6 +726,10 @@ static inline double @p_osa(const double y_past[], const double u_history[])"
 
 }  // namespace
 
+std::string CHeaderOptions::macroPrefix() const {
+  return upper(prefix);
+}
+
 std::string CHeaderOptions::validate() const {
   const auto letter = [](char c) {
     return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
@@ -760,7 +764,7 @@ Result<std::string> cHeaderText(const Model& model, const CHeaderOptions& option
     if (!ok) return Error{"The model's normalisation has values that are not finite numbers."};
   }
   const NarxStructure& s = model.structure();
-  const std::string guard = upper(options.prefix) + "_H";
+  const std::string guard = options.macroPrefix() + "_H";
   std::string text = topComment(model, options, body);
   text.append("#ifndef " + guard + "\n#define " + guard + "\n\n");
   text.append("#include <math.h>\n#include <stddef.h>\n\n");

@@ -28,6 +28,8 @@ struct CHeaderOptions {
 
   /// Empty when the prefix is a valid identifier, else a sentence saying why not.
   std::string validate() const;
+  /// The prefix in upper case: that of the macros and the include guard.
+  std::string macroPrefix() const;
 };
 
 /// The C header of `model`: `#include <math.h>` and `<stddef.h>` only, `static inline` functions,

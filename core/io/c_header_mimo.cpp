@@ -10,9 +10,7 @@ namespace airmotor {
 Result<std::string> cHeaderText(const MimoModel& model, const CHeaderOptions& options) {
   if (std::string e = options.validate(); !e.empty()) return Error{e};
   const std::string& p = options.prefix;
-  std::string upper = p;
-  for (char& c : upper)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  const std::string upper = options.macroPrefix();
   const int outputs = model.outputCount(), inputs = model.inputCount();
   std::ostringstream c;
   c << "/* A model of " << outputs << " outputs and " << inputs

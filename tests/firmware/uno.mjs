@@ -48,14 +48,14 @@ function loadHex(text) {
 
 const FREQ = 16e6;
 const cpu = new CPU(loadHex(fs.readFileSync(hexFile, 'utf8')));
-const timers = [timer0Config, timer1Config, timer2Config].map((c) => new AVRTimer(cpu, c));
+// Each peripheral hooks itself into the CPU's registers when made: the timers (millis() and the
+// PWM) and port C (A0..A5) are never touched here again.
+for (const c of [timer0Config, timer1Config, timer2Config]) new AVRTimer(cpu, c);
+new AVRIOPort(cpu, portCConfig);
 const usart = new AVRUSART(cpu, usart0Config, FREQ);
 const adc = new AVRADC(cpu, adcConfig);
 const portB = new AVRIOPort(cpu, portBConfig);
-const portC = new AVRIOPort(cpu, portCConfig);
 const portD = new AVRIOPort(cpu, portDConfig);
-void timers;
-void portC;
 
 // The serial line: bytes from stdin wait until the USART can take the next and the firmware has
 // read the last one (UCSR0A's RXC0 clear). avr8js's USART has no receive FIFO, so a byte sent

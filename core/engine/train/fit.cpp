@@ -596,11 +596,14 @@ double largestLinearPole(const Model& model) {
 std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
                                   const std::vector<double>& scores, std::vector<int>& members) {
   std::vector<const NarxMlp*> models(starts.size(), nullptr);
+  std::vector<double> poles(starts.size(), 0.0);  // each start's largest linear pole
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const ConcreteModel kind = starts[i]->concrete();
     if (const auto* const* network = std::get_if<const NarxMlp*>(&kind);
-        network != nullptr && i < scores.size() && std::isfinite(scores[i]))
+        network != nullptr && i < scores.size() && std::isfinite(scores[i])) {
       models[i] = *network;
+      poles[i] = largestLinearPole(**network);
+    }
   }
   for (;;) {
     members.clear();
@@ -620,8 +623,7 @@ std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
     if (largestLinearPole(*model) < 1.0) return std::make_unique<NarxMlp>(std::move(model).value());
     std::size_t worst = std::size_t(members.front());
     for (int i : members)
-      if (largestLinearPole(*models[std::size_t(i)]) > largestLinearPole(*models[worst]))
-        worst = std::size_t(i);
+      if (poles[std::size_t(i)] > poles[worst]) worst = std::size_t(i);
     models[worst] = nullptr;
   }
   members.clear();
