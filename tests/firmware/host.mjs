@@ -8,7 +8,7 @@
 //    "analogPins": [...], "resolution": {"adc", "pwm"} (the largest value, as firmata.js keeps
 //    it for the board), "a0": [five values], "pin9": {"mode", "state"}, "pin2": {"mode",
 //    "state"}}
-//   node host.mjs DEVICE
+//   node host.mjs DEVICE [--wait-announcement]
 import fs from 'node:fs';
 import tty from 'node:tty';
 import { EventEmitter } from 'node:events';
@@ -16,8 +16,11 @@ import bindTransport from 'firmata-io';
 
 const Firmata = bindTransport.Firmata;
 const device = process.argv[2];
+// --wait-announcement: leave the handshake to firmata.js alone (it waits for the boot
+// announcement, then queries), as tests/firmware/handshakes.sh measures.
+const askAtOnce = !process.argv.includes('--wait-announcement');
 if (!device) {
-  process.stderr.write('usage: node host.mjs DEVICE\n');
+  process.stderr.write('usage: node host.mjs DEVICE [--wait-announcement]\n');
   process.exit(2);
 }
 
@@ -34,9 +37,8 @@ class Device extends EventEmitter {
     setImmediate(() => this.emit('open'));
     // Ask at once for what a Uno announces when it boots, its version and firmware (airmotor-rig's
     // board, which does not boot, announces nothing): else firmata.js waits its
-    // reportVersionTimeout and then sends both queries itself, a path that hung about one
-    // handshake in 20 against airmotor-rig (docs/hardware.md).
-    fs.writeSync(this.fd, Buffer.from([0xf9, 0xf0, 0x79, 0xf7]));
+    // reportVersionTimeout first (tests/firmware/handshakes.sh measures both, docs/hardware.md).
+    if (askAtOnce) fs.writeSync(this.fd, Buffer.from([0xf9, 0xf0, 0x79, 0xf7]));
   }
   write(buffer, callback) {
     fs.write(this.fd, Buffer.from(buffer), (error) => callback && callback(error));
@@ -49,7 +51,9 @@ const fail = (why) => {
 };
 setTimeout(() => fail('no answer within 60 s'), 60000).unref();
 
-const board = new Firmata(new Device(device), { reportVersionTimeout: 10000 });
+// firmata.js's own wait for the announcement: 3 s as measured (its default is 5 s); with the
+// queries sent at once it never runs out.
+const board = new Firmata(new Device(device), { reportVersionTimeout: askAtOnce ? 10000 : 3000 });
 board.on('error', (e) => fail(String(e)));
 board.on('ready', () => {
   const out = {
