@@ -71,6 +71,31 @@ std::string unsure(const char* role, const ColumnGuess& guess, const char* optio
          option + ")";
 }
 
+// A name given on the command line that the header lacks stands for the one column that is the
+// name with a unit suffix (--y y1 takes y1_rpm, as columnUnit reads units); several such columns
+// are refused with the candidates. Says in `resolved` whether any name was taken so.
+Status unitSuffixedNames(std::vector<std::string>& names, const std::vector<std::string>& columns,
+                         const std::string& path, const char* option, bool& resolved) {
+  CsvHeader bare;  // names only: a unit from the name's suffix, not from '# unit.' lines
+  bare.columns = columns;
+  for (std::string& name : names) {
+    if (contains(columns, name)) continue;
+    std::vector<std::string> found;
+    for (const std::string& c : columns)
+      if (c.size() > name.size() + 1 && c.compare(0, name.size(), name) == 0 &&
+          c[name.size()] == '_' && columnUnit(bare, c) == c.substr(name.size() + 1))
+        found.push_back(c);
+    if (found.size() > 1)
+      return Error{path + ": --" + option + " " + name + " could be any of " + joined(found) +
+                   " (give the whole name)"};
+    if (found.size() == 1) {
+      name = found.front();
+      resolved = true;
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 const std::set<std::string>& dataOptionNames() {
@@ -86,7 +111,8 @@ u, y and t are taken when the file has them, else those the import dialog guesse
 t_s, ...), and a line on stderr says which ("FILE: using u_V as input, y_V as output, t_s as
 time"); when the names do not tell (several candidates for a role, or none), the command
 stops with exit code 2, listing the candidates and the option to give. A .mat file's
-variables are chosen the same way. With --validation, its file is read with the columns
+variables are chosen the same way. A name given without its unit suffix takes the column with
+it (--y y1 for y1_rpm). With --validation, its file is read with the columns
 chosen on --data.
   --resample R  an irregular time column (or one disagreeing with --ts) put onto a regular grid
                 at --ts, else at the median step: linear (interpolated) or zoh (each sample
@@ -109,7 +135,6 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
   const bool hasU = args.has("u") || modelInputs;
   const bool hasY = args.has("y") || modelOutputs;
   const bool modelTs = model.data && !args.has("ts") && model.data->ts > 0.0;
-  if (hasU && hasY && args.has("t") && !modelTs) return read;
 
   const QString file = QString::fromStdString(path);
   Result<CsvHeader> header = isMatPath(file) ? readMatHeader(file) : readCsvHeader(file);
@@ -118,6 +143,19 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
     return header.error();
   }
   const std::vector<std::string>& columns = header->columns;
+  bool guessed = false;
+  for (const auto& [given, names, option] : {std::tuple{args.has("u"), &read.inputColumns, "u"},
+                                             std::tuple{args.has("y"), &read.outputColumns, "y"}}) {
+    if (!given) continue;
+    if (Status s = unitSuffixedNames(*names, columns, path, option, guessed); !s)
+      return Error{s.message()};
+  }
+  if (args.has("t")) {
+    std::vector<std::string> time{read.timeColumn};
+    if (Status s = unitSuffixedNames(time, columns, path, "t", guessed); !s)
+      return Error{s.message()};
+    read.timeColumn = time.front();
+  }
   for (const auto& [taken, names, role, option] :
        {std::tuple{modelInputs, &read.inputColumns, "an input", "--u COL[,COL...]"},
         std::tuple{modelOutputs, &read.outputColumns, "the output", "--y COL"}}) {
@@ -136,7 +174,6 @@ Result<CsvReadOptions> dataColumns(const Args& args, const std::string& path, st
       rest.columns.push_back(c);
   const ColumnRoles roles = guessColumnRoles(rest);
 
-  bool guessed = false;
   std::vector<std::string> problems;
   const bool neitherNamed = !hasU && !hasY && roles.input.byPosition &&
                             roles.input.candidates == roles.output.candidates &&

@@ -171,6 +171,36 @@ class TestCliColumns : public QObject {
     QCOMPARE(QJsonDocument::fromJson(r.out).object()["inputs"].toArray(), QJsonArray({"u1", "u2"}));
   }
 
+  // A name given without its unit suffix takes the one column that is the name and a unit
+  // (--y y1 for y1_rpm), and the notice says so; two such columns are refused with both named;
+  // a column the header has under that very name is taken as it is.
+  void namesWithoutTheirUnitSuffix() {
+    const QString path = dir_.filePath("units.csv");
+    QVERIFY(write(path, "t_s,u_V,y1_rpm,y2_bar,y2x_V\n0,1,2,3,4\n0.5,1,2,3,4\n1,1,2,3,4\n"));
+    const QString mat = dir_.filePath("units.mat");
+    Run r = runCli(
+        {"export", "--data", path, "--u", "u", "--y", "y1,y2", "--t", "t", "--mat", mat, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QString(r.err),
+             path + ": using u_V as input, y1_rpm, y2_bar as outputs, t_s as time\n");
+    const QJsonObject json = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(json["inputs"].toArray(), QJsonArray({"u_V"}));
+    QCOMPARE(json["outputs"].toArray(), QJsonArray({"y1_rpm", "y2_bar"}));
+    QCOMPARE(json["ts"].toDouble(), 0.5);
+
+    QVERIFY(write(path, "t,u,y_V,y_rpm\n0,1,2,3\n1,1,2,3\n"));
+    r = runCli({"export", "--data", path, "--y", "y", "--mat", mat});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(
+        r.err.contains(path.toUtf8() + ": --y y could be any of y_V, y_rpm (give the whole name)"),
+        r.err.constData());
+    // Not a unit: y_filtered is no stand-in for y.
+    QVERIFY(write(path, "t,u,y_filtered\n0,1,2\n1,1,2\n"));
+    r = runCli({"export", "--data", path, "--y", "y", "--mat", mat});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("column 'y'"), r.err.constData());
+  }
+
   // Backward compatible: where the file has u, y and t they are taken, whatever else it has,
   // and nothing is said.
   void literalDefaultsWin() {
