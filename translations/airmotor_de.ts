@@ -4,7 +4,7 @@
 <context>
     <name>ProjectReport</name>
     <message>
-        <location filename="../app/workbench/project_report.cpp" line="+69"/>
+        <location filename="../app/workbench/project_report.cpp" line="+70"/>
         <source>%1 (continued)</source>
         <translation>%1 (Fortsetzung)</translation>
     </message>
@@ -124,12 +124,17 @@
         <translation>Test-MSE</translation>
     </message>
     <message>
+        <location line="+21"/>
+        <source>output %1</source>
+        <translation>Ausgang %1</translation>
+    </message>
+    <message>
         <location line="+19"/>
         <source>Training of %1: mean square error per epoch (normalised units) above, the step size (mu or the learning rate) and the gradient norm below.</source>
         <translation>Training von %1: mittlerer quadratischer Fehler je Epoche (normierte Einheiten) oben, die Schrittweite (mu oder die Lernrate) und die Gradientennorm unten.</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-70"/>
         <source>input %1</source>
         <translation>Eingang %1</translation>
     </message>
@@ -139,7 +144,7 @@
         <translation>Zugehörigkeitsfunktionen von %1, ein Diagramm je Regressor über den Bereich, auf dem trainiert wurde.</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+70"/>
         <source>Validation</source>
         <translation>Validierung</translation>
     </message>
@@ -330,7 +335,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+187"/>
+        <location filename="../app/workbench/project_session.cpp" line="+197"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>Nicht jeder Datensatz der Schätzgruppe konnte wieder verwendet werden: %1</translation>
     </message>
@@ -2170,7 +2175,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+111"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -3931,7 +3936,12 @@ Als Datensätze öffnen?</translation>
         <translation>Lernrate</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Training a model for each of the %1 outputs (the curve: the first)...</source>
+        <translation>Ein Modell für jeden der %1 Ausgänge wird trainiert (die Kurve: der erste)...</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
@@ -3941,22 +3951,39 @@ Als Datensätze öffnen?</translation>
         <translation>Epoche %1, Trainings-MSE %2, %3 s</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+15"/>
+        <location line="+30"/>
         <source>Training failed: %1</source>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-18"/>
         <source> (cancelled after epoch %1)</source>
         <translation> (abgebrochen nach Epoche %1)</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
+        <location line="+38"/>
+        <source>%1 %2 after %3 epochs</source>
+        <translation>%1 %2 nach %3 Epochen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source> (cancelled)</source>
+        <translation> (abgebrochen)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A model of %1 outputs, %2 s; OSA test MSE %3</source>
+        <translation>Ein Modell mit %1 Ausgängen, %2 s; OSA-Test-MSE %3</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+41"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+3"/>
+        <location line="-40"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>
@@ -3966,7 +3993,7 @@ Als Datensätze öffnen?</translation>
         <translation>Kein solches Modell.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>A model needs a name; it stays &quot;%1&quot;.</source>
         <translation>Ein Modell braucht einen Namen; es bleibt &quot;%1&quot;.</translation>
     </message>
@@ -4038,7 +4065,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+30"/>
         <source>No data set yet: open or record one.</source>
         <translation>Noch kein Datensatz: einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -4106,7 +4133,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+117"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
@@ -4124,7 +4151,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+35"/>
+        <location line="+54"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>%n Modell auf %1 validiert.</numerusform>
@@ -4152,7 +4179,7 @@ Als Datensätze öffnen?</translation>
         <translation>Test</translation>
     </message>
     <message numerus="yes">
-        <location line="-183"/>
+        <location line="-225"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Zeile).</numerusform>
@@ -4160,7 +4187,7 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="+254"/>
+        <location line="+296"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -4173,7 +4200,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+37"/>
+        <location filename="../app/docks/validation_results.cpp" line="+38"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4353,17 +4380,23 @@ Als Datensätze öffnen?</translation>
         <translation>Anpassung k Schritte voraus (1 = ein Schritt voraus)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+22"/>
+        <location line="+12"/>
         <source>y&apos;s unit</source>
         <translation>Einheit von y</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <source>Errors on each output&apos;s own scale (%1): IAE in its unit·s, ITAE in its unit·s², ISE in its unit²·s, SSE and MSE in its unit², RMSE and max |e| in its unit; NDEI, fit % and R² have no unit. Tests passed: of the five correlation tests at the 95 % level.</source>
+        <translation>Fehler auf der eigenen Skala jedes Ausgangs (%1): IAE in seiner Einheit·s, ITAE in seiner Einheit·s², ISE in seiner Einheit²·s, SSE und MSE in seiner Einheit², RMSE und max |e| in seiner Einheit; NDEI, Fit % und R² haben keine Einheit. Bestandene Tests: von den fünf Korrelationstests auf dem 95-%-Niveau.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Errors on the output&apos;s scale: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, SSE and MSE in (%1)², RMSE and max |e| in %1; NDEI, fit % and R² have no unit. Tests passed: of the five correlation tests at the 95 % level.</source>
         <translation>Fehler im Maßstab des Ausgangs: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, SSE und MSE in (%1)², RMSE und max |e| in %1; NDEI, Fit % und R² sind einheitenlos. Bestandene Tests: von den fünf Korrelationstests auf dem 95-%-Niveau.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>Schätzung</translation>
@@ -4371,19 +4404,19 @@ Als Datensätze öffnen?</translation>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+65"/>
+        <location line="+82"/>
         <source>OSA</source>
         <translation>Einschritt</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-83"/>
         <location line="+2"/>
-        <location line="+64"/>
+        <location line="+81"/>
         <source>MPO</source>
         <translation>Frei (MPO)</translation>
     </message>
     <message>
-        <location line="-65"/>
+        <location line="-82"/>
         <location line="+1"/>
         <source>test</source>
         <translation>Test</translation>
@@ -4404,12 +4437,17 @@ Als Datensätze öffnen?</translation>
         <translation>%1 von 5</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+41"/>
+        <source>measured %1</source>
+        <translation>gemessen %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>measured</source>
         <translation>gemessen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>, test fit %1 %</source>
         <translation>, Testgüte %1 %</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>ProjectReport</name>
     <message>
-        <location filename="../app/workbench/project_report.cpp" line="+69"/>
+        <location filename="../app/workbench/project_report.cpp" line="+70"/>
         <source>%1 (continued)</source>
         <translation>%1（续）</translation>
     </message>
@@ -124,12 +124,17 @@
         <translation>测试 MSE</translation>
     </message>
     <message>
+        <location line="+21"/>
+        <source>output %1</source>
+        <translation>输出 %1</translation>
+    </message>
+    <message>
         <location line="+19"/>
         <source>Training of %1: mean square error per epoch (normalised units) above, the step size (mu or the learning rate) and the gradient norm below.</source>
         <translation>%1 的训练：上图为每轮均方误差（归一化单位），下图为步长（mu 或学习率）与梯度范数。</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-70"/>
         <source>input %1</source>
         <translation>输入 %1</translation>
     </message>
@@ -139,7 +144,7 @@
         <translation>%1 的隶属函数：每个回归量一幅图，范围为其训练范围。</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+70"/>
         <source>Validation</source>
         <translation>验证</translation>
     </message>
@@ -329,7 +334,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+187"/>
+        <location filename="../app/workbench/project_session.cpp" line="+197"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>估计组中并非每个数据集都能再次使用：%1</translation>
     </message>
@@ -2166,7 +2171,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+111"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -3922,7 +3927,12 @@ Open them as data sets?</source>
         <translation>学习率</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Training a model for each of the %1 outputs (the curve: the first)...</source>
+        <translation>正在为 %1 个输出各训练一个模型（曲线：第一个）...</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
@@ -3932,22 +3942,39 @@ Open them as data sets?</source>
         <translation>第 %1 轮，训练 MSE %2，%3 s</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+15"/>
+        <location line="+30"/>
         <source>Training failed: %1</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-18"/>
         <source> (cancelled after epoch %1)</source>
         <translation>（第 %1 轮后取消）</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock_models.cpp" line="+25"/>
+        <location line="+38"/>
+        <source>%1 %2 after %3 epochs</source>
+        <translation>%1 %2（%3 轮后）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source> (cancelled)</source>
+        <translation>（已取消）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A model of %1 outputs, %2 s; OSA test MSE %3</source>
+        <translation>%1 个输出的模型，%2 s；OSA 测试 MSE %3</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+41"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+3"/>
+        <location line="-40"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>
@@ -3957,7 +3984,7 @@ Open them as data sets?</source>
         <translation>没有该模型。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>A model needs a name; it stays &quot;%1&quot;.</source>
         <translation>模型需要名称；仍为“%1”。</translation>
     </message>
@@ -4029,7 +4056,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationDock</name>
     <message>
-        <location filename="../app/docks/validation_dock.cpp" line="+28"/>
+        <location filename="../app/docks/validation_dock.cpp" line="+30"/>
         <source>No data set yet: open or record one.</source>
         <translation>尚无数据集：请打开或记录一个。</translation>
     </message>
@@ -4096,7 +4123,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+117"/>
         <source>Open or record a data set with inputs and an output first.</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
@@ -4113,7 +4140,7 @@ Open them as data sets?</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+35"/>
+        <location line="+54"/>
         <source>Validated %n model(s) on %1.</source>
         <translation>
             <numerusform>已在 %1 上验证 %n 个模型。</numerusform>
@@ -4140,14 +4167,14 @@ Open them as data sets?</source>
         <translation>测试</translation>
     </message>
     <message numerus="yes">
-        <location line="-183"/>
+        <location line="-225"/>
         <source>Copied the table (%n row(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 行）。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+254"/>
+        <location line="+296"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -4160,7 +4187,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::ValidationResults</name>
     <message>
-        <location filename="../app/docks/validation_results.cpp" line="+37"/>
+        <location filename="../app/docks/validation_results.cpp" line="+38"/>
         <source>ITAE</source>
         <translation>ITAE</translation>
     </message>
@@ -4340,17 +4367,23 @@ Open them as data sets?</source>
         <translation>超前 k 步的拟合度（1 = 一步超前）</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+22"/>
+        <location line="+12"/>
         <source>y&apos;s unit</source>
         <translation>y 的单位</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
+        <source>Errors on each output&apos;s own scale (%1): IAE in its unit·s, ITAE in its unit·s², ISE in its unit²·s, SSE and MSE in its unit², RMSE and max |e| in its unit; NDEI, fit % and R² have no unit. Tests passed: of the five correlation tests at the 95 % level.</source>
+        <translation>误差按各输出自身的量纲（%1）：IAE 单位为其单位·s，ITAE 为其单位·s²，ISE 为其单位²·s，SSE 和 MSE 为其单位²，RMSE 和最大 |e| 为其单位；NDEI、拟合 % 和 R² 无单位。通过的检验：95 % 水平下五项相关检验中的个数。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Errors on the output&apos;s scale: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, SSE and MSE in (%1)², RMSE and max |e| in %1; NDEI, fit % and R² have no unit. Tests passed: of the five correlation tests at the 95 % level.</source>
         <translation>误差以输出的量纲表示：IAE 单位为 %1·s，ITAE 为 %1·s²，ISE 为 (%1)²·s，SSE 和 MSE 为 (%1)²，RMSE 和 max |e| 为 %1；NDEI、拟合度 % 和 R² 无单位。通过的检验：在 95 % 置信水平下五项相关性检验中通过的项数。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <location line="+1"/>
         <source>estimation</source>
         <translation>辨识</translation>
@@ -4358,19 +4391,19 @@ Open them as data sets?</source>
     <message>
         <location line="-1"/>
         <location line="+2"/>
-        <location line="+65"/>
+        <location line="+82"/>
         <source>OSA</source>
         <translation>一步预测</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-83"/>
         <location line="+2"/>
-        <location line="+64"/>
+        <location line="+81"/>
         <source>MPO</source>
         <translation>自由运行</translation>
     </message>
     <message>
-        <location line="-65"/>
+        <location line="-82"/>
         <location line="+1"/>
         <source>test</source>
         <translation>测试</translation>
@@ -4391,12 +4424,17 @@ Open them as data sets?</source>
         <translation>%1 / 5</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+41"/>
+        <source>measured %1</source>
+        <translation>测量值 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>measured</source>
         <translation>实测</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>, test fit %1 %</source>
         <translation>，测试拟合度 %1 %</translation>
     </message>

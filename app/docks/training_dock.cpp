@@ -558,9 +558,23 @@ bool TrainingDock::train() {
                                                          : tr("learning rate"));
   test_ = parts->test;
   result_.reset();
+  mimoResult_.reset();
   training_ = true;
   started_ = now();
   updateControls();
+  if (const auto outputs = dataSet_.outputs().size(); outputs > 1) {
+    // Several outputs: a model per output, each taking the others as inputs (model/mimo.h).
+    status_->setText(
+        tr("Training a model for each of the %1 outputs (the curve: the first)...").arg(outputs));
+    job_.start([this, o, estimation = parts->estimation](std::stop_token stop) {
+      auto fit = std::make_shared<Result<MimoFitResult>>(fitMimo(
+          estimation, nullptr, o,
+          [this](const EpochRecord& e) { job_.post([this, e] { showEpoch(e); }); }, stop));
+      job_.post([this, fit] { mimoResult_ = fit; });
+      return Status{};
+    });
+    return true;
+  }
   status_->setText(tr("Training..."));
   // The test part stays unseen: a hold-out of the estimation part drives the training.
   job_.start([this, o, estimation = parts->estimation](std::stop_token stop) {
@@ -587,6 +601,10 @@ void TrainingDock::showEpoch(const EpochRecord& e) {
 
 void TrainingDock::finish() {
   training_ = false;
+  if (mimoResult_) {
+    finishMimo();
+    return;
+  }
   Result<FitResult> fit = result_ ? std::move(*result_) : Result<FitResult>(Error{"no result"});
   result_.reset();
   if (!fit) {
@@ -611,6 +629,50 @@ void TrainingDock::finish() {
                        .arg(QString::fromStdString(fit->summary.message))
                        .arg(fit->seconds, 0, 'f', 2)
                        .arg(testMse, 0, 'g', 4));
+  updateControls();
+  emit modelAdded(int(models_.size()) - 1);
+  emit trainingFinished(true);
+}
+
+void TrainingDock::finishMimo() {
+  Result<MimoFitResult> fit = std::move(*mimoResult_);
+  mimoResult_.reset();
+  if (!fit) {
+    status_->setText(tr("Training failed: %1").arg(QString::fromStdString(fit.message())));
+    updateControls();
+    emit trainingFinished(false);
+    return;
+  }
+  Result<RecordSplit> parts = dataParts();
+  TrainedModel entry;
+  entry.mimo = std::shared_ptr<const MimoModel>(std::move(fit->model));
+  for (const FitResult& member : fit->members)
+    entry.memberTraining.push_back(member.summary);
+  entry.summary = entry.memberTraining.front();
+  entry.data = parts ? modelDataOf(parts->estimation, !more_.empty()) : modelDataOf(dataSet_);
+  QStringList figures;
+  for (int i = 0; i < entry.mimo->outputCount(); ++i) {
+    Result<RecordSet> test = mimoMemberRecords(test_, i);
+    const Model& member = entry.mimo->member(i);
+    const double mse =
+        test ? predictionMse(*test, predictRecordsOsa(member, *test), member.structure().maxLag())
+             : -1.0;
+    entry.memberTestMse.push_back(mse);
+    figures << tr("%1 %2 after %3 epochs")
+                   .arg(QString::fromStdString(dataSet_.outputs()[std::size_t(i)].name))
+                   .arg(mse, 0, 'g', 4)
+                   .arg(fit->members[std::size_t(i)].summary.epochs);
+  }
+  entry.name = tr("%1 %2 #%3")  // as entryOf names one, the type "mimo"
+                   .arg(QStringLiteral("mimo"), dataName_)
+                   .arg(models_.size() + 1);
+  if (fit->members.front().summary.reason == StopReason::Cancelled)
+    entry.name += tr(" (cancelled)");
+  appendModel(std::move(entry));
+  status_->setText(tr("A model of %1 outputs, %2 s; OSA test MSE %3")
+                       .arg(fit->members.size())
+                       .arg(fit->seconds, 0, 'f', 2)
+                       .arg(figures.join(QStringLiteral(", "))));
   updateControls();
   emit modelAdded(int(models_.size()) - 1);
   emit trainingFinished(true);

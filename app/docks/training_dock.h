@@ -13,6 +13,7 @@
 #include "signal/split.h"
 #include "study/study_scenario.h"
 #include "train/fit.h"
+#include "train/mimo_fit.h"
 
 class QCheckBox;
 class QComboBox;
@@ -106,10 +107,20 @@ class TrainingDock : public QWidget {
 
   struct TrainedModel {
     QString name;
-    std::shared_ptr<const Model> model;
-    TrainingSummary summary;
-    double testMse = -1.0;  ///< OSA MSE on the test part, engineering units
-    ModelData data;         ///< sample time, plant and units of the record it was trained on
+    std::shared_ptr<const Model> model;  ///< null for a model of several outputs
+    /// A model of several outputs (issue 22, item 3): trained when the data set has several
+    /// outputs, one member per output (train/mimo_fit.h). Validated by the Validation dock and
+    /// reported; the Control and ANFIS docks, which take one output, are not given it.
+    std::shared_ptr<const MimoModel> mimo;
+    /// Per output, for `mimo`: its member's training and OSA test MSE (its output's unit²).
+    std::vector<TrainingSummary> memberTraining;
+    std::vector<double> memberTestMse;
+    TrainingSummary summary;  ///< for `mimo`: the first output's (the curve the dock drew)
+    double testMse = -1.0;    ///< OSA MSE on the test part, engineering units (-1: several)
+    ModelData data;           ///< sample time, plant and units of the record it was trained on
+    /// The model's type, "narx-mlp", ..., or "mimo (narx-mlp x 2)".
+    QString typeName() const;
+    int parameterCount() const;
   };
   const std::vector<TrainedModel>& models() const { return models_; }
   /// Adds a model trained earlier (from a project file) as if it had just been trained:
@@ -204,6 +215,8 @@ class TrainingDock : public QWidget {
   double started_ = 0.0;
   /// The running fit's result, posted by its job (jobs/job.h).
   std::shared_ptr<Result<FitResult>> result_;
+  std::shared_ptr<Result<MimoFitResult>> mimoResult_;  // a fit of several outputs
+  void finishMimo();
   Job job_;  // last: destroyed (stopped and waited for) before the widgets its deliveries use
 };
 

@@ -6,10 +6,26 @@
 #include <QPushButton>
 
 #include "docks/training_dock.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "validate/metrics.h"
 
 namespace airmotor {
+
+QString TrainingDock::TrainedModel::typeName() const {
+  if (!mimo) return QString::fromStdString(model->type());
+  return QStringLiteral("mimo (%1 x %2)")
+      .arg(QString::fromStdString(mimo->member(0).type()))
+      .arg(mimo->outputCount());
+}
+
+int TrainingDock::TrainedModel::parameterCount() const {
+  if (!mimo) return static_cast<int>(model->parameterCount());
+  Eigen::Index n = 0;
+  for (int i = 0; i < mimo->outputCount(); ++i)
+    n += mimo->member(i).parameterCount();
+  return static_cast<int>(n);
+}
 
 TrainingDock::TrainedModel TrainingDock::entryOf(std::shared_ptr<const Model> model,
                                                  const TrainingSummary& summary,
@@ -57,7 +73,8 @@ void TrainingDock::clearModels() {
 QString TrainingDock::saveModel(int index, const QString& path) const {
   if (index < 0 || index >= int(models_.size())) return tr("No such model.");
   const TrainedModel& m = models_[std::size_t(index)];
-  const Status s = writeModelJson(path, *m.model, m.summary, &m.data);
+  const Status s = m.mimo ? writeMimoModelJson(path, *m.mimo, m.memberTraining, &m.data)
+                          : writeModelJson(path, *m.model, m.summary, &m.data);
   return s ? QString() : QString::fromStdString(s.message());
 }
 

@@ -16,8 +16,10 @@
 #include <cmath>
 #include <complex>
 
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "io/validation_json.h"
+#include "model/mimo.h"
 #include "model/model.h"
 #include "validate/prediction.h"
 
@@ -103,25 +105,42 @@ void ValidationDock::setSplit(double fraction) {
 }
 
 void ValidationDock::addModel(const QString& name, std::shared_ptr<const Model> model) {
-  for (std::size_t i = 0; i < models_.size(); ++i) {
-    if (models_[i].name == name) {
-      models_[i].model = std::move(model);
-      staticMap()->setModels(models_);
-      return;
-    }
+  addEntry({name, std::move(model), nullptr});
+}
+
+void ValidationDock::addMimoModel(const QString& name, std::shared_ptr<const MimoModel> model) {
+  addEntry({name, nullptr, std::move(model)});
+}
+
+void ValidationDock::addEntry(Entry entry) {
+  bool replaced = false;
+  for (Entry& e : models_) {
+    if (e.name != entry.name) continue;
+    e = std::move(entry);
+    replaced = true;
+    break;
   }
-  models_.push_back({name, std::move(model)});
-  auto* item = new QListWidgetItem(name, list_);
-  item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-  item->setCheckState(Qt::Checked);
-  staticMap()->setModels(models_);
+  if (!replaced) {
+    auto* item = new QListWidgetItem(entry.name, list_);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(Qt::Checked);
+    models_.push_back(std::move(entry));
+  }
+  staticMap()->setModels(singleOutputModels());
+}
+
+std::vector<NamedModel> ValidationDock::singleOutputModels() const {
+  std::vector<NamedModel> list;
+  for (const Entry& e : models_)
+    if (e.model) list.push_back({e.name, e.model});
+  return list;
 }
 
 bool ValidationDock::clearModels() {
   if (isRunning()) return false;
   models_.clear();
   list_->clear();
-  staticMap()->setModels(models_);
+  staticMap()->setModels(singleOutputModels());
   results_->clearOutcomes();
   fillWarnings();
   return true;
@@ -132,7 +151,7 @@ bool ValidationDock::renameModel(const QString& name, const QString& newName) {
     if (models_[i].name != name) continue;
     models_[i].name = newName;
     list_->item(int(i))->setText(newName);
-    staticMap()->setModels(models_);
+    staticMap()->setModels(singleOutputModels());
     return true;
   }
   return false;
@@ -143,7 +162,7 @@ bool ValidationDock::removeModel(const QString& name) {
     if (models_[i].name != name) continue;
     models_.erase(models_.begin() + std::ptrdiff_t(i));
     delete list_->takeItem(int(i));  // a running validation holds its own copy of the model
-    staticMap()->setModels(models_);
+    staticMap()->setModels(singleOutputModels());
     return true;
   }
   return false;
@@ -176,9 +195,15 @@ bool ValidationDock::restore(const QStringList& names, double split, int lags) {
   if (isRunning()) return false;
   splitBox_->setValue(split);
   lags_->setValue(lags);
-  for (int i = 0; i < list_->count(); ++i)
-    list_->item(i)->setCheckState(names.contains(models_[std::size_t(i)].name) ? Qt::Checked
-                                                                               : Qt::Unchecked);
+  for (int i = 0; i < list_->count(); ++i) {
+    // A model of several outputs was kept as its outcomes, "NAME: OUTPUT".
+    const QString& name = models_[std::size_t(i)].name;
+    const bool kept =
+        names.contains(name) || std::any_of(names.begin(), names.end(), [&](const QString& n) {
+          return n.startsWith(name + QStringLiteral(": "));
+        });
+    list_->item(i)->setCheckState(kept ? Qt::Checked : Qt::Unchecked);
+  }
   const bool started = validate();
   restoring_ = started;
   return started;
@@ -216,9 +241,25 @@ bool ValidationDock::validate() {
   outcomes_.clear();
   job_.start([this, chosen, split = split_, options](std::stop_token) {
     auto outcomes = std::make_shared<std::vector<Outcome>>();
-    for (const Entry& e : chosen)
-      outcomes->push_back(
-          {e.name, e.model, validateModel(*e.model, split.estimation, split.test, options)});
+    for (const Entry& e : chosen) {
+      if (e.model) {
+        outcomes->push_back(
+            {e.name, e.model, validateModel(*e.model, split.estimation, split.test, options)});
+        continue;
+      }
+      Result<std::vector<ModelValidation>> each =
+          validateMimo(*e.mimo, RecordSet(split.estimation), RecordSet(split.test), options);
+      if (!each) {
+        outcomes->push_back({e.name, nullptr, each.error()});
+        continue;
+      }
+      for (int i = 0; i < e.mimo->outputCount(); ++i)
+        outcomes->push_back(
+            {QStringLiteral("%1: %2").arg(
+                 e.name, QString::fromStdString(split.test.outputs()[std::size_t(i)].name)),
+             std::shared_ptr<const Model>(e.mimo, &e.mimo->member(i)),
+             std::move((*each)[std::size_t(i)]), i});
+    }
     job_.post([this, outcomes] { outcomes_ = std::move(*outcomes); });
     return Status{};
   });
@@ -245,9 +286,12 @@ void ValidationDock::finish() {
       if (!p->ok())
         problems << QStringLiteral("%1: %2").arg(o.name, QString::fromStdString(p->error));
   }
+  // A model of several outputs is one model of several outcomes (each output's first is 0).
+  const int validatedCount = int(std::count_if(outcomes.begin(), outcomes.end(),
+                                               [](const Outcome& o) { return o.output == 0; }));
   status_->setText(
       problems.isEmpty()
-          ? tr("Validated %n model(s) on %1.", nullptr, int(outcomes.size())).arg(validatedData_)
+          ? tr("Validated %n model(s) on %1.", nullptr, validatedCount).arg(validatedData_)
           : problems.join(QLatin1Char('\n')));
   results_->setOutcomes(std::move(outcomes), split_, data_);
   fillWarnings();
@@ -335,6 +379,16 @@ void ValidationDock::loadModelInteractively() {
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Load model"), QString(), tr("Models (*.json *.fis)"));
   if (path.isEmpty()) return;
+  if (isMimoModelFile(path)) {
+    Result<MimoModel> mimo = readMimoModelJson(path);
+    if (!mimo) {
+      status_->setText(QString::fromStdString(mimo.message()));
+      return;
+    }
+    addMimoModel(QFileInfo(path).completeBaseName(),
+                 std::make_shared<const MimoModel>(std::move(mimo).value()));
+    return;
+  }
   Result<std::unique_ptr<Model>> m = readModelFile(path);
   if (!m) {
     status_->setText(QString::fromStdString(m.message()));

@@ -23,6 +23,7 @@ namespace airmotor {
 
 class CorrelationPlot;
 class HorizonPlot;
+class MimoModel;
 class Model;
 class OverlayPlot;
 
@@ -47,6 +48,10 @@ class ValidationDock : public QWidget {
   void setSplit(double fraction);
   /// Offers a model (checked); a model of the same name is replaced.
   void addModel(const QString& name, std::shared_ptr<const Model> model);
+  /// Offers a model of several outputs (issue 22, item 3) the same way. It is validated on a data
+  /// set of as many outputs as one outcome per output, named "NAME: OUTPUT" (validateMimo: each
+  /// output's free run is the joint one), with its own measured output in the plots.
+  void addMimoModel(const QString& name, std::shared_ptr<const MimoModel> model);
   /// Forgets every model and the last validation's results (a new or another project). Refused
   /// (false) while validating.
   bool clearModels();
@@ -118,7 +123,14 @@ class ValidationDock : public QWidget {
   void validationFinished(bool succeeded);
 
  private:
-  using Entry = NamedModel;
+  struct Entry {
+    QString name;
+    std::shared_ptr<const Model> model;     ///< one output
+    std::shared_ptr<const MimoModel> mimo;  ///< several outputs (model null)
+  };
+  /// The entries of one output (the static map's: it sweeps one input to one output).
+  std::vector<NamedModel> singleOutputModels() const;
+  void addEntry(Entry entry);
   using Outcome = ValidationOutcome;
   const std::vector<Outcome>& outcomes() const { return results_->outcomes(); }
   void finish();

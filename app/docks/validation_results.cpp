@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -243,13 +244,43 @@ void ValidationResults::fillHorizons() {
   horizonPlot_->setCurves(curves, tr("Fit k samples ahead (1 = one step ahead)"));
 }
 
+namespace {
+
+// How many of the data's outputs the outcomes predict.
+int outputsShown(const std::vector<ValidationOutcome>& outcomes) {
+  std::vector<int> seen;
+  for (const ValidationOutcome& o : outcomes)
+    if (std::find(seen.begin(), seen.end(), o.output) == seen.end()) seen.push_back(o.output);
+  return int(seen.size());
+}
+
+}  // namespace
+
 void ValidationResults::fillTable(const TimeSeries& data) {
-  const Channel* y = data.outputs().empty() ? nullptr : &data.outputs().front();
-  const QString u = y && !y->unit.empty() ? QString::fromStdString(y->unit) : tr("y's unit");
-  units_->setText(tr("Errors on the output's scale: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, "
-                     "SSE and MSE in (%1)², RMSE and max |e| in %1; NDEI, fit % and R² have no "
-                     "unit. Tests passed: of the five correlation tests at the 95 % level.")
-                      .arg(u));
+  // The units of the outputs validated: one, or each output's (several outputs).
+  QStringList units;
+  const bool several = outputsShown(outcomes_) > 1;
+  for (const ValidationOutcome& o : outcomes_) {
+    if (o.output >= int(data.outputs().size())) continue;
+    const Channel& y = data.outputs()[std::size_t(o.output)];
+    const QString unit = y.unit.empty() ? tr("y's unit") : QString::fromStdString(y.unit);
+    const QString entry =
+        several ? QStringLiteral("%1: %2").arg(QString::fromStdString(y.name), unit) : unit;
+    if (!units.contains(entry)) units << entry;
+  }
+  if (several) {
+    units_->setText(tr("Errors on each output's own scale (%1): IAE in its unit·s, ITAE in its "
+                       "unit·s², ISE in its unit²·s, SSE and MSE in its unit², RMSE and max |e| "
+                       "in its unit; NDEI, fit % and R² have no unit. Tests passed: of the five "
+                       "correlation tests at the 95 % level.")
+                        .arg(units.join(QStringLiteral(", "))));
+  } else {
+    const QString u = units.isEmpty() ? tr("y's unit") : units.front();
+    units_->setText(tr("Errors on the output's scale: IAE in %1·s, ITAE in %1·s², ISE in (%1)²·s, "
+                       "SSE and MSE in (%1)², RMSE and max |e| in %1; NDEI, fit % and R² have no "
+                       "unit. Tests passed: of the five correlation tests at the 95 % level.")
+                        .arg(u));
+  }
   table_->setSortingEnabled(false);
   table_->setRowCount(0);
   for (const ValidationOutcome& o : outcomes_) {
@@ -309,13 +340,30 @@ void ValidationResults::fillOverlays(const DataSplit& split, const TimeSeries& d
     return v;
   };
   const std::vector<double> t = join(est.timeVector(), test.timeVector());
-  const Channel& y = data.outputs().front();
-  const QString yLabel = y.unit.empty()
-                             ? QString::fromStdString(y.name)
-                             : QStringLiteral("%1 (%2)").arg(QString::fromStdString(y.name),
-                                                             QString::fromStdString(y.unit));
+  // Every output an outcome predicts is drawn measured (a model of several outputs: each).
+  std::vector<int> shown;
+  for (const ValidationOutcome& o : outcomes_)
+    if (o.output < int(data.outputs().size()) && o.output < int(est.outputs().size()) &&
+        std::find(shown.begin(), shown.end(), o.output) == shown.end())
+      shown.push_back(o.output);
+  if (shown.empty()) shown.push_back(0);
+  std::sort(shown.begin(), shown.end());
+  QStringList labels;
+  for (int k : shown) {
+    const Channel& y = data.outputs()[std::size_t(k)];
+    labels << (y.unit.empty() ? QString::fromStdString(y.name)
+                              : QStringLiteral("%1 (%2)").arg(QString::fromStdString(y.name),
+                                                              QString::fromStdString(y.unit)));
+  }
+  const QString yLabel = labels.join(QStringLiteral(", "));
   for (bool osa : {true, false}) {
-    std::vector<OverlayPlot::Line> lines{{tr("measured"), t, join(est.y(), test.y())}};
+    std::vector<OverlayPlot::Line> lines;
+    for (int k : shown)
+      lines.push_back(
+          {shown.size() > 1
+               ? tr("measured %1").arg(QString::fromStdString(data.outputs()[std::size_t(k)].name))
+               : tr("measured"),
+           t, join(est.outputs()[std::size_t(k)].values, test.outputs()[std::size_t(k)].values)});
     for (const ValidationOutcome& o : outcomes_) {
       if (!o.result) continue;
       const SetValidation& e = o.result->estimation;

@@ -29,8 +29,9 @@ class OverlayPlot;
 /// failed).
 struct ValidationOutcome {
   QString name;
-  std::shared_ptr<const Model> model;
+  std::shared_ptr<const Model> model;  ///< for a model of several outputs, output's member
   Result<ModelValidation> result = Error{""};
+  int output = 0;  ///< which of the data's outputs it predicts (a model of several: each)
 };
 
 /// The results of one validation, in tabs: the measured output against the OSA and the free-run

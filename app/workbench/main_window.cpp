@@ -223,6 +223,10 @@ void MainWindow::createDocks() {
   connect(training_, &TrainingDock::modelAdded, this, [this](int index) {
     const TrainingDock::TrainedModel& m = training_->models()[std::size_t(index)];
     validation_->setSplit(training_->split());
+    if (m.mimo) {  // several outputs: validated; the ANFIS and Control docks take one output
+      validation_->addMimoModel(m.name, m.mimo);
+      return;
+    }
     validation_->addModel(m.name, m.model);
     anfis_->setData(data_, training_->split());
     anfis_->addModel(m.name, m.model);

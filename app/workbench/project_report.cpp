@@ -12,6 +12,7 @@
 #include "docks/control_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "model/mimo.h"
 #include "model/narx.h"
 #include "model/narx_anfis.h"
 #include "plot/step_metrics_table.h"
@@ -168,14 +169,31 @@ void addModels(ReportDocument& doc, const MainWindow& window) {
                          Text::tr("nu"),      Text::tr("nk"),   Text::tr("Parameters"),
                          Text::tr("Epochs"),  Text::tr("Stop"), Text::tr("Time (s)"),
                          Text::tr("Test MSE")};
-  for (const TrainingDock::TrainedModel& m : models) {
-    const NarxStructure& s = m.model->structure();
+  const auto row = [&t](const QString& name, const Model& model, const TrainingSummary& training,
+                        double testMse) {
+    const NarxStructure& s = model.structure();
     t.rows.push_back(
-        {m.name, QString::fromStdString(m.model->type()), ReportCell(double(s.ny)),
+        {name, QString::fromStdString(model.type()), ReportCell(double(s.ny)),
          ReportCell(double(s.nu)), ReportCell(double(s.nk)),
-         ReportCell(double(m.model->parameterCount())), ReportCell(double(m.summary.epochs)),
-         QString::fromLatin1(stopReasonName(m.summary.reason)), ReportCell(m.summary.seconds),
-         m.testMse >= 0 ? ReportCell(m.testMse) : ReportCell("-")});
+         ReportCell(double(model.parameterCount())), ReportCell(double(training.epochs)),
+         QString::fromLatin1(stopReasonName(training.reason)), ReportCell(training.seconds),
+         testMse >= 0 ? ReportCell(testMse) : ReportCell("-")});
+  };
+  for (const TrainingDock::TrainedModel& m : models) {
+    if (!m.mimo) {
+      row(m.name, *m.model, m.summary, m.testMse);
+      continue;
+    }
+    // Several outputs: a row per output, its member (the other outputs among its inputs).
+    for (int i = 0; i < m.mimo->outputCount(); ++i) {
+      const auto k = std::size_t(i);
+      const QString output = k < m.data.outputColumns.size()
+                                 ? QString::fromStdString(m.data.outputColumns[k])
+                                 : Text::tr("output %1").arg(i + 1);
+      row(QStringLiteral("%1: %2").arg(m.name, output), m.mimo->member(i),
+          k < m.memberTraining.size() ? m.memberTraining[k] : TrainingSummary{},
+          k < m.memberTestMse.size() ? m.memberTestMse[k] : -1.0);
+    }
   }
   doc.addTable(t);
   int figure = 1;
@@ -185,10 +203,14 @@ void addModels(ReportDocument& doc, const MainWindow& window) {
     plot.resize(800, 420);
     for (const EpochRecord& e : m.summary.history)
       plot.addEpoch(e);
+    const QString name =
+        m.mimo && !m.data.outputColumns.empty()
+            ? QStringLiteral("%1: %2").arg(m.name, QString::fromStdString(m.data.outputColumns[0]))
+            : m.name;
     doc.addFigure({plot.customPlot()},
                   Text::tr("Training of %1: mean square error per epoch (normalised units) above, "
                            "the step size (mu or the learning rate) and the gradient norm below.")
-                      .arg(m.name),
+                      .arg(name),
                   QStringLiteral("training%1").arg(figure++), QSize(800, 420));
   }
   addAnfisFigures(doc, window);

@@ -11,6 +11,7 @@
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "io/rig_profile.h"
 #include "workbench/main_window.h"
@@ -21,6 +22,9 @@ namespace {
 // ---- Models: the model JSON carries the summary's headline; the rest goes in "history". ----
 
 QByteArray trainingToJson(const TrainingDock::TrainedModel& m) {
+  QJsonArray memberMse;  // several outputs: each output's OSA test MSE
+  for (double mse : m.memberTestMse)
+    memberMse.append(mse);
   QJsonArray epochs;
   for (const EpochRecord& e : m.summary.history) {
     epochs.append(
@@ -33,6 +37,7 @@ QByteArray trainingToJson(const TrainingDock::TrainedModel& m) {
       {"best_epoch", m.summary.bestEpoch},
       {"seconds", m.summary.seconds},
       {"test_mse", m.testMse},
+      {"member_test_mse", memberMse},
       {"columns",
        QJsonArray{"epoch", "train_mse", "validation_mse", "gradient_norm", "mu", "elapsed"}},
       {"history", epochs},
@@ -51,6 +56,9 @@ void trainingFromJson(const QByteArray& json, TrainingDock::TrainedModel& m) {
   m.summary.bestEpoch = o.value("best_epoch").toInt();
   m.summary.seconds = o.value("seconds").toDouble();
   m.testMse = o.value("test_mse").toDouble(-1.0);
+  m.memberTestMse.clear();
+  for (const QJsonValue& v : o.value("member_test_mse").toArray())
+    m.memberTestMse.push_back(v.toDouble(-1.0));
   for (const QJsonValue& v : o.value("history").toArray()) {
     const QJsonArray a = v.toArray();
     if (a.size() != 6) continue;
@@ -129,8 +137,10 @@ ProjectContents collectProject(const MainWindow& window) {
   c.name = window.projectName().toStdString();
   c.dataSets = window.dataSets();
   for (const TrainingDock::TrainedModel& m : window.trainingDock()->models())
-    c.models.push_back(
-        {m.name.toStdString(), modelToJson(*m.model, &m.summary, &m.data), trainingToJson(m)});
+    c.models.push_back({m.name.toStdString(),
+                        m.mimo ? mimoModelToJson(*m.mimo, m.memberTraining, &m.data)
+                               : modelToJson(*m.model, &m.summary, &m.data),
+                        trainingToJson(m)});
   const std::vector<ControlDock::RunRecord>& runs = window.controlDock()->runs();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     Result<ProjectSeries> s = runToSeries(runs[i], int(i));
@@ -195,14 +205,24 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
   TrainingDock* training = window.trainingDock();
   window.forgetModels();
   for (const ProjectModel& pm : c.models) {
-    Result<std::unique_ptr<Model>> model = modelFromJson(pm.json, "model '" + pm.name + "'");
-    if (!model) {
-      problems << QString::fromStdString(model.message());
-      continue;
-    }
     TrainingDock::TrainedModel m;
     m.name = QString::fromStdString(pm.name);
-    m.model = std::shared_ptr<const Model>(std::move(*model));
+    if (isMimoModelJson(pm.json)) {
+      Result<MimoModel> mimo = mimoModelFromJson(pm.json, "model '" + pm.name + "'");
+      if (!mimo) {
+        problems << QString::fromStdString(mimo.message());
+        continue;
+      }
+      m.mimo = std::make_shared<const MimoModel>(std::move(mimo).value());
+      m.memberTraining = mimoTrainingFromJson(pm.json);
+    } else {
+      Result<std::unique_ptr<Model>> model = modelFromJson(pm.json, "model '" + pm.name + "'");
+      if (!model) {
+        problems << QString::fromStdString(model.message());
+        continue;
+      }
+      m.model = std::shared_ptr<const Model>(std::move(*model));
+    }
     if (Result<ModelData> data = modelDataFromJson(pm.json, pm.name); data) m.data = *data;
     trainingFromJson(pm.history, m);
     training->addModel(std::move(m));

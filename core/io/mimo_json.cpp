@@ -39,6 +39,14 @@ QByteArray mimoModelToJson(const MimoModel& model, const std::vector<TrainingSum
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
+std::vector<TrainingSummary> mimoTrainingFromJson(const QByteArray& json) {
+  std::vector<TrainingSummary> training;
+  if (!isMimoModelJson(json)) return training;
+  for (const QJsonValue& member : QJsonDocument::fromJson(json).object().value("members").toArray())
+    training.push_back(trainingSummaryFromJson(member.toObject().value("training").toObject()));
+  return training;
+}
+
 Result<MimoModel> mimoModelFromJson(const QByteArray& json, const std::string& fileName) {
   Result<QJsonObject> parsed = parseModelJsonText(json, fileName);
   if (!parsed) return parsed.error();

@@ -24,6 +24,9 @@ bool isMimoModelFile(const QString& path);
 /// The model as JSON; `training` (empty, or one per output) summarises each member's fit.
 QByteArray mimoModelToJson(const MimoModel& model, const std::vector<TrainingSummary>& training,
                            const ModelData* data = nullptr);
+/// Each member's "training" block (trainingSummaryFromJson), one per member; empty for text that
+/// is not a model of several outputs.
+std::vector<TrainingSummary> mimoTrainingFromJson(const QByteArray& json);
 /// Parses one; errors name `fileName` and the field ('members[1].parameters' ...).
 Result<MimoModel> mimoModelFromJson(const QByteArray& json, const std::string& fileName);
 Result<MimoModel> readMimoModelJson(const QString& path);

@@ -323,6 +323,18 @@ QJsonObject modelJsonObject(const Model& model, const TrainingSummary* training,
   return root;
 }
 
+TrainingSummary trainingSummaryFromJson(const QJsonObject& training) {
+  TrainingSummary summary;
+  const QString reason = training.value("stop_reason").toString();
+  for (int r = 0; r <= int(StopReason::InvalidOptions); ++r)
+    if (reason == QLatin1String(stopReasonName(StopReason(r)))) summary.reason = StopReason(r);
+  summary.message = training.value("message").toString().toStdString();
+  summary.epochs = training.value("epochs").toInt(summary.epochs);
+  summary.bestEpoch = training.value("best_epoch").toInt(summary.bestEpoch);
+  summary.seconds = training.value("seconds").toDouble(summary.seconds);
+  return summary;
+}
+
 QJsonObject modelDataJson(const ModelData& d) {
   QJsonObject block{{"ts", d.ts},
                     {"plant", QString::fromStdString(d.plant)},

@@ -92,6 +92,9 @@ QJsonObject modelJsonObject(const Model& model, const TrainingSummary* training 
                             const ModelData* data = nullptr);
 /// The "data" block modelToJson writes.
 QJsonObject modelDataJson(const ModelData& data);
+/// The "training" block modelToJson writes, read back (no history: the file has none); an absent
+/// or unknown field keeps TrainingSummary's default.
+TrainingSummary trainingSummaryFromJson(const QJsonObject& training);
 /// Parses a model; errors name `fileName` and the field (or the line for JSON syntax).
 Result<std::unique_ptr<Model>> modelFromJson(const QByteArray& json, const std::string& fileName);
 /// The JSON text of a model file as its root object; a syntax error names `fileName` and line.

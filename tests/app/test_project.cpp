@@ -1,6 +1,7 @@
 // The workbench's project file (MainWindow + workbench/project_session.h): a project with every
 // kind of object reopens identically; a file that cannot be read changes nothing; records cut
 // short are offered; acquisitions go straight into the project file; unsaved work survives.
+#include <qcustomplot.h>
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDockWidget>
@@ -17,11 +18,13 @@
 #include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTableWidget>
+
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 #include <bit>
 
+#include "common/random.h"
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
@@ -36,7 +39,9 @@
 #include "io/record_writer.h"
 #include "io/rig_profile.h"
 #include "model/arx.h"
+#include "model/mimo.h"
 #include "plot/step_metrics_table.h"
+#include "plot/validation_plots.h"
 #include "signal/records.h"
 #include "signal/split.h"
 #include "simulator_record.h"
@@ -418,6 +423,90 @@ class TestProject : public QObject {
     QVERIFY(reopened.trainingDock()->testDataName().isEmpty());
     QVERIFY(reopened.showDataSetNamed(QStringLiteral("run2.csv")));
     QVERIFY(reopened.trainingDock()->moreDataNames().isEmpty());
+  }
+
+  // Issue 22, item 3, in the workbench: a data set of two outputs (two decoupled first-order
+  // plants, no noise) trains a model of several outputs; the Validation dock validates it as one
+  // outcome per output, each free run fitting its own known plant; it saves into the project and
+  // comes back, members, training and validation; the report has a row per output.
+  void aDataSetOfTwoOutputsTrainsValidatesAndReports() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.show();
+    const int n = 600;
+    Random random(7);
+    Eigen::VectorXd u(n), y1 = Eigen::VectorXd::Zero(n), y2 = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < n; ++k)
+      u[k] = k % 15 == 0 || k == 0 ? random.uniform(-1.0, 1.0) : u[k - 1];
+    for (int k = 1; k < n; ++k) {
+      y1[k] = 0.8 * y1[k - 1] + 0.3 * u[k - 1];
+      y2[k] = 0.5 * y2[k - 1] - 0.7 * u[k - 1];
+    }
+    const TimeSeries data =
+        TimeSeries::create(0.05, {{"u", "V", u}}, {{"speed", "rpm", y1}, {"pressure", "bar", y2}})
+            .value();
+    window.showDataSet(data, QStringLiteral("two.csv"));
+    TrainingDock* training = window.trainingDock();
+    FitOptions o = training->options();
+    o.model = ModelKind::Arx;
+    o.structure = {1, 1, 1, 1};
+    training->setOptions(o);
+    training->setSplit(0.5);
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    QVERIFY2(training->train(), qPrintable(training->statusText()));
+    QVERIFY(waitFor(trained, 1));
+    QVERIFY2(trained.last()[0].toBool(), qPrintable(training->statusText()));
+    const TrainingDock::TrainedModel& m = training->models().back();
+    QVERIFY(m.mimo && !m.model);
+    QCOMPARE(m.typeName(), QStringLiteral("mimo (arx x 2)"));
+    QCOMPARE(m.memberTraining.size(), std::size_t(2));
+    QCOMPARE(m.memberTestMse.size(), std::size_t(2));
+    for (double mse : m.memberTestMse)
+      QVERIFY2(mse >= 0 && mse < 1e-20, qPrintable(QString::number(mse)));
+    // Not offered to the Control dock, which takes one output.
+    QVERIFY(!window.controlDock()->setModelCoverage(m.name, TrainingCoverage{}));
+
+    ValidationDock* validation = window.validationDock();
+    QCOMPARE(validation->modelNames(), QStringList{m.name});
+    QSignalSpy validated(validation, &ValidationDock::validationFinished);
+    QVERIFY(validation->validate());
+    QVERIFY(waitFor(validated, 1));
+    QVERIFY2(validated.last()[0].toBool(), qPrintable(validation->statusText()));
+    QCOMPARE(validation->validatedModels(),
+             (QStringList{m.name + ": speed", m.name + ": pressure"}));
+    QCOMPARE(validation->table()->rowCount(), 8);
+    for (int i = 0; i < 2; ++i) {
+      const QJsonObject json = validation->validationJson(i);
+      const double fit = json["sets"]["test"]["mpo"]["fit_percent"].toDouble();
+      QVERIFY2(fit > 99.999, qPrintable(QString::number(fit)));
+    }
+    // Both measured outputs drawn, each once, with the two models' predictions.
+    QCOMPARE(validation->mpoPlot()->customPlot()->graphCount(), 4);
+
+    const QString path = dir.filePath("two.airmotor");
+    QVERIFY(saveAndWait(window, path));
+    MainWindow reopened;
+    QVERIFY(openAndWait(reopened, path));
+    const TrainingDock::TrainedModel& back = reopened.trainingDock()->models().back();
+    QVERIFY(back.mimo);
+    QCOMPARE(back.name, m.name);
+    for (int i = 0; i < 2; ++i) {
+      QVERIFY(sameBits(back.mimo->member(i).parameters(), m.mimo->member(i).parameters()));
+      QCOMPARE(back.memberTraining[std::size_t(i)].reason, m.memberTraining[std::size_t(i)].reason);
+      QCOMPARE(back.memberTestMse[std::size_t(i)], m.memberTestMse[std::size_t(i)]);
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(reopened.validationDock()->validatedModels(),
+                              validation->validatedModels(), 30000);
+
+    // The report: a row per output in the models' table and in the validation's.
+    QSignalSpy exported(&window, &MainWindow::reportExported);
+    window.exportReport(dir.filePath("two.pdf"));
+    QVERIFY(waitFor(exported, 1));
+    QFile html(dir.filePath("two.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString page = QString::fromUtf8(html.readAll());
+    for (const char* output : {"speed", "pressure"})
+      QVERIFY2(page.count(m.name + ": " + output) >= 2, output);
   }
 
   // Issue 17, item 2: a damaged project fails to open with the offer to salvage it; salvaged, what

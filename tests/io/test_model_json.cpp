@@ -101,6 +101,25 @@ class TestModelJson : public QObject {
     QVERIFY2(back.ok(), back.ok() ? "" : back.message().c_str());
     QCOMPARE(back->simulate(data), model.simulate(data));
     QCOMPARE(back->predictOsa(data), model.predictOsa(data));
+    QVERIFY(mimoTrainingFromJson(json).size() == 2);  // no training given: defaults
+    // Each member's training summary comes back (what a project keeps of it).
+    TrainingSummary a, b;
+    a.reason = StopReason::ValidationChecks;
+    a.message = "6 checks";
+    a.epochs = 41;
+    a.bestEpoch = 35;
+    a.seconds = 0.25;
+    b.reason = StopReason::Solved;
+    const std::vector<TrainingSummary> training =
+        mimoTrainingFromJson(mimoModelToJson(model, {a, b}));
+    QCOMPARE(training.size(), std::size_t(2));
+    QCOMPARE(training[0].reason, a.reason);
+    QCOMPARE(training[0].message, a.message);
+    QCOMPARE(training[0].epochs, a.epochs);
+    QCOMPARE(training[0].bestEpoch, a.bestEpoch);
+    QCOMPARE(training[0].seconds, a.seconds);
+    QCOMPARE(training[1].reason, StopReason::Solved);
+    QVERIFY(mimoTrainingFromJson(modelToJson(model.member(0))).empty());
 
     const Result<std::unique_ptr<Model>> one = modelFromJson(json, "m.json");
     QVERIFY(!one.ok());
