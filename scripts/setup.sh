@@ -24,7 +24,7 @@ packages=(
   qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
   libqcustomplot-dev libqcustomplot2.1-qt6
   qt6-serialbus-dev qt6-serialport-dev
-  python3-pymodbus python3-serial-asyncio python3-scipy socat
+  python3-pymodbus python3-serial-asyncio python3-scipy socat libmodbus-dev
   libqt6sql6-sqlite libmatio-dev poppler-utils
   xvfb xauth qt6-translations-l10n fonts-noto-cjk
   nodejs

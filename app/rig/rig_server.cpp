@@ -74,7 +74,7 @@ Result<std::unique_ptr<ModbusRigServer>> ModbusRigServer::start(const RigProfile
     map.insert(QModbusDataUnit::HoldingRegisters,
                QModbusDataUnit(QModbusDataUnit::HoldingRegisters, 0, quint16(sizes[1])));
   map.insert(QModbusDataUnit::Coils, QModbusDataUnit(QModbusDataUnit::Coils, 0, quint16(sizes[2])));
-  QModbusTcpServer& server = rig->server_;
+  WriteNotingTcpServer& server = rig->server_;
   if (!server.setMap(map))
     return Error{"cannot set the register map: " + server.errorString().toStdString()};
   server.setServerAddress(m.unit);
@@ -97,15 +97,15 @@ Result<std::unique_ptr<ModbusRigServer>> ModbusRigServer::start(const RigProfile
   rig->port_ = listenPort;
 
   ModbusRigServer* self = rig.get();
-  QObject::connect(&server, &QModbusServer::dataWritten, &server,
-                   [self](QModbusDataUnit::RegisterType table, int address, int size) {
-                     const ModbusRegister& c = self->profile_.modbus.command;
-                     if (self->internalWrite_ || table != modbusTable(c.table)) return;
-                     if (c.address >= address && c.address < address + size) {
-                       self->lastCommandMs_ = self->clock_.elapsed();
-                       self->safeByWatchdog_ = false;
-                     }
-                   });
+  // Every command write feeds the watchdog, the same value again included.
+  server.written = [self](QModbusDataUnit::RegisterType table, int address, int size) {
+    const ModbusRegister& c = self->profile_.modbus.command;
+    if (self->internalWrite_ || table != modbusTable(c.table)) return;
+    if (c.address >= address && c.address < address + size) {
+      self->lastCommandMs_ = self->clock_.elapsed();
+      self->safeByWatchdog_ = false;
+    }
+  };
   self->publishSpeed();
   self->clock_.start();
   self->timer_.setTimerType(Qt::PreciseTimer);

@@ -4,6 +4,7 @@
 #include <QModbusTcpServer>
 #include <QTimer>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,21 @@ namespace airmotor::rig {
 /// it is signed; else its magnitude, the direction from the bridge coils). The plant steps in
 /// fine steps of about 1 ms on the Qt event loop (catching up when a tick is late); without a
 /// command write for the profile's watchdog_ms the command goes to the safe value.
+/// A Modbus TCP server that says every write request it serves, whether or not the values
+/// change: QModbusServer's dataWritten is emitted only for a change, so a host holding a constant
+/// command would look silent to a watchdog fed by it (found by the libmodbus client, issue 26).
+class WriteNotingTcpServer : public QModbusTcpServer {
+ public:
+  std::function<void(QModbusDataUnit::RegisterType table, int address, int size)> written;
+
+ protected:
+  bool writeData(const QModbusDataUnit& unit) override {
+    const bool ok = QModbusTcpServer::writeData(unit);
+    if (ok && written) written(unit.registerType(), unit.startAddress(), int(unit.valueCount()));
+    return ok;
+  }
+};
+
 class ModbusRigServer {
  public:
   /// Listens on host:port (port 0: a free one) and starts the clock.
@@ -45,7 +61,7 @@ class ModbusRigServer {
 
   RigProfile profile_;
   std::unique_ptr<Plant> plant_;
-  QModbusTcpServer server_;
+  WriteNotingTcpServer server_;
   QTimer timer_;
   QElapsedTimer clock_;
   std::string host_;

@@ -24,8 +24,12 @@ target_compile_definitions(test_cli_control PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:
 add_dependencies(test_cli_control airmotor)
 airmotor_add_test(test_cli_rig SOURCES test_cli_rig.cpp LIBS airmotor_io LABEL cli)
 target_compile_definitions(test_cli_rig PRIVATE AIRMOTOR_CLI="$<TARGET_FILE:airmotor>"
-                           AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>")
+                           AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>"
+                           AIRMOTOR_LIBMODBUS_PEER="${AIRMOTOR_LIBMODBUS_PEER}")
 add_dependencies(test_cli_rig airmotor airmotor-rig)
+if(TARGET libmodbus_peer)
+  add_dependencies(test_cli_rig libmodbus_peer)
+endif()
 airmotor_add_test(test_cli_rig_firmata SOURCES test_cli_rig_firmata.cpp LIBS airmotor_io
                   Qt6::Network LABEL cli)
 # The emulated Uno with the genuine StandardFirmata (issue 26): scripts/firmware.sh installs it.

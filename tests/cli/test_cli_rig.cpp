@@ -14,6 +14,7 @@
 #include "io/backend_uri.h"
 #include "io/csv.h"
 #include "rig_process.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -112,6 +113,50 @@ class TestCliRig : public QObject {
     QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected));
     QVERIFY2(safeAfterMs >= 500, qPrintable(QString("safe after %1 ms").arg(safeAfterMs)));
     QCOMPARE(*(*reader)->read(), 0.0);  // and stays so
+  }
+
+  // Issue 26, item 4: a client written on libmodbus (tests/io/libmodbus_peer.cpp), not our
+  // backend, sees the rig as docs/hardware.md describes it: the command in holding register 0 as
+  // 16-bit two's complement, the speed's A/D code in input register 0 moving once the motor is
+  // driven, exception 2 beyond the map, and the watchdog putting the command and the valves to
+  // their safe values 500 ms after the last command.
+  void anIndependentClientSeesTheRigsRegisters() {
+    if (QByteArray(AIRMOTOR_LIBMODBUS_PEER).isEmpty())
+      AIRMOTOR_SKIP("libmodbus-dev is not installed (scripts/setup.sh installs it)");
+    Rig rig;
+    const QString why = rig.start();
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    QProcess client;
+    client.start(AIRMOTOR_LIBMODBUS_PEER, {"client", QString::number(rig.port)});
+    QVERIFY(client.waitForStarted(10000));
+    QByteArray script = "read ir 0 1\nwrite hr 0 64736\nread hr 0 1\n";  // -800 counts
+    for (int i = 0; i < 15; ++i)
+      script += "sleep 100\nwrite hr 0 64736\n";  // 1.5 s driven, the watchdog fed
+    script += "read ir 0 1\nread ir 100 1\nread hr 0 1\nsleep 800\nread hr 0 1\nread co 0 4\n";
+    client.write(script);
+    client.closeWriteChannel();
+    QVERIFY(client.waitForFinished(20000));
+    QCOMPARE(client.exitCode(), 0);
+    const QList<QByteArray> lines = client.readAllStandardOutput().trimmed().split('\n');
+    QCOMPARE(lines.size(), 3 + 30 + 6);
+    const auto value = [](const QByteArray& line) { return line.split(' ').last().toInt(); };
+    QVERIFY2(lines[0].startsWith("ir 0 "), lines[0].constData());
+    const int atRest = value(lines[0]);
+    QCOMPARE(lines[1], QByteArray("ok"));
+    QCOMPARE(lines[2], QByteArray("hr 0 64736"));
+    for (int i = 3; i < 33; ++i)
+      QCOMPARE(lines[i], QByteArray("ok"));
+    QVERIFY2(lines[33].startsWith("ir 0 "), lines[33].constData());
+    const int driven = value(lines[33]);
+    // 750 rev/min = 4096 codes: -800 counts turns the motor at well over 20 rev/min.
+    QVERIFY2(driven - atRest > 110, qPrintable(QString("%1 -> %2").arg(atRest).arg(driven)));
+    QCOMPARE(lines[34], QByteArray("error Illegal data address"));
+    QCOMPARE(lines[35], QByteArray("hr 0 64736"));
+    QCOMPARE(lines[36], QByteArray("ok"));
+    QCOMPARE(lines[37], QByteArray("hr 0 0"));        // the watchdog's safe command
+    QCOMPARE(lines[38], QByteArray("co 0 0 0 0 0"));  // and the bridge stopped
+    const QByteArray stopped = rig.stop();
+    QVERIFY2(stopped.contains("1 watchdog trips"), stopped.constData());
   }
 
   void acquiresFromTheRigInRealTime() {

@@ -1,6 +1,8 @@
-// ModbusBackend and makeBackend against an independent server (Debian's pymodbus, started from
-// tests/io/modbus_peer_server.py) over TCP and over RTU (on one end of a socat pseudo-terminal
-// pair, the backend on the other), and against misbehaving loopback servers (silent, garbage).
+// ModbusBackend and makeBackend against two independent servers over TCP and over RTU (on one
+// end of a socat pseudo-terminal pair, the backend on the other): Debian's pymodbus
+// (tests/io/modbus_peer_server.py) and Debian's libmodbus (tests/io/libmodbus_peer.cpp, issue
+// 26, item 4), the same register map and write log, the same cases run against each; and against
+// misbehaving loopback servers (silent, garbage, closing).
 #include <QProcess>
 #include <QTcpServer>
 #include <QTcpSocket>
@@ -42,10 +44,28 @@ std::unique_ptr<Backend> backendFor(const std::string& uri, const RigProfile& pr
   return std::move(b).value();
 }
 
+/// Which independent server the peer cases run against.
+enum class Peer { Pymodbus, Libmodbus };
+
 }  // namespace
 
 class TestModbusBackend : public QObject {
   Q_OBJECT
+
+ public:
+  explicit TestModbusBackend(Peer peer) : kind_(peer) {}
+
+ private:
+  const Peer kind_;
+  const char* peerName() const { return kind_ == Peer::Pymodbus ? "pymodbus" : "libmodbus"; }
+  /// The program and the arguments that start the peer's server (TCP on a free port: {"0"};
+  /// RTU: {"--rtu", DEVICE, BAUD}).
+  void startPeer(QProcess& process, const QStringList& args) const {
+    if (kind_ == Peer::Pymodbus)
+      process.start(kPython, QStringList{AIRMOTOR_MODBUS_PEER} + args);
+    else
+      process.start(AIRMOTOR_LIBMODBUS_PEER, QStringList{"server"} + args);
+  }
 
   QProcess peer_;
   int port_ = 0;
@@ -98,8 +118,9 @@ class TestModbusBackend : public QObject {
     if (ptys.size() != 2) return "socat did not name two terminals: " + QString(err);
     rtuDevice_ = ptys[1].toStdString();
     rtuUri_ = "modbus-rtu://" + rtuDevice_ + "?baud=19200&unit=1";
-    rtuPeer_.start(kPython, {AIRMOTOR_MODBUS_PEER, "--rtu", QString(ptys[0]), "19200"});
-    if (!rtuPeer_.waitForStarted(10000)) return "cannot start the pymodbus RTU peer";
+    startPeer(rtuPeer_, {"--rtu", QString(ptys[0]), "19200"});
+    if (!rtuPeer_.waitForStarted(10000))
+      return QStringLiteral("cannot start the %1 RTU peer").arg(peerName());
     QByteArray line;
     clock.restart();
     while (!line.contains('\n') && clock.elapsed() < 20000) {
@@ -107,7 +128,7 @@ class TestModbusBackend : public QObject {
       line += rtuPeer_.readAllStandardOutput();
     }
     if (!line.startsWith("rtu "))
-      return "the pymodbus RTU peer did not start: " +
+      return QStringLiteral("the %1 RTU peer did not start: ").arg(peerName()) +
              QString(line + rtuPeer_.readAllStandardError());
     rtuLog_ = line.mid(line.indexOf('\n') + 1);
     return {};
@@ -115,13 +136,18 @@ class TestModbusBackend : public QObject {
 
  private slots:
   void initTestCase() {
-    QProcess probe;
-    probe.start(kPython, {"-c", "import pymodbus.server.async_io"});
-    if (!probe.waitForFinished(30000) || probe.exitCode() != 0)
-      AIRMOTOR_SKIP(
-          "python3-pymodbus (with python3-serial-asyncio) is not installed for /usr/bin/python3");
-    peer_.start(kPython, {AIRMOTOR_MODBUS_PEER, "0"});
-    QVERIFY2(peer_.waitForStarted(10000), "cannot start the pymodbus peer");
+    qInfo("the peer: %s", peerName());
+    if (kind_ == Peer::Pymodbus) {
+      QProcess probe;
+      probe.start(kPython, {"-c", "import pymodbus.server.async_io"});
+      if (!probe.waitForFinished(30000) || probe.exitCode() != 0)
+        AIRMOTOR_SKIP(
+            "python3-pymodbus (with python3-serial-asyncio) is not installed for /usr/bin/python3");
+    } else if (QByteArray(AIRMOTOR_LIBMODBUS_PEER).isEmpty()) {
+      AIRMOTOR_SKIP("libmodbus-dev is not installed (scripts/setup.sh installs it)");
+    }
+    startPeer(peer_, {"0"});
+    QVERIFY2(peer_.waitForStarted(10000), peerName());
     QByteArray line;
     QElapsedTimer clock;
     clock.start();
@@ -170,9 +196,9 @@ class TestModbusBackend : public QObject {
     std::sort(latency.begin(), latency.end());
     const double mean = std::accumulate(latency.begin(), latency.end(), 0.0) / latency.size();
     qInfo(
-        "pymodbus read latency over 200 requests: mean %.3f ms, p50 %.3f ms, p99 %.3f ms, "
+        "%s read latency over 200 requests: mean %.3f ms, p50 %.3f ms, p99 %.3f ms, "
         "max %.3f ms",
-        mean * 1e3, latency[100] * 1e3, latency[197] * 1e3, latency.back() * 1e3);
+        peerName(), mean * 1e3, latency[100] * 1e3, latency[197] * 1e3, latency.back() * 1e3);
     QVERIFY(latency.back() < 0.2);
   }
 
@@ -249,84 +275,6 @@ class TestModbusBackend : public QObject {
     QCOMPARE(b->stats().timeouts, std::int64_t(0));
     // The connection survives an exception.
     QVERIFY(b->isOpen());
-  }
-
-  void aClosedPortIsRefused() {
-    const int port = closedPort();
-    auto b = backendFor(tcpUri(port), virtualProfile());
-    Status st = b->open();
-    QVERIFY(!st.ok());
-    QCOMPARE(st.message(), tcpUri(port) + ": connection refused");
-    QVERIFY(!b->isOpen());
-    QVERIFY(!b->read().ok());
-  }
-
-  void aSilentServerTimesOutAfterTheRetries() {
-    QTcpServer silent;  // accepts, never answers
-    QVERIFY(silent.listen(QHostAddress::LocalHost, 0));
-    RigProfile p = virtualProfile();
-    p.modbus.timeoutMs = 50;
-    p.modbus.retries = 2;
-    auto b = backendFor(tcpUri(silent.serverPort()), p);
-    QElapsedTimer clock;
-    clock.start();
-    Status st = b->open();  // connects, then the safe write times out
-    const qint64 took = clock.elapsed();
-    QVERIFY(!st.ok());
-    QCOMPARE(st.message(), tcpUri(silent.serverPort()) + ": no reply within 50 ms (3 attempts)");
-    QCOMPARE(b->stats().timeouts, std::int64_t(3));
-    QCOMPARE(b->stats().retries, std::int64_t(2));
-    QVERIFY2(took >= 140 && took < 1000, qPrintable(QString::number(took)));
-  }
-
-  void aMalformedReplyIsCounted() {
-    // Answers writes with their echo, reads of one register with two registers.
-    QTcpServer garbage;
-    QVERIFY(garbage.listen(QHostAddress::LocalHost, 0));
-    std::vector<QTcpSocket*> sockets;
-    connect(&garbage, &QTcpServer::newConnection, this, [&] {
-      QTcpSocket* s = garbage.nextPendingConnection();
-      connect(s, &QTcpSocket::readyRead, s, [s] {
-        const QByteArray request = s->readAll();
-        if (request.size() < 8) return;
-        const char function = request[7];
-        QByteArray reply = request.left(4);                          // transaction and protocol id
-        const QByteArray pdu = function == 0x06 ? request.mid(7, 5)  // write echo
-                                                : QByteArray("\x04\x04\x00\x01\x00\x02", 6);
-        reply.append(char(0)).append(char(pdu.size() + 1)).append(request[6]).append(pdu);
-        s->write(reply);
-      });
-    });
-    auto b = backendFor(tcpUri(garbage.serverPort()), virtualProfile());
-    Status st = b->open();
-    QVERIFY2(st.ok(), st.message().c_str());
-    Result<double> y = b->read();
-    QVERIFY(!y.ok());
-    QVERIFY2(y.message().rfind(tcpUri(garbage.serverPort()) + ": ", 0) == 0, y.message().c_str());
-    QVERIFY2(b->stats().malformed + b->stats().timeouts >= 1, y.message().c_str());
-    qInfo("malformed reply: %s", y.message().c_str());
-  }
-
-  void aLostConnectionEndsTheRequest() {
-    QTcpServer server;
-    QVERIFY(server.listen(QHostAddress::LocalHost, 0));
-    connect(&server, &QTcpServer::newConnection, this, [&server] {
-      QTcpSocket* s = server.nextPendingConnection();
-      connect(s, &QTcpSocket::readyRead, s, [s] {
-        const QByteArray request = s->readAll();
-        if (request.size() >= 12 && request[7] == 0x06) {
-          s->write(request);  // the write's echo: the safe write in open() succeeds
-        } else {
-          s->abort();  // and the first read loses the connection
-        }
-      });
-    });
-    auto b = backendFor(tcpUri(server.serverPort()), virtualProfile());
-    QVERIFY(b->open().ok());
-    Result<double> y = b->read();
-    QVERIFY(!y.ok());
-    QCOMPARE(y.message(),
-             tcpUri(server.serverPort()) + ": the connection was closed (input register 0)");
   }
 
   // Modbus RTU: the same register map through a serial line (19200 baud, 8N1).
@@ -425,6 +373,90 @@ class TestModbusBackend : public QObject {
     QVERIFY(ok->open().ok());
     QCOMPARE(*ok->read(), 375.0);
   }
+};
+
+// The backend against servers that misbehave, and the URIs: no peer needed.
+class TestModbusBackendFaults : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void aClosedPortIsRefused() {
+    const int port = closedPort();
+    auto b = backendFor(tcpUri(port), virtualProfile());
+    Status st = b->open();
+    QVERIFY(!st.ok());
+    QCOMPARE(st.message(), tcpUri(port) + ": connection refused");
+    QVERIFY(!b->isOpen());
+    QVERIFY(!b->read().ok());
+  }
+
+  void aSilentServerTimesOutAfterTheRetries() {
+    QTcpServer silent;  // accepts, never answers
+    QVERIFY(silent.listen(QHostAddress::LocalHost, 0));
+    RigProfile p = virtualProfile();
+    p.modbus.timeoutMs = 50;
+    p.modbus.retries = 2;
+    auto b = backendFor(tcpUri(silent.serverPort()), p);
+    QElapsedTimer clock;
+    clock.start();
+    Status st = b->open();  // connects, then the safe write times out
+    const qint64 took = clock.elapsed();
+    QVERIFY(!st.ok());
+    QCOMPARE(st.message(), tcpUri(silent.serverPort()) + ": no reply within 50 ms (3 attempts)");
+    QCOMPARE(b->stats().timeouts, std::int64_t(3));
+    QCOMPARE(b->stats().retries, std::int64_t(2));
+    QVERIFY2(took >= 140 && took < 1000, qPrintable(QString::number(took)));
+  }
+
+  void aMalformedReplyIsCounted() {
+    // Answers writes with their echo, reads of one register with two registers.
+    QTcpServer garbage;
+    QVERIFY(garbage.listen(QHostAddress::LocalHost, 0));
+    std::vector<QTcpSocket*> sockets;
+    connect(&garbage, &QTcpServer::newConnection, this, [&] {
+      QTcpSocket* s = garbage.nextPendingConnection();
+      connect(s, &QTcpSocket::readyRead, s, [s] {
+        const QByteArray request = s->readAll();
+        if (request.size() < 8) return;
+        const char function = request[7];
+        QByteArray reply = request.left(4);                          // transaction and protocol id
+        const QByteArray pdu = function == 0x06 ? request.mid(7, 5)  // write echo
+                                                : QByteArray("\x04\x04\x00\x01\x00\x02", 6);
+        reply.append(char(0)).append(char(pdu.size() + 1)).append(request[6]).append(pdu);
+        s->write(reply);
+      });
+    });
+    auto b = backendFor(tcpUri(garbage.serverPort()), virtualProfile());
+    Status st = b->open();
+    QVERIFY2(st.ok(), st.message().c_str());
+    Result<double> y = b->read();
+    QVERIFY(!y.ok());
+    QVERIFY2(y.message().rfind(tcpUri(garbage.serverPort()) + ": ", 0) == 0, y.message().c_str());
+    QVERIFY2(b->stats().malformed + b->stats().timeouts >= 1, y.message().c_str());
+    qInfo("malformed reply: %s", y.message().c_str());
+  }
+
+  void aLostConnectionEndsTheRequest() {
+    QTcpServer server;
+    QVERIFY(server.listen(QHostAddress::LocalHost, 0));
+    connect(&server, &QTcpServer::newConnection, this, [&server] {
+      QTcpSocket* s = server.nextPendingConnection();
+      connect(s, &QTcpSocket::readyRead, s, [s] {
+        const QByteArray request = s->readAll();
+        if (request.size() >= 12 && request[7] == 0x06) {
+          s->write(request);  // the write's echo: the safe write in open() succeeds
+        } else {
+          s->abort();  // and the first read loses the connection
+        }
+      });
+    });
+    auto b = backendFor(tcpUri(server.serverPort()), virtualProfile());
+    QVERIFY(b->open().ok());
+    Result<double> y = b->read();
+    QVERIFY(!y.ok());
+    QCOMPARE(y.message(),
+             tcpUri(server.serverPort()) + ": the connection was closed (input register 0)");
+  }
 
   void parsesUris() {
     const RigProfile p = virtualProfile();
@@ -471,5 +503,16 @@ class TestModbusBackend : public QObject {
   }
 };
 
-QTEST_GUILESS_MAIN(TestModbusBackend)
+// Every peer case against each independent server, then the faults.
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  int failed = 0;
+  for (Peer peer : {Peer::Pymodbus, Peer::Libmodbus}) {
+    TestModbusBackend test(peer);
+    failed += QTest::qExec(&test, argc, argv);
+  }
+  TestModbusBackendFaults faults;
+  failed += QTest::qExec(&faults, argc, argv);
+  return failed == 0 ? 0 : 1;
+}
 #include "test_modbus_backend.moc"
