@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <functional>
 
 #include "io/csv.h"
 #include "rig_process.h"
@@ -39,19 +40,21 @@ inline int samplesWritten(const QString& path) {
   return rows;
 }
 
-/// Kills `rig` once a 20 s acquisition from `uri` has written 20 samples (about 1.1 s in): the CLI
-/// must exit 1 with a message that names the URI and the file, and the file must hold exactly the
-/// samples the message reports.
-inline void checkAKilledRigKeepsEverySample(RigProcess& rig, const QString& uri) {
+/// Loses the device (`lose`: the rig killed, the port gone) once a 20 s acquisition from `uri`
+/// (`acquire` with `extra` options too) has written 20 samples (about 1.1 s in): the CLI must exit
+/// 1 with a message that names the URI and the file, and the file must hold exactly the samples the
+/// message reports.
+inline void checkALostDeviceKeepsEverySample(const QString& uri, const std::function<void()>& lose,
+                                             const QStringList& extra = {}) {
   QTemporaryDir dir;
   const QString out = dir.filePath("killed.csv");
   QProcess cli;
-  cli.start(QStringLiteral(AIRMOTOR_CLI), rigAcquireArgs(uri, out, "20"));
+  cli.start(QStringLiteral(AIRMOTOR_CLI), rigAcquireArgs(uri, out, "20") + extra);
   QVERIFY(cli.waitForStarted(10000));
-  // Wait on state, not on the clock (issue 20, item 6): samples on disk, then the kill.
+  // Wait on state, not on the clock (issue 20, item 6): samples on disk, then the loss.
   QTRY_VERIFY_WITH_TIMEOUT(samplesWritten(out) >= 20 || cli.state() == QProcess::NotRunning, 30000);
   QVERIFY2(cli.state() != QProcess::NotRunning, cli.readAllStandardError().constData());
-  rig.kill();
+  lose();
   QVERIFY(cli.waitForFinished(20000));
   QCOMPARE(cli.exitCode(), 1);
   const QByteArray err = cli.readAllStandardError();
@@ -61,12 +64,17 @@ inline void checkAKilledRigKeepsEverySample(RigProcess& rig, const QString& uri)
   const qsizetype at = err.indexOf(" after ");
   QVERIFY2(at > 0, err.constData());
   const int reported = err.mid(at + 7).split(' ').front().toInt();
-  // At least what was on disk at the kill, and before the 20 s end.
+  // At least what was on disk at the loss, and before the 20 s end.
   QVERIFY2(reported >= 20 && reported < 364, err.constData());
   Result<TimeSeries> d = readCsv(out);
   QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
   QCOMPARE(d->size(), Eigen::Index(reported));
   QVERIFY(d->y().allFinite());
+}
+
+/// checkALostDeviceKeepsEverySample with `rig` killed.
+inline void checkAKilledRigKeepsEverySample(RigProcess& rig, const QString& uri) {
+  checkALostDeviceKeepsEverySample(uri, [&rig] { rig.kill(); });
 }
 
 }  // namespace airmotor::test

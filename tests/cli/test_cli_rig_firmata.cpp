@@ -465,6 +465,24 @@ class TestCliRigFirmata : public QObject {
     QVERIFY(!QFile::exists(out + ".partial"));
   }
 
+  // Issue 26, item 2: the genuine firmware's serial port lost during a run (socat, the USB
+  // cable's stand-in, killed): the run ends at once, naming the port, with every sample so far on
+  // disk. (A physical Uno powered by that cable loses its power too, so its pins fall low; the
+  // emulated chip has no power to lose.)
+  void aLostPortToTheGenuineFirmwareKeepsEverySample() {
+    QTemporaryDir dir;
+    EmulatedUno uno;
+    if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
+    QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
+    airmotor::test::checkALostDeviceKeepsEverySample(
+        "firmata://" + uno.device + "?baud=57600",
+        [&uno] {
+          uno.socat.kill();
+          uno.socat.waitForFinished(5000);
+        },
+        {"--rig", QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/rigs/arduino-uno.json")});
+  }
+
   void aRigThatDiesEndsTheRunWithEverySampleOnDisk() {
     Rig rig;
     const QString why = rig.start();

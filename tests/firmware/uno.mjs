@@ -130,6 +130,10 @@ control.listen(0, '127.0.0.1', () => {
   fs.renameSync(portFile + '.tmp', portFile);
 });
 
+// The serial line gone (socat, the USB cable's stand-in, killed): the board is unplugged, so the
+// emulation ends, without a stack trace.
+process.stdout.on('error', (e) => process.exit(e.code === 'EPIPE' ? 0 : 1));
+
 // Paced to wall-clock time: slices of at most 5 ms of chip time, never ahead of the clock.
 const start = process.hrtime.bigint();
 const run = () => {
