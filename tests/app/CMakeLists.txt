@@ -8,7 +8,8 @@ airmotor_add_test(test_validation_dock SOURCES test_validation_dock.cpp LIBS air
 airmotor_add_test(test_anfis_dock SOURCES test_anfis_dock.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_control_dock SOURCES test_control_dock.cpp LIBS airmotor_workbench_lib LABEL app)
 airmotor_add_test(test_hardware_docks SOURCES test_hardware_docks.cpp LIBS airmotor_workbench_lib LABEL app)
-target_compile_definitions(test_hardware_docks PRIVATE AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>")
+target_compile_definitions(test_hardware_docks PRIVATE AIRMOTOR_RIG="$<TARGET_FILE:airmotor-rig>"
+                           AIRMOTOR_FIRMWARE_DIR="${PROJECT_SOURCE_DIR}/build/firmware")
 add_dependencies(test_hardware_docks airmotor-rig)
 airmotor_add_test(test_project SOURCES test_project.cpp LIBS airmotor_workbench_lib Qt6::Sql LABEL app)
 # (the project lock is held by a real `airmotor acquire` in one test)

@@ -3,6 +3,7 @@
 // a pseudo-terminal, and an independent Modbus RTU server (pymodbus, tests/io/
 // modbus_peer_server.py) on one end of a socat pseudo-terminal pair.
 #include <QCheckBox>
+#include <QJsonArray>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -11,10 +12,12 @@
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
 #include "docks/hardware_panel.h"
+#include "emulated_uno.h"
 #include "excitation/excitation_designer.h"
 #include "io/csv.h"
 #include "rig_process.h"
 #include "rtu_peer.h"
+#include "test_skip.h"
 
 using namespace airmotor;
 
@@ -287,6 +290,100 @@ class TestHardwareDocks : public QObject {
     QVERIFY(std::isfinite(run.result.metrics.itae));
     QCOMPARE(readCsv(run.recordPath)->size(), run.result.y.size());
     QVERIFY2(dock.statusText().contains("completed"), qPrintable(dock.statusText()));
+  }
+
+  // Issue 26, item 2: the docks over the genuine StandardFirmata on the emulated Uno, with the
+  // Uno's rig profile. A0 held at 2.5 V comes back as 511 or 512 of 1023 (374.6 or 375.4
+  // rev/min) in every sample of a paced PRBS acquisition between 900 and 1000 counts, while the
+  // firmware drives D9 at 112-125 of 255 with V1 and V4 on (D2, D5); then the Control dock's PI
+  // step (setpoint 500, above A0's 375) winds to its 780-count limit in reverse (V2 and V3, D3
+  // and D4), never with V1 or V4, D9's duty never above the limit's 97.1 of 255. After each the
+  // valves are closed and D9's PWM is off.
+  void theDocksOverTheGenuineFirmware() {
+    QTemporaryDir dir;
+    test::EmulatedUno uno;
+    if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
+    QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
+    const QString uri = "firmata://" + uno.device + "?baud=57600";
+    const QString profile = QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/rigs/arduino-uno.json");
+    const auto pwm = [&uno] {
+      const QJsonValue duty = uno.ask({{"pins", true}})["pwm"].toObject()["9"];
+      return duty.isNull() ? 0.0 : duty.toDouble() * 255.0;
+    };
+    const auto valves = [&uno] {
+      const QJsonArray level = uno.ask({{"pins", true}})["digital"].toArray();
+      return QList<int>{level[2].toInt(), level[3].toInt(), level[4].toInt(), level[5].toInt()};
+    };
+    {
+      AcquisitionDock dock;
+      dock.show();
+      dock.setRecordFolder(dir.path());
+      dock.setPlant(AcquisitionDock::hardwareSpec());
+      HardwarePanel* panel = dock.hardwarePanel();
+      panel->setProfileFile(profile);
+      panel->setUri(uri);
+      panel->connectRig();
+      QCOMPARE(settle(panel), HardwarePanel::State::Connected);
+      QCOMPARE(panel->profile()->name, std::string("arduino-uno"));
+      ExcitationSpec spec = dock.excitationDesigner()->spec();
+      spec.kind = SignalKind::Prbs;
+      spec.min = 900.0;
+      spec.max = 1000.0;
+      dock.excitationDesigner()->setSpec(spec);
+      dock.setTiming(0.05, 3.0, false);
+      QSignalSpy finished(&dock, &AcquisitionDock::recordFinished);
+      QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+      bool driven = false;
+      while (finished.isEmpty() && !finished.wait(100)) {
+        const double duty = pwm();
+        if (duty == 0.0) continue;
+        driven = true;
+        QVERIFY2(duty >= 111.5 && duty <= 125.0, qPrintable(QString::number(duty)));
+        QCOMPARE(valves(), (QList<int>{1, 0, 0, 1}));
+      }
+      QVERIFY(driven);
+      const auto record = finished.first().at(0).value<TimeSeries>();
+      QCOMPARE(record.size(), Eigen::Index(60));
+      for (Eigen::Index k = 0; k < record.size(); ++k)
+        QVERIFY2(std::abs(record.y()(k) - 375.0) < 0.5, qPrintable(QString::number(record.y()(k))));
+      QCOMPARE(readCsv(finished.first().at(1).toString())->size(), record.size());
+      QCOMPARE(valves(), (QList<int>{0, 0, 0, 0}));
+      QCOMPARE(pwm(), 0.0);
+    }
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant(ControlDock::hardwareKey()));
+    HardwarePanel* panel = dock.hardwarePanel();
+    panel->setProfileFile(profile);
+    panel->setUri(uri);
+    panel->connectRig();
+    QCOMPARE(settle(panel), HardwarePanel::State::Connected);
+    dock.setGains(-0.5, -3.0);
+    dock.setSetpoint(500.0);
+    dock.setLimit("780");
+    dock.setAntiWindup(AntiWindup::Clamp);
+    dock.setDuration(3.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    double largest = 0.0;
+    bool reversed = false;
+    while (finished.isEmpty() && !finished.wait(100)) {
+      const QList<int> v = valves();
+      if (v[1] == 1 && v[2] == 1) {
+        reversed = true;
+        QCOMPARE(v[0] + v[3], 0);  // never both sides of the bridge
+        largest = std::max(largest, pwm());
+      }
+    }
+    QCOMPARE(finished.first().at(0).toInt(), 0);
+    QVERIFY(reversed);
+    QVERIFY2(largest >= 96.5 && largest <= 97.6, qPrintable(QString::number(largest)));
+    const ControlDock::RunRecord& run = dock.runs().front();
+    QCOMPARE(run.result.loop.end, LoopEnd::Completed);
+    QCOMPARE(run.result.u.minCoeff(), -780.0);
+    QVERIFY(run.result.u.maxCoeff() < 0.0);
+    QCOMPARE(valves(), (QList<int>{0, 0, 0, 0}));
+    QCOMPARE(pwm(), 0.0);
   }
 
   // Modbus RTU: the Acquisition dock through a serial line to an independent server (pymodbus).

@@ -20,6 +20,7 @@
 
 #include "cli/cli_runner.h"
 #include "cli/rig_cli_checks.h"
+#include "emulated_uno.h"
 #include "io/backend_uri.h"
 #include "io/csv.h"
 #include "io/firmata.h"
@@ -88,56 +89,6 @@ RigProfile virtualFirmata() {
   if (!p) qFatal("%s", p.message().c_str());
   return *p;
 }
-
-/// The emulated Arduino Uno of issue 26 (tests/firmware/uno.mjs, installed with the genuine
-/// StandardFirmata image into build/firmware by scripts/firmware.sh) on a pseudo-terminal made
-/// by socat, and its control port for the analog inputs and the pins.
-struct EmulatedUno {
-  QProcess socat;
-  QString device;
-  quint16 controlPort = 0;
-
-  /// Empty when the Uno runs (its device and control port there), else why not.
-  QString start(const QString& dir) {
-    const QString firmware = QStringLiteral(AIRMOTOR_FIRMWARE_DIR);
-    const QString node = QStandardPaths::findExecutable(QStringLiteral("node"));
-    const QString socatExe = QStandardPaths::findExecutable(QStringLiteral("socat"));
-    if (node.isEmpty() || socatExe.isEmpty()) return QStringLiteral("node or socat is not on PATH");
-    if (!QFileInfo::exists(firmware + "/StandardFirmata.cpp.hex") ||
-        !QFileInfo::exists(firmware + "/node_modules/avr8js"))
-      return QStringLiteral("no emulated Uno in build/firmware (scripts/firmware.sh installs it)");
-    device = dir + "/uno";
-    const QString portFile = dir + "/uno.port";
-    socat.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    socat.start(socatExe, {"PTY,link=" + device + ",raw,echo=0",
-                           "EXEC:" + node + " " + firmware + "/uno.mjs --hex " + firmware +
-                               "/StandardFirmata.cpp.hex --port-file " + portFile});
-    QElapsedTimer waited;
-    waited.start();
-    while (!(QFileInfo::exists(device) && QFileInfo::exists(portFile)) && waited.elapsed() < 20000)
-      QTest::qWait(50);
-    QFile port(portFile);
-    if (!port.open(QIODevice::ReadOnly)) return QStringLiteral("the emulated Uno did not start");
-    controlPort = quint16(port.readAll().toUInt());
-    return {};
-  }
-  ~EmulatedUno() {
-    socat.terminate();
-    if (!socat.waitForFinished(3000)) socat.kill();
-    socat.waitForFinished(3000);
-  }
-  /// One request on the control port (loopback), its answer.
-  QJsonObject ask(const QJsonObject& request) const {
-    QTcpSocket s;
-    s.connectToHost(QStringLiteral("127.0.0.1"), controlPort);
-    if (!s.waitForConnected(5000)) return {};
-    s.write(QJsonDocument(request).toJson(QJsonDocument::Compact) + '\n');
-    QByteArray line;
-    while (!line.endsWith('\n') && s.waitForReadyRead(5000))
-      line += s.readAll();
-    return QJsonDocument::fromJson(line).object();
-  }
-};
 
 /// tests/firmware/host.mjs (firmata.js's protocol code) on a serial device: what the board
 /// answered, or an empty object when the host failed.
@@ -274,7 +225,7 @@ class TestCliRigFirmata : public QObject {
   // safe value on every pin when it ends; then a PI step over it, within its limit.
   void theGenuineFirmwareOnAnEmulatedUno() {
     QTemporaryDir dir;
-    EmulatedUno uno;
+    airmotor::test::EmulatedUno uno;
     if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
     QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
     const QString out = dir.filePath("uno.csv");
@@ -379,7 +330,7 @@ class TestCliRigFirmata : public QObject {
   // (12 bits for the simulator's precision, where the Uno has a 10-bit A/D and 8-bit PWM).
   void anIndependentHostSeesTheRigAsTheGenuineFirmware() {
     QTemporaryDir dir;
-    EmulatedUno uno;
+    airmotor::test::EmulatedUno uno;
     if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
     QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
     const QJsonObject genuine = independentHost(uno.device);
@@ -471,7 +422,7 @@ class TestCliRigFirmata : public QObject {
   // emulated chip has no power to lose.)
   void aLostPortToTheGenuineFirmwareKeepsEverySample() {
     QTemporaryDir dir;
-    EmulatedUno uno;
+    airmotor::test::EmulatedUno uno;
     if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
     QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
     airmotor::test::checkALostDeviceKeepsEverySample(
