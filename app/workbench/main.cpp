@@ -82,6 +82,12 @@ int main(int argc, char** argv) {
                      "firmata:///dev/ttyACM0) with the virtual rig's profile for its scheme, "
                      "instead of the simulated air motor."),
       QStringLiteral("URI"));
+  const QCommandLineOption rigProfile(
+      QStringLiteral("rig"),
+      QStringLiteral("With --backend: the rig profile (JSON, docs/hardware.md) to use instead of "
+                     "the virtual rig's, as airmotor acquire --rig (e.g. "
+                     "resources/rigs/arduino-uno.json for a Uno with StandardFirmata)."),
+      QStringLiteral("FILE"));
   const QCommandLineOption train(QStringLiteral("train"),
                                  QStringLiteral("Train a model (Training dock settings) on the "
                                                 "data set once it is loaded."));
@@ -117,8 +123,9 @@ int main(int argc, char** argv) {
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
                      "chosen in Tools > Settings, else the system's)."),
       QStringLiteral("LANG"));
-  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend, train,
-                     validate, trainModel, control, tune, presentation, language});
+  parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend,
+                     rigProfile, train, validate, trainModel, control, tune, presentation,
+                     language});
   parser.process(app);
 
   // The translators go in before any window exists, so every tr() sees them.
@@ -283,6 +290,7 @@ int main(int argc, char** argv) {
       // Connect first (the dock's Connect button), then start once the rig answered.
       dock->setPlant(airmotor::AcquisitionDock::hardwareSpec());
       airmotor::HardwarePanel* rig = dock->hardwarePanel();
+      if (parser.isSet(rigProfile)) rig->setProfileFile(parser.value(rigProfile));
       rig->setUri(parser.value(backend));
       auto connection = std::make_shared<QMetaObject::Connection>();
       *connection = QObject::connect(rig, &airmotor::HardwarePanel::stateChanged, dock,
