@@ -323,6 +323,49 @@ class TestCliRigFirmata : public QObject {
     QVERIFY(pi->u().maxCoeff() < 0.0);
   }
 
+  // Issue 26, item 2: the genuine firmware reports A0 at the sampling interval it is asked for
+  // (10 ms as the workbench asks, then 50 ms), counted over 1 s of wall-clock time by a bare
+  // host: the emulated chip is paced to the clock, so these are the rates a Uno would send.
+  void theGenuineFirmwareReportsAtTheRequestedInterval() {
+    QTemporaryDir dir;
+    airmotor::test::EmulatedUno uno;
+    if (const QString why = uno.start(dir.path()); !why.isEmpty()) AIRMOTOR_SKIP(qPrintable(why));
+    QCOMPARE(uno.ask({{"analog", 0}, {"volts", 1.25}})["ok"].toBool(), true);
+    RawHost host(uno.device);
+    QVERIFY(host.fd >= 0);
+    QVERIFY(host.pinState(2).has_value());  // booted and answering
+    QVERIFY(host.send(*encodeReportAnalog(0, true)));
+    for (const int interval : {10, 50}) {
+      QVERIFY(host.send(*encodeSamplingInterval(interval)));
+      int other = 0;  // reports of another value than A0's
+      const auto count = [&host, &other](int ms) {
+        int reports = 0;
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < ms) {
+          pollfd p{host.fd, POLLIN, 0};
+          if (::poll(&p, 1, 20) <= 0) continue;
+          std::uint8_t buf[256];
+          const ssize_t n = ::read(host.fd, buf, sizeof buf);
+          if (n <= 0) continue;
+          for (const FirmataMessage& m : host.parser.feed(buf, std::size_t(n)))
+            if (const auto* a = std::get_if<AnalogMessage>(&m); a && a->channel == 0) {
+              ++reports;
+              other += a->value != 256;  // 1.25 V of 5 V in 10 bits: 255.75, read as 256
+            }
+        }
+        return reports;
+      };
+      count(300);  // the reports at the interval before settle
+      const int reports = count(1000);
+      QCOMPARE(other, 0);
+      const int expected = 1000 / interval;
+      QVERIFY2(std::abs(reports - expected) <= expected / 10 + 1,
+               qPrintable(QString("%1 reports in 1 s at %2 ms").arg(reports).arg(interval)));
+    }
+    QVERIFY(host.send(*encodeReportAnalog(0, false)));
+  }
+
   // Issue 26, item 3: an independent host, firmata.js, completes its own handshake with the
   // genuine firmware and with airmotor-rig's board, and gets the same answers from both: the
   // firmware's name and version, every pin's modes, the analog mapping, the pin states after a

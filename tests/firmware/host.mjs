@@ -40,8 +40,17 @@ class Device extends EventEmitter {
     // reportVersionTimeout first (tests/firmware/handshakes.sh measures both, docs/hardware.md).
     if (askAtOnce) fs.writeSync(this.fd, Buffer.from([0xf9, 0xf0, 0x79, 0xf7]));
   }
+  // In order, as a serial port writes: fs.write runs on libuv's thread pool, where two writes in
+  // flight can reach the device in either order (a firmware query ahead of the version query,
+  // whose answers firmata.js then drops: the handshake stalled about once in 30).
   write(buffer, callback) {
-    fs.write(this.fd, Buffer.from(buffer), (error) => callback && callback(error));
+    let error = null;
+    try {
+      fs.writeSync(this.fd, Buffer.from(buffer));
+    } catch (e) {
+      error = e;
+    }
+    if (callback) setImmediate(() => callback(error));
   }
 }
 
