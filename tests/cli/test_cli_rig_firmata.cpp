@@ -382,14 +382,8 @@ class TestCliRigFirmata : public QObject {
     const QString why = rig.start();
     QVERIFY2(why.isEmpty(), qPrintable(why));
     const QString device = QString(rig.uri).remove(QStringLiteral("firmata://")).section('?', 0, 0);
-    // airmotor-rig's handshake with firmata.js stalls about once in 30 (open: docs/hardware.md,
-    // tests/firmware/handshakes.sh); a second host on the same board must then finish.
-    QJsonObject emulated = independentHost(device);
-    if (emulated.isEmpty()) {
-      qWarning("firmata.js did not finish with airmotor-rig; once more (docs/hardware.md)");
-      emulated = independentHost(device);
-    }
-    QVERIFY2(!emulated.isEmpty(), "firmata.js did not finish with airmotor-rig, twice");
+    const QJsonObject emulated = independentHost(device);
+    QVERIFY2(!emulated.isEmpty(), "firmata.js did not finish with airmotor-rig");
 
     QCOMPARE(genuine["firmware"].toObject()["name"].toString(),
              QStringLiteral("StandardFirmata.ino"));
