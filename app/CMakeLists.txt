@@ -58,6 +58,7 @@ add_library(airmotor_cli_lib STATIC
   cli/signal_options.h cli/signal_options.cpp
   cli/excite_command.cpp
   cli/salvage_command.cpp
+  cli/lab_command.cpp
   cli/acquire_command.cpp
   cli/data_options.h cli/data_options.cpp
   cli/fit_options.h cli/fit_options.cpp

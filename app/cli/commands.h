@@ -35,6 +35,10 @@ std::string validateUsage();
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string controlUsage();
 
+/// `airmotor lab`: lab exercises, `lab new` (a student's project and plant) and `lab grade`.
+int runLab(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+std::string labUsage();
+
 /// `airmotor export`: an ANFIS model as a .fis file.
 int runExport(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string exportUsage();

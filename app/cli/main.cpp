@@ -46,6 +46,10 @@ const Command kCommands[] = {
      airmotor::cli::runPaper},
     {"salvage", "save whatever a damaged project still holds as a new project",
      airmotor::cli::runSalvage},
+    {"lab",
+     "lab exercises: a student's own project and plant from an exercise (new), and the grades of "
+     "a folder of projects, every check re-run (grade)",
+     airmotor::cli::runLab},
 };
 
 // The top-level help: the table's commands, each summary wrapped at 96 columns under its name.

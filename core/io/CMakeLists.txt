@@ -5,6 +5,8 @@ add_library(airmotor_io STATIC
   atomic_file.h
   json_text.h
   csv_text.h csv_text.cpp
+  exercise.h exercise.cpp
+  lab_checks.h lab_checks.cpp
   csv_head.h csv_head.cpp
   csv_columns.h csv_columns.cpp
   csv_rows.h csv_rows.cpp

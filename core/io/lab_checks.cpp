@@ -1,0 +1,312 @@
+#include "io/lab_checks.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+#include "control/closed_loop.h"
+#include "io/mimo_json.h"
+#include "io/model_json.h"
+#include "plant/air_motor.h"
+#include "plant/sample_loop.h"
+#include "signal/split.h"
+#include "validate/metrics.h"
+#include "validate/validation.h"
+
+namespace airmotor {
+namespace {
+
+Result<std::unique_ptr<AirMotor>> motorOf(const SimPreset& preset, double ts, std::uint64_t seed) {
+  Result<AirMotor> motor = AirMotor::create(preset.motor, preset.ts, "sim:" + preset.name);
+  if (!motor) return motor.error();
+  auto plant = std::make_unique<AirMotor>(std::move(motor).value());
+  plant->reset(seed);
+  if (Status s = plant->setTs(ts); !s) return Error{s.message()};
+  return plant;
+}
+
+// u played into the plant from rest, as `airmotor acquire` records it: y(k) measured before u(k).
+Result<TimeSeries> simulateOn(const SimPreset& preset, double ts, const Eigen::VectorXd& u,
+                              std::uint64_t seed) {
+  Result<std::unique_ptr<AirMotor>> plant = motorOf(preset, ts, seed);
+  if (!plant) return plant.error();
+  Eigen::VectorXd y(u.size()), applied(u.size());
+  SampleLoopOptions o;
+  o.samples = u.size();
+  o.sink = [&](const LoopSample& s) {
+    y[s.k] = s.y;
+    applied[s.k] = s.u;
+    return Status{};
+  };
+  const SampleLoopSummary run = runSampleLoop(**plant, playSignal(u), o);
+  if (run.end != LoopEnd::Completed) return Error{run.message};
+  return loopRecord(ts, (*plant)->input(), (*plant)->output(), applied, y);
+}
+
+double number(const std::map<std::string, std::string>& m, const char* key) {
+  const auto it = m.find(key);
+  if (it == m.end()) return std::nan("");
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  return end && *end == '\0' ? v : std::nan("");
+}
+
+std::string figure(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// The project's models of one output, named.
+std::vector<std::pair<std::string, std::unique_ptr<Model>>> models(const ProjectContents& c) {
+  std::vector<std::pair<std::string, std::unique_ptr<Model>>> list;
+  for (const ProjectModel& m : c.models) {
+    if (isMimoModelJson(m.json)) continue;
+    Result<std::unique_ptr<Model>> model = modelFromJson(m.json, m.name);
+    if (model) list.emplace_back(m.name, std::move(model).value());
+  }
+  return list;
+}
+
+TaskCheck checkRecord(const ExerciseTask& task, const ProjectContents& c) {
+  TaskCheck check;
+  check.target = task.minSeconds;
+  check.measured = 0.0;
+  const double span = task.uMax - task.uMin;
+  std::string best = "no data set";
+  for (const ProjectSeries& s : c.dataSets) {
+    if (!s.complete || s.data.inputs().empty() || s.data.size() == 0) continue;
+    const auto signal = s.data.metadata().find("signal");
+    if (signal == s.data.metadata().end() ||
+        signal->second != std::string(signalKindName(task.signal)))
+      continue;
+    const Eigen::VectorXd& u = s.data.u();
+    const double lo = u.minCoeff(), hi = u.maxCoeff();
+    const bool inRange = lo >= task.uMin - 1e-9 * std::abs(span) &&
+                         hi <= task.uMax + 1e-9 * std::abs(span) && lo <= task.uMin + 0.05 * span &&
+                         hi >= task.uMax - 0.05 * span;
+    if (!inRange) continue;
+    const double seconds = double(s.data.size()) * s.data.ts();
+    if (seconds > check.measured) {
+      check.measured = seconds;
+      best = "'" + s.name + "'";
+    }
+  }
+  check.passed = check.measured >= task.minSeconds;
+  check.detail = best + ": " + figure(check.measured) + " s of " +
+                 std::string(signalKindName(task.signal)) + " between " + figure(task.uMin) +
+                 " and " + figure(task.uMax) + " (at least " + figure(task.minSeconds) + " s)";
+  return check;
+}
+
+TaskCheck checkIdentify(const ExerciseTask& task, const ProjectContents& c,
+                        const TimeSeries& hidden) {
+  TaskCheck check;
+  check.target = task.minFitPercent;
+  std::string best = "no model";
+  for (const auto& [name, model] : models(c)) {
+    if (model->structure().inputs != 1) continue;
+    const Eigen::VectorXd free = model->simulate(hidden);
+    Result<ErrorMetrics> m =
+        errorMetrics(hidden.y(), free, hidden.ts(), {model->structure().maxLag(), -1});
+    if (!m || !std::isfinite(m->fitPercent)) continue;
+    if (!std::isfinite(check.measured) || m->fitPercent > check.measured) {
+      check.measured = m->fitPercent;
+      best = "'" + name + "'";
+    }
+  }
+  check.passed = std::isfinite(check.measured) && check.measured >= task.minFitPercent;
+  check.detail = best + ": free-run fit " +
+                 (std::isfinite(check.measured) ? figure(check.measured) + " %" : "-") +
+                 " on the hidden test record (at least " + figure(task.minFitPercent) + " %)";
+  return check;
+}
+
+TaskCheck checkValidate(const ExerciseTask& task, const ProjectContents& c,
+                        const TimeSeries& hidden) {
+  TaskCheck check;
+  check.target = task.minPassed;
+  check.measured = 0;
+  std::string best = "no model";
+  Result<DataSplit> halves = splitByFraction(hidden, 0.5);
+  if (!halves) {
+    check.detail = "the hidden test record cannot be split";
+    return check;
+  }
+  for (const auto& [name, model] : models(c)) {
+    if (model->structure().inputs != 1) continue;
+    Result<ModelValidation> v = validateModel(*model, halves->estimation, halves->test);
+    if (!v || !v->test.osa.ok()) continue;
+    int passed = 0;
+    std::string failing;
+    for (const CorrelationTest& t : v->test.osa.tests.tests) {
+      const bool ok = t.pass && t.notApplicable.empty();
+      passed += ok;
+      if (!ok)
+        failing +=
+            std::string(failing.empty() ? "" : ", ") + std::string(correlationKindName(t.kind));
+    }
+    if (passed > check.measured) {
+      check.measured = passed;
+      best = "'" + name + "'" + (failing.empty() ? std::string() : " (" + failing + " fail)");
+    }
+  }
+  check.passed = check.measured >= task.minPassed;
+  check.detail = best + ": " + figure(check.measured) +
+                 " of the five correlation tests of its one-step residuals pass on the test half "
+                 "of the hidden record (at least " +
+                 std::to_string(task.minPassed) + ")";
+  return check;
+}
+
+// The longest stretch of samples where the limit stage changed u, s.
+double longestSaturation(const Eigen::VectorXd& u, const Eigen::VectorXd& unsat, double ts) {
+  Eigen::Index run = 0, longest = 0;
+  for (Eigen::Index k = 0; k < u.size(); ++k) {
+    run = std::abs(u[k] - unsat[k]) > 1e-9 * (1.0 + std::abs(unsat[k])) ? run + 1 : 0;
+    longest = std::max(longest, run);
+  }
+  return double(longest) * ts;
+}
+
+TaskCheck checkControl(const Exercise& e, const ExerciseTask& task, const SimPreset& plant,
+                       const ProjectContents& c) {
+  TaskCheck check;
+  check.target = task.maxSettlingSeconds;
+  std::string best = "no control run to " + figure(task.setpoint);
+  for (const ProjectSeries& s : c.controlRuns) {
+    const auto& m = s.data.metadata();
+    const double kp = number(m, "kp"), ki = number(m, "ki"), r = number(m, "setpoint");
+    const double lo = number(m, "limit_min"), hi = number(m, "limit_max");
+    const double tt = std::isfinite(number(m, "tt")) ? number(m, "tt") : 0.0;
+    const std::optional<AntiWindup> aw =
+        parseAntiWindup(m.count("anti_windup") ? m.at("anti_windup") : "none");
+    if (!std::isfinite(kp) || !std::isfinite(ki) || !aw || std::abs(r - task.setpoint) > 1e-9)
+      continue;
+    // The limit must lie within the exercise's (a wider one is another exercise).
+    if (!(lo >= e.limitMin - 1e-9 && hi <= e.limitMax + 1e-9)) {
+      best = "'" + s.name + "': its limit " + figure(lo) + ".." + figure(hi) +
+             " is wider than the exercise's " + figure(e.limitMin) + ".." + figure(e.limitMax);
+      continue;
+    }
+    const double ts = s.data.ts();
+    Result<std::unique_ptr<AirMotor>> motor = motorOf(plant, ts, 1);
+    if (!motor) continue;
+    PiController controller(loopPiOptions(**motor, kp, ki, {lo, hi}, *aw, tt));
+    ClosedLoopOptions o;
+    o.duration = double(s.data.size()) * ts;
+    o.setpoint = [r](double) { return r; };
+    o.metrics.settlingBand = task.settlingBandPercent / 100.0;
+    const ClosedLoopRun run = runClosedLoop(**motor, controller, o);
+    if (run.loop.end != LoopEnd::Completed) continue;
+    const double saturated = longestSaturation(run.u, run.uUnsat, ts);
+    const StepMetrics& x = run.metrics;
+    const bool ok = x.overshootPercent <= task.maxOvershootPercent &&
+                    std::isfinite(x.settlingTime) && x.settlingTime <= task.maxSettlingSeconds &&
+                    saturated <= task.maxSaturatedSeconds;
+    const double settling = std::isfinite(x.settlingTime) ? x.settlingTime : 1e300;
+    if (!check.passed && (ok || !std::isfinite(check.measured) || settling < check.measured)) {
+      check.passed = ok;
+      check.measured = std::isfinite(x.settlingTime) ? x.settlingTime : std::nan("");
+      best = "'" + s.name + "' (Kp " + figure(kp) + ", Ki " + figure(ki) +
+             ") re-run on the plant: overshoot " + figure(x.overshootPercent) + " % (at most " +
+             figure(task.maxOvershootPercent) + "), settling " +
+             (std::isfinite(x.settlingTime) ? figure(x.settlingTime) + " s" : "never") +
+             " (at most " + figure(task.maxSettlingSeconds) + " s), saturated " +
+             figure(saturated) + " s at a stretch (at most " + figure(task.maxSaturatedSeconds) +
+             " s)";
+    }
+  }
+  check.detail = best;
+  return check;
+}
+
+}  // namespace
+
+Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const std::string& studentId) {
+  Result<SimPreset> plant = studentPlant(exercise, studentId);
+  if (!plant) return plant.error();
+  ExcitationSpec spec = exercise.test;
+  spec.ts = exercise.ts;
+  spec.samples = std::max<Eigen::Index>(2, std::lround(exercise.testSeconds / exercise.ts));
+  const std::uint64_t seed = studentSeed(exercise, studentId, "test") >> 11;  // exact as a double
+  spec.seed = seed;
+  Result<TimeSeries> u = generateExcitation(spec);
+  if (!u) return u.error();
+  return simulateOn(*plant, exercise.ts, u->u(), seed);
+}
+
+bool replaysOn(const SimPreset& plant, const TimeSeries& data) {
+  const double seed = number(data.metadata(), "seed");
+  if (!std::isfinite(seed) || seed < 0 || data.inputs().empty() || data.outputs().empty())
+    return false;
+  Result<TimeSeries> again = simulateOn(plant, data.ts(), data.u(), std::uint64_t(seed));
+  if (!again || again->size() != data.size()) return false;
+  const double range = std::max(1.0, data.y().maxCoeff() - data.y().minCoeff());
+  return (again->y() - data.y()).cwiseAbs().maxCoeff() <= 1e-9 * range &&
+         (again->u() - data.u()).cwiseAbs().maxCoeff() == 0.0;
+}
+
+std::string projectStudentId(const ProjectContents& contents) {
+  for (const ProjectDocument& d : contents.documents)
+    if (d.kind == kStudentDocument)
+      return QJsonDocument::fromJson(d.json).object().value("id").toString().toStdString();
+  return {};
+}
+
+TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task,
+                    const std::string& studentId, const ProjectContents& contents,
+                    const TimeSeries& hidden) {
+  TaskCheck check;
+  switch (task.kind) {
+    case ExerciseTask::Kind::Record:
+      check = checkRecord(task, contents);
+      break;
+    case ExerciseTask::Kind::Identify:
+      check = checkIdentify(task, contents, hidden);
+      break;
+    case ExerciseTask::Kind::Validate:
+      check = checkValidate(task, contents, hidden);
+      break;
+    case ExerciseTask::Kind::Control: {
+      Result<SimPreset> plant = studentPlant(exercise, studentId);
+      if (plant)
+        check = checkControl(exercise, task, *plant, contents);
+      else
+        check.detail = plant.message();
+      break;
+    }
+  }
+  check.id = task.id;
+  check.points = check.passed ? task.points : 0.0;
+  return check;
+}
+
+Result<LabGrade> gradeProject(const Exercise& exercise, const ProjectContents& contents) {
+  LabGrade grade;
+  grade.studentId = projectStudentId(contents);
+  if (grade.studentId.empty()) {
+    grade.flags.push_back("the project names no student (not made by airmotor lab new)");
+    return grade;
+  }
+  Result<SimPreset> plant = studentPlant(exercise, grade.studentId);
+  if (!plant) return plant.error();
+  Result<TimeSeries> hidden = hiddenTestRecord(exercise, grade.studentId);
+  if (!hidden) return hidden.error();
+  for (const ProjectSeries& s : contents.dataSets)
+    if (!replaysOn(*plant, s.data))
+      grade.flags.push_back("data set '" + s.name + "' does not come from student " +
+                            grade.studentId + "'s plant (another's, or edited)");
+  for (const ExerciseTask& task : exercise.tasks) {
+    grade.tasks.push_back(checkTask(exercise, task, grade.studentId, contents, *hidden));
+    grade.total += grade.tasks.back().points;
+  }
+  return grade;
+}
+
+}  // namespace airmotor
