@@ -63,15 +63,12 @@ int runNew(const std::string& exercisePath, const std::vector<std::string>& rest
 
   Result<Exercise> exercise = readExercise(QString::fromStdString(exercisePath));
   if (!exercise) return failure(exercise.message());
-  Result<SimPreset> plant = studentPlant(*exercise, *student);
-  if (!plant) return failure(exercisePath + ": student " + *student + ": " + plant.message());
+  Result<ExerciseStudent> who = deriveStudent(*exercise, *student);
+  if (!who) return failure(exercisePath + ": student " + *student + ": " + who.message());
+  const SimPreset* plant = &who->plant;
   ProjectContents c;
   c.name = *student + ": " + exercise->title;
-  c.documents.push_back({kExerciseDocument, "exercise", exerciseToStudentJson(*exercise)});
-  c.documents.push_back(
-      {kStudentDocument, "student",
-       QJsonDocument(QJsonObject{{"id", QString::fromStdString(*student)}}).toJson()});
-  c.documents.push_back({"plant", "plant", simPresetToJson(*plant)});
+  c.documents = exerciseDocuments(*exercise, *who);
   Result<std::unique_ptr<ProjectLock>> lock =
       ProjectLock::take(project, QStringLiteral("make the exercise project"));
   if (!lock) return failure(lock.message());

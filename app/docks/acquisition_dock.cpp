@@ -342,8 +342,13 @@ bool AcquisitionDock::start() {
           ? QFileInfo(path).fileName()
           : tr("acquisition %1")
                 .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
+  // What `airmotor acquire` records: the excitation's kind, and on the simulator the seed that
+  // replays the run (a lab exercise's grader does, io/lab_checks.h).
+  std::vector<std::pair<std::string, std::string>> metadata{
+      {"signal", std::string(signalKindName(spec.kind))}, {"plant", (*opened)->name()}};
+  if (!hardware) metadata.emplace_back("seed", std::to_string(seed_->value()));
   if (Status s = job_->start(std::move(opened).value(), playSignal(signal->u()), options, path,
-                             20.0, recordName_.toStdString());
+                             20.0, recordName_.toStdString(), std::move(metadata));
       !s)
     return fail(QString::fromStdString(s.message()));
   status_->setText(

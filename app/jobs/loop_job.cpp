@@ -14,17 +14,18 @@ LoopJob::LoopJob(QObject* parent) : QObject(parent) {
 LoopJob::~LoopJob() = default;  // job_ stops the loop and waits for its thread
 
 Status LoopJob::start(std::unique_ptr<Plant> plant, InputSource source, SampleLoopOptions options,
-                      const QString& recordPath, double updateHz, const std::string& recordName) {
+                      const QString& recordPath, double updateHz, const std::string& recordName,
+                      std::vector<std::pair<std::string, std::string>> metadata) {
   if (job_.isRunning()) return Error{"a run is already in progress"};
   input_ = plant->input();
   output_ = plant->output();
   ts_ = plant->ts();
   plantName_ = plant->name();
   actuator_ = actuatorOf(*plant);
+  metadata_ = std::move(metadata);
   Result<TimeSeries> layout = loopRecord(ts_, input_, output_);
   if (!layout) return layout.error();
-  const TimeSeries recordLayout =
-      withActuator(layout->withMetadata("source", plantName_), actuator_);
+  const TimeSeries recordLayout = labelled(*layout);
   writer_.reset();
   const bool project = isProjectPath(recordPath);
   if (!project) {
@@ -103,7 +104,14 @@ TimeSeries LoopJob::recordSoFar() const {
   }
   Result<TimeSeries> record = loopRecord(ts_, input_, output_, std::move(u), std::move(y));
   if (!record) return {};
-  return withActuator(record->withMetadata("source", plantName_), actuator_);
+  return labelled(*record);
+}
+
+TimeSeries LoopJob::labelled(const TimeSeries& record) const {
+  TimeSeries out = record.withMetadata("source", plantName_);
+  for (const auto& [key, value] : metadata_)
+    out = out.withMetadata(key, value);
+  return withActuator(out, actuator_);
 }
 
 void LoopJob::complete() {

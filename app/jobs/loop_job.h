@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <stop_token>
+#include <utility>
 #include <vector>
 
 #include "jobs/job.h"
@@ -34,9 +35,13 @@ class LoopJob : public QObject {
   /// a loop is already running. The job owns the plant until it finishes. A project file is
   /// opened on the loop's thread (its SQL connection belongs there): a failure to open it ends
   /// the run at once, reported by `finished`.
+  /// `metadata` goes into the record (file and recordSoFar) beside "source": what `airmotor
+  /// acquire` records too ("signal", "seed", "plant"), so that a lab exercise's grader can tell
+  /// the excitation and replay the run (io/lab_checks.h).
   Status start(std::unique_ptr<Plant> plant, InputSource source, SampleLoopOptions options,
                const QString& recordPath, double updateHz = 20.0,
-               const std::string& recordName = {});
+               const std::string& recordName = {},
+               std::vector<std::pair<std::string, std::string>> metadata = {});
   /// Asks the loop to stop after the current sample; `finished` follows.
   void stop();
   bool isRunning() const { return job_.isRunning(); }
@@ -55,7 +60,10 @@ class LoopJob : public QObject {
 
  private:
   void complete();
+  /// A record with "source", the start's metadata and the actuator.
+  TimeSeries labelled(const TimeSeries& record) const;
 
+  std::vector<std::pair<std::string, std::string>> metadata_;
   mutable std::mutex mutex_;
   std::vector<LoopSample> samples_;  // guarded by mutex_
   SampleLoopSummary summary_;        // written by the thread before done_ is set

@@ -104,7 +104,8 @@ double Exercise::totalPoints() const {
   return total;
 }
 
-Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fileName) {
+Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fileName,
+                                  bool withSecret) {
   QJsonParseError parse{};
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parse);
   if (parse.error != QJsonParseError::NoError)
@@ -120,7 +121,7 @@ Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fil
   e.title = root.text("title");
   e.text = root.text("text");
   e.teacherNote = root.text("teacher_note", false);
-  e.secret = root.text("secret");
+  e.secret = root.text("secret", withSecret);
   e.ts = root.positive("ts");
   const auto limit = root.range(root.object().value("limit"), "limit");
   e.limitMin = limit.first;
@@ -300,6 +301,10 @@ std::uint64_t studentSeed(const Exercise& exercise, const std::string& studentId
   h *= 0x94d049bb133111ebULL;
   h ^= h >> 31;
   return h;
+}
+
+std::uint64_t studentTestSeed(const Exercise& exercise, const std::string& studentId) {
+  return studentSeed(exercise, studentId, "test") >> 11;
 }
 
 Result<SimPreset> studentPlant(const Exercise& exercise, const std::string& studentId) {

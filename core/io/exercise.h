@@ -66,8 +66,10 @@ struct Exercise {
 };
 
 /// Parses an exercise; every problem names `fileName` and the field ("tasks[2].points: must be a
-/// positive number"), a JSON syntax error its line.
-Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fileName);
+/// positive number"), a JSON syntax error its line. `withSecret` false reads the student's view
+/// (exerciseToStudentJson), which has none.
+Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fileName,
+                                  bool withSecret = true);
 Result<Exercise> readExercise(const QString& path);
 /// The exercise as the student's project keeps it: everything but the secret.
 QByteArray exerciseToStudentJson(const Exercise& exercise);
@@ -77,6 +79,10 @@ QByteArray exerciseToStudentJson(const Exercise& exercise);
 /// draw and the hidden record's noise apart.
 std::uint64_t studentSeed(const Exercise& exercise, const std::string& studentId,
                           std::string_view purpose);
+
+/// The seed of the student's hidden test record (studentSeed(..., "test"), 53 bits: exact in a
+/// project's JSON).
+std::uint64_t studentTestSeed(const Exercise& exercise, const std::string& studentId);
 
 /// The student's plant: the exercise's preset with every "vary" parameter drawn uniformly within
 /// its range (in key order) from studentSeed(..., "plant"). Named "exercise-ID". Fails when the

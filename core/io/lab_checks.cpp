@@ -11,6 +11,7 @@
 #include "control/closed_loop.h"
 #include "io/mimo_json.h"
 #include "io/model_json.h"
+#include "io/sim_preset_json.h"
 #include "plant/air_motor.h"
 #include "plant/sample_loop.h"
 #include "signal/split.h"
@@ -228,17 +229,52 @@ TaskCheck checkControl(const Exercise& e, const ExerciseTask& task, const SimPre
 
 }  // namespace
 
-Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const std::string& studentId) {
-  Result<SimPreset> plant = studentPlant(exercise, studentId);
-  if (!plant) return plant.error();
+Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const SimPreset& plant,
+                                    std::uint64_t testSeed) {
   ExcitationSpec spec = exercise.test;
   spec.ts = exercise.ts;
   spec.samples = std::max<Eigen::Index>(2, std::lround(exercise.testSeconds / exercise.ts));
-  const std::uint64_t seed = studentSeed(exercise, studentId, "test") >> 11;  // exact as a double
-  spec.seed = seed;
+  spec.seed = testSeed;
   Result<TimeSeries> u = generateExcitation(spec);
   if (!u) return u.error();
-  return simulateOn(*plant, exercise.ts, u->u(), seed);
+  return simulateOn(plant, exercise.ts, u->u(), testSeed);
+}
+
+Result<ExerciseStudent> deriveStudent(const Exercise& exercise, const std::string& id) {
+  Result<SimPreset> plant = studentPlant(exercise, id);
+  if (!plant) return plant.error();
+  return ExerciseStudent{id, studentTestSeed(exercise, id), std::move(plant).value()};
+}
+
+std::vector<ProjectDocument> exerciseDocuments(const Exercise& exercise,
+                                               const ExerciseStudent& student) {
+  const QJsonObject who{{"id", QString::fromStdString(student.id)},
+                        {"test_seed", double(student.testSeed)}};
+  return {{kExerciseDocument, "exercise", exerciseToStudentJson(exercise)},
+          {kStudentDocument, "student", QJsonDocument(who).toJson(QJsonDocument::Compact)},
+          {"plant", "plant", simPresetToJson(student.plant)}};
+}
+
+Result<ExerciseStudent> projectStudent(const ProjectContents& contents) {
+  const ProjectDocument* who = nullptr;
+  const ProjectDocument* plant = nullptr;
+  for (const ProjectDocument& d : contents.documents) {
+    if (d.kind == kStudentDocument) who = &d;
+    if (d.kind == "plant") plant = &d;
+  }
+  if (!who || !plant) return Error{"not an exercise project (no student or plant document)"};
+  const QJsonObject o = QJsonDocument::fromJson(who->json).object();
+  ExerciseStudent s;
+  s.id = o.value("id").toString().toStdString();
+  const double seed = o.value("test_seed").toDouble(-1.0);
+  if (s.id.empty()) return Error{"the student document names no student ('id')"};
+  if (!(seed >= 0.0) || seed != std::floor(seed) || seed > 9007199254740992.0)
+    return Error{"the student document's 'test_seed' is not a whole number"};
+  s.testSeed = std::uint64_t(seed);
+  Result<SimPreset> preset = simPresetFromJson(plant->json, "the project's plant document");
+  if (!preset) return preset.error();
+  s.plant = std::move(preset).value();
+  return s;
 }
 
 bool replaysOn(const SimPreset& plant, const TimeSeries& data) {
@@ -259,9 +295,8 @@ std::string projectStudentId(const ProjectContents& contents) {
   return {};
 }
 
-TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task,
-                    const std::string& studentId, const ProjectContents& contents,
-                    const TimeSeries& hidden) {
+TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task, const SimPreset& plant,
+                    const ProjectContents& contents, const TimeSeries& hidden) {
   TaskCheck check;
   switch (task.kind) {
     case ExerciseTask::Kind::Record:
@@ -273,14 +308,9 @@ TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task,
     case ExerciseTask::Kind::Validate:
       check = checkValidate(task, contents, hidden);
       break;
-    case ExerciseTask::Kind::Control: {
-      Result<SimPreset> plant = studentPlant(exercise, studentId);
-      if (plant)
-        check = checkControl(exercise, task, *plant, contents);
-      else
-        check.detail = plant.message();
+    case ExerciseTask::Kind::Control:
+      check = checkControl(exercise, task, plant, contents);
       break;
-    }
   }
   check.id = task.id;
   check.points = check.passed ? task.points : 0.0;
@@ -294,16 +324,22 @@ Result<LabGrade> gradeProject(const Exercise& exercise, const ProjectContents& c
     grade.flags.push_back("the project names no student (not made by airmotor lab new)");
     return grade;
   }
-  Result<SimPreset> plant = studentPlant(exercise, grade.studentId);
-  if (!plant) return plant.error();
-  Result<TimeSeries> hidden = hiddenTestRecord(exercise, grade.studentId);
+  // Derived from the secret, never taken from the project; what the project says is compared.
+  Result<ExerciseStudent> student = deriveStudent(exercise, grade.studentId);
+  if (!student) return student.error();
+  Result<ExerciseStudent> stored = projectStudent(contents);
+  if (!stored || stored->testSeed != student->testSeed ||
+      simPresetToJson(stored->plant) != simPresetToJson(student->plant))
+    grade.flags.push_back("the project's plant or test seed is not student " + grade.studentId +
+                          "'s (edited, or made for another exercise)");
+  Result<TimeSeries> hidden = hiddenTestRecord(exercise, student->plant, student->testSeed);
   if (!hidden) return hidden.error();
   for (const ProjectSeries& s : contents.dataSets)
-    if (!replaysOn(*plant, s.data))
+    if (!replaysOn(student->plant, s.data))
       grade.flags.push_back("data set '" + s.name + "' does not come from student " +
                             grade.studentId + "'s plant (another's, or edited)");
   for (const ExerciseTask& task : exercise.tasks) {
-    grade.tasks.push_back(checkTask(exercise, task, grade.studentId, contents, *hidden));
+    grade.tasks.push_back(checkTask(exercise, task, student->plant, contents, *hidden));
     grade.total += grade.tasks.back().points;
   }
   return grade;

@@ -3,6 +3,7 @@
 // the project's data, models and settings on the student's own plant, never read from stored
 // results.
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -39,19 +40,36 @@ struct LabGrade {
 inline constexpr const char* kExerciseDocument = "exercise";
 inline constexpr const char* kStudentDocument = "student";
 
-/// The hidden test record of the student's plant: the exercise's test excitation (seeded from
-/// studentSeed(..., "test")) through studentPlant(), noise seeded the same way. Never stored.
-Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const std::string& studentId);
+/// What an exercise project says of its student (documents "student" and "plant"): the ID, the
+/// seed of the hidden test record and the plant, as `airmotor lab new` or File > Open exercise
+/// wrote them. The grader derives them again from the secret and flags a difference.
+struct ExerciseStudent {
+  std::string id;
+  std::uint64_t testSeed = 0;
+  SimPreset plant;
+};
+/// The student of an exercise project; fails naming what is missing or malformed.
+Result<ExerciseStudent> projectStudent(const ProjectContents& contents);
+/// The documents that make a project an exercise project for `student`: the exercise as the
+/// student sees it, the student (ID and test seed) and the plant.
+std::vector<ProjectDocument> exerciseDocuments(const Exercise& exercise,
+                                               const ExerciseStudent& student);
+/// The student of `exercise` with ID `id`, derived from the secret.
+Result<ExerciseStudent> deriveStudent(const Exercise& exercise, const std::string& id);
+
+/// The hidden test record of the student's plant: the exercise's test excitation seeded with
+/// `testSeed`, through `plant`, its noise seeded the same. Never stored.
+Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const SimPreset& plant,
+                                    std::uint64_t testSeed);
 
 /// Whether data set `data` replays on `plant`: its recorded u, from the seed in its metadata,
 /// gives its recorded y to 1e-9 of y's range. False for a record without a seed.
 bool replaysOn(const SimPreset& plant, const TimeSeries& data);
 
-/// Checks `task` of `exercise` on the project `contents` of student `studentId`. `hidden` is
-/// hiddenTestRecord()'s (made once per project).
-TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task,
-                    const std::string& studentId, const ProjectContents& contents,
-                    const TimeSeries& hidden);
+/// Checks `task` of `exercise` on the project `contents` of the student whose plant is `plant`.
+/// `hidden` is hiddenTestRecord()'s (made once per project).
+TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task, const SimPreset& plant,
+                    const ProjectContents& contents, const TimeSeries& hidden);
 
 /// The student ID an exercise project was made for (its student document), "" when none.
 std::string projectStudentId(const ProjectContents& contents);

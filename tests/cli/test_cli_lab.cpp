@@ -18,6 +18,7 @@
 #include "io/lab_checks.h"
 #include "io/model_json.h"
 #include "io/project_store.h"
+#include "io/sim_preset_json.h"
 #include "plant/air_motor.h"
 #include "train/fit.h"
 
@@ -108,6 +109,11 @@ class TestCliLab : public QObject {
     QVERIFY(a.motor.motor.inertia >= 0.026 && a.motor.motor.inertia <= 0.034);
     ProjectContents c = readProject(dir.filePath("a.airmotor")).value();
     QCOMPARE(projectStudentId(c), std::string("a"));
+    // The project keeps the student's plant and test seed, as the grader derives them.
+    const ExerciseStudent kept = projectStudent(c).value(), derived = deriveStudent(e, "a").value();
+    QCOMPARE(kept.testSeed, derived.testSeed);
+    QCOMPARE(simPresetToJson(kept.plant), simPresetToJson(derived.plant));
+    QVERIFY(deriveStudent(e, "b")->testSeed != derived.testSeed);
     for (const ProjectDocument& d : c.documents)
       QVERIFY(!d.json.contains(e.secret.c_str()));
     Run again =
