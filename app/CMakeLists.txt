@@ -7,7 +7,7 @@ target_link_libraries(airmotor_study PUBLIC airmotor_core PRIVATE airmotor_warni
 # The workbench's window and actions live in a library so tests/app can drive them; the
 # executables are thin.
 add_library(airmotor_workbench_lib STATIC
-  workbench/main_window.h workbench/main_window.cpp workbench/main_window_project.cpp
+  workbench/main_window.h workbench/main_window.cpp workbench/main_window_project.cpp workbench/main_window_exercise.cpp
   workbench/main_window_data.cpp
   workbench/main_window_study.cpp
   workbench/project_session.h workbench/project_session.cpp
@@ -19,6 +19,7 @@ add_library(airmotor_workbench_lib STATIC
   docks/training_dock.h docks/training_dock.cpp docks/training_dock_models.cpp
   docks/training_dock_settings.cpp
   docks/structure_search_dialog.h docks/structure_search_dialog.cpp docks/structure_search_form.h docks/structure_search_form.cpp docks/structure_search_table.h docks/structure_search_table.cpp
+  docks/exercise_dock.h docks/exercise_dock.cpp
   docks/validation_dock.h docks/validation_dock.cpp docks/validation_results.h docks/validation_results.cpp docks/validation_static_map.h docks/validation_static_map.cpp
   docks/anfis_dock.h docks/anfis_dock.cpp
   docks/control_dock.h docks/control_dock.cpp docks/control_dock_settings.cpp docks/control_dock_runs.cpp

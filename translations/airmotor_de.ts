@@ -335,7 +335,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+197"/>
+        <location filename="../app/workbench/project_session.cpp" line="+203"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>Nicht jeder Datensatz der Schätzgruppe konnte wieder verwendet werden: %1</translation>
     </message>
@@ -488,7 +488,7 @@
         <translation>Messung %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>Recording to %1</source>
         <translation>Aufzeichnung nach %1</translation>
     </message>
@@ -1934,6 +1934,120 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
 </context>
 <context>
+    <name>airmotor::ExerciseDock</name>
+    <message>
+        <location filename="../app/docks/exercise_dock.cpp" line="+17"/>
+        <location line="+78"/>
+        <source>No exercise: File &gt; Open exercise...</source>
+        <translation>Keine Übung: Datei &gt; Übung öffnen...</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>Task</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Student %1; your plant: %2</source>
+        <translation>Studierende(r) %1; Ihre Anlage: %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Check</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>last checked %1: %2</source>
+        <translation>zuletzt geprüft %1: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>passed</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not passed</source>
+        <translation>nicht bestanden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not checked yet</source>
+        <translation>noch nicht geprüft</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Press Check beside a task to see how you are doing.</source>
+        <translation>Drücken Sie Prüfen neben einer Aufgabe, um Ihren Stand zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Open an exercise first (File &gt; Open exercise...).</source>
+        <translation>Öffnen Sie zuerst eine Übung (Datei &gt; Übung öffnen...).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>A check is running.</source>
+        <translation>Eine Prüfung läuft.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Checking &quot;%1&quot;...</source>
+        <translation>Prüfe „%1“...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>The check could not run: %1</source>
+        <translation>Die Prüfung konnte nicht laufen: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Passed: %1</source>
+        <translation>Bestanden: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not yet: %1</source>
+        <translation>Noch nicht: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 (target %2)</source>
+        <translation>%1 (Ziel %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing to measure yet</source>
+        <translation>noch nichts zu messen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PASS, %1 points: %2</source>
+        <translation>BESTANDEN, %1 Punkte: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FAIL: %1</source>
+        <translation>NICHT BESTANDEN: %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Points so far: %1 of %2</source>
+        <translation>Punkte bisher: %1 von %2</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::HardwarePanel</name>
     <message>
         <location filename="../app/docks/hardware_panel.cpp" line="+137"/>
@@ -2089,7 +2203,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+69"/>
+        <location filename="../app/workbench/main_window.cpp" line="+70"/>
         <source>Acquisition</source>
         <translation>Messung</translation>
     </message>
@@ -2154,7 +2268,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 Abtastwerte, Ts %2 s, %3 s lang; Eingänge: %4; Ausgänge: %5</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+12"/>
+        <location filename="../app/workbench/main_window.cpp" line="+16"/>
         <source>Air Motor Workbench</source>
         <translation>Air Motor Workbench</translation>
     </message>
@@ -2170,12 +2284,12 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Kein Datensatz</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Acquisition (running)</source>
         <translation>Messung (läuft)</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+112"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2300,7 +2414,18 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Diagramm &amp;exportieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-225"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="+82"/>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A lab exercise: its text, its tasks and a check for each, on your own motor (File &gt; Open exercise...).</source>
+        <translation>Eine Laborübung: ihr Text, ihre Aufgaben und eine Prüfung für jede, an Ihrem eigenen Motor (Datei &gt; Übung öffnen...).</translation>
+    </message>
+    <message>
+        <location line="+227"/>
         <source>As %1...</source>
         <translation>Als %1...</translation>
     </message>
@@ -2347,7 +2472,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+170"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+183"/>
         <source>Reading %1...</source>
         <translation>Lese %1...</translation>
     </message>
@@ -2389,7 +2514,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Zuerst einen Datensatz öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-382"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-392"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>Air-Motor-Workbench-Projekte (*.airmotor)</translation>
     </message>
@@ -2429,7 +2554,22 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Open e&amp;xercise...</source>
+        <translation>Ü&amp;bung öffnen...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercises (*.json)</source>
+        <translation>Übungen (*.json)</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>Your student ID:</source>
+        <translation>Ihre Matrikelnummer:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Export &amp;report (PDF, HTML)...</source>
         <translation>Be&amp;richt exportieren (PDF, HTML)...</translation>
     </message>
@@ -2454,7 +2594,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>%1 - Air Motor Workbench</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -2790,6 +2930,23 @@ Als Datensätze öffnen?</translation>
         <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
         <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
         <translation>Die Studie ist eingerichtet (Startwert %1, wie airmotor paper --seed %1): Erfassung starten; das NARX-MLP trainieren, dann im Training-Dock Studie &gt; Elman-Netz und Studie &gt; ANFIS; validieren; den PI am ANFIS-Modell ohne und mit Anti-Windup laufen lassen.</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="-60"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-516"/>
+        <location line="+4"/>
+        <source>Open exercise</source>
+        <translation>Übung öffnen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>An exercise needs your student ID.</source>
+        <translation>Eine Übung braucht Ihre Matrikelnummer.</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Your motor (%1)</source>
+        <translation>Ihr Motor (%1)</translation>
     </message>
 </context>
 <context>

@@ -334,7 +334,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+197"/>
+        <location filename="../app/workbench/project_session.cpp" line="+203"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>估计组中并非每个数据集都能再次使用：%1</translation>
     </message>
@@ -487,7 +487,7 @@
         <translation>采集 %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>Recording to %1</source>
         <translation>正在记录到 %1</translation>
     </message>
@@ -1930,6 +1930,120 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
 </context>
 <context>
+    <name>airmotor::ExerciseDock</name>
+    <message>
+        <location filename="../app/docks/exercise_dock.cpp" line="+17"/>
+        <location line="+78"/>
+        <source>No exercise: File &gt; Open exercise...</source>
+        <translation>没有练习：文件 &gt; 打开练习...</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>Task</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Points</source>
+        <translation>分数</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Student %1; your plant: %2</source>
+        <translation>学生 %1；你的对象：%2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Check</source>
+        <translation>检查</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>last checked %1: %2</source>
+        <translation>上次检查 %1：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>passed</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not passed</source>
+        <translation>未通过</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not checked yet</source>
+        <translation>尚未检查</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Press Check beside a task to see how you are doing.</source>
+        <translation>点击任务旁的“检查”查看进展。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Open an exercise first (File &gt; Open exercise...).</source>
+        <translation>请先打开一个练习（文件 &gt; 打开练习...）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>A check is running.</source>
+        <translation>正在检查。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Checking &quot;%1&quot;...</source>
+        <translation>正在检查“%1”...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>The check could not run: %1</source>
+        <translation>无法运行检查：%1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Passed: %1</source>
+        <translation>通过：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not yet: %1</source>
+        <translation>尚未通过：%1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 (target %2)</source>
+        <translation>%1（目标 %2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing to measure yet</source>
+        <translation>尚无可测量的内容</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PASS, %1 points: %2</source>
+        <translation>通过，%1 分：%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FAIL: %1</source>
+        <translation>未通过：%1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Points so far: %1 of %2</source>
+        <translation>目前得分：%1 / %2</translation>
+    </message>
+</context>
+<context>
     <name>airmotor::HardwarePanel</name>
     <message>
         <location filename="../app/docks/hardware_panel.cpp" line="+137"/>
@@ -2085,7 +2199,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::MainWindow</name>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+69"/>
+        <location filename="../app/workbench/main_window.cpp" line="+70"/>
         <source>Acquisition</source>
         <translation>数据采集</translation>
     </message>
@@ -2150,7 +2264,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 个样本，Ts %2 s，时长 %3 s；输入：%4；输出：%5</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window.cpp" line="+12"/>
+        <location filename="../app/workbench/main_window.cpp" line="+16"/>
         <source>Air Motor Workbench</source>
         <translation>气动马达工作台</translation>
     </message>
@@ -2166,12 +2280,12 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>无数据集</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Acquisition (running)</source>
         <translation>数据采集（进行中）</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="+112"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2296,7 +2410,18 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>导出图表(&amp;E)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-225"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="+82"/>
+        <source>Exercise</source>
+        <translation>练习</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A lab exercise: its text, its tasks and a check for each, on your own motor (File &gt; Open exercise...).</source>
+        <translation>实验练习：说明、任务及每项任务的检查，在你自己的电机上进行（文件 &gt; 打开练习...）。</translation>
+    </message>
+    <message>
+        <location line="+227"/>
         <source>As %1...</source>
         <translation>导出为 %1...</translation>
     </message>
@@ -2343,7 +2468,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-12"/>
-        <location filename="../app/workbench/main_window_project.cpp" line="+170"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="+183"/>
         <source>Reading %1...</source>
         <translation>正在读取 %1...</translation>
     </message>
@@ -2385,7 +2510,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>请先打开一个数据集。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_project.cpp" line="-382"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-392"/>
         <source>Air Motor Workbench projects (*.airmotor)</source>
         <translation>气动马达工作台项目 (*.airmotor)</translation>
     </message>
@@ -2425,7 +2550,22 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>项目另存为(&amp;A)...</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Open e&amp;xercise...</source>
+        <translation>打开练习(&amp;X)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exercises (*.json)</source>
+        <translation>练习 (*.json)</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>Your student ID:</source>
+        <translation>你的学号：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Export &amp;report (PDF, HTML)...</source>
         <translation>导出报告(&amp;R)（PDF、HTML）...</translation>
     </message>
@@ -2450,7 +2590,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>%1 - 气动马达工作台</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
@@ -2785,6 +2925,23 @@ Open them as data sets?</source>
         <location filename="../app/workbench/main_window_study.cpp" line="+37"/>
         <source>The study is set up (seed %1, as airmotor paper --seed %1): Start the acquisition; train the NARX MLP, then Study &gt; Elman network and Study &gt; ANFIS in the Training dock; validate; run the PI on the ANFIS model without and with anti-windup.</source>
         <translation>研究已设置（种子 %1，与 airmotor paper --seed %1 相同）：开始采集；训练 NARX MLP，然后在训练停靠窗口中选择 研究 &gt; Elman 网络 和 研究 &gt; ANFIS；验证；在 ANFIS 模型上分别不带和带抗饱和运行 PI。</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="-60"/>
+        <location filename="../app/workbench/main_window_project.cpp" line="-516"/>
+        <location line="+4"/>
+        <source>Open exercise</source>
+        <translation>打开练习</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>An exercise needs your student ID.</source>
+        <translation>练习需要你的学号。</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Your motor (%1)</source>
+        <translation>你的电机（%1）</translation>
     </message>
 </context>
 <context>

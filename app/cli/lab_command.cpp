@@ -32,7 +32,7 @@ std::string cell(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string number(double v) {
+std::string numberText(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
@@ -143,10 +143,10 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
     QJsonObject points;
     for (std::size_t i = 0; i < exercise->tasks.size(); ++i) {
       const double p = i < grade.tasks.size() ? grade.tasks[i].points : 0.0;
-      csv.append(",").append(number(p));
+      csv.append(",").append(numberText(p));
       points.insert(QString::fromStdString(exercise->tasks[i].id), p);
     }
-    csv.append(",").append(number(grade.total)).append(",").append(cell(flags)).append("\n");
+    csv.append(",").append(numberText(grade.total)).append(",").append(cell(flags)).append("\n");
     QJsonArray checks, flagList;
     for (const TaskCheck& t : grade.tasks)
       checks.append(QJsonObject{{"id", QString::fromStdString(t.id)},

@@ -14,6 +14,7 @@
 #include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
+#include "docks/exercise_dock.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
@@ -123,9 +124,20 @@ int main(int argc, char** argv) {
       QStringLiteral("The interface language for this run: en, de or zh_CN (default: the one "
                      "chosen in Tools > Settings, else the system's)."),
       QStringLiteral("LANG"));
+  const QCommandLineOption exerciseFile(
+      QStringLiteral("exercise"),
+      QStringLiteral("Open a lab exercise (File > Open exercise) for the student --student ID."),
+      QStringLiteral("FILE"));
+  const QCommandLineOption student(QStringLiteral("student"),
+                                   QStringLiteral("With --exercise: the student's ID."),
+                                   QStringLiteral("ID"));
+  const QCommandLineOption checkExercise(
+      QStringLiteral("check-exercise"),
+      QStringLiteral("Check every task of the project's exercise once it is open (Exercise "
+                     "dock)."));
   parser.addOptions({inputs, outputs, time, designer, staticMap, acquire, realtime, backend,
-                     rigProfile, train, validate, trainModel, control, tune, presentation,
-                     language});
+                     rigProfile, train, validate, trainModel, control, tune, presentation, language,
+                     exerciseFile, student, checkExercise});
   parser.process(app);
 
   // The translators go in before any window exists, so every tr() sees them.
@@ -247,6 +259,24 @@ int main(int argc, char** argv) {
       window.dock(QStringLiteral("ControlDock"))->raise();
       window.controlDock()->suggestGains(*method);
     });
+  }
+  if (parser.isSet(exerciseFile)) {
+    const QString path = parser.value(exerciseFile), id = parser.value(student);
+    QTimer::singleShot(0, &window, [&window, path, id] { window.openExercise(path, id); });
+  }
+  if (parser.isSet(checkExercise)) {
+    // Every task in turn, each once the one before has been checked.
+    const auto next = std::make_shared<int>(0);
+    const auto checkAll = [&window, next] {
+      airmotor::ExerciseDock* dock = window.exerciseDock();
+      if (!dock->hasExercise()) return;
+      window.dock(QStringLiteral("ExerciseDock"))->show();
+      window.dock(QStringLiteral("ExerciseDock"))->raise();
+      QObject::connect(dock, &airmotor::ExerciseDock::checked, dock,
+                       [dock, next] { dock->check(++*next); });
+      dock->check(0);
+    };
+    QObject::connect(&window, &airmotor::MainWindow::projectOpened, &window, checkAll);
   }
   const QString file =
       parser.positionalArguments().isEmpty() ? QString() : parser.positionalArguments().first();

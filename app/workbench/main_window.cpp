@@ -33,6 +33,7 @@
 #include "docks/control_dock.h"
 #include "docks/control_tuning_panel.h"
 #include "docks/data_board.h"
+#include "docks/exercise_dock.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
@@ -87,6 +88,10 @@ const DockSpec kDocks[] = {
      QT_TRANSLATE_NOOP("airmotor::MainWindow",
                        "The project's data sets: their length, sample time and channels, which "
                        "one estimates and which one tests; rename one by editing its name.")},
+    {"ExerciseDock", QT_TRANSLATE_NOOP("airmotor::MainWindow", "Exercise"),
+     QT_TRANSLATE_NOOP("airmotor::MainWindow",
+                       "A lab exercise: its text, its tasks and a check for each, on your own "
+                       "motor (File > Open exercise...).")},
 };
 
 }  // namespace
@@ -171,6 +176,11 @@ void MainWindow::createDocks() {
       board_ = new DataBoard;
       board_->setToolTip(tr(spec.purpose));
       dock->setWidget(scrollable(board_));
+    } else if (std::strcmp(spec.objectName, "ExerciseDock") == 0) {
+      exercise_ = new ExerciseDock;
+      exercise_->setToolTip(tr(spec.purpose));
+      exercise_->setContentsSource([this] { return collectProject(*this); });
+      dock->setWidget(exercise_);
     } else {
       auto* label = new QLabel(tr(spec.purpose));
       label->setWordWrap(true);
@@ -271,6 +281,7 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::RightDockWidgetArea, docks_[1]);
   tabifyDockWidget(docks_[1], docks_[2]);
   tabifyDockWidget(docks_[2], docks_[3]);
+  tabifyDockWidget(docks_[3], docks_[6]);  // the exercise beside the modelling docks
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);  // Control sits under the centre
   addDockWidget(Qt::BottomDockWidgetArea, docks_[4]);
   docks_[1]->raise();

@@ -31,6 +31,8 @@ class ProjectLock;
 class ValidationDock;
 class AnfisDock;
 class ControlDock;
+class ExerciseDock;
+struct ExerciseStudent;
 class ExcitationDesigner;
 class StaticMapDialog;
 class TimeSeriesPlot;
@@ -99,6 +101,9 @@ class MainWindow : public QMainWindow {
   void newProject();
   /// Forgets every model in every dock (Training, Validation, ANFIS, Control).
   void forgetModels();
+  /// Gives the Acquisition and Control docks the exercise student's plant (its preset written
+  /// beside the project, or in the application's data folder for an untitled one).
+  void offerExercisePlant(const ExerciseStudent& student);
   /// Reads the project off the GUI thread, then shows it; projectOpened or projectFailed
   /// follows. Nothing changes when the file cannot be read (newer, corrupt, missing).
   void openProject(const QString& path);
@@ -145,6 +150,17 @@ class MainWindow : public QMainWindow {
   ValidationDock* validationDock() const { return validation_; }
   AnfisDock* anfisDock() const { return anfis_; }
   ControlDock* controlDock() const { return control_; }
+  ExerciseDock* exerciseDock() const { return exercise_; }
+  /// File > Open exercise (issue 24): the exercise at `path` for student `studentId`, the
+  /// student's plant derived from its secret and the ID (io/exercise.h): the project becomes that
+  /// student's exercise project (its documents replace another exercise's), the Exercise dock
+  /// shows it and the Acquisition and Control docks get the student's plant. False (the reason
+  /// in a warning, and in `problem`) when the file or the ID will not do.
+  bool openExercise(const QString& path, const QString& studentId, QString* problem = nullptr);
+  /// The exercise the project's documents hold (a project made by `airmotor lab new` or File >
+  /// Open exercise), shown as openExercise shows one; nothing when they hold none. Called when a
+  /// project opens.
+  void showProjectExercise();
   /// What the centre of the window shows (View > Data plot ... Control runs, Ctrl+1 .. Ctrl+4);
   /// the docks switch it themselves when they have news (a validation, a run started).
   enum class Centre { Data, Validation, Anfis, Control };
@@ -238,6 +254,7 @@ class MainWindow : public QMainWindow {
   QAction* presentationAction_ = nullptr;
   ValidationDock* validation_ = nullptr;
   AnfisDock* anfis_ = nullptr;
+  ExerciseDock* exercise_ = nullptr;
   ControlDock* control_ = nullptr;
   QWidget* anfisEditor_ = nullptr;        ///< the ANFIS dock's MF plots, in the centre
   QWidget* validationResults_ = nullptr;  ///< the Validation dock's result tabs, in the centre

@@ -5,7 +5,9 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
@@ -18,6 +20,7 @@
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
+#include "docks/exercise_dock.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "io/project_lock.h"
@@ -68,6 +71,15 @@ void MainWindow::createProjectMenu(QMenu* file) {
                   [this] { saveProjectInteractively(false); });
   file->addAction(tr("Save project &as..."), QKeySequence::SaveAs, this,
                   [this] { saveProjectInteractively(true); });
+  file->addAction(tr("Open e&xercise..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open exercise"), QString(),
+                                                      tr("Exercises (*.json)"));
+    if (path.isEmpty()) return;
+    bool ok = false;
+    const QString id = QInputDialog::getText(this, tr("Open exercise"), tr("Your student ID:"),
+                                             QLineEdit::Normal, QString(), &ok);
+    if (ok) openExercise(path, id.trimmed());
+  });
   file->addAction(
       tr("Export &report (PDF, HTML)..."), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
         const QString path = QFileDialog::getSaveFileName(
@@ -133,6 +145,7 @@ void MainWindow::newProject() {
   forgetModels();
   if (controlDock()->runCount() > 0) controlDock()->clearRuns();
   keptDocuments_.clear();
+  exercise_->clear();
   setProjectPath({});
   setModified(false);
 }

@@ -8,6 +8,7 @@
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
 #include "docks/control_run_series.h"
+#include "docks/exercise_dock.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
@@ -166,9 +167,14 @@ ProjectContents collectProject(const MainWindow& window) {
     validated.insert(d.name);
     c.documents.push_back(std::move(d));
   }
+  // The exercise's attempts as the Exercise dock has them now (issue 24).
+  const bool exercise = window.exerciseDock() && window.exerciseDock()->hasExercise();
+  if (exercise)
+    c.documents.push_back({"exercise-attempts", "attempts", window.exerciseDock()->attemptsJson()});
   for (const ProjectDocument& d : window.keptDocuments()) {
     if (d.kind == "controller" || d.kind == "hardware" || d.kind == "acquisition" ||
-        d.kind == "training" || (d.kind == "validation" && validated.count(d.name)))
+        d.kind == "training" || (d.kind == "validation" && validated.count(d.name)) ||
+        (exercise && d.kind == "exercise-attempts"))
       continue;
     c.documents.push_back(d);
   }
@@ -248,6 +254,7 @@ QStringList applyProject(MainWindow& window, const ProjectContents& c) {
     }
   }
   window.setKeptDocuments(std::move(kept));
+  window.showProjectExercise();
   restoreValidations(window);
   for (const ProjectSeries& s : c.controlRuns) {
     // A run streamed in that recorded nothing (it failed at once) is not a run.

@@ -29,10 +29,13 @@
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
 #include "docks/data_board.h"
+#include "docks/exercise_dock.h"
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
 #include "excitation/excitation_designer.h"
+#include "io/exercise.h"
+#include "io/lab_checks.h"
 #include "io/model_json.h"
 #include "io/project_recorder.h"
 #include "io/project_store.h"
@@ -507,6 +510,108 @@ class TestProject : public QObject {
     const QString page = QString::fromUtf8(html.readAll());
     for (const char* output : {"speed", "pressure"})
       QVERIFY2(page.count(m.name + ": " + output) >= 2, output);
+  }
+
+  // Issue 24: the study exercise done in the workbench from start to full points. File > Open
+  // exercise for student "anna" (her plant derived from the secret); a PRBS recorded on her motor
+  // in the Acquisition dock, an MLP trained in the Training dock, a PI run on her motor in the
+  // Control dock; each task's Check in the Exercise dock passes; saved as anna.airmotor and
+  // reopened, the exercise and its attempts come back; `airmotor lab grade` gives the same 12
+  // points without a flag.
+  void theStudyExerciseIsDoneInTheWorkbench() {
+    QTemporaryDir dir;
+    const QString exercisePath =
+        QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/exercises/study.json");
+    MainWindow window;
+    window.show();
+    ExerciseDock* exercise = window.exerciseDock();
+    QVERIFY(!exercise->hasExercise());
+    QString problem;
+    QVERIFY2(window.openExercise(exercisePath, "anna", &problem), qPrintable(problem));
+    QVERIFY(exercise->hasExercise());
+    QCOMPARE(exercise->table()->rowCount(), 4);
+    const Exercise e = readExercise(exercisePath).value();
+    const ExerciseStudent anna = deriveStudent(e, "anna").value();
+    QCOMPARE(exercise->student()->testSeed, anna.testSeed);
+    // Nothing done yet: the record task fails, with the reason.
+    QSignalSpy checked(exercise, &ExerciseDock::checked);
+    QVERIFY(exercise->check(0));
+    QVERIFY(waitFor(checked, 1));
+    QCOMPARE(checked.last()[1].toBool(), false);
+    QVERIFY2(exercise->statusText().contains("no data set"), qPrintable(exercise->statusText()));
+
+    // Record: the Acquisition dock has her motor selected, at the exercise's sample time.
+    AcquisitionDock* acquisition = window.acquisitionDock();
+    acquisition->setRecordFolder(dir.path());
+    QVERIFY(acquisition->plant().contains("anna"));
+    ExcitationSpec spec = acquisition->excitationDesigner()->spec();
+    spec.kind = SignalKind::Prbs;
+    spec.min = -850.0;
+    spec.max = -650.0;
+    spec.clockPeriod = 5;
+    acquisition->excitationDesigner()->setSpec(spec);
+    acquisition->setTiming(0.055, 70.0, false);
+    QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
+    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
+    QVERIFY(waitFor(recorded, 1));
+    QTRY_VERIFY_WITH_TIMEOUT(window.data().size() > 1000, 10000);
+
+    // Identify: an MLP on the record.
+    TrainingDock* training = window.trainingDock();
+    FitOptions o = training->options();
+    o.model = ModelKind::Mlp;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {10};
+    o.seed = 3;
+    training->setOptions(o);
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    QVERIFY(training->train());
+    QVERIFY(waitFor(trained, 1));
+
+    // Control: her motor in the Control dock, the exercise's limit, clamping.
+    ControlDock* control = window.controlDock();
+    QVERIFY(control->plant().contains("anna"));
+    control->setPaced(false);
+    control->setGains(-1.0, -1.0);
+    control->setSetpoint(190.0);
+    control->setLimit("-900:0");
+    control->setAntiWindup(AntiWindup::Clamp);
+    control->setDuration(10.0);
+    QSignalSpy ran(control, &ControlDock::runFinished);
+    QVERIFY2(control->start(), qPrintable(control->statusText()));
+    QVERIFY(waitFor(ran, 1));
+
+    for (int task = 0; task < 4; ++task) {
+      QVERIFY(exercise->check(task));
+      QVERIFY(waitFor(checked, task + 2));
+      QVERIFY2(checked.last()[1].toBool(), qPrintable(exercise->statusText()));
+    }
+    QCOMPARE(exercise->points(), 12.0);
+
+    const QString path = dir.filePath("anna.airmotor");
+    QVERIFY(saveAndWait(window, path));
+    // The docs' screenshot of the done exercise opens this project (docs/user-guide.md).
+    if (const QString keep = qEnvironmentVariable("AIRMOTOR_KEEP_EXERCISE_PROJECT");
+        !keep.isEmpty())
+      QVERIFY(QFile::copy(path, keep));
+    MainWindow reopened;
+    QVERIFY(openAndWait(reopened, path));
+    QVERIFY(reopened.exerciseDock()->hasExercise());
+    QCOMPARE(reopened.exerciseDock()->student()->id, std::string("anna"));
+    QCOMPARE(QJsonDocument::fromJson(reopened.exerciseDock()->attemptsJson()).array().size(), 5);
+    QVERIFY(reopened.controlDock()->plant().contains("anna") ||
+            reopened.controlDock()->setPlant(QStringLiteral("Your motor (anna)")));
+
+    const QString grades = dir.filePath("grades.csv");
+    QProcess grade;
+    grade.start(QStringLiteral(AIRMOTOR_CLI), {"lab", "grade", exercisePath, "--projects",
+                                               dir.path(), "--out", grades, "--json"});
+    QVERIFY(grade.waitForFinished(120000));
+    QCOMPARE(grade.exitCode(), 0);
+    const QJsonObject row =
+        QJsonDocument::fromJson(grade.readAllStandardOutput()).object()["projects"][0].toObject();
+    QVERIFY2(row["total"].toDouble() == 12.0 && row["flags"].toArray().isEmpty(),
+             QJsonDocument(row).toJson().constData());
   }
 
   // Issue 17, item 2: a damaged project fails to open with the offer to salvage it; salvaged, what
