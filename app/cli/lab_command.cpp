@@ -1,5 +1,6 @@
 // airmotor lab: lab exercises (issue 24). `lab new` makes a student's project and plant from an
 // exercise; `lab grade` grades a folder of submitted projects, every check recomputed.
+#include <QDate>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -19,6 +20,7 @@
 #include "io/project_lock.h"
 #include "io/project_store.h"
 #include "io/sim_preset_json.h"
+#include "report/report_document.h"
 
 namespace airmotor::cli {
 namespace {
@@ -92,6 +94,42 @@ int runNew(const std::string& exercisePath, const std::vector<std::string>& rest
   return kSuccess;
 }
 
+// One student's grade as a PDF (--report): the tasks with their points, figures and what they
+// were measured on, the total and the flags.
+Status writeGradeReport(const QString& path, const Exercise& exercise, const LabGrade& grade,
+                        const QString& file) {
+  ReportDocument doc({QString::fromStdString(exercise.title),
+                      QStringLiteral("Student %1 (%2)")
+                          .arg(QString::fromStdString(grade.studentId.empty() ? std::string("?")
+                                                                              : grade.studentId),
+                               file),
+                      QStringLiteral("%1 of %2 points")
+                          .arg(ReportDocument::formatNumber(grade.total))
+                          .arg(ReportDocument::formatNumber(exercise.totalPoints())),
+                      QDate::currentDate()});
+  doc.addHeading(QStringLiteral("Tasks"));
+  ReportTable t;
+  t.caption = QStringLiteral(
+      "Every check re-run by airmotor lab grade from the project's data, models and control "
+      "settings on the student's own plant.");
+  t.header = QStringList{QStringLiteral("Task"), QStringLiteral("Result"), QStringLiteral("Points"),
+                         QStringLiteral("Of"), QStringLiteral("Measured against the target")};
+  for (std::size_t i = 0; i < exercise.tasks.size(); ++i) {
+    const ExerciseTask& task = exercise.tasks[i];
+    const TaskCheck* c = i < grade.tasks.size() ? &grade.tasks[i] : nullptr;
+    t.rows.push_back({QString::fromStdString(task.title),
+                      c && c->passed ? QStringLiteral("pass") : QStringLiteral("FAIL"),
+                      ReportCell(c ? c->points : 0.0), ReportCell(task.points),
+                      c ? QString::fromStdString(c->detail) : QStringLiteral("not checked")});
+  }
+  doc.addTable(t);
+  doc.addHeading(QStringLiteral("Flags"));
+  if (grade.flags.empty()) doc.addParagraph(QStringLiteral("None."));
+  for (const std::string& f : grade.flags)
+    doc.addParagraph(QString::fromStdString(f));
+  return doc.writePdf(path);
+}
+
 int runGrade(const std::string& exercisePath, const std::vector<std::string>& rest,
              std::ostream& out, std::ostream& err) {
   const auto usageError = [&err](const std::string& m) {
@@ -102,7 +140,7 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
     err << "airmotor lab grade: " << m << '\n';
     return kFailure;
   };
-  Result<Args> parsed = Args::parse(rest, {{"projects", "out"}, {"json"}});
+  Result<Args> parsed = Args::parse(rest, {{"projects", "out", "report"}, {"json"}});
   if (!parsed) return usageError(parsed.message());
   Result<std::string> folder = parsed->required("projects");
   if (!folder) return usageError(folder.message());
@@ -113,6 +151,9 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
   const QDir dir(QString::fromStdString(*folder));
   if (!dir.exists()) return failure(*folder + ": no such folder");
   const QStringList files = dir.entryList({QStringLiteral("*.airmotor")}, QDir::Files, QDir::Name);
+  const std::optional<std::string> reports = parsed->value("report");
+  if (reports && !QDir().mkpath(QString::fromStdString(*reports)))
+    return failure(*reports + ": cannot make the folder");
 
   std::string csv = "student,file";
   for (const ExerciseTask& t : exercise->tasks)
@@ -147,6 +188,12 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
       points.insert(QString::fromStdString(exercise->tasks[i].id), p);
     }
     csv.append(",").append(numberText(grade.total)).append(",").append(cell(flags)).append("\n");
+    if (reports) {
+      const QString pdf = QDir(QString::fromStdString(*reports))
+                              .filePath(QFileInfo(name).completeBaseName() + ".pdf");
+      if (Status st = writeGradeReport(pdf, *exercise, grade, name); !st)
+        return failure(st.message());
+    }
     QJsonArray checks, flagList;
     for (const TaskCheck& t : grade.tasks)
       checks.append(QJsonObject{{"id", QString::fromStdString(t.id)},
@@ -189,7 +236,7 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
 
 std::string labUsage() {
   return R"(usage: airmotor lab new EXERCISE.json --student ID --out PROJECT.airmotor [--plant PLANT.json] [--json]
-       airmotor lab grade EXERCISE.json --projects DIR --out grades.csv [--json]
+       airmotor lab grade EXERCISE.json --projects DIR --out grades.csv [--report DIR] [--json]
 
 Lab exercises (docs/formats.md "Exercise files", docs/user-guide.md "For teachers").
 new    makes the project of student ID: the exercise as the student sees it (without its
@@ -201,7 +248,8 @@ grade  grades every *.airmotor in DIR: each task's check re-run from the project
        and control settings on the student's plant (stored results are never used), the hidden
        test record made anew; a data set that does not replay on the student's plant (another
        student's, or edited) and a project submitted under another student's name are flagged.
-       Writes grades.csv: student, file, the points of every task, total, flags.
+       Writes grades.csv: student, file, the points of every task, total, flags; with --report
+       DIR also a PDF per project (DIR/FILE.pdf: each task's result, points and figures, flags).
 Exit 0 when done, 1 when the exercise cannot be read or a file cannot be written, 2 for a usage
 error.
 )";

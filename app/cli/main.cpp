@@ -1,6 +1,7 @@
 // airmotor: the command line of the workbench (DESIGN.md section 6).
 #include <QApplication>
 #include <QCoreApplication>
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -91,12 +92,20 @@ std::string usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // paper draws figures with QCustomPlot: it alone gets a QApplication, on the offscreen
-  // platform unless one is set, so that it runs on a server; the others stay GUI-free.
-  if (argc > 1 && std::string(argv[1]) == "paper") {
+  // paper draws figures with QCustomPlot, and lab grade --report lays out PDFs (fonts): they
+  // alone get a QApplication, on the offscreen platform unless one is set, so that they run on
+  // a server; the others stay GUI-free.
+  const bool paper = argc > 1 && std::string(argv[1]) == "paper";
+  const bool reports =
+      argc > 1 && std::string(argv[1]) == "lab" &&
+      std::any_of(argv + 2, argv + argc, [](const char* a) {
+        return std::string_view(a) == "--report" || std::string_view(a).rfind("--report=", 0) == 0;
+      });
+  if (paper || reports) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
-    return airmotor::cli::runPaper({argv + 2, argv + argc}, std::cout, std::cerr);
+    return (paper ? airmotor::cli::runPaper : airmotor::cli::runLab)({argv + 2, argv + argc},
+                                                                     std::cout, std::cerr);
   }
   QCoreApplication app(argc, argv);
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
       QStringLiteral("backend"),
       QStringLiteral("With --acquire: record from the rig at URI (modbus-tcp://HOST:PORT, "
                      "firmata:///dev/ttyACM0) with the virtual rig's profile for its scheme, "
-                     "instead of the simulated air motor."),
+                     "instead of the simulated air motor; with --control (without --acquire): "
+                     "run the PI steps on it."),
       QStringLiteral("URI"));
   const QCommandLineOption rigProfile(
       QStringLiteral("rig"),
@@ -241,6 +242,23 @@ int main(int argc, char** argv) {
                          dock->setDuration(20.0);
                          compare();
                        });
+    } else if (parser.isSet(backend) && !parser.isSet(acquire)) {
+      // On the rig: the Control dock's Hardware... choice connected first, then the runs.
+      airmotor::ControlDock* dock = window.controlDock();
+      dock->setPlant(airmotor::ControlDock::hardwareKey());
+      airmotor::HardwarePanel* rig = dock->hardwarePanel();
+      if (parser.isSet(rigProfile)) rig->setProfileFile(parser.value(rigProfile));
+      rig->setUri(parser.value(backend));
+      auto connection = std::make_shared<QMetaObject::Connection>();
+      *connection = QObject::connect(rig, &airmotor::HardwarePanel::stateChanged, dock,
+                                     [compare, connection](airmotor::HardwarePanel::State state) {
+                                       if (state == airmotor::HardwarePanel::State::Connecting)
+                                         return;
+                                       QObject::disconnect(*connection);
+                                       if (state == airmotor::HardwarePanel::State::Connected)
+                                         compare();
+                                     });
+      QTimer::singleShot(0, rig, [rig] { rig->connectRig(); });
     } else {
       QTimer::singleShot(0, &window, compare);
     }

@@ -195,8 +195,12 @@ class TestCliLab : public QObject {
     QVERIFY(QFile::copy(lab + "/good.airmotor", lab + "/copied.airmotor"));
 
     const QString grades = dir.filePath("grades.csv");
-    Run r = runCli({"lab", "grade", kExercise, "--projects", lab, "--out", grades, "--json"});
+    const QString reports = dir.filePath("reports");
+    Run r = runCli({"lab", "grade", kExercise, "--projects", lab, "--out", grades, "--report",
+                    reports, "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
+    for (const char* name : {"good.pdf", "poor.pdf", "copied.pdf"})
+      QVERIFY2(readAll(reports + "/" + name).startsWith("%PDF-"), name);
     const QJsonArray rows = QJsonDocument::fromJson(r.out).object()["projects"].toArray();
     QCOMPARE(rows.size(), 3);  // copied, good, poor (by name)
     const auto row = [&rows](const char* file) {
