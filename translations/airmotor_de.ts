@@ -335,7 +335,7 @@
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+203"/>
+        <location filename="../app/workbench/project_session.cpp" line="+206"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>Nicht jeder Datensatz der Schätzgruppe konnte wieder verwendet werden: %1</translation>
     </message>
@@ -1936,13 +1936,13 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
 <context>
     <name>airmotor::ExerciseDock</name>
     <message>
-        <location filename="../app/docks/exercise_dock.cpp" line="+17"/>
-        <location line="+78"/>
+        <location filename="../app/docks/exercise_dock.cpp" line="+18"/>
+        <location line="+105"/>
         <source>No exercise: File &gt; Open exercise...</source>
         <translation>Keine Übung: Datei &gt; Übung öffnen...</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-95"/>
         <source>Task</source>
         <translation>Aufgabe</translation>
     </message>
@@ -1957,17 +1957,22 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Student %1; your plant: %2</source>
         <translation>Studierende(r) %1; Ihre Anlage: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Check</source>
         <translation>Prüfen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+0"/>
+        <source>Answer...</source>
+        <translation>Antworten...</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>last checked %1: %2</source>
         <translation>zuletzt geprüft %1: %2</translation>
     </message>
@@ -1992,7 +1997,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
         <translation>Drücken Sie Prüfen neben einer Aufgabe, um Ihren Stand zu sehen.</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+49"/>
         <source>Open an exercise first (File &gt; Open exercise...).</source>
         <translation>Öffnen Sie zuerst eine Übung (Datei &gt; Übung öffnen...).</translation>
     </message>
@@ -2415,7 +2420,7 @@ Vorgeschlagen Kp %7, Ki %8 (ITAE %9, Überschwingen %10 %).</translation>
     </message>
     <message>
         <location line="-225"/>
-        <location filename="../app/workbench/main_window_exercise.cpp" line="+82"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="+86"/>
         <source>Exercise</source>
         <translation>Übung</translation>
     </message>
@@ -2932,7 +2937,7 @@ Als Datensätze öffnen?</translation>
         <translation>Die Studie ist eingerichtet (Startwert %1, wie airmotor paper --seed %1): Erfassung starten; das NARX-MLP trainieren, dann im Training-Dock Studie &gt; Elman-Netz und Studie &gt; ANFIS; validieren; den PI am ANFIS-Modell ohne und mit Anti-Windup laufen lassen.</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_exercise.cpp" line="-60"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="-63"/>
         <location filename="../app/workbench/main_window_project.cpp" line="-516"/>
         <location line="+4"/>
         <source>Open exercise</source>
@@ -2944,7 +2949,7 @@ Als Datensätze öffnen?</translation>
         <translation>Eine Übung braucht Ihre Matrikelnummer.</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+66"/>
         <source>Your motor (%1)</source>
         <translation>Ihr Motor (%1)</translation>
     </message>

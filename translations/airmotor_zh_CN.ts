@@ -334,7 +334,7 @@
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../app/workbench/project_session.cpp" line="+203"/>
+        <location filename="../app/workbench/project_session.cpp" line="+206"/>
         <source>Not every data set of the estimation group could be used again: %1</source>
         <translation>估计组中并非每个数据集都能再次使用：%1</translation>
     </message>
@@ -1932,13 +1932,13 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
 <context>
     <name>airmotor::ExerciseDock</name>
     <message>
-        <location filename="../app/docks/exercise_dock.cpp" line="+17"/>
-        <location line="+78"/>
+        <location filename="../app/docks/exercise_dock.cpp" line="+18"/>
+        <location line="+105"/>
         <source>No exercise: File &gt; Open exercise...</source>
         <translation>没有练习：文件 &gt; 打开练习...</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-95"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
@@ -1953,17 +1953,22 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Student %1; your plant: %2</source>
         <translation>学生 %1；你的对象：%2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+0"/>
+        <source>Answer...</source>
+        <translation>作答...</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>last checked %1: %2</source>
         <translation>上次检查 %1：%2</translation>
     </message>
@@ -1988,7 +1993,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
         <translation>点击任务旁的“检查”查看进展。</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+49"/>
         <source>Open an exercise first (File &gt; Open exercise...).</source>
         <translation>请先打开一个练习（文件 &gt; 打开练习...）。</translation>
     </message>
@@ -2411,7 +2416,7 @@ Suggested Kp %7, Ki %8 (ITAE %9, overshoot %10 %).</source>
     </message>
     <message>
         <location line="-225"/>
-        <location filename="../app/workbench/main_window_exercise.cpp" line="+82"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="+86"/>
         <source>Exercise</source>
         <translation>练习</translation>
     </message>
@@ -2927,7 +2932,7 @@ Open them as data sets?</source>
         <translation>研究已设置（种子 %1，与 airmotor paper --seed %1 相同）：开始采集；训练 NARX MLP，然后在训练停靠窗口中选择 研究 &gt; Elman 网络 和 研究 &gt; ANFIS；验证；在 ANFIS 模型上分别不带和带抗饱和运行 PI。</translation>
     </message>
     <message>
-        <location filename="../app/workbench/main_window_exercise.cpp" line="-60"/>
+        <location filename="../app/workbench/main_window_exercise.cpp" line="-63"/>
         <location filename="../app/workbench/main_window_project.cpp" line="-516"/>
         <location line="+4"/>
         <source>Open exercise</source>
@@ -2939,7 +2944,7 @@ Open them as data sets?</source>
         <translation>练习需要你的学号。</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+66"/>
         <source>Your motor (%1)</source>
         <translation>你的电机（%1）</translation>
     </message>

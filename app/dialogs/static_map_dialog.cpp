@@ -109,6 +109,11 @@ void StaticMapDialog::setSweep(const StaticMapOptions& o) {
   average_->setValue(o.average);
 }
 
+void StaticMapDialog::addPlant(const QString& spec, const QString& label) {
+  if (plant_->findData(spec) < 0) plant_->addItem(label, spec);
+  plant_->setCurrentIndex(plant_->findData(spec));
+}
+
 bool StaticMapDialog::run() {
   if (running_) return false;
   const double sign = direction_->currentData().toDouble();

@@ -34,6 +34,9 @@ class StaticMapDialog : public QDialog {
   void stop();
   bool isRunning() const { return running_; }
   void setSweep(const StaticMapOptions& options);
+  /// Offers another simulator, a preset file's spec ("sim:FILE.json", an exercise student's
+  /// motor), under `label`, and selects it.
+  void addPlant(const QString& spec, const QString& label);
   const std::vector<StaticMapPoint>& points() const { return points_; }
   StaticMapPlot* plot() const { return plot_; }
   QString statusText() const;

@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
@@ -25,7 +26,7 @@ ExerciseDock::ExerciseDock(QWidget* parent) : QWidget(parent) {
   text_->setOpenExternalLinks(false);
   table_ = new QTableWidget(0, 4);
   table_->setHorizontalHeaderLabels({tr("Task"), tr("Points"), tr("Result"), QString()});
-  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::ResizeToContents);
@@ -50,7 +51,8 @@ ExerciseDock::ExerciseDock(QWidget* parent) : QWidget(parent) {
 ExerciseDock::~ExerciseDock() = default;  // job_ waits for a check
 
 void ExerciseDock::setExercise(const Exercise& exercise, const ExerciseStudent& student,
-                               const QByteArray& attempts) {
+                               const QByteArray& attempts, const QByteArray& answers) {
+  answers_ = QJsonDocument::fromJson(answers).object();
   exercise_ = exercise;
   student_ = student;
   hidden_.reset();
@@ -68,8 +70,20 @@ void ExerciseDock::setExercise(const Exercise& exercise, const ExerciseStudent& 
     const ExerciseTask& t = exercise.tasks[std::size_t(i)];
     table_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(t.title)));
     table_->setItem(i, 1, new QTableWidgetItem(QString::number(t.points)));
-    auto* button = new QPushButton(tr("Check"));
-    connect(button, &QPushButton::clicked, this, [this, i] { check(i); });
+    const bool answer = t.kind == ExerciseTask::Kind::Answer;
+    auto* button = new QPushButton(answer ? tr("Answer...") : tr("Check"));
+    connect(button, &QPushButton::clicked, this, [this, i, answer] {
+      if (!answer) {
+        check(i);
+        return;
+      }
+      const ExerciseTask& task = exercise_->tasks[std::size_t(i)];
+      bool ok = false;
+      const double value = QInputDialog::getDouble(
+          this, QString::fromStdString(task.title), QString::fromStdString(task.title),
+          answers_.value(QString::fromStdString(task.id)).toDouble(), -1e9, 1e9, 3, &ok);
+      if (ok && setAnswer(i, value)) check(i);
+    });
     table_->setCellWidget(i, 3, button);
     // The last attempt the project kept for this task (its figures; its points are earned again
     // only by a check in this session, which recomputes them).
@@ -86,7 +100,21 @@ void ExerciseDock::setExercise(const Exercise& exercise, const ExerciseStudent& 
   status_->setText(tr("Press Check beside a task to see how you are doing."));
 }
 
+bool ExerciseDock::setAnswer(int index, double value) {
+  if (!exercise_ || index < 0 || index >= int(exercise_->tasks.size()) ||
+      exercise_->tasks[std::size_t(index)].kind != ExerciseTask::Kind::Answer ||
+      !std::isfinite(value))
+    return false;
+  answers_.insert(QString::fromStdString(exercise_->tasks[std::size_t(index)].id), value);
+  return true;
+}
+
+QByteArray ExerciseDock::answersJson() const {
+  return QJsonDocument(answers_).toJson(QJsonDocument::Compact);
+}
+
 void ExerciseDock::clear() {
+  answers_ = QJsonObject();
   exercise_.reset();
   student_.reset();
   hidden_.reset();

@@ -40,7 +40,7 @@ class ExerciseDock : public QWidget {
   /// Shows `exercise` (the student's view: no secret needed) for `student`, with the attempts a
   /// project kept (attemptsJson's text; empty for none).
   void setExercise(const Exercise& exercise, const ExerciseStudent& student,
-                   const QByteArray& attempts = {});
+                   const QByteArray& attempts = {}, const QByteArray& answers = {});
   /// No exercise (a new or another project).
   void clear();
   bool hasExercise() const { return exercise_.has_value(); }
@@ -56,6 +56,11 @@ class ExerciseDock : public QWidget {
   double points() const;
   QString statusText() const;
 
+  /// The student's answer to answer task `index` (its *Answer...* button asks for it, then
+  /// checks); false for another kind of task.
+  bool setAnswer(int index, double value);
+  /// The answers, as the project keeps them (document "exercise-answers"): {"TASK_ID": number}.
+  QByteArray answersJson() const;
   /// Every attempt so far, as the project keeps them: [{"task", "time" (ISO 8601, UTC),
   /// "passed", "points", "measured", "target", "detail"}].
   QByteArray attemptsJson() const;
@@ -74,6 +79,7 @@ class ExerciseDock : public QWidget {
   std::optional<ExerciseStudent> student_;
   std::vector<std::optional<TaskCheck>> last_;
   std::vector<QJsonObject> attempts_;
+  QJsonObject answers_;
   std::shared_ptr<const TimeSeries> hidden_;  // the hidden test record, made on the first check
   int checking_ = -1;
   std::shared_ptr<Result<TaskCheck>> result_;

@@ -5,6 +5,7 @@
 #include <QMessageBox>
 #include <QStandardPaths>
 
+#include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/control_dock.h"
 #include "docks/exercise_dock.h"
@@ -31,7 +32,7 @@ bool MainWindow::openExercise(const QString& path, const QString& studentId, QSt
   std::vector<ProjectDocument> kept;
   for (const ProjectDocument& d : keptDocuments_)
     if (d.kind != kExerciseDocument && d.kind != kStudentDocument && d.kind != "plant" &&
-        d.kind != "exercise-attempts")
+        d.kind != "exercise-attempts" && d.kind != kAnswersDocument)
       kept.push_back(d);
   for (ProjectDocument& d : exerciseDocuments(*exercise, *student))
     kept.push_back(std::move(d));
@@ -47,9 +48,11 @@ bool MainWindow::openExercise(const QString& path, const QString& studentId, QSt
 void MainWindow::showProjectExercise() {
   const ProjectDocument* text = nullptr;
   const ProjectDocument* attempts = nullptr;
+  const ProjectDocument* answers = nullptr;
   for (const ProjectDocument& d : keptDocuments_) {
     if (d.kind == kExerciseDocument) text = &d;
     if (d.kind == "exercise-attempts") attempts = &d;
+    if (d.kind == kAnswersDocument) answers = &d;
   }
   ProjectContents documents;
   documents.documents = keptDocuments_;
@@ -63,7 +66,8 @@ void MainWindow::showProjectExercise() {
     exercise_->clear();
     return;
   }
-  exercise_->setExercise(*exercise, *student, attempts ? attempts->json : QByteArray());
+  exercise_->setExercise(*exercise, *student, attempts ? attempts->json : QByteArray(),
+                         answers ? answers->json : QByteArray());
   offerExercisePlant(*student);
 }
 
@@ -89,6 +93,7 @@ void MainWindow::offerExercisePlant(const ExerciseStudent& student) {
   control_->addPlant(
       name, [spec](std::uint64_t seed) { return openPlant(spec.toStdString(), seed); }, true);
   control_->setPlant(name);
+  staticMapDialog()->addPlant(spec, name);  // Tools > Static map sweeps her motor too
 }
 
 }  // namespace airmotor

@@ -12,6 +12,7 @@
 #include "docks/hardware_panel.h"
 #include "docks/training_dock.h"
 #include "docks/validation_dock.h"
+#include "io/lab_checks.h"
 #include "io/mimo_json.h"
 #include "io/model_json.h"
 #include "io/rig_profile.h"
@@ -169,12 +170,14 @@ ProjectContents collectProject(const MainWindow& window) {
   }
   // The exercise's attempts as the Exercise dock has them now (issue 24).
   const bool exercise = window.exerciseDock() && window.exerciseDock()->hasExercise();
-  if (exercise)
+  if (exercise) {
     c.documents.push_back({"exercise-attempts", "attempts", window.exerciseDock()->attemptsJson()});
+    c.documents.push_back({kAnswersDocument, "answers", window.exerciseDock()->answersJson()});
+  }
   for (const ProjectDocument& d : window.keptDocuments()) {
     if (d.kind == "controller" || d.kind == "hardware" || d.kind == "acquisition" ||
         d.kind == "training" || (d.kind == "validation" && validated.count(d.name)) ||
-        (exercise && d.kind == "exercise-attempts"))
+        (exercise && (d.kind == "exercise-attempts" || d.kind == kAnswersDocument)))
       continue;
     c.documents.push_back(d);
   }

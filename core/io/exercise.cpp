@@ -65,8 +65,9 @@ class Fields {
 
 ExerciseTask::Kind taskKind(const std::string& name, bool& ok) {
   ok = true;
-  for (auto kind : {ExerciseTask::Kind::Record, ExerciseTask::Kind::Identify,
-                    ExerciseTask::Kind::Validate, ExerciseTask::Kind::Control})
+  for (auto kind :
+       {ExerciseTask::Kind::Record, ExerciseTask::Kind::Identify, ExerciseTask::Kind::Validate,
+        ExerciseTask::Kind::Control, ExerciseTask::Kind::Answer})
     if (name == exerciseTaskKindName(kind)) return kind;
   ok = false;
   return ExerciseTask::Kind::Record;
@@ -93,6 +94,8 @@ std::string_view exerciseTaskKindName(ExerciseTask::Kind kind) {
       return "validate";
     case ExerciseTask::Kind::Control:
       return "control";
+    case ExerciseTask::Kind::Answer:
+      return "answer";
   }
   return "record";
 }
@@ -180,7 +183,7 @@ Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fil
     const std::string kind = f.text("kind");
     t.kind = taskKind(kind, known);
     if (!known && !kind.empty())
-      f.fail("kind", "must be record, identify, validate or control, not '" +
+      f.fail("kind", "must be record, identify, validate, control or answer, not '" +
                          printableText(kind, 40) + "'");
     switch (t.kind) {
       case ExerciseTask::Kind::Record:
@@ -192,6 +195,20 @@ Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fil
         break;
       case ExerciseTask::Kind::Identify:
         t.minFitPercent = f.number("min_fit_percent");
+        t.model = f.text("model", false);
+        if (f.has("ny")) t.ny = int(f.number("ny"));
+        if (f.has("nu")) t.nu = int(f.number("nu"));
+        break;
+      case ExerciseTask::Kind::Answer:
+        t.quantity = f.text("quantity");
+        if (!t.quantity.empty() && t.quantity != "breakaway" && t.quantity != "steady_speed")
+          f.fail("quantity",
+                 "must be breakaway or steady_speed, not '" + printableText(t.quantity, 40) + "'");
+        t.at = f.number("at");
+        if (t.at == 0.0) f.fail("at", "must be a command other than 0 (its sign is the direction)");
+        t.step = f.positive("step", 10.0);
+        t.threshold = f.positive("threshold", 5.0);
+        t.tolerancePercent = f.positive("tolerance_percent", 10.0);
         break;
       case ExerciseTask::Kind::Validate:
         t.minPassed = int(f.number("min_passed", 5.0));
@@ -250,6 +267,16 @@ QByteArray exerciseToStudentJson(const Exercise& e) {
         break;
       case ExerciseTask::Kind::Identify:
         o.insert("min_fit_percent", t.minFitPercent);
+        if (!t.model.empty()) o.insert("model", QString::fromStdString(t.model));
+        if (t.ny >= 0) o.insert("ny", t.ny);
+        if (t.nu >= 0) o.insert("nu", t.nu);
+        break;
+      case ExerciseTask::Kind::Answer:
+        o.insert("quantity", QString::fromStdString(t.quantity));
+        o.insert("at", t.at);
+        o.insert("step", t.step);
+        o.insert("threshold", t.threshold);
+        o.insert("tolerance_percent", t.tolerancePercent);
         break;
       case ExerciseTask::Kind::Validate:
         o.insert("min_passed", t.minPassed);

@@ -18,18 +18,31 @@ namespace airmotor {
 
 /// One task of an exercise and what its check asks for. Only the fields of its kind are read.
 struct ExerciseTask {
-  enum class Kind { Record, Identify, Validate, Control };
+  enum class Kind { Record, Identify, Validate, Control, Answer };
   std::string id;  ///< unique within the exercise: "record", "pi", ...
   Kind kind = Kind::Record;
   std::string title;
   double points = 1.0;
   // record: a data set of at least minSeconds of this kind of excitation, every u within
-  // [uMin, uMax] and both ends of it reached within 5 % of the range.
+  // [uMin, uMax] and covering at least three quarters of that range.
   double minSeconds = 0.0;
   SignalKind signal = SignalKind::Prbs;
   double uMin = 0.0, uMax = 0.0;
-  // identify: a model whose free-run fit % on the hidden test record is at least minFitPercent.
+  // identify: a model whose free-run fit % on the hidden test record is at least minFitPercent;
+  // with `model` set, only a model of that type ("arx", "narx-mlp", ...) and, when given, those
+  // lags counts (a first-order fit: "arx", ny 1, nu 1).
   double minFitPercent = 0.0;
+  std::string model;
+  int ny = -1, nu = -1;
+  // answer: a number the student reads off their plant and types in, within tolerancePercent of
+  // the plant's true value. quantity "breakaway": the least |u| (counts, towards `at`) that turns
+  // the motor (its steady speed above `threshold`, rev/min), found by a staircase of `step`
+  // counts from 0; "steady_speed": the steady speed at u = `at`.
+  std::string quantity;
+  double at = 0.0;
+  double step = 10.0;
+  double threshold = 5.0;
+  double tolerancePercent = 10.0;
   // validate: at least minPassed of the five correlation tests pass (5 unless the exercise says).
   int minPassed = 5;
   // control: a PI run on the plant (re-run from its stored settings) to `setpoint` with overshoot

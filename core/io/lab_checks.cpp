@@ -14,6 +14,7 @@
 #include "io/sim_preset_json.h"
 #include "plant/air_motor.h"
 #include "plant/sample_loop.h"
+#include "plant/static_map.h"
 #include "signal/split.h"
 #include "validate/metrics.h"
 #include "validate/validation.h"
@@ -89,8 +90,7 @@ TaskCheck checkRecord(const ExerciseTask& task, const ProjectContents& c) {
     const Eigen::VectorXd& u = s.data.u();
     const double lo = u.minCoeff(), hi = u.maxCoeff();
     const bool inRange = lo >= task.uMin - 1e-9 * std::abs(span) &&
-                         hi <= task.uMax + 1e-9 * std::abs(span) && lo <= task.uMin + 0.05 * span &&
-                         hi >= task.uMax - 0.05 * span;
+                         hi <= task.uMax + 1e-9 * std::abs(span) && hi - lo >= 0.75 * span;
     if (!inRange) continue;
     const double seconds = double(s.data.size()) * s.data.ts();
     if (seconds > check.measured) {
@@ -112,6 +112,11 @@ TaskCheck checkIdentify(const ExerciseTask& task, const ProjectContents& c,
   std::string best = "no model";
   for (const auto& [name, model] : models(c)) {
     if (model->structure().inputs != 1) continue;
+    // A structure the task asks for (a first-order ARX, ...): other models do not count.
+    if ((!task.model.empty() && model->type() != task.model) ||
+        (task.ny >= 0 && model->structure().ny != task.ny) ||
+        (task.nu >= 0 && model->structure().nu != task.nu))
+      continue;
     const Eigen::VectorXd free = model->simulate(hidden);
     Result<ErrorMetrics> m =
         errorMetrics(hidden.y(), free, hidden.ts(), {model->structure().maxLag(), -1});
@@ -122,6 +127,10 @@ TaskCheck checkIdentify(const ExerciseTask& task, const ProjectContents& c,
     }
   }
   check.passed = std::isfinite(check.measured) && check.measured >= task.minFitPercent;
+  if (!task.model.empty())
+    best += " (of the " + task.model +
+            (task.ny >= 0 ? " ny " + std::to_string(task.ny) : std::string()) +
+            (task.nu >= 0 ? " nu " + std::to_string(task.nu) : std::string()) + " models)";
   check.detail = best + ": free-run fit " +
                  (std::isfinite(check.measured) ? figure(check.measured) + " %" : "-") +
                  " on the hidden test record (at least " + figure(task.minFitPercent) + " %)";
@@ -227,7 +236,67 @@ TaskCheck checkControl(const Exercise& e, const ExerciseTask& task, const SimPre
   return check;
 }
 
+// The student's answer to task `id` (document "exercise-answers"), NaN when none.
+double answerOf(const ProjectContents& c, const std::string& id) {
+  for (const ProjectDocument& d : c.documents)
+    if (d.kind == kAnswersDocument) {
+      const QJsonValue v =
+          QJsonDocument::fromJson(d.json).object().value(QString::fromStdString(id));
+      if (v.isDouble()) return v.toDouble();
+    }
+  return std::nan("");
+}
+
+TaskCheck checkAnswer(const Exercise& e, const ExerciseTask& task, const SimPreset& plant,
+                      const ProjectContents& c) {
+  TaskCheck check;
+  check.measured = answerOf(c, task.id);
+  Result<double> truth = answerTruth(e, task, plant);
+  if (!truth) {
+    check.detail = truth.message();
+    return check;
+  }
+  check.target = *truth;
+  const double tolerance = task.tolerancePercent / 100.0 * std::abs(*truth);
+  check.passed = std::isfinite(check.measured) && std::abs(check.measured - *truth) <= tolerance;
+  check.detail = (std::isfinite(check.measured) ? "your answer " + figure(check.measured)
+                                                : std::string("no answer yet")) +
+                 (check.passed ? " is within " : " should be within ") +
+                 figure(task.tolerancePercent) + " % of your motor's " +
+                 (task.quantity == "breakaway" ? "breakaway command" : "steady speed") +
+                 (check.passed ? " (" + figure(*truth) + ")" : std::string());
+  return check;
+}
+
 }  // namespace
+
+Result<double> answerTruth(const Exercise& exercise, const ExerciseTask& task,
+                           const SimPreset& plant) {
+  const double ts = exercise.ts;
+  if (task.quantity == "steady_speed") {
+    const Eigen::Index n = std::lround(8.0 / ts);
+    Result<TimeSeries> run = simulateOn(plant, ts, Eigen::VectorXd::Constant(n, task.at), 1);
+    if (!run) return run.error();
+    const Eigen::Index tail = std::lround(2.0 / ts);
+    return run->y().tail(tail).mean();
+  }
+  // The breakaway: a staircase from 0 towards `at`, each level held as the static map tool holds
+  // it; the first whose steady speed passes the threshold.
+  Result<std::unique_ptr<AirMotor>> motor = motorOf(plant, ts, 1);
+  if (!motor) return motor.error();
+  StaticMapOptions o;
+  o.from = 0.0;
+  o.to = task.at;
+  o.levels = int(std::floor(std::abs(task.at) / task.step + 1e-9)) + 1;
+  o.settle = 2.0;
+  o.average = 0.5;
+  o.downToo = false;
+  Result<std::vector<StaticMapPoint>> map = sweepStaticMap(**motor, o);
+  if (!map) return map.error();
+  for (const StaticMapPoint& p : *map)
+    if (std::abs(p.y) > task.threshold) return std::abs(p.u);
+  return Error{"the motor does not turn up to " + figure(task.at) + " counts"};
+}
 
 Result<TimeSeries> hiddenTestRecord(const Exercise& exercise, const SimPreset& plant,
                                     std::uint64_t testSeed) {
@@ -310,6 +379,9 @@ TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task, const Si
       break;
     case ExerciseTask::Kind::Control:
       check = checkControl(exercise, task, plant, contents);
+      break;
+    case ExerciseTask::Kind::Answer:
+      check = checkAnswer(exercise, task, plant, contents);
       break;
   }
   check.id = task.id;

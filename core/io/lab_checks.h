@@ -39,6 +39,13 @@ struct LabGrade {
 /// sees it, and {"id": ID}.
 inline constexpr const char* kExerciseDocument = "exercise";
 inline constexpr const char* kStudentDocument = "student";
+/// The student's answers to the answer tasks: {"TASK_ID": number, ...}.
+inline constexpr const char* kAnswersDocument = "exercise-answers";
+
+/// The true value an answer task asks for on `plant` (ExerciseTask::quantity): what the
+/// student's answer is checked against.
+Result<double> answerTruth(const Exercise& exercise, const ExerciseTask& task,
+                           const SimPreset& plant);
 
 /// What an exercise project says of its student (documents "student" and "plant"): the ID, the
 /// seed of the hidden test record and the plant, as `airmotor lab new` or File > Open exercise

@@ -25,6 +25,7 @@
 #include <bit>
 
 #include "common/random.h"
+#include "dialogs/static_map_dialog.h"
 #include "docks/acquisition_dock.h"
 #include "docks/anfis_dock.h"
 #include "docks/control_dock.h"
@@ -612,6 +613,99 @@ class TestProject : public QObject {
         QJsonDocument::fromJson(grade.readAllStandardOutput()).object()["projects"][0].toObject();
     QVERIFY2(row["total"].toDouble() == 12.0 && row["flags"].toArray().isEmpty(),
              QJsonDocument(row).toJson().constData());
+  }
+
+  // Issue 24, the second example: the introduction done in the workbench to full points. The
+  // dead band and the steady speed read off Tools > Static map on the student's own motor as the
+  // text says (the answers typed in), random steps recorded, a first-order ARX trained. The
+  // answers' truths lie where the plant puts them: the breakaway above the PCV's dead band.
+  void theIntroductionExerciseIsDoneInTheWorkbench() {
+    QTemporaryDir dir;
+    const QString exercisePath =
+        QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/exercises/introduction.json");
+    MainWindow window;
+    window.show();
+    QString problem;
+    QVERIFY2(window.openExercise(exercisePath, "ben", &problem), qPrintable(problem));
+    ExerciseDock* exercise = window.exerciseDock();
+    QCOMPARE(exercise->table()->rowCount(), 4);
+
+    StaticMapDialog* map = window.staticMapDialog();
+    StaticMapOptions sweep;
+    sweep.from = 0.0;
+    sweep.to = -1200.0;
+    sweep.levels = 121;
+    sweep.settle = 2.0;
+    sweep.average = 0.5;
+    map->setSweep(sweep);
+    QSignalSpy swept(map, &StaticMapDialog::sweepFinished);
+    QVERIFY2(map->run(), qPrintable(map->statusText()));
+    QVERIFY(waitFor(swept, 1));
+    double breakaway = -1.0, at800 = std::nan("");
+    for (const StaticMapPoint& p : map->points()) {
+      if (!p.rising) continue;
+      if (breakaway < 0 && std::abs(p.y) > 5.0) breakaway = std::abs(p.u);
+      if (std::abs(p.u + 800.0) < 1e-9) at800 = p.y;
+    }
+    const Exercise e = readExercise(exercisePath).value();
+    const SimPreset ben = deriveStudent(e, "ben")->plant;
+    // The PCV passes nothing below its dead band: the motor cannot turn there.
+    const double deadband = ben.motor.pcv.deadbandVolts / ben.motor.dac.fullScaleVolts *
+                            std::ldexp(1.0, ben.motor.dac.bits - 1);
+    QVERIFY2(breakaway > deadband && breakaway < 1200.0,
+             qPrintable(QString("%1 counts, dead band %2").arg(breakaway).arg(deadband)));
+    QVERIFY(std::isfinite(at800));
+    QVERIFY(exercise->setAnswer(0, breakaway));
+    QVERIFY(exercise->setAnswer(1, at800));
+    QVERIFY(!exercise->setAnswer(2, 1.0));  // a record task takes no answer
+
+    AcquisitionDock* acquisition = window.acquisitionDock();
+    acquisition->setRecordFolder(dir.path());
+    ExcitationSpec spec = acquisition->excitationDesigner()->spec();
+    spec.kind = SignalKind::Aprbs;
+    spec.min = -900.0;
+    spec.max = -650.0;
+    acquisition->excitationDesigner()->setSpec(spec);
+    acquisition->setTiming(0.055, 70.0, false);
+    QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
+    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
+    QVERIFY(waitFor(recorded, 1));
+    QTRY_VERIFY_WITH_TIMEOUT(window.data().size() > 1000, 10000);
+    TrainingDock* training = window.trainingDock();
+    FitOptions o = training->options();
+    o.model = ModelKind::Arx;
+    o.structure = {1, 1, 1, 1};
+    training->setOptions(o);
+    QSignalSpy trained(training, &TrainingDock::trainingFinished);
+    QVERIFY(training->train());
+    QVERIFY(waitFor(trained, 1));
+
+    QSignalSpy checked(exercise, &ExerciseDock::checked);
+    for (int task = 0; task < 4; ++task) {
+      QVERIFY(exercise->check(task));
+      QVERIFY(waitFor(checked, task + 1));
+      QVERIFY2(checked.last()[1].toBool(), qPrintable(exercise->statusText()));
+    }
+    QCOMPARE(exercise->points(), 10.0);
+    // A wrong answer fails: 30 % off the breakaway.
+    QVERIFY(exercise->setAnswer(0, breakaway * 1.3));
+    QVERIFY(exercise->check(0));
+    QVERIFY(waitFor(checked, 5));
+    QCOMPARE(checked.last()[1].toBool(), false);
+    // The answers go into the project and come back.
+    QVERIFY(exercise->setAnswer(0, breakaway));
+    const QString path = dir.filePath("ben.airmotor");
+    QVERIFY(saveAndWait(window, path));
+    // The docs' screenshot of the done introduction opens this project (docs/user-guide.md).
+    if (const QString keep = qEnvironmentVariable("AIRMOTOR_KEEP_INTRODUCTION_PROJECT");
+        !keep.isEmpty())
+      QVERIFY(QFile::copy(path, keep));
+    MainWindow reopened;
+    QVERIFY(openAndWait(reopened, path));
+    QCOMPARE(QJsonDocument::fromJson(reopened.exerciseDock()->answersJson())
+                 .object()["deadband"]
+                 .toDouble(),
+             breakaway);
   }
 
   // Issue 17, item 2: a damaged project fails to open with the offer to salvage it; salvaged, what
