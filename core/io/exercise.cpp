@@ -67,7 +67,7 @@ ExerciseTask::Kind taskKind(const std::string& name, bool& ok) {
   ok = true;
   for (auto kind :
        {ExerciseTask::Kind::Record, ExerciseTask::Kind::Identify, ExerciseTask::Kind::Validate,
-        ExerciseTask::Kind::Control, ExerciseTask::Kind::Answer})
+        ExerciseTask::Kind::Control, ExerciseTask::Kind::Answer, ExerciseTask::Kind::Compare})
     if (name == exerciseTaskKindName(kind)) return kind;
   ok = false;
   return ExerciseTask::Kind::Record;
@@ -96,6 +96,8 @@ std::string_view exerciseTaskKindName(ExerciseTask::Kind kind) {
       return "control";
     case ExerciseTask::Kind::Answer:
       return "answer";
+    case ExerciseTask::Kind::Compare:
+      return "compare";
   }
   return "record";
 }
@@ -183,7 +185,7 @@ Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fil
     const std::string kind = f.text("kind");
     t.kind = taskKind(kind, known);
     if (!known && !kind.empty())
-      f.fail("kind", "must be record, identify, validate, control or answer, not '" +
+      f.fail("kind", "must be record, identify, validate, control, answer or compare, not '" +
                          printableText(kind, 40) + "'");
     switch (t.kind) {
       case ExerciseTask::Kind::Record:
@@ -199,6 +201,15 @@ Result<Exercise> exerciseFromJson(const QByteArray& json, const std::string& fil
         if (f.has("ny")) t.ny = int(f.number("ny"));
         if (f.has("nu")) t.nu = int(f.number("nu"));
         break;
+      case ExerciseTask::Kind::Compare: {
+        t.setpoint = f.number("setpoint");
+        t.minFitPercent = f.number("min_fit_percent");
+        const auto range = f.has("limit") ? f.range(f.object().value("limit"), "limit")
+                                          : std::pair{e.limitMin, e.limitMax};
+        t.compareMin = range.first;
+        t.compareMax = range.second;
+        break;
+      }
       case ExerciseTask::Kind::Answer:
         t.quantity = f.text("quantity");
         if (!t.quantity.empty() && t.quantity != "breakaway" && t.quantity != "steady_speed")
@@ -270,6 +281,11 @@ QByteArray exerciseToStudentJson(const Exercise& e) {
         if (!t.model.empty()) o.insert("model", QString::fromStdString(t.model));
         if (t.ny >= 0) o.insert("ny", t.ny);
         if (t.nu >= 0) o.insert("nu", t.nu);
+        break;
+      case ExerciseTask::Kind::Compare:
+        o.insert("setpoint", t.setpoint);
+        o.insert("min_fit_percent", t.minFitPercent);
+        o.insert("limit", QJsonArray{t.compareMin, t.compareMax});
         break;
       case ExerciseTask::Kind::Answer:
         o.insert("quantity", QString::fromStdString(t.quantity));

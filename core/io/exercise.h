@@ -18,7 +18,7 @@ namespace airmotor {
 
 /// One task of an exercise and what its check asks for. Only the fields of its kind are read.
 struct ExerciseTask {
-  enum class Kind { Record, Identify, Validate, Control, Answer };
+  enum class Kind { Record, Identify, Validate, Control, Answer, Compare };
   std::string id;  ///< unique within the exercise: "record", "pi", ...
   Kind kind = Kind::Record;
   std::string title;
@@ -53,6 +53,12 @@ struct ExerciseTask {
   double maxSettlingSeconds = 0.0;
   double maxSaturatedSeconds = 0.0;
   double settlingBandPercent = 2.0;  ///< the settling band, % of the step (StepMetricsOptions)
+  // compare: a control run to `setpoint` with its limit within [compareMin, compareMax] (the
+  // exercise's limit unless the task gives one: a model is a test bed only over the inputs it
+  // was trained on) re-run on the plant and on a model of the project (the model as the plant,
+  // the plant's actuator): the closed-loop fit % of the model's response against the plant's at
+  // least minFitPercent (the best pair counts).
+  double compareMin = 0.0, compareMax = 0.0;
 };
 
 std::string_view exerciseTaskKindName(ExerciseTask::Kind kind);

@@ -13,6 +13,7 @@
 #include "io/model_json.h"
 #include "io/sim_preset_json.h"
 #include "plant/air_motor.h"
+#include "plant/model_plant.h"
 #include "plant/sample_loop.h"
 #include "plant/static_map.h"
 #include "signal/split.h"
@@ -236,6 +237,61 @@ TaskCheck checkControl(const Exercise& e, const ExerciseTask& task, const SimPre
   return check;
 }
 
+// The closed-loop fit of a model against the plant, each under a stored control run's PI
+// (the model as the plant with the plant's actuator), the best pair.
+TaskCheck checkCompare(const ExerciseTask& task, const SimPreset& plant, const ProjectContents& c) {
+  TaskCheck check;
+  check.target = task.minFitPercent;
+  std::string best = "no control run to " + figure(task.setpoint) + " and model";
+  for (const ProjectSeries& s : c.controlRuns) {
+    const auto& m = s.data.metadata();
+    const double kp = number(m, "kp"), ki = number(m, "ki"), r = number(m, "setpoint");
+    const double lo = number(m, "limit_min"), hi = number(m, "limit_max");
+    const double tt = std::isfinite(number(m, "tt")) ? number(m, "tt") : 0.0;
+    const std::optional<AntiWindup> aw =
+        parseAntiWindup(m.count("anti_windup") ? m.at("anti_windup") : "none");
+    if (!std::isfinite(kp) || !std::isfinite(ki) || !aw || std::abs(r - task.setpoint) > 1e-9 ||
+        !(lo >= task.compareMin - 1e-9 && hi <= task.compareMax + 1e-9))
+      continue;
+    const double ts = s.data.ts();
+    ClosedLoopOptions o;
+    o.duration = double(s.data.size()) * ts;
+    o.setpoint = [r](double) { return r; };
+    Result<std::unique_ptr<AirMotor>> motor = motorOf(plant, ts, 1);
+    if (!motor) continue;
+    PiController onPlant(loopPiOptions(**motor, kp, ki, {lo, hi}, *aw, tt));
+    const ClosedLoopRun real = runClosedLoop(**motor, onPlant, o);
+    if (real.loop.end != LoopEnd::Completed) continue;
+    for (const auto& [name, model] : models(c)) {
+      if (model->structure().inputs != 1) continue;
+      ModelPlantOptions options;
+      options.ts = ts;
+      options.input = (*motor)->input();
+      options.restInput = (*motor)->safeInput();
+      Result<ModelPlant> asPlant = ModelPlant::create(model->clone(), options);
+      if (!asPlant) continue;
+      asPlant->reset(1);
+      PiController onModel(loopPiOptions(*asPlant, kp, ki, {lo, hi}, *aw, tt));
+      const ClosedLoopRun simulated = runClosedLoop(*asPlant, onModel, o);
+      const Eigen::Index n = std::min(real.y.size(), simulated.y.size());
+      if (simulated.loop.end != LoopEnd::Completed || n < 2) continue;
+      Result<ErrorMetrics> fit = errorMetrics(real.y.head(n), simulated.y.head(n), ts);
+      if (!fit || !std::isfinite(fit->fitPercent)) continue;
+      if (!std::isfinite(check.measured) || fit->fitPercent > check.measured) {
+        check.measured = fit->fitPercent;
+        best =
+            "'" + name + "' under '" + s.name + "' (Kp " + figure(kp) + ", Ki " + figure(ki) + ")";
+      }
+    }
+  }
+  check.passed = std::isfinite(check.measured) && check.measured >= task.minFitPercent;
+  check.detail = best + ": closed-loop fit " +
+                 (std::isfinite(check.measured) ? figure(check.measured) + " %" : "-") +
+                 " of the model's response against your motor's (at least " +
+                 figure(task.minFitPercent) + " %)";
+  return check;
+}
+
 // The student's answer to task `id` (document "exercise-answers"), NaN when none.
 double answerOf(const ProjectContents& c, const std::string& id) {
   for (const ProjectDocument& d : c.documents)
@@ -382,6 +438,9 @@ TaskCheck checkTask(const Exercise& exercise, const ExerciseTask& task, const Si
       break;
     case ExerciseTask::Kind::Answer:
       check = checkAnswer(exercise, task, plant, contents);
+      break;
+    case ExerciseTask::Kind::Compare:
+      check = checkCompare(task, plant, contents);
       break;
   }
   check.id = task.id;

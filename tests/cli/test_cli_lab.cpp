@@ -14,6 +14,7 @@
 
 #include "cli/cli_runner.h"
 #include "control/closed_loop.h"
+#include "io/csv.h"
 #include "io/exercise.h"
 #include "io/lab_checks.h"
 #include "io/model_json.h"
@@ -41,10 +42,11 @@ bool write(const QString& path, const QByteArray& text) {
 }
 
 // A PI run on `plant` as the Control dock keeps one in a project (docs/formats.md's metadata).
-ProjectSeries piRun(const SimPreset& plant, double kp, double ki, double seconds) {
+ProjectSeries piRun(const SimPreset& plant, double kp, double ki, double seconds,
+                    InputRange limit = {-900.0, 0.0}, const std::string& name = "run 1") {
   AirMotor motor = AirMotor::create(plant.motor, plant.ts, "sim:" + plant.name).value();
   motor.reset(1);
-  PiController controller(loopPiOptions(motor, kp, ki, {-900.0, 0.0}, AntiWindup::Clamp));
+  PiController controller(loopPiOptions(motor, kp, ki, limit, AntiWindup::Clamp));
   ClosedLoopOptions o;
   o.duration = seconds;
   o.setpoint = [](double) { return 190.0; };
@@ -58,12 +60,13 @@ ProjectSeries piRun(const SimPreset& plant, double kp, double ki, double seconds
   for (const auto& [key, value] :
        {std::pair{"kp", std::to_string(kp)}, std::pair{"ki", std::to_string(ki)},
         std::pair{"setpoint", std::string("190")}, std::pair{"tt", std::string("0")},
-        std::pair{"anti_windup", std::string("clamp")}, std::pair{"limit_min", std::string("-900")},
-        std::pair{"limit_max", std::string("0")},
+        std::pair{"anti_windup", std::string("clamp")},
+        std::pair{"limit_min", std::to_string(limit.min)},
+        std::pair{"limit_max", std::to_string(limit.max)},
         // What the grader must not trust: a stored verdict.
         std::pair{"metrics", std::string(R"({"overshoot_percent": 0, "settling_time": 0.1})")}})
     s = s.withMetadata(key, value);
-  return {"run 1", s, true};
+  return {name, s, true};
 }
 
 // The model an `identify` task wants: fitted on the project's first data set.
@@ -119,6 +122,69 @@ class TestCliLab : public QObject {
     Run again =
         runCli({"lab", "new", kExercise, "--student", "a", "--out", dir.filePath("a.airmotor")});
     QCOMPARE(again.exitCode, 2);  // nothing is overwritten
+  }
+
+  // The compare task: the closed-loop fit of the student's model against the student's motor,
+  // each under the project's PI run re-run, equals `airmotor control --compare`'s for the same
+  // model file and plant (an independent path: the CLI's own loop). Two MLPs of one record (random
+  // steps over -900..-650), seeds 2 and 3: one is a test bed in closed loop (passes 60 %), the
+  // other is not (the same record, another start: the test-bed problem over seeds).
+  void theCompareTaskFitsTheModelAgainstThePlantInClosedLoop() {
+    QTemporaryDir dir;
+    Exercise e = readExercise(kExercise).value();
+    ExerciseTask compare;
+    compare.id = "compare";
+    compare.kind = ExerciseTask::Kind::Compare;
+    compare.title = "compare";
+    compare.setpoint = 190.0;
+    compare.minFitPercent = 60.0;
+    compare.compareMin = -900.0;
+    compare.compareMax = 0.0;
+    const ExerciseStudent s = deriveStudent(e, "c").value();
+    const QString plantFile = dir.filePath("c.plant.json");
+    QVERIFY(writeSimPreset(plantFile, s.plant).ok());
+    const QString record = dir.filePath("c.csv");
+    Run r = runCli({"acquire", "--plant", "sim:" + plantFile, "--signal", "aprbs", "--min", "-900",
+                    "--max", "-650", "--ts", "0.055", "--duration", "120", "--seed", "7", "--out",
+                    record});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    ProjectContents c;
+    c.controlRuns.push_back(piRun(s.plant, -1.0, -1.0, 10.0));
+    const TimeSeries data = readCsv(record).value();
+    for (const auto& [seed, passes] : {std::pair{"2", true}, std::pair{"3", false}}) {
+      const QString model = dir.filePath(QString("mlp%1.json").arg(seed));
+      Run t = runCli({"train", "--data", record, "--model", "mlp", "--ny", "2", "--nu", "2",
+                      "--hidden", "10", "--seed", seed, "--out", model});
+      QVERIFY2(t.exitCode == 0, t.err.constData());
+      c.models = {ProjectModel{"mlp", readAll(model), {}}};
+      const TaskCheck check = checkTask(e, compare, s.plant, c, data);
+      QVERIFY2(check.passed == passes, check.detail.c_str());
+      r = runCli({"control",
+                  "--plant",
+                  model,
+                  "--compare",
+                  "sim:" + plantFile,
+                  "--kp",
+                  "-1",
+                  "--ki",
+                  "-1",
+                  "--setpoint",
+                  "190",
+                  "--limit",
+                  "-900:0",
+                  "--anti-windup",
+                  "clamp",
+                  "--duration",
+                  "10",
+                  "--json",
+                  "--out",
+                  dir.filePath("pi.csv")});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const double cli =
+          QJsonDocument::fromJson(r.out).object()["closed_loop_fit_percent"].toDouble();
+      QVERIFY2(std::abs(cli - check.measured) < 1e-6,
+               qPrintable(QString("cli %1, check %2").arg(cli).arg(check.measured)));
+    }
   }
 
   // Bad exercise files are refused with the file and the field named.
