@@ -185,35 +185,64 @@ double longestSaturation(const Eigen::VectorXd& u, const Eigen::VectorXd& unsat,
   return double(longest) * ts;
 }
 
+// A control run's stored settings (docs/formats.md: the Control dock's metadata), to re-run.
+struct StoredRun {
+  double kp = 0.0, ki = 0.0, setpoint = 0.0, tt = 0.0;
+  InputRange limit;
+  AntiWindup antiWindup = AntiWindup::None;
+  double ts = 0.0, seconds = 0.0;
+};
+
+// The run's settings when it is a run to `setpoint`; nullopt for another or a damaged one.
+std::optional<StoredRun> storedRun(const ProjectSeries& s, double setpoint) {
+  const auto& m = s.data.metadata();
+  StoredRun run;
+  run.kp = number(m, "kp");
+  run.ki = number(m, "ki");
+  run.setpoint = number(m, "setpoint");
+  run.limit = {number(m, "limit_min"), number(m, "limit_max")};
+  run.tt = std::isfinite(number(m, "tt")) ? number(m, "tt") : 0.0;
+  const std::optional<AntiWindup> aw =
+      parseAntiWindup(m.count("anti_windup") ? m.at("anti_windup") : "none");
+  if (!std::isfinite(run.kp) || !std::isfinite(run.ki) || !aw ||
+      std::abs(run.setpoint - setpoint) > 1e-9 || !std::isfinite(run.limit.min) ||
+      !std::isfinite(run.limit.max))
+    return std::nullopt;
+  run.antiWindup = *aw;
+  run.ts = s.data.ts();
+  run.seconds = double(s.data.size()) * run.ts;
+  return run;
+}
+
+// The stored run's PI re-run from rest on `plant` (reset with seed 1).
+ClosedLoopRun rerun(const StoredRun& run, Plant& plant, double settlingBand = 0.02) {
+  PiController controller(loopPiOptions(plant, run.kp, run.ki, run.limit, run.antiWindup, run.tt));
+  ClosedLoopOptions o;
+  o.duration = run.seconds;
+  o.setpoint = [r = run.setpoint](double) { return r; };
+  o.metrics.settlingBand = settlingBand;
+  return runClosedLoop(plant, controller, o);
+}
+
 TaskCheck checkControl(const Exercise& e, const ExerciseTask& task, const SimPreset& plant,
                        const ProjectContents& c) {
   TaskCheck check;
   check.target = task.maxSettlingSeconds;
   std::string best = "no control run to " + figure(task.setpoint);
   for (const ProjectSeries& s : c.controlRuns) {
-    const auto& m = s.data.metadata();
-    const double kp = number(m, "kp"), ki = number(m, "ki"), r = number(m, "setpoint");
-    const double lo = number(m, "limit_min"), hi = number(m, "limit_max");
-    const double tt = std::isfinite(number(m, "tt")) ? number(m, "tt") : 0.0;
-    const std::optional<AntiWindup> aw =
-        parseAntiWindup(m.count("anti_windup") ? m.at("anti_windup") : "none");
-    if (!std::isfinite(kp) || !std::isfinite(ki) || !aw || std::abs(r - task.setpoint) > 1e-9)
-      continue;
+    const std::optional<StoredRun> stored = storedRun(s, task.setpoint);
+    if (!stored) continue;
+    const double lo = stored->limit.min, hi = stored->limit.max, ts = stored->ts;
+    const double kp = stored->kp, ki = stored->ki;
     // The limit must lie within the exercise's (a wider one is another exercise).
     if (!(lo >= e.limitMin - 1e-9 && hi <= e.limitMax + 1e-9)) {
       best = "'" + s.name + "': its limit " + figure(lo) + ".." + figure(hi) +
              " is wider than the exercise's " + figure(e.limitMin) + ".." + figure(e.limitMax);
       continue;
     }
-    const double ts = s.data.ts();
     Result<std::unique_ptr<AirMotor>> motor = motorOf(plant, ts, 1);
     if (!motor) continue;
-    PiController controller(loopPiOptions(**motor, kp, ki, {lo, hi}, *aw, tt));
-    ClosedLoopOptions o;
-    o.duration = double(s.data.size()) * ts;
-    o.setpoint = [r](double) { return r; };
-    o.metrics.settlingBand = task.settlingBandPercent / 100.0;
-    const ClosedLoopRun run = runClosedLoop(**motor, controller, o);
+    const ClosedLoopRun run = rerun(*stored, **motor, task.settlingBandPercent / 100.0);
     if (run.loop.end != LoopEnd::Completed) continue;
     const double saturated = longestSaturation(run.u, run.uUnsat, ts);
     const StepMetrics& x = run.metrics;
@@ -244,23 +273,14 @@ TaskCheck checkCompare(const ExerciseTask& task, const SimPreset& plant, const P
   check.target = task.minFitPercent;
   std::string best = "no control run to " + figure(task.setpoint) + " and model";
   for (const ProjectSeries& s : c.controlRuns) {
-    const auto& m = s.data.metadata();
-    const double kp = number(m, "kp"), ki = number(m, "ki"), r = number(m, "setpoint");
-    const double lo = number(m, "limit_min"), hi = number(m, "limit_max");
-    const double tt = std::isfinite(number(m, "tt")) ? number(m, "tt") : 0.0;
-    const std::optional<AntiWindup> aw =
-        parseAntiWindup(m.count("anti_windup") ? m.at("anti_windup") : "none");
-    if (!std::isfinite(kp) || !std::isfinite(ki) || !aw || std::abs(r - task.setpoint) > 1e-9 ||
-        !(lo >= task.compareMin - 1e-9 && hi <= task.compareMax + 1e-9))
+    const std::optional<StoredRun> stored = storedRun(s, task.setpoint);
+    if (!stored || !(stored->limit.min >= task.compareMin - 1e-9 &&
+                     stored->limit.max <= task.compareMax + 1e-9))
       continue;
-    const double ts = s.data.ts();
-    ClosedLoopOptions o;
-    o.duration = double(s.data.size()) * ts;
-    o.setpoint = [r](double) { return r; };
+    const double ts = stored->ts, kp = stored->kp, ki = stored->ki;
     Result<std::unique_ptr<AirMotor>> motor = motorOf(plant, ts, 1);
     if (!motor) continue;
-    PiController onPlant(loopPiOptions(**motor, kp, ki, {lo, hi}, *aw, tt));
-    const ClosedLoopRun real = runClosedLoop(**motor, onPlant, o);
+    const ClosedLoopRun real = rerun(*stored, **motor);
     if (real.loop.end != LoopEnd::Completed) continue;
     for (const auto& [name, model] : models(c)) {
       if (model->structure().inputs != 1) continue;
@@ -271,8 +291,7 @@ TaskCheck checkCompare(const ExerciseTask& task, const SimPreset& plant, const P
       Result<ModelPlant> asPlant = ModelPlant::create(model->clone(), options);
       if (!asPlant) continue;
       asPlant->reset(1);
-      PiController onModel(loopPiOptions(*asPlant, kp, ki, {lo, hi}, *aw, tt));
-      const ClosedLoopRun simulated = runClosedLoop(*asPlant, onModel, o);
+      const ClosedLoopRun simulated = rerun(*stored, *asPlant);
       const Eigen::Index n = std::min(real.y.size(), simulated.y.size());
       if (simulated.loop.end != LoopEnd::Completed || n < 2) continue;
       Result<ErrorMetrics> fit = errorMetrics(real.y.head(n), simulated.y.head(n), ts);
