@@ -569,13 +569,13 @@ class TestProject : public QObject {
     QVERIFY(training->train());
     QVERIFY(waitFor(trained, 1));
 
-    // Control: her motor in the Control dock, the exercise's limit, clamping.
+    // Control: her motor in the Control dock, the exercise's (the study's) limit, clamping.
     ControlDock* control = window.controlDock();
     QVERIFY(control->plant().contains("anna"));
     control->setPaced(false);
     control->setGains(-1.0, -1.0);
-    control->setSetpoint(190.0);
-    control->setLimit("-900:0");
+    control->setSetpoint(150.0);
+    control->setLimit("-716:-650");  // the study's 33 % of the travel from rest at -650
     control->setAntiWindup(AntiWindup::Clamp);
     control->setDuration(10.0);
     QSignalSpy ran(control, &ControlDock::runFinished);

@@ -43,13 +43,14 @@ bool write(const QString& path, const QByteArray& text) {
 
 // A PI run on `plant` as the Control dock keeps one in a project (docs/formats.md's metadata).
 ProjectSeries piRun(const SimPreset& plant, double kp, double ki, double seconds,
-                    InputRange limit = {-900.0, 0.0}, const std::string& name = "run 1") {
+                    InputRange limit = {-716.0, -650.0}, double setpoint = 150.0,
+                    const std::string& name = "run 1") {
   AirMotor motor = AirMotor::create(plant.motor, plant.ts, "sim:" + plant.name).value();
   motor.reset(1);
   PiController controller(loopPiOptions(motor, kp, ki, limit, AntiWindup::Clamp));
   ClosedLoopOptions o;
   o.duration = seconds;
-  o.setpoint = [](double) { return 190.0; };
+  o.setpoint = [setpoint](double) { return setpoint; };
   const ClosedLoopRun run = runClosedLoop(motor, controller, o);
   TimeSeries s =
       TimeSeries::create(
@@ -59,7 +60,7 @@ ProjectSeries piRun(const SimPreset& plant, double kp, double ki, double seconds
           .value();
   for (const auto& [key, value] :
        {std::pair{"kp", std::to_string(kp)}, std::pair{"ki", std::to_string(ki)},
-        std::pair{"setpoint", std::string("190")}, std::pair{"tt", std::string("0")},
+        std::pair{"setpoint", std::to_string(setpoint)}, std::pair{"tt", std::string("0")},
         std::pair{"anti_windup", std::string("clamp")},
         std::pair{"limit_min", std::to_string(limit.min)},
         std::pair{"limit_max", std::to_string(limit.max)},
@@ -149,7 +150,7 @@ class TestCliLab : public QObject {
                     record});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     ProjectContents c;
-    c.controlRuns.push_back(piRun(s.plant, -1.0, -1.0, 10.0));
+    c.controlRuns.push_back(piRun(s.plant, -1.0, -1.0, 10.0, {-900.0, 0.0}, 190.0));
     const TimeSeries data = readCsv(record).value();
     for (const auto& [seed, passes] : {std::pair{"2", true}, std::pair{"3", false}}) {
       const QString model = dir.filePath(QString("mlp%1.json").arg(seed));
@@ -279,7 +280,7 @@ class TestCliLab : public QObject {
     QVERIFY2(good["total"].toDouble() == 12.0, QJsonDocument(good).toJson().constData());
     QVERIFY(good["flags"].toArray().isEmpty());
     QCOMPARE(poor["points"]["record"].toDouble(), 0.0);   // 30 s of the 60 asked for
-    QCOMPARE(poor["points"]["control"].toDouble(), 0.0);  // Kp -0.5, Ki -3 overshoots 50 %
+    QCOMPARE(poor["points"]["control"].toDouble(), 0.0);  // Kp -0.5, Ki -3: no settling in 8 s
     QVERIFY(poor["total"].toDouble() < 6.0);
     QVERIFY(poor["flags"].toArray().isEmpty());
     QCOMPARE(copied["student"].toString(), QStringLiteral("good"));
