@@ -3671,7 +3671,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+53"/>
+        <location filename="../app/docks/training_dock.cpp" line="+55"/>
         <source>No data set: open one or record one first.</source>
         <translation>Kein Datensatz: zuerst einen öffnen oder aufzeichnen.</translation>
     </message>
@@ -4098,38 +4098,37 @@ Als Datensätze öffnen?</translation>
         <translation>Lernrate</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Training a model for each of the %1 outputs (the curve: the first)...</source>
         <translation>Ein Modell für jeden der %1 Ausgänge wird trainiert (die Kurve: der erste)...</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
         <source>Training...</source>
         <translation>Training...</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+26"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>Epoche %1, Trainings-MSE %2, %3 s</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <location line="+30"/>
+        <location line="+24"/>
         <source>Training failed: %1</source>
         <translation>Training fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="+17"/>
         <source> (cancelled after epoch %1)</source>
         <translation> (abgebrochen nach Epoche %1)</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+27"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2 nach %3 Epochen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source> (cancelled)</source>
         <translation> (abgebrochen)</translation>
     </message>
@@ -4139,13 +4138,13 @@ Als Datensätze öffnen?</translation>
         <translation>Ein Modell mit %1 Ausgängen, %2 s; OSA-Test-MSE %3</translation>
     </message>
     <message>
-        <location line="-6"/>
-        <location filename="../app/docks/training_dock_models.cpp" line="+41"/>
+        <location line="-5"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+26"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-29"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>

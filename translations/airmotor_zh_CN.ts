@@ -3663,7 +3663,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::TrainingDock</name>
     <message>
-        <location filename="../app/docks/training_dock.cpp" line="+53"/>
+        <location filename="../app/docks/training_dock.cpp" line="+55"/>
         <source>No data set: open one or record one first.</source>
         <translation>无数据集：请先打开或记录一个。</translation>
     </message>
@@ -4089,38 +4089,37 @@ Open them as data sets?</source>
         <translation>学习率</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Training a model for each of the %1 outputs (the curve: the first)...</source>
         <translation>正在为 %1 个输出各训练一个模型（曲线：第一个）...</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
         <source>Training...</source>
         <translation>正在训练...</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+26"/>
         <source>Epoch %1, training MSE %2, %3 s</source>
         <translation>第 %1 轮，训练 MSE %2，%3 s</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <location line="+30"/>
+        <location line="+24"/>
         <source>Training failed: %1</source>
         <translation>训练失败：%1</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="+17"/>
         <source> (cancelled after epoch %1)</source>
         <translation>（第 %1 轮后取消）</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+27"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2（%3 轮后）</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source> (cancelled)</source>
         <translation>（已取消）</translation>
     </message>
@@ -4130,13 +4129,13 @@ Open them as data sets?</source>
         <translation>%1 个输出的模型，%2 s；OSA 测试 MSE %3</translation>
     </message>
     <message>
-        <location line="-6"/>
-        <location filename="../app/docks/training_dock_models.cpp" line="+41"/>
+        <location line="-5"/>
+        <location filename="../app/docks/training_dock_models.cpp" line="+26"/>
         <source>%1 %2 #%3</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-29"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>

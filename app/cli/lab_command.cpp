@@ -6,7 +6,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QString>
 #include <algorithm>
 #include <memory>
@@ -15,6 +14,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "io/exercise.h"
 #include "io/lab_checks.h"
 #include "io/project_lock.h"
@@ -218,10 +218,10 @@ int runGrade(const std::string& exercisePath, const std::vector<std::string>& re
         out << "  FLAG: " << f << '\n';
     }
   }
-  QSaveFile file(QString::fromStdString(*outPath));
-  if (!file.open(QIODevice::WriteOnly) ||
-      file.write(csv.data(), qint64(csv.size())) != qint64(csv.size()) || !file.commit())
-    return failure(*outPath + ": cannot write: " + file.errorString().toStdString());
+  if (Status st = writeFileAtomically(QString::fromStdString(*outPath),
+                                      QByteArray(csv.data(), qsizetype(csv.size())));
+      !st)
+    return failure(st.message());
   if (parsed->flag("json"))
     out << QJsonDocument(QJsonObject{{"projects", rows},
                                      {"out", QString::fromStdString(*outPath)},

@@ -1,5 +1,7 @@
 #include "docks/training_dock.h"
 
+#include <utility>
+
 #include "docks/structure_search_dialog.h"
 
 #include <QCheckBox>
@@ -562,26 +564,26 @@ bool TrainingDock::train() {
   training_ = true;
   started_ = now();
   updateControls();
-  if (const auto outputs = dataSet_.outputs().size(); outputs > 1) {
-    // Several outputs: a model per output, each taking the others as inputs (model/mimo.h).
-    status_->setText(
-        tr("Training a model for each of the %1 outputs (the curve: the first)...").arg(outputs));
-    job_.start([this, o, estimation = parts->estimation](std::stop_token stop) {
-      auto fit = std::make_shared<Result<MimoFitResult>>(fitMimo(
-          estimation, nullptr, o,
-          [this](const EpochRecord& e) { job_.post([this, e] { showEpoch(e); }); }, stop));
-      job_.post([this, fit] { mimoResult_ = fit; });
-      return Status{};
-    });
-    return true;
-  }
-  status_->setText(tr("Training..."));
+  // Several outputs: a model per output, each taking the others as inputs (model/mimo.h).
+  const std::size_t outputs = dataSet_.outputs().size();
+  status_->setText(
+      outputs > 1
+          ? tr("Training a model for each of the %1 outputs (the curve: the first)...").arg(outputs)
+          : tr("Training..."));
   // The test part stays unseen: a hold-out of the estimation part drives the training.
-  job_.start([this, o, estimation = parts->estimation](std::stop_token stop) {
-    auto fit = std::make_shared<Result<FitResult>>(fitModel(
-        estimation, nullptr, o,
-        [this](const EpochRecord& e) { job_.post([this, e] { showEpoch(e); }); }, stop));
-    job_.post([this, fit] { result_ = fit; });
+  job_.start([this, o, outputs, estimation = parts->estimation](std::stop_token stop) {
+    const ProgressCallback progress = [this](const EpochRecord& e) {
+      job_.post([this, e] { showEpoch(e); });
+    };
+    if (outputs > 1) {
+      auto fit =
+          std::make_shared<Result<MimoFitResult>>(fitMimo(estimation, nullptr, o, progress, stop));
+      job_.post([this, fit] { mimoResult_ = fit; });
+    } else {
+      auto fit =
+          std::make_shared<Result<FitResult>>(fitModel(estimation, nullptr, o, progress, stop));
+      job_.post([this, fit] { result_ = fit; });
+    }
     return Status{};
   });
   return true;
@@ -601,52 +603,55 @@ void TrainingDock::showEpoch(const EpochRecord& e) {
 
 void TrainingDock::finish() {
   training_ = false;
-  if (mimoResult_) {
-    finishMimo();
-    return;
+  const std::shared_ptr<Result<FitResult>> one = std::exchange(result_, nullptr);
+  const std::shared_ptr<Result<MimoFitResult>> several = std::exchange(mimoResult_, nullptr);
+  QString done, failed = QStringLiteral("no result");
+  if (several) {
+    if (*several)
+      done = addFit(std::move(**several));
+    else
+      failed = QString::fromStdString(several->message());
+  } else if (one) {
+    if (*one)
+      done = addFit(std::move(**one));
+    else
+      failed = QString::fromStdString(one->message());
   }
-  Result<FitResult> fit = result_ ? std::move(*result_) : Result<FitResult>(Error{"no result"});
-  result_.reset();
-  if (!fit) {
-    status_->setText(tr("Training failed: %1").arg(QString::fromStdString(fit.message())));
-    updateControls();
+  updateControls();
+  if (done.isEmpty()) {
+    status_->setText(tr("Training failed: %1").arg(failed));
     emit trainingFinished(false);
     return;
   }
-  // The data block of the estimation part (its coverage is where the model was trained).
-  Result<RecordSplit> parts = dataParts();
-  TrainedModel entry =
-      entryOf(std::shared_ptr<const Model>(std::move(fit->model)), fit->summary, test_,
-              parts ? modelDataOf(parts->estimation, !more_.empty()) : modelDataOf(dataSet_), {});
-  // A cancelled training's weights are kept, marked as such in the list (issue 23).
-  if (fit->summary.reason == StopReason::Cancelled)
-    entry.name += tr(" (cancelled after epoch %1)").arg(fit->summary.epochs);
-  const double testMse = entry.testMse;
-  appendModel(std::move(entry));
-  status_->setText(tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
-                       .arg(QString::fromUtf8(stopReasonName(fit->summary.reason)))
-                       .arg(fit->summary.epochs)
-                       .arg(QString::fromStdString(fit->summary.message))
-                       .arg(fit->seconds, 0, 'f', 2)
-                       .arg(testMse, 0, 'g', 4));
-  updateControls();
+  status_->setText(done);
   emit modelAdded(int(models_.size()) - 1);
   emit trainingFinished(true);
 }
 
-void TrainingDock::finishMimo() {
-  Result<MimoFitResult> fit = std::move(*mimoResult_);
-  mimoResult_.reset();
-  if (!fit) {
-    status_->setText(tr("Training failed: %1").arg(QString::fromStdString(fit.message())));
-    updateControls();
-    emit trainingFinished(false);
-    return;
-  }
+QString TrainingDock::addFit(FitResult fit) {
+  // The data block of the estimation part (its coverage is where the model was trained).
+  Result<RecordSplit> parts = dataParts();
+  TrainedModel entry =
+      entryOf(std::shared_ptr<const Model>(std::move(fit.model)), fit.summary, test_,
+              parts ? modelDataOf(parts->estimation, !more_.empty()) : modelDataOf(dataSet_), {});
+  // A cancelled training's weights are kept, marked as such in the list (issue 23).
+  if (fit.summary.reason == StopReason::Cancelled)
+    entry.name += tr(" (cancelled after epoch %1)").arg(fit.summary.epochs);
+  const double testMse = entry.testMse;
+  appendModel(std::move(entry));
+  return tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
+      .arg(QString::fromUtf8(stopReasonName(fit.summary.reason)))
+      .arg(fit.summary.epochs)
+      .arg(QString::fromStdString(fit.summary.message))
+      .arg(fit.seconds, 0, 'f', 2)
+      .arg(testMse, 0, 'g', 4);
+}
+
+QString TrainingDock::addFit(MimoFitResult fit) {
   Result<RecordSplit> parts = dataParts();
   TrainedModel entry;
-  entry.mimo = std::shared_ptr<const MimoModel>(std::move(fit->model));
-  for (const FitResult& member : fit->members)
+  entry.mimo = std::shared_ptr<const MimoModel>(std::move(fit.model));
+  for (const FitResult& member : fit.members)
     entry.memberTraining.push_back(member.summary);
   entry.summary = entry.memberTraining.front();
   entry.data = parts ? modelDataOf(parts->estimation, !more_.empty()) : modelDataOf(dataSet_);
@@ -661,21 +666,17 @@ void TrainingDock::finishMimo() {
     figures << tr("%1 %2 after %3 epochs")
                    .arg(QString::fromStdString(dataSet_.outputs()[std::size_t(i)].name))
                    .arg(mse, 0, 'g', 4)
-                   .arg(fit->members[std::size_t(i)].summary.epochs);
+                   .arg(fit.members[std::size_t(i)].summary.epochs);
   }
   entry.name = tr("%1 %2 #%3")  // as entryOf names one, the type "mimo"
                    .arg(QStringLiteral("mimo"), dataName_)
                    .arg(models_.size() + 1);
-  if (fit->members.front().summary.reason == StopReason::Cancelled)
-    entry.name += tr(" (cancelled)");
+  if (fit.members.front().summary.reason == StopReason::Cancelled) entry.name += tr(" (cancelled)");
   appendModel(std::move(entry));
-  status_->setText(tr("A model of %1 outputs, %2 s; OSA test MSE %3")
-                       .arg(fit->members.size())
-                       .arg(fit->seconds, 0, 'f', 2)
-                       .arg(figures.join(QStringLiteral(", "))));
-  updateControls();
-  emit modelAdded(int(models_.size()) - 1);
-  emit trainingFinished(true);
+  return tr("A model of %1 outputs, %2 s; OSA test MSE %3")
+      .arg(fit.members.size())
+      .arg(fit.seconds, 0, 'f', 2)
+      .arg(figures.join(QStringLiteral(", ")));
 }
 
 StructureSearchDialog* TrainingDock::searchDialog() {

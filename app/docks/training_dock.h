@@ -118,9 +118,6 @@ class TrainingDock : public QWidget {
     TrainingSummary summary;  ///< for `mimo`: the first output's (the curve the dock drew)
     double testMse = -1.0;    ///< OSA MSE on the test part, engineering units (-1: several)
     ModelData data;           ///< sample time, plant and units of the record it was trained on
-    /// The model's type, "narx-mlp", ..., or "mimo (narx-mlp x 2)".
-    QString typeName() const;
-    int parameterCount() const;
   };
   const std::vector<TrainedModel>& models() const { return models_; }
   /// Adds a model trained earlier (from a project file) as if it had just been trained:
@@ -216,7 +213,10 @@ class TrainingDock : public QWidget {
   /// The running fit's result, posted by its job (jobs/job.h).
   std::shared_ptr<Result<FitResult>> result_;
   std::shared_ptr<Result<MimoFitResult>> mimoResult_;  // a fit of several outputs
-  void finishMimo();
+  /// A finished fit into the list (entryOf's entry; several outputs: one entry of a model of
+  /// several outputs); the status line's sentence.
+  QString addFit(FitResult fit);
+  QString addFit(MimoFitResult fit);
   Job job_;  // last: destroyed (stopped and waited for) before the widgets its deliveries use
 };
 

@@ -12,21 +12,6 @@
 
 namespace airmotor {
 
-QString TrainingDock::TrainedModel::typeName() const {
-  if (!mimo) return QString::fromStdString(model->type());
-  return QStringLiteral("mimo (%1 x %2)")
-      .arg(QString::fromStdString(mimo->member(0).type()))
-      .arg(mimo->outputCount());
-}
-
-int TrainingDock::TrainedModel::parameterCount() const {
-  if (!mimo) return static_cast<int>(model->parameterCount());
-  Eigen::Index n = 0;
-  for (int i = 0; i < mimo->outputCount(); ++i)
-    n += mimo->member(i).parameterCount();
-  return static_cast<int>(n);
-}
-
 TrainingDock::TrainedModel TrainingDock::entryOf(std::shared_ptr<const Model> model,
                                                  const TrainingSummary& summary,
                                                  const RecordSet& test, const ModelData& data,

@@ -128,6 +128,36 @@ void trainMlpAndArx(MainWindow& window) {
   QCOMPARE(int(training->models().size()), 2);
 }
 
+// 70 s of `spec`'s excitation (its kind, levels and clock) recorded in the Acquisition dock on the
+// plant it has selected, into `folder`, then trained on in the Training dock with `fit`: what a
+// student does for an exercise's record and identify tasks.
+void recordAndTrain(MainWindow& window, const QString& folder, const ExcitationSpec& excitation,
+                    const FitOptions& fit) {
+  AcquisitionDock* acquisition = window.acquisitionDock();
+  acquisition->setRecordFolder(folder);
+  ExcitationSpec spec = acquisition->excitationDesigner()->spec();
+  spec.kind = excitation.kind;
+  spec.min = excitation.min;
+  spec.max = excitation.max;
+  spec.clockPeriod = excitation.clockPeriod;
+  acquisition->excitationDesigner()->setSpec(spec);
+  acquisition->setTiming(0.055, 70.0, false);
+  QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
+  QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
+  QVERIFY(waitFor(recorded, 1));
+  QTRY_VERIFY_WITH_TIMEOUT(window.data().size() > 1000, 10000);
+  TrainingDock* training = window.trainingDock();
+  FitOptions o = training->options();
+  o.model = fit.model;
+  o.structure = fit.structure;
+  o.hidden = fit.hidden;
+  o.seed = fit.seed;
+  training->setOptions(o);
+  QSignalSpy trained(training, &TrainingDock::trainingFinished);
+  QVERIFY(training->train());
+  QVERIFY(waitFor(trained, 1));
+}
+
 // The Control dock's step of these tests: unpaced, Kp -1.5, Ki -8, 200 rev/min, |u| <= 780, 5 s.
 void setStep(ControlDock& control) {
   control.setPaced(false);
@@ -462,7 +492,8 @@ class TestProject : public QObject {
     QVERIFY2(trained.last()[0].toBool(), qPrintable(training->statusText()));
     const TrainingDock::TrainedModel& m = training->models().back();
     QVERIFY(m.mimo && !m.model);
-    QCOMPARE(m.typeName(), QStringLiteral("mimo (arx x 2)"));
+    QCOMPARE(m.mimo->outputCount(), 2);
+    QCOMPARE(m.mimo->member(1).type(), std::string("arx"));
     QCOMPARE(m.memberTraining.size(), std::size_t(2));
     QCOMPARE(m.memberTestMse.size(), std::size_t(2));
     for (double mse : m.memberTestMse)
@@ -541,33 +572,20 @@ class TestProject : public QObject {
     QCOMPARE(checked.last()[1].toBool(), false);
     QVERIFY2(exercise->statusText().contains("no data set"), qPrintable(exercise->statusText()));
 
-    // Record: the Acquisition dock has her motor selected, at the exercise's sample time.
-    AcquisitionDock* acquisition = window.acquisitionDock();
-    acquisition->setRecordFolder(dir.path());
-    QVERIFY(acquisition->plant().contains("anna"));
-    ExcitationSpec spec = acquisition->excitationDesigner()->spec();
-    spec.kind = SignalKind::Prbs;
-    spec.min = -850.0;
-    spec.max = -650.0;
-    spec.clockPeriod = 5;
-    acquisition->excitationDesigner()->setSpec(spec);
-    acquisition->setTiming(0.055, 70.0, false);
-    QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
-    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
-    QVERIFY(waitFor(recorded, 1));
-    QTRY_VERIFY_WITH_TIMEOUT(window.data().size() > 1000, 10000);
-
-    // Identify: an MLP on the record.
-    TrainingDock* training = window.trainingDock();
-    FitOptions o = training->options();
-    o.model = ModelKind::Mlp;
-    o.structure = {2, 2, 1, 1};
-    o.hidden = {10};
-    o.seed = 3;
-    training->setOptions(o);
-    QSignalSpy trained(training, &TrainingDock::trainingFinished);
-    QVERIFY(training->train());
-    QVERIFY(waitFor(trained, 1));
+    // Record and identify: the Acquisition dock has her motor selected; an MLP on the record.
+    QVERIFY(window.acquisitionDock()->plant().contains("anna"));
+    ExcitationSpec prbs;
+    prbs.kind = SignalKind::Prbs;
+    prbs.min = -850.0;
+    prbs.max = -650.0;
+    prbs.clockPeriod = 5;
+    FitOptions mlp;
+    mlp.model = ModelKind::Mlp;
+    mlp.structure = {2, 2, 1, 1};
+    mlp.hidden = {10};
+    mlp.seed = 3;
+    recordAndTrain(window, dir.path(), prbs, mlp);
+    if (QTest::currentTestFailed()) return;
 
     // Control: her motor in the Control dock, the exercise's (the study's) limit, clamping.
     ControlDock* control = window.controlDock();
@@ -659,26 +677,15 @@ class TestProject : public QObject {
     QVERIFY(exercise->setAnswer(1, at800));
     QVERIFY(!exercise->setAnswer(2, 1.0));  // a record task takes no answer
 
-    AcquisitionDock* acquisition = window.acquisitionDock();
-    acquisition->setRecordFolder(dir.path());
-    ExcitationSpec spec = acquisition->excitationDesigner()->spec();
-    spec.kind = SignalKind::Aprbs;
-    spec.min = -900.0;
-    spec.max = -650.0;
-    acquisition->excitationDesigner()->setSpec(spec);
-    acquisition->setTiming(0.055, 70.0, false);
-    QSignalSpy recorded(acquisition, &AcquisitionDock::recordFinished);
-    QVERIFY2(acquisition->start(), qPrintable(acquisition->statusText()));
-    QVERIFY(waitFor(recorded, 1));
-    QTRY_VERIFY_WITH_TIMEOUT(window.data().size() > 1000, 10000);
-    TrainingDock* training = window.trainingDock();
-    FitOptions o = training->options();
-    o.model = ModelKind::Arx;
-    o.structure = {1, 1, 1, 1};
-    training->setOptions(o);
-    QSignalSpy trained(training, &TrainingDock::trainingFinished);
-    QVERIFY(training->train());
-    QVERIFY(waitFor(trained, 1));
+    ExcitationSpec steps;
+    steps.kind = SignalKind::Aprbs;
+    steps.min = -900.0;
+    steps.max = -650.0;
+    FitOptions arx;
+    arx.model = ModelKind::Arx;
+    arx.structure = {1, 1, 1, 1};
+    recordAndTrain(window, dir.path(), steps, arx);
+    if (QTest::currentTestFailed()) return;
 
     QSignalSpy checked(exercise, &ExerciseDock::checked);
     for (int task = 0; task < 4; ++task) {
