@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -64,6 +65,27 @@ struct EmulatedUno {
     while (!line.endsWith('\n') && s.waitForReadyRead(5000))
       line += s.readAll();
     return QJsonDocument::fromJson(line).object();
+  }
+  /// The pins once the bridge is stopped (D2-D5 and D9 low, D9's PWM off), or the last answer
+  /// after `ms`. The safe value has left the host when a run ends; the firmware still has to
+  /// read it from its USART (1.6 ms at 57600 baud on a physical Uno), which the emulator does
+  /// paced to wall time and late when the machine is busy.
+  QJsonObject pinsOnceStopped(int ms = 3000) const {
+    QElapsedTimer waited;
+    waited.start();
+    for (;;) {
+      const QJsonObject pins = ask({{"pins", true}});
+      if (stopped(pins) || waited.elapsed() >= ms) return pins;
+      QTest::qWait(20);
+    }
+  }
+  static bool stopped(const QJsonObject& pins) {
+    const QJsonArray level = pins["digital"].toArray();
+    if (level.size() <= 9) return false;
+    for (const int pin : {2, 3, 4, 5, 9})
+      if (level[pin].toInt() != 0) return false;
+    const QJsonValue duty = pins["pwm"].toObject()["9"];
+    return duty.isNull() || duty.isUndefined() || duty.toDouble() == 0.0;
   }
 };
 

@@ -298,7 +298,7 @@ class TestHardwareDocks : public QObject {
   // firmware drives D9 at 112-125 of 255 with V1 and V4 on (D2, D5); then the Control dock's PI
   // step (setpoint 500, above A0's 375) winds to its 780-count limit in reverse (V2 and V3, D3
   // and D4), never with V1 or V4, D9's duty never above the limit's 97.1 of 255. After each the
-  // valves are closed and D9's PWM is off.
+  // valves are closed and D9's PWM is off (once the firmware has read the safe value).
   void theDocksOverTheGenuineFirmware() {
     QTemporaryDir dir;
     test::EmulatedUno uno;
@@ -306,14 +306,16 @@ class TestHardwareDocks : public QObject {
     QCOMPARE(uno.ask({{"analog", 0}, {"volts", 2.5}})["ok"].toBool(), true);
     const QString uri = "firmata://" + uno.device + "?baud=57600";
     const QString profile = QStringLiteral(AIRMOTOR_SOURCE_DIR "/resources/rigs/arduino-uno.json");
-    const auto pwm = [&uno] {
-      const QJsonValue duty = uno.ask({{"pins", true}})["pwm"].toObject()["9"];
-      return duty.isNull() ? 0.0 : duty.toDouble() * 255.0;
+    // D9's duty and the valves D2-D5 of one snapshot of the pins.
+    const auto pwm = [](const QJsonObject& pins) {
+      const QJsonValue duty = pins["pwm"].toObject()["9"];
+      return duty.isDouble() ? duty.toDouble() * 255.0 : 0.0;
     };
-    const auto valves = [&uno] {
-      const QJsonArray level = uno.ask({{"pins", true}})["digital"].toArray();
+    const auto valves = [](const QJsonObject& pins) {
+      const QJsonArray level = pins["digital"].toArray();
       return QList<int>{level[2].toInt(), level[3].toInt(), level[4].toInt(), level[5].toInt()};
     };
+    const auto pins = [&uno] { return uno.ask({{"pins", true}}); };
     {
       AcquisitionDock dock;
       dock.show();
@@ -335,11 +337,13 @@ class TestHardwareDocks : public QObject {
       QVERIFY2(dock.start(), qPrintable(dock.statusText()));
       bool driven = false;
       while (finished.isEmpty() && !finished.wait(100)) {
-        const double duty = pwm();
-        if (duty == 0.0) continue;
+        const QJsonObject now = pins();
+        const double duty = pwm(now);
+        // The firmware takes the PWM and then the valves of one command a byte time apart.
+        if (duty == 0.0 || valves(now) == QList<int>{0, 0, 0, 0}) continue;
         driven = true;
         QVERIFY2(duty >= 111.5 && duty <= 125.0, qPrintable(QString::number(duty)));
-        QCOMPARE(valves(), (QList<int>{1, 0, 0, 1}));
+        QCOMPARE(valves(now), (QList<int>{1, 0, 0, 1}));
       }
       QVERIFY(driven);
       const auto record = finished.first().at(0).value<TimeSeries>();
@@ -347,8 +351,8 @@ class TestHardwareDocks : public QObject {
       for (Eigen::Index k = 0; k < record.size(); ++k)
         QVERIFY2(std::abs(record.y()(k) - 375.0) < 0.5, qPrintable(QString::number(record.y()(k))));
       QCOMPARE(readCsv(finished.first().at(1).toString())->size(), record.size());
-      QCOMPARE(valves(), (QList<int>{0, 0, 0, 0}));
-      QCOMPARE(pwm(), 0.0);
+      const QJsonObject stopped = uno.pinsOnceStopped();
+      QVERIFY2(test::EmulatedUno::stopped(stopped), QJsonDocument(stopped).toJson().constData());
     }
     ControlDock dock;
     dock.setRunFolder(dir.path());
@@ -368,11 +372,12 @@ class TestHardwareDocks : public QObject {
     double largest = 0.0;
     bool reversed = false;
     while (finished.isEmpty() && !finished.wait(100)) {
-      const QList<int> v = valves();
+      const QJsonObject now = pins();
+      const QList<int> v = valves(now);
       if (v[1] == 1 && v[2] == 1) {
         reversed = true;
         QCOMPARE(v[0] + v[3], 0);  // never both sides of the bridge
-        largest = std::max(largest, pwm());
+        largest = std::max(largest, pwm(now));
       }
     }
     QCOMPARE(finished.first().at(0).toInt(), 0);
@@ -382,8 +387,8 @@ class TestHardwareDocks : public QObject {
     QCOMPARE(run.result.loop.end, LoopEnd::Completed);
     QCOMPARE(run.result.u.minCoeff(), -780.0);
     QVERIFY(run.result.u.maxCoeff() < 0.0);
-    QCOMPARE(valves(), (QList<int>{0, 0, 0, 0}));
-    QCOMPARE(pwm(), 0.0);
+    const QJsonObject stopped = uno.pinsOnceStopped();
+    QVERIFY2(test::EmulatedUno::stopped(stopped), QJsonDocument(stopped).toJson().constData());
   }
 
   // Modbus RTU: the Acquisition dock through a serial line to an independent server (pymodbus).

@@ -255,12 +255,8 @@ class TestCliRigFirmata : public QObject {
     QVERIFY(run.waitForFinished(30000));
     QCOMPARE(run.exitCode(), 0);
     // Stopped: the PWM off (analogWrite 0 is a low pin) and every valve closed.
-    pins = uno.ask({{"pins", true}});
-    QVERIFY2(pins["pwm"].toObject()["9"].isNull() || pins["pwm"].toObject()["9"].toDouble() == 0.0,
-             QJsonDocument(pins).toJson().constData());
-    for (int pin = 2; pin <= 5; ++pin)
-      QCOMPARE(pins["digital"].toArray()[pin].toInt(), 0);
-    QCOMPARE(pins["digital"].toArray()[9].toInt(), 0);
+    pins = uno.pinsOnceStopped();
+    QVERIFY2(test::EmulatedUno::stopped(pins), QJsonDocument(pins).toJson().constData());
     Result<TimeSeries> d = readCsv(out);
     QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
     QVERIFY2(d->size() >= 70, qPrintable(QString::number(d->size())));
@@ -309,10 +305,8 @@ class TestCliRigFirmata : public QObject {
     QCOMPARE(run.exitCode(), 0);
     QVERIFY(reversed);
     QVERIFY2(largest <= 97.6 && largest >= 96.5, qPrintable(QString::number(largest)));
-    pins = uno.ask({{"pins", true}});
-    for (int pin = 2; pin <= 5; ++pin)
-      QCOMPARE(pins["digital"].toArray()[pin].toInt(), 0);
-    QVERIFY(pins["pwm"].toObject()["9"].isNull() || pins["pwm"].toObject()["9"].toDouble() == 0.0);
+    pins = uno.pinsOnceStopped();
+    QVERIFY2(test::EmulatedUno::stopped(pins), QJsonDocument(pins).toJson().constData());
     Result<TimeSeries> pi = readCsv(loop, [] {
       CsvReadOptions o;
       o.inputColumns = {"u"};
