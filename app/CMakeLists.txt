@@ -67,6 +67,7 @@ add_library(airmotor_cli_lib STATIC
   cli/search_command.cpp
   cli/validate_command.cpp
   cli/control_command.cpp
+  cli/tune_schedule_command.cpp
   cli/export_command.cpp
   cli/export_data_command.cpp
   cli/hardware_options.h cli/hardware_options.cpp

@@ -35,6 +35,11 @@ std::string validateUsage();
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string controlUsage();
 
+/// `airmotor tune-schedule`: a PI tuned per region, written as a gain schedule (issue 25).
+int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out,
+                    std::ostream& err);
+std::string tuneScheduleUsage();
+
 /// `airmotor lab`: lab exercises, `lab new` (a student's project and plant) and `lab grade`.
 int runLab(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
 std::string labUsage();

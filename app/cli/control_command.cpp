@@ -1,5 +1,6 @@
 // `airmotor control`: a PI step response around the simulator or an identified model.
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QString>
@@ -12,10 +13,13 @@
 #include "cli/model_plant_file.h"
 #include "common/numbers.h"
 #include "control/closed_loop.h"
+#include "control/gain_schedule.h"
+#include "control/setpoint_profile.h"
 #include "control/tuning.h"
 #include "io/csv_stream.h"
 #include "io/model_json.h"
 #include "io/plant_spec.h"
+#include "io/schedule_json.h"
 #include "io/step_metrics_json.h"
 #include "io/stop_signals.h"
 #include "plant/actuator.h"
@@ -26,14 +30,16 @@ namespace airmotor::cli {
 
 std::string controlUsage() {
   return R"(usage: airmotor control --plant sim[:PRESET]|MODEL.json|MODEL.fis|URI [--rig FILE.json]
-                        (--kp X --ki Y | --auto-tune simc|itae) --setpoint R [--limit L]
+                        (--kp X --ki Y | --auto-tune simc|itae | --schedule FILE.json)
+                        (--setpoint R | --profile SPEC) [--limit L]
                         [--anti-windup none|clamp|backcalc] [--tt S] --duration S [--ts S]
                         [--form position|velocity] [--rate R] [--overshoot-max P] [--realtime]
                         [--seed K] [--compare PLANT] [--json] --out FILE.csv
 
-Runs a PI loop from rest with a step of the setpoint to R at t = 0 and writes the columns
-t,r,y,u,u_unsat (u applied, u_unsat the controller's request before the limit stage). Samples
-go to FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
+Runs a PI loop from rest with a step of the setpoint to R at t = 0 (or the profile) and writes
+the columns t,r,y,u,u_unsat (u applied, u_unsat the controller's request before the limit stage;
+with --schedule also region, the operating point in force, 0 for the first). Samples go to
+FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
   --plant          sim = sim:low, sim:medium, sim:high (the simulated air motor), or a model
                    file (the model as a plant, with the actuator range and rest value of the
                    plant its data came from when the file records them, else the input range it
@@ -46,6 +52,13 @@ go to FILE.csv.partial as they happen; it becomes FILE.csv when the run complete
   --auto-tune      suggest the gains instead: simc (FOPDT step test, Skogestad's SIMC) or itae
                    (SIMC refined for least ITAE with overshoot <= --overshoot-max, default 10 %)
   --setpoint R     output units (rev/min for the air motor)
+  --profile SPEC   the setpoint over time instead: steps:T0=R0,T1=R1,... (held from each time
+                   in s), ramp:T0=R0,T1=R1,... (linear between them), staircase:R0,R1,.../DWELL
+                   (each level DWELL s; --duration defaults to the staircase's length); each
+                   step's metrics are reported, time measured from its start
+  --schedule FILE  a gain schedule (airmotor tune-schedule writes one; docs/formats.md): the
+                   gains and range of each operating point, picked by the setpoint or the
+                   measurement, switched or interpolated, changed bumplessly
   --limit L        actuator limit: |u| <= L, a share of the actuator's travel from rest ("33%",
                    the study's), or a range LO:HI; default the whole input range
   --anti-windup    none (default), clamp (conditional integration), backcalc (tracking, --tt)
@@ -112,7 +125,7 @@ std::string compareOutPath(const std::string& out) {
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   const OptionSpec spec{
       {"plant", "kp", "ki", "auto-tune", "setpoint", "limit", "anti-windup", "tt", "duration", "ts",
-       "form", "rate", "overshoot-max", "seed", "out", "rig", "compare"},
+       "form", "rate", "overshoot-max", "seed", "out", "rig", "compare", "profile", "schedule"},
       {"json", "help", "realtime"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor control: " << message << '\n';
@@ -134,13 +147,15 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   const bool hardware = isHardwareUri(*plantSpec);
   if (args.has("rig") && !hardware) return usageError("--rig goes with --plant URI");
   const bool tune = args.has("auto-tune");
+  const bool scheduled = args.has("schedule");
   if (hardware && tune)
     return usageError(
         "--auto-tune: not on a rig in this build yet; tune on sim or a model and "
         "give --kp and --ki");
-  if (tune == (args.has("kp") || args.has("ki")))
-    return usageError("give either --kp and --ki or --auto-tune simc|itae");
-  if (!tune && !(args.has("kp") && args.has("ki"))) return usageError("--kp and --ki go together");
+  if (int(tune) + int(args.has("kp") || args.has("ki")) + int(scheduled) != 1)
+    return usageError("give one of --kp and --ki, --auto-tune simc|itae or --schedule FILE.json");
+  if (!tune && !scheduled && !(args.has("kp") && args.has("ki")))
+    return usageError("--kp and --ki go together");
   std::optional<TuningMethod> method;
   if (tune) {
     method = parseTuningMethod(*args.value("auto-tune"));
@@ -150,11 +165,16 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   if (!kp) return usageError(kp.message());
   Result<double> ki = args.number("ki", 0.0);
   if (!ki) return usageError(ki.message());
-  if (!args.has("setpoint")) return usageError("--setpoint is required");
+  if (args.has("setpoint") == args.has("profile"))
+    return usageError("give --setpoint R or --profile SPEC");
   Result<double> setpoint = args.number("setpoint", 0.0);
   if (!setpoint) return usageError(setpoint.message());
-  if (!args.has("duration")) return usageError("--duration is required");
-  Result<double> duration = args.number("duration", 0.0);
+  Result<SetpointProfile> profile =
+      parseSetpointProfile(args.value("profile").value_or(exactNumber(*setpoint)));
+  if (!profile) return usageError(profile.message());
+  if (args.has("profile")) *setpoint = profile->values.front();  // what --auto-tune tunes at
+  if (!args.has("duration") && !(profile->end > 0.0)) return usageError("--duration is required");
+  Result<double> duration = args.number("duration", profile->end);
   if (!duration || !(*duration > 0.0))
     return usageError("--duration: expected a positive time in s");
   const std::optional<AntiWindup> antiWindup =
@@ -212,6 +232,22 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     limits = *parsedLimit;
   }
 
+  // A gain schedule: its gains at the first setpoint start the loop; the scheduler changes them
+  // from the first sample on.
+  std::optional<ScheduleFile> schedule;
+  if (scheduled) {
+    Result<ScheduleFile> read = readScheduleFile(QString::fromStdString(*args.value("schedule")));
+    if (!read) return failure("--schedule: " + read.message());
+    schedule = std::move(read).value();
+    if (!schedule->outputUnit.empty() && schedule->outputUnit != measured.unit)
+      err << "airmotor control: warning: the schedule's operating points are in "
+          << schedule->outputUnit << ", the plant measures " << measured.unit << '\n';
+    GainScheduler first(schedule->schedule, limits);
+    const ScheduledGains g = first.at(profile->at(0.0));
+    *kp = g.kp;
+    *ki = g.ki;
+  }
+
   // Gains: given, or suggested.
   std::string tuningSummary;
   if (tune) {
@@ -239,7 +275,7 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     command += ' ' + a;
   ClosedLoopOptions loop;
   loop.duration = *duration;
-  loop.setpoint = [r = *setpoint](double) { return r; };
+  loop.setpoint = [p = *profile](double t) { return p.at(t); };
   loop.rateLimit = *rate;
   loop.realtime = args.flag("realtime") || hardware;  // a rig runs in real time
   // One run of the loop on `target`, every sample to PATH.partial as it happens, renamed to PATH
@@ -248,12 +284,28 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
                          bool realtime) -> Result<ClosedLoopRun> {
     const QString partial = path + QStringLiteral(".partial");
     const SignalInfo targetIn = target.input(), targetOut = target.output();
-    Result<TimeSeries> layout = TimeSeries::create(
-        target.ts(), {{"r", targetOut.unit, {}}},
-        {{"y", targetOut.unit, {}}, {"u", targetIn.unit, {}}, {"u_unsat", targetIn.unit, {}}});
+    std::vector<Channel> outputs{
+        {"y", targetOut.unit, {}}, {"u", targetIn.unit, {}}, {"u_unsat", targetIn.unit, {}}};
+    std::optional<GainScheduler> scheduler;
+    if (schedule) {
+      scheduler.emplace(schedule->schedule, limits);
+      outputs.push_back({"region", "", {}});
+    }
+    Result<TimeSeries> layout =
+        TimeSeries::create(target.ts(), {{"r", targetOut.unit, {}}}, outputs);
     if (!layout) return layout.error();
+    std::string regions;
+    if (schedule)
+      for (const ScheduledPoint& point : schedule->schedule.points)
+        regions += (regions.empty() ? "" : ",") + point.name;
+    TimeSeries head = *layout;
+    for (const auto& [key, value] :
+         {std::pair<const char*, std::string>{"profile", args.value("profile").value_or("")},
+          {"schedule", args.value("schedule").value_or("")},
+          {"regions", regions}})
+      if (!value.empty()) head = head.withMetadata(key, value);
     Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
-        partial, withActuatorOf(layout->withMetadata("source", command)
+        partial, withActuatorOf(head.withMetadata("source", command)
                                     .withMetadata("plant", target.name())
                                     .withMetadata("kp", exactNumber(*kp))
                                     .withMetadata("ki", exactNumber(*ki))
@@ -264,7 +316,12 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     if (!writer) return writer.error();
     ClosedLoopOptions o = loop;
     o.realtime = realtime;
-    o.sink = [&writer](double t, double r, double y, double u, double uUnsat) {
+    o.scheduler = scheduler ? &*scheduler : nullptr;
+    o.sink = [&writer, &scheduler](double t, double r, double y, double u, double uUnsat) {
+      if (scheduler) {
+        const double row[] = {r, y, u, uUnsat, double(scheduler->lastRegion())};
+        return (*writer)->append(t, row);
+      }
       const double row[] = {r, y, u, uUnsat};
       return (*writer)->append(t, row);
     };
@@ -323,8 +380,50 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   }
 
   const StepMetrics& m = run.metrics;
+  // A profile: each step's metrics, time from its start; their ITAE summed.
+  std::vector<ProfileStep> steps;
+  double stepsItae = 0.0;
+  if (args.has("profile")) {
+    steps = profileSteps(run.r, run.y, run.u, run.uUnsat, (*plant)->ts());
+    for (const ProfileStep& step : steps)
+      stepsItae += step.metrics.itae;
+  }
+  // A schedule: how often the region changed and how long each was in force.
+  int switches = 0;
+  std::vector<double> timeIn(schedule ? schedule->schedule.points.size() : 0, 0.0);
+  for (Eigen::Index k = 0; k < run.region.size(); ++k) {
+    if (k > 0 && run.region(k) != run.region(k - 1)) ++switches;
+    timeIn[static_cast<std::size_t>(run.region(k))] += (*plant)->ts();
+  }
   if (args.flag("json")) {
     QJsonObject o = stepMetricsToJson(m);
+    if (args.has("profile")) {
+      QJsonArray list;
+      for (const ProfileStep& step : steps) {
+        QJsonObject j = stepMetricsToJson(step.metrics);
+        j.insert("t", step.t);
+        j.insert("from", step.fromValue);
+        j.insert("to", step.toValue);
+        list.append(j);
+      }
+      o.insert("profile", QString::fromStdString(*args.value("profile")));
+      o.insert("steps", list);
+      o.insert("itae_steps", stepsItae);
+    }
+    if (schedule) {
+      QJsonArray names, seconds;
+      for (std::size_t i = 0; i < schedule->schedule.points.size(); ++i) {
+        names.append(QString::fromStdString(schedule->schedule.points[i].name));
+        seconds.append(timeIn[i]);
+      }
+      o.insert("schedule",
+               QJsonObject{{"file", QString::fromStdString(*args.value("schedule"))},
+                           {"variable", scheduleVariableName(schedule->schedule.variable)},
+                           {"blend", scheduleBlendName(schedule->schedule.blend)},
+                           {"regions", names},
+                           {"seconds_in_region", seconds},
+                           {"switches", switches}});
+    }
     const QJsonObject settings{{"kp", *kp},
                                {"ki", *ki},
                                {"anti_windup", antiWindupName(*antiWindup)},
@@ -361,6 +460,18 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         << limits.min << " .. " << limits.max << " " << in.unit << ": overshoot "
         << m.overshootPercent << " %, settling " << m.settlingTime << " s, ITAE " << m.itae << "; "
         << run.loop.samples << " samples to " << *outPath << '\n';
+    for (const ProfileStep& step : steps)
+      out << "  step at " << step.t << " s from " << step.fromValue << " to " << step.toValue << " "
+          << measured.unit << ": overshoot " << step.metrics.overshootPercent << " %, settling "
+          << step.metrics.settlingTime << " s, ITAE " << step.metrics.itae << '\n';
+    if (!steps.empty()) out << "  ITAE of the steps, each from its start: " << stepsItae << '\n';
+    if (schedule) {
+      out << "  schedule " << *args.value("schedule") << " on the "
+          << scheduleVariableName(schedule->schedule.variable) << ": " << switches << " switches;";
+      for (std::size_t i = 0; i < timeIn.size(); ++i)
+        out << ' ' << schedule->schedule.points[i].name << ' ' << timeIn[i] << " s";
+      out << '\n';
+    }
     if (std::isfinite(outsideShare) && outsideShare > 0.0)
       out << "warning: " << 100.0 * outsideShare
           << " % of the run drove the model where its training data was not (outside its "

@@ -39,6 +39,10 @@ const Command kCommands[] = {
     {"control",
      "a PI step response (anti-windup, limits, auto-tuning) on the simulator, a model or a rig",
      airmotor::cli::runControl},
+    {"tune-schedule",
+     "a PI tuned at each region's operating point (low, medium, high), written as a gain "
+     "schedule for control --schedule",
+     airmotor::cli::runTuneSchedule},
     {"export",
      "write an ANFIS model as a MATLAB/Octave .fis file, a model as a C header (--c), or a data "
      "set as a MATLAB .mat file (--data)",
@@ -58,7 +62,7 @@ std::string usage() {
   std::string text =
       "usage: airmotor COMMAND [OPTIONS]   (airmotor COMMAND --help for its "
       "options)\n\nCommands:\n";
-  constexpr std::size_t kIndent = 12, kWidth = 96;
+  constexpr std::size_t kIndent = 17, kWidth = 96;
   for (const Command& c : kCommands) {
     std::string line = "  " + std::string(c.name);
     line.resize(kIndent, ' ');

@@ -28,6 +28,7 @@ add_library(airmotor_io STATIC
   c_header.h c_header.cpp c_header_mimo.cpp
   validation_json.h validation_json.cpp
   step_metrics_json.h step_metrics_json.cpp
+  schedule_json.h schedule_json.cpp
   fis.h fis.cpp
   # MATLAB .mat data files through matio.
   mat_file.h mat_detail.h mat_file.cpp

@@ -41,7 +41,7 @@ class TestCliExcite : public QObject {
       if (line.startsWith(QStringLiteral("  ")) && line.size() > 2 && line[2] != ' ')
         names << line.mid(2).section(' ', 0, 0);
     QCOMPARE(names, (QStringList{"excite", "acquire", "train", "search", "validate", "control",
-                                 "export", "paper", "salvage", "lab"}));
+                                 "tune-schedule", "export", "paper", "salvage", "lab"}));
     for (const QString& name : names) {
       Run h = runCli({name, "--help"});
       QVERIFY2(h.exitCode == 0, qPrintable(name));

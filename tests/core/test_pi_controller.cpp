@@ -9,7 +9,9 @@
 
 #include "common/random.h"
 #include "control/closed_loop.h"
+#include "control/gain_schedule.h"
 #include "control/pi_controller.h"
+#include "control/setpoint_profile.h"
 #include "control/step_metrics.h"
 
 using namespace airmotor;
@@ -422,6 +424,204 @@ class TestPiController : public QObject {
 
   // Issue 17: a duration that asks for more samples than a run holds (a fuzzed 1e-9 s sample
   // time once asked for 1e10, reserved up front) is refused before the run, the plant left safe.
+  // Issue 25: a schedule of one point is the plain PI, bit for bit, whatever it is scheduled on.
+  void aSingleRegionScheduleIsThePlainPi() {
+    for (const ScheduleVariable variable :
+         {ScheduleVariable::Setpoint, ScheduleVariable::Measurement})
+      for (const ScheduleBlend blend : {ScheduleBlend::Switched, ScheduleBlend::Interpolated}) {
+        PiOptions o = piOptions(0.8, 6.0, 0.01, -3.0, 3.0);
+        o.antiWindup = AntiWindup::Clamp;
+        ClosedLoopOptions c = stepTo(0.0, 2.0);
+        c.setpoint = [](double t) { return t < 1.0 ? 4.0 : -2.0; };
+        c.rateLimit = 40.0;
+        Linear1 plain;
+        PiController a(o);
+        const ClosedLoopRun expected = runClosedLoop(plain, a, c);
+        GainSchedule schedule;
+        schedule.points = {{"only", 1.0, 0.8, 6.0}};
+        schedule.variable = variable;
+        schedule.blend = blend;
+        QVERIFY(schedule.validate().empty());
+        GainScheduler scheduler(schedule, {-3.0, 3.0});
+        c.scheduler = &scheduler;
+        Linear1 scheduledPlant;
+        PiController b(o);
+        const ClosedLoopRun got = runClosedLoop(scheduledPlant, b, c);
+        QVERIFY(expected.u.size() == 200 && got.u.size() == 200);
+        QVERIFY(expected.metrics.timeSaturated > 0.0);  // the limits took part
+        for (Eigen::Index k = 0; k < got.u.size(); ++k) {
+          QCOMPARE(got.u(k), expected.u(k));  // exact: no tolerance
+          QCOMPARE(got.y(k), expected.y(k));
+          QCOMPARE(got.region(k), 0);
+        }
+      }
+  }
+
+  // The gains at each operating point are the table's; between them a switched schedule holds
+  // the band's (split at up_to or halfway, left only past the hysteresis), an interpolated one
+  // is linear in the variable.
+  void scheduledGainsAreTheTables() {
+    GainSchedule s;
+    s.points = {{"low", 100.0, -1.0, -2.0, -900.0, -600.0, 300.0},
+                {"medium", 400.0, -2.0, -6.0},
+                {"high", 600.0, -8.0, -40.0, -2047.0, -1000.0}};
+    QVERIFY2(s.validate().empty(), s.validate().c_str());
+    QCOMPARE(s.boundary(0), 300.0);  // up_to
+    QCOMPARE(s.boundary(1), 500.0);  // halfway to 600
+    const InputRange whole{-2047.0, 0.0};
+    for (const ScheduleBlend blend : {ScheduleBlend::Switched, ScheduleBlend::Interpolated}) {
+      s.blend = blend;
+      GainScheduler g(s, whole);
+      for (std::size_t i = 0; i < s.points.size(); ++i) {
+        const ScheduledGains at = g.at(s.points[i].at);
+        QCOMPARE(at.kp, s.points[i].kp);
+        QCOMPARE(at.ki, s.points[i].ki);
+        QCOMPARE(at.region, int(i));
+      }
+      const ScheduledGains medium = g.at(400.0);
+      QCOMPARE(medium.limits.min, -2047.0);  // no range of its own: the loop's
+      QCOMPARE(medium.limits.max, 0.0);
+    }
+    s.blend = ScheduleBlend::Interpolated;
+    GainScheduler linear(s, whole);
+    const ScheduledGains mid = linear.at(250.0);  // halfway from low to medium
+    QCOMPARE(mid.kp, -1.5);
+    QCOMPARE(mid.ki, -4.0);
+    QCOMPARE(mid.limits.min, 0.5 * (-900.0 - 2047.0));
+    QCOMPARE(mid.limits.max, 0.5 * (-600.0 + 0.0));
+    QCOMPARE(linear.at(-50.0).kp, -1.0);  // held beyond the ends
+    QCOMPARE(linear.at(900.0).kp, -8.0);
+    s.blend = ScheduleBlend::Switched;
+    s.hysteresis = 10.0;
+    GainScheduler switched(s, whole);
+    QCOMPARE(switched.at(299.0).region, 0);
+    QCOMPARE(switched.at(305.0).region, 0);  // past 300 but within the hysteresis
+    QCOMPARE(switched.at(311.0).region, 1);
+    QCOMPARE(switched.at(295.0).region, 1);  // back below, within the hysteresis
+    QCOMPARE(switched.at(289.0).region, 0);
+    QCOMPARE(switched.at(1e6).region, 2);
+    QCOMPARE(switched.at(1e6).limits.max, -1000.0);
+  }
+
+  void badSchedulesAreNamed() {
+    GainSchedule s;
+    QVERIFY(!s.validate().empty());
+    s.points = {{"a", 1.0, 1.0, 2.0}, {"b", 1.0, 1.0, 2.0}};
+    QVERIFY2(s.validate().find("points[1].at") != std::string::npos, s.validate().c_str());
+    s.points[1].at = 2.0;
+    s.points[1].ki = -2.0;
+    QVERIFY2(s.validate().find("points[1].ki") != std::string::npos, s.validate().c_str());
+    s.points[1] = {"b", 2.0, -1.0, -2.0};
+    QVERIFY2(s.validate().find("points[1].kp") != std::string::npos, s.validate().c_str());
+    s.points[1] = {"b", 2.0, 1.0, 2.0, 5.0, 4.0};
+    QVERIFY2(s.validate().find("points[1].u_min") != std::string::npos, s.validate().c_str());
+    s.points[1] = {"b", 2.0, 1.0, 2.0};
+    s.points[0].upTo = 3.0;
+    QVERIFY2(s.validate().find("points[0].up_to") != std::string::npos, s.validate().c_str());
+  }
+
+  // A switch is bumpless: at the sample where the region changes, u moves by the new gains'
+  // velocity-form increment Kp (p(k) - p(k-1)) + Ki Ts e(k), as if those gains had always run
+  // (PiController::setGains moves the proportional change into the integral), never by the
+  // change of Kp times the error; with a rate limit no step exceeds rate Ts. And the limit
+  // stage takes each region's range.
+  void switchesAreBumplessAndKeepEachRegionsRange() {
+    GainSchedule s;
+    s.variable = ScheduleVariable::Measurement;
+    s.points = {{"slow", 0.0, 0.2, 1.0, -2.0, 2.0}, {"fast", 2.0, 1.5, 9.0, -6.0, 6.0}};
+    GainScheduler scheduler(s, {-10.0, 10.0});
+    const double ts = 0.01;
+    for (const double rate : {0.0, 30.0}) {
+      scheduler.reset();
+      Linear1 plant;
+      PiController pi(piOptions(0.2, 1.0, ts, -10.0, 10.0));
+      ClosedLoopOptions c = stepTo(3.0, 3.0);
+      c.rateLimit = rate;
+      c.scheduler = &scheduler;
+      const ClosedLoopRun run = runClosedLoop(plant, pi, c);
+      int switches = 0, checked = 0;
+      for (Eigen::Index k = 1; k < run.u.size(); ++k) {
+        const ScheduledPoint& p = s.points[static_cast<std::size_t>(run.region(k))];
+        QVERIFY(run.u(k) >= p.uMin && run.u(k) <= p.uMax);
+        if (rate > 0.0) QVERIFY(std::abs(run.u(k) - run.u(k - 1)) <= rate * ts * (1 + 1e-12));
+        if (run.region(k) == run.region(k - 1)) continue;
+        ++switches;
+        if (rate > 0.0 || run.u(k) != run.uUnsat(k) || run.u(k - 1) != run.uUnsat(k - 1)) continue;
+        const double e = run.r(k) - run.y(k);
+        const double increment =
+            p.kp * ((run.r(k) - run.y(k)) - (run.r(k - 1) - run.y(k - 1))) + p.ki * ts * e;
+        QVERIFY2(std::abs(run.u(k) - run.u(k - 1) - increment) < 1e-9,
+                 qPrintable(QString("%1 vs %2").arg(run.u(k) - run.u(k - 1)).arg(increment)));
+        // What a switch without the integral's correction would add: (Kp_new - Kp_old) p(k-1).
+        QVERIFY(std::abs((p.kp - 0.2) * (run.r(k - 1) - run.y(k - 1))) > 1e-3);
+        ++checked;
+      }
+      QVERIFY2(switches >= 1, qPrintable(QString::number(switches)));
+      if (rate == 0.0) QCOMPARE(checked, switches);
+      QCOMPARE(run.region(0), 0);
+      QCOMPARE(run.region(run.region.size() - 1), 1);
+      QVERIFY(std::abs(run.y.tail(20).mean() - 3.0) < 0.05);
+    }
+  }
+
+  void profileTexts() {
+    Result<SetpointProfile> step = parseSetpointProfile("250");
+    QVERIFY(step.ok());
+    QCOMPARE(step->at(0.0), 250.0);
+    QCOMPARE(step->at(99.0), 250.0);
+    QCOMPARE(step->end, 0.0);
+    Result<SetpointProfile> steps = parseSetpointProfile("steps:0=100,2=300,5=-50");
+    QVERIFY(steps.ok());
+    QCOMPARE(steps->at(1.999), 100.0);
+    QCOMPARE(steps->at(2.0), 300.0);
+    QCOMPARE(steps->at(7.0), -50.0);
+    Result<SetpointProfile> ramp = parseSetpointProfile("ramp:0=0,4=200,6=200");
+    QVERIFY(ramp.ok());
+    QCOMPARE(ramp->at(1.0), 50.0);
+    QCOMPARE(ramp->at(5.0), 200.0);
+    Result<SetpointProfile> stairs = parseSetpointProfile("staircase:190,450,610/8");
+    QVERIFY(stairs.ok());
+    QCOMPARE(stairs->end, 24.0);
+    QCOMPARE(stairs->at(7.99), 190.0);
+    QCOMPARE(stairs->at(8.0), 450.0);
+    QCOMPARE(stairs->at(23.0), 610.0);
+    for (const char* bad : {"", "fast", "steps:1=100", "steps:0=1,0=2", "ramp:0=a", "staircase:1,2",
+                            "staircase:1,2/0", "staircase:1,x/2"}) {
+      Result<SetpointProfile> p = parseSetpointProfile(bad);
+      QVERIFY2(!p.ok(), bad);
+      QVERIFY2(p.message().find(std::string("'") + bad + "'") != std::string::npos,
+               p.message().c_str());
+    }
+  }
+
+  // Each step of a profile is measured from its own start: r = 1 then 3 from sample 10, y = r
+  // two samples late (ts = 0.1): each step's error is its size for two samples, so its ITAE is
+  // 0 x size x 0.1 + 0.1 x size x 0.1.
+  void profileStepsAreMeasuredFromTheirStart() {
+    const double ts = 0.1;
+    Eigen::VectorXd r(20), y(20);
+    for (Eigen::Index k = 0; k < 20; ++k) {
+      r(k) = k < 10 ? 1.0 : 3.0;
+      y(k) = k < 2 ? 0.0 : (k - 2 < 10 ? 1.0 : 3.0);
+    }
+    const std::vector<ProfileStep> steps = profileSteps(r, y, {}, {}, ts);
+    QCOMPARE(steps.size(), std::size_t(2));
+    QCOMPARE(steps[0].from, Eigen::Index(0));
+    QCOMPARE(steps[1].from, Eigen::Index(10));
+    QCOMPARE(steps[1].t, 1.0);
+    QCOMPARE(steps[0].fromValue, 0.0);
+    QCOMPARE(steps[1].fromValue, 1.0);
+    QCOMPARE(steps[1].toValue, 3.0);
+    QVERIFY(std::abs(steps[0].metrics.itae - 0.01) < 1e-12);
+    QVERIFY(std::abs(steps[1].metrics.itae - 0.02) < 1e-12);
+    QCOMPARE(steps[1].metrics.overshootPercent, 0.0);
+    // A ramp is one step, from its start to the end of the hold after it.
+    Eigen::VectorXd ramp(30);
+    for (Eigen::Index k = 0; k < 30; ++k)
+      ramp(k) = k < 5 ? 0.0 : (k < 15 ? double(k - 5) : 10.0);
+    QCOMPARE(profileSteps(ramp, ramp, {}, {}, ts).size(), std::size_t(2));
+  }
+
   void aRunBeyondTheSampleLimitIsRefused() {
     Linear1 plant;
     plant.ts_ = 1e-6;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/numbers.h"
+#include "control/gain_schedule.h"
 
 namespace airmotor {
 
@@ -85,13 +86,22 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   u.reserve(t.capacity());
   uUnsat.reserve(t.capacity());
 
+  std::vector<int> region;
   double setpoint = 0.0;
+  int inForce = 0;
+  SampleLoopOptions loop;
   InputSource source = [&](Eigen::Index k, double time, double measured) {
     setpoint = options.setpoint ? options.setpoint(time) : 0.0;
     if (options.beforeSample) options.beforeSample(k, time, controller, setpoint);
+    if (options.scheduler != nullptr) {
+      const bool onSetpoint = options.scheduler->schedule().variable == ScheduleVariable::Setpoint;
+      inForce = applySchedule(*options.scheduler, onSetpoint ? setpoint : measured, controller);
+      // The limit stage reads its range at every sample: the region's from this one on.
+      loop.limits.min = controller.options().uMin;
+      loop.limits.max = controller.options().uMax;
+    }
     return controller.output(setpoint, measured);
   };
-  SampleLoopOptions loop;
   loop.samples = samples;
   loop.realtime = options.realtime;
   loop.progress = options.progress;
@@ -105,6 +115,7 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
     y.push_back(s.y);
     u.push_back(s.u);
     uUnsat.push_back(s.uUnsat);
+    if (options.scheduler != nullptr) region.push_back(inForce);
     if (options.sink) return options.sink(s.t, setpoint, s.y, s.u, s.uUnsat);
     return {};
   };
@@ -124,6 +135,7 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   run.y = column(y);
   run.u = column(u);
   run.uUnsat = column(uUnsat);
+  run.region = Eigen::Map<const Eigen::VectorXi>(region.data(), Eigen::Index(region.size()));
   if (run.y.size() > 0)
     run.metrics = stepMetrics(run.r, run.y, run.u, run.uUnsat, ts, 0, options.metrics);
   return run;

@@ -13,6 +13,8 @@
 
 namespace airmotor {
 
+class GainScheduler;
+
 /// An actuator range [min, max] in the plant's input units.
 struct InputRange {
   double min = 0.0;
@@ -47,11 +49,17 @@ struct ClosedLoopOptions {
   std::function<Status(double t, double r, double y, double u, double uUnsat)> sink;
   std::function<void(Eigen::Index done, Eigen::Index total)> progress;
   StepMetricsOptions metrics;
+  /// A gain schedule (control/gain_schedule.h), not owned; null = fixed gains. At every sample,
+  /// after beforeSample and before the controller, the gains and range it gives for the setpoint
+  /// or the measurement y(k) are applied bumplessly (PiController::setGains, setLimits), and the
+  /// limit stage takes the region's range (always within the controller's range at the start).
+  GainScheduler* scheduler = nullptr;
 };
 
 /// A run of the loop: the columns of `airmotor control`'s output and the step metrics.
 struct ClosedLoopRun {
   Eigen::VectorXd t, r, y, u, uUnsat;
+  Eigen::VectorXi region;  ///< with a scheduler: the region in force at each sample, else empty
   StepMetrics metrics;
   SampleLoopSummary loop;
 };

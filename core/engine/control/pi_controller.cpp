@@ -125,6 +125,11 @@ void PiController::setAntiWindup(AntiWindup mode, double tt) {
   options_.tt = tt;
 }
 
+void PiController::setLimits(double uMin, double uMax) {
+  options_.uMin = uMin;
+  options_.uMax = uMax;
+}
+
 void PiController::setManual(double u) {
   manual_ = true;
   manualU_ = u;

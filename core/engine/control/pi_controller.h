@@ -77,6 +77,9 @@ class PiController {
   /// of the proportional term).
   void setGains(double kp, double ki);
   void setAntiWindup(AntiWindup mode, double tt = 0.0);
+  /// A new actuator range for anti-windup from the next sample on (a gain schedule's region;
+  /// the loop's limit stage follows it). uMin <= uMax.
+  void setLimits(double uMin, double uMax);
 
   /// Manual mode: output() returns `u`, and the integral tracks it so that switching back to
   /// automatic is bumpless.

@@ -87,12 +87,24 @@ LoopScore scoreLoop(const std::function<Result<std::unique_ptr<Plant>>()>& makeP
   if (!options.validate().empty()) return {};
   PiController pi(options);
   ClosedLoopOptions o;
-  o.duration = request.duration;
-  const double r = request.setpoint;
-  o.setpoint = [r](double) { return r; };
+  const double r = request.setpoint, from = request.from;
+  const bool fromRest = std::isnan(from);
+  o.duration = fromRest ? request.duration : 2.0 * request.duration;
+  o.setpoint = [=](double t) { return fromRest || t >= request.duration ? r : from; };
   const ClosedLoopRun run = runClosedLoop(**plant, pi, o, stop);
-  if (run.loop.end != LoopEnd::Completed || !std::isfinite(run.metrics.itae)) return {};
-  return {run.metrics.itae, run.metrics.overshootPercent};
+  if (run.loop.end != LoopEnd::Completed) return {};
+  if (fromRest)
+    return std::isfinite(run.metrics.itae)
+               ? LoopScore{run.metrics.itae, run.metrics.overshootPercent}
+               : LoopScore{};
+  // The step from `from`, time from the step on.
+  const Eigen::Index k =
+      std::min<Eigen::Index>(std::llround(request.duration / (*plant)->ts()), run.y.size() - 1);
+  const Eigen::Index n = run.y.size() - k;
+  const StepMetrics m = stepMetrics(run.r.tail(n), run.y.tail(n), run.u.tail(n), run.uUnsat.tail(n),
+                                    (*plant)->ts(), 0);
+  if (!std::isfinite(m.itae)) return {};
+  return {m.itae, m.overshootPercent};
 }
 
 // y over `seconds` of constant input u on a fresh plant after `before` held at uBefore (0 s: none).
@@ -396,8 +408,10 @@ Result<TuningResult> suggestPiGains(
     << " PI: Kp = " << result.gains.kp << ", Ki = " << result.gains.ki
     << " (FOPDT K = " << model->gain << " " << out.unit
     << " per input unit, tau = " << model->timeConstant << " s, theta = " << model->deadTime
-    << " s around u = " << result.operatingInput << "); step to " << request.setpoint << " "
-    << out.unit << ": overshoot " << result.overshootPercent << " %, ITAE " << result.itae << ".";
+    << " s around u = " << result.operatingInput << "); step "
+    << (std::isnan(request.from) ? std::string() : "from " + format(request.from) + " ") << "to "
+    << request.setpoint << " " << out.unit << ": overshoot " << result.overshootPercent
+    << " %, ITAE " << result.itae << ".";
   result.summary = s.str();
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stop_token>
@@ -65,6 +66,10 @@ std::optional<TuningMethod> parseTuningMethod(const std::string& name);
 struct TuningRequest {
   TuningMethod method = TuningMethod::Simc;
   double setpoint = 0.0;  ///< output units: the operating point of the step test / the step
+  /// The ITAE search's step starts here: the loop holds this setpoint for `duration`, then
+  /// steps to `setpoint`, scored from the step on (a gain schedule's region, entered from its
+  /// neighbour). NaN: the step from rest.
+  double from = std::numeric_limits<double>::quiet_NaN();
   double duration = 0.0;  ///< s, of each closed-loop evaluation and of each open-loop hold
   InputRange limits;      ///< the actuator range the loop will have
   AntiWindup antiWindup = AntiWindup::Clamp;

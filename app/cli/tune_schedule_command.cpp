@@ -1,0 +1,230 @@
+// `airmotor tune-schedule`: a PI tuned at the operating point of each region, written as a gain
+// schedule for `airmotor control --schedule` (issue 25).
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+#include <cmath>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/model_plant_file.h"
+#include "common/numbers.h"
+#include "control/closed_loop.h"
+#include "control/tuning.h"
+#include "io/atomic_file.h"
+#include "io/plant_spec.h"
+#include "io/schedule_json.h"
+#include "io/stop_signals.h"
+#include "plant/air_motor.h"
+
+namespace airmotor::cli {
+
+std::string tuneScheduleUsage() {
+  return R"(usage: airmotor tune-schedule --plant sim[:PRESET]|MODEL.json --regions NAME,NAME,...
+                              [--at R,R,...] [--method simc|itae] [--limit L]
+                              [--anti-windup none|clamp|backcalc] [--duration S]
+                              [--overshoot-max P] [--variable setpoint|measurement]
+                              [--blend switched|interpolated] [--hysteresis H] [--seed K]
+                              [--json] --out FILE.json
+
+Tunes a PI at the operating point of each region on the plant (the same tuner as control
+--auto-tune: a static map, an FOPDT step test, SIMC, optionally refined for least ITAE of the
+step into the region from the one below, the first from rest) and writes the gain schedule
+FILE.json (docs/formats.md) that control --schedule runs.
+  --plant          sim (the simulated air motor; every preset is the same motor) or a model file
+  --regions        the regions in increasing speed: low, medium, high are the simulator's
+                   (docs/plant-model.md section 9), each at the middle of its speed band with
+                   its top as the boundary to the next; other names need --at
+  --at R,...       the operating points, output units, one per region (default: the presets')
+  --method         simc (default) or itae (SIMC refined for least ITAE, overshoot <= --overshoot-max)
+  --limit L        the actuator limit every region's loop is tuned with (control's --limit)
+  --anti-windup    of the tuning loops (default clamp)
+  --duration S     s of each hold and step of the tuning (default 8)
+  --variable       what the gains are scheduled on: setpoint (default) or measurement
+  --blend          switched (default: the region's gains) or interpolated (linear between points)
+  --hysteresis H   switched: output units a region's boundary must be passed by to leave it
+  --seed K         seeds the plant's noise (default 1)
+  --json           print {"out", "points": [{"name", "at", "kp", "ki", "up_to", "itae",
+                   "overshoot_percent", "tuning"}]}
+)";
+}
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) return parts;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out,
+                    std::ostream& err) {
+  const OptionSpec spec{{"plant", "regions", "at", "method", "limit", "anti-windup", "duration",
+                         "overshoot-max", "variable", "blend", "hysteresis", "seed", "out"},
+                        {"json", "help"}};
+  const auto usageError = [&err](const std::string& message) {
+    err << "airmotor tune-schedule: " << message << '\n';
+    return kUsage;
+  };
+  const auto failure = [&err](const std::string& message) {
+    err << "airmotor tune-schedule: " << message << '\n';
+    return kFailure;
+  };
+  Result<Args> parsed = Args::parse(arguments, spec);
+  if (!parsed) return usageError(parsed.message());
+  const Args& args = *parsed;
+  if (args.flag("help")) {
+    out << tuneScheduleUsage();
+    return kSuccess;
+  }
+  Result<std::string> plantSpec = args.required("plant");
+  if (!plantSpec) return usageError(plantSpec.message());
+  Result<std::string> regionList = args.required("regions");
+  if (!regionList) return usageError(regionList.message());
+  Result<std::string> outPath = args.required("out");
+  if (!outPath) return usageError(outPath.message());
+  const std::vector<std::string> regions = splitList(*regionList);
+  std::vector<double> at;
+  if (std::optional<std::string> list = args.value("at")) {
+    for (const std::string& item : splitList(*list)) {
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
+        return usageError("--at: '" + item + "' is not an operating point");
+      at.push_back(v);
+    }
+    if (at.size() != regions.size())
+      return usageError("--at: " + std::to_string(at.size()) + " operating points for " +
+                        std::to_string(regions.size()) + " regions");
+  }
+  // The regions' operating points and boundaries: the presets' speed bands unless --at.
+  ScheduleFile file;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    ScheduledPoint point;
+    point.name = regions[i];
+    if (!at.empty()) {
+      point.at = at[i];
+    } else {
+      const std::optional<SimPreset> preset = simPreset(regions[i]);
+      if (!preset)
+        return usageError("--regions: '" + regions[i] +
+                          "' is not one of the simulator's regions (low, medium, high); give "
+                          "--at with an operating point for each region");
+      point.at = 0.5 * (preset->speedFrom + preset->speedTo);
+      point.upTo = preset->speedTo;
+    }
+    file.schedule.points.push_back(point);
+  }
+  if (at.empty())  // a boundary lies between its point and the next, or halfway
+    for (std::size_t i = 0; i + 1 < file.schedule.points.size(); ++i) {
+      ScheduledPoint& p = file.schedule.points[i];
+      if (!(p.upTo > p.at && p.upTo < file.schedule.points[i + 1].at)) p.upTo = std::nan("");
+    }
+  const std::optional<TuningMethod> method =
+      parseTuningMethod(args.value("method").value_or("simc"));
+  if (!method) return usageError("--method: expected simc or itae");
+  const std::optional<AntiWindup> antiWindup =
+      parseAntiWindup(args.value("anti-windup").value_or("clamp"));
+  if (!antiWindup) return usageError("--anti-windup: expected none, clamp or backcalc");
+  Result<double> duration = args.number("duration", 8.0);
+  if (!duration || !(*duration > 0.0))
+    return usageError("--duration: expected a positive time in s");
+  Result<double> overshootMax = args.number("overshoot-max", 10.0);
+  if (!overshootMax || !(*overshootMax >= 0.0))
+    return usageError("--overshoot-max: expected a percentage >= 0");
+  const std::string variable = args.value("variable").value_or("setpoint");
+  if (variable != "setpoint" && variable != "measurement")
+    return usageError("--variable: expected setpoint or measurement");
+  file.schedule.variable =
+      variable == "measurement" ? ScheduleVariable::Measurement : ScheduleVariable::Setpoint;
+  const std::string blend = args.value("blend").value_or("switched");
+  if (blend != "switched" && blend != "interpolated")
+    return usageError("--blend: expected switched or interpolated");
+  file.schedule.blend =
+      blend == "interpolated" ? ScheduleBlend::Interpolated : ScheduleBlend::Switched;
+  Result<double> hysteresis = args.number("hysteresis", 0.0);
+  if (!hysteresis || !(*hysteresis >= 0.0))
+    return usageError("--hysteresis: expected output units >= 0");
+  file.schedule.hysteresis = *hysteresis;
+  Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
+  if (!seed) return usageError(seed.message());
+
+  const bool simulator = plantSpec->rfind("sim", 0) == 0;
+  std::function<Result<std::unique_ptr<Plant>>()> makePlant;
+  if (simulator) {
+    if (Result<PlantPreset> preset = describePlant(*plantSpec); !preset)
+      return usageError("--plant: " + preset.message());
+    makePlant = [spec = *plantSpec, s = std::uint64_t(*seed)] { return openPlant(spec, s); };
+  } else {
+    makePlant = [spec = *plantSpec] { return openModelPlant(spec, 0.0); };
+  }
+  StopSignals stopSignals;
+  Result<std::unique_ptr<Plant>> probe = makePlant();
+  if (!probe) return failure(probe.message());
+  const SignalInfo in = (*probe)->input(), measured = (*probe)->output();
+  InputRange limits{in.min, in.max};
+  if (std::optional<std::string> text = args.value("limit")) {
+    Result<InputRange> parsedLimit = parseLimit(*text, in, (*probe)->safeInput());
+    if (!parsedLimit) return usageError(parsedLimit.message());
+    limits = *parsedLimit;
+  }
+  file.plant = *plantSpec;
+  file.inputUnit = in.unit;
+  file.outputUnit = measured.unit;
+  file.ts = (*probe)->ts();
+  if (std::string e = file.schedule.validate(); !e.empty()) return usageError("--at: " + e);
+
+  QJsonArray points;
+  for (std::size_t i = 0; i < file.schedule.points.size(); ++i) {
+    ScheduledPoint& point = file.schedule.points[i];
+    TuningRequest request;
+    // Each region's step is the one a staircase makes into it: from the region below (the
+    // first from rest).
+    if (i > 0) request.from = file.schedule.points[i - 1].at;
+    request.method = *method;
+    request.setpoint = point.at;
+    request.duration = *duration;
+    request.limits = limits;
+    request.antiWindup = *antiWindup;
+    request.overshootMax = *overshootMax;
+    request.seed = static_cast<std::uint64_t>(*seed);
+    Result<TuningResult> tuned = suggestPiGains(makePlant, request, stopSignals.token());
+    if (!tuned) return failure("region " + point.name + ": " + tuned.message());
+    point.kp = tuned->gains.kp;
+    point.ki = tuned->gains.ki;
+    file.tuning.push_back(tuned->summary);
+    QJsonObject o{{"name", QString::fromStdString(point.name)},
+                  {"at", point.at},
+                  {"kp", point.kp},
+                  {"ki", point.ki},
+                  {"itae", tuned->itae},
+                  {"overshoot_percent", tuned->overshootPercent},
+                  {"tuning", QString::fromStdString(tuned->summary)}};
+    if (!std::isnan(point.upTo)) o.insert("up_to", point.upTo);
+    points.append(o);
+    if (!args.flag("json"))
+      out << point.name << " at " << point.at << " " << measured.unit << ": " << tuned->summary
+          << '\n';
+  }
+  if (std::string e = file.schedule.validate(); !e.empty())
+    return failure("the tuned gains make no schedule: " + e);
+  if (Status st = writeFileAtomically(QString::fromStdString(*outPath), scheduleToJson(file)); !st)
+    return failure(st.message());
+  if (args.flag("json")) {
+    const QJsonObject o{{"out", QString::fromStdString(*outPath)}, {"points", points}};
+    out << QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() << '\n';
+  } else {
+    out << "schedule of " << file.schedule.points.size() << " points to " << *outPath << '\n';
+  }
+  return kSuccess;
+}
+
+}  // namespace airmotor::cli
