@@ -3,6 +3,7 @@
 // output columns, the metrics recomputed from the file, the limits in every row, auto-tuning on
 // the simulator and the usage and run-time errors.
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -288,6 +289,108 @@ class TestCliControl : public QObject {
     QVERIFY(o["tuning"].toString().startsWith("SIMC"));
     QVERIFY2(std::abs(o["steady_state_error"].toDouble()) < 10.0,
              qPrintable(QString::number(o["steady_state_error"].toDouble())));
+  }
+
+  // Issue 25: a schedule tuned per region, run over a staircase across the regions. Its target
+  // (tests/bench/README.md): the steps' ITAE (each from its start) at least 30 % below the best
+  // single PI tuned on the low region (the ITAE tuner's, the low point's gains) over the same
+  // staircase, no step overshooting by more than 15 %, on seeds 1-5.
+  void aScheduleAcrossTheRegions() {
+    const QString stairs = "staircase:190,450,610/8";
+    for (int seed = 1; seed <= 5; ++seed) {
+      const QString file = dir_.filePath(QString("schedule%1.json").arg(seed));
+      Run r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,medium,high",
+                      "--limit=-2047:0", "--method", "itae", "--seed", QString::number(seed),
+                      "--json", "--out", file});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonArray points = QJsonDocument::fromJson(r.out).object()["points"].toArray();
+      QCOMPARE(points.size(), 3);
+      QCOMPARE(points[0].toObject()["at"].toDouble(), 190.0);  // the middle of 0-380 rev/min
+      QCOMPARE(points[0].toObject()["up_to"].toDouble(), 380.0);
+      QCOMPARE(points[1].toObject()["at"].toDouble(), 450.0);
+      QCOMPARE(points[1].toObject()["up_to"].toDouble(), 520.0);
+      for (const QJsonValue& p : points)
+        QVERIFY(p.toObject()["kp"].toDouble() < 0.0 && p.toObject()["ki"].toDouble() < 0.0);
+      const QString out = dir_.filePath(QString("scheduled%1.csv").arg(seed));
+      r = runCli({"control", "--plant", "sim", "--schedule", file, "--profile", stairs,
+                  "--limit=-2047:0", "--anti-windup", "clamp", "--seed", QString::number(seed),
+                  "--json", "--out", out});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonObject scheduled = QJsonDocument::fromJson(r.out).object();
+      QCOMPARE(scheduled["samples"].toDouble(), std::round(24.0 / 0.055));  // the staircase's 24 s
+      QCOMPARE(scheduled["schedule"].toObject()["switches"].toInt(), 2);
+      QCOMPARE(scheduled["schedule"].toObject()["regions"].toArray().size(), 3);
+      const QJsonArray steps = scheduled["steps"].toArray();
+      QCOMPARE(steps.size(), 3);
+      // The region column: on the setpoint, it changes where r does, and u stays in the limits.
+      const Rows rows = readRows(out);
+      QCOMPARE(rows.header, (QStringList{"t", "r", "y", "u", "u_unsat", "region"}));
+      const std::vector<double>&rr = rows.values[1], &u = rows.values[3], &region = rows.values[5];
+      for (std::size_t k = 0; k < region.size(); ++k) {
+        QCOMPARE(region[k], rr[k] < 380.0 ? 0.0 : (rr[k] < 520.0 ? 1.0 : 2.0));
+        QVERIFY(u[k] >= -2047.0 && u[k] <= 0.0);
+      }
+      const QJsonObject low = points[0].toObject();
+      r = runCli({"control", "--plant", "sim", "--kp",
+                  QString::number(low["kp"].toDouble(), 'g', 17), "--ki",
+                  QString::number(low["ki"].toDouble(), 'g', 17), "--profile", stairs,
+                  "--limit=-2047:0", "--anti-windup", "clamp", "--seed", QString::number(seed),
+                  "--json", "--out", dir_.filePath("single.csv")});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonObject single = QJsonDocument::fromJson(r.out).object();
+      const double ratio = scheduled["itae_steps"].toDouble() / single["itae_steps"].toDouble();
+      double worst = 0.0;
+      for (const QJsonValue& step : steps)
+        worst = std::max(worst, step.toObject()["overshoot_percent"].toDouble());
+      qInfo("seed %d: scheduled ITAE %.1f, single %.1f (ratio %.3f), worst overshoot %.1f %%", seed,
+            scheduled["itae_steps"].toDouble(), single["itae_steps"].toDouble(), ratio, worst);
+      QVERIFY2(ratio <= 0.7, qPrintable(QString::number(ratio)));
+      QVERIFY2(worst <= 15.0, qPrintable(QString::number(worst)));
+    }
+  }
+
+  void aBadScheduleFileIsNamed() {
+    const QString file = dir_.filePath("bad-schedule.json");
+    const auto write = [&](const QByteArray& text) {
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(text);
+    };
+    const QStringList args{"control",
+                           "--plant",
+                           "sim",
+                           "--schedule",
+                           file,
+                           "--setpoint",
+                           "200",
+                           "--duration",
+                           "1",
+                           "--out",
+                           dir_.filePath("never.csv")};
+    write(
+        R"({"format": "airmotor-gain-schedule", "version": 1, "points": [{"at": 1, "kp": "x"}]})");
+    Run r = runCli(args);
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains((file + ": points[0].kp: must be a number").toUtf8()),
+             r.err.constData());
+    write(R"({"format": "airmotor-gain-schedule", "version": 1, "points": [{"at": 2, "kp": -1,
+              "ki": -1}, {"at": 1, "kp": -1, "ki": -1}]})");
+    r = runCli(args);
+    QVERIFY2(r.exitCode == 1 && r.err.contains("points[1].at"), r.err.constData());
+    write("{\n  \"format\": \"airmotor-gain-schedule\",\n  oops\n}");
+    r = runCli(args);
+    QVERIFY2(r.exitCode == 1 && r.err.contains((file + ":3:").toUtf8()), r.err.constData());
+    write(R"({"format": "airmotor-model"})");
+    r = runCli(args);
+    QVERIFY2(r.exitCode == 1 && r.err.contains("not a gain schedule"), r.err.constData());
+    r = runCli(args + QStringList{"--kp", "-1", "--ki", "-1"});
+    QVERIFY2(r.exitCode == 2 && r.err.contains("--schedule"), r.err.constData());
+    r = runCli({"control", "--plant", "sim", "--kp", "-1", "--ki", "-1", "--profile",
+                "staircase:1,2", "--out", dir_.filePath("never.csv")});
+    QVERIFY2(r.exitCode == 2 && r.err.contains("'staircase:1,2'"), r.err.constData());
+    r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,fast", "--out", file});
+    QVERIFY2(r.exitCode == 2 && r.err.contains("'fast'") && r.err.contains("--at"),
+             r.err.constData());
   }
 
   void usageErrors_data() {
