@@ -14,6 +14,7 @@
 #include "common/numbers.h"
 #include "control/closed_loop.h"
 #include "control/gain_schedule.h"
+#include "control/reversal.h"
 #include "control/setpoint_profile.h"
 #include "control/tuning.h"
 #include "io/csv_stream.h"
@@ -34,7 +35,8 @@ std::string controlUsage() {
                         (--setpoint R | --profile SPEC) [--limit L]
                         [--anti-windup none|clamp|backcalc] [--tt S] --duration S [--ts S]
                         [--form position|velocity] [--rate R] [--overshoot-max P] [--realtime]
-                        [--seed K] [--compare PLANT] [--json] --out FILE.csv
+                        [--seed K] [--compare PLANT] [--reversing [--dead-band D]
+                        [--stop-speed S] [--stop-time T] [--zero-band Z]] [--json] --out FILE.csv
 
 Runs a PI loop from rest with a step of the setpoint to R at t = 0 (or the profile) and writes
 the columns t,r,y,u,u_unsat (u applied, u_unsat the controller's request before the limit stage;
@@ -56,6 +58,14 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
                    in s), ramp:T0=R0,T1=R1,... (linear between them), staircase:R0,R1,.../DWELL
                    (each level DWELL s; --duration defaults to the staircase's length); each
                    step's metrics are reported, time measured from its start
+  --reversing      a signed setpoint (a profile through zero, e.g. steps:0=300,8=-300): the PI
+                   runs on magnitudes (|kp|, |ki|, |r| - |y|), the side of the H-bridge follows
+                   the setpoint's sign, changed only after the shaft stood still (|y| <=
+                   --stop-speed, default 5) for --stop-time s (default 0.25) with the bridge at
+                   rest; --dead-band D (input units, default 0) is added to the PI's output when
+                   it drives (the breakaway command, Tools > Static map); |r| <= --zero-band
+                   (default 0) rests the bridge. y in FILE.csv is the signed speed. Not with
+                   --schedule, --auto-tune or --compare
   --schedule FILE  a gain schedule (airmotor tune-schedule writes one; docs/formats.md): the
                    gains and range of each operating point, picked by the setpoint or the
                    measurement, switched or interpolated, changed bumplessly
@@ -124,9 +134,11 @@ std::string compareOutPath(const std::string& out) {
 
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   const OptionSpec spec{
-      {"plant", "kp", "ki", "auto-tune", "setpoint", "limit", "anti-windup", "tt", "duration", "ts",
-       "form", "rate", "overshoot-max", "seed", "out", "rig", "compare", "profile", "schedule"},
-      {"json", "help", "realtime"}};
+      {"plant",         "kp",        "ki",         "auto-tune", "setpoint", "limit",
+       "anti-windup",   "tt",        "duration",   "ts",        "form",     "rate",
+       "overshoot-max", "seed",      "out",        "rig",       "compare",  "profile",
+       "schedule",      "dead-band", "stop-speed", "stop-time", "zero-band"},
+      {"json", "help", "realtime", "reversing"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor control: " << message << '\n';
     return kUsage;
@@ -148,6 +160,16 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   if (args.has("rig") && !hardware) return usageError("--rig goes with --plant URI");
   const bool tune = args.has("auto-tune");
   const bool scheduled = args.has("schedule");
+  if (args.flag("reversing")) {
+    for (const char* other : {"schedule", "auto-tune", "compare"})
+      if (args.has(other))
+        return usageError(std::string("--reversing does not go with --") + other +
+                          " in this build: give --kp and --ki");
+  } else {
+    for (const char* option : {"dead-band", "stop-speed", "stop-time", "zero-band"})
+      if (args.has(option))
+        return usageError(std::string("--") + option + " goes with --reversing");
+  }
   if (hardware && tune)
     return usageError(
         "--auto-tune: not on a rig in this build yet; tune on sim or a model and "
@@ -269,6 +291,27 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   (*plant)->reset(static_cast<std::uint64_t>(*seed));
   PiOptions pi = loopPiOptions(**plant, *kp, *ki, limits, *antiWindup, *tt);
   pi.form = form == "velocity" ? PiForm::Velocity : PiForm::Position;
+  // --reversing: the signed setpoint through the direction switch, the PI on magnitudes.
+  std::optional<ReversalOptions> reversal;
+  if (args.flag("reversing")) {
+    ReversalOptions o;
+    o.restInput = (*plant)->safeInput();
+    o.limit = std::min(o.restInput - limits.min, limits.max - o.restInput);
+    for (const auto& [name, target] : {std::pair<const char*, double*>{"dead-band", &o.deadBand},
+                                       {"stop-speed", &o.stopSpeed},
+                                       {"stop-time", &o.stopTime},
+                                       {"zero-band", &o.zeroBand}}) {
+      Result<double> v = args.number(name, *target);
+      if (!v) return usageError(v.message());
+      *target = *v;
+    }
+    if (!(o.limit > 0.0))
+      return usageError("--reversing needs a limit on both sides of rest (" +
+                        exactNumber(o.restInput) + " " + in.unit + "), e.g. --limit 900");
+    if (std::string e = o.validate(); !e.empty()) return usageError("--reversing: " + e);
+    reversal = o;
+    pi = reversalPiOptions(pi, o);
+  }
   if (std::string e = pi.validate(); !e.empty()) return usageError(e);
   std::string command = "airmotor control";
   for (const std::string& a : arguments)
@@ -317,6 +360,9 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     ClosedLoopOptions o = loop;
     o.realtime = realtime;
     o.scheduler = scheduler ? &*scheduler : nullptr;
+    std::optional<DirectionSwitch> direction;
+    if (reversal) direction.emplace(*reversal, target.ts());
+    o.reversal = direction ? &*direction : nullptr;
     o.sink = [&writer, &scheduler](double t, double r, double y, double u, double uUnsat) {
       if (scheduler) {
         const double row[] = {r, y, u, uUnsat, double(scheduler->lastRegion())};
@@ -395,8 +441,28 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     if (k > 0 && run.region(k) != run.region(k - 1)) ++switches;
     timeIn[static_cast<std::size_t>(run.region(k))] += (*plant)->ts();
   }
+  // A reversal: the samples where u went from one side of rest to the other without resting.
+  int sideChanges = 0, crossings = 0;
+  if (reversal)
+    for (Eigen::Index k = 1, last = 0; k < run.u.size(); ++k) {
+      const double rest = reversal->restInput;
+      if (run.u(k) == rest) continue;
+      if (run.u(last) != rest && (run.u(k) > rest) != (run.u(last) > rest)) {
+        ++sideChanges;
+        if (k == last + 1) ++crossings;  // no sample at rest in between
+      }
+      last = k;
+    }
   if (args.flag("json")) {
     QJsonObject o = stepMetricsToJson(m);
+    if (reversal)
+      o.insert("reversal", QJsonObject{{"dead_band", reversal->deadBand},
+                                       {"stop_speed", reversal->stopSpeed},
+                                       {"stop_time", reversal->stopTime},
+                                       {"zero_band", reversal->zeroBand},
+                                       {"stuck_seconds", run.stuckSeconds},
+                                       {"side_changes", sideChanges},
+                                       {"direct_side_changes", crossings}});
     if (args.has("profile")) {
       QJsonArray list;
       for (const ProfileStep& step : steps) {
@@ -465,6 +531,11 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
           << measured.unit << ": overshoot " << step.metrics.overshootPercent << " %, settling "
           << step.metrics.settlingTime << " s, ITAE " << step.metrics.itae << '\n';
     if (!steps.empty()) out << "  ITAE of the steps, each from its start: " << stepsItae << '\n';
+    if (reversal)
+      out << "  reversing: " << sideChanges << " changes of the bridge's side, each after "
+          << reversal->stopTime << " s at rest; " << run.stuckSeconds
+          << " s asked to move while stopped (|y| <= " << reversal->stopSpeed << " "
+          << measured.unit << ")\n";
     if (schedule) {
       out << "  schedule " << *args.value("schedule") << " on the "
           << scheduleVariableName(schedule->schedule.variable) << ": " << switches << " switches;";

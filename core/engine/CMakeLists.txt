@@ -53,8 +53,10 @@ add_library(airmotor_core STATIC
   control/step_metrics.h control/step_metrics.cpp
   control/closed_loop.h control/closed_loop.cpp
   control/tuning.h control/tuning.cpp
+  control/relay.h control/relay.cpp
   control/gain_schedule.h control/gain_schedule.cpp
   control/setpoint_profile.h control/setpoint_profile.cpp
+  control/reversal.h control/reversal.cpp
   model/model.h model/model.cpp
 )
 target_include_directories(airmotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "control/closed_loop.h"
 #include "control/gain_schedule.h"
 #include "control/pi_controller.h"
+#include "control/reversal.h"
 #include "control/setpoint_profile.h"
 #include "control/step_metrics.h"
 
@@ -36,6 +37,29 @@ class Linear1 : public Plant {
   double step(double u) override {
     y_ = a * y_ + b * u;
     return y_;
+  }
+};
+
+// A plant turning both ways whose sensor reads only the magnitude (an F2V): x(k+1) = a x(k) +
+// b u(k) with a dead band |u| <= d that does not move it, y = |x|.
+class Reversible : public Plant {
+ public:
+  double a = 0.95, b = 0.4, d = 0.0, ts_ = 0.01, x_ = 0.0;
+  std::string name() const override { return "reversible"; }
+  double ts() const override { return ts_; }
+  Status setTs(double ts) override {
+    ts_ = ts;
+    return {};
+  }
+  SignalInfo input() const override { return {"u", "V", -1e9, 1e9}; }
+  SignalInfo output() const override { return {"y", "V", 0.0, 1e9}; }
+  double safeInput() const override { return 0.0; }
+  void reset(std::uint64_t) override { x_ = 0.0; }
+  double measure() const override { return std::abs(x_); }
+  double step(double u) override {
+    const double drive = std::abs(u) <= d ? 0.0 : u - (u > 0 ? d : -d);
+    x_ = a * x_ + b * drive;
+    return std::abs(x_);
   }
 };
 
@@ -620,6 +644,105 @@ class TestPiController : public QObject {
     for (Eigen::Index k = 0; k < 30; ++k)
       ramp(k) = k < 5 ? 0.0 : (k < 15 ? double(k - 5) : 10.0);
     QCOMPARE(profileSteps(ramp, ramp, {}, {}, ts).size(), std::size_t(2));
+  }
+
+  // Issue 25: whatever the gains, dead band, profile and settings, the direction switch never
+  // drives the other side of the bridge without first resting it for stopTime with the shaft
+  // still; |u - rest| never exceeds the limit; and a reversal gets there.
+  void theBridgeNeverChangesSideWithoutRestingStopped() {
+    std::mt19937_64 rng(25);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int reversals = 0;
+    for (int run = 0; run < 500; ++run) {
+      Reversible plant;
+      plant.a = 0.8 + 0.19 * unit(rng);
+      plant.b = 0.05 + unit(rng);
+      plant.d = 2.0 * unit(rng);
+      ReversalOptions o;
+      o.limit = plant.d + 0.5 + 10.0 * unit(rng);
+      o.deadBand = unit(rng) < 0.5 ? 0.0 : std::min(plant.d * 1.2 * unit(rng), o.limit * 0.9);
+      o.stopSpeed = 0.05 + 0.5 * unit(rng);
+      o.stopTime = unit(rng) < 0.2 ? 0.0 : 0.2 * unit(rng);
+      o.zeroBand = unit(rng) < 0.5 ? 0.0 : 0.3 * unit(rng);
+      DirectionSwitch direction(o, plant.ts());
+      PiOptions signedOptions = piOptions(-5.0 * unit(rng), -40.0 * unit(rng), plant.ts());
+      signedOptions.antiWindup = static_cast<AntiWindup>(run % 3);
+      PiController pi(reversalPiOptions(signedOptions, o));
+      std::vector<double> levels(6);
+      for (double& level : levels)
+        level = 10.0 * (unit(rng) - 0.5);
+      ClosedLoopOptions c;
+      c.duration = 3.0;
+      c.setpoint = [&](double t) { return levels[std::min<std::size_t>(5, std::size_t(t / 0.5))]; };
+      c.rateLimit = unit(rng) < 0.3 ? 100.0 * unit(rng) + 1.0 : 0.0;
+      c.reversal = &direction;
+      const ClosedLoopRun out = runClosedLoop(plant, pi, c);
+      QCOMPARE(out.loop.end, LoopEnd::Completed);
+      const auto restSamples = std::max<Eigen::Index>(
+          1, static_cast<Eigen::Index>(std::ceil(o.stopTime / plant.ts() - 1e-9)));
+      Eigen::Index lastDriven = -1, restRun = 0;
+      for (Eigen::Index k = 0; k < out.u.size(); ++k) {
+        QVERIFY(std::abs(out.u(k)) <= o.limit * (1 + 1e-12));
+        if (out.u(k) == 0.0) {
+          restRun = std::abs(out.y(k)) <= o.stopSpeed ? restRun + 1 : 0;
+          continue;
+        }
+        if (lastDriven >= 0 && (out.u(k) > 0.0) != (out.u(lastDriven) > 0.0)) {
+          ++reversals;
+          // At rest with the shaft still for stopTime just before, and still now.
+          QVERIFY2(
+              restRun >= restSamples,
+              qPrintable(
+                  QString("run %1 k %2: %3 of %4").arg(run).arg(k).arg(restRun).arg(restSamples)));
+          QVERIFY(std::abs(out.y(k)) <= o.stopSpeed);
+        }
+        // y is signed by the side that drove: the same sign as u while driving.
+        QVERIFY2(out.y(k) == 0.0 || (out.y(k) > 0.0) == (out.u(k) > 0.0),
+                 qPrintable(QString("run %1 k %2: y %3 u %4 u(k-1) %5 r %6 rate %7")
+                                .arg(run)
+                                .arg(k)
+                                .arg(out.y(k))
+                                .arg(out.u(k))
+                                .arg(k > 0 ? out.u(k - 1) : 0.0)
+                                .arg(out.r(k))
+                                .arg(c.rateLimit)));
+        lastDriven = k;
+        restRun = 0;
+      }
+    }
+    QVERIFY2(reversals > 200,
+             qPrintable(QString::number(reversals)));  // the property was exercised
+  }
+
+  void aReversalReachesTheOtherSide() {
+    Reversible plant;
+    plant.d = 1.0;
+    ReversalOptions o;
+    o.limit = 20.0;
+    o.deadBand = 1.0;
+    o.stopSpeed = 0.05;
+    o.stopTime = 0.1;
+    DirectionSwitch direction(o, plant.ts());
+    PiController pi(reversalPiOptions(piOptions(0.05, 0.5, plant.ts()), o));
+    ClosedLoopOptions c;
+    c.duration = 6.0;
+    c.setpoint = [](double t) { return t < 3.0 ? 4.0 : -4.0; };
+    c.reversal = &direction;
+    const ClosedLoopRun out = runClosedLoop(plant, pi, c);
+    QVERIFY(std::abs(out.y.segment(250, 50).mean() - 4.0) < 0.02);
+    QVERIFY(std::abs(out.y.tail(50).mean() + 4.0) < 0.02);
+    QVERIFY(out.stuckSeconds >= 0.1 && out.stuckSeconds < 1.0);
+    QCOMPARE(direction.side(), -1);
+    // Without the dead band's compensation the PI has to wind through it: stuck for longer.
+    Reversible again;
+    again.d = 1.0;
+    o.deadBand = 0.0;
+    DirectionSwitch uncompensated(o, again.ts());
+    PiController plain(reversalPiOptions(piOptions(0.05, 0.5, again.ts()), o));
+    c.reversal = &uncompensated;
+    const ClosedLoopRun slow = runClosedLoop(again, plain, c);
+    QVERIFY2(slow.stuckSeconds > out.stuckSeconds,
+             qPrintable(QString("%1 vs %2").arg(slow.stuckSeconds).arg(out.stuckSeconds)));
   }
 
   void aRunBeyondTheSampleLimitIsRefused() {

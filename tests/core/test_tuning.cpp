@@ -7,8 +7,12 @@
 #include <deque>
 #include <memory>
 #include <numbers>
+#include <stop_token>
+#include <unsupported/Eigen/MatrixFunctions>
 
+#include "control/relay.h"
 #include "control/tuning.h"
+#include "plant/linear_plant.h"
 
 using namespace airmotor;
 
@@ -102,6 +106,146 @@ LoopMargins marginsByComplexSweep(const Fopdt& m, const PiGains& g, double ts) {
   }
   (void)previousW;
   return out;
+}
+
+// gain / (s + 1)^3 discretised exactly for a zero-order-hold input at ts: the controllable
+// canonical state space (A, B, C) through the matrix exponential of [[A, B], [0, 0]] ts gives
+// Phi and Gamma; the denominator is (1 - p q^-1)^3, p = e^-ts, and the numerator follows from
+// the first three Markov parameters h_k = C Phi^(k-1) Gamma (an impulse through the difference
+// equation: b_0 = h_1, b_1 = h_2 + a_1 h_1, b_2 = h_3 + a_1 h_2 + a_2 h_1).
+LinearCoefficients thirdOrderLag(double gain, double ts) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m.block<3, 3>(0, 0) << 0, 1, 0, 0, 0, 1, -1, -3, -3;
+  m(2, 3) = 1.0;
+  const Eigen::Matrix4d e = (m * ts).exp();
+  const Eigen::Matrix3d phi = e.block<3, 3>(0, 0);
+  const Eigen::Vector3d gamma = e.block<3, 1>(0, 3);
+  const Eigen::RowVector3d c(gain, 0.0, 0.0);
+  const double h1 = c * gamma, h2 = c * phi * gamma, h3 = c * phi * phi * gamma;
+  const double p = std::exp(-ts);
+  LinearCoefficients k;
+  k.a = Eigen::Vector3d(-3.0 * p, 3.0 * p * p, -p * p * p);
+  k.b = Eigen::Vector3d(h1, h2 + k.a(0) * h1, h3 + k.a(0) * h2 + k.a(1) * h1);
+  k.nk = 1;
+  return k;
+}
+
+std::function<Result<std::unique_ptr<Plant>>()> lagMaker(double gain, double ts) {
+  return [=]() -> Result<std::unique_ptr<Plant>> {
+    LinearPlantOptions o;
+    o.input = {"u", "V", -10.0, 10.0};
+    o.output = {"y", "V", -30.0, 30.0};
+    Result<LinearPlant> p = LinearPlant::create(ts, thirdOrderLag(gain, ts), o);
+    if (!p) return p.error();
+    return std::unique_ptr<Plant>(std::make_unique<LinearPlant>(std::move(*p)));
+  };
+}
+
+// The describing-function prediction for a relay of amplitude d and hysteresis eps around
+// gain / (s + 1)^3: G(jw) = -1 / N(a), i.e. arg G(jw) = -3 atan w = -pi + asin(eps / a) with
+// a = 4 d |G(jw)| / pi, |G(jw)| = gain / (1 + w^2)^(3/2); solved by bisection on w (without
+// hysteresis the phase crossover w = sqrt 3). Returns {Ku = 4 d / (pi a), Pu = 2 pi / w}.
+std::pair<double, double> describingFunctionPrediction(double gain, double d, double eps) {
+  const auto a = [&](double w) {
+    return 4.0 * d * gain / std::pow(1.0 + w * w, 1.5) / std::numbers::pi;
+  };
+  const auto f = [&](double w) {
+    return std::numbers::pi - 3.0 * std::atan(w) - std::asin(std::min(1.0, eps / a(w)));
+  };
+  double lo = 1e-6, hi = std::sqrt(3.0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > 0.0 ? lo : hi) = mid;
+  }
+  const double w = 0.5 * (lo + hi);
+  return {4.0 * d / (std::numbers::pi * a(w)), 2.0 * std::numbers::pi / w};
+}
+
+// The exact symmetric limit cycle of that relay loop in continuous time, to tell the describing
+// function's own error from the test's: with u = +d over a half period h from the state x0 at
+// the switch (y = -eps, e = eps), x(h) = Phi(h) x0 + Gamma(h) d = -x0, so x0 = -(I + Phi(h))^-1
+// Gamma(h) d, and h is the first root of C x0(h) + eps; a is the largest |y| within the half.
+// Returns {4 d / (pi a), 2 h}.
+std::pair<double, double> exactRelayCycle(double gain, double d, double eps) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m.block<3, 3>(0, 0) << 0, 1, 0, 0, 0, 1, -1, -3, -3;
+  m(2, 3) = 1.0;
+  const Eigen::RowVector3d c(gain, 0.0, 0.0);
+  const auto start = [&](double h) {
+    const Eigen::Matrix4d e = (m * h).exp();
+    return Eigen::Vector3d(-(Eigen::Matrix3d::Identity() + e.block<3, 3>(0, 0)).inverse() *
+                           e.block<3, 1>(0, 3) * d);
+  };
+  const auto f = [&](double h) { return c.dot(start(h)) + eps; };
+  double lo = 0.05, hi = 0.06;
+  while (f(lo) * f(hi) > 0.0) {
+    lo = hi;
+    hi += 0.01;
+  }
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  const double h = 0.5 * (lo + hi), dt = h / 20000.0;
+  const Eigen::Matrix4d e = (m * dt).exp();
+  Eigen::Vector3d x = start(h);
+  double a = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    x = e.block<3, 3>(0, 0) * x + e.block<3, 1>(0, 3) * d;
+    a = std::max(a, std::abs(c.dot(x)));
+  }
+  return {4.0 * d / (std::numbers::pi * a), 2.0 * h};
+}
+
+// What a plant was asked to do, over all the plants of a test (they share one log).
+struct PlantLog {
+  double uMin = std::numeric_limits<double>::infinity();
+  double uMax = -std::numeric_limits<double>::infinity();
+  double lastU = std::numeric_limits<double>::quiet_NaN();
+  int steps = 0;
+  bool safe = true;       // makeSafe() came after the last step
+  int stopAfter = -1;     // request a stop after this many steps (cancellation mid-test)
+  std::stop_source stop;  // the one the test hands to runRelayTest
+};
+
+class LoggedPlant : public Plant {
+ public:
+  LoggedPlant(std::unique_ptr<Plant> inner, std::shared_ptr<PlantLog> log)
+      : inner_(std::move(inner)), log_(std::move(log)) {}
+  std::string name() const override { return inner_->name(); }
+  double ts() const override { return inner_->ts(); }
+  Status setTs(double ts) override { return inner_->setTs(ts); }
+  SignalInfo input() const override { return inner_->input(); }
+  SignalInfo output() const override { return inner_->output(); }
+  double safeInput() const override { return inner_->safeInput(); }
+  void reset(std::uint64_t seed) override { inner_->reset(seed); }
+  double measure() const override { return inner_->measure(); }
+  double step(double u) override {
+    log_->uMin = std::min(log_->uMin, u);
+    log_->uMax = std::max(log_->uMax, u);
+    log_->lastU = u;
+    log_->safe = false;
+    if (++log_->steps == log_->stopAfter) log_->stop.request_stop();
+    return inner_->step(u);
+  }
+  SafeStop makeSafe() override {
+    log_->safe = true;
+    log_->lastU = inner_->safeInput();
+    return inner_->makeSafe();
+  }
+
+ private:
+  std::unique_ptr<Plant> inner_;
+  std::shared_ptr<PlantLog> log_;
+};
+
+std::function<Result<std::unique_ptr<Plant>>()> logged(
+    std::function<Result<std::unique_ptr<Plant>>()> make, std::shared_ptr<PlantLog> log) {
+  return [=]() -> Result<std::unique_ptr<Plant>> {
+    Result<std::unique_ptr<Plant>> p = make();
+    if (!p) return p.error();
+    return std::unique_ptr<Plant>(std::make_unique<LoggedPlant>(std::move(*p), log));
+  };
 }
 
 }  // namespace
@@ -320,6 +464,202 @@ class TestTuning : public QObject {
     Result<TuningResult> r = suggestPiGains(maker(0.9, 0.1, 0, 0.01), request, source.get_token());
     QVERIFY(!r);
     QVERIFY(r.error().message.find("cancelled") != std::string::npos);
+  }
+  // Relay auto-tuning, truth 1: on gain / (s + 1)^3 (exactly ZOH-discretised at 10 ms) the
+  // relay's limit cycle is where the describing function puts it, G(jw) = -1 / N(a) with N(a) =
+  // 4 d / (pi a) (sqrt(1 - (eps / a)^2) - j eps / a) (Astrom and Hagglund 1984).
+  void relayMatchesTheDescribingFunction_data() {
+    QTest::addColumn<double>("eps");
+    QTest::newRow("no hysteresis") << 0.0;
+    QTest::newRow("hysteresis 0.05") << 0.05;
+  }
+  void relayMatchesTheDescribingFunction() {
+    QFETCH(double, eps);
+    const double gain = 2.0, ts = 0.01, d = 1.0;
+    QVERIFY(std::abs(thirdOrderLag(gain, ts).steadyState(1.0) / gain - 1.0) < 1e-9);
+    RelayOptions o;
+    o.setpoint = 0.0;
+    o.bias = 0.0;
+    o.amplitude = d;
+    o.hysteresis = eps;
+    o.adaptBias = false;
+    o.settle = 15.0;  // the gain step settles to e^-15 (1 + 15 + 15^2 / 2) = 5e-5
+    o.limits = {-5.0, 5.0};
+    Result<RelayResult> r = runRelayTest(lagMaker(gain, ts), o);
+    QVERIFY2(r, r ? "" : r.message().c_str());
+    const auto [ku, pu] = describingFunctionPrediction(gain, d, eps);
+    const auto [kuExact, puExact] = exactRelayCycle(gain, d, eps);
+    qInfo(
+        "relay on 2/(s+1)^3, d = 1, eps = %g: Ku %.5g measured, %.5g predicted (%+.2f %%), "
+        "%.5g for the exact cycle; Pu %.5g s measured, %.5g s predicted (%+.2f %%), %.5g s for "
+        "the exact cycle",
+        eps, r->ultimateGain, ku, 100.0 * (r->ultimateGain / ku - 1.0), kuExact, r->ultimatePeriod,
+        pu, 100.0 * (r->ultimatePeriod / pu - 1.0), puExact);
+    // The sampled relay switches up to a sample late (10 ms): about 1 % off the exact cycle.
+    QVERIFY(std::abs(r->ultimateGain / kuExact - 1.0) < 0.015);
+    QVERIFY(std::abs(r->ultimatePeriod / puExact - 1.0) < 0.01);
+    QVERIFY2(std::abs(r->ultimateGain / ku - 1.0) < 0.05, std::to_string(r->ultimateGain).c_str());
+    QVERIFY2(std::abs(r->ultimatePeriod / pu - 1.0) < 0.05,
+             std::to_string(r->ultimatePeriod).c_str());
+    QVERIFY2(std::abs(r->processGain / gain - 1.0) < 1e-3, std::to_string(r->processGain).c_str());
+    QCOMPARE(r->cycles, 4);
+    QCOMPARE(r->amplitude, d);
+    QCOMPARE(r->hysteresis, eps);
+    QCOMPARE(r->bias, 0.0);
+    QCOMPARE(r->y.size(), r->t.size());
+    QCOMPARE(r->u.size(), r->t.size());
+    QVERIFY(r->summary.find("Ku = ") != std::string::npos);
+  }
+
+  // Truth 2: the rules are their formulas, and the relay's FOPDT passes through the ultimate
+  // point, checked in complex arithmetic.
+  void relayRulesAndModel() {
+    RelayResult r;
+    r.ultimateGain = 2.5;
+    r.ultimatePeriod = 4.0;
+    r.processGain = 1.5;
+    Result<Fopdt> m = relayFopdt(r.processGain, r.ultimateGain, r.ultimatePeriod);
+    QVERIFY2(m, m ? "" : m.message().c_str());
+    r.model = *m;
+    const double ts = 0.05;
+    PiGains g = relayPiGains(r, RelayRule::ZieglerNichols, ts);
+    QCOMPARE(g.kp, 0.45 * 2.5);
+    QCOMPARE(g.ki, 0.45 * 2.5 / (4.0 / 1.2));
+    g = relayPiGains(r, RelayRule::TyreusLuyben, ts);
+    QCOMPARE(g.kp, 2.5 / 3.2);
+    QCOMPARE(g.ki, 2.5 / 3.2 / (2.2 * 4.0));
+    g = relayPiGains(r, RelayRule::Simc, ts, 0.7);
+    QCOMPARE(g.kp, simcPi(*m, 0.7, ts).kp);
+    QCOMPARE(g.ki, simcPi(*m, 0.7, ts).ki);
+    const std::complex<double> j(0.0, 1.0);
+    const auto G = [&](const Fopdt& f, double w) {
+      return f.gain * std::exp(-j * w * f.deadTime) / (j * w * f.timeConstant + 1.0);
+    };
+    const double wu = 2.0 * std::numbers::pi / r.ultimatePeriod;
+    QVERIFY(std::abs(std::abs(G(*m, wu)) * r.ultimateGain - 1.0) < 1e-12);
+    QVERIFY(std::abs(G(*m, wu) * r.ultimateGain + 1.0) < 1e-12);  // arg = -pi
+    QVERIFY(m->timeConstant > 0.0 && m->deadTime > 0.0);
+    // Reverse acting: the same lag and delay, negative gains from every rule.
+    RelayResult mirror = r;
+    mirror.processGain = -1.5;
+    Result<Fopdt> mm = relayFopdt(mirror.processGain, r.ultimateGain, r.ultimatePeriod);
+    QVERIFY(mm);
+    mirror.model = *mm;
+    QCOMPARE(mm->timeConstant, m->timeConstant);
+    QCOMPARE(mm->deadTime, m->deadTime);
+    QVERIFY(std::abs(G(*mm, wu) * r.ultimateGain - 1.0) < 1e-12);  // arg(G / sign K) = -pi
+    for (RelayRule rule : {RelayRule::ZieglerNichols, RelayRule::TyreusLuyben, RelayRule::Simc}) {
+      const PiGains a = relayPiGains(r, rule, ts), b = relayPiGains(mirror, rule, ts);
+      QCOMPARE(b.kp, -a.kp);
+      QCOMPARE(b.ki, -a.ki);
+      QVERIFY(a.kp > 0.0 && a.ki > 0.0);
+      QCOMPARE(parseRelayRule(relayRuleName(rule)), std::optional<RelayRule>(rule));
+    }
+    QVERIFY(!parseRelayRule("itae"));
+    Result<Fopdt> none = relayFopdt(0.3, 2.5, 4.0);  // |K| Ku = 0.75
+    QVERIFY(!none);
+    QVERIFY2(none.message().find("|K| Ku") != std::string::npos, none.message().c_str());
+    QVERIFY(!relayFopdt(1.0, 0.0, 4.0));
+  }
+
+  // Truth 3: the relay asks nothing outside its limits, leaves the plant safe, and ends with a
+  // sentence when there is nothing to measure or it is stopped.
+  void relayKeepsItsLimitsAndStopsCleanly() {
+    const double ts = 0.02, a = std::exp(-ts / 0.5), b = 3.0 * (1 - a);  // K = 3, tau = 0.5
+    auto log = std::make_shared<PlantLog>();
+    RelayOptions o;
+    o.setpoint = 3.0;  // u = 1
+    o.limits = {-2.0, 4.0};
+    o.settle = 4.0;
+    int samples = 0;
+    o.sample = [&](double, double r, double, double) {
+      ++samples;
+      QCOMPARE(r, 3.0);
+    };
+    Result<RelayResult> r = runRelayTest(logged(maker(a, b, 5, ts), log), o);  // theta = 0.1 s
+    QVERIFY2(r, r ? "" : r.message().c_str());
+    QCOMPARE(Eigen::Index(samples), r->t.size());
+    QVERIFY(r->u.minCoeff() >= -2.0 && r->u.maxCoeff() <= 4.0);
+    QVERIFY(log->uMin >= -2.0 && log->uMax <= 4.0);
+    QVERIFY(log->safe);
+    QCOMPARE(log->lastU, 0.0);
+    QCOMPARE(r->loop.end, LoopEnd::Completed);
+    QCOMPARE(r->amplitude, 0.6);              // 10 % of the range
+    QVERIFY(std::abs(r->bias - 1.0) < 0.05);  // the map's u for r, kept by adaptation
+    QVERIFY(std::abs(r->processGain / 3.0 - 1.0) < 1e-3);
+    QVERIFY(r->hysteresis > 0.0 && r->hysteresis < 0.1);  // 0.2 % of the map's 18
+    // The mean of u over the measured cycles is where the plant holds r: 1.
+    QVERIFY(r->u.tail(r->u.size() / 3).mean() > 0.8 && r->u.tail(r->u.size() / 3).mean() < 1.2);
+
+    // No delay and a hysteresis wider than K d: y can never cross r +- eps.
+    auto quiet = std::make_shared<PlantLog>();
+    RelayOptions n;
+    n.bias = 0.0;
+    n.amplitude = 1.0;
+    n.hysteresis = 2.0;
+    n.maxDuration = 3.0;
+    n.settle = 1.0;
+    n.limits = {-10.0, 10.0};
+    Result<RelayResult> never = runRelayTest(logged(maker(a, b / 3.0, 0, ts), quiet), n);
+    QVERIFY(!never);
+    QVERIFY2(never.message().find("No sustained oscillation within the 3 s") == 0,
+             never.message().c_str());
+    QVERIFY2(never.message().find("switched 0 times") != std::string::npos,
+             never.message().c_str());
+    QVERIFY2(never.message().find("never crossed") != std::string::npos, never.message().c_str());
+    QCOMPARE(quiet->steps, 50 + 50 + 150);  // gain step, hold, maxDuration: and no more
+    QVERIFY(quiet->safe);
+
+    // The setpoint out of reach of the static map.
+    RelayOptions far = o;
+    far.setpoint = 50.0;
+    Result<RelayResult> out = runRelayTest(maker(a, b, 5, ts), far);
+    QVERIFY(!out);
+    QVERIFY2(out.message().find("cannot be reached") != std::string::npos, out.message().c_str());
+
+    // Cancelled before it starts, and in the middle of the relay (on the plant's state: after
+    // the 100 samples of the two holds and 100 of the relay).
+    std::stop_source before;
+    before.request_stop();
+    Result<RelayResult> c = runRelayTest(maker(a, b, 5, ts), o, before.get_token());
+    QVERIFY(!c);
+    QVERIFY2(c.message().find("cancelled") != std::string::npos, c.message().c_str());
+    auto midway = std::make_shared<PlantLog>();
+    midway->stopAfter = 200;
+    RelayOptions m = n;
+    m.hysteresis = 0.0;
+    Result<RelayResult> mid =
+        runRelayTest(logged(maker(a, b, 5, ts), midway), m, midway->stop.get_token());
+    QVERIFY(!mid);
+    QVERIFY2(mid.message().find("cancelled") != std::string::npos, mid.message().c_str());
+    QCOMPARE(midway->steps, 200);
+    QVERIFY(midway->safe);
+  }
+
+  // Truth 4: a reverse-acting plant is the mirror of its forward twin: the same Ku and Pu, and
+  // gains of the opposite sign.
+  void relayOnAReverseActingPlant() {
+    RelayOptions o;
+    o.hysteresis = 0.05;
+    o.amplitude = 1.0;
+    o.settle = 15.0;
+    o.limits = {-5.0, 5.0};
+    Result<RelayResult> forward = runRelayTest(lagMaker(2.0, 0.01), o);
+    Result<RelayResult> reverse = runRelayTest(lagMaker(-2.0, 0.01), o);
+    QVERIFY2(forward, forward ? "" : forward.message().c_str());
+    QVERIFY2(reverse, reverse ? "" : reverse.message().c_str());
+    QVERIFY(forward->processGain > 0.0 && reverse->processGain < 0.0);
+    QVERIFY(std::abs(reverse->processGain / forward->processGain + 1.0) < 1e-12);
+    QVERIFY(std::abs(reverse->ultimateGain / forward->ultimateGain - 1.0) < 1e-12);
+    QVERIFY(std::abs(reverse->ultimatePeriod / forward->ultimatePeriod - 1.0) < 1e-12);
+    QVERIFY(std::abs(reverse->bias - forward->bias) < 1e-12);
+    QVERIFY(reverse->u.isApprox(forward->u));
+    for (RelayRule rule : {RelayRule::ZieglerNichols, RelayRule::TyreusLuyben, RelayRule::Simc}) {
+      const PiGains f = relayPiGains(*forward, rule, 0.01), b = relayPiGains(*reverse, rule, 0.01);
+      QVERIFY(f.kp > 0.0 && f.ki > 0.0 && b.kp < 0.0 && b.ki < 0.0);
+      QVERIFY(std::abs(b.kp / f.kp + 1.0) < 1e-12);
+      QVERIFY(std::abs(b.ki / f.ki + 1.0) < 1e-12);
+    }
   }
 };
 

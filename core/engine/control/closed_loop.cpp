@@ -7,6 +7,7 @@
 
 #include "common/numbers.h"
 #include "control/gain_schedule.h"
+#include "control/reversal.h"
 
 namespace airmotor {
 
@@ -87,6 +88,7 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   uUnsat.reserve(t.capacity());
 
   std::vector<int> region;
+  double stuck = 0.0;
   double setpoint = 0.0;
   int inForce = 0;
   SampleLoopOptions loop;
@@ -100,6 +102,8 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
       loop.limits.min = controller.options().uMin;
       loop.limits.max = controller.options().uMax;
     }
+    if (options.reversal != nullptr)
+      return options.reversal->output(controller, setpoint, measured);
     return controller.output(setpoint, measured);
   };
   loop.samples = samples;
@@ -108,17 +112,38 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   loop.limits.min = controller.options().uMin;
   loop.limits.max = controller.options().uMax;
   loop.limits.rate = options.rateLimit;
-  loop.applied = [&](double applied) { controller.applied(applied); };
+  if (options.reversal != nullptr) {
+    const ReversalOptions& o = options.reversal->options();
+    loop.limits.min = o.restInput - o.limit;
+    loop.limits.max = o.restInput + o.limit;
+  }
+  loop.applied = [&](double applied) {
+    if (options.reversal != nullptr)
+      options.reversal->applied(controller, applied);
+    else
+      controller.applied(applied);
+  };
   loop.sink = [&](const LoopSample& s) -> Status {
+    const double measured = options.reversal != nullptr ? options.reversal->signedSpeed() : s.y;
     t.push_back(s.t);
     r.push_back(setpoint);
-    y.push_back(s.y);
+    y.push_back(measured);
     u.push_back(s.u);
     uUnsat.push_back(s.uUnsat);
     if (options.scheduler != nullptr) region.push_back(inForce);
-    if (options.sink) return options.sink(s.t, setpoint, s.y, s.u, s.uUnsat);
+    if (options.reversal != nullptr) {
+      const ReversalOptions& o = options.reversal->options();
+      if (std::abs(setpoint) > o.zeroBand && std::abs(measured) <= o.stopSpeed) stuck += ts;
+    }
+    if (options.sink) return options.sink(s.t, setpoint, measured, s.u, s.uUnsat);
     return {};
   };
+  if (options.reversal != nullptr && options.scheduler != nullptr) {
+    run.loop.end = LoopEnd::Failed;
+    run.loop.message = "a direction switch and a gain schedule cannot run in one loop";
+    run.loop.safeStop = plant.makeSafe();
+    return run;
+  }
   if (samples < 1) {
     run.loop.end = LoopEnd::Failed;
     run.loop.message = "the duration must give at least one sample of " + std::to_string(ts) + " s";
@@ -135,6 +160,7 @@ ClosedLoopRun runClosedLoop(Plant& plant, PiController& controller,
   run.y = column(y);
   run.u = column(u);
   run.uUnsat = column(uUnsat);
+  run.stuckSeconds = stuck;
   run.region = Eigen::Map<const Eigen::VectorXi>(region.data(), Eigen::Index(region.size()));
   if (run.y.size() > 0)
     run.metrics = stepMetrics(run.r, run.y, run.u, run.uUnsat, ts, 0, options.metrics);

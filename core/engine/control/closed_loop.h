@@ -13,6 +13,7 @@
 
 namespace airmotor {
 
+class DirectionSwitch;
 class GainScheduler;
 
 /// An actuator range [min, max] in the plant's input units.
@@ -54,12 +55,20 @@ struct ClosedLoopOptions {
   /// or the measurement y(k) are applied bumplessly (PiController::setGains, setLimits), and the
   /// limit stage takes the region's range (always within the controller's range at the start).
   GainScheduler* scheduler = nullptr;
+  /// A direction switch (control/reversal.h), not owned; null = none. The setpoint is then
+  /// signed, the controller is the magnitude PI (reversalPiOptions), the switch gives u, the
+  /// limit stage holds |u - rest| <= its limit, and the run's y is the signed speed. Not with a
+  /// scheduler (the run fails, saying so).
+  DirectionSwitch* reversal = nullptr;
 };
 
 /// A run of the loop: the columns of `airmotor control`'s output and the step metrics.
 struct ClosedLoopRun {
   Eigen::VectorXd t, r, y, u, uUnsat;
   Eigen::VectorXi region;  ///< with a scheduler: the region in force at each sample, else empty
+  /// With a direction switch: s the setpoint asked for motion (|r| above the zero band) while
+  /// the shaft stood still (|y| <= the stop speed): the reversals' dwell and any breakaway.
+  double stuckSeconds = 0.0;
   StepMetrics metrics;
   SampleLoopSummary loop;
 };
