@@ -14,9 +14,11 @@
 #include "common/numbers.h"
 #include "control/closed_loop.h"
 #include "control/gain_schedule.h"
+#include "control/relay.h"
 #include "control/reversal.h"
 #include "control/setpoint_profile.h"
 #include "control/tuning.h"
+#include "io/csv.h"
 #include "io/csv_stream.h"
 #include "io/model_json.h"
 #include "io/plant_spec.h"
@@ -31,7 +33,7 @@ namespace airmotor::cli {
 
 std::string controlUsage() {
   return R"(usage: airmotor control --plant sim[:PRESET]|MODEL.json|MODEL.fis|URI [--rig FILE.json]
-                        (--kp X --ki Y | --auto-tune simc|itae | --schedule FILE.json)
+                        (--kp X --ki Y | --auto-tune simc|itae|relay | --schedule FILE.json)
                         (--setpoint R | --profile SPEC) [--limit L]
                         [--anti-windup none|clamp|backcalc] [--tt S] --duration S [--ts S]
                         [--form position|velocity] [--rate R] [--overshoot-max P] [--realtime]
@@ -51,7 +53,14 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
   --rig FILE       the rig profile for a URI (default: the virtual rig's, virtual-modbus)
   --kp, --ki       gains, input units per output unit (and per second for --ki); negative for
                    a plant whose output falls as its input rises (the air motor in the low region)
-  --auto-tune      suggest the gains instead: simc (FOPDT step test, Skogestad's SIMC) or itae
+  --auto-tune      suggest the gains instead: simc (FOPDT step test, Skogestad's SIMC), relay
+                   (Astrom-Hagglund: a relay with hysteresis about the input that holds the
+                   setpoint makes the loop oscillate; its ultimate gain Ku and period Pu give
+                   the PI by --rule zn (Ziegler-Nichols), tl (Tyreus-Luyben, default) or simc
+                   (SIMC on the FOPDT with Ku, Pu and the static gain); --relay-amplitude D
+                   (input units, default 10 % of the limits' span), --relay-hysteresis E
+                   (output units, default 3 noise deviations), --relay-cycles N (default 4),
+                   --relay-out FILE.csv the test's t,r,u,y) or itae
                    (SIMC refined for least ITAE with overshoot <= --overshoot-max, default 10 %)
   --setpoint R     output units (rev/min for the air motor)
   --profile SPEC   the setpoint over time instead: steps:T0=R0,T1=R1,... (held from each time
@@ -133,12 +142,35 @@ std::string compareOutPath(const std::string& out) {
 }  // namespace
 
 int runControl(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  const OptionSpec spec{
-      {"plant",         "kp",        "ki",         "auto-tune", "setpoint", "limit",
-       "anti-windup",   "tt",        "duration",   "ts",        "form",     "rate",
-       "overshoot-max", "seed",      "out",        "rig",       "compare",  "profile",
-       "schedule",      "dead-band", "stop-speed", "stop-time", "zero-band"},
-      {"json", "help", "realtime", "reversing"}};
+  const OptionSpec spec{{"plant",
+                         "kp",
+                         "ki",
+                         "auto-tune",
+                         "setpoint",
+                         "limit",
+                         "anti-windup",
+                         "tt",
+                         "duration",
+                         "ts",
+                         "form",
+                         "rate",
+                         "overshoot-max",
+                         "seed",
+                         "out",
+                         "rig",
+                         "compare",
+                         "profile",
+                         "schedule",
+                         "dead-band",
+                         "stop-speed",
+                         "stop-time",
+                         "zero-band",
+                         "rule",
+                         "relay-amplitude",
+                         "relay-hysteresis",
+                         "relay-cycles",
+                         "relay-out"},
+                        {"json", "help", "realtime", "reversing"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor control: " << message << '\n';
     return kUsage;
@@ -175,13 +207,30 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
         "--auto-tune: not on a rig in this build yet; tune on sim or a model and "
         "give --kp and --ki");
   if (int(tune) + int(args.has("kp") || args.has("ki")) + int(scheduled) != 1)
-    return usageError("give one of --kp and --ki, --auto-tune simc|itae or --schedule FILE.json");
+    return usageError(
+        "give one of --kp and --ki, --auto-tune simc|itae|relay or --schedule FILE.json");
   if (!tune && !scheduled && !(args.has("kp") && args.has("ki")))
     return usageError("--kp and --ki go together");
   std::optional<TuningMethod> method;
-  if (tune) {
+  const bool relay = tune && *args.value("auto-tune") == "relay";
+  if (!relay)
+    for (const char* option :
+         {"rule", "relay-amplitude", "relay-hysteresis", "relay-cycles", "relay-out"})
+      if (args.has(option))
+        return usageError(std::string("--") + option + " goes with --auto-tune relay");
+  std::optional<RelayRule> rule = parseRelayRule(args.value("rule").value_or("tl"));
+  if (!rule) return usageError("--rule: expected zn, tl or simc");
+  Result<double> relayAmplitude = args.number("relay-amplitude", 0.0);
+  if (!relayAmplitude || !(*relayAmplitude >= 0.0))
+    return usageError("--relay-amplitude: expected a positive amplitude in input units");
+  Result<double> relayHysteresis = args.number("relay-hysteresis", std::nan(""));
+  if (!relayHysteresis || *relayHysteresis < 0.0)
+    return usageError("--relay-hysteresis: expected output units >= 0");
+  Result<long long> relayCycles = args.integer("relay-cycles", 4, 1, 100);
+  if (!relayCycles) return usageError(relayCycles.message());
+  if (tune && !relay) {
     method = parseTuningMethod(*args.value("auto-tune"));
-    if (!method) return usageError("--auto-tune: expected simc or itae");
+    if (!method) return usageError("--auto-tune: expected simc, itae or relay");
   }
   Result<double> kp = args.number("kp", 0.0);
   if (!kp) return usageError(kp.message());
@@ -272,7 +321,35 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
 
   // Gains: given, or suggested.
   std::string tuningSummary;
-  if (tune) {
+  std::optional<RelayResult> relayTest;
+  if (relay) {
+    RelayOptions o;
+    o.setpoint = *setpoint;
+    o.amplitude = *relayAmplitude;
+    o.hysteresis = *relayHysteresis;
+    o.cycles = static_cast<int>(*relayCycles);
+    o.limits = limits;
+    o.seed = seedValue;
+    Result<RelayResult> tested = runRelayTest(*makePlant, o, stopSignals.token());
+    if (!tested) return failure("--auto-tune relay: " + tested.message());
+    relayTest = std::move(tested).value();
+    const PiGains g = relayPiGains(*relayTest, *rule, (*plant)->ts());
+    *kp = g.kp;
+    *ki = g.ki;
+    tuningSummary = relayTest->summary + " " + relayRuleName(*rule) +
+                    " PI: Kp = " + roundedNumber(g.kp, 4) + ", Ki = " + roundedNumber(g.ki, 4) +
+                    ".";
+    if (std::optional<std::string> path = args.value("relay-out")) {
+      Result<TimeSeries> record = TimeSeries::create(
+          (*plant)->ts(), {{"r", measured.unit, relayTest->r}, {"u", in.unit, relayTest->u}},
+          {{"y", measured.unit, relayTest->y}});
+      if (!record) return failure("--relay-out: " + record.message());
+      const TimeSeries tagged = withActuatorOf(
+          record->withMetadata("source", "airmotor control --auto-tune relay"), **plant);
+      if (Status st = writeCsv(QString::fromStdString(*path), tagged); !st)
+        return failure("--relay-out: " + st.message());
+    }
+  } else if (tune) {
     TuningRequest request;
     request.method = *method;
     request.setpoint = *setpoint;
@@ -502,6 +579,22 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     for (auto it = settings.begin(); it != settings.end(); ++it)
       o.insert(it.key(), it.value());
     if (!tuningSummary.empty()) o.insert("tuning", QString::fromStdString(tuningSummary));
+    if (relayTest) {
+      const RelayResult& t = *relayTest;
+      o.insert("relay", QJsonObject{{"ultimate_gain", t.ultimateGain},
+                                    {"ultimate_period", t.ultimatePeriod},
+                                    {"oscillation_amplitude", t.oscillationAmplitude},
+                                    {"amplitude", t.amplitude},
+                                    {"hysteresis", t.hysteresis},
+                                    {"bias", t.bias},
+                                    {"process_gain", t.processGain},
+                                    {"cycles", t.cycles},
+                                    {"rule", relayRuleName(*rule)},
+                                    {"simulated_seconds", t.simulatedSeconds},
+                                    {"fopdt", QJsonObject{{"gain", t.model.gain},
+                                                          {"time_constant", t.model.timeConstant},
+                                                          {"dead_time", t.model.deadTime}}}});
+    }
     o.insert("outside_training_share",
              std::isfinite(outsideShare) ? QJsonValue(outsideShare) : QJsonValue(QJsonValue::Null));
     if (other) {

@@ -11,6 +11,7 @@
 #include "cli/model_plant_file.h"
 #include "common/numbers.h"
 #include "control/closed_loop.h"
+#include "control/relay.h"
 #include "control/tuning.h"
 #include "io/atomic_file.h"
 #include "io/plant_spec.h"
@@ -22,7 +23,8 @@ namespace airmotor::cli {
 
 std::string tuneScheduleUsage() {
   return R"(usage: airmotor tune-schedule --plant sim[:PRESET]|MODEL.json --regions NAME,NAME,...
-                              [--at R,R,...] [--method simc|itae] [--limit L]
+                              [--at R,R,...] [--method simc|itae|relay] [--rule zn|tl|simc]
+                              [--limit L]
                               [--anti-windup none|clamp|backcalc] [--duration S]
                               [--overshoot-max P] [--variable setpoint|measurement]
                               [--blend switched|interpolated] [--hysteresis H] [--seed K]
@@ -37,7 +39,9 @@ FILE.json (docs/formats.md) that control --schedule runs.
                    (docs/plant-model.md section 9), each at the middle of its speed band with
                    its top as the boundary to the next; other names need --at
   --at R,...       the operating points, output units, one per region (default: the presets')
-  --method         simc (default) or itae (SIMC refined for least ITAE, overshoot <= --overshoot-max)
+  --method         simc (default), itae (SIMC refined for least ITAE, overshoot <= --overshoot-max)
+                   or relay (a relay test at each point, control --auto-tune relay's, the gains
+                   by --rule zn, tl (default) or simc; one static map for all the regions' biases)
   --limit L        the actuator limit every region's loop is tuned with (control's --limit)
   --anti-windup    of the tuning loops (default clamp)
   --duration S     s of each hold and step of the tuning (default 8)
@@ -45,8 +49,10 @@ FILE.json (docs/formats.md) that control --schedule runs.
   --blend          switched (default: the region's gains) or interpolated (linear between points)
   --hysteresis H   switched: output units a region's boundary must be passed by to leave it
   --seed K         seeds the plant's noise (default 1)
-  --json           print {"out", "points": [{"name", "at", "kp", "ki", "up_to", "itae",
-                   "overshoot_percent", "tuning"}]}
+  --json           print {"out", "points": [{"name", "at", "kp", "ki", "up_to", "tuning", and
+                   "itae", "overshoot_percent" (simc, itae) or "ultimate_gain",
+                   "ultimate_period", "simulated_seconds" (its test), "map_seconds" (the shared
+                   static map's) (relay)}]}
 )";
 }
 
@@ -68,7 +74,7 @@ std::vector<std::string> splitList(const std::string& text) {
 int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out,
                     std::ostream& err) {
   const OptionSpec spec{{"plant", "regions", "at", "method", "limit", "anti-windup", "duration",
-                         "overshoot-max", "variable", "blend", "hysteresis", "seed", "out"},
+                         "overshoot-max", "variable", "blend", "hysteresis", "seed", "out", "rule"},
                         {"json", "help"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor tune-schedule: " << message << '\n';
@@ -128,9 +134,13 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
       ScheduledPoint& p = file.schedule.points[i];
       if (!(p.upTo > p.at && p.upTo < file.schedule.points[i + 1].at)) p.upTo = std::nan("");
     }
-  const std::optional<TuningMethod> method =
-      parseTuningMethod(args.value("method").value_or("simc"));
-  if (!method) return usageError("--method: expected simc or itae");
+  const std::string methodName = args.value("method").value_or("simc");
+  const bool relay = methodName == "relay";
+  const std::optional<TuningMethod> method = parseTuningMethod(relay ? "simc" : methodName);
+  if (!method) return usageError("--method: expected simc, itae or relay");
+  if (args.has("rule") && !relay) return usageError("--rule goes with --method relay");
+  const std::optional<RelayRule> rule = parseRelayRule(args.value("rule").value_or("tl"));
+  if (!rule) return usageError("--rule: expected zn, tl or simc");
   const std::optional<AntiWindup> antiWindup =
       parseAntiWindup(args.value("anti-windup").value_or("clamp"));
   if (!antiWindup) return usageError("--anti-windup: expected none, clamp or backcalc");
@@ -182,6 +192,19 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   file.ts = (*probe)->ts();
   if (std::string e = file.schedule.validate(); !e.empty()) return usageError("--at: " + e);
 
+  // The relay: one static map within the limits gives every region's bias.
+  std::vector<StaticMapPoint> map;
+  double mapSeconds = 0.0;
+  if (relay) {
+    Result<std::unique_ptr<Plant>> mapPlant = makePlant();
+    if (!mapPlant) return failure(mapPlant.message());
+    constexpr double kSettle = 5.0;  // RelayOptions' default
+    Result<std::vector<StaticMapPoint>> swept =
+        relayStaticMap(**mapPlant, limits, kSettle, std::uint64_t(*seed), stopSignals.token());
+    if (!swept) return failure(swept.message());
+    map = std::move(swept).value();
+    mapSeconds = double(map.size()) * kSettle;
+  }
   QJsonArray points;
   for (std::size_t i = 0; i < file.schedule.points.size(); ++i) {
     ScheduledPoint& point = file.schedule.points[i];
@@ -196,23 +219,41 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
     request.antiWindup = *antiWindup;
     request.overshootMax = *overshootMax;
     request.seed = static_cast<std::uint64_t>(*seed);
-    Result<TuningResult> tuned = suggestPiGains(makePlant, request, stopSignals.token());
-    if (!tuned) return failure("region " + point.name + ": " + tuned.message());
-    point.kp = tuned->gains.kp;
-    point.ki = tuned->gains.ki;
-    file.tuning.push_back(tuned->summary);
-    QJsonObject o{{"name", QString::fromStdString(point.name)},
-                  {"at", point.at},
-                  {"kp", point.kp},
-                  {"ki", point.ki},
-                  {"itae", tuned->itae},
-                  {"overshoot_percent", tuned->overshootPercent},
-                  {"tuning", QString::fromStdString(tuned->summary)}};
+    QJsonObject o{{"name", QString::fromStdString(point.name)}, {"at", point.at}};
+    std::string summary;
+    if (relay) {
+      RelayOptions ro;
+      ro.setpoint = point.at;
+      ro.limits = limits;
+      ro.seed = static_cast<std::uint64_t>(*seed);
+      ro.map = map;
+      Result<RelayResult> tested = runRelayTest(makePlant, ro, stopSignals.token());
+      if (!tested) return failure("region " + point.name + ": " + tested.message());
+      const PiGains g = relayPiGains(*tested, *rule, file.ts);
+      point.kp = g.kp;
+      point.ki = g.ki;
+      summary = tested->summary + " " + relayRuleName(*rule) + " PI.";
+      o.insert("ultimate_gain", tested->ultimateGain);
+      o.insert("ultimate_period", tested->ultimatePeriod);
+      o.insert("simulated_seconds", tested->simulatedSeconds);
+      o.insert("map_seconds", mapSeconds);
+    } else {
+      Result<TuningResult> tuned = suggestPiGains(makePlant, request, stopSignals.token());
+      if (!tuned) return failure("region " + point.name + ": " + tuned.message());
+      point.kp = tuned->gains.kp;
+      point.ki = tuned->gains.ki;
+      summary = tuned->summary;
+      o.insert("itae", tuned->itae);
+      o.insert("overshoot_percent", tuned->overshootPercent);
+    }
+    file.tuning.push_back(summary);
+    o.insert("kp", point.kp);
+    o.insert("ki", point.ki);
+    o.insert("tuning", QString::fromStdString(summary));
     if (!std::isnan(point.upTo)) o.insert("up_to", point.upTo);
     points.append(o);
     if (!args.flag("json"))
-      out << point.name << " at " << point.at << " " << measured.unit << ": " << tuned->summary
-          << '\n';
+      out << point.name << " at " << point.at << " " << measured.unit << ": " << summary << '\n';
   }
   if (std::string e = file.schedule.validate(); !e.empty())
     return failure("the tuned gains make no schedule: " + e);

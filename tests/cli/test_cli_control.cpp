@@ -349,6 +349,121 @@ class TestCliControl : public QObject {
     }
   }
 
+  // Issue 25: the relay test on the simulator gives Ku, Pu, the FOPDT and a PI by each rule;
+  // its record keeps u within the limits. Ku's spread over seeds 1-5 is printed.
+  void relayAutoTuneOnTheSimulator() {
+    std::vector<double> ku;
+    for (int seed = 1; seed <= 5; ++seed) {
+      const QString record = dir_.filePath("relay.csv");
+      Run r = runCli({"control",
+                      "--plant",
+                      "sim",
+                      "--auto-tune",
+                      "relay",
+                      "--rule",
+                      seed % 2 ? "zn" : "simc",
+                      "--setpoint",
+                      "300",
+                      "--limit=-2047:0",
+                      "--anti-windup",
+                      "clamp",
+                      "--duration",
+                      "10",
+                      "--seed",
+                      QString::number(seed),
+                      "--relay-out",
+                      record,
+                      "--json",
+                      "--out",
+                      dir_.filePath("relay-pi.csv")});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+      const QJsonObject relay = o["relay"].toObject();
+      QVERIFY(relay["ultimate_gain"].toDouble() > 0.0);
+      QVERIFY(relay["ultimate_period"].toDouble() > 0.0);
+      QVERIFY(relay["process_gain"].toDouble() < 0.0);  // speed rises as the count falls
+      QCOMPARE(relay["cycles"].toInt(), 4);
+      QVERIFY2(relay["simulated_seconds"].toDouble() < 120.0,
+               qPrintable(QString::number(relay["simulated_seconds"].toDouble())));
+      QVERIFY(o["kp"].toDouble() < 0.0 && o["ki"].toDouble() < 0.0);
+      QVERIFY2(std::abs(o["steady_state_error"].toDouble()) < 10.0,
+               qPrintable(QString::number(o["steady_state_error"].toDouble())));
+      const Rows rows = readRows(record);
+      QCOMPARE(rows.header, (QStringList{"t", "r", "u", "y"}));
+      const double bias = relay["bias"].toDouble(), d = relay["amplitude"].toDouble();
+      for (const double u : rows.values[2])
+        QVERIFY(u >= -2047.0 && u <= 0.0);
+      // The relay's two levels are u0 +- d, the last bias being the last period's centre.
+      const double last = rows.values[2].back();
+      QVERIFY2(std::abs(std::abs(last - bias) - d) < 1e-6 * d + 1e-9,
+               qPrintable(QString("%1 %2 %3").arg(last).arg(bias).arg(d)));
+      ku.push_back(relay["ultimate_gain"].toDouble());
+    }
+    const auto [lo, hi] = std::minmax_element(ku.begin(), ku.end());
+    qInfo("relay at 300 rev/min, seeds 1-5: Ku %.3f .. %.3f", *lo, *hi);
+    QVERIFY(*hi / *lo < 1.5);
+  }
+
+  // Issue 25: +300 rev/min to -300 through zero: one change of the bridge's side, after the
+  // stop time at rest; the dead band's compensation shortens the time stuck near zero.
+  void aReversalThroughZero() {
+    double stuck[2] = {0.0, 0.0};
+    for (const int deadBand : {0, 650}) {
+      const QString out = dir_.filePath(QString("reverse%1.csv").arg(deadBand));
+      Run r = runCli({"control",
+                      "--plant",
+                      "sim",
+                      "--reversing",
+                      "--dead-band",
+                      QString::number(deadBand),
+                      "--kp",
+                      "-0.5",
+                      "--ki",
+                      "-3",
+                      "--profile",
+                      "steps:0=300,8=-300",
+                      "--duration",
+                      "16",
+                      "--limit",
+                      "1000",
+                      "--anti-windup",
+                      "clamp",
+                      "--json",
+                      "--out",
+                      out});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+      const QJsonObject reversal = o["reversal"].toObject();
+      QCOMPARE(reversal["side_changes"].toInt(), 1);
+      QCOMPARE(reversal["direct_side_changes"].toInt(), 0);
+      stuck[deadBand ? 1 : 0] = reversal["stuck_seconds"].toDouble();
+      QCOMPARE(o["steps"].toArray().size(), 2);
+      const Rows rows = readRows(out);
+      const std::vector<double>&y = rows.values[2], &u = rows.values[3];
+      // Signed speed: +300 before the reversal, -300 at the end.
+      QVERIFY2(std::abs(y[140] - 300.0) < 15.0, qPrintable(QString::number(y[140])));
+      QVERIFY2(std::abs(y.back() + 300.0) < 15.0, qPrintable(QString::number(y.back())));
+      // Never from one side to the other without 0.25 s (5 samples of 0.055 s) at rest.
+      int atRest = 0, side = 0;
+      for (std::size_t k = 0; k < u.size(); ++k) {
+        QVERIFY(std::abs(u[k]) <= 1000.0);
+        if (u[k] == 0.0) {
+          ++atRest;
+          continue;
+        }
+        const int now = u[k] > 0.0 ? 1 : -1;
+        if (side != 0 && now != side) QVERIFY2(atRest >= 5, qPrintable(QString::number(atRest)));
+        if (deadBand) QVERIFY(std::abs(u[k]) >= 650.0);  // the compensation
+        side = now;
+        atRest = 0;
+      }
+    }
+    qInfo("stuck near zero: %.3f s without the dead band's compensation, %.3f s with 650 counts",
+          stuck[0], stuck[1]);
+    QVERIFY(stuck[1] < stuck[0]);
+    QVERIFY(stuck[1] >= 0.25);  // the stop time at least
+  }
+
   void aBadScheduleFileIsNamed() {
     const QString file = dir_.filePath("bad-schedule.json");
     const auto write = [&](const QByteArray& text) {

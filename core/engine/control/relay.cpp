@@ -177,6 +177,25 @@ PiGains relayPiGains(const RelayResult& result, RelayRule rule, double ts, doubl
   return {sign * kp, sign * kp / ti};
 }
 
+Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
+                                                   double settle, std::uint64_t seed,
+                                                   std::stop_token stop) {
+  plant.reset(seed);
+  const double lo = limits.min, hi = limits.max;
+  const double rest = std::clamp(plant.safeInput(), lo, hi);
+  const bool restAtLow = std::abs(rest - lo) <= std::abs(rest - hi);
+  StaticMapOptions map;
+  map.from = restAtLow ? lo : hi;
+  map.to = restAtLow ? hi : lo;
+  map.levels = kRelayMapLevels;
+  map.settle = 0.8 * settle;
+  map.average = 0.2 * settle;
+  map.downToo = false;
+  Result<std::vector<StaticMapPoint>> points = sweepStaticMap(plant, map, {}, stop);
+  if (!points) return Error{"The relay test's static map failed: " + points.message()};
+  return points;
+}
+
 Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
                                  const RelayOptions& options, std::stop_token stop) {
   if (std::string e = validateRelayOptions(options); !e.empty()) return Error{e};
@@ -200,22 +219,16 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
   //    there is the process gain).
   double u0 = options.bias, gain = 0.0, mapSpan = 0.0;
   const bool mapped = std::isnan(options.bias);
+  double mapSeconds = 0.0;
   if (mapped) {
-    Plant& plant = **made;
-    plant.reset(options.seed);
-    const double rest = std::clamp(plant.safeInput(), lo, hi);
-    const bool restAtLow = std::abs(rest - lo) <= std::abs(rest - hi);
-    StaticMapOptions map;
-    map.from = restAtLow ? lo : hi;
-    map.to = restAtLow ? hi : lo;
-    map.levels = kRelayMapLevels;
-    map.settle = 0.8 * settle;
-    map.average = 0.2 * settle;
-    map.downToo = false;
-    Result<std::vector<StaticMapPoint>> points = sweepStaticMap(plant, map, {}, stop);
-    if (stop.stop_requested()) return cancelled;
-    if (!points) return Error{"The relay test's static map failed: " + points.message()};
-    if (points->size() != static_cast<std::size_t>(kRelayMapLevels)) return cancelled;
+    Result<std::vector<StaticMapPoint>> points = options.map;
+    if (options.map.empty()) {
+      points = relayStaticMap(**made, {lo, hi}, settle, options.seed, stop);
+      if (stop.stop_requested()) return cancelled;
+      if (!points) return points.error();
+      if (points->size() != static_cast<std::size_t>(kRelayMapLevels)) return cancelled;
+      mapSeconds = kRelayMapLevels * settle;
+    }
     bool found = false;
     for (std::size_t i = 0; i + 1 < points->size() && !found; ++i) {
       const StaticMapPoint &p0 = (*points)[i], &p1 = (*points)[i + 1];
@@ -431,6 +444,7 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
   Result<Fopdt> model = relayFopdt(gain, result.ultimateGain, result.ultimatePeriod);
   if (!model) return withSafeStop(model.message());
   result.model = *model;
+  result.simulatedSeconds = mapSeconds + static_cast<double>(result.loop.samples) * ts;
   std::ostringstream s;
   s.precision(4);
   s << "Relay test: Ku = " << result.ultimateGain << ", Pu = " << result.ultimatePeriod
@@ -438,7 +452,8 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
     << out.unit << " about " << r << " " << out.unit << " (relay +-" << d << " " << in.unit
     << " about u = " << u0 << ", hysteresis " << eps << " " << out.unit << "); K = " << gain << " "
     << out.unit << " per input unit, FOPDT tau = " << result.model.timeConstant
-    << " s, theta = " << result.model.deadTime << " s.";
+    << " s, theta = " << result.model.deadTime << " s; " << result.simulatedSeconds
+    << " s of plant time.";
   if (!finished)
     s << " The cycle had not settled within the " << options.maxDuration
       << " s; these are its last " << cycles << " periods.";

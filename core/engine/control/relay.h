@@ -17,12 +17,14 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "control/closed_loop.h"
 #include "control/tuning.h"
 #include "plant/plant.h"
 #include "plant/sample_loop.h"
+#include "plant/static_map.h"
 
 namespace airmotor {
 
@@ -66,6 +68,9 @@ struct RelayOptions {
   /// The actuator range (intersected with the plant's input range); the relay never asks
   /// outside it, and it is the sample loop's limit stage.
   InputRange limits;
+  /// A static map already measured within the limits (relayStaticMap, rising), used for the
+  /// bias instead of sweeping one: a gain schedule's regions share one. Empty = sweep it.
+  std::vector<StaticMapPoint> map;
   /// Every plant (the map's and the test's) is reset with it.
   std::uint64_t seed = 1;
   /// Each sample of the test's run as it happens (t in s from the run's start, r, y, u): the
@@ -97,8 +102,17 @@ struct RelayResult {
   /// the relay), one entry a sample: t in s from the run's start, r, y and the applied u.
   Eigen::VectorXd t, r, y, u;
   SampleLoopSummary loop;  ///< the run's; safeStop says what the plant's makeSafe() did
-  std::string summary;     ///< one English sentence for the CLI and the GUI
+  /// s of plant time the test took: the static map it swept (levels x settle; 0 when given one
+  /// or a bias) and its run.
+  double simulatedSeconds = 0.0;
+  std::string summary;  ///< one English sentence for the CLI and the GUI
 };
+
+/// The static map a relay test finds its bias on: 9 levels across `limits` from the rest end,
+/// each held 0.8 settle s and averaged over 0.2 settle s, on `plant` reset with `seed`.
+Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
+                                                   double settle, std::uint64_t seed,
+                                                   std::stop_token stop = {});
 
 /// The FOPDT K e^(-theta s) / (tau s + 1) whose phase crossover is at wu = 2 pi / Pu with
 /// |G(j wu)| = 1 / Ku (for K < 0, arg(G / sign K) = -pi there): tau = sqrt((K Ku)^2 - 1) / wu,
