@@ -464,6 +464,29 @@ class TestCliControl : public QObject {
     QVERIFY(stuck[1] >= 0.25);  // the stop time at least
   }
 
+  // Relay tuning of each region within 60 s of plant time (tests/bench/README.md), one static
+  // map shared by the three; the gains follow Tyreus-Luyben from each region's Ku and Pu.
+  void relayTuningOfEachRegion() {
+    const QString file = dir_.filePath("relay-schedule.json");
+    Run r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,medium,high",
+                    "--limit=-2047:0", "--method", "relay", "--json", "--out", file});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonArray points = QJsonDocument::fromJson(r.out).object()["points"].toArray();
+    QCOMPARE(points.size(), 3);
+    for (const QJsonValue& v : points) {
+      const QJsonObject p = v.toObject();
+      qInfo("%s: Ku %.3f, Pu %.3f s, %.1f s of plant time (+ the shared %.0f s map)",
+            qPrintable(p["name"].toString()), p["ultimate_gain"].toDouble(),
+            p["ultimate_period"].toDouble(), p["simulated_seconds"].toDouble(),
+            p["map_seconds"].toDouble());
+      QVERIFY(p["simulated_seconds"].toDouble() < 60.0);
+      const double ku = p["ultimate_gain"].toDouble(), pu = p["ultimate_period"].toDouble();
+      QVERIFY(std::abs(p["kp"].toDouble() + ku / 3.2) < 1e-9 * ku);  // TL, negative K
+      QVERIFY(std::abs(p["ki"].toDouble() + ku / 3.2 / (2.2 * pu)) < 1e-9 * ku / pu);
+    }
+    QCOMPARE(points[0].toObject()["map_seconds"].toDouble(), 45.0);
+  }
+
   void aBadScheduleFileIsNamed() {
     const QString file = dir_.filePath("bad-schedule.json");
     const auto write = [&](const QByteArray& text) {
