@@ -22,7 +22,7 @@
 namespace airmotor::cli {
 
 std::string tuneScheduleUsage() {
-  return R"(usage: airmotor tune-schedule --plant sim[:PRESET]|MODEL.json --regions NAME,NAME,...
+  return R"(usage: airmotor tune-schedule --plant sim[:PRESET]|MODEL.json[,...] --regions NAME,NAME,...
                               [--at R,R,...] [--method simc|itae|relay] [--rule zn|tl|simc]
                               [--limit L]
                               [--anti-windup none|clamp|backcalc] [--duration S]
@@ -34,14 +34,16 @@ Tunes a PI at the operating point of each region on the plant (the same tuner as
 --auto-tune: a static map, an FOPDT step test, SIMC, optionally refined for least ITAE of the
 step into the region from the one below, the first from rest) and writes the gain schedule
 FILE.json (docs/formats.md) that control --schedule runs.
-  --plant          sim (the simulated air motor; every preset is the same motor) or a model file
+  --plant          sim (the simulated air motor; every preset is the same motor) or a model
+                   file, or one per region separated by commas (a model identified per region;
+                   the limit and the units are the first one's)
   --regions        the regions in increasing speed: low, medium, high are the simulator's
                    (docs/plant-model.md section 9), each at the middle of its speed band with
                    its top as the boundary to the next; other names need --at
   --at R,...       the operating points, output units, one per region (default: the presets')
   --method         simc (default), itae (SIMC refined for least ITAE, overshoot <= --overshoot-max)
                    or relay (a relay test at each point, control --auto-tune relay's, the gains
-                   by --rule zn, tl (default) or simc; one static map for all the regions' biases)
+                   by --rule zn, tl (default) or simc; one static map for all the regions' biases when they share a plant)
   --limit L        the actuator limit every region's loop is tuned with (control's --limit)
   --anti-windup    of the tuning loops (default clamp)
   --duration S     s of each hold and step of the tuning (default 8)
@@ -167,15 +169,26 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   Result<long long> seed = args.integer("seed", 1, 0, 9'007'199'254'740'991LL);
   if (!seed) return usageError(seed.message());
 
-  const bool simulator = plantSpec->rfind("sim", 0) == 0;
-  std::function<Result<std::unique_ptr<Plant>>()> makePlant;
-  if (simulator) {
-    if (Result<PlantPreset> preset = describePlant(*plantSpec); !preset)
-      return usageError("--plant: " + preset.message());
-    makePlant = [spec = *plantSpec, s = std::uint64_t(*seed)] { return openPlant(spec, s); };
-  } else {
-    makePlant = [spec = *plantSpec] { return openModelPlant(spec, 0.0); };
+  // One plant for every region, or one each (a model identified per region).
+  const std::vector<std::string> plantSpecs = splitList(*plantSpec);
+  if (plantSpecs.size() != 1 && plantSpecs.size() != regions.size())
+    return usageError("--plant: " + std::to_string(plantSpecs.size()) + " plants for " +
+                      std::to_string(regions.size()) + " regions (give one, or one per region)");
+  using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
+  std::vector<PlantMaker> makers;
+  for (const std::string& one : plantSpecs) {
+    if (one.rfind("sim", 0) == 0) {
+      if (Result<PlantPreset> preset = describePlant(one); !preset)
+        return usageError("--plant: " + preset.message());
+      makers.push_back([one, s = std::uint64_t(*seed)] { return openPlant(one, s); });
+    } else {
+      makers.push_back([one] { return openModelPlant(one, 0.0); });
+    }
   }
+  const auto plantOf = [&](std::size_t region) -> const PlantMaker& {
+    return makers[makers.size() == 1 ? 0 : region];
+  };
+  const PlantMaker& makePlant = makers.front();
   StopSignals stopSignals;
   Result<std::unique_ptr<Plant>> probe = makePlant();
   if (!probe) return failure(probe.message());
@@ -195,7 +208,7 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   // The relay: one static map within the limits gives every region's bias.
   std::vector<StaticMapPoint> map;
   double mapSeconds = 0.0;
-  if (relay) {
+  if (relay && makers.size() == 1) {
     Result<std::unique_ptr<Plant>> mapPlant = makePlant();
     if (!mapPlant) return failure(mapPlant.message());
     constexpr double kSettle = 5.0;  // RelayOptions' default
@@ -227,7 +240,7 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
       ro.limits = limits;
       ro.seed = static_cast<std::uint64_t>(*seed);
       ro.map = map;
-      Result<RelayResult> tested = runRelayTest(makePlant, ro, stopSignals.token());
+      Result<RelayResult> tested = runRelayTest(plantOf(i), ro, stopSignals.token());
       if (!tested) return failure("region " + point.name + ": " + tested.message());
       const PiGains g = relayPiGains(*tested, *rule, file.ts);
       point.kp = g.kp;
@@ -238,7 +251,7 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
       o.insert("simulated_seconds", tested->simulatedSeconds);
       o.insert("map_seconds", mapSeconds);
     } else {
-      Result<TuningResult> tuned = suggestPiGains(makePlant, request, stopSignals.token());
+      Result<TuningResult> tuned = suggestPiGains(plantOf(i), request, stopSignals.token());
       if (!tuned) return failure("region " + point.name + ": " + tuned.message());
       point.kp = tuned->gains.kp;
       point.ki = tuned->gains.ki;

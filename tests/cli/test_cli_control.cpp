@@ -526,6 +526,9 @@ class TestCliControl : public QObject {
     r = runCli({"control", "--plant", "sim", "--kp", "-1", "--ki", "-1", "--profile",
                 "staircase:1,2", "--out", dir_.filePath("never.csv")});
     QVERIFY2(r.exitCode == 2 && r.err.contains("'staircase:1,2'"), r.err.constData());
+    r = runCli(
+        {"tune-schedule", "--plant", "sim,sim", "--regions", "low,medium,high", "--out", file});
+    QVERIFY2(r.exitCode == 2 && r.err.contains("2 plants for 3 regions"), r.err.constData());
     r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,fast", "--out", file});
     QVERIFY2(r.exitCode == 2 && r.err.contains("'fast'") && r.err.contains("--at"),
              r.err.constData());
