@@ -318,8 +318,8 @@ class TestCliRigFirmata : public QObject {
   }
 
   // Issue 26, item 2: the genuine firmware reports A0 at the sampling interval it is asked for
-  // (10 ms as the workbench asks, then 50 ms), counted over 1 s of wall-clock time by a bare
-  // host: the emulated chip is paced to the clock, so these are the rates a Uno would send.
+  // (10 ms as the workbench asks, then 50 ms), counted by a bare host over about 1 s of the
+  // chip's time (the emulated chip is paced to the clock): the rates a Uno would send.
   void theGenuineFirmwareReportsAtTheRequestedInterval() {
     QTemporaryDir dir;
     airmotor::test::EmulatedUno uno;
@@ -351,11 +351,19 @@ class TestCliRigFirmata : public QObject {
         return reports;
       };
       count(300);  // the reports at the interval before settle
+      // Counted against the chip's own clock: paced to the wall clock, the emulator falls
+      // behind on a loaded machine and then catches up, so 1 s of wall-clock time can hold
+      // more or less than 1 s of the chip's.
+      const double chipFrom = uno.ask({{"pins", true}})["seconds"].toDouble();
       const int reports = count(1000);
+      const double chipTo = uno.ask({{"pins", true}})["seconds"].toDouble();
       QCOMPARE(other, 0);
-      const int expected = 1000 / interval;
-      QVERIFY2(std::abs(reports - expected) <= expected / 10 + 1,
-               qPrintable(QString("%1 reports in 1 s at %2 ms").arg(reports).arg(interval)));
+      const double expected = (chipTo - chipFrom) * 1000.0 / interval;
+      QVERIFY2(chipTo > chipFrom && std::abs(reports - expected) <= expected / 10 + 2,
+               qPrintable(QString("%1 reports in %2 s of chip time at %3 ms")
+                              .arg(reports)
+                              .arg(chipTo - chipFrom)
+                              .arg(interval)));
     }
     QVERIFY(host.send(*encodeReportAnalog(0, false)));
   }
