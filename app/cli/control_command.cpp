@@ -60,7 +60,10 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
                    (SIMC on the FOPDT with Ku, Pu and the static gain); --relay-amplitude D
                    (input units, default 10 % of the limits' span), --relay-hysteresis E
                    (output units, default 3 noise deviations), --relay-cycles N (default 4),
-                   --relay-out FILE.csv the test's t,r,u,y) or itae
+                   --relay-bias U (the relay's centre, default found on a static map),
+                   --relay-settle S (each hold, default 5), --relay-max S (the relay's
+                   longest run, default 60: then its last cycles), --relay-out FILE.csv the test's
+                   t,r,u,y; on a rig it runs paced on the open connection) or itae
                    (SIMC refined for least ITAE with overshoot <= --overshoot-max, default 10 %)
   --setpoint R     output units (rev/min for the air motor)
   --profile SPEC   the setpoint over time instead: steps:T0=R0,T1=R1,... (held from each time
@@ -169,7 +172,10 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
                          "relay-amplitude",
                          "relay-hysteresis",
                          "relay-cycles",
-                         "relay-out"},
+                         "relay-out",
+                         "relay-bias",
+                         "relay-settle",
+                         "relay-max"},
                         {"json", "help", "realtime", "reversing"}};
   const auto usageError = [&err](const std::string& message) {
     err << "airmotor control: " << message << '\n';
@@ -202,9 +208,9 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
       if (args.has(option))
         return usageError(std::string("--") + option + " goes with --reversing");
   }
-  if (hardware && tune)
+  if (hardware && tune && args.value("auto-tune") != "relay")
     return usageError(
-        "--auto-tune: not on a rig in this build yet; tune on sim or a model and "
+        "--auto-tune: only relay runs on a rig (paced); simc and itae tune on sim or a model: "
         "give --kp and --ki");
   if (int(tune) + int(args.has("kp") || args.has("ki")) + int(scheduled) != 1)
     return usageError(
@@ -214,8 +220,8 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
   std::optional<TuningMethod> method;
   const bool relay = tune && *args.value("auto-tune") == "relay";
   if (!relay)
-    for (const char* option :
-         {"rule", "relay-amplitude", "relay-hysteresis", "relay-cycles", "relay-out"})
+    for (const char* option : {"rule", "relay-amplitude", "relay-hysteresis", "relay-cycles",
+                               "relay-out", "relay-bias", "relay-settle", "relay-max"})
       if (args.has(option))
         return usageError(std::string("--") + option + " goes with --auto-tune relay");
   std::optional<RelayRule> rule = parseRelayRule(args.value("rule").value_or("tl"));
@@ -228,6 +234,13 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     return usageError("--relay-hysteresis: expected output units >= 0");
   Result<long long> relayCycles = args.integer("relay-cycles", 4, 1, 100);
   if (!relayCycles) return usageError(relayCycles.message());
+  Result<double> relayBias = args.number("relay-bias", std::nan(""));
+  if (!relayBias) return usageError(relayBias.message());
+  Result<double> relayMax = args.number("relay-max", 60.0);
+  if (!relayMax || !(*relayMax > 0.0)) return usageError("--relay-max: expected a time in s");
+  Result<double> relaySettle = args.number("relay-settle", 0.0);
+  if (!relaySettle || !(*relaySettle >= 0.0))
+    return usageError("--relay-settle: expected a time in s");
   if (tune && !relay) {
     method = parseTuningMethod(*args.value("auto-tune"));
     if (!method) return usageError("--auto-tune: expected simc, itae or relay");
@@ -330,7 +343,13 @@ int runControl(const std::vector<std::string>& arguments, std::ostream& out, std
     o.cycles = static_cast<int>(*relayCycles);
     o.limits = limits;
     o.seed = seedValue;
-    Result<RelayResult> tested = runRelayTest(*makePlant, o, stopSignals.token());
+    o.bias = *relayBias;
+    o.settle = *relaySettle;
+    o.maxDuration = *relayMax;
+    // A rig: on the connection already open, paced.
+    o.realtime = hardware;
+    Result<RelayResult> tested = hardware ? runRelayTest(**plant, o, stopSignals.token())
+                                          : runRelayTest(*makePlant, o, stopSignals.token());
     if (!tested) return failure("--auto-tune relay: " + tested.message());
     relayTest = std::move(tested).value();
     const PiGains g = relayPiGains(*relayTest, *rule, (*plant)->ts());

@@ -1,5 +1,6 @@
 // The virtual rig (airmotor-rig) and the CLI's hardware runs against it: acquire --backend and
 // control --plant with a modbus-tcp:// URI, on loopback at a free port.
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -225,6 +226,56 @@ class TestCliRig : public QObject {
     QVERIFY(d->size() >= 90);
     QVERIFY(d->u().minCoeff() >= -900.0 && d->u().maxCoeff() <= 0.0);
     QVERIFY(!QFile::exists(out + ".partial"));
+  }
+
+  // Issue 25: the relay test runs on a rig, paced, on the connection the loop then uses; with
+  // the bias and the holds given it needs no static map. The rig serves the simulated motor, so
+  // its Ku is the simulator's (within the spread its noise gives).
+  void relayTunesTheRig() {
+    Rig rig;
+    const QString why = rig.start();
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    QTemporaryDir dir;
+    std::map<QString, QJsonObject> relay;
+    for (const QString& plant : {QStringLiteral("sim"), rig.uri}) {
+      QElapsedTimer wall;
+      wall.start();
+      Run r = runCli({"control",
+                      "--plant",
+                      plant,
+                      "--auto-tune",
+                      "relay",
+                      "--relay-bias",
+                      "-780",
+                      "--relay-settle",
+                      "1.5",
+                      "--relay-amplitude",
+                      "204.7",
+                      "--relay-max",
+                      "8",
+                      "--setpoint",
+                      "300",
+                      "--limit=-2047:0",
+                      "--anti-windup",
+                      "clamp",
+                      "--duration",
+                      "2",
+                      "--json",
+                      "--out",
+                      dir.filePath("relay.csv")});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+      relay[plant] = o["relay"].toObject();
+      const double plantTime = relay[plant]["simulated_seconds"].toDouble();
+      if (plant == rig.uri) QVERIFY2(wall.elapsed() >= 1000.0 * plantTime, "paced");
+      QVERIFY(o["kp"].toDouble() < 0.0 && o["ki"].toDouble() < 0.0);
+      qInfo("relay on %s: Ku %.3f, Pu %.3f s, %.1f s of plant time", qPrintable(plant),
+            relay[plant]["ultimate_gain"].toDouble(), relay[plant]["ultimate_period"].toDouble(),
+            plantTime);
+    }
+    const double ratio =
+        relay[rig.uri]["ultimate_gain"].toDouble() / relay["sim"]["ultimate_gain"].toDouble();
+    QVERIFY2(ratio > 0.75 && ratio < 1.33, qPrintable(QString::number(ratio)));
   }
 
   // Issue 19: one actuator, one meaning of a limit: `--limit 33%` is the same counts on the rig

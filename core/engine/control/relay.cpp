@@ -179,7 +179,7 @@ PiGains relayPiGains(const RelayResult& result, RelayRule rule, double ts, doubl
 
 Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
                                                    double settle, std::uint64_t seed,
-                                                   std::stop_token stop) {
+                                                   std::stop_token stop, bool realtime) {
   plant.reset(seed);
   const double lo = limits.min, hi = limits.max;
   const double rest = std::clamp(plant.safeInput(), lo, hi);
@@ -191,6 +191,7 @@ Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRang
   map.settle = 0.8 * settle;
   map.average = 0.2 * settle;
   map.downToo = false;
+  map.realtime = realtime;
   Result<std::vector<StaticMapPoint>> points = sweepStaticMap(plant, map, {}, stop);
   if (!points) return Error{"The relay test's static map failed: " + points.message()};
   return points;
@@ -199,11 +200,16 @@ Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRang
 Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
                                  const RelayOptions& options, std::stop_token stop) {
   if (std::string e = validateRelayOptions(options); !e.empty()) return Error{e};
-  const Error cancelled{"The relay test was cancelled."};
   Result<std::unique_ptr<Plant>> made = makePlant();
   if (!made) return made.error();
-  const double ts = (*made)->ts();
-  const SignalInfo in = (*made)->input(), out = (*made)->output();
+  return runRelayTest(**made, options, stop);
+}
+
+Result<RelayResult> runRelayTest(Plant& plant, const RelayOptions& options, std::stop_token stop) {
+  if (std::string e = validateRelayOptions(options); !e.empty()) return Error{e};
+  const Error cancelled{"The relay test was cancelled."};
+  const double ts = plant.ts();
+  const SignalInfo in = plant.input(), out = plant.output();
   const double lo = std::max(options.limits.min, in.min), hi = std::min(options.limits.max, in.max);
   if (!(lo < hi))
     return Error{"The relay's limits " + relayNumber(options.limits.min) + " .. " +
@@ -223,7 +229,7 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
   if (mapped) {
     Result<std::vector<StaticMapPoint>> points = options.map;
     if (options.map.empty()) {
-      points = relayStaticMap(**made, {lo, hi}, settle, options.seed, stop);
+      points = relayStaticMap(plant, {lo, hi}, settle, options.seed, stop, options.realtime);
       if (stop.stop_requested()) return cancelled;
       if (!points) return points.error();
       if (points->size() != static_cast<std::size_t>(kRelayMapLevels)) return cancelled;
@@ -252,8 +258,6 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
                    relayNumber(hi) + ": the settled output spans " + relayNumber(mn->y) + " .. " +
                    relayNumber(mx->y) + " " + out.unit + "."};
     }
-    made = makePlant();  // the test runs on a fresh plant
-    if (!made) return made.error();
   } else if (u0 < lo || u0 > hi) {
     return Error{"The relay's bias " + relayNumber(u0) + " lies outside the limits " +
                  relayNumber(lo) + " .. " + relayNumber(hi) + "."};
@@ -267,8 +271,7 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
 
   // 2. The run: [u0 + d for the gain step,] u0, then the relay; one loop, so that the limit
   //    stage and the safe stop cover all of it.
-  Plant& plant = **made;
-  plant.reset(options.seed);
+  plant.reset(options.seed);  // the test from the plant's start (a rig: where the map left it)
   const std::size_t stepEnd = mapped ? 0 : nSettle, holdEnd = stepEnd + nSettle;
   const std::size_t total = holdEnd + nRelay;
   if (static_cast<double>(total) > static_cast<double>(kMaxLoopSamples))
@@ -369,6 +372,7 @@ Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plan
   };
   SampleLoopOptions loop;
   loop.samples = static_cast<Eigen::Index>(total);
+  loop.realtime = options.realtime;
   loop.limits.min = lo;
   loop.limits.max = hi;
   loop.sink = [&](const LoopSample& s) -> Status {

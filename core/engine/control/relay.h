@@ -71,6 +71,8 @@ struct RelayOptions {
   /// A static map already measured within the limits (relayStaticMap, rising), used for the
   /// bias instead of sweeping one: a gain schedule's regions share one. Empty = sweep it.
   std::vector<StaticMapPoint> map;
+  /// Pace the map and the test to the plant's sample time (a rig), else as fast as it computes.
+  bool realtime = false;
   /// Every plant (the map's and the test's) is reset with it.
   std::uint64_t seed = 1;
   /// Each sample of the test's run as it happens (t in s from the run's start, r, y, u): the
@@ -112,7 +114,8 @@ struct RelayResult {
 /// each held 0.8 settle s and averaged over 0.2 settle s, on `plant` reset with `seed`.
 Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
                                                    double settle, std::uint64_t seed,
-                                                   std::stop_token stop = {});
+                                                   std::stop_token stop = {},
+                                                   bool realtime = false);
 
 /// The FOPDT K e^(-theta s) / (tau s + 1) whose phase crossover is at wu = 2 pi / Pu with
 /// |G(j wu)| = 1 / Ku (for K < 0, arg(G / sign K) = -pi there): tau = sqrt((K Ku)^2 - 1) / wu,
@@ -150,5 +153,10 @@ PiGains relayPiGains(const RelayResult& result, RelayRule rule, double ts, doubl
 /// when y never crossed r), |K| Ku <= 1 (relayFopdt), a failed run, or cancellation.
 Result<RelayResult> runRelayTest(const std::function<Result<std::unique_ptr<Plant>>()>& makePlant,
                                  const RelayOptions& options, std::stop_token stop = {});
+/// The same on `plant` itself (a rig the caller holds open): the static map and the test run on
+/// it one after the other, each from plant.reset(options.seed) (a simulator: from its start; a
+/// rig: from where it is, the hold at u0 settling it).
+Result<RelayResult> runRelayTest(Plant& plant, const RelayOptions& options,
+                                 std::stop_token stop = {});
 
 }  // namespace airmotor

@@ -42,6 +42,7 @@ Result<std::vector<StaticMapPoint>> sweepStaticMap(
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(steps), sumSq = Eigen::VectorXd::Zero(steps);
   SampleLoopOptions loop;
   loop.samples = input.size();
+  loop.realtime = options.realtime;
   loop.sink = [&](const LoopSample& s) {
     const Eigen::Index level = s.k / hold;
     if (s.k % hold >= settle) {
