@@ -28,6 +28,8 @@ add_library(airmotor_workbench_lib STATIC
   docks/control_run_history.h docks/control_run_history.cpp
   docks/control_run_series.h docks/control_run_series.cpp
   docks/control_tuning_panel.h docks/control_tuning_panel.cpp
+  docks/control_schedule_panel.h docks/control_schedule_panel.cpp
+  docks/control_relay_panel.h docks/control_relay_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
   docks/data_board.h docks/data_board.cpp
   docks/display_names.h docks/display_names.cpp

@@ -61,6 +61,7 @@ ControlDock::ControlDock(QWidget* parent)
       tt_(controlSpin(0.0, 1000.0, 3, 0.0, 0.05)),
       duration_(controlSpin(0.1, 3600.0, 1, 20.0, 5.0)),
       paced_(new QCheckBox(tr("Paced (real time)"))),
+      profile_(new QLineEdit),
       seed_(new QSpinBox),
       start_(new QPushButton(tr("Start"))),
       stop_(new QPushButton(tr("Stop"))),
@@ -68,6 +69,8 @@ ControlDock::ControlDock(QWidget* parent)
       status_(new QLabel),
       hardware_(new HardwarePanel),
       tuning_(new ControlTuningPanel([this] { return tuningSetup(); })),
+      schedule_(new ControlSchedulePanel([this] { return tuningSetup(); })),
+      relay_(new ControlRelayPanel([this] { return tuningSetup(); })),
       table_(new StepMetricsTable),
       clear_(new QPushButton(tr("Clear runs"))),
       compare_(new QPushButton(tr("Compare with"))),
@@ -107,6 +110,12 @@ ControlDock::ControlDock(QWidget* parent)
   paced_->setToolTip(
       tr("Pace the loop to the plant's sample time, as on the rig; off runs as fast as the plant "
          "computes"));
+  profile_->setPlaceholderText(tr("none: a step to the setpoint"));
+  profile_->setClearButtonEnabled(true);
+  profile_->setToolTip(
+      tr("The setpoint over time instead of one step: steps:0=100,5=300 (held from each time, "
+         "s), ramp:0=0,4=200 (linear between the points), staircase:190,450,610/8 (each level "
+         "for 8 s; the duration becomes at least its length). Empty: a step to the setpoint"));
   seed_->setRange(0, 9999);
   seed_->setValue(1);
   seed_->setToolTip(tr("Seeds the simulator's noise and supply fluctuation"));
@@ -143,6 +152,8 @@ ControlDock::ControlDock(QWidget* parent)
   loop->addWidget(label(tr("Seed"), seed_), 2, 2);
   loop->addWidget(seed_, 2, 3);
   loop->addWidget(paced_, 2, 4);
+  loop->addWidget(label(tr("Profile"), profile_), 3, 0);
+  loop->addWidget(profile_, 3, 1, 1, 4);
   loop->setColumnStretch(1, 1);
   loop->setColumnStretch(3, 1);
   auto* loopBox = new QGroupBox(tr("Plant and step"));
@@ -179,6 +190,10 @@ ControlDock::ControlDock(QWidget* parent)
   controls->addWidget(loopBox, 4);
   controls->addWidget(piBox, 3);
   controls->addWidget(tuning_, 3);
+  // Issue 25 below: the gain schedule's table beside the relay test.
+  auto* moreControls = new QHBoxLayout;
+  moreControls->addWidget(schedule_, 6);
+  moreControls->addWidget(relay_, 4);
 
   // The view: the step response above the table of runs.
   auto* runsPanel = new QWidget;
@@ -203,6 +218,7 @@ ControlDock::ControlDock(QWidget* parent)
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(controls);
+  layout->addLayout(moreControls);
   layout->addWidget(hardware_);
   layout->addWidget(status_);
   layout->addWidget(view_, 1);
@@ -231,13 +247,23 @@ ControlDock::ControlDock(QWidget* parent)
   // The preview of suggested gains, drawn with the runs until the next run (or Apply) replaces it.
   connect(tuning_, &ControlTuningPanel::previewReady, this,
           [this](const QString& name, const ClosedLoopRun& run, double uMin, double uMax) {
-            if (running_) return;
+            if (running_ || relay_->isTesting()) return;
             std::vector<StepResponsePlot::Sample> samples(std::size_t(run.t.size()));
             for (Eigen::Index k = 0; k < run.t.size(); ++k)
               samples[std::size_t(k)] = {run.t(k), run.r(k), run.y(k), run.u(k), run.uUnsat(k)};
             plot_->setPreview(name, samples, uMin, uMax);
           });
   connect(tuning_, &ControlTuningPanel::previewCleared, plot_, &StepResponsePlot::clearPreview);
+  connect(profile_, &QLineEdit::editingFinished, this, &ControlDock::profileEdited);
+  connect(schedule_, &ControlSchedulePanel::refused, status_, &QLabel::setText);
+  connect(relay_, &ControlRelayPanel::refused, status_, &QLabel::setText);
+  connect(relay_, &ControlRelayPanel::gainsApplied, this, &ControlDock::setGains);
+  connect(relay_, &ControlRelayPanel::testStarted, this, &ControlDock::relayStarted);
+  connect(relay_, &ControlRelayPanel::samplesArrived, this,
+          [this](const std::vector<StepResponsePlot::Sample>& samples) {
+            plot_->appendSamples(samples);
+          });
+  connect(relay_, &ControlRelayPanel::testFinished, this, &ControlDock::relayFinished);
   connect(&loop_, &ControlLoop::samplesArrived, this, &ControlDock::samplesArrived);
   connect(&loop_, &ControlLoop::finished, this, &ControlDock::finishRun);
 
@@ -410,6 +436,16 @@ void ControlDock::plantChanged() {
   if (e->hardware) status_->setText(hardware_->stateText() + QStringLiteral(". ") + info);
   plot_->setSignals(e->input, e->output);
   if (runs_.empty()) table_->setUnits(e->input, e->output);
+  schedule_->setUnits(e->input, e->output);
+  relay_->setUnits(e->input, e->output);
+  // Both run the plant as fast as it computes: a simulator or a model, never the rig.
+  const QString rig =
+      tr("The relay test runs the plant as fast as it computes: choose the "
+         "simulator or an identified model of the rig, not the rig itself.");
+  relay_->setAvailable(!e->hardware, rig);
+  schedule_->setTunable(!e->hardware, tr("A schedule is tuned on a simulated plant or a model, "
+                                         "not on the rig; choose the simulator or an identified "
+                                         "model of it."));
   updateLimitPreview();
 }
 

@@ -9,10 +9,13 @@
 #include <vector>
 
 #include "control/closed_loop.h"
+#include "control/setpoint_profile.h"
 #include "control/tuning.h"
 #include "docks/control_loop.h"
 #include "docks/control_plant_catalogue.h"
+#include "docks/control_relay_panel.h"
 #include "docks/control_run_history.h"
+#include "docks/control_schedule_panel.h"
 #include "docks/control_tuning_panel.h"
 #include "io/model_json.h"
 #include "plant/plant.h"
@@ -45,7 +48,11 @@ class Model;
 /// also written as it happens to a CSV (t,r,y,u,u_unsat) in the run folder. "Suggest gains"
 /// (a ControlTuningPanel) tunes by SIMC or for least ITAE on a worker thread. "Hardware..." runs
 /// the loop on a rig behind a backend URI (HardwarePanel): always paced, with the backend's
-/// counters shown while it runs; a lost device ends the run (kept, with its message).
+/// counters shown while it runs; a lost device ends the run (kept, with its message). Issue 25:
+/// the setpoint may follow a profile (steps, ramps, a staircase), the gains a gain schedule
+/// (ControlSchedulePanel: its regions recorded with the run and marked on the plot), and a
+/// relay test (ControlRelayPanel) finds Ku and Pu and gains from them, its oscillation drawn
+/// live in the plot.
 class ControlDock : public QWidget {
   Q_OBJECT
 
@@ -98,6 +105,10 @@ class ControlDock : public QWidget {
   void setAntiWindup(AntiWindup mode, double tt = 0.0);
   void setDuration(double seconds);
   void setPaced(bool paced);
+  /// A setpoint profile, in `airmotor control --profile`'s syntax ("steps:0=100,5=300",
+  /// "ramp:0=0,4=200", "staircase:190,450,610/8"; a number is a step to it); empty: the step to
+  /// the setpoint. A staircase longer than the duration lengthens it to its own length.
+  void setProfile(const QString& text);
   /// Folder where runs are written as they happen (default: the user's data folder).
   void setRunFolder(const QString& folder);
   /// A project file to stream runs into instead (each run a control run of the project,
@@ -110,13 +121,18 @@ class ControlDock : public QWidget {
   QLineEdit* limitEdit() const { return limit_; }
   QComboBox* antiWindupBox() const { return antiWindup_; }
   QCheckBox* pacedBox() const { return paced_; }
+  QLineEdit* profileEdit() const { return profile_; }
+  QDoubleSpinBox* durationBox() const { return duration_; }
+  ControlSchedulePanel* schedulePanel() const { return schedule_; }
+  ControlRelayPanel* relayPanel() const { return relay_; }
   StepMetricsTable* metricsTable() const { return table_; }
   StepResponsePlot* plot() const { return plot_; }
   QString statusText() const;
 
-  /// Starts a run with the current settings from rest; false (reason in statusText()) when a
-  /// run is going, the plant cannot be opened, the limit or gains are invalid or the record file
-  /// cannot be created.
+  /// Starts a run with the current settings from rest -- r from the profile when there is one,
+  /// the gains from the gain schedule when it is on (its gains at r(0) to start with) --; false
+  /// (reason in statusText()) when a run or a relay test is going, the plant cannot be opened,
+  /// the limit, gains, profile or schedule are invalid or the record file cannot be created.
   bool start();
   /// Asks the loop to stop after its current sample; runFinished follows. Never blocks.
   void stop();
@@ -139,7 +155,8 @@ class ControlDock : public QWidget {
   void addRun(RunRecord run);
   /// The settings the next run starts with, as the project file keeps them: kp, ki, setpoint,
   /// limit (as typed), anti_windup, tt, duration, paced, plant (its key: "sim:low", a model's
-  /// name).
+  /// name), profile (as typed), schedule_on and, when the table holds a valid schedule,
+  /// schedule (the schedule file's JSON object).
   QJsonObject settingsJson() const;
   /// Applies settings from settingsJson(); keys that are absent or do not fit are left as they
   /// are (a plant that is not offered, say).
@@ -174,6 +191,8 @@ class ControlDock : public QWidget {
   double lastClosedLoopFit() const { return lastFit_; }
 
  signals:
+  /// A run started, or a relay test (whose oscillation is the plot's live run): its index in
+  /// the plot's runs.
   void runStarted(int index);
   /// A run ended (completed, stopped or failed): its index in runs(), or -1 when it recorded
   /// no sample (the reason is in statusText()).
@@ -187,9 +206,13 @@ class ControlDock : public QWidget {
   // A comparison under way: the run it refers to and the settings to restore.
   struct Comparison {
     int reference = -1;
-    QString plant, limit;
+    QString plant, limit, profile;
     Settings settings;
     bool paced = false;
+    double duration = 0.0;
+    bool scheduleOn = false;
+    bool replacedSchedule = false;         // the reference run's schedule took the table's place
+    std::optional<ScheduleFile> schedule;  // the table's before, when it held a valid one
   };
 
   bool offer(ControlPlantEntry entry);
@@ -206,6 +229,11 @@ class ControlDock : public QWidget {
   void offerHardware();
   void comparisonEnded(int index);
   void restoreSettings(const Comparison& c);
+  Result<SetpointProfile> currentProfile() const;
+  void profileEdited();
+  void updateStartable();
+  void relayStarted(double uMin, double uMax, double duration);
+  void relayFinished(bool succeeded, const QString& name);
 
   QString runFolder_;
   QString projectFile_;
@@ -221,6 +249,7 @@ class ControlDock : public QWidget {
   QDoubleSpinBox* tt_;
   QDoubleSpinBox* duration_;
   QCheckBox* paced_;
+  QLineEdit* profile_;
   QSpinBox* seed_;
   QPushButton* start_;
   QPushButton* stop_;
@@ -228,6 +257,8 @@ class ControlDock : public QWidget {
   QLabel* status_;
   HardwarePanel* hardware_;
   ControlTuningPanel* tuning_;
+  ControlSchedulePanel* schedule_;
+  ControlRelayPanel* relay_;
   StepMetricsTable* table_;
   QPushButton* clear_;
   QPushButton* compare_;
@@ -240,6 +271,9 @@ class ControlDock : public QWidget {
   ControlLoop loop_;              // the running loop
   bool running_ = false;
   bool plantPending_ = false;  // the plant changed during a run (plantChanged)
+  bool liveScheduled_ =
+      false;                  // the running loop follows a gain schedule (its gains are not edited)
+  bool liveProfile_ = false;  // the running loop's r follows a profile
   // The user (or setSetpoint) chose the setpoint: a change of plant keeps it (issue 23) unless
   // it lies outside the new plant's range; until then a preset's suggestion is taken.
   bool setpointChosen_ = false;

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
@@ -58,6 +59,38 @@ void ControlDock::setDuration(double seconds) {
 void ControlDock::setPaced(bool paced) {
   paced_->setChecked(paced);
 }
+void ControlDock::setProfile(const QString& text) {
+  profile_->setText(text);
+  profileEdited();
+}
+
+// The profile as typed; an empty text is a step to the setpoint. The error names the text.
+Result<SetpointProfile> ControlDock::currentProfile() const {
+  const QString text = profile_->text().trimmed();
+  if (text.isEmpty()) {
+    SetpointProfile step;
+    step.times = {0.0};
+    step.values = {setpoint_->value()};
+    return step;
+  }
+  Result<SetpointProfile> p = parseSetpointProfile(text.toStdString());
+  if (p) return p;
+  // The engine words it for the command line ("--profile 'TEXT': ...").
+  QString why = QString::fromStdString(p.message());
+  if (why.startsWith(QLatin1String("--profile "))) why.remove(0, 10);
+  return Error{tr("Setpoint profile %1").arg(why).toStdString()};
+}
+
+// A staircase (or any profile with a length) longer than the run lengthens the run to it.
+void ControlDock::profileEdited() {
+  if (profile_->text().trimmed().isEmpty()) return;
+  const Result<SetpointProfile> p = currentProfile();
+  if (!p) {
+    status_->setText(QString::fromStdString(p.message()));
+    return;
+  }
+  if (p->end > duration_->value()) duration_->setValue(p->end);
+}
 void ControlDock::setRunFolder(const QString& folder) {
   runFolder_ = folder;
 }
@@ -81,7 +114,14 @@ ControlDock::Settings ControlDock::currentSettings() const {
 // While a run goes, the newest settings wait for the loop's next sample (beforeSample).
 void ControlDock::settingsEdited() {
   if (!running_) return;
-  loop_.setPending(currentSettings());
+  Settings s = currentSettings();
+  // What the schedule or the profile sets is not the user's to change while they run.
+  if (liveScheduled_) {
+    s.kp = startSettings_.kp;
+    s.ki = startSettings_.ki;
+  }
+  if (liveProfile_) s.setpoint = startSettings_.setpoint;
+  loop_.setPending(s);
 }
 
 std::vector<ControlDock::LiveChange> ControlDock::liveChanges() const {
@@ -89,7 +129,7 @@ std::vector<ControlDock::LiveChange> ControlDock::liveChanges() const {
 }
 
 QJsonObject ControlDock::settingsJson() const {
-  return QJsonObject{
+  QJsonObject o{
       {"kp", kp_->value()},
       {"ki", ki_->value()},
       {"setpoint", setpoint_->value()},
@@ -101,6 +141,11 @@ QJsonObject ControlDock::settingsJson() const {
       {"paced", paced_->isChecked()},
       {"plant", plant_->currentData().toString()},  // the key: labels are translated
   };
+  o.insert("profile", profile_->text());
+  o.insert("schedule_on", schedule_->isOn());
+  if (Result<ScheduleFile> file = schedule_->file())
+    o.insert("schedule", QJsonDocument::fromJson(scheduleToJson(*file)).object());
+  return o;
 }
 
 void ControlDock::applySettingsJson(const QJsonObject& o) {
@@ -117,6 +162,13 @@ void ControlDock::applySettingsJson(const QJsonObject& o) {
     setAntiWindup(*mode, o.value("tt").toDouble(tt_->value()));
   if (o.value("duration").isDouble()) setDuration(o.value("duration").toDouble());
   if (o.value("paced").isBool()) setPaced(o.value("paced").toBool());
+  if (o.value("schedule").isObject()) {
+    const QByteArray json = QJsonDocument(o.value("schedule").toObject()).toJson();
+    if (Result<ScheduleFile> file = scheduleFromJson(json, "the project's control settings"))
+      schedule_->setFile(*file);
+  }
+  if (o.value("schedule_on").isBool()) schedule_->setOn(o.value("schedule_on").toBool());
+  if (o.value("profile").isString()) setProfile(o.value("profile").toString());
 }
 
 // ---- Tuning (ControlTuningPanel does the work) ----------------------------------------------
@@ -139,6 +191,8 @@ ControlTuningPanel::Setup ControlDock::tuningSetup() const {
   if (const ControlPlantEntry* entry = plants_.current()) {
     setup.open = entry->open;
     setup.plant = entry->label;
+    setup.key = entry->key;
+    setup.ts = entry->ts;
     setup.input = entry->input;
     setup.output = entry->output;
   }

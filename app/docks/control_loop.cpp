@@ -3,8 +3,10 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <span>
 #include <string>
 
+#include "control/gain_schedule.h"
 #include "io/csv_stream.h"
 #include "io/record_writer.h"
 #include "plant/actuator.h"
@@ -12,19 +14,23 @@
 namespace airmotor {
 
 Result<ControlRunFile> openControlRunFile(const QString& folder, int number, const Plant& plant,
-                                          const ControlLoopSettings& s, const InputRange& limits) {
+                                          const ControlLoopSettings& s, const InputRange& limits,
+                                          const QString& profile, const QStringList& regions) {
   const SignalInfo in = plant.input(), out = plant.output();
-  Result<TimeSeries> layout =
-      TimeSeries::create(plant.ts(), {{"r", out.unit, {}}},
-                         {{"y", out.unit, {}}, {"u", in.unit, {}}, {"u_unsat", in.unit, {}}});
+  std::vector<Channel> outputs{{"y", out.unit, {}}, {"u", in.unit, {}}, {"u_unsat", in.unit, {}}};
+  if (!regions.isEmpty()) outputs.push_back({"region", "", {}});
+  Result<TimeSeries> layout = TimeSeries::create(plant.ts(), {{"r", out.unit, {}}}, outputs);
   if (!layout) return layout.error();
+  TimeSeries head = *layout;
+  if (!profile.isEmpty()) head = head.withMetadata("profile", profile.toStdString());
+  if (!regions.isEmpty()) head = head.withMetadata("regions", regions.join(',').toStdString());
   QDir().mkpath(folder);
   const QString path = QDir(folder).filePath(
       QStringLiteral("control-%1-run%2.csv")
           .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")))
           .arg(number));
   Result<std::unique_ptr<CsvStreamWriter>> writer = CsvStreamWriter::open(
-      path, withActuatorOf(layout->withMetadata("source", "airmotor-workbench control dock")
+      path, withActuatorOf(head.withMetadata("source", "airmotor-workbench control dock")
                                .withMetadata("plant", plant.name())
                                .withMetadata("kp", std::to_string(s.kp))
                                .withMetadata("ki", std::to_string(s.ki))
@@ -47,7 +53,7 @@ ControlLoop::ControlLoop(QObject* parent) : QObject(parent) {
 
 void ControlLoop::start(std::unique_ptr<Plant> plant, ControlRunFile file, const PiOptions& pi,
                         ClosedLoopOptions loop, const ControlLoopSettings& s,
-                        Eigen::Index expectedSamples) {
+                        Eigen::Index expectedSamples, ControlLoopPlan plan) {
   Q_ASSERT(!job_.isRunning());
   {
     std::lock_guard lock(mutex_);
@@ -64,7 +70,8 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, ControlRunFile file, const
   const bool project = !writerShared;
   job_.start([this, plant = std::move(plantShared), writer = std::move(writerShared), pi, loop, s,
               project, path = file.path, layout = std::move(file.layout),
-              name = std::move(file.name)](std::stop_token stop) mutable {
+              name = std::move(file.name), scheduler = std::move(plan.scheduler),
+              profile = plan.profile](std::stop_token stop) mutable {
     if (project) {
       Result<std::unique_ptr<RecordWriter>> opened =
           openRecordWriter(path, layout, name, 0.1, RecordKind::ControlRun);
@@ -82,7 +89,8 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, ControlRunFile file, const
     PiController controller(pi);
     ControlLoopSettings current = s;
     // On the loop's thread, before each sample: the GUI's newest settings, if any.
-    loop.beforeSample = [this, &current](Eigen::Index k, double t, PiController& c, double& r) {
+    loop.beforeSample = [this, &current, profile](Eigen::Index k, double t, PiController& c,
+                                                  double& r) {
       std::optional<ControlLoopSettings> next;
       {
         std::lock_guard lock(mutex_);
@@ -101,17 +109,26 @@ void ControlLoop::start(std::unique_ptr<Plant> plant, ControlRunFile file, const
               {k, t, current.kp, current.ki, current.setpoint, current.antiWindup, current.tt});
         }
       }
-      r = current.setpoint;
+      if (!profile) r = current.setpoint;
     };
-    loop.sink = [this, &writer, project](double t, double r, double y, double u,
-                                         double uUnsat) -> Status {
-      // The layout's order: a CSV file's columns are t,r,y,u,u_unsat (as `airmotor control`
-      // writes), a project's control run has the inputs r, u, u_unsat before the output y.
-      const double csvRow[] = {r, y, u, uUnsat}, projectRow[] = {r, u, uUnsat, y};
-      if (Status st = writer->append(t, project ? projectRow : csvRow); !st) return st;
+    loop.scheduler = scheduler.get();
+    loop.sink = [this, &writer, project, &scheduler](double t, double r, double y, double u,
+                                                     double uUnsat) -> Status {
+      // The layout's order: a CSV file's columns are t,r,y,u,u_unsat[,region] (as `airmotor
+      // control` writes), a project's control run has the inputs r, u, u_unsat[, region] before
+      // the output y.
+      const int region = scheduler ? scheduler->lastRegion() : -1;
+      const double g = region;
+      const double csvRow[] = {r, y, u, uUnsat, g}, projectRow[] = {r, u, uUnsat, g, y},
+                   projectPlain[] = {r, u, uUnsat, y};
+      const std::span<const double> row = project
+                                              ? (scheduler ? std::span<const double>(projectRow)
+                                                           : std::span<const double>(projectPlain))
+                                              : std::span<const double>(csvRow, scheduler ? 5 : 4);
+      if (Status st = writer->append(t, row); !st) return st;
       {
         std::lock_guard lock(mutex_);
-        samples_.push_back({t, r, y, u, uUnsat});
+        samples_.push_back({t, r, y, u, uUnsat, region});
       }
       job_.notify();
       return {};

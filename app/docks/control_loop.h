@@ -4,6 +4,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -18,6 +19,7 @@
 
 namespace airmotor {
 
+class GainScheduler;
 class RecordWriter;
 
 /// The controller settings a run starts with and that may change while it runs.
@@ -37,6 +39,17 @@ struct ControlLiveChange {
   double tt = 0.0;
 };
 
+/// What a run follows besides its settings: a gain schedule, a setpoint profile.
+struct ControlLoopPlan {
+  /// The gain schedule's scheduler (ClosedLoopOptions::scheduler), used by the loop's thread
+  /// only while it runs; null: fixed gains. Its region in force goes into every sample and
+  /// into the record's region column.
+  std::shared_ptr<GainScheduler> scheduler;
+  /// r follows the options' setpoint function (a profile); a setpoint changed while the loop
+  /// runs is then not applied.
+  bool profile = false;
+};
+
 /// Where a run's samples go: a CSV file, created and open for writing, or a control run in a
 /// project file, which the loop's thread opens (a project's SQL connection belongs to the
 /// thread that writes it).
@@ -49,11 +62,14 @@ struct ControlRunFile {
 
 /// Creates the record of run `number` in `folder` (made when missing): control-TIME-runN.csv
 /// with the columns t,r,y,u,u_unsat in the plant's units (as `airmotor control` writes), the
-/// run's settings and limits and the plant's actuator in its metadata. The error when it cannot
-/// be created.
+/// run's settings and limits and the plant's actuator in its metadata. A run under a gain
+/// schedule of the regions `regions` (in order) has a region column too (the region in force,
+/// 0 for the first) and a `# regions=` line; one under a setpoint profile a `# profile=` line
+/// (as `airmotor control --schedule --profile` writes). The error when it cannot be created.
 Result<ControlRunFile> openControlRunFile(const QString& folder, int number, const Plant& plant,
                                           const ControlLoopSettings& settings,
-                                          const InputRange& limits);
+                                          const InputRange& limits, const QString& profile = {},
+                                          const QStringList& regions = {});
 
 /// A run streamed into the project file `project` as the control run `name`, laid out as
 /// `layout` (runStreamLayout, docks/control_run_series.h).
@@ -74,13 +90,15 @@ class ControlLoop : public QObject {
   ~ControlLoop() override = default;
 
   /// Starts the loop: `plant` under a PI controller of `pi`, starting from `settings`, for
-  /// `options` (its setpoint, beforeSample and sink are the job's), every sample appended to
-  /// `file`, which is closed at the end. A project that cannot be opened fails the run before
+  /// `options` (its beforeSample, sink and scheduler are the job's; its setpoint is followed
+  /// when `plan` says so) and `plan`, every sample appended to `file` (with the region column
+  /// when scheduled: r, y, u, u_unsat, region in a CSV file; r, u, u_unsat, region, y in a
+  /// project), which is closed at the end. A project that cannot be opened fails the run before
   /// its first sample, with the plant made safe. `expectedSamples` sizes the buffer. The job
   /// owns the plant and the writer until it finishes. Only while no loop runs.
   void start(std::unique_ptr<Plant> plant, ControlRunFile file, const PiOptions& pi,
              ClosedLoopOptions options, const ControlLoopSettings& settings,
-             Eigen::Index expectedSamples);
+             Eigen::Index expectedSamples, ControlLoopPlan plan = {});
   /// Asks the loop to stop after its current sample; finished follows. Never blocks.
   void stop();
   /// The newest settings, applied before the loop's next sample (a later call replaces them).

@@ -21,6 +21,19 @@ QString runModeText(AntiWindup start, AntiWindup end) {
 
 }  // namespace
 
+// What a run followed besides its gains, for its row's tooltip (empty for a plain step).
+QString ControlRunHistory::schedulePartText(const ControlRunRecord& run) {
+  QString text;
+  if (!run.profile.isEmpty()) text += tr("\nSetpoint profile %1").arg(run.profile);
+  if (!run.regions.isEmpty())
+    text += tr("\nGain schedule on the %1: %2")
+                .arg(run.schedule && run.schedule->variable == ScheduleVariable::Measurement
+                         ? tr("measurement")
+                         : tr("setpoint"),
+                     run.regions.join(QStringLiteral(", ")));
+  return text;
+}
+
 ControlRunHistory::ControlRunHistory(StepResponsePlot* plot, StepMetricsTable* table)
     : plot_(plot), table_(table) {}
 
@@ -36,10 +49,13 @@ void ControlRunHistory::addDrawn(ControlRunRecord run) {
   const Eigen::Index n = r.y.size();
   plot_->setSignals(run.input, run.output);
   if (runs_.empty()) table_->setUnits(run.input, run.output);
-  plot_->beginRun(run.name, n > 0 ? double(n) * run.ts : run.ts, run.limits.min, run.limits.max);
+  plot_->beginRun(run.name, n > 0 ? double(n) * run.ts : run.ts, run.limits.min, run.limits.max,
+                  run.regions);
+  const bool regions = r.region.size() == n && !run.regions.isEmpty();
   std::vector<StepResponsePlot::Sample> samples(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k)
-    samples[std::size_t(k)] = {r.t[k], r.r[k], r.y[k], r.u[k], r.uUnsat[k]};
+    samples[std::size_t(k)] = {r.t[k], r.r[k],      r.y[k],
+                               r.u[k], r.uUnsat[k], regions ? r.region[k] : -1};
   plot_->appendSamples(samples);
   plot_->finishRun(run.name);
   runs_.push_back(std::move(run));
@@ -68,6 +84,16 @@ void ControlRunHistory::addTableRow(const ControlRunRecord& run) {
     r.kiEnd = run.changes.back().ki;
     modeEnd = run.changes.back().antiWindup;
   }
+  // A switched schedule's gains as it ended: those of the last region in force.
+  const Eigen::VectorXi& region = run.result.region;
+  if (run.schedule && run.schedule->blend == ScheduleBlend::Switched && region.size() > 0 &&
+      region[region.size() - 1] >= 0 &&
+      std::size_t(region[region.size() - 1]) < run.schedule->points.size()) {
+    const ScheduledPoint& last = run.schedule->points[std::size_t(region[region.size() - 1])];
+    r.kpEnd = last.kp;
+    r.kiEnd = last.ki;
+  }
+  r.toolTip += schedulePartText(run);
   r.antiWindup = runModeText(run.antiWindup, modeEnd);
   r.limits = run.limits;
   r.setpoint = run.setpoint;
@@ -89,7 +115,11 @@ void ControlRunHistory::addTableRow(const ControlRunRecord& run) {
 }
 
 QString ControlRunHistory::runName(int number, const ControlLoopSettings& start,
-                                   const ControlLoopSettings& end) {
+                                   const ControlLoopSettings& end, const QStringList& regions) {
+  if (!regions.isEmpty())
+    return tr("Run %1: schedule %2, %3")
+        .arg(number)
+        .arg(regions.join(QLatin1Char('/')), runModeText(start.antiWindup, end.antiWindup));
   const auto value = [](double a, double b) {
     return a == b ? airmotor::shortNumber(a)
                   : QStringLiteral("%1→%2").arg(airmotor::shortNumber(a), airmotor::shortNumber(b));

@@ -4,10 +4,13 @@
 
 #include <QCoreApplication>
 #include <QString>
+#include <QStringList>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "control/closed_loop.h"
+#include "control/gain_schedule.h"
 #include "docks/control_loop.h"
 #include "plant/plant.h"
 
@@ -26,8 +29,17 @@ struct ControlRunRecord {
   InputRange limits;
   SignalInfo input, output;
   double ts = 0.0;
-  ClosedLoopRun result;  ///< t, r, y, u, u_unsat, metrics and how the loop ended
+  /// t, r, y, u, u_unsat, metrics and how the loop ended; under a gain schedule also the
+  /// region in force at each sample (an index into `regions`).
+  ClosedLoopRun result;
   std::vector<ControlLiveChange> changes;
+  /// The gain schedule the run followed (kp and ki above are its gains at the start), and its
+  /// regions' names in order; none and empty for fixed gains.
+  std::optional<GainSchedule> schedule;
+  QStringList regions;
+  /// The setpoint profile the run followed (the Control dock's text; setpoint above is its
+  /// last value); empty for a step to the setpoint.
+  QString profile;
   QString recordPath;
   /// A model plant whose training coverage is known: the share of the run's samples where u
   /// or y lay outside it (signal/coverage.h); NaN otherwise.
@@ -55,9 +67,10 @@ class ControlRunHistory {
   void clear();
 
   /// A run's legend name, "Run 1: Kp -1.5, Ki -8, none": its settings as it started and,
-  /// where changed while it ran, start→end.
+  /// where changed while it ran, start→end; under a gain schedule of `regions`, "Run 1:
+  /// schedule low/medium/high, clamp".
   static QString runName(int number, const ControlLoopSettings& start,
-                         const ControlLoopSettings& end);
+                         const ControlLoopSettings& end, const QStringList& regions = {});
   /// What the status line says of a finished run with samples: how it ended, its metrics and
   /// file (`counters` follows the file name), after a warning when a model plant was driven
   /// outside its training data.
@@ -68,6 +81,7 @@ class ControlRunHistory {
 
  private:
   void addTableRow(const ControlRunRecord& run);
+  static QString schedulePartText(const ControlRunRecord& run);
 
   StepResponsePlot* plot_;
   StepMetricsTable* table_;

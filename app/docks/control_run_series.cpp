@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/step_metrics.h"
+#include "io/schedule_json.h"
 #include "io/step_metrics_json.h"
 #include "plant/actuator.h"
 
@@ -51,14 +52,49 @@ std::vector<std::pair<std::string, std::string>> settingsMetadata(const ControlR
   };
 }
 
+// What a run followed besides fixed gains and a step: its profile, its schedule (the schedule
+// file's JSON, compact) and its regions' names.
+void addPlanMetadata(std::vector<std::pair<std::string, std::string>>& fields,
+                     const ControlRunRecord& run) {
+  if (!run.profile.isEmpty()) fields.emplace_back("profile", run.profile.toStdString());
+  if (run.schedule) {
+    ScheduleFile file;
+    file.schedule = *run.schedule;
+    file.inputUnit = run.input.unit;
+    file.outputUnit = run.output.unit;
+    file.ts = run.ts;
+    fields.emplace_back(
+        "schedule",
+        QJsonDocument::fromJson(scheduleToJson(file)).toJson(QJsonDocument::Compact).toStdString());
+  }
+  if (!run.regions.isEmpty()) fields.emplace_back("regions", run.regions.join(',').toStdString());
+}
+
+// The channels of a run in a project: r, u, u_unsat[, region] (inputs), y (output).
+std::vector<Channel> inputChannels(const ControlRunRecord& run, bool withSamples) {
+  const ClosedLoopRun& r = run.result;
+  const std::string in = run.input.unit, out = run.output.unit;
+  const auto values = [withSamples](const Eigen::VectorXd& v) {
+    return withSamples ? v : Eigen::VectorXd();
+  };
+  std::vector<Channel> channels{
+      {"r", out, values(r.r)}, {"u", in, values(r.u)}, {"u_unsat", in, values(r.uUnsat)}};
+  if (!run.regions.isEmpty())
+    channels.push_back(
+        {"region", "",
+         withSamples && r.region.size() == r.y.size()
+             ? Eigen::VectorXd(r.region.cast<double>())
+             : Eigen::VectorXd(Eigen::VectorXd::Constant(withSamples ? r.y.size() : 0, -1.0))});
+  return channels;
+}
+
 }  // namespace
 
 Result<ProjectSeries> runToSeries(const ControlRunRecord& run, int index) {
   const ClosedLoopRun& r = run.result;
-  const std::string in = run.input.unit, out = run.output.unit;
-  Result<TimeSeries> s =
-      TimeSeries::create(run.ts, {{"r", out, r.r}, {"u", in, r.u}, {"u_unsat", in, r.uUnsat}},
-                         {{"y", out, r.y}}, r.t.size() > 0 ? r.t[0] : 0.0);
+  const std::string out = run.output.unit;
+  Result<TimeSeries> s = TimeSeries::create(run.ts, inputChannels(run, true), {{"y", out, r.y}},
+                                            r.t.size() > 0 ? r.t[0] : 0.0);
   if (!s) return Error{s.message()};
   QJsonArray changes;
   for (const ControlLiveChange& c : run.changes) {
@@ -71,6 +107,7 @@ Result<ProjectSeries> runToSeries(const ControlRunRecord& run, int index) {
                                {"tt", c.tt}});
   }
   std::vector<std::pair<std::string, std::string>> fields = settingsMetadata(run);
+  addPlanMetadata(fields, run);
   const std::pair<const char*, std::string> ending[] = {
       {"end", r.loop.end == LoopEnd::Completed   ? "completed"
               : r.loop.end == LoopEnd::Cancelled ? "cancelled"
@@ -114,6 +151,14 @@ ControlRunRecord runFromSeries(const ProjectSeries& s) {
   run.result.y = channel("y");
   run.result.u = channel("u");
   run.result.uUnsat = channel("u_unsat");
+  run.profile = QString::fromStdString(text(m, "profile"));
+  if (const std::string regions = text(m, "regions"); !regions.empty())
+    run.regions = QString::fromStdString(regions).split(QLatin1Char(','));
+  if (const Channel* region = d.find("region"); region && !run.regions.isEmpty())
+    run.result.region = region->values.cast<int>();
+  if (const std::string schedule = text(m, "schedule"); !schedule.empty())
+    if (Result<ScheduleFile> file = scheduleFromJson(QByteArray::fromStdString(schedule), s.name))
+      run.schedule = file->schedule;
   const std::string end = text(m, "end");
   if (end.empty()) {
     // Streamed into the project and never saved with its end: what its samples say.
@@ -148,12 +193,13 @@ ControlRunRecord runFromSeries(const ProjectSeries& s) {
 }
 
 Result<TimeSeries> runStreamLayout(const ControlRunRecord& run, const Plant& plant) {
-  const std::string in = run.input.unit, out = run.output.unit;
-  Result<TimeSeries> s = TimeSeries::create(
-      run.ts, {{"r", out, {}}, {"u", in, {}}, {"u_unsat", in, {}}}, {{"y", out, {}}});
+  Result<TimeSeries> s =
+      TimeSeries::create(run.ts, inputChannels(run, false), {{"y", run.output.unit, {}}});
   if (!s) return s.error();
   TimeSeries layout = withActuatorOf(*s, plant);
-  for (const auto& [key, value] : settingsMetadata(run))
+  std::vector<std::pair<std::string, std::string>> fields = settingsMetadata(run);
+  addPlanMetadata(fields, run);
+  for (const auto& [key, value] : fields)
     layout = layout.withMetadata(key, value);
   return layout;
 }

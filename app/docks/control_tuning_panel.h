@@ -42,6 +42,8 @@ class ControlTuningPanel : public QGroupBox {
   struct Setup {
     PlantFactory open;                      ///< empty: no plant is chosen
     QString plant;                          ///< the plant's label, for the texts
+    QString key;                            ///< its key ("sim:low", a model's name), for files
+    double ts = 0.0;                        ///< its sample time, s
     SignalInfo input, output;               ///< its signals (their units label the suggestion)
     Result<InputRange> limits = Error{""};  ///< the limit stage, or why the limit is invalid
     double setpoint = 0.0;                  ///< output units

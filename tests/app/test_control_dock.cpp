@@ -3,10 +3,13 @@
 // plant left safe (issue 7).
 #include <qcustomplot.h>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -14,18 +17,32 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <atomic>
+#include <chrono>
+#include <climits>
 #include <cmath>
+#include <thread>
 
 #include "control/closed_loop.h"
+#include "control/gain_schedule.h"
+#include "control/relay.h"
+#include "control/setpoint_profile.h"
 #include "control/step_metrics.h"
 #include "control/tuning.h"
 #include "docks/control_dock.h"
+#include "docks/control_relay_panel.h"
+#include "docks/control_run_series.h"
+#include "docks/control_schedule_panel.h"
 #include "docks/control_tuning_panel.h"
 #include "docks/training_dock.h"
+#include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/plant_spec.h"
+#include "io/project_store.h"
+#include "io/schedule_json.h"
 #include "plant/actuator.h"
+#include "plant/air_motor.h"
 #include "plot/step_response_plot.h"
+#include "plot/value_text.h"
 #include "simulator_record.h"
 #include "test_plants.h"
 #include "train/fit.h"
@@ -107,6 +124,132 @@ ModelData recordData(double ts) {
   d.inputUnit = "counts";
   d.outputUnit = "rev/min";
   return d;
+}
+
+// A record's column by name (the region column of a scheduled run, say).
+Eigen::VectorXd recordedColumn(const QString& path, const std::string& name) {
+  CsvReadOptions o;
+  o.inputColumns = {"r"};
+  o.outputColumns = {name};
+  Result<TimeSeries> s = readCsv(path, o);
+  if (!s) qFatal("%s", s.message().c_str());
+  return s->y(0);
+}
+
+QString fileText(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(path));
+  return QString::fromUtf8(f.readAll());
+}
+
+// The schedule that Tune schedule must give for the simulator's three regions: airmotor
+// tune-schedule's logic, worked out here from the engine (each region's step from the one below).
+GainSchedule tunedByTheEngine(TuningMethod method, const InputRange& limits, AntiWindup mode) {
+  GainSchedule schedule;
+  for (const char* name : {"low", "medium", "high"}) {
+    const SimPreset preset = simPreset(name).value();
+    ScheduledPoint p;
+    p.name = name;
+    p.at = 0.5 * (preset.speedFrom + preset.speedTo);
+    p.upTo = preset.speedTo;
+    schedule.points.push_back(p);
+  }
+  const auto makePlant = [] { return openPlant("sim:low", 1); };
+  for (std::size_t i = 0; i < schedule.points.size(); ++i) {
+    TuningRequest r;
+    if (i > 0) r.from = schedule.points[i - 1].at;
+    r.method = method;
+    r.setpoint = schedule.points[i].at;
+    r.duration = ControlSchedulePanel::kTuningDuration;
+    r.limits = limits;
+    r.antiWindup = mode;
+    r.seed = 1;
+    const TuningResult tuned = suggestPiGains(makePlant, r).value();
+    schedule.points[i].kp = tuned.gains.kp;
+    schedule.points[i].ki = tuned.gains.ki;
+  }
+  return schedule;
+}
+
+// The simulator, blocking in step() until the test opens the gate once it has been reset twice
+// (a relay test's static map, then its run: on one plant or on two) and taken `blockAfter` steps
+// since: a relay test that is surely still running, its oscillation under way, when it is
+// cancelled. Only the plants made from the `gateFrom`-th on (counted by the factory from 0) are
+// held.
+struct Gate {
+  std::atomic<int> made{0};
+  std::atomic<int> gateFrom{INT_MAX};
+  std::atomic<int> resets{0};
+  std::atomic<bool> open{false};
+  std::atomic<bool> blocked{false};
+  std::atomic<int> safeCalls{0};
+  int blockAfter = 150;
+};
+
+class GatedPlant : public Plant {
+ public:
+  GatedPlant(std::unique_ptr<Plant> inner, std::shared_ptr<Gate> gate, bool gated)
+      : inner_(std::move(inner)), gate_(std::move(gate)), gated_(gated) {}
+  std::string name() const override { return inner_->name(); }
+  double ts() const override { return inner_->ts(); }
+  Status setTs(double ts) override { return inner_->setTs(ts); }
+  SignalInfo input() const override { return inner_->input(); }
+  SignalInfo output() const override { return inner_->output(); }
+  double safeInput() const override { return inner_->safeInput(); }
+  void reset(std::uint64_t seed) override {
+    if (gated_) ++gate_->resets;
+    steps_ = 0;
+    inner_->reset(seed);
+  }
+  double measure() const override { return inner_->measure(); }
+  double step(double u) override {
+    if (gated_ && gate_->resets >= 2 && ++steps_ > gate_->blockAfter) {
+      gate_->blocked = true;
+      while (!gate_->open)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return inner_->step(u);
+  }
+  SafeStop makeSafe() override {
+    if (gated_) ++gate_->safeCalls;
+    return inner_->makeSafe();
+  }
+
+ private:
+  std::unique_ptr<Plant> inner_;
+  std::shared_ptr<Gate> gate_;
+  bool gated_;
+  int steps_ = 0;
+};
+
+ControlDock::PlantFactory gatedSimulator(std::shared_ptr<Gate> gate) {
+  return [gate](std::uint64_t seed) -> Result<std::unique_ptr<Plant>> {
+    Result<std::unique_ptr<Plant>> sim = openPlant("sim:low", seed);
+    if (!sim) return sim.error();
+    const bool gated = gate->made++ >= gate->gateFrom;
+    return std::unique_ptr<Plant>(
+        std::make_unique<GatedPlant>(std::move(sim).value(), gate, gated));
+  };
+}
+
+// A gain schedule file with every kind of cell: exact gains, ranges given and not, a boundary
+// given and not, tuning texts, on the measurement, interpolated, with hysteresis.
+ScheduleFile everyKindOfSchedule() {
+  ScheduleFile f;
+  f.plant = "sim";
+  f.inputUnit = "counts";
+  f.outputUnit = "rev/min";
+  f.ts = 0.055;
+  f.schedule.variable = ScheduleVariable::Measurement;
+  f.schedule.blend = ScheduleBlend::Interpolated;
+  f.schedule.hysteresis = 5.0;
+  const double nan = std::nan("");
+  f.schedule.points = {
+      {"low", 190.0, -0.38371514420600839, -2.3171263432624611, nan, nan, 380.0},
+      {"medium", 450.0, -2.053797628869165, -5.9548329780823215, -1500.0, -600.0, nan},
+      {"high", 610.0, -9.338878505429546, -49.459385563879884, -2047.0, nan, 700.0}};
+  f.tuning = {"SIMC PI: Kp = -0.3837", "", "SIMC PI: Kp = -9.339"};
+  return f;
 }
 
 bool waitForRun(QSignalSpy& finished, int count, int ms = 30000) {
@@ -627,6 +770,462 @@ class TestControlDock : public QObject {
       named = named || l->text().contains(QStringLiteral("breakaway"));
     QVERIFY(named);
     QVERIFY(!dock.plot()->hasPreview());
+  }
+
+  // Issue 25, item 1: a profile drives r sample by sample (and is recorded); a staircase
+  // lengthens a shorter run to its own length; a bad profile is refused, naming its text.
+  void aProfileDrivesTheSetpoint() {
+    QTemporaryDir dir;
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setPaced(false);
+    dock.setGains(-1.5, -8.0);
+    dock.setLimit("780");
+    dock.setAntiWindup(AntiWindup::Clamp);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+
+    dock.setProfile("steps:0=100,x=300");
+    QVERIFY(!dock.start());
+    QVERIFY2(dock.statusText().contains("'steps:0=100,x=300'"), qPrintable(dock.statusText()));
+    QVERIFY(!dock.isRunning());
+    QCOMPARE(dock.runCount(), 0);
+
+    dock.setDuration(2.0);
+    dock.setProfile("staircase:100,200/3");
+    QCOMPARE(dock.durationBox()->value(), 6.0);  // two levels of 3 s
+    dock.setDuration(8.0);
+    dock.setProfile("staircase:100,200/3");
+    QCOMPARE(dock.durationBox()->value(), 8.0);  // longer already: kept
+
+    const QString text = "steps:0=100,3=250";
+    dock.setProfile(text);
+    dock.setDuration(6.0);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 1));
+    const ControlDock::RunRecord& run = dock.runs().front();
+    QCOMPARE(run.result.loop.end, LoopEnd::Completed);
+    const SetpointProfile profile = parseSetpointProfile(text.toStdString()).value();
+    const ClosedLoopRun& r = run.result;
+    QCOMPARE(r.r.size(), Eigen::Index(std::llround(6.0 / 0.055)));
+    for (Eigen::Index k = 0; k < r.r.size(); ++k)
+      QCOMPARE(r.r[k], profile.at(r.t[k]));
+    QCOMPARE(r.r[0], 100.0);
+    QCOMPARE(r.r[r.r.size() - 1], 250.0);
+    QCOMPARE(run.profile, text);
+    QCOMPARE(run.setpoint, 250.0);  // the final setpoint: what the whole run's metrics are of
+    QCOMPARE(r.region.size(), Eigen::Index(0));  // no schedule
+    // The record has r as it ran, and says which profile.
+    const Recorded rec = readRun(run.recordPath);
+    QCOMPARE(rec.r, r.r);
+    QVERIFY(fileText(run.recordPath).contains("# profile=steps:0=100,3=250\n"));
+    QVERIFY2(dock.statusText().contains("Steps of steps:0=100,3=250"),
+             qPrintable(dock.statusText()));
+    // The plot's setpoint is the profile.
+    QCOMPARE(dock.plot()->setpointGraph(0)->data()->at(0)->value, 100.0);
+    QCOMPARE(dock.plot()->setpointGraph(0)->data()->at(int(r.r.size()) - 1)->value, 250.0);
+    // The project keeps the profile with the settings.
+    ControlDock other;
+    other.applySettingsJson(dock.settingsJson());
+    QCOMPARE(other.profileEdit()->text(), text);
+  }
+
+  // Issue 25, item 2: a schedule file read into the table and saved again is the same file,
+  // byte for byte; an edited cell counts; a bad file or a bad cell is reported, naming the file
+  // and field or the row and column, and changes nothing.
+  void aScheduleTableRoundTripsAFile() {
+    QTemporaryDir dir;
+    const ScheduleFile original = everyKindOfSchedule();
+    const QString path = dir.filePath("schedule.json");
+    QVERIFY(writeFileAtomically(path, scheduleToJson(original)));
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant("sim:low"));
+    ControlSchedulePanel* panel = dock.schedulePanel();
+    QVERIFY(!panel->isOn());  // off by default: the fixed gains
+    QVERIFY2(panel->loadFile(path), qPrintable(panel->statusText()));
+    QTableWidget* table = panel->table();
+    QCOMPARE(table->rowCount(), 3);
+    QCOMPARE(table->item(0, ControlSchedulePanel::Name)->text(), QString("low"));
+    QCOMPARE(table->item(1, ControlSchedulePanel::At)->text(), QString("450"));
+    QCOMPARE(table->item(0, ControlSchedulePanel::Kp)->text(), QString("-0.383715"));
+    QCOMPARE(table->item(0, ControlSchedulePanel::UMin)->text(), QString());  // not set
+    QCOMPARE(table->item(1, ControlSchedulePanel::UMax)->text(), QString("-600"));
+    QCOMPARE(table->item(1, ControlSchedulePanel::UpTo)->text(), QString());
+    QCOMPARE(table->item(2, ControlSchedulePanel::UpTo)->text(), QString("700"));
+    QVERIFY(table->horizontalHeaderItem(ControlSchedulePanel::At)->text().contains("rev/min"));
+    QVERIFY(table->horizontalHeaderItem(ControlSchedulePanel::UMin)->text().contains("counts"));
+    QCOMPARE(panel->variableBox()->currentData().toInt(), int(ScheduleVariable::Measurement));
+    QCOMPARE(panel->blendBox()->currentData().toInt(), int(ScheduleBlend::Interpolated));
+    QCOMPARE(panel->hysteresisBox()->value(), 5.0);
+    const QString saved = dir.filePath("saved.json");
+    QVERIFY2(panel->saveFile(saved), qPrintable(panel->statusText()));
+    QFile a(path), b(saved);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QCOMPARE(b.readAll(), a.readAll());
+    // The project keeps the schedule with the settings, and whether it is on.
+    panel->setOn(true);
+    ControlDock other;
+    other.applySettingsJson(dock.settingsJson());
+    QVERIFY(other.schedulePanel()->isOn());
+    QCOMPARE(scheduleToJson(other.schedulePanel()->file().value()),
+             scheduleToJson(panel->file().value()));
+
+    // A cell typed by the user takes its value.
+    table->item(1, ControlSchedulePanel::Kp)->setText("-2.5");
+    QCOMPARE(panel->schedule().value().points[1].kp, -2.5);
+    QCOMPARE(panel->schedule().value().points[0].kp, original.schedule.points[0].kp);
+
+    // A bad file: named with its field, the table as it was.
+    const QString bad = dir.filePath("bad.json");
+    QByteArray json = scheduleToJson(original);
+    json.replace("\"kp\": -2.053797628869165", "\"kp\": \"fast\"");
+    QVERIFY(json.contains("\"fast\""));
+    QVERIFY(writeFileAtomically(bad, json));
+    QVERIFY(!panel->loadFile(bad));
+    QVERIFY2(
+        panel->statusText().contains("bad.json") && panel->statusText().contains("points[1].kp"),
+        qPrintable(panel->statusText()));
+    QCOMPARE(table->rowCount(), 3);
+    QCOMPARE(panel->schedule().value().points[1].kp, -2.5);
+    const QString broken = dir.filePath("broken.json");
+    QVERIFY(writeFileAtomically(broken, "{\n  \"format\": \"airmotor-gain-schedule\",\n  ]"));
+    QVERIFY(!panel->loadFile(broken));
+    QVERIFY2(panel->statusText().contains("broken.json:3"), qPrintable(panel->statusText()));
+    QVERIFY(!panel->loadFile(dir.filePath("missing.json")));
+    QVERIFY2(panel->statusText().contains("missing.json"), qPrintable(panel->statusText()));
+
+    // A bad cell: a run is refused naming the row and the column; so is a table out of order.
+    table->item(0, ControlSchedulePanel::Ki)->setText("abc");
+    QVERIFY(!dock.start());
+    QVERIFY2(dock.statusText().contains("row 1, Ki: 'abc'"), qPrintable(dock.statusText()));
+    table->item(0, ControlSchedulePanel::Ki)->setText("-2");
+    table->item(2, ControlSchedulePanel::At)->setText("400");
+    QVERIFY(!dock.start());
+    QVERIFY2(dock.statusText().contains("points[2].at"), qPrintable(dock.statusText()));
+    QCOMPARE(dock.runCount(), 0);
+  }
+
+  // Issue 25, items 2 and 4: Tune schedule gives what airmotor tune-schedule's logic gives; a
+  // run with the three regions over a staircase through their operating points records regions
+  // 0, 1, 2 where r crosses their boundaries (in the run, its file and the plot's marks) and is
+  // exactly the engine's scheduled loop.
+  void aThreeRegionScheduleMarksItsRegions() {
+    QTemporaryDir dir;
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setPaced(false);
+    dock.setLimit("-2047:0");
+    dock.setAntiWindup(AntiWindup::Clamp);
+    ControlSchedulePanel* panel = dock.schedulePanel();
+    QSignalSpy tuned(panel, &ControlSchedulePanel::tuningFinished);
+    QVERIFY2(panel->tuneSchedule(TuningMethod::Simc), qPrintable(panel->statusText()));
+    QVERIFY(panel->isTuning());
+    QVERIFY(!panel->tuneSchedule(TuningMethod::Simc));  // one at a time
+    QVERIFY(tuned.wait(30000));
+    QVERIFY2(tuned.first().at(0).toBool(), qPrintable(panel->statusText()));
+    const InputRange limits{-2047.0, 0.0};
+    const GainSchedule expected = tunedByTheEngine(TuningMethod::Simc, limits, AntiWindup::Clamp);
+    const GainSchedule schedule = panel->schedule().value();
+    QCOMPARE(int(schedule.points.size()), 3);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const ScheduledPoint &p = schedule.points[i], &e = expected.points[i];
+      QCOMPARE(p.name, e.name);
+      QCOMPARE(p.at, e.at);
+      QCOMPARE(p.upTo, e.upTo);
+      QCOMPARE(p.kp, e.kp);
+      QCOMPARE(p.ki, e.ki);
+      QVERIFY(p.kp < 0.0 && p.ki < 0.0);
+    }
+    QCOMPARE(schedule.points[0].at, 190.0);
+    QCOMPARE(schedule.points[0].upTo, 380.0);
+    QCOMPARE(schedule.points[1].upTo, 520.0);
+    QVERIFY(!panel->table()->item(0, ControlSchedulePanel::Name)->toolTip().isEmpty());
+    // A tuning cancelled leaves the table as it was.
+    tuned.clear();
+    QVERIFY(panel->tuneSchedule(TuningMethod::Itae));
+    panel->cancelTuning();
+    QVERIFY(tuned.wait(30000));
+    QCOMPARE(tuned.first().at(0).toBool(), false);
+    QVERIFY2(panel->statusText().contains("cancelled"), qPrintable(panel->statusText()));
+    QCOMPARE(panel->schedule().value().points[2].ki, expected.points[2].ki);
+
+    panel->setOn(true);
+    dock.setDuration(5.0);
+    const QString staircase = "staircase:190,450,610/8";
+    dock.setProfile(staircase);
+    QCOMPARE(dock.durationBox()->value(), 24.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(!dock.kpBox()->isEnabled());  // the schedule's gains while it runs
+    QVERIFY(waitForRun(finished, 1));
+    const ControlDock::RunRecord& run = dock.runs().front();
+    QCOMPARE(run.result.loop.end, LoopEnd::Completed);
+    QCOMPARE(run.name, QString("Run 1: schedule low/medium/high, clamp"));
+    QCOMPARE(run.regions, QStringList({"low", "medium", "high"}));
+    const ClosedLoopRun& r = run.result;
+    const Eigen::Index n = r.y.size();
+    QCOMPARE(n, Eigen::Index(std::llround(24.0 / 0.055)));
+    QCOMPARE(r.region.size(), n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int want = r.r[k] < 380.0 ? 0 : r.r[k] < 520.0 ? 1 : 2;
+      QVERIFY2(r.region[k] == want, qPrintable(QString("k %1: %2").arg(k).arg(r.region[k])));
+    }
+    QCOMPARE(r.region[0], 0);
+    QCOMPARE(r.region[n - 1], 2);
+    // The record's region column and header, as airmotor control --schedule writes them.
+    const Eigen::VectorXd recorded = recordedColumn(run.recordPath, "region");
+    QCOMPARE(recorded, Eigen::VectorXd(r.region.cast<double>()));
+    const QString header = fileText(run.recordPath);
+    QVERIFY(header.contains("# regions=low,medium,high\n"));
+    QVERIFY(header.contains("# profile=staircase:190,450,610/8\n"));
+    // Exactly the engine's loop with that scheduler, from the same plant.
+    std::unique_ptr<Plant> plant = std::move(openPlant("sim:low", 1)).value();
+    GainScheduler scheduler(schedule, limits);
+    const ScheduledGains first = GainScheduler(schedule, limits).at(190.0);
+    PiController pid(loopPiOptions(*plant, first.kp, first.ki, limits, AntiWindup::Clamp));
+    ClosedLoopOptions o;
+    o.duration = 24.0;
+    const SetpointProfile profile = parseSetpointProfile(staircase.toStdString()).value();
+    o.setpoint = [&profile](double t) { return profile.at(t); };
+    o.scheduler = &scheduler;
+    const ClosedLoopRun truth = runClosedLoop(*plant, pid, o);
+    QCOMPARE(r.y, truth.y);
+    QCOMPARE(r.u, truth.u);
+    QCOMPARE(r.region, truth.region);
+
+    // The plot marks which region was in force: a band each, named, in the legend; the axes
+    // keep their units.
+    StepResponsePlot* plot = dock.plot();
+    QCOMPARE(plot->regionNames(0), QStringList({"low", "medium", "high"}));
+    QVERIFY(plot->showsRegions(0));
+    const std::vector<StepResponsePlot::RegionBand> bands = plot->regionBands(0);
+    QCOMPARE(int(bands.size()), 3);
+    for (int i = 0; i < 3; ++i)
+      QCOMPARE(bands[std::size_t(i)].region, i);
+    QCOMPARE(bands[0].from, 0.0);
+    const auto firstSampleOf = [&](int region) {
+      Eigen::Index k = 0;
+      while (r.region[k] != region)
+        ++k;
+      return r.t[k];
+    };
+    QCOMPARE(bands[1].from, firstSampleOf(1));
+    QCOMPARE(bands[2].from, firstSampleOf(2));
+    QCOMPARE(bands[0].to, bands[1].from);
+    QVERIFY(std::abs(bands[2].to - (r.t[n - 1] + 0.055)) < 1e-9);
+    const QStringList legend = plot->legendNames();
+    for (const char* name : {"low", "medium", "high"})
+      QVERIFY2(legend.contains(QString("Region %1 (shaded)").arg(name)),
+               qPrintable(legend.join(" | ")));
+    QCOMPARE(plot->outputPlot()->yAxis->label(), QString("Speed (rev/min)"));
+    QCOMPARE(plot->controlPlot()->xAxis->label(), QString("Time (s)"));
+    // A project keeps the run's regions, profile and schedule.
+    const ControlDock::RunRecord back = runFromSeries(runToSeries(run, 0).value());
+    QCOMPARE(back.regions, run.regions);
+    QCOMPARE(back.result.region, r.region);
+    QCOMPARE(back.profile, staircase);
+    QVERIFY(back.schedule.has_value());
+    QCOMPARE(back.schedule->points[2].ki, schedule.points[2].ki);
+    // A run without a schedule after it: its regions stay with the old run, still shown.
+    panel->setOn(false);
+    dock.setProfile("");
+    dock.setDuration(1.0);
+    dock.setSetpoint(200.0);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 2));
+    QCOMPARE(dock.runs().back().result.region.size(), Eigen::Index(0));
+    QVERIFY(dock.plot()->showsRegions(0));
+    QVERIFY(!dock.plot()->showsRegions(1));
+  }
+
+  // Issue 25, item 4: a schedule of one region is the plain PI loop, sample for sample.
+  void aSingleRegionScheduleIsThePlainLoop() {
+    QTemporaryDir dir;
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setPaced(false);
+    dock.setGains(-1.5, -8.0);
+    dock.setSetpoint(200.0);
+    dock.setLimit("780");
+    dock.setAntiWindup(AntiWindup::Clamp);
+    dock.setDuration(8.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 1));
+    ScheduleFile one;
+    one.schedule.points = {{"only", 200.0, -1.5, -8.0}};
+    dock.schedulePanel()->setFile(one);
+    dock.schedulePanel()->setOn(true);
+    dock.setGains(-4.0, -1.0);  // not used: the schedule's gains
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 2));
+    const ClosedLoopRun &plain = dock.runs()[0].result, &scheduled = dock.runs()[1].result;
+    QCOMPARE(scheduled.y.size(), plain.y.size());
+    QCOMPARE(scheduled.y, plain.y);
+    QCOMPARE(scheduled.u, plain.u);
+    QCOMPARE(scheduled.uUnsat, plain.uUnsat);
+    QCOMPARE(scheduled.region, Eigen::VectorXi(Eigen::VectorXi::Zero(plain.y.size())));
+    QCOMPARE(dock.runs()[1].kp, -1.5);
+    QCOMPARE(dock.plot()->regionBands(1).size(), std::size_t(1));
+  }
+
+  // Issue 25: a scheduled run streamed into the project file has its region channel there, as
+  // it ran.
+  void aScheduledRunStreamsItsRegionsIntoTheProject() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.airmotor");
+    MainWindow window;
+    QSignalSpy saved(&window, &MainWindow::projectSaved);
+    window.saveProjectAs(path);
+    QVERIFY(waitForRun(saved, 1));
+    ControlDock* dock = window.controlDock();
+    QVERIFY(dock->setPlant("sim:low"));
+    dock->setPaced(false);
+    dock->setLimit("-2047:0");
+    ScheduleFile two;
+    two.schedule.points = {{"low", 190.0, -1.0, -3.0}, {"medium", 450.0, -1.7, -3.7}};
+    dock->schedulePanel()->setFile(two);
+    dock->schedulePanel()->setOn(true);
+    dock->setProfile("staircase:190,450/2");
+    QSignalSpy ran(dock, &ControlDock::runFinished);
+    QVERIFY2(dock->start(), qPrintable(dock->statusText()));
+    QVERIFY(waitForRun(ran, 1));
+    const ControlDock::RunRecord& run = dock->runs()[0];
+    Result<ProjectContents> file = readProject(path);
+    QVERIFY2(file.ok(), file.ok() ? "" : file.message().c_str());
+    QCOMPARE(file->controlRuns.size(), std::size_t(1));
+    const TimeSeries& streamed = file->controlRuns[0].data;
+    QVERIFY(streamed.find("region"));
+    QCOMPARE(streamed.find("region")->values, Eigen::VectorXd(run.result.region.cast<double>()));
+    QCOMPARE(streamed.find("y")->values, run.result.y);
+    QCOMPARE(streamed.metadata().at("regions"), std::string("low,medium"));
+    QCOMPARE(run.result.region[0], 0);
+    QCOMPARE(run.result.region[run.result.region.size() - 1], 1);
+  }
+
+  // Issue 25, item 3: the relay test on the simulator, off the GUI thread, its oscillation drawn
+  // as it comes; Ku, Pu and the rule's gains as the engine gives them, negative for the air
+  // motor; Apply copies them. It is no run (not in the table); the next run replaces it.
+  void aRelayTestFindsGainsAndAppliesThem() {
+    QTemporaryDir dir;
+    ControlDock dock;
+    dock.setRunFolder(dir.path());
+    QVERIFY(dock.setPlant("sim:low"));
+    dock.setSetpoint(300.0);
+    dock.setLimit("-2047:0");
+    ControlRelayPanel* relay = dock.relayPanel();
+    QVERIFY(relay->testButton()->isEnabled());
+    QSignalSpy done(relay, &ControlRelayPanel::testFinished);
+    QSignalSpy batches(relay, &ControlRelayPanel::samplesArrived);
+    QVERIFY2(relay->startTest(), qPrintable(relay->resultText()));
+    QVERIFY(relay->isTesting());
+    QVERIFY(dock.plot()->hasLiveRun());
+    QVERIFY(!dock.start());  // the plot is the test's
+    QVERIFY2(dock.statusText().contains("relay test"), qPrintable(dock.statusText()));
+    QVERIFY(!relay->startTest());
+    QVERIFY(done.wait(30000));
+    QVERIFY2(done.first().at(0).toBool(), qPrintable(relay->resultText()));
+    QVERIFY(!batches.isEmpty());
+    const RelayResult& result = relay->result().value();
+    QVERIFY(result.ultimateGain > 0.0);
+    QVERIFY(result.ultimatePeriod > 0.0);
+    QVERIFY(result.processGain < 0.0);
+    // The engine's test with the same options, from the same plant.
+    RelayOptions o;
+    o.setpoint = 300.0;
+    o.limits = {-2047.0, 0.0};
+    o.seed = 1;
+    o.settle = 5.0;
+    const RelayResult truth = runRelayTest([] { return openPlant("sim:low", 1); }, o).value();
+    QCOMPARE(result.ultimateGain, truth.ultimateGain);
+    QCOMPARE(result.ultimatePeriod, truth.ultimatePeriod);
+    qInfo("relay at 300 rev/min: Ku %.3f, Pu %.3f s", result.ultimateGain, result.ultimatePeriod);
+    // Every sample of the test was drawn, live, and stays until the next run.
+    StepResponsePlot* plot = dock.plot();
+    QVERIFY(!plot->hasLiveRun());
+    QVERIFY(plot->hasPreview());
+    QCOMPARE(plot->runCount(), 1);
+    QCOMPARE(plot->pointCount(0), int(result.y.size()));
+    for (int k = 0; k < int(result.y.size()); ++k)
+      QCOMPARE(plot->outputGraph(0)->data()->at(k)->value, result.y[k]);
+    QVERIFY2(plot->runName(0).startsWith("Relay test: Ku"), qPrintable(plot->runName(0)));
+    QCOMPARE(dock.runCount(), 0);
+    QVERIFY2(relay->resultText().contains("Ku = ") && relay->resultText().contains("Pu = "),
+             qPrintable(relay->resultText()));
+    // The gains by each rule, negative for the air motor; Apply copies the chosen rule's.
+    for (RelayRule rule : {RelayRule::ZieglerNichols, RelayRule::TyreusLuyben, RelayRule::Simc}) {
+      relay->setRule(rule);
+      const PiGains g = relay->gains().value();
+      const PiGains expected = relayPiGains(truth, rule, 0.055);
+      QCOMPARE(g.kp, expected.kp);
+      QCOMPARE(g.ki, expected.ki);
+      QVERIFY2(g.kp < 0.0 && g.ki < 0.0, qPrintable(QString("%1 %2").arg(g.kp).arg(g.ki)));
+      QVERIFY(relay->resultText().contains(shortNumber(g.kp)));
+    }
+    relay->setRule(RelayRule::TyreusLuyben);
+    relay->applyGains();
+    const PiGains tl = relayPiGains(truth, RelayRule::TyreusLuyben, 0.055);
+    QVERIFY(std::abs(dock.kpBox()->value() - tl.kp) < 1e-4);
+    QVERIFY(std::abs(dock.kiBox()->value() - tl.ki) < 1e-4);
+    // A run of the applied gains replaces the oscillation in the plot.
+    dock.setPaced(false);
+    dock.setDuration(2.0);
+    QSignalSpy finished(&dock, &ControlDock::runFinished);
+    QVERIFY2(dock.start(), qPrintable(dock.statusText()));
+    QVERIFY(waitForRun(finished, 1));
+    QCOMPARE(plot->runCount(), 1);
+    QVERIFY(!plot->hasPreview());
+    // Never on the rig: the button says why.
+    QVERIFY(dock.setPlant(ControlDock::hardwareKey()));
+    QVERIFY(!relay->testButton()->isEnabled());
+    QVERIFY2(relay->testButton()->toolTip().contains("rig"),
+             qPrintable(relay->testButton()->toolTip()));
+    QVERIFY(!relay->startTest());
+    QVERIFY(dock.setPlant("sim:low"));
+    QVERIFY(relay->testButton()->isEnabled());
+  }
+
+  // Issue 25, item 3: Cancel stops a relay test that is surely still running (its plant holds
+  // it at a sample until the test has asked to stop); the plant is left safe, nothing is applied.
+  void aRelayTestCanBeCancelled() {
+    auto gate = std::make_shared<Gate>();
+    ControlDock dock;
+    // However the test ends, the plant is let go before the dock waits for its thread.
+    const std::unique_ptr<Gate, void (*)(Gate*)> release(gate.get(),
+                                                         [](Gate* g) { g->open = true; });
+    QVERIFY(dock.addPlant("gated simulator", gatedSimulator(gate), true));
+    QVERIFY(dock.setPlant("gated simulator"));
+    dock.setSetpoint(300.0);
+    dock.setLimit("-2047:0");
+    dock.setGains(-0.5, -3.0);
+    gate->gateFrom = gate->made.load();  // the plants of the test, not the one offer() opened
+    ControlRelayPanel* relay = dock.relayPanel();
+    QSignalSpy done(relay, &ControlRelayPanel::testFinished);
+    QVERIFY2(relay->startTest(), qPrintable(relay->resultText()));
+    QTRY_VERIFY_WITH_TIMEOUT(gate->blocked || !done.isEmpty(), 20000);
+    QVERIFY2(gate->blocked, qPrintable(relay->resultText()));
+    // What it did before the hold was drawn while it ran.
+    QTRY_VERIFY_WITH_TIMEOUT(dock.plot()->pointCount(0) >= gate->blockAfter, 5000);
+    QVERIFY(dock.plot()->hasLiveRun());
+    QVERIFY(relay->isTesting());
+    QCOMPARE(relay->testButton()->text(), QString("Cancel"));
+    relay->testButton()->click();  // as a user would
+    gate->open = true;
+    QVERIFY(done.count() == 1 || done.wait(10000));
+    QCOMPARE(done.first().at(0).toBool(), false);
+    QVERIFY2(relay->resultText().contains("cancelled"), qPrintable(relay->resultText()));
+    QVERIFY(!relay->result().has_value());
+    QVERIFY(!relay->gains().has_value());
+    QVERIFY(gate->safeCalls >= 1);
+    relay->applyGains();  // nothing to apply
+    QCOMPARE(dock.kpBox()->value(), -0.5);
+    QVERIFY(!relay->isTesting());
+    QCOMPARE(relay->testButton()->text(), QString("Run relay test"));
+    QVERIFY(!dock.plot()->hasLiveRun());
+    QVERIFY(dock.plot()->runName(0).contains("cancelled"));
   }
 };
 

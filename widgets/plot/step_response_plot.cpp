@@ -17,8 +17,19 @@ namespace {
 const QColor kRunColours[] = {QColor(0, 114, 178),   QColor(213, 94, 0),   QColor(0, 158, 115),
                               QColor(204, 121, 167), QColor(86, 180, 233), QColor(230, 159, 0),
                               QColor(0, 0, 0)};
+// A gain schedule's regions, as tints behind the traces: sky blue, yellow, bluish green,
+// reddish purple, vermillion (Okabe-Ito again, light enough for the traces to read over them).
+const QColor kRegionColours[] = {QColor(86, 180, 233), QColor(240, 228, 66), QColor(0, 158, 115),
+                                 QColor(204, 121, 167), QColor(213, 94, 0)};
+constexpr int kRegionAlpha = 48;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const QString kBandLayer = QStringLiteral("bands");
+
+QColor regionColour(int region) {
+  QColor c = kRegionColours[std::size_t(std::max(region, 0)) % std::size(kRegionColours)];
+  c.setAlpha(kRegionAlpha);
+  return c;
+}
 
 // A legend entry that stands for a line style or a shading, not for one graph: the key to what
 // solid, dashed, dotted and shaded mean for every run.
@@ -157,14 +168,18 @@ StepResponsePlot::StepResponsePlot(QWidget* parent)
           qOverload<const QCPRange&>(&QCPAxis::setRange));
   connect(bottom_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), top_->xAxis,
           qOverload<const QCPRange&>(&QCPAxis::setRange));
+  // A region's name stays at the left of what is seen of its band.
+  connect(top_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+          [this] { placeRegionLabels(); });
   // Both axis rects get the wider of the two left margins, so the time axes align. The group
   // belongs to this widget, not to either plot: each plot's axis rect leaves it when destroyed.
   auto* margins = new QCPMarginGroup(top_);
   margins->setParent(this);
   top_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
   bottom_->axisRect()->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-  // The saturation shading under the traces, above the grid.
-  bottom_->addLayer(kBandLayer, bottom_->layer(QStringLiteral("grid")), QCustomPlot::limAbove);
+  // The saturation shading and the schedule's regions under the traces, above the grid.
+  for (QCustomPlot* plot : {top_, bottom_})
+    plot->addLayer(kBandLayer, plot->layer(QStringLiteral("grid")), QCustomPlot::limAbove);
 
   // How many legend entries fit side by side depends on the plots' width.
   for (QCustomPlot* plot : {top_, bottom_})
@@ -212,11 +227,13 @@ void StepResponsePlot::setSignals(const SignalInfo& input, const SignalInfo& out
   replotBoth();
 }
 
-int StepResponsePlot::beginRun(const QString& name, double duration, double uMin, double uMax) {
+int StepResponsePlot::beginRun(const QString& name, double duration, double uMin, double uMax,
+                               const QStringList& regions) {
   if (live_) finishRun();
   clearPreview();  // a preview never outlives the next run
   Run run;
   run.name = name;
+  run.regions = regions;
   run.colour = kRunColours[std::size_t(nextColour_++) % std::size(kRunColours)];
   run.duration = duration;
   run.yMin = run.uMin = run.wMin = kInf;
@@ -247,10 +264,71 @@ int StepResponsePlot::beginRun(const QString& name, double duration, double uMin
   runs_.push_back(run);
   live_ = true;
   follow_ = true;
+  showRegionsOfNewest();
   rebuildLegends();
   extendLimits(runs_.back());
   fitAxes();
   return int(runs_.size()) - 1;
+}
+
+// Sample by sample: the band of the region in force grows, or a new one begins.
+void StepResponsePlot::addRegionSample(Run& run, int region, double from, double to) {
+  if (run.regions.isEmpty() || region < 0) return;
+  if (!run.marks.empty() && run.marks.back().band.region == region) {
+    run.marks.back().band.to = to;
+    return;
+  }
+  auto* rect = new QCPItemRect(top_);
+  rect->setLayer(kBandLayer);
+  rect->setPen(Qt::NoPen);
+  rect->setBrush(regionColour(region));
+  rect->setClipToAxisRect(true);
+  rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  auto* label = new QCPItemText(top_);
+  label->setLayer(kBandLayer);
+  label->setClipToAxisRect(true);
+  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+  label->setPadding(QMargins(4, 2, 4, 2));
+  label->setColor(QColor(60, 60, 60));
+  QFont font = label->font();
+  font.setPointSizeF(std::max(7.0, font.pointSizeF() - 1.0));
+  label->setFont(font);
+  label->setText(region < run.regions.size() ? run.regions[region] : QString::number(region));
+  run.marks.push_back({rect, label, {from, to, region}});
+}
+
+int StepResponsePlot::regionRun() const {
+  for (int i = int(runs_.size()) - 1; i >= 0; --i)
+    if (!runs_[std::size_t(i)].regions.isEmpty()) return i;
+  return -1;
+}
+
+void StepResponsePlot::showRegionsOfNewest() {
+  const int shown = regionRun();
+  for (int i = 0; i < int(runs_.size()); ++i)
+    for (const RegionMark& m : runs_[std::size_t(i)].marks) {
+      m.rect->setVisible(i == shown);
+      m.label->setVisible(i == shown);
+    }
+}
+
+// Each band from its start to its end, its name at its top left where the band is wide enough
+// for it (a measurement that chatters at a boundary makes slivers).
+void StepResponsePlot::placeRegionLabels() {
+  const int shown = regionRun();
+  if (shown < 0) return;
+  QCPAxis* x = top_->xAxis;
+  for (const RegionMark& m : runs_[std::size_t(shown)].marks) {
+    m.rect->topLeft->setCoords(m.band.from, 0.0);
+    m.rect->bottomRight->setCoords(m.band.to, 1.0);
+    const double from = std::max(m.band.from, x->range().lower);
+    m.label->position->setCoords(from, 0.0);
+    const double width = x->coordToPixel(m.band.to) - x->coordToPixel(from);
+    const double needed = QFontMetrics(m.label->font()).horizontalAdvance(m.label->text()) + 8.0;
+    m.label->setVisible(width >= needed);
+  }
 }
 
 // The limit lines span the run so far (at least its planned duration while it is live).
@@ -298,6 +376,7 @@ void StepResponsePlot::appendSamples(std::span<const Sample> samples) {
       run.bands.push_back({rect, s.t, next});
     }
     run.saturated = saturated;
+    addRegionSample(run, s.region, s.t, next);
     run.tEnd = s.t;
   }
   for (const Band& b : run.bands) {
@@ -327,6 +406,12 @@ void StepResponsePlot::finishRun(const QString& name) {
   fitAxes();
 }
 
+void StepResponsePlot::finishRunAsPreview(const QString& name) {
+  if (!live_) return;
+  finishRun(name);
+  preview_ = true;
+}
+
 void StepResponsePlot::discardLiveRun() {
   if (!live_) return;
   live_ = false;
@@ -341,8 +426,13 @@ void StepResponsePlot::removeLastRun() {
     if (g) bottom_->removeGraph(g);
   for (const Band& b : run.bands)
     bottom_->removeItem(b.rect);
+  for (const RegionMark& m : run.marks) {
+    top_->removeItem(m.rect);
+    top_->removeItem(m.label);
+  }
   runs_.pop_back();
   nextColour_ = std::max(0, nextColour_ - 1);
+  showRegionsOfNewest();
   rebuildLegends();
   fitAxes();
 }
@@ -370,6 +460,7 @@ void StepResponsePlot::clearPreview() {
 void StepResponsePlot::clearRuns() {
   top_->clearGraphs();
   bottom_->clearGraphs();
+  top_->clearItems();
   bottom_->clearItems();
   runs_.clear();
   live_ = false;
@@ -413,6 +504,19 @@ QCPGraph* StepResponsePlot::lowerLimitGraph(int index) const {
 }
 QCPGraph* StepResponsePlot::upperLimitGraph(int index) const {
   return run(index) ? run(index)->upper : nullptr;
+}
+QStringList StepResponsePlot::regionNames(int index) const {
+  return run(index) ? run(index)->regions : QStringList();
+}
+std::vector<StepResponsePlot::RegionBand> StepResponsePlot::regionBands(int index) const {
+  std::vector<RegionBand> bands;
+  if (const Run* r = run(index))
+    for (const RegionMark& m : r->marks)
+      bands.push_back(m.band);
+  return bands;
+}
+bool StepResponsePlot::showsRegions(int index) const {
+  return run(index) && index == regionRun() && !run(index)->marks.empty();
 }
 int StepResponsePlot::saturationBandCount(int index) const {
   return run(index) ? int(run(index)->bands.size()) : 0;
@@ -464,6 +568,12 @@ void StepResponsePlot::rebuildLegends() {
   };
   if (!runs_.empty()) {
     key(top_, tr("Setpoint r (dashed)"), QPen(grey, 1.0, Qt::DashLine));
+    // The regions of the run whose bands are shown.
+    if (const int shown = regionRun(); shown >= 0) {
+      const QStringList& names = runs_[std::size_t(shown)].regions;
+      for (int i = 0; i < names.size(); ++i)
+        key(top_, tr("Region %1 (shaded)").arg(names[i]), Qt::NoPen, regionColour(i));
+    }
     key(bottom_, tr("Applied u"), QPen(grey, 1.0));
     if (showUnlimited_)
       key(bottom_, tr("Controller output before the limit (dotted)"), QPen(grey, 1.0, Qt::DotLine));
@@ -518,6 +628,7 @@ void StepResponsePlot::fitAxes() {
 }
 
 void StepResponsePlot::replotBoth() {
+  placeRegionLabels();
   top_->replot(QCustomPlot::rpQueuedReplot);
   bottom_->replot(QCustomPlot::rpQueuedReplot);
 }

@@ -15,6 +15,7 @@
 class QCustomPlot;
 class QCPGraph;
 class QCPItemRect;
+class QCPItemText;
 class QCPRange;
 class QPoint;
 
@@ -25,21 +26,33 @@ namespace airmotor {
 /// the limit stage (dotted, optional), the limits (dash-dot) and the time in saturation (shaded).
 /// Holds any number of runs, each in a colour of its own with its name in the upper legend: at
 /// most one live run, which grows sample by sample (appending is cheap; while it runs the time
-/// axis spans its planned duration), and the kept runs overlaid. Wheel zooms, dragging pans (the
-/// view then stops following the live run), a double-click resets it; the context menu toggles
-/// the unlimited output and exports PNG, PDF or SVG.
+/// axis spans its planned duration), and the kept runs overlaid. A run under a gain schedule
+/// also marks, behind the upper plot's traces, which region was in force: a shaded band per
+/// stretch of one region, its name at the band's top and a legend entry per region (the newest
+/// such run's; the older ones' bands are hidden). Wheel zooms, dragging pans (the view then stops
+/// following the live run), a double-click resets it; the context menu toggles the unlimited
+/// output and exports PNG, PDF or SVG.
 class StepResponsePlot : public QWidget {
   Q_OBJECT
 
  public:
   /// One sample of a loop: time (s), setpoint r and measurement y (output units), applied u and
-  /// the controller's request uUnsat (input units).
+  /// the controller's request uUnsat (input units), and the gain schedule's region in force (an
+  /// index into the run's region names; -1 without a schedule).
   struct Sample {
     double t = 0.0;
     double r = 0.0;
     double y = 0.0;
     double u = 0.0;
     double uUnsat = 0.0;
+    int region = -1;
+  };
+  /// A stretch of samples under one region of a gain schedule: from the first sample's time to
+  /// the last one's plus a sample (s), and the region's index.
+  struct RegionBand {
+    double from = 0.0;
+    double to = 0.0;
+    int region = 0;
   };
 
   explicit StepResponsePlot(QWidget* parent = nullptr);
@@ -53,12 +66,19 @@ class StepResponsePlot : public QWidget {
 
   /// Starts a live run named `name` (its legend entry); returns its index. `duration` (s) is the
   /// planned length, which the time axis spans while it runs; [uMin, uMax] is its limit stage's
-  /// range in input units (an infinite end draws no line). A live run still open is kept first.
-  int beginRun(const QString& name, double duration, double uMin, double uMax);
+  /// range in input units (an infinite end draws no line). `regions` names a gain schedule's
+  /// regions (empty: none), which the samples' `region` indexes. A live run still open is kept
+  /// first.
+  int beginRun(const QString& name, double duration, double uMin, double uMax,
+               const QStringList& regions = {});
   /// Appends samples (in time order) to the live run and redraws; nothing without a live run.
   void appendSamples(std::span<const Sample> samples);
   /// The live run ends and is kept under `name` (empty: its name so far).
   void finishRun(const QString& name = {});
+  /// The live run ends and stays only as the preview does (setPreview): kept last until the
+  /// next run begins, clearRuns() or clearPreview() (a relay test's oscillation, which is not a
+  /// run of the loop). `name` as for finishRun().
+  void finishRunAsPreview(const QString& name = {});
   /// Drops the live run (one that recorded nothing worth keeping).
   void discardLiveRun();
   /// Removes every run (and the preview).
@@ -84,6 +104,13 @@ class StepResponsePlot : public QWidget {
   QCPGraph* unlimitedGraph(int run) const;
   QCPGraph* lowerLimitGraph(int run) const;
   QCPGraph* upperLimitGraph(int run) const;
+  /// The region names beginRun() was given for run `run`, and the bands of its regions in time
+  /// order (empty for an unknown run or one without a schedule).
+  QStringList regionNames(int run) const;
+  std::vector<RegionBand> regionBands(int run) const;
+  /// Whether run `run`'s region bands are drawn (only the newest run with regions has them
+  /// shown, with their legend entries).
+  bool showsRegions(int run) const;
   /// Shaded intervals where the limit stage changed u, and their total length in s.
   int saturationBandCount(int run) const;
   double saturatedTime(int run) const;
@@ -121,8 +148,15 @@ class StepResponsePlot : public QWidget {
     double from;
     double to;
   };
+  struct RegionMark {
+    QCPItemRect* rect;
+    QCPItemText* label;
+    RegionBand band;
+  };
   struct Run {
     QString name;
+    QStringList regions;
+    std::vector<RegionMark> marks;
     QColor colour;
     double duration = 0.0;
     QCPGraph* y = nullptr;
@@ -139,6 +173,11 @@ class StepResponsePlot : public QWidget {
 
   const Run* run(int index) const;
   void extendLimits(Run& run);
+  void addRegionSample(Run& run, int region, double from, double to);
+  /// The newest run with regions, or -1.
+  int regionRun() const;
+  void showRegionsOfNewest();
+  void placeRegionLabels();
   void removeLastRun();
   void rebuildLegends();
   void fitAxes();
