@@ -62,6 +62,9 @@ void addRunMenu(MainWindow& window) {
       run->addAction(MainWindow::tr("Stop &everything"), QKeySequence(Qt::Key_Escape), w, [w] {
         w->acquisitionDock()->stop();
         w->controlDock()->stop();
+        w->controlDock()->relayPanel()->cancelTest();
+        w->controlDock()->schedulePanel()->cancelTuning();
+        w->controlDock()->cancelSuggestion();
         w->trainingDock()->cancel();
       });
   stopAll->setObjectName(QStringLiteral("stopEverythingAction"));
