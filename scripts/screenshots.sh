@@ -34,3 +34,5 @@ take anfis 30 -- "$app" "${data[@]}" --train --train-model anfis
 take control 40 -- "$app" --control
 take gain-preview 25 -- "$app" --tune simc
 take presentation 25 -- "$app" --tune simc --presentation
+take control-schedule 25 --script scripts/screenshots/control-schedule.sh -- "$app"
+take control-relay 25 --script scripts/screenshots/control-relay.sh -- "$app"
