@@ -917,7 +917,7 @@
         <translation>Echtzeit</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -927,7 +927,7 @@
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Clear runs</source>
         <translation>Läufe löschen</translation>
     </message>
@@ -1008,7 +1008,17 @@
         <translation>Den Regelkreis im Takt der Abtastzeit der Strecke laufen lassen, wie am Prüfstand; aus: so schnell, wie die Strecke rechnet</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
+        <source>none: a step to the setpoint</source>
+        <translation>keines: ein Sprung auf den Sollwert</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The setpoint over time instead of one step: steps:0=100,5=300 (held from each time, s), ramp:0=0,4=200 (linear between the points), staircase:190,450,610/8 (each level for 8 s; the duration becomes at least its length). Empty: a step to the setpoint</source>
+        <translation>Der Sollwert über der Zeit statt eines einzelnen Sprungs: steps:0=100,5=300 (ab jedem Zeitpunkt gehalten, s), ramp:0=0,4=200 (linear zwischen den Punkten), staircase:190,450,610/8 (jede Stufe 8 s lang; die Dauer wird mindestens so lang wie die Treppe). Leer: ein Sprung auf den Sollwert</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Seeds the simulator&apos;s noise and supply fluctuation</source>
         <translation>Initialisiert das Rauschen und die Versorgungsschwankungen des Simulators</translation>
     </message>
@@ -1063,7 +1073,12 @@
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
+        <source>Profile</source>
+        <translation>Sollwertprofil</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Plant and step</source>
         <translation>Strecke und Sprung</translation>
     </message>
@@ -1103,7 +1118,7 @@
         <translation>PI-Regler</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Save table as CSV...</source>
         <translation>Tabelle als CSV speichern...</translation>
     </message>
@@ -1113,12 +1128,22 @@
         <translation>Die Sprungkennwerte aller Läufe in eine CSV-Datei schreiben</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>Tabelle kopiert (%n Lauf).</numerusform>
             <numerusform>Tabelle kopiert (%n Läufe).</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+201"/>
+        <source>The relay test runs the plant as fast as it computes: choose the simulator or an identified model of the rig, not the rig itself.</source>
+        <translation>Der Relaisversuch lässt die Strecke so schnell laufen, wie sie rechnet: den Simulator oder ein identifiziertes Modell des Prüfstands wählen, nicht den Prüfstand selbst.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A schedule is tuned on a simulated plant or a model, not on the rig; choose the simulator or an identified model of it.</source>
+        <translation>Ein Gain-Scheduling wird an einer simulierten Strecke oder einem Modell eingestellt, nicht am Prüfstand; den Simulator oder ein identifiziertes Modell davon wählen.</translation>
     </message>
     <message>
         <location filename="../app/docks/control_plant_catalogue.cpp" line="+107"/>
@@ -1146,7 +1171,7 @@
         <translation>Identifiziertes %1-Modell bei Ts %2 s; seine Daten verzeichnen kein Stellglied, daher ist sein Stellbereich der Eingangsbereich, auf dem es trainiert wurde.</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+103"/>
+        <location filename="../app/docks/control_dock.cpp" line="-91"/>
         <source>Load model</source>
         <translation>Modell laden</translation>
     </message>
@@ -1185,8 +1210,8 @@ Abtastzeit (s):</translation>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+36"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+20"/>
         <source>Choose a plant first.</source>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
@@ -1206,35 +1231,65 @@ Abtastzeit (s):</translation>
         <translation>ungültig</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_run_history.cpp" line="+97"/>
+        <location line="+47"/>
+        <source>Setpoint profile %1</source>
+        <translation>Sollwertprofil %1</translation>
+    </message>
+    <message>
+        <location filename="../app/docks/control_run_history.cpp" line="+127"/>
         <source>Run %1: Kp %2, Ki %3, %4</source>
         <translation>Lauf %1: Kp %2, Ki %3, %4</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
-        <location line="+143"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="-3"/>
+        <location line="+226"/>
         <source>A run is going; stop it first.</source>
         <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
     </message>
     <message>
-        <location line="-139"/>
+        <location line="-225"/>
+        <source>A relay test is going; cancel it first.</source>
+        <translation>Ein Relaisversuch läuft; zuerst abbrechen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Connect to the rig first (%1).</source>
         <translation>Zuerst mit dem Prüfstand verbinden (%1).</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+26"/>
+        <source>Warning: the schedule&apos;s operating points are in %1, the plant measures %2. </source>
+        <translation>Warnung: die Arbeitspunkte des Gain-Schedulings sind in %1 angegeben, die Strecke misst in %2. </translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>%1 (control run &apos;%2&apos;)</source>
         <translation>%1 (Regellauf &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+31"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 auf %2; Aufzeichnung nach %3</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+42"/>
+        <source>Relay test (running)</source>
+        <translation>Relaisversuch (läuft)</translation>
+    </message>
+    <message>
+        <location line="+38"/>
         <source>The run recorded nothing: %1</source>
         <translation>Der Lauf hat nichts aufgezeichnet: %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>at %1 s to %2: overshoot %3 %, ITAE %4</source>
+        <translation>bei %1 s auf %2: Überschwingen %3 %, ITAE %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Steps of %1: %2.</source>
+        <translation>Sprünge von %1: %2.</translation>
     </message>
     <message>
         <location filename="../app/docks/control_run_history.cpp" line="+14"/>
@@ -1257,19 +1312,43 @@ Abtastzeit (s):</translation>
         <translation>Warnung: %1 % des Laufs trieben das Modell dorthin, wo seine Trainingsdaten nicht waren (außerhalb ihres Bereichs oder wo die Daten kaum hinkamen): seine Antwort dort ist eine Vermutung. %2</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-86"/>
         <source>Run %1</source>
         <translation>Lauf %1</translation>
     </message>
     <message>
+        <location line="-48"/>
+        <source>
+Setpoint profile %1</source>
+        <translation>
+Sollwertprofil %1</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>
+Gain schedule on the %1: %2</source>
+        <translation>
+Gain-Scheduling über den %1: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measurement</source>
+        <translation>Messwert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>%1
 Recorded in %2</source>
         <translation>%1
 Aufgezeichnet in %2</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+26"/>
         <source>completed</source>
         <translation>abgeschlossen</translation>
     </message>
@@ -1284,12 +1363,17 @@ Aufgezeichnet in %2</translation>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+26"/>
+        <location line="+11"/>
+        <source>Run %1: schedule %2, %3</source>
+        <translation>Lauf %1: Gain-Scheduling %2, %3</translation>
+    </message>
+    <message>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+15"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>Läufe gelöscht; ihre Aufzeichnungen bleiben in %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+101"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+105"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>Verstärkungen werden für eine simulierte Strecke oder ein Modell vorgeschlagen, nicht für den Prüfstand; den Simulator oder ein identifiziertes Modell davon wählen.</translation>
     </message>
@@ -1299,12 +1383,12 @@ Aufgezeichnet in %2</translation>
         <translation>Zuerst den Regelkreis einmal laufen lassen: der Vergleich wiederholt ihn.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>No plant %1 to compare with.</source>
         <translation>Keine Strecke %1 zum Vergleichen.</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+56"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>Closed-Loop-Fit von %1 (%2) gegen %3 (%4): %5 %</translation>
     </message>
@@ -1312,6 +1396,476 @@ Aufgezeichnet in %2</translation>
         <location line="+2"/>
         <source>The comparison run could not be compared with %1.</source>
         <translation>Der Vergleichslauf ließ sich nicht mit %1 vergleichen.</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ControlRelayPanel</name>
+    <message>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+25"/>
+        <source>Relay test</source>
+        <translation>Relaisversuch</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+121"/>
+        <source>Run relay test</source>
+        <translation>Relaisversuch starten</translation>
+    </message>
+    <message>
+        <location line="-120"/>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tyreus-Luyben</source>
+        <translation>nach Tyreus-Luyben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ziegler-Nichols</source>
+        <translation>nach Ziegler-Nichols</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SIMC</source>
+        <translation>SIMC</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The PI rule applied to Ku and Pu. Tyreus-Luyben: Kp = Ku / 3.2, Ti = 2.2 Pu (calm). Ziegler-Nichols: Kp = 0.45 Ku, Ti = Pu / 1.2 (fast, oscillatory). SIMC: Skogestad&apos;s rule on the first-order-plus-dead-time model the test implies</source>
+        <translation>Die PI-Einstellregel, angewandt auf Ku und Pu. Tyreus-Luyben: Kp = Ku / 3.2, Ti = 2.2 Pu (ruhig). Ziegler-Nichols: Kp = 0.45 Ku, Ti = Pu / 1.2 (schnell, schwingend). SIMC: Skogestads Regel, angewandt auf das PT1-Totzeit-Modell, das aus dem Versuch folgt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+9"/>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>The relay&apos;s step d about the input that holds the setpoint, input units; auto: 10 % of the limit&apos;s span</source>
+        <translation>Die Relaisamplitude d um den Eingangswert, der den Sollwert hält, in Eingangseinheiten; auto: 10 % der Spanne der Begrenzung</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The relay switches only when the error passes ± this, output units, so that noise cannot chatter it; auto: 3 standard deviations of the noise</source>
+        <translation>Das Relais schaltet erst, wenn die Regelabweichung ± diesen Wert überschreitet, in Ausgangseinheiten, damit Rauschen es nicht flattern lässt; auto: 3 Standardabweichungen des Rauschens</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steady periods of the oscillation to average for Ku and Pu; the test stops by itself once that many agree (or after 60 s of relay)</source>
+        <translation>Eingeschwungene Perioden der Schwingung, über die Ku und Pu gemittelt werden; der Versuch endet von selbst, sobald so viele übereinstimmen (oder nach 60 s Relaisbetrieb)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Copy the relay test&apos;s gains into Kp and Ki</source>
+        <translation>Die Verstärkungen des Relaisversuchs in Kp und Ki übernehmen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No relay test yet.</source>
+        <translation>Noch kein Relaisversuch.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Rule</source>
+        <translation>Regel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Amplitude</source>
+        <translation>Relaisamplitude</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Hysteresis</source>
+        <translation>Hysterese</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cycles</source>
+        <translation>Perioden</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the relay test; the plant is left safe</source>
+        <translation>Den Relaisversuch stoppen; die Strecke bleibt in sicherem Zustand</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Put a relay in the loop at this setpoint and limit: the plant oscillates at its ultimate period, which gives Ku, Pu and PI gains without a model</source>
+        <translation>Ein Relais bei diesem Sollwert und dieser Begrenzung in den Regelkreis schalten: die Strecke schwingt mit ihrer kritischen Periodendauer, was Ku, Pu und PI-Verstärkungen ohne Modell liefert</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A relay test is going.</source>
+        <translation>Ein Relaisversuch läuft.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A run is going; stop it first.</source>
+        <translation>Ein Lauf ist im Gange; zuerst stoppen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a plant first.</source>
+        <translation>Zuerst eine Strecke wählen.</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Relay test on %1 at %2 %3...</source>
+        <translation>Relaisversuch auf %1 bei %2 %3...</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>No relay result: %1</source>
+        <translation>Kein Ergebnis des Relaisversuchs: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Relay test: %1</source>
+        <translation>Relaisversuch: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Relay test: Ku %1 %2 per %3, Pu %4 s</source>
+        <translation>Relaisversuch: Ku %1 %2 pro %3, Pu %4 s</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Ku = %1 %2 per %3, Pu = %4 s: %5 cycles of ±%6 %3.
+Relay ±%7 %2 about u = %8 %2; K = %9 %3 per %2.
+FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
+        <translation>Ku = %1 %2 pro %3, Pu = %4 s: %5 Perioden von ±%6 %3.
+Relais ±%7 %2 um u = %8 %2; K = %9 %3 pro %2.
+PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ControlSchedulePanel</name>
+    <message>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
+        <source>Gain schedule</source>
+        <translation>Gain-Scheduling</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Add point</source>
+        <translation>Punkt hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove point</source>
+        <translation>Punkt entfernen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load...</source>
+        <translation>Laden...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+378"/>
+        <source>Tune schedule</source>
+        <translation>Gain-Scheduling einstellen</translation>
+    </message>
+    <message>
+        <location line="-373"/>
+        <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
+        <translation>Ein: ein Lauf nimmt seine Verstärkungen (und seinen Stellbereich) Bereich für Bereich aus dieser Tabelle und wechselt sie unterwegs stoßfrei. Aus: die festen Kp und Ki des PI-Reglers</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>One operating point a row, in increasing &apos;At&apos;. Empty u min, u max: the run&apos;s limit; empty &apos;Up to&apos;: halfway to the next point</source>
+        <translation>Ein Arbeitspunkt je Zeile, aufsteigend nach &apos;Bei&apos;. Leere u min., u max.: die Begrenzung des Laufs; leeres &apos;Bis&apos;: auf halbem Weg zum nächsten Punkt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Add an operating point after the selected one</source>
+        <translation>Einen Arbeitspunkt nach dem ausgewählten hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove the selected operating point</source>
+        <translation>Den ausgewählten Arbeitspunkt entfernen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measurement</source>
+        <translation>Messwert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>What picks the region: the setpoint (regions change with the steps) or the measured output (they follow the speed)</source>
+        <translation>Was den Bereich wählt: der Sollwert (die Bereiche wechseln mit den Sprüngen) oder der gemessene Ausgang (sie folgen der Drehzahl)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switched</source>
+        <translation>Umgeschaltet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Interpolated</source>
+        <translation>Interpoliert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switched: the gains of the region the variable is in. Interpolated: linear between neighbouring points, held beyond the first and the last</source>
+        <translation>Umgeschaltet: die Verstärkungen des Bereichs, in dem die Variable liegt. Interpoliert: linear zwischen benachbarten Punkten, jenseits des ersten und des letzten gehalten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Switched: how far beyond a boundary the variable must go to leave a region, so that a noisy measurement at a boundary does not chatter between gains</source>
+        <translation>Umgeschaltet: wie weit die Variable über eine Grenze hinausgehen muss, um einen Bereich zu verlassen, damit ein verrauschter Messwert an einer Grenze nicht zwischen Verstärkungen hin- und herschaltet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Read a gain schedule file (JSON, as airmotor tune-schedule writes)</source>
+        <translation>Eine Gain-Scheduling-Datei lesen (JSON, wie airmotor tune-schedule sie schreibt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write this schedule to a file airmotor control --schedule reads</source>
+        <translation>Dieses Gain-Scheduling in eine Datei schreiben, die airmotor control --schedule liest</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SIMC</source>
+        <translation>SIMC</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ITAE</source>
+        <translation>ITAE</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How each region&apos;s PI is tuned: SIMC from a step test&apos;s FOPDT, or SIMC refined for the least ITAE of the step into the region from the one below (overshoot at most 10 %)</source>
+        <translation>Wie der PI-Regler jedes Bereichs eingestellt wird: SIMC aus dem PT1-Totzeit-Modell eines Sprungversuchs oder SIMC, verfeinert auf das kleinste ITAE des Sprungs aus dem darunterliegenden Bereich in diesen (Überschwingen höchstens 10 %)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No schedule: load one, tune one or add points.</source>
+        <translation>Kein Gain-Scheduling: eines laden, eines einstellen oder Punkte hinzufügen.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>On</source>
+        <translation>Variable</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Hysteresis</source>
+        <translation>Hysterese</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Tune</source>
+        <translation>Einstellung</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Name</source>
+        <translation>Bezeichnung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>At</source>
+        <translation>Bei</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u min</source>
+        <translation>u min.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>u max</source>
+        <translation>u max.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Up to</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The region&apos;s name, shown on the plot and in the run&apos;s region column</source>
+        <translation>Die Bezeichnung des Bereichs, angezeigt im Diagramm und in der Bereichsspalte des Laufs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The scheduling variable&apos;s value at the operating point, output units</source>
+        <translation>Der Wert der Scheduling-Variablen im Arbeitspunkt, in Ausgangseinheiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The proportional gain there, input units per output unit</source>
+        <translation>Die Proportionalverstärkung dort, Eingangseinheiten pro Ausgangseinheit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The integral gain there, input units per output unit and second</source>
+        <translation>Die Integralverstärkung dort, Eingangseinheiten pro Ausgangseinheit und Sekunde</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The region&apos;s lowest actuator command; empty: the run&apos;s limit</source>
+        <translation>Die kleinste Stellgröße des Bereichs; leer: die Begrenzung des Laufs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The region&apos;s highest actuator command; empty: the run&apos;s limit</source>
+        <translation>Die größte Stellgröße des Bereichs; leer: die Begrenzung des Laufs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switched: the top of the region, where the next begins; empty: halfway to the next point</source>
+        <translation>Umgeschaltet: die obere Grenze des Bereichs, an der der nächste beginnt; leer: auf halbem Weg zum nächsten Punkt</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Tune a PI at the simulator&apos;s low, medium and high operating points with this limit and anti-windup, as airmotor tune-schedule does, and fill the table</source>
+        <translation>Einen PI-Regler am unteren, mittleren und oberen Arbeitspunkt des Simulators mit dieser Begrenzung und diesem Anti-Windup einstellen, wie airmotor tune-schedule es tut, und die Tabelle füllen</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Gain schedule: the table has no operating point; load, tune or add one.</source>
+        <translation>Gain-Scheduling: die Tabelle hat keinen Arbeitspunkt; eines laden, einstellen oder einen Punkt hinzufügen.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Gain schedule, row %1, %2: &apos;%3&apos; is not a number.</source>
+        <translation>Gain-Scheduling, Zeile %1, %2: &apos;%3&apos; ist keine Zahl.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Gain schedule, row %1, %2: a number is needed.</source>
+        <translation>Gain-Scheduling, Zeile %1, %2: eine Zahl wird benötigt.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Gain schedule: %1 (points[0] is the table&apos;s first row).</source>
+        <translation>Gain-Scheduling: %1 (points[0] ist die erste Zeile der Tabelle).</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>Read %n operating point(s) from %1.</source>
+        <translation>
+            <numerusform>%n Arbeitspunkt aus %1 gelesen.</numerusform>
+            <numerusform>%n Arbeitspunkte aus %1 gelesen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Warning: its operating points are in %1, the plant measures %2.</source>
+        <translation>Warnung: seine Arbeitspunkte sind in %1 angegeben, die Strecke misst in %2.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>Wrote %n operating point(s) to %1.</source>
+        <translation>
+            <numerusform>%n Arbeitspunkt in %1 geschrieben.</numerusform>
+            <numerusform>%n Arbeitspunkte in %1 geschrieben.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Load gain schedule</source>
+        <translation>Gain-Scheduling laden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+7"/>
+        <source>Gain schedules (*.json)</source>
+        <translation>Gain-Scheduling-Dateien (*.json)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Save gain schedule</source>
+        <translation>Gain-Scheduling speichern</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>A schedule is being tuned.</source>
+        <translation>Ein Gain-Scheduling wird gerade eingestellt.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a plant first.</source>
+        <translation>Zuerst eine Strecke wählen.</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Tuning %1 (%2 of %3) on %4...</source>
+        <translation>Einstellung von %1 (%2 von %3) auf %4...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>region %1: %2</source>
+        <translation>Bereich %1: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the tuning; the table stays as it was</source>
+        <translation>Die Einstellung stoppen; die Tabelle bleibt, wie sie war</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tuning the low, medium and high regions by %1 on %2...</source>
+        <translation>Einstellung des unteren, mittleren und oberen Bereichs mit %1 auf %2...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No schedule tuned: %1</source>
+        <translation>Kein Gain-Scheduling eingestellt: %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The tuned gains make no schedule: %1</source>
+        <translation>Die eingestellten Verstärkungen ergeben kein Gain-Scheduling: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 Kp %2, Ki %3</source>
+        <translation>%1 Kp %2, Ki %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tuned by %1 on %2: %3.</source>
+        <translation>Mit %1 auf %2 eingestellt: %3.</translation>
     </message>
 </context>
 <context>
@@ -3189,12 +3743,12 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StepResponsePlot</name>
     <message>
-        <location filename="../widgets/plot/step_response_plot.cpp" line="+155"/>
+        <location filename="../widgets/plot/step_response_plot.cpp" line="+166"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>Speed (%1)</source>
         <translation>Drehzahl (%1)</translation>
     </message>
@@ -3219,13 +3773,13 @@ Als Datensätze öffnen?</translation>
         <translation>Stellgröße (%1)</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+93"/>
+        <location line="+27"/>
+        <location line="+155"/>
         <source>Setpoint, %1</source>
         <translation>Sollwert, %1</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-151"/>
         <source>Before the limit, %1</source>
         <translation>Vor der Begrenzung, %1</translation>
     </message>
@@ -3240,12 +3794,17 @@ Als Datensätze öffnen?</translation>
         <translation>Grenze %1, %2</translation>
     </message>
     <message>
-        <location line="+222"/>
+        <location line="+309"/>
         <source>Setpoint r (dashed)</source>
         <translation>Sollwert r (gestrichelt)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
+        <source>Region %1 (shaded)</source>
+        <translation>Bereich %1 (schattiert)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Applied u</source>
         <translation>Angewendetes u</translation>
     </message>
@@ -3265,7 +3824,7 @@ Als Datensätze öffnen?</translation>
         <translation>In Begrenzung (schattiert)</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+85"/>
         <source>Step response</source>
         <translation>Sprungantwort</translation>
     </message>

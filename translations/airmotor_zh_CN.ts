@@ -915,7 +915,7 @@
         <translation>按节拍（实时）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Start</source>
         <translation>开始</translation>
     </message>
@@ -925,7 +925,7 @@
         <translation>停止</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Clear runs</source>
         <translation>清除运行记录</translation>
     </message>
@@ -1006,7 +1006,17 @@
         <translation>按被控对象的采样时间节拍运行回路，与试验台一致；关闭时则以最快计算速度运行</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
+        <source>none: a step to the setpoint</source>
+        <translation>无：阶跃到设定值</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The setpoint over time instead of one step: steps:0=100,5=300 (held from each time, s), ramp:0=0,4=200 (linear between the points), staircase:190,450,610/8 (each level for 8 s; the duration becomes at least its length). Empty: a step to the setpoint</source>
+        <translation>随时间变化的设定值，代替单次阶跃：steps:0=100,5=300（自各时刻起保持，单位 s），ramp:0=0,4=200（各点之间线性变化），staircase:190,450,610/8（每级保持 8 s；运行时长至少为其总长）。留空：阶跃到设定值</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Seeds the simulator&apos;s noise and supply fluctuation</source>
         <translation>仿真器噪声和气源波动的随机种子</translation>
     </message>
@@ -1061,7 +1071,12 @@
         <translation>随机种子</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
+        <source>Profile</source>
+        <translation>设定值曲线</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Plant and step</source>
         <translation>被控对象与阶跃</translation>
     </message>
@@ -1101,7 +1116,7 @@
         <translation>PI 控制器</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Save table as CSV...</source>
         <translation>将表格保存为 CSV...</translation>
     </message>
@@ -1111,11 +1126,21 @@
         <translation>将所有运行的阶跃指标写入 CSV 文件</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Copied the table (%n run(s)).</source>
         <translation>
             <numerusform>已复制表格（%n 次运行）。</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+201"/>
+        <source>The relay test runs the plant as fast as it computes: choose the simulator or an identified model of the rig, not the rig itself.</source>
+        <translation>继电器试验以被控对象的最快计算速度运行：请选择仿真器或试验台的辨识模型，而不是试验台本身。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A schedule is tuned on a simulated plant or a model, not on the rig; choose the simulator or an identified model of it.</source>
+        <translation>增益调度表只能在仿真被控对象或模型上整定，不能在试验台上整定；请选择仿真器或其辨识模型。</translation>
     </message>
     <message>
         <location filename="../app/docks/control_plant_catalogue.cpp" line="+107"/>
@@ -1143,7 +1168,7 @@
         <translation>在 Ts %2 s 下辨识得到的 %1 模型；其数据未记录执行器，因此其执行器范围即训练时的输入范围。</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+103"/>
+        <location filename="../app/docks/control_dock.cpp" line="-91"/>
         <source>Load model</source>
         <translation>加载模型</translation>
     </message>
@@ -1182,8 +1207,8 @@ Sample time (s):</source>
 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+34"/>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+19"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+36"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+20"/>
         <source>Choose a plant first.</source>
         <translation>请先选择被控对象。</translation>
     </message>
@@ -1203,35 +1228,65 @@ Sample time (s):</source>
         <translation>无效</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_run_history.cpp" line="+97"/>
+        <location line="+47"/>
+        <source>Setpoint profile %1</source>
+        <translation>设定值曲线 %1</translation>
+    </message>
+    <message>
+        <location filename="../app/docks/control_run_history.cpp" line="+127"/>
         <source>Run %1: Kp %2, Ki %3, %4</source>
         <translation>运行 %1：Kp %2，Ki %3，%4</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="-2"/>
-        <location line="+143"/>
+        <location filename="../app/docks/control_dock_runs.cpp" line="-3"/>
+        <location line="+226"/>
         <source>A run is going; stop it first.</source>
         <translation>正在运行；请先停止。</translation>
     </message>
     <message>
-        <location line="-139"/>
+        <location line="-225"/>
+        <source>A relay test is going; cancel it first.</source>
+        <translation>继电器试验正在进行；请先取消。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Connect to the rig first (%1).</source>
         <translation>请先连接试验台（%1）。</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+26"/>
+        <source>Warning: the schedule&apos;s operating points are in %1, the plant measures %2. </source>
+        <translation>警告：调度表的工作点以 %1 为单位，而被控对象的测量单位为 %2。 </translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>%1 (control run &apos;%2&apos;)</source>
         <translation>%1（控制运行 &apos;%2&apos;）</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+31"/>
         <source>%1 on %2; recording to %3</source>
         <translation>%1 在 %2 上；正在记录到 %3</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+42"/>
+        <source>Relay test (running)</source>
+        <translation>继电器试验（进行中）</translation>
+    </message>
+    <message>
+        <location line="+38"/>
         <source>The run recorded nothing: %1</source>
         <translation>本次运行未记录任何数据：%1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>at %1 s to %2: overshoot %3 %, ITAE %4</source>
+        <translation>%1 s 时阶跃到 %2：超调量 %3 %，ITAE %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Steps of %1: %2.</source>
+        <translation>%1 的各阶跃：%2。</translation>
     </message>
     <message>
         <location filename="../app/docks/control_run_history.cpp" line="+14"/>
@@ -1254,19 +1309,43 @@ Sample time (s):</source>
         <translation>警告：运行的 %1 % 将模型驱动到其训练数据未覆盖之处（超出其范围，或数据几乎未到达之处）：模型在那里的响应只是猜测。%2</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-86"/>
         <source>Run %1</source>
         <translation>运行 %1</translation>
     </message>
     <message>
+        <location line="-48"/>
+        <source>
+Setpoint profile %1</source>
+        <translation>
+设定值曲线 %1</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>
+Gain schedule on the %1: %2</source>
+        <translation>
+基于%1的增益调度：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measurement</source>
+        <translation>测量值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>%1
 Recorded in %2</source>
         <translation>%1
 记录于 %2</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+26"/>
         <source>completed</source>
         <translation>已完成</translation>
     </message>
@@ -1281,12 +1360,17 @@ Recorded in %2</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_runs.cpp" line="+26"/>
+        <location line="+11"/>
+        <source>Run %1: schedule %2, %3</source>
+        <translation>运行 %1：增益调度 %2，%3</translation>
+    </message>
+    <message>
+        <location filename="../app/docks/control_dock_runs.cpp" line="+15"/>
         <source>Cleared the runs; their records stay in %1</source>
         <translation>已清除运行；其记录仍保存在 %1</translation>
     </message>
     <message>
-        <location filename="../app/docks/control_dock_settings.cpp" line="+101"/>
+        <location filename="../app/docks/control_dock_settings.cpp" line="+105"/>
         <source>Gains are suggested for a simulated plant or a model, not for the rig; choose the simulator or an identified model of it.</source>
         <translation>增益建议仅适用于仿真被控对象或模型，不适用于试验台；请选择仿真器或其辨识模型。</translation>
     </message>
@@ -1296,12 +1380,12 @@ Recorded in %2</source>
         <translation>请先运行一次回路：比较会重复该运行。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>No plant %1 to compare with.</source>
         <translation>没有可比较的对象 %1。</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+56"/>
         <source>Closed-loop fit of %1 (%2) against %3 (%4): %5 %</source>
         <translation>%1（%2）相对于 %3（%4）的闭环拟合：%5 %</translation>
     </message>
@@ -1309,6 +1393,474 @@ Recorded in %2</source>
         <location line="+2"/>
         <source>The comparison run could not be compared with %1.</source>
         <translation>比较运行无法与 %1 比较。</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ControlRelayPanel</name>
+    <message>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+25"/>
+        <source>Relay test</source>
+        <translation>继电器试验</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+121"/>
+        <source>Run relay test</source>
+        <translation>运行继电器试验</translation>
+    </message>
+    <message>
+        <location line="-120"/>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tyreus-Luyben</source>
+        <translation>Tyreus-Luyben 法</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ziegler-Nichols</source>
+        <translation>Ziegler-Nichols 法</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SIMC</source>
+        <translation>SIMC</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The PI rule applied to Ku and Pu. Tyreus-Luyben: Kp = Ku / 3.2, Ti = 2.2 Pu (calm). Ziegler-Nichols: Kp = 0.45 Ku, Ti = Pu / 1.2 (fast, oscillatory). SIMC: Skogestad&apos;s rule on the first-order-plus-dead-time model the test implies</source>
+        <translation>应用于 Ku 和 Pu 的 PI 整定规则。Tyreus-Luyben：Kp = Ku / 3.2，Ti = 2.2 Pu（平稳）。Ziegler-Nichols：Kp = 0.45 Ku，Ti = Pu / 1.2（快速，振荡明显）。SIMC：基于该试验所得一阶加纯滞后模型的 Skogestad 整定规则</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+9"/>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>The relay&apos;s step d about the input that holds the setpoint, input units; auto: 10 % of the limit&apos;s span</source>
+        <translation>继电器围绕维持设定值所需输入的切换幅值 d，单位为输入单位；自动：限幅范围的 10 %</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The relay switches only when the error passes ± this, output units, so that noise cannot chatter it; auto: 3 standard deviations of the noise</source>
+        <translation>仅当误差越过 ± 该值时继电器才切换，单位为输出单位，以免噪声引起抖振；自动：噪声标准差的 3 倍</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steady periods of the oscillation to average for Ku and Pu; the test stops by itself once that many agree (or after 60 s of relay)</source>
+        <translation>用于平均求取 Ku 和 Pu 的稳态振荡周期数；一旦这么多个周期一致，试验即自动停止（或在继电器作用 60 s 后停止）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Copy the relay test&apos;s gains into Kp and Ki</source>
+        <translation>将继电器试验得到的增益复制到 Kp 和 Ki</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No relay test yet.</source>
+        <translation>尚未进行继电器试验。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Rule</source>
+        <translation>整定规则</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Amplitude</source>
+        <translation>幅值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Hysteresis</source>
+        <translation>滞环</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cycles</source>
+        <translation>周期数</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the relay test; the plant is left safe</source>
+        <translation>停止继电器试验；被控对象保持在安全状态</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Put a relay in the loop at this setpoint and limit: the plant oscillates at its ultimate period, which gives Ku, Pu and PI gains without a model</source>
+        <translation>在此设定值和限幅下将继电器接入回路：被控对象以其临界周期振荡，由此无需模型即可得到 Ku、Pu 和 PI 增益</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>A relay test is going.</source>
+        <translation>继电器试验正在进行。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A run is going; stop it first.</source>
+        <translation>正在运行；请先停止。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a plant first.</source>
+        <translation>请先选择被控对象。</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Relay test on %1 at %2 %3...</source>
+        <translation>正在 %1 上进行继电器试验（%2 %3）...</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>No relay result: %1</source>
+        <translation>继电器试验无结果：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Relay test: %1</source>
+        <translation>继电器试验：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Relay test: Ku %1 %2 per %3, Pu %4 s</source>
+        <translation>继电器试验：Ku %1 %2 每 %3，Pu %4 s</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Ku = %1 %2 per %3, Pu = %4 s: %5 cycles of ±%6 %3.
+Relay ±%7 %2 about u = %8 %2; K = %9 %3 per %2.
+FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
+        <translation>Ku = %1 %2 每 %3，Pu = %4 s：%5 个幅值 ±%6 %3 的振荡周期。
+继电器 ±%7 %2，围绕 u = %8 %2；K = %9 %3 每 %2。
+一阶加纯滞后模型 τ = %10 s，θ = %11 s。%12：Kp %13，Ki %14。</translation>
+    </message>
+</context>
+<context>
+    <name>airmotor::ControlSchedulePanel</name>
+    <message>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
+        <source>Gain schedule</source>
+        <translation>增益调度</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Add point</source>
+        <translation>添加工作点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove point</source>
+        <translation>移除工作点</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Load...</source>
+        <translation>加载...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+378"/>
+        <source>Tune schedule</source>
+        <translation>整定调度表</translation>
+    </message>
+    <message>
+        <location line="-373"/>
+        <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
+        <translation>开启：运行按区域从此表获取增益（及执行器范围），并在运行中无扰切换。关闭：使用 PI 控制器的固定 Kp 和 Ki</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>One operating point a row, in increasing &apos;At&apos;. Empty u min, u max: the run&apos;s limit; empty &apos;Up to&apos;: halfway to the next point</source>
+        <translation>每行一个工作点，按“工作点”递增排列。u 下限、u 上限为空：取运行的限幅；“上界”为空：取到下一工作点的中点</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Add an operating point after the selected one</source>
+        <translation>在所选工作点之后添加一个工作点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove the selected operating point</source>
+        <translation>移除所选工作点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measurement</source>
+        <translation>测量值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>What picks the region: the setpoint (regions change with the steps) or the measured output (they follow the speed)</source>
+        <translation>决定所处区域的变量：设定值（区域随阶跃切换）或测量输出（区域跟随转速）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switched</source>
+        <translation>切换</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Interpolated</source>
+        <translation>插值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Switched: the gains of the region the variable is in. Interpolated: linear between neighbouring points, held beyond the first and the last</source>
+        <translation>切换：采用调度变量所在区域的增益。插值：在相邻工作点之间线性插值，在首、末工作点之外保持不变</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Switched: how far beyond a boundary the variable must go to leave a region, so that a noisy measurement at a boundary does not chatter between gains</source>
+        <translation>切换：调度变量须越过边界多远才离开一个区域，以免边界处带噪声的测量值使增益来回抖动切换</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Read a gain schedule file (JSON, as airmotor tune-schedule writes)</source>
+        <translation>读取增益调度文件（JSON，即 airmotor tune-schedule 写出的格式）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write this schedule to a file airmotor control --schedule reads</source>
+        <translation>将此调度表写入 airmotor control --schedule 可读取的文件</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SIMC</source>
+        <translation>SIMC</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ITAE</source>
+        <translation>ITAE</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How each region&apos;s PI is tuned: SIMC from a step test&apos;s FOPDT, or SIMC refined for the least ITAE of the step into the region from the one below (overshoot at most 10 %)</source>
+        <translation>各区域 PI 的整定方式：SIMC 基于阶跃试验的一阶加纯滞后模型；或在 SIMC 基础上进一步优化，使从下方相邻区域阶跃进入该区域的 ITAE 最小（超调量不超过 10 %）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No schedule: load one, tune one or add points.</source>
+        <translation>无调度表：请加载或整定一个调度表，或添加工作点。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>On</source>
+        <translation>调度变量</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Hysteresis</source>
+        <translation>滞环</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Tune</source>
+        <translation>整定方法</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>At</source>
+        <translation>工作点</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u min</source>
+        <translation>u 下限</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>u max</source>
+        <translation>u 上限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Up to</source>
+        <translation>上界</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The region&apos;s name, shown on the plot and in the run&apos;s region column</source>
+        <translation>区域名称，显示在图表和运行的区域列中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The scheduling variable&apos;s value at the operating point, output units</source>
+        <translation>调度变量在该工作点的取值，单位为输出单位</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The proportional gain there, input units per output unit</source>
+        <translation>该处的比例增益，单位为输入单位/输出单位</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The integral gain there, input units per output unit and second</source>
+        <translation>该处的积分增益，单位为输入单位/（输出单位·秒）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The region&apos;s lowest actuator command; empty: the run&apos;s limit</source>
+        <translation>该区域执行器指令的下限；为空：取运行的限幅</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The region&apos;s highest actuator command; empty: the run&apos;s limit</source>
+        <translation>该区域执行器指令的上限；为空：取运行的限幅</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switched: the top of the region, where the next begins; empty: halfway to the next point</source>
+        <translation>切换：区域的上界，即下一区域的起点；为空：取到下一工作点的中点</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Tune a PI at the simulator&apos;s low, medium and high operating points with this limit and anti-windup, as airmotor tune-schedule does, and fill the table</source>
+        <translation>以此限幅和抗积分饱和设置，在仿真器的低、中、高工作点上整定 PI（与 airmotor tune-schedule 相同），并填入表格</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Gain schedule: the table has no operating point; load, tune or add one.</source>
+        <translation>增益调度：表中没有工作点；请加载、整定或添加一个。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Gain schedule, row %1, %2: &apos;%3&apos; is not a number.</source>
+        <translation>增益调度，第 %1 行，%2：“%3”不是数字。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Gain schedule, row %1, %2: a number is needed.</source>
+        <translation>增益调度，第 %1 行，%2：需要填写数字。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Gain schedule: %1 (points[0] is the table&apos;s first row).</source>
+        <translation>增益调度：%1（points[0] 为表格第一行）。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>Read %n operating point(s) from %1.</source>
+        <translation>
+            <numerusform>已从 %1 读取 %n 个工作点。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Warning: its operating points are in %1, the plant measures %2.</source>
+        <translation>警告：其工作点以 %1 为单位，而被控对象的测量单位为 %2。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>Wrote %n operating point(s) to %1.</source>
+        <translation>
+            <numerusform>已将 %n 个工作点写入 %1。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Load gain schedule</source>
+        <translation>加载增益调度表</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+7"/>
+        <source>Gain schedules (*.json)</source>
+        <translation>增益调度表 (*.json)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Save gain schedule</source>
+        <translation>保存增益调度表</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>A schedule is being tuned.</source>
+        <translation>正在整定调度表。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a plant first.</source>
+        <translation>请先选择被控对象。</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Tuning %1 (%2 of %3) on %4...</source>
+        <translation>正在 %4 上整定 %1（第 %2 个，共 %3 个）...</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>region %1: %2</source>
+        <translation>区域 %1：%2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the tuning; the table stays as it was</source>
+        <translation>停止整定；表格保持原样</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tuning the low, medium and high regions by %1 on %2...</source>
+        <translation>正在 %2 上用 %1 整定低、中、高三个区域...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No schedule tuned: %1</source>
+        <translation>未能整定调度表：%1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The tuned gains make no schedule: %1</source>
+        <translation>整定所得增益无法构成调度表：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 Kp %2, Ki %3</source>
+        <translation>%1 Kp %2，Ki %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tuned by %1 on %2: %3.</source>
+        <translation>已用 %1 在 %2 上整定：%3。</translation>
     </message>
 </context>
 <context>
@@ -3184,12 +3736,12 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StepResponsePlot</name>
     <message>
-        <location filename="../widgets/plot/step_response_plot.cpp" line="+155"/>
+        <location filename="../widgets/plot/step_response_plot.cpp" line="+166"/>
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>Speed (%1)</source>
         <translation>转速 (%1)</translation>
     </message>
@@ -3214,13 +3766,13 @@ Open them as data sets?</source>
         <translation>控制量 (%1)</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+93"/>
+        <location line="+27"/>
+        <location line="+155"/>
         <source>Setpoint, %1</source>
         <translation>设定值，%1</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-151"/>
         <source>Before the limit, %1</source>
         <translation>限幅前，%1</translation>
     </message>
@@ -3235,12 +3787,17 @@ Open them as data sets?</source>
         <translation>限幅 %1，%2</translation>
     </message>
     <message>
-        <location line="+222"/>
+        <location line="+309"/>
         <source>Setpoint r (dashed)</source>
         <translation>设定值 r（虚线）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
+        <source>Region %1 (shaded)</source>
+        <translation>区域 %1（阴影）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Applied u</source>
         <translation>实际施加的 u</translation>
     </message>
@@ -3260,7 +3817,7 @@ Open them as data sets?</source>
         <translation>饱和（阴影）</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+85"/>
         <source>Step response</source>
         <translation>阶跃响应</translation>
     </message>
