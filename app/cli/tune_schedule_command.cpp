@@ -216,7 +216,7 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
         relayStaticMap(**mapPlant, limits, kSettle, std::uint64_t(*seed), stopSignals.token());
     if (!swept) return failure(swept.message());
     map = std::move(swept).value();
-    mapSeconds = double(map.size()) * kSettle;
+    mapSeconds = 0.5 * double(map.size()) * kSettle;
   }
   QJsonArray points;
   for (std::size_t i = 0; i < file.schedule.points.size(); ++i) {

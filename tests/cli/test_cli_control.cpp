@@ -468,23 +468,31 @@ class TestCliControl : public QObject {
   // map shared by the three; the gains follow Tyreus-Luyben from each region's Ku and Pu.
   void relayTuningOfEachRegion() {
     const QString file = dir_.filePath("relay-schedule.json");
-    Run r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,medium,high",
-                    "--limit=-2047:0", "--method", "relay", "--json", "--out", file});
-    QVERIFY2(r.exitCode == 0, r.err.constData());
-    const QJsonArray points = QJsonDocument::fromJson(r.out).object()["points"].toArray();
-    QCOMPARE(points.size(), 3);
-    for (const QJsonValue& v : points) {
-      const QJsonObject p = v.toObject();
-      qInfo("%s: Ku %.3f, Pu %.3f s, %.1f s of plant time (+ the shared %.0f s map)",
-            qPrintable(p["name"].toString()), p["ultimate_gain"].toDouble(),
-            p["ultimate_period"].toDouble(), p["simulated_seconds"].toDouble(),
-            p["map_seconds"].toDouble());
-      QVERIFY(p["simulated_seconds"].toDouble() < 60.0);
-      const double ku = p["ultimate_gain"].toDouble(), pu = p["ultimate_period"].toDouble();
-      QVERIFY(std::abs(p["kp"].toDouble() + ku / 3.2) < 1e-9 * ku);  // TL, negative K
-      QVERIFY(std::abs(p["ki"].toDouble() + ku / 3.2 / (2.2 * pu)) < 1e-9 * ku / pu);
+    double longest = 0.0;
+    for (int seed = 1; seed <= 5; ++seed) {
+      Run r = runCli({"tune-schedule", "--plant", "sim", "--regions", "low,medium,high",
+                      "--limit=-2047:0", "--method", "relay", "--seed", QString::number(seed),
+                      "--json", "--out", file});
+      QVERIFY2(r.exitCode == 0, r.err.constData());
+      const QJsonArray points = QJsonDocument::fromJson(r.out).object()["points"].toArray();
+      QCOMPARE(points.size(), 3);
+      for (const QJsonValue& v : points) {
+        const QJsonObject p = v.toObject();
+        qInfo("seed %d, %s: Ku %.3f, Pu %.3f s, %.1f s of plant time (+ the shared %.1f s map)",
+              seed, qPrintable(p["name"].toString()), p["ultimate_gain"].toDouble(),
+              p["ultimate_period"].toDouble(), p["simulated_seconds"].toDouble(),
+              p["map_seconds"].toDouble());
+        // The region's test and the whole static map it needed: what tuning one region costs.
+        const double alone = p["simulated_seconds"].toDouble() + p["map_seconds"].toDouble();
+        longest = std::max(longest, alone);
+        QVERIFY2(alone < 60.0, qPrintable(QString::number(alone)));
+        const double ku = p["ultimate_gain"].toDouble(), pu = p["ultimate_period"].toDouble();
+        QVERIFY(std::abs(p["kp"].toDouble() + ku / 3.2) < 1e-9 * ku);  // TL, negative K
+        QVERIFY(std::abs(p["ki"].toDouble() + ku / 3.2 / (2.2 * pu)) < 1e-9 * ku / pu);
+      }
+      QCOMPARE(points[0].toObject()["map_seconds"].toDouble(), 22.5);
     }
-    QCOMPARE(points[0].toObject()["map_seconds"].toDouble(), 45.0);
+    qInfo("the longest region tuned alone: %.1f s of plant time", longest);
   }
 
   void aBadScheduleFileIsNamed() {

@@ -188,8 +188,8 @@ Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRang
   map.from = restAtLow ? lo : hi;
   map.to = restAtLow ? hi : lo;
   map.levels = kRelayMapLevels;
-  map.settle = 0.8 * settle;
-  map.average = 0.2 * settle;
+  map.settle = 0.4 * settle;
+  map.average = 0.1 * settle;
   map.downToo = false;
   map.realtime = realtime;
   Result<std::vector<StaticMapPoint>> points = sweepStaticMap(plant, map, {}, stop);
@@ -233,7 +233,7 @@ Result<RelayResult> runRelayTest(Plant& plant, const RelayOptions& options, std:
       if (stop.stop_requested()) return cancelled;
       if (!points) return points.error();
       if (points->size() != static_cast<std::size_t>(kRelayMapLevels)) return cancelled;
-      mapSeconds = kRelayMapLevels * settle;
+      mapSeconds = 0.5 * kRelayMapLevels * settle;
     }
     bool found = false;
     for (std::size_t i = 0; i + 1 < points->size() && !found; ++i) {

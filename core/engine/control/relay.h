@@ -35,8 +35,9 @@ struct RelayOptions {
   double setpoint = 0.0;
   /// u0, input units: the relay's centre. NaN = where the static output meets the setpoint, as
   /// suggestPiGains finds its operating input: a staircase of 9 levels across the limits from
-  /// the rest end (sweepStaticMap on a fresh plant, each level held `settle` s and averaged over
-  /// its last fifth), interpolated between the two levels that bracket r.
+  /// the rest end (relayStaticMap: each level held settle / 2 s and averaged over its last
+  /// fifth; the adapting bias corrects what the short levels miss), interpolated between the two
+  /// levels that bracket r.
   double bias = std::numeric_limits<double>::quiet_NaN();
   /// d > 0, input units: the relay switches between u0 + d and u0 - d. 0 = 10 % of
   /// (limits.max - limits.min). Either is reduced so that u0 +- d stays within the limits.
@@ -57,9 +58,9 @@ struct RelayOptions {
   /// top): the test stops after that, an error if fewer than 1 + cycles periods were seen;
   /// with enough but not steady ones the last `cycles` are taken (the summary says so).
   double maxDuration = 60.0;
-  /// s held at u0 before the relay starts (also each static-map level, and the gain step when
-  /// the bias is given); 0 = 5 s. It should cover the plant's settling: the process gain is
-  /// measured from it.
+  /// s held at u0 before the relay starts (and the gain step when the bias is given; each
+  /// static-map level is held half of it); 0 = 5 s. It should cover the plant's settling: the
+  /// process gain is measured from it.
   double settle = 0.0;
   /// After each period, move u0 by d (t_high - t_low) / (t_high + t_low) (to the mean input of
   /// the period, t_high and t_low the times u spent at u0 + d and at u0 - d), clamped so that
@@ -104,14 +105,15 @@ struct RelayResult {
   /// the relay), one entry a sample: t in s from the run's start, r, y and the applied u.
   Eigen::VectorXd t, r, y, u;
   SampleLoopSummary loop;  ///< the run's; safeStop says what the plant's makeSafe() did
-  /// s of plant time the test took: the static map it swept (levels x settle; 0 when given one
+  /// s of plant time the test took: the static map it swept (levels x settle / 2; 0 when given one
   /// or a bias) and its run.
   double simulatedSeconds = 0.0;
   std::string summary;  ///< one English sentence for the CLI and the GUI
 };
 
 /// The static map a relay test finds its bias on: 9 levels across `limits` from the rest end,
-/// each held 0.8 settle s and averaged over 0.2 settle s, on `plant` reset with `seed`.
+/// each held 0.4 settle s and averaged over 0.1 settle s (9 x settle / 2 in all: 22.5 s for the
+/// default 5 s), on `plant` reset with `seed`.
 Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
                                                    double settle, std::uint64_t seed,
                                                    std::stop_token stop = {},
@@ -139,12 +141,12 @@ std::optional<RelayRule> parseRelayRule(const std::string& name);
 /// negative gains, as everywhere else.
 PiGains relayPiGains(const RelayResult& result, RelayRule rule, double ts, double tauC = 0.0);
 
-/// Runs a relay test on a fresh plant from makePlant (reset with options.seed; the static map,
-/// when the bias is to be found, on another): for a given bias u0 + d held settle s (the gain
-/// step), then u0 held settle s, then the relay u = u0 + s d when e = r - y > eps, u0 - s d when
-/// e < -eps, unchanged in between (s = sign K: a reverse-acting plant swaps the sides; it starts
-/// on the side of e's sign), all through runSampleLoop with the limits as its limit stage, as
-/// fast as the plant computes. A period runs from a switch to the next in the same direction.
+/// Runs a relay test on a plant from makePlant (reset with options.seed; the static map, when
+/// the bias is to be found, first on the same plant): for a given bias u0 + d held settle s (the
+/// gain step), then u0 held settle s, then the relay u = u0 + s d when e = r - y > eps, u0 - s d
+/// when e < -eps, unchanged in between (s = sign K: a reverse-acting plant swaps the sides; it
+/// starts on the side of e's sign), all through runSampleLoop with the limits as its limit stage,
+/// as fast as the plant computes. A period runs from a switch to the next in the same direction.
 /// Stops by itself once at least 1 + cycles periods were seen and the last `cycles` are steady
 /// (RelayOptions::cycles), or on maxDuration, the stop token, or a plant or limit failure;
 /// however it ends, the loop leaves the plant safe. Fails with a sentence for invalid options,
