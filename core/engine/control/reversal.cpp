@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/numbers.h"
+
 namespace airmotor {
 
 std::string ReversalOptions::validate() const {
   if (!(limit > 0.0) || !std::isfinite(limit))
     return "the limit must be a positive |u - rest| in input units";
   if (!(deadBand >= 0.0) || !(deadBand < limit))
-    return "the dead band must be >= 0 and below the limit " + std::to_string(limit);
+    return "the dead band must be >= 0 and below the limit " + messageNumber(limit);
   if (!(stopSpeed > 0.0) || !std::isfinite(stopSpeed))
     return "the stop speed must be positive (output units)";
   if (!(stopTime >= 0.0) || !std::isfinite(stopTime)) return "the stop time must be >= 0 s";
