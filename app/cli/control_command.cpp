@@ -101,7 +101,10 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
                    y lay outside the model's training range or in a 1/20 bin of it holding under
                    1 % of the training samples; null for another plant);
                    with --compare also "closed_loop_fit_percent" and "compare": the second run's
-                   step metrics, "plant", "out", "samples"
+                   step metrics, "plant", "out", "samples"; with --profile "steps" (each step's
+                   metrics with "t", "from", "to") and "itae_steps"; with --schedule "schedule";
+                   with --auto-tune relay "relay"; with --reversing "reversal" (the user guide
+                   lists their keys)
 )";
 }
 
