@@ -62,8 +62,8 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
                    (output units, default 3 noise deviations), --relay-cycles N (default 4),
                    --relay-bias U (the relay's centre, default found on a static map),
                    --relay-settle S (each hold, default 5), --relay-max S (the relay's
-                   longest run, default 60: then its last cycles), --relay-out FILE.csv the test's
-                   t,r,u,y; on a rig it runs paced on the open connection) or itae
+                   longest run, default 60: then its last cycles), --relay-out FILE.csv (the
+                   test's t,r,u,y); on a rig it runs paced on the open connection) or itae
                    (SIMC refined for least ITAE with overshoot <= --overshoot-max, default 10 %)
   --setpoint R     output units (rev/min for the air motor)
   --profile SPEC   the setpoint over time instead: steps:T0=R0,T1=R1,... (held from each time

@@ -41,9 +41,10 @@ FILE.json (docs/formats.md) that control --schedule runs.
                    (docs/plant-model.md section 9), each at the middle of its speed band with
                    its top as the boundary to the next; other names need --at
   --at R,...       the operating points, output units, one per region (default: the presets')
-  --method         simc (default), itae (SIMC refined for least ITAE, overshoot <= --overshoot-max)
-                   or relay (a relay test at each point, control --auto-tune relay's, the gains
-                   by --rule zn, tl (default) or simc; one static map for all the regions' biases when they share a plant)
+  --method         simc (default), itae (SIMC refined for least ITAE, overshoot at most
+                   --overshoot-max) or relay (a relay test at each point, control --auto-tune
+                   relay's, the gains by --rule zn, tl (default) or simc; one static map for all
+                   the regions' biases when they share a plant)
   --limit L        the actuator limit every region's loop is tuned with (control's --limit)
   --anti-windup    of the tuning loops (default clamp)
   --duration S     s of each hold and step of the tuning (default 8)
