@@ -110,32 +110,6 @@ FILE.csv.partial as they happen; it becomes FILE.csv when the run completes.
 
 namespace {
 
-using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
-
-/// What opens the plant `spec` names -- a rig's URI (with `rigFile`, or its scheme's profile),
-/// sim[:PRESET] seeded with `seed`, or a model file -- at the sample time `ts` when > 0. Fails
-/// with the rig profile's or the preset's message.
-Result<PlantMaker> plantMaker(const std::string& spec, const std::optional<std::string>& rigFile,
-                              double ts, std::uint64_t seed) {
-  const auto atTs = [ts](Result<std::unique_ptr<Plant>> p) -> Result<std::unique_ptr<Plant>> {
-    if (p && ts > 0.0) {
-      if (Status st = (*p)->setTs(ts); !st) return Error{"--ts: " + st.message()};
-    }
-    return p;
-  };
-  if (isHardwareUri(spec)) {
-    Result<RigProfile> profile = hardwareProfile(spec, rigFile);
-    if (!profile) return profile.error();
-    return PlantMaker([=, rig = *profile] { return atTs(openHardwarePlant(spec, rig)); });
-  }
-  if (spec.rfind("sim", 0) == 0) {
-    Result<PlantPreset> preset = describePlant(spec);
-    if (!preset) return preset.error();
-    return PlantMaker([=] { return atTs(openPlant(spec, seed)); });
-  }
-  return PlantMaker([=] { return openModelPlant(spec, ts); });
-}
-
 /// Where --compare's run goes: pi.csv -> pi.compare.csv.
 std::string compareOutPath(const std::string& out) {
   const std::string suffix = ".csv";

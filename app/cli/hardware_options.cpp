@@ -2,8 +2,10 @@
 
 #include <QString>
 
+#include "cli/model_plant_file.h"
 #include "io/backend_uri.h"
 #include "io/hardware_plant.h"
+#include "io/plant_spec.h"
 
 namespace airmotor::cli {
 
@@ -29,6 +31,27 @@ Result<std::unique_ptr<Plant>> openHardwarePlant(const std::string& uri,
       HardwarePlant::open(std::move(backend).value(), profile);
   if (!plant) return plant.error();
   return std::unique_ptr<Plant>(std::move(plant).value());
+}
+
+Result<PlantMaker> plantMaker(const std::string& spec, const std::optional<std::string>& rigFile,
+                              double ts, std::uint64_t seed) {
+  const auto atTs = [ts](Result<std::unique_ptr<Plant>> p) -> Result<std::unique_ptr<Plant>> {
+    if (p && ts > 0.0) {
+      if (Status st = (*p)->setTs(ts); !st) return Error{"--ts: " + st.message()};
+    }
+    return p;
+  };
+  if (isHardwareUri(spec)) {
+    Result<RigProfile> profile = hardwareProfile(spec, rigFile);
+    if (!profile) return profile.error();
+    return PlantMaker([=, rig = *profile] { return atTs(openHardwarePlant(spec, rig)); });
+  }
+  if (spec.rfind("sim", 0) == 0) {
+    Result<PlantPreset> preset = describePlant(spec);
+    if (!preset) return preset.error();
+    return PlantMaker([=] { return atTs(openPlant(spec, seed)); });
+  }
+  return PlantMaker([=] { return openModelPlant(spec, ts); });
 }
 
 std::optional<BackendStats> hardwareStats(const Plant& plant) {

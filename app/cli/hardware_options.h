@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,15 @@ Result<RigProfile> hardwareProfile(const std::string& uri,
 /// The rig at `uri` as a Plant for the real-time runner (io/hardware_plant.h): connected, the
 /// actuator at its safe value, the first reading taken. Fails naming the URI.
 Result<std::unique_ptr<Plant>> openHardwarePlant(const std::string& uri, const RigProfile& profile);
+
+/// Makes a fresh plant each call (a tuner's every experiment, a comparison's second plant).
+using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
+
+/// What opens the plant `spec` names -- a rig's URI (with `rigFile`, or its scheme's profile),
+/// sim[:PRESET] seeded with `seed`, or a model file (cli/model_plant_file.h) -- at the sample
+/// time `ts` when > 0. Fails with the rig profile's or the preset's message.
+Result<PlantMaker> plantMaker(const std::string& spec, const std::optional<std::string>& rigFile,
+                              double ts, std::uint64_t seed);
 
 /// The backend's counters of a plant opened by openHardwarePlant (nullopt for another plant).
 std::optional<BackendStats> hardwareStats(const Plant& plant);

@@ -8,7 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "cli/model_plant_file.h"
+#include "cli/hardware_options.h"
 #include "common/numbers.h"
 #include "control/closed_loop.h"
 #include "control/relay.h"
@@ -59,21 +59,6 @@ FILE.json (docs/formats.md) that control --schedule runs.
 )";
 }
 
-namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    parts.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) return parts;
-    start = comma + 1;
-  }
-}
-
-}  // namespace
-
 int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out,
                     std::ostream& err) {
   const OptionSpec spec{{"plant", "regions", "at", "method", "limit", "anti-windup", "duration",
@@ -100,13 +85,12 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   if (!regionList) return usageError(regionList.message());
   Result<std::string> outPath = args.required("out");
   if (!outPath) return usageError(outPath.message());
-  const std::vector<std::string> regions = splitList(*regionList);
+  const std::vector<std::string> regions = splitText(*regionList, ',');
   std::vector<double> at;
   if (std::optional<std::string> list = args.value("at")) {
-    for (const std::string& item : splitList(*list)) {
-      char* end = nullptr;
-      const double v = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
+    for (const std::string& item : splitText(*list, ',')) {
+      double v = 0.0;
+      if (!parseFiniteNumber(item, v))
         return usageError("--at: '" + item + "' is not an operating point");
       at.push_back(v);
     }
@@ -116,27 +100,20 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   }
   // The regions' operating points and boundaries: the presets' speed bands unless --at.
   ScheduleFile file;
-  for (std::size_t i = 0; i < regions.size(); ++i) {
-    ScheduledPoint point;
-    point.name = regions[i];
-    if (!at.empty()) {
+  if (at.empty()) {
+    Result<std::vector<ScheduledPoint>> presets = simulatorRegions(regions);
+    if (!presets)
+      return usageError("--regions: " + presets.message() +
+                        "; give --at with an operating point for each region");
+    file.schedule.points = std::move(presets).value();
+  } else {
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      ScheduledPoint point;
+      point.name = regions[i];
       point.at = at[i];
-    } else {
-      const std::optional<SimPreset> preset = simPreset(regions[i]);
-      if (!preset)
-        return usageError("--regions: '" + regions[i] +
-                          "' is not one of the simulator's regions (low, medium, high); give "
-                          "--at with an operating point for each region");
-      point.at = 0.5 * (preset->speedFrom + preset->speedTo);
-      point.upTo = preset->speedTo;
+      file.schedule.points.push_back(point);
     }
-    file.schedule.points.push_back(point);
   }
-  if (at.empty())  // a boundary lies between its point and the next, or halfway
-    for (std::size_t i = 0; i + 1 < file.schedule.points.size(); ++i) {
-      ScheduledPoint& p = file.schedule.points[i];
-      if (!(p.upTo > p.at && p.upTo < file.schedule.points[i + 1].at)) p.upTo = std::nan("");
-    }
   const std::string methodName = args.value("method").value_or("simc");
   const bool relay = methodName == "relay";
   const std::optional<TuningMethod> method = parseTuningMethod(relay ? "simc" : methodName);
@@ -171,20 +148,19 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   if (!seed) return usageError(seed.message());
 
   // One plant for every region, or one each (a model identified per region).
-  const std::vector<std::string> plantSpecs = splitList(*plantSpec);
+  const std::vector<std::string> plantSpecs = splitText(*plantSpec, ',');
   if (plantSpecs.size() != 1 && plantSpecs.size() != regions.size())
     return usageError("--plant: " + std::to_string(plantSpecs.size()) + " plants for " +
                       std::to_string(regions.size()) + " regions (give one, or one per region)");
-  using PlantMaker = std::function<Result<std::unique_ptr<Plant>>()>;
   std::vector<PlantMaker> makers;
   for (const std::string& one : plantSpecs) {
-    if (one.rfind("sim", 0) == 0) {
-      if (Result<PlantPreset> preset = describePlant(one); !preset)
-        return usageError("--plant: " + preset.message());
-      makers.push_back([one, s = std::uint64_t(*seed)] { return openPlant(one, s); });
-    } else {
-      makers.push_back([one] { return openModelPlant(one, 0.0); });
-    }
+    // Tuning runs its experiments as fast as the plant computes: never on a rig.
+    if (isHardwareUri(one))
+      return usageError("--plant: " + one +
+                        ": tune-schedule runs unpaced, so not on a rig; tune on sim or a model");
+    Result<PlantMaker> maker = plantMaker(one, std::nullopt, 0.0, std::uint64_t(*seed));
+    if (!maker) return usageError("--plant: " + maker.message());
+    makers.push_back(std::move(maker).value());
   }
   const auto plantOf = [&](std::size_t region) -> const PlantMaker& {
     return makers[makers.size() == 1 ? 0 : region];
@@ -212,27 +188,23 @@ int runTuneSchedule(const std::vector<std::string>& arguments, std::ostream& out
   if (relay && makers.size() == 1) {
     Result<std::unique_ptr<Plant>> mapPlant = makePlant();
     if (!mapPlant) return failure(mapPlant.message());
-    constexpr double kSettle = 5.0;  // RelayOptions' default
-    Result<std::vector<StaticMapPoint>> swept =
-        relayStaticMap(**mapPlant, limits, kSettle, std::uint64_t(*seed), stopSignals.token());
+    Result<std::vector<StaticMapPoint>> swept = relayStaticMap(
+        **mapPlant, limits, kRelayDefaultSettle, std::uint64_t(*seed), stopSignals.token());
     if (!swept) return failure(swept.message());
     map = std::move(swept).value();
-    mapSeconds = 0.5 * double(map.size()) * kSettle;
+    mapSeconds = relayMapSeconds(kRelayDefaultSettle);
   }
+  TuningRequest base;
+  base.method = *method;
+  base.duration = *duration;
+  base.limits = limits;
+  base.antiWindup = *antiWindup;
+  base.overshootMax = *overshootMax;
+  base.seed = static_cast<std::uint64_t>(*seed);
   QJsonArray points;
   for (std::size_t i = 0; i < file.schedule.points.size(); ++i) {
     ScheduledPoint& point = file.schedule.points[i];
-    TuningRequest request;
-    // Each region's step is the one a staircase makes into it: from the region below (the
-    // first from rest).
-    if (i > 0) request.from = file.schedule.points[i - 1].at;
-    request.method = *method;
-    request.setpoint = point.at;
-    request.duration = *duration;
-    request.limits = limits;
-    request.antiWindup = *antiWindup;
-    request.overshootMax = *overshootMax;
-    request.seed = static_cast<std::uint64_t>(*seed);
+    const TuningRequest request = regionTuningRequest(base, file.schedule.points, i);
     QJsonObject o{{"name", QString::fromStdString(point.name)}, {"at", point.at}};
     std::string summary;
     if (relay) {

@@ -13,14 +13,6 @@
 #include "plot/value_text.h"
 
 namespace airmotor {
-namespace {
-
-// RelayOptions' defaults: the hold at the bias before the relay, the longest relay.
-constexpr double kRelaySettle = 5.0;
-constexpr double kRelayMaxDuration = 60.0;
-
-}  // namespace
-
 ControlRelayPanel::ControlRelayPanel(SetupSource source, QWidget* parent)
     : QGroupBox(tr("Relay test"), parent),
       source_(std::move(source)),
@@ -176,8 +168,7 @@ bool ControlRelayPanel::startTest() {
   o.hysteresis =
       hysteresis_->value() < 0.0 ? std::numeric_limits<double>::quiet_NaN() : hysteresis_->value();
   o.cycles = cycles_->value();
-  o.maxDuration = kRelayMaxDuration;
-  o.settle = kRelaySettle;
+  o.settle = kRelayDefaultSettle;  // RelayOptions' own maxDuration (60 s) bounds the relay
   o.limits = *setup.limits;
   o.seed = setup.seed;
   // On the test's thread, every sample: into the buffer the GUI takes at the job's pace.
@@ -207,7 +198,7 @@ bool ControlRelayPanel::startTest() {
   apply_->setEnabled(false);
   summary_->setText(
       tr("Relay test on %1 at %2 %3...").arg(setup.plant, shortNumber(o.setpoint), outputUnit_));
-  emit testStarted(o.limits.min, o.limits.max, kRelaySettle + kRelayMaxDuration);
+  emit testStarted(o.limits.min, o.limits.max, o.settle + o.maxDuration);
   return true;
 }
 

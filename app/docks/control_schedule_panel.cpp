@@ -15,7 +15,6 @@
 #include <utility>
 
 #include "io/atomic_file.h"
-#include "plant/air_motor.h"
 #include "plot/value_text.h"
 
 namespace airmotor {
@@ -359,34 +358,19 @@ bool ControlSchedulePanel::tuneSchedule(TuningMethod method) {
   if (!setup.open) return fail(tr("Choose a plant first."));
   if (!setup.limits) return fail(QString::fromStdString(setup.limits.message()));
 
-  // The regions' operating points and boundaries: the simulator presets' speed bands, as
-  // `airmotor tune-schedule --regions low,medium,high` takes them.
-  std::vector<ScheduledPoint> points;
-  for (const char* region : {"low", "medium", "high"}) {
-    const std::optional<SimPreset> preset = simPreset(region);
-    Q_ASSERT(preset);
-    ScheduledPoint p;
-    p.name = region;
-    p.at = 0.5 * (preset->speedFrom + preset->speedTo);
-    p.upTo = preset->speedTo;
-    points.push_back(p);
-  }
-  for (std::size_t i = 0; i + 1 < points.size(); ++i)
-    if (!(points[i].upTo > points[i].at && points[i].upTo < points[i + 1].at))
-      points[i].upTo = kNaN;
+  // The regions' operating points and boundaries, as `airmotor tune-schedule --regions
+  // low,medium,high` takes them.
+  std::vector<ScheduledPoint> points = simulatorRegions({"low", "medium", "high"}).value();
+  TuningRequest base;
+  base.method = method;
+  base.duration = kTuningDuration;
+  base.limits = *setup.limits;
+  base.antiWindup = setup.antiWindup;
+  base.tt = setup.tt;
+  base.seed = setup.seed;
   std::vector<TuningRequest> requests;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    TuningRequest r;
-    if (i > 0) r.from = points[i - 1].at;  // the step a staircase makes into the region
-    r.method = method;
-    r.setpoint = points[i].at;
-    r.duration = kTuningDuration;
-    r.limits = *setup.limits;
-    r.antiWindup = setup.antiWindup;
-    r.tt = setup.tt;
-    r.seed = setup.seed;
-    requests.push_back(r);
-  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    requests.push_back(regionTuningRequest(base, points, i));
   tuningMeta_ = ScheduleFile{};
   tuningMeta_.plant = setup.key.toStdString();
   tuningMeta_.inputUnit = setup.input.unit;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
 #include "common/numbers.h"
@@ -11,34 +10,23 @@
 
 namespace airmotor {
 
-namespace {
-
-bool parseNumber(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
-}  // namespace
-
 Result<InputRange> parseLimit(const std::string& text, const SignalInfo& input, double rest) {
   const auto bad = [&](const std::string& why) { return Error{"--limit '" + text + "': " + why}; };
   InputRange range;
   double value = 0.0;
   if (const auto colon = text.find(':'); colon != std::string::npos) {
-    if (!parseNumber(text.substr(0, colon), range.min) ||
-        !parseNumber(text.substr(colon + 1), range.max) || range.min > range.max)
+    if (!parseFiniteNumber(text.substr(0, colon), range.min) ||
+        !parseFiniteNumber(text.substr(colon + 1), range.max) || range.min > range.max)
       return bad("expected LO:HI with LO <= HI");
   } else if (!text.empty() && text.back() == '%') {
-    if (!parseNumber(text.substr(0, text.size() - 1), value) || value <= 0.0 || value > 100.0)
+    if (!parseFiniteNumber(text.substr(0, text.size() - 1), value) || value <= 0.0 || value > 100.0)
       return bad("a share must lie in (0, 100] %");
     const double share = value / 100.0;
     const double at = std::clamp(rest, input.min, input.max);
     range.min = at - share * (at - input.min);
     range.max = at + share * (input.max - at);
   } else {
-    if (!parseNumber(text, value) || value <= 0.0)
+    if (!parseFiniteNumber(text, value) || value <= 0.0)
       return bad("expected a positive limit L (|u| <= L), a share like 33% or a range LO:HI");
     range.min = -value;
     range.max = value;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/numbers.h"
+#include "plant/air_motor.h"
 
 namespace airmotor {
 
@@ -112,6 +113,32 @@ ScheduledGains GainScheduler::pick(double v) {
   g.limits = {ra.min + w * (rb.min - ra.min), ra.max + w * (rb.max - ra.max)};
   g.region = w < 0.5 ? i : i + 1;
   return g;
+}
+
+Result<std::vector<ScheduledPoint>> simulatorRegions(const std::vector<std::string>& names) {
+  std::vector<ScheduledPoint> points;
+  for (const std::string& name : names) {
+    const std::optional<SimPreset> preset = simPreset(name);
+    if (!preset)
+      return Error{"'" + name + "' is not one of the simulator's regions (low, medium, high)"};
+    ScheduledPoint p;
+    p.name = name;
+    p.at = 0.5 * (preset->speedFrom + preset->speedTo);
+    p.upTo = preset->speedTo;
+    points.push_back(p);
+  }
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    if (!(points[i].upTo > points[i].at && points[i].upTo < points[i + 1].at))
+      points[i].upTo = std::numeric_limits<double>::quiet_NaN();
+  return points;
+}
+
+TuningRequest regionTuningRequest(const TuningRequest& base,
+                                  const std::vector<ScheduledPoint>& points, std::size_t i) {
+  TuningRequest r = base;
+  r.setpoint = points[i].at;
+  r.from = i > 0 ? points[i - 1].at : std::numeric_limits<double>::quiet_NaN();
+  return r;
 }
 
 int applySchedule(GainScheduler& scheduler, double variable, PiController& controller) {

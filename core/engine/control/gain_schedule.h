@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "common/result.h"
 #include "control/closed_loop.h"
+#include "control/tuning.h"
 
 namespace airmotor {
 
@@ -80,6 +82,16 @@ class GainScheduler {
   int region_ = -1;  // switched: the region in force, -1 before the first sample
   int last_ = -1;
 };
+
+/// The simulator's speed regions named (simPreset: "low", "medium", "high") as schedule points:
+/// each at the middle of its preset's speed band, up to the band's top (left NaN, halfway, when
+/// that top does not lie below the next point). Fails naming a name that is not a preset's.
+Result<std::vector<ScheduledPoint>> simulatorRegions(const std::vector<std::string>& names);
+
+/// What point i of a schedule is tuned with: `base` at the point's `at`, its step from the point
+/// below (TuningRequest::from: the step a staircase makes into the region), the first from rest.
+TuningRequest regionTuningRequest(const TuningRequest& base,
+                                  const std::vector<ScheduledPoint>& points, std::size_t i);
 
 /// ClosedLoopOptions::beforeSample for a schedule on the setpoint, and the loop's `scheduled`
 /// hook for one on the measurement, are both served by this: the gains of `scheduler` at

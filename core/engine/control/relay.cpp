@@ -16,7 +16,6 @@ namespace {
 // File-local names are unique within airmotor_core (unity build): hence the relay prefix.
 
 constexpr int kRelayMapLevels = 9;  // as suggestPiGains' static map
-constexpr double kRelayDefaultSettle = 5.0;
 
 std::string relayNumber(double v) {
   return roundedNumber(v, 4);
@@ -177,6 +176,10 @@ PiGains relayPiGains(const RelayResult& result, RelayRule rule, double ts, doubl
   return {sign * kp, sign * kp / ti};
 }
 
+double relayMapSeconds(double settle) {
+  return kRelayMapLevels * 0.5 * settle;
+}
+
 Result<std::vector<StaticMapPoint>> relayStaticMap(Plant& plant, const InputRange& limits,
                                                    double settle, std::uint64_t seed,
                                                    std::stop_token stop, bool realtime) {
@@ -233,7 +236,7 @@ Result<RelayResult> runRelayTest(Plant& plant, const RelayOptions& options, std:
       if (stop.stop_requested()) return cancelled;
       if (!points) return points.error();
       if (points->size() != static_cast<std::size_t>(kRelayMapLevels)) return cancelled;
-      mapSeconds = 0.5 * kRelayMapLevels * settle;
+      mapSeconds = relayMapSeconds(settle);
     }
     bool found = false;
     for (std::size_t i = 0; i + 1 < points->size() && !found; ++i) {

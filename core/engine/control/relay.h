@@ -111,6 +111,12 @@ struct RelayResult {
   std::string summary;  ///< one English sentence for the CLI and the GUI
 };
 
+/// RelayOptions::settle's default, s.
+inline constexpr double kRelayDefaultSettle = 5.0;
+
+/// s of plant time relayStaticMap takes with `settle`.
+double relayMapSeconds(double settle);
+
 /// The static map a relay test finds its bias on: 9 levels across `limits` from the rest end,
 /// each held 0.4 settle s and averaged over 0.1 settle s (9 x settle / 2 in all: 22.5 s for the
 /// default 5 s), on `plant` reset with `seed`.

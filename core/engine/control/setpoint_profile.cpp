@@ -2,33 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include "common/numbers.h"
 
 namespace airmotor {
-
-namespace {
-
-bool number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
-std::vector<std::string> split(const std::string& text, char by) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t at = text.find(by, start);
-    parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) return parts;
-    start = at + 1;
-  }
-}
-
-}  // namespace
 
 double SetpointProfile::at(double t) const {
   if (times.empty()) return 0.0;
@@ -61,7 +38,7 @@ Result<SetpointProfile> parseSetpointProfile(const std::string& text) {
   };
   SetpointProfile p;
   double value = 0.0;
-  if (number(text, value)) {
+  if (parseFiniteNumber(text, value)) {
     p.times = {0.0};
     p.values = {value};
     return p;
@@ -71,11 +48,11 @@ Result<SetpointProfile> parseSetpointProfile(const std::string& text) {
   const std::string body = colon == std::string::npos ? std::string() : text.substr(colon + 1);
   if (kind == "steps" || kind == "ramp") {
     p.linear = kind == "ramp";
-    for (const std::string& point : split(body, ',')) {
+    for (const std::string& point : splitText(body, ',')) {
       const std::size_t eq = point.find('=');
       double t = 0.0;
-      if (eq == std::string::npos || !number(point.substr(0, eq), t) ||
-          !number(point.substr(eq + 1), value))
+      if (eq == std::string::npos || !parseFiniteNumber(point.substr(0, eq), t) ||
+          !parseFiniteNumber(point.substr(eq + 1), value))
         return bad("expected " + kind + ":T0=R0,T1=R1,... (time in s = setpoint), got '" + point +
                    "'");
       p.times.push_back(t);
@@ -84,10 +61,11 @@ Result<SetpointProfile> parseSetpointProfile(const std::string& text) {
   } else if (kind == "staircase") {
     const std::size_t slash = body.rfind('/');
     double dwell = 0.0;
-    if (slash == std::string::npos || !number(body.substr(slash + 1), dwell) || !(dwell > 0.0))
+    if (slash == std::string::npos || !parseFiniteNumber(body.substr(slash + 1), dwell) ||
+        !(dwell > 0.0))
       return bad("expected staircase:R0,R1,.../DWELL with a dwell > 0 s");
-    for (const std::string& level : split(body.substr(0, slash), ',')) {
-      if (!number(level, value)) return bad("'" + level + "' is not a setpoint");
+    for (const std::string& level : splitText(body.substr(0, slash), ',')) {
+      if (!parseFiniteNumber(level, value)) return bad("'" + level + "' is not a setpoint");
       p.times.push_back(dwell * static_cast<double>(p.times.size()));
       p.values.push_back(value);
     }
