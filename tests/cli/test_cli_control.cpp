@@ -404,64 +404,74 @@ class TestCliControl : public QObject {
     QVERIFY(*hi / *lo < 1.5);
   }
 
-  // Issue 25: +300 rev/min to -300 through zero: one change of the bridge's side, after the
-  // stop time at rest; the dead band's compensation shortens the time stuck near zero.
+  // Issue 25: +300 rev/min to -300 through zero, seeds 1-5: one change of the bridge's side,
+  // after the stop time at rest; the dead band's compensation shortens the time stuck near zero.
   void aReversalThroughZero() {
-    double stuck[2] = {0.0, 0.0};
-    for (const int deadBand : {0, 650}) {
-      const QString out = dir_.filePath(QString("reverse%1.csv").arg(deadBand));
-      Run r = runCli({"control",
-                      "--plant",
-                      "sim",
-                      "--reversing",
-                      "--dead-band",
-                      QString::number(deadBand),
-                      "--kp",
-                      "-0.5",
-                      "--ki",
-                      "-3",
-                      "--profile",
-                      "steps:0=300,8=-300",
-                      "--duration",
-                      "16",
-                      "--limit",
-                      "1000",
-                      "--anti-windup",
-                      "clamp",
-                      "--json",
-                      "--out",
-                      out});
-      QVERIFY2(r.exitCode == 0, r.err.constData());
-      const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-      const QJsonObject reversal = o["reversal"].toObject();
-      QCOMPARE(reversal["side_changes"].toInt(), 1);
-      QCOMPARE(reversal["direct_side_changes"].toInt(), 0);
-      stuck[deadBand ? 1 : 0] = reversal["stuck_seconds"].toDouble();
-      QCOMPARE(o["steps"].toArray().size(), 2);
-      const Rows rows = readRows(out);
-      const std::vector<double>&y = rows.values[2], &u = rows.values[3];
-      // Signed speed: +300 before the reversal, -300 at the end.
-      QVERIFY2(std::abs(y[140] - 300.0) < 15.0, qPrintable(QString::number(y[140])));
-      QVERIFY2(std::abs(y.back() + 300.0) < 15.0, qPrintable(QString::number(y.back())));
-      // Never from one side to the other without 0.25 s (5 samples of 0.055 s) at rest.
-      int atRest = 0, side = 0;
-      for (std::size_t k = 0; k < u.size(); ++k) {
-        QVERIFY(std::abs(u[k]) <= 1000.0);
-        if (u[k] == 0.0) {
-          ++atRest;
-          continue;
+    double least[2] = {1e9, 1e9}, most[2] = {0.0, 0.0};
+    for (int seed = 1; seed <= 5; ++seed) {
+      double stuck[2] = {0.0, 0.0};
+      for (const int deadBand : {0, 650}) {
+        const QString out = dir_.filePath(QString("reverse%1.csv").arg(deadBand));
+        Run r = runCli({"control",
+                        "--plant",
+                        "sim",
+                        "--reversing",
+                        "--dead-band",
+                        QString::number(deadBand),
+                        "--kp",
+                        "-0.5",
+                        "--ki",
+                        "-3",
+                        "--profile",
+                        "steps:0=300,8=-300",
+                        "--duration",
+                        "16",
+                        "--limit",
+                        "1000",
+                        "--anti-windup",
+                        "clamp",
+                        "--seed",
+                        QString::number(seed),
+                        "--json",
+                        "--out",
+                        out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject reversal = o["reversal"].toObject();
+        QCOMPARE(reversal["side_changes"].toInt(), 1);
+        QCOMPARE(reversal["direct_side_changes"].toInt(), 0);
+        const int c = deadBand ? 1 : 0;
+        stuck[c] = reversal["stuck_seconds"].toDouble();
+        least[c] = std::min(least[c], stuck[c]);
+        most[c] = std::max(most[c], stuck[c]);
+        QCOMPARE(o["steps"].toArray().size(), 2);
+        const Rows rows = readRows(out);
+        const std::vector<double>&y = rows.values[2], &u = rows.values[3];
+        // Signed speed: +300 before the reversal, -300 at the end.
+        QVERIFY2(std::abs(y[140] - 300.0) < 15.0, qPrintable(QString::number(y[140])));
+        QVERIFY2(std::abs(y.back() + 300.0) < 15.0, qPrintable(QString::number(y.back())));
+        // Never from one side to the other without 0.25 s (5 samples of 0.055 s) at rest.
+        int atRest = 0, side = 0;
+        for (std::size_t k = 0; k < u.size(); ++k) {
+          QVERIFY(std::abs(u[k]) <= 1000.0);
+          if (u[k] == 0.0) {
+            ++atRest;
+            continue;
+          }
+          const int now = u[k] > 0.0 ? 1 : -1;
+          if (side != 0 && now != side) QVERIFY2(atRest >= 5, qPrintable(QString::number(atRest)));
+          if (deadBand) QVERIFY(std::abs(u[k]) >= 650.0);  // the compensation
+          side = now;
+          atRest = 0;
         }
-        const int now = u[k] > 0.0 ? 1 : -1;
-        if (side != 0 && now != side) QVERIFY2(atRest >= 5, qPrintable(QString::number(atRest)));
-        if (deadBand) QVERIFY(std::abs(u[k]) >= 650.0);  // the compensation
-        side = now;
-        atRest = 0;
       }
+      QVERIFY2(stuck[1] < stuck[0], qPrintable(QString("seed %1").arg(seed)));
+      QVERIFY(stuck[1] >= 0.25);  // the stop time at least
     }
-    qInfo("stuck near zero: %.3f s without the dead band's compensation, %.3f s with 650 counts",
-          stuck[0], stuck[1]);
-    QVERIFY(stuck[1] < stuck[0]);
-    QVERIFY(stuck[1] >= 0.25);  // the stop time at least
+    qInfo(
+        "stuck near zero, seeds 1-5: %.3f-%.3f s without the dead band's compensation, "
+        "%.3f-%.3f s with 650 counts",
+        least[0], most[0], least[1], most[1]);
   }
 
   // Relay tuning of each region within 60 s of plant time (tests/bench/README.md), one static
