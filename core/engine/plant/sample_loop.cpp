@@ -142,8 +142,10 @@ SampleLoopSummary runSampleLoop(Plant& plant, const InputSource& source,
       if (options.sink) {
         if (Status st = options.sink(s); !st) return finish(LoopEnd::Failed, st.message());
       }
-      plant.step(s.u);
+      // The sample is recorded: it counts even when the plant then fails to take u (a rig lost
+      // while writing it), so that the count matches the rows on disk.
       summary.samples = k + 1;
+      plant.step(s.u);
       const Clock::time_point now = Clock::now();
       if (options.realtime && now > deadline + period) ++summary.overruns;
       if (options.progress && seconds(now - lastProgress) >= options.progressInterval) {

@@ -77,8 +77,8 @@ struct TimingStats {
 /// and `jitter` those of |actual period - ts| between consecutive wake-ups.
 struct SampleLoopSummary {
   LoopEnd end = LoopEnd::Completed;
-  std::string message;  ///< why it failed or was cancelled; empty when completed
-  Eigen::Index samples = 0;
+  std::string message;       ///< why it failed or was cancelled; empty when completed
+  Eigen::Index samples = 0;  ///< samples measured and recorded (the sink took them)
   Eigen::Index overruns = 0;
   double maxLatency = 0.0;
   TimingStats latency;
