@@ -21,8 +21,9 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin",     "linear",       "force",
-                                           "osa-checks", "matlab-steps", "ensemble"};
+  static const std::set<std::string> names{"satlin",   "linear",     "no-linear",
+                                           "force",    "osa-checks", "matlab-steps",
+                                           "ensemble", "no-ensemble"};
   return names;
 }
 
@@ -144,9 +145,22 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
       start = comma + 1;
     }
   }
-  o.linear = args.flag("linear");
-  o.ensemble = args.flag("ensemble");
+  // A NARX MLP has, unless told otherwise, the linear bypass and kDefaultMlpRestarts starts
+  // combined into one network: on measured records its free run then varies little from seed to
+  // seed and starts from the ARX model (kDefaultMlpRestarts).
+  for (const char* flag : {"linear", "ensemble"})
+    if (args.flag(flag) && args.flag(std::string("no-") + flag))
+      return Error{std::string("--") + flag + " and --no-" + flag + ": give one of them"};
+  const bool mlp = o.model == ModelKind::Mlp;
   o.saturatedOutput = args.flag("satlin");
+  o.linear = args.flag("linear") || (mlp && !args.flag("no-linear"));
+  o.ensemble = args.flag("ensemble") || (mlp && !o.saturatedOutput && !args.flag("no-ensemble"));
+  if (mlp && !args.has("restarts")) {
+    int widest = 1;
+    for (int h : o.hidden)
+      widest = std::max(widest, h);
+    o.restarts = std::clamp(MlpOptions::kMaxNeurons / widest, 1, kDefaultMlpRestarts);
+  }
   if (std::optional<std::string> mf = args.value("mf")) {
     std::optional<MembershipKind> k = parseMembershipKind(*mf);
     if (!k) k = parseMembershipKind(*mf + "mf");  // gbell, gauss, trim, trap as well

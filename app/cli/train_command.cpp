@@ -25,7 +25,7 @@ std::string trainUsage() {
                       [--algorithm lm|gd|gda|hybrid] [--lm-strategy trainlm|trust-region]
                       [--mfs 2] [--mf gbell|gauss|trimf|trapmf]
                       [--init nguyen-widrow|initnw] [--epochs 500] [--seed K] [--restarts R]
-                      [--ensemble]
+                      [--ensemble | --no-ensemble] [--linear | --no-linear]
                       [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                       [--json] --out MODEL.json
 
@@ -44,9 +44,10 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 the same in any unit; --matlab-steps steps them as MATLAB's anfis does
   --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers; --hidden 0
                 an MLP without hidden layers (one linear neuron)
-  --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part
-                started from the least-squares fit, the network's output weights from zero,
-                trained together, so that no start is worse than the ARX model
+  --linear      MLP with a linear bypass (the default for mlp; --no-linear without): y =
+                ARX(regressors) + MLP(regressors), the ARX part started from the least-squares
+                fit, the network's output weights from zero, trained together, so that no
+                start is worse than the ARX model
   --algorithm   lm: Levenberg-Marquardt (default), br: Levenberg-Marquardt with Bayesian
                 regularisation (MATLAB's trainbr; the held-out part then watches but does not
                 stop it), gd: gradient descent, gda: adaptive rate, hybrid: Jang's hybrid
@@ -58,12 +59,13 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
   --init        MLP initial weights: nguyen-widrow (the 1990 paper's, default) or initnw
                 (MATLAB's: twice the row length, evenly spread biases); ANFIS: grid (default)
                 or subclust (subtractive clustering, one rule per cluster, --radius 0.5)
-  --epochs N    epoch limit (default 500); --restarts R starts from R seeds, keeps the best
-  --ensemble    MLP: combine the --restarts instead of keeping one: the model is the mean of
-                their networks, as one network of R x hidden neurons (a start whose held-out
-                free run is not finite or whose linear part is unstable left out). Its result
-                varies far less from seed to seed than one network's; --linear --restarts 4
-                --ensemble is the repeatable choice on records like the cascaded tanks
+  --epochs N    epoch limit (default 500); --restarts R starts from R seeds (default 8 for
+                mlp, 1 otherwise), keeps the best, or for mlp combines them (--ensemble)
+  --ensemble    MLP (the default; --no-ensemble keeps the best start instead): combine the
+                --restarts into one: the model is the mean of their networks, as one network
+                of R x hidden neurons (a start whose held-out free run is not finite, is over
+                10x the best start's, or whose linear part is unstable left out). Its result
+                varies far less from seed to seed than one network's; --restarts 1 trains one
   --lr X, --momentum X      gradient descent learning rate (0.01) and momentum (0)
   --segments S  train on S consecutive segments of the estimation data in turn
   --free-run-epochs N  then N more epochs on the free-run (MPO) error (MLP, ny >= 1), so that

@@ -597,10 +597,15 @@ std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
                                   const std::vector<double>& scores, std::vector<int>& members) {
   std::vector<const NarxMlp*> models(starts.size(), nullptr);
   std::vector<double> poles(starts.size(), 0.0);  // each start's largest linear pole
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < starts.size() && i < scores.size(); ++i)
+    if (std::holds_alternative<const NarxMlp*>(starts[i]->concrete()) && std::isfinite(scores[i]))
+      least = std::min(least, scores[i]);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const ConcreteModel kind = starts[i]->concrete();
     if (const auto* const* network = std::get_if<const NarxMlp*>(&kind);
-        network != nullptr && i < scores.size() && std::isfinite(scores[i])) {
+        network != nullptr && i < scores.size() && std::isfinite(scores[i]) &&
+        !(scores[i] > kEnsembleScoreScreen * least)) {
       models[i] = *network;
       poles[i] = largestLinearPole(**network);
     }

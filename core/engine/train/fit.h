@@ -39,6 +39,16 @@ inline constexpr double kDefaultHoldout = 0.2;
 /// The validation checks' patience that `airmotor train`, `airmotor search` and the Training dock
 /// use (FitOptions::patience): a run continues to at least three times its best held-out epoch.
 inline constexpr double kDefaultPatience = 2.0;
+/// The starts that `airmotor train`, `airmotor search` and the Training dock give a NARX MLP by
+/// default, combined into one network (FitOptions::ensemble) with the linear bypass
+/// (FitOptions::linear): over ten seeds of the cascaded tanks the worst test free run is within
+/// 1.2x of the best, against 5x for one network (tests/bench/README.md, issue 18).
+inline constexpr int kDefaultMlpRestarts = 8;
+/// FitOptions::ensemble leaves out a start whose score is more than this many times the best
+/// start's: one that did not learn what the others did (on narendra_1k, bypass starts that
+/// stopped at their ARX start scored 0.47 on the hold-out against 0.0023-0.014 for the rest,
+/// and their share of the mean made it 20x worse).
+inline constexpr double kEnsembleScoreScreen = 10.0;
 
 /// Everything `airmotor train` and the Training dock choose about a fit.
 struct FitOptions {
@@ -180,10 +190,11 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
                            std::stop_token stop = {});
 
 /// FitOptions::ensemble's combination of the starts (NARX MLPs of one shape; others are left
-/// out): the mean of those whose `scores` (their held-out free-run MSE) are finite
-/// (Mlp::mean), then, while the mean's linear part (Model::linearOutputLags) has a pole on or
-/// outside the unit circle, the mean without the start of the largest linear pole. `members`
-/// gets the indices used. Null, and `members` empty, when fewer than two are left.
+/// out): the mean of those whose `scores` (their held-out free-run MSE) are finite and at most
+/// kEnsembleScoreScreen times the least (Mlp::mean), then, while the mean's linear part
+/// (Model::linearOutputLags) has a pole on or outside the unit circle, the mean without the start
+/// of the largest linear pole. `members` gets the indices used. Null, and `members` empty, when
+/// fewer than two are left.
 std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
                                   const std::vector<double>& scores, std::vector<int>& members);
 
