@@ -145,15 +145,13 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
       start = comma + 1;
     }
   }
-  // A NARX MLP has, unless told otherwise, the linear bypass and kDefaultMlpRestarts starts
-  // combined into one network: on measured records its free run then varies little from seed to
-  // seed and starts from the ARX model (kDefaultMlpRestarts).
-  for (const char* flag : {"linear", "ensemble"})
-    if (args.flag(flag) && args.flag(std::string("no-") + flag))
-      return Error{std::string("--") + flag + " and --no-" + flag + ": give one of them"};
+  // A NARX MLP has, unless told otherwise, kDefaultMlpRestarts starts combined into one
+  // network: on measured records its free run then varies little from seed to seed.
+  if (args.flag("ensemble") && args.flag("no-ensemble"))
+    return Error{"--ensemble and --no-ensemble: give one of them"};
   const bool mlp = o.model == ModelKind::Mlp;
   o.saturatedOutput = args.flag("satlin");
-  o.linear = args.flag("linear") || (mlp && !args.flag("no-linear"));
+  o.linear = args.flag("linear");
   o.ensemble = args.flag("ensemble") || (mlp && !o.saturatedOutput && !args.flag("no-ensemble"));
   if (mlp && !args.has("restarts")) {
     int widest = 1;

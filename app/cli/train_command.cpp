@@ -25,7 +25,7 @@ std::string trainUsage() {
                       [--algorithm lm|gd|gda|hybrid] [--lm-strategy trainlm|trust-region]
                       [--mfs 2] [--mf gbell|gauss|trimf|trapmf]
                       [--init nguyen-widrow|initnw] [--epochs 500] [--seed K] [--restarts R]
-                      [--ensemble | --no-ensemble] [--linear | --no-linear]
+                      [--ensemble | --no-ensemble] [--linear]
                       [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                       [--json] --out MODEL.json
 
@@ -44,10 +44,12 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 the same in any unit; --matlab-steps steps them as MATLAB's anfis does
   --hidden N    hidden neurons (default 15); --hidden 10,5 gives two MLP layers; --hidden 0
                 an MLP without hidden layers (one linear neuron)
-  --linear      MLP with a linear bypass (the default for mlp; --no-linear without): y =
-                ARX(regressors) + MLP(regressors), the ARX part started from the least-squares
-                fit, the network's output weights from zero, trained together, so that no
-                start is worse than the ARX model
+  --linear      MLP with a linear bypass: y = ARX(regressors) + MLP(regressors), the ARX part
+                started from the least-squares fit, the network's output weights from zero,
+                trained together, so that no start is worse than the ARX model; it extrapolates
+                linearly outside the training data, so a model to control a plant beyond the
+                identified inputs is better without it. --linear --ensemble is the repeatable
+                choice on records like the cascaded tanks
   --algorithm   lm: Levenberg-Marquardt (default), br: Levenberg-Marquardt with Bayesian
                 regularisation (MATLAB's trainbr; the held-out part then watches but does not
                 stop it), gd: gradient descent, gda: adaptive rate, hybrid: Jang's hybrid

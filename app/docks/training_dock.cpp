@@ -63,7 +63,7 @@ TrainingDock::TrainingDock(QWidget* parent)
       mfKind_(new QComboBox),
       algorithm_(new QComboBox),
       epochs_(spin(1, 100000, 500)),
-      restarts_(spin(1, 64, 1)),
+      restarts_(spin(1, 64, kDefaultMlpRestarts)),
       linear_(new QCheckBox(tr("Linear bypass"))),
       ensemble_(new QCheckBox(tr("Combine (ensemble)"))),
       freeRun_(spin(0, 100000, 0)),
@@ -101,17 +101,19 @@ TrainingDock::TrainingDock(QWidget* parent)
   hidden_->setToolTip(tr("Neurons in the hidden (tansig) layer of the MLP or Elman network"));
   epochs_->setToolTip(tr("Maximum number of training epochs"));
   restarts_->setToolTip(
-      tr("Trainings from different random initial weights; the one whose free run fits the "
-         "held-out part best is kept"));
+      tr("Trainings from different random initial weights, combined into one network (Combine) "
+         "or the one whose free run fits the held-out part best kept"));
   linear_->setToolTip(
       tr("NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the "
          "least-squares fit and the network's output weights from zero, trained together: no "
          "start is worse than the linear model"));
   ensemble_->setToolTip(
       tr("NARX MLP: keep the mean of the restarts' networks, one network of restarts x hidden "
-         "neurons, instead of the best one (a start whose held-out free run is not finite or "
-         "whose linear part is unstable is left out): its result varies less from seed to "
-         "seed than one network's"));
+         "neurons, instead of the best one (a start whose held-out free run is not finite, is "
+         "over 10x the best start's, or whose linear part is unstable is left out): its result "
+         "varies less from seed to seed than one network's"));
+  // As `airmotor train`: a NARX MLP has kDefaultMlpRestarts starts combined into one network.
+  ensemble_->setChecked(true);
   seed_->setToolTip(tr("Seeds the random initial weights, so that a training can be repeated"));
   holdout_->setRange(0.0, 0.9);
   holdout_->setSingleStep(0.05);

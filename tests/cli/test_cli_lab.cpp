@@ -128,8 +128,9 @@ class TestCliLab : public QObject {
   // The compare task: the closed-loop fit of the student's model against the student's motor,
   // each under the project's PI run re-run, equals `airmotor control --compare`'s for the same
   // model file and plant (an independent path: the CLI's own loop). Two MLPs of one record (random
-  // steps over -900..-650), seeds 2 and 3: one is a test bed in closed loop (passes 60 %), the
-  // other is not (the same record, another start: the test-bed problem over seeds).
+  // steps over -900..-650), one network each (--restarts 1), seeds 2 and 3: one is a test bed in
+  // closed loop (passes 60 %), the other is not (the same record, another start: the test-bed
+  // problem over seeds).
   void theCompareTaskFitsTheModelAgainstThePlantInClosedLoop() {
     QTemporaryDir dir;
     Exercise e = readExercise(kExercise).value();
@@ -155,7 +156,7 @@ class TestCliLab : public QObject {
     for (const auto& [seed, passes] : {std::pair{"2", true}, std::pair{"3", false}}) {
       const QString model = dir.filePath(QString("mlp%1.json").arg(seed));
       Run t = runCli({"train", "--data", record, "--model", "mlp", "--ny", "2", "--nu", "2",
-                      "--hidden", "10", "--seed", seed, "--out", model});
+                      "--hidden", "10", "--restarts", "1", "--seed", seed, "--out", model});
       QVERIFY2(t.exitCode == 0, t.err.constData());
       c.models = {ProjectModel{"mlp", readAll(model), {}}};
       const TaskCheck check = checkTask(e, compare, s.plant, c, data);

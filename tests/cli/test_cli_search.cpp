@@ -42,8 +42,10 @@ class TestCliSearch : public QObject {
     QFETCH(QString, score);
     QFETCH(QString, key);
     const QString out = dir_.filePath("best.json");
-    QStringList args{"search", "--data",   data_, "--model",  "mlp", "--ny",   "1..2",  "--nu",
-                     "1,2",    "--hidden", "3,6", "--epochs", "30",  "--json", "--out", out};
+    // One network per candidate (the parameter counts below are one network's).
+    QStringList args{"search", "--data", data_,   "--model",  "mlp",        "--ny",
+                     "1..2",   "--nu",   "1,2",   "--hidden", "3,6",        "--epochs",
+                     "30",     "--json", "--out", out,        "--restarts", "1"};
     if (!score.isEmpty()) args << "--score" << score;
     Run r = runCli(args);
     QVERIFY2(r.exitCode == 0, r.err.constData());

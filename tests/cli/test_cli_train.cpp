@@ -9,6 +9,7 @@
 #include "common/random.h"
 #include "io/csv.h"
 #include "io/model_json.h"
+#include "train/fit.h"
 
 using namespace airmotor;
 using airmotor::test::Run;
@@ -35,8 +36,23 @@ class TestCliTrain : public QObject {
     for (const char* key : {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
                             "osa_mse_test", "mpo_mse_test", "parameters"})
       QVERIFY2(json.contains(key), key);
-    QCOMPARE(json["parameters"].toInt(), 91);  // 4 regressors, 15 tansig, 1 linear
+    // By default kDefaultMlpRestarts starts of 4 regressors, 15 tansig, 1 linear, side by side
+    // in one network (8 x 15 x 5 + 8 x 15 + 1; every start is kept on this record).
+    QCOMPARE(kDefaultMlpRestarts, 8);
+    QCOMPARE(json["parameters"].toInt(), 8 * 15 * 5 + 8 * 15 + 1);
+    QVERIFY(json["ensemble_members"].toArray().size() >= 2);
     QVERIFY(json["epochs"].toInt() >= 1 && json["epochs"].toInt() <= 40);
+    // One network, as before the defaults combined starts: the 91 parameters of the study's.
+    Run one = runCli({"train", "--data", data_, "--model", "mlp", "--epochs", "40", "--restarts",
+                      "1", "--json", "--out", dir_.filePath("one.json")});
+    QVERIFY2(one.exitCode == 0, one.err.constData());
+    const QJsonObject single = QJsonDocument::fromJson(one.out).object();
+    QCOMPARE(single["parameters"].toInt(), 91);
+    QVERIFY(single["ensemble_members"].toArray().isEmpty());
+    QCOMPARE(runCli({"train", "--data", data_, "--model", "mlp", "--ensemble", "--no-ensemble",
+                     "--out", dir_.filePath("x.json")})
+                 .exitCode,
+             2);
     QVERIFY(json["osa_mse_test"].toDouble() > 0);
     // Better than predicting the mean speed of the record (rev/min squared).
     Result<TimeSeries> d = readCsv(data_);

@@ -400,7 +400,8 @@ class TestFit : public QObject {
   // The ensemble's screens, on bypass networks whose linear part is set by hand (a_1, the
   // bypass's weight on y(k-1)): a start without a finite score is left out; the mean of a_1 =
   // 0.5, 0.6 and 3.0 has a_1 = 1.37, unstable, so the start of the largest pole (3.0) goes and
-  // the mean of the first two (0.55) is kept; two unstable starts leave one, and no ensemble.
+  // the mean of the first two (0.55) is kept; two unstable starts leave one, and no ensemble;
+  // a start scored over 10x the best is left out.
   void anEnsembleLeavesOutWhatWouldMakeItUnstable() {
     Normalisation identity;
     identity.inputs = {MinMaxScaling{-1, 1, -1, 1}};
@@ -426,6 +427,11 @@ class TestFit : public QObject {
     QCOMPARE(members, (std::vector<int>{0, 1}));
     QVERIFY(std::abs(lags(*mean) - 0.55) <= 1e-15);
     QVERIFY(std::abs(lags(*ensembleOf({&a, &b, &d}, {1.0, 1.0, 1.0}, members)) - 0.5) <= 1e-15);
+    QCOMPARE(members, (std::vector<int>{0, 1, 2}));
+    // A start scored over kEnsembleScoreScreen (10) times the best is left out; at 10x it stays.
+    QVERIFY(ensembleOf({&a, &b, &d}, {2.0, 1.0, 10.0 + 1e-9}, members));
+    QCOMPARE(members, (std::vector<int>{0, 1}));
+    QVERIFY(ensembleOf({&a, &b, &d}, {2.0, 1.0, 10.0}, members));
     QCOMPARE(members, (std::vector<int>{0, 1, 2}));
     const NarxMlp e = network(2.5, 5);
     QVERIFY(!ensembleOf({&a, &c, &e}, {1.0, 1.0, 1.0}, members));

@@ -233,6 +233,8 @@ struct Start {
   std::unique_ptr<Model> model;
   TrainingSummary summary;
   double score = std::numeric_limits<double>::infinity();  // MSE the restarts are compared on
+  /// FitOptions::ensemble: the free-run MSE of the training data (infinite when not finite)
+  double trainingFreeRun = std::numeric_limits<double>::infinity();
   std::string error;
 };
 
@@ -495,6 +497,12 @@ Start runStart(const RecordSet& estimation, const RecordSet* validation, const F
                                                       : predictRecordsOsa(*start.model, judge);
   start.score = predictionMse(judge, prediction, start.model->structure().maxLag());
   if (!std::isfinite(start.score)) start.score = std::numeric_limits<double>::infinity();
+  if (o.ensemble && o.restarts > 1) {
+    start.trainingFreeRun = predictionMse(estimation, simulateRecords(*start.model, estimation),
+                                          start.model->structure().maxLag());
+    if (!std::isfinite(start.trainingFreeRun))
+      start.trainingFreeRun = std::numeric_limits<double>::infinity();
+  }
   return start;
 }
 
@@ -725,11 +733,20 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
   }
   result.keptStart = static_cast<int>(best);
   if (o.ensemble && starts.size() > 1) {
+    // A start whose free run of the training data is over kEnsembleScoreScreen times the best
+    // start's is left out too: a fit that went wrong on the data it was trained on can still
+    // score well on a short hold-out (a 60 s air-motor record: one start of eight had a
+    // one-step fit of -129 % on its training data and a good held-out free run).
+    double leastTraining = std::numeric_limits<double>::infinity();
+    for (const Start& start : starts)
+      leastTraining = std::min(leastTraining, start.trainingFreeRun);
     std::vector<const Model*> models;
     std::vector<double> scores;
     for (const Start& start : starts) {
       models.push_back(start.model.get());
-      scores.push_back(start.score);
+      scores.push_back(start.trainingFreeRun > kEnsembleScoreScreen * leastTraining
+                           ? std::numeric_limits<double>::quiet_NaN()
+                           : start.score);
     }
     if (std::unique_ptr<Model> mean = ensembleOf(models, scores, result.members)) {
       result.model = std::move(mean);
