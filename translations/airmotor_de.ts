@@ -1401,7 +1401,7 @@ Aufgezeichnet in %2</translation>
 <context>
     <name>airmotor::ControlRelayPanel</name>
     <message>
-        <location filename="../app/docks/control_relay_panel.cpp" line="+25"/>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+17"/>
         <source>Relay test</source>
         <translation>Relaisversuch</translation>
     </message>
@@ -1518,7 +1518,7 @@ Aufgezeichnet in %2</translation>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+37"/>
         <source>Relay test on %1 at %2 %3...</source>
         <translation>Relaisversuch auf %1 bei %2 %3...</translation>
     </message>
@@ -1550,7 +1550,7 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
 <context>
     <name>airmotor::ControlSchedulePanel</name>
     <message>
-        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+44"/>
         <source>Gain schedule</source>
         <translation>Gain-Scheduling</translation>
     </message>
@@ -1576,12 +1576,12 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+378"/>
+        <location line="+363"/>
         <source>Tune schedule</source>
         <translation>Gain-Scheduling einstellen</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location line="-358"/>
         <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
         <translation>Ein: ein Lauf nimmt seine Verstärkungen (und seinen Stellbereich) Bereich für Bereich aus dieser Tabelle und wechselt sie unterwegs stoßfrei. Aus: die festen Kp und Ki des PI-Reglers</translation>
     </message>
@@ -1823,7 +1823,7 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
         <translation>Zuerst eine Strecke wählen.</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+30"/>
         <source>Tuning %1 (%2 of %3) on %4...</source>
         <translation>Einstellung von %1 (%2 von %3) auf %4...</translation>
     </message>
@@ -3461,7 +3461,7 @@ Als Datensätze öffnen?</translation>
         <translation>&amp;Alles stoppen</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>Stop the acquisition, the control run and the training (Esc)</source>
         <translation>Messung, Regelungslauf und Training stoppen (Esc)</translation>
     </message>
@@ -4261,29 +4261,29 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+104"/>
+        <location line="+106"/>
         <source>NARX MLP</source>
         <translation>NARX-MLP</translation>
     </message>
     <message>
-        <location line="-103"/>
-        <location line="+104"/>
+        <location line="-105"/>
+        <location line="+106"/>
         <source>Elman network</source>
         <translation>Elman-Netz</translation>
     </message>
     <message>
-        <location line="-103"/>
+        <location line="-105"/>
         <source>Linear ARX</source>
         <translation>Lineares ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+103"/>
+        <location line="+105"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS (TSK erster Ordnung)</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-100"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS: Zugehörigkeitsfunktionen pro Regressor auf einem Raster über seinen Bereich; Regeln = ZF^Regressoren (2 bei 4 Regressoren: 16 Regeln)</translation>
     </message>
@@ -4323,22 +4323,12 @@ Als Datensätze öffnen?</translation>
         <translation>Höchstzahl der Trainingsepochen</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
-        <translation>NARX-MLP: den Mittelwert der Netze der Neustarts behalten, ein Netz aus Neustarts x verdeckten Neuronen, statt des besten (ein Start, dessen freier Lauf auf dem zurückgehaltenen Teil nicht endlich ist oder dessen linearer Teil instabil ist, bleibt außen vor): sein Ergebnis schwankt von Seed zu Seed weniger als das eines einzelnen Netzes</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+15"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>Initialisiert die zufälligen Startgewichte, damit ein Training wiederholbar ist</translation>
     </message>
     <message>
-        <location line="-11"/>
-        <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
-        <translation>Trainings aus verschiedenen zufälligen Startgewichten; behalten wird das, dessen freie Simulation den zurückgehaltenen Teil am besten trifft</translation>
-    </message>
-    <message>
-        <location line="-37"/>
+        <location line="-50"/>
         <source>Linear bypass</source>
         <translation>Linearer Bypass</translation>
     </message>
@@ -4353,12 +4343,22 @@ Als Datensätze öffnen?</translation>
         <translation>Suchen...</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+30"/>
+        <source>Trainings from different random initial weights, combined into one network (Combine) or the one whose free run fits the held-out part best kept</source>
+        <translation>Trainings mit verschiedenen zufälligen Anfangsgewichten, zu einem Netz vereinigt (Kombinieren) oder das behalten, dessen freier Lauf den zurückgehaltenen Teil am besten trifft</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the least-squares fit and the network&apos;s output weights from zero, trained together: no start is worse than the linear model</source>
         <translation>NARX-MLP: y = ARX(Regressoren) + MLP(Regressoren), der ARX-Teil beginnt mit der Kleinste-Quadrate-Lösung und die Ausgangsgewichte des Netzes mit null, beide zusammen trainiert: kein Start ist schlechter als das lineare Modell</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+4"/>
+        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite, is over 10x the best start&apos;s, or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
+        <translation>NARX-MLP: den Mittelwert der Netze der Neustarts behalten, ein Netz aus Neustarts x verdeckten Neuronen, statt des besten (ein Start, dessen freier Lauf auf dem zurückgehaltenen Teil nicht endlich ist, mehr als das 10-Fache des besten Starts beträgt oder dessen linearer Teil instabil ist, bleibt außen vor): sein Ergebnis schwankt von Seed zu Seed weniger als das eines einzelnen Netzes</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>Anteil des Schätzteils, der vom Training zurückgehalten wird (seine letzten Abtastwerte): Das Training stoppt, wenn sich der Fehler darauf eine Weile nicht verbessert hat, und behält die besten Gewichte; die Neustarts werden an seiner freien Simulation verglichen. Der Testteil wird nie verwendet. 0 = auf dem ganzen Schätzteil trainieren</translation>
     </message>

@@ -1398,7 +1398,7 @@ Recorded in %2</source>
 <context>
     <name>airmotor::ControlRelayPanel</name>
     <message>
-        <location filename="../app/docks/control_relay_panel.cpp" line="+25"/>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+17"/>
         <source>Relay test</source>
         <translation>继电器试验</translation>
     </message>
@@ -1515,7 +1515,7 @@ Recorded in %2</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+37"/>
         <source>Relay test on %1 at %2 %3...</source>
         <translation>正在 %1 上进行继电器试验（%2 %3）...</translation>
     </message>
@@ -1547,7 +1547,7 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
 <context>
     <name>airmotor::ControlSchedulePanel</name>
     <message>
-        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+44"/>
         <source>Gain schedule</source>
         <translation>增益调度</translation>
     </message>
@@ -1573,12 +1573,12 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+378"/>
+        <location line="+363"/>
         <source>Tune schedule</source>
         <translation>整定调度表</translation>
     </message>
     <message>
-        <location line="-373"/>
+        <location line="-358"/>
         <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
         <translation>开启：运行按区域从此表获取增益（及执行器范围），并在运行中无扰切换。关闭：使用 PI 控制器的固定 Kp 和 Ki</translation>
     </message>
@@ -1818,7 +1818,7 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
         <translation>请先选择被控对象。</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+30"/>
         <source>Tuning %1 (%2 of %3) on %4...</source>
         <translation>正在 %4 上整定 %1（第 %2 个，共 %3 个）...</translation>
     </message>
@@ -3454,7 +3454,7 @@ Open them as data sets?</source>
         <translation>全部停止(&amp;E)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>Stop the acquisition, the control run and the training (Esc)</source>
         <translation>停止采集、控制运行和训练 (Esc)</translation>
     </message>
@@ -4251,29 +4251,29 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+104"/>
+        <location line="+106"/>
         <source>NARX MLP</source>
         <translation>NARX MLP</translation>
     </message>
     <message>
-        <location line="-103"/>
-        <location line="+104"/>
+        <location line="-105"/>
+        <location line="+106"/>
         <source>Elman network</source>
         <translation>Elman 网络</translation>
     </message>
     <message>
-        <location line="-103"/>
+        <location line="-105"/>
         <source>Linear ARX</source>
         <translation>线性 ARX</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+103"/>
+        <location line="+105"/>
         <source>ANFIS (first-order TSK)</source>
         <translation>ANFIS（一阶 TSK）</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-100"/>
         <source>ANFIS: membership functions per regressor on a grid over its range; rules = MFs^regressors (2 on 4 regressors: 16 rules)</source>
         <translation>ANFIS：每个回归量在其范围内按网格划分的隶属函数个数；规则数 = 隶属函数数^回归量数（4 个回归量各 2 个：16 条规则）</translation>
     </message>
@@ -4313,22 +4313,12 @@ Open them as data sets?</source>
         <translation>最大训练轮数</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
-        <translation>NARX MLP：保留各次重启网络的平均值（一个由重启次数 x 隐藏神经元组成的网络），而不是最好的一个（保留部分上自由运行不是有限值或线性部分不稳定的起点被排除）：其结果随种子的变化小于单个网络</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+15"/>
         <source>Seeds the random initial weights, so that a training can be repeated</source>
         <translation>随机初始权值的种子，使训练可以重复</translation>
     </message>
     <message>
-        <location line="-11"/>
-        <source>Trainings from different random initial weights; the one whose free run fits the held-out part best is kept</source>
-        <translation>从不同的随机初始权重多次训练；保留自由运行最贴合留出部分的那一次</translation>
-    </message>
-    <message>
-        <location line="-37"/>
+        <location line="-50"/>
         <source>Linear bypass</source>
         <translation>线性旁路</translation>
     </message>
@@ -4343,12 +4333,22 @@ Open them as data sets?</source>
         <translation>搜索...</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+30"/>
+        <source>Trainings from different random initial weights, combined into one network (Combine) or the one whose free run fits the held-out part best kept</source>
+        <translation>从不同随机初始权重进行的多次训练，合并为一个网络（组合），或保留在留出部分上自由运行拟合最好的那一次</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>NARX MLP: y = ARX(regressors) + MLP(regressors), the ARX part started from the least-squares fit and the network&apos;s output weights from zero, trained together: no start is worse than the linear model</source>
         <translation>NARX MLP：y = ARX(回归量) + MLP(回归量)，ARX 部分从最小二乘解开始，网络的输出权重从零开始，二者一起训练：任何起点都不比线性模型差</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+4"/>
+        <source>NARX MLP: keep the mean of the restarts&apos; networks, one network of restarts x hidden neurons, instead of the best one (a start whose held-out free run is not finite, is over 10x the best start&apos;s, or whose linear part is unstable is left out): its result varies less from seed to seed than one network&apos;s</source>
+        <translation>NARX MLP：保留各次重启网络的平均值（一个含 重启次数 x 隐藏神经元 的网络），而不是最好的那一个（留出部分自由运行不是有限值、超过最佳起点 10 倍或线性部分不稳定的起点被排除）：其结果随种子的变化比单个网络小</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Share of the estimation part held out of training (its last samples): training stops when the error on it has not improved for a while and keeps the best weights, and the restarts are compared on its free run. The test part is never used. 0 = train on all of the estimation part</source>
         <translation>从训练中留出的辨识部分比例（其最后的样本）：当其上的误差一段时间未改善时停止训练并保留最佳权重，各次重启按其上的自由运行比较。从不使用测试部分。0 = 使用全部辨识部分训练</translation>
     </message>

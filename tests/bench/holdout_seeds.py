@@ -41,14 +41,21 @@ RECORDS = {
     "drives PRBS 3 (+-0.5)": (["--data", drives("prbs_record3.csv"), "--split", "0.8"] + DRIVES, False),
     "drives record 1 -> 2 (extrapolation)": (["--data", drives("prbs_record1.csv"), "--validation",
                                               drives("prbs_record2.csv")] + DRIVES, False),
+    "drives uniform 1 (low)": (["--data", drives("unif_record1_low_amplitude.csv"), "--split", "0.8",
+                                "--u", "u11", "--y", "z11_pulley_speed", "--t", "t_s"], False),
+    "drives uniform 2 (high)": (["--data", drives("unif_record2_high_amplitude.csv"), "--split", "0.8",
+                                 "--u", "u12", "--y", "z12_pulley_speed", "--t", "t_s"], False),
+    # Not measured: the workbench's own simulated air motor (sim:low), an APRBS of 300 s over
+    # 0..1000 counts, made by airmotor itself (SIM is replaced by the file in main()).
+    "air motor sim:low, APRBS 300 s (ny=nu=2)": (["--data", "SIM", "--split", "0.6"], False),
 }
-SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
-HOLDOUT = SEARCH + ", --score holdout"
-ENSEMBLE = "mlp ny=nu=3, --restarts 4 --ensemble"
-LINEAR_ENSEMBLE = "mlp ny=nu=3, --linear --restarts 4 --ensemble"
-ENSEMBLE_SEARCH = SEARCH + ", --restarts 4 --ensemble"
-SHORT = {"mlp ny=nu=3, defaults (hold-out 0.2)", "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, HOLDOUT,
-         ENSEMBLE, LINEAR_ENSEMBLE, ENSEMBLE_SEARCH}
+SEARCH = "search mlp ny,nu 1..4 hidden 5,10 (defaults: 8 starts combined)"
+LINEAR_SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
+HOLDOUT = LINEAR_SEARCH + ", --score holdout"
+ONE = "mlp ny=nu=3, one network (--restarts 1)"
+DEFAULTS = "mlp ny=nu=3, defaults (8 starts combined)"
+LINEAR = "mlp ny=nu=3, --linear (8 bypass starts combined)"
+SHORT = {ONE, DEFAULTS, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
 
 
 def run(cli, args):
@@ -73,36 +80,39 @@ def main():
                    "(the ARX search is always run: the summary compares with it)")
     a = p.parse_args()
     tmp = tempfile.mkdtemp()
+    sim = os.path.join(tmp, "sim.csv")
+    subprocess.run([a.cli, "excite", "--signal", "aprbs", "--samples", "6000", "--ts", "0.05", "--min",
+                    "0", "--max", "1000", "--hold-min", "0.5", "--hold-max", "3", "--seed", "7", "--out",
+                    os.path.join(tmp, "u.csv")], check=True, capture_output=True)
+    subprocess.run([a.cli, "acquire", "--plant", "sim", "--input", os.path.join(tmp, "u.csv"), "--ts",
+                    "0.05", "--duration", "300", "--out", sim], check=True, capture_output=True)
     rows = []
     summary = []
     for name, (data, every) in RECORDS.items():
         out = os.path.join(tmp, "m.json")
+        data = [sim if d == "SIM" else d for d in data]
+        lags = "2" if "SIM" in RECORDS[name][0] else None
+        mlp3 = ["train", "--model", "mlp", "--ny", "3", "--nu", "3"]
+        mlp4 = ["train", "--model", "mlp", "--ny", "4", "--nu", "4"]
         cases = [
-            ("mlp ny=nu=3, --holdout 0 (before issue 18)",
-             ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--holdout", "0"]),
-            ("mlp ny=nu=3, defaults (hold-out 0.2)", ["train", "--model", "mlp", "--ny", "3", "--nu", "3"]),
-            ("mlp ny=nu=4, defaults", ["train", "--model", "mlp", "--ny", "4", "--nu", "4"]),
-            ("mlp ny=nu=3, --restarts 4", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
-                                           "--restarts", "4"]),
-            ("mlp ny=nu=3, --linear --restarts 4", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
-                                                    "--linear", "--restarts", "4"]),
-            (ENSEMBLE, ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--restarts", "4",
-                        "--ensemble"]),
-            (LINEAR_ENSEMBLE, ["train", "--model", "mlp", "--ny", "3", "--nu", "3", "--linear",
-                               "--restarts", "4", "--ensemble"]),
-            ("mlp ny=nu=4, --linear --restarts 4 --ensemble",
-             ["train", "--model", "mlp", "--ny", "4", "--nu", "4", "--linear", "--restarts", "4",
-              "--ensemble"]),
-            ("mlp ny=nu=3, --algorithm br", ["train", "--model", "mlp", "--ny", "3", "--nu", "3",
-                                             "--algorithm", "br"]),
+            ("mlp ny=nu=3, one network, --holdout 0 (before issue 18)",
+             mlp3 + ["--restarts", "1", "--holdout", "0"]),
+            (ONE, mlp3 + ["--restarts", "1"]),
+            ("mlp ny=nu=4, one network (--restarts 1)", mlp4 + ["--restarts", "1"]),
+            (DEFAULTS, mlp3),
+            ("mlp ny=nu=4, defaults", mlp4),
+            ("mlp ny=nu=3, --restarts 8 --no-ensemble (the best start)",
+             mlp3 + ["--no-ensemble"]),
+            (LINEAR, mlp3 + ["--linear"]),
+            ("mlp ny=nu=4, --linear", mlp4 + ["--linear"]),
+            ("mlp ny=nu=3, --algorithm br --restarts 1", mlp3 + ["--algorithm", "br", "--restarts", "1"]),
             ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
             ("search arx ny,nu 1..4", ["search", "--model", "arx", "--ny", "1..4", "--nu", "1..4"]),
-            (SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
-                      "--hidden", "5,10"]),
+            (SEARCH, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10"]),
+            (LINEAR_SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
+                             "--hidden", "5,10"]),
             (HOLDOUT, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
                        "--hidden", "5,10", "--score", "holdout"]),
-            (ENSEMBLE_SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
-                               "--hidden", "5,10", "--restarts", "4", "--ensemble"]),
         ]
         by_label = {}
         for label, args in cases:
@@ -112,6 +122,9 @@ def main():
                 continue
             # Seeds 1, 1001, 2001, ...: `--restarts R` starts from seeds s .. s + R - 1, so
             # consecutive seeds would share all but one start and their spread would be no spread.
+            if lags and args[0] == "train":  # the air motor: ny = nu = 2, the study's lags
+                args = [lags if i > 0 and args[i - 1] in ("--ny", "--nu") else x
+                        for i, x in enumerate(args)]
             seeds = [1] if args[2] == "arx" else [a.first_seed + 1000 * i for i in range(a.seeds)]
             values, seconds = [], []
             for s in seeds:
@@ -129,8 +142,8 @@ def main():
             rows.append(row)
             by_label[label] = values
         arx = by_label["search arx ny,nu 1..4"][0]
-        for label, score in ((SEARCH, "estimation (default)"), (HOLDOUT, "holdout"),
-                             (ENSEMBLE_SEARCH, "estimation, --restarts 4 --ensemble")):
+        for label, score in ((SEARCH, "estimation (default)"),
+                             (LINEAR_SEARCH, "estimation, --linear"), (HOLDOUT, "holdout, --linear")):
             if label not in by_label:
                 continue
             summary.append((name, score, max(by_label[label]) / arx,
@@ -146,7 +159,7 @@ def main():
         print("| %s | %s | %s | %.3g | %s | %.2f |" % (r["record"], r["case"], per, r["median"], ratio,
                                                     r["seconds_median"]))
     print()
-    print("| record | search mlp --linear, --score | worst seed / search arx | seeds better than search arx |")
+    print("| record | search mlp, --score | worst seed / search arx | seeds better than search arx |")
     print("|---|---|---|---|")
     for name, score, worst, better, n in summary:
         print("| %s | %s | %.3g | %d of %d |" % (name, score, worst, better, n))
