@@ -735,8 +735,8 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
   if (o.ensemble && starts.size() > 1) {
     // A start whose free run of the training data is over kEnsembleScoreScreen times the best
     // start's is left out too: a fit that went wrong on the data it was trained on can still
-    // score well on a short hold-out (a 60 s air-motor record: one start of eight had a
-    // one-step fit of -129 % on its training data and a good held-out free run).
+    // score well on a short hold-out (tests/cli/test_cli_validate.cpp: a 60 s record of the
+    // simulated motor, where one start of eight free-runs worse than the mean speed would).
     double leastTraining = std::numeric_limits<double>::infinity();
     for (const Start& start : starts)
       leastTraining = std::min(leastTraining, start.trainingFreeRun);

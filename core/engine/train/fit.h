@@ -46,8 +46,7 @@ inline constexpr double kDefaultPatience = 2.0;
 inline constexpr int kDefaultMlpRestarts = 8;
 /// FitOptions::ensemble leaves out a start whose score is more than this many times the best
 /// start's: one that did not learn what the others did (on narendra_1k, bypass starts that
-/// stopped at their ARX start scored 0.47 on the hold-out against 0.0023-0.014 for the rest,
-/// and their share of the mean made it 20x worse).
+/// stayed at their ARX start would otherwise pull the mean towards the ARX model).
 inline constexpr double kEnsembleScoreScreen = 10.0;
 
 /// Everything `airmotor train` and the Training dock choose about a fit.
