@@ -54,7 +54,7 @@ def main():
                 for seed in range(a.seeds):
                     done = subprocess.run(
                         [a.cli, "train", "--model", "mlp", "--seed", str(seed), "--patience",
-                         patience, "--out", out, "--json"] + args + a.extra,
+                         patience, "--restarts", "1", "--out", out, "--json"] + args + a.extra,
                         capture_output=True, text=True, check=True)
                     j = json.loads(done.stdout)
                     scores.append(j["osa_mse_test"] if name == "narendra_1k"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `airmotor train` on narendra_1k (4-15-1, 500 epochs, --holdout 0, the CLI's other defaults),
+# `airmotor train` on narendra_1k (4-15-1, 500 epochs, --holdout 0, one network: --restarts 1),
 # seeds 0-4 twice, with both cores kept busy by two shell loops, beside scipy's MINPACK LM
 # under the same load (../shared/bench/peer_scipy.py, seeds 0-2): issue 21's "fast under load".
 #   tests/bench/under_load.sh [AIRMOTOR] [OTHER_AIRMOTOR]   (0 as the third argument: no load)
@@ -20,7 +20,7 @@ for round in 1 2; do
   for seed in 0 1 2 3 4; do
     for bin in "$ours" $other; do
       "$bin" train --data "$data" --model mlp --ny 2 --nu 2 --nk 1 --hidden 15 --epochs 500 \
-        --seed "$seed" --holdout 0 --out "$out/m.json" --json |
+        --seed "$seed" --holdout 0 --restarts 1 --out "$out/m.json" --json |
         /usr/bin/python3 -c "import json,sys; print(json.dumps({'bin': sys.argv[1], 'seed': int(sys.argv[2]), 'train_seconds': json.load(sys.stdin)['train_seconds']}))" "$bin" "$seed"
     done
   done
