@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """What `airmotor search` should rank its candidates on (issue 18): for every candidate of a
 `search --model mlp --linear --ny 1..4 --nu 1..4 --hidden 0,5,10` on three measured records, seeds
-1-3, fitted with `airmotor train` (the same fit the search makes), its free-run (MPO) MSE on the
+1-3, fitted with `airmotor train` as one network (`--restarts 1`, the search's fit before it
+combined 8 starts), its free-run (MPO) MSE on the
 held-out part, over the whole estimation part (`airmotor validate`), and on the test part. Prints
 one JSON line per record with the Spearman rank correlation of each score with the test MSE over
 all candidates and seeds, then a Markdown table (tests/bench/README.md). About 40 s.
@@ -49,7 +50,7 @@ def main():
                     for hidden in (0, 5, 10):
                         t = run(a.cli, ["train", "--model", "mlp", "--linear", "--ny", str(ny), "--nu",
                                         str(nu), "--hidden", str(hidden), "--seed", str(seed),
-                                        "--json", "--out", model] + data)
+                                        "--restarts", "1", "--json", "--out", model] + data)
                         v = run(a.cli, ["validate", "--model", model, "--json"] + data)
                         estimation = v["sets"]["estimation"]["mpo"].get("mse")
                         if t.get("holdout_mpo_mse") is None or estimation is None or t.get("mpo_mse_test") is None:
