@@ -4682,7 +4682,12 @@ Als Datensätze öffnen?</translation>
         <translation> (abgebrochen nach Epoche %1)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+10"/>
+        <source>; the mean of %1 starts (the epochs are the best start&apos;s)</source>
+        <translation>; der Mittelwert aus %1 Starts (die Epochen sind die des besten Starts)</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2 nach %3 Epochen</translation>
     </message>
@@ -4703,7 +4708,7 @@ Als Datensätze öffnen?</translation>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="-32"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1 nach %2 Epochen (%3), %4 s; Einschritt-Test-MSE %5</translation>
     </message>

@@ -4671,7 +4671,12 @@ Open them as data sets?</source>
         <translation>（第 %1 轮后取消）</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+10"/>
+        <source>; the mean of %1 starts (the epochs are the best start&apos;s)</source>
+        <translation>；%1 个起点的平均值（轮次为最佳起点的）</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2（%3 轮后）</translation>
     </message>
@@ -4692,7 +4697,7 @@ Open them as data sets?</source>
         <translation>%1 %2 #%3</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="-32"/>
         <source>%1 after %2 epochs (%3), %4 s; OSA test MSE %5</source>
         <translation>%1，经过 %2 轮（%3），%4 s；一步预测测试 MSE %5</translation>
     </message>

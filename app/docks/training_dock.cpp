@@ -641,12 +641,15 @@ QString TrainingDock::addFit(FitResult fit) {
     entry.name += tr(" (cancelled after epoch %1)").arg(fit.summary.epochs);
   const double testMse = entry.testMse;
   appendModel(std::move(entry));
-  return tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
-      .arg(QString::fromUtf8(stopReasonName(fit.summary.reason)))
-      .arg(fit.summary.epochs)
-      .arg(QString::fromStdString(fit.summary.message))
-      .arg(fit.seconds, 0, 'f', 2)
-      .arg(testMse, 0, 'g', 4);
+  const QString done = tr("%1 after %2 epochs (%3), %4 s; OSA test MSE %5")
+                           .arg(QString::fromUtf8(stopReasonName(fit.summary.reason)))
+                           .arg(fit.summary.epochs)
+                           .arg(QString::fromStdString(fit.summary.message))
+                           .arg(fit.seconds, 0, 'f', 2)
+                           .arg(testMse, 0, 'g', 4);
+  if (fit.members.size() < 2) return done;
+  return done +
+         tr("; the mean of %1 starts (the epochs are the best start's)").arg(fit.members.size());
 }
 
 QString TrainingDock::addFit(MimoFitResult fit) {
