@@ -436,6 +436,11 @@ class TestFit : public QObject {
     const NarxMlp e = network(2.5, 5);
     QVERIFY(!ensembleOf({&a, &c, &e}, {1.0, 1.0, 1.0}, members));
     QVERIFY(members.empty());
+    // Keeping one start: the least score among the stable ones (c, a_1 = 3.0, scored best, is
+    // passed over), the least of all only when every one is unstable.
+    QCOMPARE(bestStart({&c, &b, &a}, {0.5, 2.0, 1.0}), std::size_t(2));
+    QCOMPARE(bestStart({&a, &b}, {2.0, 1.0}), std::size_t(1));
+    QCOMPARE(bestStart({&c, &e}, {1.0, 0.5}), std::size_t(1));
   }
 
   // Issue 22, item 3: a model of two outputs. ARX members recover two first-order plants

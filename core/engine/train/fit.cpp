@@ -601,6 +601,19 @@ double largestLinearPole(const Model& model) {
 
 }  // namespace
 
+std::size_t bestStart(const std::vector<const Model*>& starts, const std::vector<double>& scores) {
+  std::size_t best = 0;
+  bool bestStable = false;
+  for (std::size_t i = 0; i < starts.size() && i < scores.size(); ++i) {
+    const bool stable = largestLinearPole(*starts[i]) < 1.0;
+    if (i == 0 || (stable && !bestStable) || (stable == bestStable && scores[i] < scores[best])) {
+      best = i;
+      bestStable = stable;
+    }
+  }
+  return best;
+}
+
 std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
                                   const std::vector<double>& scores, std::vector<int>& members) {
   std::vector<const NarxMlp*> models(starts.size(), nullptr);
@@ -725,12 +738,15 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
       });
     }
   }
-  std::size_t best = 0;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    if (!starts[i].error.empty()) return Error{starts[i].error};
-    if (starts[i].score < starts[best].score) best = i;
-    if (validation) result.startScores.push_back(starts[i].score);
+  std::vector<const Model*> trained;
+  std::vector<double> startScores;
+  for (const Start& start : starts) {
+    if (!start.error.empty()) return Error{start.error};
+    trained.push_back(start.model.get());
+    startScores.push_back(start.score);
   }
+  if (validation) result.startScores = startScores;
+  const std::size_t best = bestStart(trained, startScores);
   result.keptStart = static_cast<int>(best);
   if (o.ensemble && starts.size() > 1) {
     // A start whose free run of the training data is over kEnsembleScoreScreen times the best
@@ -740,15 +756,11 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
     double leastTraining = std::numeric_limits<double>::infinity();
     for (const Start& start : starts)
       leastTraining = std::min(leastTraining, start.trainingFreeRun);
-    std::vector<const Model*> models;
-    std::vector<double> scores;
-    for (const Start& start : starts) {
-      models.push_back(start.model.get());
-      scores.push_back(start.trainingFreeRun > kEnsembleScoreScreen * leastTraining
-                           ? std::numeric_limits<double>::quiet_NaN()
-                           : start.score);
-    }
-    if (std::unique_ptr<Model> mean = ensembleOf(models, scores, result.members)) {
+    std::vector<double> scores = startScores;
+    for (std::size_t i = 0; i < starts.size(); ++i)
+      if (starts[i].trainingFreeRun > kEnsembleScoreScreen * leastTraining)
+        scores[i] = std::numeric_limits<double>::quiet_NaN();
+    if (std::unique_ptr<Model> mean = ensembleOf(trained, scores, result.members)) {
       result.model = std::move(mean);
       result.summary = std::move(starts[best].summary);
       return scored(std::move(result));

@@ -188,6 +188,13 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
                            const FitOptions& options, const ProgressCallback& progress = {},
                            std::stop_token stop = {});
 
+/// The start a fit keeps when it keeps one (no ensemble, or none left to combine): the one of
+/// least `scores` among those whose linear part (Model::linearOutputLags: an ARX model's, a NARX
+/// MLP's bypass) has every pole inside the unit circle, or of least score of all when none has.
+/// A start whose linear part is unstable has a free run that grows without bound where its
+/// network saturates, however well it scored on a short hold-out.
+std::size_t bestStart(const std::vector<const Model*>& starts, const std::vector<double>& scores);
+
 /// FitOptions::ensemble's combination of the starts (NARX MLPs of one shape; others are left
 /// out): the mean of those whose `scores` (their held-out free-run MSE) are finite and at most
 /// kEnsembleScoreScreen times the least (Mlp::mean), then, while the mean's linear part
