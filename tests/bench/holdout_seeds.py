@@ -125,6 +125,7 @@ def main():
             if lags and args[0] == "train":  # the air motor: ny = nu = 2, the study's lags
                 args = [lags if i > 0 and args[i - 1] in ("--ny", "--nu") else x
                         for i, x in enumerate(args)]
+                label = label.replace("ny=nu=3", "ny=nu=" + lags)
             seeds = [1] if args[2] == "arx" else [a.first_seed + 1000 * i for i in range(a.seeds)]
             values, seconds = [], []
             for s in seeds:
