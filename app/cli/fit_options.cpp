@@ -21,9 +21,8 @@ const std::set<std::string>& fitOptionNames() {
 }
 
 const std::set<std::string>& fitFlagNames() {
-  static const std::set<std::string> names{"satlin",   "linear",     "no-linear",
-                                           "force",    "osa-checks", "matlab-steps",
-                                           "ensemble", "no-ensemble"};
+  static const std::set<std::string> names{"satlin",       "linear",   "force",      "osa-checks",
+                                           "matlab-steps", "ensemble", "no-ensemble"};
   return names;
 }
 
