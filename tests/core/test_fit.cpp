@@ -401,7 +401,7 @@ class TestFit : public QObject {
   // bypass's weight on y(k-1)): a start without a finite score is left out; the mean of a_1 =
   // 0.5, 0.6 and 3.0 has a_1 = 1.37, unstable, so the start of the largest pole (3.0) goes and
   // the mean of the first two (0.55) is kept; two unstable starts leave one, and no ensemble;
-  // a start scored over 10x the best is left out.
+  // a start scored over 10x the best, on the hold-out or its training data, is left out.
   void anEnsembleLeavesOutWhatWouldMakeItUnstable() {
     Normalisation identity;
     identity.inputs = {MinMaxScaling{-1, 1, -1, 1}};
@@ -432,6 +432,11 @@ class TestFit : public QObject {
     QVERIFY(ensembleOf({&a, &b, &d}, {2.0, 1.0, 10.0 + 1e-9}, members));
     QCOMPARE(members, (std::vector<int>{0, 1}));
     QVERIFY(ensembleOf({&a, &b, &d}, {2.0, 1.0, 10.0}, members));
+    QCOMPARE(members, (std::vector<int>{0, 1, 2}));
+    // So is one whose free run of its own training data is over 10x the best start's.
+    QVERIFY(ensembleOf({&a, &b, &d}, {1.0, 1.0, 1.0}, members, {3.0, 10.0 * 3.0 + 1e-9, 3.5}));
+    QCOMPARE(members, (std::vector<int>{0, 2}));
+    QVERIFY(ensembleOf({&a, &b, &d}, {1.0, 1.0, 1.0}, members, {3.0, 30.0, 3.5}));
     QCOMPARE(members, (std::vector<int>{0, 1, 2}));
     const NarxMlp e = network(2.5, 5);
     QVERIFY(!ensembleOf({&a, &c, &e}, {1.0, 1.0, 1.0}, members));

@@ -615,18 +615,25 @@ std::size_t bestStart(const std::vector<const Model*>& starts, const std::vector
 }
 
 std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
-                                  const std::vector<double>& scores, std::vector<int>& members) {
+                                  const std::vector<double>& scores, std::vector<int>& members,
+                                  const std::vector<double>& trainingScores) {
   std::vector<const NarxMlp*> models(starts.size(), nullptr);
   std::vector<double> poles(starts.size(), 0.0);  // each start's largest linear pole
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < starts.size() && i < scores.size(); ++i)
-    if (std::holds_alternative<const NarxMlp*>(starts[i]->concrete()) && std::isfinite(scores[i]))
-      least = std::min(least, scores[i]);
+  // The least finite value of the NARX MLP starts', against which a start is screened.
+  const auto least = [&starts](const std::vector<double>& values) {
+    double low = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < starts.size() && i < values.size(); ++i)
+      if (std::holds_alternative<const NarxMlp*>(starts[i]->concrete()) && std::isfinite(values[i]))
+        low = std::min(low, values[i]);
+    return low;
+  };
+  const double leastScore = least(scores), leastTraining = least(trainingScores);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const ConcreteModel kind = starts[i]->concrete();
     if (const auto* const* network = std::get_if<const NarxMlp*>(&kind);
         network != nullptr && i < scores.size() && std::isfinite(scores[i]) &&
-        !(scores[i] > kEnsembleScoreScreen * least)) {
+        !(scores[i] > kEnsembleScoreScreen * leastScore) &&
+        !(i < trainingScores.size() && trainingScores[i] > kEnsembleScoreScreen * leastTraining)) {
       models[i] = *network;
       poles[i] = largestLinearPole(**network);
     }
@@ -739,28 +746,18 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
     }
   }
   std::vector<const Model*> trained;
-  std::vector<double> startScores;
+  std::vector<double> startScores, training;  // held-out and training free-run MSE
   for (const Start& start : starts) {
     if (!start.error.empty()) return Error{start.error};
     trained.push_back(start.model.get());
     startScores.push_back(start.score);
+    training.push_back(start.trainingFreeRun);
   }
   if (validation) result.startScores = startScores;
   const std::size_t best = bestStart(trained, startScores);
   result.keptStart = static_cast<int>(best);
   if (o.ensemble && starts.size() > 1) {
-    // A start whose free run of the training data is over kEnsembleScoreScreen times the best
-    // start's is left out too: a fit that went wrong on the data it was trained on can still
-    // score well on a short hold-out (tests/cli/test_cli_validate.cpp: a 60 s record of the
-    // simulated motor, where one start of eight free-runs worse than the mean speed would).
-    double leastTraining = std::numeric_limits<double>::infinity();
-    for (const Start& start : starts)
-      leastTraining = std::min(leastTraining, start.trainingFreeRun);
-    std::vector<double> scores = startScores;
-    for (std::size_t i = 0; i < starts.size(); ++i)
-      if (starts[i].trainingFreeRun > kEnsembleScoreScreen * leastTraining)
-        scores[i] = std::numeric_limits<double>::quiet_NaN();
-    if (std::unique_ptr<Model> mean = ensembleOf(trained, scores, result.members)) {
+    if (std::unique_ptr<Model> mean = ensembleOf(trained, startScores, result.members, training)) {
       result.model = std::move(mean);
       result.summary = std::move(starts[best].summary);
       return scored(std::move(result));

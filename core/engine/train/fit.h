@@ -196,13 +196,18 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
 std::size_t bestStart(const std::vector<const Model*>& starts, const std::vector<double>& scores);
 
 /// FitOptions::ensemble's combination of the starts (NARX MLPs of one shape; others are left
-/// out): the mean of those whose `scores` (their held-out free-run MSE) are finite and at most
-/// kEnsembleScoreScreen times the least (Mlp::mean), then, while the mean's linear part
-/// (Model::linearOutputLags) has a pole on or outside the unit circle, the mean without the start
-/// of the largest linear pole. `members` gets the indices used. Null, and `members` empty, when
-/// fewer than two are left.
+/// out): the mean (Mlp::mean) of those whose `scores` (their held-out free-run MSE) are finite
+/// and at most kEnsembleScoreScreen times the least, and, when `trainingScores` (their free-run
+/// MSE of their own training data) are given, whose training score is at most
+/// kEnsembleScoreScreen times the least too: a fit that went wrong on the data it was trained on
+/// can still score well on a short hold-out (tests/cli/test_cli_validate.cpp: a 60 s record of
+/// the simulated motor, where one start of eight free-runs worse than the mean speed would).
+/// Then, while the mean's linear part (Model::linearOutputLags) has a pole on or outside the unit
+/// circle, the mean without the start of the largest linear pole. `members` gets the indices
+/// used. Null, and `members` empty, when fewer than two are left.
 std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
-                                  const std::vector<double>& scores, std::vector<int>& members);
+                                  const std::vector<double>& scores, std::vector<int>& members,
+                                  const std::vector<double>& trainingScores = {});
 
 /// The largest magnitude a training channel may reach: the normalisation squares spans, and
 /// beyond 1e150 they overflow.
