@@ -32,7 +32,7 @@ add_library(airmotor_workbench_lib STATIC
   docks/control_relay_panel.h docks/control_relay_panel.cpp
   docks/hardware_panel.h docks/hardware_panel.cpp
   docks/data_board.h docks/data_board.cpp
-  docks/display_names.h docks/display_names.cpp
+  docks/display_names.h docks/display_names.cpp docks/buddy_label.h
   dialogs/static_map_dialog.h dialogs/static_map_dialog.cpp
   dialogs/plant_parameters_dialog.h dialogs/plant_parameters_dialog.cpp
   workbench/language.h workbench/language.cpp

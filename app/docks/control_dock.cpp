@@ -23,6 +23,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "docks/buddy_label.h"
 #include "docks/control_tuning_panel.h"
 #include "docks/display_names.h"
 #include "docks/hardware_panel.h"
@@ -133,26 +134,21 @@ ControlDock::ControlDock(QWidget* parent)
   copy->setToolTip(tr("Tab-separated, for a spreadsheet or a report"));
 
   // Controls: three groups side by side, three rows high (the dock sits below the centre).
-  const auto label = [](const QString& text, QWidget* buddy) {
-    auto* l = new QLabel(text);
-    l->setBuddy(buddy);
-    return l;
-  };
   auto* loop = new QGridLayout;
-  loop->addWidget(label(tr("Plant"), plant_), 0, 0);
+  loop->addWidget(buddyLabel(tr("Plant"), plant_), 0, 0);
   loop->addWidget(plant_, 0, 1, 1, 3);
   loop->addWidget(load_, 0, 4);
-  loop->addWidget(label(tr("Setpoint"), setpoint_), 1, 0);
+  loop->addWidget(buddyLabel(tr("Setpoint"), setpoint_), 1, 0);
   loop->addWidget(setpoint_, 1, 1);
-  loop->addWidget(label(tr("Limit"), limit_), 1, 2);
+  loop->addWidget(buddyLabel(tr("Limit"), limit_), 1, 2);
   loop->addWidget(limit_, 1, 3);
   loop->addWidget(limitPreview_, 1, 4);
-  loop->addWidget(label(tr("Duration"), duration_), 2, 0);
+  loop->addWidget(buddyLabel(tr("Duration"), duration_), 2, 0);
   loop->addWidget(duration_, 2, 1);
-  loop->addWidget(label(tr("Seed"), seed_), 2, 2);
+  loop->addWidget(buddyLabel(tr("Seed"), seed_), 2, 2);
   loop->addWidget(seed_, 2, 3);
   loop->addWidget(paced_, 2, 4);
-  loop->addWidget(label(tr("Profile"), profile_), 3, 0);
+  loop->addWidget(buddyLabel(tr("Profile"), profile_), 3, 0);
   loop->addWidget(profile_, 3, 1, 1, 4);
   loop->setColumnStretch(1, 1);
   loop->setColumnStretch(3, 1);
@@ -160,13 +156,13 @@ ControlDock::ControlDock(QWidget* parent)
   loopBox->setLayout(loop);
 
   auto* pi = new QGridLayout;
-  pi->addWidget(label(tr("Kp"), kp_), 0, 0);
+  pi->addWidget(buddyLabel(tr("Kp"), kp_), 0, 0);
   pi->addWidget(kp_, 0, 1);
-  pi->addWidget(label(tr("Ki"), ki_), 0, 2);
+  pi->addWidget(buddyLabel(tr("Ki"), ki_), 0, 2);
   pi->addWidget(ki_, 0, 3);
-  pi->addWidget(label(tr("Anti-windup"), antiWindup_), 1, 0);
+  pi->addWidget(buddyLabel(tr("Anti-windup"), antiWindup_), 1, 0);
   pi->addWidget(antiWindup_, 1, 1);
-  pi->addWidget(label(tr("Tt"), tt_), 1, 2);
+  pi->addWidget(buddyLabel(tr("Tt"), tt_), 1, 2);
   pi->addWidget(tt_, 1, 3);
   pi->addWidget(start_, 2, 0);
   pi->addWidget(stop_, 2, 1);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include "docks/buddy_label.h"
 #include "plot/value_text.h"
 
 namespace airmotor {
@@ -59,22 +60,17 @@ ControlRelayPanel::ControlRelayPanel(SetupSource source, QWidget* parent)
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   summary_->setText(tr("No relay test yet."));
 
-  const auto label = [](const QString& text, QWidget* buddy) {
-    auto* l = new QLabel(text);
-    l->setBuddy(buddy);
-    return l;
-  };
   // Two rows of settings and buttons, the result below them.
   auto* grid = new QGridLayout;
-  grid->addWidget(label(tr("Rule"), rule_), 0, 0);
+  grid->addWidget(buddyLabel(tr("Rule"), rule_), 0, 0);
   grid->addWidget(rule_, 0, 1, 1, 3);
   grid->addWidget(test_, 0, 4, 1, 2);
   grid->addWidget(apply_, 0, 6);
-  grid->addWidget(label(tr("Amplitude"), amplitude_), 1, 0);
+  grid->addWidget(buddyLabel(tr("Amplitude"), amplitude_), 1, 0);
   grid->addWidget(amplitude_, 1, 1);
-  grid->addWidget(label(tr("Hysteresis"), hysteresis_), 1, 2);
+  grid->addWidget(buddyLabel(tr("Hysteresis"), hysteresis_), 1, 2);
   grid->addWidget(hysteresis_, 1, 3);
-  grid->addWidget(label(tr("Cycles"), cycles_), 1, 4);
+  grid->addWidget(buddyLabel(tr("Cycles"), cycles_), 1, 4);
   grid->addWidget(cycles_, 1, 5, 1, 2);
   grid->addWidget(summary_, 2, 0, 1, 7, Qt::AlignTop);
   grid->setColumnStretch(1, 2);

@@ -14,6 +14,7 @@
 #include <limits>
 #include <utility>
 
+#include "docks/buddy_label.h"
 #include "io/atomic_file.h"
 #include "plot/value_text.h"
 
@@ -97,24 +98,19 @@ ControlSchedulePanel::ControlSchedulePanel(SetupSource source, QWidget* parent)
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   status_->setText(tr("No schedule: load one, tune one or add points."));
 
-  const auto label = [](const QString& text, QWidget* buddy) {
-    auto* l = new QLabel(text);
-    l->setBuddy(buddy);
-    return l;
-  };
   // The table above two rows: what it is scheduled on; editing, the file and the tuning.
   auto* grid = new QGridLayout;
   grid->addWidget(table_, 0, 0, 1, 8);
-  grid->addWidget(label(tr("On"), variable_), 1, 0);
+  grid->addWidget(buddyLabel(tr("On"), variable_), 1, 0);
   grid->addWidget(variable_, 1, 1, 1, 2);
   grid->addWidget(blend_, 1, 3, 1, 2);
-  grid->addWidget(label(tr("Hysteresis"), hysteresis_), 1, 5);
+  grid->addWidget(buddyLabel(tr("Hysteresis"), hysteresis_), 1, 5);
   grid->addWidget(hysteresis_, 1, 6, 1, 2);
   grid->addWidget(add_, 2, 0, 1, 2);
   grid->addWidget(remove_, 2, 2);
   grid->addWidget(load_, 2, 3);
   grid->addWidget(save_, 2, 4);
-  grid->addWidget(label(tr("Tune"), method_), 2, 5);
+  grid->addWidget(buddyLabel(tr("Tune"), method_), 2, 5);
   grid->addWidget(method_, 2, 6);
   grid->addWidget(tune_, 2, 7);
   grid->addWidget(status_, 3, 0, 1, 8);
