@@ -40,9 +40,9 @@ inline constexpr double kDefaultHoldout = 0.2;
 /// use (FitOptions::patience): a run continues to at least three times its best held-out epoch.
 inline constexpr double kDefaultPatience = 2.0;
 /// The starts that `airmotor train`, `airmotor search` and the Training dock give a NARX MLP by
-/// default, combined into one network (FitOptions::ensemble): on measured records the worst of
-/// ten seeds' test free runs is 1.1-2.4x the best, against 1.4-5x for one network
-/// (tests/bench/README.md, issue 18).
+/// default, combined into one network (FitOptions::ensemble): on the records of
+/// tests/bench/README.md (issue 18) the worst of five seeds' test free runs is 1.07-1.72x the
+/// best, against 1.16-4.98x for one network.
 inline constexpr int kDefaultMlpRestarts = 8;
 /// FitOptions::ensemble leaves out a start whose score is more than this many times the best
 /// start's: one that did not learn what the others did (on narendra_1k, bypass starts that
