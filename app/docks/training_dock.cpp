@@ -248,6 +248,14 @@ TrainingDock::TrainingDock(QWidget* parent)
   connect(split_, &QDoubleSpinBox::valueChanged, this, &TrainingDock::settingsChanged);
   connect(delete_, &QPushButton::clicked, this, &TrainingDock::deleteSelected);
   connect(save_, &QPushButton::clicked, this, &TrainingDock::saveSelected);
+  connect(model_, &QComboBox::currentIndexChanged, this, [this] {
+    // The box holds the kind's own restarts: the old kind's kept, the new kind's shown.
+    const int kind = model_->currentData().toInt();
+    if (kind < 0 || kind >= int(restartsByKind_.size())) return;
+    restartsByKind_[std::size_t(restartsKind_)] = restarts_->value();
+    restartsKind_ = kind;
+    restarts_->setValue(restartsByKind_[std::size_t(kind)]);
+  });
   connect(model_, &QComboBox::currentIndexChanged, this, &TrainingDock::updateControls);
   connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     const int row = list_->row(item);

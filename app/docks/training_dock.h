@@ -4,6 +4,7 @@
 #include <QString>
 #include <QStringList>
 #include <QWidget>
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -178,8 +179,13 @@ class TrainingDock : public QWidget {
   QComboBox* algorithm_;
   QSpinBox* epochs_;
   QSpinBox* restarts_;
-  QCheckBox* linear_;    ///< the MLP's linear bypass (FitOptions::linear)
-  QCheckBox* ensemble_;  ///< the restarts combined (FitOptions::ensemble)
+  /// Each model kind's restarts, as the CLI's defaults (kDefaultMlpRestarts for the NARX MLP, 1
+  /// for the others) until changed: the box shows the current kind's, so that an Elman network
+  /// is not trained 8 times because the MLP is. Indexed by ModelKind.
+  std::array<int, 4> restartsByKind_{kDefaultMlpRestarts, 1, 1, 1};
+  int restartsKind_ = 0;  ///< the kind the restarts box holds the value of
+  QCheckBox* linear_;     ///< the MLP's linear bypass (FitOptions::linear)
+  QCheckBox* ensemble_;   ///< the restarts combined (FitOptions::ensemble)
   QSpinBox* freeRun_;
   QSpinBox* seed_;
   QDoubleSpinBox* holdout_;

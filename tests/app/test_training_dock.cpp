@@ -94,6 +94,27 @@ class TestTrainingDock : public QObject {
     QVERIFY(other.trainingDock()->options().ensemble && other.trainingDock()->options().linear);
   }
 
+  // As `airmotor train`: a NARX MLP has kDefaultMlpRestarts starts, the other kinds one; the
+  // restarts box holds each kind's own value when the model kind is switched.
+  void keepsEachModelKindsRestarts() {
+    TrainingDock dock;
+    QComboBox* kind = nullptr;
+    for (QComboBox* box : dock.findChildren<QComboBox*>())
+      if (box->itemText(box->findData(int(ModelKind::Arx))) == "Linear ARX") kind = box;
+    QVERIFY(kind);
+    QCOMPARE(dock.options().restarts, kDefaultMlpRestarts);
+    kind->setCurrentIndex(kind->findData(int(ModelKind::Elman)));
+    QCOMPARE(dock.options().model, ModelKind::Elman);
+    QCOMPARE(dock.options().restarts, 1);
+    FitOptions o = dock.options();
+    o.restarts = 3;
+    dock.setOptions(o);
+    kind->setCurrentIndex(kind->findData(int(ModelKind::Mlp)));
+    QCOMPARE(dock.options().restarts, kDefaultMlpRestarts);
+    kind->setCurrentIndex(kind->findData(int(ModelKind::Elman)));
+    QCOMPARE(dock.options().restarts, 3);
+  }
+
   // ANFIS from the dock: hybrid learning on a grid of 2 gbell MFs per regressor (16 rules on the
   // 4 default regressors), one plot point per epoch, the model in the list and in the JSON.
   void trainsAnAnfis() {
