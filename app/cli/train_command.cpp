@@ -48,8 +48,8 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 started from the least-squares fit, the network's output weights from zero,
                 trained together, so that no start is worse than the ARX model; it extrapolates
                 linearly outside the training data, so a model to control a plant beyond the
-                identified inputs is better without it. --linear --ensemble is the repeatable
-                choice on records like the cascaded tanks
+                identified inputs is better without it. --linear --ensemble fits the cascaded
+                tanks best (tests/bench/README.md)
   --algorithm   lm: Levenberg-Marquardt (default), br: Levenberg-Marquardt with Bayesian
                 regularisation (MATLAB's trainbr; the held-out part then watches but does not
                 stop it), gd: gradient descent, gda: adaptive rate, hybrid: Jang's hybrid
