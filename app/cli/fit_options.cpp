@@ -16,7 +16,7 @@ const std::set<std::string>& fitOptionNames() {
       "algorithm",    "lm-strategy", "init",     "epochs",   "seed",
       "restarts",     "lr",          "momentum", "segments", "free-run-epochs",
       "mfs",          "mf",          "ridge",    "radius",   "holdout",
-      "weight-decay", "patience"};
+      "weight-decay", "patience",    "checks"};
   return names;
 }
 
@@ -193,6 +193,18 @@ Status readFitOptions(const Args& args, FitOptions& o, bool structure) {
     return Error{"--holdout: expected a share of the estimation part in [0, 1)"};
   o.holdout = *holdout;
   o.freeRunChecks = !args.flag("osa-checks");
+  // An ensemble's members are checked on the whole estimation part's free run, one network on
+  // the hold-out's (checksOnEstimationByDefault).
+  o.checkEstimation = checksOnEstimationByDefault(o);
+  if (std::optional<std::string> checks = args.value("checks")) {
+    if (*checks != "estimation" && *checks != "holdout")
+      return Error{"--checks: expected estimation or holdout, got '" + *checks + "'"};
+    if (!o.freeRunChecks || o.model != ModelKind::Mlp)
+      return Error{
+          "--checks: only a NARX MLP's free-run checks (not --osa-checks) run on a "
+          "chosen part"};
+    o.checkEstimation = *checks == "estimation";
+  }
   Result<double> patience = args.number("patience", kDefaultPatience);
   if (!patience || !(*patience >= 0.0 && *patience <= 1e6))
     return Error{"--patience: expected a number in [0, 1e6] (0 = stop after 6 checks)"};

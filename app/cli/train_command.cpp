@@ -78,6 +78,11 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
                 free-run error; the test part is never seen. --holdout 0 trains on all of it.
                 A NARX MLP (ny >= 1) is checked on its free run of the hold-out (the best
                 free-run epoch kept); --osa-checks checks its one-step error instead
+  --checks C    what a NARX MLP's free-run checks run on: estimation (the free run of the
+                whole estimation part, training and held-out; the default for an ensemble's
+                starts, whose mean then varies less from seed to seed) or holdout (the held-out
+                part's alone; the default for one network, --restarts 1). The restarts are
+                compared on the hold-out either way
   --patience R  lm, gd, gda: stop once the held-out error has not improved for max(6, R x the
                 best epoch) epochs (default 2: run to at least 3x the best epoch); 0 stops
                 after 6, as MATLAB's max_fail

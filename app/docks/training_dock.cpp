@@ -478,6 +478,7 @@ FitOptions TrainingDock::options() const {
     o.freeRunEpochs = 0;
     o.autoRidge = true;  // the ridge chosen on the hold-out (train's default too)
   }
+  o.checkEstimation = checksOnEstimationByDefault(o);  // as train's: an ensemble's starts
   return o;
 }
 

@@ -36,11 +36,16 @@ class TestCliTrain : public QObject {
     for (const char* key : {"train_seconds", "epochs", "stop_reason", "osa_mse_train",
                             "osa_mse_test", "mpo_mse_test", "parameters"})
       QVERIFY2(json.contains(key), key);
-    // By default kDefaultMlpRestarts starts of 4 regressors, 15 tansig, 1 linear, side by side
-    // in one network (8 x 15 x 5 + 8 x 15 + 1; every start is kept on this record).
-    QCOMPARE(kDefaultMlpRestarts, 8);
-    QCOMPARE(json["parameters"].toInt(), 8 * 15 * 5 + 8 * 15 + 1);
-    QVERIFY(json["ensemble_members"].toArray().size() >= 2);
+    // By default kDefaultMlpRestarts starts of 4 regressors, 15 tansig, 1 linear; those kept
+    // side by side in one network (members x 15 x 5 + members x 15 + 1).
+    QCOMPARE(kDefaultMlpRestarts, 16);
+    const int members = int(json["ensemble_members"].toArray().size());
+    QVERIFY2(members >= 2 && members <= 16, qPrintable(QString::number(members)));
+    QCOMPARE(json["parameters"].toInt(), members * 15 * 5 + members * 15 + 1);
+    QCOMPARE(runCli({"train", "--data", data_, "--model", "mlp", "--checks", "test", "--out",
+                     dir_.filePath("x.json")})
+                 .exitCode,
+             2);
     QVERIFY(json["epochs"].toInt() >= 1 && json["epochs"].toInt() <= 40);
     // One network, as before the defaults combined starts: the 91 parameters of the study's.
     Run one = runCli({"train", "--data", data_, "--model", "mlp", "--epochs", "40", "--restarts",

@@ -34,11 +34,12 @@ class TestCliValidate : public QObject {
     QVERIFY2(r.exitCode == 0, r.err.constData());
   }
 
-  // The default MLP combines 8 starts (seeds 1-8) and leaves out a start whose free run of its
-  // training data is over 10x the best start's. On this record the start of seed 6 fits its
-  // training data worse than the mean speed does (a free-run fit below 0 % on the estimation
-  // part), yet its held-out free run is fine: the combined model leaves it out and its free run
-  // of the estimation part fits as the good starts' do.
+  // An ensemble leaves out a start whose free run of its training data is over 10x the best
+  // start's. On this record the start of seed 6, checked on the hold-out as one network is, fits
+  // its training data worse than the mean speed does (a free-run fit below 0 % on the
+  // estimation part), yet its held-out free run is fine: 8 starts (seeds 1-8) checked on the
+  // hold-out leave it out, and the defaults (kDefaultMlpRestarts starts checked on the whole
+  // estimation part) fit the estimation part's free run as the good starts do.
   void theDefaultEnsembleLeavesOutAStartThatFailedOnItsTrainingData() {
     const auto fitPercent = [this](const QString& model) {
       const Run v = runCli({"validate", "--model", model, "--data", data_, "--json"});
@@ -54,13 +55,15 @@ class TestCliValidate : public QObject {
                     "--seed", "6", "--out", six});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QVERIFY2(fitPercent(six) < 0.0, qPrintable(QString::number(fitPercent(six))));
-    r = runCli({"train", "--data", data_, "--model", "mlp", "--epochs", "30", "--json", "--out",
-                dir_.filePath("eight.json")});
+    r = runCli({"train", "--data", data_, "--model", "mlp", "--epochs", "30", "--restarts", "8",
+                "--checks", "holdout", "--json", "--out", dir_.filePath("eight.json")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonArray members =
         QJsonDocument::fromJson(r.out).object()["ensemble_members"].toArray();
     QVERIFY(members.size() >= 2 && members.size() < 8);
     QVERIFY(!members.contains(5));  // seed 1 + 5
+    const double eight = fitPercent(dir_.filePath("eight.json"));
+    QVERIFY2(eight > 80.0, qPrintable(QString::number(eight)));
     QVERIFY2(fitPercent(model_) > 80.0, qPrintable(QString::number(fitPercent(model_))));
   }
 

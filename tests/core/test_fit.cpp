@@ -254,6 +254,45 @@ class TestFit : public QObject {
         qPrintable(QString("held-out free-run MSE %1, least recorded %2").arg(held).arg(least)));
   }
 
+  // checkEstimation: the checks run on the free run of the training and held-out parts together
+  // (each from its own initial conditions), and the kept weights are the best such epoch's: the
+  // pooled MSE of the two free runs equals the least recorded check, and the hold-out's alone
+  // does not.
+  void checksOnEstimationKeepTheBestFreeRunOfBothParts() {
+    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
+    Random noise(6);
+    Eigen::VectorXd y = data.y();
+    for (Eigen::Index k = 0; k < y.size(); ++k)
+      y[k] += 0.05 * noise.uniform(-1, 1);
+    data = TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
+    FitOptions o;
+    o.structure = {2, 2, 1, 1};
+    o.hidden = {25};
+    o.epochs = 200;
+    o.holdout = 0.3;
+    o.freeRunChecks = true;
+    o.checkEstimation = true;
+    Result<FitResult> fit = fitModel(data, nullptr, o);
+    QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
+    double least = std::numeric_limits<double>::infinity();
+    for (const EpochRecord& e : fit->summary.history)
+      least = std::min(least, e.validationMse);
+    const HoldoutSplit parts = splitHoldout(data, 0.3, 2).value();
+    const double scale = fit->model->normalisation().outputs.front().gain();
+    const double train =
+        predictionMse(parts.train.y(), fit->model->simulate(parts.train), 2) * scale * scale;
+    const double held =
+        predictionMse(parts.held.y(), fit->model->simulate(parts.held), 2) * scale * scale;
+    const double nTrain = double(parts.train.size() - 2), nHeld = double(parts.held.size() - 2);
+    const double pooled = (train * nTrain + held * nHeld) / (nTrain + nHeld);
+    QVERIFY2(
+        std::abs(pooled - least) <= 1e-10 * least,
+        qPrintable(QString("pooled free-run MSE %1, least recorded %2").arg(pooled).arg(least)));
+    QVERIFY2(
+        std::abs(held - least) > 1e-6 * least,
+        qPrintable(QString("held-out free-run MSE %1, least recorded %2").arg(held).arg(least)));
+  }
+
   // The restarts are chosen on the held-out free run: the kept start has the least score, and
   // the score is the kept model's held-out free-run MSE.
   void restartsAreChosenOnTheHeldOutFreeRun() {

@@ -410,12 +410,27 @@ Start runStart(const RecordSet& estimation, const RecordSet* validation, const F
   // Segments: consecutive parts of the estimation record, each trained for `epochs` epochs in
   // turn, the weights carried from one to the next (the study: 10 segments x 30 epochs).
   const Eigen::Index length = estimation.samples() / o.segments;
+  // What a NARX MLP's free-run checks run on: the validation data, or with checkEstimation the
+  // training and validation records together.
+  const RecordSet* checked = validation;
+  RecordSet both;
+  if (validation && o.checkEstimation) {
+    std::vector<Record> records(estimation.begin(), estimation.end());
+    records.insert(records.end(), validation->begin(), validation->end());
+    Result<RecordSet> joined = RecordSet::create(std::move(records));
+    if (!joined) {
+      start.error = joined.message();
+      return start;
+    }
+    both = std::move(joined).value();
+    checked = &both;
+  }
   std::unique_ptr<LeastSquaresProblem> validationProblem;
   if (validation) {
     // A NARX MLP with output lags is checked on its free run of the validation data (what it is
     // for: an epoch whose one-step error improves while its free run drifts is not kept).
     if (mlp && o.freeRunChecks && o.structure.ny > 0) {
-      validationProblem = freeRunProblem(*mlp, *validation, start.error);
+      validationProblem = freeRunProblem(*mlp, *checked, start.error);
       if (!validationProblem) return start;
     } else {
       validationProblem = makeProblem(*start.model, *validation, start.error);
@@ -468,7 +483,7 @@ Start runStart(const RecordSet& estimation, const RecordSet* validation, const F
     }
     std::unique_ptr<LeastSquaresProblem> check;
     if (validation) {
-      check = freeRunProblem(*mlp, *validation, error);
+      check = freeRunProblem(*mlp, *checked, error);
       if (!check) {
         start.error = "Free-run training, validation data: " + error;
         return start;
@@ -661,6 +676,11 @@ std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
   }
   members.clear();
   return nullptr;
+}
+
+bool checksOnEstimationByDefault(const FitOptions& o) {
+  return o.model == ModelKind::Mlp && o.ensemble && o.restarts > 1 && o.freeRunChecks &&
+         o.structure.ny > 0;
 }
 
 Result<FitResult> fitModel(const TimeSeries& estimation, const TimeSeries* validation,

@@ -40,10 +40,11 @@ inline constexpr double kDefaultHoldout = 0.2;
 /// use (FitOptions::patience): a run continues to at least three times its best held-out epoch.
 inline constexpr double kDefaultPatience = 2.0;
 /// The starts that `airmotor train`, `airmotor search` and the Training dock give a NARX MLP by
-/// default, combined into one network (FitOptions::ensemble): on the records of
-/// tests/bench/README.md (issue 18) the worst of five seeds' test free runs is 1.07-1.72x the
-/// best, against 1.16-4.98x for one network.
-inline constexpr int kDefaultMlpRestarts = 8;
+/// default, combined into one network (FitOptions::ensemble), their checks on the whole
+/// estimation part (checksOnEstimationByDefault): on the cascaded tanks the worst of twenty
+/// seeds' test free runs is then at most 1.45x the best, against 1.59-2.69x for 8 starts checked
+/// on the hold-out and 3.4-5.0x for one network of five seeds (tests/bench/README.md, issue 18).
+inline constexpr int kDefaultMlpRestarts = 16;
 /// FitOptions::ensemble leaves out a start whose score is more than this many times the best
 /// start's: one that did not learn what the others did (on narendra_1k, bypass starts that
 /// stayed at their ARX start would otherwise pull the mean towards the ARX model).
@@ -111,6 +112,13 @@ struct FitOptions {
   /// With validation data (a hold-out): a NARX MLP with output lags is checked on its free-run
   /// error there (the best free-run epoch kept), not on its one-step error.
   bool freeRunChecks = false;
+  /// With freeRunChecks: the checks run on the free run of the whole estimation part (the
+  /// training part and the hold-out, each record with its own initial conditions) instead of the
+  /// hold-out's alone. The restarts are still compared on the hold-out, and the test part is still
+  /// never seen. For an ensemble's members (checksOnEstimationByDefault): a short hold-out stops
+  /// each start at a noisy epoch, the whole part's free run predicts the test part's better, and
+  /// the mean of less regularised members is what is kept (tests/bench/README.md, issue 18).
+  bool checkEstimation = false;
   /// With validation data, LM and GD/GDA (the networks) stop once the held-out error has not
   /// improved for max(6, patience * best epoch) epochs (LevenbergMarquardtOptions::patience):
   /// 0 = after 6, MATLAB's max_fail. A network's held-out error often stalls for tens of epochs
@@ -124,6 +132,11 @@ struct FitOptions {
 
   std::string validate() const;
 };
+
+/// What `airmotor train`, `airmotor search` and the Training dock set FitOptions::checkEstimation
+/// to: on for the members of an ensemble of NARX MLPs with free-run checks, off for one network
+/// (whose free run beyond its training inputs then drifts more: tests/bench/closed_loop_seeds.py).
+bool checksOnEstimationByDefault(const FitOptions& o);
 
 /// A trained model and how its training went.
 struct FitResult {
