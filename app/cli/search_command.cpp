@@ -46,8 +46,8 @@ done; Ctrl-C stops the search after the fits running and keeps the best so far.
                 free run alone, too short on records of a few hundred samples to rank on:
                 docs/validation.md)
   (every other option as `airmotor train`: --algorithm, --epochs, --restarts, --seed, --mfs,
-  --init, --ridge, --force, --linear, ...; an MLP candidate is, as train's, 8 starts combined,
-  --restarts 1 for one network)
+  --init, --ridge, --force, --linear, ...; an MLP candidate is, as train's, 16 starts combined,
+  each checked on the whole estimation part's free run; --restarts 1 for one network)
   --json        print {"candidates": [{"ny", "nu", "nk", "hidden", "parameters",
                 "estimation_mpo_mse", "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe",
                 "seconds", "stable_on_estimation", "linear_part_stable", "error"}], "score" (estimation|holdout),

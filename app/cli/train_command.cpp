@@ -61,13 +61,14 @@ and writes it as JSON. The estimation part is the first --split of --data (defau
   --init        MLP initial weights: nguyen-widrow (the 1990 paper's, default) or initnw
                 (MATLAB's: twice the row length, evenly spread biases); ANFIS: grid (default)
                 or subclust (subtractive clustering, one rule per cluster, --radius 0.5)
-  --epochs N    epoch limit (default 500); --restarts R starts from R seeds (default 8 for
+  --epochs N    epoch limit (default 500); --restarts R starts from R seeds (default 16 for
                 mlp, 1 otherwise), keeps the best, or for mlp combines them (--ensemble)
   --ensemble    MLP (the default; --no-ensemble keeps the best start instead): combine the
                 --restarts into one: the model is the mean of their networks, as one network
                 of R x hidden neurons (a start whose held-out free run is not finite, is over
-                10x the best start's, or whose linear part is unstable left out). Its result
-                varies far less from seed to seed than one network's; --restarts 1 trains one
+                10x the best start's, or whose linear part is unstable left out), each start
+                checked on the whole estimation part's free run (--checks). Its result varies
+                far less from seed to seed than one network's; --restarts 1 trains one
   --lr X, --momentum X      gradient descent learning rate (0.01) and momentum (0)
   --segments S  train on S consecutive segments of the estimation data in turn
   --free-run-epochs N  then N more epochs on the free-run (MPO) error (MLP, ny >= 1), so that

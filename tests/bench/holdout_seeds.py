@@ -49,13 +49,14 @@ RECORDS = {
     # 0..1000 counts, made by airmotor itself (SIM is replaced by the file in main()).
     "air motor sim:low, APRBS 300 s (ny=nu=2)": (["--data", "SIM", "--split", "0.6"], False),
 }
-SEARCH = "search mlp ny,nu 1..4 hidden 5,10 (defaults: 8 starts combined)"
+SEARCH = "search mlp ny,nu 1..4 hidden 5,10 (defaults: 16 starts combined)"
 LINEAR_SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
 HOLDOUT = LINEAR_SEARCH + ", --score holdout"
 ONE = "mlp ny=nu=3, one network (--restarts 1)"
-DEFAULTS = "mlp ny=nu=3, defaults (8 starts combined)"
-LINEAR = "mlp ny=nu=3, --linear (8 bypass starts combined)"
-SHORT = {ONE, DEFAULTS, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
+DEFAULTS = "mlp ny=nu=3, defaults (16 starts combined)"
+BEFORE = "mlp ny=nu=3, 8 starts checked on the hold-out (the defaults before)"
+LINEAR = "mlp ny=nu=3, --linear (16 bypass starts combined)"
+SHORT = {ONE, DEFAULTS, BEFORE, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
 
 
 def run(cli, args):
@@ -101,7 +102,10 @@ def main():
             ("mlp ny=nu=4, one network (--restarts 1)", mlp4 + ["--restarts", "1"]),
             (DEFAULTS, mlp3),
             ("mlp ny=nu=4, defaults", mlp4),
-            ("mlp ny=nu=3, --restarts 8 --no-ensemble (the best start)",
+            (BEFORE, mlp3 + ["--restarts", "8", "--checks", "holdout"]),
+            ("mlp ny=nu=4, 8 starts checked on the hold-out (the defaults before)",
+             mlp4 + ["--restarts", "8", "--checks", "holdout"]),
+            ("mlp ny=nu=3, --restarts 16 --no-ensemble (the best start)",
              mlp3 + ["--no-ensemble"]),
             (LINEAR, mlp3 + ["--linear"]),
             ("mlp ny=nu=4, --linear", mlp4 + ["--linear"]),

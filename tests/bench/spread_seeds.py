@@ -24,10 +24,14 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TANKS = os.path.join(ROOT, "..", "shared", "data", "cascaded-tanks")
 CASES = [
-    ("defaults (8 starts combined)", []),
-    ("--restarts 16", ["--restarts", "16"]),
-    ("--restarts 24", ["--restarts", "24"]),
-    ("--linear (8 bypass starts combined)", ["--linear"]),
+    ("defaults (16 starts, checks on the estimation part)", []),
+    ("8 starts, checks on the hold-out (the defaults before)",
+     ["--restarts", "8", "--checks", "holdout"]),
+    ("16 starts, checks on the hold-out", ["--restarts", "16", "--checks", "holdout"]),
+    ("8 starts, checks on the estimation part", ["--restarts", "8"]),
+    ("--linear (16 bypass starts, checks on the estimation part)", ["--linear"]),
+    ("--linear --restarts 8 --checks holdout (the bypass before)",
+     ["--linear", "--restarts", "8", "--checks", "holdout"]),
 ]
 
 
@@ -73,7 +77,7 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for r in rows:
         print("| %s | %d | %.3g | %.3f | %.2f | %.2f, %.2f | %.0f %% |" % (
-            r["case"], r["lags"], r["median"], r["cv"], r["worst_over_best"],
+            r["case"], r["lags"], r["median"], r["cv"] if r["cv"] is not None else float("nan"), r["worst_over_best"],
             r["set1_worst_over_best"], r["set2_worst_over_best"],
             100 * r["share_of_fives_over_1_5"]))
 
