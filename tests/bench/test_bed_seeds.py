@@ -16,6 +16,7 @@ About 30 s per configuration. Prints one JSON line per configuration, then a Mar
 import argparse
 import json
 import os
+import shlex
 import subprocess
 import tempfile
 
@@ -65,6 +66,8 @@ def main():
     p.add_argument("--limit", default="38%")
     p.add_argument("--setpoint", default="200")
     p.add_argument("--seeds", type=int, default=10)
+    p.add_argument("--mlp-args", default="", help="more `airmotor train` options for the MLP rows, "
+                   "as one string (\"--restarts 8 --checks holdout\")")
     a = p.parse_args()
     tmp = tempfile.mkdtemp()
     csv = os.path.join(tmp, "run.csv")
@@ -81,7 +84,7 @@ def main():
             run(a.cli, ["acquire", "--plant", "sim:low"] + signal + LEVELS +
                 ["--ts", "0.055", "--duration", str(seconds), "--seed", str(seed), "--json", "--out", data])
             run(a.cli, ["train", "--model", model, "--data", data, "--split", "0.5", "--seed", str(seed),
-                        "--json", "--out", m])
+                        "--json", "--out", m] + (shlex.split(a.mlp_args) if model == "mlp" else []))
             v = run(a.cli, ["validate", "--model", m, "--data", data, "--split", "0.5", "--json"])
             fit = v["sets"]["test"]["mpo"]["fit_percent"]
             n, c = pi(a.cli, m, a, "none", seed, csv), pi(a.cli, m, a, "clamp", seed, csv)
