@@ -67,7 +67,7 @@ def main():
     p.add_argument("--setpoint", default="200")
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--mlp-args", default="", help="more `airmotor train` options for the MLP rows, "
-                   "as one string (\"--restarts 8 --checks holdout\")")
+                   "as one string: --mlp-args=\"--restarts 8 --checks holdout\"")
     a = p.parse_args()
     tmp = tempfile.mkdtemp()
     csv = os.path.join(tmp, "run.csv")
