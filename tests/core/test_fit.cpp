@@ -36,6 +36,45 @@ TimeSeries teacherData(const MlpOptions& shape, const NarxStructure& structure, 
   return TimeSeries::create(0.1, {{"u", "", u}}, {{"y", "", y}}).value();
 }
 
+// teacherData of the default shape and lags 2, 2, 1 on 500 samples, with uniform noise of
+// +-0.05 to overfit, so that the validation checks stop the training.
+TimeSeries noisyTeacherData(std::uint64_t seed) {
+  const TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
+  Random noise(seed);
+  Eigen::VectorXd y = data.y();
+  for (Eigen::Index k = 0; k < y.size(); ++k)
+    y[k] += 0.05 * noise.uniform(-1, 1);
+  return TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
+}
+
+// The fit of noisyTeacherData(6) that the free-run checks' tests share: 25 tansig, 200 epochs, a
+// hold-out of 0.3, checked on free runs; with `estimation`, on the whole estimation part's.
+Result<FitResult> freeRunCheckedFit(const TimeSeries& data, bool estimation) {
+  FitOptions o;
+  o.structure = {2, 2, 1, 1};
+  o.hidden = {25};
+  o.epochs = 200;
+  o.holdout = 0.3;
+  o.freeRunChecks = true;
+  o.checkEstimation = estimation;
+  return fitModel(data, nullptr, o);
+}
+
+// A model's free-run MSE of `part` (lags 2) in its network's normalised units, as the
+// validation checks record it.
+double normalisedFreeRunMse(const Model& model, const TimeSeries& part) {
+  const double scale = model.normalisation().outputs.front().gain();
+  return predictionMse(part.y(), model.simulate(part), 2) * scale * scale;
+}
+
+// The least validation MSE a training's history recorded.
+double leastRecordedCheck(const TrainingSummary& summary) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const EpochRecord& e : summary.history)
+    least = std::min(least, e.validationMse);
+  return least;
+}
+
 }  // namespace
 
 class TestFit : public QObject {
@@ -184,12 +223,7 @@ class TestFit : public QObject {
   // the weights of the best held-out epoch exactly: the kept model's held-out MSE, recomputed
   // here from the split and the model, is the least validation MSE the history recorded.
   void earlyStoppingKeepsTheBestHeldOutEpoch() {
-    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
-    Random noise(5);
-    Eigen::VectorXd y = data.y();
-    for (Eigen::Index k = 0; k < y.size(); ++k)
-      y[k] += 0.05 * noise.uniform(-1, 1);  // noise to overfit, so that the checks stop it
-    data = TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
+    const TimeSeries data = noisyTeacherData(5);
     FitOptions o;
     o.structure = {2, 2, 1, 1};
     o.hidden = {25};
@@ -228,27 +262,12 @@ class TestFit : public QObject {
   // run: the kept epoch is the least recorded validation MSE, and that is the kept model's
   // free-run MSE on the hold-out, recomputed here.
   void freeRunChecksKeepTheBestHeldOutFreeRun() {
-    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
-    Random noise(6);
-    Eigen::VectorXd y = data.y();
-    for (Eigen::Index k = 0; k < y.size(); ++k)
-      y[k] += 0.05 * noise.uniform(-1, 1);
-    data = TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
-    FitOptions o;
-    o.structure = {2, 2, 1, 1};
-    o.hidden = {25};
-    o.epochs = 200;
-    o.holdout = 0.3;
-    o.freeRunChecks = true;
-    Result<FitResult> fit = fitModel(data, nullptr, o);
+    const TimeSeries data = noisyTeacherData(6);
+    Result<FitResult> fit = freeRunCheckedFit(data, false);
     QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
-    double least = std::numeric_limits<double>::infinity();
-    for (const EpochRecord& e : fit->summary.history)
-      least = std::min(least, e.validationMse);
+    const double least = leastRecordedCheck(fit->summary);
     const HoldoutSplit parts = splitHoldout(data, 0.3, 2).value();
-    const double scale = fit->model->normalisation().outputs.front().gain();
-    const double held =
-        predictionMse(parts.held.y(), fit->model->simulate(parts.held), 2) * scale * scale;
+    const double held = normalisedFreeRunMse(*fit->model, parts.held);
     QVERIFY2(
         std::abs(held - least) <= 1e-10 * least,
         qPrintable(QString("held-out free-run MSE %1, least recorded %2").arg(held).arg(least)));
@@ -259,30 +278,13 @@ class TestFit : public QObject {
   // pooled MSE of the two free runs equals the least recorded check, and the hold-out's alone
   // does not.
   void checksOnEstimationKeepTheBestFreeRunOfBothParts() {
-    TimeSeries data = teacherData(MlpOptions{}, {2, 2, 1, 1}, 500);
-    Random noise(6);
-    Eigen::VectorXd y = data.y();
-    for (Eigen::Index k = 0; k < y.size(); ++k)
-      y[k] += 0.05 * noise.uniform(-1, 1);
-    data = TimeSeries::create(0.1, {{"u", "", data.u()}}, {{"y", "", y}}).value();
-    FitOptions o;
-    o.structure = {2, 2, 1, 1};
-    o.hidden = {25};
-    o.epochs = 200;
-    o.holdout = 0.3;
-    o.freeRunChecks = true;
-    o.checkEstimation = true;
-    Result<FitResult> fit = fitModel(data, nullptr, o);
+    const TimeSeries data = noisyTeacherData(6);
+    Result<FitResult> fit = freeRunCheckedFit(data, true);
     QVERIFY2(fit.ok(), fit.ok() ? "" : fit.message().c_str());
-    double least = std::numeric_limits<double>::infinity();
-    for (const EpochRecord& e : fit->summary.history)
-      least = std::min(least, e.validationMse);
+    const double least = leastRecordedCheck(fit->summary);
     const HoldoutSplit parts = splitHoldout(data, 0.3, 2).value();
-    const double scale = fit->model->normalisation().outputs.front().gain();
-    const double train =
-        predictionMse(parts.train.y(), fit->model->simulate(parts.train), 2) * scale * scale;
-    const double held =
-        predictionMse(parts.held.y(), fit->model->simulate(parts.held), 2) * scale * scale;
+    const double train = normalisedFreeRunMse(*fit->model, parts.train);
+    const double held = normalisedFreeRunMse(*fit->model, parts.held);
     const double nTrain = double(parts.train.size() - 2), nHeld = double(parts.held.size() - 2);
     const double pooled = (train * nTrain + held * nHeld) / (nTrain + nHeld);
     QVERIFY2(
