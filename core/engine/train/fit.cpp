@@ -411,10 +411,12 @@ Start runStart(const RecordSet& estimation, const RecordSet* validation, const F
   // turn, the weights carried from one to the next (the study: 10 segments x 30 epochs).
   const Eigen::Index length = estimation.samples() / o.segments;
   // What a NARX MLP's free-run checks run on: the validation data, or with checkEstimation the
-  // training and validation records together.
+  // training and validation records together (joined only then: FitOptions::checkEstimation is
+  // for the free-run checks alone).
+  const bool freeRunChecked = validation && mlp && o.freeRunChecks && o.structure.ny > 0;
   const RecordSet* checked = validation;
   RecordSet both;
-  if (validation && o.checkEstimation) {
+  if (freeRunChecked && o.checkEstimation) {
     std::vector<Record> records(estimation.begin(), estimation.end());
     records.insert(records.end(), validation->begin(), validation->end());
     Result<RecordSet> joined = RecordSet::create(std::move(records));
@@ -429,7 +431,7 @@ Start runStart(const RecordSet& estimation, const RecordSet* validation, const F
   if (validation) {
     // A NARX MLP with output lags is checked on its free run of the validation data (what it is
     // for: an epoch whose one-step error improves while its free run drifts is not kept).
-    if (mlp && o.freeRunChecks && o.structure.ny > 0) {
+    if (freeRunChecked) {
       validationProblem = freeRunProblem(*mlp, *checked, start.error);
       if (!validationProblem) return start;
     } else {
