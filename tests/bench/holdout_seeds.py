@@ -56,7 +56,8 @@ ONE = "mlp ny=nu=3, one network (--restarts 1)"
 DEFAULTS = "mlp ny=nu=3, defaults (16 starts combined)"
 BEFORE = "mlp ny=nu=3, 8 starts checked on the hold-out (the defaults before)"
 LINEAR = "mlp ny=nu=3, --linear (16 bypass starts combined)"
-SHORT = {ONE, DEFAULTS, BEFORE, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
+SEARCH_BEFORE = "search mlp ny,nu 1..4 hidden 5,10, 8 starts checked on the hold-out (the defaults before)"
+SHORT = {ONE, DEFAULTS, BEFORE, SEARCH_BEFORE, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
 
 
 def run(cli, args):
@@ -113,6 +114,8 @@ def main():
             ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
             ("search arx ny,nu 1..4", ["search", "--model", "arx", "--ny", "1..4", "--nu", "1..4"]),
             (SEARCH, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10"]),
+            (SEARCH_BEFORE, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10",
+                             "--restarts", "8", "--checks", "holdout"]),
             (LINEAR_SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
                              "--hidden", "5,10"]),
             (HOLDOUT, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",

@@ -116,8 +116,8 @@ struct FitOptions {
   /// training part and the hold-out, each record with its own initial conditions) instead of the
   /// hold-out's alone. The restarts are still compared on the hold-out, and the test part is still
   /// never seen. For an ensemble's members (checksOnEstimationByDefault): a short hold-out stops
-  /// each start at a noisy epoch, the whole part's free run predicts the test part's better, and
-  /// the mean of less regularised members is what is kept (tests/bench/README.md, issue 18).
+  /// each start at a noisy epoch, the whole part's free run is a steadier check, and the mean of
+  /// less regularised members is what is kept (tests/bench/README.md, issue 18).
   bool checkEstimation = false;
   /// With validation data, LM and GD/GDA (the networks) stop once the held-out error has not
   /// improved for max(6, patience * best epoch) epochs (LevenbergMarquardtOptions::patience):
