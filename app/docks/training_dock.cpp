@@ -502,6 +502,10 @@ void TrainingDock::setOptions(const FitOptions& o) {
   patience_ = o.patience;
 }
 
+void TrainingDock::setModelKind(ModelKind kind) {
+  model_->setCurrentIndex(model_->findData(int(kind)));
+}
+
 double TrainingDock::split() const {
   return split_->value();
 }

@@ -64,6 +64,9 @@ class TrainingDock : public QWidget {
   /// The model family as the Model box names it, in the interface language.
   QString modelText() const;
   void setOptions(const FitOptions& options);
+  /// Selects the model kind as the Model box does: the other settings stay, and the restarts box
+  /// shows that kind's own value (setOptions sets the restarts given with the kind).
+  void setModelKind(ModelKind kind);
   double split() const;
   /// A separate test file (CSV or MAT, read with the data set's channel names and ts) instead of
   /// the rest of the record: then the whole record estimates, as `airmotor train --validation`.

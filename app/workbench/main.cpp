@@ -181,9 +181,7 @@ int main(int argc, char** argv) {
                      "airmotor-workbench: --train-model: expected mlp, elman, arx or anfis\n");
         return 2;
       }
-      airmotor::FitOptions o = window.trainingDock()->options();
-      o.model = *kind;
-      window.trainingDock()->setOptions(o);
+      window.trainingDock()->setModelKind(*kind);
       if (*kind == airmotor::ModelKind::Anfis) {
         QObject::connect(window.trainingDock(), &airmotor::TrainingDock::trainingFinished, &window,
                          [&window](bool ok) {

@@ -113,6 +113,12 @@ class TestTrainingDock : public QObject {
     QCOMPARE(dock.options().restarts, kDefaultMlpRestarts);
     kind->setCurrentIndex(kind->findData(int(ModelKind::Elman)));
     QCOMPARE(dock.options().restarts, 3);
+    // setModelKind (the workbench's --train-model) is the Model box's choice.
+    dock.setModelKind(ModelKind::Mlp);
+    QCOMPARE(dock.options().restarts, kDefaultMlpRestarts);
+    dock.setModelKind(ModelKind::Elman);
+    QCOMPARE(dock.options().model, ModelKind::Elman);
+    QCOMPARE(dock.options().restarts, 3);
   }
 
   // ANFIS from the dock: hybrid learning on a grid of 2 gbell MFs per regressor (16 rules on the
