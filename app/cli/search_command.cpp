@@ -3,7 +3,9 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QJsonValue>
 #include <QString>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
@@ -24,7 +26,7 @@ std::string searchUsage() {
   return R"(usage: airmotor search --data FILE.csv... [--validation FILE.csv... | --split 0.5]
                        --model mlp|elman|arx|anfis [--linear] [--ny 1..4] [--nu 1..4]
                        [--nk 1] [--hidden 5,10,15] [--holdout 0.2] [--restarts R]
-                       [--score estimation|holdout]
+                       [--score estimation|holdout] [--combine K]
                        [--u COL[,COL]] [--y COL] [--t COL] [--ts S] [--resample linear|zoh]
                        [--json] [--out BEST.json]
 
@@ -45,14 +47,22 @@ done; Ctrl-C stops the search after the fits running and keeps the best so far.
                 whole estimation part, training and held-out) or holdout (the held-out part's
                 free run alone, too short on records of a few hundred samples to rank on:
                 docs/validation.md)
+  --combine K   mlp: write the mean of the K best-scored candidates (default 5; those within
+                10x the least score, fewer while the mean diverges on the estimation part or
+                its linear part is unstable) as one NARX MLP of their widest lags; 1 writes the
+                selected candidate alone. Near-equal scores on the estimation part do not rank
+                the candidates' test free runs: tests/bench/README.md. Other models: 1 only
   (every other option as `airmotor train`: --algorithm, --epochs, --restarts, --seed, --mfs,
   --init, --ridge, --force, --linear, ...; an MLP candidate is, as train's, 16 starts combined,
   each checked on the whole estimation part's free run; --restarts 1 for one network)
   --json        print {"candidates": [{"ny", "nu", "nk", "hidden", "parameters",
                 "estimation_mpo_mse", "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe",
                 "seconds", "stable_on_estimation", "linear_part_stable", "error"}], "score" (estimation|holdout),
-                "selected" (the index of the selected candidate), "osa_mse_test",
-                "mpo_mse_test" (the selected model's, output units^2), "search_seconds",
+                "selected" (the index of the best-scored candidate), "combined" (null, or
+                {"members" (their indices, best first), "ny", "nu", "nk", "parameters",
+                "estimation_mpo_mse", "holdout_mpo_mse", "holdout_osa_mse", "aic", "fpe"}: the
+                mean written), "osa_mse_test", "mpo_mse_test" (the written model's, output
+                units^2), "search_seconds",
                 "cancelled", "out"}; with several records also "records": {"estimation": [R],
                 "test": [R]} as train's (the selected model's errors per record)
 )" + recordOptionsUsage() +
@@ -104,8 +114,9 @@ std::string number(double v) {
 }  // namespace
 
 int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  OptionSpec spec{
-      {"data", "validation", "split", "out", "score"}, {"json", "help"}, {"data", "validation"}};
+  OptionSpec spec{{"data", "validation", "split", "out", "score", "combine"},
+                  {"json", "help"},
+                  {"data", "validation"}};
   spec.values.insert(fitOptionNames().begin(), fitOptionNames().end());
   spec.flags.insert(fitFlagNames().begin(), fitFlagNames().end());
   spec.values.insert(dataOptionNames().begin(), dataOptionNames().end());
@@ -146,6 +157,14 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
     Result<std::vector<int>> values = parseValues(r.name, text, r.min, r.max);
     if (!values) return usageError(values.message());
     r.target = *values;
+  }
+  search.combine = search.fit.model == ModelKind::Mlp ? kDefaultSearchCombine : 1;
+  if (const std::optional<std::string> combine = args.value("combine")) {
+    Result<std::vector<int>> k = parseValues("combine", *combine, 1, 100);
+    if (!k || k->size() != 1)
+      return usageError("--combine: expected a number of candidates in 1..100, got '" + *combine +
+                        "'");
+    search.combine = k->front();
   }
   if (std::string e = search.validate(); !e.empty()) return usageError(e);
 
@@ -224,9 +243,27 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
       if (!c.error.empty()) o.insert("error", QString::fromStdString(c.error));
       candidates.append(o);
     }
+    QJsonValue combined;  // null: the selected candidate alone
+    if (!result->combined.empty()) {
+      const SearchCandidate& c = result->combination;
+      QJsonArray members;
+      for (int i : result->combined)
+        members.append(i);
+      combined = QJsonObject{{"members", members},
+                             {"ny", c.structure.ny},
+                             {"nu", c.structure.nu},
+                             {"nk", c.structure.nk},
+                             {"parameters", double(c.parameters)},
+                             {"estimation_mpo_mse", finiteOrNull(c.estimationMpoMse)},
+                             {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
+                             {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
+                             {"aic", finiteOrNull(c.aic)},
+                             {"fpe", finiteOrNull(c.fpe)}};
+    }
     QJsonObject o{{"candidates", candidates},
                   {"score", searchScoreName(search.score)},
                   {"selected", result->selected},
+                  {"combined", combined},
                   {"model", QString::fromStdString(m.type())},
                   {"osa_mse_test", finiteOrNull(osaTest)},
                   {"mpo_mse_test", finiteOrNull(mpoTest)},
@@ -242,9 +279,11 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
     for (std::size_t i = 0; i < result->candidates.size(); ++i) {
       const SearchCandidate& c = result->candidates[i];
       char line[200];
+      const bool member = std::find(result->combined.begin(), result->combined.end(), int(i)) !=
+                          result->combined.end();
       std::snprintf(line, sizeof line, "%c%3d %3d %3d %7d %7lld %19s %17s %11s %11s",
-                    int(i) == result->selected ? '*' : ' ', c.structure.ny, c.structure.nu,
-                    c.structure.nk, c.hidden, static_cast<long long>(c.parameters),
+                    int(i) == result->selected ? '*' : (member ? '+' : ' '), c.structure.ny,
+                    c.structure.nu, c.structure.nk, c.hidden, static_cast<long long>(c.parameters),
                     number(c.estimationMpoMse).c_str(), number(c.holdoutMpoMse).c_str(),
                     number(c.aic).c_str(), number(c.fpe).c_str());
       out << line;
@@ -256,8 +295,13 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
         out << "  its linear part is unstable";
       out << '\n';
     }
-    out << "selected (*): " << m.type() << " ny " << m.structure().ny << " nu " << m.structure().nu
-        << " nk " << m.structure().nk << ", test OSA MSE " << number(osaTest) << ", test MPO MSE "
+    if (result->combined.empty())
+      out << "selected (*): ";
+    else
+      out << "the mean of the " << result->combined.size() << " best (* and +, MPO MSE "
+          << number(result->combination.estimationMpoMse) << "): ";
+    out << m.type() << " ny " << m.structure().ny << " nu " << m.structure().nu << " nk "
+        << m.structure().nk << ", test OSA MSE " << number(osaTest) << ", test MPO MSE "
         << number(mpoTest) << " in " << number(result->seconds) << " s"
         << (result->cancelled ? " (cancelled: not every candidate was fitted)" : "")
         << (outPath ? "; written to " + *outPath : std::string()) << '\n';

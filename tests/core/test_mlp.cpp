@@ -100,6 +100,10 @@ class TestMlp : public QObject {
   void meanIsTheMembersMean_data();
   void meanIsTheMembersMean();
   void meanRefusesWhatIsNotAMean();
+  void meanOfDifferentSizesIsTheMembersMean();
+  void widenedNetworkReadsItsOwnInputs();
+  void narxMeanPredictsTheMembersMean();
+  void narxMeanRefusesOtherData();
 };
 
 void TestMlp::parameterCount_data() {
@@ -541,7 +545,7 @@ void TestMlp::meanIsTheMembersMean() {
 
 void TestMlp::meanRefusesWhatIsNotAMean() {
   const Mlp a = Mlp::create(3, options({4}), 1);
-  const Mlp b = Mlp::create(3, options({5}), 2);
+  const Mlp b = Mlp::create(3, options({5, 2}), 2);  // another number of layers
   const Mlp c = Mlp::create(4, options({4}), 3);
   const Mlp clipped = Mlp::create(3, options({4}, OutputActivation::SatLin), 4);
   const Mlp wide = Mlp::create(3, options({4000}), 5);
@@ -555,6 +559,166 @@ void TestMlp::meanRefusesWhatIsNotAMean() {
     QVERIFY2(isSentence(mean.message()), mean.message().c_str());
   }
   QVERIFY(Mlp::mean({&a, &a}).ok());
+}
+
+// A search's combination (issue 18): networks of different sizes averaged, each evaluated
+// alone as the truth.
+void TestMlp::meanOfDifferentSizesIsTheMembersMean() {
+  for (bool bypass : {false, true}) {
+    std::vector<Mlp> members;
+    const std::vector<std::vector<int>> sizes{{3, 2}, {5, 4}, {1, 6}};
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      MlpOptions o = options(sizes[k]);
+      o.bypass = bypass;
+      members.push_back(Mlp::create(4, o, 300 + k));
+      Random random(400 + k);
+      Eigen::VectorXd w = members.back().parameters();
+      for (Eigen::Index i = members.back().bypassOffset(); i < w.size(); ++i)
+        w(i) = random.uniform(-1.0, 1.0);
+      members.back().setParameters(w);
+    }
+    const airmotor::Result<Mlp> mean = Mlp::mean({&members[0], &members[1], &members[2]});
+    QVERIFY2(mean.ok(), mean.ok() ? "" : mean.message().c_str());
+    QCOMPARE(mean->hiddenSizes(), (std::vector<int>{9, 12}));
+    Random random(6);
+    const Eigen::MatrixXd X = randomMatrix(random, 30, 4);
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(X.rows());
+    for (const Mlp& m : members)
+      expected += m.evaluate(X) / 3.0;
+    QVERIFY2(maxDifference(mean->evaluate(X), expected) <= 1e-12,
+             qPrintable(QString("bypass %1: largest difference %2")
+                            .arg(bypass)
+                            .arg(maxDifference(mean->evaluate(X), expected))));
+  }
+}
+
+// Mlp::withInputs: the wider network on x equals the network on the entries it names, whatever
+// the other entries hold.
+void TestMlp::widenedNetworkReadsItsOwnInputs() {
+  for (const std::vector<int>& hidden :
+       {std::vector<int>{}, std::vector<int>{4}, std::vector<int>{3, 2}}) {
+    MlpOptions o = options(hidden);
+    o.bypass = !hidden.empty();
+    Mlp narrow = Mlp::create(3, o, 7);
+    Eigen::VectorXd w = narrow.parameters();
+    Random draws(8);
+    for (Eigen::Index i = narrow.bypassOffset(); i < w.size(); ++i)
+      w(i) = draws.uniform(-1.0, 1.0);
+    narrow.setParameters(w);
+    const std::vector<int> position{4, 0, 2};
+    const airmotor::Result<Mlp> wide = narrow.withInputs(6, position);
+    QVERIFY2(wide.ok(), wide.ok() ? "" : wide.message().c_str());
+    QCOMPARE(wide->inputCount(), 6);
+    Random random(9);
+    const Eigen::MatrixXd X = randomMatrix(random, 25, 6);
+    Eigen::MatrixXd picked(X.rows(), 3);
+    for (int j = 0; j < 3; ++j)
+      picked.col(j) = X.col(position[std::size_t(j)]);
+    QVERIFY(maxDifference(wide->evaluate(X), narrow.evaluate(picked)) <= 1e-13);
+  }
+  const Mlp net = Mlp::create(3, options({2}), 1);
+  for (const std::vector<int>& bad : {std::vector<int>{0, 1}, std::vector<int>{0, 1, 1},
+                                      std::vector<int>{0, 1, 6}, std::vector<int>{-1, 1, 2}}) {
+    const airmotor::Result<Mlp> refused = net.withInputs(6, bad);
+    QVERIFY(!refused.ok());
+    QVERIFY2(isSentence(refused.message()), refused.message().c_str());
+  }
+}
+
+namespace {
+
+airmotor::TimeSeries twoInputRecord(int samples, std::uint64_t seed) {
+  Random random(seed);
+  Eigen::VectorXd u1(samples), u2(samples), y(samples);
+  for (int k = 0; k < samples; ++k) {
+    u1(k) = random.uniform(-1.0, 1.0);
+    u2(k) = random.uniform(0.0, 5.0);
+    y(k) = random.uniform(-2.0, 3.0);
+  }
+  return airmotor::TimeSeries::create(0.1, {{"u1", "V", u1}, {"u2", "bar", u2}}, {{"y", "m", y}})
+      .value();
+}
+
+}  // namespace
+
+// NarxMlp::mean of members of different lags, delays, sizes: its one-step prediction is the
+// mean of the members' own (each on its own regressor), from the wider maxLag on; its free
+// run is the recursion of that mean, computed here step by step from the members' networks.
+void TestMlp::narxMeanPredictsTheMembersMean() {
+  using airmotor::NarxMlp;
+  using airmotor::NarxStructure;
+  const airmotor::TimeSeries data = twoInputRecord(60, 3);
+  const airmotor::Normalisation scaling = airmotor::Normalisation::fit(data);
+  const std::vector<NarxStructure> lags{{1, 2, 1, 2}, {3, 1, 2, 2}, {2, 3, 0, 2}};
+  const std::vector<int> hidden{3, 5, 2};
+  std::vector<NarxMlp> members;
+  for (std::size_t k = 0; k < lags.size(); ++k) {
+    MlpOptions o = options({hidden[k]});
+    o.bypass = true;
+    NarxMlp m = NarxMlp::create(lags[k], o, scaling, 50 + k).value();
+    Eigen::VectorXd w = m.parameters();
+    Random random(60 + k);
+    for (Eigen::Index i = m.mlp().bypassOffset(); i < w.size(); ++i)
+      w(i) = random.uniform(-0.3, 0.3);
+    m.setParameters(w);
+    members.push_back(std::move(m));
+  }
+  const airmotor::Result<NarxMlp> mean = NarxMlp::mean({&members[0], &members[1], &members[2]});
+  QVERIFY2(mean.ok(), mean.ok() ? "" : mean.message().c_str());
+  // ny the largest (3), nk the least (0), nu to the oldest input lag (nk + nu: 3, 3, 3) -> 3.
+  QCOMPARE(mean->structure().ny, 3);
+  QCOMPARE(mean->structure().nk, 0);
+  QCOMPARE(mean->structure().nu, 3);
+  const int lag = mean->structure().maxLag();
+  const Eigen::VectorXd osa = mean->predictOsa(data);
+  std::vector<Eigen::VectorXd> own;
+  for (const NarxMlp& m : members)
+    own.push_back(m.predictOsa(data));
+  double worst = 0.0;
+  for (int k = lag; k < data.size(); ++k) {
+    double expected = 0.0;
+    for (const Eigen::VectorXd& p : own)
+      expected += p(k) / 3.0;
+    worst = std::max(worst, std::abs(osa(k) - expected));
+  }
+  QVERIFY2(worst <= 1e-12, qPrintable(QString("OSA: largest difference %1").arg(worst)));
+  // The free run: y(k) = mean of the members' predictions from the fed-back means, each
+  // member's regressor filled in by hand (fillNarxRegressor's layout, normalised units).
+  const Eigen::VectorXd run = mean->simulate(data);
+  Eigen::VectorXd fed = data.y(0);
+  for (int k = lag; k < data.size(); ++k) {
+    double sum = 0.0;
+    for (const NarxMlp& m : members) {
+      const NarxStructure& s = m.structure();
+      std::vector<double> x;
+      for (int i = 1; i <= s.ny; ++i)
+        x.push_back(scaling.outputs[0].apply(fed(k - i)));
+      for (int c = 0; c < 2; ++c)
+        for (int j = 0; j < s.nu; ++j)
+          x.push_back(scaling.inputs[std::size_t(c)].apply(data.u(c)(k - s.nk - j)));
+      sum += scaling.outputs[0].invert(m.mlp().evaluate(x.data()));
+    }
+    fed(k) = sum / 3.0;
+  }
+  const double runDifference =
+      (run.tail(data.size() - lag) - fed.tail(data.size() - lag)).cwiseAbs().maxCoeff();
+  QVERIFY2(runDifference <= 1e-10,
+           qPrintable(QString("free run: largest difference %1").arg(runDifference)));
+}
+
+void TestMlp::narxMeanRefusesOtherData() {
+  using airmotor::NarxMlp;
+  const airmotor::TimeSeries a = twoInputRecord(40, 1), b = twoInputRecord(40, 2);
+  const NarxMlp first =
+      NarxMlp::create({2, 2, 1, 2}, options({3}), airmotor::Normalisation::fit(a), 1).value();
+  const NarxMlp other =
+      NarxMlp::create({2, 2, 1, 2}, options({3}), airmotor::Normalisation::fit(b), 2).value();
+  for (const std::vector<const NarxMlp*>& refused :
+       {std::vector<const NarxMlp*>{}, std::vector<const NarxMlp*>{&first, &other}}) {
+    const airmotor::Result<NarxMlp> mean = NarxMlp::mean(refused);
+    QVERIFY(!mean.ok());
+    QVERIFY2(isSentence(mean.message()), mean.message().c_str());
+  }
 }
 
 QTEST_APPLESS_MAIN(TestMlp)

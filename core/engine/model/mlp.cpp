@@ -176,57 +176,105 @@ Mlp Mlp::create(int inputs, const MlpOptions& options, std::uint64_t seed) {
 Result<Mlp> Mlp::mean(const std::vector<const Mlp*>& members) {
   if (members.empty()) return Error{"An ensemble needs at least one network."};
   const Mlp& first = *members.front();
-  for (const Mlp* m : members)
-    if (m->inputs_ != first.inputs_ || m->hidden_ != first.hidden_ || m->bypass_ != first.bypass_)
-      return Error{"The ensemble's networks differ in their inputs, hidden layers or bypass."};
-  if (first.output_ != OutputActivation::Linear)
-    return Error{
-        "An ensemble's networks need a linear output: the mean of satlin outputs is "
-        "not a satlin network."};
+  for (const Mlp* m : members) {
+    if (m->inputs_ != first.inputs_ || m->hidden_.size() != first.hidden_.size() ||
+        m->bypass_ != first.bypass_)
+      return Error{
+          "The ensemble's networks differ in their inputs, number of hidden layers or bypass."};
+    if (m->output_ != OutputActivation::Linear)
+      return Error{
+          "An ensemble's networks need a linear output: the mean of satlin outputs is "
+          "not a satlin network."};
+  }
   const auto count = static_cast<int>(members.size());
   MlpOptions options;
   options.output = OutputActivation::Linear;
   options.bypass = first.bypass_;
   options.hidden.clear();
-  for (int n : first.hidden_) {
-    if (static_cast<long long>(n) * count > MlpOptions::kMaxNeurons)
-      return Error{"An ensemble of " + std::to_string(count) + " networks of " + std::to_string(n) +
-                   " neurons would exceed " + std::to_string(MlpOptions::kMaxNeurons) +
-                   " neurons in a layer."};
-    options.hidden.push_back(n * count);
+  for (std::size_t l = 0; l < first.hidden_.size(); ++l) {
+    long long sum = 0;
+    for (const Mlp* m : members)
+      sum += m->hidden_[l];
+    if (sum > MlpOptions::kMaxNeurons)
+      return Error{"An ensemble of " + std::to_string(count) + " networks would have " +
+                   std::to_string(sum) + " neurons in hidden layer " + std::to_string(l + 1) +
+                   ", over " + std::to_string(MlpOptions::kMaxNeurons) + "."};
+    options.hidden.push_back(static_cast<int>(sum));
   }
   Mlp merged(first.inputs_, options);
   double* p = merged.parameters_.data();
   const double share = 1.0 / count;
   for (int l = 0; l < first.layerCount(); ++l) {
     const bool output = l == first.layerCount() - 1;
-    const int n = first.layerSize(l);    // one member's neurons in layer l
-    const int m = first.layerInputs(l);  // ... and the values feeding each
     const int mergedInputs = merged.layerInputs(l);
     double* w = p + merged.offsets_[std::size_t(l)];
     double* b = w + static_cast<std::ptrdiff_t>(merged.layerSize(l)) * mergedInputs;
-    for (int k = 0; k < count; ++k) {
-      const double* mw = members[std::size_t(k)]->parameters_.data() +
-                         members[std::size_t(k)]->offsets_[std::size_t(l)];
+    int row0 = 0;     // the first neuron of member k's block in layer l
+    int column0 = 0;  // ... and of its block in the layer below
+    for (const Mlp* member : members) {
+      const int n = member->layerSize(l);    // member k's neurons in layer l
+      const int m = member->layerInputs(l);  // ... and the values feeding each
+      const double* mw = member->parameters_.data() + member->offsets_[std::size_t(l)];
       const double* mb = mw + static_cast<std::ptrdiff_t>(n) * m;
       // Layer 0 reads the shared inputs; a deeper layer (and the output) member k's block.
       // Every weight is written once, but for a network without hidden layers: its output
       // neuron is layer 0, and the members' weights add up there.
-      const int column = l == 0 ? 0 : k * m;
+      const int column = l == 0 ? 0 : column0;
       for (int i = 0; i < n; ++i) {
-        const int row = output ? 0 : k * n + i;
+        const int row = output ? 0 : row0 + i;
         for (int j = 0; j < m; ++j)
           w[static_cast<std::ptrdiff_t>(row) * mergedInputs + column + j] +=
               output ? share * mw[static_cast<std::ptrdiff_t>(i) * m + j]
                      : mw[static_cast<std::ptrdiff_t>(i) * m + j];
         b[row] += output ? share * mb[i] : mb[i];
       }
+      if (!output) row0 += n;
+      if (l > 0) column0 += m;
     }
   }
   if (merged.bypass_)
     for (const Mlp* member : members)
       merged.parameters_.tail(merged.inputs_) += share * member->parameters_.tail(member->inputs_);
   return merged;
+}
+
+Result<Mlp> Mlp::withInputs(int inputs, const std::vector<int>& position) const {
+  if (position.size() != std::size_t(inputs_))
+    return Error{"The input map names " + std::to_string(position.size()) +
+                 " positions for a network of " + std::to_string(inputs_) + " inputs."};
+  std::vector<bool> taken(std::size_t(std::max(inputs, 0)), false);
+  for (int q : position) {
+    if (q < 0 || q >= inputs || taken[std::size_t(q)])
+      return Error{"The input map's positions must be distinct and in 0.." +
+                   std::to_string(inputs - 1) + "."};
+    taken[std::size_t(q)] = true;
+  }
+  MlpOptions options;
+  options.hidden = hidden_;
+  options.output = output_;
+  options.bypass = bypass_;
+  Mlp wide(inputs, options);
+  // Layer 0 is rewritten column by column; every other layer, and the biases, as they are.
+  const int n = layerSize(0);
+  const double* w = parameters_.data();
+  double* ww = wide.parameters_.data();
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < inputs_; ++j)
+      ww[static_cast<std::ptrdiff_t>(i) * inputs + position[std::size_t(j)]] =
+          w[static_cast<std::ptrdiff_t>(i) * inputs_ + j];
+    ww[static_cast<std::ptrdiff_t>(n) * inputs + i] =
+        w[static_cast<std::ptrdiff_t>(n) * inputs_ + i];
+  }
+  if (layerCount() > 1) {
+    const Eigen::Index from = offsets_[1], to = wide.offsets_[1];
+    wide.parameters_.segment(to, bypassOffset_ - from) =
+        parameters_.segment(from, bypassOffset_ - from);
+  }
+  if (bypass_)
+    for (int j = 0; j < inputs_; ++j)
+      wide.parameters_(wide.bypassOffset_ + position[std::size_t(j)]) =
+          parameters_(bypassOffset_ + j);
+  return wide;
 }
 
 void Mlp::setParameters(const Eigen::VectorXd& w) {

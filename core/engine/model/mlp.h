@@ -87,14 +87,21 @@ class Mlp {
   /// [-1, 1]) a row of length 0.7 and bias 0. A bypass starts at zero (the draws are those of the
   /// same network without one). Same seed, same network.
   static Mlp create(int inputs, const MlpOptions& options, std::uint64_t seed);
-  /// The mean of K networks' outputs as one network (an ensemble, FitOptions::ensemble): their
-  /// hidden layers side by side (layer l holds K x n_l neurons, member k's block k, each fed by
-  /// its own member's layer below alone, the weights from the other blocks zero), the output
-  /// neuron's weights and the bypass's divided by K, its bias the members' mean. Its evaluate()
-  /// is the mean of the members' to rounding. Fails when there is no member, when the members
-  /// differ in inputs, hidden sizes or bypass, when the output is satlin (a mean of clipped
+  /// The mean of K networks' outputs as one network (an ensemble, FitOptions::ensemble; a
+  /// search's combination, SearchOptions::combine): their hidden layers side by side (layer l
+  /// holds the sum of the members' n_l neurons, member k's block after those of members 0..k-1,
+  /// each fed by its own member's layer below alone, the weights from the other blocks zero), the
+  /// output neuron's weights and the bypass's divided by K, its bias the members' mean. Its
+  /// evaluate() is the mean of the members' to rounding. The members may differ in their layers'
+  /// sizes, not in their number. Fails when there is no member, when the members differ in
+  /// inputs, number of hidden layers or bypass, when an output is satlin (a mean of clipped
   /// outputs is not one clipped output), or when a layer would exceed MlpOptions::kMaxNeurons.
   static Result<Mlp> mean(const std::vector<const Mlp*>& members);
+  /// The same network reading a longer input vector: `position[j]` is where its input j now is
+  /// (of `inputs`), every other input gets zero weights (in the bypass too). evaluate(x) of the
+  /// result equals this network's on the values x[position[0]], x[position[1]], ... Fails when
+  /// `position` does not have inputCount() distinct values in 0 .. inputs - 1.
+  Result<Mlp> withInputs(int inputs, const std::vector<int>& position) const;
 
   int inputCount() const { return inputs_; }
   /// Neurons of each hidden layer, input side first.

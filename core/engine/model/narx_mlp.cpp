@@ -1,5 +1,6 @@
 #include "model/narx_mlp.h"
 
+#include <algorithm>
 #include <cassert>
 #include <sstream>
 
@@ -50,6 +51,61 @@ Result<NarxMlp> NarxMlp::fromParts(const NarxStructure& structure,
     return Error{msg.str()};
   }
   return NarxMlp(structure, normalisation, std::move(mlp));
+}
+
+namespace {
+
+bool sameScaling(const std::vector<MinMaxScaling>& a, const std::vector<MinMaxScaling>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].xMin != b[i].xMin || a[i].xMax != b[i].xMax || a[i].yMin != b[i].yMin ||
+        a[i].yMax != b[i].yMax)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+Result<NarxMlp> NarxMlp::mean(const std::vector<const NarxMlp*>& members) {
+  if (members.empty()) return Error{"A mean of models needs at least one model."};
+  const NarxMlp& first = *members.front();
+  NarxStructure wide = first.structure_;
+  int oldest = first.structure_.nk + first.structure_.nu;  // one past the oldest input lag
+  for (const NarxMlp* m : members) {
+    const NarxStructure& s = m->structure_;
+    if (s.inputs != first.structure_.inputs)
+      return Error{"The models to average differ in their input channels."};
+    if (!sameScaling(m->normalisation_.inputs, first.normalisation_.inputs) ||
+        !sameScaling(m->normalisation_.outputs, first.normalisation_.outputs))
+      return Error{
+          "The models to average differ in their normalisation: they were not fitted on the "
+          "same data."};
+    wide.ny = std::max(wide.ny, s.ny);
+    wide.nk = std::min(wide.nk, s.nk);
+    oldest = std::max(oldest, s.nk + s.nu);
+  }
+  wide.nu = oldest - wide.nk;
+  if (std::string problem = wide.validate(); !problem.empty()) return Error{problem};
+  std::vector<Mlp> widened;
+  widened.reserve(members.size());
+  for (const NarxMlp* m : members) {
+    const NarxStructure& s = m->structure_;
+    std::vector<int> position;  // fillNarxRegressor's layout: the output lags, then per input
+    for (int i = 0; i < s.ny; ++i)
+      position.push_back(i);
+    for (int c = 0; c < s.inputs; ++c)
+      for (int j = 0; j < s.nu; ++j)
+        position.push_back(wide.ny + c * wide.nu + (s.nk + j - wide.nk));
+    Result<Mlp> network = m->mlp_.withInputs(wide.regressorSize(), position);
+    if (!network) return network.error();
+    widened.push_back(std::move(network).value());
+  }
+  std::vector<const Mlp*> networks;
+  for (const Mlp& n : widened)
+    networks.push_back(&n);
+  Result<Mlp> averaged = Mlp::mean(networks);
+  if (!averaged) return averaged.error();
+  return fromParts(wide, first.normalisation_, std::move(averaged).value());
 }
 
 Eigen::VectorXd NarxMlp::predictOsa(const TimeSeries& data) const {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "common/result.h"
 #include "model/mlp.h"
@@ -30,6 +31,16 @@ class NarxMlp final : public Model {
   /// not have structure.regressorSize() inputs.
   static Result<NarxMlp> fromParts(const NarxStructure& structure,
                                    const Normalisation& normalisation, Mlp mlp);
+
+  /// The mean of NARX MLPs fitted on the same data (SearchOptions::combine: a search's best
+  /// candidates) as one NARX MLP of their widest lags: ny the largest ny, nk the least nk, nu
+  /// reaching the oldest input lag of any (the largest nk + nu, less that nk). Each member's
+  /// network reads its own regressor's entries out of the wider one (Mlp::withInputs), and the
+  /// networks are averaged (Mlp::mean). Its one-step-ahead prediction is the mean of the
+  /// members' to rounding (from the wider maxLag on); its free run feeds that mean back to every
+  /// member. Fails when there is no member, when they differ in input channels or
+  /// normalisation, or as Mlp::mean does (hidden layers, bypass, the neuron limit).
+  static Result<NarxMlp> mean(const std::vector<const NarxMlp*>& members);
 
   std::string type() const override { return "narx-mlp"; }
   ConcreteModel concrete() const override { return this; }

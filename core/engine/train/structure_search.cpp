@@ -7,7 +7,9 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <variant>
 
+#include "model/narx_mlp.h"
 #include "validate/validation.h"
 
 namespace airmotor {
@@ -24,6 +26,9 @@ std::string SearchOptions::validate() const {
     if (h < 0 || h > 10000) return "hidden: sizes must be in 0..10000";
   if (threads < 0) return "threads must be >= 0 (0 = one per core)";
   if (!(fit.holdout > 0.0)) return "holdout: the search's fits stop early on a hold-out (> 0)";
+  if (combine < 1 || combine > 100) return "combine: the candidates to combine must be 1..100";
+  if (combine > 1 && fit.model != ModelKind::Mlp)
+    return "combine: only NARX MLP candidates can be combined (give 1)";
   return {};
 }
 
@@ -99,6 +104,63 @@ void freeRunOnEstimation(const Model& model, const RecordSet& estimation, Search
   c.estimationMpoMse = predictionMse(estimation, runs, lag);
 }
 
+// The scores, criteria and stability of a fitted model as a candidate's (the hold-out's
+// scores only when `scoreHoldout`: a fit has them already).
+void assess(const Model& model, const RecordSet& estimation, double holdout, SearchCandidate& c,
+            bool scoreHoldout) {
+  c.structure = model.structure();
+  c.parameters = model.parameterCount();
+  const Eigen::Index lag = model.structure().maxLag();
+  if (const Result<HoldoutRecords> parts = splitHoldout(estimation, holdout, int(lag))) {
+    akaike(model, parts->train, c);
+    if (scoreHoldout) {
+      c.holdoutOsaMse = predictionMse(parts->held, predictRecordsOsa(model, parts->held), lag);
+      c.holdoutMpoMse = predictionMse(parts->held, simulateRecords(model, parts->held), lag);
+    }
+  }
+  freeRunOnEstimation(model, estimation, c);
+  c.linearPartStable = insideUnitCircle(outputPolynomialPoles(model.linearOutputLags()));
+}
+
+// SearchOptions::combine: the mean of the best selectable NARX MLP candidates, as many as are
+// asked for and within kEnsembleScoreScreen of the least score, fewer while the mean is not
+// selectable. Sets result.combined, result.combination and result.model when a mean of two or
+// more is kept.
+void combineBest(const RecordSet& estimation, const SearchOptions& options,
+                 const std::vector<std::unique_ptr<Model>>& models, SearchResult& result) {
+  std::vector<int> order;
+  for (int i = 0; i < int(result.candidates.size()); ++i) {
+    const Model* m = models[std::size_t(i)].get();
+    if (m && selectable(result.candidates[std::size_t(i)], options.score) &&
+        std::holds_alternative<const NarxMlp*>(m->concrete()))
+      order.push_back(i);
+  }
+  const auto score = [&](int i) {
+    return scoreOf(result.candidates[std::size_t(i)], options.score);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score(a) < score(b); });
+  if (order.empty()) return;
+  const double least = score(order.front());
+  std::size_t count = std::min<std::size_t>(order.size(), std::size_t(options.combine));
+  while (count > 1 && score(order[count - 1]) > kEnsembleScoreScreen * least)
+    --count;
+  for (; count >= 2; --count) {
+    std::vector<const NarxMlp*> members;
+    for (std::size_t k = 0; k < count; ++k)
+      members.push_back(std::get<const NarxMlp*>(
+          static_cast<const Model&>(*models[std::size_t(order[k])]).concrete()));
+    Result<NarxMlp> mean = NarxMlp::mean(members);
+    if (!mean) continue;
+    SearchCandidate c;
+    assess(*mean, estimation, options.fit.holdout, c, true);
+    if (!selectable(c, options.score)) continue;
+    result.combined.assign(order.begin(), order.begin() + std::ptrdiff_t(count));
+    result.combination = c;
+    result.model = std::make_unique<NarxMlp>(std::move(mean).value());
+    return;
+  }
+}
+
 }  // namespace
 
 Result<SearchResult> searchStructure(
@@ -144,16 +206,9 @@ Result<SearchResult> searchStructure(
       } else if (fit->summary.reason == StopReason::Cancelled) {
         c.error = "cancelled";
       } else {
-        c.structure = fit->model->structure();
-        c.parameters = fit->model->parameterCount();
-        c.holdoutMpoMse = fit->holdoutMpoMse;
+        assess(*fit->model, estimation, o.holdout, c, false);
+        c.holdoutMpoMse = fit->holdoutMpoMse;  // the fit's own scores of its hold-out
         c.holdoutOsaMse = fit->holdoutOsaMse;
-        const Result<HoldoutRecords> parts =
-            splitHoldout(estimation, o.holdout, fit->model->structure().maxLag());
-        if (parts) akaike(*fit->model, parts->train, c);
-        freeRunOnEstimation(*fit->model, estimation, c);
-        c.linearPartStable =
-            insideUnitCircle(outputPolynomialPoles(fit->model->linearOutputLags()));
         summaries[std::size_t(i)] = fit->summary;
         models[std::size_t(i)] = std::move(fit->model);
       }
@@ -180,7 +235,6 @@ Result<SearchResult> searchStructure(
       result.selected = i;
     }
   }
-  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
   result.cancelled = stop.stop_requested();
   if (result.selected < 0) {
     if (stop.stop_requested())
@@ -193,8 +247,10 @@ Result<SearchResult> searchStructure(
       }
     return Error{why};
   }
-  result.model = std::move(models[std::size_t(result.selected)]);
+  if (options.combine > 1) combineBest(estimation, options, models, result);
+  if (result.combined.empty()) result.model = std::move(models[std::size_t(result.selected)]);
   result.summary = std::move(summaries[std::size_t(result.selected)]);
+  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
   return result;
 }
 

@@ -26,6 +26,13 @@ namespace airmotor {
 /// - Holdout: the free run over the held-out part alone.
 enum class SearchScore { Estimation, Holdout };
 
+/// How many of its best candidates a NARX MLP search combines by default in `airmotor search`
+/// and the search dialog (SearchOptions::combine; the engine's own default is 1, the best
+/// alone). Measured on measured records over ten seeds (tests/bench/README.md): near-equal
+/// scores on the estimation part are no ranking of the test free runs, and the mean of the
+/// five best is steadier than any one of them.
+inline constexpr int kDefaultSearchCombine = 5;
+
 struct SearchOptions {
   /// Everything but the structure: model, algorithm, epochs, restarts, seed, linear bypass,
   /// the hold-out share (> 0: the candidates are scored on it), ...
@@ -38,6 +45,11 @@ struct SearchOptions {
   /// Fits side by side: 0 = one per core, each on one thread.
   int threads = 0;
   SearchScore score = SearchScore::Estimation;
+  /// NARX MLP searches: the model handed back is the mean (NarxMlp::mean) of up to `combine`
+  /// selectable candidates of least score (those within kEnsembleScoreScreen times the least),
+  /// fewer while the mean is not selectable itself; 1: the selected candidate alone. Other
+  /// model kinds must have 1.
+  int combine = 1;
 
   /// Empty when valid, else a sentence naming the field.
   std::string validate() const;
@@ -76,8 +88,15 @@ struct SearchResult {
   /// The least finite score (SearchOptions::score) among the candidates stable on the
   /// estimation record.
   int selected = -1;
-  std::unique_ptr<Model> model;  ///< the selected candidate's model
-  TrainingSummary summary;       ///< its training
+  /// The candidates whose mean `model` is (SearchOptions::combine), least score first; empty
+  /// when `model` is the selected candidate's alone.
+  std::vector<int> combined;
+  /// The mean as a candidate (valid when `combined` is not empty): its structure (the members'
+  /// widest lags), parameters (zero weights of the lags a member does not read included),
+  /// scores, Akaike's criteria and stability, as a fitted candidate's (hidden 0).
+  SearchCandidate combination;
+  std::unique_ptr<Model> model;  ///< the selected candidate's model, or the mean of `combined`
+  TrainingSummary summary;       ///< the selected candidate's training
   double seconds = 0.0;          ///< the whole search
   bool cancelled = false;        ///< stopped early: not every candidate was fitted
 };
@@ -97,11 +116,12 @@ std::optional<SearchScore> parseSearchScore(const std::string& name);
 std::vector<SearchCandidate> searchCandidates(const SearchOptions& options);
 
 /// Fits every candidate on `estimation` (each with options.fit, its hold-out the same last
-/// share of the record) side by side on options.threads threads, and selects the selectable one
-/// with the least score (the first of equal ones). `progress` is called (on a worker thread, one
-/// call at a time) with each candidate as it is done. A stop request ends the search after the fits
-/// running: Cancelled in the message, the candidates so far kept. Fails when the options are
-/// invalid, the hold-out share is 0 (nothing to score on), or no candidate could be fitted.
+/// share of the record) side by side on options.threads threads, selects the selectable one
+/// with the least score (the first of equal ones), and combines the best (options.combine).
+/// `progress` is called (on a worker thread, one call at a time) with each candidate as it is done.
+/// A stop request ends the search after the fits running: Cancelled in the message, the candidates
+/// so far kept. Fails when the options are invalid, the hold-out share is 0 (nothing to score on),
+/// or no candidate could be fitted.
 Result<SearchResult> searchStructure(
     const TimeSeries& estimation, const SearchOptions& options,
     const std::function<void(const SearchCandidate& done, int finished, int total)>& progress = {},
