@@ -36,8 +36,9 @@ StructureSearchDialog::StructureSearchDialog(TrainingDock* dock)
          "side on the cores, and select the least free-run MSE over the estimation part"));
   cancel_->setToolTip(tr("Stop the search after the fits running; the candidates so far are kept"));
   add_->setToolTip(
-      tr("Add the selected candidate (★, the least free-run MSE over the estimation part) to the "
-         "Training dock's models, with its OSA MSE on the test part"));
+      tr("Add the search's model to the Training dock's models, with its OSA MSE on the test "
+         "part: the selected candidate (★, the least free-run MSE over the estimation part), or "
+         "for an MLP the mean of it and the next best (+)"));
   search_->setDefault(true);  // Return in the hidden sizes starts it
   progress_->setFormat(tr("%v of %m"));
   progress_->setValue(0);
@@ -150,6 +151,7 @@ void StructureSearchDialog::refreshSettings() {
   }
   if (table_->rowCount() == 0) table_->setHeaders(unit);  // rows keep the unit of their search
   form_->setHiddenEnabled(searchesHiddenSizes(fit.model));
+  form_->setCombineEnabled(combinesCandidates(fit.model));
   const Result<SearchOptions> o = searchOptions();
   form_->setCountText(o ? tr("%n candidate(s)", "", int(searchCandidates(*o).size()))
                         : QString::fromStdString(o.message()));
@@ -160,6 +162,7 @@ void StructureSearchDialog::updateControls() {
   cancel_->setEnabled(searching_);
   form_->setRangesEnabled(!searching_);
   form_->setHiddenEnabled(!searching_ && searchesHiddenSizes(dock_->options().model));
+  form_->setCombineEnabled(!searching_ && combinesCandidates(dock_->options().model));
   add_->setEnabled(!searching_ && result_ && result_->model && !added_);
 }
 
@@ -301,18 +304,30 @@ void StructureSearchDialog::finish() {
     table_->showCandidate(int(i), grid_[i]);
   }
   table_->markBest(r->selected, true);
+  table_->markCombined(r->combined);
   // Once the table has laid out its new rows: scrolled there now, it would stop short.
   QTimer::singleShot(0, table_,
                      [this, selected = r->selected] { table_->scrollToCandidate(selected); });
   const int fitted = table_->rowsShown();
   const SearchCandidate& c = r->candidates[std::size_t(r->selected)];
+  const QString chosen =
+      r->combined.empty()
+          ? tr("Selected (★): %1, MPO MSE %2 over the estimation part")
+                .arg(describe(c), searchScoreText(c.estimationMpoMse))
+          : tr("The mean of the %n best (★, +): %1, MPO MSE %2 over the estimation part (the "
+               "best alone %3)",
+               "", int(r->combined.size()))
+                .arg(describe(r->combination), searchScoreText(r->combination.estimationMpoMse),
+                     searchScoreText(c.estimationMpoMse));
   status_->setText(
-      tr("Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6")
-          .arg(describe(c), searchScoreText(c.estimationMpoMse))
+      tr("%1; %2 of %3 candidates in %4 s%5")
+          .arg(chosen)
           .arg(fitted)
           .arg(r->candidates.size())
           .arg(r->seconds, 0, 'f', 1)
           .arg(r->cancelled ? tr(" (cancelled: not every candidate was fitted)") : QString()));
+  add_->setText(r->combined.empty() ? tr("Add selected (★) to models")
+                                    : tr("Add the mean (★, +) to models"));
   result_ = std::move(r).value();
   refreshSettings();
   updateControls();
@@ -321,20 +336,17 @@ void StructureSearchDialog::finish() {
 
 bool StructureSearchDialog::addSelectedToModels() {
   if (searching_ || !result_ || !result_->model || added_) return false;
-  const SearchCandidate& c = result_->candidates[std::size_t(result_->selected)];
+  const bool combined = !result_->combined.empty();
+  const SearchCandidate& c =
+      combined ? result_->combination : result_->candidates[std::size_t(result_->selected)];
   const std::string_view kind = modelKindName(familyKind_);
   const QString family = QString::fromUtf8(kind.data(), qsizetype(kind.size()));
-  const QString base = c.hidden > 0 ? tr("search: %1 ny%2 nu%3 nk%4 h%5")
-                                          .arg(family)
-                                          .arg(c.structure.ny)
-                                          .arg(c.structure.nu)
-                                          .arg(c.structure.nk)
-                                          .arg(c.hidden)
-                                    : tr("search: %1 ny%2 nu%3 nk%4")
-                                          .arg(family)
-                                          .arg(c.structure.ny)
-                                          .arg(c.structure.nu)
-                                          .arg(c.structure.nk);
+  const QString lags =
+      tr("ny%1 nu%2 nk%3").arg(c.structure.ny).arg(c.structure.nu).arg(c.structure.nk);
+  const QString base =
+      combined ? tr("search: %1 mean of %2 %3").arg(family).arg(result_->combined.size()).arg(lags)
+      : c.hidden > 0 ? tr("search: %1 %2 h%3").arg(family, lags).arg(c.hidden)
+                     : tr("search: %1 %2").arg(family, lags);
   // Names are unique in the dock (a rename to a taken one is refused): a second search of the
   // same structure gets a number.
   QString name = base;

@@ -28,6 +28,10 @@ bool searchesHiddenSizes(ModelKind kind) {
   return kind == ModelKind::Mlp || kind == ModelKind::Elman;
 }
 
+bool combinesCandidates(ModelKind kind) {
+  return kind == ModelKind::Mlp;
+}
+
 StructureSearchForm::StructureSearchForm(QWidget* parent)
     : QGroupBox(tr("Candidates"), parent),
       nyFrom_(searchLagBox(0, 1, tr("Smallest number of past outputs in the regressor"))),
@@ -37,7 +41,14 @@ StructureSearchForm::StructureSearchForm(QWidget* parent)
       nkFrom_(searchLagBox(0, 1, tr("Smallest input delay, in samples"))),
       nkTo_(searchLagBox(0, 1, tr("Largest input delay, in samples"))),
       hidden_(new QLineEdit(QStringLiteral("5,10,15"))),
+      combine_(new QSpinBox),
       count_(new QLabel) {
+  combine_->setObjectName(QStringLiteral("combineBest"));
+  combine_->setRange(1, 100);
+  combine_->setValue(kDefaultSearchCombine);
+  combine_->setToolTip(
+      tr("MLP: the model handed back is the mean of this many best-scored candidates (within "
+         "10x the least score), one network of their widest lags; 1: the best candidate alone"));
   hidden_->setObjectName(QStringLiteral("hiddenSizes"));
   hidden_->setPlaceholderText(tr("the Training dock's"));
   hidden_->setToolTip(
@@ -57,10 +68,12 @@ StructureSearchForm::StructureSearchForm(QWidget* parent)
   grid->addRow(tr("nu (input lags)"), range(nuFrom_, nuTo_));
   grid->addRow(tr("nk (input delay)"), range(nkFrom_, nkTo_));
   grid->addRow(tr("Hidden sizes"), hidden_);
+  grid->addRow(tr("Combine the best"), combine_);
   grid->addRow(count_);
   for (QSpinBox* b : {nyFrom_, nyTo_, nuFrom_, nuTo_, nkFrom_, nkTo_})
     connect(b, &QSpinBox::valueChanged, this, &StructureSearchForm::changed);
   connect(hidden_, &QLineEdit::textChanged, this, &StructureSearchForm::changed);
+  connect(combine_, &QSpinBox::valueChanged, this, &StructureSearchForm::changed);
 }
 
 void StructureSearchForm::setGrid(const SearchOptions& grid) {
@@ -93,6 +106,7 @@ Status StructureSearchForm::readGrid(SearchOptions& o) const {
                    range(nuFrom_, nuTo_, QStringLiteral("nu"), o.nu),
                    range(nkFrom_, nkTo_, QStringLiteral("nk"), o.nk)})
     if (!s) return s;
+  o.combine = combinesCandidates(o.fit.model) ? combine_->value() : 1;
   o.hidden.clear();
   if (searchesHiddenSizes(o.fit.model)) {
     for (const QString& part : hidden_->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
@@ -125,6 +139,14 @@ void StructureSearchForm::setRangesEnabled(bool enabled) {
 
 void StructureSearchForm::setHiddenEnabled(bool enabled) {
   hidden_->setEnabled(enabled);
+}
+
+void StructureSearchForm::setCombine(int count) {
+  combine_->setValue(count);
+}
+
+void StructureSearchForm::setCombineEnabled(bool enabled) {
+  combine_->setEnabled(enabled);
 }
 
 }  // namespace airmotor

@@ -16,6 +16,8 @@ namespace airmotor {
 
 /// Whether a search of `kind` tries hidden layer sizes (the MLP and the Elman network).
 bool searchesHiddenSizes(ModelKind kind);
+/// Whether a search of `kind` can combine its best candidates (SearchOptions::combine: the MLP).
+bool combinesCandidates(ModelKind kind);
 
 /// The candidates a structure search tries: ny, nu and nk each from..to, and for the networks a
 /// list (5,10,15) or a range (5..20) of hidden sizes; a line under them that the dialog fills
@@ -30,13 +32,18 @@ class StructureSearchForm : public QGroupBox {
   /// leaves its range), and the hidden sizes to its list (empty: the Training dock's).
   void setGrid(const SearchOptions& grid);
   /// Writes the ranges into `o.ny`, `o.nu`, `o.nk` and, when searchesHiddenSizes(o.fit.model),
-  /// the hidden sizes into `o.hidden` (else it is emptied); fails with a sentence naming the
+  /// the hidden sizes into `o.hidden` (else it is emptied), and the candidates to combine into
+  /// `o.combine` (1 unless combinesCandidates(o.fit.model)); fails with a sentence naming the
   /// field, `o` then partly written.
   Status readGrid(SearchOptions& o) const;
   void setCountText(const QString& text);
   /// The ranges, and the hidden sizes, editable or not.
   void setRangesEnabled(bool enabled);
   void setHiddenEnabled(bool enabled);
+  /// The "Combine the best" box (kDefaultSearchCombine at first), its value and whether it is
+  /// editable.
+  void setCombine(int count);
+  void setCombineEnabled(bool enabled);
 
  signals:
   /// A range or the hidden sizes were edited.
@@ -50,6 +57,7 @@ class StructureSearchForm : public QGroupBox {
   QSpinBox* nkFrom_;
   QSpinBox* nkTo_;
   QLineEdit* hidden_;
+  QSpinBox* combine_;
   QLabel* count_;
 };
 

@@ -55,6 +55,9 @@ class StructureSearchTable : public QTableWidget {
   /// Makes candidate `index` the best (-1: none): bold with a star, and tinted when `final` (the
   /// search's selection); the previous best is shown plainly again.
   void markBest(int index, bool final);
+  /// Marks the other candidates combined with the best (SearchResult::combined) with a plus;
+  /// the previous marks are cleared.
+  void markCombined(const std::vector<int>& members);
   /// The best candidate so far, -1 for none.
   int best() const { return best_; }
   /// Whether candidate `index` has a row, and how many have.
@@ -66,6 +69,7 @@ class StructureSearchTable : public QTableWidget {
  private:
   std::vector<QTableWidgetItem*> rows_;  // each candidate's Index cell, null until shown
   int best_ = -1;
+  std::vector<int> combined_;  // markCombined's, the best left out
 };
 
 }  // namespace airmotor

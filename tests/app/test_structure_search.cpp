@@ -3,6 +3,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QtTest>
@@ -100,6 +101,10 @@ class TestStructureSearch : public QObject {
     Result<SearchOptions> options = dialog->searchOptions();
     QVERIFY2(options.ok(), options.ok() ? "" : options.message().c_str());
     QCOMPARE(options->fit.holdout, 0.2);  // also for ARX, which the dock trains without
+    // An MLP search hands back the mean of its 5 best; another model, the best alone.
+    const bool mlp = o.model == ModelKind::Mlp;
+    QCOMPARE(dialog->findChild<QSpinBox*>("combineBest")->isEnabled(), mlp);
+    QCOMPARE(options->combine, mlp ? kDefaultSearchCombine : 1);
     const int total = int(searchCandidates(*options).size());
     QCOMPARE(total, o.model == ModelKind::Mlp ? 8 : 4);
 
@@ -136,19 +141,27 @@ class TestStructureSearch : public QObject {
     QVERIFY(table->item(selectedRow, Dialog::EstimationMpo)->font().bold());
     for (int row = 0; row < table->rowCount(); ++row)
       if (row != selectedRow) QVERIFY(!table->item(row, Dialog::Index)->font().bold());
-    const double parameters = cell(table, selectedRow, Dialog::Parameters);
-    QCOMPARE(Eigen::Index(parameters), result.candidates[std::size_t(result.selected)].parameters);
+    QCOMPARE(Eigen::Index(cell(table, selectedRow, Dialog::Parameters)),
+             result.candidates[std::size_t(result.selected)].parameters);
+    // The MLP's model: the mean of the best and the next best, these marked with a plus.
+    QCOMPARE(result.combined.empty(), !mlp);
+    for (std::size_t k = 1; k < result.combined.size(); ++k)
+      QVERIFY(table->item(rowOf(table, result.combined[k]), Dialog::Index)->text().startsWith("+"));
+    if (mlp) QCOMPARE(result.combined.front(), result.selected);
+    const double parameters =
+        double(mlp ? result.combination.parameters
+                   : result.candidates[std::size_t(result.selected)].parameters);
 
     QSignalSpy added(&dock, &TrainingDock::modelAdded);
-    QPushButton* add = button(dialog, QStringLiteral("Add selected (★) to models"));
+    QPushButton* add = button(dialog, mlp ? QStringLiteral("Add the mean (★, +) to models")
+                                          : QStringLiteral("Add selected (★) to models"));
     QVERIFY(add && add->isEnabled());
     QTest::mouseClick(add, Qt::LeftButton);
     QCOMPARE(added.count(), 1);
     QCOMPARE(int(dock.models().size()), 1);
     const TrainingDock::TrainedModel& m = dock.models().front();
     QCOMPARE(double(m.model->parameterCount()), parameters);
-    QVERIFY2(m.name.startsWith(o.model == ModelKind::Mlp ? "search: mlp ny" : "search: arx ny"),
-             qPrintable(m.name));
+    QVERIFY2(m.name.startsWith(mlp ? "search: mlp mean of" : "search: arx ny"), qPrintable(m.name));
     // Its test MSE is the one-step-ahead error on the dock's test part, as train() reports.
     const Result<RecordSplit> parts = dock.dataParts();
     QVERIFY(parts.ok());
