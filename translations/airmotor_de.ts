@@ -907,7 +907,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+54"/>
+        <location filename="../app/docks/control_dock.cpp" line="+55"/>
         <source>Load model...</source>
         <translation>Modell laden...</translation>
     </message>
@@ -1048,7 +1048,7 @@
         <translation>Tabulatorgetrennt, für eine Tabellenkalkulation oder einen Bericht</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>Plant</source>
         <translation>Strecke</translation>
     </message>
@@ -1401,18 +1401,18 @@ Aufgezeichnet in %2</translation>
 <context>
     <name>airmotor::ControlRelayPanel</name>
     <message>
-        <location filename="../app/docks/control_relay_panel.cpp" line="+17"/>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+18"/>
         <source>Relay test</source>
         <translation>Relaisversuch</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+121"/>
+        <location line="+116"/>
         <source>Run relay test</source>
         <translation>Relaisversuch starten</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-115"/>
         <source>Apply</source>
         <translation>Übernehmen</translation>
     </message>
@@ -1468,7 +1468,7 @@ Aufgezeichnet in %2</translation>
         <translation>Noch kein Relaisversuch.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>Rule</source>
         <translation>Regel</translation>
     </message>
@@ -1550,7 +1550,7 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
 <context>
     <name>airmotor::ControlSchedulePanel</name>
     <message>
-        <location filename="../app/docks/control_schedule_panel.cpp" line="+44"/>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
         <source>Gain schedule</source>
         <translation>Gain-Scheduling</translation>
     </message>
@@ -1576,12 +1576,12 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+363"/>
+        <location line="+358"/>
         <source>Tune schedule</source>
         <translation>Gain-Scheduling einstellen</translation>
     </message>
     <message>
-        <location line="-358"/>
+        <location line="-353"/>
         <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
         <translation>Ein: ein Lauf nimmt seine Verstärkungen (und seinen Stellbereich) Bereich für Bereich aus dieser Tabelle und wechselt sie unterwegs stoßfrei. Aus: die festen Kp und Ki des PI-Reglers</translation>
     </message>
@@ -1666,7 +1666,7 @@ PT1-Totzeit-Modell τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</translation>
         <translation>Kein Gain-Scheduling: eines laden, eines einstellen oder Punkte hinzufügen.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
         <source>On</source>
         <translation>Variable</translation>
     </message>
@@ -3853,11 +3853,12 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+297"/>
         <source>Add selected (★) to models</source>
         <translation>Gewähltes (★) zu den Modellen hinzufügen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-296"/>
         <source>Search structure</source>
         <translation>Struktursuche</translation>
     </message>
@@ -3867,7 +3868,12 @@ Als Datensätze öffnen?</translation>
         <translation>Die Suche nach den laufenden Anpassungen beenden; die bisherigen Kandidaten bleiben erhalten</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>Add the search&apos;s model to the Training dock&apos;s models, with its OSA MSE on the test part: the selected candidate (★, the least free-run MSE over the estimation part), or for an MLP the mean of it and the next best (+)</source>
+        <translation>Das Modell der Suche zu den Modellen des Trainings-Docks hinzufügen, mit seinem OSA-MSE auf dem Testteil: der gewählte Kandidat (★, der kleinste MSE der freien Simulation über den Schätzteil) oder beim MLP der Mittelwert aus ihm und den nächstbesten (+)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%v of %m</source>
         <translation>%v von %m</translation>
     </message>
@@ -3920,17 +3926,37 @@ Als Datensätze öffnen?</translation>
         <translation>%1: %2 Abtastwerte im Schätzteil (die %3 des Testteils werden nicht verwendet)</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+138"/>
         <source>%1; best so far (★): %2, MPO MSE %3</source>
         <translation>%1; bisher bester (★): %2, MSE MPO %3</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
-        <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil; %3 von %4 Kandidaten in %5 s%6</translation>
+        <location line="+48"/>
+        <source>Add the mean (★, +) to models</source>
+        <translation>Mittelwert (★, +) zu den Modellen hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny%1 nu%2 nk%3</source>
+        <translation>ny%1 nu%2 nk%3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>search: %1 mean of %2 %3</source>
+        <translation>Suche: %1 Mittel aus %2 %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>search: %1 %2 h%3</source>
+        <translation>Suche: %1 %2 h%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>search: %1 %2</source>
+        <translation>Suche: %1 %2</translation>
     </message>
     <message numerus="yes">
-        <location line="-156"/>
+        <location line="-193"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n Kandidat</numerusform>
@@ -3938,22 +3964,17 @@ Als Datensätze öffnen?</translation>
         </translation>
     </message>
     <message>
-        <location line="-119"/>
+        <location line="-121"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>Jeden Kandidaten mit den Einstellungen des Trainings-Docks auf dem Schätzteil anpassen, parallel auf den Kernen, und den kleinsten MSE der freien Simulation über den Schätzteil wählen</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>Den gewählten Kandidaten (★, kleinster MSE der freien Simulation über den Schätzteil) mit seinem OSA-MSE auf dem Testteil zu den Modellen des Trainings-Docks hinzufügen</translation>
-    </message>
-    <message>
-        <location line="+93"/>
+        <location line="+98"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>%1 des Schätzteils, seine letzten Abtastwerte: Die Kandidaten stoppen darauf früh und werden nach ihrer freien Simulation über den ganzen Schätzteil bewertet</translation>
     </message>
     <message numerus="yes">
-        <location line="+74"/>
+        <location line="+76"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>Suche %n Kandidat...</numerusform>
@@ -3986,30 +4007,38 @@ Als Datensätze öffnen?</translation>
         <translation>Die Suche endete ohne Modell: %1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+21"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part</source>
+        <translation>Gewählt (★): %1, MSE MPO %2 über den Schätzteil</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>The mean of the %n best (★, +): %1, MPO MSE %2 over the estimation part (the best alone %3)</source>
+        <translation>
+            <numerusform>Der Mittelwert der %n besten (★, +): %1, MSE MPO %2 über den Schätzteil (der beste allein %3)</numerusform>
+            <numerusform>Der Mittelwert der %n besten (★, +): %1, MSE MPO %2 über den Schätzteil (der beste allein %3)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1; %2 of %3 candidates in %4 s%5</source>
+        <translation>%1; %2 von %3 Kandidaten in %4 s%5</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source> (cancelled: not every candidate was fitted)</source>
         <translation> (abgebrochen: nicht jeder Kandidat wurde angepasst)</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
-        <translation>Suche: %1 ny%2 nu%3 nk%4 h%5</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>search: %1 ny%2 nu%3 nk%4</source>
-        <translation>Suche: %1 ny%2 nu%3 nk%4</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+33"/>
         <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
-        <translation>„%1“ zu den Modellen des Training-Docks hinzugefügt: Einschritt-Test-MSE %2</translation>
+        <translation>„%1“ zu den Modellen des Trainings-Docks hinzugefügt: Einschritt-Test-MSE %2</translation>
     </message>
 </context>
 <context>
     <name>airmotor::StructureSearchForm</name>
     <message>
-        <location filename="../app/docks/structure_search_form.cpp" line="+32"/>
+        <location filename="../app/docks/structure_search_form.cpp" line="+36"/>
         <source>Candidates</source>
         <translation>Kandidaten</translation>
     </message>
@@ -4044,7 +4073,12 @@ Als Datensätze öffnen?</translation>
         <translation>Größte Eingangsverzögerung, in Abtastschritten</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
+        <source>MLP: the model handed back is the mean of this many best-scored candidates (within 10x the least score), one network of their widest lags; 1: the best candidate alone</source>
+        <translation>MLP: Das zurückgegebene Modell ist der Mittelwert so vieler bestbewerteter Kandidaten (innerhalb des 10-Fachen der kleinsten Bewertung), ein Netz mit ihren größten Verzögerungen; 1: nur der beste Kandidat</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>the Training dock&apos;s</source>
         <translation>die des Training-Docks</translation>
     </message>
@@ -4079,12 +4113,17 @@ Als Datensätze öffnen?</translation>
         <translation>Größen der verdeckten Schicht</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+1"/>
+        <source>Combine the best</source>
+        <translation>Die besten kombinieren</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>%1: the range&apos;s start is above its end</source>
         <translation>%1: Der Anfang des Bereichs liegt über seinem Ende</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
         <translation>Größen der verdeckten Schicht: erwartet wird eine Liste wie 5,10,15 oder ein Bereich wie 5..20 (0 bis 10000), nicht „%1“</translation>
     </message>
@@ -4092,7 +4131,7 @@ Als Datensätze öffnen?</translation>
 <context>
     <name>airmotor::StructureSearchTable</name>
     <message>
-        <location filename="../app/docks/structure_search_table.cpp" line="+73"/>
+        <location filename="../app/docks/structure_search_table.cpp" line="+74"/>
         <source>(output units)²</source>
         <translation>(Ausgangseinheit)²</translation>
     </message>
@@ -4202,6 +4241,11 @@ Als Datensätze öffnen?</translation>
         <location line="+1"/>
         <source>The least free-run MSE over the estimation part so far</source>
         <translation>Bisher kleinster MSE der freien Simulation über den Schätzteil</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Combined: the model is the mean of the best (★) and these (+)</source>
+        <translation>Kombiniert: Das Modell ist der Mittelwert aus dem besten (★) und diesen (+)</translation>
     </message>
 </context>
 <context>
@@ -4444,13 +4488,13 @@ Als Datensätze öffnen?</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+164"/>
+        <location line="+172"/>
         <location line="+92"/>
         <source>the rest of the record</source>
         <translation>Rest der Aufzeichnung</translation>
     </message>
     <message>
-        <location line="-254"/>
+        <location line="-262"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>Woher der Testteil kommt: die Aufzeichnung nach dem Schätzanteil oder eine eigene Datei</translation>
     </message>
@@ -4561,7 +4605,7 @@ Als Datensätze öffnen?</translation>
         <translation>Trainierte Modelle (Doppelklick zum Umbenennen):</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+66"/>
         <source>Open or record a data set first: the others estimate with it.</source>
         <translation>Zuerst einen Datensatz öffnen oder aufzeichnen: die anderen schätzen mit ihm.</translation>
     </message>
@@ -4632,7 +4676,7 @@ Als Datensätze öffnen?</translation>
         <translation>Zuerst einen Datensatz mit Eingängen und einem Ausgang öffnen oder aufzeichnen.</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+136"/>
         <source>normalised</source>
         <translation>normiert</translation>
     </message>
@@ -4682,12 +4726,12 @@ Als Datensätze öffnen?</translation>
         <translation> (abgebrochen nach Epoche %1)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>; the mean of %1 starts (the epochs are the best start&apos;s)</source>
         <translation>; der Mittelwert aus %1 Starts (die Epochen sind die des besten Starts)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2 nach %3 Epochen</translation>
     </message>

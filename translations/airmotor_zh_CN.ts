@@ -905,7 +905,7 @@
 <context>
     <name>airmotor::ControlDock</name>
     <message>
-        <location filename="../app/docks/control_dock.cpp" line="+54"/>
+        <location filename="../app/docks/control_dock.cpp" line="+55"/>
         <source>Load model...</source>
         <translation>加载模型...</translation>
     </message>
@@ -1046,7 +1046,7 @@
         <translation>制表符分隔，用于电子表格或报告</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>Plant</source>
         <translation>被控对象</translation>
     </message>
@@ -1398,18 +1398,18 @@ Recorded in %2</source>
 <context>
     <name>airmotor::ControlRelayPanel</name>
     <message>
-        <location filename="../app/docks/control_relay_panel.cpp" line="+17"/>
+        <location filename="../app/docks/control_relay_panel.cpp" line="+18"/>
         <source>Relay test</source>
         <translation>继电器试验</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+121"/>
+        <location line="+116"/>
         <source>Run relay test</source>
         <translation>运行继电器试验</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-115"/>
         <source>Apply</source>
         <translation>应用</translation>
     </message>
@@ -1465,7 +1465,7 @@ Recorded in %2</source>
         <translation>尚未进行继电器试验。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>Rule</source>
         <translation>整定规则</translation>
     </message>
@@ -1547,7 +1547,7 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
 <context>
     <name>airmotor::ControlSchedulePanel</name>
     <message>
-        <location filename="../app/docks/control_schedule_panel.cpp" line="+44"/>
+        <location filename="../app/docks/control_schedule_panel.cpp" line="+45"/>
         <source>Gain schedule</source>
         <translation>增益调度</translation>
     </message>
@@ -1573,12 +1573,12 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+363"/>
+        <location line="+358"/>
         <source>Tune schedule</source>
         <translation>整定调度表</translation>
     </message>
     <message>
-        <location line="-358"/>
+        <location line="-353"/>
         <source>On: a run takes its gains (and actuator range) from this table, region by region, changed bumplessly as it goes. Off: the fixed Kp and Ki of the PI controller</source>
         <translation>开启：运行按区域从此表获取增益（及执行器范围），并在运行中无扰切换。关闭：使用 PI 控制器的固定 Kp 和 Ki</translation>
     </message>
@@ -1663,7 +1663,7 @@ FOPDT τ = %10 s, θ = %11 s. %12: Kp %13, Ki %14.</source>
         <translation>无调度表：请加载或整定一个调度表，或添加工作点。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
         <source>On</source>
         <translation>调度变量</translation>
     </message>
@@ -3846,11 +3846,12 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+297"/>
         <source>Add selected (★) to models</source>
         <translation>将选中项（★）加入模型</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-296"/>
         <source>Search structure</source>
         <translation>结构搜索</translation>
     </message>
@@ -3860,7 +3861,12 @@ Open them as data sets?</source>
         <translation>在正在进行的拟合结束后停止搜索；保留已完成的候选结构</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>Add the search&apos;s model to the Training dock&apos;s models, with its OSA MSE on the test part: the selected candidate (★, the least free-run MSE over the estimation part), or for an MLP the mean of it and the next best (+)</source>
+        <translation>将搜索得到的模型加入训练停靠窗的模型列表，并给出其在测试部分的 OSA MSE：选中的候选结构（★，估计部分自由运行 MSE 最小者），或对 MLP 为它与其后几个最佳者（+）的平均</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%v of %m</source>
         <translation>%v / %m</translation>
     </message>
@@ -3912,39 +3918,54 @@ Open them as data sets?</source>
         <translation>%1：辨识部分 %2 个样本（测试部分的 %3 个样本不参与）</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+138"/>
         <source>%1; best so far (★): %2, MPO MSE %3</source>
         <translation>%1；目前最佳（★）：%2，MPO MSE %3</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>Selected (★): %1, MPO MSE %2 over the estimation part; %3 of %4 candidates in %5 s%6</source>
-        <translation>已选中（★）：%1，辨识部分上 MPO MSE %2；%4 个候选中的 %3 个，用时 %5 秒%6</translation>
+        <location line="+48"/>
+        <source>Add the mean (★, +) to models</source>
+        <translation>将平均模型（★、+）加入模型</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>ny%1 nu%2 nk%3</source>
+        <translation>ny%1 nu%2 nk%3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>search: %1 mean of %2 %3</source>
+        <translation>搜索：%1 %2 个的平均 %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>search: %1 %2 h%3</source>
+        <translation>搜索：%1 %2 h%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>search: %1 %2</source>
+        <translation>搜索：%1 %2</translation>
     </message>
     <message numerus="yes">
-        <location line="-156"/>
+        <location line="-193"/>
         <source>%n candidate(s)</source>
         <translation>
             <numerusform>%n 个候选结构</numerusform>
         </translation>
     </message>
     <message>
-        <location line="-119"/>
+        <location line="-121"/>
         <source>Fit every candidate on the estimation part with the Training dock&apos;s settings, side by side on the cores, and select the least free-run MSE over the estimation part</source>
         <translation>用训练面板的设置在辨识部分上拟合每个候选（多核并行），并选出整个辨识部分上自由运行 MSE 最小者</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Add the selected candidate (★, the least free-run MSE over the estimation part) to the Training dock&apos;s models, with its OSA MSE on the test part</source>
-        <translation>将选中的候选（★，整个辨识部分上自由运行 MSE 最小者）连同其在测试部分上的 OSA MSE 加入训练面板的模型列表</translation>
-    </message>
-    <message>
-        <location line="+93"/>
+        <location line="+98"/>
         <source>%1 of the estimation part, its last samples: the candidates stop early on it and are scored on their free run over the whole estimation part</source>
         <translation>辨识部分末尾的 %1：候选结构在其上提前停止训练，并按整个辨识部分上的自由运行结果评分</translation>
     </message>
     <message numerus="yes">
-        <location line="+74"/>
+        <location line="+76"/>
         <source>Searching %n candidate(s)...</source>
         <translation>
             <numerusform>正在搜索 %n 个候选结构...</numerusform>
@@ -3976,22 +3997,29 @@ Open them as data sets?</source>
         <translation>搜索结束，未得到模型：%1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+21"/>
+        <source>Selected (★): %1, MPO MSE %2 over the estimation part</source>
+        <translation>选中（★）：%1，估计部分 MPO MSE %2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>The mean of the %n best (★, +): %1, MPO MSE %2 over the estimation part (the best alone %3)</source>
+        <translation>
+            <numerusform>%n 个最佳者的平均（★、+）：%1，估计部分 MPO MSE %2（仅最佳者 %3）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1; %2 of %3 candidates in %4 s%5</source>
+        <translation>%1；%2 / %3 个候选结构，用时 %4 s%5</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source> (cancelled: not every candidate was fitted)</source>
         <translation>（已取消：并非所有候选结构都已拟合）</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>search: %1 ny%2 nu%3 nk%4 h%5</source>
-        <translation>搜索：%1 ny%2 nu%3 nk%4 h%5</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>search: %1 ny%2 nu%3 nk%4</source>
-        <translation>搜索：%1 ny%2 nu%3 nk%4</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+33"/>
         <source>Added &quot;%1&quot; to the Training dock&apos;s models: OSA test MSE %2</source>
         <translation>已将“%1”加入训练面板的模型：一步预测测试 MSE %2</translation>
     </message>
@@ -3999,7 +4027,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StructureSearchForm</name>
     <message>
-        <location filename="../app/docks/structure_search_form.cpp" line="+32"/>
+        <location filename="../app/docks/structure_search_form.cpp" line="+36"/>
         <source>Candidates</source>
         <translation>候选结构</translation>
     </message>
@@ -4034,7 +4062,12 @@ Open them as data sets?</source>
         <translation>输入延迟的最大值（采样点数）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
+        <source>MLP: the model handed back is the mean of this many best-scored candidates (within 10x the least score), one network of their widest lags; 1: the best candidate alone</source>
+        <translation>MLP：返回的模型为得分最佳的这么多个候选结构（在最小得分的 10 倍以内）的平均，作为一个取其最大阶次的网络；1：仅最佳候选结构</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>the Training dock&apos;s</source>
         <translation>训练面板的设置</translation>
     </message>
@@ -4069,12 +4102,17 @@ Open them as data sets?</source>
         <translation>隐含层大小</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+1"/>
+        <source>Combine the best</source>
+        <translation>组合最佳者</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>%1: the range&apos;s start is above its end</source>
         <translation>%1：范围的起点大于终点</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Hidden sizes: expected a list like 5,10,15 or a range like 5..20 (0 to 10000), got &quot;%1&quot;</source>
         <translation>隐含层大小：应为列表（如 5,10,15）或范围（如 5..20，0 至 10000），而输入的是“%1”</translation>
     </message>
@@ -4082,7 +4120,7 @@ Open them as data sets?</source>
 <context>
     <name>airmotor::StructureSearchTable</name>
     <message>
-        <location filename="../app/docks/structure_search_table.cpp" line="+73"/>
+        <location filename="../app/docks/structure_search_table.cpp" line="+74"/>
         <source>(output units)²</source>
         <translation>（输出单位）²</translation>
     </message>
@@ -4192,6 +4230,11 @@ Open them as data sets?</source>
         <location line="+1"/>
         <source>The least free-run MSE over the estimation part so far</source>
         <translation>目前整个辨识部分上自由运行 MSE 最小者</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Combined: the model is the mean of the best (★) and these (+)</source>
+        <translation>已组合：模型为最佳者（★）与这些（+）的平均</translation>
     </message>
 </context>
 <context>
@@ -4434,13 +4477,13 @@ Open them as data sets?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+164"/>
+        <location line="+172"/>
         <location line="+92"/>
         <source>the rest of the record</source>
         <translation>记录的其余部分</translation>
     </message>
     <message>
-        <location line="-254"/>
+        <location line="-262"/>
         <source>Where the test part comes from: the record after the estimation share, or a separate file</source>
         <translation>测试部分的来源：估计比例之后的记录，或单独的文件</translation>
     </message>
@@ -4551,7 +4594,7 @@ Open them as data sets?</source>
         <translation>已训练的模型（双击重命名）：</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+66"/>
         <source>Open or record a data set first: the others estimate with it.</source>
         <translation>请先打开或记录一个数据集：其他数据集与它一起估计。</translation>
     </message>
@@ -4621,7 +4664,7 @@ Open them as data sets?</source>
         <translation>请先打开或记录一个包含输入和输出的数据集。</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+136"/>
         <source>normalised</source>
         <translation>归一化</translation>
     </message>
@@ -4671,12 +4714,12 @@ Open them as data sets?</source>
         <translation>（第 %1 轮后取消）</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>; the mean of %1 starts (the epochs are the best start&apos;s)</source>
         <translation>；%1 个起点的平均值（轮次为最佳起点的）</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1 %2 after %3 epochs</source>
         <translation>%1 %2（%3 轮后）</translation>
     </message>

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Issue 18's targets, measured side by side with `airmotor train` and `airmotor search` on real
 records: the test free-run (MPO) RMSE over seeds of the defaults and of the options issue 18 added,
-and each record's search (--linear allowed; ranked on the estimation part's free run, the default,
-and on the held-out part's alone) against the ARX search of the same lags.
+and each record's search (the mean of the 5 best candidates, the default, and the best alone,
+`--combine 1`; --linear allowed; ranked on the estimation part's free run, the default, and on the
+held-out part's alone) against the ARX search of the same lags.
 
     /usr/bin/python3 tests/bench/holdout_seeds.py [--cli build/release/app/airmotor] [--seeds 5]
         [--first-seed 1] [--only LABEL-PART]
@@ -49,15 +50,17 @@ RECORDS = {
     # 0..1000 counts, made by airmotor itself (SIM is replaced by the file in main()).
     "air motor sim:low, APRBS 300 s (ny=nu=2)": (["--data", "SIM", "--split", "0.6"], False),
 }
-SEARCH = "search mlp ny,nu 1..4 hidden 5,10 (defaults: 16 starts combined)"
+SEARCH = "search mlp ny,nu 1..4 hidden 5,10 (defaults: the mean of the 5 best)"
+SEARCH_ONE = "search mlp ny,nu 1..4 hidden 5,10, --combine 1 (the best alone: the defaults before)"
 LINEAR_SEARCH = "search mlp --linear ny,nu 1..4 hidden 5,10"
+LINEAR_ONE = LINEAR_SEARCH + ", --combine 1"
 HOLDOUT = LINEAR_SEARCH + ", --score holdout"
 ONE = "mlp ny=nu=3, one network (--restarts 1)"
 DEFAULTS = "mlp ny=nu=3, defaults (16 starts combined)"
 BEFORE = "mlp ny=nu=3, 8 starts checked on the hold-out (the defaults before)"
 LINEAR = "mlp ny=nu=3, --linear (16 bypass starts combined)"
-SEARCH_BEFORE = "search mlp ny,nu 1..4 hidden 5,10, 8 starts checked on the hold-out (the defaults before)"
-SHORT = {ONE, DEFAULTS, BEFORE, SEARCH_BEFORE, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, LINEAR_SEARCH}
+SHORT = {ONE, DEFAULTS, BEFORE, LINEAR, "arx ny=nu=3", "search arx ny,nu 1..4", SEARCH, SEARCH_ONE,
+         LINEAR_SEARCH, LINEAR_ONE}
 
 
 def run(cli, args):
@@ -114,10 +117,12 @@ def main():
             ("arx ny=nu=3", ["train", "--model", "arx", "--ny", "3", "--nu", "3"]),
             ("search arx ny,nu 1..4", ["search", "--model", "arx", "--ny", "1..4", "--nu", "1..4"]),
             (SEARCH, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10"]),
-            (SEARCH_BEFORE, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10",
-                             "--restarts", "8", "--checks", "holdout"]),
+            (SEARCH_ONE, ["search", "--model", "mlp", "--ny", "1..4", "--nu", "1..4", "--hidden", "5,10",
+                          "--combine", "1"]),
             (LINEAR_SEARCH, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
                              "--hidden", "5,10"]),
+            (LINEAR_ONE, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
+                          "--hidden", "5,10", "--combine", "1"]),
             (HOLDOUT, ["search", "--model", "mlp", "--linear", "--ny", "1..4", "--nu", "1..4",
                        "--hidden", "5,10", "--score", "holdout"]),
         ]
@@ -150,8 +155,10 @@ def main():
             rows.append(row)
             by_label[label] = values
         arx = by_label["search arx ny,nu 1..4"][0]
-        for label, score in ((SEARCH, "estimation (default)"),
-                             (LINEAR_SEARCH, "estimation, --linear"), (HOLDOUT, "holdout, --linear")):
+        for label, score in ((SEARCH, "defaults (the mean of the 5 best)"),
+                             (SEARCH_ONE, "--combine 1 (the best alone)"),
+                             (LINEAR_SEARCH, "--linear"), (LINEAR_ONE, "--linear --combine 1"),
+                             (HOLDOUT, "--linear --score holdout")):
             if label not in by_label:
                 continue
             summary.append((name, score, max(by_label[label]) / arx,
@@ -167,7 +174,7 @@ def main():
         print("| %s | %s | %s | %.3g | %s | %.2f |" % (r["record"], r["case"], per, r["median"], ratio,
                                                     r["seconds_median"]))
     print()
-    print("| record | search mlp, --score | worst seed / search arx | seeds better than search arx |")
+    print("| record | search mlp | worst seed / search arx | seeds better than search arx |")
     print("|---|---|---|---|")
     for name, score, worst, better, n in summary:
         print("| %s | %s | %.3g | %d of %d |" % (name, score, worst, better, n))
