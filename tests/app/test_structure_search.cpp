@@ -107,6 +107,7 @@ class TestStructureSearch : public QObject {
     QCOMPARE(options->combine, mlp ? kDefaultSearchCombine : 1);
     const int total = int(searchCandidates(*options).size());
     QCOMPARE(total, o.model == ModelKind::Mlp ? 8 : 4);
+    QCOMPARE(dialog->findChild<QProgressBar*>()->maximum(), total);  // "0 of 8" before the search
 
     QSignalSpy finished(dialog, &Dialog::searchFinished);
     QTest::mouseClick(button(dialog, "Search"), Qt::LeftButton);
