@@ -53,19 +53,6 @@ Result<NarxMlp> NarxMlp::fromParts(const NarxStructure& structure,
   return NarxMlp(structure, normalisation, std::move(mlp));
 }
 
-namespace {
-
-bool sameScaling(const std::vector<MinMaxScaling>& a, const std::vector<MinMaxScaling>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].xMin != b[i].xMin || a[i].xMax != b[i].xMax || a[i].yMin != b[i].yMin ||
-        a[i].yMax != b[i].yMax)
-      return false;
-  return true;
-}
-
-}  // namespace
-
 Result<NarxMlp> NarxMlp::mean(const std::vector<const NarxMlp*>& members) {
   if (members.empty()) return Error{"A mean of models needs at least one model."};
   const NarxMlp& first = *members.front();
@@ -75,8 +62,7 @@ Result<NarxMlp> NarxMlp::mean(const std::vector<const NarxMlp*>& members) {
     const NarxStructure& s = m->structure_;
     if (s.inputs != first.structure_.inputs)
       return Error{"The models to average differ in their input channels."};
-    if (!sameScaling(m->normalisation_.inputs, first.normalisation_.inputs) ||
-        !sameScaling(m->normalisation_.outputs, first.normalisation_.outputs))
+    if (!(m->normalisation_ == first.normalisation_))
       return Error{
           "The models to average differ in their normalisation: they were not fitted on the "
           "same data."};
@@ -86,10 +72,17 @@ Result<NarxMlp> NarxMlp::mean(const std::vector<const NarxMlp*>& members) {
   }
   wide.nu = oldest - wide.nk;
   if (std::string problem = wide.validate(); !problem.empty()) return Error{problem};
+  // A member of the wide structure already is averaged as it is; the others read their own
+  // regressors out of the wide one.
   std::vector<Mlp> widened;
   widened.reserve(members.size());
+  std::vector<const Mlp*> networks;
   for (const NarxMlp* m : members) {
     const NarxStructure& s = m->structure_;
+    if (s.ny == wide.ny && s.nu == wide.nu && s.nk == wide.nk) {
+      networks.push_back(&m->mlp_);
+      continue;
+    }
     std::vector<int> position;  // fillNarxRegressor's layout: the output lags, then per input
     for (int i = 0; i < s.ny; ++i)
       position.push_back(i);
@@ -99,10 +92,8 @@ Result<NarxMlp> NarxMlp::mean(const std::vector<const NarxMlp*>& members) {
     Result<Mlp> network = m->mlp_.withInputs(wide.regressorSize(), position);
     if (!network) return network.error();
     widened.push_back(std::move(network).value());
+    networks.push_back(&widened.back());
   }
-  std::vector<const Mlp*> networks;
-  for (const Mlp& n : widened)
-    networks.push_back(&n);
   Result<Mlp> averaged = Mlp::mean(networks);
   if (!averaged) return averaged.error();
   return fromParts(wide, first.normalisation_, std::move(averaged).value());

@@ -29,6 +29,9 @@ struct MinMaxScaling {
   double invert(double y) const;
   Eigen::VectorXd apply(const Eigen::VectorXd& x) const;
   Eigen::VectorXd invert(const Eigen::VectorXd& y) const;
+
+  /// The same four numbers, exactly.
+  bool operator==(const MinMaxScaling&) const = default;
 };
 
 /// The scaling of every input and output channel of a data set, fitted on one series
@@ -42,6 +45,9 @@ struct Normalisation {
   /// Scales / unscales every channel; fails when the channel counts differ from the fit.
   Result<TimeSeries> apply(const TimeSeries& series) const;
   Result<TimeSeries> invert(const TimeSeries& series) const;
+
+  /// Every channel's scaling the same, exactly (models fitted on the same data).
+  bool operator==(const Normalisation&) const = default;
 };
 
 }  // namespace airmotor

@@ -657,18 +657,14 @@ std::unique_ptr<Model> ensembleOf(const std::vector<const Model*>& starts,
   }
   for (;;) {
     members.clear();
-    std::vector<const Mlp*> networks;
+    std::vector<const NarxMlp*> kept;
     for (std::size_t i = 0; i < models.size(); ++i) {
       if (models[i] == nullptr) continue;
-      networks.push_back(&models[i]->mlp());
+      kept.push_back(models[i]);
       members.push_back(static_cast<int>(i));
     }
-    if (networks.size() < 2) break;
-    Result<Mlp> mean = Mlp::mean(networks);
-    if (!mean) break;
-    const NarxMlp& first = *models[std::size_t(members.front())];
-    Result<NarxMlp> model =
-        NarxMlp::fromParts(first.structure(), first.normalisation(), std::move(mean).value());
+    if (kept.size() < 2) break;
+    Result<NarxMlp> model = NarxMlp::mean(kept);
     if (!model) break;
     if (largestLinearPole(*model) < 1.0) return std::make_unique<NarxMlp>(std::move(model).value());
     std::size_t worst = std::size_t(members.front());

@@ -209,7 +209,7 @@ Result<FitResult> fitModel(const RecordSet& estimation, const RecordSet* validat
 std::size_t bestStart(const std::vector<const Model*>& starts, const std::vector<double>& scores);
 
 /// FitOptions::ensemble's combination of the starts (NARX MLPs of one shape; others are left
-/// out): the mean (Mlp::mean) of those whose `scores` (their held-out free-run MSE) are finite
+/// out): the mean (NarxMlp::mean) of those whose `scores` (their held-out free-run MSE) are finite
 /// and at most kEnsembleScoreScreen times the least, and, when `trainingScores` (their free-run
 /// MSE of their own training data) are given, whose training score is at most
 /// kEnsembleScoreScreen times the least too: a fit that went wrong on the data it was trained on

@@ -128,12 +128,16 @@ void assess(const Model& model, const RecordSet& estimation, double holdout, Sea
 // more is kept.
 void combineBest(const RecordSet& estimation, const SearchOptions& options,
                  const std::vector<std::unique_ptr<Model>>& models, SearchResult& result) {
-  std::vector<int> order;
+  std::vector<int> order;  // the selectable NARX MLPs, least score first
+  std::vector<const NarxMlp*> networks(result.candidates.size(), nullptr);
   for (int i = 0; i < int(result.candidates.size()); ++i) {
     const Model* m = models[std::size_t(i)].get();
-    if (m && selectable(result.candidates[std::size_t(i)], options.score) &&
-        std::holds_alternative<const NarxMlp*>(m->concrete()))
+    if (!m || !selectable(result.candidates[std::size_t(i)], options.score)) continue;
+    const ConcreteModel kind = m->concrete();
+    if (const auto* const* network = std::get_if<const NarxMlp*>(&kind)) {
+      networks[std::size_t(i)] = *network;
       order.push_back(i);
+    }
   }
   const auto score = [&](int i) {
     return scoreOf(result.candidates[std::size_t(i)], options.score);
@@ -147,8 +151,7 @@ void combineBest(const RecordSet& estimation, const SearchOptions& options,
   for (; count >= 2; --count) {
     std::vector<const NarxMlp*> members;
     for (std::size_t k = 0; k < count; ++k)
-      members.push_back(std::get<const NarxMlp*>(
-          static_cast<const Model&>(*models[std::size_t(order[k])]).concrete()));
+      members.push_back(networks[std::size_t(order[k])]);
     Result<NarxMlp> mean = NarxMlp::mean(members);
     if (!mean) continue;
     SearchCandidate c;
