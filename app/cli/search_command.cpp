@@ -111,6 +111,19 @@ std::string number(double v) {
   return s.str();
 }
 
+// The keys a candidate and the combination share: structure, size, scores and criteria.
+QJsonObject scoresToJson(const SearchCandidate& c) {
+  return QJsonObject{{"ny", c.structure.ny},
+                     {"nu", c.structure.nu},
+                     {"nk", c.structure.nk},
+                     {"parameters", double(c.parameters)},
+                     {"estimation_mpo_mse", finiteOrNull(c.estimationMpoMse)},
+                     {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
+                     {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
+                     {"aic", finiteOrNull(c.aic)},
+                     {"fpe", finiteOrNull(c.fpe)}};
+}
+
 }  // namespace
 
 int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
@@ -227,38 +240,23 @@ int runSearch(const std::vector<std::string>& arguments, std::ostream& out, std:
   if (args.flag("json")) {
     QJsonArray candidates;
     for (const SearchCandidate& c : result->candidates) {
-      QJsonObject o{{"ny", c.structure.ny},
-                    {"nu", c.structure.nu},
-                    {"nk", c.structure.nk},
-                    {"hidden", c.hidden},
-                    {"parameters", double(c.parameters)},
-                    {"estimation_mpo_mse", finiteOrNull(c.estimationMpoMse)},
-                    {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
-                    {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
-                    {"aic", finiteOrNull(c.aic)},
-                    {"fpe", finiteOrNull(c.fpe)},
-                    {"seconds", c.seconds},
-                    {"stable_on_estimation", c.stableOnEstimation},
-                    {"linear_part_stable", c.linearPartStable}};
+      QJsonObject o = scoresToJson(c);
+      o.insert("hidden", c.hidden);
+      o.insert("seconds", c.seconds);
+      o.insert("stable_on_estimation", c.stableOnEstimation);
+      o.insert("linear_part_stable", c.linearPartStable);
       if (!c.error.empty()) o.insert("error", QString::fromStdString(c.error));
       candidates.append(o);
     }
     QJsonValue combined;  // null: the selected candidate alone
     if (!result->combined.empty()) {
       const SearchCandidate& c = result->combination;
-      QJsonArray members;
+      QJsonArray members;  // best first
       for (int i : result->combined)
         members.append(i);
-      combined = QJsonObject{{"members", members},
-                             {"ny", c.structure.ny},
-                             {"nu", c.structure.nu},
-                             {"nk", c.structure.nk},
-                             {"parameters", double(c.parameters)},
-                             {"estimation_mpo_mse", finiteOrNull(c.estimationMpoMse)},
-                             {"holdout_mpo_mse", finiteOrNull(c.holdoutMpoMse)},
-                             {"holdout_osa_mse", finiteOrNull(c.holdoutOsaMse)},
-                             {"aic", finiteOrNull(c.aic)},
-                             {"fpe", finiteOrNull(c.fpe)}};
+      QJsonObject o = scoresToJson(c);
+      o.insert("members", members);
+      combined = o;
     }
     QJsonObject o{{"candidates", candidates},
                   {"score", searchScoreName(search.score)},

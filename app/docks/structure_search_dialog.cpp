@@ -153,12 +153,12 @@ void StructureSearchDialog::refreshSettings() {
   form_->setHiddenEnabled(searchesHiddenSizes(fit.model));
   form_->setCombineEnabled(combinesCandidates(fit.model));
   const Result<SearchOptions> o = searchOptions();
-  form_->setCountText(o ? tr("%n candidate(s)", "", int(searchCandidates(*o).size()))
-                        : QString::fromStdString(o.message()));
+  const int count = o ? int(searchCandidates(*o).size()) : 0;
+  form_->setCountText(o ? tr("%n candidate(s)", "", count) : QString::fromStdString(o.message()));
   // Before the first search the bar counts the candidates it would fit ("0 of 48"); after one,
   // it keeps what that search fitted.
   if (o && !result_ && table_->rowCount() == 0) {
-    progress_->setRange(0, int(searchCandidates(*o).size()));
+    progress_->setRange(0, count);
     progress_->setValue(0);
   }
 }

@@ -141,10 +141,6 @@ void StructureSearchForm::setHiddenEnabled(bool enabled) {
   hidden_->setEnabled(enabled);
 }
 
-void StructureSearchForm::setCombine(int count) {
-  combine_->setValue(count);
-}
-
 void StructureSearchForm::setCombineEnabled(bool enabled) {
   combine_->setEnabled(enabled);
 }

@@ -40,9 +40,7 @@ class StructureSearchForm : public QGroupBox {
   /// The ranges, and the hidden sizes, editable or not.
   void setRangesEnabled(bool enabled);
   void setHiddenEnabled(bool enabled);
-  /// The "Combine the best" box (kDefaultSearchCombine at first), its value and whether it is
-  /// editable.
-  void setCombine(int count);
+  /// The "Combine the best" box (kDefaultSearchCombine at first) editable or not.
   void setCombineEnabled(bool enabled);
 
  signals:

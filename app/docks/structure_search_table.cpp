@@ -53,7 +53,6 @@ StructureSearchTable::StructureSearchTable(QWidget* parent) : QTableWidget(0, Co
 void StructureSearchTable::reset(std::size_t candidates) {
   rows_.assign(candidates, nullptr);
   best_ = -1;
-  combined_.clear();
   setRowCount(0);
 }
 
@@ -167,19 +166,11 @@ void StructureSearchTable::markBest(int index, bool final) {
 }
 
 void StructureSearchTable::markCombined(const std::vector<int>& members) {
-  for (int candidate : combined_)
-    if (QTableWidgetItem* first = rows_[std::size_t(candidate)]; first && candidate != best_) {
-      first->setText(QString::number(candidate + 1));
-      first->setToolTip(QString());
-    }
-  combined_.clear();
   for (int candidate : members) {
-    if (candidate == best_ || candidate < 0 || std::size_t(candidate) >= rows_.size()) continue;
+    if (candidate == best_ || !hasRow(candidate)) continue;
     QTableWidgetItem* first = rows_[std::size_t(candidate)];
-    if (!first) continue;
     first->setText(QStringLiteral("+ %1").arg(candidate + 1));
     first->setToolTip(tr("Combined: the model is the mean of the best (★) and these (+)"));
-    combined_.push_back(candidate);
   }
 }
 

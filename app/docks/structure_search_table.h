@@ -55,8 +55,8 @@ class StructureSearchTable : public QTableWidget {
   /// Makes candidate `index` the best (-1: none): bold with a star, and tinted when `final` (the
   /// search's selection); the previous best is shown plainly again.
   void markBest(int index, bool final);
-  /// Marks the other candidates combined with the best (SearchResult::combined) with a plus;
-  /// the previous marks are cleared.
+  /// Marks the other candidates combined with the best (SearchResult::combined) with a plus,
+  /// once a search's rows are final (reset() clears them with the rows).
   void markCombined(const std::vector<int>& members);
   /// The best candidate so far, -1 for none.
   int best() const { return best_; }
@@ -69,7 +69,6 @@ class StructureSearchTable : public QTableWidget {
  private:
   std::vector<QTableWidgetItem*> rows_;  // each candidate's Index cell, null until shown
   int best_ = -1;
-  std::vector<int> combined_;  // markCombined's, the best left out
 };
 
 }  // namespace airmotor
